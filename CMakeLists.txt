@@ -1,0 +1,81 @@
+cmake_minimum_required(VERSION 3.18)
+project(safepath VERSION 0.1.0 LANGUAGES CXX)
+
+# Build settings --------------------------------------------------------------
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(SAFEPATH_NATIVE   "Compile with -march=native (faster, not portable)" OFF)
+option(SAFEPATH_SANITIZE "Build with -fsanitize=address,undefined" OFF)
+option(SAFEPATH_WERROR   "Treat warnings in the project's own code as errors" OFF)
+option(SAFEPATH_BUILD_TESTS "Build the GoogleTest suite" ON)
+
+set(SAFEPATH_WARNINGS -Wall -Wextra)
+if(SAFEPATH_WERROR)
+  list(APPEND SAFEPATH_WARNINGS -Werror)
+endif()
+if(SAFEPATH_NATIVE)
+  add_compile_options(-march=native)
+endif()
+if(SAFEPATH_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+# Dependencies: Debian 12 packages only (scripts/install-deps) ----------------
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(CLI11 REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(nanoflann REQUIRED)
+find_package(benchmark REQUIRED)
+find_package(Threads REQUIRED)
+# OMPL 1.5.2's config defines variables only, no imported target; its
+# OMPL_LIBRARIES names the Boost .so files of the -dev packages.
+find_package(ompl REQUIRED)
+find_path(LBFGSPP_INCLUDE_DIR LBFGSB.h REQUIRED)
+
+# The library -----------------------------------------------------------------
+# One target; each concept folder under lib/ contributes its .cpp files, so a
+# new kernel or planner is a new file and nothing else in the build changes.
+file(GLOB_RECURSE SAFEPATH_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/lib/*.cpp)
+add_library(safepath STATIC ${SAFEPATH_SOURCES})
+target_include_directories(safepath PUBLIC ${PROJECT_SOURCE_DIR}/lib)
+target_include_directories(safepath SYSTEM PUBLIC ${LBFGSPP_INCLUDE_DIR})
+target_include_directories(safepath SYSTEM PRIVATE ${OMPL_INCLUDE_DIRS})
+target_link_libraries(safepath
+  PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json nanoflann::nanoflann Threads::Threads
+  PRIVATE ${OMPL_LIBRARIES})
+target_compile_options(safepath PRIVATE ${SAFEPATH_WARNINGS})
+target_compile_definitions(safepath PUBLIC SAFEPATH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+# Command-line drivers: bench/<name>.cpp -> bench/<name> ----------------------
+file(GLOB SAFEPATH_DRIVERS CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/bench/*.cpp)
+foreach(src ${SAFEPATH_DRIVERS})
+  get_filename_component(name ${src} NAME_WE)
+  add_executable(${name} ${src})
+  target_link_libraries(${name} PRIVATE safepath CLI11::CLI11)
+  target_compile_options(${name} PRIVATE ${SAFEPATH_WARNINGS})
+  set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bench)
+endforeach()
+
+# Google Benchmark suite: every bench/timing/*.cpp goes into bench/timing ------
+file(GLOB SAFEPATH_TIMING CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/bench/timing/*.cpp)
+if(SAFEPATH_TIMING)
+  add_executable(timing ${SAFEPATH_TIMING})
+  target_link_libraries(timing PRIVATE safepath benchmark::benchmark benchmark::benchmark_main)
+  target_include_directories(timing SYSTEM PRIVATE ${OMPL_INCLUDE_DIRS})
+  target_link_libraries(timing PRIVATE ${OMPL_LIBRARIES})
+  target_compile_options(timing PRIVATE ${SAFEPATH_WARNINGS})
+  set_target_properties(timing PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bench)
+endif()
+
+# Tests -------------------------------------------------------------------------
+if(SAFEPATH_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

@@ -1,0 +1,26 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+# One test executable per concept folder (tests/<concept>/*.cpp mirrors lib/).
+file(GLOB SAFEPATH_TEST_DIRS LIST_DIRECTORIES true CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*)
+foreach(dir ${SAFEPATH_TEST_DIRS})
+  if(IS_DIRECTORY ${dir})
+    get_filename_component(concept ${dir} NAME)
+    file(GLOB srcs CONFIGURE_DEPENDS ${dir}/*.cpp)
+    if(srcs)
+      set(target test_${concept})
+      add_executable(${target} ${srcs})
+      target_link_libraries(${target} PRIVATE safepath GTest::gtest GTest::gtest_main)
+      target_include_directories(${target} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+      target_include_directories(${target} SYSTEM PRIVATE ${OMPL_INCLUDE_DIRS})
+      target_link_libraries(${target} PRIVATE ${OMPL_LIBRARIES})
+      target_compile_options(${target} PRIVATE ${SAFEPATH_WARNINGS})
+      # Tests that drive the command-line binaries find them here; the GPML
+      # oracle lives in ../shared beside the checkout.
+      target_compile_definitions(${target} PRIVATE
+        SAFEPATH_BINARY_DIR="${PROJECT_BINARY_DIR}"
+        SAFEPATH_ORACLE_DIR="${PROJECT_SOURCE_DIR}/../shared/oracle/gpml")
+      gtest_discover_tests(${target} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS ${concept})
+    endif()
+  endif()
+endforeach()
