@@ -1,0 +1,104 @@
+#include "scenario/scenario.hpp"
+
+#include <cmath>
+#include <filesystem>
+
+#include "field/esri_ascii.hpp"
+#include "io/atomic_file.hpp"
+#include "io/error.hpp"
+#include "scenario/generator.hpp"
+
+namespace safepath::scenario {
+
+namespace fs = std::filesystem;
+using io::InputError;
+
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+
+bool ends_with(const std::string& s, const std::string& suffix) {
+  return s.size() >= suffix.size() && s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
+}
+
+// obj[key] as a finite number; `label` is how the error names the field.
+double number_at(const nlohmann::json& obj, const std::string& file, const std::string& key,
+                 const std::string& label) {
+  if (!obj.contains(key) || !obj[key].is_number() || !std::isfinite(obj[key].get<double>()))
+    throw InputError(file, label, "a number");
+  return obj[key].get<double>();
+}
+
+Pose read_pose(const nlohmann::json& j, const std::string& file, const std::string& key,
+               const field::Field& grid) {
+  if (!j.is_object()) throw InputError(file, key, "an object {\"x\": m, \"y\": m, \"heading_deg\": deg}");
+  Pose p;
+  p.x = number_at(j, file, "x", key + ".x");
+  p.y = number_at(j, file, "y", key + ".y");
+  p.heading_rad = j.contains("heading_deg") ? number_at(j, file, "heading_deg", key + ".heading_deg") * kPi / 180 : 0.0;
+  if (!grid.contains(p.x, p.y))
+    throw InputError(file, key, "a position inside the field [" + std::to_string(grid.x0()) + ", " +
+                                    std::to_string(grid.x0() + grid.width()) + "] × [" + std::to_string(grid.y0()) +
+                                    ", " + std::to_string(grid.y0() + grid.height()) + "] m");
+  return p;
+}
+
+}  // namespace
+
+void set_default_start_goal(Scenario& s, double inset) {
+  const auto& f = s.truth;
+  const double heading = std::atan2(f.height() - 2 * inset, f.width() - 2 * inset);
+  s.start = {f.x0() + inset, f.y0() + inset, heading};
+  s.goal = {f.x0() + f.width() - inset, f.y0() + f.height() - inset, heading};
+}
+
+std::string default_scenario_dir() { return std::string(SAFEPATH_SOURCE_DIR) + "/scenarios"; }
+
+Scenario load_scenario(const std::string& spec, const std::string& scenario_dir) {
+  if (spec.size() == 1 && spec[0] >= 'a' && spec[0] <= 'f')
+    return load_scenario(scenario_dir + "/" + spec + ".json", scenario_dir);
+  if (spec.empty()) throw InputError("--scenarios", "scenario", "an id a-f or a path to a .asc or .json file");
+  Scenario s;
+  if (ends_with(spec, ".asc")) {
+    s.grid_path = spec;
+    s.truth = field::read_asc(spec);
+    s.id = fs::path(spec).stem().string();
+    s.name = s.id;
+    set_default_start_goal(s);
+    return s;
+  }
+  if (!ends_with(spec, ".json"))
+    throw InputError(spec, "scenario", "an id a-f or a path ending in .asc or .json");
+  nlohmann::json j;
+  try {
+    j = nlohmann::json::parse(io::read_file(spec));
+  } catch (const nlohmann::json::parse_error& e) {
+    throw InputError(spec, "JSON", std::string("valid JSON (") + e.what() + ")");
+  }
+  if (!j.is_object()) throw InputError(spec, "top level", "a JSON object");
+  if (!j.contains("grid") || !j["grid"].is_string()) throw InputError(spec, "grid", "a string naming a .asc file");
+  fs::path grid = j["grid"].get<std::string>();
+  if (grid.is_relative()) grid = fs::path(spec).parent_path() / grid;
+  s.grid_path = grid.lexically_normal().string();
+  s.truth = field::read_asc(s.grid_path);
+  s.id = j.contains("id") && j["id"].is_string() ? j["id"].get<std::string>() : fs::path(spec).stem().string();
+  s.name = j.contains("name") && j["name"].is_string() ? j["name"].get<std::string>() : s.id;
+  set_default_start_goal(s);
+  if (j.contains("start")) s.start = read_pose(j["start"], spec, "start", s.truth);
+  if (j.contains("goal")) s.goal = read_pose(j["goal"], spec, "goal", s.truth);
+  if (j.contains("settings")) {
+    if (!j["settings"].is_object()) throw InputError(spec, "settings", "a JSON object");
+    s.settings = j["settings"];
+  }
+  return s;
+}
+
+nlohmann::json scenario_json(const Scenario& s, const std::string& grid_file_name) {
+  auto pose = [](const Pose& p) {
+    return nlohmann::json{{"x", p.x}, {"y", p.y}, {"heading_deg", std::round(p.heading_rad * 180 / kPi * 1e6) / 1e6}};
+  };
+  return {{"id", s.id}, {"name", s.name}, {"grid", grid_file_name},
+          {"start", pose(s.start)}, {"goal", pose(s.goal)}, {"settings", s.settings}};
+}
+
+}  // namespace safepath::scenario

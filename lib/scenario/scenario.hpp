@@ -1,0 +1,43 @@
+#pragma once
+// A scenario: the ground-truth complexity field plus the planning problem on
+// it (start and goal poses) and any per-scenario settings. Named on command
+// lines by id ('a'..'f'), by a path to a scenario .json, or by a bare .asc.
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "field/field.hpp"
+
+namespace safepath::scenario {
+
+struct Pose {
+  double x = 0.0;
+  double y = 0.0;
+  double heading_rad = 0.0;  // mathematical convention: 0 = east, counter-clockwise
+};
+
+struct Scenario {
+  std::string id;          // 'a'..'f', or the file's stem for user scenarios
+  std::string name;        // human-readable title
+  std::string grid_path;   // the .asc it was loaded from
+  field::Field truth;      // ground-truth complexity in [0,1]
+  Pose start;
+  Pose goal;
+  nlohmann::json settings = nlohmann::json::object();  // optional overrides (e.g. survey)
+};
+
+// Default start/goal: opposite corners (south-west to north-east), `inset`
+// metres in from the edges, heading along the diagonal.
+void set_default_start_goal(Scenario& s, double inset = 10.0);
+
+// The folder holding the committed a–f scenarios (the source tree's scenarios/).
+std::string default_scenario_dir();
+
+// Resolves "a".."f", "path/to/file.json" or "path/to/grid.asc". Relative grid
+// paths inside a .json are relative to the .json. Errors name the file and field.
+Scenario load_scenario(const std::string& spec, const std::string& scenario_dir = default_scenario_dir());
+
+// The JSON text of a scenario file (grid named relative to the json's folder).
+nlohmann::json scenario_json(const Scenario& s, const std::string& grid_file_name);
+
+}  // namespace safepath::scenario

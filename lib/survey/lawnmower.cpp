@@ -1,0 +1,72 @@
+#include "survey/lawnmower.hpp"
+
+#include <cmath>
+#include <stdexcept>
+
+#include "io/error.hpp"
+#include "scenario/noise.hpp"
+
+namespace safepath::survey {
+
+namespace {
+
+void check_positive(double v, const char* name) {
+  if (!(v > 0) || !std::isfinite(v)) throw io::InputError("survey settings", name, "a positive number");
+}
+
+}  // namespace
+
+LawnmowerSurvey::LawnmowerSurvey(const field::Field& truth, const SurveyConfig& config)
+    : truth_(truth), config_(config), bins_(truth, config.bin_size_m), coverage_(truth.cols(), truth.rows(),
+                                                                                 truth.cell_size(), truth.x0(),
+                                                                                 truth.y0(), 0.0) {
+  check_positive(config.lane_spacing_m, "lane_spacing_m");
+  check_positive(config.max_range_m, "max_range_m");
+  check_positive(config.ping_spacing_m, "ping_spacing_m");
+  check_positive(config.sample_spacing_m, "sample_spacing_m");
+  check_positive(config.bin_size_m, "bin_size_m");
+  if (!(config.min_range_m >= 0) || config.min_range_m > config.max_range_m)
+    throw io::InputError("survey settings", "min_range_m", "a number in [0, max_range_m]");
+  if (!(config.noise_fraction >= 0)) throw io::InputError("survey settings", "noise_fraction", "a number >= 0");
+  x_first_ = truth.x0() + config.first_leg_offset_m;
+  num_legs_ = 0;
+  while (leg_x(num_legs_) < truth.x0() + truth.width()) ++num_legs_;
+  noise_amplitude_ = config.noise_fraction * truth.max_value();
+}
+
+bool LawnmowerSurvey::advance() {
+  if (finished()) return false;
+  const int leg = turns_done_;
+  const double xt = leg_x(leg);
+  const double y_lo = truth_.y0(), y_hi = truth_.y0() + truth_.height();
+  const int pings = static_cast<int>(std::floor((y_hi - y_lo) / config_.ping_spacing_m + 1e-9));
+  const int across = static_cast<int>(std::floor((config_.max_range_m - config_.min_range_m) /
+                                                 config_.sample_spacing_m + 1e-9)) + 1;
+  // Noise is a function of (seed, leg) only, so a survey advanced in any
+  // order of calls sees the same values.
+  scenario::FeatureRng rng(scenario::mix64(config_.seed) ^ scenario::mix64(static_cast<std::uint64_t>(leg) + 17));
+  for (int p = 0; p < pings; ++p) {
+    // Pings in the direction of travel, the first half a spacing in.
+    const int k = leg_northbound(leg) ? p : pings - 1 - p;
+    const double y = y_lo + (k + 0.5) * config_.ping_spacing_m;
+    for (int side : {-1, +1})  // port then starboard
+      for (int a = 0; a < across; ++a) {
+        const double x = xt + side * (config_.min_range_m + a * config_.sample_spacing_m);
+        const double noise = noise_amplitude_ * (2 * rng.uniform() - 1);
+        if (!truth_.contains(x, y) || x == truth_.x0() + truth_.width()) continue;
+        const double value = truth_.sample(x, y) + noise;
+        samples_.push_back({x, y, value, leg});
+        bins_.add(x, y, value);
+        coverage_.at(coverage_.col_of(x), coverage_.row_of(y)) = 1.0;
+      }
+  }
+  ++turns_done_;
+  return true;
+}
+
+void LawnmowerSurvey::advance_to(int turn) {
+  while (turns_done_ < turn && advance()) {
+  }
+}
+
+}  // namespace safepath::survey
