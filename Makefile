@@ -24,3 +24,9 @@ test: build
 
 clean:
 	rm -rf $(BUILD)
+
+reproduce-quick: build
+	scripts/reproduce --quick --build $(BUILD)
+
+reproduce: build
+	scripts/reproduce --build $(BUILD)

@@ -14,12 +14,7 @@ void check_positive(double v, const char* name) {
   if (!(v > 0) || !std::isfinite(v)) throw io::InputError("survey settings", name, "a positive number");
 }
 
-}  // namespace
-
-LawnmowerSurvey::LawnmowerSurvey(const field::Field& truth, const SurveyConfig& config)
-    : truth_(truth), config_(config), bins_(truth, config.bin_size_m), coverage_(truth.cols(), truth.rows(),
-                                                                                 truth.cell_size(), truth.x0(),
-                                                                                 truth.y0(), 0.0) {
+const SurveyConfig& validated(const SurveyConfig& config) {
   check_positive(config.lane_spacing_m, "lane_spacing_m");
   check_positive(config.max_range_m, "max_range_m");
   check_positive(config.ping_spacing_m, "ping_spacing_m");
@@ -28,6 +23,14 @@ LawnmowerSurvey::LawnmowerSurvey(const field::Field& truth, const SurveyConfig& 
   if (!(config.min_range_m >= 0) || config.min_range_m > config.max_range_m)
     throw io::InputError("survey settings", "min_range_m", "a number in [0, max_range_m]");
   if (!(config.noise_fraction >= 0)) throw io::InputError("survey settings", "noise_fraction", "a number >= 0");
+  return config;
+}
+
+}  // namespace
+
+LawnmowerSurvey::LawnmowerSurvey(const field::Field& truth, const SurveyConfig& config)
+    : truth_(truth), config_(validated(config)), bins_(truth, config_.bin_size_m),
+      coverage_(truth.cols(), truth.rows(), truth.cell_size(), truth.x0(), truth.y0(), 0.0) {
   x_first_ = truth.x0() + config.first_leg_offset_m;
   num_legs_ = 0;
   while (leg_x(num_legs_) < truth.x0() + truth.width()) ++num_legs_;

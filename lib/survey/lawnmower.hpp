@@ -55,7 +55,7 @@ class LawnmowerSurvey {
   const SurveyConfig& config() const { return config_; }
 
  private:
-  const field::Field& truth_;
+  field::Field truth_;  // a copy: the survey must not dangle if the caller's field goes away
   SurveyConfig config_;
   double x_first_;
   int num_legs_;
