@@ -106,6 +106,36 @@ NumericTable read_numeric_csv(const std::string& path, Header header, std::size_
   return table;
 }
 
+std::size_t TextTable::column_index(const std::string& name) const {
+  for (std::size_t i = 0; i < columns.size(); ++i)
+    if (columns[i] == name) return i;
+  throw InputError(source, "column '" + name + "'", "a header naming that column");
+}
+
+TextTable read_text_csv(const std::string& path) {
+  std::istringstream in(read_file(path));
+  TextTable table;
+  table.source = path;
+  std::string line;
+  std::size_t line_no = 0;
+  while (std::getline(in, line)) {
+    ++line_no;
+    if (trim(line).empty()) continue;
+    std::vector<std::string> cells = split_line(line);
+    for (auto& c : cells) c = trim(c);
+    if (table.columns.empty()) {
+      table.columns = std::move(cells);
+      continue;
+    }
+    if (cells.size() != table.columns.size())
+      throw InputError(path, "line " + std::to_string(line_no),
+                       std::to_string(table.columns.size()) + " columns, found " + std::to_string(cells.size()));
+    table.rows.push_back(std::move(cells));
+  }
+  if (table.columns.empty()) throw InputError(path, "header", "a header line");
+  return table;
+}
+
 CsvWriter::CsvWriter(std::string path, const std::vector<std::string>& header)
     : out_(std::move(path)), width_(header.size()) {
   write_row(header);

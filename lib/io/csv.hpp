@@ -25,6 +25,16 @@ struct NumericTable {
 
 enum class Header { Auto, Present, Absent };
 
+// A CSV of text cells with a header line (the suite's own outputs: no quoting,
+// no commas inside cells).
+struct TextTable {
+  std::vector<std::string> columns;
+  std::vector<std::vector<std::string>> rows;
+  std::string source;
+  std::size_t column_index(const std::string& name) const;  // throws InputError naming the file
+};
+TextTable read_text_csv(const std::string& path);
+
 // Reads a table of numbers. With Header::Auto a first line that is not all
 // numbers is the header. `expected_width` (0 = any) is checked on every row.
 NumericTable read_numeric_csv(const std::string& path, Header header = Header::Auto,

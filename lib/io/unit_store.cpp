@@ -1,0 +1,73 @@
+#include "io/unit_store.hpp"
+
+#include <atomic>
+#include <cctype>
+#include <cstdint>
+#include <exception>
+#include <filesystem>
+#include <mutex>
+#include <thread>
+
+#include "io/atomic_file.hpp"
+#include "io/hash.hpp"
+
+namespace safepath::io {
+
+
+UnitStore::UnitStore(std::string dir, std::string settings_key)
+    : dir_(std::move(dir)), settings_key_(std::move(settings_key)) {
+  std::filesystem::create_directories(dir_);
+}
+
+std::string UnitStore::file(const std::string& unit) const {
+  std::string safe;
+  for (char c : unit) safe += (std::isalnum(static_cast<unsigned char>(c)) || c == '-' || c == '_') ? c : '_';
+  // The settings hash in the name keeps units of different settings apart.
+  return dir_ + "/" + safe + "." + hex64(fnv1a64(settings_key_)).substr(0, 12) + ".csv";
+}
+
+bool UnitStore::done(const std::string& unit) const { return std::filesystem::exists(file(unit)); }
+
+void UnitStore::save(const std::string& unit, const std::string& rows) const {
+  write_file_atomically(file(unit), rows);
+}
+
+std::string UnitStore::load(const std::string& unit) const { return read_file(file(unit)); }
+
+void UnitStore::assemble(const std::string& path, const std::string& header,
+                         const std::vector<std::string>& units) const {
+  std::string text = header;
+  if (!text.empty() && text.back() != '\n') text += '\n';
+  for (const auto& u : units) text += load(u);
+  write_file_atomically(path, text);
+}
+
+void parallel_for(int n, int jobs, const std::function<void(int)>& body) {
+  if (jobs <= 1 || n <= 1) {
+    for (int i = 0; i < n; ++i) body(i);
+    return;
+  }
+  std::atomic<int> next{0};
+  std::exception_ptr error;
+  std::mutex error_mutex;
+  auto worker = [&] {
+    for (int i = next++; i < n; i = next++) {
+      {
+        std::lock_guard<std::mutex> lock(error_mutex);
+        if (error) return;
+      }
+      try {
+        body(i);
+      } catch (...) {
+        std::lock_guard<std::mutex> lock(error_mutex);
+        if (!error) error = std::current_exception();
+      }
+    }
+  };
+  std::vector<std::thread> pool;
+  for (int t = 0; t < std::min(jobs, n); ++t) pool.emplace_back(worker);
+  for (auto& t : pool) t.join();
+  if (error) std::rethrow_exception(error);
+}
+
+}  // namespace safepath::io
