@@ -52,6 +52,15 @@ target_link_libraries(safepath
   PRIVATE ${OMPL_LIBRARIES})
 target_compile_options(safepath PRIVATE ${SAFEPATH_WARNINGS})
 target_compile_definitions(safepath PUBLIC SAFEPATH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+# What the provenance manifest reports about this build.
+string(TOUPPER "${CMAKE_BUILD_TYPE}" SAFEPATH_BUILD_TYPE_UPPER)
+get_directory_property(SAFEPATH_DIR_OPTIONS COMPILE_OPTIONS)
+list(APPEND SAFEPATH_DIR_OPTIONS ${SAFEPATH_WARNINGS})
+string(REPLACE ";" " " SAFEPATH_DIR_OPTIONS "${SAFEPATH_DIR_OPTIONS}")
+target_compile_definitions(safepath PRIVATE
+  SAFEPATH_BUILD_TYPE="${CMAKE_BUILD_TYPE}"
+  SAFEPATH_CXX_FLAGS="${CMAKE_CXX_FLAGS} ${CMAKE_CXX_FLAGS_${SAFEPATH_BUILD_TYPE_UPPER}} ${SAFEPATH_DIR_OPTIONS}"
+  SAFEPATH_OMPL_VERSION="${OMPL_VERSION}")
 
 # Command-line drivers: bench/<name>.cpp -> bench/<name> ----------------------
 file(GLOB SAFEPATH_DRIVERS CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/bench/*.cpp)

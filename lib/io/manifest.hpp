@@ -1,0 +1,13 @@
+#pragma once
+// Provenance: what produced a set of results (SPEC §4.6 manifest.json): the git
+// commit and whether the tree was dirty, compiler and flags, library versions,
+// the machine. Callers add their own settings, seeds and wall times.
+#include <nlohmann/json.hpp>
+
+namespace safepath::io {
+
+// Collected once per call; shells out to git and dpkg-query (absent tools give
+// "unknown" rather than an error, so a manifest never stops a run).
+nlohmann::json environment_manifest();
+
+}  // namespace safepath::io
