@@ -1,0 +1,312 @@
+#include "gp/gaussian_process.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <nanoflann.hpp>
+#include <numeric>
+#include <sstream>
+
+#include "gp/parallel.hpp"
+
+namespace safepath::gp {
+namespace {
+
+constexpr double kLog2Pi = 1.8378770664093454836;
+
+std::string format_vector(const Eigen::VectorXd& v) {
+  std::ostringstream s;
+  s.precision(6);
+  s << '[';
+  for (Eigen::Index i = 0; i < v.size(); ++i) s << (i ? " " : "") << v[i];
+  s << ']';
+  return s.str();
+}
+
+bool factor_is_finite(const Eigen::LLT<Eigen::MatrixXd>& llt) {
+  // A NaN in Ky passes Eigen's pivot test, so check the factor's diagonal.
+  return llt.info() == Eigen::Success && llt.matrixLLT().diagonal().allFinite();
+}
+
+}  // namespace
+
+CholeskyResult robust_cholesky(Eigen::MatrixXd Ky, const std::string& what) {
+  CholeskyResult out;
+  if (!Ky.allFinite()) throw CholeskyError(what + ": covariance matrix has non-finite entries");
+  out.llt.compute(Ky);
+  if (factor_is_finite(out.llt)) return out;
+  const double scale = Ky.diagonal().mean();
+  const Eigen::VectorXd diagonal = Ky.diagonal();
+  for (double j = 1e-10; j <= 1.5e-4; j *= 10.0) {
+    out.jitter = j * scale;
+    Ky.diagonal() = diagonal.array() + out.jitter;
+    out.llt.compute(Ky);
+    if (factor_is_finite(out.llt)) return out;
+  }
+  throw CholeskyError(what + ": Cholesky of K + sn^2 I failed (not positive definite even with jitter up to 1e-4 "
+                             "x mean diagonal); try a larger noise sd or other hyperparameters");
+}
+
+double nlml_from_factor(const Eigen::LLT<Eigen::MatrixXd>& llt, const Eigen::VectorXd& y,
+                        const Eigen::VectorXd& alpha) {
+  const double logdet_half = llt.matrixLLT().diagonal().array().log().sum();
+  return 0.5 * y.dot(alpha) + logdet_half + 0.5 * static_cast<double>(y.size()) * kLog2Pi;
+}
+
+Eigen::MatrixXd inverse_from_factor_lower(const Eigen::LLT<Eigen::MatrixXd>& llt) {
+  const Eigen::MatrixXd& L = llt.matrixLLT();
+  const Eigen::Index n = L.rows();
+  // Column block b of L^-1 is zero above its first column c0, so each block is
+  // a triangular solve with the trailing factor only: n^3/3 flops in all.
+  const Eigen::Index width = 64;
+  const Eigen::Index blocks = (n + width - 1) / width;
+  Eigen::MatrixXd Linv = Eigen::MatrixXd::Zero(n, n);
+  parallel_blocks(static_cast<std::size_t>(blocks), [&](std::size_t b) {
+    const Eigen::Index c0 = static_cast<Eigen::Index>(b) * width;
+    const Eigen::Index w = std::min(width, n - c0);
+    const Eigen::Index m = n - c0;
+    auto block = Linv.block(c0, c0, m, w);
+    block.topRows(w).setIdentity();
+    L.block(c0, c0, m, m).triangularView<Eigen::Lower>().solveInPlace(block);
+  });
+  // Ky^-1 = L^-T L^-1; its lower triangle in column block b only needs the
+  // trailing part of L^-1 (a triangular times dense product, n^3/3 flops).
+  Eigen::MatrixXd inv(n, n);
+  parallel_blocks(static_cast<std::size_t>(blocks), [&](std::size_t b) {
+    const Eigen::Index c0 = static_cast<Eigen::Index>(b) * width;
+    const Eigen::Index w = std::min(width, n - c0);
+    const Eigen::Index m = n - c0;
+    inv.block(c0, c0, m, w).noalias() =
+        Linv.block(c0, c0, m, m).transpose().triangularView<Eigen::Upper>() * Linv.block(c0, c0, m, w);
+  });
+  return inv;
+}
+
+// k-d tree over the training inputs (nanoflann), for local prediction.
+struct GaussianProcess::NeighbourIndex {
+  struct Cloud {
+    std::vector<Point> pts;
+    std::size_t kdtree_get_point_count() const { return pts.size(); }
+    double kdtree_get_pt(std::size_t i, std::size_t dim) const { return pts[i][static_cast<Eigen::Index>(dim)]; }
+    template <class Box>
+    bool kdtree_get_bbox(Box&) const {
+      return false;
+    }
+  };
+  using Tree = nanoflann::KDTreeSingleIndexAdaptor<nanoflann::L2_Simple_Adaptor<double, Cloud>, Cloud, 2, std::size_t>;
+
+  explicit NeighbourIndex(const Eigen::MatrixXd& X) : cloud{to_points(X, "training inputs")}, tree(2, cloud) {}
+  // Indices of the k nearest training points, ascending (a canonical order).
+  std::vector<std::size_t> nearest(const Point& q, std::size_t k) const {
+    std::vector<std::size_t> idx(k);
+    std::vector<double> d2(k);
+    const double query[2] = {q[0], q[1]};
+    idx.resize(tree.knnSearch(query, k, idx.data(), d2.data()));
+    std::sort(idx.begin(), idx.end());
+    return idx;
+  }
+
+  Cloud cloud;
+  Tree tree;
+};
+
+GaussianProcess::GaussianProcess(std::unique_ptr<Kernel> kernel, double log_sn)
+    : kernel_(std::move(kernel)), log_sn_(log_sn) {
+  if (!kernel_) throw std::invalid_argument("GaussianProcess: no kernel");
+  if (!std::isfinite(log_sn)) throw std::invalid_argument("GaussianProcess: log sn must be finite");
+}
+
+GaussianProcess::GaussianProcess(const GaussianProcess& o)
+    : kernel_(o.kernel_->clone()),
+      log_sn_(o.log_sn_),
+      local_k_(o.local_k_),
+      fitted_(o.fitted_),
+      X_(o.X_),
+      y_(o.y_),
+      llt_(o.llt_),
+      alpha_(o.alpha_),
+      nlml_(o.nlml_),
+      jitter_(o.jitter_),
+      neighbours_(o.neighbours_) {}
+
+GaussianProcess& GaussianProcess::operator=(const GaussianProcess& o) {
+  if (this != &o) *this = GaussianProcess(o);
+  return *this;
+}
+
+GaussianProcess::GaussianProcess(GaussianProcess&&) noexcept = default;
+GaussianProcess& GaussianProcess::operator=(GaussianProcess&&) noexcept = default;
+GaussianProcess::~GaussianProcess() = default;
+
+Eigen::VectorXd GaussianProcess::hyper() const {
+  Eigen::VectorXd h(num_hyper());
+  h << kernel_->hyper(), log_sn_;
+  return h;
+}
+
+std::vector<std::string> GaussianProcess::hyper_names() const {
+  auto names = kernel_->hyper_names();
+  names.push_back("log_sn");
+  return names;
+}
+
+void GaussianProcess::set_hyper(const Eigen::VectorXd& log_hyper) {
+  if (log_hyper.size() != num_hyper())
+    throw std::invalid_argument("GP with kernel '" + kernel_->name() + "': expected " + std::to_string(num_hyper()) +
+                                " log hyperparameters (kernel's, then log sn), got " +
+                                std::to_string(log_hyper.size()));
+  if (!std::isfinite(log_hyper[log_hyper.size() - 1]))
+    throw std::invalid_argument("GP with kernel '" + kernel_->name() + "': log sn must be finite");
+  kernel_->set_hyper(log_hyper.head(kernel_->num_hyper()));
+  log_sn_ = log_hyper[log_hyper.size() - 1];
+  if (fitted_) factorize();
+}
+
+void GaussianProcess::set_local_neighbours(int k) {
+  if (k < 0) throw std::invalid_argument("GaussianProcess: local neighbour count must be >= 0");
+  local_k_ = k;
+  if (k > 0 && fitted_ && !neighbours_) neighbours_ = std::make_shared<NeighbourIndex>(X_);
+}
+
+void GaussianProcess::fit(const Eigen::MatrixXd& X, const Eigen::VectorXd& y) {
+  if (X.cols() != 2) throw std::invalid_argument("GaussianProcess::fit: X must be n x 2 (x, y metres)");
+  if (X.rows() != y.size())
+    throw std::invalid_argument("GaussianProcess::fit: X has " + std::to_string(X.rows()) + " rows but y has " +
+                                std::to_string(y.size()) + " values");
+  if (X.rows() == 0) throw std::invalid_argument("GaussianProcess::fit: no observations");
+  if (!X.allFinite() || !y.allFinite()) throw std::invalid_argument("GaussianProcess::fit: non-finite data");
+  fitted_ = false;
+  X_ = X;
+  y_ = y;
+  neighbours_.reset();
+  factorize();
+  if (local_k_ > 0) neighbours_ = std::make_shared<NeighbourIndex>(X_);
+}
+
+void GaussianProcess::factorize() {
+  fitted_ = false;
+  Eigen::MatrixXd Ky = kernel_->K(X_);
+  Ky.diagonal().array() += std::exp(2.0 * log_sn_);
+  auto chol = robust_cholesky(std::move(Ky), "GP with kernel '" + kernel_->name() + "', n = " +
+                                                  std::to_string(X_.rows()) + ", log hyperparameters " +
+                                                  format_vector(hyper()));
+  llt_ = std::move(chol.llt);
+  jitter_ = chol.jitter;
+  alpha_ = llt_.solve(y_);
+  nlml_ = nlml_from_factor(llt_, y_, alpha_);
+  fitted_ = true;
+}
+
+void GaussianProcess::require_fitted(const char* what) const {
+  if (!fitted_) throw std::logic_error(std::string("GaussianProcess::") + what + ": call fit() first");
+}
+
+double GaussianProcess::nlml() const {
+  require_fitted("nlml");
+  return nlml_;
+}
+
+Eigen::VectorXd GaussianProcess::nlml_gradient() const {
+  require_fitted("nlml_gradient");
+  const Eigen::Index n = X_.rows();
+  // W = Ky^-1 - a a' (lower triangle); dnlml/dtheta = 1/2 sum_ij W_ij dK_ij/dtheta.
+  Eigen::MatrixXd W = inverse_from_factor_lower(llt_);
+  for (Eigen::Index j = 0; j < n; ++j) W.col(j).tail(n - j).noalias() -= alpha_.tail(n - j) * alpha_[j];
+  Eigen::VectorXd g(num_hyper());
+  g.head(kernel_->num_hyper()) = 0.5 * kernel_->grad_contract(X_, W);
+  // dKy/dlog sn = 2 sn^2 I (the jitter, if any, is held fixed).
+  g[g.size() - 1] = std::exp(2.0 * log_sn_) * W.diagonal().sum();
+  return g;
+}
+
+Prediction GaussianProcess::predict(const Eigen::MatrixXd& Xs, bool with_variance) const {
+  require_fitted("predict");
+  if (Xs.cols() != 2) throw std::invalid_argument("GaussianProcess::predict: query points must be m x 2");
+  return local_k_ > 0 ? predict_local(Xs, with_variance) : predict_exact(Xs, with_variance);
+}
+
+Prediction GaussianProcess::predict_exact(const Eigen::MatrixXd& Xs, bool with_variance) const {
+  const auto train = to_points(X_);
+  const auto query = to_points(Xs, "query points");
+  const Eigen::Index n = X_.rows();
+  const Eigen::Index m = Xs.rows();
+  const double sn2 = std::exp(2.0 * log_sn_);
+  Prediction out;
+  out.mean.resize(m);
+  if (with_variance) {
+    out.var_latent.resize(m);
+    out.var_noisy.resize(m);
+  }
+  // Blocks of queries: the cross-covariance of one block is n x 256, never n x m.
+  const Eigen::Index width = 256;
+  const Eigen::Index blocks = (m + width - 1) / width;
+  const auto L = llt_.matrixL();
+  parallel_blocks(static_cast<std::size_t>(blocks), [&](std::size_t b) {
+    const Eigen::Index q0 = static_cast<Eigen::Index>(b) * width;
+    const Eigen::Index w = std::min(width, m - q0);
+    Eigen::MatrixXd Ks(n, w);  // k(X, x*) columns
+    for (Eigen::Index c = 0; c < w; ++c) {
+      const Point& q = query[static_cast<std::size_t>(q0 + c)];
+      for (Eigen::Index i = 0; i < n; ++i) Ks(i, c) = kernel_->value(train[static_cast<std::size_t>(i)], q);
+    }
+    out.mean.segment(q0, w).noalias() = Ks.transpose() * alpha_;
+    if (!with_variance) return;
+    L.solveInPlace(Ks);  // V = L^-1 k*
+    for (Eigen::Index c = 0; c < w; ++c) {
+      const Point& q = query[static_cast<std::size_t>(q0 + c)];
+      const double fs2 = std::max(0.0, kernel_->value(q, q) - Ks.col(c).squaredNorm());
+      out.var_latent[q0 + c] = fs2;
+      out.var_noisy[q0 + c] = fs2 + sn2;
+    }
+  });
+  return out;
+}
+
+Prediction GaussianProcess::predict_local(const Eigen::MatrixXd& Xs, bool with_variance) const {
+  const auto query = to_points(Xs, "query points");
+  const Eigen::Index m = Xs.rows();
+  const std::size_t k = std::min<std::size_t>(static_cast<std::size_t>(local_k_), static_cast<std::size_t>(X_.rows()));
+  const double sn2 = std::exp(2.0 * log_sn_);
+  const auto& train = neighbours_->cloud.pts;
+  Prediction out;
+  out.mean.resize(m);
+  if (with_variance) {
+    out.var_latent.resize(m);
+    out.var_noisy.resize(m);
+  }
+  const Eigen::Index width = 1024;
+  const Eigen::Index blocks = (m + width - 1) / width;
+  parallel_blocks(static_cast<std::size_t>(blocks), [&](std::size_t b) {
+    const Eigen::Index q0 = static_cast<Eigen::Index>(b) * width;
+    const Eigen::Index q1 = std::min(m, q0 + width);
+    const auto kk = static_cast<Eigen::Index>(k);
+    Eigen::MatrixXd Ky(kk, kk);
+    Eigen::VectorXd ks(kk), yl(kk);
+    for (Eigen::Index qi = q0; qi < q1; ++qi) {
+      const Point& q = query[static_cast<std::size_t>(qi)];
+      const auto idx = neighbours_->nearest(q, k);
+      // An exact GP on the neighbours with the same hyperparameters.
+      for (Eigen::Index a = 0; a < kk; ++a) {
+        const Point& pa = train[idx[static_cast<std::size_t>(a)]];
+        yl[a] = y_[static_cast<Eigen::Index>(idx[static_cast<std::size_t>(a)])];
+        ks[a] = kernel_->value(pa, q);
+        for (Eigen::Index c = 0; c <= a; ++c) {
+          const double v = kernel_->value(pa, train[idx[static_cast<std::size_t>(c)]]);
+          Ky(a, c) = v;
+          Ky(c, a) = v;
+        }
+        Ky(a, a) += sn2 + jitter_;
+      }
+      const auto chol = robust_cholesky(Ky, "local GP with kernel '" + kernel_->name() + "'");
+      out.mean[qi] = ks.dot(chol.llt.solve(yl));
+      if (with_variance) {
+        const Eigen::VectorXd v = chol.llt.matrixL().solve(ks);
+        const double fs2 = std::max(0.0, kernel_->value(q, q) - v.squaredNorm());
+        out.var_latent[qi] = fs2;
+        out.var_noisy[qi] = fs2 + sn2;
+      }
+    }
+  });
+  return out;
+}
+
+}  // namespace safepath::gp

@@ -1,0 +1,103 @@
+#pragma once
+// Exact GP regression in GPML's conventions: zero mean, Gaussian likelihood
+// with noise sd sn (hyperparameter log sn, last), inference by the Cholesky
+// factor of Ky = K + sn^2 I. Optionally predicts locally: each query then uses
+// an exact GP on only its k nearest observations (k-d tree), with the same
+// hyperparameters (SPEC 4.3 uses k = 10 for `nn`).
+#include <Eigen/Cholesky>
+#include <Eigen/Core>
+#include <memory>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "gp/kernel.hpp"
+
+namespace safepath::gp {
+
+// Ky stayed indefinite (or non-finite) even after jitter escalation.
+class CholeskyError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+struct Prediction {
+  Eigen::VectorXd mean;        // posterior mean of f (= of y: zero mean, Gaussian noise)
+  Eigen::VectorXd var_latent;  // posterior variance of f (negative round-off clipped to 0, as GPML)
+  Eigen::VectorXd var_noisy;   // var_latent + sn^2
+};
+
+// Jitter escalation: first a plain Cholesky of Ky; if that fails, jitter
+// j * mean(diag Ky) is added for j = 1e-10, 1e-9, ..., 1e-4.
+struct CholeskyResult {
+  Eigen::LLT<Eigen::MatrixXd> llt;
+  double jitter = 0.0;  // absolute amount added to the diagonal
+};
+// `what` names the model in the error message.
+CholeskyResult robust_cholesky(Eigen::MatrixXd Ky, const std::string& what);
+
+class GaussianProcess {
+ public:
+  GaussianProcess(std::unique_ptr<Kernel> kernel, double log_sn);
+  GaussianProcess(const GaussianProcess& other);
+  GaussianProcess& operator=(const GaussianProcess& other);
+  GaussianProcess(GaussianProcess&&) noexcept;
+  GaussianProcess& operator=(GaussianProcess&&) noexcept;
+  ~GaussianProcess();
+
+  const Kernel& kernel() const { return *kernel_; }
+  double log_sn() const { return log_sn_; }
+  int num_hyper() const { return kernel_->num_hyper() + 1; }
+  // [kernel's log hyperparameters..., log sn]; names end with "log_sn".
+  Eigen::VectorXd hyper() const;
+  std::vector<std::string> hyper_names() const;
+  // Throws std::invalid_argument on a wrong count; refactorises if fitted.
+  void set_hyper(const Eigen::VectorXd& log_hyper);
+
+  // k nearest observations per prediction (0 = exact GP, the default).
+  void set_local_neighbours(int k);
+  int local_neighbours() const { return local_k_; }
+
+  // Conditions on the data (X n x 2 metres, y n): Cholesky, alpha = Ky^-1 y.
+  // Throws CholeskyError if Ky cannot be factorised.
+  void fit(const Eigen::MatrixXd& X, const Eigen::VectorXd& y);
+  bool fitted() const { return fitted_; }
+  Eigen::Index size() const { return X_.rows(); }
+  double jitter() const { return jitter_; }
+
+  // Negative log marginal likelihood of the fitted data, and its gradient
+  // w.r.t. hyper() (1/2 tr((Ky^-1 - a a') dKy/dtheta), contracted elementwise).
+  double nlml() const;
+  Eigen::VectorXd nlml_gradient() const;
+
+  // Predictions at the rows of Xs, in blocks (mean-only is much cheaper).
+  Prediction predict(const Eigen::MatrixXd& Xs, bool with_variance = true) const;
+
+ private:
+  struct NeighbourIndex;
+  void require_fitted(const char* what) const;
+  void factorize();
+  Prediction predict_exact(const Eigen::MatrixXd& Xs, bool with_variance) const;
+  Prediction predict_local(const Eigen::MatrixXd& Xs, bool with_variance) const;
+
+  std::unique_ptr<Kernel> kernel_;
+  double log_sn_;
+  int local_k_ = 0;
+  bool fitted_ = false;
+  Eigen::MatrixXd X_;
+  Eigen::VectorXd y_;
+  Eigen::LLT<Eigen::MatrixXd> llt_;
+  Eigen::VectorXd alpha_;
+  double nlml_ = 0.0;
+  double jitter_ = 0.0;
+  std::shared_ptr<const NeighbourIndex> neighbours_;  // immutable once built; shared by copies
+};
+
+// 1/2 y' Ky^-1 y + sum log diag L + n/2 log 2 pi, from a factor and alpha.
+double nlml_from_factor(const Eigen::LLT<Eigen::MatrixXd>& llt, const Eigen::VectorXd& y,
+                        const Eigen::VectorXd& alpha);
+// Ky^-1 from its Cholesky factor, lower triangle only (the upper is left
+// unspecified), in about n^3/3 + n^3/3 flops spread over threads().
+Eigen::MatrixXd inverse_from_factor_lower(const Eigen::LLT<Eigen::MatrixXd>& llt);
+
+}  // namespace safepath::gp

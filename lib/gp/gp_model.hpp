@@ -1,0 +1,54 @@
+#pragma once
+// The survey-time GP model of SPEC 4.3, as the kernel study drives it: after
+// each survey turn, re-estimate the hyperparameters if the schedule says so
+// (on a seeded random half of the data, within the +-200 % box), then
+// condition on all data with the current hyperparameters; predict the field.
+#include <cstdint>
+#include <memory>
+#include <string>
+
+#include "gp/gaussian_process.hpp"
+#include "gp/hyper_fit.hpp"
+#include "gp/refit_schedule.hpp"
+
+namespace safepath::gp {
+
+struct GpModelOptions {
+  double initial_log_sn = -2.302585092994045684;  // log 0.1 (kernel's own initial ell = 10, sf = 1)
+  // Neighbours for local prediction: -1 = the suite's default (10 for `nn`,
+  // exact for the others), 0 = exact, k > 0 = k nearest.
+  int local_neighbours = -1;
+  FitOptions fit;                            // max_factor 3 = the 200 % box
+  std::uint64_t seed = 1;                    // random halves: seed and turn together
+  std::shared_ptr<const RefitSchedule> schedule;  // null = EveryFourthTurn
+};
+
+struct TurnUpdate {
+  int turn = 0;
+  bool refitted = false;
+  FitResult fit;         // meaningful when refitted
+  double nlml = 0.0;     // NLML of all data at the current hyperparameters
+  Eigen::VectorXd hyper; // [kernel..., log sn] now in use
+  double fit_seconds = 0.0;  // hyperparameter estimation + conditioning
+};
+
+class GpModel {
+ public:
+  explicit GpModel(const std::string& kernel_name, GpModelOptions options = {});
+
+  // After survey turn `turn` with all (binned) observations so far.
+  TurnUpdate update(int turn, const Eigen::MatrixXd& X, const Eigen::VectorXd& y);
+  // Mean (and, if asked, variances) at the rows of Xs, e.g. Field::cell_centers().
+  Prediction predict(const Eigen::MatrixXd& Xs, bool with_variance = false) const { return gp_.predict(Xs, with_variance); }
+
+  const GaussianProcess& gp() const { return gp_; }
+  const RefitSchedule& schedule() const { return *options_.schedule; }
+  std::string kernel_name() const { return gp_.kernel().name(); }
+  std::vector<std::string> hyper_names() const { return gp_.hyper_names(); }
+
+ private:
+  GpModelOptions options_;
+  GaussianProcess gp_;
+};
+
+}  // namespace safepath::gp

@@ -1,0 +1,150 @@
+#include "gp/kernel.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+#include "gp/parallel.hpp"
+
+namespace safepath::gp {
+namespace {
+
+// Column ranges [b_k, b_k+1) of the lower triangle (j >= i in column i) with
+// about equal pair counts. The count is fixed by n alone, so the block-ordered
+// sums are the same whatever number of threads runs them.
+std::vector<Eigen::Index> triangle_blocks(Eigen::Index n) {
+  const Eigen::Index blocks = std::clamp<Eigen::Index>(n / 16, 1, 64);
+  const double total = 0.5 * static_cast<double>(n) * static_cast<double>(n + 1);
+  std::vector<Eigen::Index> bounds{0};
+  double done = 0.0;
+  for (Eigen::Index i = 0; i < n; ++i) {
+    done += static_cast<double>(n - i);
+    const auto k = static_cast<Eigen::Index>(bounds.size());
+    if (k < blocks && done >= total * static_cast<double>(k) / static_cast<double>(blocks)) bounds.push_back(i + 1);
+  }
+  if (bounds.back() != n) bounds.push_back(n);
+  return bounds;
+}
+
+}  // namespace
+
+std::vector<Point> to_points(const Eigen::MatrixXd& X, const char* what) {
+  if (X.cols() != 2)
+    throw std::invalid_argument(std::string("gp: ") + what + " must have 2 columns (x, y), found " +
+                                std::to_string(X.cols()));
+  std::vector<Point> p(static_cast<std::size_t>(X.rows()));
+  for (Eigen::Index i = 0; i < X.rows(); ++i) p[static_cast<std::size_t>(i)] = Point(X(i, 0), X(i, 1));
+  return p;
+}
+
+void Kernel::check_hyper(const Eigen::VectorXd& log_hyper) const {
+  if (log_hyper.size() != num_hyper())
+    throw std::invalid_argument("kernel '" + name() + "': expected " + std::to_string(num_hyper()) +
+                                " log hyperparameters, got " + std::to_string(log_hyper.size()));
+  for (Eigen::Index i = 0; i < log_hyper.size(); ++i)
+    if (!std::isfinite(log_hyper[i]))
+      throw std::invalid_argument("kernel '" + name() + "': hyperparameter " + std::to_string(i + 1) +
+                                  " must be finite");
+}
+
+Eigen::MatrixXd Kernel::K(const Eigen::MatrixXd& X1, const Eigen::MatrixXd& X2) const {
+  const auto a = to_points(X1, "first point set");
+  const auto b = to_points(X2, "second point set");
+  const auto m = static_cast<Eigen::Index>(a.size());
+  const auto n = static_cast<Eigen::Index>(b.size());
+  Eigen::MatrixXd out(m, n);
+  const Eigen::Index blocks = std::clamp<Eigen::Index>(n / 8, 1, 64);
+  parallel_blocks(static_cast<std::size_t>(blocks), [&](std::size_t blk) {
+    const Eigen::Index j0 = n * static_cast<Eigen::Index>(blk) / blocks;
+    const Eigen::Index j1 = n * static_cast<Eigen::Index>(blk + 1) / blocks;
+    for (Eigen::Index j = j0; j < j1; ++j)
+      for (Eigen::Index i = 0; i < m; ++i) out(i, j) = value(a[static_cast<std::size_t>(i)], b[static_cast<std::size_t>(j)]);
+  });
+  return out;
+}
+
+Eigen::MatrixXd Kernel::K(const Eigen::MatrixXd& X) const {
+  const auto p = to_points(X);
+  const auto n = static_cast<Eigen::Index>(p.size());
+  Eigen::MatrixXd out(n, n);
+  const auto bounds = triangle_blocks(n);
+  parallel_blocks(bounds.size() - 1, [&](std::size_t blk) {
+    for (Eigen::Index i = bounds[blk]; i < bounds[blk + 1]; ++i) {
+      const Point& xi = p[static_cast<std::size_t>(i)];
+      for (Eigen::Index j = i; j < n; ++j) {
+        const double v = value(p[static_cast<std::size_t>(j)], xi);
+        out(j, i) = v;
+        out(i, j) = v;
+      }
+    }
+  });
+  return out;
+}
+
+Eigen::VectorXd Kernel::diag(const Eigen::MatrixXd& X) const {
+  const auto p = to_points(X);
+  Eigen::VectorXd d(static_cast<Eigen::Index>(p.size()));
+  for (std::size_t i = 0; i < p.size(); ++i) d[static_cast<Eigen::Index>(i)] = value(p[i], p[i]);
+  return d;
+}
+
+Eigen::VectorXd Kernel::grad_contract(const Eigen::MatrixXd& X, const Eigen::MatrixXd& W) const {
+  const auto p = to_points(X);
+  const auto n = static_cast<Eigen::Index>(p.size());
+  if (W.rows() != n || W.cols() != n)
+    throw std::invalid_argument("kernel '" + name() + "': grad_contract needs an n x n weight matrix");
+  const int h = num_hyper();
+  const auto bounds = triangle_blocks(n);
+  const std::size_t blocks = bounds.size() - 1;
+  // One partial sum per block, combined in block order (deterministic).
+  std::vector<std::vector<double>> partial(blocks, std::vector<double>(static_cast<std::size_t>(h), 0.0));
+  parallel_blocks(blocks, [&](std::size_t blk) {
+    std::vector<double> g(static_cast<std::size_t>(h));
+    std::vector<double>& acc = partial[blk];
+    for (Eigen::Index i = bounds[blk]; i < bounds[blk + 1]; ++i) {
+      const Point& xi = p[static_cast<std::size_t>(i)];
+      const double* wcol = W.col(i).data();
+      // Diagonal once, each off-diagonal pair twice (W and dK symmetric).
+      value_grad(xi, xi, g.data());
+      for (int k = 0; k < h; ++k) acc[static_cast<std::size_t>(k)] += wcol[i] * g[static_cast<std::size_t>(k)];
+      for (Eigen::Index j = i + 1; j < n; ++j) {
+        value_grad(p[static_cast<std::size_t>(j)], xi, g.data());
+        const double w = 2.0 * wcol[j];
+        for (int k = 0; k < h; ++k) acc[static_cast<std::size_t>(k)] += w * g[static_cast<std::size_t>(k)];
+      }
+    }
+  });
+  Eigen::VectorXd out = Eigen::VectorXd::Zero(h);
+  for (const auto& acc : partial)
+    for (int k = 0; k < h; ++k) out[k] += acc[static_cast<std::size_t>(k)];
+  return out;
+}
+
+Eigen::MatrixXd Kernel::dK(const Eigen::MatrixXd& X, int k) const {
+  if (k < 0 || k >= num_hyper())
+    throw std::invalid_argument("kernel '" + name() + "': no hyperparameter " + std::to_string(k));
+  const auto p = to_points(X);
+  const auto n = static_cast<Eigen::Index>(p.size());
+  Eigen::MatrixXd out(n, n);
+  std::vector<double> g(static_cast<std::size_t>(num_hyper()));
+  for (Eigen::Index i = 0; i < n; ++i)
+    for (Eigen::Index j = 0; j < n; ++j) {
+      value_grad(p[static_cast<std::size_t>(i)], p[static_cast<std::size_t>(j)], g.data());
+      out(i, j) = g[static_cast<std::size_t>(k)];
+    }
+  return out;
+}
+
+LeafKernel::LeafKernel(std::string name, std::vector<std::string> hyper_names, Eigen::VectorXd initial)
+    : name_(std::move(name)), names_(std::move(hyper_names)), hyp_(std::move(initial)) {
+  if (static_cast<Eigen::Index>(names_.size()) != hyp_.size())
+    throw std::logic_error("kernel '" + name_ + "': hyperparameter names and values differ in count");
+}
+
+void LeafKernel::set_hyper(const Eigen::VectorXd& log_hyper) {
+  check_hyper(log_hyper);
+  hyp_ = log_hyper;
+  on_hyper_changed();
+}
+
+}  // namespace safepath::gp

@@ -1,0 +1,79 @@
+#pragma once
+// The covariance-function interface of the GP (GPML conventions: every
+// hyperparameter is stored and differentiated on the log scale, in GPML order).
+//
+// A kernel is defined by two pair-level functions, its value k(x, z) and the
+// gradient of that value with respect to its log hyperparameters; everything
+// the GP needs over point sets (covariance matrices, the diagonal, and the
+// contraction sum_ij W_ij dK_ij/dtheta used by the NLML gradient) is derived
+// from them here, once, with the pairwise loops parallelised. So a new kernel
+// is one small file (see kernels/matern1.cpp) plus one line in kernels.def.
+// Sums and signal-variance scaling are generic compositions (composite.hpp).
+#include <Eigen/Core>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace safepath::gp {
+
+using Point = Eigen::Vector2d;  // metres
+
+class Kernel {
+ public:
+  virtual ~Kernel() = default;
+
+  virtual std::string name() const = 0;
+  virtual int num_hyper() const = 0;
+  // Log hyperparameters in GPML order, and their names ("log_ell", "log_sf").
+  virtual Eigen::VectorXd hyper() const = 0;
+  virtual std::vector<std::string> hyper_names() const = 0;
+  // Throws std::invalid_argument (naming the kernel) on a wrong count or a
+  // non-finite value.
+  virtual void set_hyper(const Eigen::VectorXd& log_hyper) = 0;
+  virtual std::unique_ptr<Kernel> clone() const = 0;
+
+  // k(x, z).
+  virtual double value(const Point& x, const Point& z) const = 0;
+  // k(x, z), and dk/dtheta_k for every log hyperparameter into grad[0..num_hyper()).
+  virtual double value_grad(const Point& x, const Point& z, double* grad) const = 0;
+
+  // Derived point-set operations; X rows are points (n x 2, metres).
+  Eigen::MatrixXd K(const Eigen::MatrixXd& X1, const Eigen::MatrixXd& X2) const;
+  Eigen::MatrixXd K(const Eigen::MatrixXd& X) const;  // symmetric, n x n
+  Eigen::VectorXd diag(const Eigen::MatrixXd& X) const;
+  // g_k = sum_ij W_ij dK_ij/dtheta_k for a symmetric W (only its lower
+  // triangle is read), without forming any dK matrix.
+  Eigen::VectorXd grad_contract(const Eigen::MatrixXd& X, const Eigen::MatrixXd& W) const;
+  // The full derivative matrix dK/dtheta_k (for tests and diagnostics).
+  Eigen::MatrixXd dK(const Eigen::MatrixXd& X, int k) const;
+
+ protected:
+  // Common checks for set_hyper implementations.
+  void check_hyper(const Eigen::VectorXd& log_hyper) const;
+};
+
+// Convenience base for a kernel that owns its hyperparameters (leaf kernels).
+class LeafKernel : public Kernel {
+ public:
+  LeafKernel(std::string name, std::vector<std::string> hyper_names, Eigen::VectorXd initial);
+  std::string name() const override { return name_; }
+  int num_hyper() const override { return static_cast<int>(hyp_.size()); }
+  Eigen::VectorXd hyper() const override { return hyp_; }
+  std::vector<std::string> hyper_names() const override { return names_; }
+  void set_hyper(const Eigen::VectorXd& log_hyper) override;
+
+ protected:
+  // Called after the hyperparameters change, to refresh cached derived values.
+  virtual void on_hyper_changed() {}
+  const Eigen::VectorXd& hyp() const { return hyp_; }
+
+ private:
+  std::string name_;
+  std::vector<std::string> names_;
+  Eigen::VectorXd hyp_;
+};
+
+// Rows of an n x 2 matrix as points (checks the column count).
+std::vector<Point> to_points(const Eigen::MatrixXd& X, const char* what = "points");
+
+}  // namespace safepath::gp

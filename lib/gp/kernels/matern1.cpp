@@ -1,0 +1,37 @@
+// Matern 1/2, the exponential kernel (GPML covMaterniso, d = 1): t = r / ell,
+// k = sf^2 exp(-t). This file is the worked example of adding a kernel: one
+// unit-variance kernel with its log-hyperparameter derivative, wrapped by the
+// generic `scaled` for sf, plus its line in ../kernels.def.
+#include <cmath>
+
+#include "gp/composite.hpp"
+#include "gp/registry.hpp"
+
+namespace safepath::gp::kernels {
+namespace {
+
+class UnitMatern1 final : public LeafKernel {
+ public:
+  UnitMatern1() : LeafKernel("matern1", {"log_ell"}, Eigen::VectorXd::Constant(1, std::log(10.0))) {
+    on_hyper_changed();
+  }
+  std::unique_ptr<Kernel> clone() const override { return std::make_unique<UnitMatern1>(*this); }
+
+  double value(const Point& x, const Point& z) const override { return std::exp(-(x - z).norm() * inv_ell_); }
+  double value_grad(const Point& x, const Point& z, double* grad) const override {
+    const double t = (x - z).norm() * inv_ell_;
+    const double k = std::exp(-t);
+    grad[0] = t * k;  // dk/dt = -e^-t, dt/dlog ell = -t
+    return k;
+  }
+
+ private:
+  void on_hyper_changed() override { inv_ell_ = std::exp(-hyp()[0]); }
+  double inv_ell_ = 0.0;
+};
+
+}  // namespace
+
+std::unique_ptr<Kernel> make_matern1() { return scaled(std::make_unique<UnitMatern1>()); }
+
+}  // namespace safepath::gp::kernels

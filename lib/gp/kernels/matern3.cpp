@@ -1,0 +1,37 @@
+// Matern 3/2 (GPML covMaterniso, d = 3): t = sqrt(3) r / ell, k = sf^2 (1 + t) exp(-t).
+#include <cmath>
+
+#include "gp/composite.hpp"
+#include "gp/registry.hpp"
+
+namespace safepath::gp::kernels {
+namespace {
+
+class UnitMatern3 final : public LeafKernel {
+ public:
+  UnitMatern3() : LeafKernel("matern3", {"log_ell"}, Eigen::VectorXd::Constant(1, std::log(10.0))) {
+    on_hyper_changed();
+  }
+  std::unique_ptr<Kernel> clone() const override { return std::make_unique<UnitMatern3>(*this); }
+
+  double value(const Point& x, const Point& z) const override {
+    const double t = (x - z).norm() * scale_;
+    return (1.0 + t) * std::exp(-t);
+  }
+  double value_grad(const Point& x, const Point& z, double* grad) const override {
+    const double t = (x - z).norm() * scale_;
+    const double e = std::exp(-t);
+    grad[0] = t * t * e;  // dk/dt = -t e^-t, dt/dlog ell = -t
+    return (1.0 + t) * e;
+  }
+
+ private:
+  void on_hyper_changed() override { scale_ = std::sqrt(3.0) * std::exp(-hyp()[0]); }
+  double scale_ = 0.0;
+};
+
+}  // namespace
+
+std::unique_ptr<Kernel> make_matern3() { return scaled(std::make_unique<UnitMatern3>()); }
+
+}  // namespace safepath::gp::kernels

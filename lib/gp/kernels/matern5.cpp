@@ -1,0 +1,38 @@
+// Matern 5/2 (GPML covMaterniso, d = 5): t = sqrt(5) r / ell,
+// k = sf^2 (1 + t + t^2/3) exp(-t).
+#include <cmath>
+
+#include "gp/composite.hpp"
+#include "gp/registry.hpp"
+
+namespace safepath::gp::kernels {
+namespace {
+
+class UnitMatern5 final : public LeafKernel {
+ public:
+  UnitMatern5() : LeafKernel("matern5", {"log_ell"}, Eigen::VectorXd::Constant(1, std::log(10.0))) {
+    on_hyper_changed();
+  }
+  std::unique_ptr<Kernel> clone() const override { return std::make_unique<UnitMatern5>(*this); }
+
+  double value(const Point& x, const Point& z) const override {
+    const double t = (x - z).norm() * scale_;
+    return (1.0 + t * (1.0 + t / 3.0)) * std::exp(-t);
+  }
+  double value_grad(const Point& x, const Point& z, double* grad) const override {
+    const double t = (x - z).norm() * scale_;
+    const double e = std::exp(-t);
+    grad[0] = t * t * (1.0 + t) / 3.0 * e;  // dk/dt = -t (1 + t) e^-t / 3, dt/dlog ell = -t
+    return (1.0 + t * (1.0 + t / 3.0)) * e;
+  }
+
+ private:
+  void on_hyper_changed() override { scale_ = std::sqrt(5.0) * std::exp(-hyp()[0]); }
+  double scale_ = 0.0;
+};
+
+}  // namespace
+
+std::unique_ptr<Kernel> make_matern5() { return scaled(std::make_unique<UnitMatern5>()); }
+
+}  // namespace safepath::gp::kernels

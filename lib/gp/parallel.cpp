@@ -1,0 +1,48 @@
+#include "gp/parallel.hpp"
+
+#include <algorithm>
+#include <atomic>
+#include <exception>
+#include <thread>
+#include <vector>
+
+namespace safepath::gp {
+namespace {
+std::atomic<int> configured_threads{0};
+}
+
+void set_threads(int threads) { configured_threads = std::max(0, threads); }
+
+int threads() {
+  const int t = configured_threads.load();
+  if (t > 0) return t;
+  return std::max(1u, std::thread::hardware_concurrency());
+}
+
+void parallel_blocks(std::size_t blocks, const std::function<void(std::size_t)>& body) {
+  const std::size_t workers = std::min<std::size_t>(static_cast<std::size_t>(threads()), blocks);
+  if (workers <= 1) {
+    for (std::size_t b = 0; b < blocks; ++b) body(b);
+    return;
+  }
+  std::atomic<std::size_t> next{0};
+  std::vector<std::exception_ptr> errors(blocks);
+  auto run = [&] {
+    for (std::size_t b = next++; b < blocks; b = next++) {
+      try {
+        body(b);
+      } catch (...) {
+        errors[b] = std::current_exception();
+      }
+    }
+  };
+  std::vector<std::thread> pool;
+  pool.reserve(workers - 1);
+  for (std::size_t w = 1; w < workers; ++w) pool.emplace_back(run);
+  run();
+  for (auto& t : pool) t.join();
+  for (auto& e : errors)
+    if (e) std::rethrow_exception(e);
+}
+
+}  // namespace safepath::gp
