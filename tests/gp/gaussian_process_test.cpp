@@ -1,0 +1,202 @@
+// Exact and local GP: NLML gradient against finite differences, the inverse,
+// jitter escalation and its error, local prediction against brute force.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+
+#include "gp/gaussian_process.hpp"
+#include "gp/registry.hpp"
+#include "test_support.hpp"
+
+namespace safepath::gp {
+namespace {
+
+using testing::random_points;
+using testing::step_field;
+
+class EveryGpKernel : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(EveryGpKernel, NlmlGradientMatchesCentralDifferences) {
+  const Eigen::MatrixXd X = random_points(60, 21);
+  const Eigen::VectorXd y = step_field(X, 22);
+  GaussianProcess gp(make_kernel(GetParam()), std::log(0.1));
+  const Eigen::VectorXd base = gp.hyper();
+  std::mt19937_64 rng(23);
+  for (int s = 0; s < 4; ++s) {
+    Eigen::VectorXd h = base;
+    if (s > 0)
+      for (Eigen::Index i = 0; i < h.size(); ++i) h[i] += 2.0 * (static_cast<double>(rng() >> 11) * 0x1.0p-53 - 0.5);
+    gp.set_hyper(h);
+    gp.fit(X, y);
+    const Eigen::VectorXd g = gp.nlml_gradient();
+    for (Eigen::Index k = 0; k < h.size(); ++k) {
+      const double step = 1e-5;
+      Eigen::VectorXd hp = h, hm = h;
+      hp[k] += step;
+      hm[k] -= step;
+      gp.set_hyper(hp);
+      const double fp = gp.nlml();
+      gp.set_hyper(hm);
+      const double fm = gp.nlml();
+      const double fd = (fp - fm) / (2 * step);
+      EXPECT_NEAR(g[k], fd, 1e-6 * std::max(1.0, std::abs(fd))) << GetParam() << " hyper " << k << " at " << h.transpose();
+    }
+    gp.set_hyper(h);
+  }
+}
+
+TEST_P(EveryGpKernel, LocalPredictionWithAllNeighboursIsTheExactGp) {
+  const Eigen::MatrixXd X = random_points(50, 31);
+  const Eigen::VectorXd y = step_field(X, 32);
+  const Eigen::MatrixXd Xs = random_points(40, 33);
+  GaussianProcess exact(make_kernel(GetParam()), std::log(0.1));
+  exact.fit(X, y);
+  GaussianProcess local = exact;
+  local.set_local_neighbours(50);
+  const Prediction a = exact.predict(Xs), b = local.predict(Xs);
+  EXPECT_LT((a.mean - b.mean).cwiseAbs().maxCoeff(), 1e-9);
+  EXPECT_LT((a.var_latent - b.var_latent).cwiseAbs().maxCoeff(), 1e-9);
+  EXPECT_LT((a.var_noisy - b.var_noisy).cwiseAbs().maxCoeff(), 1e-9);
+  local.set_local_neighbours(500);  // more than n: all of them
+  EXPECT_LT((a.mean - local.predict(Xs).mean).cwiseAbs().maxCoeff(), 1e-9);
+}
+
+INSTANTIATE_TEST_SUITE_P(Registry, EveryGpKernel, ::testing::ValuesIn(kernel_names()),
+                         [](const auto& info) { return info.param; });
+
+TEST(LocalGp, EachQueryIsAnExactGpOnItsTenNearestObservations) {
+  const Eigen::MatrixXd X = random_points(80, 41);
+  const Eigen::VectorXd y = step_field(X, 42);
+  const Eigen::MatrixXd Xs = random_points(12, 43);
+  GaussianProcess local(make_kernel("nn"), std::log(0.1));
+  local.set_local_neighbours(10);
+  local.fit(X, y);
+  const Prediction p = local.predict(Xs);
+  for (Eigen::Index q = 0; q < Xs.rows(); ++q) {
+    // Brute-force nearest ten.
+    std::vector<Eigen::Index> order(static_cast<std::size_t>(X.rows()));
+    std::iota(order.begin(), order.end(), 0);
+    std::sort(order.begin(), order.end(), [&](Eigen::Index a, Eigen::Index b) {
+      return (X.row(a) - Xs.row(q)).squaredNorm() < (X.row(b) - Xs.row(q)).squaredNorm();
+    });
+    order.resize(10);
+    Eigen::MatrixXd Xn(10, 2);
+    Eigen::VectorXd yn(10);
+    for (int i = 0; i < 10; ++i) {
+      Xn.row(i) = X.row(order[static_cast<std::size_t>(i)]);
+      yn[i] = y[order[static_cast<std::size_t>(i)]];
+    }
+    GaussianProcess small(make_kernel("nn"), std::log(0.1));
+    small.fit(Xn, yn);
+    const Prediction e = small.predict(Xs.row(q));
+    EXPECT_NEAR(p.mean[q], e.mean[0], 1e-10);
+    EXPECT_NEAR(p.var_latent[q], e.var_latent[0], 1e-10);
+  }
+  // And it is a different (local) answer from the exact GP.
+  GaussianProcess exact(make_kernel("nn"), std::log(0.1));
+  exact.fit(X, y);
+  EXPECT_GT((exact.predict(Xs).mean - p.mean).cwiseAbs().maxCoeff(), 1e-4);
+}
+
+TEST(ExactGp, InverseFromFactorIsTheInverse) {
+  const Eigen::MatrixXd X = random_points(150, 51);  // > one 64-column block
+  Eigen::MatrixXd Ky = make_kernel("matern5")->K(X);
+  Ky.diagonal().array() += 0.01;
+  const Eigen::LLT<Eigen::MatrixXd> llt(Ky);
+  const Eigen::MatrixXd inv = inverse_from_factor_lower(llt);
+  const Eigen::MatrixXd ref = llt.solve(Eigen::MatrixXd::Identity(150, 150));
+  EXPECT_LT((inv.triangularView<Eigen::Lower>().toDenseMatrix() - ref.triangularView<Eigen::Lower>().toDenseMatrix())
+                .cwiseAbs()
+                .maxCoeff(),
+            1e-9 * ref.cwiseAbs().maxCoeff());
+}
+
+TEST(ExactGp, NoisyVarianceIsLatentPlusNoiseAndVarianceShrinksAtData) {
+  const Eigen::MatrixXd X = random_points(40, 61);
+  const Eigen::VectorXd y = step_field(X, 62);
+  GaussianProcess gp(make_kernel("matern3"), std::log(0.2));
+  gp.fit(X, y);
+  const Prediction at_data = gp.predict(X);
+  EXPECT_LT((at_data.var_noisy - at_data.var_latent).array().abs().maxCoeff() - 0.04, 1e-12);
+  const Prediction far = gp.predict(Eigen::RowVector2d(1e4, 1e4));
+  EXPECT_NEAR(far.var_latent[0], 1.0, 1e-12);  // prior variance sf^2 = 1 far away
+  EXPECT_NEAR(far.mean[0], 0.0, 1e-12);
+  EXPECT_LT(at_data.var_latent.maxCoeff(), 1.0);
+}
+
+TEST(ExactGp, CopiesAreIndependentAndSetHyperRefits) {
+  const Eigen::MatrixXd X = random_points(30, 71);
+  const Eigen::VectorXd y = step_field(X, 72);
+  GaussianProcess a(make_kernel("se"), std::log(0.1));
+  a.fit(X, y);
+  GaussianProcess b = a;
+  Eigen::VectorXd h = a.hyper();
+  h[0] += 0.5;
+  b.set_hyper(h);
+  EXPECT_NE(a.nlml(), b.nlml());
+  GaussianProcess c(make_kernel("se"), std::log(0.1));
+  c.set_hyper(h);
+  c.fit(X, y);
+  EXPECT_DOUBLE_EQ(b.nlml(), c.nlml());
+  EXPECT_EQ(a.hyper_names().back(), "log_sn");
+}
+
+TEST(ExactGp, NearlySingularMatrixIsRescuedByJitter) {
+  // Duplicate inputs with almost no noise: plain Cholesky fails, jitter saves it.
+  Eigen::MatrixXd X = random_points(20, 81);
+  X.bottomRows(10) = X.topRows(10);
+  const Eigen::VectorXd y = step_field(X, 82, 0.0);
+  GaussianProcess gp(make_kernel("se"), -30.0);
+  gp.fit(X, y);
+  EXPECT_GT(gp.jitter(), 0.0);
+  EXPECT_LE(gp.jitter(), 1e-4 * 1.0 + 1e-12);
+  EXPECT_TRUE(std::isfinite(gp.nlml()));
+}
+
+// Not a covariance at all: -|x - z| has a zero diagonal and is indefinite.
+class NegativeDistance final : public LeafKernel {
+ public:
+  NegativeDistance() : LeafKernel("negdist", {}, Eigen::VectorXd(0)) {}
+  std::unique_ptr<Kernel> clone() const override { return std::make_unique<NegativeDistance>(*this); }
+  double value(const Point& x, const Point& z) const override { return -(x - z).norm(); }
+  double value_grad(const Point& x, const Point& z, double*) const override { return value(x, z); }
+};
+
+TEST(ExactGp, CholeskyFailureIsAClearOneLineError) {
+  const Eigen::MatrixXd X = random_points(10, 91);
+  GaussianProcess gp(std::make_unique<NegativeDistance>(), std::log(0.01));
+  try {
+    gp.fit(X, step_field(X, 92));
+    FAIL() << "no error";
+  } catch (const CholeskyError& e) {
+    const std::string msg = e.what();
+    EXPECT_NE(msg.find("Cholesky"), std::string::npos) << msg;
+    EXPECT_NE(msg.find("negdist"), std::string::npos) << msg;
+    EXPECT_NE(msg.find("n = 10"), std::string::npos) << msg;
+    EXPECT_EQ(msg.find('\n'), std::string::npos) << msg;
+  }
+  EXPECT_FALSE(gp.fitted());
+  EXPECT_THROW(gp.nlml(), std::logic_error);
+  // Non-finite covariance (sf^2 overflows) is reported too.
+  GaussianProcess huge(make_kernel("se"), 0.0);
+  huge.set_hyper(Eigen::Vector3d(1.0, 400.0, 0.0));
+  EXPECT_THROW(huge.fit(X, step_field(X, 92)), CholeskyError);
+}
+
+TEST(ExactGp, BadInputsAreRejected) {
+  GaussianProcess gp(make_kernel("se"), 0.0);
+  EXPECT_THROW(gp.predict(Eigen::MatrixXd::Zero(2, 2)), std::logic_error);
+  EXPECT_THROW(gp.fit(Eigen::MatrixXd::Zero(3, 2), Eigen::VectorXd::Zero(2)), std::invalid_argument);
+  EXPECT_THROW(gp.fit(Eigen::MatrixXd::Zero(3, 3), Eigen::VectorXd::Zero(3)), std::invalid_argument);
+  EXPECT_THROW(gp.fit(Eigen::MatrixXd::Zero(0, 2), Eigen::VectorXd::Zero(0)), std::invalid_argument);
+  EXPECT_THROW(gp.set_hyper(Eigen::VectorXd::Zero(2)), std::invalid_argument);
+  EXPECT_THROW(gp.set_local_neighbours(-1), std::invalid_argument);
+  EXPECT_THROW(GaussianProcess(make_kernel("se"), NAN), std::invalid_argument);
+  gp.fit(random_points(5, 1), Eigen::VectorXd::Zero(5));
+  EXPECT_THROW(gp.predict(Eigen::MatrixXd::Zero(2, 3)), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace safepath::gp

@@ -1,0 +1,201 @@
+// Kernels: analytic derivatives against central finite differences at several
+// hyperparameter points, the generic contraction against explicit dK, the
+// compositions, and the registry.
+#include <gtest/gtest.h>
+
+#include <Eigen/Eigenvalues>
+#include <cmath>
+
+#include "gp/composite.hpp"
+#include "gp/parallel.hpp"
+#include "gp/registry.hpp"
+#include "io/error.hpp"
+#include "test_support.hpp"
+
+namespace safepath::gp {
+namespace {
+
+using testing::random_points;
+
+std::vector<Eigen::VectorXd> hyper_points(const Kernel& k) {
+  // The initial point and a few others, including short and long length
+  // scales relative to the 100 m domain.
+  std::vector<Eigen::VectorXd> pts{k.hyper()};
+  std::mt19937_64 rng(7);
+  for (int s = 0; s < 3; ++s) {
+    Eigen::VectorXd h = k.hyper();
+    for (Eigen::Index i = 0; i < h.size(); ++i) h[i] += 1.5 * (static_cast<double>(rng() >> 11) * 0x1.0p-53 - 0.5) * 2;
+    pts.push_back(h);
+  }
+  return pts;
+}
+
+class EveryKernel : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(EveryKernel, DerivativeMatricesMatchCentralDifferences) {
+  auto kernel = make_kernel(GetParam());
+  const Eigen::MatrixXd X = random_points(15, 3);
+  for (const auto& h : hyper_points(*kernel)) {
+    for (int k = 0; k < kernel->num_hyper(); ++k) {
+      kernel->set_hyper(h);
+      const Eigen::MatrixXd analytic = kernel->dK(X, k);
+      const double step = 1e-5;
+      Eigen::VectorXd hp = h, hm = h;
+      hp[k] += step;
+      hm[k] -= step;
+      kernel->set_hyper(hp);
+      const Eigen::MatrixXd Kp = kernel->K(X);
+      kernel->set_hyper(hm);
+      const Eigen::MatrixXd Km = kernel->K(X);
+      const Eigen::MatrixXd fd = (Kp - Km) / (2 * step);
+      const double scale = std::max(analytic.cwiseAbs().maxCoeff(), 1e-12);
+      EXPECT_LT((analytic - fd).cwiseAbs().maxCoeff() / scale, 1e-7)
+          << GetParam() << " hyper " << k << " at " << h.transpose();
+    }
+  }
+}
+
+TEST_P(EveryKernel, ContractionEqualsExplicitDerivativeSum) {
+  auto kernel = make_kernel(GetParam());
+  const Eigen::MatrixXd X = random_points(40, 5);
+  Eigen::MatrixXd W = Eigen::MatrixXd::Random(40, 40);
+  W = (W + W.transpose()).eval();
+  for (const auto& h : hyper_points(*kernel)) {
+    kernel->set_hyper(h);
+    const Eigen::VectorXd g = kernel->grad_contract(X, W);
+    for (int k = 0; k < kernel->num_hyper(); ++k) {
+      const double explicit_sum = W.cwiseProduct(kernel->dK(X, k)).sum();
+      EXPECT_NEAR(g[k], explicit_sum, 1e-10 * (1.0 + std::abs(explicit_sum))) << GetParam() << " hyper " << k;
+    }
+  }
+}
+
+TEST_P(EveryKernel, MatricesAreConsistentAndSymmetric) {
+  auto kernel = make_kernel(GetParam());
+  const Eigen::MatrixXd X = random_points(30, 9), Z = random_points(7, 10);
+  const Eigen::MatrixXd K = kernel->K(X);
+  EXPECT_EQ(K, K.transpose());
+  EXPECT_LT((K - kernel->K(X, X)).cwiseAbs().maxCoeff(), 1e-15);
+  EXPECT_LT((K.diagonal() - kernel->diag(X)).cwiseAbs().maxCoeff(), 1e-15);
+  const Eigen::MatrixXd C = kernel->K(X, Z);
+  for (Eigen::Index i = 0; i < X.rows(); ++i)
+    for (Eigen::Index j = 0; j < Z.rows(); ++j)
+      EXPECT_EQ(C(i, j), kernel->value(X.row(i).transpose(), Z.row(j).transpose()));
+  // Positive semi-definite: smallest eigenvalue not below round-off.
+  Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig(K);
+  EXPECT_GT(eig.eigenvalues().minCoeff(), -1e-10 * eig.eigenvalues().maxCoeff());
+}
+
+TEST_P(EveryKernel, InitialHyperparametersAreTheSuitesDefaults) {
+  auto kernel = make_kernel(GetParam());
+  const auto names = kernel->hyper_names();
+  ASSERT_EQ(static_cast<int>(names.size()), kernel->num_hyper());
+  for (int i = 0; i < kernel->num_hyper(); ++i) {
+    const auto& n = names[static_cast<std::size_t>(i)];
+    if (n.find("log_ell") != std::string::npos) {
+      EXPECT_DOUBLE_EQ(kernel->hyper()[i], std::log(10.0)) << n;
+    } else {
+      EXPECT_NE(n.find("log_sf"), std::string::npos) << n;
+      EXPECT_DOUBLE_EQ(kernel->hyper()[i], 0.0) << n;
+    }
+  }
+  EXPECT_EQ(kernel->name(), GetParam());
+}
+
+TEST_P(EveryKernel, CloneIsDeepAndIndependent) {
+  auto kernel = make_kernel(GetParam());
+  auto copy = kernel->clone();
+  Eigen::VectorXd h = kernel->hyper();
+  h.array() += 0.3;
+  copy->set_hyper(h);
+  EXPECT_NE(copy->hyper(), kernel->hyper());
+  EXPECT_EQ(copy->hyper(), h);
+}
+
+TEST_P(EveryKernel, ResultsDoNotDependOnTheThreadCount) {
+  auto kernel = make_kernel(GetParam());
+  const Eigen::MatrixXd X = random_points(200, 11);
+  Eigen::MatrixXd W = Eigen::MatrixXd::Random(200, 200);
+  set_threads(1);
+  const Eigen::VectorXd g1 = kernel->grad_contract(X, W);
+  const Eigen::MatrixXd K1 = kernel->K(X);
+  set_threads(3);
+  const Eigen::VectorXd g3 = kernel->grad_contract(X, W);
+  const Eigen::MatrixXd K3 = kernel->K(X);
+  set_threads(0);
+  EXPECT_EQ(g1, g3);
+  EXPECT_EQ(K1, K3);
+}
+
+INSTANTIATE_TEST_SUITE_P(Registry, EveryKernel, ::testing::ValuesIn(kernel_names()),
+                         [](const auto& info) { return info.param; });
+
+TEST(Kernel, WrongHyperparameterCountNamesTheKernel) {
+  auto k = make_kernel("matern_add");
+  try {
+    k->set_hyper(Eigen::VectorXd::Zero(3));
+    FAIL() << "no error";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("matern_add"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("expected 4"), std::string::npos) << e.what();
+  }
+  EXPECT_THROW(k->set_hyper(Eigen::VectorXd::Constant(4, NAN)), std::invalid_argument);
+  EXPECT_THROW(k->K(Eigen::MatrixXd::Zero(3, 3)), std::invalid_argument);
+}
+
+TEST(Registry, UnknownNameListsTheKnownKernels) {
+  try {
+    make_kernel("rq");
+    FAIL() << "no error";
+  } catch (const io::InputError& e) {
+    const std::string msg = e.what();
+    EXPECT_NE(msg.find("'rq'"), std::string::npos) << msg;
+    for (const auto& name : kernel_names()) EXPECT_NE(msg.find(name), std::string::npos) << name << " in " << msg;
+    EXPECT_EQ(msg.find('\n'), std::string::npos);
+  }
+  EXPECT_THROW(kernel_description("nope"), io::InputError);
+}
+
+TEST(Registry, HasTheFiveStudyKernelsAndTheExample) {
+  const auto names = kernel_names();
+  for (const char* n : {"se", "matern3", "matern5", "nn", "matern_add", "matern1"})
+    EXPECT_NE(std::find(names.begin(), names.end(), n), names.end()) << n;
+}
+
+TEST(Composition, AdditiveMaternIsTheSumOfTwoScaledMaterns) {
+  auto add = make_kernel("matern_add");
+  auto m3 = make_kernel("matern3");
+  auto m5 = make_kernel("matern5");
+  Eigen::VectorXd h(4);
+  h << std::log(7.0), std::log(0.4), std::log(25.0), std::log(0.3);
+  add->set_hyper(h);
+  m3->set_hyper(h.head(2));
+  m5->set_hyper(h.tail(2));
+  const Eigen::MatrixXd X = random_points(20, 4);
+  EXPECT_LT((add->K(X) - m3->K(X) - m5->K(X)).cwiseAbs().maxCoeff(), 1e-15);
+  EXPECT_EQ(add->hyper_names(),
+            (std::vector<std::string>{"matern3.log_ell", "matern3.log_sf", "matern5.log_ell", "matern5.log_sf"}));
+}
+
+TEST(Composition, ScalingMultipliesBySignalVariance) {
+  auto base = make_kernel("se");
+  Scaled twice(base->clone(), std::log(2.0));  // sf^2 = 4 on top of se's own sf = 1
+  const Eigen::MatrixXd X = random_points(10, 8);
+  EXPECT_LT((twice.K(X) - 4.0 * base->K(X)).cwiseAbs().maxCoeff(), 1e-14);
+  EXPECT_EQ(twice.num_hyper(), 3);
+  EXPECT_EQ(twice.hyper_names().back(), "log_sf");
+}
+
+TEST(Kernel, MaternsAndSeAreStationaryNnIsNot) {
+  const Eigen::MatrixXd X = random_points(10, 12);
+  const Eigen::MatrixXd shifted = X.rowwise() + Eigen::RowVector2d(37.0, -12.0);
+  for (const char* n : {"se", "matern1", "matern3", "matern5", "matern_add"}) {
+    auto k = make_kernel(n);
+    EXPECT_LT((k->K(X) - k->K(shifted)).cwiseAbs().maxCoeff(), 1e-12) << n;
+  }
+  auto nn = make_kernel("nn");
+  EXPECT_GT((nn->K(X) - nn->K(shifted)).cwiseAbs().maxCoeff(), 1e-3);
+}
+
+}  // namespace
+}  // namespace safepath::gp

@@ -1,0 +1,62 @@
+#include "test_support.hpp"
+
+#include <cmath>
+#include <sstream>
+#include <stdexcept>
+
+#include "io/atomic_file.hpp"
+#include "io/csv.hpp"
+
+namespace safepath::gp::testing {
+
+Eigen::MatrixXd read_matrix(const std::string& path) {
+  const auto t = io::read_numeric_csv(path, io::Header::Absent);
+  Eigen::MatrixXd m(static_cast<Eigen::Index>(t.rows.size()), static_cast<Eigen::Index>(t.width()));
+  for (std::size_t r = 0; r < t.rows.size(); ++r)
+    for (std::size_t c = 0; c < t.rows[r].size(); ++c)
+      m(static_cast<Eigen::Index>(r), static_cast<Eigen::Index>(c)) = t.rows[r][c];
+  return m;
+}
+
+std::map<std::string, double> read_key_values(const std::string& path) {
+  std::istringstream in(io::read_file(path));
+  std::map<std::string, double> kv;
+  std::string line;
+  while (std::getline(in, line)) {
+    const auto comma = line.find(',');
+    if (comma == std::string::npos) continue;
+    kv[line.substr(0, comma)] = std::stod(line.substr(comma + 1));
+  }
+  if (kv.empty()) throw std::runtime_error(path + ": no key,value rows");
+  return kv;
+}
+
+std::string oracle(const std::string& file) { return std::string(SAFEPATH_ORACLE_DIR) + "/" + file; }
+
+Eigen::MatrixXd random_points(Eigen::Index n, std::uint64_t seed, double side) {
+  std::mt19937_64 rng(seed);
+  Eigen::MatrixXd X(n, 2);
+  for (Eigen::Index i = 0; i < n; ++i)
+    for (int c = 0; c < 2; ++c) X(i, c) = side * (static_cast<double>(rng() >> 11) * 0x1.0p-53);
+  return X;
+}
+
+Eigen::VectorXd step_field(const Eigen::MatrixXd& X, std::uint64_t seed, double noise) {
+  std::mt19937_64 rng(seed);
+  Eigen::VectorXd y(X.rows());
+  for (Eigen::Index i = 0; i < X.rows(); ++i) {
+    const double u = static_cast<double>(rng() >> 11) * 0x1.0p-53 - 0.5;
+    y[i] = 0.6 * (X(i, 0) > 50.0) + 0.2 * (1.0 + std::sin(X(i, 1) / 15.0)) + 2.0 * noise * u;
+  }
+  return y;
+}
+
+double max_rel_diff(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b, double floor) {
+  if (a.rows() != b.rows() || a.cols() != b.cols()) return INFINITY;
+  double worst = 0.0;
+  for (Eigen::Index i = 0; i < a.size(); ++i)
+    worst = std::max(worst, std::abs(a.data()[i] - b.data()[i]) / std::max(std::abs(b.data()[i]), floor));
+  return worst;
+}
+
+}  // namespace safepath::gp::testing

@@ -1,0 +1,24 @@
+#pragma once
+// Shared by the GP tests: the GPML oracle files and small random data sets.
+#include <Eigen/Core>
+#include <cstdint>
+#include <map>
+#include <random>
+#include <string>
+
+namespace safepath::gp::testing {
+
+// A CSV of numbers without a header, as a matrix.
+Eigen::MatrixXd read_matrix(const std::string& path);
+// A key,value CSV (the oracle's _fixed / _opt files), in file order.
+std::map<std::string, double> read_key_values(const std::string& path);
+std::string oracle(const std::string& file);
+
+// n points uniform in [0, side]^2 and a smooth-plus-step target, seeded.
+Eigen::MatrixXd random_points(Eigen::Index n, std::uint64_t seed, double side = 100.0);
+Eigen::VectorXd step_field(const Eigen::MatrixXd& X, std::uint64_t seed, double noise = 0.05);
+
+// Largest |a - b| / max(|b|, floor) over entries.
+double max_rel_diff(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b, double floor = 1e-300);
+
+}  // namespace safepath::gp::testing
