@@ -31,7 +31,7 @@ bool factor_is_finite(const Eigen::LLT<Eigen::MatrixXd>& llt) {
 
 CholeskyResult robust_cholesky(Eigen::MatrixXd Ky, const std::string& what) {
   CholeskyResult out;
-  if (!Ky.allFinite()) throw CholeskyError(what + ": covariance matrix has non-finite entries");
+  if (!Ky.allFinite()) throw CholeskyError(what + ": Cholesky of K + sn^2 I impossible, the covariance has non-finite entries (overflowing hyperparameters?)");
   out.llt.compute(Ky);
   if (factor_is_finite(out.llt)) return out;
   const double scale = Ky.diagonal().mean();

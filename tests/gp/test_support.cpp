@@ -25,7 +25,11 @@ std::map<std::string, double> read_key_values(const std::string& path) {
   while (std::getline(in, line)) {
     const auto comma = line.find(',');
     if (comma == std::string::npos) continue;
-    kv[line.substr(0, comma)] = std::stod(line.substr(comma + 1));
+    // Numeric values only (gp_fit's fit.csv also has a header and text rows).
+    const std::string text = line.substr(comma + 1);
+    char* end = nullptr;
+    const double v = std::strtod(text.c_str(), &end);
+    if (!text.empty() && end == text.c_str() + text.size()) kv[line.substr(0, comma)] = v;
   }
   if (kv.empty()) throw std::runtime_error(path + ": no key,value rows");
   return kv;

@@ -10,7 +10,7 @@ namespace safepath::gp::testing {
 
 // A CSV of numbers without a header, as a matrix.
 Eigen::MatrixXd read_matrix(const std::string& path);
-// A key,value CSV (the oracle's _fixed / _opt files), in file order.
+// A key,value CSV (the oracle's _fixed / _opt files); rows with a non-numeric value are skipped.
 std::map<std::string, double> read_key_values(const std::string& path);
 std::string oracle(const std::string& file);
 

@@ -1,0 +1,155 @@
+// gp_fit: one GP regression from CSV files, for checking the GP against other
+// implementations and for timing. Reads training data (x, y, value), a kernel
+// and its log hyperparameters (or estimates them), writes the NLML, its
+// gradient and the hyperparameters (fit.csv) and predictions at query points
+// (predictions.csv), each atomically.
+#include <CLI/CLI.hpp>
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <iostream>
+#include <sstream>
+
+#include "gp/gaussian_process.hpp"
+#include "gp/hyper_fit.hpp"
+#include "gp/parallel.hpp"
+#include "gp/registry.hpp"
+#include "io/cli.hpp"
+#include "io/csv.hpp"
+#include "io/error.hpp"
+
+using namespace safepath;
+
+namespace {
+
+Eigen::MatrixXd to_matrix(const io::NumericTable& t, std::size_t cols) {
+  Eigen::MatrixXd m(static_cast<Eigen::Index>(t.rows.size()), static_cast<Eigen::Index>(cols));
+  for (std::size_t r = 0; r < t.rows.size(); ++r)
+    for (std::size_t c = 0; c < cols; ++c) m(static_cast<Eigen::Index>(r), static_cast<Eigen::Index>(c)) = t.rows[r][c];
+  return m;
+}
+
+io::NumericTable read_table(const std::string& path, std::size_t width, const std::string& layout) {
+  io::NumericTable t = io::read_numeric_csv(path, io::Header::Auto, width);
+  if (t.rows.empty()) throw io::InputError(path, "rows", "at least one data row (" + layout + ")");
+  if (t.width() != width)
+    throw io::InputError(path, "columns", std::to_string(width) + " (" + layout + "), found " + std::to_string(t.width()));
+  return t;
+}
+
+Eigen::VectorXd parse_hyper(const std::string& text, const gp::GaussianProcess& gp) {
+  std::vector<double> values;
+  std::stringstream ss(text);
+  std::string cell;
+  while (std::getline(ss, cell, ',')) {
+    char* end = nullptr;
+    const double v = std::strtod(cell.c_str(), &end);
+    if (cell.empty() || end != cell.c_str() + cell.size() || !std::isfinite(v))
+      throw io::InputError("--hyp", "value '" + cell + "'", "a finite number (log scale)");
+    values.push_back(v);
+  }
+  std::string names;
+  for (const auto& n : gp.hyper_names()) names += (names.empty() ? "" : ", ") + n;
+  if (static_cast<int>(values.size()) != gp.num_hyper())
+    throw io::InputError("--hyp", "count", std::to_string(gp.num_hyper()) + " values for kernel '" + gp.kernel().name() +
+                                               "' (" + names + "), found " + std::to_string(values.size()));
+  return Eigen::Map<const Eigen::VectorXd>(values.data(), static_cast<Eigen::Index>(values.size()));
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  return io::guarded_main("gp_fit", [&]() -> int {
+    std::string train_path, query_path, kernel_name = "matern_add", hyp_text, out_dir = "out/gp_fit";
+    bool optimize = false;
+    double max_factor = 0.0;
+    int local_k = 0, threads = 0, time_repeats = 0;
+    std::string known;
+    for (const auto& n : gp::kernel_names()) known += (known.empty() ? "" : ", ") + n;
+
+    CLI::App app{"Exact GP regression (GPML conventions: zero mean, Gaussian noise, log hyperparameters) on a CSV of "
+                 "observations. Writes <out>/fit.csv (key,value: hyperparameters, nlml, its gradient) and "
+                 "<out>/predictions.csv (x_m, y_m, mean, var_latent, var_noisy)."};
+    app.add_option("--train", train_path, "training CSV with columns x, y, value (metres; header line optional)")
+        ->required();
+    app.add_option("--kernel", kernel_name, "kernel: " + known)->capture_default_str();
+    app.add_option("--hyp", hyp_text,
+                   "comma-separated log hyperparameters, the kernel's in GPML order then log sn "
+                   "(default: ell = 10 m, sf = 1, sn = 0.1)");
+    app.add_flag("--optimize", optimize, "estimate the hyperparameters by L-BFGS-B on all training data, from --hyp");
+    app.add_option("--max-factor", max_factor,
+                   "with --optimize: box new in [old/F, F*old] per hyperparameter (SPEC: 3); 0 = no box")
+        ->capture_default_str()
+        ->check(CLI::NonNegativeNumber);
+    app.add_option("--query", query_path, "query points CSV with columns x, y (header optional); none = no predictions");
+    app.add_option("--local-k", local_k, "predict each query from its k nearest observations only; 0 = exact GP")
+        ->capture_default_str()
+        ->check(CLI::NonNegativeNumber);
+    app.add_option("--out", out_dir, "output folder")->capture_default_str();
+    app.add_option("--threads", threads, "threads for the GP (0 = all cores)")->capture_default_str()->check(CLI::NonNegativeNumber);
+    app.add_option("--time-repeats", time_repeats,
+                   "time N evaluations of NLML + gradient at the final hyperparameters; the fastest is written as "
+                   "nlml_grad_seconds and printed")
+        ->capture_default_str()
+        ->check(CLI::NonNegativeNumber);
+    CLI11_PARSE(app, argc, argv);
+    gp::set_threads(threads);
+
+    const io::NumericTable train = read_table(train_path, 3, "x, y, value");
+    const Eigen::MatrixXd data = to_matrix(train, 3);
+    const Eigen::MatrixXd X = data.leftCols(2);
+    const Eigen::VectorXd y = data.col(2);
+    Eigen::MatrixXd Xs;
+    if (!query_path.empty()) Xs = to_matrix(read_table(query_path, 2, "x, y"), 2);
+
+    gp::GaussianProcess model(gp::make_kernel(kernel_name), std::log(0.1));
+    if (!hyp_text.empty()) model.set_hyper(parse_hyper(hyp_text, model));
+    model.set_local_neighbours(local_k);
+
+    io::CsvWriter fit(out_dir + "/fit.csv", {"key", "value"});
+    fit.row("kernel", kernel_name);
+    fit.row("n", static_cast<long>(X.rows()));
+    if (optimize) {
+      gp::FitOptions options;
+      options.max_factor = max_factor;
+      const gp::FitResult r = gp::fit_hyperparameters(model, X, y, options);
+      model.set_hyper(r.hyper);
+      fit.row("start_nlml", r.start_nlml);
+      fit.row("evaluations", r.evaluations);
+      std::string stop = r.stop;
+      std::replace(stop.begin(), stop.end(), ',', ';');  // keep the CSV two columns wide
+      fit.row("stop", stop);
+    }
+    model.fit(X, y);
+    const Eigen::VectorXd h = model.hyper();
+    const Eigen::VectorXd g = model.nlml_gradient();
+    const auto names = model.hyper_names();
+    for (std::size_t i = 0; i < names.size(); ++i) fit.row(names[i], h[static_cast<Eigen::Index>(i)]);
+    fit.row("nlml", model.nlml());
+    for (std::size_t i = 0; i < names.size(); ++i) fit.row("dnlml_" + names[i], g[static_cast<Eigen::Index>(i)]);
+    fit.row("jitter", model.jitter());
+    if (time_repeats > 0) {
+      double best = INFINITY;
+      for (int r = 0; r < time_repeats; ++r) {
+        const auto t0 = std::chrono::steady_clock::now();
+        gp::GaussianProcess timed(model);
+        timed.fit(X, y);  // Cholesky included, as scikit-learn's evaluation does it
+        const Eigen::VectorXd gr = timed.nlml_gradient();
+        best = std::min(best, std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+        if (!gr.allFinite()) throw std::runtime_error("non-finite gradient");
+      }
+      fit.row("nlml_grad_seconds", best);
+      std::cout << "nlml_grad_seconds " << io::format_number(best) << '\n';
+    }
+
+    if (Xs.rows() > 0) {
+      const gp::Prediction p = model.predict(Xs);
+      io::CsvWriter pred(out_dir + "/predictions.csv", {"x_m", "y_m", "mean", "var_latent", "var_noisy"});
+      for (Eigen::Index i = 0; i < Xs.rows(); ++i)
+        pred.row(Xs(i, 0), Xs(i, 1), p.mean[i], p.var_latent[i], p.var_noisy[i]);
+      pred.commit();
+    }
+    fit.commit();
+    return 0;
+  });
+}
