@@ -1,0 +1,181 @@
+// plan: one safe-path planning run on a complexity field (.asc), writing the
+// path polyline and one row of path metrics. A thin driver over lib/plan and
+// lib/metrics; the path study runs the same functions in-process.
+#include <CLI/CLI.hpp>
+
+#include <cmath>
+#include <iostream>
+#include <optional>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "field/esri_ascii.hpp"
+#include "io/cli.hpp"
+#include "io/csv.hpp"
+#include "io/error.hpp"
+#include "metrics/path_metrics.hpp"
+#include "plan/astar.hpp"
+#include "plan/cost_field.hpp"
+#include "plan/rrtstar.hpp"
+
+using namespace safepath;
+
+namespace {
+
+// "x,y" or "x,y,heading_deg" -> (x, y, heading in degrees or nullopt).
+struct PoseArg {
+  double x = 0, y = 0;
+  std::optional<double> heading_deg;
+};
+
+PoseArg parse_pose(const std::string& text, const std::string& flag) {
+  std::vector<double> v;
+  std::stringstream ss(text);
+  std::string part;
+  while (std::getline(ss, part, ',')) {
+    std::size_t used = 0;
+    double d = 0;
+    try {
+      d = std::stod(part, &used);
+    } catch (const std::exception&) {
+      used = 0;
+    }
+    if (used == 0 || used != part.size() || !std::isfinite(d))
+      throw io::InputError(flag, "value '" + text + "'", "x,y or x,y,heading_deg (numbers, metres and degrees)");
+    v.push_back(d);
+  }
+  if (v.size() != 2 && v.size() != 3)
+    throw io::InputError(flag, "value '" + text + "'", "x,y or x,y,heading_deg (numbers, metres and degrees)");
+  PoseArg p{v[0], v[1], std::nullopt};
+  if (v.size() == 3) p.heading_deg = v[2];
+  return p;
+}
+
+std::string default_metrics_path(const std::string& out) {
+  const std::string ext = ".csv";
+  if (out.size() > ext.size() && out.compare(out.size() - ext.size(), ext.size(), ext) == 0)
+    return out.substr(0, out.size() - ext.size()) + ".metrics.csv";
+  return out + ".metrics.csv";
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{
+      "Plan a safe path over a complexity field (values in [0,1]) with grid A* or RRT* on Dubins curves.\n"
+      "Cost g = l + alpha * chi, chi = integral of complexity along the path; both planners search the\n"
+      "complexity dilated by a disc (max within --dilation m) and treat dilated complexity > --threshold\n"
+      "as obstacle. Writes the path polyline (x_m,y_m) to --out and one metrics row to --metrics.\n"
+      "Exit status: 0 solved, 1 no path found (outputs still written, status column says why),\n"
+      "2 bad input (one line on stderr)."};
+  std::string field_path, truth_path, planner = "astar", start_text, goal_text, out = "path.csv", metrics_out;
+  double alpha = 0.75, turning_radius = 15.0, dilation = 5.0, threshold = 0.9, range = 40.0, rewire = 2.0;
+  double goal_radius = 5.0;
+  std::uint64_t seed = 1;
+  unsigned iterations = 5000;
+  int connectivity = 8;
+  app.add_option("--field", field_path, "Complexity field (.asc) the planner searches (in the suite: the GP prediction)")
+      ->required();
+  app.add_option("--truth", truth_path, "Optional ground-truth field (.asc, same extent) to score the path on as well");
+  app.add_option("--planner", planner, "astar | rrtstar")->capture_default_str();
+  app.add_option("--alpha", alpha, "Weight of accumulated complexity against length (>= 0)")->capture_default_str();
+  app.add_option("--start", start_text,
+                 "Start x,y[,heading_deg] in metres (heading: degrees counter-clockwise from east, RRT* only). "
+                 "Default: 10 m in from the lower-left corner, heading towards the goal");
+  app.add_option("--goal", goal_text,
+                 "Goal x,y[,heading_deg]; RRT* stops within --goal-radius of the position, any heading. "
+                 "Default: 10 m in from the upper-right corner");
+  app.add_option("--seed", seed, "Seed of every random choice (RRT*)")->capture_default_str();
+  app.add_option("--iterations", iterations, "RRT* iteration budget (never a time budget)")->capture_default_str();
+  app.add_option("--turning-radius", turning_radius, "Dubins turning radius for RRT*, metres")->capture_default_str();
+  app.add_option("--goal-radius", goal_radius, "RRT* goal region radius around the goal position, metres")
+      ->capture_default_str();
+  app.add_option("--range", range, "RRT* longest extension, metres")->capture_default_str();
+  app.add_option("--rewire-factor", rewire, "RRT* rewire factor (radius mode)")->capture_default_str();
+  app.add_option("--connectivity", connectivity, "A* neighbourhood: 8 or 16")->capture_default_str();
+  app.add_option("--dilation", dilation, "Dilation radius, metres (max complexity within this disc)")
+      ->capture_default_str();
+  app.add_option("--threshold", threshold, "Obstacle threshold on dilated complexity")->capture_default_str();
+  app.add_option("--out", out, "Path polyline CSV (x_m,y_m), written atomically")->capture_default_str();
+  app.add_option("--metrics", metrics_out, "Metrics CSV (one row); default: --out with .metrics.csv");
+  CLI11_PARSE(app, argc, argv);
+
+  return io::guarded_main("plan", [&]() -> int {
+    if (planner != "astar" && planner != "rrtstar")
+      throw io::InputError("--planner", "value '" + planner + "'", "astar or rrtstar");
+    if (!std::isfinite(alpha) || alpha < 0)
+      throw io::InputError("--alpha", "value " + io::format_number(alpha), "a finite weight >= 0");
+    const field::Field complexity = field::read_asc(field_path);
+    std::optional<field::Field> truth;
+    if (!truth_path.empty()) {
+      truth = field::read_asc(truth_path);
+      if (std::abs(truth->x0() - complexity.x0()) > 1e-9 || std::abs(truth->y0() - complexity.y0()) > 1e-9 ||
+          std::abs(truth->width() - complexity.width()) > 1e-9 ||
+          std::abs(truth->height() - complexity.height()) > 1e-9)
+        throw io::InputError("--truth", truth_path + " extent", "the same extent as --field " + field_path);
+    }
+    const plan::CostField cost = plan::cost_field(complexity, dilation, threshold);
+
+    PoseArg s{complexity.x0() + 10, complexity.y0() + 10, std::nullopt};
+    PoseArg g{complexity.x0() + complexity.width() - 10, complexity.y0() + complexity.height() - 10, std::nullopt};
+    if (!start_text.empty()) s = parse_pose(start_text, "--start");
+    if (!goal_text.empty()) g = parse_pose(goal_text, "--goal");
+    const double bearing = std::atan2(g.y - s.y, g.x - s.x);
+    const plan::Pose start{s.x, s.y, s.heading_deg ? *s.heading_deg * M_PI / 180 : bearing};
+    const plan::Pose goal{g.x, g.y, g.heading_deg ? *g.heading_deg * M_PI / 180 : bearing};
+    plan::check_endpoint(cost, start, "--start");
+    plan::check_endpoint(cost, goal, "--goal");
+
+    plan::PlanResult result;
+    if (planner == "astar") {
+      plan::AStarOptions o;
+      o.alpha = alpha;
+      o.connectivity = connectivity;
+      if (connectivity != 8 && connectivity != 16)
+        throw io::InputError("--connectivity", "value " + std::to_string(connectivity), "8 or 16");
+      result = plan::plan_astar(cost, start, goal, o);
+    } else {
+      plan::RrtStarOptions o;
+      o.alpha = alpha;
+      o.turning_radius = turning_radius;
+      o.iterations = iterations;
+      o.seed = seed;
+      o.range = range;
+      o.rewire_factor = rewire;
+      o.goal_radius = goal_radius;
+      if (!(turning_radius > 0) || !std::isfinite(turning_radius))
+        throw io::InputError("--turning-radius", "value " + io::format_number(turning_radius), "a radius > 0 metres");
+      if (iterations == 0) throw io::InputError("--iterations", "value 0", "at least 1");
+      result = plan::plan_rrtstar(cost, start, goal, o);
+    }
+
+    io::CsvWriter path_csv(out, {"x_m", "y_m"});
+    for (const field::Point& p : result.path) path_csv.row(p.x, p.y);
+
+    const bool solved = result.status == plan::PlanStatus::Solved;
+    const double nan = std::nan("");
+    const metrics::PathMetrics m = solved ? metrics::evaluate(result.path, complexity, alpha) : metrics::PathMetrics{};
+    metrics::PathMetrics mt;
+    if (solved && truth) mt = metrics::evaluate(result.path, *truth, alpha);
+    const auto v = [&](double x, bool ok) { return ok ? x : nan; };
+    const bool has_t = solved && truth.has_value();
+    io::CsvWriter metrics_csv(metrics_out.empty() ? default_metrics_path(out) : metrics_out,
+                              {"planner", "alpha", "seed", "length_m", "complexity", "cost", "mean_c", "max_c",
+                               "complexity_truth", "cost_truth", "mean_c_truth", "max_c_truth", "planner_cost",
+                               "iterations", "plan_s", "status"});
+    metrics_csv.row(planner, alpha, static_cast<unsigned long long>(seed), v(m.length_m, solved),
+                    v(m.accumulated_complexity, solved), v(m.cost, solved), v(m.mean_complexity, solved),
+                    v(m.max_complexity, solved), v(mt.accumulated_complexity, has_t), v(mt.cost, has_t),
+                    v(mt.mean_complexity, has_t), v(mt.max_complexity, has_t), result.cost, result.iterations,
+                    result.plan_s, plan::to_string(result.status));
+    path_csv.commit();
+    metrics_csv.commit();
+    if (!solved) {
+      std::cerr << "plan: " << plan::to_string(result.status) << ": no path from --start to --goal"
+                << (planner == "rrtstar" ? " within the iteration budget" : "") << '\n';
+      return 1;
+    }
+    return 0;
+  });
+}

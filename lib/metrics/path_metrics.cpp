@@ -1,0 +1,52 @@
+#include "metrics/path_metrics.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+
+#include "io/csv.hpp"
+#include "io/error.hpp"
+
+namespace safepath::metrics {
+
+double path_length(const std::vector<field::Point>& path) {
+  double l = 0;
+  for (std::size_t i = 1; i < path.size(); ++i) l += std::hypot(path[i].x - path[i - 1].x, path[i].y - path[i - 1].y);
+  return l;
+}
+
+PathMetrics evaluate(const std::vector<field::Point>& path, const field::Field& complexity, double alpha,
+                     double spacing_m) {
+  if (!std::isfinite(alpha) || alpha < 0)
+    throw io::InputError("path metrics", "alpha = " + io::format_number(alpha), "a finite weight >= 0");
+  if (!std::isfinite(spacing_m) || spacing_m <= 0)
+    throw io::InputError("path metrics", "sample spacing " + io::format_number(spacing_m), "a spacing > 0 metres");
+  for (std::size_t i = 0; i < path.size(); ++i)
+    if (!std::isfinite(path[i].x) || !std::isfinite(path[i].y))
+      throw io::InputError("path metrics", "waypoint " + std::to_string(i), "finite coordinates");
+  PathMetrics m;
+  if (path.empty()) return m;
+  m.max_complexity = complexity.sample(path.front());
+  for (std::size_t i = 1; i < path.size(); ++i) {
+    const field::Point a = path[i - 1], b = path[i];
+    const double len = std::hypot(b.x - a.x, b.y - a.y);
+    if (len == 0) continue;
+    const long steps = std::max(1L, static_cast<long>(std::ceil(len / spacing_m)));
+    double prev = complexity.sample(a);
+    double integral = 0;
+    for (long k = 1; k <= steps; ++k) {
+      const double t = static_cast<double>(k) / steps;
+      const double v = complexity.sample(a.x + t * (b.x - a.x), a.y + t * (b.y - a.y));
+      integral += 0.5 * (prev + v);
+      m.max_complexity = std::max(m.max_complexity, v);
+      prev = v;
+    }
+    m.length_m += len;
+    m.accumulated_complexity += integral * (len / steps);
+  }
+  m.mean_complexity = m.length_m > 0 ? m.accumulated_complexity / m.length_m : 0.0;
+  m.cost = m.length_m + alpha * m.accumulated_complexity;
+  return m;
+}
+
+}  // namespace safepath::metrics

@@ -1,0 +1,32 @@
+#pragma once
+// Scores a path on any complexity field (the GP prediction or the ground
+// truth), so planned and executed paths are compared on equal terms.
+#include <vector>
+
+#include "field/field.hpp"
+
+namespace safepath::metrics {
+
+struct PathMetrics {
+  double length_m = 0.0;               // l: sum of segment lengths
+  double accumulated_complexity = 0.0; // chi = integral of c ds along the polyline
+  double mean_complexity = 0.0;        // chi / l (0 for a zero-length path)
+  double max_complexity = 0.0;         // max of c over the samples (vertices included)
+  double cost = 0.0;                   // l + alpha * chi
+};
+
+// chi is the trapezoid rule on the bilinear field (field::Field::sample) at
+// samples no more than `spacing_m` apart along each segment (segment split into
+// ceil(len / spacing_m) equal steps; vertices are samples). It is exact for a
+// field that is linear along the path. Points outside the field are sampled
+// with the edge value held (Field::sample), so an executed path that leaves
+// the field slightly still gets a score.
+// Throws io::InputError for alpha < 0, a non-finite point, or spacing <= 0.
+// An empty path scores all zeros; a single point has length 0 and
+// max_complexity = c at that point.
+PathMetrics evaluate(const std::vector<field::Point>& path, const field::Field& complexity, double alpha,
+                     double spacing_m = 0.25);
+
+double path_length(const std::vector<field::Point>& path);
+
+}  // namespace safepath::metrics

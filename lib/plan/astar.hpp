@@ -1,0 +1,47 @@
+#pragma once
+// Grid A* on the cells of a CostField (paper §A*): nodes are cell centres,
+// moves go to the 8 (optionally 16) neighbours, cost g = l + alpha * chi with
+// chi integrated over the dilated complexity, Euclidean heuristic.
+#include <vector>
+
+#include "plan/cost_field.hpp"
+#include "plan/path.hpp"
+#include "plan/plan_result.hpp"
+
+namespace safepath::plan {
+
+struct AStarOptions {
+  double alpha = 0.75;    // weight of accumulated complexity against length (>= 0)
+  int connectivity = 8;   // 8 (king moves) or 16 (plus knight moves)
+};
+
+// Edge cost of a move between neighbouring cells u -> v of length L metres:
+//   8-connected:  L * (1 + alpha * (c_u + c_v) / 2)     (trapezoid rule)
+//   knight move:  L * (1 + alpha * (c_u + c_a + c_b + c_v) / 4)
+// where c is the dilated complexity and a, b are the two cells a knight move's
+// segment crosses. A diagonal move needs both cells beside it free (no corner
+// cutting); a knight move needs a and b free. The heuristic is the Euclidean
+// distance between cell centres: admissible and consistent because c >= 0.
+//
+// Start and goal are metre coordinates; they are mapped to the cells that
+// contain them. The returned polyline starts exactly at start and ends exactly
+// at goal, with the centres of the intermediate cells between them.
+// PlanResult::cost is the grid cost between the start and goal cell centres.
+// Throws io::InputError for alpha < 0, connectivity not 8 or 16, and a start
+// or goal outside the field or inside an obstacle; returns NoPath if the goal
+// cell cannot be reached.
+PlanResult plan_astar(const CostField& cost, const Pose& start, const Pose& goal, const AStarOptions& options = {});
+
+
+// The search itself on cell indices (Field::index order): the optimal cell
+// sequence from start_cell to goal_cell (empty if unreachable), its cost and
+// the number of nodes expanded. Both cells must be free. Used by plan_astar and
+// by tests that compare against a brute-force search.
+struct GridSearchResult {
+  std::vector<int> cells;
+  double cost = 0.0;
+  long expanded = 0;
+};
+GridSearchResult astar_grid(const CostField& cost, int start_cell, int goal_cell, const AStarOptions& options);
+
+}  // namespace safepath::plan

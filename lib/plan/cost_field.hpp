@@ -1,0 +1,51 @@
+#pragma once
+// The field the planners search: complexity dilated by a disc (each cell takes
+// the maximum complexity within `dilation_radius` metres of its centre, paper
+// §A*: "consider the cost of points 5 m around the point"), and the obstacle
+// mask where that dilated complexity exceeds the threshold.
+#include <cstdint>
+#include <vector>
+
+#include "field/field.hpp"
+
+namespace safepath::plan {
+
+class CostField {
+ public:
+  // Throws io::InputError for values outside [0,1] or NaN, a negative or
+  // non-finite radius, or a threshold outside [0,1].
+  CostField(const field::Field& complexity, double dilation_radius_m = 5.0, double obstacle_threshold = 0.9);
+
+  // Dilated complexity, same grid as the input.
+  const field::Field& dilated() const { return dilated_; }
+  double dilation_radius() const { return radius_; }
+  double obstacle_threshold() const { return threshold_; }
+
+  int cols() const { return dilated_.cols(); }
+  int rows() const { return dilated_.rows(); }
+  bool is_obstacle(int col, int row) const { return obstacle_[dilated_.index(col, row)] != 0; }
+  // A point is blocked if it lies outside the field or in an obstacle cell
+  // (the cell containing it, so points and grid moves agree).
+  bool is_blocked(double x, double y) const;
+  const std::vector<std::uint8_t>& obstacle_mask() const { return obstacle_; }
+
+ private:
+  field::Field dilated_;
+  std::vector<std::uint8_t> obstacle_;
+  double radius_;
+  double threshold_;
+};
+
+// The API name the path study uses.
+inline CostField cost_field(const field::Field& complexity, double dilation_radius_m = 5.0,
+                            double obstacle_threshold = 0.9) {
+  return CostField(complexity, dilation_radius_m, obstacle_threshold);
+}
+
+// Disc max filter: out(c, r) = max of in over cells whose centres lie within
+// radius_m of (c, r)'s centre (cells outside the grid are ignored). Separable
+// per disc row: one O(n) running max along rows per distinct half-width, then a
+// max over the disc's rows.
+field::Field dilate_disc(const field::Field& in, double radius_m);
+
+}  // namespace safepath::plan

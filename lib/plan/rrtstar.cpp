@@ -1,0 +1,504 @@
+#include "plan/rrtstar.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <functional>
+#include <cmath>
+#include <limits>
+#include <memory>
+#include <mutex>
+
+#include <ompl/base/Goal.h>
+#include <ompl/base/MotionValidator.h>
+#include <ompl/base/OptimizationObjective.h>
+#include <ompl/base/ProblemDefinition.h>
+#include <ompl/base/SpaceInformation.h>
+#include <ompl/base/StateSampler.h>
+#include <ompl/base/StateValidityChecker.h>
+#include <ompl/base/goals/GoalSampleableRegion.h>
+#include <ompl/base/objectives/PathLengthOptimizationObjective.h>
+#include <ompl/base/spaces/DubinsStateSpace.h>
+#include <ompl/datastructures/NearestNeighbors.h>
+#include <ompl/base/terminationconditions/IterationTerminationCondition.h>
+#include <ompl/geometric/PathGeometric.h>
+#include <ompl/geometric/planners/rrt/RRTstar.h>
+#include <ompl/util/Console.h>
+#include <ompl/util/RandomNumbers.h>
+
+#include "io/csv.hpp"
+#include "io/error.hpp"
+#include "plan/dubins.hpp"
+
+namespace safepath::plan {
+namespace {
+
+namespace ob = ompl::base;
+namespace og = ompl::geometric;
+
+Pose pose_of(const ob::State* s) {
+  const auto* se2 = s->as<ob::SE2StateSpace::StateType>();
+  return {se2->getX(), se2->getY(), se2->getYaw()};
+}
+
+void set_pose(ob::State* s, const Pose& p) {
+  auto* se2 = s->as<ob::SE2StateSpace::StateType>();
+  se2->setXY(p.x, p.y);
+  se2->setYaw(wrap_pi(p.heading));
+}
+
+// Independent 32-bit seeds for the RNGs of one run (splitmix64 finaliser).
+std::uint_fast32_t sub_seed(std::uint64_t seed, std::uint64_t stream) {
+  std::uint64_t z = seed + 0x9E3779B97F4A7C15ULL * (stream + 1);
+  z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ULL;
+  z = (z ^ (z >> 27)) * 0x94D049BB133111EBULL;
+  z ^= z >> 31;
+  return static_cast<std::uint_fast32_t>(z & 0xFFFFFFFFULL);
+}
+
+// OMPL's Dubins space with every curve computation replaced by the robust
+// solver, so none of 1.5.2's aborting asserts (in dubins() and DubinsPath's
+// constructor) is reachable through distance or interpolation.
+class RobustDubinsSpace : public ob::DubinsStateSpace {
+ public:
+  RobustDubinsSpace(double turning_radius, double check_spacing)
+      : ob::DubinsStateSpace(turning_radius, false), check_spacing_(check_spacing) {}
+
+  double distance(const ob::State* a, const ob::State* b) const override {
+    return dubins_shortest(pose_of(a), pose_of(b), rho_).length();
+  }
+  void interpolate(const ob::State* from, const ob::State* to, double t, ob::State* state) const override {
+    const DubinsCurve c = dubins_shortest(pose_of(from), pose_of(to), rho_);
+    set_pose(state, c.at(t * c.length()));
+  }
+  void interpolate(const ob::State* from, const ob::State* to, double t, bool& /*firstTime*/, DubinsPath& /*path*/,
+                   ob::State* state) const override {
+    interpolate(from, to, t, state);
+  }
+  // Upstream undercounts on loops (it measures the SE2 chord); count along
+  // the curve instead.
+  unsigned int validSegmentCount(const ob::State* a, const ob::State* b) const override {
+    return std::max(1u, static_cast<unsigned int>(std::ceil(distance(a, b) / check_spacing_)));
+  }
+
+ protected:
+  // Only OMPL's own interpolation calls this; map its path onto our curve.
+  void interpolate(const ob::State* from, const DubinsPath& path, double t, ob::State* state) const override {
+    DubinsCurve c;
+    c.start = pose_of(from);
+    c.turning_radius = rho_;
+    const auto* ty = path.type_;
+    const auto L = DUBINS_LEFT, S = DUBINS_STRAIGHT, R = DUBINS_RIGHT;
+    if (ty[0] == L && ty[1] == S && ty[2] == L) c.word = DubinsWord::LSL;
+    else if (ty[0] == R && ty[1] == S && ty[2] == R) c.word = DubinsWord::RSR;
+    else if (ty[0] == L && ty[1] == S && ty[2] == R) c.word = DubinsWord::LSR;
+    else if (ty[0] == R && ty[1] == S && ty[2] == L) c.word = DubinsWord::RSL;
+    else if (ty[0] == R && ty[1] == L && ty[2] == R) c.word = DubinsWord::RLR;
+    else c.word = DubinsWord::LRL;
+    c.segment = {path.length_[0], path.length_[1], path.length_[2]};
+    set_pose(state, c.at(t * c.length()));
+  }
+
+ private:
+  double check_spacing_;
+};
+
+class FieldValidity : public ob::StateValidityChecker {
+ public:
+  FieldValidity(const ob::SpaceInformationPtr& si, const CostField& cost) : ob::StateValidityChecker(si), cost_(cost) {}
+  bool isValid(const ob::State* s) const override {
+    const Pose p = pose_of(s);
+    return !cost_.is_blocked(p.x, p.y);
+  }
+
+ private:
+  const CostField& cost_;
+};
+
+// Checks the Dubins curve itself at <= check_spacing, start and end included.
+class DubinsCurveValidator : public ob::MotionValidator {
+ public:
+  DubinsCurveValidator(const ob::SpaceInformationPtr& si, const CostField& cost, double rho, double spacing)
+      : ob::MotionValidator(si), cost_(cost), rho_(rho), spacing_(spacing) {}
+
+  bool checkMotion(const ob::State* a, const ob::State* b) const override {
+    return check(a, b, nullptr);
+  }
+  bool checkMotion(const ob::State* a, const ob::State* b, std::pair<ob::State*, double>& last_valid) const override {
+    return check(a, b, &last_valid);
+  }
+
+ private:
+  bool check(const ob::State* a, const ob::State* b, std::pair<ob::State*, double>* last_valid) const {
+    const DubinsCurve c = dubins_shortest(pose_of(a), pose_of(b), rho_);
+    const double len = c.length();
+    const long steps = std::max(1L, static_cast<long>(std::ceil(len / spacing_)));
+    for (long i = 0; i <= steps; ++i) {
+      const double t = static_cast<double>(i) / steps;
+      const Pose p = c.at(t * len);
+      if (cost_.is_blocked(p.x, p.y)) {
+        if (last_valid) {
+          const double tv = i == 0 ? 0.0 : static_cast<double>(i - 1) / steps;
+          if (last_valid->first) set_pose(last_valid->first, c.at(tv * len));
+          last_valid->second = tv;
+        }
+        ++invalid_;
+        return false;
+      }
+    }
+    ++valid_;
+    return true;
+  }
+  const CostField& cost_;
+  double rho_;
+  double spacing_;
+};
+
+// Cost of a motion: Dubins length + alpha * integral of the dilated
+// complexity along the curve (trapezoid, step <= cost_spacing).
+class ComplexityObjective : public ob::OptimizationObjective {
+ public:
+  ComplexityObjective(const ob::SpaceInformationPtr& si, const CostField& cost, double alpha, double rho,
+                      double spacing)
+      : ob::OptimizationObjective(si), cost_(cost), alpha_(alpha), rho_(rho), spacing_(spacing) {
+    description_ = "Dubins length + alpha * accumulated complexity";
+    setCostThreshold(ob::Cost(0.0));  // never "satisfied": run the whole budget
+  }
+  ob::Cost stateCost(const ob::State*) const override { return identityCost(); }
+  ob::Cost motionCost(const ob::State* a, const ob::State* b) const override {
+    const DubinsCurve c = dubins_shortest(pose_of(a), pose_of(b), rho_);
+    const double len = c.length();
+    if (alpha_ == 0 || len == 0) return ob::Cost(len);
+    const field::Field& f = cost_.dilated();
+    const long steps = std::max(1L, static_cast<long>(std::ceil(len / spacing_)));
+    const double h = len / steps;
+    double sum = 0.5 * (f.sample(a->as<ob::SE2StateSpace::StateType>()->getX(),
+                                 a->as<ob::SE2StateSpace::StateType>()->getY()) +
+                        f.sample(b->as<ob::SE2StateSpace::StateType>()->getX(),
+                                 b->as<ob::SE2StateSpace::StateType>()->getY()));
+    for (long i = 1; i < steps; ++i) sum += f.sample(c.at(i * h).position());
+    return ob::Cost(len + alpha_ * sum * h);
+  }
+  // Admissible: the Dubins length is at least the chord and c >= 0.
+  ob::Cost motionCostHeuristic(const ob::State* a, const ob::State* b) const override {
+    const Pose p = pose_of(a), q = pose_of(b);
+    return ob::Cost(std::hypot(q.x - p.x, q.y - p.y));
+  }
+
+ private:
+  const CostField& cost_;
+  double alpha_;
+  double rho_;
+  double spacing_;
+};
+
+// Uniform SE2 sampler with its own locally seeded RNG.
+class SeededSe2Sampler : public ob::StateSampler {
+ public:
+  SeededSe2Sampler(const ob::StateSpace* space, std::uint_fast32_t seed, const CostField& cost)
+      : ob::StateSampler(space), f_(cost.dilated()) {
+    rng_.setLocalSeed(seed);
+  }
+  void sampleUniform(ob::State* s) override {
+    const double x = rng_.uniformReal(f_.x0(), f_.x0() + f_.width());
+    const double y = rng_.uniformReal(f_.y0(), f_.y0() + f_.height());
+    const double h = rng_.uniformReal(-M_PI, M_PI);
+    set_pose(s, {x, y, h});
+  }
+  void sampleUniformNear(ob::State* s, const ob::State* near, double distance) override {
+    const Pose n = pose_of(near);
+    set_pose(s, {clamp_x(rng_.uniformReal(n.x - distance, n.x + distance)),
+                 clamp_y(rng_.uniformReal(n.y - distance, n.y + distance)),
+                 rng_.uniformReal(n.heading - distance, n.heading + distance)});
+  }
+  void sampleGaussian(ob::State* s, const ob::State* mean, double sd) override {
+    const Pose n = pose_of(mean);
+    set_pose(s, {clamp_x(rng_.gaussian(n.x, sd)), clamp_y(rng_.gaussian(n.y, sd)), rng_.gaussian(n.heading, sd)});
+  }
+
+ private:
+  double clamp_x(double x) const { return std::clamp(x, f_.x0(), f_.x0() + f_.width()); }
+  double clamp_y(double y) const { return std::clamp(y, f_.y0(), f_.y0() + f_.height()); }
+  const field::Field& f_;
+};
+
+// Goal: within `radius` of the goal position, any heading. Sampleable, so
+// RRTstar's goal bias can draw from the disc (with its own seeded RNG).
+class GoalDisc : public ob::GoalSampleableRegion {
+ public:
+  GoalDisc(const ob::SpaceInformationPtr& si, const Pose& goal, double radius, std::uint_fast32_t seed)
+      : ob::GoalSampleableRegion(si), goal_(goal), rng_(seed) {
+    setThreshold(radius);
+  }
+  double distanceGoal(const ob::State* s) const override {
+    const Pose p = pose_of(s);
+    return std::hypot(p.x - goal_.x, p.y - goal_.y);
+  }
+  void sampleGoal(ob::State* s) const override {
+    // Uniform in the disc: sqrt of a uniform radius fraction.
+    const double r = threshold_ * std::sqrt(rng_.uniform01());
+    const double a = rng_.uniformReal(-M_PI, M_PI);
+    set_pose(s, {goal_.x + r * std::cos(a), goal_.y + r * std::sin(a), rng_.uniformReal(-M_PI, M_PI)});
+  }
+  unsigned int maxSampleCount() const override { return std::numeric_limits<unsigned int>::max(); }
+
+ private:
+  Pose goal_;
+  mutable ompl::RNG rng_;
+};
+
+// Nearest neighbours for a Dubins space, exact. OMPL's default for a
+// non-metric space is a linear scan (O(n) Dubins curves per rewire query,
+// which dominates RRT* at a few thousand nodes). Elements are bucketed by
+// position; since a Dubins curve is never shorter than the chord, the
+// Euclidean distance is a lower bound that prunes whole buckets and most
+// candidates before the curve is computed.
+template <typename T>
+class PositionBuckets : public ompl::NearestNeighbors<T> {
+ public:
+  using PositionFn = std::function<field::Point(const T&)>;
+  PositionBuckets(PositionFn position, const field::Field& f, double bucket_m)
+      : position_(std::move(position)), x0_(f.x0()), y0_(f.y0()), b_(bucket_m) {
+    nx_ = std::max(1, static_cast<int>(std::ceil(f.width() / b_)));
+    ny_ = std::max(1, static_cast<int>(std::ceil(f.height() / b_)));
+    buckets_.resize(static_cast<std::size_t>(nx_) * ny_);
+  }
+  bool reportsSortedResults() const override { return true; }
+  void clear() override {
+    for (auto& b : buckets_) b.clear();
+    all_.clear();
+  }
+  void add(const T& data) override {
+    const field::Point p = position_(data);
+    buckets_[bucket(bx(p.x), by(p.y))].push_back({data, p});
+    all_.push_back(data);
+  }
+  bool remove(const T& data) override {
+    const field::Point p = position_(data);
+    auto& v = buckets_[bucket(bx(p.x), by(p.y))];
+    for (std::size_t i = 0; i < v.size(); ++i)
+      if (v[i].data == data) {
+        v.erase(v.begin() + static_cast<long>(i));
+        all_.erase(std::find(all_.begin(), all_.end(), data));
+        return true;
+      }
+    return false;
+  }
+  T nearest(const T& data) const override {
+    std::vector<T> nbh;
+    nearestK(data, 1, nbh);
+    if (nbh.empty()) throw ompl::Exception("No elements found in nearest neighbors data structure");
+    return nbh.front();
+  }
+  void nearestK(const T& data, std::size_t k, std::vector<T>& nbh) const override {
+    nbh.clear();
+    if (k == 0 || all_.empty()) return;
+    const field::Point q = position_(data);
+    const int cx = bx(q.x), cy = by(q.y);
+    std::vector<std::pair<double, T>> best;  // max-heap on distance, at most k
+    const int rings = std::max(nx_, ny_);
+    for (int ring = 0; ring <= rings; ++ring) {
+      // Every element in this ring or beyond is at least (ring - 1) buckets away.
+      const double lower = std::max(0, ring - 1) * b_;
+      if (best.size() == k && best.front().first <= lower) break;
+      for (int y = cy - ring; y <= cy + ring; ++y) {
+        if (y < 0 || y >= ny_) continue;
+        const bool edge_row = (y == cy - ring || y == cy + ring);
+        for (int x = cx - ring; x <= cx + ring; x += (edge_row || ring == 0) ? 1 : 2 * ring) {
+          if (x < 0 || x >= nx_) continue;
+          for (const Entry& e : buckets_[bucket(x, y)]) {
+            const double chord = std::hypot(e.p.x - q.x, e.p.y - q.y);
+            if (best.size() == k && chord > best.front().first) continue;
+            const double d = this->distFun_(e.data, data);
+            if (best.size() < k) {
+              best.push_back({d, e.data});
+              std::push_heap(best.begin(), best.end(), by_distance);
+            } else if (d < best.front().first) {
+              std::pop_heap(best.begin(), best.end(), by_distance);
+              best.back() = {d, e.data};
+              std::push_heap(best.begin(), best.end(), by_distance);
+            }
+          }
+        }
+      }
+    }
+    std::sort_heap(best.begin(), best.end(), by_distance);
+    for (const auto& e : best) nbh.push_back(e.second);
+  }
+  void nearestR(const T& data, double radius, std::vector<T>& nbh) const override {
+    nbh.clear();
+    const field::Point q = position_(data);
+    const int x_lo = bx(q.x - radius), x_hi = bx(q.x + radius);
+    const int y_lo = by(q.y - radius), y_hi = by(q.y + radius);
+    std::vector<std::pair<double, T>> found;
+    for (int y = y_lo; y <= y_hi; ++y)
+      for (int x = x_lo; x <= x_hi; ++x)
+        for (const Entry& e : buckets_[bucket(x, y)]) {
+          if (std::hypot(e.p.x - q.x, e.p.y - q.y) > radius) continue;
+          const double d = this->distFun_(e.data, data);
+          if (d <= radius) found.push_back({d, e.data});
+        }
+    std::sort(found.begin(), found.end(), by_distance);
+    for (const auto& e : found) nbh.push_back(e.second);
+  }
+  std::size_t size() const override { return all_.size(); }
+  void list(std::vector<T>& data) const override { data = all_; }
+
+ private:
+  struct Entry {
+    T data;
+    field::Point p;
+  };
+  // Ties broken by insertion-independent content would need more; distance
+  // then pointer order is deterministic within a run and matches OMPL's sort.
+  static bool by_distance(const std::pair<double, T>& a, const std::pair<double, T>& b) { return a.first < b.first; }
+  int bx(double x) const { return std::clamp(static_cast<int>(std::floor((x - x0_) / b_)), 0, nx_ - 1); }
+  int by(double y) const { return std::clamp(static_cast<int>(std::floor((y - y0_) / b_)), 0, ny_ - 1); }
+  std::size_t bucket(int x, int y) const { return static_cast<std::size_t>(y) * nx_ + x; }
+
+  PositionFn position_;
+  double x0_, y0_, b_;
+  int nx_ = 1, ny_ = 1;
+  std::vector<std::vector<Entry>> buckets_;
+  std::vector<T> all_;
+};
+
+// RRTstar whose own RNG (goal-bias draws) is seeded locally per run, with
+// the bucketed exact neighbour search.
+class SeededRRTstar : public og::RRTstar {
+ public:
+  SeededRRTstar(const ob::SpaceInformationPtr& si, std::uint_fast32_t seed, const field::Field& f, double bucket_m)
+      : og::RRTstar(si), field_(f), bucket_m_(bucket_m) {
+    rng_.setLocalSeed(seed);
+  }
+  void setup() override {
+    if (!nn_)
+      nn_ = std::make_shared<PositionBuckets<Motion*>>(
+          [](Motion* const& m) { return pose_of(m->state).position(); }, field_, bucket_m_);
+    og::RRTstar::setup();
+  }
+
+ private:
+  const field::Field& field_;
+  double bucket_m_;
+};
+
+void check_options(const RrtStarOptions& o) {
+  check_alpha(o.alpha);
+  const auto positive = [](double v, const char* name, const char* unit) {
+    if (!std::isfinite(v) || v <= 0)
+      throw io::InputError("RRT*", std::string(name) + " = " + io::format_number(v),
+                           std::string("a finite value > 0 ") + unit);
+  };
+  positive(o.turning_radius, "turning radius", "metres");
+  positive(o.goal_radius, "goal radius", "metres");
+  positive(o.range, "range", "metres");
+  positive(o.rewire_factor, "rewire factor", "");
+  positive(o.check_spacing, "check spacing", "metres");
+  positive(o.cost_spacing, "cost spacing", "metres");
+  positive(o.output_spacing, "output spacing", "metres");
+  if (o.check_spacing > 1.0)
+    throw io::InputError("RRT*", "check spacing = " + io::format_number(o.check_spacing), "at most 1 metre");
+  if (!(o.goal_bias >= 0 && o.goal_bias <= 1))
+    throw io::InputError("RRT*", "goal bias = " + io::format_number(o.goal_bias), "a probability in [0,1]");
+  if (o.iterations == 0) throw io::InputError("RRT*", "iterations = 0", "a budget of at least 1 iteration");
+}
+
+// OMPL's global seed can be set only once, before the first RNG exists; set
+// it on the first run so nothing in OMPL seeds itself from the clock. The runs'
+// own RNGs are seeded locally (above), so results never depend on it.
+void seed_ompl_once(std::uint64_t seed) {
+  static std::once_flag once;
+  std::call_once(once, [seed] {
+    // LOG_ERROR: RRTstar warns that Dubins distance is asymmetric on every
+    // setup; that is known and accepted (see README).
+    ompl::msg::setLogLevel(ompl::msg::LOG_ERROR);
+    ompl::RNG::setSeed(sub_seed(seed, 99));
+  });
+}
+
+}  // namespace
+
+PlanResult plan_rrtstar(const CostField& cost, const Pose& start, const Pose& goal, const RrtStarOptions& options) {
+  const auto t0 = std::chrono::steady_clock::now();
+  check_options(options);
+  check_endpoint(cost, start, "start");
+  check_endpoint(cost, goal, "goal");
+  seed_ompl_once(options.seed);
+
+  const field::Field& f = cost.dilated();
+  auto space = std::make_shared<RobustDubinsSpace>(options.turning_radius, options.check_spacing);
+  ob::RealVectorBounds bounds(2);
+  bounds.setLow(0, f.x0());
+  bounds.setHigh(0, f.x0() + f.width());
+  bounds.setLow(1, f.y0());
+  bounds.setHigh(1, f.y0() + f.height());
+  space->setBounds(bounds);
+  const std::uint_fast32_t sampler_seed = sub_seed(options.seed, 0);
+  space->setStateSamplerAllocator([sampler_seed, &cost](const ob::StateSpace* s) -> ob::StateSamplerPtr {
+    return std::make_shared<SeededSe2Sampler>(s, sampler_seed, cost);
+  });
+
+  auto si = std::make_shared<ob::SpaceInformation>(space);
+  si->setStateValidityChecker(std::make_shared<FieldValidity>(si, cost));
+  si->setMotionValidator(
+      std::make_shared<DubinsCurveValidator>(si, cost, options.turning_radius, options.check_spacing));
+  si->setup();
+
+  auto pdef = std::make_shared<ob::ProblemDefinition>(si);
+  ob::ScopedState<> s(space);
+  set_pose(s.get(), start);
+  pdef->addStartState(s);
+  pdef->setGoal(std::make_shared<GoalDisc>(si, goal, options.goal_radius, sub_seed(options.seed, 1)));
+  ob::OptimizationObjectivePtr objective;
+  if (options.objective == RrtObjective::Complexity)
+    objective = std::make_shared<ComplexityObjective>(si, cost, options.alpha, options.turning_radius,
+                                                      options.cost_spacing);
+  else {
+    objective = std::make_shared<ob::PathLengthOptimizationObjective>(si);
+    objective->setCostThreshold(ob::Cost(0.0));
+  }
+  pdef->setOptimizationObjective(objective);
+
+  auto planner = std::make_shared<SeededRRTstar>(si, sub_seed(options.seed, 2), f, 8.0);
+  planner->setProblemDefinition(pdef);
+  planner->setRange(options.range);
+  planner->setGoalBias(options.goal_bias);
+  planner->setRewireFactor(options.rewire_factor);
+  planner->setKNearest(false);  // radius mode: far fewer cost calls than k-nearest with a custom objective
+  planner->setDelayCC(false);   // every candidate parent is checked when it is considered
+  planner->setup();
+
+  ob::IterationTerminationCondition budget(options.iterations);
+  const ob::PlannerStatus status = planner->solve(budget);
+
+  PlanResult result;
+  result.iterations = planner->numIterations();
+  result.cost = std::numeric_limits<double>::infinity();
+  if (status == ob::PlannerStatus::EXACT_SOLUTION && pdef->hasExactSolution()) {
+    const ob::PathPtr solution = pdef->getSolutionPath();
+    auto* path = static_cast<og::PathGeometric*>(solution.get());
+    result.cost = path->cost(objective).value();
+    const auto& states = path->getStates();
+    result.path.push_back(start.position());
+    for (std::size_t i = 1; i < states.size(); ++i) {
+      const DubinsCurve c = dubins_shortest(pose_of(states[i - 1]), pose_of(states[i]), options.turning_radius);
+      const std::vector<field::Point> pts = sample_dubins(c, options.output_spacing);
+      result.path.insert(result.path.end(), pts.begin() + 1, pts.end());
+    }
+    result.status = PlanStatus::Solved;
+  } else {
+    result.status = PlanStatus::BudgetExhausted;
+  }
+  result.plan_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return result;
+}
+
+double ompl_dubins_distance(const Pose& from, const Pose& to, double turning_radius) {
+  auto space = std::make_shared<ob::DubinsStateSpace>(turning_radius, false);
+  ob::ScopedState<> a(space), b(space);
+  set_pose(a.get(), from);
+  set_pose(b.get(), to);
+  return space->ob::DubinsStateSpace::distance(a.get(), b.get());
+}
+
+}  // namespace safepath::plan
