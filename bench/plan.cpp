@@ -70,7 +70,7 @@ int main(int argc, char** argv) {
       "Exit status: 0 solved, 1 no path found (outputs still written, status column says why),\n"
       "2 bad input (one line on stderr)."};
   std::string field_path, truth_path, planner = "astar", start_text, goal_text, out = "path.csv", metrics_out;
-  double alpha = 0.75, turning_radius = 15.0, dilation = 5.0, threshold = 0.9, range = 40.0, rewire = 2.0;
+  double alpha = 0.75, turning_radius = 15.0, dilation = 5.0, threshold = 0.9, range = 60.0, rewire = 6.0;
   double goal_radius = 5.0;
   std::uint64_t seed = 1;
   unsigned iterations = 5000;

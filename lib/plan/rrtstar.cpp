@@ -493,12 +493,17 @@ PlanResult plan_rrtstar(const CostField& cost, const Pose& start, const Pose& go
   return result;
 }
 
-double ompl_dubins_distance(const Pose& from, const Pose& to, double turning_radius) {
+std::vector<double> ompl_dubins_distances(const std::vector<std::pair<Pose, Pose>>& pairs, double turning_radius) {
   auto space = std::make_shared<ob::DubinsStateSpace>(turning_radius, false);
   ob::ScopedState<> a(space), b(space);
-  set_pose(a.get(), from);
-  set_pose(b.get(), to);
-  return space->ob::DubinsStateSpace::distance(a.get(), b.get());
+  std::vector<double> out;
+  out.reserve(pairs.size());
+  for (const auto& [from, to] : pairs) {
+    set_pose(a.get(), from);
+    set_pose(b.get(), to);
+    out.push_back(space->ob::DubinsStateSpace::distance(a.get(), b.get()));
+  }
+  return out;
 }
 
 }  // namespace safepath::plan

@@ -3,6 +3,8 @@
 // RRTstar on a Dubins state space bounded by the field, edge cost
 // l_d + alpha * chi along the Dubins curve. OMPL stays inside rrtstar.cpp.
 #include <cstdint>
+#include <utility>
+#include <vector>
 
 #include "plan/cost_field.hpp"
 #include "plan/path.hpp"
@@ -21,8 +23,12 @@ struct RrtStarOptions {
   unsigned iterations = 5000;    // planner iterations (IterationTerminationCondition), never a time budget
   std::uint64_t seed = 1;        // every random draw of a run derives from this
   double goal_radius = 5.0;      // m: solved when a state is this close to the goal position
-  double range = 40.0;           // m: longest extension (RRTstar::setRange)
-  double rewire_factor = 2.0;    // RRTstar::setRewireFactor (radius mode, see rrtstar.cpp)
+  // Radius mode: OMPL rewires within r = min(range, rewire_factor * r0 * (log n / n)^(1/3)) of Dubins
+  // distance (r0 from the SE2 measure: ~64 m on a 256 m field). OMPL's default factor 1.1 gives
+  // r ~ 10 m, which with a 15 m turning radius holds about one Dubins neighbour: no rewiring at
+  // all. Factor 6 with a 60 m cap (4 turning radii) lets the tree actually improve.
+  double range = 60.0;           // m: longest extension and cap on the rewiring radius (RRTstar::setRange)
+  double rewire_factor = 6.0;    // RRTstar::setRewireFactor
   double goal_bias = 0.05;       // probability of sampling the goal disc
   double check_spacing = 1.0;    // m: obstacle checks along each motion at most this far apart
   double cost_spacing = 1.0;     // m: trapezoid step of the complexity integral along each motion
@@ -41,9 +47,10 @@ struct RrtStarOptions {
 // seeded locally from `seed`.
 PlanResult plan_rrtstar(const CostField& cost, const Pose& start, const Pose& goal, const RrtStarOptions& options = {});
 
-// The Dubins distance in metres as OMPL 1.5.2's own DubinsStateSpace computes
-// it (for tests comparing against the robust solver; can abort in builds of
-// OMPL with asserts on, which is the reason for the robust solver).
-double ompl_dubins_distance(const Pose& from, const Pose& to, double turning_radius);
+// Dubins distances in metres as OMPL 1.5.2's own DubinsStateSpace computes
+// them, one per (from, to) pair (for tests comparing against the robust
+// solver; OMPL's asserts can abort in builds where they are compiled in, which
+// is the reason for the robust solver).
+std::vector<double> ompl_dubins_distances(const std::vector<std::pair<Pose, Pose>>& pairs, double turning_radius);
 
 }  // namespace safepath::plan
