@@ -30,4 +30,16 @@ inline field::Field block_field(int n = 100) {
   return f;
 }
 
+// An open plain (0.1) with one smooth bump (peak 0.7) at (50, 50): the
+// shortest path from west to east crosses it, a complexity-averse one does not.
+inline field::Field bump_field(int n = 100) {
+  field::Field f(n, n, 1.0);
+  for (int r = 0; r < n; ++r)
+    for (int c = 0; c < n; ++c) {
+      const field::Point p = f.cell_center(c, r);
+      f.at(c, r) = 0.1 + 0.6 * std::exp(-((p.x - 50) * (p.x - 50) + (p.y - 50) * (p.y - 50)) / (2 * 10.0 * 10.0));
+    }
+  return f;
+}
+
 }  // namespace safepath::plan::test
