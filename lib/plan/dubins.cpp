@@ -203,7 +203,10 @@ std::vector<field::Point> sample_dubins(const DubinsCurve& curve, double spacing
   const long steps = std::max(1L, static_cast<long>(std::ceil(len / spacing_m)));
   std::vector<field::Point> pts;
   pts.reserve(steps + 1);
-  for (long i = 0; i <= steps; ++i) pts.push_back(curve.at(len * static_cast<double>(i) / steps).position());
+  curve.walk(steps, [&](double x, double y) {
+    pts.push_back({x, y});
+    return true;
+  });
   return pts;
 }
 

@@ -6,6 +6,7 @@
 // asserts; this one evaluates all six words with wrap and rounding tolerances
 // and never aborts.
 #include <array>
+#include <cmath>
 #include <optional>
 #include <vector>
 
@@ -29,7 +30,60 @@ struct DubinsCurve {
   // Pose after travelling s metres along the curve (clamped to [0, length]);
   // heading wrapped to (-pi, pi].
   Pose at(double s) const;
+
+  // Visits the points at s = i * length / steps, i = 0..steps (steps >= 1),
+  // in order, as visit(x, y); stops early when visit returns false (and then
+  // returns false). Same points as at(), but arcs are walked by a rotation
+  // recurrence, so the planner's cost integral and collision checks need a
+  // few trig calls per curve instead of several per sample.
+  template <class Visit>
+  bool walk(long steps, Visit&& visit) const;
 };
+
+template <class Visit>
+bool DubinsCurve::walk(long steps, Visit&& visit) const {
+  static constexpr int kKinds[6][3] = {{1, 0, 1}, {-1, 0, -1}, {1, 0, -1}, {-1, 0, 1}, {-1, 1, -1}, {1, -1, 1}};
+  const int* kind = kKinds[static_cast<int>(word)];
+  const double rho = turning_radius;
+  const double len = length();
+  const double h = len / static_cast<double>(steps);
+  double x = start.x, y = start.y, hd = start.heading;  // pose at the segment's start
+  double seg_start = 0;
+  long i = 0;
+  for (int j = 0; j < 3; ++j) {
+    const double seg_len = rho * segment[j];
+    // The last segment takes every remaining sample, the end point included.
+    const double seg_end = j == 2 ? len + 1.0 : seg_start + seg_len;
+    if (kind[j] == 0) {
+      const double c = std::cos(hd), s = std::sin(hd);
+      for (; i <= steps && i * h < seg_end; ++i) {
+        const double d = i * h - seg_start;
+        if (!visit(x + d * c, y + d * s)) return false;
+      }
+      x += seg_len * c;
+      y += seg_len * s;
+    } else {
+      const double sign = kind[j];
+      const double cx = x - sign * rho * std::sin(hd), cy = y + sign * rho * std::cos(hd);  // circle centre
+      if (i <= steps && i * h < seg_end) {
+        const double phi = hd + sign * (i * h - seg_start) / rho;
+        double cs = std::cos(phi), sn = std::sin(phi);
+        const double cd = std::cos(sign * h / rho), sd = std::sin(sign * h / rho);
+        for (; i <= steps && i * h < seg_end; ++i) {
+          if (!visit(cx + sign * rho * sn, cy - sign * rho * cs)) return false;
+          const double next = cs * cd - sn * sd;
+          sn = sn * cd + cs * sd;
+          cs = next;
+        }
+      }
+      hd += sign * segment[j];
+      x = cx + sign * rho * std::sin(hd);
+      y = cy - sign * rho * std::cos(hd);
+    }
+    seg_start += seg_len;
+  }
+  return true;
+}
 
 // The shortest of the feasible words. turning_radius > 0 (checked by callers;
 // a non-positive radius gives a zero-length, meaningless curve).

@@ -132,21 +132,26 @@ class DubinsCurveValidator : public ob::MotionValidator {
     const DubinsCurve c = dubins_shortest(pose_of(a), pose_of(b), rho_);
     const double len = c.length();
     const long steps = std::max(1L, static_cast<long>(std::ceil(len / spacing_)));
-    for (long i = 0; i <= steps; ++i) {
-      const double t = static_cast<double>(i) / steps;
-      const Pose p = c.at(t * len);
-      if (cost_.is_blocked(p.x, p.y)) {
-        if (last_valid) {
-          const double tv = i == 0 ? 0.0 : static_cast<double>(i - 1) / steps;
-          if (last_valid->first) set_pose(last_valid->first, c.at(tv * len));
-          last_valid->second = tv;
-        }
-        ++invalid_;
+    long first_bad = -1, i = 0;
+    c.walk(steps, [&](double x, double y) {
+      if (cost_.is_blocked(x, y)) {
+        first_bad = i;
         return false;
       }
+      ++i;
+      return true;
+    });
+    if (first_bad < 0) {
+      ++valid_;
+      return true;
     }
-    ++valid_;
-    return true;
+    if (last_valid) {
+      const double tv = first_bad == 0 ? 0.0 : static_cast<double>(first_bad - 1) / steps;
+      if (last_valid->first) set_pose(last_valid->first, c.at(tv * len));
+      last_valid->second = tv;
+    }
+    ++invalid_;
+    return false;
   }
   const CostField& cost_;
   double rho_;
@@ -170,13 +175,15 @@ class ComplexityObjective : public ob::OptimizationObjective {
     if (alpha_ == 0 || len == 0) return ob::Cost(len);
     const field::Field& f = cost_.dilated();
     const long steps = std::max(1L, static_cast<long>(std::ceil(len / spacing_)));
-    const double h = len / steps;
-    double sum = 0.5 * (f.sample(a->as<ob::SE2StateSpace::StateType>()->getX(),
-                                 a->as<ob::SE2StateSpace::StateType>()->getY()) +
-                        f.sample(b->as<ob::SE2StateSpace::StateType>()->getX(),
-                                 b->as<ob::SE2StateSpace::StateType>()->getY()));
-    for (long i = 1; i < steps; ++i) sum += f.sample(c.at(i * h).position());
-    return ob::Cost(len + alpha_ * sum * h);
+    // Trapezoid: end points weigh one half.
+    double sum = 0;
+    long i = 0;
+    c.walk(steps, [&](double x, double y) {
+      sum += (i == 0 || i == steps ? 0.5 : 1.0) * f.sample(x, y);
+      ++i;
+      return true;
+    });
+    return ob::Cost(len + alpha_ * sum * (len / steps));
   }
   // Admissible: the Dubins length is at least the chord and c >= 0.
   ob::Cost motionCostHeuristic(const ob::State* a, const ob::State* b) const override {

@@ -144,3 +144,27 @@ TEST(Dubins, SampledPointsAreAtMostTheSpacingApart) {
 
 }  // namespace
 }  // namespace safepath::plan
+
+namespace safepath::plan {
+namespace {
+
+TEST(Dubins, WalkVisitsTheSamePointsAsAt) {
+  std::mt19937_64 rng(8);
+  std::uniform_real_distribution<double> u(-40, 40), h(-M_PI, M_PI);
+  for (int n = 0; n < 2000; ++n) {
+    const DubinsCurve c = dubins_shortest({u(rng), u(rng), h(rng)}, {u(rng), u(rng), h(rng)}, 12);
+    const long steps = 1 + n % 97;
+    long i = 0;
+    c.walk(steps, [&](double x, double y) {
+      const Pose p = c.at(c.length() * static_cast<double>(i) / steps);
+      EXPECT_NEAR(x, p.x, 1e-8);
+      EXPECT_NEAR(y, p.y, 1e-8);
+      ++i;
+      return true;
+    });
+    EXPECT_EQ(i, steps + 1);
+  }
+}
+
+}  // namespace
+}  // namespace safepath::plan
