@@ -84,7 +84,8 @@ int main(int argc, char** argv) {
                  "Start x,y[,heading_deg] in metres (heading: degrees counter-clockwise from east, RRT* only). "
                  "Default: 10 m in from the lower-left corner, heading towards the goal");
   app.add_option("--goal", goal_text,
-                 "Goal x,y[,heading_deg]; RRT* stops within --goal-radius of the position, any heading. "
+                 "Goal x,y[,heading_deg]; A* ends at the position, RRT* within --goal-radius of it; the heading is "
+                 "accepted for symmetry but is not a constraint. "
                  "Default: 10 m in from the upper-right corner");
   app.add_option("--seed", seed, "Seed of every random choice (RRT*)")->capture_default_str();
   app.add_option("--iterations", iterations, "RRT* iteration budget (never a time budget)")->capture_default_str();
@@ -115,6 +116,10 @@ int main(int argc, char** argv) {
           std::abs(truth->height() - complexity.height()) > 1e-9)
         throw io::InputError("--truth", truth_path + " extent", "the same extent as --field " + field_path);
     }
+    if (!std::isfinite(dilation) || dilation < 0)
+      throw io::InputError("--dilation", "value " + io::format_number(dilation), "a radius >= 0 metres");
+    if (!(threshold >= 0 && threshold <= 1))
+      throw io::InputError("--threshold", "value " + io::format_number(threshold), "a value in [0,1]");
     const plan::CostField cost = plan::cost_field(complexity, dilation, threshold);
 
     PoseArg s{complexity.x0() + 10, complexity.y0() + 10, std::nullopt};

@@ -30,6 +30,7 @@ class PlanCli : public ::testing::Test {
     fs::create_directories(dir_);
     field_ = (dir_ / "block.asc").string();
     field::write_asc(field_, test::block_field(100));
+    field::write_asc(out("small.asc"), test::block_field(50));
   }
   CliRun run(const std::string& args) {
     const std::string err = (dir_ / "stderr.txt").string();
@@ -101,6 +102,9 @@ TEST_F(PlanCli, BadInputsAreOneLineAndExitTwo) {
       {f + " --goal 1,abc", "--goal"},
       {f + " --goal 1,2,3,4", "--goal"},
       {f + " --connectivity 6", "--connectivity"},
+      {f + " --dilation -1", "--dilation"},
+      {f + " --threshold 2", "--threshold"},
+      {f + " --truth " + out("small.asc"), "--truth"},
       {f + " --planner rrtstar --turning-radius -2", "--turning-radius"},
       {"--field " + out("missing.asc"), "missing.asc"},
   };
