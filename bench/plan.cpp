@@ -17,6 +17,7 @@
 #include "metrics/path_metrics.hpp"
 #include "plan/astar.hpp"
 #include "plan/cost_field.hpp"
+#include "plan/path_csv.hpp"
 #include "plan/rrtstar.hpp"
 
 using namespace safepath;
@@ -155,8 +156,6 @@ int main(int argc, char** argv) {
       result = plan::plan_rrtstar(cost, start, goal, o);
     }
 
-    io::CsvWriter path_csv(out, {"x_m", "y_m"});
-    for (const field::Point& p : result.path) path_csv.row(p.x, p.y);
 
     const bool solved = result.status == plan::PlanStatus::Solved;
     const double nan = std::nan("");
@@ -174,7 +173,7 @@ int main(int argc, char** argv) {
                     v(m.max_complexity, solved), v(mt.accumulated_complexity, has_t), v(mt.cost, has_t),
                     v(mt.mean_complexity, has_t), v(mt.max_complexity, has_t), result.cost, result.iterations,
                     result.plan_s, plan::to_string(result.status));
-    path_csv.commit();
+    plan::write_path_csv(out, result.path);
     metrics_csv.commit();
     if (!solved) {
       std::cerr << "plan: " << plan::to_string(result.status) << ": no path from --start to --goal"

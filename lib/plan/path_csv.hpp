@@ -1,0 +1,17 @@
+#pragma once
+// Path polylines on disk: a CSV with the header x_m,y_m, one waypoint a row.
+// Written by the planners' drivers and read back by the vessel follower.
+#include <string>
+
+#include "plan/path.hpp"
+
+namespace safepath::plan {
+
+// Atomic (temp file + rename), shortest round-trip number format.
+void write_path_csv(const std::string& file, const Path& path);
+
+// Throws io::InputError naming the file for a missing x_m / y_m column, a
+// non-numeric or non-finite entry, or fewer than `min_points` rows.
+Path read_path_csv(const std::string& file, std::size_t min_points = 2);
+
+}  // namespace safepath::plan
