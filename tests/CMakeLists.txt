@@ -15,6 +15,8 @@ foreach(dir ${SAFEPATH_TEST_DIRS})
       target_include_directories(${target} SYSTEM PRIVATE ${OMPL_INCLUDE_DIRS})
       target_link_libraries(${target} PRIVATE ${OMPL_LIBRARIES})
       target_compile_options(${target} PRIVATE ${SAFEPATH_WARNINGS})
+      # Tests run the command-line drivers, so building a test builds them too.
+      add_dependencies(${target} ${SAFEPATH_DRIVER_TARGETS})
       # Tests that drive the command-line binaries find them here; the GPML
       # oracle lives in ../shared beside the checkout.
       target_compile_definitions(${target} PRIVATE
