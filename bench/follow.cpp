@@ -1,0 +1,117 @@
+// follow: runs the vessel simulator along a planned polyline.
+//   follow --path planned.csv --out executed.csv [--metrics metrics.csv]
+//   follow --print-turning-radius
+// The path CSV has a header x_m,y_m; the executed trajectory is written with
+// t_s,x_m,y_m,psi_rad,u_mps,v_mps,r_radps,delta_rad,thrust_N, and one metrics row
+// (length_m,time_s,max_cross_track_m,mean_cross_track_m,status) goes to stdout
+// and, with --metrics, to a file.
+#include <CLI/CLI.hpp>
+#include <cmath>
+#include <iostream>
+#include <sstream>
+
+#include "io/cli.hpp"
+#include "io/csv.hpp"
+#include "io/error.hpp"
+#include "vessel/model.hpp"
+#include "vessel/simulator.hpp"
+#include "vessel/turning_circle.hpp"
+
+using namespace safepath;
+
+namespace {
+
+std::vector<field::Point> read_path(const std::string& file) {
+  const io::NumericTable t = io::read_numeric_csv(file, io::Header::Present);
+  const std::size_t cx = t.column_index("x_m"), cy = t.column_index("y_m");
+  std::vector<field::Point> pts;
+  for (std::size_t i = 0; i < t.rows.size(); ++i) {
+    const double x = t.rows[i][cx], y = t.rows[i][cy];
+    if (!std::isfinite(x) || !std::isfinite(y))
+      throw io::InputError(file, "data row " + std::to_string(i + 1), "finite x_m and y_m values");
+    pts.push_back({x, y});
+  }
+  return vessel::clean_waypoints(pts, file);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  return io::guarded_main("follow", [&]() -> int {
+    CLI::App app{
+        "Follow a planned path with the 3-DOF vessel simulator (LOS guidance, feedback-linearising "
+        "heading control, RK4). Writes the executed trajectory and prints one metrics row."};
+    std::string path_file, out_file, metrics_file;
+    double length = vessel::default_vessel().length_m;
+    double start_heading_deg = std::nan("");
+    bool print_radius = false;
+    vessel::FollowOptions opt;
+    app.add_option("--path", path_file, "planned path polyline CSV with header x_m,y_m (metres)");
+    app.add_option("--out", out_file, "executed trajectory CSV to write (atomically)");
+    app.add_option("--metrics", metrics_file, "also write the metrics row to this CSV");
+    app.add_option("--length", length, "hull length L (m); the Mariner is Froude-scaled to it")
+        ->capture_default_str();
+    app.add_option("--lookahead", opt.lookahead_m, "LOS look-ahead distance Delta (m)")->capture_default_str();
+    app.add_option("--switch-distance", opt.switch_distance_m,
+                   "switch to the next waypoint when the along-track distance left is below this (m)")
+        ->capture_default_str();
+    app.add_option("--goal-tolerance", opt.goal_tolerance_m, "goal reached within this distance (m)")
+        ->capture_default_str();
+    app.add_option("--dt", opt.dt_s, "RK4 time step (s), at most 0.05")->capture_default_str();
+    app.add_option("--sample-interval", opt.sample_interval_s, "trajectory sample spacing (s)")
+        ->capture_default_str();
+    app.add_option("--time-limit", opt.time_limit_s,
+                   "simulated time limit (s); 0 = 60 s + 3 x path length / cruise speed")
+        ->capture_default_str();
+    app.add_option("--speed", opt.cruise_speed_mps, "cruise speed (m/s); 0 = the model's Froude-scaled 15 kn")
+        ->capture_default_str();
+    app.add_option("--start-heading", start_heading_deg,
+                   "start heading (deg from +x, counter-clockwise); default: along the first segment");
+    app.add_flag("--print-turning-radius", print_radius,
+                 "print the measured minimum turning radius and the Dubins radius (m), then exit");
+    try {
+      app.parse(argc, argv);
+    } catch (const CLI::ParseError& e) {
+      return app.exit(e);
+    }
+    const vessel::VesselModel model = vessel::default_vessel(length);
+    if (print_radius) {
+      const double r = vessel::minimum_turning_radius(model);
+      std::cout << "length_m,cruise_speed_mps,min_turning_radius_m,dubins_radius_m\n"
+                << io::format_number(model.length_m) << ',' << io::format_number(model.cruise_speed_mps)
+                << ',' << io::format_number(r) << ','
+                << io::format_number(r * vessel::kDubinsRadiusMargin) << '\n';
+      return 0;
+    }
+    if (path_file.empty()) throw io::InputError("--path", "value", "a path CSV file (x_m,y_m)");
+    if (out_file.empty()) throw io::InputError("--out", "value", "an output CSV file name");
+    const std::vector<field::Point> path = read_path(path_file);
+    if (!std::isnan(start_heading_deg) && !std::isfinite(start_heading_deg))
+      throw io::InputError("--start-heading", "value", "a finite angle in degrees");
+    const vessel::FollowResult res =
+        std::isnan(start_heading_deg)
+            ? vessel::follow_path(model, path, opt)
+            : vessel::follow_path(model, path, start_heading_deg * 3.14159265358979323846 / 180.0, opt);
+
+    io::CsvWriter traj(out_file, {"t_s", "x_m", "y_m", "psi_rad", "u_mps", "v_mps", "r_radps",
+                                  "delta_rad", "thrust_N"});
+    for (const auto& s : res.trajectory)
+      traj.row(s.t, s.state.x, s.state.y, s.state.psi, s.state.u, s.state.v, s.state.r, s.delta,
+               s.thrust);
+    const std::vector<std::string> header{"length_m", "time_s", "max_cross_track_m",
+                                          "mean_cross_track_m", "status"};
+    const std::vector<std::string> row{io::format_number(res.length_m), io::format_number(res.time_s),
+                                       io::format_number(res.max_cross_track_m),
+                                       io::format_number(res.mean_cross_track_m),
+                                       vessel::to_string(res.status)};
+    if (!metrics_file.empty()) {
+      io::CsvWriter m(metrics_file, header);
+      m.write_row(row);
+      m.commit();
+    }
+    traj.commit();
+    for (std::size_t i = 0; i < header.size(); ++i) std::cout << header[i] << (i + 1 < header.size() ? ',' : '\n');
+    for (std::size_t i = 0; i < row.size(); ++i) std::cout << row[i] << (i + 1 < row.size() ? ',' : '\n');
+    return 0;
+  });
+}

@@ -1,0 +1,51 @@
+#pragma once
+// Line-of-sight guidance along a waypoint polyline (Fossen 2011, ch. 10;
+// Moe et al. 2014): psi_d = gamma_k + atan2(-e, Delta), gamma_k the bearing of
+// the active segment, e the signed cross-track error (positive to the left of
+// the segment), Delta the look-ahead distance. The active segment advances when
+// the along-track distance left on it falls under the switching distance.
+#include <cstddef>
+#include <string>
+#include <vector>
+
+#include "field/field.hpp"
+#include "vessel/model.hpp"
+
+namespace safepath::vessel {
+
+struct LosOutput {
+  double psi_d = 0.0;        // desired heading (rad), continuous along the segment
+  double psi_d_dot = 0.0;    // its time derivative along the current motion (rad/s)
+  double cross_track = 0.0;  // e (m), positive = vessel left of the segment
+  double along_left = 0.0;   // along-track distance left on the active segment (m)
+  std::size_t segment = 0;   // active segment k (from waypoint k to k + 1)
+  bool final_segment = false;
+};
+
+class LosGuidance {
+ public:
+  // `waypoints` must have at least two points and no zero-length segments
+  // (see clean_waypoints); lookahead and switch distance in metres.
+  LosGuidance(std::vector<field::Point> waypoints, double lookahead_m, double switch_distance_m);
+
+  // Advances the active segment if due, then evaluates the guidance law.
+  LosOutput update(const VesselState& s);
+  std::size_t segment() const { return k_; }
+
+ private:
+  LosOutput evaluate(const VesselState& s) const;
+  std::vector<field::Point> wp_;
+  double lookahead_;
+  double switch_;
+  std::size_t k_ = 0;
+};
+
+// Validates a polyline (finite coordinates, at least two distinct points) and
+// drops consecutive duplicates. Throws io::InputError naming `where`.
+std::vector<field::Point> clean_waypoints(const std::vector<field::Point>& waypoints,
+                                          const std::string& where = "path");
+
+// Wraps an angle to (-pi, pi].
+double wrap_angle(double a);
+
+}  // namespace safepath::vessel

@@ -1,0 +1,56 @@
+#pragma once
+// Path following: LOS guidance + heading/speed control + RK4 integration of
+// the vessel model, from the first waypoint to the goal (the last waypoint).
+#include <string>
+#include <vector>
+
+#include "field/field.hpp"
+#include "vessel/controller.hpp"
+#include "vessel/model.hpp"
+
+namespace safepath::vessel {
+
+struct FollowOptions {
+  double lookahead_m = 20.0;        // LOS look-ahead Delta (paper: 20 m)
+  double switch_distance_m = 10.0;  // advance when along-track distance left < this
+  double goal_tolerance_m = 5.0;    // reached when within this of the goal
+  double dt_s = 0.05;               // RK4 step (must be in (0, 0.05])
+  double sample_interval_s = 0.5;   // trajectory recorded every this many seconds
+  double time_limit_s = 0.0;        // 0 = automatic: 60 s + 3 x (path length / cruise speed)
+  double cruise_speed_mps = 0.0;    // 0 = the model's cruise speed
+  bool custom_gains = false;        // false = control_gains_for(model)
+  ControlGains gains;
+};
+
+enum class FollowStatus { Reached, MissedGoal, TimeLimit };
+std::string to_string(FollowStatus s);
+
+struct TrajectorySample {
+  double t = 0.0;  // s
+  VesselState state;
+  double delta = 0.0;   // rad
+  double thrust = 0.0;  // N
+};
+
+struct FollowResult {
+  std::vector<TrajectorySample> trajectory;  // every sample_interval_s, plus the final state
+  std::vector<field::Point> executed;        // the same samples as a polyline
+  FollowStatus status = FollowStatus::TimeLimit;
+  double time_s = 0.0;                       // simulated time at the end
+  double length_m = 0.0;                     // length of `executed`
+  double max_cross_track_m = 0.0;            // max over samples of distance to the planned polyline
+  double mean_cross_track_m = 0.0;           // mean over samples (time-uniform) of that distance
+};
+
+// Starts at waypoints[0] at cruise speed, heading along the first segment.
+FollowResult follow_path(const VesselModel& model, const std::vector<field::Point>& waypoints,
+                         const FollowOptions& options = {});
+// Starts at waypoints[0] at cruise speed with the given heading (rad, from +x, CCW).
+FollowResult follow_path(const VesselModel& model, const std::vector<field::Point>& waypoints,
+                         double start_heading_rad, const FollowOptions& options = {});
+
+// Distance from p to the nearest point of a polyline (at least one point).
+double distance_to_polyline(const field::Point& p, const std::vector<field::Point>& polyline);
+double polyline_length(const std::vector<field::Point>& polyline);
+
+}  // namespace safepath::vessel
