@@ -81,8 +81,11 @@ FollowResult follow_path(const VesselModel& model, const std::vector<field::Poin
 
   LosGuidance los(wp, o.lookahead_m, o.switch_distance_m);
   VesselState s;
-  s.x = wp.front().x;
-  s.y = wp.front().y;
+  const field::Point start = o.start_position.value_or(wp.front());
+  if (!std::isfinite(start.x) || !std::isfinite(start.y))
+    throw io::InputError("follow options", "start_position", "finite x and y coordinates");
+  s.x = start.x;
+  s.y = start.y;
   s.psi = start_heading_rad;
   s.u = speed_d;
   ActuatorState act;
@@ -99,10 +102,11 @@ FollowResult follow_path(const VesselModel& model, const std::vector<field::Poin
     const double to_goal = std::hypot(s.x - goal.x, s.y - goal.y);
     const double t = static_cast<double>(step) * o.dt_s;
     bool done = true;
-    if (g.final_segment && to_goal <= o.goal_tolerance_m)
-      res.status = FollowStatus::Reached;
-    else if (g.final_segment && g.along_left <= 0.0)
-      res.status = FollowStatus::MissedGoal;  // crossed the goal line outside the tolerance
+    // The run ends where the vessel crosses the line through the goal normal
+    // to the final segment, so executed and planned lengths end at the same
+    // place; it reached the goal if it crossed within the tolerance.
+    if (g.final_segment && g.along_left <= 0.0)
+      res.status = to_goal <= o.goal_tolerance_m ? FollowStatus::Reached : FollowStatus::MissedGoal;
     else if (t >= time_limit)
       res.status = FollowStatus::TimeLimit;
     else

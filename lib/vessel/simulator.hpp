@@ -1,6 +1,7 @@
 #pragma once
 // Path following: LOS guidance + heading/speed control + RK4 integration of
 // the vessel model, from the first waypoint to the goal (the last waypoint).
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -13,15 +14,19 @@ namespace safepath::vessel {
 struct FollowOptions {
   double lookahead_m = 20.0;        // LOS look-ahead Delta (paper: 20 m)
   double switch_distance_m = 10.0;  // advance when along-track distance left < this
-  double goal_tolerance_m = 5.0;    // reached when within this of the goal
+  double goal_tolerance_m = 5.0;    // reached if the goal line is crossed within this of the goal
   double dt_s = 0.05;               // RK4 step (must be in (0, 0.05])
   double sample_interval_s = 0.5;   // trajectory recorded every this many seconds
   double time_limit_s = 0.0;        // 0 = automatic: 60 s + 3 x (path length / cruise speed)
   double cruise_speed_mps = 0.0;    // 0 = the model's cruise speed
   bool custom_gains = false;        // false = control_gains_for(model)
   ControlGains gains;
+  std::optional<field::Point> start_position;  // default: the first waypoint
 };
 
+// Reached: crossed the goal line (through the goal, normal to the final
+// segment) within goal_tolerance_m of the goal; MissedGoal: crossed it farther
+// away; TimeLimit: neither before time_limit_s.
 enum class FollowStatus { Reached, MissedGoal, TimeLimit };
 std::string to_string(FollowStatus s);
 
@@ -42,10 +47,11 @@ struct FollowResult {
   double mean_cross_track_m = 0.0;           // mean over samples (time-uniform) of that distance
 };
 
-// Starts at waypoints[0] at cruise speed, heading along the first segment.
+// Starts at waypoints[0] (or options.start_position) at cruise speed, heading
+// along the first segment.
 FollowResult follow_path(const VesselModel& model, const std::vector<field::Point>& waypoints,
                          const FollowOptions& options = {});
-// Starts at waypoints[0] at cruise speed with the given heading (rad, from +x, CCW).
+// Starts at waypoints[0] (or options.start_position) at cruise speed with the given heading (rad, from +x, CCW).
 FollowResult follow_path(const VesselModel& model, const std::vector<field::Point>& waypoints,
                          double start_heading_rad, const FollowOptions& options = {});
 

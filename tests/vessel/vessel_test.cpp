@@ -1,0 +1,330 @@
+// Physics and behaviour of the vessel simulator (lib/vessel/).
+#include <gtest/gtest.h>
+
+#include <Eigen/Eigenvalues>
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <random>
+#include <sstream>
+#include <string>
+#include <sys/wait.h>
+
+#include "io/error.hpp"
+#include "vessel/component_form.hpp"
+#include "vessel/controller.hpp"
+#include "vessel/guidance.hpp"
+#include "vessel/model.hpp"
+#include "vessel/simulator.hpp"
+#include "vessel/turning_circle.hpp"
+
+using namespace safepath;
+using namespace safepath::vessel;
+
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+
+// Uniform in [a, b] from an explicit transform of mt19937_64 (platform independent).
+double uniform(std::mt19937_64& g, double a, double b) {
+  return a + (b - a) * (static_cast<double>(g() >> 11) * 0x1.0p-53);
+}
+
+// Straight, arc, straight: the Dubins words the RRT* planner produces,
+// sampled every ~1 m. `left` chooses the turn direction.
+std::vector<field::Point> straight_arc_straight(double radius, double turn_rad, bool left) {
+  std::vector<field::Point> p;
+  for (double x = 0.0; x <= 100.0; x += 1.0) p.push_back({20.0 + x, 40.0});
+  const double sign = left ? 1.0 : -1.0;
+  const double cx = 120.0, cy = 40.0 + sign * radius;
+  const int n = static_cast<int>(std::ceil(radius * turn_rad));
+  for (int i = 1; i <= n; ++i) {
+    const double a = turn_rad * i / n;  // angle turned
+    p.push_back({cx + radius * std::sin(a), cy - sign * radius * std::cos(a)});
+  }
+  const double hx = std::cos(sign * turn_rad), hy = std::sin(sign * turn_rad);
+  const field::Point end = p.back();
+  for (double s = 1.0; s <= 100.0; s += 1.0) p.push_back({end.x + s * hx, end.y + s * hy});
+  return p;
+}
+
+std::string run(const std::string& args, std::string* err_text = nullptr) {
+  const std::string err = ::testing::TempDir() + "vessel_cli_err.txt";
+  const std::string cmd = std::string(SAFEPATH_BINARY_DIR "/bench/follow ") + args + " > /dev/null 2> " + err;
+  const int rc = std::system(cmd.c_str());
+  std::ifstream in(err);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  if (err_text) *err_text = ss.str();
+  return std::to_string(WIFEXITED(rc) ? WEXITSTATUS(rc) : -1);
+}
+
+std::string write_temp(const std::string& name, const std::string& text) {
+  const std::string path = ::testing::TempDir() + name;
+  std::ofstream(path) << text;
+  return path;
+}
+
+std::string slurp(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+}  // namespace
+
+TEST(VesselModel, MassSymmetricPositiveDefiniteAndCoriolisSkew) {
+  const VesselModel m = default_vessel();
+  const Eigen::Matrix3d M = mass_matrix(m);
+  EXPECT_EQ((M - M.transpose()).norm(), 0.0);
+  Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es(M);
+  EXPECT_GT(es.eigenvalues().minCoeff(), 0.0);
+  std::mt19937_64 g(7);
+  for (int i = 0; i < 100; ++i) {
+    const Eigen::Vector3d nu(uniform(g, -2, 2), uniform(g, -1, 1), uniform(g, -0.5, 0.5));
+    const Eigen::Matrix3d C = coriolis_matrix(m, nu);
+    EXPECT_LT((C + C.transpose()).norm(), 1e-12 * (1.0 + C.norm()));
+    // Damping dissipates: nu^T D(nu) nu >= 0 for forward motion in the model's range.
+    const Eigen::Vector3d fwd(std::abs(nu(0)), 0.3 * nu(1) * std::abs(nu(0)), nu(2) * std::abs(nu(0)) / m.length_m);
+    EXPECT_GE(fwd.dot(damping_matrix(m, fwd) * fwd), 0.0) << fwd.transpose();
+  }
+}
+
+TEST(VesselModel, FroudeScaling) {
+  // Same prime-system numbers at two lengths: speeds scale with sqrt(L),
+  // lengths (the turning radius) with L, forces with L^3.
+  const VesselModel a = default_vessel(6.0), b = default_vessel(24.0);
+  EXPECT_NEAR(b.cruise_speed_mps / a.cruise_speed_mps, 2.0, 1e-12);
+  EXPECT_NEAR(b.thrust_max_N / a.thrust_max_N, 64.0, 1e-9);
+  EXPECT_NEAR(a.rudder_rate_rad_s / b.rudder_rate_rad_s, 2.0, 1e-12);
+  EXPECT_NEAR(minimum_turning_radius(b) / minimum_turning_radius(a), 4.0, 1e-3);
+  EXPECT_THROW(default_vessel(0.0), io::InputError);
+  EXPECT_THROW(default_vessel(std::nan("")), io::InputError);
+}
+
+TEST(VesselModel, NoInputDissipatesEnergy) {
+  const VesselModel m = default_vessel();
+  const double U = m.cruise_speed_mps;
+  const std::vector<Eigen::Vector3d> starts{
+      {U, 0.0, 0.0}, {U, 0.1 * U, 0.05}, {U, -0.15 * U, 0.08}, {0.5 * U, 0.05, -0.1}, {U, 0.0, -0.2}};
+  for (const auto& nu0 : starts) {
+    VesselState s;
+    s.u = nu0(0), s.v = nu0(1), s.r = nu0(2);
+    const double e0 = kinetic_energy(m, s.nu());
+    double e = e0;
+    for (int k = 0; k < 20000; ++k) {  // 1000 s
+      s = rk4_step(m, s, 0.0, 0.0, 0.05);
+      const double en = kinetic_energy(m, s.nu());
+      ASSERT_LE(en, e * (1.0 + 1e-12)) << "energy rose at step " << k << " from " << nu0.transpose();
+      e = en;
+    }
+    EXPECT_LT(e, 0.02 * e0) << nu0.transpose();
+    EXPECT_LT(std::abs(s.u), 0.15 * U);
+  }
+}
+
+TEST(ComponentForm, MatchesMatrixForm) {
+  const VesselModel m = default_vessel();
+  std::mt19937_64 g(11);
+  for (int i = 0; i < 500; ++i) {
+    const double u = uniform(g, 0.05, 2.5), v = uniform(g, -0.6, 0.6), r = uniform(g, -0.4, 0.4);
+    const double thrust = uniform(g, 0.0, m.thrust_max_N), delta = uniform(g, -0.6, 0.6);
+    const Eigen::Vector3d nu(u, v, r);
+    const Eigen::Vector3d a = acceleration(m, nu, thrust, delta);
+    const ComponentForm f = component_form(m, nu, delta);
+    const double tol = 1e-10 * (1.0 + a.norm());
+    EXPECT_NEAR(f.F_u + f.b_u * thrust, a(0), tol);
+    EXPECT_NEAR(f.X * r + f.Y * v + f.sway_rest, a(1), tol);
+    EXPECT_NEAR(f.F_r + f.b_r * delta, a(2), tol);
+    // Moe et al.'s standing assumption: sway is damped, Y(u) < 0 for u > 0.
+    EXPECT_LT(f.Y, 0.0);
+  }
+}
+
+TEST(Guidance, DesiredHeadingRateMatchesFiniteDifference) {
+  LosGuidance los({{0, 0}, {100, 30}}, 20.0, 5.0);
+  VesselState s;
+  s.x = 10, s.y = 12, s.psi = 0.3, s.u = 1.4, s.v = -0.1, s.r = 0.0;
+  const LosOutput o = los.update(s);
+  const double h = 1e-5;
+  VesselState s2 = s;
+  const double c = std::cos(s.psi), sn = std::sin(s.psi);
+  s2.x += h * (c * s.u - sn * s.v);
+  s2.y += h * (sn * s.u + c * s.v);
+  const LosOutput o2 = los.update(s2);
+  EXPECT_NEAR((o2.psi_d - o.psi_d) / h, o.psi_d_dot, 1e-6);
+  // Left of the segment: positive e and a desired heading turning back right.
+  EXPECT_GT(o.cross_track, 0.0);
+  EXPECT_LT(o.psi_d, std::atan2(30.0, 100.0));
+}
+
+TEST(Guidance, SwitchesWithinSwitchingDistance) {
+  LosGuidance los({{0, 0}, {50, 0}, {50, 50}, {0, 50}}, 20.0, 10.0);
+  VesselState s;
+  s.x = 39.0;
+  EXPECT_EQ(los.update(s).segment, 0u);
+  s.x = 41.0;  // 9 m left on segment 0
+  EXPECT_EQ(los.update(s).segment, 1u);
+  s.x = 50.0, s.y = 45.0;  // 5 m left on segment 1: final segment next, never beyond
+  const LosOutput o = los.update(s);
+  EXPECT_EQ(o.segment, 2u);
+  EXPECT_TRUE(o.final_segment);
+}
+
+TEST(Follow, StraightLineConvergesFromOffset) {
+  const VesselModel m = default_vessel();
+  FollowOptions opt;
+  opt.start_position = field::Point{0.0, 20.0};
+  const FollowResult r = follow_path(m, {{0, 0}, {500, 0}}, 0.0, opt);
+  EXPECT_EQ(r.status, FollowStatus::Reached);
+  double worst_late = 0.0, overshoot = 0.0;
+  for (const auto& s : r.trajectory) {
+    if (s.state.x > 300.0) worst_late = std::max(worst_late, std::abs(s.state.y));
+    overshoot = std::max(overshoot, -s.state.y);
+  }
+  EXPECT_LT(worst_late, 0.01);
+  EXPECT_LT(overshoot, 1.0);  // converges without swinging far across the line
+}
+
+TEST(TurningCircle, StableUnderHalvedStepAndConsistent) {
+  const VesselModel m = default_vessel();
+  const TurningCircleResult a = turning_circle(m, 0.05), b = turning_circle(m, 0.025);
+  EXPECT_NEAR(a.radius_m, b.radius_m, 1e-4 * a.radius_m);
+  // The steady part is a circle, and R = U / |r| for a steady turn.
+  EXPECT_LT(a.fit_rms_m, 1e-3 * a.radius_m);
+  EXPECT_NEAR(a.radius_m * std::abs(a.steady_yaw_rate_radps), a.steady_speed_mps, 1e-3 * a.steady_speed_mps);
+  // The field needs a Dubins radius of 10-25 m; the planners get R x margin.
+  EXPECT_GT(a.radius_m, 10.0);
+  EXPECT_LT(dubins_turning_radius(m), 25.0);
+  EXPECT_DOUBLE_EQ(dubins_turning_radius(m), a.radius_m * kDubinsRadiusMargin);
+  // A smaller rudder angle turns wider.
+  EXPECT_GT(turning_circle(m, 0.05, 0.5 * m.rudder_max_rad).radius_m, 1.3 * a.radius_m);
+}
+
+TEST(Follow, DubinsLikePathWithinBound) {
+  const VesselModel m = default_vessel();
+  const double R = dubins_turning_radius(m);
+  for (bool left : {true, false}) {
+    for (double turn : {0.5 * kPi, kPi}) {
+      const auto path = straight_arc_straight(R, turn, left);
+      const FollowResult r = follow_path(m, path);
+      EXPECT_EQ(r.status, FollowStatus::Reached);
+      // Stated bound: 2.5 m max, 0.5 m mean cross-track error (LOS with
+      // Delta = 20 m cuts slightly inside the arc); length within 3 %.
+      EXPECT_LT(r.max_cross_track_m, 2.5) << "left=" << left << " turn=" << turn;
+      EXPECT_LT(r.mean_cross_track_m, 0.5);
+      EXPECT_NEAR(r.length_m, polyline_length(path), 0.03 * polyline_length(path));
+    }
+  }
+}
+
+// A staircase of 90-degree grid moves (east, north, ...), then a long leg to
+// the goal so the run ends on the path.
+std::vector<field::Point> staircase(double leg, int steps) {
+  std::vector<field::Point> p{{10, 10}};
+  for (int i = 0; i < steps; ++i) {
+    const auto q = p.back();
+    p.push_back(i % 2 == 0 ? field::Point{q.x + leg, q.y} : field::Point{q.x, q.y + leg});
+  }
+  p.push_back({p.back().x + 100.0, p.back().y});
+  return p;
+}
+
+TEST(Follow, ZigZagGridPathExecutedLonger) {
+  const VesselModel m = default_vessel();
+  // Legs longer than the turning diameter: every corner costs an overshoot
+  // and a swing back, so the executed path is longer than the planned one.
+  const auto coarse = staircase(40.0, 8);
+  const FollowResult r = follow_path(m, coarse);
+  EXPECT_EQ(r.status, FollowStatus::Reached);
+  EXPECT_GT(r.length_m, 1.02 * polyline_length(coarse));
+  EXPECT_GT(r.max_cross_track_m, minimum_turning_radius(m) / 2.0);
+  // Steps far below the turning radius (an A* staircase of 2 m cells) are
+  // smoothed away: the vessel runs near the mean line, shorter than planned.
+  const auto fine = staircase(2.0, 60);
+  const FollowResult f = follow_path(m, fine);
+  EXPECT_EQ(f.status, FollowStatus::Reached);
+  EXPECT_LT(f.length_m, 0.95 * polyline_length(fine));
+  EXPECT_LT(f.max_cross_track_m, minimum_turning_radius(m) / 2.0);
+}
+
+TEST(Follow, BadInputIsAnError) {
+  const VesselModel m = default_vessel();
+  EXPECT_THROW(follow_path(m, {}), io::InputError);
+  EXPECT_THROW(follow_path(m, {{1, 1}}), io::InputError);
+  EXPECT_THROW(follow_path(m, {{1, 1}, {1, 1}}), io::InputError);  // one distinct point
+  EXPECT_THROW(follow_path(m, {{0, 0}, {std::nan(""), 1}}), io::InputError);
+  EXPECT_THROW(follow_path(m, {{0, 0}, {10, 0}}, std::nan("")), io::InputError);
+  FollowOptions opt;
+  opt.dt_s = 0.1;  // above the 0.05 s bound
+  EXPECT_THROW(follow_path(m, {{0, 0}, {10, 0}}, opt), io::InputError);
+}
+
+TEST(FollowCli, BadInputExitsWithMessage) {
+  const std::string out = ::testing::TempDir() + "vessel_bad_out.csv";
+  struct Case {
+    std::string name, text, expect;
+  };
+  const std::vector<Case> cases{
+      {"vessel_empty.csv", "", "x_m"},
+      {"vessel_header_only.csv", "x_m,y_m\n", "at least two distinct points"},
+      {"vessel_one_point.csv", "x_m,y_m\n3,4\n", "at least two distinct points"},
+      {"vessel_nan.csv", "x_m,y_m\n0,0\nnan,5\n10,10\n", "finite"},
+      {"vessel_text.csv", "x_m,y_m\n0,0\nabc,5\n", "vessel_text.csv"},
+      {"vessel_no_column.csv", "a,b\n0,0\n1,1\n", "x_m"},
+  };
+  for (const auto& c : cases) {
+    const std::string file = write_temp(c.name, c.text);
+    std::remove(out.c_str());
+    std::string err;
+    EXPECT_EQ(run("--path " + file + " --out " + out, &err), "2") << c.name;
+    EXPECT_NE(err.find(c.name), std::string::npos) << err;
+    EXPECT_NE(err.find(c.expect), std::string::npos) << err;
+    EXPECT_EQ(std::count(err.begin(), err.end(), '\n'), 1) << err;
+    EXPECT_FALSE(std::ifstream(out).good()) << "no output on error: " << c.name;
+  }
+  std::string err;
+  EXPECT_EQ(run("--path /nonexistent/vessel_path.csv --out " + out, &err), "2");
+  EXPECT_NE(err.find("/nonexistent/vessel_path.csv"), std::string::npos) << err;
+  const std::string good = write_temp("vessel_good.csv", "x_m,y_m\n0,0\n30,0\n");
+  EXPECT_EQ(run("--path " + good + " --out " + out + " --dt 0.2", &err), "2");
+  EXPECT_NE(err.find("dt"), std::string::npos) << err;
+  EXPECT_NE(run("--path " + good, &err), "0");  // --out missing
+  EXPECT_NE(err.find("--out"), std::string::npos) << err;
+}
+
+TEST(FollowCli, DeterministicOutput) {
+  const std::string path = write_temp("vessel_det.csv", "x_m,y_m\n10,10\n80,10\n80,60\n20,90\n");
+  const std::string a = ::testing::TempDir() + "vessel_det_a.csv", b = ::testing::TempDir() + "vessel_det_b.csv";
+  const std::string ma = ::testing::TempDir() + "vessel_det_ma.csv";
+  ASSERT_EQ(run("--path " + path + " --out " + a + " --metrics " + ma), "0");
+  ASSERT_EQ(run("--path " + path + " --out " + b), "0");
+  const std::string ta = slurp(a);
+  EXPECT_EQ(ta, slurp(b));
+  EXPECT_EQ(ta.substr(0, ta.find('\n')), "t_s,x_m,y_m,psi_rad,u_mps,v_mps,r_radps,delta_rad,thrust_N");
+  const std::string metrics = slurp(ma);
+  EXPECT_EQ(metrics.substr(0, metrics.find('\n')), "length_m,time_s,max_cross_track_m,mean_cross_track_m,status");
+  EXPECT_NE(metrics.find(",reached"), std::string::npos) << metrics;
+}
+
+TEST(Follow, ActuatorLimitsRespected) {
+  const VesselModel m = default_vessel();
+  FollowOptions opt;
+  opt.sample_interval_s = opt.dt_s;  // every step
+  const FollowResult r = follow_path(m, {{10, 10}, {100, 10}, {100, 60}, {10, 20}}, opt);
+  double max_delta = 0.0;
+  for (std::size_t i = 0; i < r.trajectory.size(); ++i) {
+    const auto& s = r.trajectory[i];
+    max_delta = std::max(max_delta, std::abs(s.delta));
+    EXPECT_LE(std::abs(s.delta), m.rudder_max_rad + 1e-12);
+    EXPECT_GE(s.thrust, 0.0);
+    EXPECT_LE(s.thrust, m.thrust_max_N);
+    if (i > 0) {
+      EXPECT_LE(std::abs(s.delta - r.trajectory[i - 1].delta), m.rudder_rate_rad_s * opt.dt_s + 1e-12);
+    }
+  }
+  EXPECT_NEAR(max_delta, m.rudder_max_rad, 1e-9);  // the sharp corners need the full rudder
+}
