@@ -50,6 +50,11 @@ VesselModel scaled_mariner(double length_m, const MarinerCoefficients& c) {
   v.Dbar(1, 0) = -q * L3 * c.Nv - (v.m22 - v.m11);
   v.Dbar(1, 1) = -q * L4 * c.Nr - v.m23;
 
+  // Cubic cross-flow terms, with the prime-system speed U = |(u, v)|. They are
+  // a polynomial fit to PMM data: with them the sway-yaw damping dissipates
+  // energy for drift angles up to ~14 deg (|v/u| < 0.25); beyond that the
+  // extrapolated fit would feed energy in. The hardest turn (35 deg rudder)
+  // has ~9 deg drift, so the simulator stays where the fit holds.
   v.Y_vvv = q * L2 * c.Yvvv;
   v.Y_vvr = q * L3 * c.Yvvr;
   v.N_vvv = q * L3 * c.Nvvv;

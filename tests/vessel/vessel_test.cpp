@@ -87,8 +87,11 @@ TEST(VesselModel, MassSymmetricPositiveDefiniteAndCoriolisSkew) {
     const Eigen::Vector3d nu(uniform(g, -2, 2), uniform(g, -1, 1), uniform(g, -0.5, 0.5));
     const Eigen::Matrix3d C = coriolis_matrix(m, nu);
     EXPECT_LT((C + C.transpose()).norm(), 1e-12 * (1.0 + C.norm()));
-    // Damping dissipates: nu^T D(nu) nu >= 0 for forward motion in the model's range.
-    const Eigen::Vector3d fwd(std::abs(nu(0)), 0.3 * nu(1) * std::abs(nu(0)), nu(2) * std::abs(nu(0)) / m.length_m);
+    // Damping dissipates, nu^T D(nu) nu >= 0, for forward motion with drift
+    // |v/u| <= 0.2 and any yaw rate up to |r L / u| = 3 (the cubic PMM fit
+    // stops being dissipative beyond ~14 deg of drift; see model.cpp).
+    const double u = std::abs(nu(0)) + 0.05;
+    const Eigen::Vector3d fwd(u, 0.2 * nu(1) * u, 6.0 * nu(2) * u / m.length_m);
     EXPECT_GE(fwd.dot(damping_matrix(m, fwd) * fwd), 0.0) << fwd.transpose();
   }
 }
@@ -195,6 +198,8 @@ TEST(TurningCircle, StableUnderHalvedStepAndConsistent) {
   EXPECT_NEAR(a.radius_m, b.radius_m, 1e-4 * a.radius_m);
   // The steady part is a circle, and R = U / |r| for a steady turn.
   EXPECT_LT(a.fit_rms_m, 1e-3 * a.radius_m);
+  // The hardest turn stays inside the drift range where the damping dissipates.
+  EXPECT_LT(std::abs(a.steady_drift_rad), 0.2);
   EXPECT_NEAR(a.radius_m * std::abs(a.steady_yaw_rate_radps), a.steady_speed_mps, 1e-3 * a.steady_speed_mps);
   // The field needs a Dubins radius of 10-25 m; the planners get R x margin.
   EXPECT_GT(a.radius_m, 10.0);
