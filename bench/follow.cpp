@@ -55,7 +55,7 @@ int main(int argc, char** argv) {
     app.add_option("--switch-distance", opt.switch_distance_m,
                    "switch to the next waypoint when the along-track distance left is below this (m)")
         ->capture_default_str();
-    app.add_option("--goal-tolerance", opt.goal_tolerance_m, "goal reached within this distance (m)")
+    app.add_option("--goal-tolerance", opt.goal_tolerance_m, "reached if the goal line (through the goal, normal to the last segment) is crossed within this distance of the goal (m)")
         ->capture_default_str();
     app.add_option("--dt", opt.dt_s, "RK4 time step (s), at most 0.05")->capture_default_str();
     app.add_option("--sample-interval", opt.sample_interval_s, "trajectory sample spacing (s)")

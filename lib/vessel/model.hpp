@@ -1,9 +1,12 @@
 #pragma once
 // The 3-DOF under-actuated surface vessel (Fossen 2011, ch. 6-7):
 //   eta_dot = [R(psi) 0; 0 1] nu,   M nu_dot + C(nu) nu + D(nu) nu = B(nu) tau,
-// eta = [x, y, psi] (north-east style but in the field's x/y metres, psi from
-// the +x axis counter-clockwise), nu = [u, v, r], tau = [T_u, delta] (surge
-// thrust and rudder angle).
+// eta = [x, y, psi] in the field's metres, psi from the +x axis counter-
+// clockwise (a z-up frame: body y points to port). Fossen's equations are
+// written for z down; for a port-starboard symmetric hull the sway-yaw
+// equations are odd in (v, r, delta), so the same equations hold mirrored and
+// only the meaning of the rudder sign changes (positive delta turns clockwise
+// here). nu = [u, v, r], tau = [T_u, delta] (surge thrust and rudder angle).
 //
 // Parameters: the Mariner class cargo vessel (L = 160.93 m, U0 = 7.7175 m/s =
 // 15 kn), prime-system hydrodynamic derivatives from the planar-motion-mechanism

@@ -38,7 +38,7 @@ Circle fit_circle(const std::vector<double>& x, const std::vector<double>& y) {
 }
 
 TurningCircleResult turning_circle(const VesselModel& m, double dt, double rudder) {
-  if (rudder == 0.0) rudder = m.rudder_max_rad;
+  rudder = rudder == 0.0 ? m.rudder_max_rad : std::clamp(rudder, -m.rudder_max_rad, m.rudder_max_rad);
   constexpr double two_pi = 2.0 * 3.14159265358979323846;
   const ControlGains gains = control_gains_for(m);
   VesselState s;
