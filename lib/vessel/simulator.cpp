@@ -74,10 +74,16 @@ FollowResult follow_path(const VesselModel& model, const std::vector<field::Poin
     throw io::InputError("follow", "start heading", "a finite angle in radians");
   const std::vector<field::Point> wp = clean_waypoints(waypoints);
   const double speed_d = o.cruise_speed_mps > 0.0 ? o.cruise_speed_mps : model.cruise_speed_mps;
-  const ControlGains gains = o.custom_gains ? o.gains : control_gains_for(model);
+  const ControlGains gains = o.gains.value_or(control_gains_for(model));
   const double time_limit =
       o.time_limit_s > 0.0 ? o.time_limit_s : 60.0 + 3.0 * polyline_length(wp) / speed_d;
   const long sample_every = std::max(1L, std::lround(o.sample_interval_s / o.dt_s));
+  // Time of step k; when 1/dt is a whole number, k / (1/dt) prints cleanly (615.3, not 615.30000000000007).
+  const double per_second = std::round(1.0 / o.dt_s);
+  const bool whole = std::abs(per_second * o.dt_s - 1.0) < 1e-12;
+  const auto time_of = [&](long k) {
+    return whole ? static_cast<double>(k) / per_second : static_cast<double>(k) * o.dt_s;
+  };
 
   LosGuidance los(wp, o.lookahead_m, o.switch_distance_m);
   VesselState s;
@@ -93,14 +99,14 @@ FollowResult follow_path(const VesselModel& model, const std::vector<field::Poin
 
   FollowResult res;
   const auto record = [&](long step) {
-    res.trajectory.push_back({static_cast<double>(step) * o.dt_s, s, act.delta, act.thrust});
+    res.trajectory.push_back({time_of(step), s, act.delta, act.thrust});
   };
   const field::Point goal = wp.back();
   long step = 0;
   for (;;) {
     const LosOutput g = los.update(s);
     const double to_goal = std::hypot(s.x - goal.x, s.y - goal.y);
-    const double t = static_cast<double>(step) * o.dt_s;
+    const double t = time_of(step);
     bool done = true;
     // The run ends where the vessel crosses the line through the goal normal
     // to the final segment, so executed and planned lengths end at the same
@@ -117,7 +123,7 @@ FollowResult follow_path(const VesselModel& model, const std::vector<field::Poin
     s = rk4_step(model, s, act.thrust, act.delta, o.dt_s);
     ++step;
   }
-  res.time_s = static_cast<double>(step) * o.dt_s;
+  res.time_s = time_of(step);
   res.executed.reserve(res.trajectory.size());
   double sum = 0.0;
   for (const auto& smp : res.trajectory) {

@@ -19,8 +19,7 @@ struct FollowOptions {
   double sample_interval_s = 0.5;   // trajectory recorded every this many seconds
   double time_limit_s = 0.0;        // 0 = automatic: 60 s + 3 x (path length / cruise speed)
   double cruise_speed_mps = 0.0;    // 0 = the model's cruise speed
-  bool custom_gains = false;        // false = control_gains_for(model)
-  ControlGains gains;
+  std::optional<ControlGains> gains;             // default: control_gains_for(model)
   std::optional<field::Point> start_position;  // default: the first waypoint
 };
 

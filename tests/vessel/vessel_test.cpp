@@ -256,6 +256,18 @@ TEST(Follow, ZigZagGridPathExecutedLonger) {
   EXPECT_LT(f.max_cross_track_m, minimum_turning_radius(m) / 2.0);
 }
 
+TEST(Follow, TimeLimitEndsTheRun) {
+  const VesselModel m = default_vessel();
+  FollowOptions opt;
+  opt.time_limit_s = 10.0;
+  const FollowResult r = follow_path(m, {{0, 0}, {300, 0}}, opt);
+  EXPECT_EQ(r.status, FollowStatus::TimeLimit);
+  EXPECT_DOUBLE_EQ(r.time_s, 10.0);
+  EXPECT_DOUBLE_EQ(r.trajectory.back().t, 10.0);
+  EXPECT_EQ(r.trajectory.size(), 21u);  // t = 0, 0.5, ..., 10
+  EXPECT_NEAR(r.length_m, 10.0 * m.cruise_speed_mps, 1e-6);
+}
+
 TEST(Follow, BadInputIsAnError) {
   const VesselModel m = default_vessel();
   EXPECT_THROW(follow_path(m, {}), io::InputError);
