@@ -5,8 +5,9 @@
 //   tau_r = -F_r + psi_dd_d - k_d (r - psi_d_dot) - k_p wrap(psi - psi_d),
 // which imposes e_dd + k_d e_d + k_p e = 0 on the heading error while the rudder
 // is unsaturated. psi_d_dot is the exact LOS derivative along the current
-// motion (guidance.cpp); psi_dd_d is taken as zero (it needs the vessel's
-// acceleration, which depends on the rudder being chosen: an algebraic loop).
+// motion (guidance.cpp); psi_dd_d needs the vessel's acceleration, which
+// depends on the rudder being chosen (an algebraic loop), so it is evaluated
+// with the accelerations of the previous step (one step, 0.05 s, of lag).
 // Speed: tau_u = -F_u - k_u (u - u_d), holding the cruise speed.
 // Allocation: thrust = tau_u / b_u, rudder = tau_r / b_r (b_r from B through
 // M^-1), then saturation of thrust and rudder angle and the rudder-rate limit.
@@ -36,7 +37,7 @@ struct ActuatorState {
 // Computes the commands for one control step and applies saturation and the
 // rudder-rate limit over dt to the previous actuator state.
 ActuatorState control_step(const VesselModel& model, const ControlGains& gains, const VesselState& s,
-                           const ActuatorState& previous, double psi_d, double psi_d_dot,
+                           const ActuatorState& previous, double psi_d, double psi_d_dot, double psi_d_ddot,
                            double speed_d, double dt);
 
 }  // namespace safepath::vessel

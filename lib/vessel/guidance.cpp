@@ -34,7 +34,7 @@ LosGuidance::LosGuidance(std::vector<field::Point> waypoints, double lookahead_m
                          double switch_distance_m)
     : wp_(clean_waypoints(waypoints)), lookahead_(lookahead_m), switch_(switch_distance_m) {}
 
-LosOutput LosGuidance::evaluate(const VesselState& s) const {
+LosOutput LosGuidance::evaluate(const VesselState& s, double u_dot, double v_dot) const {
   const field::Point a = wp_[k_], b = wp_[k_ + 1];
   const double dx = b.x - a.x, dy = b.y - a.y;
   const double len = std::hypot(dx, dy);
@@ -54,15 +54,22 @@ LosOutput LosGuidance::evaluate(const VesselState& s) const {
   const double cp = std::cos(s.psi), sp = std::sin(s.psi);
   const double xdot = cp * s.u - sp * s.v, ydot = sp * s.u + cp * s.v;
   const double e_dot = -xdot * sn + ydot * c;
-  o.psi_d_dot = -lookahead_ * e_dot / (lookahead_ * lookahead_ + o.cross_track * o.cross_track);
+  const double q = lookahead_ * lookahead_ + o.cross_track * o.cross_track;
+  o.psi_d_dot = -lookahead_ * e_dot / q;
+  // Inertial acceleration R(psi) [u_dot - r v; v_dot + r u], then
+  // psi_d_ddot = -Delta e_ddot / q + 2 Delta e e_dot^2 / q^2.
+  const double ax_b = u_dot - s.r * s.v, ay_b = v_dot + s.r * s.u;
+  const double xddot = cp * ax_b - sp * ay_b, yddot = sp * ax_b + cp * ay_b;
+  const double e_ddot = -xddot * sn + yddot * c;
+  o.psi_d_ddot = -lookahead_ * e_ddot / q + 2.0 * lookahead_ * o.cross_track * e_dot * e_dot / (q * q);
   return o;
 }
 
-LosOutput LosGuidance::update(const VesselState& s) {
-  LosOutput o = evaluate(s);
+LosOutput LosGuidance::update(const VesselState& s, double u_dot, double v_dot) {
+  LosOutput o = evaluate(s, u_dot, v_dot);
   while (!o.final_segment && o.along_left < switch_) {
     ++k_;
-    o = evaluate(s);
+    o = evaluate(s, u_dot, v_dot);
   }
   return o;
 }

@@ -16,6 +16,7 @@ namespace safepath::vessel {
 struct LosOutput {
   double psi_d = 0.0;        // desired heading (rad), continuous along the segment
   double psi_d_dot = 0.0;    // its time derivative along the current motion (rad/s)
+  double psi_d_ddot = 0.0;   // second derivative, given the body accelerations (rad/s^2)
   double cross_track = 0.0;  // e (m), positive = vessel left of the segment
   double along_left = 0.0;   // along-track distance left on the active segment (m)
   std::size_t segment = 0;   // active segment k (from waypoint k to k + 1)
@@ -29,11 +30,14 @@ class LosGuidance {
   LosGuidance(std::vector<field::Point> waypoints, double lookahead_m, double switch_distance_m);
 
   // Advances the active segment if due, then evaluates the guidance law.
-  LosOutput update(const VesselState& s);
+  // u_dot, v_dot: body accelerations used for psi_d_ddot (the simulator passes
+  // those of the previous step: the current ones depend on the rudder that the
+  // controller is about to choose).
+  LosOutput update(const VesselState& s, double u_dot = 0.0, double v_dot = 0.0);
   std::size_t segment() const { return k_; }
 
  private:
-  LosOutput evaluate(const VesselState& s) const;
+  LosOutput evaluate(const VesselState& s, double u_dot, double v_dot) const;
   std::vector<field::Point> wp_;
   double lookahead_;
   double switch_;

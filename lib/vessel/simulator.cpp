@@ -104,7 +104,9 @@ FollowResult follow_path(const VesselModel& model, const std::vector<field::Poin
   const field::Point goal = wp.back();
   long step = 0;
   for (;;) {
-    const LosOutput g = los.update(s);
+    // Accelerations under the actuator settings of the previous step (for psi_d_ddot).
+    const Eigen::Vector3d nu_dot = acceleration(model, s.nu(), act.thrust, act.delta);
+    const LosOutput g = los.update(s, nu_dot(0), nu_dot(1));
     const double to_goal = std::hypot(s.x - goal.x, s.y - goal.y);
     const double t = time_of(step);
     bool done = true;
@@ -119,7 +121,7 @@ FollowResult follow_path(const VesselModel& model, const std::vector<field::Poin
       done = false;
     if (step % sample_every == 0 || done) record(step);
     if (done) break;
-    act = control_step(model, gains, s, act, g.psi_d, g.psi_d_dot, speed_d, o.dt_s);
+    act = control_step(model, gains, s, act, g.psi_d, g.psi_d_dot, g.psi_d_ddot, speed_d, o.dt_s);
     s = rk4_step(model, s, act.thrust, act.delta, o.dt_s);
     ++step;
   }

@@ -59,7 +59,7 @@ TurningCircleResult turning_circle(const VesselModel& m, double dt, double rudde
       drift_sum += std::atan2(s.v, s.u);
     }
     // Speed controller only; the rudder goes to `rudder` at its rate limit.
-    const ActuatorState speed = control_step(m, gains, s, act, s.psi, s.r, m.cruise_speed_mps, dt);
+    const ActuatorState speed = control_step(m, gains, s, act, s.psi, s.r, 0.0, m.cruise_speed_mps, dt);
     const double step = m.rudder_rate_rad_s * dt;
     act.thrust = speed.thrust;
     act.delta += std::clamp(rudder - act.delta, -step, step);
