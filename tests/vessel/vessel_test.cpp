@@ -358,3 +358,34 @@ TEST(Follow, ActuatorLimitsRespected) {
   }
   EXPECT_NEAR(max_delta, m.rudder_max_rad, 1e-9);  // the sharp corners need the full rudder
 }
+
+TEST(TurningCircleCli, PrintsTheLibraryRadius) {
+  const std::string out = ::testing::TempDir() + "vessel_tc.txt";
+  const std::string cmd = std::string(SAFEPATH_BINARY_DIR "/bench/turning_circle > ") + out;
+  ASSERT_EQ(std::system(cmd.c_str()), 0);
+  std::istringstream in(slurp(out));
+  std::string header, row;
+  std::getline(in, header);
+  std::getline(in, row);
+  EXPECT_EQ(header.substr(0, 59), "length_m,cruise_speed_mps,rudder_deg,min_turning_radius_m,d");
+  std::vector<double> v;
+  std::stringstream ss(row);
+  for (std::string cell; std::getline(ss, cell, ',');) v.push_back(std::stod(cell));
+  ASSERT_GE(v.size(), 5u);
+  const VesselModel m = default_vessel();
+  EXPECT_DOUBLE_EQ(v[3], minimum_turning_radius(m));
+  EXPECT_DOUBLE_EQ(v[4], dubins_turning_radius(m));
+}
+
+TEST(PlotScript, DrawsPlannedVsExecuted) {
+  if (std::system("command -v gnuplot > /dev/null 2>&1") != 0) GTEST_SKIP() << "gnuplot not installed";
+  const std::string path = write_temp("vessel_plot_path.csv", "x_m,y_m\n10,10\n80,10\n80,60\n");
+  const std::string traj = ::testing::TempDir() + "vessel_plot_traj.csv";
+  const std::string png = ::testing::TempDir() + "vessel_plot.png";
+  ASSERT_EQ(run("--path " + path + " --out " + traj), "0");
+  std::remove(png.c_str());
+  const std::string cmd = "gnuplot -e \"planned='" + path + "'; executed='" + traj + "'; out='" + png +
+                          "'\" " SAFEPATH_SOURCE_DIR "/scripts/plot_follow.gp";
+  ASSERT_EQ(std::system(cmd.c_str()), 0);
+  EXPECT_EQ(slurp(png).substr(1, 3), "PNG");
+}
