@@ -19,5 +19,5 @@ set grid
 set key top left box opaque
 if (exists("xmax")) set xrange [0:xmax]
 if (exists("ymax")) set yrange [0:ymax]
-plot planned using 1:2 skip 1 with linespoints lw 2 pt 7 ps 0.6 lc rgb '#1f77b4' title 'planned', \
+plot planned using 1:2 skip 1 with linespoints lw 2 pt 7 ps 0.4 lc rgb '#1f77b4' title 'planned', \
      executed using 2:3 skip 1 with lines lw 2 lc rgb '#d62728' title 'executed'

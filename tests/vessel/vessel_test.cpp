@@ -320,8 +320,14 @@ TEST(FollowCli, BadInputExitsWithMessage) {
   EXPECT_EQ(run("--path /nonexistent/vessel_path.csv --out " + out, &err), "2");
   EXPECT_NE(err.find("/nonexistent/vessel_path.csv"), std::string::npos) << err;
   const std::string good = write_temp("vessel_good.csv", "x_m,y_m\n0,0\n30,0\n");
-  EXPECT_EQ(run("--path " + good + " --out " + out + " --dt 0.2", &err), "2");
-  EXPECT_NE(err.find("dt"), std::string::npos) << err;
+  for (const std::string flag : {"--dt 0.2", "--dt 0", "--length -3", "--lookahead 0", "--speed -1"}) {
+    EXPECT_NE(run("--path " + good + " --out " + out + " " + flag, &err), "0") << flag;
+    EXPECT_NE(err.find(flag.substr(0, flag.find(' '))), std::string::npos) << err;
+    EXPECT_FALSE(std::ifstream(out).good()) << flag;
+  }
+  // Sample interval below the step: rejected by the library, named in the message.
+  EXPECT_EQ(run("--path " + good + " --out " + out + " --sample-interval 0.01", &err), "2");
+  EXPECT_NE(err.find("sample_interval"), std::string::npos) << err;
   EXPECT_NE(run("--path " + good, &err), "0");  // --out missing
   EXPECT_NE(err.find("--out"), std::string::npos) << err;
 }
