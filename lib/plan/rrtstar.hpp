@@ -1,0 +1,56 @@
+#pragma once
+// RRT* with Dubins curves (paper §RRT* with kinematic constraints): OMPL's
+// RRTstar on a Dubins state space bounded by the field, edge cost
+// l_d + alpha * chi along the Dubins curve. OMPL stays inside rrtstar.cpp.
+#include <cstdint>
+#include <utility>
+#include <vector>
+
+#include "plan/cost_field.hpp"
+#include "plan/path.hpp"
+#include "plan/plan_result.hpp"
+
+namespace safepath::plan {
+
+enum class RrtObjective {
+  Complexity,  // l_d + alpha * integral of dilated complexity along the curve (the paper's cost)
+  PathLength,  // OMPL's PathLengthOptimizationObjective (Dubins length only), for timing comparisons
+};
+
+struct RrtStarOptions {
+  double alpha = 0.75;           // weight of accumulated complexity (>= 0)
+  double turning_radius = 15.0;  // m; default until the vessel's turning-circle test supplies it
+  unsigned iterations = 5000;    // planner iterations (IterationTerminationCondition), never a time budget
+  std::uint64_t seed = 1;        // every random draw of a run derives from this
+  double goal_radius = 5.0;      // m: solved when a state is this close to the goal position
+  // Radius mode: OMPL rewires within r = min(range, rewire_factor * r0 * (log n / n)^(1/3)) of Dubins
+  // distance (r0 from the SE2 measure: ~64 m on a 256 m field). OMPL's default factor 1.1 gives
+  // r ~ 10 m, which with a 15 m turning radius holds about one Dubins neighbour: no rewiring at
+  // all. Factor 6 with a 60 m cap (4 turning radii) lets the tree actually improve.
+  double range = 60.0;           // m: longest extension and cap on the rewiring radius (RRTstar::setRange)
+  double rewire_factor = 6.0;    // RRTstar::setRewireFactor
+  double goal_bias = 0.05;       // probability of sampling the goal disc
+  double check_spacing = 1.0;    // m: obstacle checks along each motion at most this far apart
+  double cost_spacing = 1.0;     // m: trapezoid step of the complexity integral along each motion
+  double output_spacing = 1.0;   // m: spacing of the returned polyline along the Dubins curves
+  RrtObjective objective = RrtObjective::Complexity;
+};
+
+// Solved: the path starts at start and ends within goal_radius of the goal
+// position (the goal heading is not a constraint); PlanResult::cost is the
+// planner's cost of the tree path (dilated field). BudgetExhausted: no state
+// reached the goal disc within the iteration budget (path empty).
+// Throws io::InputError for alpha < 0, non-positive radius/range/spacings,
+// zero iterations, and a start or goal outside the field or in an obstacle.
+// Same options (seed included) on the same field give an identical path, in a
+// fresh process or after other runs: every RNG the planner draws from is
+// seeded locally from `seed`.
+PlanResult plan_rrtstar(const CostField& cost, const Pose& start, const Pose& goal, const RrtStarOptions& options = {});
+
+// Dubins distances in metres as OMPL 1.5.2's own DubinsStateSpace computes
+// them, one per (from, to) pair (for tests comparing against the robust
+// solver; OMPL's asserts can abort in builds where they are compiled in, which
+// is the reason for the robust solver).
+std::vector<double> ompl_dubins_distances(const std::vector<std::pair<Pose, Pose>>& pairs, double turning_radius);
+
+}  // namespace safepath::plan
