@@ -1,0 +1,57 @@
+// The kernel study driver (paper Fig. 2, Fig. 3 and the appendix RMSE curves):
+// RMSE vs survey turn for every scenario × kernel × seed, the predicted fields
+// after 36 turns, the ranking table and the paper's kernel claims.
+#include <CLI/CLI.hpp>
+#include <filesystem>
+#include <iostream>
+
+#include "gp/registry.hpp"
+#include "io/cli.hpp"
+#include "io/progress.hpp"
+#include "study/kernel_ranking.hpp"
+#include "study/kernel_study.hpp"
+
+using namespace safepath;
+
+int main(int argc, char** argv) {
+  study::KernelStudyConfig cfg;
+  cfg.jobs = 2;
+  std::string tables = "reports/tables";
+  bool quick = false;
+  std::string known;
+  for (const auto& k : gp::kernel_names()) known += (known.empty() ? "" : ", ") + k;
+
+  CLI::App app{"RMSE of GP models of seabed complexity vs lawnmower survey turn, per kernel (SPEC 4.2-4.3)."};
+  app.add_option("--scenarios", cfg.scenarios, "Scenarios: ids a-f or paths to .asc/.json files, comma-separated")
+      ->delimiter(',')->capture_default_str();
+  app.add_option("--kernels", cfg.kernels, "Kernels, comma-separated; known: " + known)->delimiter(',')->capture_default_str();
+  app.add_option("--seeds", cfg.seeds, "Seeds (sensor noise and the random halves of refits), comma-separated")
+      ->delimiter(',')->capture_default_str();
+  app.add_option("--turns", cfg.turns, "Survey turns to run (0 = the whole survey)")->check(CLI::NonNegativeNumber)->capture_default_str();
+  app.add_option("--eval-every", cfg.eval_every, "Record RMSE every N turns (turn 1 and the last always)")
+      ->check(CLI::PositiveNumber)->capture_default_str();
+  app.add_option("--bin", cfg.survey.bin_size_m, "Bin size of the GP observations, m")->check(CLI::PositiveNumber)->capture_default_str();
+  app.add_option("--lane-spacing", cfg.survey.lane_spacing_m, "Distance between survey legs, m")->check(CLI::PositiveNumber)->capture_default_str();
+  app.add_option("--snapshot-turn", cfg.snapshot_turn, "Save the predicted field after this turn")->check(CLI::PositiveNumber)->capture_default_str();
+  app.add_option("--snapshot-kernels", cfg.snapshot_kernels, "Kernels whose predicted fields are saved")->delimiter(',')->capture_default_str();
+  app.add_option("--out", cfg.out_dir, "Folder for kernel_rmse.csv, fields/ and the resume state units/")->capture_default_str();
+  app.add_option("--tables", tables, "Folder for kernel_ranking.{md,csv} and kernel_claims.{md,csv}")->capture_default_str();
+  app.add_option("--jobs", cfg.jobs, "Units of work run in parallel")->check(CLI::PositiveNumber)->capture_default_str();
+  app.add_flag("--quick", quick, "Reduced preset for a first look (10 m bins, RMSE every 4th turn)");
+  app.add_flag("--verbose", cfg.verbose, "A progress line per recorded turn, not only per unit");
+  CLI11_PARSE(app, argc, argv);
+
+  return io::guarded_main("kernel_rmse", [&] {
+    if (quick) {
+      if (app.count("--bin") == 0) cfg.survey.bin_size_m = 10.0;
+      if (app.count("--eval-every") == 0) cfg.eval_every = 4;
+    }
+    const auto t0 = std::chrono::steady_clock::now();
+    const int computed = study::run_kernel_study(cfg);
+    study::write_kernel_tables(cfg.out_dir + "/kernel_rmse.csv", tables);
+    const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    std::cerr << "kernel_rmse: " << computed << " units computed in " << io::format_duration(s) << "; "
+              << cfg.out_dir << "/kernel_rmse.csv, " << tables << "/kernel_ranking.md\n";
+    return 0;
+  });
+}

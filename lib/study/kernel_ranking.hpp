@@ -1,0 +1,45 @@
+#pragma once
+// Summaries of a kernel study: mean/min/max RMSE over seeds per turn, the
+// kernel ranking table, and the paper's kernel claims (SPEC §4.7 item 8, K1–K4)
+// set beside what the run found.
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace safepath::study {
+
+struct RmseRecord {
+  std::string scenario, kernel;
+  std::uint64_t seed = 0;
+  int turn = 0;
+  double rmse = 0.0;
+};
+
+// Reads the rows of a kernel_rmse.csv (InputError naming the file otherwise).
+std::vector<RmseRecord> read_kernel_rmse(const std::string& csv_path);
+
+// scenario,kernel,turn,n_seeds,rmse_mean,rmse_min,rmse_max (for the figures).
+void write_kernel_summary(const std::string& rmse_csv, const std::string& summary_csv);
+
+struct KernelScore {
+  std::string scenario, kernel;
+  double final_rmse = 0.0;  // at the last recorded turn, mean over seeds
+  double mean_rmse = 0.0;   // over all recorded turns (the area under the curve / turns)
+  double early_drop = 0.0;  // relative fall of the RMSE from turn 1 to turn 12 (or the last before it)
+};
+
+// One score per scenario × kernel, in the order they first appear in `records`.
+std::vector<KernelScore> score_kernels(const std::vector<RmseRecord>& records);
+
+struct ClaimCheck {
+  std::string id;       // "K1"
+  std::string paper;    // what the paper says
+  std::string found;    // what this run found
+  std::string verdict;  // "holds", "does not hold", "not tested: ..."
+};
+std::vector<ClaimCheck> check_kernel_claims(const std::vector<KernelScore>& scores);
+
+// kernel_ranking.{md,csv} and kernel_claims.{md,csv} into `tables_dir`.
+void write_kernel_tables(const std::string& rmse_csv, const std::string& tables_dir);
+
+}  // namespace safepath::study

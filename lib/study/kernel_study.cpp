@@ -1,0 +1,183 @@
+#include "study/kernel_study.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <set>
+#include <sstream>
+#include <thread>
+
+#include "field/esri_ascii.hpp"
+#include "gp/gp_model.hpp"
+#include "gp/parallel.hpp"
+#include "gp/registry.hpp"
+#include "io/csv.hpp"
+#include "io/error.hpp"
+#include "io/progress.hpp"
+#include "io/unit_store.hpp"
+#include "scenario/scenario.hpp"
+#include "study/kernel_ranking.hpp"
+#include "io/hash.hpp"
+
+namespace safepath::study {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+double seconds_since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
+
+const char* kRmseHeader = "scenario,kernel,seed,turn,n_obs,refit,rmse,nlml,hyperparameters";
+const char* kTimingHeader = "scenario,kernel,seed,turn,fit_s,predict_s";
+
+struct Unit {
+  const scenario::Scenario* scenario;
+  std::string kernel;
+  std::uint64_t seed;
+  std::string key;  // names the unit's files in the store
+};
+
+double rmse(const Eigen::VectorXd& predicted, const field::Field& truth) {
+  const Eigen::Map<const Eigen::VectorXd> t(truth.values().data(), static_cast<Eigen::Index>(truth.size()));
+  return std::sqrt((predicted - t).squaredNorm() / static_cast<double>(truth.size()));
+}
+
+std::string hyper_text(const std::vector<std::string>& names, const Eigen::VectorXd& values) {
+  std::string s;
+  for (Eigen::Index i = 0; i < values.size(); ++i)
+    s += (i ? ";" : "") + names[static_cast<std::size_t>(i)] + "=" + io::format_number(values(i));
+  return s;
+}
+
+// One scenario × kernel × seed: the whole survey, a row per recorded turn.
+void run_unit(const Unit& u, const KernelStudyConfig& cfg, const io::UnitStore& store, io::Progress& progress) {
+  const field::Field& truth = u.scenario->truth;
+  survey::SurveyConfig sc = cfg.survey;
+  sc.seed = u.seed;
+  survey::LawnmowerSurvey sv(truth, sc);
+  gp::GpModelOptions options;
+  options.seed = u.seed;
+  gp::GpModel model(u.kernel, options);
+  const int last = cfg.turns > 0 ? std::min(cfg.turns, sv.num_legs()) : sv.num_legs();
+  const std::vector<int> turns = recorded_turns(last, cfg.eval_every);
+  const std::set<int> recorded(turns.begin(), turns.end());
+  const int snapshot = std::min(cfg.snapshot_turn, last);
+  const bool snapshots =
+      std::find(cfg.snapshot_kernels.begin(), cfg.snapshot_kernels.end(), u.kernel) != cfg.snapshot_kernels.end();
+  const Eigen::MatrixXd cells = truth.cell_centers();
+  const std::string where = u.scenario->id + "/" + u.kernel + "/seed " + std::to_string(u.seed);
+
+  std::ostringstream rows, timing;
+  while (sv.turns_done() < last) {
+    sv.advance();
+    const int t = sv.turns_done();
+    const bool record = recorded.count(t) > 0, snap = snapshots && t == snapshot;
+    if (!record && !snap && !model.schedule().should_refit(t)) continue;
+    const survey::Observations obs = sv.observations();
+    gp::TurnUpdate update;
+    try {
+      update = model.update(t, obs.X, obs.y);
+    } catch (const std::exception& e) {
+      throw io::InputError(where, "turn " + std::to_string(t), std::string("a GP that can be fitted (") + e.what() + ")");
+    }
+    if (!record && !snap) continue;
+    const auto t0 = Clock::now();
+    const gp::Prediction pred = model.predict(cells, false);
+    const double predict_s = seconds_since(t0);
+    if (snap) {
+      field::Field predicted = truth;
+      std::copy(pred.mean.data(), pred.mean.data() + pred.mean.size(), predicted.values().begin());
+      const std::string stem = cfg.out_dir + "/fields/" + u.scenario->id;
+      field::write_asc(stem + "_" + u.kernel + "_seed" + std::to_string(u.seed) + "_t" + std::to_string(t) + ".asc",
+                       predicted);
+      field::write_asc(stem + "_coverage_seed" + std::to_string(u.seed) + "_t" + std::to_string(t) + ".asc",
+                       sv.coverage());
+    }
+    if (!record) continue;
+    const std::string prefix = u.scenario->id + "," + u.kernel + "," + std::to_string(u.seed) + "," + std::to_string(t);
+    rows << prefix << "," << obs.size() << "," << (update.refitted ? 1 : 0) << "," << io::format_number(rmse(pred.mean, truth))
+         << "," << io::format_number(update.nlml) << "," << hyper_text(model.hyper_names(), update.hyper) << "\n";
+    char buf[64];
+    std::snprintf(buf, sizeof buf, ",%.4f,%.4f\n", update.fit_seconds, predict_s);
+    timing << prefix << buf;
+    if (cfg.verbose) progress.note(where + " turn " + std::to_string(t) + "/" + std::to_string(last));
+  }
+  // Timing first: the unit counts as done once its result rows exist.
+  store.save(u.key + "_timing", timing.str());
+  store.save(u.key, rows.str());
+}
+
+// Everything that changes a unit's rows; units saved under other settings are
+// recomputed rather than mixed in.
+std::string settings_key(const KernelStudyConfig& c) {
+  const auto& s = c.survey;
+  std::ostringstream k;
+  k << "kernel_rmse v1 turns=" << c.turns << " eval_every=" << c.eval_every << " snapshot=" << c.snapshot_turn
+    << " lane=" << s.lane_spacing_m << " first=" << s.first_leg_offset_m << " range=" << s.min_range_m << ":"
+    << s.max_range_m << " ping=" << s.ping_spacing_m << " across=" << s.sample_spacing_m
+    << " noise=" << s.noise_fraction << " bin=" << s.bin_size_m;
+  return k.str();
+}
+
+std::string field_hash(const field::Field& f) {
+  const auto& v = f.values();
+  return io::hex64(io::fnv1a64(v.data(), v.size() * sizeof(double))).substr(0, 8);
+}
+
+}  // namespace
+
+std::vector<int> recorded_turns(int last_turn, int eval_every) {
+  std::vector<int> turns;
+  for (int t = 1; t <= last_turn; ++t)
+    if (t == 1 || t == last_turn || t % std::max(1, eval_every) == 0) turns.push_back(t);
+  return turns;
+}
+
+int run_kernel_study(const KernelStudyConfig& cfg) {
+  if (cfg.kernels.empty()) throw io::InputError("--kernels", "kernel list", "at least one kernel");
+  if (cfg.seeds.empty()) throw io::InputError("--seeds", "seed list", "at least one seed");
+  if (cfg.scenarios.empty()) throw io::InputError("--scenarios", "scenario list", "at least one scenario");
+  for (const auto& k : cfg.kernels) gp::make_kernel(k);  // unknown names fail before any work
+  std::vector<scenario::Scenario> scenarios;
+  for (const auto& spec : cfg.scenarios) scenarios.push_back(scenario::load_scenario(spec));
+  {
+    survey::LawnmowerSurvey probe(scenarios.front().truth, cfg.survey);  // settings fail early too
+  }
+
+  const io::UnitStore store(cfg.out_dir + "/units/kernel_rmse", settings_key(cfg));
+  std::vector<Unit> units;
+  for (const auto& s : scenarios)
+    for (const auto& k : cfg.kernels)
+      for (auto seed : cfg.seeds)
+        units.push_back({&s, k, seed, s.id + "_" + k + "_seed" + std::to_string(seed) + "_" + field_hash(s.truth)});
+
+  // Units in parallel; each GP then gets its share of the cores.
+  const int hw = std::max(1u, std::thread::hardware_concurrency());
+  gp::set_threads(std::max(1, hw / std::max(1, cfg.jobs)));
+  io::Progress progress("kernel_rmse", static_cast<int>(units.size()));
+  int computed = 0;
+  std::mutex count_mutex;
+  io::parallel_for(static_cast<int>(units.size()), cfg.jobs, [&](int i) {
+    const Unit& u = units[static_cast<std::size_t>(i)];
+    const std::string what = u.scenario->id + "/" + u.kernel + "/seed " + std::to_string(u.seed);
+    if (store.done(u.key)) {
+      progress.skipped(what);
+      return;
+    }
+    run_unit(u, cfg, store, progress);
+    {
+      std::lock_guard<std::mutex> lock(count_mutex);
+      ++computed;
+    }
+    progress.finished(what);
+  });
+  gp::set_threads(0);
+
+  std::vector<std::string> keys, timing_keys;
+  for (const auto& u : units) keys.push_back(u.key), timing_keys.push_back(u.key + "_timing");
+  store.assemble(cfg.out_dir + "/kernel_rmse.csv", kRmseHeader, keys);
+  store.assemble(cfg.out_dir + "/kernel_rmse_timing.csv", kTimingHeader, timing_keys);
+  write_kernel_summary(cfg.out_dir + "/kernel_rmse.csv", cfg.out_dir + "/kernel_rmse_summary.csv");
+  return computed;
+}
+
+}  // namespace safepath::study

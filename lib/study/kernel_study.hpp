@@ -1,0 +1,39 @@
+#pragma once
+// The kernel study (paper §II-C/D, SPEC §4.2–4.3): for each scenario × kernel
+// × seed, run the lawnmower survey turn by turn, update the GP (re-estimating
+// hyperparameters on the schedule), predict the whole field and record the
+// RMSE against the ground truth. Units of work are resumable and independent,
+// so they run on several threads and an interrupted run picks up where it
+// stopped; the assembled CSV does not depend on either.
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "survey/lawnmower.hpp"
+
+namespace safepath::study {
+
+struct KernelStudyConfig {
+  std::vector<std::string> scenarios{"a", "b", "c", "d", "e", "f"};
+  std::vector<std::string> kernels{"se", "matern3", "matern5", "nn", "matern_add"};
+  std::vector<std::uint64_t> seeds{1};
+  int turns = 0;       // 0 = the whole survey
+  int eval_every = 1;  // record a row every N turns (turn 1 and the last always)
+  survey::SurveyConfig survey;
+  int snapshot_turn = 36;  // predicted fields saved after this turn (the paper's Fig. 3) ...
+  std::vector<std::string> snapshot_kernels{"matern_add", "se"};  // ... for these kernels
+  std::string out_dir = "reports/data";
+  int jobs = 1;
+  bool verbose = false;  // a progress line per turn, not only per unit
+};
+
+// Writes into out_dir: kernel_rmse.csv (one row per scenario, kernel, seed and
+// recorded turn), kernel_rmse_timing.csv (fit_s, predict_s of the same rows),
+// kernel_rmse_summary.csv (mean, min and max over seeds), fields/ (snapshots),
+// units/ (resume state). Returns the number of units computed (not resumed).
+int run_kernel_study(const KernelStudyConfig& config);
+
+// The turns at which a row is recorded: 1, every eval_every-th, and the last.
+std::vector<int> recorded_turns(int last_turn, int eval_every);
+
+}  // namespace safepath::study

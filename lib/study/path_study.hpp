@@ -1,0 +1,38 @@
+#pragma once
+// The path study (paper §III, SPEC §4.4–4.6): after the full survey, the GP
+// prediction of each scenario (additive Matérn by default) becomes the cost
+// field; A* and RRT* plan for every α; the vessel simulator follows every
+// planned path; planned and executed paths are scored on the GP field and on
+// the ground truth. Resumable and parallel like the kernel study.
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "survey/lawnmower.hpp"
+
+namespace safepath::study {
+
+struct PathStudyConfig {
+  std::vector<std::string> scenarios{"a", "b", "c", "d", "e", "f"};
+  std::string kernel = "matern_add";  // the paper's choice for planning
+  std::vector<double> alphas{0, 0.25, 0.75, 2, 1000};
+  std::vector<std::string> planners{"astar", "rrtstar"};
+  std::vector<std::uint64_t> seeds{1};  // survey noise, GP refit halves and RRT* sampling
+  survey::SurveyConfig survey;
+  unsigned rrt_iterations = 5000;
+  double vessel_length_m = 6.0;
+  std::string out_dir = "reports/data";
+  int jobs = 1;
+};
+
+// Writes into out_dir: paths.csv (SPEC §4.6 columns, one row per planned and
+// per executed path), paths_timing.csv (plan_s, follow_s), paths/ (polylines:
+// <scenario>_<planner>_a<alpha>_seed<seed>_{planned,executed}.csv), fields/
+// (<scenario>_<kernel>_seed<seed>_final.asc, the planners' input) and units/.
+// Returns the number of units computed (not resumed).
+int run_path_study(const PathStudyConfig& config);
+
+// "0.75" → "0.75", 1000 → "1000": how α appears in file names and tables.
+std::string alpha_label(double alpha);
+
+}  // namespace safepath::study
