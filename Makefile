@@ -25,8 +25,10 @@ test: build
 clean:
 	rm -rf $(BUILD)
 
+# The whole pipeline on the reduced presets (about two minutes), into reports/quick/.
 reproduce-quick: build
 	scripts/reproduce --quick --build $(BUILD)
 
+# Every figure and table of the paper, into reports/ (resumable).
 reproduce: build
 	scripts/reproduce --build $(BUILD)

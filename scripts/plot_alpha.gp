@@ -1,0 +1,24 @@
+# The choice of α: mean and max complexity (left axis) and path length (right
+# axis) of the planned paths vs α, mean over scenarios (the paper's Fig. 4).
+# Usage: gnuplot -e "data='reports/data/alpha_summary.csv'; out='reports/figures/alpha.png'" scripts/plot_alpha.gp
+if (!exists("data")) data = 'reports/data/alpha_summary.csv'
+if (!exists("out")) out = 'reports/figures/alpha.png'
+if (out[strlen(out)-2:] eq 'svg') { set terminal svg size 900,560 dynamic font 'sans,12' } else { set terminal pngcairo size 900,560 font 'sans,12' }
+set output out
+set datafile separator ','
+set title 'Planned paths vs α (mean over scenarios; complexity of the GP field)'
+set xlabel 'α (weight of accumulated complexity)'
+set ylabel 'complexity along the path'
+set y2label 'path length (m)'
+set ytics nomirror
+set y2tics
+set grid
+set key outside bottom center horizontal maxrows 2
+set offsets 0.2, 0.2, 0, 0
+rows(p) = sprintf("< awk -F, 'NR>1 && $1==\"%s\"' %s", p, data)
+plot rows('astar')   using 3:5:xtic(2) with linespoints lw 2 pt 7 lc rgb '#1f77b4' title 'A* mean c', \
+     rows('astar')   using 3:6 with linespoints lw 2 pt 5 dt 2 lc rgb '#1f77b4' title 'A* max c', \
+     rows('astar')   using 3:4 axes x1y2 with linespoints lw 2 pt 9 dt 3 lc rgb '#1f77b4' title 'A* length', \
+     rows('rrtstar') using 3:5 with linespoints lw 2 pt 7 lc rgb '#d62728' title 'RRT* mean c', \
+     rows('rrtstar') using 3:6 with linespoints lw 2 pt 5 dt 2 lc rgb '#d62728' title 'RRT* max c', \
+     rows('rrtstar') using 3:4 axes x1y2 with linespoints lw 2 pt 9 dt 3 lc rgb '#d62728' title 'RRT* length'

@@ -1,0 +1,33 @@
+# Per-scenario bars for one α and one metric: A* and RRT*, planned (blue,
+# red) and executed by the vessel (yellow, purple), the paper's Figs. 5–7.
+# Usage: gnuplot -e "data='reports/data/paths_wide_a0.75.csv'; metric='cost'; alpha='0.75'; out='reports/figures/bars_cost_a0.75.png'" scripts/plot_path_bars.gp
+# metric: cost | complexity_gp | length_m
+if (!exists("metric")) metric = 'cost'
+if (!exists("alpha")) alpha = '0.75'
+if (!exists("data")) data = sprintf('reports/data/paths_wide_a%s.csv', alpha)
+if (!exists("out")) out = sprintf('reports/figures/bars_%s_a%s.png', metric, alpha)
+if (out[strlen(out)-2:] eq 'svg') { set terminal svg size 900,520 dynamic font 'sans,12' } else { set terminal pngcairo size 900,520 font 'sans,12' }
+set output out
+set datafile separator ','
+set datafile missing 'nan'
+col0 = metric eq 'cost' ? 2 : metric eq 'complexity_gp' ? 6 : 10
+name = metric eq 'cost' ? sprintf('path cost g = l + %s χ', alpha) : metric eq 'complexity_gp' ? 'accumulated complexity χ (GP field)' : 'path length (m)'
+set title sprintf('%s, α = %s', name, alpha)
+set ylabel name
+set xlabel 'scenario'
+set style data histograms
+set style histogram clustered gap 1
+set style fill solid 0.9 border -1
+set boxwidth 0.9
+set grid ytics
+set key outside bottom center horizontal
+# Like the paper, crop the y axis for cost and length so differences show.
+m(a, b) = a < b ? a : b
+stats data skip 1 using (m(m(column(col0), column(col0+1)), m(column(col0+2), column(col0+3)))) nooutput
+lo = STATS_min
+set xrange [-0.6:STATS_records - 0.4]
+if (metric ne 'complexity_gp' && lo > 0) { set yrange [0.85*lo:*] } else { set yrange [0:*] }
+plot data skip 1 using col0:xtic(1) lc rgb '#1f4e9c' title 'A* planned', \
+     '' skip 1 using col0+1 lc rgb '#c0392b' title 'RRT* planned', \
+     '' skip 1 using col0+2 lc rgb '#f1c40f' title 'A* executed', \
+     '' skip 1 using col0+3 lc rgb '#7d3c98' title 'RRT* executed'

@@ -1,0 +1,32 @@
+# Planned and executed paths of both planners over the GP-predicted field for
+# four values of α (the paper's Fig. 8, scenario c).
+# Usage: gnuplot -e "field='reports/data/fields/c_matern_add_seed1_final.asc'; paths='reports/data/paths'; scenario='c'; seed='1'; out='reports/figures/paths_c.png'" scripts/plot_paths_scenario.gp
+if (!exists("scenario")) scenario = 'c'
+if (!exists("seed")) seed = '1'
+if (!exists("alphas")) alphas = '0 0.75 2 1000'
+if (!exists("out")) out = sprintf('reports/figures/paths_%s.png', scenario)
+if (out[strlen(out)-2:] eq 'svg') { set terminal svg size 1200,1200 dynamic font 'sans,12' } else { set terminal pngcairo size 1200,1200 font 'sans,12' }
+set output out
+set palette defined (0 '#352a87', 0.15 '#0363e1', 0.35 '#1485d4', 0.55 '#06a7c6', 0.7 '#38b99e', 0.85 '#c4b95c', 1 '#f9fb0e')
+set cbrange [0:1]
+set size ratio -1
+set autoscale xfix
+set autoscale yfix
+set tics out
+set key bottom right opaque box font ',10' maxrows 2
+n = system(sprintf("awk 'tolower($1)==\"nrows\"{print $2}' %s", field)) + 0
+cell = system(sprintf("awk 'tolower($1)==\"cellsize\"{print $2}' %s", field)) + 0
+set datafile separator whitespace
+# Path CSVs are comma-separated, the .asc grid is not: read paths through tr.
+f(a, p, ph) = sprintf("< tr , ' ' < %s/%s_%s_a%s_seed%s_%s.csv", paths, scenario, p, a, seed, ph)
+set multiplot layout 2,2 title sprintf('Scenario %s: planned and executed paths over the GP-predicted complexity', scenario)
+do for [i=1:words(alphas)] {
+  a = word(alphas, i)
+  set title sprintf('α = %s', a)
+  plot field matrix skip 5 using (($1+0.5)*cell):((n-$2-0.5)*cell):3 with image notitle, \
+       f(a,'astar','planned') using 1:2 every ::1 with lines lw 2.5 lc rgb '#1f4e9c' title 'A* planned', \
+       f(a,'rrtstar','planned') using 1:2 every ::1 with lines lw 2.5 lc rgb '#c0392b' title 'RRT* planned', \
+       f(a,'astar','executed') using 1:2 every ::1 with lines lw 1.5 dt 2 lc rgb '#f1c40f' title 'A* executed', \
+       f(a,'rrtstar','executed') using 1:2 every ::1 with lines lw 1.5 dt 2 lc rgb '#7d3c98' title 'RRT* executed'
+}
+unset multiplot

@@ -1,0 +1,163 @@
+// The study drivers end to end on a tiny field: the rows and files they
+// promise, RMSE that falls as the survey covers a learnable field, refits on
+// the schedule, byte-identical reruns, and resuming without recomputation.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+
+#include "field/esri_ascii.hpp"
+#include "io/csv.hpp"
+#include "study/kernel_ranking.hpp"
+#include "study/kernel_study.hpp"
+#include "study/path_summary.hpp"
+#include "support/temp_dir.hpp"
+
+namespace safepath::study {
+namespace {
+
+using safepath::testing::run_tool;
+using safepath::testing::slurp;
+using safepath::testing::TempDir;
+
+// A smooth 48 m field a GP can learn: a tilted plane plus one broad bump.
+std::string tiny_field(const TempDir& dir) {
+  field::Field f(48, 48, 1.0);
+  for (int r = 0; r < f.rows(); ++r)
+    for (int c = 0; c < f.cols(); ++c) {
+      const auto p = f.cell_center(c, r);
+      f.at(c, r) = std::round((0.2 + 0.004 * p.x + 0.4 * std::exp(-((p.x - 30) * (p.x - 30) + (p.y - 20) * (p.y - 20)) / 200)) * 1e6) / 1e6;
+    }
+  field::write_asc(dir.file("tiny.asc"), f);
+  return dir.file("tiny.asc");
+}
+
+std::string kernel_args(const std::string& field, const std::string& out, const std::string& kernels) {
+  return "--scenarios " + field + " --kernels " + kernels + " --bin 4 --seeds 3 --jobs 2 --out " + out +
+         " --tables " + out + "/tables";
+}
+
+TEST(KernelRmseTool, WritesEveryTurnWithTheScheduledRefitsAndFallingError) {
+  TempDir dir;
+  const std::string field = tiny_field(dir), out = dir.file("k");
+  const auto r = run_tool("kernel_rmse", kernel_args(field, out, "matern_add,se"), dir);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const io::TextTable t = io::read_text_csv(out + "/kernel_rmse.csv");
+  EXPECT_EQ(t.columns, (std::vector<std::string>{"scenario", "kernel", "seed", "turn", "n_obs", "refit", "rmse", "nlml",
+                                                 "hyperparameters"}));
+  const int legs = 10;  // 2.5, 7.5, ..., 47.5 m on a 48 m field
+  ASSERT_EQ(t.rows.size(), 2u * legs);
+  for (const auto& row : t.rows) {
+    const int turn = std::stoi(row[3]);
+    EXPECT_EQ(row[5], (turn == 1 || turn % 4 == 0) ? "1" : "0") << "refit at turn " << turn;
+    EXPECT_NE(row[8].find("log_sn="), std::string::npos);
+  }
+  // On a learnable field the error after the full survey is well below the first turn's.
+  for (const std::string kernel : {"matern_add", "se"}) {
+    double first = 0, last = 0;
+    for (const auto& row : t.rows)
+      if (row[1] == kernel) (std::stoi(row[3]) == 1 ? first : last) = std::stod(row[6]);
+    EXPECT_LT(last, 0.5 * first) << kernel;
+  }
+  EXPECT_TRUE(std::filesystem::exists(out + "/kernel_rmse_timing.csv"));
+  EXPECT_TRUE(std::filesystem::exists(out + "/kernel_rmse_summary.csv"));
+  EXPECT_TRUE(std::filesystem::exists(out + "/tables/kernel_ranking.md"));
+  EXPECT_TRUE(std::filesystem::exists(out + "/fields/tiny_matern_add_seed3_t10.asc"));  // snapshot at min(36, last)
+}
+
+TEST(KernelRmseTool, SameSeedGivesAByteIdenticalCsvAndResumeSkipsFinishedUnits) {
+  TempDir dir;
+  const std::string field = tiny_field(dir);
+  ASSERT_EQ(run_tool("kernel_rmse", kernel_args(field, dir.file("fresh"), "matern3,se"), dir).exit_code, 0);
+  // The same study in two steps: one kernel, then both (the first is resumed).
+  ASSERT_EQ(run_tool("kernel_rmse", kernel_args(field, dir.file("step"), "matern3"), dir).exit_code, 0);
+  const auto r = run_tool("kernel_rmse", kernel_args(field, dir.file("step"), "matern3,se"), dir);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.err.find("already done"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("1 units computed"), std::string::npos) << r.err;
+  EXPECT_EQ(slurp(dir.file("fresh/kernel_rmse.csv")), slurp(dir.file("step/kernel_rmse.csv")));
+}
+
+TEST(KernelRmseTool, BadInputsAreOneLineErrors) {
+  TempDir dir;
+  const std::string field = tiny_field(dir);
+  auto r = run_tool("kernel_rmse", kernel_args(field, dir.file("x"), "matern3,bogus"), dir);
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("bogus"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("matern_add"), std::string::npos) << "lists the known kernels: " << r.err;
+  r = run_tool("kernel_rmse", kernel_args(dir.file("missing.asc"), dir.file("x"), "se"), dir);
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("missing.asc"), std::string::npos) << r.err;
+  r = run_tool("kernel_rmse", "--bin -1", dir);
+  EXPECT_NE(r.exit_code, 0);
+}
+
+std::string path_args(const std::string& field, const std::string& out) {
+  return "--scenarios " + field + " --bin 4 --iterations 300 --alphas 0,2 --jobs 2 --out " + out + " --tables " +
+         out + "/tables";
+}
+
+TEST(PathStudyTool, PlansFollowsAndScoresEveryPathReproducibly) {
+  TempDir dir;
+  const std::string field = tiny_field(dir);
+  const auto r = run_tool("path_study", path_args(field, dir.file("p1")), dir);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const io::TextTable t = io::read_text_csv(dir.file("p1/paths.csv"));
+  EXPECT_EQ(t.columns, (std::vector<std::string>{"scenario", "planner", "alpha", "seed", "phase", "length_m",
+                                                 "complexity_gp", "complexity_truth", "cost", "mean_c", "max_c",
+                                                 "status"}));
+  ASSERT_EQ(t.rows.size(), 2u * 2u * 2u);  // planners × alphas × {planned, executed}
+  for (const auto& row : t.rows) {
+    if (row[4] == "planned" && row[11] == "solved") {
+      const double length = std::stod(row[5]), chi = std::stod(row[6]), cost = std::stod(row[8]);
+      EXPECT_NEAR(cost, length + std::stod(row[2]) * chi, 1e-6 * cost);
+      EXPECT_GE(length, std::hypot(28.0, 28.0) - 5.0);  // never shorter than start-to-goal (less the goal disc)
+    }
+  }
+  for (const char* f : {"p1/paths/tiny_astar_a2_seed1_planned.csv", "p1/paths/tiny_astar_a2_seed1_executed.csv",
+                        "p1/tables/paths.md", "p1/tables/path_claims.md", "p1/alpha_summary.csv",
+                        "p1/paths_wide_a0.csv", "p1/fields/tiny_matern_add_seed1_final.asc"})
+    EXPECT_TRUE(std::filesystem::exists(dir.file(f))) << f;
+  ASSERT_EQ(run_tool("path_study", path_args(field, dir.file("p2")), dir).exit_code, 0);
+  EXPECT_EQ(slurp(dir.file("p1/paths.csv")), slurp(dir.file("p2/paths.csv")));
+  // A rerun into the same folder computes nothing.
+  const auto again = run_tool("path_study", path_args(field, dir.file("p1")), dir);
+  EXPECT_NE(again.err.find("0 units computed"), std::string::npos) << again.err;
+}
+
+TEST(PathStudyTool, RejectsNegativeAlphaAndUnknownPlanner) {
+  TempDir dir;
+  const std::string field = tiny_field(dir);
+  auto r = run_tool("path_study", path_args(field, dir.file("p")) + " --alphas 0,-1", dir);
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("--alphas"), std::string::npos) << r.err;
+  r = run_tool("path_study", path_args(field, dir.file("p")) + " --planners astar,prm", dir);
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("prm"), std::string::npos) << r.err;
+}
+
+TEST(KernelClaims, AreJudgedFromTheScoresNotAssumed) {
+  // Additive Matérn best everywhere but d; NN worst in a, c, e, f.
+  std::vector<RmseRecord> records;
+  const std::vector<std::string> kernels{"se", "matern3", "matern5", "nn", "matern_add"};
+  for (const std::string s : {"a", "b", "c", "d", "e", "f"})
+    for (std::size_t k = 0; k < kernels.size(); ++k)
+      for (int turn : {1, 12}) {
+        double rmse = 0.3 - 0.02 * static_cast<double>(k);  // matern_add lowest, se highest ...
+        if (kernels[k] == "nn" && s != "b" && s != "d") rmse = 0.5;  // ... except where nn is worst
+        if (s == "d" && kernels[k] == "se") rmse = 0.1;
+        records.push_back({s, kernels[k], 1, turn, turn == 1 ? rmse : rmse / 2});
+      }
+  const auto claims = check_kernel_claims(score_kernels(records));
+  ASSERT_EQ(claims.size(), 4u);
+  EXPECT_EQ(claims[0].verdict, "holds") << claims[0].found;
+  EXPECT_EQ(claims[1].verdict, "holds") << claims[1].found;
+  EXPECT_EQ(claims[2].verdict, "holds") << claims[2].found;
+  // Flip one scenario: additive Matérn no longer best in a.
+  for (auto& r : records)
+    if (r.scenario == "a" && r.kernel == "matern3") r.rmse /= 10;
+  EXPECT_EQ(check_kernel_claims(score_kernels(records))[0].verdict, "does not hold");
+}
+
+}  // namespace
+}  // namespace safepath::study
