@@ -68,6 +68,13 @@ void Sum::set_hyper(const Eigen::VectorXd& log_hyper) {
   b_->set_hyper(log_hyper.tail(b_->num_hyper()));
 }
 
+void Sum::column(const Eigen::Ref<const Eigen::MatrixXd>& X, const Point& z, Eigen::Ref<Eigen::VectorXd> out) const {
+  a_->column(X, z, out);
+  Eigen::VectorXd part(X.rows());
+  b_->column(X, z, part);
+  out += part;
+}
+
 std::unique_ptr<Kernel> scaled(std::unique_ptr<Kernel> inner, double log_sf, std::string name) {
   return std::make_unique<Scaled>(std::move(inner), log_sf, std::move(name));
 }

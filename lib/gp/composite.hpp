@@ -25,6 +25,10 @@ class Scaled final : public Kernel {
 
   double value(const Point& x, const Point& z) const override { return sf2_ * inner_->value(x, z); }
   double value_grad(const Point& x, const Point& z, double* grad) const override;
+  void column(const Eigen::Ref<const Eigen::MatrixXd>& X, const Point& z, Eigen::Ref<Eigen::VectorXd> out) const override {
+    inner_->column(X, z, out);
+    out *= sf2_;
+  }
 
   const Kernel& inner() const { return *inner_; }
 
@@ -53,6 +57,7 @@ class Sum final : public Kernel {
   double value_grad(const Point& x, const Point& z, double* grad) const override {
     return a_->value_grad(x, z, grad) + b_->value_grad(x, z, grad + a_->num_hyper());
   }
+  void column(const Eigen::Ref<const Eigen::MatrixXd>& X, const Point& z, Eigen::Ref<Eigen::VectorXd> out) const override;
 
  private:
   std::unique_ptr<Kernel> a_;

@@ -225,7 +225,6 @@ Prediction GaussianProcess::predict(const Eigen::MatrixXd& Xs, bool with_varianc
 }
 
 Prediction GaussianProcess::predict_exact(const Eigen::MatrixXd& Xs, bool with_variance) const {
-  const auto train = to_points(X_);
   const auto query = to_points(Xs, "query points");
   const Eigen::Index n = X_.rows();
   const Eigen::Index m = Xs.rows();
@@ -244,10 +243,7 @@ Prediction GaussianProcess::predict_exact(const Eigen::MatrixXd& Xs, bool with_v
     const Eigen::Index q0 = static_cast<Eigen::Index>(b) * width;
     const Eigen::Index w = std::min(width, m - q0);
     Eigen::MatrixXd Ks(n, w);  // k(X, x*) columns
-    for (Eigen::Index c = 0; c < w; ++c) {
-      const Point& q = query[static_cast<std::size_t>(q0 + c)];
-      for (Eigen::Index i = 0; i < n; ++i) Ks(i, c) = kernel_->value(train[static_cast<std::size_t>(i)], q);
-    }
+    for (Eigen::Index c = 0; c < w; ++c) kernel_->column(X_, query[static_cast<std::size_t>(q0 + c)], Ks.col(c));
     out.mean.segment(q0, w).noalias() = Ks.transpose() * alpha_;
     if (!with_variance) return;
     L.solveInPlace(Ks);  // V = L^-1 k*

@@ -47,18 +47,21 @@ void Kernel::check_hyper(const Eigen::VectorXd& log_hyper) const {
                                   " must be finite");
 }
 
+void Kernel::column(const Eigen::Ref<const Eigen::MatrixXd>& X, const Point& z, Eigen::Ref<Eigen::VectorXd> out) const {
+  for (Eigen::Index i = 0; i < X.rows(); ++i) out[i] = value(Point(X(i, 0), X(i, 1)), z);
+}
+
 Eigen::MatrixXd Kernel::K(const Eigen::MatrixXd& X1, const Eigen::MatrixXd& X2) const {
-  const auto a = to_points(X1, "first point set");
   const auto b = to_points(X2, "second point set");
-  const auto m = static_cast<Eigen::Index>(a.size());
+  if (X1.cols() != 2) to_points(X1, "first point set");  // throws the column-count error
+  const Eigen::Index m = X1.rows();
   const auto n = static_cast<Eigen::Index>(b.size());
   Eigen::MatrixXd out(m, n);
   const Eigen::Index blocks = std::clamp<Eigen::Index>(n / 8, 1, 64);
   parallel_blocks(static_cast<std::size_t>(blocks), [&](std::size_t blk) {
     const Eigen::Index j0 = n * static_cast<Eigen::Index>(blk) / blocks;
     const Eigen::Index j1 = n * static_cast<Eigen::Index>(blk + 1) / blocks;
-    for (Eigen::Index j = j0; j < j1; ++j)
-      for (Eigen::Index i = 0; i < m; ++i) out(i, j) = value(a[static_cast<std::size_t>(i)], b[static_cast<std::size_t>(j)]);
+    for (Eigen::Index j = j0; j < j1; ++j) column(X1, b[static_cast<std::size_t>(j)], out.col(j));
   });
   return out;
 }
@@ -68,15 +71,14 @@ Eigen::MatrixXd Kernel::K(const Eigen::MatrixXd& X) const {
   const auto n = static_cast<Eigen::Index>(p.size());
   Eigen::MatrixXd out(n, n);
   const auto bounds = triangle_blocks(n);
+  // Lower triangle by columns, then mirrored, so K is exactly symmetric.
   parallel_blocks(bounds.size() - 1, [&](std::size_t blk) {
-    for (Eigen::Index i = bounds[blk]; i < bounds[blk + 1]; ++i) {
-      const Point& xi = p[static_cast<std::size_t>(i)];
-      for (Eigen::Index j = i; j < n; ++j) {
-        const double v = value(p[static_cast<std::size_t>(j)], xi);
-        out(j, i) = v;
-        out(i, j) = v;
-      }
-    }
+    for (Eigen::Index j = bounds[blk]; j < bounds[blk + 1]; ++j)
+      column(X.bottomRows(n - j), p[static_cast<std::size_t>(j)], out.col(j).tail(n - j));
+  });
+  parallel_blocks(bounds.size() - 1, [&](std::size_t blk) {
+    for (Eigen::Index j = bounds[blk]; j < bounds[blk + 1]; ++j)
+      out.row(j).tail(n - j - 1) = out.col(j).tail(n - j - 1).transpose();
   });
   return out;
 }

@@ -37,6 +37,12 @@ class Kernel {
   // k(x, z), and dk/dtheta_k for every log hyperparameter into grad[0..num_hyper()).
   virtual double value_grad(const Point& x, const Point& z, double* grad) const = 0;
 
+  // k(X_i, z) for every row i of X (n x 2) into out (n). The default calls
+  // value() row by row; a kernel may override it with a vectorised version
+  // (equal to value() up to round-off). Covariance matrices and predictions
+  // are built from columns, so this is where speed comes from.
+  virtual void column(const Eigen::Ref<const Eigen::MatrixXd>& X, const Point& z, Eigen::Ref<Eigen::VectorXd> out) const;
+
   // Derived point-set operations; X rows are points (n x 2, metres).
   Eigen::MatrixXd K(const Eigen::MatrixXd& X1, const Eigen::MatrixXd& X2) const;
   Eigen::MatrixXd K(const Eigen::MatrixXd& X) const;  // symmetric, n x n

@@ -76,11 +76,15 @@ TEST_P(EveryKernel, MatricesAreConsistentAndSymmetric) {
   const Eigen::MatrixXd K = kernel->K(X);
   EXPECT_EQ(K, K.transpose());
   EXPECT_LT((K - kernel->K(X, X)).cwiseAbs().maxCoeff(), 1e-15);
+  // The vectorised column equals the pair-level value up to round-off.
+  Eigen::VectorXd col(X.rows());
+  kernel->Kernel::column(X, Z.row(0).transpose(), col);
+  EXPECT_LT((kernel->K(X, Z).col(0) - col).cwiseAbs().maxCoeff(), 4e-16);
   EXPECT_LT((K.diagonal() - kernel->diag(X)).cwiseAbs().maxCoeff(), 1e-15);
   const Eigen::MatrixXd C = kernel->K(X, Z);
   for (Eigen::Index i = 0; i < X.rows(); ++i)
     for (Eigen::Index j = 0; j < Z.rows(); ++j)
-      EXPECT_EQ(C(i, j), kernel->value(X.row(i).transpose(), Z.row(j).transpose()));
+      EXPECT_NEAR(C(i, j), kernel->value(X.row(i).transpose(), Z.row(j).transpose()), 4e-16 * (1 + std::abs(C(i, j))));
   // Positive semi-definite: smallest eigenvalue not below round-off.
   Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig(K);
   EXPECT_GT(eig.eigenvalues().minCoeff(), -1e-10 * eig.eigenvalues().maxCoeff());

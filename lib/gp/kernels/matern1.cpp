@@ -25,6 +25,11 @@ class UnitMatern1 final : public LeafKernel {
     return k;
   }
 
+  void column(const Eigen::Ref<const Eigen::MatrixXd>& X, const Point& z, Eigen::Ref<Eigen::VectorXd> out) const override {
+    const Eigen::ArrayXd r = ((X.col(0).array() - z[0]).square() + (X.col(1).array() - z[1]).square()).sqrt();
+    out = (-(r * inv_ell_)).exp().matrix();
+  }
+
  private:
   void on_hyper_changed() override { inv_ell_ = std::exp(-hyp()[0]); }
   double inv_ell_ = 0.0;

@@ -26,6 +26,12 @@ class UnitMatern5 final : public LeafKernel {
     return (1.0 + t * (1.0 + t / 3.0)) * e;
   }
 
+  void column(const Eigen::Ref<const Eigen::MatrixXd>& X, const Point& z, Eigen::Ref<Eigen::VectorXd> out) const override {
+    const Eigen::ArrayXd r = ((X.col(0).array() - z[0]).square() + (X.col(1).array() - z[1]).square()).sqrt();
+    const Eigen::ArrayXd t = r * scale_;
+    out = ((1.0 + t * (1.0 + t / 3.0)) * (-t).exp()).matrix();
+  }
+
  private:
   void on_hyper_changed() override { scale_ = std::sqrt(5.0) * std::exp(-hyp()[0]); }
   double scale_ = 0.0;

@@ -24,6 +24,11 @@ class UnitSquaredExponential final : public LeafKernel {
     return k;
   }
 
+  void column(const Eigen::Ref<const Eigen::MatrixXd>& X, const Point& z, Eigen::Ref<Eigen::VectorXd> out) const override {
+    const Eigen::ArrayXd r2 = (X.col(0).array() - z[0]).square() + (X.col(1).array() - z[1]).square();
+    out = (-0.5 * inv_ell2_ * r2).exp().matrix();
+  }
+
  private:
   void on_hyper_changed() override { inv_ell2_ = std::exp(-2.0 * hyp()[0]); }
   double inv_ell2_ = 0.0;
