@@ -67,6 +67,14 @@ void BM_InverseFromFactor(benchmark::State& state) {
   for (auto _ : state) benchmark::DoNotOptimize(inverse_from_factor_lower(llt).data());
 }
 
+// The NLML gradient's elementwise contraction sum_ij W_ij dK_ij/dtheta alone.
+void BM_GradContract(benchmark::State& state, const std::string& kernel) {
+  const Data d = make_data(state.range(0));
+  const auto k = make_kernel(kernel);
+  const Eigen::MatrixXd W = Eigen::MatrixXd::Constant(d.X.rows(), d.X.rows(), 1e-3);
+  for (auto _ : state) benchmark::DoNotOptimize(k->grad_contract(d.X, W).data());
+}
+
 // One evaluation as the optimiser sees it: factorise, NLML, gradient.
 void BM_NlmlGradient(benchmark::State& state, const std::string& kernel) {
   const Data d = make_data(state.range(0));
@@ -95,6 +103,7 @@ void sizes(benchmark::internal::Benchmark* b) {
 int register_all() {
   for (const auto& k : kernel_names()) {
     benchmark::RegisterBenchmark(("gp/kernel_matrix/" + k).c_str(), BM_KernelMatrix, k)->Apply(sizes);
+    benchmark::RegisterBenchmark(("gp/grad_contract/" + k).c_str(), BM_GradContract, k)->Apply(sizes);
     benchmark::RegisterBenchmark(("gp/nlml_gradient/" + k).c_str(), BM_NlmlGradient, k)->Apply(sizes);
     benchmark::RegisterBenchmark(("gp/predict_grid_mean/" + k).c_str(), BM_PredictGrid, k, false)->Apply(sizes);
     benchmark::RegisterBenchmark(("gp/predict_grid_mean_var/" + k).c_str(), BM_PredictGrid, k, true)->Apply(sizes);

@@ -98,6 +98,36 @@ TEST(HyperFit, StopsAtTheEvaluationLimitWithTheBestPointSoFar) {
   EXPECT_FALSE(gp.fitted());  // the model passed in is untouched
 }
 
+// SE with its length-scale derivative negated: the solver's first direction
+// goes uphill and LBFGSpp throws from its line search.
+class WrongGradientSe final : public LeafKernel {
+ public:
+  WrongGradientSe() : LeafKernel("wrong_se", {"log_ell"}, Eigen::VectorXd::Constant(1, std::log(10.0))) {}
+  std::unique_ptr<Kernel> clone() const override { return std::make_unique<WrongGradientSe>(*this); }
+  double value(const Point& x, const Point& z) const override {
+    return std::exp(-0.5 * (x - z).squaredNorm() * std::exp(-2.0 * hyp()[0]));
+  }
+  double value_grad(const Point& x, const Point& z, double* grad) const override {
+    const double s = (x - z).squaredNorm() * std::exp(-2.0 * hyp()[0]);
+    grad[0] = -std::exp(-0.5 * s) * s;
+    return std::exp(-0.5 * s);
+  }
+};
+
+TEST(HyperFit, SolverExceptionsKeepTheBestPointFound) {
+  const Eigen::MatrixXd X = random_points(60, 141);
+  const Eigen::VectorXd y = step_field(X, 142);
+  GaussianProcess gp(std::make_unique<WrongGradientSe>(), std::log(0.1));
+  const FitResult r = fit_hyperparameters(gp, X, y);
+  EXPECT_EQ(r.stop.rfind("solver stopped: ", 0), 0u) << r.stop;
+  EXPECT_LE(r.nlml, r.start_nlml);
+  GaussianProcess check(gp);
+  check.set_hyper(r.hyper);
+  check.fit(X, y);
+  EXPECT_DOUBLE_EQ(check.nlml(), r.nlml);
+  EXPECT_LE((r.hyper - r.start).cwiseAbs().maxCoeff(), std::log(3.0) + 1e-12);
+}
+
 TEST(HyperFit, ConvergedFitIsAStationaryPointOrOnTheBox) {
   const Eigen::MatrixXd X = random_points(120, 121);
   const Eigen::VectorXd y = step_field(X, 122);

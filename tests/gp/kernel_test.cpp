@@ -190,6 +190,19 @@ TEST(Composition, ScalingMultipliesBySignalVariance) {
   EXPECT_EQ(twice.hyper_names().back(), "log_sf");
 }
 
+TEST(Kernel, Matern1IsTheExponentialKernel) {
+  // No GPML file for it: check against the closed form sf^2 exp(-r / ell).
+  auto k = make_kernel("matern1");
+  k->set_hyper(Eigen::Vector2d(std::log(7.0), std::log(0.6)));
+  const Eigen::MatrixXd X = random_points(12, 13), Z = random_points(5, 14);
+  const Eigen::MatrixXd C = k->K(X, Z);
+  for (Eigen::Index i = 0; i < X.rows(); ++i)
+    for (Eigen::Index j = 0; j < Z.rows(); ++j) {
+      const double r = (X.row(i) - Z.row(j)).norm();
+      EXPECT_NEAR(C(i, j), 0.36 * std::exp(-r / 7.0), 1e-15);
+    }
+}
+
 TEST(Kernel, MaternsAndSeAreStationaryNnIsNot) {
   const Eigen::MatrixXd X = random_points(10, 12);
   const Eigen::MatrixXd shifted = X.rowwise() + Eigen::RowVector2d(37.0, -12.0);
