@@ -113,6 +113,9 @@ GaussianProcess::GaussianProcess(std::unique_ptr<Kernel> kernel, double log_sn)
     : kernel_(std::move(kernel)), log_sn_(log_sn) {
   if (!kernel_) throw std::invalid_argument("GaussianProcess: no kernel");
   if (!std::isfinite(log_sn)) throw std::invalid_argument("GaussianProcess: log sn must be finite");
+  // A default LLT leaves its status unset and copying it reads that; an
+  // empty factorisation makes every copy well defined.
+  llt_.compute(Eigen::MatrixXd(0, 0));
 }
 
 GaussianProcess::GaussianProcess(const GaussianProcess& o)
