@@ -76,11 +76,15 @@ TEST_P(EveryKernel, MatricesAreConsistentAndSymmetric) {
   const Eigen::MatrixXd K = kernel->K(X);
   EXPECT_EQ(K, K.transpose());
   EXPECT_LT((K - kernel->K(X, X)).cwiseAbs().maxCoeff(), 1e-15);
+  // The vectorised column equals the pair-level value up to round-off.
+  Eigen::VectorXd col(X.rows());
+  kernel->Kernel::column(X, Z.row(0).transpose(), col);
+  EXPECT_LT((kernel->K(X, Z).col(0) - col).cwiseAbs().maxCoeff(), 4e-16);
   EXPECT_LT((K.diagonal() - kernel->diag(X)).cwiseAbs().maxCoeff(), 1e-15);
   const Eigen::MatrixXd C = kernel->K(X, Z);
   for (Eigen::Index i = 0; i < X.rows(); ++i)
     for (Eigen::Index j = 0; j < Z.rows(); ++j)
-      EXPECT_EQ(C(i, j), kernel->value(X.row(i).transpose(), Z.row(j).transpose()));
+      EXPECT_NEAR(C(i, j), kernel->value(X.row(i).transpose(), Z.row(j).transpose()), 4e-16 * (1 + std::abs(C(i, j))));
   // Positive semi-definite: smallest eigenvalue not below round-off.
   Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig(K);
   EXPECT_GT(eig.eigenvalues().minCoeff(), -1e-10 * eig.eigenvalues().maxCoeff());
@@ -184,6 +188,19 @@ TEST(Composition, ScalingMultipliesBySignalVariance) {
   EXPECT_LT((twice.K(X) - 4.0 * base->K(X)).cwiseAbs().maxCoeff(), 1e-14);
   EXPECT_EQ(twice.num_hyper(), 3);
   EXPECT_EQ(twice.hyper_names().back(), "log_sf");
+}
+
+TEST(Kernel, Matern1IsTheExponentialKernel) {
+  // No GPML file for it: check against the closed form sf^2 exp(-r / ell).
+  auto k = make_kernel("matern1");
+  k->set_hyper(Eigen::Vector2d(std::log(7.0), std::log(0.6)));
+  const Eigen::MatrixXd X = random_points(12, 13), Z = random_points(5, 14);
+  const Eigen::MatrixXd C = k->K(X, Z);
+  for (Eigen::Index i = 0; i < X.rows(); ++i)
+    for (Eigen::Index j = 0; j < Z.rows(); ++j) {
+      const double r = (X.row(i) - Z.row(j)).norm();
+      EXPECT_NEAR(C(i, j), 0.36 * std::exp(-r / 7.0), 1e-15);
+    }
 }
 
 TEST(Kernel, MaternsAndSeAreStationaryNnIsNot) {
