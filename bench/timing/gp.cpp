@@ -3,6 +3,7 @@
 // Data: uniform points on the 256 m field, a step-plus-wave target.
 #include <benchmark/benchmark.h>
 
+#include <Eigen/Cholesky>
 #include <cmath>
 #include <random>
 
@@ -54,6 +55,17 @@ void BM_Cholesky(benchmark::State& state) {
   Eigen::MatrixXd Ky = make_kernel("matern5")->K(d.X);
   Ky.diagonal().array() += 0.01;
   for (auto _ : state) {
+    CholeskyFactor f;
+    benchmark::DoNotOptimize(f.compute(Ky));
+  }
+}
+
+// Eigen's own (single-threaded) LLT, for comparison with the blocked one.
+void BM_CholeskyEigen(benchmark::State& state) {
+  const Data d = make_data(state.range(0));
+  Eigen::MatrixXd Ky = make_kernel("matern5")->K(d.X);
+  Ky.diagonal().array() += 0.01;
+  for (auto _ : state) {
     Eigen::LLT<Eigen::MatrixXd> llt(Ky);
     benchmark::DoNotOptimize(llt.matrixLLT().data());
   }
@@ -63,8 +75,9 @@ void BM_InverseFromFactor(benchmark::State& state) {
   const Data d = make_data(state.range(0));
   Eigen::MatrixXd Ky = make_kernel("matern5")->K(d.X);
   Ky.diagonal().array() += 0.01;
-  const Eigen::LLT<Eigen::MatrixXd> llt(Ky);
-  for (auto _ : state) benchmark::DoNotOptimize(inverse_from_factor_lower(llt).data());
+  CholeskyFactor f;
+  f.compute(Ky);
+  for (auto _ : state) benchmark::DoNotOptimize(inverse_from_factor_lower(f).data());
 }
 
 // The NLML gradient's elementwise contraction sum_ij W_ij dK_ij/dtheta alone.
@@ -109,6 +122,7 @@ int register_all() {
     benchmark::RegisterBenchmark(("gp/predict_grid_mean_var/" + k).c_str(), BM_PredictGrid, k, true)->Apply(sizes);
   }
   benchmark::RegisterBenchmark("gp/cholesky", BM_Cholesky)->Apply(sizes);
+  benchmark::RegisterBenchmark("gp/cholesky_eigen", BM_CholeskyEigen)->Apply(sizes);
   benchmark::RegisterBenchmark("gp/inverse_from_factor", BM_InverseFromFactor)->Apply(sizes);
   return 0;
 }

@@ -22,63 +22,10 @@ std::string format_vector(const Eigen::VectorXd& v) {
   return s.str();
 }
 
-bool factor_is_finite(const Eigen::LLT<Eigen::MatrixXd>& llt) {
-  // A NaN in Ky passes Eigen's pivot test, so check the factor's diagonal.
-  return llt.info() == Eigen::Success && llt.matrixLLT().diagonal().allFinite();
-}
-
 }  // namespace
 
-CholeskyResult robust_cholesky(Eigen::MatrixXd Ky, const std::string& what) {
-  CholeskyResult out;
-  if (!Ky.allFinite()) throw CholeskyError(what + ": Cholesky of K + sn^2 I impossible, the covariance has non-finite entries (overflowing hyperparameters?)");
-  out.llt.compute(Ky);
-  if (factor_is_finite(out.llt)) return out;
-  const double scale = Ky.diagonal().mean();
-  const Eigen::VectorXd diagonal = Ky.diagonal();
-  for (double j = 1e-10; j <= 1.5e-4; j *= 10.0) {
-    out.jitter = j * scale;
-    Ky.diagonal() = diagonal.array() + out.jitter;
-    out.llt.compute(Ky);
-    if (factor_is_finite(out.llt)) return out;
-  }
-  throw CholeskyError(what + ": Cholesky of K + sn^2 I failed (not positive definite even with jitter up to 1e-4 "
-                             "x mean diagonal); try a larger noise sd or other hyperparameters");
-}
-
-double nlml_from_factor(const Eigen::LLT<Eigen::MatrixXd>& llt, const Eigen::VectorXd& y,
-                        const Eigen::VectorXd& alpha) {
-  const double logdet_half = llt.matrixLLT().diagonal().array().log().sum();
-  return 0.5 * y.dot(alpha) + logdet_half + 0.5 * static_cast<double>(y.size()) * kLog2Pi;
-}
-
-Eigen::MatrixXd inverse_from_factor_lower(const Eigen::LLT<Eigen::MatrixXd>& llt) {
-  const Eigen::MatrixXd& L = llt.matrixLLT();
-  const Eigen::Index n = L.rows();
-  // Column block b of L^-1 is zero above its first column c0, so each block is
-  // a triangular solve with the trailing factor only: n^3/3 flops in all.
-  const Eigen::Index width = 64;
-  const Eigen::Index blocks = (n + width - 1) / width;
-  Eigen::MatrixXd Linv = Eigen::MatrixXd::Zero(n, n);
-  parallel_blocks(static_cast<std::size_t>(blocks), [&](std::size_t b) {
-    const Eigen::Index c0 = static_cast<Eigen::Index>(b) * width;
-    const Eigen::Index w = std::min(width, n - c0);
-    const Eigen::Index m = n - c0;
-    auto block = Linv.block(c0, c0, m, w);
-    block.topRows(w).setIdentity();
-    L.block(c0, c0, m, m).triangularView<Eigen::Lower>().solveInPlace(block);
-  });
-  // Ky^-1 = L^-T L^-1; its lower triangle in column block b only needs the
-  // trailing part of L^-1 (a triangular times dense product, n^3/3 flops).
-  Eigen::MatrixXd inv(n, n);
-  parallel_blocks(static_cast<std::size_t>(blocks), [&](std::size_t b) {
-    const Eigen::Index c0 = static_cast<Eigen::Index>(b) * width;
-    const Eigen::Index w = std::min(width, n - c0);
-    const Eigen::Index m = n - c0;
-    inv.block(c0, c0, m, w).noalias() =
-        Linv.block(c0, c0, m, m).transpose().triangularView<Eigen::Upper>() * Linv.block(c0, c0, m, w);
-  });
-  return inv;
+double nlml_from_factor(const CholeskyFactor& factor, const Eigen::VectorXd& y, const Eigen::VectorXd& alpha) {
+  return 0.5 * y.dot(alpha) + 0.5 * factor.log_det() + 0.5 * static_cast<double>(y.size()) * kLog2Pi;
 }
 
 // k-d tree over the training inputs (nanoflann), for local prediction.
@@ -113,9 +60,6 @@ GaussianProcess::GaussianProcess(std::unique_ptr<Kernel> kernel, double log_sn)
     : kernel_(std::move(kernel)), log_sn_(log_sn) {
   if (!kernel_) throw std::invalid_argument("GaussianProcess: no kernel");
   if (!std::isfinite(log_sn)) throw std::invalid_argument("GaussianProcess: log sn must be finite");
-  // A default LLT leaves its status unset and copying it reads that; an
-  // empty factorisation makes every copy well defined.
-  llt_.compute(Eigen::MatrixXd(0, 0));
 }
 
 GaussianProcess::GaussianProcess(const GaussianProcess& o)
@@ -125,7 +69,7 @@ GaussianProcess::GaussianProcess(const GaussianProcess& o)
       fitted_(o.fitted_),
       X_(o.X_),
       y_(o.y_),
-      llt_(o.llt_),
+      factor_(o.factor_),
       alpha_(o.alpha_),
       nlml_(o.nlml_),
       jitter_(o.jitter_),
@@ -192,10 +136,10 @@ void GaussianProcess::factorize() {
   auto chol = robust_cholesky(std::move(Ky), "GP with kernel '" + kernel_->name() + "', n = " +
                                                   std::to_string(X_.rows()) + ", log hyperparameters " +
                                                   format_vector(hyper()));
-  llt_ = std::move(chol.llt);
+  factor_ = std::move(chol.factor);
   jitter_ = chol.jitter;
-  alpha_ = llt_.solve(y_);
-  nlml_ = nlml_from_factor(llt_, y_, alpha_);
+  alpha_ = factor_.solve(y_);
+  nlml_ = nlml_from_factor(factor_, y_, alpha_);
   fitted_ = true;
 }
 
@@ -212,7 +156,7 @@ Eigen::VectorXd GaussianProcess::nlml_gradient() const {
   require_fitted("nlml_gradient");
   const Eigen::Index n = X_.rows();
   // W = Ky^-1 - a a' (lower triangle); dnlml/dtheta = 1/2 sum_ij W_ij dK_ij/dtheta.
-  Eigen::MatrixXd W = inverse_from_factor_lower(llt_);
+  Eigen::MatrixXd W = inverse_from_factor_lower(factor_);
   for (Eigen::Index j = 0; j < n; ++j) W.col(j).tail(n - j).noalias() -= alpha_.tail(n - j) * alpha_[j];
   Eigen::VectorXd g(num_hyper());
   g.head(kernel_->num_hyper()) = 0.5 * kernel_->grad_contract(X_, W);
@@ -241,7 +185,7 @@ Prediction GaussianProcess::predict_exact(const Eigen::MatrixXd& Xs, bool with_v
   // Blocks of queries: the cross-covariance of one block is n x 256, never n x m.
   const Eigen::Index width = 256;
   const Eigen::Index blocks = (m + width - 1) / width;
-  const auto L = llt_.matrixL();
+  const auto L = factor_.matrixL();
   parallel_blocks(static_cast<std::size_t>(blocks), [&](std::size_t b) {
     const Eigen::Index q0 = static_cast<Eigen::Index>(b) * width;
     const Eigen::Index w = std::min(width, m - q0);
@@ -296,9 +240,9 @@ Prediction GaussianProcess::predict_local(const Eigen::MatrixXd& Xs, bool with_v
         Ky(a, a) += sn2 + jitter_;
       }
       const auto chol = robust_cholesky(Ky, "local GP with kernel '" + kernel_->name() + "'");
-      out.mean[qi] = ks.dot(chol.llt.solve(yl));
+      out.mean[qi] = ks.dot(chol.factor.solve(yl));
       if (with_variance) {
-        const Eigen::VectorXd v = chol.llt.matrixL().solve(ks);
+        const Eigen::VectorXd v = chol.factor.matrixL().solve(ks);
         const double fs2 = std::max(0.0, kernel_->value(q, q) - v.squaredNorm());
         out.var_latent[qi] = fs2;
         out.var_noisy[qi] = fs2 + sn2;

@@ -4,37 +4,22 @@
 // factor of Ky = K + sn^2 I. Optionally predicts locally: each query then uses
 // an exact GP on only its k nearest observations (k-d tree), with the same
 // hyperparameters (SPEC 4.3 uses k = 10 for `nn`).
-#include <Eigen/Cholesky>
 #include <Eigen/Core>
 #include <memory>
 #include <stdexcept>
 #include <string>
 #include <vector>
 
+#include "gp/cholesky.hpp"
 #include "gp/kernel.hpp"
 
 namespace safepath::gp {
-
-// Ky stayed indefinite (or non-finite) even after jitter escalation.
-class CholeskyError : public std::runtime_error {
- public:
-  using std::runtime_error::runtime_error;
-};
 
 struct Prediction {
   Eigen::VectorXd mean;        // posterior mean of f (= of y: zero mean, Gaussian noise)
   Eigen::VectorXd var_latent;  // posterior variance of f (negative round-off clipped to 0, as GPML)
   Eigen::VectorXd var_noisy;   // var_latent + sn^2
 };
-
-// Jitter escalation: first a plain Cholesky of Ky; if that fails, jitter
-// j * mean(diag Ky) is added for j = 1e-10, 1e-9, ..., 1e-4.
-struct CholeskyResult {
-  Eigen::LLT<Eigen::MatrixXd> llt;
-  double jitter = 0.0;  // absolute amount added to the diagonal
-};
-// `what` names the model in the error message.
-CholeskyResult robust_cholesky(Eigen::MatrixXd Ky, const std::string& what);
 
 class GaussianProcess {
  public:
@@ -86,7 +71,7 @@ class GaussianProcess {
   bool fitted_ = false;
   Eigen::MatrixXd X_;
   Eigen::VectorXd y_;
-  Eigen::LLT<Eigen::MatrixXd> llt_;
+  CholeskyFactor factor_;
   Eigen::VectorXd alpha_;
   double nlml_ = 0.0;
   double jitter_ = 0.0;
@@ -94,10 +79,6 @@ class GaussianProcess {
 };
 
 // 1/2 y' Ky^-1 y + sum log diag L + n/2 log 2 pi, from a factor and alpha.
-double nlml_from_factor(const Eigen::LLT<Eigen::MatrixXd>& llt, const Eigen::VectorXd& y,
-                        const Eigen::VectorXd& alpha);
-// Ky^-1 from its Cholesky factor, lower triangle only (the upper is left
-// unspecified), in about n^3/3 + n^3/3 flops spread over threads().
-Eigen::MatrixXd inverse_from_factor_lower(const Eigen::LLT<Eigen::MatrixXd>& llt);
+double nlml_from_factor(const CholeskyFactor& factor, const Eigen::VectorXd& y, const Eigen::VectorXd& alpha);
 
 }  // namespace safepath::gp

@@ -2,6 +2,8 @@
 // jitter escalation and its error, local prediction against brute force.
 #include <gtest/gtest.h>
 
+#include <Eigen/Cholesky>
+
 #include <algorithm>
 #include <cmath>
 #include <numeric>
@@ -100,13 +102,39 @@ TEST(LocalGp, EachQueryIsAnExactGpOnItsTenNearestObservations) {
   EXPECT_GT((exact.predict(Xs).mean - p.mean).cwiseAbs().maxCoeff(), 1e-4);
 }
 
+TEST(Cholesky, BlockedFactorEqualsEigensAndSolves) {
+  for (Eigen::Index n : {1, 7, 128, 129, 300}) {  // around the 128 panel width
+    const Eigen::MatrixXd X = random_points(n, 50 + static_cast<std::uint64_t>(n));
+    Eigen::MatrixXd Ky = make_kernel("matern5")->K(X);
+    Ky.diagonal().array() += 0.01;
+    CholeskyFactor f;
+    ASSERT_TRUE(f.compute(Ky)) << n;
+    const Eigen::LLT<Eigen::MatrixXd> ref(Ky);
+    const Eigen::MatrixXd L = f.matrixL();
+    const Eigen::MatrixXd Lref = ref.matrixL();
+    EXPECT_LT((L - Lref).cwiseAbs().maxCoeff(), 1e-12) << n;
+    const Eigen::VectorXd b = Eigen::VectorXd::LinSpaced(n, -1.0, 2.0);
+    EXPECT_LT((Ky * f.solve(b) - b).cwiseAbs().maxCoeff(), 1e-9) << n;
+    EXPECT_NEAR(f.log_det(), 2.0 * Lref.diagonal().array().log().sum(), 1e-10 * n);
+  }
+  // Indefinite and non-finite matrices are refused.
+  CholeskyFactor f;
+  EXPECT_FALSE(f.compute(Eigen::Matrix2d(Eigen::Vector2d(1.0, -1.0).asDiagonal())));
+  Eigen::MatrixXd big = Eigen::MatrixXd::Identity(200, 200);
+  big(150, 150) = -1.0;  // fails in the second panel
+  EXPECT_FALSE(f.compute(big));
+  big(150, 150) = NAN;
+  EXPECT_FALSE(f.compute(big));
+}
+
 TEST(ExactGp, InverseFromFactorIsTheInverse) {
   const Eigen::MatrixXd X = random_points(150, 51);  // > one 64-column block
   Eigen::MatrixXd Ky = make_kernel("matern5")->K(X);
   Ky.diagonal().array() += 0.01;
-  const Eigen::LLT<Eigen::MatrixXd> llt(Ky);
-  const Eigen::MatrixXd inv = inverse_from_factor_lower(llt);
-  const Eigen::MatrixXd ref = llt.solve(Eigen::MatrixXd::Identity(150, 150));
+  CholeskyFactor f;
+  ASSERT_TRUE(f.compute(Ky));
+  const Eigen::MatrixXd inv = inverse_from_factor_lower(f);
+  const Eigen::MatrixXd ref = Eigen::LLT<Eigen::MatrixXd>(Ky).solve(Eigen::MatrixXd::Identity(150, 150));
   EXPECT_LT((inv.triangularView<Eigen::Lower>().toDenseMatrix() - ref.triangularView<Eigen::Lower>().toDenseMatrix())
                 .cwiseAbs()
                 .maxCoeff(),
