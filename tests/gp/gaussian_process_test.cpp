@@ -7,8 +7,10 @@
 #include <algorithm>
 #include <cmath>
 #include <numeric>
+#include <tuple>
 
 #include "gp/gaussian_process.hpp"
+#include "gp/parallel.hpp"
 #include "gp/registry.hpp"
 #include "test_support.hpp"
 
@@ -139,6 +141,26 @@ TEST(ExactGp, InverseFromFactorIsTheInverse) {
                 .cwiseAbs()
                 .maxCoeff(),
             1e-9 * ref.cwiseAbs().maxCoeff());
+}
+
+TEST(ExactGp, ResultsAreBitIdenticalForAnyThreadCount) {
+  const Eigen::MatrixXd X = random_points(300, 55);  // several Cholesky panels
+  const Eigen::VectorXd y = step_field(X, 56);
+  const Eigen::MatrixXd Xs = random_points(600, 57);
+  auto run = [&](int threads) {
+    set_threads(threads);
+    GaussianProcess gp(make_kernel("matern_add"), std::log(0.1));
+    gp.fit(X, y);
+    const Prediction p = gp.predict(Xs);
+    return std::make_tuple(gp.nlml(), gp.nlml_gradient(), p.mean, p.var_latent);
+  };
+  const auto one = run(1);
+  const auto three = run(3);
+  set_threads(0);
+  EXPECT_EQ(std::get<0>(one), std::get<0>(three));
+  EXPECT_EQ(std::get<1>(one), std::get<1>(three));
+  EXPECT_EQ(std::get<2>(one), std::get<2>(three));
+  EXPECT_EQ(std::get<3>(one), std::get<3>(three));
 }
 
 TEST(ExactGp, NoisyVarianceIsLatentPlusNoiseAndVarianceShrinksAtData) {
