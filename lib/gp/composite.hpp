@@ -22,6 +22,7 @@ class Scaled final : public Kernel {
   std::vector<std::string> hyper_names() const override;
   void set_hyper(const Eigen::VectorXd& log_hyper) override;
   std::unique_ptr<Kernel> clone() const override { return std::make_unique<Scaled>(*this); }
+  bool stationary() const override { return inner_->stationary(); }
 
   double value(const Point& x, const Point& z) const override { return sf2_ * inner_->value(x, z); }
   double value_grad(const Point& x, const Point& z, double* grad) const override;
@@ -52,6 +53,7 @@ class Sum final : public Kernel {
   std::vector<std::string> hyper_names() const override;
   void set_hyper(const Eigen::VectorXd& log_hyper) override;
   std::unique_ptr<Kernel> clone() const override { return std::make_unique<Sum>(*this); }
+  bool stationary() const override { return a_->stationary() && b_->stationary(); }
 
   double value(const Point& x, const Point& z) const override { return a_->value(x, z) + b_->value(x, z); }
   double value_grad(const Point& x, const Point& z, double* grad) const override {

@@ -171,6 +171,12 @@ Prediction GaussianProcess::predict(const Eigen::MatrixXd& Xs, bool with_varianc
   return local_k_ > 0 ? predict_local(Xs, with_variance) : predict_exact(Xs, with_variance);
 }
 
+Eigen::VectorXd GaussianProcess::predict_grid_mean(const GridGeometry& grid) const {
+  require_fitted("predict_grid_mean");
+  if (local_k_ == 0 && kernel_->stationary() && on_lattice(X_, grid)) return lattice_mean(*kernel_, X_, alpha_, grid);
+  return predict(grid.centers(), false).mean;
+}
+
 Prediction GaussianProcess::predict_exact(const Eigen::MatrixXd& Xs, bool with_variance) const {
   const auto query = to_points(Xs, "query points");
   const Eigen::Index n = X_.rows();

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "gp/cholesky.hpp"
+#include "gp/grid_prediction.hpp"
 #include "gp/kernel.hpp"
 
 namespace safepath::gp {
@@ -57,6 +58,10 @@ class GaussianProcess {
 
   // Predictions at the rows of Xs, in blocks (mean-only is much cheaper).
   Prediction predict(const Eigen::MatrixXd& Xs, bool with_variance = true) const;
+  // The mean at every cell centre of a grid: through the offset table of
+  // grid_prediction.hpp when the kernel is stationary, prediction is exact and
+  // the data sit on the grid's lattice (binned survey data do), else predict().
+  Eigen::VectorXd predict_grid_mean(const GridGeometry& grid) const;
 
  private:
   struct NeighbourIndex;

@@ -41,6 +41,9 @@ class GpModel {
   // Mean (and, if asked, variances) at the rows of Xs, e.g. Field::cell_centers().
   Prediction predict(const Eigen::MatrixXd& Xs, bool with_variance = false) const { return gp_.predict(Xs, with_variance); }
 
+  // Mean at every cell centre of a grid (fast path for binned survey data).
+  Eigen::VectorXd predict_grid_mean(const GridGeometry& grid) const { return gp_.predict_grid_mean(grid); }
+
   const GaussianProcess& gp() const { return gp_; }
   const RefitSchedule& schedule() const { return *options_.schedule; }
   std::string kernel_name() const { return gp_.kernel().name(); }

@@ -31,6 +31,9 @@ class Kernel {
   // non-finite value.
   virtual void set_hyper(const Eigen::VectorXd& log_hyper) = 0;
   virtual std::unique_ptr<Kernel> clone() const = 0;
+  // True if k(x, z) depends on x - z only. Stationary kernels can predict a
+  // whole grid from one table of k over grid offsets (grid_prediction.hpp).
+  virtual bool stationary() const { return false; }
 
   // k(x, z).
   virtual double value(const Point& x, const Point& z) const = 0;

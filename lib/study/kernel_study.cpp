@@ -63,7 +63,7 @@ void run_unit(const Unit& u, const KernelStudyConfig& cfg, const io::UnitStore& 
   const int snapshot = std::min(cfg.snapshot_turn, last);
   const bool snapshots =
       std::find(cfg.snapshot_kernels.begin(), cfg.snapshot_kernels.end(), u.kernel) != cfg.snapshot_kernels.end();
-  const Eigen::MatrixXd cells = truth.cell_centers();
+  const gp::GridGeometry grid{truth.cols(), truth.rows(), truth.cell_size(), truth.x0(), truth.y0()};
   const std::string where = u.scenario->id + "/" + u.kernel + "/seed " + std::to_string(u.seed);
 
   std::ostringstream rows, timing;
@@ -81,11 +81,11 @@ void run_unit(const Unit& u, const KernelStudyConfig& cfg, const io::UnitStore& 
     }
     if (!record && !snap) continue;
     const auto t0 = Clock::now();
-    const gp::Prediction pred = model.predict(cells, false);
+    const Eigen::VectorXd mean = model.predict_grid_mean(grid);
     const double predict_s = seconds_since(t0);
     if (snap) {
       field::Field predicted = truth;
-      std::copy(pred.mean.data(), pred.mean.data() + pred.mean.size(), predicted.values().begin());
+      std::copy(mean.data(), mean.data() + mean.size(), predicted.values().begin());
       const std::string stem = cfg.out_dir + "/fields/" + u.scenario->id;
       field::write_asc(stem + "_" + u.kernel + "_seed" + std::to_string(u.seed) + "_t" + std::to_string(t) + ".asc",
                        predicted);
@@ -94,7 +94,7 @@ void run_unit(const Unit& u, const KernelStudyConfig& cfg, const io::UnitStore& 
     }
     if (!record) continue;
     const std::string prefix = u.scenario->id + "," + u.kernel + "," + std::to_string(u.seed) + "," + std::to_string(t);
-    rows << prefix << "," << obs.size() << "," << (update.refitted ? 1 : 0) << "," << io::format_number(rmse(pred.mean, truth))
+    rows << prefix << "," << obs.size() << "," << (update.refitted ? 1 : 0) << "," << io::format_number(rmse(mean, truth))
          << "," << io::format_number(update.nlml) << "," << hyper_text(model.hyper_names(), update.hyper) << "\n";
     char buf[64];
     std::snprintf(buf, sizeof buf, ",%.4f,%.4f\n", update.fit_seconds, predict_s);

@@ -78,10 +78,11 @@ void build_gp_field(const FieldUnit& u, const PathStudyConfig& cfg, const io::Un
     const survey::Observations obs = sv.observations();
     update = model.update(t, obs.X, obs.y);
   }
-  const gp::Prediction pred = model.predict(truth.cell_centers(), false);
+  const Eigen::VectorXd mean =
+      model.predict_grid_mean({truth.cols(), truth.rows(), truth.cell_size(), truth.x0(), truth.y0()});
   field::Field predicted = truth;
   for (std::size_t i = 0; i < predicted.size(); ++i)
-    predicted.values()[i] = std::clamp(pred.mean(static_cast<Eigen::Index>(i)), 0.0, 1.0);
+    predicted.values()[i] = std::clamp(mean(static_cast<Eigen::Index>(i)), 0.0, 1.0);
   field::write_asc(u.path, predicted);
   store.save(u.key, u.scenario->id + "," + std::to_string(u.seed) + "," + io::format_number(update.nlml) + "\n");
 }

@@ -16,6 +16,7 @@ class UnitMatern1 final : public LeafKernel {
     on_hyper_changed();
   }
   std::unique_ptr<Kernel> clone() const override { return std::make_unique<UnitMatern1>(*this); }
+  bool stationary() const override { return true; }
 
   double value(const Point& x, const Point& z) const override { return std::exp(-(x - z).norm() * inv_ell_); }
   double value_grad(const Point& x, const Point& z, double* grad) const override {

@@ -13,6 +13,7 @@ class UnitMatern3 final : public LeafKernel {
     on_hyper_changed();
   }
   std::unique_ptr<Kernel> clone() const override { return std::make_unique<UnitMatern3>(*this); }
+  bool stationary() const override { return true; }
 
   double value(const Point& x, const Point& z) const override {
     const double t = (x - z).norm() * scale_;

@@ -14,6 +14,7 @@ class UnitMatern5 final : public LeafKernel {
     on_hyper_changed();
   }
   std::unique_ptr<Kernel> clone() const override { return std::make_unique<UnitMatern5>(*this); }
+  bool stationary() const override { return true; }
 
   double value(const Point& x, const Point& z) const override {
     const double t = (x - z).norm() * scale_;

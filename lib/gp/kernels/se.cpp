@@ -13,6 +13,7 @@ class UnitSquaredExponential final : public LeafKernel {
     on_hyper_changed();
   }
   std::unique_ptr<Kernel> clone() const override { return std::make_unique<UnitSquaredExponential>(*this); }
+  bool stationary() const override { return true; }
 
   double value(const Point& x, const Point& z) const override {
     return std::exp(-0.5 * (x - z).squaredNorm() * inv_ell2_);
