@@ -19,6 +19,8 @@
 #include "plan/cost_field.hpp"
 #include "plan/path_csv.hpp"
 #include "plan/rrtstar.hpp"
+#include "vessel/model.hpp"
+#include "vessel/turning_circle.hpp"
 
 using namespace safepath;
 
@@ -71,7 +73,7 @@ int main(int argc, char** argv) {
       "Exit status: 0 solved, 1 no path found (outputs still written, status column says why),\n"
       "2 bad input (one line on stderr)."};
   std::string field_path, truth_path, planner = "astar", start_text, goal_text, out = "path.csv", metrics_out;
-  double alpha = 0.75, turning_radius = 15.0, dilation = 5.0, threshold = 0.9, range = 60.0, rewire = 6.0;
+  double alpha = 0.75, turning_radius = 0.0, dilation = 5.0, threshold = 0.9, range = 60.0, rewire = 6.0;
   double goal_radius = 5.0;
   std::uint64_t seed = 1;
   unsigned iterations = 5000;
@@ -90,7 +92,7 @@ int main(int argc, char** argv) {
                  "Default: 10 m in from the upper-right corner");
   app.add_option("--seed", seed, "Seed of every random choice (RRT*)")->capture_default_str();
   app.add_option("--iterations", iterations, "RRT* iteration budget (never a time budget)")->capture_default_str();
-  app.add_option("--turning-radius", turning_radius, "Dubins turning radius for RRT*, metres")->capture_default_str();
+  app.add_option("--turning-radius", turning_radius, "Dubins turning radius for RRT*, metres (0 = the vessel model's: turning circle + margin)")->capture_default_str();
   app.add_option("--goal-radius", goal_radius, "RRT* goal region radius around the goal position, metres")
       ->capture_default_str();
   app.add_option("--range", range, "RRT* longest extension, metres")->capture_default_str();
@@ -144,6 +146,7 @@ int main(int argc, char** argv) {
     } else {
       plan::RrtStarOptions o;
       o.alpha = alpha;
+      if (turning_radius == 0.0) turning_radius = vessel::dubins_turning_radius(vessel::default_vessel());
       o.turning_radius = turning_radius;
       o.iterations = iterations;
       o.seed = seed;
