@@ -13,7 +13,7 @@ set size ratio -1
 set autoscale xfix
 set autoscale yfix
 set tics out
-set key bottom right opaque box font ',10' maxrows 2
+set key outside bottom center horizontal font ',10' maxrows 2
 n = system(sprintf("awk 'tolower($1)==\"nrows\"{print $2}' %s", field)) + 0
 cell = system(sprintf("awk 'tolower($1)==\"cellsize\"{print $2}' %s", field)) + 0
 set datafile separator whitespace
