@@ -1,42 +1,32 @@
-// GP timings (Google Benchmark): kernel matrix, Cholesky, NLML + gradient and
-// prediction of a full 256 x 256 grid for every kernel at n = 500 ... 4000.
-// Data: uniform points on the 256 m field, a step-plus-wave target.
+// GP timings (Google Benchmark): per kernel the covariance matrix, NLML +
+// gradient (n = 250 ... 4000, with big-O fits), the Cholesky beside Eigen's
+// LLT and beside the machine's dense matrix-multiply rate (the practical
+// limit for a blocked factorisation), one hyperparameter re-estimation as the
+// study runs it, and grid prediction (exact, local, the lattice fast path).
+//
+// Every case records "flop" (floating-point operations per iteration, where
+// defined) and "n"; scripts/timing_table.py turns those into GFLOP/s from the
+// real time. The mean + variance predictions at n >= 1000 take minutes and
+// only run when SAFEPATH_TIMING_SLOW=1 is set.
 #include <benchmark/benchmark.h>
 
 #include <Eigen/Cholesky>
 #include <cmath>
-#include <random>
+#include <cstdlib>
+#include <string>
 
 #include "gp/gaussian_process.hpp"
+#include "gp/hyper_fit.hpp"
+#include "gp/parallel.hpp"
 #include "gp/registry.hpp"
+#include "survey/binning.hpp"
+#include "timing_data.hpp"
 
 namespace {
 
+using namespace safepath;
 using namespace safepath::gp;
-
-struct Data {
-  Eigen::MatrixXd X;
-  Eigen::VectorXd y;
-};
-
-Data make_data(Eigen::Index n) {
-  std::mt19937_64 rng(2024);
-  auto u = [&] { return static_cast<double>(rng() >> 11) * 0x1.0p-53; };
-  Data d{Eigen::MatrixXd(n, 2), Eigen::VectorXd(n)};
-  for (Eigen::Index i = 0; i < n; ++i) {
-    d.X(i, 0) = 256.0 * u();
-    d.X(i, 1) = 256.0 * u();
-    d.y[i] = 0.6 * (d.X(i, 0) > 128.0) + 0.2 * (1.0 + std::sin(d.X(i, 1) / 15.0)) + 0.05 * (u() - 0.5);
-  }
-  return d;
-}
-
-Eigen::MatrixXd grid_centres() {
-  Eigen::MatrixXd g(256 * 256, 2);
-  for (int r = 0; r < 256; ++r)
-    for (int c = 0; c < 256; ++c) g.row(r * 256 + c) << c + 0.5, r + 0.5;
-  return g;
-}
+using timing::Data;
 
 GaussianProcess make_gp(const std::string& kernel) {
   GaussianProcess gp(make_kernel(kernel), std::log(0.1));
@@ -44,86 +34,172 @@ GaussianProcess make_gp(const std::string& kernel) {
   return gp;
 }
 
+Eigen::MatrixXd covariance(Eigen::Index n) {
+  const Data d = timing::uniform_data(n);
+  Eigen::MatrixXd Ky = make_kernel("matern5")->K(d.X);
+  Ky.diagonal().array() += 0.01;
+  return Ky;
+}
+
+void set_n(benchmark::State& state, double flop) {
+  state.SetComplexityN(state.range(0));
+  state.counters["n"] = static_cast<double>(state.range(0));
+  if (flop > 0) state.counters["flop"] = flop;
+}
+
+double cube(benchmark::State& state) { return std::pow(static_cast<double>(state.range(0)), 3); }
+
 void BM_KernelMatrix(benchmark::State& state, const std::string& kernel) {
-  const Data d = make_data(state.range(0));
+  const Data d = timing::uniform_data(state.range(0));
   const auto k = make_kernel(kernel);
   for (auto _ : state) benchmark::DoNotOptimize(k->K(d.X).data());
+  set_n(state, 0);
 }
 
 void BM_Cholesky(benchmark::State& state) {
-  const Data d = make_data(state.range(0));
-  Eigen::MatrixXd Ky = make_kernel("matern5")->K(d.X);
-  Ky.diagonal().array() += 0.01;
+  const Eigen::MatrixXd Ky = covariance(state.range(0));
   for (auto _ : state) {
     CholeskyFactor f;
     benchmark::DoNotOptimize(f.compute(Ky));
   }
+  set_n(state, cube(state) / 3);
 }
 
 // Eigen's own (single-threaded) LLT, for comparison with the blocked one.
 void BM_CholeskyEigen(benchmark::State& state) {
-  const Data d = make_data(state.range(0));
-  Eigen::MatrixXd Ky = make_kernel("matern5")->K(d.X);
-  Ky.diagonal().array() += 0.01;
+  const Eigen::MatrixXd Ky = covariance(state.range(0));
   for (auto _ : state) {
     Eigen::LLT<Eigen::MatrixXd> llt(Ky);
     benchmark::DoNotOptimize(llt.matrixLLT().data());
   }
+  set_n(state, cube(state) / 3);
+}
+
+// Dense C = A B: Eigen's GEMM on one thread, and the same split by column
+// panels over gp::threads() (Eigen is built without OpenMP here), the
+// practical flop rate limit for the blocked Cholesky on this machine.
+void BM_Gemm(benchmark::State& state, bool all_threads) {
+  const Eigen::Index n = state.range(0);
+  const Eigen::MatrixXd A = covariance(n), B = A.transpose() * 0.5;
+  Eigen::MatrixXd C(n, n);
+  const std::size_t panels = all_threads ? static_cast<std::size_t>(threads()) : 1;
+  for (auto _ : state) {
+    parallel_blocks(panels, [&](std::size_t p) {
+      const Eigen::Index c0 = n * static_cast<Eigen::Index>(p) / static_cast<Eigen::Index>(panels);
+      const Eigen::Index c1 = n * static_cast<Eigen::Index>(p + 1) / static_cast<Eigen::Index>(panels);
+      C.middleCols(c0, c1 - c0).noalias() = A * B.middleCols(c0, c1 - c0);
+    });
+    benchmark::DoNotOptimize(C.data());
+  }
+  set_n(state, 2 * cube(state));
+  state.counters["threads"] = static_cast<double>(panels);
 }
 
 void BM_InverseFromFactor(benchmark::State& state) {
-  const Data d = make_data(state.range(0));
-  Eigen::MatrixXd Ky = make_kernel("matern5")->K(d.X);
-  Ky.diagonal().array() += 0.01;
   CholeskyFactor f;
-  f.compute(Ky);
+  f.compute(covariance(state.range(0)));
   for (auto _ : state) benchmark::DoNotOptimize(inverse_from_factor_lower(f).data());
+  set_n(state, 2 * cube(state) / 3);
 }
 
 // The NLML gradient's elementwise contraction sum_ij W_ij dK_ij/dtheta alone.
 void BM_GradContract(benchmark::State& state, const std::string& kernel) {
-  const Data d = make_data(state.range(0));
+  const Data d = timing::uniform_data(state.range(0));
   const auto k = make_kernel(kernel);
   const Eigen::MatrixXd W = Eigen::MatrixXd::Constant(d.X.rows(), d.X.rows(), 1e-3);
   for (auto _ : state) benchmark::DoNotOptimize(k->grad_contract(d.X, W).data());
+  set_n(state, 0);
 }
 
-// One evaluation as the optimiser sees it: factorise, NLML, gradient.
+// One evaluation as the optimiser sees it: covariance, factorise, NLML, gradient.
 void BM_NlmlGradient(benchmark::State& state, const std::string& kernel) {
-  const Data d = make_data(state.range(0));
+  const Data d = timing::uniform_data(state.range(0));
   GaussianProcess gp = make_gp(kernel);
   for (auto _ : state) {
     gp.fit(d.X, d.y);
     benchmark::DoNotOptimize(gp.nlml());
     benchmark::DoNotOptimize(gp.nlml_gradient().data());
   }
+  set_n(state, 0);
 }
 
-void BM_PredictGrid(benchmark::State& state, const std::string& kernel, bool variance) {
-  const Data d = make_data(state.range(0));
-  const Eigen::MatrixXd grid = grid_centres();
-  GaussianProcess gp = make_gp(kernel);
+// One re-estimation as the kernel study runs it (SPEC 4.3): L-BFGS-B from the
+// initial hyperparameters inside the +-200 % box, on the seeded random half of
+// the bins of the complete 5 m-binned survey of scenario b (n = 1352).
+void BM_HyperFit(benchmark::State& state, const std::string& kernel) {
+  const survey::Observations obs = timing::survey_after(100).observations();
+  const auto half = random_half(obs.X.rows(), 1);
+  const Eigen::MatrixXd X = select_rows(obs.X, half);
+  const Eigen::VectorXd y = select_rows(obs.y, half);
+  const GaussianProcess gp = make_gp(kernel);
+  FitResult r;
+  for (auto _ : state) r = fit_hyperparameters(gp, X, y);
+  state.SetComplexityN(X.rows());
+  state.counters["n"] = static_cast<double>(X.rows());
+  state.counters["evaluations"] = r.evaluations;
+  state.counters["start_nlml"] = r.start_nlml;
+  state.counters["nlml"] = r.nlml;
+}
+
+enum class Predict { ExactMean, ExactMeanVar, LocalMean, LatticeMean };
+
+// The 256 x 256 study grid from n observations on the 5 m lattice.
+void BM_PredictGrid(benchmark::State& state, const std::string& kernel, Predict how) {
+  const Data d = timing::lattice_data(state.range(0));
+  const gp::GridGeometry grid = timing::study_grid();
+  const Eigen::MatrixXd centres = grid.centers();
+  GaussianProcess gp(make_kernel(kernel), std::log(0.1));
+  if (how == Predict::LocalMean) gp.set_local_neighbours(10);
   gp.fit(d.X, d.y);
-  for (auto _ : state) benchmark::DoNotOptimize(gp.predict(grid, variance).mean.data());
-  state.counters["queries"] = static_cast<double>(grid.rows());
+  for (auto _ : state) {
+    if (how == Predict::LatticeMean)
+      benchmark::DoNotOptimize(gp.predict_grid_mean(grid).data());
+    else
+      benchmark::DoNotOptimize(gp.predict(centres, how == Predict::ExactMeanVar).mean.data());
+  }
+  set_n(state, 0);
+  state.counters["queries"] = static_cast<double>(centres.rows());
 }
 
-void sizes(benchmark::internal::Benchmark* b) {
-  for (int n : {500, 1000, 2000, 4000}) b->Arg(n);
-  b->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(1);
+using B = benchmark::internal::Benchmark;
+void gp_case(B* b) { b->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(0.2); }
+void sizes(B* b) {
+  for (int n : {250, 500, 1000, 2000, 4000}) b->Arg(n);
+  gp_case(b);
+}
+void lattice_sizes(B* b) {
+  for (int n : {250, 500, 1000, 2000}) b->Arg(n);
+  gp_case(b);
 }
 
 int register_all() {
+  const bool slow = std::getenv("SAFEPATH_TIMING_SLOW") && std::string(std::getenv("SAFEPATH_TIMING_SLOW")) == "1";
   for (const auto& k : kernel_names()) {
-    benchmark::RegisterBenchmark(("gp/kernel_matrix/" + k).c_str(), BM_KernelMatrix, k)->Apply(sizes);
-    benchmark::RegisterBenchmark(("gp/grad_contract/" + k).c_str(), BM_GradContract, k)->Apply(sizes);
-    benchmark::RegisterBenchmark(("gp/nlml_gradient/" + k).c_str(), BM_NlmlGradient, k)->Apply(sizes);
-    benchmark::RegisterBenchmark(("gp/predict_grid_mean/" + k).c_str(), BM_PredictGrid, k, false)->Apply(sizes);
-    benchmark::RegisterBenchmark(("gp/predict_grid_mean_var/" + k).c_str(), BM_PredictGrid, k, true)->Apply(sizes);
+    const auto reg = [&](const std::string& what, auto&&... args) {
+      return benchmark::RegisterBenchmark(("gp/" + what + "/" + k).c_str(), args...);
+    };
+    reg("kernel_matrix", BM_KernelMatrix, k)->Apply(sizes)->Complexity(benchmark::oNSquared);
+    reg("grad_contract", BM_GradContract, k)->Apply(sizes)->Complexity(benchmark::oNSquared);
+    reg("nlml_gradient", BM_NlmlGradient, k)->Apply(sizes)->Complexity(benchmark::oNCubed);
+    reg("hyper_fit", BM_HyperFit, k)->Apply(gp_case);
+    reg("predict_exact_mean", BM_PredictGrid, k, Predict::ExactMean)->Apply(lattice_sizes)->Complexity(benchmark::oN);
+    if (make_kernel(k)->stationary())  // else predict_grid_mean is predict_exact_mean
+      reg("predict_lattice_mean", BM_PredictGrid, k, Predict::LatticeMean)->Apply(lattice_sizes)->Complexity(benchmark::oN);
+    auto* var = reg("predict_exact_mean_var", BM_PredictGrid, k, Predict::ExactMeanVar);
+    var->Arg(250)->Arg(500);
+    if (slow) var->Arg(1000)->Arg(2000);
+    var->Apply(gp_case)->Complexity(benchmark::oNSquared);
   }
-  benchmark::RegisterBenchmark("gp/cholesky", BM_Cholesky)->Apply(sizes);
-  benchmark::RegisterBenchmark("gp/cholesky_eigen", BM_CholeskyEigen)->Apply(sizes);
-  benchmark::RegisterBenchmark("gp/inverse_from_factor", BM_InverseFromFactor)->Apply(sizes);
+  for (const char* k : {"nn", "matern_add"})
+    benchmark::RegisterBenchmark((std::string("gp/predict_local_mean/") + k).c_str(), BM_PredictGrid, std::string(k),
+                                 Predict::LocalMean)
+        ->Apply(lattice_sizes)
+        ->Complexity(benchmark::oN);
+  benchmark::RegisterBenchmark("gp/cholesky", BM_Cholesky)->Apply(sizes)->Complexity(benchmark::oNCubed);
+  benchmark::RegisterBenchmark("gp/cholesky_eigen", BM_CholeskyEigen)->Apply(sizes)->Complexity(benchmark::oNCubed);
+  benchmark::RegisterBenchmark("gp/inverse_from_factor", BM_InverseFromFactor)->Apply(sizes)->Complexity(benchmark::oNCubed);
+  benchmark::RegisterBenchmark("gp/gemm_1thread", BM_Gemm, false)->Apply(sizes)->Complexity(benchmark::oNCubed);
+  benchmark::RegisterBenchmark("gp/gemm_threads", BM_Gemm, true)->Apply(sizes)->Complexity(benchmark::oNCubed);
   return 0;
 }
 const int registered = register_all();

@@ -6,6 +6,9 @@
 #include <benchmark/benchmark.h>
 
 #include <cmath>
+#include <cstdio>
+#include <string>
+#include <utility>
 
 #include "field/field.hpp"
 #include "plan/astar.hpp"
@@ -52,12 +55,11 @@ void BM_CostField256(benchmark::State& state) {
     benchmark::DoNotOptimize(cf.obstacle_mask().data());
   }
 }
-BENCHMARK(BM_CostField256)->Unit(benchmark::kMillisecond);
 
-void BM_AStar256(benchmark::State& state) {
+void BM_AStar256(benchmark::State& state, double alpha, int connectivity) {
   plan::AStarOptions o;
-  o.alpha = kAlphas[state.range(0)];
-  o.connectivity = static_cast<int>(state.range(1));
+  o.alpha = alpha;
+  o.connectivity = connectivity;
   double cost = 0;
   long expanded = 0;
   for (auto _ : state) {
@@ -69,12 +71,9 @@ void BM_AStar256(benchmark::State& state) {
   state.counters["cost"] = cost;
   state.counters["expanded"] = static_cast<double>(expanded);
 }
-BENCHMARK(BM_AStar256)
-    ->ArgsProduct({{0, 1, 2, 3, 4}, {8, 16}})
-    ->ArgNames({"alpha_idx", "conn"})
-    ->Unit(benchmark::kMillisecond);
 
-void rrt(benchmark::State& state, plan::RrtObjective objective) {
+// RRT* by iteration budget; "ms_per_1k" is the time per 1000 iterations.
+void BM_RrtStar(benchmark::State& state, plan::RrtObjective objective) {
   plan::RrtStarOptions o;  // library defaults: turning radius 15 m, range 60 m, rewire factor 6
   o.alpha = 0.75;
   o.objective = objective;
@@ -85,13 +84,39 @@ void rrt(benchmark::State& state, plan::RrtObjective objective) {
     const plan::PlanResult r = plan::plan_rrtstar(synthetic_cost(), kStart, kGoal, o);
     cost = r.cost;
   }
+  state.SetComplexityN(state.range(0));
+  state.counters["n"] = static_cast<double>(state.range(0));
   state.counters["cost"] = cost;
-  state.counters["iter_per_s"] =
-      benchmark::Counter(static_cast<double>(o.iterations) * state.iterations(), benchmark::Counter::kIsRate);
+  state.counters["iterations_per_run"] = static_cast<double>(o.iterations);
 }
-void BM_RrtStarComplexity(benchmark::State& state) { rrt(state, plan::RrtObjective::Complexity); }
-void BM_RrtStarPathLength(benchmark::State& state) { rrt(state, plan::RrtObjective::PathLength); }
-BENCHMARK(BM_RrtStarComplexity)->Arg(1000)->Arg(2000)->Arg(5000)->Arg(10000)->Iterations(1)->Unit(benchmark::kMillisecond);
-BENCHMARK(BM_RrtStarPathLength)->Arg(1000)->Arg(2000)->Arg(5000)->Arg(10000)->Iterations(1)->Unit(benchmark::kMillisecond);
+
+std::string alpha_text(double a) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%g", a);
+  return buf;
+}
+
+int register_all() {
+  benchmark::RegisterBenchmark("plan/cost_field", BM_CostField256)->Unit(benchmark::kMillisecond);
+  for (int conn : {8, 16})
+    for (double a : kAlphas)
+      benchmark::RegisterBenchmark(("plan/astar/conn" + std::to_string(conn) + "/alpha" + alpha_text(a)).c_str(),
+                                   BM_AStar256, a, conn)
+          ->Unit(benchmark::kMillisecond)
+          ->MinTime(0.2);
+  const std::pair<const char*, plan::RrtObjective> objectives[] = {{"complexity", plan::RrtObjective::Complexity},
+                                                                   {"path_length", plan::RrtObjective::PathLength}};
+  for (const auto& [name, objective] : objectives)
+    benchmark::RegisterBenchmark((std::string("plan/rrtstar_") + name).c_str(), BM_RrtStar, objective)
+        ->Arg(1000)
+        ->Arg(2000)
+        ->Arg(4000)
+        ->Arg(8000)
+        ->Iterations(1)
+        ->Unit(benchmark::kMillisecond)
+        ->Complexity(benchmark::oNLogN);
+  return 0;
+}
+const int registered = register_all();
 
 }  // namespace

@@ -42,7 +42,7 @@ void BM_FollowPath300m(benchmark::State& state) {
   state.counters["sim_s_per_wall_s"] = benchmark::Counter(simulated, benchmark::Counter::kIsRate);
   state.counters["sim_s_per_run"] = benchmark::Counter(simulated, benchmark::Counter::kAvgIterations);
 }
-BENCHMARK(BM_FollowPath300m)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_FollowPath300m)->Name("vessel/follow_300m")->Unit(benchmark::kMillisecond)->UseRealTime();
 
 void BM_Rk4Step(benchmark::State& state) {
   const vessel::VesselModel model = vessel::default_vessel();
@@ -53,12 +53,12 @@ void BM_Rk4Step(benchmark::State& state) {
     benchmark::DoNotOptimize(s);
   }
 }
-BENCHMARK(BM_Rk4Step);
+BENCHMARK(BM_Rk4Step)->Name("vessel/rk4_step");
 
 void BM_TurningCircle(benchmark::State& state) {
   const vessel::VesselModel model = vessel::default_vessel();
   for (auto _ : state) benchmark::DoNotOptimize(vessel::minimum_turning_radius(model));
 }
-BENCHMARK(BM_TurningCircle)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_TurningCircle)->Name("vessel/turning_circle")->Unit(benchmark::kMillisecond);
 
 }  // namespace
