@@ -4,7 +4,7 @@ BUILD ?= build
 JOBS  ?= $(shell nproc)
 CMAKE_FLAGS ?=
 
-.PHONY: all deps configure build test reproduce reproduce-quick clean
+.PHONY: all deps configure build test reproduce reproduce-quick timing compare clean
 
 all: build
 
@@ -32,3 +32,16 @@ reproduce-quick: build
 # Every figure and table of the paper, into reports/ (resumable).
 reproduce: build
 	scripts/reproduce --build $(BUILD)
+
+# Google Benchmark timings (build/bench/timing) into reports/data/timing.json,
+# reports/tables/timing.md and reports/figures/timing_*.png. TIMING_FLAGS adds
+# flags, e.g. make timing TIMING_FLAGS="--repetitions 3" or "--quick".
+TIMING_FLAGS ?=
+timing: build
+	scripts/timing --build $(BUILD) --out reports $(TIMING_FLAGS)
+
+# safepath beside scikit-learn (NLML + gradient, full fits) and the Cholesky
+# beside the measured GEMM rate, one run on one machine: reports/tables/compare.{md,csv}.
+COMPARE_FLAGS ?=
+compare: build
+	/usr/bin/python3 scripts/compare_sklearn.py --binary $(BUILD)/bench/gp_fit --timing $(BUILD)/bench/timing --tables reports/tables $(COMPARE_FLAGS)

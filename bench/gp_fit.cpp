@@ -112,10 +112,13 @@ int main(int argc, char** argv) {
     if (optimize) {
       gp::FitOptions options;
       options.max_factor = max_factor;
+      const auto t_fit = std::chrono::steady_clock::now();
       const gp::FitResult r = gp::fit_hyperparameters(model, X, y, options);
+      const double fit_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_fit).count();
       model.set_hyper(r.hyper);
       fit.row("start_nlml", r.start_nlml);
       fit.row("evaluations", r.evaluations);
+      fit.row("fit_seconds", fit_seconds);  // wall time of the estimation alone (scripts/compare_sklearn.py)
       std::string stop = r.stop;
       std::replace(stop.begin(), stop.end(), ',', ';');  // keep the CSV two columns wide
       fit.row("stop", stop);
