@@ -165,7 +165,7 @@ def main():
     # Re-estimation and survey turns.
     if labels("gp/hyper_fit"):
         w("\n**One hyperparameter re-estimation** (`gp/hyper_fit`: L-BFGS-B from ell = 10, sf = 1, sn = 0.1 in the "
-          "±200 %% box, on the random half of scenario b's complete 5 m-binned survey)\n")
+          "±200 % box, on the random half of scenario b's complete 5 m-binned survey)\n")
         w("| kernel | n | time | evaluations | time per evaluation | start NLML | final NLML |")
         w("|---|---:|---:|---:|---:|---:|---:|")
         for l in labels("gp/hyper_fit"):

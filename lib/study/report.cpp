@@ -141,13 +141,17 @@ void write_report(const std::string& dir) {
 
   r.heading(2, "10. Timing");
   if (r.exists("figures/timing_gp.png") || r.exists("figures/timing_planners.png")) {
-    r.figure("figures/timing_gp.png", "GP: NLML + gradient time vs n per kernel (log-log)");
+    r.figure("figures/timing_gp.png",
+             "GP: NLML + gradient and covariance time vs n per kernel (log-log, fitted exponents), Cholesky vs "
+             "matrix-multiply GFLOP/s, grid prediction");
     r.figure("figures/timing_planners.png", "Planner and simulator times");
   } else {
     r.text("Timing figures are produced by `make timing` (Google Benchmark, `bench/timing`); this run did not include them. "
            "Stage wall times are in the provenance below.");
   }
   r.table("tables/timing.md", "no timing table in this run");
+  r.text("Side by side with scikit-learn (`make compare`, one run on one machine):");
+  r.table("tables/compare.md", "no peer comparison in this run: `make compare` writes it");
 
   r.heading(2, "11. Provenance");
   provenance(r, dir);
