@@ -14,6 +14,7 @@ option(SAFEPATH_NATIVE   "Compile with -march=native (faster, not portable)" OFF
 option(SAFEPATH_SANITIZE "Build with -fsanitize=address,undefined" OFF)
 option(SAFEPATH_WERROR   "Treat warnings in the project's own code as errors" OFF)
 option(SAFEPATH_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(SAFEPATH_FUZZ     "Build the libFuzzer targets under fuzz/ (clang only; scripts/fuzz)" OFF)
 
 set(SAFEPATH_WARNINGS -Wall -Wextra)
 if(SAFEPATH_WERROR)
@@ -88,4 +89,12 @@ endif()
 if(SAFEPATH_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
+endif()
+
+# Fuzz targets (a separate clang build dir: scripts/fuzz) ----------------------
+if(SAFEPATH_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    message(FATAL_ERROR "SAFEPATH_FUZZ needs clang (libFuzzer): configure with -DCMAKE_CXX_COMPILER=clang++")
+  endif()
+  add_subdirectory(fuzz)
 endif()

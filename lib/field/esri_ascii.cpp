@@ -45,8 +45,8 @@ Field parse_asc(const std::string& text, const std::string& source, const AscRea
     std::string value_text;
     if (!(in >> value_text)) throw InputError(source, "header '" + token + "'", "a value after the key");
     double value;
-    if (!parse_number(value_text, value))
-      throw InputError(source, "header '" + token + "'", "a number, found '" + value_text + "'");
+    if (!parse_number(value_text, value) || !std::isfinite(value))
+      throw InputError(source, "header '" + token + "'", "a finite number, found '" + value_text + "'");
     static const char* known[] = {"ncols", "nrows", "xllcorner", "yllcorner", "xllcenter", "yllcenter",
                                   "cellsize", "nodata_value"};
     if (std::none_of(std::begin(known), std::end(known), [&](const char* k) { return key == k; }))
@@ -62,6 +62,12 @@ Field parse_asc(const std::string& text, const std::string& source, const AscRea
       ncols_d > 1e5 || nrows_d > 1e5)
     throw InputError(source, "header 'ncols'/'nrows'", "whole numbers between 1 and 100000");
   if (!(cell > 0) || !std::isfinite(cell)) throw InputError(source, "header 'cellsize'", "a positive number");
+  // Every value takes at least two characters (digit and separator), so a
+  // header promising more cells than the text can hold is a truncated file:
+  // say so before allocating the grid it describes.
+  if (ncols_d * nrows_d > static_cast<double>(text.size()) / 2 + 1)
+    throw InputError(source, "data", std::to_string(static_cast<long long>(ncols_d * nrows_d)) +
+                                         " values (ncols × nrows), but the file is too short to hold them (truncated file?)");
   const int cols = static_cast<int>(ncols_d), rows = static_cast<int>(nrows_d);
   double x0 = 0, y0 = 0;
   if (header.count("xllcorner")) x0 = header["xllcorner"];

@@ -62,7 +62,12 @@ std::vector<double> NumericTable::column(const std::string& name) const {
 }
 
 NumericTable read_numeric_csv(const std::string& path, Header header, std::size_t expected_width) {
-  std::istringstream in(read_file(path));
+  return parse_numeric_csv(read_file(path), path, header, expected_width);
+}
+
+NumericTable parse_numeric_csv(const std::string& text, const std::string& path, Header header,
+                               std::size_t expected_width) {
+  std::istringstream in(text);
   NumericTable table;
   table.source = path;
   std::string line;
@@ -103,6 +108,7 @@ NumericTable read_numeric_csv(const std::string& path, Header header, std::size_
     }
     table.rows.push_back(std::move(row));
   }
+  if (header == Header::Present && table.columns.empty()) throw InputError(path, "header (line 1)", "a header line");
   return table;
 }
 
@@ -112,8 +118,10 @@ std::size_t TextTable::column_index(const std::string& name) const {
   throw InputError(source, "column '" + name + "'", "a header naming that column");
 }
 
-TextTable read_text_csv(const std::string& path) {
-  std::istringstream in(read_file(path));
+TextTable read_text_csv(const std::string& path) { return parse_text_csv(read_file(path), path); }
+
+TextTable parse_text_csv(const std::string& text, const std::string& path) {
+  std::istringstream in(text);
   TextTable table;
   table.source = path;
   std::string line;

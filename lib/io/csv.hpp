@@ -34,11 +34,15 @@ struct TextTable {
   std::size_t column_index(const std::string& name) const;  // throws InputError naming the file
 };
 TextTable read_text_csv(const std::string& path);
+// The same from text already in memory; `source` names it in errors.
+TextTable parse_text_csv(const std::string& text, const std::string& source);
 
 // Reads a table of numbers. With Header::Auto a first line that is not all
 // numbers is the header. `expected_width` (0 = any) is checked on every row.
 NumericTable read_numeric_csv(const std::string& path, Header header = Header::Auto,
                               std::size_t expected_width = 0);
+NumericTable parse_numeric_csv(const std::string& text, const std::string& source, Header header = Header::Auto,
+                               std::size_t expected_width = 0);
 
 // Builds a CSV in memory and publishes it atomically on commit().
 class CsvWriter {

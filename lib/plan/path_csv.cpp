@@ -14,7 +14,11 @@ void write_path_csv(const std::string& file, const Path& path) {
 }
 
 Path read_path_csv(const std::string& file, std::size_t min_points) {
-  const io::NumericTable t = io::read_numeric_csv(file, io::Header::Present);
+  return parse_path_csv(io::read_file(file), file, min_points);
+}
+
+Path parse_path_csv(const std::string& text, const std::string& file, std::size_t min_points) {
+  const io::NumericTable t = io::parse_numeric_csv(text, file, io::Header::Present);
   const std::size_t cx = t.column_index("x_m"), cy = t.column_index("y_m");
   Path path;
   path.reserve(t.rows.size());

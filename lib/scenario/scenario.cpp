@@ -1,5 +1,6 @@
 #include "scenario/scenario.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 
@@ -36,6 +37,7 @@ Pose read_pose(const nlohmann::json& j, const std::string& file, const std::stri
   p.x = number_at(j, file, "x", key + ".x");
   p.y = number_at(j, file, "y", key + ".y");
   p.heading_rad = j.contains("heading_deg") ? number_at(j, file, "heading_deg", key + ".heading_deg") * kPi / 180 : 0.0;
+  if (!std::isfinite(p.heading_rad)) throw InputError(file, key + ".heading_deg", "a finite angle in degrees");
   if (!grid.contains(p.x, p.y))
     throw InputError(file, key, "a position inside the field [" + std::to_string(grid.x0()) + ", " +
                                     std::to_string(grid.x0() + grid.width()) + "] × [" + std::to_string(grid.y0()) +
@@ -47,6 +49,9 @@ Pose read_pose(const nlohmann::json& j, const std::string& file, const std::stri
 
 void set_default_start_goal(Scenario& s, double inset) {
   const auto& f = s.truth;
+  // A grid narrower than two insets would put start and goal outside it (or
+  // swap them): keep them a quarter of the shorter side in at most.
+  inset = std::min(inset, std::min(f.width(), f.height()) / 4);
   const double heading = std::atan2(f.height() - 2 * inset, f.width() - 2 * inset);
   s.start = {f.x0() + inset, f.y0() + inset, heading};
   s.goal = {f.x0() + f.width() - inset, f.y0() + f.height() - inset, heading};
@@ -69,10 +74,15 @@ Scenario load_scenario(const std::string& spec, const std::string& scenario_dir)
   }
   if (!ends_with(spec, ".json"))
     throw InputError(spec, "scenario", "an id a-f or a path ending in .asc or .json");
+  return parse_scenario_json(io::read_file(spec), spec);
+}
+
+Scenario parse_scenario_json(const std::string& text, const std::string& spec) {
+  Scenario s;
   nlohmann::json j;
   try {
-    j = nlohmann::json::parse(io::read_file(spec));
-  } catch (const nlohmann::json::parse_error& e) {
+    j = nlohmann::json::parse(text);
+  } catch (const nlohmann::json::exception& e) {  // parse_error, and out_of_range for 1e400
     throw InputError(spec, "JSON", std::string("valid JSON (") + e.what() + ")");
   }
   if (!j.is_object()) throw InputError(spec, "top level", "a JSON object");

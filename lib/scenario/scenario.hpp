@@ -37,6 +37,10 @@ std::string default_scenario_dir();
 // paths inside a .json are relative to the .json. Errors name the file and field.
 Scenario load_scenario(const std::string& spec, const std::string& scenario_dir = default_scenario_dir());
 
+// A scenario .json's text, as if read from `spec` (errors name `spec`; the
+// grid it names is read from disk, relative to `spec`'s folder).
+Scenario parse_scenario_json(const std::string& text, const std::string& spec);
+
 // The JSON text of a scenario file (grid named relative to the json's folder).
 nlohmann::json scenario_json(const Scenario& s, const std::string& grid_file_name);
 

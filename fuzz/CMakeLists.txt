@@ -1,0 +1,26 @@
+# libFuzzer targets for the readers of user-supplied files (clang only; a
+# separate build dir: scripts/fuzz). They link a small library of just the
+# reader sources, compiled with the fuzzer's coverage hooks and ASan + UBSan,
+# so a fuzz build does not recompile the GP and planners.
+set(SAFEPATH_FUZZ_FLAGS -fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=undefined
+    -fno-omit-frame-pointer -g)
+add_library(safepath_readers STATIC
+  ${PROJECT_SOURCE_DIR}/lib/field/field.cpp
+  ${PROJECT_SOURCE_DIR}/lib/field/esri_ascii.cpp
+  ${PROJECT_SOURCE_DIR}/lib/io/atomic_file.cpp
+  ${PROJECT_SOURCE_DIR}/lib/io/csv.cpp
+  ${PROJECT_SOURCE_DIR}/lib/scenario/scenario.cpp
+  ${PROJECT_SOURCE_DIR}/lib/scenario/generator.cpp
+  ${PROJECT_SOURCE_DIR}/lib/scenario/noise.cpp
+  ${PROJECT_SOURCE_DIR}/lib/plan/path_csv.cpp)
+target_include_directories(safepath_readers PUBLIC ${PROJECT_SOURCE_DIR}/lib)
+target_link_libraries(safepath_readers PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json)
+target_compile_definitions(safepath_readers PUBLIC SAFEPATH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_compile_options(safepath_readers PRIVATE ${SAFEPATH_FUZZ_FLAGS} ${SAFEPATH_WARNINGS})
+
+foreach(name asc scenario_json csv path_csv)
+  add_executable(fuzz_${name} ${name}.cpp)
+  target_link_libraries(fuzz_${name} PRIVATE safepath_readers)
+  target_compile_options(fuzz_${name} PRIVATE ${SAFEPATH_FUZZ_FLAGS} ${SAFEPATH_WARNINGS})
+  target_link_options(fuzz_${name} PRIVATE -fsanitize=fuzzer,address,undefined)
+endforeach()
