@@ -79,11 +79,7 @@ int main(int argc, char** argv) {
                    "start heading (deg from +x, counter-clockwise); default: along the first segment");
     app.add_flag("--print-turning-radius", print_radius,
                  "print the measured minimum turning radius and the Dubins radius (m), then exit");
-    try {
-      app.parse(argc, argv);
-    } catch (const CLI::ParseError& e) {
-      return app.exit(e);
-    }
+    SAFEPATH_CLI_PARSE(app, argc, argv);
     const vessel::VesselModel model = vessel::default_vessel(length);
     if (print_radius) {
       const double r = vessel::minimum_turning_radius(model);

@@ -22,7 +22,7 @@ int main(int argc, char** argv) {
   app.add_option("--scenarios", ids, "Scenario ids to generate, e.g. 'ac'")->capture_default_str();
   app.add_option("--size", size, "Grid cells per side (1 m cells)")->capture_default_str()->check(CLI::Range(8, 4096));
   app.add_flag("--check", check, "Do not write; exit 1 if the files in --out differ from a fresh generation");
-  CLI11_PARSE(app, argc, argv);
+  SAFEPATH_CLI_PARSE(app, argc, argv);
 
   return io::guarded_main("make_scenarios", [&] {
     int differing = 0;

@@ -37,7 +37,7 @@ int main(int argc, char** argv) {
   app.add_option("--stage", stages, "Wall time of a stage in seconds, name=seconds (repeatable, in order)");
   app.add_option("--seeds", seeds, "Seeds used by the run");
   app.add_option("--wall", wall, "Total wall time, s");
-  CLI11_PARSE(app, argc, argv);
+  SAFEPATH_CLI_PARSE(app, argc, argv);
   return io::guarded_main("manifest", [&] {
     nlohmann::json m = io::environment_manifest();
     m["settings"] = nlohmann::json::object();

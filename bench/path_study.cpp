@@ -5,6 +5,7 @@
 #include <chrono>
 #include <iostream>
 
+#include "gp/registry.hpp"
 #include "io/cli.hpp"
 #include "io/progress.hpp"
 #include "study/path_study.hpp"
@@ -20,7 +21,7 @@ int main(int argc, char** argv) {
   CLI::App app{"Safe paths on the GP-predicted field: A* and RRT* for each alpha, followed by the vessel simulator."};
   app.add_option("--scenarios", cfg.scenarios, "Scenarios: ids a-f or paths to .asc/.json files, comma-separated")
       ->delimiter(',')->capture_default_str();
-  app.add_option("--kernel", cfg.kernel, "GP kernel of the predicted field")->capture_default_str();
+  app.add_option("--kernel", cfg.kernel, "GP kernel of the predicted field")->capture_default_str()->check(CLI::IsMember(gp::kernel_names()));
   app.add_option("--alphas", cfg.alphas, "Weights of accumulated complexity (>= 0), comma-separated")
       ->delimiter(',')->capture_default_str();
   app.add_option("--planners", cfg.planners, "Planners: astar, rrtstar")->delimiter(',')->capture_default_str();
@@ -34,7 +35,7 @@ int main(int argc, char** argv) {
   app.add_option("--tables", tables, "Folder for paths.md, paths_summary.csv and path_claims.{md,csv}")->capture_default_str();
   app.add_option("--jobs", cfg.jobs, "Units of work run in parallel")->check(CLI::PositiveNumber)->capture_default_str();
   app.add_flag("--quick", quick, "Reduced preset for a first look (10 m bins, 1500 RRT* iterations)");
-  CLI11_PARSE(app, argc, argv);
+  SAFEPATH_CLI_PARSE(app, argc, argv);
 
   return io::guarded_main("path_study", [&] {
     if (quick) {

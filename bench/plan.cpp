@@ -101,7 +101,7 @@ int main(int argc, char** argv) {
   app.add_option("--threshold", threshold, "Obstacle threshold on dilated complexity")->capture_default_str();
   app.add_option("--out", out, "Path polyline CSV (x_m,y_m), written atomically")->capture_default_str();
   app.add_option("--metrics", metrics_out, "Metrics CSV (one row); default: --out with .metrics.csv");
-  CLI11_PARSE(app, argc, argv);
+  SAFEPATH_CLI_PARSE(app, argc, argv);
 
   return io::guarded_main("plan", [&]() -> int {
     if (planner != "astar" && planner != "rrtstar")

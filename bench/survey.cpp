@@ -25,7 +25,7 @@ int main(int argc, char** argv) {
   app.add_option("--min-range", cfg.min_range_m, "Sonar near range (occlusion), m")->capture_default_str();
   app.add_option("--max-range", cfg.max_range_m, "Sonar maximum range, m")->capture_default_str();
   app.add_option("--out", out, "Output folder")->capture_default_str();
-  CLI11_PARSE(app, argc, argv);
+  SAFEPATH_CLI_PARSE(app, argc, argv);
 
   return io::guarded_main("survey", [&] {
     const scenario::Scenario s = scenario::load_scenario(spec);

@@ -23,11 +23,7 @@ int main(int argc, char** argv) {
     app.add_option("--dt", dt, "RK4 time step (s), in (0, 0.05]")->capture_default_str()
         ->check(CLI::Range(1e-4, 0.05));
     app.add_option("--out", out_file, "write the manoeuvre's track to this CSV");
-    try {
-      app.parse(argc, argv);
-    } catch (const CLI::ParseError& e) {
-      return app.exit(e);
-    }
+    SAFEPATH_CLI_PARSE(app, argc, argv);
     const vessel::VesselModel model = vessel::default_vessel(length);
     const vessel::TurningCircleResult tc = vessel::turning_circle(model, dt);
     std::cout << "length_m,cruise_speed_mps,rudder_deg,min_turning_radius_m,dubins_radius_m,"

@@ -32,8 +32,10 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   try {
     const io::NumericTable t = io::parse_numeric_csv(text, "fuzz.csv", io::Header::Present, 3);
     check(t);
-    if (t.columns.size() != 3) std::abort();  // Present: a header, of the expected width
-    (void)t.column("x_m");
+    // A header, of the expected width, unless the text had no line at all
+    // (then the caller's column lookup names the missing column).
+    if (t.columns.empty() ? !t.rows.empty() : t.columns.size() != 3) std::abort();
+    if (!t.columns.empty()) (void)t.column("x_m");
   } catch (const io::InputError&) {
   }
   try {

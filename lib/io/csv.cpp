@@ -108,7 +108,6 @@ NumericTable parse_numeric_csv(const std::string& text, const std::string& path,
     }
     table.rows.push_back(std::move(row));
   }
-  if (header == Header::Present && table.columns.empty()) throw InputError(path, "header (line 1)", "a header line");
   return table;
 }
 

@@ -9,6 +9,7 @@
 #include <thread>
 
 #include "io/atomic_file.hpp"
+#include "io/error.hpp"
 #include "io/hash.hpp"
 
 namespace safepath::io {
@@ -16,7 +17,9 @@ namespace safepath::io {
 
 UnitStore::UnitStore(std::string dir, std::string settings_key)
     : dir_(std::move(dir)), settings_key_(std::move(settings_key)) {
-  std::filesystem::create_directories(dir_);
+  std::error_code ec;
+  std::filesystem::create_directories(dir_, ec);
+  if (ec) throw InputError(dir_, "output folder", "a folder that can be created (" + ec.message() + ")");
 }
 
 std::string UnitStore::file(const std::string& unit) const {

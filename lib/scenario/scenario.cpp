@@ -50,8 +50,8 @@ Pose read_pose(const nlohmann::json& j, const std::string& file, const std::stri
 void set_default_start_goal(Scenario& s, double inset) {
   const auto& f = s.truth;
   // A grid narrower than two insets would put start and goal outside it (or
-  // swap them): keep them a quarter of the shorter side in at most.
-  inset = std::min(inset, std::min(f.width(), f.height()) / 4);
+  // swap them): such a grid gets them a quarter of its shorter side in.
+  if (2 * inset > std::min(f.width(), f.height())) inset = std::min(f.width(), f.height()) / 4;
   const double heading = std::atan2(f.height() - 2 * inset, f.width() - 2 * inset);
   s.start = {f.x0() + inset, f.y0() + inset, heading};
   s.goal = {f.x0() + f.width() - inset, f.y0() + f.height() - inset, heading};
@@ -90,7 +90,11 @@ Scenario parse_scenario_json(const std::string& text, const std::string& spec) {
   fs::path grid = j["grid"].get<std::string>();
   if (grid.is_relative()) grid = fs::path(spec).parent_path() / grid;
   s.grid_path = grid.lexically_normal().string();
-  s.truth = field::read_asc(s.grid_path);
+  try {
+    s.truth = field::read_asc(s.grid_path);
+  } catch (const InputError& e) {  // name the scenario file too, not only its grid
+    throw InputError(spec, "grid", e.what());
+  }
   s.id = j.contains("id") && j["id"].is_string() ? j["id"].get<std::string>() : fs::path(spec).stem().string();
   s.name = j.contains("name") && j["name"].is_string() ? j["name"].get<std::string>() : s.id;
   set_default_start_goal(s);

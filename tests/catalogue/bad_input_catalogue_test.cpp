@@ -1,0 +1,233 @@
+// The bad-input catalogue (SPEC §5, issue 9): every malformed or impossible
+// input a researcher can hand the suite, one row each, driven through the real
+// binaries. Each row states the exit status (2 = bad input, 1 = a valid
+// problem without a solution) and the words the one error line must contain:
+// the file or flag, and the field in it. Bad input must also leave no output
+// file behind (nothing half-done appears under a final name).
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "support/temp_dir.hpp"
+
+namespace safepath::testing {
+namespace {
+
+namespace fs = std::filesystem;
+
+struct Case {
+  const char* name;
+  const char* tool;
+  std::string args;                   // {d} = the case's scratch folder
+  int exit_code;                      // 2 bad input, 1 no solution
+  std::vector<std::string> mentions;  // in the error line ({d} expanded)
+  bool outputs_allowed = false;       // units of work may be kept (resume)
+};
+
+std::string expand(std::string text, const std::string& dir) {
+  for (std::size_t at; (at = text.find("{d}")) != std::string::npos;) text.replace(at, 3, dir);
+  return text;
+}
+
+std::string grid(int n, const std::string& rows_text) {
+  return "ncols " + std::to_string(n) + "\nnrows " + std::to_string(n) +
+         "\nxllcorner 0\nyllcorner 0\ncellsize 1\n" + rows_text;
+}
+
+// A 40 m square field of low complexity, optionally with a square obstacle in
+// the middle or a wall from south to north.
+std::string field40(const std::string& kind) {
+  std::ostringstream rows;
+  for (int r = 39; r >= 0; --r) {
+    for (int c = 0; c < 40; ++c) {
+      const bool block = kind == "block" && r >= 15 && r < 25 && c >= 15 && c < 25;
+      const bool wall = kind == "wall" && c == 20;
+      rows << (c ? " " : "") << (block || wall ? "1" : "0.1");
+    }
+    rows << '\n';
+  }
+  return grid(40, rows.str());
+}
+
+void write_fixtures(const TempDir& d) {
+  d.write("ok.asc", field40("ok"));
+  d.write("block.asc", field40("block"));
+  d.write("wall.asc", field40("wall"));
+  d.write("small.asc", grid(2, "0 0\n0 0\n"));
+  d.write("trunc.asc", grid(3, "0 0.5 1\n0.5 0.5\n"));
+  d.write("text.asc", grid(2, "0 abc\n0 0\n"));
+  d.write("nan.asc", grid(2, "0 0\nnan 0\n"));
+  d.write("range.asc", grid(2, "0 0\n0 1.5\n"));
+  d.write("negative.asc", grid(2, "0 -0.25\n0 0\n"));
+  d.write("toomany.asc", grid(2, "0 0\n0 0\n0\n"));
+  d.write("badkey.asc", "ncolz 2\nnrows 2\ncellsize 1\n0 0\n0 0\n");
+  d.write("nonrows.asc", "ncols 2\ncellsize 1\n0 0\n0 0\n");
+  d.write("fraction.asc", "ncols 2.5\nnrows 2\ncellsize 1\n0 0\n0 0\n");
+  d.write("huge.asc", "ncols 100000\nnrows 100000\ncellsize 1\n0 0 0 0\n");
+  d.write("negcell.asc", "ncols 2\nnrows 2\ncellsize -1\n0 0\n0 0\n");
+  d.write("nancorner.asc", "ncols 2\nnrows 2\nxllcorner nan\ncellsize 1\n0 0\n0 0\n");
+  d.write("nodata.asc", "ncols 2\nnrows 2\ncellsize 1\nNODATA_value -9999\n0 -9999\n0 0\n");
+  d.write("empty.asc", "");
+  d.write("field.txt", field40("ok"));
+  d.write("regular", "a regular file, not a folder\n");
+
+  d.write("s_malformed.json", R"({"grid": "ok.asc", "start": {"x": 5, "y": 5)");
+  d.write("s_array.json", R"([1, 2, 3])");
+  d.write("s_nogrid.json", R"({"id": "x"})");
+  d.write("s_gridmissing.json", R"({"grid": "nope.asc"})");
+  d.write("s_badgrid.json", R"({"grid": "range.asc"})");
+  d.write("s_outside.json", R"({"grid": "ok.asc", "start": {"x": 500, "y": 5}})");
+  d.write("s_goaloutside.json", R"({"grid": "ok.asc", "goal": {"x": 5, "y": -1}})");
+  d.write("s_types.json", R"({"grid": "ok.asc", "start": {"x": "5", "y": 5}})");
+  d.write("s_heading.json", R"({"grid": "ok.asc", "start": {"x": 5, "y": 5, "heading_deg": 1e308}})");
+  d.write("s_overflow.json", R"({"grid": "ok.asc", "goal": {"x": 5, "y": 1e400}})");
+  d.write("s_settings.json", R"({"grid": "ok.asc", "settings": [1]})");
+
+  d.write("train_good.csv", "x,y,value\n1,2,0.5\n3,4,0.25\n5,1,0.75\n");
+  d.write("train_ragged.csv", "x,y,value\n1,2,0.5\n3,4\n");
+  d.write("train_nan.csv", "x,y,value\n1,2,nan\n");
+  d.write("train_text.csv", "x,y,value\n1,2,0.5\nabc,4,0.5\n");
+  d.write("train_wide.csv", "x,y,value,extra\n1,2,0.5,1\n");
+  d.write("train_empty.csv", "");
+  d.write("query_bad.csv", "x,y\n1,oops\n");
+
+  d.write("path_good.csv", "x_m,y_m\n5,5\n35,35\n");
+  d.write("path_noy.csv", "x_m,z\n5,5\n35,35\n");
+  d.write("path_one.csv", "x_m,y_m\n5,5\n");
+  d.write("path_same.csv", "x_m,y_m\n5,5\n5,5\n");
+  d.write("path_text.csv", "x_m,y_m\n5,5\nfive,35\n");
+  d.write("path_inf.csv", "x_m,y_m\n5,5\ninf,35\n");
+  d.write("path_empty.csv", "");
+}
+
+const std::string kPlan = "--out {d}/out/p.csv ";
+const std::string kStudy = "--out {d}/out --tables {d}/out/tables --jobs 1 ";
+const std::string kKernelSmall = "--kernels se --turns 1 " + kStudy;
+
+const std::vector<Case> kCatalogue = {
+    // .asc grids (through the planner, the survey and the studies)
+    {"asc_truncated", "plan", kPlan + "--field {d}/trunc.asc", 2, {"{d}/trunc.asc", "data", "truncated"}},
+    {"asc_non_numeric", "plan", kPlan + "--field {d}/text.asc", 2, {"{d}/text.asc", "data row 1 column 2", "abc"}},
+    {"asc_nan", "plan", kPlan + "--field {d}/nan.asc", 2, {"{d}/nan.asc", "data row 2 column 1", "NaN"}},
+    {"asc_above_one", "plan", kPlan + "--field {d}/range.asc", 2, {"{d}/range.asc", "data row 2 column 2", "[0,1]"}},
+    {"asc_negative", "survey", "--out {d}/out --scenarios {d}/negative.asc", 2, {"{d}/negative.asc", "data row 1 column 2", "[0,1]"}},
+    {"asc_too_many_values", "plan", kPlan + "--field {d}/toomany.asc", 2, {"{d}/toomany.asc", "data", "found more"}},
+    {"asc_unknown_header_key", "plan", kPlan + "--field {d}/badkey.asc", 2, {"{d}/badkey.asc", "header 'ncolz'"}},
+    {"asc_missing_header_key", "plan", kPlan + "--field {d}/nonrows.asc", 2, {"{d}/nonrows.asc", "header 'nrows'"}},
+    {"asc_fractional_size", "plan", kPlan + "--field {d}/fraction.asc", 2, {"{d}/fraction.asc", "ncols", "whole numbers"}},
+    {"asc_header_larger_than_file", "plan", kPlan + "--field {d}/huge.asc", 2, {"{d}/huge.asc", "data", "too short"}},
+    {"asc_negative_cellsize", "plan", kPlan + "--field {d}/negcell.asc", 2, {"{d}/negcell.asc", "header 'cellsize'"}},
+    {"asc_nan_corner", "plan", kPlan + "--field {d}/nancorner.asc", 2, {"{d}/nancorner.asc", "header 'xllcorner'", "finite"}},
+    {"asc_nodata_cell", "plan", kPlan + "--field {d}/nodata.asc", 2, {"{d}/nodata.asc", "data row 1 column 2", "NODATA"}},
+    {"asc_empty", "plan", kPlan + "--field {d}/empty.asc", 2, {"{d}/empty.asc", "header 'ncols'"}},
+    {"asc_missing_file", "plan", kPlan + "--field {d}/nope.asc", 2, {"{d}/nope.asc", "file"}},
+    {"asc_truth_other_extent", "plan", kPlan + "--field {d}/ok.asc --truth {d}/small.asc", 2, {"--truth", "extent"}},
+    {"asc_scenario_for_study", "kernel_rmse", kKernelSmall + "--scenarios {d}/range.asc", 2, {"{d}/range.asc", "[0,1]"}},
+
+    // start, goal and the planning problem
+    {"start_outside_field", "plan", kPlan + "--field {d}/ok.asc --start 500,5", 2, {"--start", "inside the field"}},
+    {"goal_outside_field", "plan", kPlan + "--field {d}/ok.asc --goal 5,-3", 2, {"--goal", "inside the field"}},
+    {"start_in_obstacle", "plan", kPlan + "--field {d}/block.asc --start 20,20 --goal 35,35", 2, {"--start", "obstacle"}},
+    {"goal_in_obstacle", "plan", kPlan + "--field {d}/block.asc --start 5,5 --goal 20,20", 2, {"--goal", "obstacle"}},
+    {"start_not_numbers", "plan", kPlan + "--field {d}/ok.asc --start 5,abc", 2, {"--start", "5,abc"}},
+    {"rrtstar_start_in_obstacle", "plan", kPlan + "--field {d}/block.asc --planner rrtstar --iterations 50 --start 20,20 --goal 35,35", 2, {"--start", "obstacle"}},
+    {"no_path_astar", "plan", kPlan + "--field {d}/wall.asc --start 5,5 --goal 35,35", 1, {"no_path", "--start", "--goal"}, true},
+    {"no_path_rrtstar", "plan", kPlan + "--field {d}/wall.asc --planner rrtstar --iterations 200 --turning-radius 3 --start 5,5 --goal 35,35", 1, {"budget_exhausted", "--start", "--goal"}, true},
+    {"negative_alpha", "plan", kPlan + "--field {d}/ok.asc --alpha -1", 2, {"--alpha", "-1", ">= 0"}},
+    {"nan_alpha", "plan", kPlan + "--field {d}/ok.asc --alpha nan", 2, {"--alpha", "finite"}},
+    {"negative_alpha_in_study", "path_study", kStudy + "--scenarios {d}/ok.asc --planners astar --alphas 0,-0.5", 2, {"--alphas", "-0.5", ">= 0"}},
+    {"unknown_planner", "plan", kPlan + "--field {d}/ok.asc --planner dijkstra", 2, {"--planner", "dijkstra"}},
+    {"unknown_planner_in_study", "path_study", kStudy + "--scenarios {d}/ok.asc --planners astar,prm", 2, {"--planners", "prm"}},
+    {"threshold_out_of_range", "plan", kPlan + "--field {d}/ok.asc --threshold 2", 2, {"--threshold", "[0,1]"}},
+    {"bad_connectivity", "plan", kPlan + "--field {d}/ok.asc --connectivity 5", 2, {"--connectivity", "8 or 16"}},
+
+    // kernels and hyperparameters
+    {"unknown_kernel_gp_fit", "gp_fit", "--out {d}/out --train {d}/train_good.csv --kernel foo", 2, {"--kernel", "foo"}},
+    {"unknown_kernel_study", "kernel_rmse", kStudy + "--scenarios {d}/ok.asc --turns 1 --kernels se,foo", 2, {"--kernels", "foo"}},
+    {"unknown_kernel_path_study", "path_study", kStudy + "--scenarios {d}/ok.asc --kernel foo", 2, {"--kernel", "foo"}},
+    {"wrong_hyperparameter_count", "gp_fit", "--out {d}/out --train {d}/train_good.csv --kernel se --hyp 1,2", 2, {"--hyp", "3 values", "found 2"}},
+    {"hyperparameter_not_a_number", "gp_fit", "--out {d}/out --train {d}/train_good.csv --kernel se --hyp 1,x,2", 2, {"--hyp", "x"}},
+
+    // training, query and path CSVs
+    {"train_ragged_row", "gp_fit", "--out {d}/out --train {d}/train_ragged.csv", 2, {"{d}/train_ragged.csv", "line 3", "3 columns"}},
+    {"train_nan", "gp_fit", "--out {d}/out --train {d}/train_nan.csv", 2, {"{d}/train_nan.csv", "line 2 column 3", "finite"}},
+    {"train_non_numeric", "gp_fit", "--out {d}/out --train {d}/train_text.csv", 2, {"{d}/train_text.csv", "line 3 column 1", "abc"}},
+    {"train_too_wide", "gp_fit", "--out {d}/out --train {d}/train_wide.csv", 2, {"{d}/train_wide.csv", "3 columns"}},
+    {"train_empty", "gp_fit", "--out {d}/out --train {d}/train_empty.csv", 2, {"{d}/train_empty.csv"}},
+    {"train_missing", "gp_fit", "--out {d}/out --train {d}/nope.csv", 2, {"{d}/nope.csv", "file"}},
+    {"query_non_numeric", "gp_fit", "--out {d}/out --train {d}/train_good.csv --kernel se --query {d}/query_bad.csv", 2, {"{d}/query_bad.csv", "line 2 column 2", "oops"}},
+    {"path_missing_column", "follow", "--out {d}/out/t.csv --path {d}/path_noy.csv", 2, {"{d}/path_noy.csv", "y_m"}},
+    {"path_one_waypoint", "follow", "--out {d}/out/t.csv --path {d}/path_one.csv", 2, {"{d}/path_one.csv", "waypoints"}},
+    {"path_repeated_waypoint", "follow", "--out {d}/out/t.csv --path {d}/path_same.csv", 2, {"{d}/path_same.csv", "distinct"}},
+    {"path_non_numeric", "follow", "--out {d}/out/t.csv --path {d}/path_text.csv", 2, {"{d}/path_text.csv", "line 3 column 1", "five"}},
+    {"path_infinite", "follow", "--out {d}/out/t.csv --path {d}/path_inf.csv", 2, {"{d}/path_inf.csv", "finite"}},
+    {"path_empty", "follow", "--out {d}/out/t.csv --path {d}/path_empty.csv", 2, {"{d}/path_empty.csv", "x_m"}},
+    {"path_missing", "follow", "--out {d}/out/t.csv --path {d}/nope.csv", 2, {"{d}/nope.csv", "file"}},
+
+    // scenario names and scenario files
+    {"scenario_missing_json", "survey", "--out {d}/out --scenarios {d}/nope.json", 2, {"{d}/nope.json", "file"}},
+    {"scenario_missing_json_study", "kernel_rmse", kKernelSmall + "--scenarios a,{d}/nope.json", 2, {"{d}/nope.json", "file"}},
+    {"scenario_malformed_json", "survey", "--out {d}/out --scenarios {d}/s_malformed.json", 2, {"{d}/s_malformed.json", "JSON"}},
+    {"scenario_not_an_object", "survey", "--out {d}/out --scenarios {d}/s_array.json", 2, {"{d}/s_array.json", "top level"}},
+    {"scenario_without_grid", "survey", "--out {d}/out --scenarios {d}/s_nogrid.json", 2, {"{d}/s_nogrid.json", "grid"}},
+    {"scenario_grid_missing", "survey", "--out {d}/out --scenarios {d}/s_gridmissing.json", 2, {"{d}/s_gridmissing.json", "grid", "nope.asc"}},
+    {"scenario_grid_out_of_range", "survey", "--out {d}/out --scenarios {d}/s_badgrid.json", 2, {"{d}/s_badgrid.json", "grid", "range.asc", "[0,1]"}},
+    {"scenario_start_outside", "survey", "--out {d}/out --scenarios {d}/s_outside.json", 2, {"{d}/s_outside.json", "start", "inside the field"}},
+    {"scenario_goal_outside", "path_study", kStudy + "--scenarios {d}/s_goaloutside.json", 2, {"{d}/s_goaloutside.json", "goal", "inside the field"}},
+    {"scenario_wrong_type", "survey", "--out {d}/out --scenarios {d}/s_types.json", 2, {"{d}/s_types.json", "start.x", "a number"}},
+    {"scenario_infinite_heading", "survey", "--out {d}/out --scenarios {d}/s_heading.json", 2, {"{d}/s_heading.json", "start.heading_deg", "finite"}},
+    {"scenario_number_overflow", "survey", "--out {d}/out --scenarios {d}/s_overflow.json", 2, {"{d}/s_overflow.json", "JSON"}},
+    {"scenario_settings_not_object", "survey", "--out {d}/out --scenarios {d}/s_settings.json", 2, {"{d}/s_settings.json", "settings"}},
+    {"scenario_unknown_id", "survey", "--out {d}/out --scenarios zz", 2, {"zz", "scenario", "a-f"}},
+    {"scenario_wrong_extension", "survey", "--out {d}/out --scenarios {d}/field.txt", 2, {"{d}/field.txt", "scenario", ".asc or .json"}},
+
+    // output folders that cannot be written
+    {"out_under_proc", "gp_fit", "--out /proc/safepath_x --train {d}/train_good.csv --kernel se", 2, {"/proc/safepath_x", "folder"}},
+    {"out_under_regular_file_plan", "plan", "--field {d}/ok.asc --out {d}/regular/p.csv", 2, {"{d}/regular/p.csv", "parent folder"}},
+    {"out_under_regular_file_survey", "survey", "--scenarios {d}/ok.asc --out {d}/regular/sub", 2, {"{d}/regular/sub", "folder"}},
+    {"out_under_regular_file_follow", "follow", "--path {d}/path_good.csv --out {d}/regular/t.csv", 2, {"{d}/regular/t.csv", "folder"}},
+    {"out_under_regular_file_kernel_study", "kernel_rmse", "--scenarios {d}/ok.asc --kernels se --turns 1 --jobs 1 --out {d}/regular/sub --tables {d}/out/tables", 2, {"{d}/regular/sub", "output folder"}},
+    {"out_under_proc_path_study", "path_study", "--scenarios {d}/ok.asc --planners astar --alphas 1 --jobs 1 --out /proc/safepath_x --tables {d}/out/tables", 2, {"/proc/safepath_x", "output folder"}},
+
+    // command-line usage (CLI11's checks, same exit status and one line)
+    {"unknown_flag", "plan", kPlan + "--field {d}/ok.asc --bogus 1", 2, {"--bogus"}},
+    {"jobs_zero", "kernel_rmse", kKernelSmall + "--scenarios {d}/ok.asc --jobs 0", 2, {"--jobs"}},
+    {"time_step_too_large", "follow", "--out {d}/out/t.csv --path {d}/path_good.csv --dt 1", 2, {"--dt"}},
+    {"negative_vessel_length", "follow", "--out {d}/out/t.csv --path {d}/path_good.csv --length -6", 2, {"--length"}},
+    {"missing_required_flag", "gp_fit", "--out {d}/out", 2, {"--train"}},
+};
+
+class BadInput : public ::testing::TestWithParam<Case> {};
+
+TEST_P(BadInput, ExitsWithOneLineNamingTheInput) {
+  const Case& c = GetParam();
+  TempDir dir;
+  write_fixtures(dir);
+  const std::string d = dir.path().string();
+  const RunResult r = run_tool(c.tool, expand(c.args, d), dir);
+  EXPECT_EQ(r.exit_code, c.exit_code) << r.err;
+
+  // Exactly one line says what went wrong (progress lines may precede it).
+  std::vector<std::string> error_lines;
+  std::istringstream lines(r.err);
+  for (std::string line; std::getline(lines, line);)
+    if (line.find(c.exit_code == 2 ? ": error: " : "no path") != std::string::npos) error_lines.push_back(line);
+  ASSERT_EQ(error_lines.size(), 1u) << r.err;
+  EXPECT_EQ(error_lines[0].rfind(std::string(c.tool) + ":", 0), 0u) << "starts with the program: " << error_lines[0];
+  for (const std::string& m : c.mentions)
+    EXPECT_NE(error_lines[0].find(expand(m, d)), std::string::npos) << "'" << expand(m, d) << "' in: " << error_lines[0];
+
+  if (!c.outputs_allowed && fs::exists(d + "/out")) {
+    for (const auto& e : fs::recursive_directory_iterator(d + "/out"))
+      EXPECT_FALSE(e.is_regular_file()) << "bad input left an output: " << e.path();
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(Catalogue, BadInput, ::testing::ValuesIn(kCatalogue),
+                         [](const ::testing::TestParamInfo<Case>& info) { return std::string(info.param.name); });
+
+}  // namespace
+}  // namespace safepath::testing
