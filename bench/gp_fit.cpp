@@ -72,7 +72,7 @@ int main(int argc, char** argv) {
                  "<out>/predictions.csv (x_m, y_m, mean, var_latent, var_noisy)."};
     app.add_option("--train", train_path, "training CSV with columns x, y, value (metres; header line optional)")
         ->required();
-    app.add_option("--kernel", kernel_name, "kernel: " + known)->capture_default_str()->check(CLI::IsMember(gp::kernel_names()));
+    app.add_option("--kernel", kernel_name, "kernel: " + known)->capture_default_str()->check(io::one_of(gp::kernel_names(), "kernels"));
     app.add_option("--hyp", hyp_text,
                    "comma-separated log hyperparameters, the kernel's in GPML order then log sn "
                    "(default: ell = 10 m, sf = 1, sn = 0.1)");

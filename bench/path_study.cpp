@@ -21,7 +21,7 @@ int main(int argc, char** argv) {
   CLI::App app{"Safe paths on the GP-predicted field: A* and RRT* for each alpha, followed by the vessel simulator."};
   app.add_option("--scenarios", cfg.scenarios, "Scenarios: ids a-f or paths to .asc/.json files, comma-separated")
       ->delimiter(',')->capture_default_str();
-  app.add_option("--kernel", cfg.kernel, "GP kernel of the predicted field")->capture_default_str()->check(CLI::IsMember(gp::kernel_names()));
+  app.add_option("--kernel", cfg.kernel, "GP kernel of the predicted field")->capture_default_str()->check(io::one_of(gp::kernel_names(), "kernels"));
   app.add_option("--alphas", cfg.alphas, "Weights of accumulated complexity (>= 0), comma-separated")
       ->delimiter(',')->capture_default_str();
   app.add_option("--planners", cfg.planners, "Planners: astar, rrtstar")->delimiter(',')->capture_default_str();

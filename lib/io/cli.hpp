@@ -4,6 +4,7 @@
 #include <functional>
 #include <iostream>
 #include <string>
+#include <vector>
 
 #include <CLI/CLI.hpp>
 
@@ -21,6 +22,20 @@ inline int guarded_main(const char* program, const std::function<int()>& body) {
     std::cerr << program << ": error: " << msg << '\n';
     return 2;
   }
+}
+
+// A CLI11 check that a value (or each value of a list) is one of `names`;
+// the error reads "--flag: 'value': one of the known <what>: a, b, c".
+inline CLI::Validator one_of(const std::vector<std::string>& names, const std::string& what) {
+  std::string known;
+  for (const auto& n : names) known += (known.empty() ? "" : ", ") + n;
+  return CLI::Validator(
+      [names, what, known](std::string& value) -> std::string {
+        for (const auto& n : names)
+          if (n == value) return "";
+        return "'" + value + "': one of the known " + what + ": " + known;
+      },
+      "", what);
 }
 
 // Parses the command line: -1 to go on, else the exit status. --help exits 0;
