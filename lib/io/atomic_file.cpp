@@ -3,6 +3,7 @@
 #include <fcntl.h>
 #include <unistd.h>
 
+#include <atomic>
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
@@ -21,9 +22,11 @@ void write_file_atomically(const std::string& path, const std::string& content) 
     fs::create_directories(target.parent_path(), ec);
     if (ec) throw InputError(path, "parent folder", "a folder that can be created (" + ec.message() + ")");
   }
-  // The temporary lives in the same folder so rename() is atomic; the pid keeps
-  // two concurrent writers from sharing one temporary.
-  const std::string tmp = path + ".tmp." + std::to_string(::getpid());
+  // The temporary lives in the same folder so rename() is atomic; the pid and
+  // a per-process counter keep concurrent writers (other processes, or threads
+  // of this one writing the same file) from sharing one temporary.
+  static std::atomic<unsigned long> serial{0};
+  const std::string tmp = path + ".tmp." + std::to_string(::getpid()) + "." + std::to_string(serial++);
   const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
   if (fd < 0) throw InputError(path, "output file", std::string("a writable location (") + std::strerror(errno) + ")");
   const char* data = content.data();
