@@ -3,7 +3,7 @@
 // no file is ever visible under its final name unless it is complete. The
 // pipeline is the reproduction's two studies (kernel_rmse then path_study,
 // into one data folder, as scripts/reproduce runs them) on a small user
-// field, so one run takes a few seconds.
+// field, so one run takes about a second (Release).
 #include <gtest/gtest.h>
 #include <signal.h>
 #include <sys/wait.h>
@@ -66,8 +66,8 @@ class Pipeline {
   Pipeline(const std::string& field, const std::string& out) {
     const std::string bin = std::string(SAFEPATH_BINARY_DIR) + "/bench/";
     const std::string common = " --scenarios " + field + " --jobs 2 --out " + out + " --tables " + out + "/tables";
-    command_ = bin + "kernel_rmse" + common + " --kernels se,matern3,matern_add && " + bin + "path_study" + common +
-               " --planners astar,rrtstar --alphas 0,1,2 --iterations 1500";
+    command_ = bin + "kernel_rmse" + common + " --kernels se,matern3 && " + bin + "path_study" + common +
+               " --planners astar,rrtstar --alphas 0,2 --iterations 800";
     command_ = "exec 2>/dev/null >/dev/null; " + command_;
   }
   // Runs to the end; returns the shell's exit status.
@@ -106,12 +106,12 @@ class Pipeline {
   std::string command_;
 };
 
-// A 96 m field with smooth variation and one high-complexity bar.
+// A 64 m field with smooth variation and one high-complexity bar.
 field::Field test_field() {
-  field::Field f(96, 96, 1.0);
-  for (int r = 0; r < 96; ++r)
-    for (int c = 0; c < 96; ++c) {
-      const bool bar = c >= 40 && c < 52 && r >= 20 && r < 76;
+  field::Field f(64, 64, 1.0);
+  for (int r = 0; r < 64; ++r)
+    for (int c = 0; c < 64; ++c) {
+      const bool bar = c >= 28 && c < 36 && r >= 14 && r < 50;
       f.at(c, r) = bar ? 0.95 : std::round((0.5 + 0.4 * std::sin(c / 5.0) * std::cos(r / 7.0)) * 1e6) / 1e6;
     }
   return f;
