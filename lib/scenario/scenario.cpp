@@ -1,5 +1,6 @@
 #include "scenario/scenario.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 
@@ -36,6 +37,7 @@ Pose read_pose(const nlohmann::json& j, const std::string& file, const std::stri
   p.x = number_at(j, file, "x", key + ".x");
   p.y = number_at(j, file, "y", key + ".y");
   p.heading_rad = j.contains("heading_deg") ? number_at(j, file, "heading_deg", key + ".heading_deg") * kPi / 180 : 0.0;
+  if (!std::isfinite(p.heading_rad)) throw InputError(file, key + ".heading_deg", "a finite angle in degrees");
   if (!grid.contains(p.x, p.y))
     throw InputError(file, key, "a position inside the field [" + std::to_string(grid.x0()) + ", " +
                                     std::to_string(grid.x0() + grid.width()) + "] × [" + std::to_string(grid.y0()) +
@@ -47,6 +49,9 @@ Pose read_pose(const nlohmann::json& j, const std::string& file, const std::stri
 
 void set_default_start_goal(Scenario& s, double inset) {
   const auto& f = s.truth;
+  // A grid narrower than two insets would put start and goal outside it (or
+  // swap them): such a grid gets them a quarter of its shorter side in.
+  if (2 * inset > std::min(f.width(), f.height())) inset = std::min(f.width(), f.height()) / 4;
   const double heading = std::atan2(f.height() - 2 * inset, f.width() - 2 * inset);
   s.start = {f.x0() + inset, f.y0() + inset, heading};
   s.goal = {f.x0() + f.width() - inset, f.y0() + f.height() - inset, heading};
@@ -69,10 +74,15 @@ Scenario load_scenario(const std::string& spec, const std::string& scenario_dir)
   }
   if (!ends_with(spec, ".json"))
     throw InputError(spec, "scenario", "an id a-f or a path ending in .asc or .json");
+  return parse_scenario_json(io::read_file(spec), spec);
+}
+
+Scenario parse_scenario_json(const std::string& text, const std::string& spec) {
+  Scenario s;
   nlohmann::json j;
   try {
-    j = nlohmann::json::parse(io::read_file(spec));
-  } catch (const nlohmann::json::parse_error& e) {
+    j = nlohmann::json::parse(text);
+  } catch (const nlohmann::json::exception& e) {  // parse_error, and out_of_range for 1e400
     throw InputError(spec, "JSON", std::string("valid JSON (") + e.what() + ")");
   }
   if (!j.is_object()) throw InputError(spec, "top level", "a JSON object");
@@ -80,7 +90,11 @@ Scenario load_scenario(const std::string& spec, const std::string& scenario_dir)
   fs::path grid = j["grid"].get<std::string>();
   if (grid.is_relative()) grid = fs::path(spec).parent_path() / grid;
   s.grid_path = grid.lexically_normal().string();
-  s.truth = field::read_asc(s.grid_path);
+  try {
+    s.truth = field::read_asc(s.grid_path);
+  } catch (const InputError& e) {  // name the scenario file too, not only its grid
+    throw InputError(spec, "grid", e.what());
+  }
   s.id = j.contains("id") && j["id"].is_string() ? j["id"].get<std::string>() : fs::path(spec).stem().string();
   s.name = j.contains("name") && j["name"].is_string() ? j["name"].get<std::string>() : s.id;
   set_default_start_goal(s);
