@@ -4,6 +4,8 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "io/hash.hpp"
+
 namespace safepath::field {
 
 Field::Field(int cols, int rows, double cell_size, double x0, double y0, double fill)
@@ -46,6 +48,10 @@ double Field::sample(double x, double y) const {
   const double south = (1 - tx) * at(c0, r0) + tx * at(c1, r0);
   const double north = (1 - tx) * at(c0, r1) + tx * at(c1, r1);
   return (1 - ty) * south + ty * north;
+}
+
+std::string Field::content_hash() const {
+  return io::hex64(io::fnv1a64(values_.data(), values_.size() * sizeof(double))).substr(0, 8);
 }
 
 double Field::min_value() const { return *std::min_element(values_.begin(), values_.end()); }

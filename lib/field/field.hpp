@@ -5,6 +5,7 @@
 // southernmost row (the .asc file stores north first; see esri_ascii.hpp).
 #include <Eigen/Core>
 #include <cstddef>
+#include <string>
 #include <vector>
 
 namespace safepath::field {
@@ -50,6 +51,9 @@ class Field {
   // the edge value is held (no extrapolation).
   double sample(double x, double y) const;
   double sample(Point p) const { return sample(p.x, p.y); }
+
+  // Eight hex digits naming the values (FNV-1a): a changed grid gets a new name.
+  std::string content_hash() const;
 
   double min_value() const;
   double max_value() const;

@@ -254,21 +254,7 @@ void write_kernel_tables(const std::string& rmse_csv, const std::string& tables_
   csv.commit();
   io::write_file_atomically(tables_dir + "/kernel_ranking.md", md.str());
 
-  const auto claims = check_kernel_claims(scores);
-  io::CsvWriter ccsv(tables_dir + "/kernel_claims.csv", {"claim", "paper", "found", "verdict"});
-  std::ostringstream cmd;
-  cmd << "| claim | the paper | this run | verdict |\n|---|---|---|---|\n";
-  for (const auto& c : claims) {
-    // CSV cells must not contain commas (the suite's CSVs are unquoted).
-    auto nocomma = [](std::string s) {
-      std::replace(s.begin(), s.end(), ',', ';');
-      return s;
-    };
-    ccsv.row(c.id, nocomma(c.paper), nocomma(c.found), nocomma(c.verdict));
-    cmd << "| " << c.id << " | " << c.paper << " | " << (c.found.empty() ? "–" : c.found) << " | " << c.verdict << " |\n";
-  }
-  ccsv.commit();
-  io::write_file_atomically(tables_dir + "/kernel_claims.md", cmd.str());
+  write_claims(tables_dir, "kernel_claims", check_kernel_claims(scores));
 }
 
 }  // namespace safepath::study

@@ -6,6 +6,8 @@
 #include <string>
 #include <vector>
 
+#include "study/claims.hpp"
+
 namespace safepath::study {
 
 struct RmseRecord {
@@ -31,12 +33,6 @@ struct KernelScore {
 // One score per scenario × kernel, in the order they first appear in `records`.
 std::vector<KernelScore> score_kernels(const std::vector<RmseRecord>& records);
 
-struct ClaimCheck {
-  std::string id;       // "K1"
-  std::string paper;    // what the paper says
-  std::string found;    // what this run found
-  std::string verdict;  // "holds", "does not hold", "not tested: ..."
-};
 std::vector<ClaimCheck> check_kernel_claims(const std::vector<KernelScore>& scores);
 
 // kernel_ranking.{md,csv} and kernel_claims.{md,csv} into `tables_dir`.

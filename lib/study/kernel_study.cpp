@@ -17,7 +17,7 @@
 #include "io/unit_store.hpp"
 #include "scenario/scenario.hpp"
 #include "study/kernel_ranking.hpp"
-#include "io/hash.hpp"
+#include "study/surveyed_gp.hpp"
 
 namespace safepath::study {
 
@@ -51,19 +51,16 @@ std::string hyper_text(const std::vector<std::string>& names, const Eigen::Vecto
 // One scenario × kernel × seed: the whole survey, a row per recorded turn.
 void run_unit(const Unit& u, const KernelStudyConfig& cfg, const io::UnitStore& store, io::Progress& progress) {
   const field::Field& truth = u.scenario->truth;
-  survey::SurveyConfig sc = cfg.survey;
-  sc.seed = u.seed;
-  survey::LawnmowerSurvey sv(truth, sc);
-  gp::GpModelOptions options;
-  options.seed = u.seed;
-  gp::GpModel model(u.kernel, options);
+  SurveyedGp run(truth, cfg.survey, u.seed, u.kernel);
+  auto& sv = run.survey;
+  auto& model = run.model;
   const int last = cfg.turns > 0 ? std::min(cfg.turns, sv.num_legs()) : sv.num_legs();
   const std::vector<int> turns = recorded_turns(last, cfg.eval_every);
   const std::set<int> recorded(turns.begin(), turns.end());
   const int snapshot = std::min(cfg.snapshot_turn, last);
   const bool snapshots =
       std::find(cfg.snapshot_kernels.begin(), cfg.snapshot_kernels.end(), u.kernel) != cfg.snapshot_kernels.end();
-  const gp::GridGeometry grid{truth.cols(), truth.rows(), truth.cell_size(), truth.x0(), truth.y0()};
+  const gp::GridGeometry grid = grid_of(truth);
   const std::string where = u.scenario->id + "/" + u.kernel + "/seed " + std::to_string(u.seed);
 
   std::ostringstream rows, timing;
@@ -118,11 +115,6 @@ std::string settings_key(const KernelStudyConfig& c) {
   return k.str();
 }
 
-std::string field_hash(const field::Field& f) {
-  const auto& v = f.values();
-  return io::hex64(io::fnv1a64(v.data(), v.size() * sizeof(double))).substr(0, 8);
-}
-
 }  // namespace
 
 std::vector<int> recorded_turns(int last_turn, int eval_every) {
@@ -148,7 +140,7 @@ int run_kernel_study(const KernelStudyConfig& cfg) {
   for (const auto& s : scenarios)
     for (const auto& k : cfg.kernels)
       for (auto seed : cfg.seeds)
-        units.push_back({&s, k, seed, s.id + "_" + k + "_seed" + std::to_string(seed) + "_" + field_hash(s.truth)});
+        units.push_back({&s, k, seed, s.id + "_" + k + "_seed" + std::to_string(seed) + "_" + s.truth.content_hash()});
 
   // Units in parallel; each GP then gets its share of the cores.
   const int hw = std::max(1u, std::thread::hardware_concurrency());

@@ -14,7 +14,6 @@
 #include "gp/registry.hpp"
 #include "io/csv.hpp"
 #include "io/error.hpp"
-#include "io/hash.hpp"
 #include "io/progress.hpp"
 #include "io/unit_store.hpp"
 #include "metrics/path_metrics.hpp"
@@ -23,6 +22,7 @@
 #include "plan/path_csv.hpp"
 #include "plan/rrtstar.hpp"
 #include "scenario/scenario.hpp"
+#include "study/surveyed_gp.hpp"
 #include "vessel/model.hpp"
 #include "vessel/simulator.hpp"
 #include "vessel/turning_circle.hpp"
@@ -37,11 +37,6 @@ double seconds_since(Clock::time_point t0) { return std::chrono::duration<double
 const char* kPathsHeader =
     "scenario,planner,alpha,seed,phase,length_m,complexity_gp,complexity_truth,cost,mean_c,max_c,status";
 const char* kTimingHeader = "scenario,planner,alpha,seed,plan_s,follow_s";
-
-std::string field_hash(const field::Field& f) {
-  const auto& v = f.values();
-  return io::hex64(io::fnv1a64(v.data(), v.size() * sizeof(double))).substr(0, 8);
-}
 
 std::string settings_key(const PathStudyConfig& c, double turning_radius) {
   const auto& s = c.survey;
@@ -65,12 +60,9 @@ struct FieldUnit {
 // heuristic needs c >= 0).
 void build_gp_field(const FieldUnit& u, const PathStudyConfig& cfg, const io::UnitStore& store) {
   const field::Field& truth = u.scenario->truth;
-  survey::SurveyConfig sc = cfg.survey;
-  sc.seed = u.seed;
-  survey::LawnmowerSurvey sv(truth, sc);
-  gp::GpModelOptions options;
-  options.seed = u.seed;
-  gp::GpModel model(cfg.kernel, options);
+  SurveyedGp run(truth, cfg.survey, u.seed, cfg.kernel);
+  auto& sv = run.survey;
+  auto& model = run.model;
   gp::TurnUpdate update;
   while (sv.advance()) {
     const int t = sv.turns_done();
@@ -78,8 +70,7 @@ void build_gp_field(const FieldUnit& u, const PathStudyConfig& cfg, const io::Un
     const survey::Observations obs = sv.observations();
     update = model.update(t, obs.X, obs.y);
   }
-  const Eigen::VectorXd mean =
-      model.predict_grid_mean({truth.cols(), truth.rows(), truth.cell_size(), truth.x0(), truth.y0()});
+  const Eigen::VectorXd mean = model.predict_grid_mean(grid_of(truth));
   field::Field predicted = truth;
   for (std::size_t i = 0; i < predicted.size(); ++i)
     predicted.values()[i] = std::clamp(mean(static_cast<Eigen::Index>(i)), 0.0, 1.0);
@@ -185,7 +176,7 @@ int run_path_study(const PathStudyConfig& cfg) {
     for (auto seed : cfg.seeds) {
       const std::string name = s.id + "_" + cfg.kernel + "_seed" + std::to_string(seed);
       fields.push_back({&s, seed, cfg.out_dir + "/fields/" + name + "_final.asc",
-                        "field_" + name + "_" + field_hash(s.truth)});
+                        "field_" + name + "_" + s.truth.content_hash()});
     }
   int computed = 0;
   std::mutex count_mutex;

@@ -300,20 +300,7 @@ void write_path_tables(const std::string& paths_csv, const std::string& data_dir
   }
   io::write_file_atomically(tables_dir + "/paths.md", md.str());
 
-  const auto claims = check_path_claims(means);
-  io::CsvWriter ccsv(tables_dir + "/path_claims.csv", {"claim", "paper", "found", "verdict"});
-  std::ostringstream cmd;
-  cmd << "| claim | the paper | this run | verdict |\n|---|---|---|---|\n";
-  for (const auto& c : claims) {
-    auto nocomma = [](std::string s) {
-      std::replace(s.begin(), s.end(), ',', ';');
-      return s;
-    };
-    ccsv.row(c.id, nocomma(c.paper), nocomma(c.found), nocomma(c.verdict));
-    cmd << "| " << c.id << " | " << c.paper << " | " << (c.found.empty() ? "–" : c.found) << " | " << c.verdict << " |\n";
-  }
-  ccsv.commit();
-  io::write_file_atomically(tables_dir + "/path_claims.md", cmd.str());
+  write_claims(tables_dir, "path_claims", check_path_claims(means));
 }
 
 }  // namespace safepath::study

@@ -5,7 +5,7 @@
 #include <string>
 #include <vector>
 
-#include "study/kernel_ranking.hpp"  // ClaimCheck
+#include "study/claims.hpp"
 
 namespace safepath::study {
 

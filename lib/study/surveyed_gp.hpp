@@ -1,0 +1,35 @@
+#pragma once
+// What both studies run per unit: a lawnmower survey over the truth and the GP
+// model fed by it, both driven by the unit's seed (sensor noise and the random
+// halves of the refits), plus the truth's grid as the GP's prediction grid.
+#include <cstdint>
+#include <string>
+
+#include "field/field.hpp"
+#include "gp/gp_model.hpp"
+#include "survey/lawnmower.hpp"
+
+namespace safepath::study {
+
+struct SurveyedGp {
+  SurveyedGp(const field::Field& truth, survey::SurveyConfig config, std::uint64_t seed, const std::string& kernel)
+      : survey(truth, with_seed(config, seed)), model(kernel, model_options(seed)) {}
+
+  survey::LawnmowerSurvey survey;
+  gp::GpModel model;
+
+ private:
+  static survey::SurveyConfig with_seed(survey::SurveyConfig c, std::uint64_t seed) {
+    c.seed = seed;
+    return c;
+  }
+  static gp::GpModelOptions model_options(std::uint64_t seed) {
+    gp::GpModelOptions o;
+    o.seed = seed;
+    return o;
+  }
+};
+
+inline gp::GridGeometry grid_of(const field::Field& f) { return {f.cols(), f.rows(), f.cell_size(), f.x0(), f.y0()}; }
+
+}  // namespace safepath::study
