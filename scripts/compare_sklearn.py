@@ -28,6 +28,9 @@ import os
 import platform
 import subprocess
 import sys
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from atomic_write import write_atomically  # noqa: E402
 import tempfile
 import time
 import warnings
@@ -49,14 +52,6 @@ NU = {"matern1": 0.5, "matern3": 1.5, "matern5": 2.5}
 def fail(field, expected):
     print("compare_sklearn: %s: expected %s" % (field, expected), file=sys.stderr)
     sys.exit(2)
-
-
-def write_atomically(path, text):
-    os.makedirs(os.path.dirname(path) or ".", exist_ok=True)
-    tmp = "%s.tmp.%d" % (path, os.getpid())
-    with open(tmp, "w") as f:
-        f.write(text)
-    os.replace(tmp, path)
 
 
 def make_data(n, seed):

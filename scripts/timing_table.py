@@ -18,20 +18,15 @@ import math
 import os
 import sys
 
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from atomic_write import write_atomically  # noqa: E402
+
 UNIT = {"ns": 1e-6, "us": 1e-3, "ms": 1.0, "s": 1e3}  # to milliseconds
 
 
 def fail(where, field, expected):
     print("timing_table: %s: %s: expected %s" % (where, field, expected), file=sys.stderr)
     sys.exit(2)
-
-
-def write_atomically(path, text):
-    os.makedirs(os.path.dirname(path) or ".", exist_ok=True)
-    tmp = "%s.tmp.%d" % (path, os.getpid())
-    with open(tmp, "w") as f:
-        f.write(text)
-    os.replace(tmp, path)
 
 
 def load(path):
