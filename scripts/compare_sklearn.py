@@ -179,6 +179,9 @@ def linear_algebra(args):
         r = subprocess.run(cmd, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True)
         if r.returncode != 0:
             fail(" ".join(cmd), "the timing binary to succeed, got: " + r.stderr.strip())
+        if not os.path.exists(out) or os.path.getsize(out) == 0:
+            fail("--la-sizes " + ",".join(str(n) for n in args.la_sizes),
+                 "sizes the timing binary runs (250, 500, 1000, 2000, 4000)")
         with open(out) as f:
             doc = json.load(f)
     best = {}
