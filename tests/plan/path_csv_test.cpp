@@ -1,6 +1,7 @@
 #include "plan/path_csv.hpp"
 
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <filesystem>
 
@@ -11,7 +12,8 @@ namespace safepath::plan {
 namespace {
 
 std::string tmp(const std::string& name) {
-  const auto dir = std::filesystem::path(SAFEPATH_BINARY_DIR) / "test_tmp" / "path_csv";
+  // Per process: ctest runs tests as parallel processes.
+  const auto dir = std::filesystem::path(SAFEPATH_BINARY_DIR) / "test_tmp" / ("path_csv_" + std::to_string(::getpid()));
   std::filesystem::create_directories(dir);
   return (dir / name).string();
 }

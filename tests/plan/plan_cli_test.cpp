@@ -26,7 +26,9 @@ struct CliRun {
 class PlanCli : public ::testing::Test {
  protected:
   void SetUp() override {
-    dir_ = fs::path(SAFEPATH_BINARY_DIR) / "test_tmp" / "plan_cli";
+    // One folder per test: ctest runs the tests as parallel processes.
+    dir_ = fs::path(SAFEPATH_BINARY_DIR) / "test_tmp" /
+           ("plan_cli_" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
     fs::create_directories(dir_);
     field_ = (dir_ / "block.asc").string();
     field::write_asc(field_, test::block_field(100));

@@ -11,6 +11,7 @@
 #include <sstream>
 #include <string>
 #include <sys/wait.h>
+#include <unistd.h>
 
 #include "io/error.hpp"
 #include "vessel/component_form.hpp"
@@ -50,8 +51,14 @@ std::vector<field::Point> straight_arc_straight(double radius, double turn_rad, 
   return p;
 }
 
+// A scratch path of this process: ctest runs tests as parallel processes, so
+// fixed names in the shared temp folder would be overwritten by each other.
+std::string scratch(const std::string& name) {
+  return ::testing::TempDir() + "vessel_" + std::to_string(::getpid()) + "_" + name;
+}
+
 std::string run(const std::string& args, std::string* err_text = nullptr) {
-  const std::string err = ::testing::TempDir() + "vessel_cli_err.txt";
+  const std::string err = scratch("cli_err.txt");
   const std::string cmd = std::string(SAFEPATH_BINARY_DIR "/bench/follow ") + args + " > /dev/null 2> " + err;
   const int rc = std::system(cmd.c_str());
   std::ifstream in(err);
@@ -62,7 +69,7 @@ std::string run(const std::string& args, std::string* err_text = nullptr) {
 }
 
 std::string write_temp(const std::string& name, const std::string& text) {
-  const std::string path = ::testing::TempDir() + name;
+  const std::string path = scratch(name);
   std::ofstream(path) << text;
   return path;
 }
@@ -294,7 +301,7 @@ TEST(Follow, BadInputIsAnError) {
 }
 
 TEST(FollowCli, BadInputExitsWithMessage) {
-  const std::string out = ::testing::TempDir() + "vessel_bad_out.csv";
+  const std::string out = scratch("bad_out.csv");
   struct Case {
     std::string name, text, expect;
   };
@@ -334,8 +341,8 @@ TEST(FollowCli, BadInputExitsWithMessage) {
 
 TEST(FollowCli, DeterministicOutput) {
   const std::string path = write_temp("vessel_det.csv", "x_m,y_m\n10,10\n80,10\n80,60\n20,90\n");
-  const std::string a = ::testing::TempDir() + "vessel_det_a.csv", b = ::testing::TempDir() + "vessel_det_b.csv";
-  const std::string ma = ::testing::TempDir() + "vessel_det_ma.csv";
+  const std::string a = scratch("det_a.csv"), b = scratch("det_b.csv");
+  const std::string ma = scratch("det_ma.csv");
   ASSERT_EQ(run("--path " + path + " --out " + a + " --metrics " + ma), "0");
   ASSERT_EQ(run("--path " + path + " --out " + b), "0");
   const std::string ta = slurp(a);
@@ -366,7 +373,7 @@ TEST(Follow, ActuatorLimitsRespected) {
 }
 
 TEST(TurningCircleCli, PrintsTheLibraryRadius) {
-  const std::string out = ::testing::TempDir() + "vessel_tc.txt";
+  const std::string out = scratch("tc.txt");
   const std::string cmd = std::string(SAFEPATH_BINARY_DIR "/bench/turning_circle > ") + out;
   ASSERT_EQ(std::system(cmd.c_str()), 0);
   std::istringstream in(slurp(out));
@@ -386,8 +393,8 @@ TEST(TurningCircleCli, PrintsTheLibraryRadius) {
 TEST(PlotScript, DrawsPlannedVsExecuted) {
   if (std::system("command -v gnuplot > /dev/null 2>&1") != 0) GTEST_SKIP() << "gnuplot not installed";
   const std::string path = write_temp("vessel_plot_path.csv", "x_m,y_m\n10,10\n80,10\n80,60\n");
-  const std::string traj = ::testing::TempDir() + "vessel_plot_traj.csv";
-  const std::string png = ::testing::TempDir() + "vessel_plot.png";
+  const std::string traj = scratch("plot_traj.csv");
+  const std::string png = scratch("plot.png");
   ASSERT_EQ(run("--path " + path + " --out " + traj), "0");
   std::remove(png.c_str());
   const std::string cmd = "gnuplot -e \"planned='" + path + "'; executed='" + traj + "'; out='" + png +
