@@ -177,17 +177,27 @@ Eigen::VectorXd GaussianProcess::predict_grid_mean(const GridGeometry& grid) con
   return predict(grid.centers(), false).mean;
 }
 
-Prediction GaussianProcess::predict_exact(const Eigen::MatrixXd& Xs, bool with_variance) const {
-  const auto query = to_points(Xs, "query points");
-  const Eigen::Index n = X_.rows();
-  const Eigen::Index m = Xs.rows();
-  const double sn2 = std::exp(2.0 * log_sn_);
+namespace {
+
+// Room for m predictions; the variances only when asked for.
+Prediction sized_prediction(Eigen::Index m, bool with_variance) {
   Prediction out;
   out.mean.resize(m);
   if (with_variance) {
     out.var_latent.resize(m);
     out.var_noisy.resize(m);
   }
+  return out;
+}
+
+}  // namespace
+
+Prediction GaussianProcess::predict_exact(const Eigen::MatrixXd& Xs, bool with_variance) const {
+  const auto query = to_points(Xs, "query points");
+  const Eigen::Index n = X_.rows();
+  const Eigen::Index m = Xs.rows();
+  const double sn2 = std::exp(2.0 * log_sn_);
+  Prediction out = sized_prediction(m, with_variance);
   // Blocks of queries: the cross-covariance of one block is n x 256, never n x m.
   const Eigen::Index width = 256;
   const Eigen::Index blocks = (m + width - 1) / width;
@@ -216,12 +226,7 @@ Prediction GaussianProcess::predict_local(const Eigen::MatrixXd& Xs, bool with_v
   const std::size_t k = std::min<std::size_t>(static_cast<std::size_t>(local_k_), static_cast<std::size_t>(X_.rows()));
   const double sn2 = std::exp(2.0 * log_sn_);
   const auto& train = neighbours_->cloud.pts;
-  Prediction out;
-  out.mean.resize(m);
-  if (with_variance) {
-    out.var_latent.resize(m);
-    out.var_noisy.resize(m);
-  }
+  Prediction out = sized_prediction(m, with_variance);
   const Eigen::Index width = 1024;
   const Eigen::Index blocks = (m + width - 1) / width;
   parallel_blocks(static_cast<std::size_t>(blocks), [&](std::size_t b) {

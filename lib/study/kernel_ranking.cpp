@@ -160,8 +160,7 @@ std::vector<ClaimCheck> check_kernel_claims(const std::vector<KernelScore>& scor
       bool holds = true;
       for (const auto& sc : not_d)
         if (g.scores.count(sc) && best(sc)->kernel != "matern_add") holds = false;
-      c.found = "lowest in " + join(wins) + " (" + std::to_string(wins.size()) + " of " + std::to_string(g.order.size()) +
-                "); best elsewhere: " + join(others);
+      c.found = "lowest in " + join(wins) + " (" + count_of(wins.size(), g.order.size()) + "); best elsewhere: " + join(others);
       c.verdict = holds ? "holds" : "does not hold";
     }
     claims.push_back(c);
@@ -178,8 +177,7 @@ std::vector<ClaimCheck> check_kernel_claims(const std::vector<KernelScore>& scor
         if (wins) beat.push_back(sc);
         if (contains(not_d, sc) && !wins) holds = false;
       }
-      c.found = "Matérn 3/2 and 5/2 both below SE in " + join(beat) + " (" + std::to_string(beat.size()) + " of " +
-                std::to_string(g.order.size()) + ")";
+      c.found = "Matérn 3/2 and 5/2 both below SE in " + join(beat) + " (" + count_of(beat.size(), g.order.size()) + ")";
       c.verdict = holds ? "holds" : "does not hold";
     }
     claims.push_back(c);
@@ -194,8 +192,7 @@ std::vector<ClaimCheck> check_kernel_claims(const std::vector<KernelScore>& scor
         if (w) worst_in.push_back(sc);
         if ((sc == "a" || sc == "c" || sc == "e" || sc == "f") && !w) holds = false;
       }
-      c.found = "NN worst in " + join(worst_in) + " (" + std::to_string(worst_in.size()) + " of " +
-                std::to_string(g.order.size()) + ")";
+      c.found = "NN worst in " + join(worst_in) + " (" + count_of(worst_in.size(), g.order.size()) + ")";
       c.verdict = holds ? "holds" : "does not hold";
     }
     claims.push_back(c);

@@ -29,8 +29,6 @@ std::string join(const std::vector<std::string>& v) {
   return s.empty() ? "none" : s;
 }
 
-std::string count_of(std::size_t k, std::size_t n) { return std::to_string(k) + " of " + std::to_string(n); }
-
 // Index of means by key.
 struct Index {
   std::map<std::tuple<std::string, std::string, double, std::string>, const PathRecord*> by_key;
