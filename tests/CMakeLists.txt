@@ -18,10 +18,10 @@ foreach(dir ${SAFEPATH_TEST_DIRS})
       # Tests run the command-line drivers, so building a test builds them too.
       add_dependencies(${target} ${SAFEPATH_DRIVER_TARGETS})
       # Tests that drive the command-line binaries find them here; the GPML
-      # oracle lives in ../shared beside the checkout.
+      # oracle's reference values are data inside the tree (tests/data/gpml).
       target_compile_definitions(${target} PRIVATE
         SAFEPATH_BINARY_DIR="${PROJECT_BINARY_DIR}"
-        SAFEPATH_ORACLE_DIR="${PROJECT_SOURCE_DIR}/../shared/oracle/gpml")
+        SAFEPATH_ORACLE_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data/gpml")
       gtest_discover_tests(${target} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS ${concept})
     endif()
   endif()

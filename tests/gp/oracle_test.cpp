@@ -1,8 +1,11 @@
-// The GP against GPML 4.1 (../shared/oracle/gpml, set A): kernel matrices,
+// The GP against GPML 4.1 (tests/data/gpml, set A): kernel matrices,
 // NLML, its gradient, predictions, and the optimum GPML's minimize reached.
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <fstream>
+#include <string>
+#include <vector>
 
 #include "gp/gaussian_process.hpp"
 #include "gp/hyper_fit.hpp"
@@ -112,6 +115,20 @@ TEST_P(Gpml, OptimisationReachesGpmlsOptimum) {
   check.set_hyper(r.hyper);
   check.fit(X, y);
   EXPECT_DOUBLE_EQ(check.nlml(), r.nlml);
+}
+
+// The reference data ship inside the tree; a missing or empty file fails here
+// (and in the cases above), it is never a reason to skip.
+TEST(GpmlData, EveryReferenceFileIsPresent) {
+  std::vector<std::string> files = {"X.csv", "y.csv", "Xs.csv"};
+  for (const std::string k : {"se", "matern3", "matern5", "nn", "matern_add"})
+    for (const std::string part : {"_fixed.csv", "_pred.csv", "_opt.csv"}) files.push_back(k + part);
+  for (const std::string k : {"se", "matern3", "matern5", "nn", "matern_add"}) files.push_back("K_" + k + ".csv");
+  for (const auto& f : files) {
+    std::ifstream in(oracle(f), std::ios::binary | std::ios::ate);
+    ASSERT_TRUE(in.good()) << oracle(f) << " is missing";
+    EXPECT_GT(static_cast<long long>(in.tellg()), 0) << oracle(f) << " is empty";
+  }
 }
 
 INSTANTIATE_TEST_SUITE_P(AllKernels, Gpml, ::testing::Values("se", "matern3", "matern5", "nn", "matern_add"),
