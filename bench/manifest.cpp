@@ -1,4 +1,4 @@
-// Writes the provenance manifest of a reproduction run (SPEC §4.6): the build
+// Writes the provenance manifest of a reproduction run (docs/design.md §4.6): the build
 // and machine facts from the library, plus what the pipeline passes in:
 // settings, seeds and the wall time of each stage.
 #include <CLI/CLI.hpp>

@@ -6,7 +6,7 @@
     checked to agree (NLML to 1e-8, gradient to 1e-6 relative);
   * one full hyperparameter fit from the same start (ell = 10 m, sf = 1,
     sn = 0.1) inside the same box (each hyperparameter within a factor 3 of
-    the start, SPEC 4.3), both by L-BFGS-B: gp_fit --optimize --max-factor 3
+    the start, docs/design.md §4.3), both by L-BFGS-B: gp_fit --optimize --max-factor 3
     against GaussianProcessRegressor.fit with scipy's L-BFGS-B; both times,
     both evaluation counts and both final NLMLs;
   * optionally (--timing) the blocked Cholesky's achieved GFLOP/s beside the
@@ -42,7 +42,7 @@ from sklearn.gaussian_process import GaussianProcessRegressor
 from sklearn.exceptions import ConvergenceWarning
 from sklearn.gaussian_process.kernels import RBF, ConstantKernel as C, Matern, WhiteKernel
 
-# Optima on the box's edge are expected (the SPEC's box is narrow by design).
+# Optima on the box's edge are expected (the design's box (docs/design.md §4.3) is narrow on purpose).
 warnings.filterwarnings("ignore", category=ConvergenceWarning)
 
 KERNELS = ["se", "matern1", "matern3", "matern5", "matern_add"]
@@ -62,7 +62,7 @@ def make_data(n, seed):
     return X, y
 
 
-# Start: the suite's initial hyperparameters (SPEC 4.3).
+# Start: the suite's initial hyperparameters (docs/design.md §4.3).
 ELL, SF, SN = 10.0, 1.0, 0.1
 
 

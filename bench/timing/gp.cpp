@@ -30,7 +30,7 @@ using timing::Data;
 
 GaussianProcess make_gp(const std::string& kernel) {
   GaussianProcess gp(make_kernel(kernel), std::log(0.1));
-  if (kernel == "nn") gp.set_local_neighbours(10);  // as in the study (SPEC 4.3)
+  if (kernel == "nn") gp.set_local_neighbours(10);  // as in the study (docs/design.md §4.3)
   return gp;
 }
 
@@ -123,7 +123,7 @@ void BM_NlmlGradient(benchmark::State& state, const std::string& kernel) {
   set_n(state, 0);
 }
 
-// One re-estimation as the kernel study runs it (SPEC 4.3): L-BFGS-B from the
+// One re-estimation as the kernel study runs it (docs/design.md §4.3): L-BFGS-B from the
 // initial hyperparameters inside the +-200 % box, on the seeded random half of
 // the bins of the complete 5 m-binned survey of scenario b (n = 1352).
 void BM_HyperFit(benchmark::State& state, const std::string& kernel) {

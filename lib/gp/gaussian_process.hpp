@@ -3,7 +3,7 @@
 // with noise sd sn (hyperparameter log sn, last), inference by the Cholesky
 // factor of Ky = K + sn^2 I. Optionally predicts locally: each query then uses
 // an exact GP on only its k nearest observations (k-d tree), with the same
-// hyperparameters (SPEC 4.3 uses k = 10 for `nn`).
+// hyperparameters (docs/design.md §4.3 uses k = 10 for `nn`).
 #include <Eigen/Core>
 #include <memory>
 #include <stdexcept>

@@ -1,5 +1,5 @@
 #pragma once
-// The survey-time GP model of SPEC 4.3, as the kernel study drives it: after
+// The survey-time GP model of docs/design.md §4.3, as the kernel study drives it: after
 // each survey turn, re-estimate the hyperparameters if the schedule says so
 // (on a seeded random half of the data, within the +-200 % box), then
 // condition on all data with the current hyperparameters; predict the field.

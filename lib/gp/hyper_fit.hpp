@@ -1,6 +1,6 @@
 #pragma once
 // Type-II maximum likelihood: minimise the NLML over the log hyperparameters
-// (kernel's and log sn) with L-BFGS-B (LBFGSpp) inside a box. SPEC 4.3: each
+// (kernel's and log sn) with L-BFGS-B (LBFGSpp) inside a box. docs/design.md §4.3: each
 // update may change every hyperparameter by at most 200 %, new in
 // [old/3, 3 old], i.e. the box +-log 3 around the current log values.
 #include <Eigen/Core>

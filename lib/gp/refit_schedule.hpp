@@ -1,6 +1,6 @@
 #pragma once
 // When to re-estimate hyperparameters during a survey. An interface so a
-// benchmark can swap the policy; SPEC 4.3's is EveryFourthTurn.
+// benchmark can swap the policy; that of docs/design.md §4.3 is EveryFourthTurn.
 #include <memory>
 #include <string>
 

@@ -1,5 +1,5 @@
 #pragma once
-// The six synthetic seabed-complexity scenarios a–f (SPEC §4.1). The paper's
+// The six synthetic seabed-complexity scenarios a–f (docs/design.md §4.1). The paper's
 // HUGIN data sets are not public; these stand-ins have the same character:
 // sharp boundaries and patches as well as smooth variation. Each is a pure
 // function of its fixed seed, so regenerating reproduces the committed .asc.

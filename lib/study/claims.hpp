@@ -1,5 +1,5 @@
 #pragma once
-// A claim of the paper set beside what a run found (SPEC §4.7 item 8), and
+// A claim of the paper set beside what a run found (docs/design.md §4.7 item 8), and
 // the markdown + CSV tables the report embeds.
 #include <cstddef>
 #include <string>

@@ -1,6 +1,6 @@
 #pragma once
 // Summaries of a kernel study: mean/min/max RMSE over seeds per turn, the
-// kernel ranking table, and the paper's kernel claims (SPEC §4.7 item 8, K1–K4)
+// kernel ranking table, and the paper's kernel claims (docs/design.md §4.7 item 8, K1–K4)
 // set beside what the run found.
 #include <cstdint>
 #include <string>

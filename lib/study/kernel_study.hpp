@@ -1,5 +1,5 @@
 #pragma once
-// The kernel study (paper §II-C/D, SPEC §4.2–4.3): for each scenario × kernel
+// The kernel study (paper §II-C/D, docs/design.md §4.2–4.3): for each scenario × kernel
 // × seed, run the lawnmower survey turn by turn, update the GP (re-estimating
 // hyperparameters on the schedule), predict the whole field and record the
 // RMSE against the ground truth. Units of work are resumable and independent,

@@ -1,5 +1,5 @@
 #pragma once
-// The path study (paper §III, SPEC §4.4–4.6): after the full survey, the GP
+// The path study (paper §III, docs/design.md §4.4–4.6): after the full survey, the GP
 // prediction of each scenario (additive Matérn by default) becomes the cost
 // field; A* and RRT* plan for every α; the vessel simulator follows every
 // planned path; planned and executed paths are scored on the GP field and on
@@ -25,7 +25,7 @@ struct PathStudyConfig {
   int jobs = 1;
 };
 
-// Writes into out_dir: paths.csv (SPEC §4.6 columns, one row per planned and
+// Writes into out_dir: paths.csv (docs/design.md §4.6 columns, one row per planned and
 // per executed path), paths_timing.csv (plan_s, follow_s), paths/ (polylines:
 // <scenario>_<planner>_a<alpha>_seed<seed>_{planned,executed}.csv), fields/
 // (<scenario>_<kernel>_seed<seed>_final.asc, the planners' input) and units/.

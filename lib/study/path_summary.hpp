@@ -1,7 +1,7 @@
 #pragma once
 // Summaries of a path study: means over seeds, the wide tables the bar
 // charts read, the α trade-off curve, the markdown tables, and the paper's
-// planning claims (SPEC §4.7 item 8, P1–P7) beside what the run found.
+// planning claims (docs/design.md §4.7 item 8, P1–P7) beside what the run found.
 #include <string>
 #include <vector>
 

@@ -1,5 +1,5 @@
 #pragma once
-// REPORT.md: every figure and table of the paper (SPEC §4.7) in the paper's
+// REPORT.md: every figure and table of the paper (docs/design.md §4.7) in the paper's
 // order with captions, the claims beside what this run found, and the
 // provenance from manifest.json. Reads what the pipeline wrote; a part that
 // was not run is said to be missing rather than silently left out.

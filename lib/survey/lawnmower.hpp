@@ -1,6 +1,6 @@
 #pragma once
 // Simulated AUV lawnmower (boustrophedon) survey with a side-scan sonar
-// (SPEC §4.2, paper §II-B): north–south legs; each ping sees the seabed on both
+// (docs/design.md §4.2, paper §II-B): north–south legs; each ping sees the seabed on both
 // sides between the occluded near range and the maximum range. A "turn" is the
 // end of one leg, so after turn t the survey has run t legs.
 #include <cstdint>

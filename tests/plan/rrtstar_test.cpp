@@ -123,7 +123,7 @@ TEST(RrtStar, RejectsBadRequests) {
   o = small_options(0);
   EXPECT_THROW(plan_rrtstar(cf, kStart, kGoal, o), io::InputError);
   o = small_options(100);
-  o.check_spacing = 2;  // SPEC: motions checked at <= 1 m
+  o.check_spacing = 2;  // docs/design.md §4.4: motions checked at <= 1 m
   EXPECT_THROW(plan_rrtstar(cf, kStart, kGoal, o), io::InputError);
 }
 
