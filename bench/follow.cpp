@@ -51,30 +51,30 @@ int main(int argc, char** argv) {
     app.add_option("--metrics", metrics_file, "also write the metrics row to this CSV");
     app.add_option("--length", length, "hull length L (m); the Mariner is Froude-scaled to it")
         ->capture_default_str()
-        ->check(CLI::PositiveNumber);
+        ->check(io::positive());
     app.add_option("--lookahead", opt.lookahead_m, "LOS look-ahead distance Delta (m)")
         ->capture_default_str()
-        ->check(CLI::PositiveNumber);
+        ->check(io::positive());
     app.add_option("--switch-distance", opt.switch_distance_m,
                    "switch to the next waypoint when the along-track distance left is below this (m)")
         ->capture_default_str()
-        ->check(CLI::NonNegativeNumber);
+        ->check(io::non_negative());
     app.add_option("--goal-tolerance", opt.goal_tolerance_m, "reached if the goal line (through the goal, normal to the last segment) is crossed within this distance of the goal (m)")
         ->capture_default_str()
-        ->check(CLI::PositiveNumber);
+        ->check(io::positive());
     app.add_option("--dt", opt.dt_s, "RK4 time step (s), in (0, 0.05]")
         ->capture_default_str()
-        ->check(CLI::Range(1e-6, 0.05));
+        ->check(io::above_at_most(0.0, 0.05));
     app.add_option("--sample-interval", opt.sample_interval_s, "trajectory sample spacing (s), at least the time step")
         ->capture_default_str()
-        ->check(CLI::PositiveNumber);
+        ->check(io::positive());
     app.add_option("--time-limit", opt.time_limit_s,
                    "simulated time limit (s); 0 = 60 s + 3 x path length / cruise speed")
         ->capture_default_str()
-        ->check(CLI::NonNegativeNumber);
+        ->check(io::non_negative());
     app.add_option("--speed", opt.cruise_speed_mps, "cruise speed (m/s); 0 = the model's Froude-scaled 15 kn")
         ->capture_default_str()
-        ->check(CLI::NonNegativeNumber);
+        ->check(io::non_negative());
     app.add_option("--start-heading", start_heading_deg,
                    "start heading (deg from +x, counter-clockwise); default: along the first segment");
     app.add_flag("--print-turning-radius", print_radius,

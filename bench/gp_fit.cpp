@@ -78,20 +78,20 @@ int main(int argc, char** argv) {
                    "(default: ell = 10 m, sf = 1, sn = 0.1)");
     app.add_flag("--optimize", optimize, "estimate the hyperparameters by L-BFGS-B on all training data, from --hyp");
     app.add_option("--max-factor", max_factor,
-                   "with --optimize: box new in [old/F, F*old] per hyperparameter (SPEC: 3); 0 = no box")
+                   "with --optimize: box new in [old/F, F*old] per hyperparameter (3 in docs/design.md §4.3); 0 = no box")
         ->capture_default_str()
-        ->check(CLI::NonNegativeNumber);
+        ->check(io::non_negative());
     app.add_option("--query", query_path, "query points CSV with columns x, y (header optional); none = no predictions");
     app.add_option("--local-k", local_k, "predict each query from its k nearest observations only; 0 = exact GP")
         ->capture_default_str()
-        ->check(CLI::NonNegativeNumber);
+        ->check(io::whole_at_least(0));
     app.add_option("--out", out_dir, "output folder")->capture_default_str();
-    app.add_option("--threads", threads, "threads for the GP (0 = all cores)")->capture_default_str()->check(CLI::NonNegativeNumber);
+    app.add_option("--threads", threads, "threads for the GP (0 = all cores)")->capture_default_str()->check(io::whole_at_least(0));
     app.add_option("--time-repeats", time_repeats,
                    "time N evaluations of NLML + gradient at the final hyperparameters; the fastest is written as "
                    "nlml_grad_seconds and printed")
         ->capture_default_str()
-        ->check(CLI::NonNegativeNumber);
+        ->check(io::whole_at_least(0));
     SAFEPATH_CLI_PARSE(app, argc, argv);
     gp::set_threads(threads);
 

@@ -21,22 +21,22 @@ int main(int argc, char** argv) {
   std::string known;
   for (const auto& k : gp::kernel_names()) known += (known.empty() ? "" : ", ") + k;
 
-  CLI::App app{"RMSE of GP models of seabed complexity vs lawnmower survey turn, per kernel (SPEC 4.2-4.3)."};
+  CLI::App app{"RMSE of GP models of seabed complexity vs lawnmower survey turn, per kernel (docs/design.md §4.2-4.3)."};
   app.add_option("--scenarios", cfg.scenarios, "Scenarios: ids a-f or paths to .asc/.json files, comma-separated")
       ->delimiter(',')->capture_default_str();
   app.add_option("--kernels", cfg.kernels, "Kernels, comma-separated; known: " + known)->delimiter(',')->capture_default_str()->check(io::one_of(gp::kernel_names(), "kernels"));
   app.add_option("--seeds", cfg.seeds, "Seeds (sensor noise and the random halves of refits), comma-separated")
       ->delimiter(',')->capture_default_str();
-  app.add_option("--turns", cfg.turns, "Survey turns to run (0 = the whole survey)")->check(CLI::NonNegativeNumber)->capture_default_str();
+  app.add_option("--turns", cfg.turns, "Survey turns to run (0 = the whole survey)")->check(io::whole_at_least(0))->capture_default_str();
   app.add_option("--eval-every", cfg.eval_every, "Record RMSE every N turns (turn 1 and the last always)")
-      ->check(CLI::PositiveNumber)->capture_default_str();
-  app.add_option("--bin", cfg.survey.bin_size_m, "Bin size of the GP observations, m")->check(CLI::PositiveNumber)->capture_default_str();
-  app.add_option("--lane-spacing", cfg.survey.lane_spacing_m, "Distance between survey legs, m")->check(CLI::PositiveNumber)->capture_default_str();
-  app.add_option("--snapshot-turn", cfg.snapshot_turn, "Save the predicted field after this turn")->check(CLI::PositiveNumber)->capture_default_str();
+      ->check(io::whole_at_least(1))->capture_default_str();
+  app.add_option("--bin", cfg.survey.bin_size_m, "Bin size of the GP observations, m")->check(io::positive())->capture_default_str();
+  app.add_option("--lane-spacing", cfg.survey.lane_spacing_m, "Distance between survey legs, m")->check(io::positive())->capture_default_str();
+  app.add_option("--snapshot-turn", cfg.snapshot_turn, "Save the predicted field after this turn")->check(io::whole_at_least(1))->capture_default_str();
   app.add_option("--snapshot-kernels", cfg.snapshot_kernels, "Kernels whose predicted fields are saved")->delimiter(',')->capture_default_str()->check(io::one_of(gp::kernel_names(), "kernels"));
   app.add_option("--out", cfg.out_dir, "Folder for kernel_rmse.csv, fields/ and the resume state units/")->capture_default_str();
   app.add_option("--tables", tables, "Folder for kernel_ranking.{md,csv} and kernel_claims.{md,csv}")->capture_default_str();
-  app.add_option("--jobs", cfg.jobs, "Units of work run in parallel")->check(CLI::PositiveNumber)->capture_default_str();
+  app.add_option("--jobs", cfg.jobs, "Units of work run in parallel")->check(io::whole_at_least(1))->capture_default_str();
   app.add_flag("--quick", quick, "Reduced preset for a first look (10 m bins, RMSE every 4th turn)");
   app.add_flag("--verbose", cfg.verbose, "A progress line per recorded turn, not only per unit");
   SAFEPATH_CLI_PARSE(app, argc, argv);

@@ -1,4 +1,4 @@
-// Generates the six synthetic scenarios a–f (SPEC §4.1) as .asc grids plus
+// Generates the six synthetic scenarios a–f (docs/design.md §4.1) as .asc grids plus
 // scenario .json files. With --check, compares against the files on disk and
 // fails if any byte differs (the committed scenarios must be reproducible).
 #include <CLI/CLI.hpp>
@@ -20,7 +20,7 @@ int main(int argc, char** argv) {
   bool check = false;
   app.add_option("--out", out, "Folder for <id>.asc and <id>.json")->capture_default_str();
   app.add_option("--scenarios", ids, "Scenario ids to generate, e.g. 'ac'")->capture_default_str();
-  app.add_option("--size", size, "Grid cells per side (1 m cells)")->capture_default_str()->check(CLI::Range(8, 4096));
+  app.add_option("--size", size, "Grid cells per side (1 m cells)")->capture_default_str()->check(io::whole_in(8, 4096));
   app.add_flag("--check", check, "Do not write; exit 1 if the files in --out differ from a fresh generation");
   SAFEPATH_CLI_PARSE(app, argc, argv);
 

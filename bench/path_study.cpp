@@ -27,13 +27,13 @@ int main(int argc, char** argv) {
   app.add_option("--planners", cfg.planners, "Planners: astar, rrtstar")->delimiter(',')->capture_default_str();
   app.add_option("--seeds", cfg.seeds, "Seeds (survey noise, GP refit halves, RRT* sampling), comma-separated")
       ->delimiter(',')->capture_default_str();
-  app.add_option("--iterations", cfg.rrt_iterations, "RRT* iteration budget")->check(CLI::PositiveNumber)->capture_default_str();
-  app.add_option("--bin", cfg.survey.bin_size_m, "Bin size of the GP observations, m")->check(CLI::PositiveNumber)->capture_default_str();
+  app.add_option("--iterations", cfg.rrt_iterations, "RRT* iteration budget")->check(io::whole_at_least(1))->capture_default_str();
+  app.add_option("--bin", cfg.survey.bin_size_m, "Bin size of the GP observations, m")->check(io::positive())->capture_default_str();
   app.add_option("--vessel-length", cfg.vessel_length_m, "Hull length the vessel model is Froude-scaled to, m")
-      ->check(CLI::PositiveNumber)->capture_default_str();
+      ->check(io::positive())->capture_default_str();
   app.add_option("--out", cfg.out_dir, "Folder for paths.csv, paths/, fields/ and the resume state units/")->capture_default_str();
   app.add_option("--tables", tables, "Folder for paths.md, paths_summary.csv and path_claims.{md,csv}")->capture_default_str();
-  app.add_option("--jobs", cfg.jobs, "Units of work run in parallel")->check(CLI::PositiveNumber)->capture_default_str();
+  app.add_option("--jobs", cfg.jobs, "Units of work run in parallel")->check(io::whole_at_least(1))->capture_default_str();
   app.add_flag("--quick", quick, "Reduced preset for a first look (10 m bins, 1500 RRT* iterations)");
   SAFEPATH_CLI_PARSE(app, argc, argv);
 

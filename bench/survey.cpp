@@ -1,4 +1,4 @@
-// Runs the lawnmower survey (SPEC §4.2) over a scenario and writes the binned
+// Runs the lawnmower survey (docs/design.md §4.2) over a scenario and writes the binned
 // GP observations, a per-turn summary and the coverage mask.
 #include <CLI/CLI.hpp>
 #include <iostream>
@@ -18,7 +18,7 @@ int main(int argc, char** argv) {
   int turns = 0;
   survey::SurveyConfig cfg;
   app.add_option("--scenarios", spec, "Scenario: id a-f, or a path to a .asc or scenario .json")->capture_default_str();
-  app.add_option("--turns", turns, "Legs to run (0 = the whole survey)")->capture_default_str()->check(CLI::NonNegativeNumber);
+  app.add_option("--turns", turns, "Legs to run (0 = the whole survey)")->capture_default_str()->check(io::whole_at_least(0));
   app.add_option("--seeds", cfg.seed, "Seed of the sensor noise")->capture_default_str();
   app.add_option("--lane-spacing", cfg.lane_spacing_m, "Distance between legs, m")->capture_default_str();
   app.add_option("--bin", cfg.bin_size_m, "Bin size for the GP observations, m")->capture_default_str();

@@ -21,7 +21,7 @@ int main(int argc, char** argv) {
     app.add_option("--length", length, "hull length L (m); the Mariner is Froude-scaled to it")
         ->capture_default_str();
     app.add_option("--dt", dt, "RK4 time step (s), in (0, 0.05]")->capture_default_str()
-        ->check(CLI::Range(1e-4, 0.05));
+        ->check(io::above_at_most(0.0, 0.05));
     app.add_option("--out", out_file, "write the manoeuvre's track to this CSV");
     SAFEPATH_CLI_PARSE(app, argc, argv);
     const vessel::VesselModel model = vessel::default_vessel(length);

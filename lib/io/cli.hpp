@@ -1,8 +1,12 @@
 #pragma once
 // Shared by every driver in bench/: one-line errors and a non-zero exit.
+#include <cerrno>
+#include <cmath>
+#include <cstdlib>
 #include <exception>
 #include <functional>
 #include <iostream>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -37,6 +41,47 @@ inline CLI::Validator one_of(const std::vector<std::string>& names, const std::s
       },
       "", what);
 }
+
+// Range checks in the suite's words: the error reads "--flag: a whole number
+// >= 1, found 0" (CLI11's own checks print their numeric limits, "0 to
+// 1.797e+308"). CLI11 validates the text before converting it, so the value is
+// parsed here: a whole-number check also rejects "1.5".
+namespace detail {
+inline std::string format_bound(double v) {
+  std::ostringstream s;
+  s << v;
+  return s.str();
+}
+inline CLI::Validator bounded(double lo, bool lo_open, double hi, bool hi_open, bool whole) {
+  std::string expected = whole ? "a whole number" : "a number";
+  if (std::isinf(hi))
+    expected += (lo_open ? " > " : " >= ") + format_bound(lo);
+  else
+    expected += std::string(" in ") + (lo_open ? "(" : "[") + format_bound(lo) + ", " + format_bound(hi) + (hi_open ? ")" : "]");
+  return CLI::Validator(
+      [=](std::string& text) -> std::string {
+        const char* begin = text.c_str();
+        char* end = nullptr;
+        errno = 0;
+        const double v = whole ? static_cast<double>(std::strtoll(begin, &end, 10)) : std::strtod(begin, &end);
+        const bool parsed = !text.empty() && end == begin + text.size() && errno == 0 && std::isfinite(v);
+        const bool inside = parsed && (lo_open ? v > lo : v >= lo) && (hi_open ? v < hi : v <= hi);
+        return inside ? "" : expected + ", found '" + text + "'";
+      },
+      expected, "");
+}
+}  // namespace detail
+
+inline CLI::Validator whole_at_least(long long lo) {
+  return detail::bounded(static_cast<double>(lo), false, INFINITY, false, true);
+}
+inline CLI::Validator whole_in(long long lo, long long hi) {
+  return detail::bounded(static_cast<double>(lo), false, static_cast<double>(hi), false, true);
+}
+inline CLI::Validator positive() { return detail::bounded(0.0, true, INFINITY, false, false); }
+inline CLI::Validator non_negative() { return detail::bounded(0.0, false, INFINITY, false, false); }
+// (lo, hi]: a time step, say, that must be positive and at most hi.
+inline CLI::Validator above_at_most(double lo, double hi) { return detail::bounded(lo, true, hi, false, false); }
 
 // Parses the command line: -1 to go on, else the exit status. --help exits 0;
 // a usage error (unknown flag, a value a CLI11 check rejects) is one line

@@ -1,4 +1,4 @@
-// The bad-input catalogue (SPEC §5, issue 9): every malformed or impossible
+// The bad-input catalogue (docs/design.md §5, issue 9): every malformed or impossible
 // input a researcher can hand the suite, one row each, driven through the real
 // binaries. Each row states the exit status (2 = bad input, 1 = a valid
 // problem without a solution) and the words the one error line must contain:
@@ -194,9 +194,17 @@ const std::vector<Case> kCatalogue = {
 
     // command-line usage (CLI11's checks, same exit status and one line)
     {"unknown_flag", "plan", kPlan + "--field {d}/ok.asc --bogus 1", 2, {"--bogus"}},
-    {"jobs_zero", "kernel_rmse", kKernelSmall + "--scenarios {d}/ok.asc --jobs 0", 2, {"--jobs"}},
-    {"time_step_too_large", "follow", "--out {d}/out/t.csv --path {d}/path_good.csv --dt 1", 2, {"--dt"}},
-    {"negative_vessel_length", "follow", "--out {d}/out/t.csv --path {d}/path_good.csv --length -6", 2, {"--length"}},
+    // Range checks say what was expected and what was found, in words.
+    {"jobs_zero", "kernel_rmse", kKernelSmall + "--scenarios {d}/ok.asc --jobs 0", 2, {"--jobs: a whole number >= 1, found '0'"}},
+    {"jobs_fraction", "path_study", "--scenarios {d}/ok.asc --jobs 1.5", 2, {"--jobs: a whole number >= 1, found '1.5'"}},
+    {"iterations_zero", "path_study", "--scenarios {d}/ok.asc --iterations 0", 2, {"--iterations: a whole number >= 1"}},
+    {"turns_negative", "survey", "--out {d}/out --scenarios {d}/ok.asc --turns -1", 2, {"--turns: a whole number >= 0, found '-1'"}},
+    {"bin_zero", "kernel_rmse", kKernelSmall + "--scenarios {d}/ok.asc --bin 0", 2, {"--bin: a number > 0, found '0'"}},
+    {"threads_negative", "gp_fit", "--out {d}/out --train {d}/train_good.csv --threads -2", 2, {"--threads: a whole number >= 0"}},
+    {"grid_size_too_small", "make_scenarios", "--out {d}/out --size 4", 2, {"--size: a whole number in [8, 4096], found '4'"}},
+    {"time_step_too_large", "follow", "--out {d}/out/t.csv --path {d}/path_good.csv --dt 1", 2, {"--dt: a number in (0, 0.05], found '1'"}},
+    {"time_step_not_a_number", "turning_circle", "--dt fast", 2, {"--dt: a number in (0, 0.05], found 'fast'"}},
+    {"negative_vessel_length", "follow", "--out {d}/out/t.csv --path {d}/path_good.csv --length -6", 2, {"--length: a number > 0, found '-6'"}},
     {"missing_required_flag", "gp_fit", "--out {d}/out", 2, {"--train"}},
 };
 
