@@ -1,5 +1,7 @@
 #pragma once
-// Kernels by name (the list lives in kernels.def).
+// Kernels by name. The suite's own list lives in kernels.def; a program that
+// links the library can add kernels of its own with register_kernel.
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
@@ -13,6 +15,15 @@ namespace safepath::gp {
 std::unique_ptr<Kernel> make_kernel(const std::string& name);
 std::vector<std::string> kernel_names();
 std::string kernel_description(const std::string& name);
+
+// Adds a kernel under `name` (after the kernels.def ones, in call order), for
+// every later make_kernel / kernel_names call. Meant for static registration
+// in a program's own file:
+//   static const bool registered = gp::register_kernel("rq", "...", &make_rq);
+// Returns true; throws std::invalid_argument if the name is taken or not an
+// identifier ([a-z0-9_]+, so it reads back in comma-separated flag lists).
+using KernelFactory = std::function<std::unique_ptr<Kernel>()>;
+bool register_kernel(const std::string& name, const std::string& description, KernelFactory make);
 
 namespace kernels {
 // The factories, one per kernels.def line (defined in kernels/<name>.cpp).

@@ -128,7 +128,10 @@ TEST_F(GpFitCli, BadHyperparametersAreErrors) {
 }
 
 TEST_F(GpFitCli, UnknownKernelListsTheKnownOnes) {
-  expect_error("--train " + path("train.csv") + " --kernel rq", {"'rq'", "se", "matern3", "matern5", "nn", "matern_add"});
+  // Every kernel the tool was built with is listed, whatever the registry holds.
+  std::vector<std::string> mentions = {"--kernel", "'no_such_kernel'"};
+  for (const auto& name : testing::shipped_kernel_names()) mentions.push_back(name);
+  expect_error("--train " + path("train.csv") + " --kernel no_such_kernel", mentions);
 }
 
 TEST_F(GpFitCli, CholeskyFailureIsAnError) {

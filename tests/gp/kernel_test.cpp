@@ -91,15 +91,19 @@ TEST_P(EveryKernel, MatricesAreConsistentAndSymmetric) {
 }
 
 TEST_P(EveryKernel, InitialHyperparametersAreTheSuitesDefaults) {
+  // The suite's start values for the hyperparameters it names (ell = 10 m,
+  // sf = 1); a kernel may have others of its own (a shape parameter, say),
+  // whose start values are its author's choice.
   auto kernel = make_kernel(GetParam());
   const auto names = kernel->hyper_names();
   ASSERT_EQ(static_cast<int>(names.size()), kernel->num_hyper());
   for (int i = 0; i < kernel->num_hyper(); ++i) {
     const auto& n = names[static_cast<std::size_t>(i)];
+    EXPECT_TRUE(std::isfinite(kernel->hyper()[i])) << n;
     if (n.find("log_ell") != std::string::npos) {
       EXPECT_DOUBLE_EQ(kernel->hyper()[i], std::log(10.0)) << n;
-    } else {
-      EXPECT_NE(n.find("log_sf"), std::string::npos) << n;
+    }
+    if (n.find("log_sf") != std::string::npos) {
       EXPECT_DOUBLE_EQ(kernel->hyper()[i], 0.0) << n;
     }
   }
@@ -149,11 +153,11 @@ TEST(Kernel, WrongHyperparameterCountNamesTheKernel) {
 
 TEST(Registry, UnknownNameListsTheKnownKernels) {
   try {
-    make_kernel("rq");
+    make_kernel("no_such_kernel");
     FAIL() << "no error";
   } catch (const io::InputError& e) {
     const std::string msg = e.what();
-    EXPECT_NE(msg.find("'rq'"), std::string::npos) << msg;
+    EXPECT_NE(msg.find("'no_such_kernel'"), std::string::npos) << msg;
     for (const auto& name : kernel_names()) EXPECT_NE(msg.find(name), std::string::npos) << name << " in " << msg;
     EXPECT_EQ(msg.find('\n'), std::string::npos);
   }

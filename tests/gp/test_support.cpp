@@ -4,6 +4,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "gp/registry.hpp"
 #include "io/atomic_file.hpp"
 #include "io/csv.hpp"
 
@@ -36,6 +37,13 @@ std::map<std::string, double> read_key_values(const std::string& path) {
 }
 
 std::string oracle(const std::string& file) { return std::string(SAFEPATH_ORACLE_DIR) + "/" + file; }
+
+std::vector<std::string> shipped_kernel_names() {
+  std::vector<std::string> names;
+  for (const auto& n : kernel_names())
+    if (n != kTestOnlyKernel) names.push_back(n);
+  return names;
+}
 
 Eigen::MatrixXd random_points(Eigen::Index n, std::uint64_t seed, double side) {
   std::mt19937_64 rng(seed);

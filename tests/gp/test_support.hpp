@@ -5,6 +5,7 @@
 #include <map>
 #include <random>
 #include <string>
+#include <vector>
 
 namespace safepath::gp::testing {
 
@@ -13,6 +14,12 @@ Eigen::MatrixXd read_matrix(const std::string& path);
 // A key,value CSV (the oracle's _fixed / _opt files); rows with a non-numeric value are skipped.
 std::map<std::string, double> read_key_values(const std::string& path);
 std::string oracle(const std::string& file);
+
+// extra_kernel_test.cpp registers this kernel inside the test executable only,
+// so the command-line tools the tests drive do not know it.
+inline constexpr const char* kTestOnlyKernel = "rq_test_only";
+// The registry's kernels that the built tools know too.
+std::vector<std::string> shipped_kernel_names();
 
 // n points uniform in [0, side]^2 and a smooth-plus-step target, seeded.
 Eigen::MatrixXd random_points(Eigen::Index n, std::uint64_t seed, double side = 100.0);
