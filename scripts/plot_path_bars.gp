@@ -21,12 +21,11 @@ set style fill solid 0.9 border -1
 set boxwidth 0.9
 set grid ytics
 set key outside bottom center horizontal
-# Like the paper, crop the y axis for cost and length so differences show.
-m(a, b) = a < b ? a : b
-stats data skip 1 using (m(m(column(col0), column(col0+1)), m(column(col0+2), column(col0+3)))) nooutput
-lo = STATS_min
+# A bar's height is its value, so the axis starts at zero (a cropped axis
+# would make a 1 % difference look like a factor); the tables give the digits.
+stats data skip 1 using col0 nooutput
 set xrange [-0.6:STATS_records - 0.4]
-if (metric ne 'complexity_gp' && lo > 0) { set yrange [0.85*lo:*] } else { set yrange [0:*] }
+set yrange [0:*]
 plot data skip 1 using col0:xtic(1) lc rgb '#1f4e9c' title 'A* planned', \
      '' skip 1 using col0+1 lc rgb '#c0392b' title 'RRT* planned', \
      '' skip 1 using col0+2 lc rgb '#f1c40f' title 'A* executed', \
