@@ -45,6 +45,11 @@ find_package(Threads REQUIRED)
 # OMPL_LIBRARIES names the Boost .so files of the -dev packages.
 find_package(ompl REQUIRED)
 find_path(LBFGSPP_INCLUDE_DIR LBFGSB.h REQUIRED)
+# Dense linear algebra (the GP's Cholesky, inverse and large products) on
+# OpenBLAS, which carries LAPACK and picks its kernels for the CPU at run time
+# (lib/gp/lapack.cpp calls its Fortran interface directly, so one OpenBLAS
+# with one thread pool serves both BLAS and LAPACK calls).
+find_library(SAFEPATH_OPENBLAS NAMES openblas REQUIRED)
 
 # The library -----------------------------------------------------------------
 # One target; each concept folder under lib/ contributes its .cpp files, so a
@@ -55,7 +60,7 @@ target_include_directories(safepath PUBLIC ${PROJECT_SOURCE_DIR}/lib)
 target_include_directories(safepath SYSTEM PUBLIC ${LBFGSPP_INCLUDE_DIR})
 target_include_directories(safepath SYSTEM PRIVATE ${OMPL_INCLUDE_DIRS})
 target_link_libraries(safepath
-  PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json nanoflann::nanoflann Threads::Threads
+  PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json nanoflann::nanoflann Threads::Threads ${SAFEPATH_OPENBLAS}
   PRIVATE ${OMPL_LIBRARIES})
 target_compile_options(safepath PRIVATE ${SAFEPATH_WARNINGS})
 target_compile_definitions(safepath PUBLIC SAFEPATH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

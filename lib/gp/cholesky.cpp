@@ -4,43 +4,46 @@
 #include <algorithm>
 #include <cmath>
 
-#include "gp/parallel.hpp"
+#include "gp/lapack.hpp"
 
 namespace safepath::gp {
 namespace {
 
-constexpr Eigen::Index kPanel = 128;  // block width of the factorisation and the inverse
+// Below this size the factorisation runs in the calling thread with Eigen's
+// unblocked LLT (the local GP's 10 x 10 systems, solved from many threads at
+// once); from it on, LAPACK's blocked, threaded dpotrf.
+constexpr Eigen::Index kLapackFrom = 64;
+
+bool factor_in_place(Eigen::Ref<Eigen::MatrixXd> A) {
+  if (A.rows() >= kLapackFrom) return lapack::cholesky_lower(A) && A.diagonal().allFinite();
+  Eigen::LLT<Eigen::Ref<Eigen::MatrixXd>> llt(A);
+  return llt.info() == Eigen::Success && A.diagonal().allFinite();
+}
 
 }  // namespace
 
 bool CholeskyFactor::compute(Eigen::MatrixXd A) {
-  const Eigen::Index n = A.rows();
   L_ = std::move(A);
-  // Right-looking blocked Cholesky: factor a diagonal block, solve the panel
-  // below it, update the trailing matrix (parallel over column blocks).
-  for (Eigen::Index k = 0; k < n; k += kPanel) {
-    const Eigen::Index b = std::min(kPanel, n - k);
-    const Eigen::Index m = n - k - b;
-    Eigen::Ref<Eigen::MatrixXd> A11 = L_.block(k, k, b, b);
-    Eigen::LLT<Eigen::Ref<Eigen::MatrixXd>> diag(A11);  // in place
-    if (diag.info() != Eigen::Success || !A11.diagonal().allFinite()) return false;
-    if (m == 0) break;
-    auto A21 = L_.block(k + b, k, m, b);
-    const Eigen::Index row_blocks = (m + kPanel - 1) / kPanel;
-    // L21 = A21 L11^-T, independent row blocks.
-    parallel_blocks(static_cast<std::size_t>(row_blocks), [&](std::size_t rb) {
-      const Eigen::Index r0 = static_cast<Eigen::Index>(rb) * kPanel;
-      auto rows = A21.middleRows(r0, std::min(kPanel, m - r0));
-      L_.block(k, k, b, b).triangularView<Eigen::Lower>().transpose().solveInPlace<Eigen::OnTheRight>(rows);
-    });
-    // A22 -= L21 L21' on the lower triangle, one column block at a time.
-    parallel_blocks(static_cast<std::size_t>(row_blocks), [&](std::size_t cb) {
-      const Eigen::Index c0 = static_cast<Eigen::Index>(cb) * kPanel;
-      const Eigen::Index w = std::min(kPanel, m - c0);
-      L_.block(k + b + c0, k + b + c0, m - c0, w).noalias() -=
-          A21.middleRows(c0, m - c0) * A21.middleRows(c0, w).transpose();
-    });
-  }
+  return factor_in_place(L_);
+}
+
+bool CholeskyFactor::extend(const Eigen::MatrixXd& B, Eigen::MatrixXd C) {
+  const Eigen::Index n = L_.rows(), k = C.rows();
+  if (B.rows() != n || B.cols() != k || C.cols() != k)
+    throw std::invalid_argument("CholeskyFactor::extend: blocks of " + std::to_string(B.rows()) + " x " +
+                                std::to_string(B.cols()) + " and " + std::to_string(C.rows()) + " x " +
+                                std::to_string(C.cols()) + " do not fit a factor of size " + std::to_string(n));
+  // [A B; B' C] = [L 0; X' S][L' X; 0 S'] with X = L^-1 B and S S' = C - X'X.
+  Eigen::MatrixXd X = B;
+  if (n > 0) lapack::solve_lower_in_place(L_, X);
+  lapack::subtract_gram_lower(X, C);
+  if (!factor_in_place(C)) return false;
+  Eigen::MatrixXd grown(n + k, n + k);
+  grown.topLeftCorner(n, n) = L_;
+  grown.bottomLeftCorner(k, n) = X.transpose();
+  grown.bottomRightCorner(k, k) = C;
+  grown.topRightCorner(n, k).setZero();
+  L_ = std::move(grown);
   return true;
 }
 
@@ -70,31 +73,8 @@ CholeskyResult robust_cholesky(Eigen::MatrixXd Ky, const std::string& what) {
 }
 
 Eigen::MatrixXd inverse_from_factor_lower(const CholeskyFactor& factor) {
-  const Eigen::MatrixXd& L = factor.matrix();
-  const Eigen::Index n = L.rows();
-  // Column block b of L^-1 is zero above its first column c0, so each block is
-  // a triangular solve with the trailing factor only: n^3/3 flops in all.
-  const Eigen::Index width = 64;
-  const Eigen::Index blocks = (n + width - 1) / width;
-  Eigen::MatrixXd Linv = Eigen::MatrixXd::Zero(n, n);
-  parallel_blocks(static_cast<std::size_t>(blocks), [&](std::size_t b) {
-    const Eigen::Index c0 = static_cast<Eigen::Index>(b) * width;
-    const Eigen::Index w = std::min(width, n - c0);
-    const Eigen::Index m = n - c0;
-    auto block = Linv.block(c0, c0, m, w);
-    block.topRows(w).setIdentity();
-    L.block(c0, c0, m, m).triangularView<Eigen::Lower>().solveInPlace(block);
-  });
-  // Ky^-1 = L^-T L^-1; its lower triangle in column block b only needs the
-  // trailing part of L^-1 (a triangular times dense product, n^3/3 flops).
-  Eigen::MatrixXd inv(n, n);
-  parallel_blocks(static_cast<std::size_t>(blocks), [&](std::size_t b) {
-    const Eigen::Index c0 = static_cast<Eigen::Index>(b) * width;
-    const Eigen::Index w = std::min(width, n - c0);
-    const Eigen::Index m = n - c0;
-    inv.block(c0, c0, m, w).noalias() =
-        Linv.block(c0, c0, m, m).transpose().triangularView<Eigen::Upper>() * Linv.block(c0, c0, m, w);
-  });
+  Eigen::MatrixXd inv = factor.matrix();
+  lapack::inverse_from_cholesky_lower(inv);  // dpotri: n^3/3 + n^3/3 flops
   return inv;
 }
 

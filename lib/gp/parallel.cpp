@@ -1,5 +1,7 @@
 #include "gp/parallel.hpp"
 
+#include "gp/lapack.hpp"
+
 #include <algorithm>
 #include <atomic>
 #include <exception>
@@ -11,7 +13,10 @@ namespace {
 std::atomic<int> configured_threads{0};
 }
 
-void set_threads(int threads) { configured_threads = std::max(0, threads); }
+void set_threads(int threads) {
+  configured_threads = std::max(0, threads);
+  lapack::set_blas_threads(gp::threads());  // the BLAS pool follows, so the two never oversubscribe
+}
 
 int threads() {
   const int t = configured_threads.load();
