@@ -42,13 +42,30 @@ struct GaussianProcess::NeighbourIndex {
   using Tree = nanoflann::KDTreeSingleIndexAdaptor<nanoflann::L2_Simple_Adaptor<double, Cloud>, Cloud, 2, std::size_t>;
 
   explicit NeighbourIndex(const Eigen::MatrixXd& X) : cloud{to_points(X, "training inputs")}, tree(2, cloud) {}
-  // Indices of the k nearest training points, ascending (a canonical order).
+  // Indices of the k nearest training points. Ties in distance (binned data
+  // sit on a lattice) are broken by position, and the result is sorted by
+  // position, so the neighbours and their order do not depend on the order
+  // the training points were given in.
   std::vector<std::size_t> nearest(const Point& q, std::size_t k) const {
+    if (k == 0 || cloud.pts.empty()) return {};
     std::vector<std::size_t> idx(k);
     std::vector<double> d2(k);
     const double query[2] = {q[0], q[1]};
     idx.resize(tree.knnSearch(query, k, idx.data(), d2.data()));
-    std::sort(idx.begin(), idx.end());
+    // Everything as near as the k-th (nanoflann's radius is squared here).
+    const double reach = d2[idx.size() - 1] * (1.0 + 1e-12) + 1e-300;
+    std::vector<std::pair<std::size_t, double>> within;
+    tree.radiusSearch(query, reach, within, nanoflann::SearchParams(32, 0.0f, false));
+    auto by_position = [this](std::size_t a, std::size_t b) {
+      const Point &pa = cloud.pts[a], &pb = cloud.pts[b];
+      return pa[0] != pb[0] ? pa[0] < pb[0] : pa[1] != pb[1] ? pa[1] < pb[1] : a < b;
+    };
+    std::sort(within.begin(), within.end(), [&](const auto& a, const auto& b) {
+      return a.second != b.second ? a.second < b.second : by_position(a.first, b.first);
+    });
+    idx.clear();
+    for (std::size_t i = 0; i < within.size() && idx.size() < k; ++i) idx.push_back(within[i].first);
+    std::sort(idx.begin(), idx.end(), by_position);
     return idx;
   }
 
@@ -67,6 +84,7 @@ GaussianProcess::GaussianProcess(const GaussianProcess& o)
       log_sn_(o.log_sn_),
       local_k_(o.local_k_),
       fitted_(o.fitted_),
+      last_fit_extended_(o.last_fit_extended_),
       X_(o.X_),
       y_(o.y_),
       factor_(o.factor_),
@@ -121,12 +139,42 @@ void GaussianProcess::fit(const Eigen::MatrixXd& X, const Eigen::VectorXd& y) {
                                 std::to_string(y.size()) + " values");
   if (X.rows() == 0) throw std::invalid_argument("GaussianProcess::fit: no observations");
   if (!X.allFinite() || !y.allFinite()) throw std::invalid_argument("GaussianProcess::fit: non-finite data");
+  last_fit_extended_ = fitted_ && X.rows() >= X_.rows() && X.topRows(X_.rows()) == X_ && condition_on_more(X, y);
+  if (last_fit_extended_) return;
   fitted_ = false;
   X_ = X;
   y_ = y;
   neighbours_.reset();
   factorize();
   if (local_k_ > 0) neighbours_ = std::make_shared<NeighbourIndex>(X_);
+}
+
+bool GaussianProcess::condition_on_more(const Eigen::MatrixXd& X, const Eigen::VectorXd& y) {
+  const Eigen::Index n0 = X_.rows(), k = X.rows() - n0;
+  if (k > 0) {
+    const Eigen::MatrixXd added = X.bottomRows(k);
+    Eigen::MatrixXd C = kernel_->K(added);
+    C.diagonal().array() += std::exp(2.0 * log_sn_) + jitter_;  // the jitter the factor already carries
+    if (!factor_.extend(kernel_->K(X_, added), std::move(C))) return false;  // caller refactorises
+  }
+  X_ = X;
+  y_ = y;
+  alpha_ = factor_.solve(y_);
+  nlml_ = nlml_from_factor(factor_, y_, alpha_);
+  if (k > 0) neighbours_.reset();
+  if (local_k_ > 0 && !neighbours_) neighbours_ = std::make_shared<NeighbourIndex>(X_);
+  return true;
+}
+
+void GaussianProcess::forget_data() {
+  fitted_ = false;
+  X_.resize(0, 2);
+  y_.resize(0);
+  factor_ = CholeskyFactor();
+  alpha_.resize(0);
+  neighbours_.reset();
+  nlml_ = 0.0;
+  jitter_ = 0.0;
 }
 
 void GaussianProcess::factorize() {

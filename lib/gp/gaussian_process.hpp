@@ -45,9 +45,18 @@ class GaussianProcess {
   int local_neighbours() const { return local_k_; }
 
   // Conditions on the data (X n x 2 metres, y n): Cholesky, alpha = Ky^-1 y.
-  // Throws CholeskyError if Ky cannot be factorised.
+  // Throws CholeskyError if Ky cannot be factorised. When the GP is fitted and
+  // X begins with the rows it was fitted on (a survey adding observations at
+  // the same hyperparameters), the factor is extended by the new rows in
+  // O(n^2 k) instead of refactorised in O(n^3); y may change in full. The
+  // result equals a refactorisation up to round-off.
   void fit(const Eigen::MatrixXd& X, const Eigen::VectorXd& y);
+  // Back to unfitted, keeping kernel and hyperparameters (so that a following
+  // set_hyper does not refactorise data about to be replaced).
+  void forget_data();
   bool fitted() const { return fitted_; }
+  // Whether the last fit() extended the previous factor (rather than factorising).
+  bool last_fit_extended() const { return last_fit_extended_; }
   Eigen::Index size() const { return X_.rows(); }
   double jitter() const { return jitter_; }
 
@@ -67,6 +76,7 @@ class GaussianProcess {
   struct NeighbourIndex;
   void require_fitted(const char* what) const;
   void factorize();
+  bool condition_on_more(const Eigen::MatrixXd& X, const Eigen::VectorXd& y);
   Prediction predict_exact(const Eigen::MatrixXd& Xs, bool with_variance) const;
   Prediction predict_local(const Eigen::MatrixXd& Xs, bool with_variance) const;
 
@@ -74,6 +84,7 @@ class GaussianProcess {
   double log_sn_;
   int local_k_ = 0;
   bool fitted_ = false;
+  bool last_fit_extended_ = false;
   Eigen::MatrixXd X_;
   Eigen::VectorXd y_;
   CholeskyFactor factor_;

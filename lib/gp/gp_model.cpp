@@ -1,6 +1,9 @@
 #include "gp/gp_model.hpp"
 
+#include <algorithm>
 #include <chrono>
+#include <map>
+#include <utility>
 
 #include "gp/registry.hpp"
 
@@ -22,14 +25,48 @@ TurnUpdate GpModel::update(int turn, const Eigen::MatrixXd& X, const Eigen::Vect
     const std::uint64_t seed = options_.seed * 0x9E3779B97F4A7C15ULL + static_cast<std::uint64_t>(turn);
     const auto half = random_half(X.rows(), seed);
     u.fit = fit_hyperparameters(gp_, select_rows(X, half), select_rows(y, half), options_.fit);
+    // New hyperparameters: the next fit factorises afresh, in the survey's order.
+    gp_.forget_data();
+    order_.clear();
     gp_.set_hyper(u.fit.hyper);
     u.refitted = true;
   }
-  gp_.fit(X, y);
+  if (!options_.incremental) {
+    gp_.forget_data();
+    order_.clear();
+  }
+  // Earlier observations first, in the order the GP holds them, so that it
+  // extends its factor by this turn's new bins instead of refactorising.
+  const std::vector<Eigen::Index> rows = conditioning_order(X);
+  gp_.fit(select_rows(X, rows), select_rows(y, rows));
   u.nlml = gp_.nlml();
   u.hyper = gp_.hyper();
   u.fit_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return u;
+}
+
+std::vector<Eigen::Index> GpModel::conditioning_order(const Eigen::MatrixXd& X) {
+  std::map<std::pair<double, double>, Eigen::Index> row_of;
+  for (Eigen::Index i = 0; i < X.rows(); ++i) row_of.emplace(std::make_pair(X(i, 0), X(i, 1)), i);
+  std::vector<Eigen::Index> rows;
+  rows.reserve(static_cast<std::size_t>(X.rows()));
+  std::vector<bool> placed(static_cast<std::size_t>(X.rows()), false);
+  for (const auto& p : order_) {
+    const auto it = row_of.find(p);
+    if (it == row_of.end() || placed[static_cast<std::size_t>(it->second)]) {
+      // An observation went away (not a growing survey): start a new order.
+      rows.clear();
+      std::fill(placed.begin(), placed.end(), false);
+      break;
+    }
+    rows.push_back(it->second);
+    placed[static_cast<std::size_t>(it->second)] = true;
+  }
+  for (Eigen::Index i = 0; i < X.rows(); ++i)
+    if (!placed[static_cast<std::size_t>(i)]) rows.push_back(i);
+  order_.clear();
+  for (const Eigen::Index i : rows) order_.emplace_back(X(i, 0), X(i, 1));
+  return rows;
 }
 
 }  // namespace safepath::gp

@@ -6,6 +6,8 @@
 #include <cstdint>
 #include <memory>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "gp/gaussian_process.hpp"
 #include "gp/hyper_fit.hpp"
@@ -21,6 +23,10 @@ struct GpModelOptions {
   FitOptions fit;                            // max_factor 3 = the 200 % box
   std::uint64_t seed = 1;                    // random halves: seed and turn together
   std::shared_ptr<const RefitSchedule> schedule;  // null = EveryFourthTurn
+  // Between refits, extend the Cholesky factor by each turn's new bins
+  // (O(n^2 k)); false refactorises every turn (O(n^3)), the reference the
+  // tests hold the incremental path to.
+  bool incremental = true;
 };
 
 struct TurnUpdate {
@@ -50,8 +56,13 @@ class GpModel {
   std::vector<std::string> hyper_names() const { return gp_.hyper_names(); }
 
  private:
+  // The rows of X in conditioning order: the observations the GP already
+  // holds, in its order, then the new ones (a permutation of 0..n-1).
+  std::vector<Eigen::Index> conditioning_order(const Eigen::MatrixXd& X);
+
   GpModelOptions options_;
   GaussianProcess gp_;
+  std::vector<std::pair<double, double>> order_;  // observation positions as the GP holds them
 };
 
 }  // namespace safepath::gp
