@@ -148,11 +148,12 @@ def main():
         w("\n**Dense linear algebra** (GFLOP/s from the real time; Cholesky n³/3, inverse 2n³/3, GEMM 2n³ flops)\n")
         w("| operation | " + " | ".join("n = %d" % n for n in sizes) + " |")
         w("|---|" + "---:|" * len(sizes))
-        for fam, title in [("gp/cholesky", "blocked Cholesky (gp::CholeskyFactor)"),
+        for fam, title in [("gp/cholesky", "Cholesky (gp::CholeskyFactor: LAPACK dpotrf)"),
                            ("gp/cholesky_eigen", "Eigen LLT (1 thread)"),
-                           ("gp/inverse_from_factor", "Ky⁻¹ from the factor"),
-                           ("gp/gemm_1thread", "Eigen GEMM, 1 thread"),
-                           ("gp/gemm_threads", "Eigen GEMM, all GP threads")]:
+                           ("gp/inverse_from_factor", "Ky⁻¹ from the factor (LAPACK dpotri)"),
+                           ("gp/gemm_blas", "OpenBLAS GEMM, all GP threads (the machine's limit)"),
+                           ("gp/gemm_1thread", "Eigen GEMM, 1 thread (this build)"),
+                           ("gp/gemm_threads", "Eigen GEMM, all GP threads (this build)")]:
             if (fam, "") in series:
                 w("| %s | %s |" % (title, " | ".join("%s (%.1f)" % (fmt_ms(ms(fam, "", n)), gflops(fam, "", n))
                                                      for n in sizes)))
@@ -220,10 +221,16 @@ def main():
     # The speed goals of issue 8.
     goals = []
     chol = gflops("gp/cholesky", "", 4000)
-    gemm = gflops("gp/gemm_threads", "", 4000)
+    gemm = gflops("gp/gemm_blas", "", 4000)
     if chol == chol and gemm == gemm:
-        goals.append(("Cholesky at n = 4000 ≥ 50 % of the measured GEMM rate", "%.1f of %.1f GFLOP/s = %.0f %%"
+        goals.append(("Cholesky at n = 4000 ≥ 50 % of the machine's GEMM rate (OpenBLAS)", "%.1f of %.1f GFLOP/s = %.0f %%"
                       % (chol, gemm, 100 * chol / gemm), chol >= 0.5 * gemm))
+        # NLML + gradient is n^3 flops of linear algebra (Cholesky n^3/3, inverse 2n^3/3).
+        t = ms("gp/nlml_gradient", "matern_add", 4000)
+        if t == t:
+            limit = 4000.0 ** 3 / (gemm * 1e9) * 1e3
+            goals.append(("NLML + gradient, matern_add, n = 4000 ≤ 2 × (n³ at the GEMM rate)",
+                          "%s against a limit of %s (%.2f ×)" % (fmt_ms(t), fmt_ms(limit), t / limit), t <= 2 * limit))
     hb = series.get(("gp/hyper_fit", "matern_add"), {})
     if hb:
         b = next(iter(hb.values()))
@@ -262,8 +269,8 @@ def main():
     write_atomically(os.path.join(d, "timing_nlml.dat"), blocks("gp/nlml_gradient", True))
     write_atomically(os.path.join(d, "timing_kmatrix.dat"), blocks("gp/kernel_matrix", True))
     rates = []
-    for fam, title in [("gp/cholesky", "blocked Cholesky"), ("gp/cholesky_eigen", "Eigen LLT (1 thread)"),
-                       ("gp/gemm_1thread", "GEMM 1 thread"), ("gp/gemm_threads", "GEMM all threads")]:
+    for fam, title in [("gp/cholesky", "Cholesky (LAPACK)"), ("gp/cholesky_eigen", "Eigen LLT (1 thread)"),
+                       ("gp/gemm_blas", "OpenBLAS GEMM (limit)"), ("gp/gemm_threads", "Eigen GEMM all threads")]:
         pts = [(n, gflops(fam, "", n)) for n in ns(fam)]
         rates.append('"%s" "GFLOPs"\n' % title + "".join("%d %.6g\n" % p for p in pts if p[1] == p[1]))
     write_atomically(os.path.join(d, "timing_rates.dat"), "\n\n".join(rates))

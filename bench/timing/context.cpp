@@ -22,6 +22,9 @@ int add_context() {
   benchmark::AddCustomContext("safepath_compiler", text(m["build"]["compiler"]));
   benchmark::AddCustomContext("safepath_eigen", text(m["libraries"]["eigen"]));
   benchmark::AddCustomContext("safepath_gp_threads", std::to_string(safepath::gp::threads()));
+  benchmark::AddCustomContext("safepath_blas", text(m["libraries"]["blas"]["library"]));
+  benchmark::AddCustomContext("safepath_blas_kernel", text(m["libraries"]["blas"]["kernel"]));
+  benchmark::AddCustomContext("safepath_blas_environment", m["libraries"]["blas"]["environment"].dump());
   return 0;
 }
 const int added = add_context();

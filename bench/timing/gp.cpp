@@ -1,7 +1,7 @@
 // GP timings (Google Benchmark): per kernel the covariance matrix, NLML +
-// gradient (n = 250 ... 4000, with big-O fits), the Cholesky beside Eigen's
-// LLT and beside the machine's dense matrix-multiply rate (the practical
-// limit for a blocked factorisation), one hyperparameter re-estimation as the
+// gradient (n = 250 ... 4000, with big-O fits), the Cholesky (LAPACK on
+// OpenBLAS) beside Eigen's LLT and beside the machine's dense matrix-multiply
+// rate (OpenBLAS dgemm: the limit), one hyperparameter re-estimation as the
 // study runs it, and grid prediction (exact, local, the lattice fast path).
 //
 // Every case records "flop" (floating-point operations per iteration, where
@@ -17,6 +17,7 @@
 
 #include "gp/gaussian_process.hpp"
 #include "gp/hyper_fit.hpp"
+#include "gp/lapack.hpp"
 #include "gp/parallel.hpp"
 #include "gp/registry.hpp"
 #include "survey/binning.hpp"
@@ -65,7 +66,7 @@ void BM_Cholesky(benchmark::State& state) {
   set_n(state, cube(state) / 3);
 }
 
-// Eigen's own (single-threaded) LLT, for comparison with the blocked one.
+// Eigen's own (single-threaded) LLT, for comparison with LAPACK's.
 void BM_CholeskyEigen(benchmark::State& state) {
   const Eigen::MatrixXd Ky = covariance(state.range(0));
   for (auto _ : state) {
@@ -75,9 +76,9 @@ void BM_CholeskyEigen(benchmark::State& state) {
   set_n(state, cube(state) / 3);
 }
 
-// Dense C = A B: Eigen's GEMM on one thread, and the same split by column
-// panels over gp::threads() (Eigen is built without OpenMP here), the
-// practical flop rate limit for the blocked Cholesky on this machine.
+// Dense C = A B with Eigen's GEMM on one thread, and the same split by column
+// panels over gp::threads() (Eigen is built without OpenMP here): the rate of
+// this build's own code, not the machine's (that is BM_GemmBlas).
 void BM_Gemm(benchmark::State& state, bool all_threads) {
   const Eigen::Index n = state.range(0);
   const Eigen::MatrixXd A = covariance(n), B = A.transpose() * 0.5;
@@ -93,6 +94,20 @@ void BM_Gemm(benchmark::State& state, bool all_threads) {
   }
   set_n(state, 2 * cube(state));
   state.counters["threads"] = static_cast<double>(panels);
+}
+
+// OpenBLAS's own dgemm on all GP threads: the machine's dense rate, the
+// limit the GP's n^3 of linear algebra is measured against.
+void BM_GemmBlas(benchmark::State& state) {
+  const Eigen::Index n = state.range(0);
+  const Eigen::MatrixXd A = covariance(n), B = A.transpose() * 0.5;
+  Eigen::MatrixXd C(n, n);
+  for (auto _ : state) {
+    lapack::multiply(A, B, C);
+    benchmark::DoNotOptimize(C.data());
+  }
+  set_n(state, 2 * cube(state));
+  state.counters["threads"] = static_cast<double>(lapack::blas_threads());
 }
 
 void BM_InverseFromFactor(benchmark::State& state) {
@@ -200,6 +215,7 @@ int register_all() {
   benchmark::RegisterBenchmark("gp/inverse_from_factor", BM_InverseFromFactor)->Apply(sizes)->Complexity(benchmark::oNCubed);
   benchmark::RegisterBenchmark("gp/gemm_1thread", BM_Gemm, false)->Apply(sizes)->Complexity(benchmark::oNCubed);
   benchmark::RegisterBenchmark("gp/gemm_threads", BM_Gemm, true)->Apply(sizes)->Complexity(benchmark::oNCubed);
+  benchmark::RegisterBenchmark("gp/gemm_blas", BM_GemmBlas)->Apply(sizes)->Complexity(benchmark::oNCubed);
   return 0;
 }
 const int registered = register_all();

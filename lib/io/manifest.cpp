@@ -1,5 +1,7 @@
 #include "io/manifest.hpp"
 
+#include "gp/lapack.hpp"
+
 #include <sys/utsname.h>
 #include <unistd.h>
 
@@ -8,6 +10,8 @@
 #include <fstream>
 #include <string>
 #include <thread>
+
+extern char** environ;
 
 namespace safepath::io {
 
@@ -62,6 +66,22 @@ nlohmann::json environment_manifest() {
     const std::string v = command_output(std::string("dpkg-query -W -f='${Version}' ") + pkg);
     libs["debian"][pkg] = v.empty() ? "unknown" : v;
   }
+  libs["debian"]["libopenblas0-pthread"] = [] {
+    const std::string v = command_output("dpkg-query -W -f='${Version}' libopenblas0-pthread");
+    return v.empty() ? std::string("unknown") : v;
+  }();
+  // The dense linear algebra the GP ran on, as the process sees it: the kernel
+  // family OpenBLAS picked for this CPU (or was told to use), its threads, and
+  // the OPENBLAS_* variables that steer it.
+  nlohmann::json env = nlohmann::json::object();
+  for (char** e = environ; e && *e; ++e) {
+    const std::string kv = *e;
+    if (kv.rfind("OPENBLAS_", 0) == 0) env[kv.substr(0, kv.find('='))] = kv.substr(kv.find('=') + 1);
+  }
+  libs["blas"] = {{"library", gp::lapack::blas_config()},
+                  {"kernel", gp::lapack::blas_kernel()},
+                  {"threads", gp::lapack::blas_threads()},
+                  {"environment", env}};
   m["libraries"] = libs;
   struct utsname u {};
   ::uname(&u);

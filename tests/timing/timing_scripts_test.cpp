@@ -53,10 +53,12 @@ TEST(TimingTable, ExponentsMinimaRatesAndGoals) {
     const double flop = std::pow(n, 3.0) / 3, gflop = 2 * std::pow(n, 3.0);
     e += entry("gp/cholesky/" + std::to_string(n) + "/real_time", flop / 10e9 * 1e3, ", \"flop\": " + std::to_string(flop)) +
          ",";
-    e += entry("gp/gemm_threads/" + std::to_string(n) + "/real_time", gflop / 25e9 * 1e3,
+    e += entry("gp/gemm_blas/" + std::to_string(n) + "/real_time", gflop / 25e9 * 1e3,
                ", \"flop\": " + std::to_string(gflop)) +
          ",";
   }
+  // 4 s against a limit of 4000^3 flops at 25 GFLOP/s = 2.56 s: 1.56 x, within 2 x.
+  e += entry("gp/nlml_gradient/matern_add/4000/real_time", 4000) + ",";
   e += entry("gp/hyper_fit/matern_add/real_time", 1500, R"(, "n": 1352, "evaluations": 30, "start_nlml": 5, "nlml": 1)");
   const std::string json = dir.write("t.json", document(e));
   const RunResult r = run("/usr/bin/python3 " + kScripts + "timing_table.py --json " + json + " --table " +
@@ -69,6 +71,7 @@ TEST(TimingTable, ExponentsMinimaRatesAndGoals) {
   EXPECT_NE(md.find("(10.0)"), std::string::npos) << md;    // Cholesky GFLOP/s
   EXPECT_NE(md.find("(25.0)"), std::string::npos) << md;    // GEMM GFLOP/s
   EXPECT_NE(md.find("= 40 % | **no** |"), std::string::npos) << md;
+  EXPECT_NE(md.find("(1.56 ×) | yes |"), std::string::npos) << md;
   EXPECT_NE(md.find("1.50 s at n = 1352 (30 evaluations) | yes |"), std::string::npos) << md;
   // The plotted NLML points are the fastest repetitions: 2e-8 * 1000^3 = 20 ms.
   const std::string dat = slurp(dir.file("d/timing_nlml.dat"));
@@ -104,6 +107,15 @@ TEST(TimingScripts, BadFlagsAreRejected) {
   r = run("/usr/bin/python3 " + kScripts + "compare_sklearn.py --kernels se,bogus --tables " + dir.file("t"), dir);
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.err.find("--kernels"), std::string::npos) << r.err;
+  r = run("/usr/bin/python3 " + kScripts + "compare_sklearn.py --kernels-large bogus --tables " + dir.file("t"), dir);
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("--kernels-large"), std::string::npos) << r.err;
+  r = run("/usr/bin/python3 " + kScripts + "compare_sklearn.py --n-grad-large 4000,x --tables " + dir.file("t"), dir);
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("--n-grad-large"), std::string::npos) << r.err;
+  r = run("/usr/bin/python3 " + kScripts + "compare_sklearn.py --gemm-n 0 --tables " + dir.file("t"), dir);
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("--gemm-n"), std::string::npos) << r.err;
   r = run("/usr/bin/python3 " + kScripts + "compare_sklearn.py --binary " + dir.file("nope") + " --tables " +
               dir.file("t"),
           dir);
