@@ -108,7 +108,8 @@ void run_unit(const Unit& u, const KernelStudyConfig& cfg, const io::UnitStore& 
 std::string settings_key(const KernelStudyConfig& c) {
   const auto& s = c.survey;
   std::ostringstream k;
-  k << "kernel_rmse v1 turns=" << c.turns << " eval_every=" << c.eval_every << " snapshot=" << c.snapshot_turn
+  // v2: LAPACK linear algebra and incremental conditioning (v1 units differ in the last bits; nn in its ties).
+  k << "kernel_rmse v2 turns=" << c.turns << " eval_every=" << c.eval_every << " snapshot=" << c.snapshot_turn
     << " lane=" << s.lane_spacing_m << " first=" << s.first_leg_offset_m << " range=" << s.min_range_m << ":"
     << s.max_range_m << " ping=" << s.ping_spacing_m << " across=" << s.sample_spacing_m
     << " noise=" << s.noise_fraction << " bin=" << s.bin_size_m;
