@@ -159,8 +159,7 @@ bool GaussianProcess::condition_on_more(const Eigen::MatrixXd& X, const Eigen::V
   }
   X_ = X;
   y_ = y;
-  alpha_ = factor_.solve(y_);
-  nlml_ = nlml_from_factor(factor_, y_, alpha_);
+  solve_for_targets();
   if (k > 0) neighbours_.reset();
   if (local_k_ > 0 && !neighbours_) neighbours_ = std::make_shared<NeighbourIndex>(X_);
   return true;
@@ -186,9 +185,13 @@ void GaussianProcess::factorize() {
                                                   format_vector(hyper()));
   factor_ = std::move(chol.factor);
   jitter_ = chol.jitter;
+  solve_for_targets();
+  fitted_ = true;
+}
+
+void GaussianProcess::solve_for_targets() {
   alpha_ = factor_.solve(y_);
   nlml_ = nlml_from_factor(factor_, y_, alpha_);
-  fitted_ = true;
 }
 
 void GaussianProcess::require_fitted(const char* what) const {

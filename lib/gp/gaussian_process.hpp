@@ -77,6 +77,7 @@ class GaussianProcess {
   void require_fitted(const char* what) const;
   void factorize();
   bool condition_on_more(const Eigen::MatrixXd& X, const Eigen::VectorXd& y);
+  void solve_for_targets();  // alpha and the NLML from the factor and y_
   Prediction predict_exact(const Eigen::MatrixXd& Xs, bool with_variance) const;
   Prediction predict_local(const Eigen::MatrixXd& Xs, bool with_variance) const;
 

@@ -119,9 +119,8 @@ TEST(IncrementalGp, KeepsTheJitterOfAnIllConditionedFactor) {
   grown.fit(X, y);
   GaussianProcess fresh(make_kernel("se"), -30.0);
   fresh.fit(X, y);
-  if (grown.last_fit_extended()) {
-    EXPECT_EQ(grown.jitter(), fresh.jitter());
-  }
+  EXPECT_TRUE(grown.last_fit_extended());
+  EXPECT_EQ(grown.jitter(), fresh.jitter());
   EXPECT_LT((grown.predict(X, false).mean - fresh.predict(X, false).mean).cwiseAbs().maxCoeff(), 1e-6);
 }
 
