@@ -23,59 +23,82 @@ bool factor_in_place(Eigen::Ref<Eigen::MatrixXd> A) {
 }  // namespace
 
 bool CholeskyFactor::compute(Eigen::MatrixXd A) {
-  L_ = std::move(A);
-  return factor_in_place(L_);
+  if (A.rows() != A.cols()) throw std::invalid_argument("CholeskyFactor::compute: matrix is not square");
+  n_ = A.rows();
+  storage_ = std::move(A);
+  return factor_in_place(storage_);
+}
+
+CholeskyFactor::View CholeskyFactor::prepare(Eigen::Index n) {
+  if (storage_.rows() < n) storage_.resize(n, n);
+  n_ = n;
+  return storage_.topLeftCorner(n, n);
+}
+
+double CholeskyFactor::factorize(const std::string& what) {
+  View A = storage_.topLeftCorner(n_, n_);
+  if (!A.allFinite())
+    throw CholeskyError(what + ": Cholesky of K + sn^2 I impossible, the covariance has non-finite entries "
+                               "(overflowing hyperparameters?)");
+  const Eigen::VectorXd diagonal = A.diagonal();
+  if (factor_in_place(A)) return 0.0;
+  const double scale = diagonal.mean();
+  for (double j = 1e-10; j <= 1.5e-4; j *= 10.0) {
+    for (Eigen::Index c = 0; c + 1 < n_; ++c) A.col(c).tail(n_ - c - 1) = A.row(c).tail(n_ - c - 1).transpose();
+    A.diagonal() = diagonal.array() + j * scale;
+    if (factor_in_place(A)) return j * scale;
+  }
+  throw CholeskyError(what + ": Cholesky of K + sn^2 I failed (not positive definite even with jitter up to 1e-4 "
+                             "x mean diagonal); try a larger noise sd or other hyperparameters");
 }
 
 bool CholeskyFactor::extend(const Eigen::MatrixXd& B, Eigen::MatrixXd C) {
-  const Eigen::Index n = L_.rows(), k = C.rows();
+  const Eigen::Index n = n_, k = C.rows();
   if (B.rows() != n || B.cols() != k || C.cols() != k)
     throw std::invalid_argument("CholeskyFactor::extend: blocks of " + std::to_string(B.rows()) + " x " +
                                 std::to_string(B.cols()) + " and " + std::to_string(C.rows()) + " x " +
                                 std::to_string(C.cols()) + " do not fit a factor of size " + std::to_string(n));
   // [A B; B' C] = [L 0; X' S][L' X; 0 S'] with X = L^-1 B and S S' = C - X'X.
   Eigen::MatrixXd X = B;
-  if (n > 0) lapack::solve_lower_in_place(L_, X);
+  if (n > 0) lapack::solve_lower_in_place(matrix(), X);
   lapack::subtract_gram_lower(X, C);
   if (!factor_in_place(C)) return false;
-  Eigen::MatrixXd grown(n + k, n + k);
-  grown.topLeftCorner(n, n) = L_;
-  grown.bottomLeftCorner(k, n) = X.transpose();
-  grown.bottomRightCorner(k, k) = C;
-  grown.topRightCorner(n, k).setZero();
-  L_ = std::move(grown);
+  if (storage_.rows() < n + k) {
+    Eigen::MatrixXd grown(std::max(n + k, n + n / 2), std::max(n + k, n + n / 2));
+    grown.topLeftCorner(n, n).triangularView<Eigen::Lower>() = matrix().triangularView<Eigen::Lower>();
+    storage_ = std::move(grown);
+  }
+  storage_.block(n, 0, k, n) = X.transpose();
+  storage_.block(n, n, k, k) = C;
+  n_ = n + k;
   return true;
 }
 
 Eigen::VectorXd CholeskyFactor::solve(const Eigen::VectorXd& b) const {
   Eigen::VectorXd x = matrixL().solve(b);
-  L_.transpose().triangularView<Eigen::Upper>().solveInPlace(x);
+  matrix().transpose().triangularView<Eigen::Upper>().solveInPlace(x);
   return x;
 }
 
-double CholeskyFactor::log_det() const { return 2.0 * L_.diagonal().array().log().sum(); }
+double CholeskyFactor::log_det() const { return 2.0 * matrix().diagonal().array().log().sum(); }
 
 CholeskyResult robust_cholesky(Eigen::MatrixXd Ky, const std::string& what) {
   CholeskyResult out;
-  if (!Ky.allFinite())
-    throw CholeskyError(what + ": Cholesky of K + sn^2 I impossible, the covariance has non-finite entries "
-                               "(overflowing hyperparameters?)");
-  if (out.factor.compute(Ky)) return out;
-  const double scale = Ky.diagonal().mean();
-  const Eigen::VectorXd diagonal = Ky.diagonal();
-  for (double j = 1e-10; j <= 1.5e-4; j *= 10.0) {
-    out.jitter = j * scale;
-    Ky.diagonal() = diagonal.array() + out.jitter;
-    if (out.factor.compute(Ky)) return out;
-  }
-  throw CholeskyError(what + ": Cholesky of K + sn^2 I failed (not positive definite even with jitter up to 1e-4 "
-                             "x mean diagonal); try a larger noise sd or other hyperparameters");
+  out.factor.prepare(Ky.rows()) = Ky;
+  out.jitter = out.factor.factorize(what);
+  return out;
 }
 
 Eigen::MatrixXd inverse_from_factor_lower(const CholeskyFactor& factor) {
-  Eigen::MatrixXd inv = factor.matrix();
-  lapack::inverse_from_cholesky_lower(inv);  // dpotri: n^3/3 + n^3/3 flops
+  Eigen::MatrixXd inv;
+  inverse_from_factor_lower(factor, inv);
   return inv;
+}
+
+void inverse_from_factor_lower(const CholeskyFactor& factor, Eigen::MatrixXd& out) {
+  out.resize(factor.size(), factor.size());
+  out.triangularView<Eigen::Lower>() = factor.matrixL();
+  lapack::inverse_from_cholesky_lower(out);  // dpotri: n^3/3 + n^3/3 flops
 }
 
 }  // namespace safepath::gp

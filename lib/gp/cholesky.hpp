@@ -16,25 +16,49 @@ class CholeskyError : public std::runtime_error {
 
 class CholeskyFactor {
  public:
+  using View = Eigen::Block<Eigen::MatrixXd>;
+  using ConstView = Eigen::Block<const Eigen::MatrixXd>;
+
   // Factorises the symmetric A (only its lower triangle is read). Returns
   // false if A is not positive definite (or has non-finite entries).
   bool compute(Eigen::MatrixXd A);
+
+  // The same without a fresh n x n allocation: prepare(n) hands out the
+  // factor's own storage (kept from earlier factorisations when it is large
+  // enough), the caller writes the symmetric matrix there, then factorize()
+  // runs in place. On these machines first touching fresh memory costs about
+  // as much as the factorisation itself at n = 4000, and a hyperparameter fit
+  // factorises the same size dozens of times.
+  View prepare(Eigen::Index n);
+  // Factorises what prepare() handed out. Jitter escalation: if the plain
+  // factorisation fails, j * mean(diag) is added for j = 1e-10 ... 1e-4 and
+  // it is retried (the matrix is restored from its strictly upper triangle,
+  // which factorising leaves alone, so the caller must fill both triangles).
+  // Returns the jitter used; throws CholeskyError naming `what` if even 1e-4
+  // fails or an entry is not finite.
+  double factorize(const std::string& what);
+
   // Grows the factor of A to that of [A B; B' C] (B n x k, C k x k symmetric,
-  // lower triangle read) in O(n^2 k) instead of refactorising in O(n^3).
+  // lower triangle read) in O(n^2 k) instead of refactorising in O(n^3); the
+  // storage grows geometrically, so a survey's turns rarely reallocate.
   // Returns false, leaving the factor as it was, if the new matrix is not
   // positive definite.
   bool extend(const Eigen::MatrixXd& B, Eigen::MatrixXd C);
-  Eigen::Index size() const { return L_.rows(); }
+
+  Eigen::Index size() const { return n_; }
+  // Size 0, keeping the storage for the next prepare().
+  void clear() { n_ = 0; }
   // The lower triangle is L; the strictly upper part is unspecified.
-  const Eigen::MatrixXd& matrix() const { return L_; }
-  Eigen::TriangularView<const Eigen::MatrixXd, Eigen::Lower> matrixL() const {
-    return L_.triangularView<Eigen::Lower>();
-  }
+  ConstView matrix() const { return storage_.topLeftCorner(n_, n_); }
+  // Holds the block by value (Eigen nests blocks by value), so the view may
+  // outlive the temporary matrix().
+  auto matrixL() const { return matrix().triangularView<Eigen::Lower>(); }
   Eigen::VectorXd solve(const Eigen::VectorXd& b) const;  // Ky^-1 b
   double log_det() const;                                 // log det Ky
 
  private:
-  Eigen::MatrixXd L_;
+  Eigen::MatrixXd storage_;  // capacity x capacity; L is its top-left n_ x n_ corner
+  Eigen::Index n_ = 0;
 };
 
 // Jitter escalation: first a plain Cholesky of Ky; if that fails, jitter
@@ -47,7 +71,9 @@ struct CholeskyResult {
 CholeskyResult robust_cholesky(Eigen::MatrixXd Ky, const std::string& what);
 
 // Ky^-1 from its factor, lower triangle only (the upper is unspecified), in
-// about n^3/3 + n^3/3 flops (LAPACK dpotri) spread over threads().
+// about n^3/3 + n^3/3 flops (LAPACK dpotri) spread over threads(). The second
+// form writes into `out`, reusing its memory when it has the right size.
 Eigen::MatrixXd inverse_from_factor_lower(const CholeskyFactor& factor);
+void inverse_from_factor_lower(const CholeskyFactor& factor, Eigen::MatrixXd& out);
 
 }  // namespace safepath::gp

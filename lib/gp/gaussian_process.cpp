@@ -169,7 +169,7 @@ void GaussianProcess::forget_data() {
   fitted_ = false;
   X_.resize(0, 2);
   y_.resize(0);
-  factor_ = CholeskyFactor();
+  factor_.clear();  // its storage serves the next fit
   alpha_.resize(0);
   neighbours_.reset();
   nlml_ = 0.0;
@@ -178,13 +178,12 @@ void GaussianProcess::forget_data() {
 
 void GaussianProcess::factorize() {
   fitted_ = false;
-  Eigen::MatrixXd Ky = kernel_->K(X_);
+  // K_y straight into the factor's storage: no n x n allocation per fit.
+  auto Ky = factor_.prepare(X_.rows());
+  kernel_->K_into(X_, Ky);
   Ky.diagonal().array() += std::exp(2.0 * log_sn_);
-  auto chol = robust_cholesky(std::move(Ky), "GP with kernel '" + kernel_->name() + "', n = " +
-                                                  std::to_string(X_.rows()) + ", log hyperparameters " +
-                                                  format_vector(hyper()));
-  factor_ = std::move(chol.factor);
-  jitter_ = chol.jitter;
+  jitter_ = factor_.factorize("GP with kernel '" + kernel_->name() + "', n = " + std::to_string(X_.rows()) +
+                              ", log hyperparameters " + format_vector(hyper()));
   solve_for_targets();
   fitted_ = true;
 }
@@ -207,7 +206,8 @@ Eigen::VectorXd GaussianProcess::nlml_gradient() const {
   require_fitted("nlml_gradient");
   const Eigen::Index n = X_.rows();
   // W = Ky^-1 - a a' (lower triangle); dnlml/dtheta = 1/2 sum_ij W_ij dK_ij/dtheta.
-  Eigen::MatrixXd W = inverse_from_factor_lower(factor_);
+  Eigen::MatrixXd& W = gradient_work_;  // reused across calls (a fit evaluates dozens at one n)
+  inverse_from_factor_lower(factor_, W);
   for (Eigen::Index j = 0; j < n; ++j) W.col(j).tail(n - j).noalias() -= alpha_.tail(n - j) * alpha_[j];
   Eigen::VectorXd g(num_hyper());
   g.head(kernel_->num_hyper()) = 0.5 * kernel_->grad_contract(X_, W);

@@ -62,6 +62,8 @@ class GaussianProcess {
 
   // Negative log marginal likelihood of the fitted data, and its gradient
   // w.r.t. hyper() (1/2 tr((Ky^-1 - a a') dKy/dtheta), contracted elementwise).
+  // nlml_gradient works in a scratch matrix of the object's own: one thread
+  // at a time per GaussianProcess (copies are independent).
   double nlml() const;
   Eigen::VectorXd nlml_gradient() const;
 
@@ -92,6 +94,7 @@ class GaussianProcess {
   Eigen::VectorXd alpha_;
   double nlml_ = 0.0;
   double jitter_ = 0.0;
+  mutable Eigen::MatrixXd gradient_work_;  // scratch of nlml_gradient (not copied)
   std::shared_ptr<const NeighbourIndex> neighbours_;  // immutable once built; shared by copies
 };
 

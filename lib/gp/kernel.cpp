@@ -67,9 +67,16 @@ Eigen::MatrixXd Kernel::K(const Eigen::MatrixXd& X1, const Eigen::MatrixXd& X2) 
 }
 
 Eigen::MatrixXd Kernel::K(const Eigen::MatrixXd& X) const {
+  Eigen::MatrixXd out(X.rows(), X.rows());
+  K_into(X, out);
+  return out;
+}
+
+void Kernel::K_into(const Eigen::MatrixXd& X, Eigen::Ref<Eigen::MatrixXd> out) const {
   const auto p = to_points(X);
   const auto n = static_cast<Eigen::Index>(p.size());
-  Eigen::MatrixXd out(n, n);
+  if (out.rows() != n || out.cols() != n)
+    throw std::invalid_argument("kernel '" + name() + "': K_into needs an n x n matrix");
   const auto bounds = triangle_blocks(n);
   // Lower triangle by columns, then mirrored, so K is exactly symmetric.
   parallel_blocks(bounds.size() - 1, [&](std::size_t blk) {
@@ -80,7 +87,6 @@ Eigen::MatrixXd Kernel::K(const Eigen::MatrixXd& X) const {
     for (Eigen::Index j = bounds[blk]; j < bounds[blk + 1]; ++j)
       out.row(j).tail(n - j - 1) = out.col(j).tail(n - j - 1).transpose();
   });
-  return out;
 }
 
 Eigen::VectorXd Kernel::diag(const Eigen::MatrixXd& X) const {

@@ -49,6 +49,8 @@ class Kernel {
   // Derived point-set operations; X rows are points (n x 2, metres).
   Eigen::MatrixXd K(const Eigen::MatrixXd& X1, const Eigen::MatrixXd& X2) const;
   Eigen::MatrixXd K(const Eigen::MatrixXd& X) const;  // symmetric, n x n
+  // The same into caller-owned storage (n x n, both triangles written).
+  void K_into(const Eigen::MatrixXd& X, Eigen::Ref<Eigen::MatrixXd> out) const;
   Eigen::VectorXd diag(const Eigen::MatrixXd& X) const;
   // g_k = sum_ij W_ij dK_ij/dtheta_k for a symmetric W (only its lower
   // triangle is read), without forming any dK matrix.
