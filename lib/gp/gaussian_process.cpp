@@ -48,23 +48,30 @@ struct GaussianProcess::NeighbourIndex {
   // the training points were given in.
   std::vector<std::size_t> nearest(const Point& q, std::size_t k) const {
     if (k == 0 || cloud.pts.empty()) return {};
-    std::vector<std::size_t> idx(k);
-    std::vector<double> d2(k);
-    const double query[2] = {q[0], q[1]};
-    idx.resize(tree.knnSearch(query, k, idx.data(), d2.data()));
-    // Everything as near as the k-th (nanoflann's radius is squared here).
-    const double reach = d2[idx.size() - 1] * (1.0 + 1e-12) + 1e-300;
-    std::vector<std::pair<std::size_t, double>> within;
-    tree.radiusSearch(query, reach, within, nanoflann::SearchParams(32, 0.0f, false));
     auto by_position = [this](std::size_t a, std::size_t b) {
       const Point &pa = cloud.pts[a], &pb = cloud.pts[b];
       return pa[0] != pb[0] ? pa[0] < pb[0] : pa[1] != pb[1] ? pa[1] < pb[1] : a < b;
     };
-    std::sort(within.begin(), within.end(), [&](const auto& a, const auto& b) {
-      return a.second != b.second ? a.second < b.second : by_position(a.first, b.first);
-    });
-    idx.clear();
-    for (std::size_t i = 0; i < within.size() && idx.size() < k; ++i) idx.push_back(within[i].first);
+    // One more than needed: if the (k+1)-th is farther than the k-th, the k
+    // nearest are one set whatever the order; only a tie across that edge
+    // needs every point as near as the k-th (nanoflann's radius is squared).
+    std::vector<std::size_t> idx(k + 1);
+    std::vector<double> d2(k + 1);
+    const double query[2] = {q[0], q[1]};
+    idx.resize(tree.knnSearch(query, k + 1, idx.data(), d2.data()));
+    const std::size_t found = std::min(k, idx.size());
+    const double edge = d2[found - 1] * (1.0 + 1e-12) + 1e-300;
+    if (idx.size() > k && d2[k] <= edge) {
+      std::vector<std::pair<std::size_t, double>> within;
+      tree.radiusSearch(query, edge, within, nanoflann::SearchParams(32, 0.0f, false));
+      std::sort(within.begin(), within.end(), [&](const auto& a, const auto& b) {
+        return a.second != b.second ? a.second < b.second : by_position(a.first, b.first);
+      });
+      idx.clear();
+      for (std::size_t i = 0; i < within.size() && idx.size() < k; ++i) idx.push_back(within[i].first);
+    } else {
+      idx.resize(found);
+    }
     std::sort(idx.begin(), idx.end(), by_position);
     return idx;
   }
