@@ -27,7 +27,7 @@ using Clock = std::chrono::steady_clock;
 double seconds_since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
 
 const char* kRmseHeader = "scenario,kernel,seed,turn,n_obs,refit,rmse,nlml,hyperparameters";
-const char* kTimingHeader = "scenario,kernel,seed,turn,fit_s,predict_s";
+const char* kTimingHeader = "scenario,kernel,seed,turn,fit_s,predict_s,fit_evaluations";
 
 struct Unit {
   const scenario::Scenario* scenario;
@@ -94,7 +94,9 @@ void run_unit(const Unit& u, const KernelStudyConfig& cfg, const io::UnitStore& 
     rows << prefix << "," << obs.size() << "," << (update.refitted ? 1 : 0) << "," << io::format_number(rmse(mean, truth))
          << "," << io::format_number(update.nlml) << "," << hyper_text(model.hyper_names(), update.hyper) << "\n";
     char buf[64];
-    std::snprintf(buf, sizeof buf, ",%.4f,%.4f\n", update.fit_seconds, predict_s);
+    // Where a refit's time goes: its NLML + gradient evaluations (0 on other turns).
+    std::snprintf(buf, sizeof buf, ",%.4f,%.4f,%d\n", update.fit_seconds, predict_s,
+                  update.refitted ? update.fit.evaluations : 0);
     timing << prefix << buf;
     if (cfg.verbose) progress.note(where + " turn " + std::to_string(t) + "/" + std::to_string(last));
   }
@@ -109,7 +111,8 @@ std::string settings_key(const KernelStudyConfig& c) {
   const auto& s = c.survey;
   std::ostringstream k;
   // v2: LAPACK linear algebra and incremental conditioning (v1 units differ in the last bits; nn in its ties).
-  k << "kernel_rmse v2 turns=" << c.turns << " eval_every=" << c.eval_every << " snapshot=" << c.snapshot_turn
+  // v3: the timing sidecar gained fit_evaluations.
+  k << "kernel_rmse v3 turns=" << c.turns << " eval_every=" << c.eval_every << " snapshot=" << c.snapshot_turn
     << " lane=" << s.lane_spacing_m << " first=" << s.first_leg_offset_m << " range=" << s.min_range_m << ":"
     << s.max_range_m << " ping=" << s.ping_spacing_m << " across=" << s.sample_spacing_m
     << " noise=" << s.noise_fraction << " bin=" << s.bin_size_m;

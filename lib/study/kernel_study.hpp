@@ -28,7 +28,8 @@ struct KernelStudyConfig {
 };
 
 // Writes into out_dir: kernel_rmse.csv (one row per scenario, kernel, seed and
-// recorded turn), kernel_rmse_timing.csv (fit_s, predict_s of the same rows),
+// recorded turn), kernel_rmse_timing.csv (fit_s, predict_s and a refit's NLML + gradient
+// evaluations, fit_evaluations, of the same rows),
 // kernel_rmse_summary.csv (mean, min and max over seeds), fields/ (snapshots),
 // units/ (resume state). Returns the number of units computed (not resumed).
 int run_kernel_study(const KernelStudyConfig& config);

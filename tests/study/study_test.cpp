@@ -59,7 +59,18 @@ TEST(KernelRmseTool, WritesEveryTurnWithTheScheduledRefitsAndFallingError) {
       if (row[1] == kernel) (std::stoi(row[3]) == 1 ? first : last) = std::stod(row[6]);
     EXPECT_LT(last, 0.5 * first) << kernel;
   }
-  EXPECT_TRUE(std::filesystem::exists(out + "/kernel_rmse_timing.csv"));
+  // The sidecar: row for row, with each refit's evaluation count (0 between refits).
+  const io::TextTable timing = io::read_text_csv(out + "/kernel_rmse_timing.csv");
+  ASSERT_EQ(timing.rows.size(), t.rows.size());
+  const std::size_t evals = timing.column_index("fit_evaluations");
+  for (std::size_t i = 0; i < t.rows.size(); ++i) {
+    EXPECT_EQ(timing.rows[i][3], t.rows[i][3]);
+    if (t.rows[i][5] == "1") {
+      EXPECT_GE(std::stoi(timing.rows[i][evals]), 1) << "turn " << t.rows[i][3];
+    } else {
+      EXPECT_EQ(timing.rows[i][evals], "0") << "turn " << t.rows[i][3];
+    }
+  }
   EXPECT_TRUE(std::filesystem::exists(out + "/kernel_rmse_summary.csv"));
   EXPECT_TRUE(std::filesystem::exists(out + "/tables/kernel_ranking.md"));
   EXPECT_TRUE(std::filesystem::exists(out + "/fields/tiny_matern_add_seed3_t10.asc"));  // snapshot at min(36, last)
