@@ -133,10 +133,14 @@ int main(int argc, char** argv) {
     fit.row("jitter", model.jitter());
     if (time_repeats > 0) {
       double best = INFINITY;
+      // Unfitted, so that fit() factorises afresh (a fitted GP given the same
+      // data would only re-solve): one evaluation as an optimiser step runs it.
+      gp::GaussianProcess timed(model);
       for (int r = 0; r < time_repeats; ++r) {
+        timed.forget_data();
         const auto t0 = std::chrono::steady_clock::now();
-        gp::GaussianProcess timed(model);
         timed.fit(X, y);  // Cholesky included, as scikit-learn's evaluation does it
+        if (timed.last_fit_extended()) throw std::logic_error("timed fit did not factorise");
         const Eigen::VectorXd gr = timed.nlml_gradient();
         best = std::min(best, std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
         if (!gr.allFinite()) throw std::runtime_error("non-finite gradient");

@@ -59,9 +59,11 @@ void BM_KernelMatrix(benchmark::State& state, const std::string& kernel) {
 
 void BM_Cholesky(benchmark::State& state) {
   const Eigen::MatrixXd Ky = covariance(state.range(0));
+  CholeskyFactor f;
+  f.prepare(Ky.rows()) = Ky;  // first touch of the storage outside the timing
   for (auto _ : state) {
-    CholeskyFactor f;
-    benchmark::DoNotOptimize(f.compute(Ky));
+    f.prepare(Ky.rows()) = Ky;  // the GP's path: its kept storage, refilled
+    benchmark::DoNotOptimize(f.factorize("benchmark"));
   }
   set_n(state, cube(state) / 3);
 }
@@ -101,7 +103,7 @@ void BM_Gemm(benchmark::State& state, bool all_threads) {
 void BM_GemmBlas(benchmark::State& state) {
   const Eigen::Index n = state.range(0);
   const Eigen::MatrixXd A = covariance(n), B = A.transpose() * 0.5;
-  Eigen::MatrixXd C(n, n);
+  Eigen::MatrixXd C = Eigen::MatrixXd::Zero(n, n);  // touched outside the timing
   for (auto _ : state) {
     lapack::multiply(A, B, C);
     benchmark::DoNotOptimize(C.data());
@@ -113,7 +115,12 @@ void BM_GemmBlas(benchmark::State& state) {
 void BM_InverseFromFactor(benchmark::State& state) {
   CholeskyFactor f;
   f.compute(covariance(state.range(0)));
-  for (auto _ : state) benchmark::DoNotOptimize(inverse_from_factor_lower(f).data());
+  Eigen::MatrixXd inv;
+  inverse_from_factor_lower(f, inv);  // the GP's path reuses this matrix; first touch outside the timing
+  for (auto _ : state) {
+    inverse_from_factor_lower(f, inv);
+    benchmark::DoNotOptimize(inv.data());
+  }
   set_n(state, 2 * cube(state) / 3);
 }
 
@@ -130,8 +137,14 @@ void BM_GradContract(benchmark::State& state, const std::string& kernel) {
 void BM_NlmlGradient(benchmark::State& state, const std::string& kernel) {
   const Data d = timing::uniform_data(state.range(0));
   GaussianProcess gp = make_gp(kernel);
+  gp.fit(d.X, d.y);
+  gp.nlml_gradient();  // first touch of its scratch matrix outside the timing
+  const Eigen::VectorXd h = gp.hyper();
   for (auto _ : state) {
-    gp.fit(d.X, d.y);
+    // As an optimiser's evaluation: new hyperparameters refactorise (here the
+    // same ones, so every iteration does the same work); a fit() with the same
+    // data would only re-solve.
+    gp.set_hyper(h);
     benchmark::DoNotOptimize(gp.nlml());
     benchmark::DoNotOptimize(gp.nlml_gradient().data());
   }
