@@ -41,6 +41,15 @@ double Scaled::value_grad(const Point& x, const Point& z, double* grad) const {
   return k;
 }
 
+void Scaled::column_grad(const Eigen::Ref<const Eigen::MatrixXd>& X, const Point& z, Eigen::Ref<Eigen::VectorXd> values,
+                         Eigen::Ref<Eigen::MatrixXd> grads) const {
+  const int m = inner_->num_hyper();
+  inner_->column_grad(X, z, values, grads.leftCols(m));
+  grads.leftCols(m) *= sf2_;
+  values *= sf2_;
+  grads.col(m) = 2.0 * values;  // d(sf^2 k)/d log sf
+}
+
 Sum::Sum(std::unique_ptr<Kernel> a, std::unique_ptr<Kernel> b, std::string name)
     : a_(std::move(a)), b_(std::move(b)), name_(std::move(name)) {
   if (!a_ || !b_) throw std::invalid_argument("Sum: both parts are needed");
@@ -73,6 +82,14 @@ void Sum::column(const Eigen::Ref<const Eigen::MatrixXd>& X, const Point& z, Eig
   Eigen::VectorXd part(X.rows());
   b_->column(X, z, part);
   out += part;
+}
+
+void Sum::column_grad(const Eigen::Ref<const Eigen::MatrixXd>& X, const Point& z, Eigen::Ref<Eigen::VectorXd> values,
+                      Eigen::Ref<Eigen::MatrixXd> grads) const {
+  a_->column_grad(X, z, values, grads.leftCols(a_->num_hyper()));
+  Eigen::VectorXd part(X.rows());
+  b_->column_grad(X, z, part, grads.rightCols(b_->num_hyper()));
+  values += part;
 }
 
 std::unique_ptr<Kernel> scaled(std::unique_ptr<Kernel> inner, double log_sf, std::string name) {

@@ -30,6 +30,8 @@ class Scaled final : public Kernel {
     inner_->column(X, z, out);
     out *= sf2_;
   }
+  void column_grad(const Eigen::Ref<const Eigen::MatrixXd>& X, const Point& z, Eigen::Ref<Eigen::VectorXd> values,
+                   Eigen::Ref<Eigen::MatrixXd> grads) const override;
 
   const Kernel& inner() const { return *inner_; }
 
@@ -60,6 +62,8 @@ class Sum final : public Kernel {
     return a_->value_grad(x, z, grad) + b_->value_grad(x, z, grad + a_->num_hyper());
   }
   void column(const Eigen::Ref<const Eigen::MatrixXd>& X, const Point& z, Eigen::Ref<Eigen::VectorXd> out) const override;
+  void column_grad(const Eigen::Ref<const Eigen::MatrixXd>& X, const Point& z, Eigen::Ref<Eigen::VectorXd> values,
+                   Eigen::Ref<Eigen::MatrixXd> grads) const override;
 
  private:
   std::unique_ptr<Kernel> a_;

@@ -51,6 +51,15 @@ void Kernel::column(const Eigen::Ref<const Eigen::MatrixXd>& X, const Point& z, 
   for (Eigen::Index i = 0; i < X.rows(); ++i) out[i] = value(Point(X(i, 0), X(i, 1)), z);
 }
 
+void Kernel::column_grad(const Eigen::Ref<const Eigen::MatrixXd>& X, const Point& z, Eigen::Ref<Eigen::VectorXd> values,
+                         Eigen::Ref<Eigen::MatrixXd> grads) const {
+  std::vector<double> g(static_cast<std::size_t>(num_hyper()));
+  for (Eigen::Index i = 0; i < X.rows(); ++i) {
+    values[i] = value_grad(Point(X(i, 0), X(i, 1)), z, g.data());
+    for (int k = 0; k < num_hyper(); ++k) grads(i, k) = g[static_cast<std::size_t>(k)];
+  }
+}
+
 Eigen::MatrixXd Kernel::K(const Eigen::MatrixXd& X1, const Eigen::MatrixXd& X2) const {
   const auto b = to_points(X2, "second point set");
   if (X1.cols() != 2) to_points(X1, "first point set");  // throws the column-count error
@@ -104,27 +113,25 @@ Eigen::VectorXd Kernel::grad_contract(const Eigen::MatrixXd& X, const Eigen::Mat
   const int h = num_hyper();
   const auto bounds = triangle_blocks(n);
   const std::size_t blocks = bounds.size() - 1;
-  // One partial sum per block, combined in block order (deterministic).
-  std::vector<std::vector<double>> partial(blocks, std::vector<double>(static_cast<std::size_t>(h), 0.0));
+  // One partial sum per block, combined in block order (deterministic). Column
+  // i contributes its diagonal pair once and each pair below it twice (W and
+  // dK symmetric): acc += G' (2 w) - w_ii g_ii, G from one column_grad call.
+  std::vector<Eigen::VectorXd> partial(blocks, Eigen::VectorXd::Zero(h));
   parallel_blocks(blocks, [&](std::size_t blk) {
-    std::vector<double> g(static_cast<std::size_t>(h));
-    std::vector<double>& acc = partial[blk];
+    const Eigen::Index longest = n - bounds[blk];
+    Eigen::VectorXd values(longest);
+    Eigen::MatrixXd G(longest, h);
+    Eigen::VectorXd& acc = partial[blk];
     for (Eigen::Index i = bounds[blk]; i < bounds[blk + 1]; ++i) {
-      const Point& xi = p[static_cast<std::size_t>(i)];
-      const double* wcol = W.col(i).data();
-      // Diagonal once, each off-diagonal pair twice (W and dK symmetric).
-      value_grad(xi, xi, g.data());
-      for (int k = 0; k < h; ++k) acc[static_cast<std::size_t>(k)] += wcol[i] * g[static_cast<std::size_t>(k)];
-      for (Eigen::Index j = i + 1; j < n; ++j) {
-        value_grad(p[static_cast<std::size_t>(j)], xi, g.data());
-        const double w = 2.0 * wcol[j];
-        for (int k = 0; k < h; ++k) acc[static_cast<std::size_t>(k)] += w * g[static_cast<std::size_t>(k)];
-      }
+      const Eigen::Index m = n - i;
+      column_grad(X.bottomRows(m), p[static_cast<std::size_t>(i)], values.head(m), G.topRows(m));
+      const auto w = W.col(i).tail(m);
+      acc.noalias() += 2.0 * (G.topRows(m).transpose() * w);
+      acc -= w[0] * G.row(0).transpose();
     }
   });
   Eigen::VectorXd out = Eigen::VectorXd::Zero(h);
-  for (const auto& acc : partial)
-    for (int k = 0; k < h; ++k) out[k] += acc[static_cast<std::size_t>(k)];
+  for (const auto& acc : partial) out += acc;
   return out;
 }
 

@@ -45,6 +45,12 @@ class Kernel {
   // (equal to value() up to round-off). Covariance matrices and predictions
   // are built from columns, so this is where speed comes from.
   virtual void column(const Eigen::Ref<const Eigen::MatrixXd>& X, const Point& z, Eigen::Ref<Eigen::VectorXd> out) const;
+  // The same with derivatives: k(X_i, z) into values (n) and dk/dtheta_k into
+  // grads(i, k) (n x num_hyper()). The default calls value_grad() row by row;
+  // a vectorised override (equal up to round-off) is what makes the NLML
+  // gradient's contraction fast, since it runs over all n^2/2 pairs.
+  virtual void column_grad(const Eigen::Ref<const Eigen::MatrixXd>& X, const Point& z,
+                           Eigen::Ref<Eigen::VectorXd> values, Eigen::Ref<Eigen::MatrixXd> grads) const;
 
   // Derived point-set operations; X rows are points (n x 2, metres).
   Eigen::MatrixXd K(const Eigen::MatrixXd& X1, const Eigen::MatrixXd& X2) const;

@@ -110,6 +110,25 @@ TEST_P(EveryKernel, InitialHyperparametersAreTheSuitesDefaults) {
   EXPECT_EQ(kernel->name(), GetParam());
 }
 
+TEST_P(EveryKernel, VectorisedGradientColumnEqualsThePairLevelOne) {
+  auto kernel = make_kernel(GetParam());
+  const Eigen::MatrixXd X = random_points(40, 12);
+  const Point z(31.0, 57.0);
+  const int h = kernel->num_hyper();
+  for (const auto& hp : hyper_points(*kernel)) {
+    kernel->set_hyper(hp);
+    Eigen::VectorXd v(X.rows()), v_ref(X.rows());
+    Eigen::MatrixXd G(X.rows(), h), G_ref(X.rows(), h);
+    kernel->column_grad(X, z, v, G);
+    kernel->Kernel::column_grad(X, z, v_ref, G_ref);  // value_grad row by row
+    Eigen::VectorXd col(X.rows());
+    kernel->column(X, z, col);
+    EXPECT_LT((v - v_ref).cwiseAbs().maxCoeff(), 1e-15 * (1.0 + v_ref.cwiseAbs().maxCoeff())) << GetParam();
+    EXPECT_LT((v - col).cwiseAbs().maxCoeff(), 1e-15 * (1.0 + col.cwiseAbs().maxCoeff())) << GetParam();
+    EXPECT_LT((G - G_ref).cwiseAbs().maxCoeff(), 1e-14 * (1.0 + G_ref.cwiseAbs().maxCoeff())) << GetParam();
+  }
+}
+
 TEST_P(EveryKernel, CloneIsDeepAndIndependent) {
   auto kernel = make_kernel(GetParam());
   auto copy = kernel->clone();

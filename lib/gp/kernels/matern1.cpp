@@ -31,6 +31,14 @@ class UnitMatern1 final : public LeafKernel {
     out = (-(r * inv_ell_)).exp().matrix();
   }
 
+  void column_grad(const Eigen::Ref<const Eigen::MatrixXd>& X, const Point& z, Eigen::Ref<Eigen::VectorXd> values,
+                   Eigen::Ref<Eigen::MatrixXd> grads) const override {
+    const Eigen::ArrayXd r = ((X.col(0).array() - z[0]).square() + (X.col(1).array() - z[1]).square()).sqrt();
+    const Eigen::ArrayXd t = r * inv_ell_, k = (-t).exp();
+    values = k.matrix();
+    grads.col(0) = (t * k).matrix();  // as value_grad
+  }
+
  private:
   void on_hyper_changed() override { inv_ell_ = std::exp(-hyp()[0]); }
   double inv_ell_ = 0.0;

@@ -32,6 +32,14 @@ class UnitMatern3 final : public LeafKernel {
     out = ((1.0 + t) * (-t).exp()).matrix();
   }
 
+  void column_grad(const Eigen::Ref<const Eigen::MatrixXd>& X, const Point& z, Eigen::Ref<Eigen::VectorXd> values,
+                   Eigen::Ref<Eigen::MatrixXd> grads) const override {
+    const Eigen::ArrayXd r = ((X.col(0).array() - z[0]).square() + (X.col(1).array() - z[1]).square()).sqrt();
+    const Eigen::ArrayXd t = r * scale_, e = (-t).exp();
+    values = ((1.0 + t) * e).matrix();
+    grads.col(0) = (t * t * e).matrix();  // as value_grad
+  }
+
  private:
   void on_hyper_changed() override { scale_ = std::sqrt(3.0) * std::exp(-hyp()[0]); }
   double scale_ = 0.0;

@@ -33,6 +33,14 @@ class UnitMatern5 final : public LeafKernel {
     out = ((1.0 + t * (1.0 + t / 3.0)) * (-t).exp()).matrix();
   }
 
+  void column_grad(const Eigen::Ref<const Eigen::MatrixXd>& X, const Point& z, Eigen::Ref<Eigen::VectorXd> values,
+                   Eigen::Ref<Eigen::MatrixXd> grads) const override {
+    const Eigen::ArrayXd r = ((X.col(0).array() - z[0]).square() + (X.col(1).array() - z[1]).square()).sqrt();
+    const Eigen::ArrayXd t = r * scale_, e = (-t).exp();
+    values = ((1.0 + t * (1.0 + t / 3.0)) * e).matrix();
+    grads.col(0) = (t * t * (1.0 + t) / 3.0 * e).matrix();  // as value_grad
+  }
+
  private:
   void on_hyper_changed() override { scale_ = std::sqrt(5.0) * std::exp(-hyp()[0]); }
   double scale_ = 0.0;

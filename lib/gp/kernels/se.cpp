@@ -30,6 +30,14 @@ class UnitSquaredExponential final : public LeafKernel {
     out = (-0.5 * inv_ell2_ * r2).exp().matrix();
   }
 
+  void column_grad(const Eigen::Ref<const Eigen::MatrixXd>& X, const Point& z, Eigen::Ref<Eigen::VectorXd> values,
+                   Eigen::Ref<Eigen::MatrixXd> grads) const override {
+    const Eigen::ArrayXd s = ((X.col(0).array() - z[0]).square() + (X.col(1).array() - z[1]).square()) * inv_ell2_;
+    const Eigen::ArrayXd k = (-0.5 * s).exp();
+    values = k.matrix();
+    grads.col(0) = (k * s).matrix();  // as value_grad
+  }
+
  private:
   void on_hyper_changed() override { inv_ell2_ = std::exp(-2.0 * hyp()[0]); }
   double inv_ell2_ = 0.0;
