@@ -156,6 +156,7 @@ def main():
                            ("gp/gemm_threads", "Eigen GEMM, all GP threads (this build)")]:
             if (fam, "") in series:
                 w("| %s | %s |" % (title, " | ".join("%s (%.1f)" % (fmt_ms(ms(fam, "", n)), gflops(fam, "", n))
+                                                     if ms(fam, "", n) == ms(fam, "", n) else "–"
                                                      for n in sizes)))
 
     # Re-estimation and survey turns.

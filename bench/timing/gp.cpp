@@ -195,6 +195,12 @@ void sizes(B* b) {
   for (int n : {250, 500, 1000, 2000, 4000}) b->Arg(n);
   gp_case(b);
 }
+// This build's own Eigen kernels, beside OpenBLAS for comparison: their rate
+// is flat in n, so n = 4000 (7 s of one-thread GEMM) would repeat n = 2000.
+void eigen_sizes(B* b) {
+  for (int n : {250, 500, 1000, 2000}) b->Arg(n);
+  gp_case(b);
+}
 void lattice_sizes(B* b) {
   for (int n : {250, 500, 1000, 2000}) b->Arg(n);
   gp_case(b);
@@ -224,10 +230,10 @@ int register_all() {
         ->Apply(lattice_sizes)
         ->Complexity(benchmark::oN);
   benchmark::RegisterBenchmark("gp/cholesky", BM_Cholesky)->Apply(sizes)->Complexity(benchmark::oNCubed);
-  benchmark::RegisterBenchmark("gp/cholesky_eigen", BM_CholeskyEigen)->Apply(sizes)->Complexity(benchmark::oNCubed);
+  benchmark::RegisterBenchmark("gp/cholesky_eigen", BM_CholeskyEigen)->Apply(eigen_sizes)->Complexity(benchmark::oNCubed);
   benchmark::RegisterBenchmark("gp/inverse_from_factor", BM_InverseFromFactor)->Apply(sizes)->Complexity(benchmark::oNCubed);
-  benchmark::RegisterBenchmark("gp/gemm_1thread", BM_Gemm, false)->Apply(sizes)->Complexity(benchmark::oNCubed);
-  benchmark::RegisterBenchmark("gp/gemm_threads", BM_Gemm, true)->Apply(sizes)->Complexity(benchmark::oNCubed);
+  benchmark::RegisterBenchmark("gp/gemm_1thread", BM_Gemm, false)->Apply(eigen_sizes)->Complexity(benchmark::oNCubed);
+  benchmark::RegisterBenchmark("gp/gemm_threads", BM_Gemm, true)->Apply(eigen_sizes)->Complexity(benchmark::oNCubed);
   benchmark::RegisterBenchmark("gp/gemm_blas", BM_GemmBlas)->Apply(sizes)->Complexity(benchmark::oNCubed);
   return 0;
 }
