@@ -41,8 +41,9 @@ const char* kTimingHeader = "scenario,planner,alpha,seed,plan_s,follow_s";
 std::string settings_key(const PathStudyConfig& c, double turning_radius) {
   const auto& s = c.survey;
   std::ostringstream k;
-  // v2: the GP behind the planned field moved to LAPACK (v1 units differ in the last bits).
-  k << "paths v2 kernel=" << c.kernel << " rrt_iterations=" << c.rrt_iterations << " radius=" << turning_radius
+  // v3: the GP behind the planned field moved to LAPACK and a vectorised
+  // gradient (older units differ in the last bits of its hyperparameters).
+  k << "paths v3 kernel=" << c.kernel << " rrt_iterations=" << c.rrt_iterations << " radius=" << turning_radius
     << " vessel=" << c.vessel_length_m << " lane=" << s.lane_spacing_m << " first=" << s.first_leg_offset_m
     << " range=" << s.min_range_m << ":" << s.max_range_m << " ping=" << s.ping_spacing_m
     << " across=" << s.sample_spacing_m << " noise=" << s.noise_fraction << " bin=" << s.bin_size_m;
