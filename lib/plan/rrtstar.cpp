@@ -369,6 +369,12 @@ class PositionBuckets : public ompl::NearestNeighbors<T> {
   std::vector<T> all_;
 };
 
+// The tree path to the goal pose: tree state, then one exact Dubins curve.
+struct GoalConnection {
+  std::vector<const ob::State*> states;  // start ... tree state (the goal pose is not among them)
+  double cost = std::numeric_limits<double>::infinity();
+};
+
 // RRTstar whose own RNG (goal-bias draws) is seeded locally per run, with
 // the bucketed exact neighbour search.
 class SeededRRTstar : public og::RRTstar {
@@ -382,6 +388,33 @@ class SeededRRTstar : public og::RRTstar {
       nn_ = std::make_shared<PositionBuckets<Motion*>>(
           [](Motion* const& m) { return pose_of(m->state).position(); }, field_, bucket_m_);
     og::RRTstar::setup();
+  }
+
+  // OMPL's solution ends at whichever tree state entered the goal disc, up to
+  // its radius short of the goal, which would hand RRT* that stretch for free
+  // against A*. Instead: over every tree state within `radius` of the goal
+  // (the goal disc's states among them), the cheapest collision-free tree
+  // cost + Dubins curve to the goal pose, costed with the same objective.
+  // Ties keep the earlier-inserted state, so the choice is deterministic.
+  GoalConnection connect_to_goal(const ob::State* goal, double radius) const {
+    std::vector<Motion*> motions;
+    nn_->list(motions);
+    const Pose g = pose_of(goal);
+    const Motion* best = nullptr;
+    GoalConnection out;
+    for (const Motion* m : motions) {
+      const Pose p = pose_of(m->state);
+      if (std::hypot(p.x - g.x, p.y - g.y) > radius) continue;
+      // The chord bounds both the curve's length and its cost from below.
+      if (m->cost.value() + std::hypot(p.x - g.x, p.y - g.y) >= out.cost) continue;
+      const double total = opt_->combineCosts(m->cost, opt_->motionCost(m->state, goal)).value();
+      if (total >= out.cost || !si_->checkMotion(m->state, goal)) continue;
+      out.cost = total;
+      best = m;
+    }
+    for (const Motion* m = best; m; m = m->parent) out.states.push_back(m->state);
+    std::reverse(out.states.begin(), out.states.end());
+    return out;
   }
 
  private:
@@ -481,20 +514,26 @@ PlanResult plan_rrtstar(const CostField& cost, const Pose& start, const Pose& go
   PlanResult result;
   result.iterations = planner->numIterations();
   result.cost = std::numeric_limits<double>::infinity();
+  result.status = PlanStatus::BudgetExhausted;
   if (status == ob::PlannerStatus::EXACT_SOLUTION && pdef->hasExactSolution()) {
-    const ob::PathPtr solution = pdef->getSolutionPath();
-    auto* path = static_cast<og::PathGeometric*>(solution.get());
-    result.cost = path->cost(objective).value();
-    const auto& states = path->getStates();
-    result.path.push_back(start.position());
-    for (std::size_t i = 1; i < states.size(); ++i) {
-      const DubinsCurve c = dubins_shortest(pose_of(states[i - 1]), pose_of(states[i]), options.turning_radius);
-      const std::vector<field::Point> pts = sample_dubins(c, options.output_spacing);
-      result.path.insert(result.path.end(), pts.begin() + 1, pts.end());
+    ob::ScopedState<> goal_state(space);
+    set_pose(goal_state.get(), goal);
+    const GoalConnection c = planner->connect_to_goal(goal_state.get(), options.range);
+    if (!c.states.empty()) {
+      result.cost = c.cost;
+      result.path.push_back(start.position());
+      const auto append = [&](const ob::State* from, const ob::State* to) {
+        const DubinsCurve curve = dubins_shortest(pose_of(from), pose_of(to), options.turning_radius);
+        const std::vector<field::Point> pts = sample_dubins(curve, options.output_spacing);
+        result.path.insert(result.path.end(), pts.begin() + 1, pts.end());
+      };
+      for (std::size_t i = 1; i < c.states.size(); ++i) append(c.states[i - 1], c.states[i]);
+      append(c.states.back(), goal_state.get());
+      // The curve ends at the goal up to rounding in its trigonometry; A*
+      // ends on it exactly, so RRT* does too.
+      result.path.back() = goal.position();
+      result.status = PlanStatus::Solved;
     }
-    result.status = PlanStatus::Solved;
-  } else {
-    result.status = PlanStatus::BudgetExhausted;
   }
   result.plan_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return result;

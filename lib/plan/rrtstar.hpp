@@ -22,7 +22,7 @@ struct RrtStarOptions {
   double turning_radius = 15.0;  // m; default until the vessel's turning-circle test supplies it
   unsigned iterations = 5000;    // planner iterations (IterationTerminationCondition), never a time budget
   std::uint64_t seed = 1;        // every random draw of a run derives from this
-  double goal_radius = 5.0;      // m: solved when a state is this close to the goal position
+  double goal_radius = 5.0;      // m: the tree has found the goal once a state is this close to its position
   // Radius mode: OMPL rewires within r = min(range, rewire_factor * r0 * (log n / n)^(1/3)) of Dubins
   // distance (r0 from the SE2 measure: ~64 m on a 256 m field). OMPL's default factor 1.1 gives
   // r ~ 10 m, which with a 15 m turning radius holds about one Dubins neighbour: no rewiring at
@@ -36,10 +36,13 @@ struct RrtStarOptions {
   RrtObjective objective = RrtObjective::Complexity;
 };
 
-// Solved: the path starts at start and ends within goal_radius of the goal
-// position (the goal heading is not a constraint); PlanResult::cost is the
-// planner's cost of the tree path (dilated field). BudgetExhausted: no state
-// reached the goal disc within the iteration budget (path empty).
+// Solved: the path starts at the start pose and ends exactly at the goal pose,
+// like A*'s: once the budget is spent, every tree state within `range` of the
+// goal (the goal disc's among them) is a candidate, and the cheapest tree
+// cost + collision-free Dubins curve to the goal pose wins. PlanResult::cost
+// is that total, the planner's objective on the dilated field. BudgetExhausted:
+// no state reached the goal disc within the iteration budget, or none of the
+// candidates has a collision-free curve to the goal pose (path empty).
 // Throws io::InputError for alpha < 0, non-positive radius/range/spacings,
 // zero iterations, and a start or goal outside the field or in an obstacle.
 // Same options (seed included) on the same field give an identical path, in a

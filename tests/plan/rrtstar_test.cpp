@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "io/error.hpp"
+#include "metrics/path_metrics.hpp"
 #include "plan/fixtures.hpp"
 
 namespace safepath::plan {
@@ -30,7 +31,8 @@ TEST(RrtStar, PathIsCollisionFreeAndStartsAndEndsWhereAsked) {
   EXPECT_EQ(r.iterations, 1500);
   EXPECT_DOUBLE_EQ(r.path.front().x, kStart.x);
   EXPECT_DOUBLE_EQ(r.path.front().y, kStart.y);
-  EXPECT_LE(std::hypot(r.path.back().x - kGoal.x, r.path.back().y - kGoal.y), 5.0 + 1e-9);
+  // The goal pose itself, as A*'s paths end, not a tree state up to the goal radius short of it.
+  EXPECT_LE(std::hypot(r.path.back().x - kGoal.x, r.path.back().y - kGoal.y), 1e-9);
   for (std::size_t i = 1; i < r.path.size(); ++i) {
     // Output points are <= 1 m apart along the curve; check between them too.
     EXPECT_LE(std::hypot(r.path[i].x - r.path[i - 1].x, r.path[i].y - r.path[i - 1].y), 1.0 + 1e-9);
@@ -41,6 +43,29 @@ TEST(RrtStar, PathIsCollisionFreeAndStartsAndEndsWhereAsked) {
     }
   }
   EXPECT_TRUE(std::isfinite(r.cost));
+}
+
+TEST(RrtStar, EveryPathEndsAtTheGoalPoseAndIsCostedToIt) {
+  const CostField cf(test::block_field(100), 5.0, 0.9);
+  for (std::uint64_t seed : {1, 2, 3, 4, 5})
+    for (double heading : {0.0, 1.5, -2.5}) {
+      const Pose goal{90, 50, heading};
+      RrtStarOptions o = small_options(1200, seed);
+      const PlanResult r = plan_rrtstar(cf, kStart, goal, o);
+      ASSERT_EQ(r.status, PlanStatus::Solved) << seed << " " << heading;
+      const std::size_t n = r.path.size();
+      ASSERT_GE(n, 3u);
+      EXPECT_LE(std::hypot(r.path[n - 1].x - goal.x, r.path[n - 1].y - goal.y), 1e-9) << seed << " " << heading;
+      // Arriving along the goal heading: the last 1 m chord of a curve of
+      // radius 8 m turns at most 1/8 rad away from the tangent.
+      const double arrive = std::atan2(r.path[n - 1].y - r.path[n - 2].y, r.path[n - 1].x - r.path[n - 2].x);
+      EXPECT_LT(std::abs(std::remainder(arrive - heading, 2 * M_PI)), 0.13) << seed << " " << heading;
+      // The planner's cost covers the whole returned path, the final curve
+      // included: it matches l + alpha * chi of the polyline on the dilated
+      // field (trapezoid on 1 m chords vs along the curve: well under 1 %).
+      const double polyline_cost = metrics::evaluate(r.path, cf.dilated(), o.alpha).cost;
+      EXPECT_NEAR(r.cost, polyline_cost, 0.01 * polyline_cost) << seed << " " << heading;
+    }
 }
 
 TEST(RrtStar, CostNeverRisesWithTheBudgetForAFixedSeed) {
