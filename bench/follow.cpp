@@ -56,7 +56,7 @@ int main(int argc, char** argv) {
         ->capture_default_str()
         ->check(io::positive());
     app.add_option("--switch-distance", opt.switch_distance_m,
-                   "switch to the next waypoint when the along-track distance left is below this (m)")
+                   "acceptance distance R (m): leave a segment once the along-track distance left on it is <= R; 0 = when the progress passes its end")
         ->capture_default_str()
         ->check(io::non_negative());
     app.add_option("--goal-tolerance", opt.goal_tolerance_m, "reached if the goal line (through the goal, normal to the last segment) is crossed within this distance of the goal (m)")

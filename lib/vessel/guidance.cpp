@@ -67,7 +67,7 @@ LosOutput LosGuidance::evaluate(const VesselState& s, double u_dot, double v_dot
 
 LosOutput LosGuidance::update(const VesselState& s, double u_dot, double v_dot) {
   LosOutput o = evaluate(s, u_dot, v_dot);
-  while (!o.final_segment && o.along_left < switch_) {
+  while (!o.final_segment && o.along_left <= switch_) {
     ++k_;
     o = evaluate(s, u_dot, v_dot);
   }

@@ -2,8 +2,19 @@
 // Line-of-sight guidance along a waypoint polyline (Fossen 2011, ch. 10;
 // Moe et al. 2014): psi_d = gamma_k + atan2(-e, Delta), gamma_k the bearing of
 // the active segment, e the signed cross-track error (positive to the left of
-// the segment), Delta the look-ahead distance. The active segment advances when
-// the along-track distance left on it falls under the switching distance.
+// the segment), Delta the look-ahead distance.
+//
+// Both e and the along-track progress s come from projecting the vessel onto
+// the active segment k (waypoint k to k + 1, length L_k). The switching rule
+// is Fossen's along-track form of the acceptance test: segment k is left for
+// k + 1 once L_k - s <= R, R the switch (acceptance) distance; several short
+// segments can be passed in one step. R = 0 switches exactly when the progress
+// passes the segment's end, so the vessel is steered along every segment of
+// the planned path; R > 0 hands over early and cuts each corner by up to R.
+// The default (simulator.hpp) is R = 0: the planners' waypoints are 1 m
+// apart, far closer than any acceptance distance sized to the hull (Fossen
+// suggests about two hull lengths), which would skip ahead by R and measure
+// the rule, not the vessel.
 #include <cstddef>
 #include <string>
 #include <vector>

@@ -13,7 +13,7 @@ namespace safepath::vessel {
 
 struct FollowOptions {
   double lookahead_m = 20.0;        // LOS look-ahead Delta (paper: 20 m)
-  double switch_distance_m = 10.0;  // advance when along-track distance left < this
+  double switch_distance_m = 0.0;   // R: advance when the along-track distance left <= R (guidance.hpp)
   double goal_tolerance_m = 5.0;    // reached if the goal line is crossed within this of the goal
   double dt_s = 0.05;               // RK4 step (must be in (0, 0.05])
   double sample_interval_s = 0.5;   // trajectory recorded every this many seconds

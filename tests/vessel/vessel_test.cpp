@@ -197,6 +197,21 @@ TEST(Guidance, SwitchesWithinSwitchingDistance) {
   EXPECT_TRUE(o.final_segment);
 }
 
+TEST(Guidance, WithZeroAcceptanceSwitchesWhenTheProgressPassesTheSegmentEnd) {
+  LosGuidance los({{0, 0}, {50, 0}, {51, 0}, {52, 0}, {52, 40}}, 20.0, 0.0);
+  VesselState s;
+  s.x = 49.9, s.y = -3.0;  // 0.1 m short of the end, 3 m to the right
+  LosOutput o = los.update(s);
+  EXPECT_EQ(o.segment, 0u);
+  EXPECT_NEAR(o.along_left, 0.1, 1e-12);   // from the projection onto the segment ...
+  EXPECT_NEAR(o.cross_track, -3.0, 1e-12); // ... signed, positive to the left
+  s.x = 52.5;  // past two 1 m segments in one step, onto the final one
+  o = los.update(s);
+  EXPECT_EQ(o.segment, 3u);
+  EXPECT_TRUE(o.final_segment);
+  EXPECT_NEAR(o.cross_track, -0.5, 1e-12);  // 0.5 m east of the northbound leg: to its right
+}
+
 TEST(Follow, StraightLineConvergesFromOffset) {
   const VesselModel m = default_vessel();
   FollowOptions opt;
@@ -235,13 +250,24 @@ TEST(Follow, DubinsLikePathWithinBound) {
   for (bool left : {true, false}) {
     for (double turn : {0.5 * kPi, kPi}) {
       const auto path = straight_arc_straight(R, turn, left);
-      const FollowResult r = follow_path(m, path);
+      // Handing over 10 m early anticipates the arc: 1.6 m max and 0.4 m
+      // mean cross-track error measured; length within 3 %.
+      FollowOptions early;
+      early.switch_distance_m = 10.0;
+      const FollowResult r = follow_path(m, path, early);
       EXPECT_EQ(r.status, FollowStatus::Reached);
-      // Stated bound: 2.5 m max, 0.5 m mean cross-track error (LOS with
-      // Delta = 20 m cuts slightly inside the arc); length within 3 %.
       EXPECT_LT(r.max_cross_track_m, 2.5) << "left=" << left << " turn=" << turn;
       EXPECT_LT(r.mean_cross_track_m, 0.5);
       EXPECT_NEAR(r.length_m, polyline_length(path), 0.03 * polyline_length(path));
+      // Switching at each 1 m chord's end (the default) steers along the
+      // chord just passed: the heading lags the arc and the vessel swings
+      // outside it, so the executed path is longer (measured 6.9-7.7 m off at
+      // most, 4-9 % longer), yet within half a turning radius.
+      const FollowResult d = follow_path(m, path);
+      EXPECT_EQ(d.status, FollowStatus::Reached);
+      EXPECT_GT(d.length_m, polyline_length(path));
+      EXPECT_GT(d.max_cross_track_m, r.max_cross_track_m);
+      EXPECT_LT(d.max_cross_track_m, 0.5 * R);
     }
   }
 }
@@ -265,15 +291,24 @@ TEST(Follow, ZigZagGridPathExecutedLonger) {
   const auto coarse = staircase(40.0, 8);
   const FollowResult r = follow_path(m, coarse);
   EXPECT_EQ(r.status, FollowStatus::Reached);
-  EXPECT_GT(r.length_m, 1.01 * polyline_length(coarse));  // measured: ~1.9 % longer
+  EXPECT_GT(r.length_m, 1.01 * polyline_length(coarse));
   EXPECT_GT(r.max_cross_track_m, minimum_turning_radius(m) / 2.0);
-  // Steps far below the turning radius (an A* staircase of 2 m cells) are
-  // smoothed away: the vessel runs near the mean line, shorter than planned.
+  // Steps far below the turning radius (an A* staircase of 2 m cells): a
+  // 10 m acceptance distance skips them and the vessel runs near the mean
+  // line, shorter than planned; switching at each step's end (the default)
+  // makes it answer every step, and it is not shorter.
   const auto fine = staircase(2.0, 60);
-  const FollowResult f = follow_path(m, fine);
+  FollowOptions early;
+  early.switch_distance_m = 10.0;
+  const FollowResult f = follow_path(m, fine, early);
   EXPECT_EQ(f.status, FollowStatus::Reached);
   EXPECT_LT(f.length_m, 0.95 * polyline_length(fine));
   EXPECT_LT(f.max_cross_track_m, minimum_turning_radius(m) / 2.0);
+  const FollowResult g = follow_path(m, fine);
+  EXPECT_EQ(g.status, FollowStatus::Reached);
+  EXPECT_GT(g.length_m, polyline_length(fine));
+  // And the coarse staircase is cut shorter by an early hand-over too.
+  EXPECT_LT(follow_path(m, coarse, early).length_m, r.length_m);
 }
 
 TEST(Follow, TimeLimitEndsTheRun) {
