@@ -33,24 +33,24 @@ std::string join(const std::vector<std::string>& v, const std::string& sep = ", 
   return s.empty() ? "none" : s;
 }
 
-// Per scenario: the kernel with the lowest (or highest) mean RMSE.
+// One data set's scores (the means over seeds, or one seed's) by scenario.
 struct ByScenario {
   std::vector<std::string> order;
-  std::map<std::string, std::vector<const KernelScore*>> scores;
+  std::map<std::string, std::vector<KernelScore>> scores;
 };
 
 ByScenario group(const std::vector<KernelScore>& scores) {
   ByScenario g;
   for (const auto& s : scores) {
     if (!g.scores.count(s.scenario)) g.order.push_back(s.scenario);
-    g.scores[s.scenario].push_back(&s);
+    g.scores[s.scenario].push_back(s);
   }
   return g;
 }
 
-const KernelScore* find(const std::vector<const KernelScore*>& v, const std::string& kernel) {
-  for (const auto* s : v)
-    if (s->kernel == kernel) return s;
+const KernelScore* find(const std::vector<KernelScore>& v, const std::string& kernel) {
+  for (const auto& s : v)
+    if (s.kernel == kernel) return &s;
   return nullptr;
 }
 
@@ -102,15 +102,19 @@ void write_kernel_summary(const std::string& rmse_csv, const std::string& summar
 }
 
 std::vector<KernelScore> score_kernels(const std::vector<RmseRecord>& records) {
-  // Mean over seeds per (scenario, kernel, turn) first, then over turns.
-  std::vector<std::pair<std::string, std::string>> order;
-  std::map<std::pair<std::string, std::string>, std::map<int, std::pair<double, int>>> curves;
+  // Mean over seeds per (scenario, kernel, turn) first, then over turns; beside
+  // it each seed's own curve, for the spread over seeds.
+  using Key = std::pair<std::string, std::string>;
+  std::vector<Key> order;
+  std::map<Key, std::map<int, std::pair<double, int>>> curves;
+  std::map<Key, std::map<std::uint64_t, std::map<int, double>>> seed_curves;
   for (const auto& r : records) {
     const auto key = std::make_pair(r.scenario, r.kernel);
     if (!curves.count(key)) order.push_back(key);
     auto& point = curves[key][r.turn];
     point.first += r.rmse;
     ++point.second;
+    seed_curves[key][r.seed][r.turn] = r.rmse;
   }
   std::vector<KernelScore> scores;
   for (const auto& key : order) {
@@ -125,115 +129,219 @@ std::vector<KernelScore> score_kernels(const std::vector<RmseRecord>& records) {
     if (early != curve.begin()) --early;
     const double at12 = early->second.first / early->second.second;
     s.early_drop = first > 0 ? (first - at12) / first : 0.0;
+    std::vector<double> seed_means, seed_finals;
+    for (const auto& [seed, c] : seed_curves[key]) {
+      double total = 0;
+      for (const auto& [turn, rmse] : c) total += rmse;
+      seed_means.push_back(total / c.size());
+      seed_finals.push_back(c.rbegin()->second);
+    }
+    s.n_seeds = static_cast<int>(seed_means.size());
+    s.mean_rmse_sd = mean_sd(seed_means).sd;
+    s.final_rmse_sd = mean_sd(seed_finals).sd;
     scores.push_back(s);
   }
   return scores;
 }
 
-std::vector<ClaimCheck> check_kernel_claims(const std::vector<KernelScore>& scores) {
-  const ByScenario g = group(scores);
-  std::vector<ClaimCheck> claims;
-  auto has_all = [&](const std::vector<std::string>& kernels) {
-    for (const auto& sc : g.order)
-      for (const auto& k : kernels)
-        if (!find(g.scores.at(sc), k)) return false;
-    return !g.order.empty();
-  };
-  auto best = [&](const std::string& sc) {
-    const auto& v = g.scores.at(sc);
-    return *std::min_element(v.begin(), v.end(), [](auto* a, auto* b) { return a->mean_rmse < b->mean_rmse; });
-  };
-  auto worst = [&](const std::string& sc) {
-    const auto& v = g.scores.at(sc);
-    return *std::max_element(v.begin(), v.end(), [](auto* a, auto* b) { return a->mean_rmse < b->mean_rmse; });
-  };
-  const std::vector<std::string> all5{"se", "matern3", "matern5", "nn", "matern_add"};
-  const std::vector<std::string> not_d{"a", "b", "c", "e", "f"};
-  const std::string untested = "not tested: needs the five paper kernels";
+namespace {
 
-  {  // K1
-    ClaimCheck c{"K1", "additive Matérn has the lowest RMSE in every scenario but d (5 of 6)", "", untested};
-    if (has_all(all5)) {
-      std::vector<std::string> wins, others;
-      for (const auto& sc : g.order)
-        (best(sc)->kernel == "matern_add" ? wins : others).push_back(sc + (best(sc)->kernel == "matern_add" ? "" : " (" + best(sc)->kernel + ")"));
-      bool holds = true;
-      for (const auto& sc : not_d)
-        if (g.scores.count(sc) && best(sc)->kernel != "matern_add") holds = false;
-      c.found = "lowest in " + join(wins) + " (" + count_of(wins.size(), g.order.size()) + "); best elsewhere: " + join(others);
-      c.verdict = holds ? "holds" : "does not hold";
-    }
-    claims.push_back(c);
+// K1–K4 each evaluate one data set: the means over seeds or one seed's scores.
+// Their margins are relative, so that seeds and scenarios of different RMSE
+// scale compare; each is positive exactly where the main part holds.
+
+const std::vector<std::string> kPaperKernels{"se", "matern3", "matern5", "nn", "matern_add"};
+const std::vector<std::string> kScenarios{"a", "b", "c", "d", "e", "f"};
+const std::vector<std::string> kNotD{"a", "b", "c", "e", "f"};
+
+// The paper's claims speak of its six scenarios and five kernels.
+bool complete(const ByScenario& g) {
+  for (const auto& sc : kScenarios) {
+    if (!g.scores.count(sc)) return false;
+    for (const auto& k : kPaperKernels)
+      if (!find(g.scores.at(sc), k)) return false;
   }
-  {  // K2
-    ClaimCheck c{"K2", "the Matérn kernels beat SE in 5 of 6 scenarios (a, b, c, e, f)", "", untested};
-    if (has_all(all5)) {
-      std::vector<std::string> beat;
-      bool holds = true;
-      for (const auto& sc : g.order) {
-        const auto& v = g.scores.at(sc);
-        const double se = find(v, "se")->mean_rmse;
-        const bool wins = find(v, "matern3")->mean_rmse < se && find(v, "matern5")->mean_rmse < se;
-        if (wins) beat.push_back(sc);
-        if (contains(not_d, sc) && !wins) holds = false;
-      }
-      c.found = "Matérn 3/2 and 5/2 both below SE in " + join(beat) + " (" + count_of(beat.size(), g.order.size()) + ")";
-      c.verdict = holds ? "holds" : "does not hold";
-    }
-    claims.push_back(c);
+  return true;
+}
+const char* const kNeeds = "needs scenarios a–f and the five paper kernels";
+
+const KernelScore& best(const ByScenario& g, const std::string& sc) {
+  const auto& v = g.scores.at(sc);
+  return *std::min_element(v.begin(), v.end(), [](auto& a, auto& b) { return a.mean_rmse < b.mean_rmse; });
+}
+const KernelScore& worst(const ByScenario& g, const std::string& sc) {
+  const auto& v = g.scores.at(sc);
+  return *std::max_element(v.begin(), v.end(), [](auto& a, auto& b) { return a.mean_rmse < b.mean_rmse; });
+}
+double rmse(const ByScenario& g, const std::string& sc, const std::string& kernel) {
+  return find(g.scores.at(sc), kernel)->mean_rmse;
+}
+// The lowest / highest mean RMSE among the kernels other than `kernel`.
+double best_other(const ByScenario& g, const std::string& sc, const std::string& kernel) {
+  double v = std::numeric_limits<double>::infinity();
+  for (const auto& s : g.scores.at(sc))
+    if (s.kernel != kernel) v = std::min(v, s.mean_rmse);
+  return v;
+}
+double worst_other(const ByScenario& g, const std::string& sc, const std::string& kernel) {
+  double v = -std::numeric_limits<double>::infinity();
+  for (const auto& s : g.scores.at(sc))
+    if (s.kernel != kernel) v = std::max(v, s.mean_rmse);
+  return v;
+}
+
+// "a (matern3)": a scenario and the kernel that took it instead.
+std::string with_kernel(const std::string& sc, const std::string& kernel) { return sc + " (" + kernel + ")"; }
+
+// K1. Margin: min over a, b, c, e, f of (best other kernel − matern_add)/matern_add.
+Evaluation k1(const ByScenario& g) {
+  if (!complete(g)) return not_tested(kNeeds);
+  Evaluation e;
+  e.tested = true;
+  std::vector<std::string> wins, others;
+  for (const auto& sc : g.order) {
+    const std::string& top = best(g, sc).kernel;
+    if (top == "matern_add") wins.push_back(sc);
+    else others.push_back(with_kernel(sc, top));
   }
-  {  // K3
-    ClaimCheck c{"K3", "NN is worst in every scenario but b and d (4 of 6)", "", untested};
-    if (has_all(all5)) {
-      std::vector<std::string> worst_in;
-      bool holds = true;
-      for (const auto& sc : g.order) {
-        const bool w = worst(sc)->kernel == "nn";
-        if (w) worst_in.push_back(sc);
-        if ((sc == "a" || sc == "c" || sc == "e" || sc == "f") && !w) holds = false;
-      }
-      c.found = "NN worst in " + join(worst_in) + " (" + count_of(worst_in.size(), g.order.size()) + ")";
-      c.verdict = holds ? "holds" : "does not hold";
-    }
-    claims.push_back(c);
+  e.margin = std::numeric_limits<double>::infinity();
+  for (const auto& sc : kNotD) {
+    const double add = rmse(g, sc, "matern_add");
+    e.margin = std::min(e.margin, (best_other(g, sc, "matern_add") - add) / add);
   }
-  {  // K4
-    ClaimCheck c{"K4", "on feature-rich scenarios additive Matérn's RMSE falls fastest in early turns", "", untested};
-    if (has_all(all5)) {
-      std::vector<std::string> fastest, other;
-      for (const auto& sc : g.order) {
-        if (!contains(not_d, sc)) continue;
-        const auto& v = g.scores.at(sc);
-        const auto* top = *std::max_element(v.begin(), v.end(), [](auto* a, auto* b) { return a->early_drop < b->early_drop; });
-        (top->kernel == "matern_add" ? fastest : other).push_back(sc + (top->kernel == "matern_add" ? "" : " (" + top->kernel + ")"));
-      }
-      c.found = "largest relative RMSE fall over turns 1-12 in " + join(fastest) + "; fastest elsewhere: " + join(other);
-      c.verdict = other.empty() && !fastest.empty() ? "holds" : "does not hold";
-    }
-    claims.push_back(c);
+  e.holds = e.margin > 0;
+  e.exception_as_stated = best(g, "d").kernel != "matern_add";
+  e.found = "lowest in " + join(wins) + " (" + count_of(wins.size(), g.order.size()) + "); best elsewhere: " + join(others);
+  return e;
+}
+
+// K2. Margin: min over a, b, c, e, f of (SE − the higher of Matérn 3/2 and 5/2)/SE.
+Evaluation k2(const ByScenario& g) {
+  if (!complete(g)) return not_tested(kNeeds);
+  Evaluation e;
+  e.tested = true;
+  auto lead = [&](const std::string& sc) {
+    const double se = rmse(g, sc, "se");
+    return (se - std::max(rmse(g, sc, "matern3"), rmse(g, sc, "matern5"))) / se;
+  };
+  std::vector<std::string> beat;
+  for (const auto& sc : g.order)
+    if (lead(sc) > 0) beat.push_back(sc);
+  e.margin = std::numeric_limits<double>::infinity();
+  for (const auto& sc : kNotD) e.margin = std::min(e.margin, lead(sc));
+  e.holds = e.margin > 0;
+  e.exception_as_stated = lead("d") <= 0;
+  e.found = "Matérn 3/2 and 5/2 both below SE in " + join(beat) + " (" + count_of(beat.size(), g.order.size()) + ")";
+  return e;
+}
+
+// K3. Margin: min over a, c, e, f of (NN − the highest other kernel)/NN.
+Evaluation k3(const ByScenario& g) {
+  if (!complete(g)) return not_tested(kNeeds);
+  Evaluation e;
+  e.tested = true;
+  std::vector<std::string> worst_in;
+  for (const auto& sc : g.order)
+    if (worst(g, sc).kernel == "nn") worst_in.push_back(sc);
+  e.margin = std::numeric_limits<double>::infinity();
+  for (const std::string sc : {"a", "c", "e", "f"}) {
+    const double nn = rmse(g, sc, "nn");
+    e.margin = std::min(e.margin, (nn - worst_other(g, sc, "nn")) / nn);
   }
+  e.holds = e.margin > 0;
+  e.exception_as_stated = worst(g, "b").kernel != "nn" && worst(g, "d").kernel != "nn";
+  e.found = "NN worst in " + join(worst_in) + " (" + count_of(worst_in.size(), g.order.size()) + ")";
+  return e;
+}
+
+// K4. Margin: min over a, b, c, e, f of matern_add's relative early fall minus
+// the largest other kernel's (both fractions of the turn-1 RMSE).
+Evaluation k4(const ByScenario& g) {
+  if (!complete(g)) return not_tested(kNeeds);
+  Evaluation e;
+  e.tested = true;
+  std::vector<std::string> fastest, other;
+  e.margin = std::numeric_limits<double>::infinity();
+  for (const auto& sc : kNotD) {
+    const auto& v = g.scores.at(sc);
+    const auto& top = *std::max_element(v.begin(), v.end(), [](auto& a, auto& b) { return a.early_drop < b.early_drop; });
+    if (top.kernel == "matern_add") fastest.push_back(sc);
+    else other.push_back(with_kernel(sc, top.kernel));
+    double rival = -std::numeric_limits<double>::infinity();
+    for (const auto& s : v)
+      if (s.kernel != "matern_add") rival = std::max(rival, s.early_drop);
+    e.margin = std::min(e.margin, find(v, "matern_add")->early_drop - rival);
+  }
+  e.holds = e.margin > 0;
+  e.found = "largest relative RMSE fall over turns 1-12 in " + join(fastest) + "; fastest elsewhere: " + join(other);
+  return e;
+}
+
+struct KernelClaim {
+  Claim claim;
+  Evaluation (*evaluate)(const ByScenario&);
+};
+
+const std::vector<KernelClaim>& kernel_claims() {
+  static const std::vector<KernelClaim> claims{
+      {{"K1", "additive Matérn has the lowest RMSE in every scenario but d (exception: d)",
+        "smallest over a, b, c, e, f of (lowest other kernel's mean RMSE − additive Matérn's) / additive Matérn's"},
+       k1},
+      {{"K2", "the Matérn kernels beat SE in 5 of 6 scenarios, a, b, c, e, f (exception: d)",
+        "smallest over a, b, c, e, f of (SE's mean RMSE − the higher of Matérn 3/2's and 5/2's) / SE's"},
+       k2},
+      {{"K3", "NN is worst in every scenario but b and d (exceptions: b, d)",
+        "smallest over a, c, e, f of (NN's mean RMSE − the highest other kernel's) / NN's"},
+       k3},
+      {{"K4",
+        "on feature-rich scenarios additive Matérn's RMSE falls fastest in early turns (tested on a, b, c, e, f; no "
+        "exception stated)",
+        "smallest over a, b, c, e, f of additive Matérn's relative RMSE fall over turns 1–12 minus the largest "
+        "other kernel's"},
+       k4},
+  };
   return claims;
 }
 
+}  // namespace
+
+std::vector<ClaimCheck> check_kernel_claims(const std::vector<RmseRecord>& records) {
+  std::map<std::uint64_t, std::vector<RmseRecord>> by_seed;
+  for (const auto& r : records) by_seed[r.seed].push_back(r);
+  const ByScenario means = group(score_kernels(records));
+  std::vector<ByScenario> seeds;
+  for (const auto& [seed, rs] : by_seed) seeds.push_back(group(score_kernels(rs)));
+
+  std::vector<ClaimCheck> out;
+  for (const auto& kc : kernel_claims()) {
+    std::vector<Evaluation> on_seeds;
+    for (const auto& g : seeds) on_seeds.push_back(kc.evaluate(g));
+    out.push_back(judge(kc.claim, kc.evaluate(means), on_seeds));
+  }
+  return out;
+}
+
 void write_kernel_tables(const std::string& rmse_csv, const std::string& tables_dir) {
-  const auto scores = score_kernels(read_kernel_rmse(rmse_csv));
+  const auto records = read_kernel_rmse(rmse_csv);
+  const auto scores = score_kernels(records);
   const ByScenario g = group(scores);
   std::vector<std::string> kernels;
   for (const auto& s : scores)
     if (!contains(kernels, s.kernel)) kernels.push_back(s.kernel);
 
-  io::CsvWriter csv(tables_dir + "/kernel_ranking.csv",
-                    {"scenario", "kernel", "final_rmse", "mean_rmse", "rank_mean", "early_drop"});
+  io::CsvWriter csv(tables_dir + "/kernel_ranking.csv", {"scenario", "kernel", "final_rmse", "mean_rmse", "rank_mean",
+                                                         "early_drop", "n_seeds", "final_rmse_sd", "mean_rmse_sd"});
   std::ostringstream md;
   md << "Mean RMSE over all recorded turns / final RMSE, per scenario (lower is better; **bold**: best mean "
-        "in the scenario; mean over seeds).\n\n| scenario |";
+        "in the scenario; means over seeds, the mean RMSE ± its sd over seeds when there are several).\n\n"
+        "| scenario |";
   for (const auto& k : kernels) md << " " << k << " |";
   md << "\n|---|";
   for (std::size_t i = 0; i < kernels.size(); ++i) md << "---|";
   md << "\n";
   for (const auto& sc : g.order) {
     auto v = g.scores.at(sc);
-    std::sort(v.begin(), v.end(), [](auto* a, auto* b) { return a->mean_rmse < b->mean_rmse; });
+    std::stable_sort(v.begin(), v.end(), [](auto& a, auto& b) { return a.mean_rmse < b.mean_rmse; });
     md << "| " << sc << " |";
     for (const auto& k : kernels) {
       const KernelScore* s = find(v, k);
@@ -241,17 +349,19 @@ void write_kernel_tables(const std::string& rmse_csv, const std::string& tables_
         md << " – |";
         continue;
       }
-      const bool top = s == v.front();
-      md << " " << (top ? "**" : "") << fixed(s->mean_rmse) << (top ? "**" : "") << " / " << fixed(s->final_rmse) << " |";
+      const bool top = s == &v.front();
+      const std::string mean = format_mean_sd(MeanSd{s->mean_rmse, s->mean_rmse_sd, static_cast<std::size_t>(s->n_seeds)}, 4);
+      md << " " << (top ? "**" : "") << mean << (top ? "**" : "") << " / " << fixed(s->final_rmse) << " |";
     }
     md << "\n";
     for (std::size_t rank = 0; rank < v.size(); ++rank)
-      csv.row(sc, v[rank]->kernel, v[rank]->final_rmse, v[rank]->mean_rmse, static_cast<int>(rank + 1), v[rank]->early_drop);
+      csv.row(sc, v[rank].kernel, v[rank].final_rmse, v[rank].mean_rmse, static_cast<int>(rank + 1), v[rank].early_drop,
+              v[rank].n_seeds, v[rank].final_rmse_sd, v[rank].mean_rmse_sd);
   }
   csv.commit();
   io::write_file_atomically(tables_dir + "/kernel_ranking.md", md.str());
 
-  write_claims(tables_dir, "kernel_claims", check_kernel_claims(scores));
+  write_claims(tables_dir, "kernel_claims", check_kernel_claims(records));
 }
 
 }  // namespace safepath::study

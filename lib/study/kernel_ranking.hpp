@@ -28,12 +28,16 @@ struct KernelScore {
   double final_rmse = 0.0;  // at the last recorded turn, mean over seeds
   double mean_rmse = 0.0;   // over all recorded turns (the area under the curve / turns)
   double early_drop = 0.0;  // relative fall of the RMSE from turn 1 to turn 12 (or the last before it)
+  // Spread over seeds of each seed's own final and mean RMSE (sd with n − 1; NaN with one seed).
+  int n_seeds = 0;
+  double final_rmse_sd = kNaN, mean_rmse_sd = kNaN;
 };
 
 // One score per scenario × kernel, in the order they first appear in `records`.
 std::vector<KernelScore> score_kernels(const std::vector<RmseRecord>& records);
 
-std::vector<ClaimCheck> check_kernel_claims(const std::vector<KernelScore>& scores);
+// K1–K4, each judged on the means over seeds and on every seed alone.
+std::vector<ClaimCheck> check_kernel_claims(const std::vector<RmseRecord>& records);
 
 // kernel_ranking.{md,csv} and kernel_claims.{md,csv} into `tables_dir`.
 void write_kernel_tables(const std::string& rmse_csv, const std::string& tables_dir);

@@ -135,9 +135,15 @@ void write_report(const std::string& dir) {
   r.table("tables/paths.md", "the path study did not run");
 
   r.heading(2, "9. The paper's claims beside this run");
-  r.text("Each claim as the paper states it, what this run measured, and whether it holds here. \"Best\" and "
-         "\"worst\" kernels are by mean RMSE over all recorded turns (the area under the RMSE curve).");
+  r.text("Each claim as the paper states it, exceptions included, what this run measured on the means over seeds, "
+         "and whether it holds here. \"Best\" and \"worst\" kernels are by mean RMSE over all recorded turns (the "
+         "area under the RMSE curve). The seed columns judge the claim again on every seed alone: on how many seeds "
+         "its main part holds and its stated exceptions are exceptions, its deciding margin over seeds, and a sign "
+         "test of whether the seeds agree with the headline verdict more often than chance; each table's preamble "
+         "defines them.");
+  r.heading(3, "Kernel claims (K1–K4)");
   r.table("tables/kernel_claims.md", "the kernel study did not run");
+  r.heading(3, "Planning claims (P1–P7)");
   r.table("tables/path_claims.md", "the path study did not run");
 
   r.heading(2, "10. Timing");

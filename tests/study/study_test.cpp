@@ -159,15 +159,16 @@ TEST(KernelClaims, AreJudgedFromTheScoresNotAssumed) {
         if (s == "d" && kernels[k] == "se") rmse = 0.1;
         records.push_back({s, kernels[k], 1, turn, turn == 1 ? rmse : rmse / 2});
       }
-  const auto claims = check_kernel_claims(score_kernels(records));
+  // The paper's exceptions (d for K1 and K2, b and d for K3) are exceptions here too.
+  const auto claims = check_kernel_claims(records);
   ASSERT_EQ(claims.size(), 4u);
-  EXPECT_EQ(claims[0].verdict, "holds") << claims[0].found;
-  EXPECT_EQ(claims[1].verdict, "holds") << claims[1].found;
-  EXPECT_EQ(claims[2].verdict, "holds") << claims[2].found;
+  EXPECT_EQ(claims[0].verdict, kHoldsAsStated) << claims[0].found;
+  EXPECT_EQ(claims[1].verdict, kHoldsAsStated) << claims[1].found;
+  EXPECT_EQ(claims[2].verdict, kHoldsAsStated) << claims[2].found;
   // Flip one scenario: additive Matérn no longer best in a.
   for (auto& r : records)
     if (r.scenario == "a" && r.kernel == "matern3") r.rmse /= 10;
-  EXPECT_EQ(check_kernel_claims(score_kernels(records))[0].verdict, "does not hold");
+  EXPECT_EQ(check_kernel_claims(records)[0].verdict, kDoesNotHold);
 }
 
 }  // namespace
