@@ -1,12 +1,16 @@
 # The choice of α: mean and max complexity (left axis) and path length (right
 # axis) of the planned paths vs α, mean over scenarios (the paper's Fig. 4).
+# Error bars span the seeds' min to max of each seed's own mean over the same
+# scenarios (they collapse onto the points with one seed); A* is drawn a little
+# left of each α and RRT* a little right, so the bars do not hide each other.
 # Usage: gnuplot -e "data='reports/data/alpha_summary.csv'; out='reports/figures/alpha.png'" scripts/plot_alpha.gp
 if (!exists("data")) data = 'reports/data/alpha_summary.csv'
 if (!exists("out")) out = 'reports/figures/alpha.png'
 if (out[strlen(out)-2:] eq 'svg') { set terminal svg size 900,560 dynamic font 'sans,12' } else { set terminal pngcairo size 900,560 font 'sans,12' }
 set output out
 set datafile separator ','
-set title 'Planned paths vs α (mean over scenarios; complexity of the GP field)'
+set datafile missing 'nan'
+set title 'Planned paths vs α (mean over scenarios, min–max over seeds; complexity of the GP field)'
 set xlabel 'α (weight of accumulated complexity)'
 set ylabel 'complexity along the path'
 set y2label 'path length (m)'
@@ -15,10 +19,23 @@ set y2tics
 set grid
 set key outside bottom center horizontal maxrows 2
 set offsets 0.2, 0.2, 0, 0
+set bars 0.5
+# Columns: planner, alpha, alpha_index, length_m, mean_c, max_c, complexity_gp,
+# then <metric>_min, <metric>_max for those four metrics in that order.
 rows(p) = sprintf("< awk -F, 'NR>1 && $1==\"%s\"' %s", p, data)
-plot rows('astar')   using 3:5:xtic(2) with linespoints lw 2 pt 7 lc rgb '#1f77b4' title 'A* mean c', \
-     rows('astar')   using 3:6 with linespoints lw 2 pt 5 dt 2 lc rgb '#1f77b4' title 'A* max c', \
-     rows('astar')   using 3:4 axes x1y2 with linespoints lw 2 pt 9 dt 3 lc rgb '#1f77b4' title 'A* length', \
-     rows('rrtstar') using 3:5 with linespoints lw 2 pt 7 lc rgb '#d62728' title 'RRT* mean c', \
-     rows('rrtstar') using 3:6 with linespoints lw 2 pt 5 dt 2 lc rgb '#d62728' title 'RRT* max c', \
-     rows('rrtstar') using 3:4 axes x1y2 with linespoints lw 2 pt 9 dt 3 lc rgb '#d62728' title 'RRT* length'
+dx = 0.06
+# Error bars first, so that the markers sit on top of them; the first
+# element only places the α labels.
+plot rows('astar')   using 3:(NaN):xtic(2) notitle, \
+     rows('astar')   using ($3-dx):5:10:11 with yerrorbars ps 0 lc rgb '#1f77b4' notitle, \
+     rows('astar')   using ($3-dx):5 with linespoints lw 2 pt 7 lc rgb '#1f77b4' title 'A* mean c', \
+     rows('astar')   using ($3-dx):6:12:13 with yerrorbars ps 0 lc rgb '#1f77b4' notitle, \
+     rows('astar')   using ($3-dx):6 with linespoints lw 2 pt 5 dt 2 lc rgb '#1f77b4' title 'A* max c', \
+     rows('astar')   using ($3-dx):4:8:9 axes x1y2 with yerrorbars ps 0 lc rgb '#1f77b4' notitle, \
+     rows('astar')   using ($3-dx):4 axes x1y2 with linespoints lw 2 pt 9 dt 3 lc rgb '#1f77b4' title 'A* length', \
+     rows('rrtstar') using ($3+dx):5:10:11 with yerrorbars ps 0 lc rgb '#d62728' notitle, \
+     rows('rrtstar') using ($3+dx):5 with linespoints lw 2 pt 7 lc rgb '#d62728' title 'RRT* mean c', \
+     rows('rrtstar') using ($3+dx):6:12:13 with yerrorbars ps 0 lc rgb '#d62728' notitle, \
+     rows('rrtstar') using ($3+dx):6 with linespoints lw 2 pt 5 dt 2 lc rgb '#d62728' title 'RRT* max c', \
+     rows('rrtstar') using ($3+dx):4:8:9 axes x1y2 with yerrorbars ps 0 lc rgb '#d62728' notitle, \
+     rows('rrtstar') using ($3+dx):4 axes x1y2 with linespoints lw 2 pt 9 dt 3 lc rgb '#d62728' title 'RRT* length'
