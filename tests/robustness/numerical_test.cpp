@@ -138,7 +138,10 @@ TEST(PlannerEdgeCases, OneCellPassageIsFoundWithoutDilationAndClosedWithIt) {
 TEST(PlannerEdgeCases, GoalOnTheEdgeAndCornerOfTheField) {
   const field::Field f(40, 40, 1.0, 0, 0, 0.2);
   const plan::CostField cost = plan::cost_field(f, 5.0, 0.9);
-  for (const plan::Pose goal : {plan::Pose{40, 20, 0}, plan::Pose{40, 40, 0}, plan::Pose{0, 40, 0}}) {
+  // RRT* ends at the goal pose, so each heading points along a way in: at the
+  // north-west corner, northwards along the west edge (heading east there
+  // could only be reached from outside the field).
+  for (const plan::Pose goal : {plan::Pose{40, 20, 0}, plan::Pose{40, 40, 0}, plan::Pose{0, 40, M_PI / 2}}) {
     const plan::Pose start{0, 0, 0.7};
     const plan::PlanResult r = plan::plan_astar(cost, start, goal, {});
     ASSERT_EQ(r.status, plan::PlanStatus::Solved) << goal.x << "," << goal.y;
@@ -154,8 +157,16 @@ TEST(PlannerEdgeCases, GoalOnTheEdgeAndCornerOfTheField) {
     rrt.iterations = 800;
     const plan::PlanResult rr = plan::plan_rrtstar(cost, start, goal, rrt);
     ASSERT_EQ(rr.status, plan::PlanStatus::Solved) << goal.x << "," << goal.y;
+    EXPECT_LE(std::hypot(rr.path.back().x - goal.x, rr.path.back().y - goal.y), 1e-9);
     expect_free_path(cost, rr.path, f);
   }
+  // A goal pose reachable only from outside the field is no path, not a path ending elsewhere.
+  plan::RrtStarOptions rrt;
+  rrt.turning_radius = 4.0;
+  rrt.iterations = 400;
+  const plan::PlanResult outward = plan::plan_rrtstar(cost, {0, 0, 0.7}, {0, 40, 0}, rrt);
+  EXPECT_EQ(outward.status, plan::PlanStatus::BudgetExhausted);
+  EXPECT_TRUE(outward.path.empty());
   // Just outside is an error naming the goal.
   EXPECT_THROW(plan::plan_astar(cost, {0, 0, 0}, {40.01, 20, 0}, {}), io::InputError);
 }
