@@ -9,6 +9,7 @@
 #include "io/cli.hpp"
 #include "io/progress.hpp"
 #include "study/path_study.hpp"
+#include "study/path_sensitivity.hpp"
 #include "study/path_summary.hpp"
 
 using namespace safepath;
@@ -31,6 +32,25 @@ int main(int argc, char** argv) {
   app.add_option("--bin", cfg.survey.bin_size_m, "Bin size of the GP observations, m")->check(io::positive())->capture_default_str();
   app.add_option("--vessel-length", cfg.vessel_length_m, "Hull length the vessel model is Froude-scaled to, m")
       ->check(io::positive())->capture_default_str();
+  app.add_option("--switch-distance", cfg.switch_distance_m,
+                 "LOS acceptance distance R, m: a segment is left once the along-track distance left is <= R "
+                 "(0 = when the progress passes its end)")
+      ->check(io::non_negative())->capture_default_str();
+  app.add_option("--dilation", cfg.dilation_m, "Radius the GP field is dilated by before planning, m (0 = plan on the raw field)")
+      ->check(io::non_negative())->capture_default_str();
+  app.add_option("--sensitivity-alpha", cfg.sensitivity_alpha, "Alpha of the sensitivity runs")
+      ->check(io::non_negative())->capture_default_str();
+  app.add_option("--sensitivity-lengths", cfg.sensitivity_vessel_lengths,
+                 "Hull lengths of the sensitivity runs, m, comma-separated (each x every --sensitivity-switches)")
+      ->delimiter(',')->capture_default_str();
+  app.add_option("--sensitivity-switches", cfg.sensitivity_switch_distances,
+                 "LOS acceptance distances of the sensitivity runs, m, comma-separated")
+      ->delimiter(',')->capture_default_str();
+  app.add_option("--sensitivity-dilations", cfg.sensitivity_dilations,
+                 "Dilation radii of the sensitivity runs (main hull and R), m, comma-separated")
+      ->delimiter(',')->capture_default_str();
+  bool no_sensitivity = false;
+  app.add_flag("--no-sensitivity", no_sensitivity, "Skip the sensitivity runs (no paths_sensitivity.csv)");
   app.add_option("--out", cfg.out_dir, "Folder for paths.csv, paths/, fields/ and the resume state units/")->capture_default_str();
   app.add_option("--tables", tables, "Folder for paths.md, paths_summary.csv and path_claims.{md,csv}")->capture_default_str();
   app.add_option("--jobs", cfg.jobs, "Units of work run in parallel")->check(io::whole_at_least(1))->capture_default_str();
@@ -42,9 +62,12 @@ int main(int argc, char** argv) {
       if (app.count("--bin") == 0) cfg.survey.bin_size_m = 10.0;
       if (app.count("--iterations") == 0) cfg.rrt_iterations = 1500;
     }
+    if (no_sensitivity) cfg.sensitivity_vessel_lengths.clear(), cfg.sensitivity_dilations.clear();
     const auto t0 = std::chrono::steady_clock::now();
     const int computed = study::run_path_study(cfg);
     study::write_path_tables(cfg.out_dir + "/paths.csv", cfg.out_dir, tables);
+    if (!no_sensitivity)
+      study::write_sensitivity_tables(cfg.out_dir + "/paths_sensitivity.csv", cfg.out_dir, tables);
     const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     std::cerr << "path_study: " << computed << " units computed in " << io::format_duration(s) << "; " << cfg.out_dir
               << "/paths.csv\n";

@@ -36,19 +36,38 @@ double seconds_since(Clock::time_point t0) { return std::chrono::duration<double
 
 const char* kPathsHeader =
     "scenario,planner,alpha,seed,phase,length_m,complexity_gp,complexity_truth,cost,mean_c,max_c,status";
+const char* kSensitivityHeader =
+    "scenario,planner,alpha,seed,vessel_length_m,switch_distance_m,dilation_m,turning_radius_m,phase,length_m,"
+    "complexity_gp,complexity_truth,cost,mean_c,max_c,status";
 const char* kTimingHeader = "scenario,planner,alpha,seed,plan_s,follow_s";
+
+std::string list_of(const std::vector<double>& v) {
+  std::string s;
+  for (double x : v) s += (s.empty() ? "" : ":") + io::format_number(x);
+  return s;
+}
 
 std::string settings_key(const PathStudyConfig& c, double turning_radius) {
   const auto& s = c.survey;
   std::ostringstream k;
-  // v3: the GP behind the planned field moved to LAPACK and a vectorised
-  // gradient (older units differ in the last bits of its hyperparameters).
-  k << "paths v3 kernel=" << c.kernel << " rrt_iterations=" << c.rrt_iterations << " radius=" << turning_radius
-    << " vessel=" << c.vessel_length_m << " lane=" << s.lane_spacing_m << " first=" << s.first_leg_offset_m
+  // v4: RRT* ends at the goal pose, LOS switching at the segment end, and the
+  // sensitivity rows (v3: the GP behind the planned field moved to LAPACK).
+  k << "paths v4 kernel=" << c.kernel << " rrt_iterations=" << c.rrt_iterations << " radius=" << turning_radius
+    << " vessel=" << c.vessel_length_m << " switch=" << c.switch_distance_m << " dilation=" << c.dilation_m
+    << " sensitivity=" << c.sensitivity_alpha << "/" << list_of(c.sensitivity_vessel_lengths) << "/"
+    << list_of(c.sensitivity_switch_distances) << "/" << list_of(c.sensitivity_dilations)
+    << " lane=" << s.lane_spacing_m << " first=" << s.first_leg_offset_m
     << " range=" << s.min_range_m << ":" << s.max_range_m << " ping=" << s.ping_spacing_m
     << " across=" << s.sample_spacing_m << " noise=" << s.noise_fraction << " bin=" << s.bin_size_m;
   return k.str();
 }
+
+// A hull and the Dubins radius measured for it.
+struct Vessel {
+  double length_m;
+  vessel::VesselModel model;
+  double turning_radius;
+};
 
 struct FieldUnit {
   const scenario::Scenario* scenario;
@@ -80,12 +99,24 @@ void build_gp_field(const FieldUnit& u, const PathStudyConfig& cfg, const io::Un
   store.save(u.key, u.scenario->id + "," + std::to_string(u.seed) + "," + io::format_number(update.nlml) + "\n");
 }
 
+// One plan on one field (planner, alpha, hull, dilation), followed by the
+// vessel once per acceptance distance. `main` units are the study proper
+// (paths.csv, polylines, timing); every (switch distance) listed in
+// `sensitivity_switches` also gives a row of paths_sensitivity.csv.
 struct PlanUnit {
   const FieldUnit* field;
   std::string planner;
   double alpha;
+  const Vessel* vessel;
+  double dilation_m;
+  bool main;
+  std::vector<double> sensitivity_switches;
   std::string key;
 };
+
+// A main unit's own key marks it done (its sensitivity rows are saved
+// before it); a sensitivity-only unit's rows are its key.
+std::string sensitivity_key(const PlanUnit& u) { return u.main ? u.key + "_sens" : u.key; }
 
 std::string metrics_cells(const std::vector<field::Point>& path, const field::Field& gp, const field::Field& truth,
                           double alpha) {
@@ -98,48 +129,77 @@ std::string metrics_cells(const std::vector<field::Point>& path, const field::Fi
   return s.str();
 }
 
-void run_plan_unit(const PlanUnit& u, const PathStudyConfig& cfg, const vessel::VesselModel& vessel,
-                   double turning_radius, const io::UnitStore& store) {
+plan::PlanResult plan_one(const PlanUnit& u, const PathStudyConfig& cfg, const plan::CostField& cost,
+                          const plan::Pose& start, const plan::Pose& goal) {
+  if (u.planner == "astar") {
+    plan::AStarOptions o;
+    o.alpha = u.alpha;
+    return plan::plan_astar(cost, start, goal, o);
+  }
+  plan::RrtStarOptions o;
+  o.alpha = u.alpha;
+  o.turning_radius = u.vessel->turning_radius;
+  o.iterations = cfg.rrt_iterations;
+  o.seed = u.field->seed;
+  return plan::plan_rrtstar(cost, start, goal, o);
+}
+
+void run_plan_unit(const PlanUnit& u, const PathStudyConfig& cfg, const io::UnitStore& store) {
   const scenario::Scenario& sc = *u.field->scenario;
   const field::Field gp_field = field::read_asc(u.field->path);
-  const plan::CostField cost = plan::cost_field(gp_field);
+  const plan::CostField cost = plan::cost_field(gp_field, u.dilation_m);
   const plan::Pose start{sc.start.x, sc.start.y, sc.start.heading_rad};
   const plan::Pose goal{sc.goal.x, sc.goal.y, sc.goal.heading_rad};
   const std::string where = sc.id + "/" + u.planner + "/alpha " + alpha_label(u.alpha);
   plan::PlanResult planned;
   try {
-    if (u.planner == "astar") {
-      plan::AStarOptions o;
-      o.alpha = u.alpha;
-      planned = plan::plan_astar(cost, start, goal, o);
-    } else {
-      plan::RrtStarOptions o;
-      o.alpha = u.alpha;
-      o.turning_radius = turning_radius;
-      o.iterations = cfg.rrt_iterations;
-      o.seed = u.field->seed;
-      planned = plan::plan_rrtstar(cost, start, goal, o);
-    }
+    planned = plan_one(u, cfg, cost, start, goal);
   } catch (const io::InputError& e) {
     // The GP field can turn a start or goal into an obstacle: say which run.
     throw io::InputError(where + " (" + u.field->path + ")", "planning", e.what());
   }
+  const bool solved = planned.status == plan::PlanStatus::Solved;
+  const std::string none = "nan,nan,nan,nan,nan,nan";
+  const std::string planned_cells =
+      solved ? metrics_cells(planned.path, gp_field, sc.truth, u.alpha) + ",solved" : none + "," + plan::to_string(planned.status);
+  const auto follow = [&](double switch_distance, double& seconds) {
+    vessel::FollowOptions o;
+    o.switch_distance_m = switch_distance;
+    const auto t0 = Clock::now();
+    vessel::FollowResult r = vessel::follow_path(u.vessel->model, planned.path, start.heading, o);
+    seconds = seconds_since(t0);
+    return r;
+  };
   const std::string prefix = sc.id + "," + u.planner + "," + alpha_label(u.alpha) + "," + std::to_string(u.field->seed);
+
+  std::ostringstream sens;
+  for (double r : u.sensitivity_switches) {
+    const std::string setting = prefix + "," + io::format_number(u.vessel->length_m) + "," + io::format_number(r) +
+                                "," + io::format_number(u.dilation_m) + "," + io::format_number(u.vessel->turning_radius);
+    sens << setting << ",planned," << planned_cells << "\n";
+    if (!solved) {
+      sens << setting << ",executed," << none << ",not_run\n";
+      continue;
+    }
+    double seconds = 0;
+    const vessel::FollowResult executed = follow(r, seconds);
+    sens << setting << ",executed," << metrics_cells(executed.executed, gp_field, sc.truth, u.alpha) << ","
+         << vessel::to_string(executed.status) << "\n";
+  }
+  if (!u.sensitivity_switches.empty()) store.save(sensitivity_key(u), sens.str());
+  if (!u.main) return;
+
   const std::string stem = cfg.out_dir + "/paths/" + sc.id + "_" + u.planner + "_a" + alpha_label(u.alpha) + "_seed" +
                            std::to_string(u.field->seed);
   std::ostringstream rows;
-  const std::string none = "nan,nan,nan,nan,nan,nan";
   double follow_s = 0;
-  if (planned.status != plan::PlanStatus::Solved) {
-    rows << prefix << ",planned," << none << "," << plan::to_string(planned.status) << "\n";
+  rows << prefix << ",planned," << planned_cells << "\n";
+  if (!solved) {
     rows << prefix << ",executed," << none << ",not_run\n";
   } else {
     plan::write_path_csv(stem + "_planned.csv", planned.path);
-    const auto t0 = Clock::now();
-    const vessel::FollowResult executed = vessel::follow_path(vessel, planned.path, start.heading);
-    follow_s = seconds_since(t0);
+    const vessel::FollowResult executed = follow(cfg.switch_distance_m, follow_s);
     plan::write_path_csv(stem + "_executed.csv", executed.executed);
-    rows << prefix << ",planned," << metrics_cells(planned.path, gp_field, sc.truth, u.alpha) << ",solved\n";
     rows << prefix << ",executed," << metrics_cells(executed.executed, gp_field, sc.truth, u.alpha) << ","
          << vessel::to_string(executed.status) << "\n";
   }
@@ -148,6 +208,8 @@ void run_plan_unit(const PlanUnit& u, const PathStudyConfig& cfg, const vessel::
   store.save(u.key + "_timing", prefix + timing);
   store.save(u.key, rows.str());
 }
+
+bool contains(const std::vector<double>& v, double x) { return std::find(v.begin(), v.end(), x) != v.end(); }
 
 }  // namespace
 
@@ -161,12 +223,35 @@ int run_path_study(const PathStudyConfig& cfg) {
   for (const auto& p : cfg.planners)
     if (p != "astar" && p != "rrtstar") throw io::InputError("--planners", "'" + p + "'", "astar or rrtstar");
   if (cfg.rrt_iterations == 0) throw io::InputError("--iterations", "RRT* budget", "at least 1 iteration");
+  const auto check_each = [](const std::vector<double>& v, const char* flag, bool zero_ok) {
+    for (double x : v)
+      if (!std::isfinite(x) || x < 0 || (!zero_ok && x == 0))
+        throw io::InputError(flag, "'" + io::format_number(x) + "'", zero_ok ? "metres >= 0" : "metres > 0");
+  };
+  check_each({cfg.vessel_length_m}, "--vessel-length", false);
+  check_each({cfg.switch_distance_m}, "--switch-distance", true);
+  check_each({cfg.dilation_m}, "--dilation", true);
+  check_each(cfg.sensitivity_vessel_lengths, "--sensitivity-lengths", false);
+  check_each(cfg.sensitivity_switch_distances, "--sensitivity-switches", true);
+  check_each(cfg.sensitivity_dilations, "--sensitivity-dilations", true);
+  if (!cfg.sensitivity_vessel_lengths.empty() && cfg.sensitivity_switch_distances.empty())
+    throw io::InputError("--sensitivity-switches", "switch distance list", "at least one distance when hull lengths are given");
+  plan::check_alpha(cfg.sensitivity_alpha, "--sensitivity-alpha");
   gp::make_kernel(cfg.kernel);
   std::vector<scenario::Scenario> scenarios;
   for (const auto& spec : cfg.scenarios) scenarios.push_back(scenario::load_scenario(spec));
 
-  const vessel::VesselModel vessel = vessel::default_vessel(cfg.vessel_length_m);
-  const double turning_radius = vessel::dubins_turning_radius(vessel);
+  // Every hull the study drives, the main one first; each gets the Dubins
+  // radius of its own measured turning circle.
+  std::vector<double> lengths{cfg.vessel_length_m};
+  for (double l : cfg.sensitivity_vessel_lengths)
+    if (!contains(lengths, l)) lengths.push_back(l);
+  std::vector<Vessel> vessels;
+  for (double l : lengths) {
+    const vessel::VesselModel m = vessel::default_vessel(l);
+    vessels.push_back({l, m, vessel::dubins_turning_radius(m)});
+  }
+  const double turning_radius = vessels.front().turning_radius;
   std::cerr << "path_study: Dubins turning radius " << turning_radius << " m (vessel turning circle + margin)\n";
   const io::UnitStore store(cfg.out_dir + "/units/paths", settings_key(cfg, turning_radius));
   const int hw = std::max(1u, std::thread::hardware_concurrency());
@@ -196,28 +281,55 @@ int run_path_study(const PathStudyConfig& cfg) {
   }
   gp::set_threads(0);
 
-  // Stage 2: every planner and alpha on every field, then the vessel.
+  // Stage 2: every planner and alpha on every field, then the vessel; then
+  // the sensitivity settings at sensitivity_alpha.
+  const bool sensitivity = !cfg.sensitivity_vessel_lengths.empty() || !cfg.sensitivity_dilations.empty();
   std::vector<PlanUnit> units;
   for (const auto& f : fields)
-    for (const auto& p : cfg.planners)
-      for (double a : cfg.alphas)
-        units.push_back({&f, p, a, "plan_" + f.key.substr(6) + "_" + p + "_a" + alpha_label(a)});
+    for (const auto& p : cfg.planners) {
+      const std::string stem = "plan_" + f.key.substr(6) + "_" + p + "_a";
+      for (double a : cfg.alphas) {
+        PlanUnit u{&f, p, a, &vessels.front(), cfg.dilation_m, true, {}, stem + alpha_label(a)};
+        if (sensitivity && a == cfg.sensitivity_alpha && contains(cfg.sensitivity_vessel_lengths, cfg.vessel_length_m))
+          u.sensitivity_switches = cfg.sensitivity_switch_distances;
+        units.push_back(u);
+      }
+      if (!sensitivity) continue;
+      const double a = cfg.sensitivity_alpha;
+      for (const Vessel& v : vessels)
+        if ((v.length_m != cfg.vessel_length_m || !contains(cfg.alphas, a)) &&
+            contains(cfg.sensitivity_vessel_lengths, v.length_m))
+          units.push_back({&f, p, a, &v, cfg.dilation_m, false, cfg.sensitivity_switch_distances,
+                           stem + alpha_label(a) + "_L" + io::format_number(v.length_m)});
+      for (double d : cfg.sensitivity_dilations)
+        if (d != cfg.dilation_m)
+          units.push_back({&f, p, a, &vessels.front(), d, false, {cfg.switch_distance_m},
+                           stem + alpha_label(a) + "_dilation" + io::format_number(d)});
+    }
   io::Progress progress("path_study plans", static_cast<int>(units.size()));
   io::parallel_for(static_cast<int>(units.size()), cfg.jobs, [&](int i) {
     const PlanUnit& u = units[static_cast<std::size_t>(i)];
-    const std::string what = u.field->scenario->id + "/" + u.planner + "/alpha " + alpha_label(u.alpha) + "/seed " +
-                             std::to_string(u.field->seed);
+    std::string what = u.field->scenario->id + "/" + u.planner + "/alpha " + alpha_label(u.alpha) + "/seed " +
+                       std::to_string(u.field->seed);
+    if (!u.main)
+      what += " (sensitivity: " + io::format_number(u.vessel->length_m) + " m hull, dilation " +
+              io::format_number(u.dilation_m) + " m)";
     if (store.done(u.key)) return progress.skipped(what);
-    run_plan_unit(u, cfg, vessel, turning_radius, store);
+    run_plan_unit(u, cfg, store);
     std::lock_guard<std::mutex> lock(count_mutex);
     ++computed;
     progress.finished(what);
   });
 
-  std::vector<std::string> keys, timing_keys;
-  for (const auto& u : units) keys.push_back(u.key), timing_keys.push_back(u.key + "_timing");
+  std::vector<std::string> keys, timing_keys, sensitivity_keys;
+  for (const auto& u : units) {
+    if (u.main) keys.push_back(u.key), timing_keys.push_back(u.key + "_timing");
+    if (!u.sensitivity_switches.empty()) sensitivity_keys.push_back(sensitivity_key(u));
+  }
   store.assemble(cfg.out_dir + "/paths.csv", kPathsHeader, keys);
   store.assemble(cfg.out_dir + "/paths_timing.csv", kTimingHeader, timing_keys);
+  if (!sensitivity_keys.empty())
+    store.assemble(cfg.out_dir + "/paths_sensitivity.csv", kSensitivityHeader, sensitivity_keys);
   return computed;
 }
 

@@ -21,12 +21,25 @@ struct PathStudyConfig {
   survey::SurveyConfig survey;
   unsigned rrt_iterations = 5000;
   double vessel_length_m = 6.0;
+  double switch_distance_m = 0.0;  // LOS acceptance distance R (vessel/guidance.hpp)
+  double dilation_m = 5.0;         // disc the GP field is dilated by before planning (0 = raw field)
+  // The sensitivity of the executed-vs-planned comparison (docs/design.md §4.5):
+  // at sensitivity_alpha, every hull length x acceptance distance, plus one
+  // run per sensitivity_dilations entry at the main hull and R. Empty lengths
+  // and dilations switch it off.
+  double sensitivity_alpha = 0.75;
+  std::vector<double> sensitivity_vessel_lengths{6, 12, 24};
+  std::vector<double> sensitivity_switch_distances{0, 5, 10};
+  std::vector<double> sensitivity_dilations{0};
   std::string out_dir = "reports/data";
   int jobs = 1;
 };
 
 // Writes into out_dir: paths.csv (docs/design.md §4.6 columns, one row per planned and
-// per executed path), paths_timing.csv (plan_s, follow_s), paths/ (polylines:
+// per executed path), paths_timing.csv (plan_s, follow_s), paths_sensitivity.csv
+// (the same columns after the seed plus vessel_length_m, switch_distance_m,
+// dilation_m, turning_radius_m: one planned and one executed row per
+// sensitivity setting), paths/ (polylines:
 // <scenario>_<planner>_a<alpha>_seed<seed>_{planned,executed}.csv), fields/
 // (<scenario>_<kernel>_seed<seed>_final.asc, the planners' input) and units/.
 // Returns the number of units computed (not resumed).

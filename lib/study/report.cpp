@@ -146,7 +146,18 @@ void write_report(const std::string& dir) {
   r.heading(3, "Planning claims (P1–P7)");
   r.table("tables/path_claims.md", "the path study did not run");
 
-  r.heading(2, "10. Timing");
+  r.heading(2, "10. Sensitivity: executed vs planned under other hulls, switching rules and dilation");
+  r.text("The paper does not give its vessel or its waypoint-switching rule, yet both decide how executed paths "
+         "differ from planned ones (P5–P7). At α = 0.75 every plan is therefore followed again with the LOS "
+         "acceptance distance R ∈ {0, 5, 10} m (a segment is left once the along-track distance left on it is at "
+         "most R; R = 0, the default, switches when the progress passes its end) by the same Mariner Froude-scaled to "
+         "6, 12 and 24 m (RRT* replans with each hull's own Dubins radius), and once more planned on the undilated GP "
+         "field. Bars: executed minus planned in % of planned, the mean over scenarios per seed, then the mean over "
+         "seeds; error bars span the seeds.");
+  r.figure("figures/sensitivity.png", "Executed − planned length and cost (%) for each hull length / acceptance distance");
+  r.table("tables/sensitivity.md", "the path study ran without its sensitivity settings");
+
+  r.heading(2, "11. Timing");
   if (r.exists("figures/timing_gp.png") || r.exists("figures/timing_planners.png")) {
     r.figure("figures/timing_gp.png",
              "GP: NLML + gradient and covariance time vs n per kernel (log-log, fitted exponents), Cholesky vs "
@@ -160,7 +171,7 @@ void write_report(const std::string& dir) {
   r.text("Side by side with scikit-learn (`make compare`, one run on one machine):");
   r.table("tables/compare.md", "no peer comparison in this run: `make compare` writes it");
 
-  r.heading(2, "11. Provenance");
+  r.heading(2, "12. Provenance");
   provenance(r, dir);
   r.write();
 }
