@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "io/atomic_file.hpp"
+#include "study/claims.hpp"
 
 namespace safepath::study {
 
@@ -26,14 +27,19 @@ class Report {
     else md_ << "> Missing: `" << rel << "` (" << caption << ") was not produced by this run.\n\n";
   }
 
-  // A markdown table written by a study, embedded as it is.
-  void table(const std::string& rel, const std::string& missing_note) {
+  // A markdown table written by a study, embedded as it is, less a leading
+  // `skip` the report has already shown (e.g. a second table's preamble).
+  void table(const std::string& rel, const std::string& missing_note, const std::string& skip = "") {
     std::ifstream in(dir_ + "/" + rel);
     if (!in) {
       md_ << "> Missing: `" << rel << "` (" << missing_note << ").\n\n";
       return;
     }
-    md_ << in.rdbuf() << "\n";
+    std::ostringstream text;
+    text << in.rdbuf();
+    std::string t = text.str();
+    if (!skip.empty() && t.compare(0, skip.size(), skip) == 0) t.erase(0, skip.size());
+    md_ << t << "\n";
   }
 
   bool exists(const std::string& rel) const { return fs::exists(dir_ + "/" + rel); }
@@ -144,7 +150,7 @@ void write_report(const std::string& dir) {
   r.heading(3, "Kernel claims (K1–K4)");
   r.table("tables/kernel_claims.md", "the kernel study did not run");
   r.heading(3, "Planning claims (P1–P7)");
-  r.table("tables/path_claims.md", "the path study did not run");
+  r.table("tables/path_claims.md", "the path study did not run", claims_preamble());  // shown once, above
 
   r.heading(2, "10. Sensitivity: executed vs planned under other hulls, switching rules and dilation");
   r.text("The paper does not give its vessel or its waypoint-switching rule, yet both decide how executed paths "
