@@ -47,7 +47,9 @@ nlohmann::json environment_manifest() {
   const std::string src = SAFEPATH_SOURCE_DIR;
   const std::string commit = command_output("git -C '" + src + "' rev-parse HEAD");
   m["git"] = {{"commit", commit.empty() ? "unknown" : commit},
-              {"dirty", !command_output("git -C '" + src + "' status --porcelain --untracked-files=no", false).empty()}};
+              // reports/ is what a reproduction run rewrites; dirty means the code differed from the commit.
+              {"dirty", !command_output("git -C '" + src + "' status --porcelain --untracked-files=no -- . "
+                                        "':(exclude)reports'", false).empty()}};
   m["build"] = {{"compiler", std::string("g++ ") + __VERSION__},
                 {"build_type", SAFEPATH_BUILD_TYPE},
                 {"flags", SAFEPATH_CXX_FLAGS},

@@ -1,6 +1,6 @@
 #pragma once
 // Provenance: what produced a set of results (docs/design.md §4.6 manifest.json): the git
-// commit and whether the tree was dirty, compiler and flags, library versions,
+// commit and whether the code was dirty (changes under reports/ do not count), compiler and flags, library versions,
 // the machine. Callers add their own settings, seeds and wall times.
 #include <nlohmann/json.hpp>
 
