@@ -29,4 +29,11 @@ PathMetrics evaluate(const std::vector<field::Point>& path, const field::Field& 
 
 double path_length(const std::vector<field::Point>& path);
 
+// Metres of the path inside cells whose value exceeds `threshold` (the cell
+// containing each step's midpoint, steps at most `spacing_m` long; outside the
+// grid counts as the nearest edge cell): e.g. the metres a vessel drove
+// through ground-truth obstacles. Throws io::InputError as evaluate() does.
+double length_above(const std::vector<field::Point>& path, const field::Field& values, double threshold,
+                    double spacing_m = 0.25);
+
 }  // namespace safepath::metrics

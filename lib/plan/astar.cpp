@@ -44,6 +44,25 @@ std::vector<Move> moves_for(int connectivity) {
   return m;
 }
 
+// The edge cost of `m` from cell (uc, ur), both ends inside the grid and the
+// target free: L * (1 + alpha * mean c) over the move's cells (astar.hpp);
+// infinity when a cell beside or crossed by the move is blocked.
+inline double move_cost(const std::vector<double>& c, const std::vector<std::uint8_t>& blocked, int cols, int uc,
+                        int ur, const Move& m, double length, double alpha) {
+  const std::int32_t u = ur * cols + uc, v = (ur + m.dr) * cols + (uc + m.dc);
+  double csum = c[u] + c[v];
+  double cnt = 2;
+  for (int e = 0; e < m.n_extra; ++e) {
+    const std::int32_t w = (ur + m.er[e]) * cols + (uc + m.ec[e]);  // lies between u and v: inside the grid
+    if (blocked[w]) return std::numeric_limits<double>::infinity();
+    if (m.extra_in_cost) {
+      csum += c[w];
+      cnt += 1;
+    }
+  }
+  return length * (1.0 + alpha * csum / cnt);
+}
+
 void check_options(const AStarOptions& options) {
   check_alpha(options.alpha);
   if (options.connectivity != 8 && options.connectivity != 16)
@@ -94,19 +113,9 @@ GridSearchResult astar_grid(const CostField& cost, int start_cell, int goal_cell
       if (vc < 0 || vr < 0 || vc >= cols || vr >= rows) continue;
       const std::int32_t v = vr * cols + vc;
       if (blocked[v] || closed[v]) continue;
-      double csum = c[u] + c[v];
-      double cnt = 2;
-      bool ok = true;
-      for (int e = 0; e < m.n_extra; ++e) {
-        const std::int32_t w = (ur + m.er[e]) * cols + (uc + m.ec[e]);  // lies between u and v: inside the grid
-        if (blocked[w]) ok = false;
-        if (m.extra_in_cost) {
-          csum += c[w];
-          cnt += 1;
-        }
-      }
-      if (!ok) continue;
-      const double ng = gcost[u] + move_len[mi] * (1.0 + alpha * csum / cnt);
+      const double edge = move_cost(c, blocked, cols, uc, ur, m, move_len[mi], alpha);
+      if (!std::isfinite(edge)) continue;
+      const double ng = gcost[u] + edge;
       if (ng < gcost[v]) {
         gcost[v] = ng;
         parent[v] = u;
@@ -123,6 +132,25 @@ GridSearchResult astar_grid(const CostField& cost, int start_cell, int goal_cell
     result.cost = std::numeric_limits<double>::infinity();
   }
   return result;
+}
+
+double astar_path_cost(const CostField& cost, const Path& path, const AStarOptions& options) {
+  check_options(options);
+  const field::Field& f = cost.dilated();
+  const std::vector<Move> moves = moves_for(options.connectivity);
+  double total = 0;
+  for (std::size_t i = 1; i < path.size(); ++i) {
+    const int uc = f.col_of(path[i - 1].x), ur = f.row_of(path[i - 1].y);
+    const int vc = f.col_of(path[i].x), vr = f.row_of(path[i].y);
+    if (uc == vc && ur == vr) continue;
+    const auto m = std::find_if(moves.begin(), moves.end(),
+                                [&](const Move& mv) { return mv.dc == vc - uc && mv.dr == vr - ur; });
+    if (m == moves.end() || cost.is_obstacle(vc, vr) || cost.is_obstacle(uc, ur))
+      return std::numeric_limits<double>::infinity();
+    total += move_cost(f.values(), cost.obstacle_mask(), f.cols(), uc, ur, *m,
+                       f.cell_size() * std::hypot(m->dc, m->dr), options.alpha);
+  }
+  return total;
 }
 
 PlanResult plan_astar(const CostField& cost, const Pose& start, const Pose& goal, const AStarOptions& options) {

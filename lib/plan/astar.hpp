@@ -32,6 +32,14 @@ struct AStarOptions {
 // cell cannot be reached.
 PlanResult plan_astar(const CostField& cost, const Pose& start, const Pose& goal, const AStarOptions& options = {});
 
+// The cost A* minimises, for any path of its shape: each vertex mapped to the
+// cell containing it, consecutive cells one move apart, summed with the edge
+// cost above on `cost`'s dilated field. Of plan_astar's own path it is
+// PlanResult::cost; of a path planned on another field it says what that path
+// costs in this field's search, where plan_astar's path is optimal. Infinity if
+// two consecutive cells are not one move apart or a move is not allowed here
+// (an obstacle, a cut corner).
+double astar_path_cost(const CostField& cost, const Path& path, const AStarOptions& options = {});
 
 // The search itself on cell indices (Field::index order): the optimal cell
 // sequence from start_cell to goal_cell (empty if unreachable), its cost and

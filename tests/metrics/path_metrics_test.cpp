@@ -66,6 +66,19 @@ TEST(PathMetrics, MaxSeesAPeakBetweenVertices) {
   EXPECT_NEAR(m.accumulated_complexity, 1.0, 1e-12);  // a hat of height 1 and base 2
 }
 
+TEST(PathMetrics, LengthAboveCountsTheMetresInsideHighCells) {
+  // A 20 m wide band of 0.95 across a 0.1 plain: a straight crossing spends
+  // 20 m in it, a diagonal crossing 20 * sqrt(2) m, a path beside it none.
+  field::Field f(100, 100, 1.0, 0, 0, 0.1);
+  for (int r = 0; r < 100; ++r)
+    for (int c = 40; c < 60; ++c) f.at(c, r) = 0.95;
+  EXPECT_NEAR(length_above({{10, 50}, {90, 50}}, f, 0.9), 20.0, 0.25);
+  EXPECT_NEAR(length_above({{10, 10}, {90, 90}}, f, 0.9), 20.0 * std::sqrt(2.0), 0.5);
+  EXPECT_DOUBLE_EQ(length_above({{10, 10}, {30, 90}}, f, 0.9), 0.0);
+  EXPECT_DOUBLE_EQ(length_above({{10, 50}, {90, 50}}, f, 0.95), 0.0);  // strictly above the threshold
+  EXPECT_THROW(length_above({{10, 50}, {90, 50}}, f, 0.9, 0.0), io::InputError);
+}
+
 TEST(PathMetrics, DegenerateAndBadPaths) {
   const Field f(5, 5, 1.0, 0, 0, 0.5);
   const PathMetrics empty = evaluate({}, f, 1.0);

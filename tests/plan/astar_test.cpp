@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <limits>
@@ -221,6 +222,36 @@ TEST(AStar, ReportsNoPathWhenTheGoalIsWalledOff) {
   EXPECT_EQ(r.status, PlanStatus::NoPath);
   EXPECT_TRUE(r.path.empty());
   EXPECT_EQ(to_string(r.status), "no_path");
+}
+
+TEST(AStar, PathCostOfItsOwnPathIsItsCostAndNoOtherPathIsCheaper) {
+  const field::Field truth = test::random_field(30, 30, 11, 1.0, 0.85);  // below the obstacle threshold
+  const CostField on_truth(truth, 1.5, 0.9);
+  // A "model" of the field: the truth with noise, as a GP would give.
+  field::Field model = truth;
+  const field::Field noise = test::random_field(30, 30, 12);
+  for (std::size_t i = 0; i < model.size(); ++i)
+    model.values()[i] = std::clamp(0.6 * model.values()[i] + 0.4 * noise.values()[i], 0.0, 1.0);
+  const CostField on_model(model, 1.5, 0.9);
+  int compared = 0;
+  for (double alpha : {0.0, 0.75, 2.0, 1000.0}) {
+    AStarOptions o;
+    o.alpha = alpha;
+    const Pose start{1.5, 1.5, 0}, goal{28.5, 27.5, 0};
+    if (on_truth.is_blocked(start.x, start.y) || on_truth.is_blocked(goal.x, goal.y)) continue;
+    const PlanResult best = plan_astar(on_truth, start, goal, o);
+    ASSERT_EQ(best.status, PlanStatus::Solved);
+    EXPECT_NEAR(astar_path_cost(on_truth, best.path, o), best.cost, 1e-9 * best.cost) << alpha;
+    if (on_model.is_blocked(start.x, start.y) || on_model.is_blocked(goal.x, goal.y)) continue;
+    const PlanResult other = plan_astar(on_model, start, goal, o);
+    if (other.status != PlanStatus::Solved) continue;
+    const double c = astar_path_cost(on_truth, other.path, o);  // inf if it crosses a truth obstacle
+    EXPECT_GE(c, best.cost * (1 - 1e-12)) << alpha;
+    ++compared;
+  }
+  EXPECT_GT(compared, 0);
+  // Not a path of grid moves: two cells apart.
+  EXPECT_TRUE(std::isinf(astar_path_cost(on_truth, {{1.5, 1.5}, {3.5, 1.5}})));
 }
 
 TEST(AStar, RejectsBadRequests) {
