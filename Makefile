@@ -4,7 +4,7 @@ BUILD ?= build
 JOBS  ?= $(shell nproc)
 CMAKE_FLAGS ?=
 
-.PHONY: all deps configure build test reproduce reproduce-quick timing compare clean
+.PHONY: all deps configure build test reproduce reproduce-quick timing compare compare-kernels clean
 
 all: build
 
@@ -45,3 +45,11 @@ timing: build
 COMPARE_FLAGS ?=
 compare: build
 	/usr/bin/python3 scripts/compare_sklearn.py --binary $(BUILD)/bench/gp_fit --timing $(BUILD)/bench/timing --tables reports/tables $(COMPARE_FLAGS)
+
+# A new kernel beside the baselines, on RMSE and on the regret of the paths it
+# yields: reports/compare-kernels/tables/kernel_compare.md. E.g.
+#   make compare-kernels KERNELS=matern1,matern_add,se SEEDS=1,2,3
+KERNELS ?= matern_add,matern3,se
+SEEDS ?= 1,2,3
+compare-kernels: build
+	scripts/compare-kernels --kernels $(KERNELS) --seeds $(SEEDS) --build $(BUILD)

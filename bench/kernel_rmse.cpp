@@ -10,6 +10,7 @@
 #include "io/progress.hpp"
 #include "study/kernel_ranking.hpp"
 #include "study/kernel_study.hpp"
+#include "study/regret_summary.hpp"
 
 using namespace safepath;
 
@@ -37,6 +38,19 @@ int main(int argc, char** argv) {
   app.add_option("--out", cfg.out_dir, "Folder for kernel_rmse.csv, fields/ and the resume state units/")->capture_default_str();
   app.add_option("--tables", tables, "Folder for kernel_ranking.{md,csv} and kernel_claims.{md,csv}")->capture_default_str();
   app.add_option("--jobs", cfg.jobs, "Units of work run in parallel")->check(io::whole_at_least(1))->capture_default_str();
+  std::vector<int> regret_turns;
+  bool no_regret = false;
+  app.add_option("--regret-turns", regret_turns,
+                 "Survey turns at which the regret study plans on the GP field, strictly increasing (the last turn is "
+                 "always one; default 6,12,18,24,36)")
+      ->delimiter(',');
+  app.add_option("--regret-alphas", cfg.regret.alphas, "Alphas of the regret study, comma-separated")
+      ->delimiter(',')->capture_default_str();
+  app.add_option("--regret-planners", cfg.regret.planners, "Planners of the regret study: astar, rrtstar (slower)")
+      ->delimiter(',')->capture_default_str();
+  app.add_option("--regret-iterations", cfg.regret.rrt_iterations, "RRT* iteration budget of the regret study")
+      ->check(io::whole_at_least(1))->capture_default_str();
+  app.add_flag("--no-regret", no_regret, "Skip the regret study (no kernel_regret.csv)");
   app.add_flag("--quick", quick, "Reduced preset for a first look (10 m bins, RMSE every 4th turn)");
   app.add_flag("--verbose", cfg.verbose, "A progress line per recorded turn, not only per unit");
   SAFEPATH_CLI_PARSE(app, argc, argv);
@@ -45,10 +59,15 @@ int main(int argc, char** argv) {
     if (quick) {
       if (app.count("--bin") == 0) cfg.survey.bin_size_m = 10.0;
       if (app.count("--eval-every") == 0) cfg.eval_every = 4;
+      if (app.count("--regret-iterations") == 0) cfg.regret.rrt_iterations = 1500;
     }
+    cfg.regret_enabled = !no_regret;
+    if (!regret_turns.empty()) cfg.regret.turns = regret_turns, cfg.regret.turns_given = true;
     const auto t0 = std::chrono::steady_clock::now();
     const int computed = study::run_kernel_study(cfg);
     study::write_kernel_tables(cfg.out_dir + "/kernel_rmse.csv", tables);
+    if (cfg.regret_enabled)
+      study::write_regret_tables(cfg.out_dir + "/kernel_regret.csv", cfg.out_dir, tables);
     const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     std::cerr << "kernel_rmse: " << computed << " units computed in " << io::format_duration(s) << "; "
               << cfg.out_dir << "/kernel_rmse.csv, " << tables << "/kernel_ranking.md\n";

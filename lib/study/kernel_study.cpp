@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <memory>
 #include <cmath>
 #include <set>
 #include <sstream>
@@ -16,7 +17,9 @@
 #include "io/progress.hpp"
 #include "io/unit_store.hpp"
 #include "scenario/scenario.hpp"
+#include "plan/plan_result.hpp"
 #include "study/kernel_ranking.hpp"
+#include "study/planning.hpp"
 #include "study/surveyed_gp.hpp"
 
 namespace safepath::study {
@@ -62,13 +65,20 @@ void run_unit(const Unit& u, const KernelStudyConfig& cfg, const io::UnitStore& 
       std::find(cfg.snapshot_kernels.begin(), cfg.snapshot_kernels.end(), u.kernel) != cfg.snapshot_kernels.end();
   const gp::GridGeometry grid = grid_of(truth);
   const std::string where = u.scenario->id + "/" + u.kernel + "/seed " + std::to_string(u.seed);
+  std::set<int> checkpoints;
+  std::unique_ptr<RegretScorer> regret;
+  if (cfg.regret_enabled) {
+    const std::vector<int> c = regret_checkpoints(cfg.regret, last);
+    checkpoints.insert(c.begin(), c.end());
+    regret = std::make_unique<RegretScorer>(*u.scenario, cfg.regret, u.seed);
+  }
 
-  std::ostringstream rows, timing;
+  std::ostringstream rows, timing, regret_rows;
   while (sv.turns_done() < last) {
     sv.advance();
     const int t = sv.turns_done();
-    const bool record = recorded.count(t) > 0, snap = snapshots && t == snapshot;
-    if (!record && !snap && !model.schedule().should_refit(t)) continue;
+    const bool record = recorded.count(t) > 0, snap = snapshots && t == snapshot, check = checkpoints.count(t) > 0;
+    if (!record && !snap && !check && !model.schedule().should_refit(t)) continue;
     const survey::Observations obs = sv.observations();
     gp::TurnUpdate update;
     try {
@@ -76,7 +86,7 @@ void run_unit(const Unit& u, const KernelStudyConfig& cfg, const io::UnitStore& 
     } catch (const std::exception& e) {
       throw io::InputError(where, "turn " + std::to_string(t), std::string("a GP that can be fitted (") + e.what() + ")");
     }
-    if (!record && !snap) continue;
+    if (!record && !snap && !check) continue;
     const auto t0 = Clock::now();
     const Eigen::VectorXd mean = model.predict_grid_mean(grid);
     const double predict_s = seconds_since(t0);
@@ -89,8 +99,13 @@ void run_unit(const Unit& u, const KernelStudyConfig& cfg, const io::UnitStore& 
       field::write_asc(stem + "_coverage_seed" + std::to_string(u.seed) + "_t" + std::to_string(t) + ".asc",
                        sv.coverage());
     }
-    if (!record) continue;
     const std::string prefix = u.scenario->id + "," + u.kernel + "," + std::to_string(u.seed) + "," + std::to_string(t);
+    if (check) {
+      field::Field predicted = truth;
+      std::copy(mean.data(), mean.data() + mean.size(), predicted.values().begin());
+      regret_rows << regret->rows(prefix + "," + io::format_number(rmse(mean, truth)), predicted);
+    }
+    if (!record) continue;
     rows << prefix << "," << obs.size() << "," << (update.refitted ? 1 : 0) << "," << io::format_number(rmse(mean, truth))
          << "," << io::format_number(update.nlml) << "," << hyper_text(model.hyper_names(), update.hyper) << "\n";
     char buf[64];
@@ -100,8 +115,9 @@ void run_unit(const Unit& u, const KernelStudyConfig& cfg, const io::UnitStore& 
     timing << prefix << buf;
     if (cfg.verbose) progress.note(where + " turn " + std::to_string(t) + "/" + std::to_string(last));
   }
-  // Timing first: the unit counts as done once its result rows exist.
+  // Timing and regret first: the unit counts as done once its result rows exist.
   store.save(u.key + "_timing", timing.str());
+  if (regret) store.save(u.key + "_regret", regret_rows.str());
   store.save(u.key, rows.str());
 }
 
@@ -115,7 +131,8 @@ std::string settings_key(const KernelStudyConfig& c) {
   k << "kernel_rmse v3 turns=" << c.turns << " eval_every=" << c.eval_every << " snapshot=" << c.snapshot_turn
     << " lane=" << s.lane_spacing_m << " first=" << s.first_leg_offset_m << " range=" << s.min_range_m << ":"
     << s.max_range_m << " ping=" << s.ping_spacing_m << " across=" << s.sample_spacing_m
-    << " noise=" << s.noise_fraction << " bin=" << s.bin_size_m;
+    << " noise=" << s.noise_fraction << " bin=" << s.bin_size_m << " "
+    << (c.regret_enabled ? regret_settings(c.regret) : std::string("regret off"));
   return k.str();
 }
 
@@ -137,6 +154,12 @@ int run_kernel_study(const KernelStudyConfig& cfg) {
   for (const auto& spec : cfg.scenarios) scenarios.push_back(scenario::load_scenario(spec));
   {
     survey::LawnmowerSurvey probe(scenarios.front().truth, cfg.survey);  // settings fail early too
+    if (cfg.regret_enabled) {
+      const int last = cfg.turns > 0 ? std::min(cfg.turns, probe.num_legs()) : probe.num_legs();
+      regret_checkpoints(cfg.regret, last);
+      check_planners(cfg.regret.planners, "--regret-planners");
+      for (double a : cfg.regret.alphas) plan::check_alpha(a, "--regret-alphas");
+    }
   }
 
   const io::UnitStore store(cfg.out_dir + "/units/kernel_rmse", settings_key(cfg));
@@ -168,10 +191,12 @@ int run_kernel_study(const KernelStudyConfig& cfg) {
   });
   gp::set_threads(0);
 
-  std::vector<std::string> keys, timing_keys;
-  for (const auto& u : units) keys.push_back(u.key), timing_keys.push_back(u.key + "_timing");
+  std::vector<std::string> keys, timing_keys, regret_keys;
+  for (const auto& u : units)
+    keys.push_back(u.key), timing_keys.push_back(u.key + "_timing"), regret_keys.push_back(u.key + "_regret");
   store.assemble(cfg.out_dir + "/kernel_rmse.csv", kRmseHeader, keys);
   store.assemble(cfg.out_dir + "/kernel_rmse_timing.csv", kTimingHeader, timing_keys);
+  if (cfg.regret_enabled) store.assemble(cfg.out_dir + "/kernel_regret.csv", RegretScorer::header(), regret_keys);
   write_kernel_summary(cfg.out_dir + "/kernel_rmse.csv", cfg.out_dir + "/kernel_rmse_summary.csv");
   return computed;
 }

@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "study/kernel_regret.hpp"
 #include "survey/lawnmower.hpp"
 
 namespace safepath::study {
@@ -22,6 +23,10 @@ struct KernelStudyConfig {
   survey::SurveyConfig survey;
   int snapshot_turn = 36;  // predicted fields saved after this turn (the paper's Fig. 3) ...
   std::vector<std::string> snapshot_kernels{"matern_add", "se"};  // ... for these kernels
+  // The regret study (study/kernel_regret.hpp) at these checkpoints, off
+  // with regret_enabled = false.
+  bool regret_enabled = true;
+  RegretConfig regret;
   std::string out_dir = "reports/data";
   int jobs = 1;
   bool verbose = false;  // a progress line per turn, not only per unit
@@ -30,7 +35,8 @@ struct KernelStudyConfig {
 // Writes into out_dir: kernel_rmse.csv (one row per scenario, kernel, seed and
 // recorded turn), kernel_rmse_timing.csv (fit_s, predict_s and a refit's NLML + gradient
 // evaluations, fit_evaluations, of the same rows),
-// kernel_rmse_summary.csv (mean, min and max over seeds), fields/ (snapshots),
+// kernel_rmse_summary.csv (mean, min and max over seeds), kernel_regret.csv
+// (RegretScorer's rows at the regret checkpoints), fields/ (snapshots),
 // units/ (resume state). Returns the number of units computed (not resumed).
 int run_kernel_study(const KernelStudyConfig& config);
 

@@ -17,11 +17,10 @@
 #include "io/progress.hpp"
 #include "io/unit_store.hpp"
 #include "metrics/path_metrics.hpp"
-#include "plan/astar.hpp"
 #include "plan/cost_field.hpp"
 #include "plan/path_csv.hpp"
-#include "plan/rrtstar.hpp"
 #include "scenario/scenario.hpp"
+#include "study/planning.hpp"
 #include "study/surveyed_gp.hpp"
 #include "vessel/model.hpp"
 #include "vessel/simulator.hpp"
@@ -129,21 +128,6 @@ std::string metrics_cells(const std::vector<field::Point>& path, const field::Fi
   return s.str();
 }
 
-plan::PlanResult plan_one(const PlanUnit& u, const PathStudyConfig& cfg, const plan::CostField& cost,
-                          const plan::Pose& start, const plan::Pose& goal) {
-  if (u.planner == "astar") {
-    plan::AStarOptions o;
-    o.alpha = u.alpha;
-    return plan::plan_astar(cost, start, goal, o);
-  }
-  plan::RrtStarOptions o;
-  o.alpha = u.alpha;
-  o.turning_radius = u.vessel->turning_radius;
-  o.iterations = cfg.rrt_iterations;
-  o.seed = u.field->seed;
-  return plan::plan_rrtstar(cost, start, goal, o);
-}
-
 void run_plan_unit(const PlanUnit& u, const PathStudyConfig& cfg, const io::UnitStore& store) {
   const scenario::Scenario& sc = *u.field->scenario;
   const field::Field gp_field = field::read_asc(u.field->path);
@@ -153,7 +137,8 @@ void run_plan_unit(const PlanUnit& u, const PathStudyConfig& cfg, const io::Unit
   const std::string where = sc.id + "/" + u.planner + "/alpha " + alpha_label(u.alpha);
   plan::PlanResult planned;
   try {
-    planned = plan_one(u, cfg, cost, start, goal);
+    planned = plan_path(u.planner, cost, start, goal, u.alpha,
+                        {u.vessel->turning_radius, cfg.rrt_iterations, u.field->seed});
   } catch (const io::InputError& e) {
     // The GP field can turn a start or goal into an obstacle: say which run.
     throw io::InputError(where + " (" + u.field->path + ")", "planning", e.what());
@@ -220,8 +205,7 @@ int run_path_study(const PathStudyConfig& cfg) {
   if (cfg.seeds.empty()) throw io::InputError("--seeds", "seed list", "at least one seed");
   if (cfg.alphas.empty()) throw io::InputError("--alphas", "alpha list", "at least one alpha");
   for (double a : cfg.alphas) plan::check_alpha(a, "--alphas");
-  for (const auto& p : cfg.planners)
-    if (p != "astar" && p != "rrtstar") throw io::InputError("--planners", "'" + p + "'", "astar or rrtstar");
+  check_planners(cfg.planners, "--planners");
   if (cfg.rrt_iterations == 0) throw io::InputError("--iterations", "RRT* budget", "at least 1 iteration");
   const auto check_each = [](const std::vector<double>& v, const char* flag, bool zero_ok) {
     for (double x : v)

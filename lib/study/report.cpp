@@ -163,7 +163,19 @@ void write_report(const std::string& dir) {
   r.figure("figures/sensitivity.png", "Executed − planned length and cost (%) for each hull length / acceptance distance");
   r.table("tables/sensitivity.md", "the path study ran without its sensitivity settings");
 
-  r.heading(2, "11. Timing");
+  r.heading(2, "11. From model error to path safety (beyond the paper)");
+  r.text("The paper picks a kernel by RMSE and then plans with it. Here every kernel's GP field at survey checkpoints "
+         "is planned on (A*, every α; the path study's dilation and obstacle threshold), the vessel follows the plan, "
+         "and both are scored on the ground truth against the oracle, the same planner on the truth itself.");
+  for (const char* s = kScenarios; *s; ++s)
+    r.figure(std::string("figures/regret_") + *s + ".png",
+             std::string("Relative regret of the planned path vs survey turn, scenario ") + *s +
+                 " (A*, α = 0.75; band: min–max over seeds)");
+  r.figure("figures/unsafe.png", "Metres the vessel drove through ground-truth obstacles vs survey turn (A*, α = 0.75)");
+  r.table("tables/kernel_regret.md", "the kernel study ran without the regret study");
+  r.table("tables/regret_claims.md", "the kernel study ran without the regret study", claims_preamble());
+
+  r.heading(2, "12. Timing");
   if (r.exists("figures/timing_gp.png") || r.exists("figures/timing_planners.png")) {
     r.figure("figures/timing_gp.png",
              "GP: NLML + gradient and covariance time vs n per kernel (log-log, fitted exponents), Cholesky vs "
@@ -177,7 +189,7 @@ void write_report(const std::string& dir) {
   r.text("Side by side with scikit-learn (`make compare`, one run on one machine):");
   r.table("tables/compare.md", "no peer comparison in this run: `make compare` writes it");
 
-  r.heading(2, "12. Provenance");
+  r.heading(2, "13. Provenance");
   provenance(r, dir);
   r.write();
 }

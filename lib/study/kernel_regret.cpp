@@ -1,0 +1,163 @@
+#include "study/kernel_regret.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <sstream>
+
+#include "io/csv.hpp"
+#include "io/error.hpp"
+#include "metrics/path_metrics.hpp"
+#include "plan/astar.hpp"
+#include "plan/cost_field.hpp"
+#include "study/planning.hpp"
+#include "vessel/simulator.hpp"
+#include "vessel/turning_circle.hpp"
+
+namespace safepath::study {
+
+namespace {
+
+constexpr double kNan = std::numeric_limits<double>::quiet_NaN();
+
+std::string list_of(const std::vector<double>& v) {
+  std::string s;
+  for (double x : v) s += (s.empty() ? "" : ":") + io::format_number(x);
+  return s;
+}
+
+plan::Pose pose(const scenario::Pose& p) { return {p.x, p.y, p.heading_rad}; }
+
+// The predicted field as the planners take it: a complexity in [0, 1].
+field::Field clamped(const field::Field& predicted) {
+  field::Field f = predicted;
+  for (double& v : f.values()) v = std::clamp(v, 0.0, 1.0);
+  return f;
+}
+
+}  // namespace
+
+std::vector<int> regret_checkpoints(const std::vector<int>& turns, int last_turn, const std::string& flag) {
+  std::vector<int> out;
+  for (std::size_t i = 0; i < turns.size(); ++i) {
+    const int t = turns[i];
+    if (t < 1 || t > last_turn)
+      throw io::InputError(flag, "turn " + std::to_string(t),
+                           "a survey turn in 1.." + std::to_string(last_turn) + " (the survey's last)");
+    if (i > 0 && t <= turns[i - 1])
+      throw io::InputError(flag, "turn " + std::to_string(t) + " after " + std::to_string(turns[i - 1]),
+                           "strictly increasing turns");
+    out.push_back(t);
+  }
+  if (out.empty() || out.back() != last_turn) out.push_back(last_turn);
+  return out;
+}
+
+std::vector<int> regret_checkpoints(const RegretConfig& config, int last_turn) {
+  if (config.turns_given) return regret_checkpoints(config.turns, last_turn);
+  std::vector<int> within;
+  for (int t : config.turns)
+    if (t < last_turn) within.push_back(t);
+  return regret_checkpoints(within, last_turn);
+}
+
+std::string regret_settings(const RegretConfig& c) {
+  std::ostringstream k;
+  std::vector<double> turns(c.turns.begin(), c.turns.end());
+  k << "regret v1 turns=" << list_of(turns) << " alphas=" << list_of(c.alphas) << " planners=";
+  for (const auto& p : c.planners) k << p << ";";
+  k << " rrt_iterations=" << c.rrt_iterations << " vessel=" << c.vessel_length_m << " switch=" << c.switch_distance_m
+    << " dilation=" << c.dilation_m << " threshold=" << c.obstacle_threshold;
+  return k.str();
+}
+
+const char* RegretScorer::header() {
+  return "scenario,kernel,seed,turn,rmse,alpha,planner,phase,status,cost,oracle_cost,regret,relative_regret,"
+         "complexity_truth,max_c_truth,unsafe_m,planner_cost,planner_oracle_cost,planner_regret";
+}
+
+RegretScorer::RegretScorer(const scenario::Scenario& scenario, const RegretConfig& config, std::uint64_t seed)
+    : scenario_(scenario),
+      config_(config),
+      seed_(seed),
+      vessel_(vessel::default_vessel(config.vessel_length_m)),
+      turning_radius_(vessel::dubins_turning_radius(vessel_)) {
+  check_planners(config.planners, "--regret-planners");
+  for (double a : config.alphas) plan::check_alpha(a, "--regret-alphas");
+  const plan::CostField truth_cost = plan::cost_field(scenario.truth, config.dilation_m, config.obstacle_threshold);
+  const PlannerSettings settings{turning_radius_, config.rrt_iterations, seed};
+  for (const auto& p : config.planners)
+    for (double a : config.alphas) {
+      plan::PlanResult r;
+      try {
+        r = plan_path(p, truth_cost, pose(scenario.start), pose(scenario.goal), a, settings);
+      } catch (const io::InputError&) {
+        r.status = plan::PlanStatus::NoPath;  // the truth itself blocks the start or goal: no oracle, no regret
+      }
+      Oracle o{p, a, r.status == plan::PlanStatus::Solved, kNan, kNan};
+      if (o.solved) {
+        o.cost = metrics::evaluate(r.path, scenario.truth, a).cost;
+        o.planner_cost = r.cost;
+      }
+      oracles_.push_back(o);
+    }
+}
+
+std::string RegretScorer::rows(const std::string& prefix, const field::Field& predicted) const {
+  const field::Field& truth = scenario_.truth;
+  const field::Field model = clamped(predicted);
+  const plan::CostField model_cost = plan::cost_field(model, config_.dilation_m, config_.obstacle_threshold);
+  const plan::CostField truth_cost = plan::cost_field(truth, config_.dilation_m, config_.obstacle_threshold);
+  const plan::Pose start = pose(scenario_.start), goal = pose(scenario_.goal);
+  const PlannerSettings settings{turning_radius_, config_.rrt_iterations, seed_};
+  std::ostringstream out;
+  for (const Oracle& o : oracles_) {
+    const std::string head = prefix + "," + io::format_number(o.alpha) + "," + o.planner + ",";
+    const auto row = [&](const char* phase, const std::string& status, const plan::Path* path, bool planner_scored) {
+      out << head << phase << "," << status;
+      double cost = kNan, chi = kNan, max_c = kNan, unsafe = kNan, planner_cost = kNan;
+      if (path) {
+        const metrics::PathMetrics m = metrics::evaluate(*path, truth, o.alpha);
+        cost = m.cost, chi = m.accumulated_complexity, max_c = m.max_complexity;
+        unsafe = metrics::length_above(*path, truth, config_.obstacle_threshold);
+        if (planner_scored && o.planner == "astar") {
+          plan::AStarOptions ao;
+          ao.alpha = o.alpha;
+          planner_cost = plan::astar_path_cost(truth_cost, *path, ao);
+        }
+      }
+      const double regret = cost - o.cost;
+      for (double v : {cost, o.cost, regret, regret / o.cost, chi, max_c, unsafe, planner_cost, o.planner_cost,
+                       planner_cost - o.planner_cost})
+        out << "," << io::format_number(v);
+      out << "\n";
+    };
+    if (!o.solved) {  // nothing to measure regret against
+      row("planned", "no_oracle", nullptr, false);
+      row("executed", "not_run", nullptr, false);
+      continue;
+    }
+    plan::PlanResult planned;
+    std::string status;
+    try {
+      planned = plan_path(o.planner, model_cost, start, goal, o.alpha, settings);
+      status = plan::to_string(planned.status);
+    } catch (const io::InputError&) {
+      // The model puts the start or goal inside an obstacle: no plan at this turn.
+      status = "endpoint_blocked";
+    }
+    if (planned.status != plan::PlanStatus::Solved || status == "endpoint_blocked") {
+      row("planned", status, nullptr, false);
+      row("executed", "not_run", nullptr, false);
+      continue;
+    }
+    row("planned", status, &planned.path, true);
+    vessel::FollowOptions fo;
+    fo.switch_distance_m = config_.switch_distance_m;
+    const vessel::FollowResult executed = vessel::follow_path(vessel_, planned.path, start.heading, fo);
+    row("executed", vessel::to_string(executed.status), &executed.executed, false);
+  }
+  return out.str();
+}
+
+}  // namespace safepath::study

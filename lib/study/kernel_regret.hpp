@@ -1,0 +1,87 @@
+#pragma once
+// From model error to path safety: how much worse is the path planned on a
+// kernel's GP field than the path a vessel with perfect knowledge would take?
+// At survey checkpoints the kernel study hands its predicted field here; a
+// planner plans on it (as the path study does: clamped to [0,1], dilated, the
+// same obstacle threshold), the vessel follows the plan, and both are scored
+// on the ground truth against the oracle: the same planner on the truth.
+//
+// Scorings (docs/design.md §4.8), all on the truth:
+//   cost     = l + alpha * chi on the undilated truth, as every study scores a
+//              path; oracle_cost is the oracle's. regret = cost - oracle_cost.
+//              The oracle minimised its objective on the dilated truth, not
+//              this, so regret can be slightly negative.
+//   planner_cost = the objective the planner minimises, on the truth (A*: its
+//              edge cost on the dilated truth, plan::astar_path_cost); the
+//              oracle is optimal there, so planner_regret >= 0 for A*'s
+//              planned paths that respect the truth's obstacles (inf if not).
+//              NaN for RRT* and for executed paths.
+//   unsafe_m = metres of the path inside truth cells above the obstacle
+//              threshold (undilated truth).
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "field/field.hpp"
+#include "plan/path.hpp"
+#include "scenario/scenario.hpp"
+#include "vessel/model.hpp"
+
+namespace safepath::study {
+
+struct RegretConfig {
+  std::vector<int> turns{6, 12, 18, 24, 36};  // checkpoints; the full survey is always one too
+  bool turns_given = false;  // false: the defaults, and those past a short survey's end are dropped
+  std::vector<double> alphas{0, 0.25, 0.75, 2, 1000};
+  std::vector<std::string> planners{"astar"};
+  unsigned rrt_iterations = 5000;
+  double vessel_length_m = 6.0;
+  double switch_distance_m = 0.0;  // LOS acceptance distance (vessel/guidance.hpp)
+  double dilation_m = 5.0;
+  double obstacle_threshold = 0.9;
+};
+
+// The checkpoints of a survey with last_turn turns: `turns` (each in
+// [1, last_turn], strictly increasing) and last_turn. Throws io::InputError
+// naming `flag` otherwise.
+std::vector<int> regret_checkpoints(const std::vector<int>& turns, int last_turn,
+                                    const std::string& flag = "--regret-turns");
+// The checkpoints of `config` for a survey of last_turn turns (see turns_given).
+std::vector<int> regret_checkpoints(const RegretConfig& config, int last_turn);
+
+// Settings that change regret rows, for a unit store's settings key.
+std::string regret_settings(const RegretConfig& config);
+
+class RegretScorer {
+ public:
+  static const char* header();  // the CSV header of rows()
+
+  // Plans the oracle paths on the truth, for every planner and alpha (RRT*
+  // draws from `seed`).
+  RegretScorer(const scenario::Scenario& scenario, const RegretConfig& config, std::uint64_t seed);
+
+  // Statuses: the planner's ("solved", "no_path", "budget_exhausted"),
+  // "endpoint_blocked" (the model puts the start or goal in an obstacle) or
+  // "no_oracle" (the truth has no path: regret undefined); executed rows give
+  // the vessel's, or "not_run".
+  // kernel_regret.csv rows for the field `predicted` (same grid as the truth),
+  // each starting with `prefix` ("scenario,kernel,seed,turn,rmse"): per
+  // planner and alpha a planned and an executed row.
+  std::string rows(const std::string& prefix, const field::Field& predicted) const;
+
+ private:
+  struct Oracle {
+    std::string planner;
+    double alpha;
+    bool solved;
+    double cost, planner_cost;
+  };
+  const scenario::Scenario& scenario_;
+  RegretConfig config_;
+  std::uint64_t seed_;
+  vessel::VesselModel vessel_;
+  double turning_radius_;
+  std::vector<Oracle> oracles_;
+};
+
+}  // namespace safepath::study

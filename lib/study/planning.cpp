@@ -1,0 +1,30 @@
+#include "study/planning.hpp"
+
+#include "io/error.hpp"
+#include "plan/astar.hpp"
+#include "plan/rrtstar.hpp"
+
+namespace safepath::study {
+
+plan::PlanResult plan_path(const std::string& planner, const plan::CostField& cost, const plan::Pose& start,
+                           const plan::Pose& goal, double alpha, const PlannerSettings& settings) {
+  if (planner == "astar") {
+    plan::AStarOptions o;
+    o.alpha = alpha;
+    return plan::plan_astar(cost, start, goal, o);
+  }
+  check_planners({planner}, "planner");
+  plan::RrtStarOptions o;
+  o.alpha = alpha;
+  o.turning_radius = settings.turning_radius;
+  o.iterations = settings.rrt_iterations;
+  o.seed = settings.seed;
+  return plan::plan_rrtstar(cost, start, goal, o);
+}
+
+void check_planners(const std::vector<std::string>& planners, const std::string& flag) {
+  for (const auto& p : planners)
+    if (p != "astar" && p != "rrtstar") throw io::InputError(flag, "'" + p + "'", "astar or rrtstar");
+}
+
+}  // namespace safepath::study

@@ -1,0 +1,31 @@
+# Relative regret of the path planned on each kernel's GP field vs survey turn
+# (A*, alpha = 0.75, planned): (C - C*) / C* in %, mean over seeds with a
+# min-max band when there are several. Zero is the oracle, the same planner on
+# the ground truth; below zero the path is cheaper than the oracle's because it
+# runs where the oracle keeps its distance (see the unsafe-metres figure).
+# Usage: gnuplot -e "summary='reports/data/kernel_regret_summary.csv'; scenario='b'; out='reports/figures/regret_b.png'" scripts/plot_regret.gp
+if (!exists("summary")) summary = 'reports/data/kernel_regret_summary.csv'
+if (!exists("scenario")) scenario = 'b'
+if (!exists("alpha")) alpha = '0.75'
+if (!exists("planner")) planner = 'astar'
+if (!exists("out")) out = sprintf('reports/figures/regret_%s.png', scenario)
+
+if (out[strlen(out)-2:] eq 'svg') { set terminal svg size 900,560 dynamic font 'sans,12' } else { set terminal pngcairo size 900,560 font 'sans,12' }
+set output out
+set datafile separator ','
+set datafile missing 'nan'
+set title sprintf('Scenario %s: regret of the planned path vs survey turn (%s, α = %s)', scenario, planner eq 'astar' ? 'A*' : 'RRT*', alpha)
+set xlabel 'lawnmower turns completed'
+set ylabel 'relative regret (C − C*) / C* (%)'
+set grid
+set key bottom right box opaque
+set xzeroaxis lt -1
+set style fill transparent solid 0.18 noborder
+
+kernels = system(sprintf("awk -F, 'NR>1 && $1==\"%s\" && !seen[$2]++ {printf \"%%s \", $2}' %s", scenario, summary))
+color(k) = k eq 'se' ? '#d62728' : k eq 'matern3' ? '#1f77b4' : k eq 'matern5' ? '#2ca02c' : k eq 'nn' ? '#9467bd' : k eq 'matern_add' ? '#ff7f0e' : k eq 'matern1' ? '#8c564b' : '#17becf'
+label(k) = k eq 'se' ? 'squared exponential' : k eq 'matern3' ? 'Matérn 3/2' : k eq 'matern5' ? 'Matérn 5/2' : k eq 'nn' ? 'neural network' : k eq 'matern_add' ? 'additive Matérn' : k eq 'matern1' ? 'Matérn 1/2' : k
+# Columns: scenario, kernel, alpha, turn, planner, phase, n_seeds, rmse, rel mean, min, max, unsafe mean, min, max.
+rows(k) = sprintf("< awk -F, 'NR>1 && $1==\"%s\" && $2==\"%s\" && $3==\"%s\" && $5==\"%s\" && $6==\"planned\"' %s", scenario, k, alpha, planner, summary)
+plot for [k in kernels] rows(k) using 4:(100*$10):(100*$11) with filledcurves lc rgb color(k) notitle, \
+     for [k in kernels] rows(k) using 4:(100*$9) with linespoints pt 7 ps 0.6 lw 2 lc rgb color(k) title label(k)
