@@ -69,8 +69,9 @@ Table table_of(const std::vector<RegretRow>& rows, double alpha, const std::stri
 }
 
 // R1 on one table: in how many scenario x checkpoint cells the kernel with the
-// lowest RMSE also has the lowest regret (ties in regret, e.g. the same A*
-// path from two kernels, count for it).
+// lowest RMSE also has the lowest regret (a tie for the lowest counts for it).
+// Cells where every kernel's regret is the same (early turns: one straight A*
+// path for all) cannot tell and are left out.
 Evaluation evaluate_r1(const Table& t) {
   std::size_t match = 0, cells = 0;
   std::vector<double> rhos;
@@ -85,18 +86,21 @@ Evaluation evaluate_r1(const Table& t) {
       x.push_back(k.second.rmse), y.push_back(k.second.regret);
     }
     if (x.size() < 2) continue;
+    const double tol = 1e-9 * std::max(1.0, std::abs(best_regret));
+    if (*std::max_element(y.begin(), y.end()) - best_regret <= tol) continue;
     ++cells;
-    match += best_rmse->second.regret <= best_regret + 1e-9 * std::max(1.0, std::abs(best_regret));
+    match += best_rmse->second.regret <= best_regret + tol;
     rhos.push_back(spearman(x, y));
   }
-  if (cells == 0) return not_tested("needs two kernels with a planned path in one scenario and checkpoint");
+  if (cells == 0) return not_tested("needs two kernels whose paths differ in one scenario and checkpoint");
   Evaluation e;
   e.tested = true;
   const double fraction = static_cast<double>(match) / static_cast<double>(cells);
   e.holds = fraction > 0.5;
   e.margin = fraction - 0.5;
   e.found = "lowest-RMSE kernel also lowest regret in " + count_of(match, cells) +
-            " scenario-checkpoint cells; mean Spearman ρ(RMSE, regret) across kernels " + fixed(mean_of(rhos), 2);
+            " scenario-checkpoint cells where the kernels' regrets differ; mean Spearman ρ(RMSE, regret) across "
+            "kernels " + fixed(mean_of(rhos), 2);
   return e;
 }
 
