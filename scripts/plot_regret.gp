@@ -18,7 +18,7 @@ set title sprintf('Scenario %s: regret of the planned path vs survey turn (%s, Î
 set xlabel 'lawnmower turns completed'
 set ylabel 'relative regret (C âˆ’ C*) / C* (%)'
 set grid
-set key bottom right box opaque
+set key outside bottom center horizontal
 set xzeroaxis lt -1
 set style fill transparent solid 0.18 noborder
 

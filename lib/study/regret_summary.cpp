@@ -310,6 +310,27 @@ void write_regret_tables(const std::string& regret_csv, const std::string& data_
     }
     md << "\n";
   }
+  // Checkpoints without a plan leave gaps in the curves: say which and why.
+  std::map<std::string, std::map<std::string, int>> unplanned;  // kernel -> status -> rows
+  std::size_t planned_rows = 0;
+  for (const auto& r : rows)
+    if (r.phase == kPhase) {
+      ++planned_rows;
+      if (r.status != "solved") ++unplanned[r.kernel][r.status];
+    }
+  md << "\n### Checkpoints without a plan\n\n";
+  if (unplanned.empty()) {
+    md << "Every one of the " << planned_rows << " plans (all α) was solved.\n";
+  } else {
+    md << "Of " << planned_rows << " plans (every α, scenario, seed and checkpoint), these were not solved "
+          "(`endpoint_blocked`: the GP field put the start or goal inside an obstacle; `no_path`: the GP field walls "
+          "the goal off; `no_oracle`: the truth does):\n\n";
+    for (const auto& [k, statuses] : unplanned) {
+      md << "- " << k << ":";
+      for (const auto& [st, n] : statuses) md << " " << st << " " << n;
+      md << "\n";
+    }
+  }
   io::write_file_atomically(tables_dir + "/kernel_regret.md", md.str());
 
   // 4. The comparison page: every kernel on both scores, with seed spreads.

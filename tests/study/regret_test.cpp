@@ -14,6 +14,7 @@
 #include "plan/fixtures.hpp"
 #include "study/kernel_regret.hpp"
 #include "study/regret_summary.hpp"
+#include "study/fixtures.hpp"
 #include "support/temp_dir.hpp"
 
 namespace safepath::study {
@@ -163,17 +164,7 @@ TEST(RegretSummary, LowestRmseLowestRegretIsCountedPerCellAndSeed) {
   EXPECT_NEAR(c.sign_p, 0.5, 1e-12);  // P(X >= 2), X ~ B(3, 1/2)
 }
 
-// The kernel study's 48 m test field (see study_test.cpp): a plane and a bump.
-std::string tiny_field(const TempDir& dir) {
-  field::Field f(48, 48, 1.0);
-  for (int r = 0; r < f.rows(); ++r)
-    for (int c = 0; c < f.cols(); ++c) {
-      const auto p = f.cell_center(c, r);
-      f.at(c, r) = std::round((0.2 + 0.004 * p.x + 0.4 * std::exp(-((p.x - 30) * (p.x - 30) + (p.y - 20) * (p.y - 20)) / 200)) * 1e6) / 1e6;
-    }
-  field::write_asc(dir.file("tiny.asc"), f);
-  return dir.file("tiny.asc");
-}
+using test::tiny_field;
 
 std::string args(const std::string& field, const std::string& out) {
   return "--scenarios " + field + " --kernels matern_add,se --bin 4 --seeds 3,4 --jobs 2 --regret-turns 2,5 "

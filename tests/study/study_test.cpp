@@ -11,6 +11,7 @@
 #include "study/kernel_ranking.hpp"
 #include "study/kernel_study.hpp"
 #include "study/path_summary.hpp"
+#include "study/fixtures.hpp"
 #include "support/temp_dir.hpp"
 
 namespace safepath::study {
@@ -20,17 +21,7 @@ using safepath::testing::run_tool;
 using safepath::testing::slurp;
 using safepath::testing::TempDir;
 
-// A smooth 48 m field a GP can learn: a tilted plane plus one broad bump.
-std::string tiny_field(const TempDir& dir) {
-  field::Field f(48, 48, 1.0);
-  for (int r = 0; r < f.rows(); ++r)
-    for (int c = 0; c < f.cols(); ++c) {
-      const auto p = f.cell_center(c, r);
-      f.at(c, r) = std::round((0.2 + 0.004 * p.x + 0.4 * std::exp(-((p.x - 30) * (p.x - 30) + (p.y - 20) * (p.y - 20)) / 200)) * 1e6) / 1e6;
-    }
-  field::write_asc(dir.file("tiny.asc"), f);
-  return dir.file("tiny.asc");
-}
+using test::tiny_field;
 
 std::string kernel_args(const std::string& field, const std::string& out, const std::string& kernels) {
   return "--scenarios " + field + " --kernels " + kernels + " --bin 4 --seeds 3 --jobs 2 --out " + out +
