@@ -337,6 +337,7 @@ void write_regret_tables(const std::string& regret_csv, const std::string& data_
   struct Score {
     std::string kernel;
     MeanSd rmse, regret, final_regret, unsafe;
+    std::size_t solved = 0, plans = 0;  // A* at α = 0.75, all scenarios, seeds and checkpoints
   };
   std::vector<Score> scores;
   for (const auto& k : kernels) {
@@ -353,7 +354,11 @@ void write_regret_tables(const std::string& regret_csv, const std::string& data_
         if (ks.count(k)) d.push_back(ks.at(k).unsafe);
       rm.push_back(mean_of(a)), rel.push_back(mean_of(b)), fin.push_back(mean_of(c)), un.push_back(mean_of(d));
     }
-    scores.push_back({k, mean_sd(rm), mean_sd(rel), mean_sd(fin), mean_sd(un)});
+    Score sc{k, mean_sd(rm), mean_sd(rel), mean_sd(fin), mean_sd(un)};
+    for (const auto& r : rows)
+      if (r.kernel == k && r.alpha == kAlpha && r.planner == kPlanner && r.phase == kPhase)
+        ++sc.plans, sc.solved += r.status == "solved";
+    scores.push_back(sc);
   }
   std::vector<Score> by_rmse = scores;
   std::sort(scores.begin(), scores.end(), [](const Score& a, const Score& b) { return a.regret.mean < b.regret.mean; });
@@ -364,8 +369,10 @@ void write_regret_tables(const std::string& regret_csv, const std::string& data_
   for (int t : turns) cmp << " " << t;
   cmp << ". RMSE and relative regret (A\\*, α = 0.75, planned) are means over scenarios and checkpoints for each "
          "seed, then mean ± sd over seeds; unsafe metres are those the vessel drove through truth obstacles when "
-         "following the plan.\n\n| rank by regret | kernel | relative regret | at the last turn | RMSE | rank by RMSE | "
-         "unsafe m (executed) |\n|---|---|---|---|---|---|---|\n";
+         "following the plan. Checkpoints without a plan (see *solved*) are left out of the means, so a kernel "
+         "whose field blocks the start or goal early is scored on its later turns only.\n\n| rank by regret | kernel "
+         "| relative regret | at the last turn | RMSE | rank by RMSE | unsafe m (executed) | solved |\n"
+         "|---|---|---|---|---|---|---|---|\n";
   for (std::size_t i = 0; i < scores.size(); ++i) {
     const Score& s = scores[i];
     const auto rank_rmse = std::find_if(by_rmse.begin(), by_rmse.end(), [&](const Score& x) { return x.kernel == s.kernel; }) -
@@ -375,7 +382,8 @@ void write_regret_tables(const std::string& regret_csv, const std::string& data_
       return format_mean_sd(p, 2) + " %";
     };
     cmp << "| " << i + 1 << " | " << s.kernel << " | " << pct_sd(s.regret) << " | " << pct_sd(s.final_regret) << " | "
-        << format_mean_sd(s.rmse, 4) << " | " << rank_rmse << " | " << format_mean_sd(s.unsafe, 2) << " |\n";
+        << format_mean_sd(s.rmse, 4) << " | " << rank_rmse << " | " << format_mean_sd(s.unsafe, 2) << " | "
+        << s.solved << "/" << s.plans << " |\n";
   }
   cmp << "\n" << r1.verdict << ": " << r1.found << " (seeds: " << count_of(r1.seeds_holding, r1.n_seeds) << ").\n";
   io::write_file_atomically(tables_dir + "/kernel_compare.md", cmp.str());
