@@ -13,6 +13,7 @@
 #include "io/cli.hpp"
 #include "io/csv.hpp"
 #include "io/error.hpp"
+#include "plan/path_csv.hpp"
 #include "vessel/model.hpp"
 #include "vessel/simulator.hpp"
 #include "vessel/turning_circle.hpp"
@@ -21,17 +22,9 @@ using namespace safepath;
 
 namespace {
 
+// The fuzzed path reader (plan/path_csv.hpp), then the follower's own checks.
 std::vector<field::Point> read_path(const std::string& file) {
-  const io::NumericTable t = io::read_numeric_csv(file, io::Header::Present);
-  const std::size_t cx = t.column_index("x_m"), cy = t.column_index("y_m");
-  std::vector<field::Point> pts;
-  for (std::size_t i = 0; i < t.rows.size(); ++i) {
-    const double x = t.rows[i][cx], y = t.rows[i][cy];
-    if (!std::isfinite(x) || !std::isfinite(y))
-      throw io::InputError(file, "data row " + std::to_string(i + 1), "finite x_m and y_m values");
-    pts.push_back({x, y});
-  }
-  return vessel::clean_waypoints(pts, file);
+  return vessel::clean_waypoints(plan::read_path_csv(file), file);
 }
 
 }  // namespace

@@ -8,6 +8,12 @@
 
 namespace safepath::field {
 
+double polyline_length(const std::vector<Point>& p) {
+  double l = 0;
+  for (std::size_t i = 1; i < p.size(); ++i) l += std::hypot(p[i].x - p[i - 1].x, p[i].y - p[i - 1].y);
+  return l;
+}
+
 Field::Field(int cols, int rows, double cell_size, double x0, double y0, double fill)
     : cols_(cols), rows_(rows), cell_(cell_size), x0_(x0), y0_(y0) {
   if (cols <= 0 || rows <= 0) throw std::invalid_argument("Field: grid needs at least one cell");

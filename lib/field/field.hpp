@@ -15,6 +15,10 @@ struct Point {
   double y = 0.0;
 };
 
+// The length of a polyline in metres: the sum of its segments (0 for fewer
+// than two points). Planned and executed paths are measured with it alike.
+double polyline_length(const std::vector<Point>& polyline);
+
 class Field {
  public:
   Field() = default;

@@ -9,12 +9,6 @@
 
 namespace safepath::metrics {
 
-double path_length(const std::vector<field::Point>& path) {
-  double l = 0;
-  for (std::size_t i = 1; i < path.size(); ++i) l += std::hypot(path[i].x - path[i - 1].x, path[i].y - path[i - 1].y);
-  return l;
-}
-
 namespace {
 
 void check_path(const std::vector<field::Point>& path, double spacing_m) {

@@ -27,8 +27,6 @@ struct PathMetrics {
 PathMetrics evaluate(const std::vector<field::Point>& path, const field::Field& complexity, double alpha,
                      double spacing_m = 0.25);
 
-double path_length(const std::vector<field::Point>& path);
-
 // Metres of the path inside cells whose value exceeds `threshold` (the cell
 // containing each step's midpoint, steps at most `spacing_m` long; outside the
 // grid counts as the nearest edge cell): e.g. the metres a vessel drove

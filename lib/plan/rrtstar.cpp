@@ -27,6 +27,7 @@
 
 #include "io/csv.hpp"
 #include "io/error.hpp"
+#include "io/hash.hpp"
 #include "plan/dubins.hpp"
 
 namespace safepath::plan {
@@ -46,13 +47,10 @@ void set_pose(ob::State* s, const Pose& p) {
   se2->setYaw(wrap_pi(p.heading));
 }
 
-// Independent 32-bit seeds for the RNGs of one run (splitmix64 finaliser).
+// Independent 32-bit seeds for the RNGs of one run: SplitMix64 of the seed
+// advanced by `stream` steps of its increment.
 std::uint_fast32_t sub_seed(std::uint64_t seed, std::uint64_t stream) {
-  std::uint64_t z = seed + 0x9E3779B97F4A7C15ULL * (stream + 1);
-  z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ULL;
-  z = (z ^ (z >> 27)) * 0x94D049BB133111EBULL;
-  z ^= z >> 31;
-  return static_cast<std::uint_fast32_t>(z & 0xFFFFFFFFULL);
+  return static_cast<std::uint_fast32_t>(io::splitmix64(seed + 0x9E3779B97F4A7C15ULL * stream) & 0xFFFFFFFFULL);
 }
 
 // OMPL's Dubins space with every curve computation replaced by the robust

@@ -5,8 +5,8 @@
 namespace safepath::scenario {
 
 double lattice_uniform(std::uint64_t seed, long i, long j) {
-  const std::uint64_t h = mix64(seed ^ mix64(static_cast<std::uint64_t>(i) * 0x8DA6B343ull) ^
-                                mix64(static_cast<std::uint64_t>(j) * 0xD8163841ull + 1));
+  const std::uint64_t h = splitmix64(seed ^ splitmix64(static_cast<std::uint64_t>(i) * 0x8DA6B343ull) ^
+                                splitmix64(static_cast<std::uint64_t>(j) * 0xD8163841ull + 1));
   return static_cast<double>(h >> 11) * 0x1.0p-53;
 }
 

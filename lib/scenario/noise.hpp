@@ -4,15 +4,12 @@
 // it bit for bit, independent of call order.
 #include <cstdint>
 
+#include "io/hash.hpp"
+
 namespace safepath::scenario {
 
-// SplitMix64 finaliser: a well-mixed 64-bit hash.
-inline std::uint64_t mix64(std::uint64_t z) {
-  z += 0x9E3779B97F4A7C15ull;
-  z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
-  z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
-  return z ^ (z >> 31);
-}
+// The SplitMix64 mixer the generator hashes with (io/hash.hpp).
+using io::splitmix64;
 
 // Uniform in [0,1) from a hash of the seed and two lattice indices.
 double lattice_uniform(std::uint64_t seed, long i, long j);
@@ -28,7 +25,7 @@ double fractal_noise(std::uint64_t seed, double x, double y, double scale, int o
 class FeatureRng {
  public:
   explicit FeatureRng(std::uint64_t seed) : state_(seed) {}
-  std::uint64_t next() { return mix64(state_++); }
+  std::uint64_t next() { return splitmix64(state_++); }
   double uniform() { return static_cast<double>(next() >> 11) * 0x1.0p-53; }
   double uniform(double lo, double hi) { return lo + (hi - lo) * uniform(); }
 

@@ -7,6 +7,7 @@
 
 #include "io/atomic_file.hpp"
 #include "io/csv.hpp"
+#include "io/text.hpp"
 
 namespace safepath::study {
 
@@ -18,12 +19,7 @@ std::string verdict_of(const Evaluation& e) {
   return e.exception_as_stated.value_or(true) ? kHoldsAsStated : kHoldsExceptException;
 }
 
-std::string fixed(double v, int decimals) {
-  char buf[48];
-  std::snprintf(buf, sizeof buf, "%.*f", decimals, v);
-  return buf;
-}
-
+using io::fixed;
 std::string format_p(double p) {
   if (!std::isfinite(p)) return "–";
   char buf[32];

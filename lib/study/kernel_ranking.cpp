@@ -11,28 +11,20 @@
 #include "io/atomic_file.hpp"
 #include "io/csv.hpp"
 #include "io/error.hpp"
+#include "io/text.hpp"
 
 namespace safepath::study {
 
 namespace {
 
-std::string fixed(double v, int decimals = 4) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.*f", decimals, v);
-  return buf;
-}
 
 template <class T>
 bool contains(const std::vector<T>& v, const T& x) {
   return std::find(v.begin(), v.end(), x) != v.end();
 }
 
-std::string join(const std::vector<std::string>& v, const std::string& sep = ", ") {
-  std::string s;
-  for (std::size_t i = 0; i < v.size(); ++i) s += (i ? sep : "") + v[i];
-  return s.empty() ? "none" : s;
-}
-
+using io::fixed;
+using io::join;
 // One data set's scores (the means over seeds, or one seed's) by scenario.
 struct ByScenario {
   std::vector<std::string> order;
@@ -351,7 +343,7 @@ void write_kernel_tables(const std::string& rmse_csv, const std::string& tables_
       }
       const bool top = s == &v.front();
       const std::string mean = format_mean_sd(MeanSd{s->mean_rmse, s->mean_rmse_sd, static_cast<std::size_t>(s->n_seeds)}, 4);
-      md << " " << (top ? "**" : "") << mean << (top ? "**" : "") << " / " << fixed(s->final_rmse) << " |";
+      md << " " << (top ? "**" : "") << mean << (top ? "**" : "") << " / " << fixed(s->final_rmse, 4) << " |";
     }
     md << "\n";
     for (std::size_t rank = 0; rank < v.size(); ++rank)

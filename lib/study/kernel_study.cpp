@@ -15,9 +15,10 @@
 #include "io/csv.hpp"
 #include "io/error.hpp"
 #include "io/progress.hpp"
+#include "io/text.hpp"
 #include "io/unit_store.hpp"
-#include "scenario/scenario.hpp"
 #include "plan/plan_result.hpp"
+#include "scenario/scenario.hpp"
 #include "study/kernel_ranking.hpp"
 #include "study/planning.hpp"
 #include "study/surveyed_gp.hpp"
@@ -27,7 +28,7 @@ namespace safepath::study {
 namespace {
 
 using Clock = std::chrono::steady_clock;
-double seconds_since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
+using io::seconds_since;
 
 const char* kRmseHeader = "scenario,kernel,seed,turn,n_obs,refit,rmse,nlml,hyperparameters";
 const char* kTimingHeader = "scenario,kernel,seed,turn,fit_s,predict_s,fit_evaluations";
@@ -129,9 +130,7 @@ std::string settings_key(const KernelStudyConfig& c) {
   // v2: LAPACK linear algebra and incremental conditioning (v1 units differ in the last bits; nn in its ties).
   // v3: the timing sidecar gained fit_evaluations.
   k << "kernel_rmse v3 turns=" << c.turns << " eval_every=" << c.eval_every << " snapshot=" << c.snapshot_turn
-    << " lane=" << s.lane_spacing_m << " first=" << s.first_leg_offset_m << " range=" << s.min_range_m << ":"
-    << s.max_range_m << " ping=" << s.ping_spacing_m << " across=" << s.sample_spacing_m
-    << " noise=" << s.noise_fraction << " bin=" << s.bin_size_m << " "
+    << " " << survey::settings_key(s) << " "
     << (c.regret_enabled ? regret_settings(c.regret) : std::string("regret off"));
   return k.str();
 }

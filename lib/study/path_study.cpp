@@ -15,6 +15,7 @@
 #include "io/csv.hpp"
 #include "io/error.hpp"
 #include "io/progress.hpp"
+#include "io/text.hpp"
 #include "io/unit_store.hpp"
 #include "metrics/path_metrics.hpp"
 #include "plan/cost_field.hpp"
@@ -31,7 +32,7 @@ namespace safepath::study {
 namespace {
 
 using Clock = std::chrono::steady_clock;
-double seconds_since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
+using io::seconds_since;
 
 const char* kPathsHeader =
     "scenario,planner,alpha,seed,phase,length_m,complexity_gp,complexity_truth,cost,mean_c,max_c,status";
@@ -55,9 +56,7 @@ std::string settings_key(const PathStudyConfig& c, double turning_radius) {
     << " vessel=" << c.vessel_length_m << " switch=" << c.switch_distance_m << " dilation=" << c.dilation_m
     << " sensitivity=" << c.sensitivity_alpha << "/" << list_of(c.sensitivity_vessel_lengths) << "/"
     << list_of(c.sensitivity_switch_distances) << "/" << list_of(c.sensitivity_dilations)
-    << " lane=" << s.lane_spacing_m << " first=" << s.first_leg_offset_m
-    << " range=" << s.min_range_m << ":" << s.max_range_m << " ping=" << s.ping_spacing_m
-    << " across=" << s.sample_spacing_m << " noise=" << s.noise_fraction << " bin=" << s.bin_size_m;
+    << " " << survey::settings_key(s);
   return k.str();
 }
 

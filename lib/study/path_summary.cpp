@@ -12,6 +12,7 @@
 #include "io/atomic_file.hpp"
 #include "io/csv.hpp"
 #include "io/error.hpp"
+#include "io/text.hpp"
 #include "study/path_study.hpp"
 
 namespace safepath::study {
@@ -20,19 +21,9 @@ namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
-std::string fixed(double v, int decimals = 1) {
-  if (!std::isfinite(v)) return "–";
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.*f", decimals, v);
-  return buf;
-}
 
-std::string join(const std::vector<std::string>& v) {
-  std::string s;
-  for (std::size_t i = 0; i < v.size(); ++i) s += (i ? ", " : "") + v[i];
-  return s.empty() ? "none" : s;
-}
-
+using io::fixed;
+using io::join;
 template <class T>
 void add_once(std::vector<T>& v, const T& x) {
   if (std::find(v.begin(), v.end(), x) == v.end()) v.push_back(x);
@@ -316,7 +307,7 @@ Evaluation p4(const Index& ix) {
   e.margin = (0.95 * r->cost - a->cost) / r->cost;
   e.holds = e.margin > 0;
   const double below = (r->cost - a->cost) / r->cost;
-  e.found = "in c A* cost " + fixed(a->cost) + ", RRT* " + fixed(r->cost) + ": A* " + fixed(100 * std::abs(below), 1) +
+  e.found = "in c A* cost " + fixed(a->cost, 1) + ", RRT* " + fixed(r->cost, 1) + ": A* " + fixed(100 * std::abs(below), 1) +
             (below >= 0 ? " % below" : " % above") + " RRT* (clearly: at least 5 % below)";
   return e;
 }

@@ -12,6 +12,7 @@
 #include "io/atomic_file.hpp"
 #include "io/csv.hpp"
 #include "io/error.hpp"
+#include "io/text.hpp"
 
 namespace safepath::study {
 
@@ -29,13 +30,7 @@ std::string pct(double v, int decimals = 2) {
   return buf;
 }
 
-std::string fixed(double v, int decimals) {
-  if (!std::isfinite(v)) return "–";
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.*f", decimals, v);
-  return buf;
-}
-
+using io::fixed;
 template <class T>
 void add_unique(std::vector<T>& v, const T& x) {
   if (std::find(v.begin(), v.end(), x) == v.end()) v.push_back(x);

@@ -1,9 +1,11 @@
 #include "survey/lawnmower.hpp"
 
 #include <cmath>
+#include <sstream>
 #include <stdexcept>
 
 #include "io/error.hpp"
+#include "io/hash.hpp"
 #include "scenario/noise.hpp"
 
 namespace safepath::survey {
@@ -28,6 +30,15 @@ const SurveyConfig& validated(const SurveyConfig& config) {
 
 }  // namespace
 
+std::string settings_key(const SurveyConfig& c) {
+  // The spelling the studies' keys have always had, so existing units stay valid.
+  std::ostringstream k;
+  k << "lane=" << c.lane_spacing_m << " first=" << c.first_leg_offset_m << " range=" << c.min_range_m << ":"
+    << c.max_range_m << " ping=" << c.ping_spacing_m << " across=" << c.sample_spacing_m
+    << " noise=" << c.noise_fraction << " bin=" << c.bin_size_m;
+  return k.str();
+}
+
 LawnmowerSurvey::LawnmowerSurvey(const field::Field& truth, const SurveyConfig& config)
     : truth_(truth), config_(validated(config)), bins_(truth, config_.bin_size_m),
       coverage_(truth.cols(), truth.rows(), truth.cell_size(), truth.x0(), truth.y0(), 0.0) {
@@ -47,7 +58,7 @@ bool LawnmowerSurvey::advance() {
                                                  config_.sample_spacing_m + 1e-9)) + 1;
   // Noise is a function of (seed, leg) only, so a survey advanced in any
   // order of calls sees the same values.
-  scenario::FeatureRng rng(scenario::mix64(config_.seed) ^ scenario::mix64(static_cast<std::uint64_t>(leg) + 17));
+  scenario::FeatureRng rng(io::splitmix64(config_.seed) ^ io::splitmix64(static_cast<std::uint64_t>(leg) + 17));
   for (int p = 0; p < pings; ++p) {
     // Pings in the direction of travel, the first half a spacing in.
     const int k = leg_northbound(leg) ? p : pings - 1 - p;

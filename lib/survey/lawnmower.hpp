@@ -6,6 +6,8 @@
 #include <cstdint>
 #include <vector>
 
+#include <string>
+
 #include "field/field.hpp"
 #include "survey/binning.hpp"
 
@@ -22,6 +24,12 @@ struct SurveyConfig {
   double bin_size_m = 5.0;          // square bins the GP sees
   std::uint64_t seed = 1;           // sensor noise
 };
+
+// Every setting of `config` that changes what a survey observes (all but the
+// seed, which each unit of work names itself), as text for a unit store's
+// settings key: a new field here must appear there, or stale units would be
+// reused.
+std::string settings_key(const SurveyConfig& config);
 
 struct SonarSample {
   double x, y, value;

@@ -19,12 +19,6 @@ std::string to_string(FollowStatus s) {
   return "unknown";
 }
 
-double polyline_length(const std::vector<field::Point>& p) {
-  double len = 0.0;
-  for (std::size_t i = 1; i < p.size(); ++i) len += std::hypot(p[i].x - p[i - 1].x, p[i].y - p[i - 1].y);
-  return len;
-}
-
 double distance_to_polyline(const field::Point& p, const std::vector<field::Point>& line) {
   if (line.size() == 1) return std::hypot(p.x - line[0].x, p.y - line[0].y);
   double best = std::numeric_limits<double>::infinity();
@@ -76,7 +70,7 @@ FollowResult follow_path(const VesselModel& model, const std::vector<field::Poin
   const double speed_d = o.cruise_speed_mps > 0.0 ? o.cruise_speed_mps : model.cruise_speed_mps;
   const ControlGains gains = o.gains.value_or(control_gains_for(model));
   const double time_limit =
-      o.time_limit_s > 0.0 ? o.time_limit_s : 60.0 + 3.0 * polyline_length(wp) / speed_d;
+      o.time_limit_s > 0.0 ? o.time_limit_s : 60.0 + 3.0 * field::polyline_length(wp) / speed_d;
   const long sample_every = std::max(1L, std::lround(o.sample_interval_s / o.dt_s));
   // Time of step k; when 1/dt is a whole number, k / (1/dt) prints cleanly (615.3, not 615.30000000000007).
   const double per_second = std::round(1.0 / o.dt_s);
@@ -136,7 +130,7 @@ FollowResult follow_path(const VesselModel& model, const std::vector<field::Poin
     sum += d;
   }
   res.mean_cross_track_m = sum / static_cast<double>(res.trajectory.size());
-  res.length_m = polyline_length(res.executed);
+  res.length_m = field::polyline_length(res.executed);
   return res;
 }
 

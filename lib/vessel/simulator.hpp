@@ -56,6 +56,5 @@ FollowResult follow_path(const VesselModel& model, const std::vector<field::Poin
 
 // Distance from p to the nearest point of a polyline (at least one point).
 double distance_to_polyline(const field::Point& p, const std::vector<field::Point>& polyline);
-double polyline_length(const std::vector<field::Point>& polyline);
 
 }  // namespace safepath::vessel

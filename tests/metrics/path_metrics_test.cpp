@@ -17,7 +17,7 @@ TEST(PathMetrics, LengthOfAKnownPolyline) {
   const std::vector<Point> p{{0, 0}, {3, 4}, {3, 10}, {0, 6}};
   const Field f(20, 20, 1.0, 0, 0, 0.0);
   EXPECT_DOUBLE_EQ(evaluate(p, f, 1.0).length_m, 5 + 6 + 5);
-  EXPECT_DOUBLE_EQ(path_length(p), 16);
+  EXPECT_DOUBLE_EQ(field::polyline_length(p), 16);
 }
 
 TEST(PathMetrics, ConstantFieldGivesCTimesLength) {

@@ -150,7 +150,7 @@ TEST(PlannerEdgeCases, GoalOnTheEdgeAndCornerOfTheField) {
     expect_free_path(cost, r.path, f);
     // A uniform field: the path is close to the straight line.
     const double straight = std::hypot(goal.x - start.x, goal.y - start.y);
-    EXPECT_LE(metrics::path_length(r.path), 1.09 * straight);
+    EXPECT_LE(field::polyline_length(r.path), 1.09 * straight);
 
     plan::RrtStarOptions rrt;
     rrt.turning_radius = 4.0;
@@ -180,7 +180,7 @@ TEST(PlannerEdgeCases, AllZeroFieldIsStraightAllOneFieldIsAClearError) {
     opt.alpha = alpha;
     const plan::PlanResult r = plan::plan_astar(free_cost, start, goal, opt);
     ASSERT_EQ(r.status, plan::PlanStatus::Solved);
-    EXPECT_NEAR(metrics::path_length(r.path), std::hypot(30, 30), 1e-9);
+    EXPECT_NEAR(field::polyline_length(r.path), std::hypot(30, 30), 1e-9);
     EXPECT_NEAR(r.cost, std::hypot(30, 30), 1e-9) << "zero complexity adds nothing for any alpha";
   }
   const plan::CostField blocked = plan::cost_field(ones, 5.0, 0.9);

@@ -258,14 +258,14 @@ TEST(Follow, DubinsLikePathWithinBound) {
       EXPECT_EQ(r.status, FollowStatus::Reached);
       EXPECT_LT(r.max_cross_track_m, 2.5) << "left=" << left << " turn=" << turn;
       EXPECT_LT(r.mean_cross_track_m, 0.5);
-      EXPECT_NEAR(r.length_m, polyline_length(path), 0.03 * polyline_length(path));
+      EXPECT_NEAR(r.length_m, field::polyline_length(path), 0.03 * field::polyline_length(path));
       // Switching at each 1 m chord's end (the default) steers along the
       // chord just passed: the heading lags the arc and the vessel swings
       // outside it, so the executed path is longer (measured 6.9-7.7 m off at
       // most, 4-9 % longer), yet within half a turning radius.
       const FollowResult d = follow_path(m, path);
       EXPECT_EQ(d.status, FollowStatus::Reached);
-      EXPECT_GT(d.length_m, polyline_length(path));
+      EXPECT_GT(d.length_m, field::polyline_length(path));
       EXPECT_GT(d.max_cross_track_m, r.max_cross_track_m);
       EXPECT_LT(d.max_cross_track_m, 0.5 * R);
     }
@@ -291,7 +291,7 @@ TEST(Follow, ZigZagGridPathExecutedLonger) {
   const auto coarse = staircase(40.0, 8);
   const FollowResult r = follow_path(m, coarse);
   EXPECT_EQ(r.status, FollowStatus::Reached);
-  EXPECT_GT(r.length_m, 1.01 * polyline_length(coarse));
+  EXPECT_GT(r.length_m, 1.01 * field::polyline_length(coarse));
   EXPECT_GT(r.max_cross_track_m, minimum_turning_radius(m) / 2.0);
   // Steps far below the turning radius (an A* staircase of 2 m cells): a
   // 10 m acceptance distance skips them and the vessel runs near the mean
@@ -302,11 +302,11 @@ TEST(Follow, ZigZagGridPathExecutedLonger) {
   early.switch_distance_m = 10.0;
   const FollowResult f = follow_path(m, fine, early);
   EXPECT_EQ(f.status, FollowStatus::Reached);
-  EXPECT_LT(f.length_m, 0.95 * polyline_length(fine));
+  EXPECT_LT(f.length_m, 0.95 * field::polyline_length(fine));
   EXPECT_LT(f.max_cross_track_m, minimum_turning_radius(m) / 2.0);
   const FollowResult g = follow_path(m, fine);
   EXPECT_EQ(g.status, FollowStatus::Reached);
-  EXPECT_GT(g.length_m, polyline_length(fine));
+  EXPECT_GT(g.length_m, field::polyline_length(fine));
   // And the coarse staircase is cut shorter by an early hand-over too.
   EXPECT_LT(follow_path(m, coarse, early).length_m, r.length_m);
 }
@@ -342,8 +342,9 @@ TEST(FollowCli, BadInputExitsWithMessage) {
   };
   const std::vector<Case> cases{
       {"vessel_empty.csv", "", "x_m"},
-      {"vessel_header_only.csv", "x_m,y_m\n", "at least two distinct points"},
-      {"vessel_one_point.csv", "x_m,y_m\n3,4\n", "at least two distinct points"},
+      {"vessel_header_only.csv", "x_m,y_m\n", "at least 2 waypoints"},  // the shared path reader's words
+      {"vessel_one_point.csv", "x_m,y_m\n3,4\n", "at least 2 waypoints"},
+      {"vessel_same_point.csv", "x_m,y_m\n3,4\n3,4\n", "at least two distinct points"},  // the follower's own check
       {"vessel_nan.csv", "x_m,y_m\n0,0\nnan,5\n10,10\n", "finite"},
       {"vessel_text.csv", "x_m,y_m\n0,0\nabc,5\n", "vessel_text.csv"},
       {"vessel_no_column.csv", "a,b\n0,0\n1,1\n", "x_m"},
