@@ -10,6 +10,7 @@
 #include <iostream>
 #include <sstream>
 
+#include "field/angles.hpp"
 #include "io/cli.hpp"
 #include "io/csv.hpp"
 #include "io/error.hpp"
@@ -90,7 +91,7 @@ int main(int argc, char** argv) {
     const vessel::FollowResult res =
         std::isnan(start_heading_deg)
             ? vessel::follow_path(model, path, opt)
-            : vessel::follow_path(model, path, start_heading_deg * 3.14159265358979323846 / 180.0, opt);
+            : vessel::follow_path(model, path, radians(start_heading_deg), opt);
 
     io::CsvWriter traj(out_file, {"t_s", "x_m", "y_m", "psi_rad", "u_mps", "v_mps", "r_radps",
                                   "delta_rad", "thrust_N"});

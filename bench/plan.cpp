@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "field/angles.hpp"
 #include "field/esri_ascii.hpp"
 #include "io/cli.hpp"
 #include "io/csv.hpp"
@@ -130,8 +131,8 @@ int main(int argc, char** argv) {
     if (!start_text.empty()) s = parse_pose(start_text, "--start");
     if (!goal_text.empty()) g = parse_pose(goal_text, "--goal");
     const double bearing = std::atan2(g.y - s.y, g.x - s.x);
-    const plan::Pose start{s.x, s.y, s.heading_deg ? *s.heading_deg * M_PI / 180 : bearing};
-    const plan::Pose goal{g.x, g.y, g.heading_deg ? *g.heading_deg * M_PI / 180 : bearing};
+    const plan::Pose start{s.x, s.y, s.heading_deg ? radians(*s.heading_deg) : bearing};
+    const plan::Pose goal{g.x, g.y, g.heading_deg ? radians(*g.heading_deg) : bearing};
     plan::check_endpoint(cost, start, "--start");
     plan::check_endpoint(cost, goal, "--goal");
 

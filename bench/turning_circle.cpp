@@ -5,6 +5,7 @@
 #include <CLI/CLI.hpp>
 #include <iostream>
 
+#include "field/angles.hpp"
 #include "io/cli.hpp"
 #include "io/csv.hpp"
 #include "vessel/model.hpp"
@@ -29,12 +30,12 @@ int main(int argc, char** argv) {
     std::cout << "length_m,cruise_speed_mps,rudder_deg,min_turning_radius_m,dubins_radius_m,"
                  "fit_rms_m,steady_speed_mps,steady_yaw_rate_radps,steady_drift_deg\n"
               << io::format_number(model.length_m) << ',' << io::format_number(model.cruise_speed_mps)
-              << ',' << io::format_number(model.rudder_max_rad * 180.0 / 3.14159265358979323846) << ','
+              << ',' << io::format_number(degrees(model.rudder_max_rad)) << ','
               << io::format_number(tc.radius_m) << ','
               << io::format_number(tc.radius_m * vessel::kDubinsRadiusMargin) << ','
               << io::format_number(tc.fit_rms_m) << ',' << io::format_number(tc.steady_speed_mps) << ','
               << io::format_number(tc.steady_yaw_rate_radps) << ','
-              << io::format_number(tc.steady_drift_rad * 180.0 / 3.14159265358979323846) << '\n';
+              << io::format_number(degrees(tc.steady_drift_rad)) << '\n';
     if (!out_file.empty()) {
       io::CsvWriter w(out_file, {"t_s", "x_m", "y_m", "psi_rad", "u_mps", "v_mps", "r_radps"});
       for (std::size_t i = 0; i < tc.states.size(); ++i) {

@@ -10,6 +10,7 @@
 #include <string>
 #include <utility>
 
+#include "field/angles.hpp"
 #include "field/field.hpp"
 #include "plan/astar.hpp"
 #include "plan/cost_field.hpp"
@@ -45,8 +46,8 @@ const plan::CostField& synthetic_cost() {
 }
 
 constexpr double kAlphas[] = {0, 0.25, 0.75, 2, 1000};
-const plan::Pose kStart{10, 10, M_PI / 4};
-const plan::Pose kGoal{246, 246, M_PI / 4};
+const plan::Pose kStart{10, 10, kPi / 4};
+const plan::Pose kGoal{246, 246, kPi / 4};
 
 void BM_CostField256(benchmark::State& state) {
   const field::Field& f = synthetic_field();

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <vector>
 
+#include "field/angles.hpp"
 #include "vessel/model.hpp"
 #include "vessel/simulator.hpp"
 #include "vessel/turning_circle.hpp"
@@ -15,7 +16,7 @@ using namespace safepath;
 namespace {
 
 std::vector<field::Point> path_300m(double radius) {
-  const double pi = 3.14159265358979323846;
+  const double pi = kPi;
   std::vector<field::Point> p;
   for (double x = 0.0; x <= 100.0; x += 1.0) p.push_back({20.0 + x, 40.0});
   const double arc = pi * radius;

@@ -4,10 +4,12 @@
 #include <cmath>
 #include <limits>
 
+#include "field/angles.hpp"
+
 namespace safepath::plan {
 namespace {
 
-constexpr double kTwoPi = 2.0 * M_PI;
+constexpr double kTwoPi = 2.0 * kPi;
 // Rounding slack on the square-root and arccos arguments: a word whose
 // argument is negative only by rounding is the degenerate (p = 0) solution.
 constexpr double kSlack = 1e-10;
@@ -149,7 +151,7 @@ double wrap_2pi(double angle) {
 
 double wrap_pi(double angle) {
   double a = wrap_2pi(angle);
-  if (a > M_PI) a -= kTwoPi;
+  if (a > kPi) a -= kTwoPi;
   return a;
 }
 

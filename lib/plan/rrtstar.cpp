@@ -25,6 +25,7 @@
 #include <ompl/util/Console.h>
 #include <ompl/util/RandomNumbers.h>
 
+#include "field/angles.hpp"
 #include "io/csv.hpp"
 #include "io/error.hpp"
 #include "io/hash.hpp"
@@ -206,7 +207,7 @@ class SeededSe2Sampler : public ob::StateSampler {
   void sampleUniform(ob::State* s) override {
     const double x = rng_.uniformReal(f_.x0(), f_.x0() + f_.width());
     const double y = rng_.uniformReal(f_.y0(), f_.y0() + f_.height());
-    const double h = rng_.uniformReal(-M_PI, M_PI);
+    const double h = rng_.uniformReal(-kPi, kPi);
     set_pose(s, {x, y, h});
   }
   void sampleUniformNear(ob::State* s, const ob::State* near, double distance) override {
@@ -241,8 +242,8 @@ class GoalDisc : public ob::GoalSampleableRegion {
   void sampleGoal(ob::State* s) const override {
     // Uniform in the disc: sqrt of a uniform radius fraction.
     const double r = threshold_ * std::sqrt(rng_.uniform01());
-    const double a = rng_.uniformReal(-M_PI, M_PI);
-    set_pose(s, {goal_.x + r * std::cos(a), goal_.y + r * std::sin(a), rng_.uniformReal(-M_PI, M_PI)});
+    const double a = rng_.uniformReal(-kPi, kPi);
+    set_pose(s, {goal_.x + r * std::cos(a), goal_.y + r * std::sin(a), rng_.uniformReal(-kPi, kPi)});
   }
   unsigned int maxSampleCount() const override { return std::numeric_limits<unsigned int>::max(); }
 

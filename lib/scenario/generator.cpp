@@ -4,13 +4,13 @@
 #include <cmath>
 #include <functional>
 
+#include "field/angles.hpp"
 #include "io/error.hpp"
 #include "scenario/noise.hpp"
 
 namespace safepath::scenario {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 
 double clamp01(double v) { return std::clamp(v, 0.0, 1.0); }
 double smoothstep(double e0, double e1, double x) {
@@ -127,7 +127,7 @@ ValueFn boulders(std::uint64_t seed, Extent e) {
 // f) Anisotropic sand ripples (8 m wavelength, oblique crests) west of a sharp,
 //    wavy boundary; a flat, quiet seabed east of it.
 ValueFn ripples(std::uint64_t seed, Extent e) {
-  const double angle = 25 * kPi / 180, wavelength = 8.0;
+  const double angle = radians(25), wavelength = 8.0;
   return [=](double x, double y) {
     const double boundary = 0.55 * e.w + 18 * (fractal_noise(seed, 0, y, 60, 2) - 0.5) * 2;
     if (x > boundary) return clamp01(0.12 + 0.08 * fractal_noise(seed + 1, x, y, 30, 3));

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <filesystem>
 
+#include "field/angles.hpp"
 #include "field/esri_ascii.hpp"
 #include "io/atomic_file.hpp"
 #include "io/error.hpp"
@@ -16,7 +17,6 @@ using io::InputError;
 
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 
 bool ends_with(const std::string& s, const std::string& suffix) {
   return s.size() >= suffix.size() && s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
@@ -36,7 +36,7 @@ Pose read_pose(const nlohmann::json& j, const std::string& file, const std::stri
   Pose p;
   p.x = number_at(j, file, "x", key + ".x");
   p.y = number_at(j, file, "y", key + ".y");
-  p.heading_rad = j.contains("heading_deg") ? number_at(j, file, "heading_deg", key + ".heading_deg") * kPi / 180 : 0.0;
+  p.heading_rad = j.contains("heading_deg") ? radians(number_at(j, file, "heading_deg", key + ".heading_deg")) : 0.0;
   if (!std::isfinite(p.heading_rad)) throw InputError(file, key + ".heading_deg", "a finite angle in degrees");
   if (!grid.contains(p.x, p.y))
     throw InputError(file, key, "a position inside the field [" + std::to_string(grid.x0()) + ", " +
@@ -109,7 +109,7 @@ Scenario parse_scenario_json(const std::string& text, const std::string& spec) {
 
 nlohmann::json scenario_json(const Scenario& s, const std::string& grid_file_name) {
   auto pose = [](const Pose& p) {
-    return nlohmann::json{{"x", p.x}, {"y", p.y}, {"heading_deg", std::round(p.heading_rad * 180 / kPi * 1e6) / 1e6}};
+    return nlohmann::json{{"x", p.x}, {"y", p.y}, {"heading_deg", std::round(degrees(p.heading_rad) * 1e6) / 1e6}};
   };
   return {{"id", s.id}, {"name", s.name}, {"grid", grid_file_name},
           {"start", pose(s.start)}, {"goal", pose(s.goal)}, {"settings", s.settings}};

@@ -3,15 +3,15 @@
 #include <cmath>
 #include <string>
 
+#include "field/angles.hpp"
 #include "io/error.hpp"
 
 namespace safepath::vessel {
 
 double wrap_angle(double a) {
-  constexpr double pi = 3.14159265358979323846;
-  a = std::fmod(a + pi, 2.0 * pi);
-  if (a <= 0.0) a += 2.0 * pi;
-  return a - pi;
+  a = std::fmod(a + kPi, 2.0 * kPi);
+  if (a <= 0.0) a += 2.0 * kPi;
+  return a - kPi;
 }
 
 std::vector<field::Point> clean_waypoints(const std::vector<field::Point>& waypoints,

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <string>
 
+#include "field/angles.hpp"
 #include "io/csv.hpp"
 #include "io/error.hpp"
 
@@ -65,7 +66,7 @@ VesselModel scaled_mariner(double length_m, const MarinerCoefficients& c) {
 
   // Actuator limits. 35 deg is the IMO turning-test rudder angle (mariner.m
   // allows 40 deg, but the linear rudder lift Yd delta is not credible there).
-  v.rudder_max_rad = 35.0 * 3.14159265358979323846 / 180.0;
+  v.rudder_max_rad = radians(35.0);
   // Thrust: twice the cruise resistance, enough to hold cruise speed in a
   // hard turn and to recover speed after one.
   v.thrust_max_N = 2.0 * resistance(v, v.cruise_speed_mps);

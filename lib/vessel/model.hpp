@@ -20,6 +20,8 @@
 // See model.cpp for how the Abkowitz-form derivatives are split into M, C, D, B.
 #include <Eigen/Core>
 
+#include "field/angles.hpp"
+
 namespace safepath::vessel {
 
 // Prime-system (1/2 rho L^2 U^2 force, 1/2 rho L^3 U^2 moment, 1/2 rho L^3
@@ -33,7 +35,7 @@ struct MarinerCoefficients {
   double Yd = 278e-5, Nd = -139e-5;
   double full_scale_length_m = 160.93;
   double full_scale_speed_mps = 7.7175;      // 15 knots, the PMM tests' nominal speed
-  double full_scale_rudder_rate_rad_s = 5.0 * 3.14159265358979323846 / 180.0;  // 5 deg/s
+  double full_scale_rudder_rate_rad_s = radians(5.0);  // 5 deg/s
 };
 
 // A vessel in dimensional SI form: everything the simulator and controllers use.

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "field/angles.hpp"
 #include "vessel/controller.hpp"
 
 namespace safepath::vessel {
@@ -39,7 +40,7 @@ Circle fit_circle(const std::vector<double>& x, const std::vector<double>& y) {
 
 TurningCircleResult turning_circle(const VesselModel& m, double dt, double rudder) {
   rudder = rudder == 0.0 ? m.rudder_max_rad : std::clamp(rudder, -m.rudder_max_rad, m.rudder_max_rad);
-  constexpr double two_pi = 2.0 * 3.14159265358979323846;
+  constexpr double two_pi = 2.0 * kPi;
   const ControlGains gains = control_gains_for(m);
   VesselState s;
   s.u = m.cruise_speed_mps;

@@ -26,7 +26,7 @@ using namespace safepath::vessel;
 
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
+using safepath::kPi;
 
 // Uniform in [a, b] from an explicit transform of mt19937_64 (platform independent).
 double uniform(std::mt19937_64& g, double a, double b) {
