@@ -78,7 +78,11 @@ MeanSd mean_sd(const std::vector<double>& values) {
   MeanSd m;
   double sum = 0;
   for (double v : values)
-    if (std::isfinite(v)) sum += v, ++m.n;
+    if (std::isfinite(v)) {
+      sum += v, ++m.n;
+      m.min = m.n == 1 ? v : std::min(m.min, v);
+      m.max = m.n == 1 ? v : std::max(m.max, v);
+    }
   if (m.n == 0) return m;
   m.mean = sum / static_cast<double>(m.n);
   if (m.n < 2) return m;

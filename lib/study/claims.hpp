@@ -72,8 +72,9 @@ double sign_test_p(std::size_t k, std::size_t n);
 struct MeanSd {
   double mean = kNaN, sd = kNaN;  // sd with n − 1; NaN with fewer than 2 values
   std::size_t n = 0;
+  double min = kNaN, max = kNaN;  // of the values summarised
 };
-MeanSd mean_sd(const std::vector<double>& values);  // NaN values are left out
+MeanSd mean_sd(const std::vector<double>& values);  // non-finite values are left out
 
 // "1.23 ± 0.04" with several values, "1.23" with one, "–" with none.
 std::string format_mean_sd(const MeanSd& m, int decimals);

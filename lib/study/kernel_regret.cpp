@@ -81,16 +81,16 @@ RegretScorer::RegretScorer(const scenario::Scenario& scenario, const RegretConfi
       config_(config),
       seed_(seed),
       vessel_(vessel::default_vessel(config.vessel_length_m)),
-      turning_radius_(vessel::dubins_turning_radius(vessel_)) {
+      turning_radius_(vessel::dubins_turning_radius(vessel_)),
+      truth_cost_(plan::cost_field(scenario.truth, config.dilation_m, config.obstacle_threshold)) {
   check_planners(config.planners, "--regret-planners");
   for (double a : config.alphas) plan::check_alpha(a, "--regret-alphas");
-  const plan::CostField truth_cost = plan::cost_field(scenario.truth, config.dilation_m, config.obstacle_threshold);
   const PlannerSettings settings{turning_radius_, config.rrt_iterations, seed};
   for (const auto& p : config.planners)
     for (double a : config.alphas) {
       plan::PlanResult r;
       try {
-        r = plan_path(p, truth_cost, pose(scenario.start), pose(scenario.goal), a, settings);
+        r = plan_path(p, truth_cost_, pose(scenario.start), pose(scenario.goal), a, settings);
       } catch (const io::InputError&) {
         r.status = plan::PlanStatus::NoPath;  // the truth itself blocks the start or goal: no oracle, no regret
       }
@@ -107,7 +107,6 @@ std::string RegretScorer::rows(const std::string& prefix, const field::Field& pr
   const field::Field& truth = scenario_.truth;
   const field::Field model = clamped(predicted);
   const plan::CostField model_cost = plan::cost_field(model, config_.dilation_m, config_.obstacle_threshold);
-  const plan::CostField truth_cost = plan::cost_field(truth, config_.dilation_m, config_.obstacle_threshold);
   const plan::Pose start = pose(scenario_.start), goal = pose(scenario_.goal);
   const PlannerSettings settings{turning_radius_, config_.rrt_iterations, seed_};
   std::ostringstream out;
@@ -123,7 +122,7 @@ std::string RegretScorer::rows(const std::string& prefix, const field::Field& pr
         if (planner_scored && o.planner == "astar") {
           plan::AStarOptions ao;
           ao.alpha = o.alpha;
-          planner_cost = plan::astar_path_cost(truth_cost, *path, ao);
+          planner_cost = plan::astar_path_cost(truth_cost_, *path, ao);
         }
       }
       const double regret = cost - o.cost;

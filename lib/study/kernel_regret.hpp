@@ -23,6 +23,7 @@
 #include <vector>
 
 #include "field/field.hpp"
+#include "plan/cost_field.hpp"
 #include "plan/path.hpp"
 #include "scenario/scenario.hpp"
 #include "vessel/model.hpp"
@@ -81,6 +82,7 @@ class RegretScorer {
   std::uint64_t seed_;
   vessel::VesselModel vessel_;
   double turning_radius_;
+  plan::CostField truth_cost_;  // the truth dilated, as the oracle plans on it and A* scores on it
   std::vector<Oracle> oracles_;
 };
 

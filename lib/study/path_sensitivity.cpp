@@ -10,6 +10,7 @@
 #include "io/csv.hpp"
 #include "io/error.hpp"
 #include "study/path_summary.hpp"
+#include "study/planning.hpp"
 
 namespace safepath::study {
 
@@ -19,19 +20,6 @@ using SettingKey = std::tuple<double, double, double>;  // hull length, acceptan
 
 double relative_gap_pct(double executed, double planned) {
   return planned > 0 ? 100.0 * (executed - planned) / planned : kNaN;
-}
-
-double min_of(const std::vector<double>& v) {
-  double m = kNaN;
-  for (double x : v)
-    if (!std::isnan(x)) m = std::isnan(m) ? x : std::min(m, x);
-  return m;
-}
-double max_of(const std::vector<double>& v) {
-  double m = kNaN;
-  for (double x : v)
-    if (!std::isnan(x)) m = std::isnan(m) ? x : std::max(m, x);
-  return m;
 }
 
 // Per planner: the gaps of one setting. Each seed's value is the mean over
@@ -67,7 +55,6 @@ SensitivitySetting::Gap gap_of(const std::string& planner, const std::vector<Pat
     gp.push_back(s.gp / s.n), truth.push_back(s.truth / s.n);
   }
   g.length = mean_sd(length), g.cost = mean_sd(cost), g.complexity_gp = mean_sd(gp), g.complexity_truth = mean_sd(truth);
-  g.length_min = min_of(length), g.length_max = max_of(length), g.cost_min = min_of(cost), g.cost_max = max_of(cost);
   return g;
 }
 
@@ -76,8 +63,6 @@ std::string label_of(double length, double r, double dilation, double main_dilat
   if (dilation != main_dilation) s += ", dilation " + io::format_number(dilation) + " m";
   return s;
 }
-
-const char* planner_title(const std::string& p) { return p == "astar" ? "A*" : p == "rrtstar" ? "RRT*" : p.c_str(); }
 
 std::string pct(const MeanSd& m) { return m.n == 0 ? "–" : format_mean_sd(m, 2); }
 
@@ -176,8 +161,8 @@ void write_sensitivity_tables(const std::string& csv, const std::string& data_di
     };
     for (const auto& p : planners) {
       const auto* g = gap(p);
-      for (double v : {g ? g->length.mean : kNaN, g ? g->length_min : kNaN, g ? g->length_max : kNaN,
-                       g ? g->cost.mean : kNaN, g ? g->cost_min : kNaN, g ? g->cost_max : kNaN})
+      for (double v : {g ? g->length.mean : kNaN, g ? g->length.min : kNaN, g ? g->length.max : kNaN,
+                       g ? g->cost.mean : kNaN, g ? g->cost.min : kNaN, g ? g->cost.max : kNaN})
         cells.push_back(io::format_number(v));
       if (g)
         table.row(s.vessel_length_m, s.switch_distance_m, s.dilation_m, s.turning_radius_m, p, g->length.n,

@@ -18,8 +18,7 @@ struct SensitivitySetting {
   // for each seed, then mean / sd / min / max over seeds.
   struct Gap {
     std::string planner;
-    MeanSd length, cost, complexity_gp, complexity_truth;
-    double length_min = kNaN, length_max = kNaN, cost_min = kNaN, cost_max = kNaN;
+    MeanSd length, cost, complexity_gp, complexity_truth;  // with min and max over seeds
     std::size_t runs = 0, reached = 0;  // executed runs, and those that reached the goal
   };
   std::vector<Gap> gaps;

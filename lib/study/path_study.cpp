@@ -5,6 +5,7 @@
 #include <cmath>
 #include <iostream>
 #include <mutex>
+#include <optional>
 #include <sstream>
 #include <thread>
 
@@ -155,6 +156,13 @@ void run_plan_unit(const PlanUnit& u, const PathStudyConfig& cfg, const io::Unit
     return r;
   };
   const std::string prefix = sc.id + "," + u.planner + "," + alpha_label(u.alpha) + "," + std::to_string(u.field->seed);
+  const auto executed_cells = [&](const vessel::FollowResult& e) {
+    return metrics_cells(e.executed, gp_field, sc.truth, u.alpha) + "," + vessel::to_string(e.status);
+  };
+  // The study's own run; the sensitivity row with the same acceptance distance reuses it.
+  std::optional<vessel::FollowResult> main_run;
+  double follow_s = 0;
+  if (u.main && solved) main_run = follow(cfg.switch_distance_m, follow_s);
 
   std::ostringstream sens;
   for (double r : u.sensitivity_switches) {
@@ -166,9 +174,8 @@ void run_plan_unit(const PlanUnit& u, const PathStudyConfig& cfg, const io::Unit
       continue;
     }
     double seconds = 0;
-    const vessel::FollowResult executed = follow(r, seconds);
-    sens << setting << ",executed," << metrics_cells(executed.executed, gp_field, sc.truth, u.alpha) << ","
-         << vessel::to_string(executed.status) << "\n";
+    sens << setting << ",executed,"
+         << executed_cells(main_run && r == cfg.switch_distance_m ? *main_run : follow(r, seconds)) << "\n";
   }
   if (!u.sensitivity_switches.empty()) store.save(sensitivity_key(u), sens.str());
   if (!u.main) return;
@@ -176,16 +183,13 @@ void run_plan_unit(const PlanUnit& u, const PathStudyConfig& cfg, const io::Unit
   const std::string stem = cfg.out_dir + "/paths/" + sc.id + "_" + u.planner + "_a" + alpha_label(u.alpha) + "_seed" +
                            std::to_string(u.field->seed);
   std::ostringstream rows;
-  double follow_s = 0;
   rows << prefix << ",planned," << planned_cells << "\n";
   if (!solved) {
     rows << prefix << ",executed," << none << ",not_run\n";
   } else {
     plan::write_path_csv(stem + "_planned.csv", planned.path);
-    const vessel::FollowResult executed = follow(cfg.switch_distance_m, follow_s);
-    plan::write_path_csv(stem + "_executed.csv", executed.executed);
-    rows << prefix << ",executed," << metrics_cells(executed.executed, gp_field, sc.truth, u.alpha) << ","
-         << vessel::to_string(executed.status) << "\n";
+    plan::write_path_csv(stem + "_executed.csv", main_run->executed);
+    rows << prefix << ",executed," << executed_cells(*main_run) << "\n";
   }
   char timing[64];
   std::snprintf(timing, sizeof timing, ",%.4f,%.4f\n", planned.plan_s, follow_s);

@@ -14,6 +14,7 @@
 #include "io/error.hpp"
 #include "io/text.hpp"
 #include "study/path_study.hpp"
+#include "study/planning.hpp"
 
 namespace safepath::study {
 
@@ -57,7 +58,6 @@ Index index(const std::vector<PathRecord>& means) {
   return ix;
 }
 
-const char* planner_title(const std::string& p) { return p == "astar" ? "A*" : p == "rrtstar" ? "RRT*" : p.c_str(); }
 
 Spread spread(const std::vector<double>& v) {
   Spread s;

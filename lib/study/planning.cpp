@@ -22,6 +22,8 @@ plan::PlanResult plan_path(const std::string& planner, const plan::CostField& co
   return plan::plan_rrtstar(cost, start, goal, o);
 }
 
+const char* planner_title(const std::string& p) { return p == "astar" ? "A*" : p == "rrtstar" ? "RRT*" : p.c_str(); }
+
 void check_planners(const std::vector<std::string>& planners, const std::string& flag) {
   for (const auto& p : planners)
     if (p != "astar" && p != "rrtstar") throw io::InputError(flag, "'" + p + "'", "astar or rrtstar");

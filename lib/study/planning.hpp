@@ -20,6 +20,9 @@ struct PlannerSettings {
 plan::PlanResult plan_path(const std::string& planner, const plan::CostField& cost, const plan::Pose& start,
                            const plan::Pose& goal, double alpha, const PlannerSettings& settings);
 
+// "A*", "RRT*": how tables and findings name a planner (other names as they are).
+const char* planner_title(const std::string& planner);
+
 // Throws io::InputError(flag, ...) for an unknown planner name.
 void check_planners(const std::vector<std::string>& planners, const std::string& flag);
 

@@ -201,18 +201,9 @@ void write_regret_tables(const std::string& regret_csv, const std::string& data_
       std::vector<double> rm, rel, un;
       for (const RegretRow* r : groups[k]) rm.push_back(r->rmse), rel.push_back(r->relative_regret), un.push_back(r->unsafe_m);
       const MeanSd m = mean_sd(rel);
-      const auto lo = [](const std::vector<double>& v) {
-        double x = kNaN;
-        for (double y : v) if (std::isfinite(y)) x = std::isnan(x) ? y : std::min(x, y);
-        return x;
-      };
-      const auto hi = [](const std::vector<double>& v) {
-        double x = kNaN;
-        for (double y : v) if (std::isfinite(y)) x = std::isnan(x) ? y : std::max(x, y);
-        return x;
-      };
+      const MeanSd u = mean_sd(un);
       out.row(std::get<0>(k), std::get<1>(k), io::format_number(std::get<2>(k)), std::get<3>(k), std::get<4>(k),
-              std::get<5>(k), m.n, mean_of(rm), m.mean, lo(rel), hi(rel), mean_of(un), lo(un), hi(un));
+              std::get<5>(k), m.n, mean_of(rm), m.mean, m.min, m.max, u.mean, u.min, u.max);
     }
     out.commit();
   }
