@@ -56,7 +56,13 @@ find_library(SAFEPATH_OPENBLAS NAMES openblas REQUIRED)
 # new kernel or planner is a new file and nothing else in the build changes.
 file(GLOB_RECURSE SAFEPATH_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/lib/*.cpp)
 add_library(safepath STATIC ${SAFEPATH_SOURCES})
-target_include_directories(safepath PUBLIC ${PROJECT_SOURCE_DIR}/lib)
+# Headers are included as "safepath/<concept>/<file>.hpp", so they cannot clash
+# with a user's own. In the build tree include/safepath is a link to lib/; an
+# installed tree has the headers themselves under include/safepath.
+set(SAFEPATH_BUILD_INCLUDE ${PROJECT_BINARY_DIR}/include)
+file(MAKE_DIRECTORY ${SAFEPATH_BUILD_INCLUDE})
+file(CREATE_LINK ${PROJECT_SOURCE_DIR}/lib ${SAFEPATH_BUILD_INCLUDE}/safepath SYMBOLIC)
+target_include_directories(safepath PUBLIC $<BUILD_INTERFACE:${SAFEPATH_BUILD_INCLUDE}>)
 target_include_directories(safepath SYSTEM PUBLIC ${LBFGSPP_INCLUDE_DIR})
 target_include_directories(safepath SYSTEM PRIVATE ${OMPL_INCLUDE_DIRS})
 target_link_libraries(safepath

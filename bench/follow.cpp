@@ -10,14 +10,14 @@
 #include <iostream>
 #include <sstream>
 
-#include "field/angles.hpp"
-#include "io/cli.hpp"
-#include "io/csv.hpp"
-#include "io/error.hpp"
-#include "plan/path_csv.hpp"
-#include "vessel/model.hpp"
-#include "vessel/simulator.hpp"
-#include "vessel/turning_circle.hpp"
+#include "safepath/field/angles.hpp"
+#include "safepath/io/cli.hpp"
+#include "safepath/io/csv.hpp"
+#include "safepath/io/error.hpp"
+#include "safepath/plan/path_csv.hpp"
+#include "safepath/vessel/model.hpp"
+#include "safepath/vessel/simulator.hpp"
+#include "safepath/vessel/turning_circle.hpp"
 
 using namespace safepath;
 

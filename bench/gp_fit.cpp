@@ -10,13 +10,13 @@
 #include <iostream>
 #include <sstream>
 
-#include "gp/gaussian_process.hpp"
-#include "gp/hyper_fit.hpp"
-#include "gp/parallel.hpp"
-#include "gp/registry.hpp"
-#include "io/cli.hpp"
-#include "io/csv.hpp"
-#include "io/error.hpp"
+#include "safepath/gp/gaussian_process.hpp"
+#include "safepath/gp/hyper_fit.hpp"
+#include "safepath/gp/parallel.hpp"
+#include "safepath/gp/registry.hpp"
+#include "safepath/io/cli.hpp"
+#include "safepath/io/csv.hpp"
+#include "safepath/io/error.hpp"
 
 using namespace safepath;
 

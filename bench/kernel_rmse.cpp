@@ -5,12 +5,12 @@
 #include <filesystem>
 #include <iostream>
 
-#include "gp/registry.hpp"
-#include "io/cli.hpp"
-#include "io/progress.hpp"
-#include "study/kernel_ranking.hpp"
-#include "study/kernel_study.hpp"
-#include "study/regret_summary.hpp"
+#include "safepath/gp/registry.hpp"
+#include "safepath/io/cli.hpp"
+#include "safepath/io/progress.hpp"
+#include "safepath/study/kernel_ranking.hpp"
+#include "safepath/study/kernel_study.hpp"
+#include "safepath/study/regret_summary.hpp"
 
 using namespace safepath;
 

@@ -4,11 +4,11 @@
 #include <CLI/CLI.hpp>
 #include <iostream>
 
-#include "field/esri_ascii.hpp"
-#include "io/atomic_file.hpp"
-#include "io/cli.hpp"
-#include "scenario/generator.hpp"
-#include "scenario/scenario.hpp"
+#include "safepath/field/esri_ascii.hpp"
+#include "safepath/io/atomic_file.hpp"
+#include "safepath/io/cli.hpp"
+#include "safepath/scenario/generator.hpp"
+#include "safepath/scenario/scenario.hpp"
 
 using namespace safepath;
 

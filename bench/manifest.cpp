@@ -4,10 +4,10 @@
 #include <CLI/CLI.hpp>
 #include <iostream>
 
-#include "io/atomic_file.hpp"
-#include "io/cli.hpp"
-#include "io/error.hpp"
-#include "io/manifest.hpp"
+#include "safepath/io/atomic_file.hpp"
+#include "safepath/io/cli.hpp"
+#include "safepath/io/error.hpp"
+#include "safepath/io/manifest.hpp"
 
 using namespace safepath;
 

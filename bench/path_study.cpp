@@ -5,12 +5,12 @@
 #include <chrono>
 #include <iostream>
 
-#include "gp/registry.hpp"
-#include "io/cli.hpp"
-#include "io/progress.hpp"
-#include "study/path_study.hpp"
-#include "study/path_sensitivity.hpp"
-#include "study/path_summary.hpp"
+#include "safepath/gp/registry.hpp"
+#include "safepath/io/cli.hpp"
+#include "safepath/io/progress.hpp"
+#include "safepath/study/path_study.hpp"
+#include "safepath/study/path_sensitivity.hpp"
+#include "safepath/study/path_summary.hpp"
 
 using namespace safepath;
 

@@ -10,18 +10,18 @@
 #include <string>
 #include <vector>
 
-#include "field/angles.hpp"
-#include "field/esri_ascii.hpp"
-#include "io/cli.hpp"
-#include "io/csv.hpp"
-#include "io/error.hpp"
-#include "metrics/path_metrics.hpp"
-#include "plan/astar.hpp"
-#include "plan/cost_field.hpp"
-#include "plan/path_csv.hpp"
-#include "plan/rrtstar.hpp"
-#include "vessel/model.hpp"
-#include "vessel/turning_circle.hpp"
+#include "safepath/field/angles.hpp"
+#include "safepath/field/esri_ascii.hpp"
+#include "safepath/io/cli.hpp"
+#include "safepath/io/csv.hpp"
+#include "safepath/io/error.hpp"
+#include "safepath/metrics/path_metrics.hpp"
+#include "safepath/plan/astar.hpp"
+#include "safepath/plan/cost_field.hpp"
+#include "safepath/plan/path_csv.hpp"
+#include "safepath/plan/rrtstar.hpp"
+#include "safepath/vessel/model.hpp"
+#include "safepath/vessel/turning_circle.hpp"
 
 using namespace safepath;
 

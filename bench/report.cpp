@@ -2,8 +2,8 @@
 #include <CLI/CLI.hpp>
 #include <iostream>
 
-#include "io/cli.hpp"
-#include "study/report.hpp"
+#include "safepath/io/cli.hpp"
+#include "safepath/study/report.hpp"
 
 int main(int argc, char** argv) {
   std::string dir = "reports";

@@ -3,11 +3,11 @@
 #include <CLI/CLI.hpp>
 #include <iostream>
 
-#include "field/esri_ascii.hpp"
-#include "io/cli.hpp"
-#include "io/csv.hpp"
-#include "scenario/scenario.hpp"
-#include "survey/lawnmower.hpp"
+#include "safepath/field/esri_ascii.hpp"
+#include "safepath/io/cli.hpp"
+#include "safepath/io/csv.hpp"
+#include "safepath/scenario/scenario.hpp"
+#include "safepath/survey/lawnmower.hpp"
 
 using namespace safepath;
 

@@ -5,11 +5,11 @@
 #include <CLI/CLI.hpp>
 #include <iostream>
 
-#include "field/angles.hpp"
-#include "io/cli.hpp"
-#include "io/csv.hpp"
-#include "vessel/model.hpp"
-#include "vessel/turning_circle.hpp"
+#include "safepath/field/angles.hpp"
+#include "safepath/io/cli.hpp"
+#include "safepath/io/csv.hpp"
+#include "safepath/vessel/model.hpp"
+#include "safepath/vessel/turning_circle.hpp"
 
 using namespace safepath;
 

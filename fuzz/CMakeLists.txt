@@ -13,7 +13,7 @@ add_library(safepath_readers STATIC
   ${PROJECT_SOURCE_DIR}/lib/scenario/generator.cpp
   ${PROJECT_SOURCE_DIR}/lib/scenario/noise.cpp
   ${PROJECT_SOURCE_DIR}/lib/plan/path_csv.cpp)
-target_include_directories(safepath_readers PUBLIC ${PROJECT_SOURCE_DIR}/lib)
+target_include_directories(safepath_readers PUBLIC ${SAFEPATH_BUILD_INCLUDE})
 target_link_libraries(safepath_readers PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json)
 target_compile_definitions(safepath_readers PUBLIC SAFEPATH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_compile_options(safepath_readers PRIVATE ${SAFEPATH_FUZZ_FLAGS} ${SAFEPATH_WARNINGS})

@@ -7,8 +7,8 @@
 #include <cstdlib>
 #include <string>
 
-#include "field/esri_ascii.hpp"
-#include "io/error.hpp"
+#include "safepath/field/esri_ascii.hpp"
+#include "safepath/io/error.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   using namespace safepath;

@@ -6,8 +6,8 @@
 #include <cstdlib>
 #include <string>
 
-#include "io/csv.hpp"
-#include "io/error.hpp"
+#include "safepath/io/csv.hpp"
+#include "safepath/io/error.hpp"
 
 namespace {
 

@@ -5,8 +5,8 @@
 #include <cstdlib>
 #include <string>
 
-#include "io/error.hpp"
-#include "plan/path_csv.hpp"
+#include "safepath/io/error.hpp"
+#include "safepath/plan/path_csv.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   using namespace safepath;

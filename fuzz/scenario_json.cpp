@@ -14,8 +14,8 @@
 
 #include <nlohmann/json.hpp>
 
-#include "io/error.hpp"
-#include "scenario/scenario.hpp"
+#include "safepath/io/error.hpp"
+#include "safepath/scenario/scenario.hpp"
 
 namespace {
 

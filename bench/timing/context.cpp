@@ -7,8 +7,8 @@
 
 #include <string>
 
-#include "gp/parallel.hpp"
-#include "io/manifest.hpp"
+#include "safepath/gp/parallel.hpp"
+#include "safepath/io/manifest.hpp"
 
 namespace {
 

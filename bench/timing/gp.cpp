@@ -15,12 +15,12 @@
 #include <cstdlib>
 #include <string>
 
-#include "gp/gaussian_process.hpp"
-#include "gp/hyper_fit.hpp"
-#include "gp/lapack.hpp"
-#include "gp/parallel.hpp"
-#include "gp/registry.hpp"
-#include "survey/binning.hpp"
+#include "safepath/gp/gaussian_process.hpp"
+#include "safepath/gp/hyper_fit.hpp"
+#include "safepath/gp/lapack.hpp"
+#include "safepath/gp/parallel.hpp"
+#include "safepath/gp/registry.hpp"
+#include "safepath/survey/binning.hpp"
 #include "timing_data.hpp"
 
 namespace {

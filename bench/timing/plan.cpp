@@ -10,11 +10,11 @@
 #include <string>
 #include <utility>
 
-#include "field/angles.hpp"
-#include "field/field.hpp"
-#include "plan/astar.hpp"
-#include "plan/cost_field.hpp"
-#include "plan/rrtstar.hpp"
+#include "safepath/field/angles.hpp"
+#include "safepath/field/field.hpp"
+#include "safepath/plan/astar.hpp"
+#include "safepath/plan/cost_field.hpp"
+#include "safepath/plan/rrtstar.hpp"
 
 namespace {
 

@@ -7,8 +7,8 @@
 
 #include <string>
 
-#include "gp/gp_model.hpp"
-#include "gp/registry.hpp"
+#include "safepath/gp/gp_model.hpp"
+#include "safepath/gp/registry.hpp"
 #include "timing_data.hpp"
 
 namespace {

@@ -10,7 +10,7 @@
 #include <random>
 #include <string>
 
-#include "gp/grid_prediction.hpp"
+#include "safepath/gp/grid_prediction.hpp"
 
 namespace safepath::timing {
 
@@ -59,8 +59,8 @@ inline gp::GridGeometry study_grid() { return gp::GridGeometry{256, 256, 1.0, 0.
 
 }  // namespace safepath::timing
 
-#include "scenario/generator.hpp"
-#include "survey/lawnmower.hpp"
+#include "safepath/scenario/generator.hpp"
+#include "safepath/survey/lawnmower.hpp"
 
 namespace safepath::timing {
 

@@ -6,10 +6,10 @@
 #include <cmath>
 #include <vector>
 
-#include "field/angles.hpp"
-#include "vessel/model.hpp"
-#include "vessel/simulator.hpp"
-#include "vessel/turning_circle.hpp"
+#include "safepath/field/angles.hpp"
+#include "safepath/vessel/model.hpp"
+#include "safepath/vessel/simulator.hpp"
+#include "safepath/vessel/turning_circle.hpp"
 
 using namespace safepath;
 

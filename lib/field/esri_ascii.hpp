@@ -5,7 +5,7 @@
 #include <optional>
 #include <string>
 
-#include "field/field.hpp"
+#include "safepath/field/field.hpp"
 
 namespace safepath::field {
 

@@ -1,10 +1,10 @@
-#include "field/field.hpp"
+#include "safepath/field/field.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
-#include "io/hash.hpp"
+#include "safepath/io/hash.hpp"
 
 namespace safepath::field {
 

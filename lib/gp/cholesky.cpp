@@ -1,10 +1,10 @@
-#include "gp/cholesky.hpp"
+#include "safepath/gp/cholesky.hpp"
 
 #include <Eigen/Cholesky>
 #include <algorithm>
 #include <cmath>
 
-#include "gp/lapack.hpp"
+#include "safepath/gp/lapack.hpp"
 
 namespace safepath::gp {
 namespace {

@@ -1,4 +1,4 @@
-#include "gp/composite.hpp"
+#include "safepath/gp/composite.hpp"
 
 #include <cmath>
 #include <stdexcept>

@@ -6,7 +6,7 @@
 #include <memory>
 #include <string>
 
-#include "gp/kernel.hpp"
+#include "safepath/gp/kernel.hpp"
 
 namespace safepath::gp {
 

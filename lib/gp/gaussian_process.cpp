@@ -1,4 +1,4 @@
-#include "gp/gaussian_process.hpp"
+#include "safepath/gp/gaussian_process.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -6,7 +6,7 @@
 #include <numeric>
 #include <sstream>
 
-#include "gp/parallel.hpp"
+#include "safepath/gp/parallel.hpp"
 
 namespace safepath::gp {
 namespace {

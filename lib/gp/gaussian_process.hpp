@@ -10,9 +10,9 @@
 #include <string>
 #include <vector>
 
-#include "gp/cholesky.hpp"
-#include "gp/grid_prediction.hpp"
-#include "gp/kernel.hpp"
+#include "safepath/gp/cholesky.hpp"
+#include "safepath/gp/grid_prediction.hpp"
+#include "safepath/gp/kernel.hpp"
 
 namespace safepath::gp {
 

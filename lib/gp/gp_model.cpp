@@ -1,11 +1,11 @@
-#include "gp/gp_model.hpp"
+#include "safepath/gp/gp_model.hpp"
 
 #include <algorithm>
 #include <chrono>
 #include <map>
 #include <utility>
 
-#include "gp/registry.hpp"
+#include "safepath/gp/registry.hpp"
 
 namespace safepath::gp {
 

@@ -9,9 +9,9 @@
 #include <utility>
 #include <vector>
 
-#include "gp/gaussian_process.hpp"
-#include "gp/hyper_fit.hpp"
-#include "gp/refit_schedule.hpp"
+#include "safepath/gp/gaussian_process.hpp"
+#include "safepath/gp/hyper_fit.hpp"
+#include "safepath/gp/refit_schedule.hpp"
 
 namespace safepath::gp {
 

@@ -1,11 +1,11 @@
-#include "gp/grid_prediction.hpp"
+#include "safepath/gp/grid_prediction.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
 #include <vector>
 
-#include "gp/parallel.hpp"
+#include "safepath/gp/parallel.hpp"
 
 namespace safepath::gp {
 

@@ -6,7 +6,7 @@
 // observations is m·n multiply-adds with no kernel evaluation in the loop.
 #include <Eigen/Core>
 
-#include "gp/kernel.hpp"
+#include "safepath/gp/kernel.hpp"
 
 namespace safepath::gp {
 

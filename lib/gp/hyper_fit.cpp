@@ -1,4 +1,4 @@
-#include "gp/hyper_fit.hpp"
+#include "safepath/gp/hyper_fit.hpp"
 
 #include <LBFGSB.h>
 

@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "gp/gaussian_process.hpp"
+#include "safepath/gp/gaussian_process.hpp"
 
 namespace safepath::gp {
 

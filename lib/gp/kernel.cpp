@@ -1,10 +1,10 @@
-#include "gp/kernel.hpp"
+#include "safepath/gp/kernel.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
-#include "gp/parallel.hpp"
+#include "safepath/gp/parallel.hpp"
 
 namespace safepath::gp {
 namespace {

@@ -1,4 +1,4 @@
-#include "gp/lapack.hpp"
+#include "safepath/gp/lapack.hpp"
 
 #include <cstddef>
 #include <stdexcept>

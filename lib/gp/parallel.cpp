@@ -1,6 +1,6 @@
-#include "gp/parallel.hpp"
+#include "safepath/gp/parallel.hpp"
 
-#include "gp/lapack.hpp"
+#include "safepath/gp/lapack.hpp"
 
 #include <algorithm>
 #include <atomic>

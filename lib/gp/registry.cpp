@@ -1,9 +1,9 @@
-#include "gp/registry.hpp"
+#include "safepath/gp/registry.hpp"
 
 #include <mutex>
 #include <stdexcept>
 
-#include "io/error.hpp"
+#include "safepath/io/error.hpp"
 
 namespace safepath::gp {
 namespace {
@@ -21,7 +21,7 @@ struct Registry {
   std::mutex mutex;
   std::vector<Entry> entries = {
 #define SAFEPATH_GP_KERNEL(id, description) {#id, description, &kernels::make_##id},
-#include "gp/kernels.def"
+#include "safepath/gp/kernels.def"
 #undef SAFEPATH_GP_KERNEL
   };
 };

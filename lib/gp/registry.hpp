@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "gp/kernel.hpp"
+#include "safepath/gp/kernel.hpp"
 
 namespace safepath::gp {
 
@@ -28,7 +28,7 @@ bool register_kernel(const std::string& name, const std::string& description, Ke
 namespace kernels {
 // The factories, one per kernels.def line (defined in kernels/<name>.cpp).
 #define SAFEPATH_GP_KERNEL(id, description) std::unique_ptr<Kernel> make_##id();
-#include "gp/kernels.def"
+#include "safepath/gp/kernels.def"
 #undef SAFEPATH_GP_KERNEL
 }  // namespace kernels
 

@@ -1,4 +1,4 @@
-#include "io/atomic_file.hpp"
+#include "safepath/io/atomic_file.hpp"
 
 #include <fcntl.h>
 #include <unistd.h>
@@ -10,7 +10,7 @@
 #include <filesystem>
 #include <fstream>
 
-#include "io/error.hpp"
+#include "safepath/io/error.hpp"
 
 namespace safepath::io {
 

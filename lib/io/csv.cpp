@@ -1,10 +1,10 @@
-#include "io/csv.hpp"
+#include "safepath/io/csv.hpp"
 
 #include <cmath>
 #include <cstdio>
 #include <sstream>
 
-#include "io/error.hpp"
+#include "safepath/io/error.hpp"
 
 namespace safepath::io {
 

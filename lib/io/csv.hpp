@@ -5,7 +5,7 @@
 #include <string>
 #include <vector>
 
-#include "io/atomic_file.hpp"
+#include "safepath/io/atomic_file.hpp"
 
 namespace safepath::io {
 

@@ -1,6 +1,6 @@
-#include "io/manifest.hpp"
+#include "safepath/io/manifest.hpp"
 
-#include "gp/lapack.hpp"
+#include "safepath/gp/lapack.hpp"
 
 #include <sys/utsname.h>
 #include <unistd.h>

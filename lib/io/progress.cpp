@@ -1,4 +1,4 @@
-#include "io/progress.hpp"
+#include "safepath/io/progress.hpp"
 
 #include <cstdio>
 #include <iostream>

@@ -1,4 +1,4 @@
-#include "io/unit_store.hpp"
+#include "safepath/io/unit_store.hpp"
 
 #include <atomic>
 #include <cctype>
@@ -8,9 +8,9 @@
 #include <mutex>
 #include <thread>
 
-#include "io/atomic_file.hpp"
-#include "io/error.hpp"
-#include "io/hash.hpp"
+#include "safepath/io/atomic_file.hpp"
+#include "safepath/io/error.hpp"
+#include "safepath/io/hash.hpp"
 
 namespace safepath::io {
 

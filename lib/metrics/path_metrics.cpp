@@ -1,11 +1,11 @@
-#include "metrics/path_metrics.hpp"
+#include "safepath/metrics/path_metrics.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <string>
 
-#include "io/csv.hpp"
-#include "io/error.hpp"
+#include "safepath/io/csv.hpp"
+#include "safepath/io/error.hpp"
 
 namespace safepath::metrics {
 

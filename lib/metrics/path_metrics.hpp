@@ -3,7 +3,7 @@
 // truth), so planned and executed paths are compared on equal terms.
 #include <vector>
 
-#include "field/field.hpp"
+#include "safepath/field/field.hpp"
 
 namespace safepath::metrics {
 

@@ -1,4 +1,4 @@
-#include "plan/astar.hpp"
+#include "safepath/plan/astar.hpp"
 
 #include <algorithm>
 #include <chrono>
@@ -9,7 +9,7 @@
 #include <utility>
 #include <vector>
 
-#include "io/error.hpp"
+#include "safepath/io/error.hpp"
 
 namespace safepath::plan {
 namespace {

@@ -4,9 +4,9 @@
 // chi integrated over the dilated complexity, Euclidean heuristic.
 #include <vector>
 
-#include "plan/cost_field.hpp"
-#include "plan/path.hpp"
-#include "plan/plan_result.hpp"
+#include "safepath/plan/cost_field.hpp"
+#include "safepath/plan/path.hpp"
+#include "safepath/plan/plan_result.hpp"
 
 namespace safepath::plan {
 

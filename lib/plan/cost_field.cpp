@@ -1,12 +1,12 @@
-#include "plan/cost_field.hpp"
+#include "safepath/plan/cost_field.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <limits>
 #include <string>
 
-#include "io/csv.hpp"
-#include "io/error.hpp"
+#include "safepath/io/csv.hpp"
+#include "safepath/io/error.hpp"
 
 namespace safepath::plan {
 namespace {

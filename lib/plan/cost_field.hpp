@@ -6,7 +6,7 @@
 #include <cstdint>
 #include <vector>
 
-#include "field/field.hpp"
+#include "safepath/field/field.hpp"
 
 namespace safepath::plan {
 

@@ -1,10 +1,10 @@
-#include "plan/dubins.hpp"
+#include "safepath/plan/dubins.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <limits>
 
-#include "field/angles.hpp"
+#include "safepath/field/angles.hpp"
 
 namespace safepath::plan {
 namespace {

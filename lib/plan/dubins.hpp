@@ -10,8 +10,8 @@
 #include <optional>
 #include <vector>
 
-#include "field/field.hpp"
-#include "plan/path.hpp"
+#include "safepath/field/field.hpp"
+#include "safepath/plan/path.hpp"
 
 namespace safepath::plan {
 

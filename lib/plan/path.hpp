@@ -3,7 +3,7 @@
 // metrics: a pose (position + heading) and a path as a polyline of waypoints.
 #include <vector>
 
-#include "field/field.hpp"
+#include "safepath/field/field.hpp"
 
 namespace safepath::plan {
 

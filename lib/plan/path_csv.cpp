@@ -1,9 +1,9 @@
-#include "plan/path_csv.hpp"
+#include "safepath/plan/path_csv.hpp"
 
 #include <cmath>
 
-#include "io/csv.hpp"
-#include "io/error.hpp"
+#include "safepath/io/csv.hpp"
+#include "safepath/io/error.hpp"
 
 namespace safepath::plan {
 

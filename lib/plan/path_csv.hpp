@@ -3,7 +3,7 @@
 // Written by the planners' drivers and read back by the vessel follower.
 #include <string>
 
-#include "plan/path.hpp"
+#include "safepath/plan/path.hpp"
 
 namespace safepath::plan {
 

@@ -1,9 +1,9 @@
-#include "plan/plan_result.hpp"
+#include "safepath/plan/plan_result.hpp"
 
 #include <cmath>
 
-#include "io/csv.hpp"
-#include "io/error.hpp"
+#include "safepath/io/csv.hpp"
+#include "safepath/io/error.hpp"
 
 namespace safepath::plan {
 

@@ -4,8 +4,8 @@
 // search that legitimately finds nothing is a status, not an exception.
 #include <string>
 
-#include "plan/cost_field.hpp"
-#include "plan/path.hpp"
+#include "safepath/plan/cost_field.hpp"
+#include "safepath/plan/path.hpp"
 
 namespace safepath::plan {
 

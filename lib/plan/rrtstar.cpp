@@ -1,4 +1,4 @@
-#include "plan/rrtstar.hpp"
+#include "safepath/plan/rrtstar.hpp"
 
 #include <algorithm>
 #include <chrono>
@@ -25,11 +25,11 @@
 #include <ompl/util/Console.h>
 #include <ompl/util/RandomNumbers.h>
 
-#include "field/angles.hpp"
-#include "io/csv.hpp"
-#include "io/error.hpp"
-#include "io/hash.hpp"
-#include "plan/dubins.hpp"
+#include "safepath/field/angles.hpp"
+#include "safepath/io/csv.hpp"
+#include "safepath/io/error.hpp"
+#include "safepath/io/hash.hpp"
+#include "safepath/plan/dubins.hpp"
 
 namespace safepath::plan {
 namespace {

@@ -6,9 +6,9 @@
 #include <utility>
 #include <vector>
 
-#include "plan/cost_field.hpp"
-#include "plan/path.hpp"
-#include "plan/plan_result.hpp"
+#include "safepath/plan/cost_field.hpp"
+#include "safepath/plan/path.hpp"
+#include "safepath/plan/plan_result.hpp"
 
 namespace safepath::plan {
 

@@ -1,12 +1,12 @@
-#include "scenario/generator.hpp"
+#include "safepath/scenario/generator.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <functional>
 
-#include "field/angles.hpp"
-#include "io/error.hpp"
-#include "scenario/noise.hpp"
+#include "safepath/field/angles.hpp"
+#include "safepath/io/error.hpp"
+#include "safepath/scenario/noise.hpp"
 
 namespace safepath::scenario {
 namespace {

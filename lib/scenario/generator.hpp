@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "field/field.hpp"
+#include "safepath/field/field.hpp"
 
 namespace safepath::scenario {
 

@@ -1,4 +1,4 @@
-#include "scenario/noise.hpp"
+#include "safepath/scenario/noise.hpp"
 
 #include <cmath>
 

@@ -4,7 +4,7 @@
 // it bit for bit, independent of call order.
 #include <cstdint>
 
-#include "io/hash.hpp"
+#include "safepath/io/hash.hpp"
 
 namespace safepath::scenario {
 

@@ -1,14 +1,14 @@
-#include "scenario/scenario.hpp"
+#include "safepath/scenario/scenario.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
 
-#include "field/angles.hpp"
-#include "field/esri_ascii.hpp"
-#include "io/atomic_file.hpp"
-#include "io/error.hpp"
-#include "scenario/generator.hpp"
+#include "safepath/field/angles.hpp"
+#include "safepath/field/esri_ascii.hpp"
+#include "safepath/io/atomic_file.hpp"
+#include "safepath/io/error.hpp"
+#include "safepath/scenario/generator.hpp"
 
 namespace safepath::scenario {
 

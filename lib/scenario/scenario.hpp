@@ -6,7 +6,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "field/field.hpp"
+#include "safepath/field/field.hpp"
 
 namespace safepath::scenario {
 

@@ -1,13 +1,13 @@
-#include "study/claims.hpp"
+#include "safepath/study/claims.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <sstream>
 
-#include "io/atomic_file.hpp"
-#include "io/csv.hpp"
-#include "io/text.hpp"
+#include "safepath/io/atomic_file.hpp"
+#include "safepath/io/csv.hpp"
+#include "safepath/io/text.hpp"
 
 namespace safepath::study {
 

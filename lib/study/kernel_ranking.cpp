@@ -1,4 +1,4 @@
-#include "study/kernel_ranking.hpp"
+#include "safepath/study/kernel_ranking.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -8,10 +8,10 @@
 #include <set>
 #include <sstream>
 
-#include "io/atomic_file.hpp"
-#include "io/csv.hpp"
-#include "io/error.hpp"
-#include "io/text.hpp"
+#include "safepath/io/atomic_file.hpp"
+#include "safepath/io/csv.hpp"
+#include "safepath/io/error.hpp"
+#include "safepath/io/text.hpp"
 
 namespace safepath::study {
 

@@ -1,18 +1,18 @@
-#include "study/kernel_regret.hpp"
+#include "safepath/study/kernel_regret.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <limits>
 #include <sstream>
 
-#include "io/csv.hpp"
-#include "io/error.hpp"
-#include "metrics/path_metrics.hpp"
-#include "plan/astar.hpp"
-#include "plan/cost_field.hpp"
-#include "study/planning.hpp"
-#include "vessel/simulator.hpp"
-#include "vessel/turning_circle.hpp"
+#include "safepath/io/csv.hpp"
+#include "safepath/io/error.hpp"
+#include "safepath/metrics/path_metrics.hpp"
+#include "safepath/plan/astar.hpp"
+#include "safepath/plan/cost_field.hpp"
+#include "safepath/study/planning.hpp"
+#include "safepath/vessel/simulator.hpp"
+#include "safepath/vessel/turning_circle.hpp"
 
 namespace safepath::study {
 

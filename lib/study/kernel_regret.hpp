@@ -22,11 +22,11 @@
 #include <string>
 #include <vector>
 
-#include "field/field.hpp"
-#include "plan/cost_field.hpp"
-#include "plan/path.hpp"
-#include "scenario/scenario.hpp"
-#include "vessel/model.hpp"
+#include "safepath/field/field.hpp"
+#include "safepath/plan/cost_field.hpp"
+#include "safepath/plan/path.hpp"
+#include "safepath/scenario/scenario.hpp"
+#include "safepath/vessel/model.hpp"
 
 namespace safepath::study {
 

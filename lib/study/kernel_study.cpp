@@ -1,4 +1,4 @@
-#include "study/kernel_study.hpp"
+#include "safepath/study/kernel_study.hpp"
 
 #include <algorithm>
 #include <chrono>
@@ -8,20 +8,20 @@
 #include <sstream>
 #include <thread>
 
-#include "field/esri_ascii.hpp"
-#include "gp/gp_model.hpp"
-#include "gp/parallel.hpp"
-#include "gp/registry.hpp"
-#include "io/csv.hpp"
-#include "io/error.hpp"
-#include "io/progress.hpp"
-#include "io/text.hpp"
-#include "io/unit_store.hpp"
-#include "plan/plan_result.hpp"
-#include "scenario/scenario.hpp"
-#include "study/kernel_ranking.hpp"
-#include "study/planning.hpp"
-#include "study/surveyed_gp.hpp"
+#include "safepath/field/esri_ascii.hpp"
+#include "safepath/gp/gp_model.hpp"
+#include "safepath/gp/parallel.hpp"
+#include "safepath/gp/registry.hpp"
+#include "safepath/io/csv.hpp"
+#include "safepath/io/error.hpp"
+#include "safepath/io/progress.hpp"
+#include "safepath/io/text.hpp"
+#include "safepath/io/unit_store.hpp"
+#include "safepath/plan/plan_result.hpp"
+#include "safepath/scenario/scenario.hpp"
+#include "safepath/study/kernel_ranking.hpp"
+#include "safepath/study/planning.hpp"
+#include "safepath/study/surveyed_gp.hpp"
 
 namespace safepath::study {
 

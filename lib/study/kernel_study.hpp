@@ -9,8 +9,8 @@
 #include <string>
 #include <vector>
 
-#include "study/kernel_regret.hpp"
-#include "survey/lawnmower.hpp"
+#include "safepath/study/kernel_regret.hpp"
+#include "safepath/survey/lawnmower.hpp"
 
 namespace safepath::study {
 

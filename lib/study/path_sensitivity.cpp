@@ -1,4 +1,4 @@
-#include "study/path_sensitivity.hpp"
+#include "safepath/study/path_sensitivity.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -6,11 +6,11 @@
 #include <sstream>
 #include <tuple>
 
-#include "io/atomic_file.hpp"
-#include "io/csv.hpp"
-#include "io/error.hpp"
-#include "study/path_summary.hpp"
-#include "study/planning.hpp"
+#include "safepath/io/atomic_file.hpp"
+#include "safepath/io/csv.hpp"
+#include "safepath/io/error.hpp"
+#include "safepath/study/path_summary.hpp"
+#include "safepath/study/planning.hpp"
 
 namespace safepath::study {
 

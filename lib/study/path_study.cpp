@@ -1,4 +1,4 @@
-#include "study/path_study.hpp"
+#include "safepath/study/path_study.hpp"
 
 #include <algorithm>
 #include <chrono>
@@ -9,24 +9,24 @@
 #include <sstream>
 #include <thread>
 
-#include "field/esri_ascii.hpp"
-#include "gp/gp_model.hpp"
-#include "gp/parallel.hpp"
-#include "gp/registry.hpp"
-#include "io/csv.hpp"
-#include "io/error.hpp"
-#include "io/progress.hpp"
-#include "io/text.hpp"
-#include "io/unit_store.hpp"
-#include "metrics/path_metrics.hpp"
-#include "plan/cost_field.hpp"
-#include "plan/path_csv.hpp"
-#include "scenario/scenario.hpp"
-#include "study/planning.hpp"
-#include "study/surveyed_gp.hpp"
-#include "vessel/model.hpp"
-#include "vessel/simulator.hpp"
-#include "vessel/turning_circle.hpp"
+#include "safepath/field/esri_ascii.hpp"
+#include "safepath/gp/gp_model.hpp"
+#include "safepath/gp/parallel.hpp"
+#include "safepath/gp/registry.hpp"
+#include "safepath/io/csv.hpp"
+#include "safepath/io/error.hpp"
+#include "safepath/io/progress.hpp"
+#include "safepath/io/text.hpp"
+#include "safepath/io/unit_store.hpp"
+#include "safepath/metrics/path_metrics.hpp"
+#include "safepath/plan/cost_field.hpp"
+#include "safepath/plan/path_csv.hpp"
+#include "safepath/scenario/scenario.hpp"
+#include "safepath/study/planning.hpp"
+#include "safepath/study/surveyed_gp.hpp"
+#include "safepath/vessel/model.hpp"
+#include "safepath/vessel/simulator.hpp"
+#include "safepath/vessel/turning_circle.hpp"
 
 namespace safepath::study {
 

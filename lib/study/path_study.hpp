@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "survey/lawnmower.hpp"
+#include "safepath/survey/lawnmower.hpp"
 
 namespace safepath::study {
 

@@ -1,4 +1,4 @@
-#include "study/path_summary.hpp"
+#include "safepath/study/path_summary.hpp"
 
 #include <algorithm>
 #include <array>
@@ -9,12 +9,12 @@
 #include <sstream>
 #include <tuple>
 
-#include "io/atomic_file.hpp"
-#include "io/csv.hpp"
-#include "io/error.hpp"
-#include "io/text.hpp"
-#include "study/path_study.hpp"
-#include "study/planning.hpp"
+#include "safepath/io/atomic_file.hpp"
+#include "safepath/io/csv.hpp"
+#include "safepath/io/error.hpp"
+#include "safepath/io/text.hpp"
+#include "safepath/study/path_study.hpp"
+#include "safepath/study/planning.hpp"
 
 namespace safepath::study {
 

@@ -1,8 +1,8 @@
-#include "study/planning.hpp"
+#include "safepath/study/planning.hpp"
 
-#include "io/error.hpp"
-#include "plan/astar.hpp"
-#include "plan/rrtstar.hpp"
+#include "safepath/io/error.hpp"
+#include "safepath/plan/astar.hpp"
+#include "safepath/plan/rrtstar.hpp"
 
 namespace safepath::study {
 

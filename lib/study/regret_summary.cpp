@@ -1,4 +1,4 @@
-#include "study/regret_summary.hpp"
+#include "safepath/study/regret_summary.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -9,10 +9,10 @@
 #include <sstream>
 #include <tuple>
 
-#include "io/atomic_file.hpp"
-#include "io/csv.hpp"
-#include "io/error.hpp"
-#include "io/text.hpp"
+#include "safepath/io/atomic_file.hpp"
+#include "safepath/io/csv.hpp"
+#include "safepath/io/error.hpp"
+#include "safepath/io/text.hpp"
 
 namespace safepath::study {
 

@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "study/claims.hpp"
+#include "safepath/study/claims.hpp"
 
 namespace safepath::study {
 

@@ -1,12 +1,12 @@
-#include "study/report.hpp"
+#include "safepath/study/report.hpp"
 
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <sstream>
 
-#include "io/atomic_file.hpp"
-#include "study/claims.hpp"
+#include "safepath/io/atomic_file.hpp"
+#include "safepath/study/claims.hpp"
 
 namespace safepath::study {
 

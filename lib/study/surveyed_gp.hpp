@@ -5,9 +5,9 @@
 #include <cstdint>
 #include <string>
 
-#include "field/field.hpp"
-#include "gp/gp_model.hpp"
-#include "survey/lawnmower.hpp"
+#include "safepath/field/field.hpp"
+#include "safepath/gp/gp_model.hpp"
+#include "safepath/survey/lawnmower.hpp"
 
 namespace safepath::study {
 

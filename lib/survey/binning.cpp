@@ -1,4 +1,4 @@
-#include "survey/binning.hpp"
+#include "safepath/survey/binning.hpp"
 
 #include <algorithm>
 #include <cmath>

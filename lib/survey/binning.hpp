@@ -5,7 +5,7 @@
 #include <Eigen/Core>
 #include <vector>
 
-#include "field/field.hpp"
+#include "safepath/field/field.hpp"
 
 namespace safepath::survey {
 

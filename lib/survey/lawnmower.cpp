@@ -1,12 +1,12 @@
-#include "survey/lawnmower.hpp"
+#include "safepath/survey/lawnmower.hpp"
 
 #include <cmath>
 #include <sstream>
 #include <stdexcept>
 
-#include "io/error.hpp"
-#include "io/hash.hpp"
-#include "scenario/noise.hpp"
+#include "safepath/io/error.hpp"
+#include "safepath/io/hash.hpp"
+#include "safepath/scenario/noise.hpp"
 
 namespace safepath::survey {
 

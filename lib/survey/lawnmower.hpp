@@ -8,8 +8,8 @@
 
 #include <string>
 
-#include "field/field.hpp"
-#include "survey/binning.hpp"
+#include "safepath/field/field.hpp"
+#include "safepath/survey/binning.hpp"
 
 namespace safepath::survey {
 

@@ -1,4 +1,4 @@
-#include "vessel/component_form.hpp"
+#include "safepath/vessel/component_form.hpp"
 
 #include <cmath>
 

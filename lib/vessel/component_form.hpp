@@ -11,7 +11,7 @@
 // to decouple them); this model has the Mariner's cubic cross-flow terms and a
 // rudder sway force, so those two effects are kept exactly in `sway_rest`
 // (they do not enter the heading controller, which only needs F_r and b_r).
-#include "vessel/model.hpp"
+#include "safepath/vessel/model.hpp"
 
 namespace safepath::vessel {
 

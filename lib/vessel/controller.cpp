@@ -1,4 +1,4 @@
-#include "vessel/controller.hpp"
+#include "safepath/vessel/controller.hpp"
 
 #include <algorithm>
 #include <cmath>

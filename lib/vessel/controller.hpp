@@ -11,9 +11,9 @@
 // Speed: tau_u = -F_u - k_u (u - u_d), holding the cruise speed.
 // Allocation: thrust = tau_u / b_u, rudder = tau_r / b_r (b_r from B through
 // M^-1), then saturation of thrust and rudder angle and the rudder-rate limit.
-#include "vessel/component_form.hpp"
-#include "vessel/guidance.hpp"
-#include "vessel/model.hpp"
+#include "safepath/vessel/component_form.hpp"
+#include "safepath/vessel/guidance.hpp"
+#include "safepath/vessel/model.hpp"
 
 namespace safepath::vessel {
 

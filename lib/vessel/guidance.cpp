@@ -1,10 +1,10 @@
-#include "vessel/guidance.hpp"
+#include "safepath/vessel/guidance.hpp"
 
 #include <cmath>
 #include <string>
 
-#include "field/angles.hpp"
-#include "io/error.hpp"
+#include "safepath/field/angles.hpp"
+#include "safepath/io/error.hpp"
 
 namespace safepath::vessel {
 

@@ -19,8 +19,8 @@
 #include <string>
 #include <vector>
 
-#include "field/field.hpp"
-#include "vessel/model.hpp"
+#include "safepath/field/field.hpp"
+#include "safepath/vessel/model.hpp"
 
 namespace safepath::vessel {
 

@@ -1,12 +1,12 @@
-#include "vessel/model.hpp"
+#include "safepath/vessel/model.hpp"
 
 #include <Eigen/LU>
 #include <cmath>
 #include <string>
 
-#include "field/angles.hpp"
-#include "io/csv.hpp"
-#include "io/error.hpp"
+#include "safepath/field/angles.hpp"
+#include "safepath/io/csv.hpp"
+#include "safepath/io/error.hpp"
 
 namespace safepath::vessel {
 

@@ -20,7 +20,7 @@
 // See model.cpp for how the Abkowitz-form derivatives are split into M, C, D, B.
 #include <Eigen/Core>
 
-#include "field/angles.hpp"
+#include "safepath/field/angles.hpp"
 
 namespace safepath::vessel {
 

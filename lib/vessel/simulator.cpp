@@ -1,12 +1,12 @@
-#include "vessel/simulator.hpp"
+#include "safepath/vessel/simulator.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <limits>
 
-#include "io/csv.hpp"
-#include "io/error.hpp"
-#include "vessel/guidance.hpp"
+#include "safepath/io/csv.hpp"
+#include "safepath/io/error.hpp"
+#include "safepath/vessel/guidance.hpp"
 
 namespace safepath::vessel {
 

@@ -5,9 +5,9 @@
 #include <string>
 #include <vector>
 
-#include "field/field.hpp"
-#include "vessel/controller.hpp"
-#include "vessel/model.hpp"
+#include "safepath/field/field.hpp"
+#include "safepath/vessel/controller.hpp"
+#include "safepath/vessel/model.hpp"
 
 namespace safepath::vessel {
 

@@ -1,12 +1,12 @@
-#include "vessel/turning_circle.hpp"
+#include "safepath/vessel/turning_circle.hpp"
 
 #include <Eigen/Dense>
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
-#include "field/angles.hpp"
-#include "vessel/controller.hpp"
+#include "safepath/field/angles.hpp"
+#include "safepath/vessel/controller.hpp"
 
 namespace safepath::vessel {
 

@@ -7,7 +7,7 @@
 // The planners' Dubins radius is that radius times a margin.
 #include <vector>
 
-#include "vessel/model.hpp"
+#include "safepath/vessel/model.hpp"
 
 namespace safepath::vessel {
 

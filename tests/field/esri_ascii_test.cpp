@@ -1,8 +1,8 @@
-#include "field/esri_ascii.hpp"
+#include "safepath/field/esri_ascii.hpp"
 
 #include <gtest/gtest.h>
 
-#include "io/error.hpp"
+#include "safepath/io/error.hpp"
 #include "support/temp_dir.hpp"
 
 namespace safepath::field {

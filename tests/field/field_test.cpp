@@ -1,4 +1,4 @@
-#include "field/field.hpp"
+#include "safepath/field/field.hpp"
 
 #include <gtest/gtest.h>
 

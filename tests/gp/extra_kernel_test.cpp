@@ -13,12 +13,12 @@
 #include <fstream>
 #include <sstream>
 
-#include "gp/composite.hpp"
-#include "gp/gaussian_process.hpp"
-#include "gp/hyper_fit.hpp"
-#include "gp/registry.hpp"
-#include "io/csv.hpp"
-#include "study/kernel_study.hpp"
+#include "safepath/gp/composite.hpp"
+#include "safepath/gp/gaussian_process.hpp"
+#include "safepath/gp/hyper_fit.hpp"
+#include "safepath/gp/registry.hpp"
+#include "safepath/io/csv.hpp"
+#include "safepath/study/kernel_study.hpp"
 #include "support/temp_dir.hpp"
 #include "test_support.hpp"
 

@@ -9,9 +9,9 @@
 #include <numeric>
 #include <tuple>
 
-#include "gp/gaussian_process.hpp"
-#include "gp/parallel.hpp"
-#include "gp/registry.hpp"
+#include "safepath/gp/gaussian_process.hpp"
+#include "safepath/gp/parallel.hpp"
+#include "safepath/gp/registry.hpp"
 #include "test_support.hpp"
 
 namespace safepath::gp {

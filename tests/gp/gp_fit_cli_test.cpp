@@ -8,10 +8,10 @@
 #include <filesystem>
 #include <fstream>
 
-#include "gp/gaussian_process.hpp"
-#include "gp/registry.hpp"
-#include "io/atomic_file.hpp"
-#include "io/csv.hpp"
+#include "safepath/gp/gaussian_process.hpp"
+#include "safepath/gp/registry.hpp"
+#include "safepath/io/atomic_file.hpp"
+#include "safepath/io/csv.hpp"
 #include "test_support.hpp"
 
 namespace safepath::gp {

@@ -1,15 +1,15 @@
 // The offset-table grid mean must equal the ordinary exact computation at the
 // cell centres, for every stationary kernel and the lattices survey bins make.
-#include "gp/grid_prediction.hpp"
+#include "safepath/gp/grid_prediction.hpp"
 
 #include <gtest/gtest.h>
 
 #include <random>
 
-#include "gp/gaussian_process.hpp"
-#include "gp/registry.hpp"
-#include "scenario/generator.hpp"
-#include "survey/lawnmower.hpp"
+#include "safepath/gp/gaussian_process.hpp"
+#include "safepath/gp/registry.hpp"
+#include "safepath/scenario/generator.hpp"
+#include "safepath/survey/lawnmower.hpp"
 
 namespace safepath::gp {
 namespace {

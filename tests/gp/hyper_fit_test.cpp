@@ -5,10 +5,10 @@
 #include <cmath>
 #include <set>
 
-#include "gp/gp_model.hpp"
-#include "gp/hyper_fit.hpp"
-#include "gp/refit_schedule.hpp"
-#include "gp/registry.hpp"
+#include "safepath/gp/gp_model.hpp"
+#include "safepath/gp/hyper_fit.hpp"
+#include "safepath/gp/refit_schedule.hpp"
+#include "safepath/gp/registry.hpp"
 #include "test_support.hpp"
 
 namespace safepath::gp {

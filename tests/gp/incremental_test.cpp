@@ -6,12 +6,12 @@
 
 #include <cmath>
 
-#include "gp/cholesky.hpp"
-#include "gp/gaussian_process.hpp"
-#include "gp/gp_model.hpp"
-#include "gp/registry.hpp"
-#include "scenario/scenario.hpp"
-#include "study/surveyed_gp.hpp"
+#include "safepath/gp/cholesky.hpp"
+#include "safepath/gp/gaussian_process.hpp"
+#include "safepath/gp/gp_model.hpp"
+#include "safepath/gp/registry.hpp"
+#include "safepath/scenario/scenario.hpp"
+#include "safepath/study/surveyed_gp.hpp"
 #include "test_support.hpp"
 
 namespace safepath::gp {

@@ -6,10 +6,10 @@
 #include <Eigen/Eigenvalues>
 #include <cmath>
 
-#include "gp/composite.hpp"
-#include "gp/parallel.hpp"
-#include "gp/registry.hpp"
-#include "io/error.hpp"
+#include "safepath/gp/composite.hpp"
+#include "safepath/gp/parallel.hpp"
+#include "safepath/gp/registry.hpp"
+#include "safepath/io/error.hpp"
 #include "test_support.hpp"
 
 namespace safepath::gp {

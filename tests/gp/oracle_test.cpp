@@ -7,9 +7,9 @@
 #include <string>
 #include <vector>
 
-#include "gp/gaussian_process.hpp"
-#include "gp/hyper_fit.hpp"
-#include "gp/registry.hpp"
+#include "safepath/gp/gaussian_process.hpp"
+#include "safepath/gp/hyper_fit.hpp"
+#include "safepath/gp/registry.hpp"
 #include "test_support.hpp"
 
 namespace safepath::gp {

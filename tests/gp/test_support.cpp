@@ -4,9 +4,9 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "gp/registry.hpp"
-#include "io/atomic_file.hpp"
-#include "io/csv.hpp"
+#include "safepath/gp/registry.hpp"
+#include "safepath/io/atomic_file.hpp"
+#include "safepath/io/csv.hpp"
 
 namespace safepath::gp::testing {
 

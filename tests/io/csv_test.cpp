@@ -1,10 +1,10 @@
-#include "io/csv.hpp"
+#include "safepath/io/csv.hpp"
 
 #include <gtest/gtest.h>
 
 #include <filesystem>
 
-#include "io/error.hpp"
+#include "safepath/io/error.hpp"
 #include "support/temp_dir.hpp"
 
 namespace safepath::io {

@@ -1,4 +1,4 @@
-#include "io/manifest.hpp"
+#include "safepath/io/manifest.hpp"
 
 #include <gtest/gtest.h>
 

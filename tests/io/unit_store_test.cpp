@@ -1,4 +1,4 @@
-#include "io/unit_store.hpp"
+#include "safepath/io/unit_store.hpp"
 
 #include <gtest/gtest.h>
 

@@ -1,11 +1,11 @@
-#include "metrics/path_metrics.hpp"
+#include "safepath/metrics/path_metrics.hpp"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <limits>
 
-#include "io/error.hpp"
+#include "safepath/io/error.hpp"
 
 namespace safepath::metrics {
 namespace {

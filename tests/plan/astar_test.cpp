@@ -1,4 +1,4 @@
-#include "plan/astar.hpp"
+#include "safepath/plan/astar.hpp"
 
 #include <gtest/gtest.h>
 
@@ -8,7 +8,7 @@
 #include <limits>
 #include <vector>
 
-#include "io/error.hpp"
+#include "safepath/io/error.hpp"
 #include "plan/fixtures.hpp"
 
 namespace safepath::plan {

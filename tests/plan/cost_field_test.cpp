@@ -1,4 +1,4 @@
-#include "plan/cost_field.hpp"
+#include "safepath/plan/cost_field.hpp"
 
 #include <gtest/gtest.h>
 
@@ -6,7 +6,7 @@
 #include <cmath>
 #include <limits>
 
-#include "io/error.hpp"
+#include "safepath/io/error.hpp"
 #include "plan/fixtures.hpp"
 
 namespace safepath::plan {

@@ -1,11 +1,11 @@
-#include "plan/dubins.hpp"
+#include "safepath/plan/dubins.hpp"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <random>
 
-#include "plan/rrtstar.hpp"
+#include "safepath/plan/rrtstar.hpp"
 
 namespace safepath::plan {
 namespace {

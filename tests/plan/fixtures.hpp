@@ -4,7 +4,7 @@
 #include <cstdint>
 #include <random>
 
-#include "field/field.hpp"
+#include "safepath/field/field.hpp"
 
 namespace safepath::plan::test {
 

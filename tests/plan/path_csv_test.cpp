@@ -1,12 +1,12 @@
-#include "plan/path_csv.hpp"
+#include "safepath/plan/path_csv.hpp"
 
 #include <gtest/gtest.h>
 #include <unistd.h>
 
 #include <filesystem>
 
-#include "io/atomic_file.hpp"
-#include "io/error.hpp"
+#include "safepath/io/atomic_file.hpp"
+#include "safepath/io/error.hpp"
 
 namespace safepath::plan {
 namespace {

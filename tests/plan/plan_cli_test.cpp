@@ -8,9 +8,9 @@
 #include <filesystem>
 #include <string>
 
-#include "field/esri_ascii.hpp"
-#include "io/atomic_file.hpp"
-#include "io/csv.hpp"
+#include "safepath/field/esri_ascii.hpp"
+#include "safepath/io/atomic_file.hpp"
+#include "safepath/io/csv.hpp"
 #include "plan/fixtures.hpp"
 
 namespace safepath::plan {

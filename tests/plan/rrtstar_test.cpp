@@ -1,11 +1,11 @@
-#include "plan/rrtstar.hpp"
+#include "safepath/plan/rrtstar.hpp"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
 
-#include "io/error.hpp"
-#include "metrics/path_metrics.hpp"
+#include "safepath/io/error.hpp"
+#include "safepath/metrics/path_metrics.hpp"
 #include "plan/fixtures.hpp"
 
 namespace safepath::plan {

@@ -19,7 +19,7 @@
 #include <thread>
 #include <vector>
 
-#include "field/esri_ascii.hpp"
+#include "safepath/field/esri_ascii.hpp"
 #include "support/temp_dir.hpp"
 
 namespace safepath::testing {

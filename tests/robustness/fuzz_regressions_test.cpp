@@ -6,11 +6,11 @@
 #include <string>
 #include <utility>
 
-#include "field/esri_ascii.hpp"
-#include "io/csv.hpp"
-#include "io/error.hpp"
-#include "plan/path_csv.hpp"
-#include "scenario/scenario.hpp"
+#include "safepath/field/esri_ascii.hpp"
+#include "safepath/io/csv.hpp"
+#include "safepath/io/error.hpp"
+#include "safepath/plan/path_csv.hpp"
+#include "safepath/scenario/scenario.hpp"
 #include "support/temp_dir.hpp"
 
 namespace safepath::testing {

@@ -9,16 +9,16 @@
 #include <cmath>
 #include <string>
 
-#include "field/esri_ascii.hpp"
-#include "gp/gaussian_process.hpp"
-#include "gp/hyper_fit.hpp"
-#include "gp/registry.hpp"
-#include "io/csv.hpp"
-#include "io/error.hpp"
-#include "metrics/path_metrics.hpp"
-#include "plan/astar.hpp"
-#include "plan/cost_field.hpp"
-#include "plan/rrtstar.hpp"
+#include "safepath/field/esri_ascii.hpp"
+#include "safepath/gp/gaussian_process.hpp"
+#include "safepath/gp/hyper_fit.hpp"
+#include "safepath/gp/registry.hpp"
+#include "safepath/io/csv.hpp"
+#include "safepath/io/error.hpp"
+#include "safepath/metrics/path_metrics.hpp"
+#include "safepath/plan/astar.hpp"
+#include "safepath/plan/cost_field.hpp"
+#include "safepath/plan/rrtstar.hpp"
 #include "support/temp_dir.hpp"
 
 namespace safepath::testing {

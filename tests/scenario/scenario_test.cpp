@@ -1,12 +1,12 @@
-#include "scenario/scenario.hpp"
+#include "safepath/scenario/scenario.hpp"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
 
-#include "field/esri_ascii.hpp"
-#include "io/error.hpp"
-#include "scenario/generator.hpp"
+#include "safepath/field/esri_ascii.hpp"
+#include "safepath/io/error.hpp"
+#include "safepath/scenario/generator.hpp"
 #include "support/temp_dir.hpp"
 
 namespace safepath::scenario {

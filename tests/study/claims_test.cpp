@@ -8,11 +8,11 @@
 #include <map>
 #include <stdexcept>
 
-#include "io/csv.hpp"
-#include "io/error.hpp"
-#include "study/claims.hpp"
-#include "study/kernel_ranking.hpp"
-#include "study/path_summary.hpp"
+#include "safepath/io/csv.hpp"
+#include "safepath/io/error.hpp"
+#include "safepath/study/claims.hpp"
+#include "safepath/study/kernel_ranking.hpp"
+#include "safepath/study/path_summary.hpp"
 #include "support/temp_dir.hpp"
 
 namespace safepath::study {

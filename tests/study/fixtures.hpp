@@ -3,7 +3,7 @@
 #include <cmath>
 #include <string>
 
-#include "field/esri_ascii.hpp"
+#include "safepath/field/esri_ascii.hpp"
 #include "support/temp_dir.hpp"
 
 namespace safepath::study::test {

@@ -7,9 +7,9 @@
 #include <filesystem>
 #include <map>
 
-#include "field/esri_ascii.hpp"
-#include "io/csv.hpp"
-#include "study/path_sensitivity.hpp"
+#include "safepath/field/esri_ascii.hpp"
+#include "safepath/io/csv.hpp"
+#include "safepath/study/path_sensitivity.hpp"
 #include "support/temp_dir.hpp"
 
 namespace safepath::study {

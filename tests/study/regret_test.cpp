@@ -8,12 +8,12 @@
 #include <filesystem>
 #include <sstream>
 
-#include "field/esri_ascii.hpp"
-#include "io/csv.hpp"
-#include "io/error.hpp"
+#include "safepath/field/esri_ascii.hpp"
+#include "safepath/io/csv.hpp"
+#include "safepath/io/error.hpp"
 #include "plan/fixtures.hpp"
-#include "study/kernel_regret.hpp"
-#include "study/regret_summary.hpp"
+#include "safepath/study/kernel_regret.hpp"
+#include "safepath/study/regret_summary.hpp"
 #include "study/fixtures.hpp"
 #include "support/temp_dir.hpp"
 

@@ -6,11 +6,11 @@
 #include <cmath>
 #include <filesystem>
 
-#include "field/esri_ascii.hpp"
-#include "io/csv.hpp"
-#include "study/kernel_ranking.hpp"
-#include "study/kernel_study.hpp"
-#include "study/path_summary.hpp"
+#include "safepath/field/esri_ascii.hpp"
+#include "safepath/io/csv.hpp"
+#include "safepath/study/kernel_ranking.hpp"
+#include "safepath/study/kernel_study.hpp"
+#include "safepath/study/path_summary.hpp"
 #include "study/fixtures.hpp"
 #include "support/temp_dir.hpp"
 

@@ -1,12 +1,12 @@
-#include "survey/lawnmower.hpp"
+#include "safepath/survey/lawnmower.hpp"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <map>
 
-#include "io/error.hpp"
-#include "scenario/generator.hpp"
+#include "safepath/io/error.hpp"
+#include "safepath/scenario/generator.hpp"
 #include "support/temp_dir.hpp"
 
 namespace safepath::survey {

@@ -13,13 +13,13 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
-#include "io/error.hpp"
-#include "vessel/component_form.hpp"
-#include "vessel/controller.hpp"
-#include "vessel/guidance.hpp"
-#include "vessel/model.hpp"
-#include "vessel/simulator.hpp"
-#include "vessel/turning_circle.hpp"
+#include "safepath/io/error.hpp"
+#include "safepath/vessel/component_form.hpp"
+#include "safepath/vessel/controller.hpp"
+#include "safepath/vessel/guidance.hpp"
+#include "safepath/vessel/model.hpp"
+#include "safepath/vessel/simulator.hpp"
+#include "safepath/vessel/turning_circle.hpp"
 
 using namespace safepath;
 using namespace safepath::vessel;

@@ -4,8 +4,8 @@
 // generic `scaled` for sf, plus its line in ../kernels.def.
 #include <cmath>
 
-#include "gp/composite.hpp"
-#include "gp/registry.hpp"
+#include "safepath/gp/composite.hpp"
+#include "safepath/gp/registry.hpp"
 
 namespace safepath::gp::kernels {
 namespace {

@@ -1,8 +1,8 @@
 // Matern 3/2 (GPML covMaterniso, d = 3): t = sqrt(3) r / ell, k = sf^2 (1 + t) exp(-t).
 #include <cmath>
 
-#include "gp/composite.hpp"
-#include "gp/registry.hpp"
+#include "safepath/gp/composite.hpp"
+#include "safepath/gp/registry.hpp"
 
 namespace safepath::gp::kernels {
 namespace {

@@ -2,8 +2,8 @@
 // k = sf^2 (1 + t + t^2/3) exp(-t).
 #include <cmath>
 
-#include "gp/composite.hpp"
-#include "gp/registry.hpp"
+#include "safepath/gp/composite.hpp"
+#include "safepath/gp/registry.hpp"
 
 namespace safepath::gp::kernels {
 namespace {

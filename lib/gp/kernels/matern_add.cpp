@@ -1,8 +1,8 @@
 // Additive Matern (the paper's best kernel): alpha k3 + beta k5 with separate
 // length scales, alpha = sf3^2, beta = sf5^2. Purely a composition: GPML
 // covSum of two scaled Materns, hyp [log ell3, log sf3, log ell5, log sf5].
-#include "gp/composite.hpp"
-#include "gp/registry.hpp"
+#include "safepath/gp/composite.hpp"
+#include "safepath/gp/registry.hpp"
 
 namespace safepath::gp::kernels {
 

@@ -3,8 +3,8 @@
 //   k = sf^2 asin( (1 + x'z) / sqrt((ell^2 + sx) (ell^2 + sz)) ).
 #include <cmath>
 
-#include "gp/composite.hpp"
-#include "gp/registry.hpp"
+#include "safepath/gp/composite.hpp"
+#include "safepath/gp/registry.hpp"
 
 namespace safepath::gp::kernels {
 namespace {

@@ -1,8 +1,8 @@
 // Squared exponential (GPML covSEiso): k = sf^2 exp(-r^2 / (2 ell^2)).
 #include <cmath>
 
-#include "gp/composite.hpp"
-#include "gp/registry.hpp"
+#include "safepath/gp/composite.hpp"
+#include "safepath/gp/registry.hpp"
 
 namespace safepath::gp::kernels {
 namespace {
