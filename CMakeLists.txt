@@ -13,7 +13,15 @@ endif()
 option(SAFEPATH_NATIVE   "Compile with -march=native (faster, not portable)" OFF)
 option(SAFEPATH_SANITIZE "Build with -fsanitize=address,undefined" OFF)
 option(SAFEPATH_WERROR   "Treat warnings in the project's own code as errors" OFF)
-option(SAFEPATH_BUILD_TESTS "Build the GoogleTest suite" ON)
+# As a subproject (add_subdirectory) only the library is built by default.
+if(CMAKE_SOURCE_DIR STREQUAL PROJECT_SOURCE_DIR)
+  set(SAFEPATH_TOP_LEVEL ON)
+else()
+  set(SAFEPATH_TOP_LEVEL OFF)
+endif()
+option(SAFEPATH_BUILD_TESTS "Build the GoogleTest suite (needs libgtest-dev)" ${SAFEPATH_TOP_LEVEL})
+option(SAFEPATH_BUILD_DRIVERS "Build the command-line drivers bench/* (needs libcli11-dev)" ${SAFEPATH_TOP_LEVEL})
+option(SAFEPATH_BUILD_TIMING "Build the Google Benchmark suite bench/timing (needs libbenchmark-dev)" ${SAFEPATH_TOP_LEVEL})
 option(SAFEPATH_FUZZ     "Build the libFuzzer targets under fuzz/ (clang only; scripts/fuzz)" OFF)
 
 set(SAFEPATH_WARNINGS -Wall -Wextra)
@@ -35,12 +43,22 @@ if(SAFEPATH_SANITIZE)
 endif()
 
 # Dependencies: Debian 12 packages only (scripts/install-deps) ----------------
+# The library needs Eigen, nlohmann-json, nanoflann, LBFGSpp, OMPL and OpenBLAS;
+# CLI11, Google Benchmark and GoogleTest only the drivers, timings and tests.
+include(GNUInstallDirs)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
-find_package(CLI11 REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(nanoflann REQUIRED)
-find_package(benchmark REQUIRED)
 find_package(Threads REQUIRED)
+if(SAFEPATH_BUILD_TESTS AND NOT SAFEPATH_BUILD_DRIVERS)
+  message(FATAL_ERROR "SAFEPATH_BUILD_TESTS needs SAFEPATH_BUILD_DRIVERS: the tests run the command-line drivers")
+endif()
+if(SAFEPATH_BUILD_DRIVERS)
+  find_package(CLI11 REQUIRED)
+endif()
+if(SAFEPATH_BUILD_TIMING)
+  find_package(benchmark REQUIRED)
+endif()
 # OMPL 1.5.2's config defines variables only, no imported target; its
 # OMPL_LIBRARIES names the Boost .so files of the -dev packages.
 find_package(ompl REQUIRED)
@@ -62,14 +80,25 @@ add_library(safepath STATIC ${SAFEPATH_SOURCES})
 set(SAFEPATH_BUILD_INCLUDE ${PROJECT_BINARY_DIR}/include)
 file(MAKE_DIRECTORY ${SAFEPATH_BUILD_INCLUDE})
 file(CREATE_LINK ${PROJECT_SOURCE_DIR}/lib ${SAFEPATH_BUILD_INCLUDE}/safepath SYMBOLIC)
-target_include_directories(safepath PUBLIC $<BUILD_INTERFACE:${SAFEPATH_BUILD_INCLUDE}>)
-target_include_directories(safepath SYSTEM PUBLIC ${LBFGSPP_INCLUDE_DIR})
-target_include_directories(safepath SYSTEM PRIVATE ${OMPL_INCLUDE_DIRS})
+target_include_directories(safepath PUBLIC
+  $<BUILD_INTERFACE:${SAFEPATH_BUILD_INCLUDE}> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_include_directories(safepath SYSTEM PRIVATE ${LBFGSPP_INCLUDE_DIR} ${OMPL_INCLUDE_DIRS})
+# OMPL and OpenBLAS are found as plain file paths; a static library's users
+# link them too, so the installed package finds them again on the user's
+# machine (cmake/safepathConfig.cmake.in) rather than carrying this one's paths.
 target_link_libraries(safepath
-  PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json nanoflann::nanoflann Threads::Threads ${SAFEPATH_OPENBLAS}
-  PRIVATE ${OMPL_LIBRARIES})
+  PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json Threads::Threads
+  PRIVATE nanoflann::nanoflann $<BUILD_INTERFACE:${SAFEPATH_OPENBLAS}> $<BUILD_INTERFACE:${OMPL_LIBRARIES}>)
 target_compile_options(safepath PRIVATE ${SAFEPATH_WARNINGS})
-target_compile_definitions(safepath PUBLIC SAFEPATH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+# Where load_scenario finds the ids a-f by default: the installed copy (the
+# drivers built here pass the tree's scenarios/ instead; docs in scenario.hpp).
+target_compile_definitions(safepath PRIVATE
+  SAFEPATH_INSTALLED_SCENARIO_DIR="${CMAKE_INSTALL_FULL_DATADIR}/safepath/scenarios")
+add_library(safepath::safepath ALIAS safepath)
+# A sanitized static library needs the sanitizer runtimes in whatever links it.
+if(SAFEPATH_SANITIZE)
+  target_link_options(safepath INTERFACE -fsanitize=address,undefined)
+endif()
 # What the provenance manifest reports about this build.
 string(TOUPPER "${CMAKE_BUILD_TYPE}" SAFEPATH_BUILD_TYPE_UPPER)
 get_directory_property(SAFEPATH_DIR_OPTIONS COMPILE_OPTIONS)
@@ -81,31 +110,62 @@ target_compile_definitions(safepath PRIVATE
   SAFEPATH_OMPL_VERSION="${OMPL_VERSION}")
 
 # Command-line drivers: bench/<name>.cpp -> bench/<name> ----------------------
-file(GLOB SAFEPATH_DRIVERS CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/bench/*.cpp)
-foreach(src ${SAFEPATH_DRIVERS})
-  get_filename_component(name ${src} NAME_WE)
-  add_executable(${name} ${src})
-  list(APPEND SAFEPATH_DRIVER_TARGETS ${name})
-  target_link_libraries(${name} PRIVATE safepath CLI11::CLI11)
-  target_compile_options(${name} PRIVATE ${SAFEPATH_WARNINGS})
-  set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bench)
-endforeach()
+# Targets are safepath_<name>, so they cannot clash in a parent project; the
+# programs keep their short names. They are this tree's tools, so they default
+# to its scenarios/ and name its git commit in manifests.
+if(SAFEPATH_BUILD_DRIVERS)
+  file(GLOB SAFEPATH_DRIVERS CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/bench/*.cpp)
+  foreach(src ${SAFEPATH_DRIVERS})
+    get_filename_component(name ${src} NAME_WE)
+    add_executable(safepath_${name} ${src})
+    list(APPEND SAFEPATH_DRIVER_TARGETS safepath_${name})
+    target_link_libraries(safepath_${name} PRIVATE safepath CLI11::CLI11)
+    target_compile_options(safepath_${name} PRIVATE ${SAFEPATH_WARNINGS})
+    target_compile_definitions(safepath_${name} PRIVATE
+      SAFEPATH_TREE_SCENARIO_DIR="${PROJECT_SOURCE_DIR}/scenarios" SAFEPATH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+    set_target_properties(safepath_${name} PROPERTIES OUTPUT_NAME ${name} RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bench)
+  endforeach()
+endif()
 
 # Google Benchmark suite: every bench/timing/*.cpp goes into bench/timing ------
 file(GLOB SAFEPATH_TIMING CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/bench/timing/*.cpp)
-if(SAFEPATH_TIMING)
-  add_executable(timing ${SAFEPATH_TIMING})
-  target_link_libraries(timing PRIVATE safepath benchmark::benchmark benchmark::benchmark_main)
-  target_include_directories(timing SYSTEM PRIVATE ${OMPL_INCLUDE_DIRS})
-  target_link_libraries(timing PRIVATE ${OMPL_LIBRARIES})
-  target_compile_options(timing PRIVATE ${SAFEPATH_WARNINGS})
-  set_target_properties(timing PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bench)
+if(SAFEPATH_BUILD_TIMING AND SAFEPATH_TIMING)
+  add_executable(safepath_timing ${SAFEPATH_TIMING})
+  target_link_libraries(safepath_timing PRIVATE safepath benchmark::benchmark benchmark::benchmark_main)
+  target_include_directories(safepath_timing SYSTEM PRIVATE ${OMPL_INCLUDE_DIRS})
+  target_link_libraries(safepath_timing PRIVATE ${OMPL_LIBRARIES})
+  target_compile_options(safepath_timing PRIVATE ${SAFEPATH_WARNINGS})
+  target_compile_definitions(safepath_timing PRIVATE
+    SAFEPATH_TREE_SCENARIO_DIR="${PROJECT_SOURCE_DIR}/scenarios" SAFEPATH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  set_target_properties(safepath_timing PROPERTIES OUTPUT_NAME timing RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bench)
 endif()
+
+# Installed package: cmake --install <build> [--prefix P] puts libsafepath.a,
+# the headers under include/safepath/<concept>/, the scenarios a-f under
+# share/safepath/scenarios and safepathConfig.cmake (target safepath::safepath)
+# in place; examples/consumer/ is a project that uses it.
+include(CMakePackageConfigHelpers)
+set(SAFEPATH_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/safepath)
+install(TARGETS safepath EXPORT safepathTargets
+  ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(DIRECTORY ${PROJECT_SOURCE_DIR}/lib/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/safepath
+  FILES_MATCHING PATTERN "*.hpp" PATTERN "*.def" PATTERN "cli.hpp" EXCLUDE)
+install(DIRECTORY ${PROJECT_SOURCE_DIR}/scenarios/ DESTINATION ${CMAKE_INSTALL_DATADIR}/safepath/scenarios)
+install(EXPORT safepathTargets NAMESPACE safepath:: DESTINATION ${SAFEPATH_CMAKE_DIR})
+configure_package_config_file(cmake/safepathConfig.cmake.in ${PROJECT_BINARY_DIR}/safepathConfig.cmake
+  INSTALL_DESTINATION ${SAFEPATH_CMAKE_DIR})
+write_basic_package_version_file(${PROJECT_BINARY_DIR}/safepathConfigVersion.cmake COMPATIBILITY SameMinorVersion)
+install(FILES ${PROJECT_BINARY_DIR}/safepathConfig.cmake ${PROJECT_BINARY_DIR}/safepathConfigVersion.cmake
+  DESTINATION ${SAFEPATH_CMAKE_DIR})
 
 # Tests -------------------------------------------------------------------------
 if(SAFEPATH_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
+  # The installed package, used as another project would (examples/consumer).
+  add_test(NAME InstalledPackage.ConsumerFindsLinksAndPlans
+           COMMAND ${PROJECT_SOURCE_DIR}/scripts/check-install ${PROJECT_BINARY_DIR})
+  set_tests_properties(InstalledPackage.ConsumerFindsLinksAndPlans PROPERTIES LABELS install)
 endif()
 
 # Fuzz targets (a separate clang build dir: scripts/fuzz) ----------------------

@@ -4,17 +4,23 @@ BUILD ?= build
 JOBS  ?= $(shell nproc)
 CMAKE_FLAGS ?=
 
-.PHONY: all deps configure build test reproduce reproduce-quick timing compare compare-kernels clean
+.PHONY: all deps configure build install test reproduce reproduce-quick timing compare compare-kernels clean
 
 all: build
 
 deps:
 	scripts/install-deps
 
-$(BUILD)/CMakeCache.txt:
-	cmake -S . -B $(BUILD) $(CMAKE_FLAGS)
-
-configure: $(BUILD)/CMakeCache.txt
+# A new build folder is configured with CMAKE_FLAGS; an existing one is
+# reconfigured whenever CMAKE_FLAGS differs from the last flags given to it
+# (kept in $(BUILD)/.make-cmake-flags), so e.g. CMAKE_FLAGS=-DSAFEPATH_NATIVE=ON
+# takes effect. Without CMAKE_FLAGS an existing folder keeps its cache.
+configure:
+	@if [ ! -f $(BUILD)/CMakeCache.txt ] || \
+	    { [ -n "$(CMAKE_FLAGS)" ] && [ "$$(cat $(BUILD)/.make-cmake-flags 2>/dev/null)" != "$(CMAKE_FLAGS)" ]; }; then \
+	  echo "cmake -S . -B $(BUILD) $(CMAKE_FLAGS)" && cmake -S . -B $(BUILD) $(CMAKE_FLAGS) && \
+	  printf '%s' "$(CMAKE_FLAGS)" > $(BUILD)/.make-cmake-flags; \
+	fi
 
 build: configure
 	cmake --build $(BUILD) -j $(JOBS)
@@ -24,6 +30,12 @@ test: build
 
 clean:
 	rm -rf $(BUILD)
+
+# The library, headers, scenarios and safepathConfig.cmake under PREFIX
+# (examples/consumer shows a project that uses them).
+PREFIX ?= /usr/local
+install: build
+	cmake --install $(BUILD) --prefix $(PREFIX)
 
 # The whole pipeline on the reduced presets (about two minutes), into reports/quick/.
 reproduce-quick: build

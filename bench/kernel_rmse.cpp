@@ -25,6 +25,8 @@ int main(int argc, char** argv) {
   CLI::App app{"RMSE of GP models of seabed complexity vs lawnmower survey turn, per kernel (docs/design.md §4.2-4.3)."};
   app.add_option("--scenarios", cfg.scenarios, "Scenarios: ids a-f or paths to .asc/.json files, comma-separated")
       ->delimiter(',')->capture_default_str();
+  cfg.scenario_dir = SAFEPATH_TREE_SCENARIO_DIR;
+  app.add_option("--scenario-dir", cfg.scenario_dir, "Folder where the ids a-f resolve")->capture_default_str();
   app.add_option("--kernels", cfg.kernels, "Kernels, comma-separated; known: " + known)->delimiter(',')->capture_default_str()->check(io::one_of(gp::kernel_names(), "kernels"));
   app.add_option("--seeds", cfg.seeds, "Seeds (sensor noise and the random halves of refits), comma-separated")
       ->delimiter(',')->capture_default_str();

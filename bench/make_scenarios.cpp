@@ -14,7 +14,7 @@ using namespace safepath;
 
 int main(int argc, char** argv) {
   CLI::App app{"Generate the built-in synthetic seabed-complexity scenarios a-f."};
-  std::string out = scenario::default_scenario_dir();
+  std::string out = SAFEPATH_TREE_SCENARIO_DIR;
   std::string ids = "abcdef";
   int size = 256;
   bool check = false;

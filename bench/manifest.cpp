@@ -32,14 +32,16 @@ int main(int argc, char** argv) {
   std::vector<std::string> settings, stages;
   std::string seeds;
   double wall = 0;
+  std::string source = SAFEPATH_SOURCE_DIR;
   app.add_option("--out", out, "Manifest path")->capture_default_str();
+  app.add_option("--source", source, "The checkout whose git commit the manifest names")->capture_default_str();
   app.add_option("--setting", settings, "A setting of the run, key=value (repeatable)");
   app.add_option("--stage", stages, "Wall time of a stage in seconds, name=seconds (repeatable, in order)");
   app.add_option("--seeds", seeds, "Seeds used by the run");
   app.add_option("--wall", wall, "Total wall time, s");
   SAFEPATH_CLI_PARSE(app, argc, argv);
   return io::guarded_main("manifest", [&] {
-    nlohmann::json m = io::environment_manifest();
+    nlohmann::json m = io::environment_manifest(source);
     m["settings"] = nlohmann::json::object();
     for (const auto& s : settings) {
       auto [k, v] = key_value("--setting", s);

@@ -22,6 +22,8 @@ int main(int argc, char** argv) {
   CLI::App app{"Safe paths on the GP-predicted field: A* and RRT* for each alpha, followed by the vessel simulator."};
   app.add_option("--scenarios", cfg.scenarios, "Scenarios: ids a-f or paths to .asc/.json files, comma-separated")
       ->delimiter(',')->capture_default_str();
+  cfg.scenario_dir = SAFEPATH_TREE_SCENARIO_DIR;
+  app.add_option("--scenario-dir", cfg.scenario_dir, "Folder where the ids a-f resolve")->capture_default_str();
   app.add_option("--kernel", cfg.kernel, "GP kernel of the predicted field")->capture_default_str()->check(io::one_of(gp::kernel_names(), "kernels"));
   app.add_option("--alphas", cfg.alphas, "Weights of accumulated complexity (>= 0), comma-separated")
       ->delimiter(',')->capture_default_str();

@@ -14,10 +14,12 @@ using namespace safepath;
 int main(int argc, char** argv) {
   CLI::App app{"Simulate an AUV lawnmower survey with side-scan sonar over a scenario."};
   std::string spec = "b";
+  std::string scenario_dir = SAFEPATH_TREE_SCENARIO_DIR;
   std::string out = "reports/survey";
   int turns = 0;
   survey::SurveyConfig cfg;
   app.add_option("--scenarios", spec, "Scenario: id a-f, or a path to a .asc or scenario .json")->capture_default_str();
+  app.add_option("--scenario-dir", scenario_dir, "Folder where the ids a-f resolve")->capture_default_str();
   app.add_option("--turns", turns, "Legs to run (0 = the whole survey)")->capture_default_str()->check(io::whole_at_least(0));
   app.add_option("--seeds", cfg.seed, "Seed of the sensor noise")->capture_default_str();
   app.add_option("--lane-spacing", cfg.lane_spacing_m, "Distance between legs, m")->capture_default_str();
@@ -28,7 +30,7 @@ int main(int argc, char** argv) {
   SAFEPATH_CLI_PARSE(app, argc, argv);
 
   return io::guarded_main("survey", [&] {
-    const scenario::Scenario s = scenario::load_scenario(spec);
+    const scenario::Scenario s = scenario::load_scenario(spec, scenario_dir);
     survey::LawnmowerSurvey sv(s.truth, cfg);
     const int last = turns > 0 ? std::min(turns, sv.num_legs()) : sv.num_legs();
     io::CsvWriter summary(out + "/survey_" + s.id + "_turns.csv",

@@ -15,7 +15,7 @@ add_library(safepath_readers STATIC
   ${PROJECT_SOURCE_DIR}/lib/plan/path_csv.cpp)
 target_include_directories(safepath_readers PUBLIC ${SAFEPATH_BUILD_INCLUDE})
 target_link_libraries(safepath_readers PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json)
-target_compile_definitions(safepath_readers PUBLIC SAFEPATH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_compile_definitions(safepath_readers PRIVATE SAFEPATH_INSTALLED_SCENARIO_DIR="${PROJECT_SOURCE_DIR}/scenarios")
 target_compile_options(safepath_readers PRIVATE ${SAFEPATH_FUZZ_FLAGS} ${SAFEPATH_WARNINGS})
 
 foreach(name asc scenario_json csv path_csv)

@@ -17,10 +17,13 @@ foreach(dir ${SAFEPATH_TEST_DIRS})
       target_compile_options(${target} PRIVATE ${SAFEPATH_WARNINGS})
       # Tests run the command-line drivers, so building a test builds them too.
       add_dependencies(${target} ${SAFEPATH_DRIVER_TARGETS})
-      # Tests that drive the command-line binaries find them here; the GPML
+      # Tests that drive the command-line binaries find them here, and the
+      # committed scenarios in the source tree; the GPML
       # oracle's reference values are data inside the tree (tests/data/gpml).
       target_compile_definitions(${target} PRIVATE
         SAFEPATH_BINARY_DIR="${PROJECT_BINARY_DIR}"
+        SAFEPATH_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+        SAFEPATH_SCENARIO_DIR="${PROJECT_SOURCE_DIR}/scenarios"
         SAFEPATH_ORACLE_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data/gpml")
       gtest_discover_tests(${target} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS ${concept})
     endif()

@@ -42,9 +42,8 @@ std::string cpu_model() {
 
 }  // namespace
 
-nlohmann::json environment_manifest() {
+nlohmann::json environment_manifest(const std::string& src) {
   nlohmann::json m;
-  const std::string src = SAFEPATH_SOURCE_DIR;
   const std::string commit = command_output("git -C '" + src + "' rev-parse HEAD");
   m["git"] = {{"commit", commit.empty() ? "unknown" : commit},
               // reports/ is what a reproduction run rewrites; dirty means the code differed from the commit.

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <filesystem>
 
 #include "safepath/field/angles.hpp"
@@ -57,7 +58,10 @@ void set_default_start_goal(Scenario& s, double inset) {
   s.goal = {f.x0() + f.width() - inset, f.y0() + f.height() - inset, heading};
 }
 
-std::string default_scenario_dir() { return std::string(SAFEPATH_SOURCE_DIR) + "/scenarios"; }
+std::string default_scenario_dir() {
+  const char* env = std::getenv("SAFEPATH_SCENARIO_DIR");
+  return env != nullptr && *env != '\0' ? std::string(env) : std::string(SAFEPATH_INSTALLED_SCENARIO_DIR);
+}
 
 Scenario load_scenario(const std::string& spec, const std::string& scenario_dir) {
   if (spec.size() == 1 && spec[0] >= 'a' && spec[0] <= 'f')

@@ -30,7 +30,9 @@ struct Scenario {
 // metres in from the edges, heading along the diagonal.
 void set_default_start_goal(Scenario& s, double inset = 10.0);
 
-// The folder holding the committed a–f scenarios (the source tree's scenarios/).
+// Where the ids a–f resolve when no folder is given: $SAFEPATH_SCENARIO_DIR if
+// set, else the installed copy (<prefix>/share/safepath/scenarios). The drivers
+// built in the source tree pass its scenarios/ folder instead (--scenario-dir).
 std::string default_scenario_dir();
 
 // Resolves "a".."f", "path/to/file.json" or "path/to/grid.asc". Relative grid

@@ -150,7 +150,7 @@ int run_kernel_study(const KernelStudyConfig& cfg) {
   if (cfg.scenarios.empty()) throw io::InputError("--scenarios", "scenario list", "at least one scenario");
   for (const auto& k : cfg.kernels) gp::make_kernel(k);  // unknown names fail before any work
   std::vector<scenario::Scenario> scenarios;
-  for (const auto& spec : cfg.scenarios) scenarios.push_back(scenario::load_scenario(spec));
+  for (const auto& spec : cfg.scenarios) scenarios.push_back(scenario::load_scenario(spec, cfg.scenario_dir));
   {
     survey::LawnmowerSurvey probe(scenarios.front().truth, cfg.survey);  // settings fail early too
     if (cfg.regret_enabled) {

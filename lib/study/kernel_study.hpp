@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "safepath/scenario/scenario.hpp"
 #include "safepath/study/kernel_regret.hpp"
 #include "safepath/survey/lawnmower.hpp"
 
@@ -16,6 +17,7 @@ namespace safepath::study {
 
 struct KernelStudyConfig {
   std::vector<std::string> scenarios{"a", "b", "c", "d", "e", "f"};
+  std::string scenario_dir = scenario::default_scenario_dir();  // where the ids a-f resolve
   std::vector<std::string> kernels{"se", "matern3", "matern5", "nn", "matern_add"};
   std::vector<std::uint64_t> seeds{1};
   int turns = 0;       // 0 = the whole survey

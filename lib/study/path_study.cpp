@@ -226,7 +226,7 @@ int run_path_study(const PathStudyConfig& cfg) {
   plan::check_alpha(cfg.sensitivity_alpha, "--sensitivity-alpha");
   gp::make_kernel(cfg.kernel);
   std::vector<scenario::Scenario> scenarios;
-  for (const auto& spec : cfg.scenarios) scenarios.push_back(scenario::load_scenario(spec));
+  for (const auto& spec : cfg.scenarios) scenarios.push_back(scenario::load_scenario(spec, cfg.scenario_dir));
 
   // Every hull the study drives, the main one first; each gets the Dubins
   // radius of its own measured turning circle.

@@ -8,12 +8,14 @@
 #include <string>
 #include <vector>
 
+#include "safepath/scenario/scenario.hpp"
 #include "safepath/survey/lawnmower.hpp"
 
 namespace safepath::study {
 
 struct PathStudyConfig {
   std::vector<std::string> scenarios{"a", "b", "c", "d", "e", "f"};
+  std::string scenario_dir = scenario::default_scenario_dir();  // where the ids a-f resolve
   std::string kernel = "matern_add";  // the paper's choice for planning
   std::vector<double> alphas{0, 0.25, 0.75, 2, 1000};
   std::vector<std::string> planners{"astar", "rrtstar"};

@@ -170,6 +170,7 @@ const std::vector<Case> kCatalogue = {
     // scenario names and scenario files
     {"scenario_missing_json", "survey", "--out {d}/out --scenarios {d}/nope.json", 2, {"{d}/nope.json", "file"}},
     {"scenario_missing_json_study", "kernel_rmse", kKernelSmall + "--scenarios a,{d}/nope.json", 2, {"{d}/nope.json", "file"}},
+    {"scenario_dir_without_ids", "path_study", kStudy + "--scenarios b --scenario-dir {d}/none", 2, {"{d}/none/b.json", "file"}},
     {"scenario_malformed_json", "survey", "--out {d}/out --scenarios {d}/s_malformed.json", 2, {"{d}/s_malformed.json", "JSON"}},
     {"scenario_not_an_object", "survey", "--out {d}/out --scenarios {d}/s_array.json", 2, {"{d}/s_array.json", "top level"}},
     {"scenario_without_grid", "survey", "--out {d}/out --scenarios {d}/s_nogrid.json", 2, {"{d}/s_nogrid.json", "grid"}},

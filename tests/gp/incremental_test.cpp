@@ -127,7 +127,7 @@ TEST(IncrementalGp, KeepsTheJitterOfAnIllConditionedFactor) {
 // The kernel study's RMSE curve: incremental conditioning between refits
 // against refactorising every turn, on a scenario's survey.
 TEST(IncrementalGp, SurveyRmseCurveEqualsRefactorisingEveryTurn) {
-  const scenario::Scenario sc = scenario::load_scenario("b");
+  const scenario::Scenario sc = scenario::load_scenario("b", SAFEPATH_SCENARIO_DIR);
   const GridGeometry grid = study::grid_of(sc.truth);
   const Eigen::Map<const Eigen::VectorXd> truth(sc.truth.values().data(), static_cast<Eigen::Index>(sc.truth.size()));
   for (const char* kernel : {"matern_add", "nn"}) {

@@ -8,7 +8,7 @@ namespace safepath::io {
 namespace {
 
 TEST(Manifest, NamesCommitBuildLibrariesAndMachine) {
-  const nlohmann::json m = environment_manifest();
+  const nlohmann::json m = environment_manifest(SAFEPATH_SOURCE_DIR);
   const std::string commit = m["git"]["commit"];
   EXPECT_TRUE(commit == "unknown" || std::regex_match(commit, std::regex("[0-9a-f]{40}"))) << commit;
   EXPECT_TRUE(m["git"]["dirty"].is_boolean());

@@ -3,8 +3,11 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdlib>
+#include <string>
 
 #include "safepath/field/esri_ascii.hpp"
+#include "safepath/io/atomic_file.hpp"
 #include "safepath/io/error.hpp"
 #include "safepath/scenario/generator.hpp"
 #include "support/temp_dir.hpp"
@@ -28,7 +31,7 @@ double edge_fraction(const field::Field& f, double jump) {
 
 TEST(Scenarios, CommittedGridsRegenerateByteForByte) {
   for (const auto& info : builtin_scenarios()) {
-    const std::string path = default_scenario_dir() + "/" + info.id + ".asc";
+    const std::string path = std::string(SAFEPATH_SCENARIO_DIR) + "/" + info.id + ".asc";
     EXPECT_EQ(field::format_asc(generate_scenario(info.id)), safepath::testing::slurp(path))
         << "scenario " << info.id << " no longer reproduces " << path;
   }
@@ -64,11 +67,31 @@ TEST(Scenarios, HaveTheCharacterTheyAreNamedFor) {
 
 TEST(Scenarios, UnknownIdIsAClearError) {
   EXPECT_THROW(builtin_scenario('z'), io::InputError);
-  EXPECT_THROW(load_scenario("z"), io::InputError);
+  EXPECT_THROW(load_scenario("z", SAFEPATH_SCENARIO_DIR), io::InputError);
+}
+
+// The library itself names no source tree: ids resolve in $SAFEPATH_SCENARIO_DIR,
+// else in the installed share/safepath/scenarios.
+TEST(ScenarioFiles, DefaultFolderIsTheEnvironmentsOrTheInstalledOne) {
+  const char* saved = std::getenv("SAFEPATH_SCENARIO_DIR");
+  const std::string before = saved ? saved : "";
+  ::unsetenv("SAFEPATH_SCENARIO_DIR");
+  const std::string installed = default_scenario_dir();
+  EXPECT_EQ(installed.substr(installed.size() - std::string("/share/safepath/scenarios").size()),
+            "/share/safepath/scenarios");
+  TempDir dir;
+  dir.write("c.json", io::read_file(std::string(SAFEPATH_SCENARIO_DIR) + "/c.json"));
+  dir.write("c.asc", io::read_file(std::string(SAFEPATH_SCENARIO_DIR) + "/c.asc"));
+  ::setenv("SAFEPATH_SCENARIO_DIR", dir.path().c_str(), 1);
+  EXPECT_EQ(default_scenario_dir(), dir.path().string());
+  EXPECT_EQ(load_scenario("c").grid_path, dir.path().string() + "/c.asc");
+  ::setenv("SAFEPATH_SCENARIO_DIR", "", 1);  // empty counts as unset
+  EXPECT_EQ(default_scenario_dir(), installed);
+  if (saved) ::setenv("SAFEPATH_SCENARIO_DIR", before.c_str(), 1); else ::unsetenv("SAFEPATH_SCENARIO_DIR");
 }
 
 TEST(ScenarioFiles, BuiltinsLoadWithDefaultCornersAndHeadings) {
-  const Scenario s = load_scenario("c");
+  const Scenario s = load_scenario("c", SAFEPATH_SCENARIO_DIR);
   EXPECT_EQ(s.id, "c");
   EXPECT_EQ(s.truth.cols(), 256);
   EXPECT_DOUBLE_EQ(s.start.x, 10);
