@@ -40,6 +40,9 @@ int main(int argc, char** argv) {
   app.add_option("--out", cfg.out_dir, "Folder for kernel_rmse.csv, fields/ and the resume state units/")->capture_default_str();
   app.add_option("--tables", tables, "Folder for kernel_ranking.{md,csv} and kernel_claims.{md,csv}")->capture_default_str();
   app.add_option("--jobs", cfg.jobs, "Units of work run in parallel")->check(io::whole_at_least(1))->capture_default_str();
+  app.add_option("--gp-threads", cfg.gp_threads,
+                 "OpenBLAS threads per unit (0 = cores / --jobs); outputs are byte-identical at equal counts")
+      ->check(io::whole_at_least(0))->capture_default_str();
   std::vector<int> regret_turns;
   bool no_regret = false;
   app.add_option("--regret-turns", regret_turns,
@@ -55,6 +58,8 @@ int main(int argc, char** argv) {
   app.add_flag("--no-regret", no_regret, "Skip the regret study (no kernel_regret.csv)");
   app.add_flag("--quick", quick, "Reduced preset for a first look (10 m bins, RMSE every 4th turn)");
   app.add_flag("--verbose", cfg.verbose, "A progress line per recorded turn, not only per unit");
+  io::SweepFlags sweep;
+  sweep.add_to(app);
   SAFEPATH_CLI_PARSE(app, argc, argv);
 
   return io::guarded_main("kernel_rmse", [&] {
@@ -65,12 +70,23 @@ int main(int argc, char** argv) {
     }
     cfg.regret_enabled = !no_regret;
     if (!regret_turns.empty()) cfg.regret.turns = regret_turns, cfg.regret.turns_given = true;
+    cfg.sweep = sweep.sweep();
+    if (sweep.list_units) {
+      const auto keys = study::kernel_study_units(cfg);
+      for (std::size_t i = 0; i < keys.size(); ++i) std::cout << i << ' ' << keys[i] << '\n';
+      return 0;
+    }
     const auto t0 = std::chrono::steady_clock::now();
     const int computed = study::run_kernel_study(cfg);
+    const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    if (!cfg.sweep.assembles()) {
+      std::cerr << "kernel_rmse: shard " << sweep.shard << ": " << computed << " units computed in "
+                << io::format_duration(s) << " into " << cfg.out_dir << "/units/\n";
+      return 0;
+    }
     study::write_kernel_tables(cfg.out_dir + "/kernel_rmse.csv", tables);
     if (cfg.regret_enabled)
       study::write_regret_tables(cfg.out_dir + "/kernel_regret.csv", cfg.out_dir, tables);
-    const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     std::cerr << "kernel_rmse: " << computed << " units computed in " << io::format_duration(s) << "; "
               << cfg.out_dir << "/kernel_rmse.csv, " << tables << "/kernel_ranking.md\n";
     return 0;

@@ -12,6 +12,9 @@
 
 #include <CLI/CLI.hpp>
 
+#include "safepath/io/error.hpp"
+#include "safepath/io/sweep.hpp"
+
 namespace safepath::io {
 
 // Runs a driver body; any exception becomes "<program>: error: <what>" on one
@@ -82,6 +85,29 @@ inline CLI::Validator positive() { return detail::bounded(0.0, true, INFINITY, f
 inline CLI::Validator non_negative() { return detail::bounded(0.0, false, INFINITY, false, false); }
 // (lo, hi]: a time step, say, that must be positive and at most hi.
 inline CLI::Validator above_at_most(double lo, double hi) { return detail::bounded(lo, true, hi, false, false); }
+
+// The sweep flags of the studies (io/sweep.hpp): --shard i/N, --merge and
+// --list-units. sweep() turns them into a Sweep once the line is parsed.
+struct SweepFlags {
+  std::string shard;
+  bool merge = false;
+  bool list_units = false;
+
+  void add_to(CLI::App& app) {
+    app.add_option("--shard", shard,
+                   "Run only units i, i+N, i+2N, ... of the study's ordered list into units/, and write no CSV "
+                   "(i/N, 0 <= i < N; N = the unit count runs one unit)");
+    app.add_flag("--merge", merge,
+                 "Compute nothing: assemble the CSVs and tables from the saved units, which must all be there");
+    app.add_flag("--list-units", list_units, "Print the study's units, one 'index key' line each, and exit");
+  }
+  Sweep sweep() const {
+    if (merge && !shard.empty()) throw InputError("--merge", "with --shard", "one of the two: a shard runs units, a merge assembles them");
+    Sweep s = shard.empty() ? Sweep{} : parse_shard(shard);
+    s.merge_only = merge;
+    return s;
+  }
+};
 
 // Parses the command line: -1 to go on, else the exit status. --help exits 0;
 // a usage error (unknown flag, a value a CLI11 check rejects) is one line

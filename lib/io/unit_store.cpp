@@ -1,5 +1,6 @@
 #include "safepath/io/unit_store.hpp"
 
+#include <algorithm>
 #include <atomic>
 #include <cctype>
 #include <cstdint>
@@ -36,6 +37,22 @@ void UnitStore::save(const std::string& unit, const std::string& rows) const {
 }
 
 std::string UnitStore::load(const std::string& unit) const { return read_file(file(unit)); }
+
+std::vector<std::string> UnitStore::stale_files(const std::string& unit) const {
+  const std::string mine = std::filesystem::path(file(unit)).filename().string();
+  // "<unit>.<12 hex>.csv": the same unit under another settings hash.
+  const std::string stem = mine.substr(0, mine.size() - std::string("0123456789ab.csv").size());
+  std::vector<std::string> stale;
+  std::error_code ec;
+  for (const auto& entry : std::filesystem::directory_iterator(dir_, ec)) {
+    const std::string name = entry.path().filename().string();
+    if (name != mine && name.size() == mine.size() && name.compare(0, stem.size(), stem) == 0 &&
+        name.compare(name.size() - 4, 4, ".csv") == 0)
+      stale.push_back(entry.path().string());
+  }
+  std::sort(stale.begin(), stale.end());
+  return stale;
+}
 
 void UnitStore::assemble(const std::string& path, const std::string& header,
                          const std::vector<std::string>& units) const {

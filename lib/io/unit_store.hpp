@@ -26,6 +26,8 @@ class UnitStore {
   void assemble(const std::string& path, const std::string& header, const std::vector<std::string>& units) const;
 
   const std::string& dir() const { return dir_; }
+  // Files in dir() of `unit` saved under other settings than this store's.
+  std::vector<std::string> stale_files(const std::string& unit) const;
 
  private:
   std::string file(const std::string& unit) const;

@@ -144,12 +144,21 @@ std::vector<int> recorded_turns(int last_turn, int eval_every) {
   return turns;
 }
 
-int run_kernel_study(const KernelStudyConfig& cfg) {
+namespace {
+
+// The study's units in their fixed order (the order of the CSVs and of shards).
+struct StudyUnits {
+  std::vector<scenario::Scenario> scenarios;
+  std::vector<Unit> units;  // point into scenarios
+};
+
+StudyUnits prepare(const KernelStudyConfig& cfg) {
   if (cfg.kernels.empty()) throw io::InputError("--kernels", "kernel list", "at least one kernel");
   if (cfg.seeds.empty()) throw io::InputError("--seeds", "seed list", "at least one seed");
   if (cfg.scenarios.empty()) throw io::InputError("--scenarios", "scenario list", "at least one scenario");
   for (const auto& k : cfg.kernels) gp::make_kernel(k);  // unknown names fail before any work
-  std::vector<scenario::Scenario> scenarios;
+  StudyUnits prepared;
+  auto& scenarios = prepared.scenarios;
   for (const auto& spec : cfg.scenarios) scenarios.push_back(scenario::load_scenario(spec, cfg.scenario_dir));
   {
     survey::LawnmowerSurvey probe(scenarios.front().truth, cfg.survey);  // settings fail early too
@@ -161,21 +170,49 @@ int run_kernel_study(const KernelStudyConfig& cfg) {
     }
   }
 
-  const io::UnitStore store(cfg.out_dir + "/units/kernel_rmse", settings_key(cfg));
-  std::vector<Unit> units;
   for (const auto& s : scenarios)
     for (const auto& k : cfg.kernels)
       for (auto seed : cfg.seeds)
-        units.push_back({&s, k, seed, s.id + "_" + k + "_seed" + std::to_string(seed) + "_" + s.truth.content_hash()});
+        prepared.units.push_back({&s, k, seed, s.id + "_" + k + "_seed" + std::to_string(seed) + "_" + s.truth.content_hash()});
+  return prepared;
+}
+
+// Every file a unit saves: its RMSE rows, their timings and its regret rows.
+std::vector<std::string> unit_files(const KernelStudyConfig& cfg, const std::vector<Unit>& units) {
+  std::vector<std::string> files;
+  for (const auto& u : units) {
+    files.push_back(u.key);
+    files.push_back(u.key + "_timing");
+    if (cfg.regret_enabled) files.push_back(u.key + "_regret");
+  }
+  return files;
+}
+
+}  // namespace
+
+std::vector<std::string> kernel_study_units(const KernelStudyConfig& cfg) {
+  std::vector<std::string> keys;
+  for (const auto& u : prepare(cfg).units) keys.push_back(u.key);
+  return keys;
+}
+
+int run_kernel_study(const KernelStudyConfig& cfg) {
+  const StudyUnits prepared = prepare(cfg);
+  const std::vector<Unit>& units = prepared.units;
+  const io::UnitStore store(cfg.out_dir + "/units/kernel_rmse", settings_key(cfg));
+  if (cfg.sweep.merge_only) io::require_units(store, unit_files(cfg, units));
 
   // Units in parallel; each GP then gets its share of the cores.
   const int hw = std::max(1u, std::thread::hardware_concurrency());
-  gp::set_threads(std::max(1, hw / std::max(1, cfg.jobs)));
-  io::Progress progress("kernel_rmse", static_cast<int>(units.size()));
+  gp::set_threads(cfg.gp_threads > 0 ? cfg.gp_threads : std::max(1, hw / std::max(1, cfg.jobs)));
+  std::vector<const Unit*> mine;  // the units this process computes (all, a shard's, or none)
+  for (std::size_t i = 0; i < units.size(); ++i)
+    if (cfg.sweep.runs(static_cast<int>(i))) mine.push_back(&units[i]);
+  io::Progress progress("kernel_rmse", static_cast<int>(mine.size()));
   int computed = 0;
   std::mutex count_mutex;
-  io::parallel_for(static_cast<int>(units.size()), cfg.jobs, [&](int i) {
-    const Unit& u = units[static_cast<std::size_t>(i)];
+  io::parallel_for(static_cast<int>(mine.size()), cfg.jobs, [&](int i) {
+    const Unit& u = *mine[static_cast<std::size_t>(i)];
     const std::string what = u.scenario->id + "/" + u.kernel + "/seed " + std::to_string(u.seed);
     if (store.done(u.key)) {
       progress.skipped(what);
@@ -189,6 +226,7 @@ int run_kernel_study(const KernelStudyConfig& cfg) {
     progress.finished(what);
   });
   gp::set_threads(0);
+  if (!cfg.sweep.assembles()) return computed;
 
   std::vector<std::string> keys, timing_keys, regret_keys;
   for (const auto& u : units)

@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "safepath/io/sweep.hpp"
 #include "safepath/scenario/scenario.hpp"
 #include "safepath/study/kernel_regret.hpp"
 #include "safepath/survey/lawnmower.hpp"
@@ -31,7 +32,12 @@ struct KernelStudyConfig {
   RegretConfig regret;
   std::string out_dir = "reports/data";
   int jobs = 1;
+  // OpenBLAS threads per unit (0 = cores / jobs). Results are byte-identical
+  // only at equal thread counts (a threaded Cholesky rounds differently), so a
+  // sweep fixes it for every unit.
+  int gp_threads = 0;
   bool verbose = false;  // a progress line per turn, not only per unit
+  io::Sweep sweep;       // every unit, one shard, or a merge of saved units (io/sweep.hpp)
 };
 
 // Writes into out_dir: kernel_rmse.csv (one row per scenario, kernel, seed and
@@ -40,7 +46,13 @@ struct KernelStudyConfig {
 // kernel_rmse_summary.csv (mean, min and max over seeds), kernel_regret.csv
 // (RegretScorer's rows at the regret checkpoints), fields/ (snapshots),
 // units/ (resume state). Returns the number of units computed (not resumed).
+// A shard (config.sweep) computes its units only and writes none of these
+// CSVs; a merge computes nothing and fails, naming the unit, unless every unit
+// is saved under these settings.
 int run_kernel_study(const KernelStudyConfig& config);
+
+// The units' keys in the study's fixed order (shard i/N runs every N-th from i).
+std::vector<std::string> kernel_study_units(const KernelStudyConfig& config);
 
 // The turns at which a row is recorded: 1, every eval_every-th, and the last.
 std::vector<int> recorded_turns(int last_turn, int eval_every);

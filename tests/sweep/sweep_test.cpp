@@ -1,0 +1,156 @@
+// Sweeps (io/sweep.hpp): shards that cover every unit once, a merge that is
+// byte-identical to one process, and a merge that refuses missing or stale units.
+#include "safepath/io/sweep.hpp"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cstdlib>
+#include <filesystem>
+#include <set>
+#include <string>
+#include <vector>
+
+#include "safepath/io/error.hpp"
+#include "support/temp_dir.hpp"
+
+namespace safepath {
+namespace {
+
+using testing::RunResult;
+using testing::run_tool;
+using testing::slurp;
+using testing::TempDir;
+namespace fs = std::filesystem;
+
+TEST(Shard, ParsesIndexOverCount) {
+  const io::Sweep s = io::parse_shard("2/5");
+  EXPECT_EQ(s.shard, 2);
+  EXPECT_EQ(s.shards, 5);
+  EXPECT_TRUE(s.sharded());
+  EXPECT_FALSE(s.assembles());
+  EXPECT_TRUE(s.runs(2));
+  EXPECT_TRUE(s.runs(7));
+  EXPECT_FALSE(s.runs(3));
+  EXPECT_TRUE(io::parse_shard("0/1").assembles());  // the whole study in one shard
+}
+
+TEST(Shard, ShardsCoverEveryUnitExactlyOnce) {
+  for (int n : {1, 2, 3, 7}) {
+    std::multiset<int> covered;
+    for (int i = 0; i < n; ++i) {
+      const io::Sweep s = io::parse_shard(std::to_string(i) + "/" + std::to_string(n));
+      for (int u = 0; u < 20; ++u)
+        if (s.runs(u)) covered.insert(u);
+    }
+    ASSERT_EQ(covered.size(), 20u) << n;
+    for (int u = 0; u < 20; ++u) EXPECT_EQ(covered.count(u), 1u) << n << " " << u;
+  }
+}
+
+TEST(Shard, BadTextNamesTheFlagAndTheForm) {
+  for (const char* bad : {"", "3", "/2", "1/", "2/2", "3/2", "-1/2", "1/0", "a/b", "1/2/3", "1.5/2", "+1/2"}) {
+    try {
+      io::parse_shard(bad);
+      ADD_FAILURE() << "accepted '" << bad << "'";
+    } catch (const io::InputError& e) {
+      EXPECT_NE(std::string(e.what()).find("--shard"), std::string::npos) << e.what();
+      EXPECT_NE(std::string(e.what()).find("0 <= i < N"), std::string::npos) << e.what();
+    }
+  }
+}
+
+TEST(RequireUnits, NamesTheMissingAndTheStaleUnit) {
+  TempDir dir;
+  const io::UnitStore store(dir.file("units"), "settings A"), other(dir.file("units"), "settings B");
+  store.save("u1", "1\n");
+  other.save("u2", "2\n");
+  EXPECT_NO_THROW(io::require_units(store, {"u1"}));
+  try {
+    io::require_units(store, {"u1", "u2", "u3"});
+    FAIL();
+  } catch (const io::InputError& e) {
+    const std::string m = e.what();
+    EXPECT_NE(m.find("unit u2 was computed under other settings"), std::string::npos) << m;
+    EXPECT_NE(m.find("2 of 3 units missing"), std::string::npos) << m;
+  }
+  try {
+    io::require_units(store, {"u3"});
+    FAIL();
+  } catch (const io::InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("unit u3 is missing"), std::string::npos) << e.what();
+  }
+}
+
+// Every file under `a` exists under `b` with the same bytes, and no more files;
+// timing files (wall-clock seconds) are compared by name only.
+void expect_same_tree(const fs::path& a, const fs::path& b) {
+  std::set<std::string> in_a, in_b;
+  for (const auto& e : fs::recursive_directory_iterator(a))
+    if (e.is_regular_file()) in_a.insert(fs::relative(e.path(), a).string());
+  for (const auto& e : fs::recursive_directory_iterator(b))
+    if (e.is_regular_file()) in_b.insert(fs::relative(e.path(), b).string());
+  EXPECT_EQ(in_a, in_b);
+  ASSERT_FALSE(in_a.empty());
+  for (const auto& f : in_a) {
+    if (f.find("timing") != std::string::npos) continue;
+    EXPECT_EQ(slurp((a / f).string()), slurp((b / f).string())) << f;
+  }
+}
+
+const std::string kKernelSweep =
+    "--quick --scenarios b --kernels se,matern3 --seeds 1,2 --turns 4 --regret-turns 3 --gp-threads 1 ";
+
+TEST(KernelStudySweep, ShardsThenMergeEqualOneProcess) {
+  TempDir dir;
+  const std::string one = dir.file("one"), many = dir.file("many");
+  ASSERT_EQ(run_tool("kernel_rmse", kKernelSweep + "--jobs 2 --out " + one + "/data --tables " + one + "/tables", dir)
+                .exit_code, 0);
+  for (int i = 0; i < 3; ++i) {
+    const RunResult r = run_tool("kernel_rmse", kKernelSweep + "--jobs 1 --shard " + std::to_string(i) + "/3 --out " +
+                                                    many + "/data --tables " + many + "/tables", dir);
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    EXPECT_FALSE(fs::exists(many + "/data/kernel_rmse.csv")) << "a shard wrote the study's CSV";
+  }
+  const RunResult merged = run_tool("kernel_rmse", kKernelSweep + "--merge --out " + many + "/data --tables " + many + "/tables", dir);
+  ASSERT_EQ(merged.exit_code, 0) << merged.err;
+  EXPECT_NE(merged.err.find("0 units computed"), std::string::npos) << merged.err;
+  expect_same_tree(one, many);
+}
+
+TEST(KernelStudySweep, MergeStopsOnAMissingOrStaleUnit) {
+  TempDir dir;
+  const std::string out = "--out " + dir.file("data") + " --tables " + dir.file("tables");
+  ASSERT_EQ(run_tool("kernel_rmse", kKernelSweep + "--shard 0/2 " + out, dir).exit_code, 0);
+  RunResult r = run_tool("kernel_rmse", kKernelSweep + "--merge " + out, dir);
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("unit b_se_seed2_"), std::string::npos) << r.err;  // unit 1 belongs to shard 1
+  EXPECT_NE(r.err.find("is missing"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(dir.file("data/kernel_rmse.csv")));
+  // Shard 1 under other settings (another bin size): its units do not count.
+  ASSERT_EQ(run_tool("kernel_rmse", kKernelSweep + "--bin 12 --shard 1/2 " + out, dir).exit_code, 0);
+  r = run_tool("kernel_rmse", kKernelSweep + "--merge " + out, dir);
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("was computed under other settings"), std::string::npos) << r.err;
+  // The right shard 1 completes the sweep.
+  ASSERT_EQ(run_tool("kernel_rmse", kKernelSweep + "--shard 1/2 " + out, dir).exit_code, 0);
+  r = run_tool("kernel_rmse", kKernelSweep + "--merge " + out, dir);
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_TRUE(fs::exists(dir.file("data/kernel_rmse.csv")));
+}
+
+TEST(KernelStudySweep, ListsUnitsAndRefusesShardWithMerge) {
+  TempDir dir;
+  const std::string listing = dir.file("units.txt");
+  const std::string cmd = std::string(SAFEPATH_BINARY_DIR) + "/bench/kernel_rmse " + kKernelSweep + "--list-units > " + listing;
+  ASSERT_EQ(std::system(cmd.c_str()), 0);
+  const std::string text = slurp(listing);
+  EXPECT_EQ(std::count(text.begin(), text.end(), '\n'), 4);  // 2 kernels x 2 seeds
+  EXPECT_EQ(text.rfind("0 b_se_seed1_", 0), 0u) << text;
+  const RunResult r = run_tool("kernel_rmse", kKernelSweep + "--merge --shard 0/2 --out " + dir.file("d"), dir);
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("--merge"), std::string::npos) << r.err;
+}
+
+}  // namespace
+}  // namespace safepath
