@@ -24,6 +24,12 @@ Sweep parse_shard(const std::string& text, const std::string& flag) {
   return s;
 }
 
+void check_shard_count(const Sweep& sweep, std::size_t units) {
+  if (sweep.sharded() && static_cast<std::size_t>(sweep.shards) > units)
+    throw InputError("--shard", std::to_string(sweep.shard) + "/" + std::to_string(sweep.shards),
+                     "N at most the study's " + std::to_string(units) + " units (--list-units)");
+}
+
 void require_units(const UnitStore& store, const std::vector<std::string>& units) {
   int missing = 0;
   std::string first;

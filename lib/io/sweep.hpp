@@ -5,6 +5,7 @@
 // CSVs from the saved units, which must all be there. Units are taken in the
 // study's fixed order, so the shards of i/N for i = 0..N-1 cover every unit once
 // and a merge is byte-identical to a single-process run of the same settings.
+#include <cstddef>
 #include <string>
 #include <vector>
 
@@ -27,6 +28,10 @@ struct Sweep {
 // "i/N" with 0 <= i < N (N = the number of units runs exactly one unit each).
 // Throws InputError(flag, ...) otherwise.
 Sweep parse_shard(const std::string& text, const std::string& flag = "--shard");
+
+// Throws InputError("--shard", ...) if there are more shards than the study's
+// `units` (each shard must have a unit: a larger N is a miscount).
+void check_shard_count(const Sweep& sweep, std::size_t units);
 
 // Before a merge: throws InputError naming the first unit that is missing
 // from `store`, or that was saved under other settings (a file of the same

@@ -159,9 +159,20 @@ StudyUnits prepare(const KernelStudyConfig& cfg) {
   for (const auto& k : cfg.kernels) gp::make_kernel(k);  // unknown names fail before any work
   StudyUnits prepared;
   auto& scenarios = prepared.scenarios;
-  for (const auto& spec : cfg.scenarios) scenarios.push_back(scenario::load_scenario(spec, cfg.scenario_dir));
+  // A shard loads only the scenarios of its own units (a sweep of one unit per
+  // process would otherwise read every grid in every process); the others stay
+  // empty and their units are never run or assembled here.
+  const std::size_t per_scenario = cfg.kernels.size() * cfg.seeds.size();
+  io::check_shard_count(cfg.sweep, cfg.scenarios.size() * per_scenario);
+  int first_loaded = 0;
+  for (std::size_t si = 0; si < cfg.scenarios.size(); ++si) {
+    bool needed = !cfg.sweep.sharded();
+    for (std::size_t j = 0; j < per_scenario && !needed; ++j) needed = cfg.sweep.runs(static_cast<int>(si * per_scenario + j));
+    scenarios.push_back(needed ? scenario::load_scenario(cfg.scenarios[si], cfg.scenario_dir) : scenario::Scenario{});
+    if (!needed && first_loaded == static_cast<int>(si)) ++first_loaded;
+  }
   {
-    survey::LawnmowerSurvey probe(scenarios.front().truth, cfg.survey);  // settings fail early too
+    survey::LawnmowerSurvey probe(scenarios[static_cast<std::size_t>(first_loaded)].truth, cfg.survey);  // settings fail early too
     if (cfg.regret_enabled) {
       const int last = cfg.turns > 0 ? std::min(cfg.turns, probe.num_legs()) : probe.num_legs();
       regret_checkpoints(cfg.regret, last);

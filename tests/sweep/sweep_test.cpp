@@ -150,6 +150,9 @@ TEST(KernelStudySweep, ListsUnitsAndRefusesShardWithMerge) {
   const RunResult r = run_tool("kernel_rmse", kKernelSweep + "--merge --shard 0/2 --out " + dir.file("d"), dir);
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.err.find("--merge"), std::string::npos) << r.err;
+  const RunResult over = run_tool("kernel_rmse", kKernelSweep + "--shard 4/5 --out " + dir.file("d"), dir);
+  EXPECT_EQ(over.exit_code, 2);
+  EXPECT_NE(over.err.find("--shard: 4/5: N at most the study's 4 units"), std::string::npos) << over.err;
 }
 
 }  // namespace
