@@ -1,4 +1,4 @@
-# The reproduction pipeline as a Snakemake graph (docs/design.md §4.7):
+# The reproduction pipeline as a Snakemake graph (docs/design.md §4.9):
 # scenarios -> one job per study unit -> merge per study -> figures, timing,
 # manifest and REPORT.md (scripts/reproduce, whose studies then find every
 # unit saved and only assemble). Build first (make build), then e.g.

@@ -1,5 +1,5 @@
 #pragma once
-// One process's part in a sweep of a study's units (docs/design.md §4.7): all of
+// One process's part in a sweep of a study's units (docs/design.md §4.9): all of
 // them (the default), one shard of them, or none (merge). A shard computes and
 // saves its units only; the merge computes nothing and assembles the study's
 // CSVs from the saved units, which must all be there. Units are taken in the
