@@ -6,6 +6,7 @@
 
 #include "safepath/io/csv.hpp"
 #include "safepath/io/error.hpp"
+#include "safepath/plan/path_objective.hpp"
 
 namespace safepath::metrics {
 
@@ -42,31 +43,15 @@ double length_above(const std::vector<field::Point>& path, const field::Field& v
 
 PathMetrics evaluate(const std::vector<field::Point>& path, const field::Field& complexity, double alpha,
                      double spacing_m) {
-  if (!std::isfinite(alpha) || alpha < 0)
-    throw io::InputError("path metrics", "alpha = " + io::format_number(alpha), "a finite weight >= 0");
+  const plan::PathObjective objective(alpha, "path metrics");
   check_path(path, spacing_m);
+  const plan::PolylineIntegral p = plan::PathObjective::polyline(path, complexity, spacing_m);
   PathMetrics m;
-  if (path.empty()) return m;
-  m.max_complexity = complexity.sample(path.front());
-  for (std::size_t i = 1; i < path.size(); ++i) {
-    const field::Point a = path[i - 1], b = path[i];
-    const double len = std::hypot(b.x - a.x, b.y - a.y);
-    if (len == 0) continue;
-    const long steps = std::max(1L, static_cast<long>(std::ceil(len / spacing_m)));
-    double prev = complexity.sample(a);
-    double integral = 0;
-    for (long k = 1; k <= steps; ++k) {
-      const double t = static_cast<double>(k) / steps;
-      const double v = complexity.sample(a.x + t * (b.x - a.x), a.y + t * (b.y - a.y));
-      integral += 0.5 * (prev + v);
-      m.max_complexity = std::max(m.max_complexity, v);
-      prev = v;
-    }
-    m.length_m += len;
-    m.accumulated_complexity += integral * (len / steps);
-  }
+  m.length_m = p.length_m;
+  m.accumulated_complexity = p.chi;
+  m.max_complexity = p.max_c;
   m.mean_complexity = m.length_m > 0 ? m.accumulated_complexity / m.length_m : 0.0;
-  m.cost = m.length_m + alpha * m.accumulated_complexity;
+  m.cost = objective.cost(m.length_m, m.accumulated_complexity);
   return m;
 }
 

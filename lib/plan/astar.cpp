@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "safepath/io/error.hpp"
+#include "safepath/plan/path_objective.hpp"
 
 namespace safepath::plan {
 namespace {
@@ -48,7 +49,7 @@ std::vector<Move> moves_for(int connectivity) {
 // target free: L * (1 + alpha * mean c) over the move's cells (astar.hpp);
 // infinity when a cell beside or crossed by the move is blocked.
 inline double move_cost(const std::vector<double>& c, const std::vector<std::uint8_t>& blocked, int cols, int uc,
-                        int ur, const Move& m, double length, double alpha) {
+                        int ur, const Move& m, double length, const PathObjective& objective) {
   const std::int32_t u = ur * cols + uc, v = (ur + m.dr) * cols + (uc + m.dc);
   double csum = c[u] + c[v];
   double cnt = 2;
@@ -60,24 +61,24 @@ inline double move_cost(const std::vector<double>& c, const std::vector<std::uin
       cnt += 1;
     }
   }
-  return length * (1.0 + alpha * csum / cnt);
+  return objective.grid_move(length, csum, cnt);
 }
 
-void check_options(const AStarOptions& options) {
-  check_alpha(options.alpha);
+PathObjective check_options(const AStarOptions& options) {
+  PathObjective objective(options.alpha);
   if (options.connectivity != 8 && options.connectivity != 16)
     throw io::InputError("A*", "connectivity " + std::to_string(options.connectivity), "8 or 16");
+  return objective;
 }
 
 }  // namespace
 
 GridSearchResult astar_grid(const CostField& cost, int start_cell, int goal_cell, const AStarOptions& options) {
-  check_options(options);
+  const PathObjective objective = check_options(options);
   const field::Field& f = cost.dilated();
   const int cols = f.cols();
   const int rows = f.rows();
   const double cell = f.cell_size();
-  const double alpha = options.alpha;
   const std::vector<double>& c = f.values();
   const std::vector<std::uint8_t>& blocked = cost.obstacle_mask();
   const std::vector<Move> moves = moves_for(options.connectivity);
@@ -113,7 +114,7 @@ GridSearchResult astar_grid(const CostField& cost, int start_cell, int goal_cell
       if (vc < 0 || vr < 0 || vc >= cols || vr >= rows) continue;
       const std::int32_t v = vr * cols + vc;
       if (blocked[v] || closed[v]) continue;
-      const double edge = move_cost(c, blocked, cols, uc, ur, m, move_len[mi], alpha);
+      const double edge = move_cost(c, blocked, cols, uc, ur, m, move_len[mi], objective);
       if (!std::isfinite(edge)) continue;
       const double ng = gcost[u] + edge;
       if (ng < gcost[v]) {
@@ -135,7 +136,7 @@ GridSearchResult astar_grid(const CostField& cost, int start_cell, int goal_cell
 }
 
 double astar_path_cost(const CostField& cost, const Path& path, const AStarOptions& options) {
-  check_options(options);
+  const PathObjective objective = check_options(options);
   const field::Field& f = cost.dilated();
   const std::vector<Move> moves = moves_for(options.connectivity);
   double total = 0;
@@ -148,7 +149,7 @@ double astar_path_cost(const CostField& cost, const Path& path, const AStarOptio
     if (m == moves.end() || cost.is_obstacle(vc, vr) || cost.is_obstacle(uc, ur))
       return std::numeric_limits<double>::infinity();
     total += move_cost(f.values(), cost.obstacle_mask(), f.cols(), uc, ur, *m,
-                       f.cell_size() * std::hypot(m->dc, m->dr), options.alpha);
+                       f.cell_size() * std::hypot(m->dc, m->dr), objective);
   }
   return total;
 }

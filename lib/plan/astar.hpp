@@ -15,7 +15,8 @@ struct AStarOptions {
   int connectivity = 8;   // 8 (king moves) or 16 (plus knight moves)
 };
 
-// Edge cost of a move between neighbouring cells u -> v of length L metres:
+// Edge cost of a move between neighbouring cells u -> v of length L metres
+// (PathObjective::grid_move, path_objective.hpp):
 //   8-connected:  L * (1 + alpha * (c_u + c_v) / 2)     (trapezoid rule)
 //   knight move:  L * (1 + alpha * (c_u + c_a + c_b + c_v) / 4)
 // where c is the dilated complexity and a, b are the two cells a knight move's

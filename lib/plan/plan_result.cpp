@@ -33,9 +33,4 @@ void check_endpoint(const CostField& cost, const Pose& pose, const std::string& 
   }
 }
 
-void check_alpha(double alpha, const std::string& name) {
-  if (!std::isfinite(alpha) || alpha < 0)
-    throw io::InputError(name, "alpha = " + io::format_number(alpha), "a finite weight >= 0");
-}
-
 }  // namespace safepath::plan

@@ -6,6 +6,7 @@
 
 #include "safepath/plan/cost_field.hpp"
 #include "safepath/plan/path.hpp"
+#include "safepath/plan/path_objective.hpp"  // check_alpha, for the planners' callers
 
 namespace safepath::plan {
 
@@ -30,8 +31,5 @@ struct PlanResult {
 // obstacle of `cost`, or not finite. `name` is what the user called it
 // ("start", "--goal"), so the message points at the right input.
 void check_endpoint(const CostField& cost, const Pose& pose, const std::string& name);
-
-// Throws io::InputError(name, ...) unless alpha is finite and >= 0.
-void check_alpha(double alpha, const std::string& name = "alpha");
 
 }  // namespace safepath::plan
