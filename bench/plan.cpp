@@ -16,10 +16,9 @@
 #include "safepath/io/csv.hpp"
 #include "safepath/io/error.hpp"
 #include "safepath/metrics/path_metrics.hpp"
-#include "safepath/plan/astar.hpp"
 #include "safepath/plan/cost_field.hpp"
 #include "safepath/plan/path_csv.hpp"
-#include "safepath/plan/rrtstar.hpp"
+#include "safepath/plan/planner.hpp"
 #include "safepath/vessel/model.hpp"
 #include "safepath/vessel/turning_circle.hpp"
 
@@ -67,8 +66,9 @@ std::string default_metrics_path(const std::string& out) {
 
 int main(int argc, char** argv) {
   CLI::App app{
-      "Plan a safe path over a complexity field (values in [0,1]) with grid A* or RRT* on Dubins curves.\n"
-      "Cost g = l + alpha * chi, chi = integral of complexity along the path; both planners search the\n"
+      "Plan a safe path over a complexity field (values in [0,1]) with one of the registered planners\n"
+      "(grid A*, RRT* or Informed RRT* on Dubins curves, see --planner).\n"
+      "Cost g = l + alpha * chi, chi = integral of complexity along the path; every planner searches the\n"
       "complexity dilated by a disc (max within --dilation m) and treat dilated complexity > --threshold\n"
       "as obstacle. Writes the path polyline (x_m,y_m) to --out and one metrics row to --metrics.\n"
       "Exit status: 0 solved, 1 no path found (outputs still written, status column says why),\n"
@@ -82,22 +82,25 @@ int main(int argc, char** argv) {
   app.add_option("--field", field_path, "Complexity field (.asc) the planner searches (in the suite: the GP prediction)")
       ->required();
   app.add_option("--truth", truth_path, "Optional ground-truth field (.asc, same extent) to score the path on as well");
-  app.add_option("--planner", planner, "astar | rrtstar")->capture_default_str();
+  std::string planner_help = "One of:";
+  for (const auto& n : plan::planner_names()) planner_help += "\n  " + n + ": " + plan::planner_description(n);
+  app.add_option("--planner", planner, planner_help)->capture_default_str();
   app.add_option("--alpha", alpha, "Weight of accumulated complexity against length (>= 0)")->capture_default_str();
   app.add_option("--start", start_text,
-                 "Start x,y[,heading_deg] in metres (heading: degrees counter-clockwise from east, RRT* only). "
+                 "Start x,y[,heading_deg] in metres (heading: degrees counter-clockwise from east, Dubins planners only). "
                  "Default: 10 m in from the lower-left corner, heading towards the goal");
   app.add_option("--goal", goal_text,
-                 "Goal x,y[,heading_deg]; A* ends at the position, RRT* within --goal-radius of it; the heading is "
-                 "accepted for symmetry but is not a constraint. "
+                 "Goal x,y[,heading_deg]; every planner ends at the position (the Dubins planners on a curve "
+                 "arriving with the heading, from a tree state within --range of it once the tree has reached "
+                 "--goal-radius). "
                  "Default: 10 m in from the upper-right corner");
-  app.add_option("--seed", seed, "Seed of every random choice (RRT*)")->capture_default_str();
-  app.add_option("--iterations", iterations, "RRT* iteration budget (never a time budget)")->capture_default_str();
-  app.add_option("--turning-radius", turning_radius, "Dubins turning radius for RRT*, metres (0 = the vessel model's: turning circle + margin)")->capture_default_str();
-  app.add_option("--goal-radius", goal_radius, "RRT* goal region radius around the goal position, metres")
+  app.add_option("--seed", seed, "Seed of every random choice (sampling planners)")->capture_default_str();
+  app.add_option("--iterations", iterations, "Iteration budget of the sampling planners (never a time budget)")->capture_default_str();
+  app.add_option("--turning-radius", turning_radius, "Dubins turning radius of the sampling planners, metres (0 = the vessel model's: turning circle + margin)")->capture_default_str();
+  app.add_option("--goal-radius", goal_radius, "Sampling planners' goal region radius around the goal position, metres")
       ->capture_default_str();
-  app.add_option("--range", range, "RRT* longest extension, metres")->capture_default_str();
-  app.add_option("--rewire-factor", rewire, "RRT* rewire factor (radius mode)")->capture_default_str();
+  app.add_option("--range", range, "Sampling planners' longest extension, metres")->capture_default_str();
+  app.add_option("--rewire-factor", rewire, "Sampling planners' rewire factor (radius mode)")->capture_default_str();
   app.add_option("--connectivity", connectivity, "A* neighbourhood: 8 or 16")->capture_default_str();
   app.add_option("--dilation", dilation, "Dilation radius, metres (max complexity within this disc)")
       ->capture_default_str();
@@ -107,10 +110,8 @@ int main(int argc, char** argv) {
   SAFEPATH_CLI_PARSE(app, argc, argv);
 
   return io::guarded_main("plan", [&]() -> int {
-    if (planner != "astar" && planner != "rrtstar")
-      throw io::InputError("--planner", "value '" + planner + "'", "astar or rrtstar");
-    if (!std::isfinite(alpha) || alpha < 0)
-      throw io::InputError("--alpha", "value " + io::format_number(alpha), "a finite weight >= 0");
+    plan::check_planners({planner}, "--planner");
+    plan::check_alpha(alpha, "--alpha");
     const field::Field complexity = field::read_asc(field_path);
     std::optional<field::Field> truth;
     if (!truth_path.empty()) {
@@ -136,30 +137,21 @@ int main(int argc, char** argv) {
     plan::check_endpoint(cost, start, "--start");
     plan::check_endpoint(cost, goal, "--goal");
 
-    plan::PlanResult result;
-    if (planner == "astar") {
-      plan::AStarOptions o;
-      o.alpha = alpha;
-      o.connectivity = connectivity;
-      if (connectivity != 8 && connectivity != 16)
-        throw io::InputError("--connectivity", "value " + std::to_string(connectivity), "8 or 16");
-      result = plan::plan_astar(cost, start, goal, o);
-    } else {
-      plan::RrtStarOptions o;
-      o.alpha = alpha;
-      if (turning_radius == 0.0) turning_radius = vessel::dubins_turning_radius(vessel::default_vessel());
-      o.turning_radius = turning_radius;
-      o.iterations = iterations;
-      o.seed = seed;
-      o.range = range;
-      o.rewire_factor = rewire;
-      o.goal_radius = goal_radius;
-      if (!(turning_radius > 0) || !std::isfinite(turning_radius))
-        throw io::InputError("--turning-radius", "value " + io::format_number(turning_radius), "a radius > 0 metres");
-      if (iterations == 0) throw io::InputError("--iterations", "value 0", "at least 1");
-      result = plan::plan_rrtstar(cost, start, goal, o);
-    }
-
+    if (connectivity != 8 && connectivity != 16)
+      throw io::InputError("--connectivity", "value " + std::to_string(connectivity), "8 or 16");
+    if (turning_radius == 0.0) turning_radius = vessel::dubins_turning_radius(vessel::default_vessel());
+    if (!(turning_radius > 0) || !std::isfinite(turning_radius))
+      throw io::InputError("--turning-radius", "value " + io::format_number(turning_radius), "a radius > 0 metres");
+    if (iterations == 0) throw io::InputError("--iterations", "value 0", "at least 1");
+    plan::PlannerSettings settings;
+    settings.turning_radius = turning_radius;
+    settings.iterations = iterations;
+    settings.seed = seed;
+    settings.connectivity = connectivity;
+    settings.goal_radius = goal_radius;
+    settings.range = range;
+    settings.rewire_factor = rewire;
+    const plan::PlanResult result = plan::plan_path(planner, cost, start, goal, alpha, settings);
 
     const bool solved = result.status == plan::PlanStatus::Solved;
     const double nan = std::nan("");
@@ -181,7 +173,7 @@ int main(int argc, char** argv) {
     metrics_csv.commit();
     if (!solved) {
       std::cerr << "plan: " << plan::to_string(result.status) << ": no path from --start to --goal"
-                << (planner == "rrtstar" ? " within the iteration budget" : "") << '\n';
+                << (result.status == plan::PlanStatus::BudgetExhausted ? " within the iteration budget" : "") << '\n';
       return 1;
     }
     return 0;

@@ -7,6 +7,7 @@
 #include <limits>
 #include <memory>
 #include <mutex>
+#include <optional>
 
 #include <ompl/base/Goal.h>
 #include <ompl/base/MotionValidator.h>
@@ -17,6 +18,7 @@
 #include <ompl/base/StateValidityChecker.h>
 #include <ompl/base/goals/GoalSampleableRegion.h>
 #include <ompl/base/objectives/PathLengthOptimizationObjective.h>
+#include <ompl/base/samplers/InformedStateSampler.h>
 #include <ompl/base/spaces/DubinsStateSpace.h>
 #include <ompl/datastructures/NearestNeighbors.h>
 #include <ompl/base/terminationconditions/IterationTerminationCondition.h>
@@ -30,6 +32,7 @@
 #include "safepath/io/error.hpp"
 #include "safepath/io/hash.hpp"
 #include "safepath/plan/dubins.hpp"
+#include "safepath/plan/path_objective.hpp"
 
 namespace safepath::plan {
 namespace {
@@ -157,44 +160,134 @@ class DubinsCurveValidator : public ob::MotionValidator {
   double spacing_;
 };
 
-// Cost of a motion: Dubins length + alpha * integral of the dilated
-// complexity along the curve (trapezoid, step <= cost_spacing).
+// Informed RRT*'s sampler (RrtSampling::Informed in rrtstar.hpp), with its own
+// locally seeded RNG: OMPL's fallback for a custom objective, the rejection
+// sampler, draws from the space's default sampler, whose RNG is seeded from
+// OMPL's global generator and so depends on how many RNGs other runs (other
+// threads) made first.
+class SeededEllipseSampler : public ob::InformedSampler {
+ public:
+  SeededEllipseSampler(const ob::ProblemDefinitionPtr& pdef, unsigned max_calls, const Pose& start, const Pose& goal,
+                       double goal_radius, double scale, const field::Field& f, std::uint_fast32_t seed)
+      : ob::InformedSampler(pdef, max_calls), start_(start), goal_(goal), r_(goal_radius), scale_(scale), f_(f) {
+    rng_.setLocalSeed(seed);
+  }
+  bool sampleUniform(ob::State* s, const ob::Cost& max_cost) override {
+    return draw(s, -std::numeric_limits<double>::infinity(), max_cost.value());
+  }
+  bool sampleUniform(ob::State* s, const ob::Cost& min_cost, const ob::Cost& max_cost) override {
+    return draw(s, min_cost.value(), max_cost.value());
+  }
+  bool hasInformedMeasure() const override { return true; }
+  // The (x, y) measure of the ellipse times the heading's 2 pi, at most the space's.
+  double getInformedMeasure(const ob::Cost& c) const override {
+    const double whole = f_.width() * f_.height() * 2 * kPi;
+    if (!std::isfinite(c.value())) return whole;
+    const Axes e = axes(c.value());
+    return std::min(whole, kPi * e.a * e.b * 2 * kPi);
+  }
+
+ private:
+  struct Axes {
+    double a, b;
+  };
+  // Semi-axes of the ellipse with foci start and goal and major axis
+  // c / scale + r, which holds every (x, y) with bound(x, y) <= c.
+  Axes axes(double c) const {
+    const double a = 0.5 * (c / scale_ + r_);
+    const double half_focal = 0.5 * std::hypot(goal_.x - start_.x, goal_.y - start_.y);
+    return {a, std::sqrt(std::max(0.0, a * a - half_focal * half_focal))};
+  }
+  // The lower bound on the cost of a path through (x, y) to the goal disc:
+  // its length is at least the chord to (x, y) plus the distance on to the
+  // disc, and every metre costs at least scale = 1 + alpha * min c.
+  double bound(double x, double y) const {
+    return scale_ *
+           (std::hypot(x - start_.x, y - start_.y) + std::max(std::hypot(x - goal_.x, y - goal_.y) - r_, 0.0));
+  }
+  bool draw(ob::State* s, double min_c, double max_c) {
+    const double x0 = f_.x0(), x1 = f_.x0() + f_.width(), y0 = f_.y0(), y1 = f_.y0() + f_.height();
+    const bool bounded = std::isfinite(max_c);
+    const Axes e = bounded ? axes(max_c) : Axes{0, 0};
+    // Ellipse draws only pay when the ellipse is smaller than the field.
+    const bool in_ellipse = bounded && kPi * e.a * e.b < (x1 - x0) * (y1 - y0);
+    const double cx = 0.5 * (start_.x + goal_.x), cy = 0.5 * (start_.y + goal_.y);
+    const double phi = std::atan2(goal_.y - start_.y, goal_.x - start_.x);
+    const double cp = std::cos(phi), sp = std::sin(phi);
+    for (unsigned k = 0; k < numIters_; ++k) {
+      double x, y;
+      if (in_ellipse) {
+        // Uniform in the unit disc (sqrt of a uniform radius fraction), stretched and turned.
+        const double rho = std::sqrt(rng_.uniform01()), t = rng_.uniformReal(-kPi, kPi);
+        const double u = e.a * rho * std::cos(t), v = e.b * rho * std::sin(t);
+        x = cx + cp * u - sp * v;
+        y = cy + sp * u + cp * v;
+      } else {
+        x = rng_.uniformReal(x0, x1);
+        y = rng_.uniformReal(y0, y1);
+      }
+      const double h = rng_.uniformReal(-kPi, kPi);
+      if (x < x0 || x > x1 || y < y0 || y > y1) continue;
+      const double b = bound(x, y);
+      if (bounded && (b > max_c || b < min_c)) continue;
+      set_pose(s, {x, y, h});
+      return true;
+    }
+    return false;
+  }
+  Pose start_, goal_;
+  double r_;
+  double scale_;
+  const field::Field& f_;
+  ompl::RNG rng_;
+};
+
+// What Informed RRT*'s sampler needs beyond the problem definition.
+struct InformedSetting {
+  Pose start, goal;
+  double goal_radius;
+  double scale;  // 1 + alpha * the smallest dilated complexity: the least a metre can cost
+  std::uint_fast32_t seed;
+};
+
+// Cost of a motion: the PathObjective of its Dubins curve on the dilated
+// field (path_objective.hpp: trapezoid, step <= cost_spacing).
 class ComplexityObjective : public ob::OptimizationObjective {
  public:
   ComplexityObjective(const ob::SpaceInformationPtr& si, const CostField& cost, double alpha, double rho,
-                      double spacing)
-      : ob::OptimizationObjective(si), cost_(cost), alpha_(alpha), rho_(rho), spacing_(spacing) {
+                      double spacing, std::optional<InformedSetting> informed)
+      : ob::OptimizationObjective(si),
+        cost_(cost),
+        objective_(alpha),
+        rho_(rho),
+        spacing_(spacing),
+        informed_(informed) {
     description_ = "Dubins length + alpha * accumulated complexity";
     setCostThreshold(ob::Cost(0.0));  // never "satisfied": run the whole budget
   }
   ob::Cost stateCost(const ob::State*) const override { return identityCost(); }
   ob::Cost motionCost(const ob::State* a, const ob::State* b) const override {
-    const DubinsCurve c = dubins_shortest(pose_of(a), pose_of(b), rho_);
-    const double len = c.length();
-    if (alpha_ == 0 || len == 0) return ob::Cost(len);
-    const field::Field& f = cost_.dilated();
-    const long steps = std::max(1L, static_cast<long>(std::ceil(len / spacing_)));
-    // Trapezoid: end points weigh one half.
-    double sum = 0;
-    long i = 0;
-    c.walk(steps, [&](double x, double y) {
-      sum += (i == 0 || i == steps ? 0.5 : 1.0) * f.sample(x, y);
-      ++i;
-      return true;
-    });
-    return ob::Cost(len + alpha_ * sum * (len / steps));
+    return ob::Cost(objective_.curve(dubins_shortest(pose_of(a), pose_of(b), rho_), cost_.dilated(), spacing_));
   }
   // Admissible: the Dubins length is at least the chord and c >= 0.
   ob::Cost motionCostHeuristic(const ob::State* a, const ob::State* b) const override {
     const Pose p = pose_of(a), q = pose_of(b);
     return ob::Cost(std::hypot(q.x - p.x, q.y - p.y));
   }
+  ob::InformedSamplerPtr allocInformedStateSampler(const ob::ProblemDefinitionPtr& pdef,
+                                                   unsigned int max_calls) const override {
+    if (!informed_) throw ompl::Exception("ComplexityObjective: informed sampling was not configured");
+    const InformedSetting& i = *informed_;
+    return std::make_shared<SeededEllipseSampler>(pdef, max_calls, i.start, i.goal, i.goal_radius, i.scale,
+                                                  cost_.dilated(), i.seed);
+  }
 
  private:
   const CostField& cost_;
-  double alpha_;
+  PathObjective objective_;
   double rho_;
   double spacing_;
+  std::optional<InformedSetting> informed_;
 };
 
 // Uniform SE2 sampler with its own locally seeded RNG.
@@ -440,6 +533,8 @@ void check_options(const RrtStarOptions& o) {
   if (!(o.goal_bias >= 0 && o.goal_bias <= 1))
     throw io::InputError("RRT*", "goal bias = " + io::format_number(o.goal_bias), "a probability in [0,1]");
   if (o.iterations == 0) throw io::InputError("RRT*", "iterations = 0", "a budget of at least 1 iteration");
+  if (o.sampling == RrtSampling::Informed && o.objective != RrtObjective::Complexity)
+    throw io::InputError("RRT*", "informed sampling with the path-length objective", "the complexity objective");
 }
 
 // OMPL's global seed can be set only once, before the first RNG exists; set
@@ -489,9 +584,13 @@ PlanResult plan_rrtstar(const CostField& cost, const Pose& start, const Pose& go
   pdef->addStartState(s);
   pdef->setGoal(std::make_shared<GoalDisc>(si, goal, options.goal_radius, sub_seed(options.seed, 1)));
   ob::OptimizationObjectivePtr objective;
+  const bool informed = options.sampling == RrtSampling::Informed;
   if (options.objective == RrtObjective::Complexity)
-    objective = std::make_shared<ComplexityObjective>(si, cost, options.alpha, options.turning_radius,
-                                                      options.cost_spacing);
+    objective = std::make_shared<ComplexityObjective>(
+        si, cost, options.alpha, options.turning_radius, options.cost_spacing,
+        informed ? std::optional<InformedSetting>({start, goal, options.goal_radius,
+                                                    1.0 + options.alpha * f.min_value(), sub_seed(options.seed, 3)})
+                 : std::nullopt);
   else {
     objective = std::make_shared<ob::PathLengthOptimizationObjective>(si);
     objective->setCostThreshold(ob::Cost(0.0));
@@ -505,6 +604,7 @@ PlanResult plan_rrtstar(const CostField& cost, const Pose& start, const Pose& go
   planner->setRewireFactor(options.rewire_factor);
   planner->setKNearest(false);  // radius mode: far fewer cost calls than k-nearest with a custom objective
   planner->setDelayCC(false);   // every candidate parent is checked when it is considered
+  if (informed) planner->setInformedSampling(true);  // samples from ComplexityObjective's sampler
   planner->setup();
 
   ob::IterationTerminationCondition budget(options.iterations);
@@ -536,6 +636,18 @@ PlanResult plan_rrtstar(const CostField& cost, const Pose& start, const Pose& go
   }
   result.plan_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return result;
+}
+
+RrtStarOptions rrtstar_options(double alpha, const PlannerSettings& settings) {
+  RrtStarOptions o;
+  o.alpha = alpha;
+  o.turning_radius = settings.turning_radius;
+  o.iterations = settings.iterations;
+  o.seed = settings.seed;
+  o.goal_radius = settings.goal_radius;
+  o.range = settings.range;
+  o.rewire_factor = settings.rewire_factor;
+  return o;
 }
 
 std::vector<double> ompl_dubins_distances(const std::vector<std::pair<Pose, Pose>>& pairs, double turning_radius) {

@@ -9,12 +9,28 @@
 #include "safepath/plan/cost_field.hpp"
 #include "safepath/plan/path.hpp"
 #include "safepath/plan/plan_result.hpp"
+#include "safepath/plan/planner.hpp"
 
 namespace safepath::plan {
 
 enum class RrtObjective {
   Complexity,  // l_d + alpha * integral of dilated complexity along the curve (the paper's cost)
   PathLength,  // OMPL's PathLengthOptimizationObjective (Dubins length only), for timing comparisons
+};
+
+// Where the tree's random states come from (goal-bias draws aside).
+enum class RrtSampling {
+  Uniform,   // the whole field, any heading (RRT*)
+  // Informed RRT* (Gammell et al. 2014): once the goal disc is reached with
+  // cost c, only states x with k (|x - start| + max(|x - goal| - goal_radius,
+  // 0)) <= c are drawn, k = 1 + alpha * (smallest dilated complexity): a lower
+  // bound on the cost of any path through x, since the Dubins length is at
+  // least the chord and every metre costs at least k. Drawn uniform in the
+  // ellipse with foci start and goal and major axis c / k + goal_radius, which
+  // contains that set, then rejected against it and the field's bounds. Tree
+  // pruning is left off: OMPL 1.5.2 bounds the cost-to-come for pruning by the
+  // direct curve's objective, which is not a lower bound once alpha > 0.
+  Informed,
 };
 
 struct RrtStarOptions {
@@ -34,7 +50,12 @@ struct RrtStarOptions {
   double cost_spacing = 1.0;     // m: trapezoid step of the complexity integral along each motion
   double output_spacing = 1.0;   // m: spacing of the returned polyline along the Dubins curves
   RrtObjective objective = RrtObjective::Complexity;
+  RrtSampling sampling = RrtSampling::Uniform;  // Informed needs the Complexity objective
 };
+
+// The options a registry planner runs RRT* with: the shared settings, the
+// rest at their defaults.
+RrtStarOptions rrtstar_options(double alpha, const PlannerSettings& settings);
 
 // Solved: the path starts at the start pose and ends exactly at the goal pose,
 // like A*'s: once the budget is spent, every tree state within `range` of the
@@ -44,7 +65,8 @@ struct RrtStarOptions {
 // no state reached the goal disc within the iteration budget, or none of the
 // candidates has a collision-free curve to the goal pose (path empty).
 // Throws io::InputError for alpha < 0, non-positive radius/range/spacings,
-// zero iterations, and a start or goal outside the field or in an obstacle.
+// zero iterations, a start or goal outside the field or in an obstacle, and
+// informed sampling with the PathLength objective.
 // Same options (seed included) on the same field give an identical path, in a
 // fresh process or after other runs: every RNG the planner draws from is
 // seeded locally from `seed`.

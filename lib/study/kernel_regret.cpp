@@ -8,7 +8,6 @@
 #include "safepath/io/csv.hpp"
 #include "safepath/io/error.hpp"
 #include "safepath/metrics/path_metrics.hpp"
-#include "safepath/plan/astar.hpp"
 #include "safepath/plan/cost_field.hpp"
 #include "safepath/study/planning.hpp"
 #include "safepath/vessel/simulator.hpp"
@@ -119,11 +118,7 @@ std::string RegretScorer::rows(const std::string& prefix, const field::Field& pr
         const metrics::PathMetrics m = metrics::evaluate(*path, truth, o.alpha);
         cost = m.cost, chi = m.accumulated_complexity, max_c = m.max_complexity;
         unsafe = metrics::length_above(*path, truth, config_.obstacle_threshold);
-        if (planner_scored && o.planner == "astar") {
-          plan::AStarOptions ao;
-          ao.alpha = o.alpha;
-          planner_cost = plan::astar_path_cost(truth_cost_, *path, ao);
-        }
+        if (planner_scored) planner_cost = plan::make_planner(o.planner)->search_cost(truth_cost_, *path, o.alpha, settings);
       }
       const double regret = cost - o.cost;
       for (double v : {cost, o.cost, regret, regret / o.cost, chi, max_c, unsafe, planner_cost, o.planner_cost,

@@ -15,7 +15,8 @@
 //              edge cost on the dilated truth, plan::astar_path_cost); the
 //              oracle is optimal there, so planner_regret >= 0 for A*'s
 //              planned paths that respect the truth's obstacles (inf if not).
-//              NaN for RRT* and for executed paths.
+//              NaN for planners without one (Planner::search_cost: the
+//              sampling planners) and for executed paths.
 //   unsafe_m = metres of the path inside truth cells above the obstacle
 //              threshold (undilated truth).
 #include <cstdint>

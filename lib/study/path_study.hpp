@@ -1,7 +1,7 @@
 #pragma once
 // The path study (paper §III, docs/design.md §4.4–4.6): after the full survey, the GP
 // prediction of each scenario (additive Matérn by default) becomes the cost
-// field; A* and RRT* plan for every α; the vessel simulator follows every
+// field; every planner (A*, RRT*, Informed RRT*) plans for every α; the vessel simulator follows every
 // planned path; planned and executed paths are scored on the GP field and on
 // the ground truth. Resumable and parallel like the kernel study.
 #include <cstdint>
@@ -16,7 +16,7 @@ struct PathStudyConfig {
   std::vector<std::string> scenarios{"a", "b", "c", "d", "e", "f"};
   std::string kernel = "matern_add";  // the paper's choice for planning
   std::vector<double> alphas{0, 0.25, 0.75, 2, 1000};
-  std::vector<std::string> planners{"astar", "rrtstar"};
+  std::vector<std::string> planners{"astar", "rrtstar", "informed_rrtstar"};  // any registered names (plan/planner.hpp)
   std::vector<std::uint64_t> seeds{1};  // survey noise, GP refit halves and RRT* sampling
   survey::SurveyConfig survey;
   unsigned rrt_iterations = 5000;

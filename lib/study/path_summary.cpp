@@ -520,8 +520,17 @@ void write_path_tables(const std::string& paths_csv, const std::string& data_dir
   // Wide tables for the clustered bar charts, one file per alpha: the means,
   // then each series' min and max over seeds for the error bars.
   const std::vector<std::string> metrics{"cost", "complexity_gp", "length_m"};
-  const std::vector<std::pair<std::string, std::string>> series{
-      {"astar", "planned"}, {"rrtstar", "planned"}, {"astar", "executed"}, {"rrtstar", "executed"}};
+  // Series: every planner planned, then every planner executed, in the
+  // order of paths.csv (the study's --planners order).
+  std::vector<std::pair<std::string, std::string>> series;
+  for (const char* phase : {"planned", "executed"})
+    for (const auto& p : ix.planners) series.emplace_back(p, phase);
+  // The planners and their titles, for the figures' legends.
+  {
+    io::CsvWriter titles(data_dir + "/planners.csv", {"planner", "title"});
+    for (const auto& p : ix.planners) titles.row(p, planner_title(p));
+    titles.commit();
+  }
   auto metric_of = [](const PathRecord& r, const std::string& m) {
     return m == "cost" ? std::make_pair(r.cost, r.cost_spread)
            : m == "complexity_gp" ? std::make_pair(r.complexity_gp, r.complexity_gp_spread)

@@ -141,6 +141,8 @@ const std::vector<Case> kCatalogue = {
     {"negative_alpha_in_study", "path_study", kStudy + "--scenarios {d}/ok.asc --planners astar --alphas 0,-0.5", 2, {"--alphas", "-0.5", ">= 0"}},
     {"unknown_planner", "plan", kPlan + "--field {d}/ok.asc --planner dijkstra", 2, {"--planner", "dijkstra"}},
     {"unknown_planner_in_study", "path_study", kStudy + "--scenarios {d}/ok.asc --planners astar,prm", 2, {"--planners", "prm"}},
+    {"unknown_planner_lists_registered", "plan", kPlan + "--field {d}/ok.asc --planner rrt", 2, {"--planner", "'rrt'", "registered planners: astar, rrtstar, informed_rrtstar"}},
+    {"unknown_planner_in_regret_study", "kernel_rmse", kKernelSmall + "--scenarios {d}/ok.asc --regret-planners astar,bitstar", 2, {"--regret-planners", "'bitstar'", "informed_rrtstar"}},
     {"threshold_out_of_range", "plan", kPlan + "--field {d}/ok.asc --threshold 2", 2, {"--threshold", "[0,1]"}},
     {"bad_connectivity", "plan", kPlan + "--field {d}/ok.asc --connectivity 5", 2, {"--connectivity", "8 or 16"}},
 

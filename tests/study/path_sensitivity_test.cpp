@@ -45,8 +45,8 @@ TEST(PathSensitivity, EverySettingHasItsRowsAndTheMainOneEqualsTheStudy) {
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const io::TextTable sens = io::read_text_csv(dir.file("p/paths_sensitivity.csv"));
   const io::TextTable paths = io::read_text_csv(dir.file("p/paths.csv"));
-  // 2 planners x (2 hulls x 2 distances + 1 undilated) x {planned, executed}.
-  ASSERT_EQ(sens.rows.size(), 2u * 5u * 2u);
+  // 3 default planners x (2 hulls x 2 distances + 1 undilated) x {planned, executed}.
+  ASSERT_EQ(sens.rows.size(), 3u * 5u * 2u);
   const auto col = [&](const char* name) { return sens.column_index(name); };
   const std::size_t cl = col("vessel_length_m"), cr = col("switch_distance_m"), cd = col("dilation_m"),
                     crho = col("turning_radius_m"), cp = col("planner"), cph = col("phase"), clen = col("length_m");

@@ -108,7 +108,7 @@ TEST(PathStudyTool, PlansFollowsAndScoresEveryPathReproducibly) {
   EXPECT_EQ(t.columns, (std::vector<std::string>{"scenario", "planner", "alpha", "seed", "phase", "length_m",
                                                  "complexity_gp", "complexity_truth", "cost", "mean_c", "max_c",
                                                  "status"}));
-  ASSERT_EQ(t.rows.size(), 2u * 2u * 2u);  // planners × alphas × {planned, executed}
+  ASSERT_EQ(t.rows.size(), 3u * 2u * 2u);  // planners (A*, RRT*, Informed RRT*) × alphas × {planned, executed}
   for (const auto& row : t.rows) {
     if (row[4] == "planned" && row[11] == "solved") {
       const double length = std::stod(row[5]), chi = std::stod(row[6]), cost = std::stod(row[8]);

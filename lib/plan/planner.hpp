@@ -1,0 +1,77 @@
+#pragma once
+// Planners by name. Every planner takes the same inputs (cost field, start and
+// goal poses, alpha and the shared settings below) and returns a PlanResult;
+// the suite's list lives in planners.def, and a program that links the library
+// can add planners of its own with register_planner.
+#include <cstdint>
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "safepath/plan/cost_field.hpp"
+#include "safepath/plan/path.hpp"
+#include "safepath/plan/plan_result.hpp"
+
+namespace safepath::plan {
+
+// Settings every planner receives; each uses the ones that apply to it (A*
+// has no turning radius, RRT* no connectivity). The defaults are the suite's.
+struct PlannerSettings {
+  double turning_radius = 15.0;   // m, Dubins radius of the sampling planners
+  unsigned iterations = 5000;     // iteration budget of the sampling planners (never a time budget)
+  std::uint64_t seed = 1;         // every random draw of a run derives from it
+  int connectivity = 8;           // A*: 8 or 16 neighbours
+  double goal_radius = 5.0;       // m: sampling planners' goal disc
+  double range = 60.0;            // m: sampling planners' longest extension / rewiring cap
+  double rewire_factor = 6.0;     // sampling planners' rewiring radius factor
+};
+
+class Planner {
+ public:
+  virtual ~Planner() = default;
+  // Solved paths start at start.position() and end at goal.position();
+  // PlanResult::cost is the planner's own objective (PathObjective) on the
+  // dilated field. Bad inputs throw io::InputError as plan_astar does.
+  virtual PlanResult plan(const CostField& cost, const Pose& start, const Pose& goal, double alpha,
+                          const PlannerSettings& settings) const = 0;
+  // What this planner's search minimises, for any path on `cost`, where that
+  // is defined for paths it did not plan itself (A*: its grid cost,
+  // astar_path_cost); NaN otherwise (the sampling planners' cost depends on
+  // the poses along their curves, which a polyline does not carry).
+  virtual double search_cost(const CostField& cost, const Path& path, double alpha,
+                             const PlannerSettings& settings) const;
+};
+
+// A planner by registry name; an unknown name throws io::InputError listing
+// the registered names.
+std::unique_ptr<Planner> make_planner(const std::string& name);
+// Registered names, planners.def first, then register_planner's in call order.
+std::vector<std::string> planner_names();
+// "A*", "RRT*": how tables and findings name a planner (unknown names as they are).
+std::string planner_title(const std::string& name);
+std::string planner_description(const std::string& name);
+// Throws io::InputError(flag, "'name'", "one of the registered planners: ...")
+// for the first unknown name.
+void check_planners(const std::vector<std::string>& names, const std::string& flag);
+// make_planner(name)->plan(...): the one call the studies and CLIs make.
+PlanResult plan_path(const std::string& name, const CostField& cost, const Pose& start, const Pose& goal,
+                     double alpha, const PlannerSettings& settings);
+
+// Adds a planner for every later lookup, e.g. from a test's own file:
+//   static const bool registered = plan::register_planner("line", "Line", "...", &make_line);
+// Returns true; throws std::invalid_argument if the name is taken, not an
+// identifier ([a-z0-9_]+, so it reads back in comma-separated flags and file
+// names) or the factory is empty.
+using PlannerFactory = std::function<std::unique_ptr<Planner>()>;
+bool register_planner(const std::string& name, const std::string& title, const std::string& description,
+                      PlannerFactory make);
+
+namespace planners {
+// The factories, one per planners.def line (defined in planners/<name>.cpp).
+#define SAFEPATH_PLANNER(id, title, description) std::unique_ptr<Planner> make_##id();
+#include "safepath/plan/planners.def"
+#undef SAFEPATH_PLANNER
+}  // namespace planners
+
+}  // namespace safepath::plan
