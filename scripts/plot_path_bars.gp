@@ -1,5 +1,6 @@
-# Per-scenario bars for one α and one metric: A* and RRT*, planned (blue,
-# red) and executed by the vessel (yellow, purple), the paper's Figs. 5–7.
+# Per-scenario bars for one α and one metric: every planner of the study
+# (planners.csv beside the data: A*, RRT*, ...), planned (blue, red, green)
+# and executed by the vessel (yellow, purple, teal), the paper's Figs. 5–7.
 # A bar is the mean over seeds; its error bar spans the seeds' min to max
 # (it collapses onto the bar with one seed).
 # Usage: gnuplot -e "data='reports/data/paths_wide_a0.75.csv'; metric='cost'; alpha='0.75'; out='reports/figures/bars_cost_a0.75.png'" scripts/plot_path_bars.gp
@@ -12,11 +13,21 @@ if (out[strlen(out)-2:] eq 'svg') { set terminal svg size 900,520 dynamic font '
 set output out
 set datafile separator ','
 set datafile missing 'nan'
-# Columns of paths_wide_a<α>.csv: scenario, the 12 means (metric × series),
-# then a min and a max per mean in the same order.
+if (!exists("planners")) planners = data[1:strstrt(data, 'paths_wide_a') - 1].'planners.csv'
+names = system(sprintf("awk -F, 'NR>1{printf \"%%s \", $1}' %s", planners))
+title_of(p) = system(sprintf("awk -F, '$1==\"%s\"{print $2}' %s", p, planners))
+np = words(names)
+ns = 2*np
+planned_colour = '#1f4e9c #c0392b #1e8449 #e67e22 #5d6d7e'
+executed_colour = '#f1c40f #7d3c98 #48c9b0 #f5b7b1 #abb2b9'
+# Columns of paths_wide_a<α>.csv: scenario, the 3 × ns means (metric ×
+# series: every planner planned, then every planner executed), then a min and
+# a max per mean in the same order.
 m = metric eq 'cost' ? 0 : metric eq 'complexity_gp' ? 1 : 2
-col0 = 2 + 4*m
-lo(k) = 14 + 2*(4*m + k)
+col0 = 2 + ns*m
+lo(k) = 2 + 3*ns + 2*(ns*m + k)
+colour(k) = k < np ? word(planned_colour, k + 1) : word(executed_colour, k - np + 1)
+label(k) = title_of(word(names, (k % np) + 1)).(k < np ? ' planned' : ' executed')
 name = metric eq 'cost' ? sprintf('path cost g = l + %s χ', alpha) : metric eq 'complexity_gp' ? 'accumulated complexity χ (GP field)' : 'path length (m)'
 set title sprintf('%s, α = %s', name, alpha)
 set ylabel name
@@ -32,7 +43,4 @@ set key outside bottom center horizontal
 stats data skip 1 using col0 nooutput
 set xrange [-0.6:STATS_records - 0.4]
 set yrange [0:*]
-plot data skip 1 using col0:lo(0):lo(0)+1:xtic(1) lc rgb '#1f4e9c' title 'A* planned', \
-     '' skip 1 using col0+1:lo(1):lo(1)+1 lc rgb '#c0392b' title 'RRT* planned', \
-     '' skip 1 using col0+2:lo(2):lo(2)+1 lc rgb '#f1c40f' title 'A* executed', \
-     '' skip 1 using col0+3:lo(3):lo(3)+1 lc rgb '#7d3c98' title 'RRT* executed'
+plot for [k=0:ns-1] data skip 1 using col0+k:lo(k):lo(k)+1:xtic(1) lc rgb colour(k) title label(k)

@@ -1,5 +1,6 @@
-# Planned and executed paths of both planners over the GP-predicted field for
-# four values of α (the paper's Fig. 8, scenario c).
+# Planned and executed paths of every planner of the study (planners.csv in
+# the data folder above paths/) over the GP-predicted field for four values
+# of α (the paper's Fig. 8, scenario c).
 # Usage: gnuplot -e "field='reports/data/fields/c_matern_add_seed1_final.asc'; paths='reports/data/paths'; scenario='c'; seed='1'; out='reports/figures/paths_c.png'" scripts/plot_paths_scenario.gp
 if (!exists("scenario")) scenario = 'c'
 if (!exists("seed")) seed = '1'
@@ -19,14 +20,18 @@ cell = system(sprintf("awk 'tolower($1)==\"cellsize\"{print $2}' %s", field)) + 
 set datafile separator whitespace
 # Path CSVs are comma-separated, the .asc grid is not: read paths through tr.
 f(a, p, ph) = sprintf("< tr , ' ' < %s/%s_%s_a%s_seed%s_%s.csv", paths, scenario, p, a, seed, ph)
+if (!exists("planners")) planners = paths.'/../planners.csv'
+names = system(sprintf("awk -F, 'NR>1{printf \"%%s \", $1}' %s", planners))
+title_of(p) = system(sprintf("awk -F, '$1==\"%s\"{print $2}' %s", p, planners))
+planned_colour = '#1f4e9c #c0392b #1e8449 #e67e22 #5d6d7e'
+executed_colour = '#f1c40f #7d3c98 #48c9b0 #f5b7b1 #abb2b9'
+np = words(names)
 set multiplot layout 2,2 title sprintf('Scenario %s: planned and executed paths over the GP-predicted complexity', scenario)
 do for [i=1:words(alphas)] {
   a = word(alphas, i)
   set title sprintf('α = %s', a)
   plot field matrix skip 5 using (($1+0.5)*cell):((n-$2-0.5)*cell):3 with image notitle, \
-       f(a,'astar','planned') using 1:2 every ::1 with lines lw 2.5 lc rgb '#1f4e9c' title 'A* planned', \
-       f(a,'rrtstar','planned') using 1:2 every ::1 with lines lw 2.5 lc rgb '#c0392b' title 'RRT* planned', \
-       f(a,'astar','executed') using 1:2 every ::1 with lines lw 1.5 dt 2 lc rgb '#f1c40f' title 'A* executed', \
-       f(a,'rrtstar','executed') using 1:2 every ::1 with lines lw 1.5 dt 2 lc rgb '#7d3c98' title 'RRT* executed'
+       for [k=1:np] f(a,word(names,k),'planned') using 1:2 every ::1 with lines lw 2.5 lc rgb word(planned_colour,k) title title_of(word(names,k)).' planned', \
+       for [k=1:np] f(a,word(names,k),'executed') using 1:2 every ::1 with lines lw 1.5 dt 2 lc rgb word(executed_colour,k) title title_of(word(names,k)).' executed'
 }
 unset multiplot

@@ -5,6 +5,9 @@
 # runs where the oracle keeps its distance (see the unsafe-metres figure).
 # Usage: gnuplot -e "summary='reports/data/kernel_regret_summary.csv'; scenario='b'; out='reports/figures/regret_b.png'" scripts/plot_regret.gp
 if (!exists("summary")) summary = 'reports/data/kernel_regret_summary.csv'
+# The planner's title from the path study's planners.csv beside the summary, else its name.
+if (!exists("planners")) planners = summary[1:strstrt(summary, 'kernel_regret_summary.csv') - 1].'planners.csv'
+title_of(p) = (tt = system(sprintf("awk -F, '$1==\"%s\"{print $2}' %s 2>/dev/null", p, planners)), tt eq '' ? p : tt)
 if (!exists("scenario")) scenario = 'b'
 if (!exists("alpha")) alpha = '0.75'
 if (!exists("planner")) planner = 'astar'
@@ -14,7 +17,7 @@ if (out[strlen(out)-2:] eq 'svg') { set terminal svg size 900,560 dynamic font '
 set output out
 set datafile separator ','
 set datafile missing 'nan'
-set title sprintf('Scenario %s: regret of the planned path vs survey turn (%s, α = %s)', scenario, planner eq 'astar' ? 'A*' : 'RRT*', alpha)
+set title sprintf('Scenario %s: regret of the planned path vs survey turn (%s, α = %s)', scenario, title_of(planner), alpha)
 set xlabel 'lawnmower turns completed'
 set ylabel 'relative regret (C − C*) / C* (%)'
 set grid

@@ -1,6 +1,6 @@
 # How the executed-vs-planned gap depends on the hull and the LOS acceptance
 # distance R (and the dilation), at α = 0.75: executed minus planned length
-# (top) and cost (bottom) in % of planned, for A* and RRT*. A bar is the mean
+# (top) and cost (bottom) in % of planned, for every planner of the study. A bar is the mean
 # over seeds of the mean over scenarios; its error bar spans the seeds' min to max.
 # Usage: gnuplot -e "data='reports/data/sensitivity_wide.csv'; out='reports/figures/sensitivity.png'" scripts/plot_sensitivity.gp
 if (!exists("data")) data = 'reports/data/sensitivity_wide.csv'
@@ -9,8 +9,14 @@ if (out[strlen(out)-2:] eq 'svg') { set terminal svg size 1000,760 dynamic font 
 set output out
 set datafile separator ','
 set datafile missing 'nan'
-# Columns: setting, tick, length, R, dilation, then per planner (A*, RRT*)
-# length mean/min/max and cost mean/min/max.
+# Columns: setting, tick, length, R, dilation, then per planner (in the order
+# of planners.csv beside the data) length mean/min/max and cost mean/min/max.
+if (!exists("planners")) planners = data[1:strstrt(data, 'sensitivity_wide.csv') - 1].'planners.csv'
+names = system(sprintf("awk -F, 'NR>1{printf \"%%s \", $1}' %s", planners))
+title_of(p) = system(sprintf("awk -F, '$1==\"%s\"{print $2}' %s", p, planners))
+np = words(names)
+colours = '#1f4e9c #c0392b #1e8449 #e67e22 #5d6d7e'
+len0(k) = 6 + 6*(k - 1)
 set style data histograms
 set style histogram errorbars gap 1 lw 1
 set style fill solid 0.9 border -1
@@ -25,10 +31,8 @@ set xzeroaxis lt -1 lw 1.5
 set multiplot layout 2,1 title 'Executed vs planned at α = 0.75: hull length (m) / acceptance distance R (m)'
 set ylabel 'length: executed − planned (%)'
 set format x ''
-plot data skip 1 using 6:7:8:xtic(2) lc rgb '#1f4e9c' title 'A*', \
-     '' skip 1 using 12:13:14 lc rgb '#c0392b' title 'RRT*'
+plot for [k=1:np] data skip 1 using len0(k):len0(k)+1:len0(k)+2:xtic(2) lc rgb word(colours,k) title title_of(word(names,k))
 set format x '%g'
 set ylabel 'cost: executed − planned (%)'
-plot data skip 1 using 9:10:11:xtic(2) lc rgb '#1f4e9c' title 'A*', \
-     '' skip 1 using 15:16:17 lc rgb '#c0392b' title 'RRT*'
+plot for [k=1:np] data skip 1 using len0(k)+3:len0(k)+4:len0(k)+5:xtic(2) lc rgb word(colours,k) title title_of(word(names,k))
 unset multiplot

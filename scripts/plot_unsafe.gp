@@ -4,6 +4,9 @@
 # per scenario.
 # Usage: gnuplot -e "summary='reports/data/kernel_regret_summary.csv'; out='reports/figures/unsafe.png'" scripts/plot_unsafe.gp
 if (!exists("summary")) summary = 'reports/data/kernel_regret_summary.csv'
+# The planner's title from the path study's planners.csv beside the summary, else its name.
+if (!exists("planners")) planners = summary[1:strstrt(summary, 'kernel_regret_summary.csv') - 1].'planners.csv'
+title_of(p) = (tt = system(sprintf("awk -F, '$1==\"%s\"{print $2}' %s 2>/dev/null", p, planners)), tt eq '' ? p : tt)
 if (!exists("alpha")) alpha = '0.75'
 if (!exists("planner")) planner = 'astar'
 if (!exists("out")) out = 'reports/figures/unsafe.png'
@@ -20,7 +23,7 @@ color(k) = k eq 'se' ? '#d62728' : k eq 'matern3' ? '#1f77b4' : k eq 'matern5' ?
 label(k) = k eq 'se' ? 'squared exponential' : k eq 'matern3' ? 'Matérn 3/2' : k eq 'matern5' ? 'Matérn 5/2' : k eq 'nn' ? 'neural network' : k eq 'matern_add' ? 'additive Matérn' : k eq 'matern1' ? 'Matérn 1/2' : k
 rows(s, k) = sprintf("< awk -F, 'NR>1 && $1==\"%s\" && $2==\"%s\" && $3==\"%s\" && $5==\"%s\" && $6==\"executed\"' %s", s, k, alpha, planner, summary)
 n = words(scenarios)
-set multiplot layout (n > 3 ? 2 : 1), (n > 3 ? (n + 1) / 2 : n) title sprintf('Metres driven through ground-truth obstacles vs survey turn (%s, α = %s, executed)', planner eq 'astar' ? 'A*' : 'RRT*', alpha)
+set multiplot layout (n > 3 ? 2 : 1), (n > 3 ? (n + 1) / 2 : n) title sprintf('Metres driven through ground-truth obstacles vs survey turn (%s, α = %s, executed)', title_of(planner), alpha)
 do for [i = 1:n] {
   s = word(scenarios, i)
   set title sprintf('scenario %s', s)

@@ -1,11 +1,14 @@
 #include "safepath/study/report.hpp"
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <sstream>
 
 #include "safepath/io/atomic_file.hpp"
+#include "safepath/io/csv.hpp"
+#include "safepath/plan/planner.hpp"
 #include "safepath/study/claims.hpp"
 
 namespace safepath::study {
@@ -43,6 +46,7 @@ class Report {
   }
 
   bool exists(const std::string& rel) const { return fs::exists(dir_ + "/" + rel); }
+  std::string path(const std::string& rel) const { return dir_ + "/" + rel; }
   void write() { io::write_file_atomically(dir_ + "/REPORT.md", md_.str()); }
   std::ostringstream& raw() { return md_; }
 
@@ -50,6 +54,33 @@ class Report {
   std::string dir_;
   std::ostringstream md_;
 };
+
+// Section 6's legend: the planners of this run (data/planners.csv, in the
+// figures' order and colours) with the registry's description of each.
+void planners_text(Report& r) {
+  const char* planned[] = {"blue", "red", "green", "orange", "grey"};
+  const char* executed[] = {"yellow", "purple", "teal", "pink", "light grey"};
+  std::vector<std::vector<std::string>> rows;
+  if (r.exists("data/planners.csv")) rows = io::read_text_csv(r.path("data/planners.csv")).rows;
+  if (rows.empty()) rows = {{"astar", "A*"}, {"rrtstar", "RRT*"}};
+  std::ostringstream t;
+  t << "Planned paths and the paths the vessel simulator executed when following them; complexity on the "
+       "GP-predicted field, as the paper. The planners (bars and paths: planned colour / executed colour):\n\n";
+  const auto names = plan::planner_names();
+  for (std::size_t i = 0; i < rows.size() && rows[i].size() >= 2; ++i) {
+    t << "- " << rows[i][1] << " (`" << rows[i][0] << "`, " << planned[i % 5] << " / " << executed[i % 5] << ")";
+    if (std::find(names.begin(), names.end(), rows[i][0]) != names.end())
+      t << ": " << plan::planner_description(rows[i][0]);
+    t << "\n";
+  }
+  t << "\nThe paper has A* and RRT*. Informed RRT* is this suite's addition: RRT* with the same Dubins space, "
+       "collision checks, objective, budget and goal rule (the cheapest tree state within 60 m of the goal joined "
+       "to the goal pose by a Dubins curve), whose samples, once the goal disc is reached at cost c, come from the "
+       "ellipse where a path could still cost less than c (an admissible bound: chord length times 1 + α · the "
+       "least dilated complexity). When the best path costs about 1.5 times that bound on the start-to-goal chord or "
+       "more, the ellipse covers the whole field and it samples as RRT* does.";
+  r.text(t.str());
+}
 
 const char* kScenarios = "abcdef";
 const char* kAlphas[] = {"0", "0.25", "0.75", "2", "1000"};
@@ -125,8 +156,7 @@ void write_report(const std::string& dir) {
   r.figure("figures/alpha.png", "Fig. 4: path length and mean/max complexity of the planned paths vs α");
 
   r.heading(2, "6. Path cost, accumulated complexity and length (paper Figs. 5–7 and appendix)");
-  r.text("Planned paths (A* blue, RRT* red) and the paths the vessel simulator executed when following them "
-         "(A* yellow, RRT* purple); complexity on the GP-predicted field, as the paper.");
+  planners_text(r);
   for (const char* a : kAlphas) {
     r.heading(3, std::string("α = ") + a + (std::string(a) == "0.75" ? " (the paper's main figures)" : " (appendix)"));
     r.figure(std::string("figures/bars_cost_a") + a + ".png", std::string("path cost g = l + αχ, α = ") + a);
@@ -157,7 +187,7 @@ void write_report(const std::string& dir) {
          "differ from planned ones (P5–P7). At α = 0.75 every plan is therefore followed again with the LOS "
          "acceptance distance R ∈ {0, 5, 10} m (a segment is left once the along-track distance left on it is at "
          "most R; R = 0, the default, switches when the progress passes its end) by the same Mariner Froude-scaled to "
-         "6, 12 and 24 m (RRT* replans with each hull's own Dubins radius), and once more planned on the undilated GP "
+         "6, 12 and 24 m (the Dubins planners replan with each hull's own Dubins radius), and once more planned on the undilated GP "
          "field. Bars: executed minus planned in % of planned, the mean over scenarios per seed, then the mean over "
          "seeds; error bars span the seeds.");
   r.figure("figures/sensitivity.png", "Executed − planned length and cost (%) for each hull length / acceptance distance");
