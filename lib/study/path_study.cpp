@@ -22,6 +22,7 @@
 #include "safepath/plan/cost_field.hpp"
 #include "safepath/plan/path_csv.hpp"
 #include "safepath/scenario/scenario.hpp"
+#include "safepath/study/ompl_benchmark_log.hpp"
 #include "safepath/study/planning.hpp"
 #include "safepath/study/surveyed_gp.hpp"
 #include "safepath/vessel/model.hpp"
@@ -315,6 +316,7 @@ int run_path_study(const PathStudyConfig& cfg) {
   }
   store.assemble(cfg.out_dir + "/paths.csv", kPathsHeader, keys);
   store.assemble(cfg.out_dir + "/paths_timing.csv", kTimingHeader, timing_keys);
+  write_ompl_benchmark_logs(cfg.out_dir + "/paths.csv", cfg.out_dir + "/paths_timing.csv", cfg.out_dir + "/ompl");
   if (!sensitivity_keys.empty())
     store.assemble(cfg.out_dir + "/paths_sensitivity.csv", kSensitivityHeader, sensitivity_keys);
   return computed;

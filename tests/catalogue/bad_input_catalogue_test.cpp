@@ -73,6 +73,11 @@ void write_fixtures(const TempDir& d) {
   d.write("empty.asc", "");
   d.write("field.txt", field40("ok"));
   d.write("regular", "a regular file, not a folder\n");
+  // A path study's data folder whose one run has a status no planner gives.
+  d.write("paths.csv",
+          "scenario,planner,alpha,seed,phase,length_m,complexity_gp,complexity_truth,cost,mean_c,max_c,status\n"
+          "a,astar,0,1,planned,1,1,1,1,1,1,exploded\na,astar,0,1,executed,1,1,1,1,1,1,reached\n");
+  d.write("paths_timing.csv", "scenario,planner,alpha,seed,plan_s,follow_s\na,astar,0,1,0.1,0.1\n");
 
   d.write("s_malformed.json", R"({"grid": "ok.asc", "start": {"x": 5, "y": 5)");
   d.write("s_array.json", R"([1, 2, 3])");
@@ -141,6 +146,8 @@ const std::vector<Case> kCatalogue = {
     {"negative_alpha_in_study", "path_study", kStudy + "--scenarios {d}/ok.asc --planners astar --alphas 0,-0.5", 2, {"--alphas", "-0.5", ">= 0"}},
     {"unknown_planner", "plan", kPlan + "--field {d}/ok.asc --planner dijkstra", 2, {"--planner", "dijkstra"}},
     {"unknown_planner_in_study", "path_study", kStudy + "--scenarios {d}/ok.asc --planners astar,prm", 2, {"--planners", "prm"}},
+    {"ompl_log_missing_paths_csv", "ompl_log", "--data {d}/nowhere --out {d}/out", 2, {"{d}/nowhere/paths.csv", "file"}},
+    {"ompl_log_unknown_status", "ompl_log", "--data {d} --out {d}/out", 2, {"{d}/paths.csv", "row 1 column 'status'", "exploded"}},
     {"threshold_out_of_range", "plan", kPlan + "--field {d}/ok.asc --threshold 2", 2, {"--threshold", "[0,1]"}},
     {"bad_connectivity", "plan", kPlan + "--field {d}/ok.asc --connectivity 5", 2, {"--connectivity", "8 or 16"}},
 
