@@ -53,3 +53,22 @@ KERNELS ?= matern_add,matern3,se
 SEEDS ?= 1,2,3
 compare-kernels: build
 	scripts/compare-kernels --kernels $(KERNELS) --seeds $(SEEDS) --build $(BUILD)
+
+.PHONY: arena compare-builds
+
+# The path study as OMPL benchmark logs (reports/data/ompl/*.log, written from
+# paths.csv and paths_timing.csv) and, through OMPL's ompl_benchmark_statistics,
+# the SQLite database Planner Arena opens: reports/data/paths_arena.db.
+arena: build
+	scripts/arena --build $(BUILD) --data reports/data --db reports/data/paths_arena.db
+
+# Two builds (or two Google Benchmark JSONs) through Google Benchmark's
+# compare.py, Mann-Whitney U p-values included: reports/tables/compare_builds.{md,csv}.
+# Builds take turns, REPETITIONS (>= 9) runs each of scripts/timing's quick subset.
+#   make compare-builds A=build B=build-native [REPETITIONS=15] [COMPARE_BUILDS_FLAGS="--filter all"]
+A ?= build
+B ?=
+REPETITIONS ?= 9
+COMPARE_BUILDS_FLAGS ?=
+compare-builds:
+	scripts/compare-builds --a "$(A)" --b "$(B)" --repetitions $(REPETITIONS) --tables reports/tables $(COMPARE_BUILDS_FLAGS)
