@@ -27,8 +27,12 @@ namespace {
 
 namespace fs = std::filesystem;
 
-// Timing sidecars hold wall times, which legitimately differ between runs.
-bool is_timing(const std::string& relative) { return relative.find("timing") != std::string::npos; }
+// Timing sidecars hold wall times, which legitimately differ between runs; so
+// do the OMPL benchmark logs, which carry paths_timing.csv's times beside
+// paths.csv's values (tests/study/ompl_log_test.cpp checks them against both).
+bool is_timing(const std::string& relative) {
+  return relative.find("timing") != std::string::npos || relative.rfind("ompl/", 0) == 0;
+}
 bool is_temporary(const std::string& relative) { return relative.find(".tmp.") != std::string::npos; }
 
 std::map<std::string, std::string> files_under(const fs::path& root) {
@@ -39,8 +43,8 @@ std::map<std::string, std::string> files_under(const fs::path& root) {
   return out;
 }
 
-// A timing CSV with its numbers blanked: the rows, columns and labels that
-// must agree between runs while the wall times differ.
+// A timing CSV (or OMPL log) with its numbers blanked: the rows, columns and
+// labels that must agree between runs while the wall times differ.
 std::string shape(const std::string& text) {
   std::string out, cell;
   auto flush = [&] {
@@ -50,7 +54,7 @@ std::string shape(const std::string& text) {
     cell.clear();
   };
   for (char ch : text) {
-    if (ch == ',' || ch == '\n') {
+    if (ch == ',' || ch == '\n' || ch == ';' || ch == ' ') {
       flush();
       out += ch;
     } else {
