@@ -12,7 +12,7 @@ namespace safepath::gp {
 GpModel::GpModel(const std::string& kernel_name, GpModelOptions options)
     : options_(std::move(options)), gp_(make_kernel(kernel_name), options_.initial_log_sn) {
   if (!options_.schedule) options_.schedule = std::make_shared<EveryFourthTurn>();
-  const int k = options_.local_neighbours < 0 ? (kernel_name == "nn" ? 10 : 0) : options_.local_neighbours;
+  const int k = options_.local_neighbours < 0 ? kernel_info(kernel_name).local_neighbours : options_.local_neighbours;
   gp_.set_local_neighbours(k);
 }
 

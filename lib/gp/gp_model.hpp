@@ -17,8 +17,8 @@ namespace safepath::gp {
 
 struct GpModelOptions {
   double initial_log_sn = -2.302585092994045684;  // log 0.1 (kernel's own initial ell = 10, sf = 1)
-  // Neighbours for local prediction: -1 = the suite's default (10 for `nn`,
-  // exact for the others), 0 = exact, k > 0 = k nearest.
+  // Neighbours for local prediction: -1 = the kernel's own (kernels.def's
+  // local_k, 10 for `nn`; gp::KernelInfo), 0 = exact, k > 0 = k nearest.
   int local_neighbours = -1;
   FitOptions fit;                            // max_factor 3 = the 200 % box
   std::uint64_t seed = 1;                    // random halves: seed and turn together
@@ -40,6 +40,7 @@ struct TurnUpdate {
 
 class GpModel {
  public:
+  // kernel_name: any kernel spec (gp/registry.hpp), an expression too.
   explicit GpModel(const std::string& kernel_name, GpModelOptions options = {});
 
   // After survey turn `turn` with all (binned) observations so far.

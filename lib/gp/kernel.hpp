@@ -8,7 +8,8 @@
 // contraction sum_ij W_ij dK_ij/dtheta used by the NLML gradient) is derived
 // from them here, once, with the pairwise loops parallelised. So a new kernel
 // is one small file (see kernels/matern1.cpp) plus one line in kernels.def.
-// Sums and signal-variance scaling are generic compositions (composite.hpp).
+// Sums, products and signal-variance scaling are generic compositions
+// (composite.hpp), also written on the command line (registry.hpp).
 #include <Eigen/Core>
 #include <memory>
 #include <string>
@@ -23,6 +24,11 @@ class Kernel {
   virtual ~Kernel() = default;
 
   virtual std::string name() const = 0;
+  // What the kernel is built of, in the registry's expression language: a
+  // leaf's name, "scale(se)", "sum(scale(matern3),scale(matern5))". Leaf names
+  // here are the unit-variance leaves, so make_kernel(expression()) rebuilds
+  // the same function (README "Add a kernel").
+  virtual std::string expression() const { return name(); }
   virtual int num_hyper() const = 0;
   // Log hyperparameters in GPML order, and their names ("log_ell", "log_sf").
   virtual Eigen::VectorXd hyper() const = 0;

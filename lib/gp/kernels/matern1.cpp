@@ -1,10 +1,10 @@
 // Matern 1/2, the exponential kernel (GPML covMaterniso, d = 1): t = r / ell,
 // k = sf^2 exp(-t). This file is the worked example of adding a kernel: one
-// unit-variance kernel with its log-hyperparameter derivative, wrapped by the
-// generic `scaled` for sf, plus its line in ../kernels.def.
+// unit-variance kernel with its log-hyperparameter derivative, plus its
+// SAFEPATH_GP_LEAF line in ../kernels.def (the registry wraps it in the
+// generic `scaled` for sf, and expressions can use the unit leaf itself).
 #include <cmath>
 
-#include "safepath/gp/composite.hpp"
 #include "safepath/gp/registry.hpp"
 
 namespace safepath::gp::kernels {
@@ -46,6 +46,6 @@ class UnitMatern1 final : public LeafKernel {
 
 }  // namespace
 
-std::unique_ptr<Kernel> make_matern1() { return scaled(std::make_unique<UnitMatern1>()); }
+std::unique_ptr<Kernel> make_unit_matern1() { return std::make_unique<UnitMatern1>(); }
 
 }  // namespace safepath::gp::kernels

@@ -1,7 +1,6 @@
 // Matern 3/2 (GPML covMaterniso, d = 3): t = sqrt(3) r / ell, k = sf^2 (1 + t) exp(-t).
 #include <cmath>
 
-#include "safepath/gp/composite.hpp"
 #include "safepath/gp/registry.hpp"
 
 namespace safepath::gp::kernels {
@@ -47,6 +46,6 @@ class UnitMatern3 final : public LeafKernel {
 
 }  // namespace
 
-std::unique_ptr<Kernel> make_matern3() { return scaled(std::make_unique<UnitMatern3>()); }
+std::unique_ptr<Kernel> make_unit_matern3() { return std::make_unique<UnitMatern3>(); }
 
 }  // namespace safepath::gp::kernels

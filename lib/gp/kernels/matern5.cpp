@@ -2,7 +2,6 @@
 // k = sf^2 (1 + t + t^2/3) exp(-t).
 #include <cmath>
 
-#include "safepath/gp/composite.hpp"
 #include "safepath/gp/registry.hpp"
 
 namespace safepath::gp::kernels {
@@ -48,6 +47,6 @@ class UnitMatern5 final : public LeafKernel {
 
 }  // namespace
 
-std::unique_ptr<Kernel> make_matern5() { return scaled(std::make_unique<UnitMatern5>()); }
+std::unique_ptr<Kernel> make_unit_matern5() { return std::make_unique<UnitMatern5>(); }
 
 }  // namespace safepath::gp::kernels

@@ -6,6 +6,10 @@
 
 namespace safepath::gp::kernels {
 
-std::unique_ptr<Kernel> make_matern_add() { return sum(make_matern3(), make_matern5(), "matern_add"); }
+// The parts keep their leaves' names, so the hyperparameters are named
+// matern3.log_ell, matern3.log_sf, matern5.log_ell, matern5.log_sf.
+std::unique_ptr<Kernel> make_matern_add() {
+  return sum(scaled(make_unit_matern3()), scaled(make_unit_matern5()), "matern_add");
+}
 
 }  // namespace safepath::gp::kernels

@@ -3,7 +3,6 @@
 //   k = sf^2 asin( (1 + x'z) / sqrt((ell^2 + sx) (ell^2 + sz)) ).
 #include <cmath>
 
-#include "safepath/gp/composite.hpp"
 #include "safepath/gp/registry.hpp"
 
 namespace safepath::gp::kernels {
@@ -37,6 +36,6 @@ class UnitNeuralNetwork final : public LeafKernel {
 
 }  // namespace
 
-std::unique_ptr<Kernel> make_nn() { return scaled(std::make_unique<UnitNeuralNetwork>()); }
+std::unique_ptr<Kernel> make_unit_nn() { return std::make_unique<UnitNeuralNetwork>(); }
 
 }  // namespace safepath::gp::kernels

@@ -1,7 +1,6 @@
 // Squared exponential (GPML covSEiso): k = sf^2 exp(-r^2 / (2 ell^2)).
 #include <cmath>
 
-#include "safepath/gp/composite.hpp"
 #include "safepath/gp/registry.hpp"
 
 namespace safepath::gp::kernels {
@@ -45,6 +44,6 @@ class UnitSquaredExponential final : public LeafKernel {
 
 }  // namespace
 
-std::unique_ptr<Kernel> make_se() { return scaled(std::make_unique<UnitSquaredExponential>()); }
+std::unique_ptr<Kernel> make_unit_se() { return std::make_unique<UnitSquaredExponential>(); }
 
 }  // namespace safepath::gp::kernels
