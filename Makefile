@@ -49,7 +49,8 @@ compare: build
 # A new kernel beside the baselines, on RMSE and on the regret of the paths it
 # yields: reports/compare-kernels/tables/kernel_compare.md. E.g.
 #   make compare-kernels KERNELS=matern1,matern_add,se SEEDS=1,2,3
+#   make compare-kernels KERNELS='matern_add,sum(scale(matern3),scale(matern5))'  (expressions: no rebuild)
 KERNELS ?= matern_add,matern3,se
 SEEDS ?= 1,2,3
 compare-kernels: build
-	scripts/compare-kernels --kernels $(KERNELS) --seeds $(SEEDS) --build $(BUILD)
+	scripts/compare-kernels --kernels '$(KERNELS)' --seeds $(SEEDS) --build $(BUILD)

@@ -61,7 +61,7 @@ Eigen::VectorXd parse_hyper(const std::string& text, const gp::GaussianProcess& 
 int main(int argc, char** argv) {
   return io::guarded_main("gp_fit", [&]() -> int {
     std::string train_path, query_path, kernel_name = "matern_add", hyp_text, out_dir = "out/gp_fit";
-    bool optimize = false;
+    bool optimize = false, list_kernels = false;
     double max_factor = 0.0;
     int local_k = 0, threads = 0, time_repeats = 0;
     std::string known;
@@ -70,9 +70,14 @@ int main(int argc, char** argv) {
     CLI::App app{"Exact GP regression (GPML conventions: zero mean, Gaussian noise, log hyperparameters) on a CSV of "
                  "observations. Writes <out>/fit.csv (key,value: hyperparameters, nlml, its gradient) and "
                  "<out>/predictions.csv (x_m, y_m, mean, var_latent, var_noisy)."};
-    app.add_option("--train", train_path, "training CSV with columns x, y, value (metres; header line optional)")
-        ->required();
-    app.add_option("--kernel", kernel_name, "kernel: " + known)->capture_default_str()->check(io::one_of(gp::kernel_names(), "kernels"));
+    app.add_option("--train", train_path, "training CSV with columns x, y, value (metres; header line optional); required");
+    app.add_option("--kernel", kernel_name,
+                   "kernel: one of " + known + ", or an expression of them, e.g. sum(scale(matern3),scale(matern5)) "
+                   "or prod(scale(se),matern1) (README, Add a kernel)")
+        ->capture_default_str();
+    app.add_flag("--list-kernels", list_kernels,
+                 "print the registered kernels (or with --kernel, that one) as CSV: name, label, local_k, stationary, "
+                 "structure, hyperparameters; then exit");
     app.add_option("--hyp", hyp_text,
                    "comma-separated log hyperparameters, the kernel's in GPML order then log sn "
                    "(default: ell = 10 m, sf = 1, sn = 0.1)");
@@ -93,6 +98,12 @@ int main(int argc, char** argv) {
         ->capture_default_str()
         ->check(io::whole_at_least(0));
     SAFEPATH_CLI_PARSE(app, argc, argv);
+    const gp::KernelInfo kernel = gp::kernel_info(kernel_name, "--kernel");
+    if (list_kernels) {
+      std::cout << gp::kernels_csv(app.count("--kernel") ? std::vector<gp::KernelInfo>{kernel} : gp::registered_kernels());
+      return 0;
+    }
+    if (train_path.empty()) throw io::InputError("--train", "required", "a training CSV with columns x, y, value");
     gp::set_threads(threads);
 
     const io::NumericTable train = read_table(train_path, 3, "x, y, value");
@@ -102,12 +113,12 @@ int main(int argc, char** argv) {
     Eigen::MatrixXd Xs;
     if (!query_path.empty()) Xs = to_matrix(read_table(query_path, 2, "x, y"), 2);
 
-    gp::GaussianProcess model(gp::make_kernel(kernel_name), std::log(0.1));
+    gp::GaussianProcess model(gp::make_kernel(kernel_name, "--kernel"), std::log(0.1));
     if (!hyp_text.empty()) model.set_hyper(parse_hyper(hyp_text, model));
     model.set_local_neighbours(local_k);
 
     io::CsvWriter fit(out_dir + "/fit.csv", {"key", "value"});
-    fit.row("kernel", kernel_name);
+    fit.row("kernel", kernel.name);  // the file-safe spelling: an expression's commas would split the cell
     fit.row("n", static_cast<long>(X.rows()));
     if (optimize) {
       gp::FitOptions options;

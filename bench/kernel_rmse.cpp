@@ -18,14 +18,26 @@ int main(int argc, char** argv) {
   study::KernelStudyConfig cfg;
   cfg.jobs = 2;
   std::string tables = "reports/tables";
-  bool quick = false;
+  bool quick = false, list_kernels = false;
   std::string known;
   for (const auto& k : gp::kernel_names()) known += (known.empty() ? "" : ", ") + k;
+  // Split by the registry, not by CLI11: commas inside an expression's
+  // parentheses do not separate kernels.
+  const auto joined = [](const std::vector<std::string>& v) {
+    std::string s;
+    for (const auto& k : v) s += (s.empty() ? "" : ",") + k;
+    return s;
+  };
+  std::string kernels_text = joined(cfg.kernels), snapshot_text = joined(cfg.snapshot_kernels);
 
   CLI::App app{"RMSE of GP models of seabed complexity vs lawnmower survey turn, per kernel (docs/design.md §4.2-4.3)."};
   app.add_option("--scenarios", cfg.scenarios, "Scenarios: ids a-f or paths to .asc/.json files, comma-separated")
       ->delimiter(',')->capture_default_str();
-  app.add_option("--kernels", cfg.kernels, "Kernels, comma-separated; known: " + known)->delimiter(',')->capture_default_str()->check(io::one_of(gp::kernel_names(), "kernels"));
+  app.add_option("--kernels", kernels_text,
+                 "Kernels, comma-separated: known names (" + known +
+                     ") or expressions of them, e.g. sum(scale(matern3),scale(matern5)),prod(scale(se),matern1) "
+                     "(README, Add a kernel); quote the list in a shell")
+      ->capture_default_str();
   app.add_option("--seeds", cfg.seeds, "Seeds (sensor noise and the random halves of refits), comma-separated")
       ->delimiter(',')->capture_default_str();
   app.add_option("--turns", cfg.turns, "Survey turns to run (0 = the whole survey)")->check(io::whole_at_least(0))->capture_default_str();
@@ -34,7 +46,8 @@ int main(int argc, char** argv) {
   app.add_option("--bin", cfg.survey.bin_size_m, "Bin size of the GP observations, m")->check(io::positive())->capture_default_str();
   app.add_option("--lane-spacing", cfg.survey.lane_spacing_m, "Distance between survey legs, m")->check(io::positive())->capture_default_str();
   app.add_option("--snapshot-turn", cfg.snapshot_turn, "Save the predicted field after this turn")->check(io::whole_at_least(1))->capture_default_str();
-  app.add_option("--snapshot-kernels", cfg.snapshot_kernels, "Kernels whose predicted fields are saved")->delimiter(',')->capture_default_str()->check(io::one_of(gp::kernel_names(), "kernels"));
+  app.add_option("--snapshot-kernels", snapshot_text, "Kernels whose predicted fields are saved, as --kernels")
+      ->capture_default_str();
   app.add_option("--out", cfg.out_dir, "Folder for kernel_rmse.csv, fields/ and the resume state units/")->capture_default_str();
   app.add_option("--tables", tables, "Folder for kernel_ranking.{md,csv} and kernel_claims.{md,csv}")->capture_default_str();
   app.add_option("--jobs", cfg.jobs, "Units of work run in parallel")->check(io::whole_at_least(1))->capture_default_str();
@@ -53,9 +66,19 @@ int main(int argc, char** argv) {
   app.add_flag("--no-regret", no_regret, "Skip the regret study (no kernel_regret.csv)");
   app.add_flag("--quick", quick, "Reduced preset for a first look (10 m bins, RMSE every 4th turn)");
   app.add_flag("--verbose", cfg.verbose, "A progress line per recorded turn, not only per unit");
+  app.add_flag("--list-kernels", list_kernels,
+               "Print the registered kernels (or with --kernels, those) as CSV: name (the spelling in CSVs and file "
+               "names), label, local_k, stationary, structure, hyperparameters; then exit");
   SAFEPATH_CLI_PARSE(app, argc, argv);
 
   return io::guarded_main("kernel_rmse", [&] {
+    cfg.kernels = gp::split_kernel_list(kernels_text, "--kernels");
+    cfg.snapshot_kernels = gp::split_kernel_list(snapshot_text, "--snapshot-kernels");
+    if (list_kernels) {
+      std::cout << gp::kernels_csv(app.count("--kernels") ? gp::parse_kernel_list(kernels_text, "--kernels")
+                                                          : gp::registered_kernels());
+      return 0;
+    }
     if (quick) {
       if (app.count("--bin") == 0) cfg.survey.bin_size_m = 10.0;
       if (app.count("--eval-every") == 0) cfg.eval_every = 4;

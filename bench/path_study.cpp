@@ -22,7 +22,7 @@ int main(int argc, char** argv) {
   CLI::App app{"Safe paths on the GP-predicted field: A* and RRT* for each alpha, followed by the vessel simulator."};
   app.add_option("--scenarios", cfg.scenarios, "Scenarios: ids a-f or paths to .asc/.json files, comma-separated")
       ->delimiter(',')->capture_default_str();
-  app.add_option("--kernel", cfg.kernel, "GP kernel of the predicted field")->capture_default_str()->check(io::one_of(gp::kernel_names(), "kernels"));
+  app.add_option("--kernel", cfg.kernel, "GP kernel of the predicted field: a name or an expression (README, Add a kernel)")->capture_default_str();
   app.add_option("--alphas", cfg.alphas, "Weights of accumulated complexity (>= 0), comma-separated")
       ->delimiter(',')->capture_default_str();
   app.add_option("--planners", cfg.planners, "Planners: astar, rrtstar")->delimiter(',')->capture_default_str();
@@ -58,6 +58,7 @@ int main(int argc, char** argv) {
   SAFEPATH_CLI_PARSE(app, argc, argv);
 
   return io::guarded_main("path_study", [&] {
+    cfg.kernel = gp::kernel_info(cfg.kernel, "--kernel").name;  // the file-safe spelling: it names output files
     if (quick) {
       if (app.count("--bin") == 0) cfg.survey.bin_size_m = 10.0;
       if (app.count("--iterations") == 0) cfg.rrt_iterations = 1500;

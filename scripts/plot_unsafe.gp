@@ -17,7 +17,11 @@ set style fill transparent solid 0.18 noborder
 scenarios = system(sprintf("awk -F, 'NR>1 && !seen[$1]++ {printf \"%%s \", $1}' %s", summary))
 kernels = system(sprintf("awk -F, 'NR>1 && !seen[$2]++ {printf \"%%s \", $2}' %s", summary))
 color(k) = k eq 'se' ? '#d62728' : k eq 'matern3' ? '#1f77b4' : k eq 'matern5' ? '#2ca02c' : k eq 'nn' ? '#9467bd' : k eq 'matern_add' ? '#ff7f0e' : k eq 'matern1' ? '#8c564b' : '#17becf'
-label(k) = k eq 'se' ? 'squared exponential' : k eq 'matern3' ? 'Matérn 3/2' : k eq 'matern5' ? 'Matérn 5/2' : k eq 'nn' ? 'neural network' : k eq 'matern_add' ? 'additive Matérn' : k eq 'matern1' ? 'Matérn 1/2' : k
+# Legend text: the kernel's label (lib/gp/kernels.def, or derived for an
+# expression) from the kernel_labels.csv kernel_rmse writes beside the summary;
+# the kernel's name if there is none.
+if (!exists("labels")) labels = system(sprintf("dirname '%s'", summary)) . '/kernel_labels.csv'
+label(k) = system(sprintf("test -f '%s' && awk -F, 'NR>1 && $1==\"%s\" {l=$2} END {print (l != \"\" ? l : \"%s\")}' '%s' || echo '%s'", labels, k, k, labels, k))
 rows(s, k) = sprintf("< awk -F, 'NR>1 && $1==\"%s\" && $2==\"%s\" && $3==\"%s\" && $5==\"%s\" && $6==\"executed\"' %s", s, k, alpha, planner, summary)
 n = words(scenarios)
 set multiplot layout (n > 3 ? 2 : 1), (n > 3 ? (n + 1) / 2 : n) title sprintf('Metres driven through ground-truth obstacles vs survey turn (%s, α = %s, executed)', planner eq 'astar' ? 'A*' : 'RRT*', alpha)

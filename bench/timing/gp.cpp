@@ -7,12 +7,16 @@
 // Every case records "flop" (floating-point operations per iteration, where
 // defined) and "n"; scripts/timing_table.py turns those into GFLOP/s from the
 // real time. The mean + variance predictions at n >= 1000 take minutes and
-// only run when SAFEPATH_TIMING_SLOW=1 is set.
+// only run when SAFEPATH_TIMING_SLOW=1 is set. SAFEPATH_TIMING_KERNELS, a
+// comma-separated list of kernel specs (expressions too, gp/registry.hpp),
+// replaces the registered kernels for the per-kernel cases; the cases are
+// named by the file-safe spelling ("gp/kernel_matrix/sum-scale-se-matern1/250").
 #include <benchmark/benchmark.h>
 
 #include <Eigen/Cholesky>
 #include <cmath>
 #include <cstdlib>
+#include <iostream>
 #include <string>
 
 #include "safepath/gp/gaussian_process.hpp"
@@ -20,6 +24,7 @@
 #include "safepath/gp/lapack.hpp"
 #include "safepath/gp/parallel.hpp"
 #include "safepath/gp/registry.hpp"
+#include "safepath/io/error.hpp"
 #include "safepath/survey/binning.hpp"
 #include "timing_data.hpp"
 
@@ -31,7 +36,7 @@ using timing::Data;
 
 GaussianProcess make_gp(const std::string& kernel) {
   GaussianProcess gp(make_kernel(kernel), std::log(0.1));
-  if (kernel == "nn") gp.set_local_neighbours(10);  // as in the study (docs/design.md §4.3)
+  gp.set_local_neighbours(kernel_info(kernel).local_neighbours);  // as in the study (docs/design.md §4.3)
   return gp;
 }
 
@@ -206,9 +211,24 @@ void lattice_sizes(B* b) {
   gp_case(b);
 }
 
+// The kernels of the per-kernel cases, by their file-safe names. Runs before
+// main, so a bad list is reported here as any driver reports bad input.
+std::vector<std::string> timed_kernels() {
+  const char* env = std::getenv("SAFEPATH_TIMING_KERNELS");
+  if (!env || !*env) return kernel_names();
+  try {
+    std::vector<std::string> names;
+    for (const auto& info : parse_kernel_list(env, "SAFEPATH_TIMING_KERNELS")) names.push_back(info.name);
+    return names;
+  } catch (const io::InputError& e) {
+    std::cerr << "timing: error: " << e.what() << '\n';
+    std::exit(2);
+  }
+}
+
 int register_all() {
   const bool slow = std::getenv("SAFEPATH_TIMING_SLOW") && std::string(std::getenv("SAFEPATH_TIMING_SLOW")) == "1";
-  for (const auto& k : kernel_names()) {
+  for (const auto& k : timed_kernels()) {
     const auto reg = [&](const std::string& what, auto&&... args) {
       return benchmark::RegisterBenchmark(("gp/" + what + "/" + k).c_str(), args...);
     };

@@ -144,11 +144,19 @@ std::vector<int> recorded_turns(int last_turn, int eval_every) {
   return turns;
 }
 
-int run_kernel_study(const KernelStudyConfig& cfg) {
+int run_kernel_study(const KernelStudyConfig& config) {
+  KernelStudyConfig cfg = config;
   if (cfg.kernels.empty()) throw io::InputError("--kernels", "kernel list", "at least one kernel");
   if (cfg.seeds.empty()) throw io::InputError("--seeds", "seed list", "at least one seed");
   if (cfg.scenarios.empty()) throw io::InputError("--scenarios", "scenario list", "at least one scenario");
-  for (const auto& k : cfg.kernels) gp::make_kernel(k);  // unknown names fail before any work
+  // Kernels by their file-safe names (gp/registry.hpp): they become CSV cells
+  // and file names. Bad specs fail before any work.
+  std::vector<gp::KernelInfo> kernels;
+  for (auto& k : cfg.kernels) {
+    kernels.push_back(gp::kernel_info(k, "--kernels"));
+    k = kernels.back().name;
+  }
+  for (auto& k : cfg.snapshot_kernels) k = gp::kernel_info(k, "--snapshot-kernels").name;
   std::vector<scenario::Scenario> scenarios;
   for (const auto& spec : cfg.scenarios) scenarios.push_back(scenario::load_scenario(spec));
   {
@@ -197,6 +205,10 @@ int run_kernel_study(const KernelStudyConfig& cfg) {
   store.assemble(cfg.out_dir + "/kernel_rmse_timing.csv", kTimingHeader, timing_keys);
   if (cfg.regret_enabled) store.assemble(cfg.out_dir + "/kernel_regret.csv", RegretScorer::header(), regret_keys);
   write_kernel_summary(cfg.out_dir + "/kernel_rmse.csv", cfg.out_dir + "/kernel_rmse_summary.csv");
+  // The figures' legend text (kernels.def labels; scripts/plot_rmse.gp reads it).
+  io::CsvWriter labels(cfg.out_dir + "/kernel_labels.csv", {"kernel", "label"});
+  for (const auto& k : kernels) labels.row(k.name, k.label);
+  labels.commit();
   return computed;
 }
 

@@ -36,8 +36,10 @@ struct KernelStudyConfig {
 // recorded turn), kernel_rmse_timing.csv (fit_s, predict_s and a refit's NLML + gradient
 // evaluations, fit_evaluations, of the same rows),
 // kernel_rmse_summary.csv (mean, min and max over seeds), kernel_regret.csv
-// (RegretScorer's rows at the regret checkpoints), fields/ (snapshots),
-// units/ (resume state). Returns the number of units computed (not resumed).
+// (RegretScorer's rows at the regret checkpoints), kernel_labels.csv (each
+// kernel's label for figures), fields/ (snapshots), units/ (resume state).
+// Kernels may be any spec (gp/registry.hpp); outputs name them by their
+// file-safe spelling ("sum-scale-matern3-scale-matern5"). Returns the number of units computed (not resumed).
 int run_kernel_study(const KernelStudyConfig& config);
 
 // The turns at which a row is recorded: 1, every eval_every-th, and the last.
