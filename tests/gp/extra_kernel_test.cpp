@@ -56,8 +56,10 @@ class UnitRationalQuadratic final : public LeafKernel {
   }
 };
 
-const bool registered = register_kernel(
-    kName, "rational quadratic (test-only)", [] { return scaled(std::make_unique<UnitRationalQuadratic>()); });
+// A unit-variance leaf: rq_test_only is then scale(leaf), and expressions can
+// use the leaf itself.
+const bool registered = register_leaf(kName, "rational quadratic (test-only)",
+                                      [] { return std::make_unique<UnitRationalQuadratic>(); }, {"rational quadratic", 0});
 
 TEST(ExtraKernel, IsRegisteredBesideTheSuitesKernels) {
   ASSERT_TRUE(registered);
@@ -68,6 +70,11 @@ TEST(ExtraKernel, IsRegisteredBesideTheSuitesKernels) {
   EXPECT_EQ(k->name(), kName);
   EXPECT_EQ(k->num_hyper(), 3);  // log_ell, log_alpha, log_sf
   EXPECT_EQ(kernel_description(kName), "rational quadratic (test-only)");
+  EXPECT_EQ(kernel_info(kName).label, "rational quadratic");
+  // In an expression beside the suite's kernels, with no rebuild of anything.
+  auto mix = make_kernel(std::string("prod(scale(") + kName + "),matern3)");
+  EXPECT_EQ(mix->hyper_names(), (std::vector<std::string>{"k1.log_ell", "k1.log_alpha", "k1.log_sf", "k2.log_ell"}));
+  EXPECT_EQ(kernel_info(std::string("sum(") + kName + ",se)").label, "rational quadratic + squared exponential");
 }
 
 TEST(ExtraKernel, TheGenericSuitesCoverIt) {
@@ -95,6 +102,11 @@ TEST(ExtraKernel, RegisteringATakenOrBadNameIsRefused) {
   EXPECT_THROW(register_kernel("Has Space", "bad", factory), std::invalid_argument);
   EXPECT_THROW(register_kernel("a,b", "bad", factory), std::invalid_argument);
   EXPECT_THROW(register_kernel("no_factory", "bad", nullptr), std::invalid_argument);
+  EXPECT_THROW(register_kernel("a-b", "bad", factory), std::invalid_argument);  // '-' joins file-safe names
+  for (const char* reserved : {"sum", "prod", "scale"})
+    EXPECT_THROW(register_kernel(reserved, "bad", factory), std::invalid_argument) << reserved;
+  EXPECT_THROW(register_kernel("labelled", "bad", factory, {"a, b", 0}), std::invalid_argument);  // a CSV cell
+  EXPECT_THROW(register_kernel("negative_k", "bad", factory, {"x", -1}), std::invalid_argument);
 }
 
 TEST(ExtraKernel, FitsAndRunsAKernelStudyLikeTheBaselines) {

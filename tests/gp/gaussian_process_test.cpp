@@ -67,8 +67,8 @@ TEST_P(EveryGpKernel, LocalPredictionWithAllNeighboursIsTheExactGp) {
   EXPECT_LT((a.mean - local.predict(Xs).mean).cwiseAbs().maxCoeff(), 1e-9);
 }
 
-INSTANTIATE_TEST_SUITE_P(Registry, EveryGpKernel, ::testing::ValuesIn(kernel_names()),
-                         [](const auto& info) { return info.param; });
+INSTANTIATE_TEST_SUITE_P(Registry, EveryGpKernel, ::testing::ValuesIn(testing::kernel_specs_under_test()),
+                         [](const auto& info) { return testing::spec_test_name(info.param); });
 
 TEST(LocalGp, EachQueryIsAnExactGpOnItsTenNearestObservations) {
   const Eigen::MatrixXd X = random_points(80, 41);

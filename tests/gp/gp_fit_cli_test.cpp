@@ -134,6 +134,51 @@ TEST_F(GpFitCli, UnknownKernelListsTheKnownOnes) {
   expect_error("--train " + path("train.csv") + " --kernel no_such_kernel", mentions);
 }
 
+TEST_F(GpFitCli, AKernelExpressionRunsWithoutARebuild) {
+  const std::string hyp = " --hyp 2.1,-0.4,3.0,-1.2,-2";
+  const CliResult r = run("--train " + path("train.csv") + " --kernel 'sum(scale(matern3), scale(matern5))'" + hyp);
+  ASSERT_EQ(r.code, 0) << r.err;
+  const auto kv = testing::read_key_values(path("out/fit.csv"));
+  GaussianProcess add(make_kernel("matern_add"), -2.0);  // the same function at the same hyperparameters
+  Eigen::VectorXd h(5);
+  h << 2.1, -0.4, 3.0, -1.2, -2.0;
+  add.set_hyper(h);
+  add.fit(X, y);
+  EXPECT_NEAR(kv.at("nlml"), add.nlml(), 1e-12 * std::abs(add.nlml()));
+  EXPECT_NEAR(kv.at("dnlml_k2.log_sf"), add.nlml_gradient()[3], 1e-10 * std::max(1.0, std::abs(add.nlml_gradient()[3])));
+  EXPECT_EQ(kv.at("k1.log_ell"), 2.1);
+  // The kernel cell is the file-safe spelling: no comma splits the row.
+  EXPECT_NE(io::read_file(path("out/fit.csv")).find("\nkernel,sum-scale-matern3-scale-matern5\n"), std::string::npos);
+}
+
+TEST_F(GpFitCli, ListKernelsPrintsTheShippedKernelsWithoutTrainingData) {
+  const std::string out = path("list.csv");
+  const std::string tool = std::string(SAFEPATH_BINARY_DIR) + "/bench/gp_fit";
+  ASSERT_EQ(std::system((tool + " --list-kernels > " + out).c_str()), 0);
+  const auto table = io::read_text_csv(out);
+  EXPECT_EQ(table.columns,
+            (std::vector<std::string>{"name", "label", "local_k", "stationary", "structure", "hyperparameters"}));
+  std::vector<std::string> names;
+  for (const auto& row : table.rows) names.push_back(row.at(0));
+  EXPECT_EQ(names, testing::shipped_kernel_names());
+  for (const auto& row : table.rows) {
+    const KernelInfo info = kernel_info(row.at(0));
+    EXPECT_EQ(row.at(1), info.label);
+    EXPECT_EQ(row.at(2), std::to_string(info.local_neighbours));
+    EXPECT_EQ(make_kernel(row.at(4))->num_hyper(), make_kernel(row.at(0))->num_hyper()) << row.at(4);
+  }
+  // With --kernel, that kernel alone (an expression too).
+  ASSERT_EQ(std::system((tool + " --list-kernels --kernel 'prod(scale(se),matern1)' > " + out).c_str()), 0);
+  EXPECT_EQ(io::read_file(out),
+            "name,label,local_k,stationary,structure,hyperparameters\n"
+            "prod-scale-se-matern1,squared exponential × Matérn 1/2,0,1,prod-scale-se-matern1,k1.log_ell;k1.log_sf;k2.log_ell\n");
+}
+
+TEST_F(GpFitCli, ABadKernelExpressionIsAnError) {
+  expect_error("--train " + path("train.csv") + " --kernel 'sum(se,matern3'",
+               {"--kernel", "at character 15", "')' closing 'sum('"});
+}
+
 TEST_F(GpFitCli, CholeskyFailureIsAnError) {
   // sf^2 overflows: the covariance is not finite.
   expect_error("--train " + path("train.csv") + " --kernel se --hyp 1,400,-2", {"Cholesky", "se"});

@@ -171,6 +171,9 @@ TEST(GpModel, RefitsOnScheduledTurnsAndConditionsOnAllData) {
 TEST(GpModel, NnPredictsLocallyByDefaultOthersExactly) {
   EXPECT_EQ(GpModel("nn").gp().local_neighbours(), 10);
   EXPECT_EQ(GpModel("matern_add").gp().local_neighbours(), 0);
+  // From kernels.def, so an expression with an nn part predicts locally too.
+  EXPECT_EQ(GpModel("sum(scale(nn),scale(matern3))").gp().local_neighbours(), 10);
+  EXPECT_EQ(GpModel("prod(scale(se),matern1)").gp().local_neighbours(), 0);
   GpModelOptions o;
   o.local_neighbours = 7;
   EXPECT_EQ(GpModel("se", o).gp().local_neighbours(), 7);

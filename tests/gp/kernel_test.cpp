@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/Eigenvalues>
+#include <algorithm>
 #include <cmath>
 
 #include "safepath/gp/composite.hpp"
@@ -107,7 +108,49 @@ TEST_P(EveryKernel, InitialHyperparametersAreTheSuitesDefaults) {
       EXPECT_DOUBLE_EQ(kernel->hyper()[i], 0.0) << n;
     }
   }
-  EXPECT_EQ(kernel->name(), GetParam());
+  EXPECT_EQ(kernel->name(), kernel_info(GetParam()).expression);
+}
+
+TEST_P(EveryKernel, HyperparameterNamesAreUnique) {
+  auto names = make_kernel(GetParam())->hyper_names();
+  std::sort(names.begin(), names.end());
+  EXPECT_EQ(std::adjacent_find(names.begin(), names.end()), names.end()) << GetParam();
+}
+
+TEST_P(EveryKernel, StationaryKernelsAreShiftInvariant) {
+  auto kernel = make_kernel(GetParam());
+  if (!kernel->stationary()) GTEST_SKIP() << GetParam() << " does not claim stationarity";
+  const Eigen::MatrixXd X = random_points(12, 15), Z = random_points(6, 16);
+  for (const auto& h : hyper_points(*kernel)) {
+    kernel->set_hyper(h);
+    for (const Eigen::RowVector2d& shift : {Eigen::RowVector2d(37.0, -12.0), Eigen::RowVector2d(-250.0, 1e3)}) {
+      const Eigen::MatrixXd K = kernel->K(X, Z), Ks = kernel->K(X.rowwise() + shift, Z.rowwise() + shift);
+      EXPECT_LT((K - Ks).cwiseAbs().maxCoeff(), 1e-11 * std::max(1.0, K.cwiseAbs().maxCoeff())) << GetParam();
+    }
+  }
+}
+
+TEST_P(EveryKernel, ItsExpressionAndFileNameRebuildIt) {
+  // Kernel::expression() over unit leaves, and the file-safe spelling of the
+  // spec, both give the same function with the same hyperparameter count.
+  auto kernel = make_kernel(GetParam());
+  const KernelInfo info = kernel_info(GetParam());
+  const Eigen::MatrixXd X = random_points(15, 17);
+  for (const std::string& spec : {kernel->expression(), info.name}) {
+    auto again = make_kernel(spec);
+    ASSERT_EQ(again->num_hyper(), kernel->num_hyper()) << spec;
+    const Eigen::VectorXd h = hyper_points(*kernel).back();
+    kernel->set_hyper(h);
+    again->set_hyper(h);
+    EXPECT_LT((again->K(X) - kernel->K(X)).cwiseAbs().maxCoeff(), 1e-15 * std::max(1.0, kernel->K(X).cwiseAbs().maxCoeff()))
+        << GetParam() << " as " << spec;
+    EXPECT_EQ(again->stationary(), kernel->stationary()) << spec;
+  }
+  EXPECT_EQ(kernel_info(info.name).name, info.name);
+  EXPECT_EQ(info.name.find_first_not_of("abcdefghijklmnopqrstuvwxyz0123456789_-"), std::string::npos) << info.name;
+  EXPECT_FALSE(info.label.empty());
+  EXPECT_EQ(info.label.find(','), std::string::npos) << info.label;
+  EXPECT_GE(info.local_neighbours, 0);
 }
 
 TEST_P(EveryKernel, VectorisedGradientColumnEqualsThePairLevelOne) {
@@ -154,8 +197,8 @@ TEST_P(EveryKernel, ResultsDoNotDependOnTheThreadCount) {
   EXPECT_EQ(K1, K3);
 }
 
-INSTANTIATE_TEST_SUITE_P(Registry, EveryKernel, ::testing::ValuesIn(kernel_names()),
-                         [](const auto& info) { return info.param; });
+INSTANTIATE_TEST_SUITE_P(Registry, EveryKernel, ::testing::ValuesIn(testing::kernel_specs_under_test()),
+                         [](const auto& info) { return testing::spec_test_name(info.param); });
 
 TEST(Kernel, WrongHyperparameterCountNamesTheKernel) {
   auto k = make_kernel("matern_add");
@@ -205,12 +248,14 @@ TEST(Composition, AdditiveMaternIsTheSumOfTwoScaledMaterns) {
 }
 
 TEST(Composition, ScalingMultipliesBySignalVariance) {
-  auto base = make_kernel("se");
-  Scaled twice(base->clone(), std::log(2.0));  // sf^2 = 4 on top of se's own sf = 1
+  auto leaf = make_leaf("se");
+  Scaled scaled_se(leaf->clone(), std::log(2.0));  // sf^2 = 4
   const Eigen::MatrixXd X = random_points(10, 8);
-  EXPECT_LT((twice.K(X) - 4.0 * base->K(X)).cwiseAbs().maxCoeff(), 1e-14);
-  EXPECT_EQ(twice.num_hyper(), 3);
-  EXPECT_EQ(twice.hyper_names().back(), "log_sf");
+  EXPECT_LT((scaled_se.K(X) - 4.0 * leaf->K(X)).cwiseAbs().maxCoeff(), 1e-14);
+  EXPECT_EQ(scaled_se.hyper_names(), (std::vector<std::string>{"log_ell", "log_sf"}));
+  // A second signal variance on top of se's own could not be told apart from it.
+  EXPECT_THROW(Scaled(make_kernel("se")), std::invalid_argument);
+  EXPECT_THROW(make_leaf("matern_add"), io::InputError);
 }
 
 TEST(Kernel, Matern1IsTheExponentialKernel) {
@@ -229,11 +274,11 @@ TEST(Kernel, Matern1IsTheExponentialKernel) {
 TEST(Kernel, MaternsAndSeAreStationaryNnIsNot) {
   const Eigen::MatrixXd X = random_points(10, 12);
   const Eigen::MatrixXd shifted = X.rowwise() + Eigen::RowVector2d(37.0, -12.0);
-  for (const char* n : {"se", "matern1", "matern3", "matern5", "matern_add"}) {
-    auto k = make_kernel(n);
-    EXPECT_LT((k->K(X) - k->K(shifted)).cwiseAbs().maxCoeff(), 1e-12) << n;
-  }
+  // What each claims (EveryKernel.StationaryKernelsAreShiftInvariant holds
+  // the claims to it); nn uses raw coordinates, and really is not.
+  for (const char* n : {"se", "matern1", "matern3", "matern5", "matern_add"}) EXPECT_TRUE(make_kernel(n)->stationary()) << n;
   auto nn = make_kernel("nn");
+  EXPECT_FALSE(nn->stationary());
   EXPECT_GT((nn->K(X) - nn->K(shifted)).cwiseAbs().maxCoeff(), 1e-3);
 }
 

@@ -45,6 +45,21 @@ std::vector<std::string> shipped_kernel_names() {
   return names;
 }
 
+std::vector<std::string> kernel_specs_under_test() {
+  std::vector<std::string> specs = kernel_names();
+  for (const char* e : {"sum(scale(matern3),scale(matern5))", "prod(scale(se),matern1)",
+                        "sum(scale(nn),prod(scale(matern5),se))", "scale(prod(matern3,matern3))"})
+    specs.push_back(e);
+  return specs;
+}
+
+std::string spec_test_name(const std::string& spec) {
+  std::string name = kernel_info(spec).name;
+  for (char& c : name)
+    if (c == '-') c = '_';
+  return name;
+}
+
 Eigen::MatrixXd random_points(Eigen::Index n, std::uint64_t seed, double side) {
   std::mt19937_64 rng(seed);
   Eigen::MatrixXd X(n, 2);

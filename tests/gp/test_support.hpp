@@ -20,6 +20,11 @@ std::string oracle(const std::string& file);
 inline constexpr const char* kTestOnlyKernel = "rq_test_only";
 // The registry's kernels that the built tools know too.
 std::vector<std::string> shipped_kernel_names();
+// What the generic kernel suites run over: every registered kernel, then a
+// few expressions (a product, nesting, a non-stationary part, a repeated leaf).
+std::vector<std::string> kernel_specs_under_test();
+// A spec as a test-name suffix ([A-Za-z0-9_]).
+std::string spec_test_name(const std::string& spec);
 
 // n points uniform in [0, side]^2 and a smooth-plus-step target, seeded.
 Eigen::MatrixXd random_points(Eigen::Index n, std::uint64_t seed, double side = 100.0);
