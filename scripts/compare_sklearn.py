@@ -20,7 +20,9 @@
     safepath's own dense matrix-multiply rate (Eigen GEMM), from
     build/bench/timing, fastest of --repeats.
 
-for the kernels both have: se, matern1, matern3, matern5, matern_add. The
+for the kernels both have: those gp_fit lists (gp_fit --list-kernels) that are
+built of se, matern1, matern3, matern5 by scale, sum and prod (expressions
+too: --kernels 'prod(scale(se),matern1)'), each mapped by its structure. The
 data are generated here (NumPy PCG64, --seed: uniform points on the 256 m
 field, a step plus a wave plus noise) and handed to gp_fit as a CSV, so both
 sides see identical doubles. Each time is the fastest of --repeats (the
@@ -65,8 +67,11 @@ from sklearn.gaussian_process.kernels import RBF, ConstantKernel as C, Matern, W
 # Optima on the box's edge are expected (the design's box (docs/design.md §4.3) is narrow on purpose).
 warnings.filterwarnings("ignore", category=ConvergenceWarning)
 
-KERNELS = ["se", "matern1", "matern3", "matern5", "matern_add"]
+# scikit-learn's counterparts of the unit-variance leaves; every other kernel is
+# built of these by gp_fit's structure (scale, sum, prod), read from the tool.
 NU = {"matern1": 0.5, "matern3": 1.5, "matern5": 2.5}
+LEAVES = ["se"] + sorted(NU)
+ARITY = {"scale": 1, "sum": 2, "prod": 2}
 
 
 def fail(field, expected):
@@ -86,44 +91,79 @@ def make_data(n, seed):
 ELL, SF, SN = 10.0, 1.0, 0.1
 
 
-def leaves(kernel):
-    return ["matern3", "matern5"] if kernel == "matern_add" else [kernel]
+def tool_kernels(binary, specs=None):
+    """gp_fit --list-kernels: the registered kernels, or each of `specs` (expressions too), as
+    dicts with name (file-safe), label, structure (prefix order, '-'-joined) and hyper (names)."""
+    out = []
+    for spec in specs if specs is not None else [None]:
+        cmd = [binary, "--list-kernels"] + (["--kernel", spec] if spec is not None else [])
+        r = subprocess.run(cmd, capture_output=True, text=True)
+        if r.returncode != 0:
+            fail("--kernels", "kernels gp_fit knows: " + (r.stderr.strip() or "%s failed" % " ".join(cmd)))
+        for row in list(csv.DictReader(io.StringIO(r.stdout))):
+            out.append(dict(name=row["name"], label=row["label"], structure=row["structure"].split("-"),
+                            hyper=row["hyperparameters"].split(";")))
+    return out
+
+
+def translatable(kernel):
+    return all(t in LEAVES or t in ARITY for t in kernel["structure"])
 
 
 def sklearn_kernel(kernel, factor):
-    """sf^2 k(ell) (+ ...) + sn^2, each hyperparameter boxed within `factor` of the start (0 = loose)."""
+    """The kernel (+ sn^2 noise) in scikit-learn, each hyperparameter boxed within `factor` of the
+    start (0 = loose), and how its theta maps to GPML order: a list, in GPML order, of (index in
+    sklearn's theta, True for a variance, whose log sklearn takes of the square)."""
     def box(v, squared):
         if factor <= 1:
             return (1e-5, 1e5)
         f = factor ** 2 if squared else factor
         return (v / f, v * f)
 
-    total = None
-    for leaf in leaves(kernel):
-        base = RBF(ELL, length_scale_bounds=box(ELL, False)) if leaf == "se" else \
-            Matern(ELL, nu=NU[leaf], length_scale_bounds=box(ELL, False))
-        term = C(SF ** 2, constant_value_bounds=box(SF ** 2, True)) * base
-        total = term if total is None else total + term
-    return total + WhiteKernel(SN ** 2, noise_level_bounds=box(SN ** 2, True))
+    tokens = iter(kernel["structure"])
+    params = []  # every parameter, (unique id, is variance)
+
+    def build():
+        # Returns the sklearn kernel, and its parameters in GPML order and in theta order.
+        t = next(tokens)
+        if t in LEAVES:
+            p = (len(params), False)
+            params.append(p)
+            base = RBF(ELL, length_scale_bounds=box(ELL, False)) if t == "se" else \
+                Matern(ELL, nu=NU[t], length_scale_bounds=box(ELL, False))
+            return base, [p], [p]
+        parts = [build() for _ in range(ARITY[t])]
+        if t == "scale":
+            k, ours, theirs = parts[0]
+            p = (len(params), True)
+            params.append(p)
+            # C * k: theta is [log sf^2] + k's; GPML puts log sf after k's (covScale).
+            return C(SF ** 2, constant_value_bounds=box(SF ** 2, True)) * k, ours + [p], [p] + theirs
+        (ka, oa, ta), (kb, ob, tb) = parts
+        return (ka + kb if t == "sum" else ka * kb), oa + ob, ta + tb
+
+    k, ours, theirs = build()
+    noise = (len(params), True)
+    ours, theirs = ours + [noise], theirs + [noise]
+    return k + WhiteKernel(SN ** 2, noise_level_bounds=box(SN ** 2, True)), \
+        [(theirs.index(p), p[1]) for p in ours]
 
 
-def to_gpml(kernel, sk_vec):
-    """sklearn's theta-order vector [log sf^2, log ell]*leaves + [log sn^2] (or its LML gradient) to
-    GPML's [log ell, log sf]*leaves + [log sn]: d/dlog s = 2 d/dlog s^2."""
-    out = []
-    for i in range(len(leaves(kernel))):
-        out += [sk_vec[2 * i + 1], 2 * sk_vec[2 * i]]
-    out.append(2 * sk_vec[-1])
-    return np.array(out)
+def start_hyper(kernel):
+    """GPML-order start values: ell = 10 m, sf = 1 (by the tool's hyperparameter names), sn = 0.1."""
+    return [math.log(ELL) if h.endswith("log_ell") else math.log(SF) for h in kernel["hyper"]] + [math.log(SN)]
+
+
+def to_gpml(order, sk_vec):
+    """sklearn's theta-order vector (or its LML gradient) to GPML order: a variance's
+    d/dlog s = 2 d/dlog s^2."""
+    return np.array([(2 if variance else 1) * sk_vec[i] for i, variance in order])
 
 
 def run_gp_fit(binary, train, kernel, extra, tmp):
-    out = os.path.join(tmp, "out_" + kernel)
-    hyp = []
-    for _ in leaves(kernel):
-        hyp += [math.log(ELL), math.log(SF)]
-    hyp.append(math.log(SN))
-    cmd = [binary, "--train", train, "--kernel", kernel, "--hyp", ",".join("%.17g" % h for h in hyp),
+    out = os.path.join(tmp, "out_" + kernel["name"])
+    hyp = start_hyper(kernel)
+    cmd = [binary, "--train", train, "--kernel", kernel["name"], "--hyp", ",".join("%.17g" % h for h in hyp),
            "--out", out] + extra
     r = subprocess.run(cmd, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True)
     if r.returncode != 0:
@@ -141,7 +181,8 @@ def nlml_gradient(args, kernel, X, y, train, tmp):
     fit = run_gp_fit(args.binary, train, kernel, ["--time-repeats", str(args.repeats), "--threads", str(args.threads)], tmp)
     names = [k[len("dnlml_"):] for k in fit if k.startswith("dnlml_")]
     ours_grad = np.array([float(fit["dnlml_" + k]) for k in names])
-    gpr = GaussianProcessRegressor(kernel=sklearn_kernel(kernel, 0), alpha=0.0, optimizer=None).fit(X, y)
+    sk_kernel, order = sklearn_kernel(kernel, 0)
+    gpr = GaussianProcessRegressor(kernel=sk_kernel, alpha=0.0, optimizer=None).fit(X, y)
     theta = gpr.kernel_.theta
     best = math.inf
     for _ in range(args.repeats):
@@ -149,11 +190,11 @@ def nlml_gradient(args, kernel, X, y, train, tmp):
         lml, grad = gpr.log_marginal_likelihood(theta, eval_gradient=True)
         best = min(best, time.perf_counter() - t0)
     ours_nlml = float(fit["nlml"])
-    sk_grad = -to_gpml(kernel, grad)
+    sk_grad = -to_gpml(order, grad)
     rel_nlml = abs(ours_nlml + lml) / abs(lml)
     rel_grad = float(np.max(np.abs(ours_grad - sk_grad) / np.maximum(np.abs(sk_grad), 1e-12)))
     agree = rel_nlml <= 1e-8 and rel_grad <= 1e-6
-    return dict(task="nlml_gradient", kernel=kernel, n=len(y), safepath_s=float(fit["nlml_grad_seconds"]), sklearn_s=best,
+    return dict(task="nlml_gradient", kernel=kernel["name"], n=len(y), safepath_s=float(fit["nlml_grad_seconds"]), sklearn_s=best,
                 safepath_nlml=ours_nlml, sklearn_nlml=-lml, safepath_evaluations=1, sklearn_evaluations=1,
                 agreement="NLML %.1e; gradient %.1e" % (rel_nlml, rel_grad), ok=agree)
 
@@ -175,14 +216,14 @@ def full_fit(args, kernel, X, y, train, tmp):
 
     best_sk, gpr = math.inf, None
     for _ in range(args.fit_repeats):
-        g = GaussianProcessRegressor(kernel=sklearn_kernel(kernel, args.max_factor), alpha=0.0, optimizer=optimizer,
+        g = GaussianProcessRegressor(kernel=sklearn_kernel(kernel, args.max_factor)[0], alpha=0.0, optimizer=optimizer,
                                      n_restarts_optimizer=0, normalize_y=False, copy_X_train=False)
         t0 = time.perf_counter()
         g.fit(X, y)
         dt = time.perf_counter() - t0
         if dt < best_sk:
             best_sk, gpr = dt, g
-    return dict(task="hyper_fit", kernel=kernel, n=len(y), safepath_s=best_ours, sklearn_s=best_sk,
+    return dict(task="hyper_fit", kernel=kernel["name"], n=len(y), safepath_s=best_ours, sklearn_s=best_sk,
                 safepath_nlml=float(fit["nlml"]), sklearn_nlml=-gpr.log_marginal_likelihood_value_,
                 safepath_evaluations=int(fit["evaluations"]), sklearn_evaluations=counts[-1],
                 agreement="final NLML difference %.2e (safepath - sklearn)"
@@ -302,11 +343,26 @@ def int_list(flag, text):
     return out
 
 
-def kernel_list(flag, text):
-    out = [k for k in text.split(",") if k]
+def split_specs(text):
+    """A comma-separated list of kernel specs; commas inside parentheses belong to an expression."""
+    items, depth, cur = [], 0, ""
+    for c in text:
+        depth += (c == "(") - (c == ")")
+        if c == "," and depth <= 0:
+            items.append(cur.strip())
+            cur = ""
+        else:
+            cur += c
+    items.append(cur.strip())
+    return [i for i in items if i]  # gp_fit reports a bad item, unclosed parentheses too
+
+
+def kernel_list(binary, flag, text):
+    out = tool_kernels(binary, split_specs(text))
     for k in out:
-        if k not in KERNELS:
-            fail(flag, "names from %s, got '%s'" % (",".join(KERNELS), k))
+        if not translatable(k):
+            fail(flag, "kernels built of %s (scikit-learn has no counterpart of '%s')"
+                 % (", ".join(LEAVES), next(t for t in k["structure"] if t not in LEAVES and t not in ARITY)))
     return out
 
 
@@ -314,8 +370,9 @@ def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--binary", default="build/bench/gp_fit", help="path to gp_fit (default: %(default)s)")
     ap.add_argument("--timing", default="", help="path to build/bench/timing for the Cholesky vs GEMM rows (default: skip)")
-    ap.add_argument("--kernels", default=",".join(k for k in KERNELS if k != "matern1"),
-                    help="comma-separated, from %s (default: %%(default)s)" % ",".join(KERNELS))
+    ap.add_argument("--kernels", default="",
+                    help="comma-separated kernel names or expressions gp_fit knows, built of %s "
+                         "(default: every such registered kernel, from gp_fit --list-kernels)" % ", ".join(LEAVES))
     ap.add_argument("--n-grad", type=int, default=2000, help="n for NLML + gradient, every kernel (default: %(default)s)")
     ap.add_argument("--n-grad-large", default="4000",
                     help="comma-separated further n for NLML + gradient, --kernels-large only; '' = none (default: %(default)s)")
@@ -334,8 +391,6 @@ def main():
     ap.add_argument("--tables", default="reports/tables", help="folder for compare.csv and compare.md (default: %(default)s)")
     ap.add_argument("--no-fit", action="store_true", help="skip the full fits (NLML + gradient only)")
     args = ap.parse_args()
-    kernels = kernel_list("--kernels", args.kernels)
-    kernels_large = kernel_list("--kernels-large", args.kernels_large)
     n_large = int_list("--n-grad-large", args.n_grad_large)
     args.la_sizes = int_list("--la-sizes", args.la_sizes)
     for flag in ("n_grad", "n_fit", "gemm_n", "repeats", "fit_repeats"):
@@ -343,8 +398,13 @@ def main():
             fail("--" + flag.replace("_", "-"), "a positive integer")
     if args.threads < 0:
         fail("--threads", "a whole number >= 0")
+    # The kernels are gp_fit's (its --list-kernels), so checking them needs it.
     if not os.access(args.binary, os.X_OK):
-        fail("--binary", "an executable gp_fit at '%s' (build first: make build)" % args.binary)
+        fail("--binary", "an executable gp_fit at '%s', which also checks --kernels and --kernels-large "
+             "(build first: make build)" % args.binary)
+    kernels = kernel_list(args.binary, "--kernels", args.kernels) if args.kernels else \
+        [k for k in tool_kernels(args.binary) if translatable(k)]
+    kernels_large = kernel_list(args.binary, "--kernels-large", args.kernels_large)
 
     gp_threads = args.threads or len(os.sched_getaffinity(0))
     peer = peer_blas(gp_threads)
@@ -386,7 +446,7 @@ def main():
                 # The evaluation's n^3 flops at the measured GEMM rate.
                 r["limit_s"] = n ** 3 / (gemm * 1e9) if gemm and task == "nlml_gradient" else None
                 print("%-13s %-10s n=%d  safepath %.4f s  sklearn %.4f s  ratio %.1fx  NLML %.6f / %.6f  evals %d / %d  %s%s"
-                      % (task, k, n, r["safepath_s"], r["sklearn_s"], r["ratio"], r["safepath_nlml"], r["sklearn_nlml"],
+                      % (task, k["name"], n, r["safepath_s"], r["sklearn_s"], r["ratio"], r["safepath_nlml"], r["sklearn_nlml"],
                          r["safepath_evaluations"], r["sklearn_evaluations"], r["agreement"],
                          "  limit %.4f s (%.1fx)" % (r["limit_s"], r["safepath_s"] / r["limit_s"]) if r["limit_s"] else ""),
                       flush=True)
