@@ -26,7 +26,7 @@ int main(int argc, char** argv) {
       ->delimiter(',')->capture_default_str();
   cfg.scenario_dir = SAFEPATH_TREE_SCENARIO_DIR;
   app.add_option("--scenario-dir", cfg.scenario_dir, "Folder where the ids a-f resolve")->capture_default_str();
-  app.add_option("--kernel", cfg.kernel, "GP kernel of the predicted field")->capture_default_str()->check(io::one_of(gp::kernel_names(), "kernels"));
+  app.add_option("--kernel", cfg.kernel, "GP kernel of the predicted field: a name or an expression (README, Add a kernel)")->capture_default_str();
   app.add_option("--alphas", cfg.alphas, "Weights of accumulated complexity (>= 0), comma-separated")
       ->delimiter(',')->capture_default_str();
   app.add_option("--planners", cfg.planners, "Planners, comma-separated; registered: " + io::join(plan::planner_names(), ", "))
@@ -63,6 +63,7 @@ int main(int argc, char** argv) {
   SAFEPATH_CLI_PARSE(app, argc, argv);
 
   return io::guarded_main("path_study", [&] {
+    cfg.kernel = gp::kernel_info(cfg.kernel, "--kernel").name;  // the file-safe spelling: it names output files
     if (quick) {
       if (app.count("--bin") == 0) cfg.survey.bin_size_m = 10.0;
       if (app.count("--iterations") == 0) cfg.rrt_iterations = 1500;

@@ -152,11 +152,23 @@ struct StudyUnits {
   std::vector<Unit> units;  // point into scenarios
 };
 
-StudyUnits prepare(const KernelStudyConfig& cfg) {
+// The config with every kernel by its file-safe name (gp/registry.hpp): they
+// become CSV cells and file names. Bad specs fail before any work.
+KernelStudyConfig with_kernel_names(const KernelStudyConfig& config, std::vector<gp::KernelInfo>& kernels) {
+  KernelStudyConfig cfg = config;
   if (cfg.kernels.empty()) throw io::InputError("--kernels", "kernel list", "at least one kernel");
   if (cfg.seeds.empty()) throw io::InputError("--seeds", "seed list", "at least one seed");
   if (cfg.scenarios.empty()) throw io::InputError("--scenarios", "scenario list", "at least one scenario");
-  for (const auto& k : cfg.kernels) gp::make_kernel(k);  // unknown names fail before any work
+  for (auto& k : cfg.kernels) {
+    kernels.push_back(gp::kernel_info(k, "--kernels"));
+    k = kernels.back().name;
+  }
+  for (auto& k : cfg.snapshot_kernels) k = gp::kernel_info(k, "--snapshot-kernels").name;
+  return cfg;
+}
+
+// Expects a config from with_kernel_names.
+StudyUnits prepare(const KernelStudyConfig& cfg) {
   StudyUnits prepared;
   auto& scenarios = prepared.scenarios;
   // A shard loads only the scenarios of its own units (a sweep of one unit per
@@ -201,13 +213,16 @@ std::vector<std::string> unit_files(const KernelStudyConfig& cfg, const std::vec
 
 }  // namespace
 
-std::vector<std::string> kernel_study_units(const KernelStudyConfig& cfg) {
+std::vector<std::string> kernel_study_units(const KernelStudyConfig& config) {
+  std::vector<gp::KernelInfo> kernels;
   std::vector<std::string> keys;
-  for (const auto& u : prepare(cfg).units) keys.push_back(u.key);
+  for (const auto& u : prepare(with_kernel_names(config, kernels)).units) keys.push_back(u.key);
   return keys;
 }
 
-int run_kernel_study(const KernelStudyConfig& cfg) {
+int run_kernel_study(const KernelStudyConfig& config) {
+  std::vector<gp::KernelInfo> kernels;
+  const KernelStudyConfig cfg = with_kernel_names(config, kernels);
   const StudyUnits prepared = prepare(cfg);
   const std::vector<Unit>& units = prepared.units;
   const io::UnitStore store(cfg.out_dir + "/units/kernel_rmse", settings_key(cfg));
@@ -246,6 +261,10 @@ int run_kernel_study(const KernelStudyConfig& cfg) {
   store.assemble(cfg.out_dir + "/kernel_rmse_timing.csv", kTimingHeader, timing_keys);
   if (cfg.regret_enabled) store.assemble(cfg.out_dir + "/kernel_regret.csv", RegretScorer::header(), regret_keys);
   write_kernel_summary(cfg.out_dir + "/kernel_rmse.csv", cfg.out_dir + "/kernel_rmse_summary.csv");
+  // The figures' legend text (kernels.def labels; scripts/plot_rmse.gp reads it).
+  io::CsvWriter labels(cfg.out_dir + "/kernel_labels.csv", {"kernel", "label"});
+  for (const auto& k : kernels) labels.row(k.name, k.label);
+  labels.commit();
   return computed;
 }
 
