@@ -59,7 +59,12 @@ int main(int argc, char** argv) {
   app.add_option("--out", cfg.out_dir, "Folder for paths.csv, paths/, fields/ and the resume state units/")->capture_default_str();
   app.add_option("--tables", tables, "Folder for paths.md, paths_summary.csv and path_claims.{md,csv}")->capture_default_str();
   app.add_option("--jobs", cfg.jobs, "Units of work run in parallel")->check(io::whole_at_least(1))->capture_default_str();
+  app.add_option("--gp-threads", cfg.gp_threads,
+                 "OpenBLAS threads per unit (0 = cores / --jobs); outputs are byte-identical at equal counts")
+      ->check(io::whole_at_least(0))->capture_default_str();
   app.add_flag("--quick", quick, "Reduced preset for a first look (10 m bins, 1500 sampling-planner iterations)");
+  io::SweepFlags sweep;
+  sweep.add_to(app);
   SAFEPATH_CLI_PARSE(app, argc, argv);
 
   return io::guarded_main("path_study", [&] {
@@ -69,8 +74,20 @@ int main(int argc, char** argv) {
       if (app.count("--iterations") == 0) cfg.rrt_iterations = 1500;
     }
     if (no_sensitivity) cfg.sensitivity_vessel_lengths.clear(), cfg.sensitivity_dilations.clear();
+    cfg.sweep = sweep.sweep();
+    if (sweep.list_units) {
+      const auto keys = study::path_study_units(cfg);
+      for (std::size_t i = 0; i < keys.size(); ++i) std::cout << i << ' ' << keys[i] << '\n';
+      return 0;
+    }
     const auto t0 = std::chrono::steady_clock::now();
     const int computed = study::run_path_study(cfg);
+    if (!cfg.sweep.assembles()) {
+      const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      std::cerr << "path_study: shard " << sweep.shard << ": " << computed << " units computed in "
+                << io::format_duration(s) << " into " << cfg.out_dir << "/units/\n";
+      return 0;
+    }
     study::write_path_tables(cfg.out_dir + "/paths.csv", cfg.out_dir, tables);
     if (!no_sensitivity)
       study::write_sensitivity_tables(cfg.out_dir + "/paths_sensitivity.csv", cfg.out_dir, tables);

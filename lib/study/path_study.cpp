@@ -204,7 +204,10 @@ bool contains(const std::vector<double>& v, double x) { return std::find(v.begin
 
 std::string alpha_label(double alpha) { return io::format_number(alpha); }
 
-int run_path_study(const PathStudyConfig& cfg) {
+namespace {
+
+// Every flag checked before any work (and before a unit list is printed).
+void check_config(const PathStudyConfig& cfg) {
   if (cfg.scenarios.empty()) throw io::InputError("--scenarios", "scenario list", "at least one scenario");
   if (cfg.seeds.empty()) throw io::InputError("--seeds", "seed list", "at least one seed");
   if (cfg.alphas.empty()) throw io::InputError("--alphas", "alpha list", "at least one alpha");
@@ -226,8 +229,42 @@ int run_path_study(const PathStudyConfig& cfg) {
     throw io::InputError("--sensitivity-switches", "switch distance list", "at least one distance when hull lengths are given");
   plan::check_alpha(cfg.sensitivity_alpha, "--sensitivity-alpha");
   gp::make_kernel(cfg.kernel);
+  io::check_shard_count(cfg.sweep, cfg.scenarios.size() * cfg.seeds.size());
+}
+
+// The scenarios, in order; a shard loads only those of its own units (one
+// unit per scenario and seed), the others stay empty and are never run here.
+std::vector<scenario::Scenario> load_scenarios(const PathStudyConfig& cfg) {
   std::vector<scenario::Scenario> scenarios;
-  for (const auto& spec : cfg.scenarios) scenarios.push_back(scenario::load_scenario(spec, cfg.scenario_dir));
+  for (std::size_t si = 0; si < cfg.scenarios.size(); ++si) {
+    bool needed = !cfg.sweep.sharded();
+    for (std::size_t j = 0; j < cfg.seeds.size() && !needed; ++j)
+      needed = cfg.sweep.runs(static_cast<int>(si * cfg.seeds.size() + j));
+    scenarios.push_back(needed ? scenario::load_scenario(cfg.scenarios[si], cfg.scenario_dir) : scenario::Scenario{});
+  }
+  return scenarios;
+}
+
+std::string field_name(const scenario::Scenario& s, const std::string& kernel, std::uint64_t seed) {
+  return s.id + "_" + kernel + "_seed" + std::to_string(seed);
+}
+std::string field_key(const scenario::Scenario& s, const std::string& kernel, std::uint64_t seed) {
+  return "field_" + field_name(s, kernel, seed) + "_" + s.truth.content_hash();
+}
+
+}  // namespace
+
+std::vector<std::string> path_study_units(const PathStudyConfig& cfg) {
+  check_config(cfg);
+  std::vector<std::string> keys;
+  for (const auto& s : load_scenarios(cfg))
+    for (auto seed : cfg.seeds) keys.push_back(field_key(s, cfg.kernel, seed));
+  return keys;
+}
+
+int run_path_study(const PathStudyConfig& cfg) {
+  check_config(cfg);
+  const std::vector<scenario::Scenario> scenarios = load_scenarios(cfg);
 
   // Every hull the study drives, the main one first; each gets the Dubins
   // radius of its own measured turning circle.
@@ -243,22 +280,24 @@ int run_path_study(const PathStudyConfig& cfg) {
   std::cerr << "path_study: Dubins turning radius " << turning_radius << " m (vessel turning circle + margin)\n";
   const io::UnitStore store(cfg.out_dir + "/units/paths", settings_key(cfg, turning_radius));
   const int hw = std::max(1u, std::thread::hardware_concurrency());
-  gp::set_threads(std::max(1, hw / std::max(1, cfg.jobs)));
+  gp::set_threads(cfg.gp_threads > 0 ? cfg.gp_threads : std::max(1, hw / std::max(1, cfg.jobs)));
 
-  // Stage 1: one GP field per scenario and seed.
+  // Stage 1: one GP field per scenario and seed (the sweep's unit: a shard
+  // runs field i and every plan on it).
   std::vector<FieldUnit> fields;
   for (const auto& s : scenarios)
-    for (auto seed : cfg.seeds) {
-      const std::string name = s.id + "_" + cfg.kernel + "_seed" + std::to_string(seed);
-      fields.push_back({&s, seed, cfg.out_dir + "/fields/" + name + "_final.asc",
-                        "field_" + name + "_" + s.truth.content_hash()});
-    }
+    for (auto seed : cfg.seeds)
+      fields.push_back({&s, seed, cfg.out_dir + "/fields/" + field_name(s, cfg.kernel, seed) + "_final.asc",
+                        field_key(s, cfg.kernel, seed)});
+  std::vector<const FieldUnit*> my_fields;
+  for (std::size_t i = 0; i < fields.size(); ++i)
+    if (cfg.sweep.runs(static_cast<int>(i))) my_fields.push_back(&fields[i]);
   int computed = 0;
   std::mutex count_mutex;
   {
-    io::Progress progress("path_study GP fields", static_cast<int>(fields.size()));
-    io::parallel_for(static_cast<int>(fields.size()), cfg.jobs, [&](int i) {
-      const FieldUnit& u = fields[static_cast<std::size_t>(i)];
+    io::Progress progress("path_study GP fields", static_cast<int>(my_fields.size()));
+    io::parallel_for(static_cast<int>(my_fields.size()), cfg.jobs, [&](int i) {
+      const FieldUnit& u = *my_fields[static_cast<std::size_t>(i)];
       const std::string what = u.scenario->id + "/" + cfg.kernel + "/seed " + std::to_string(u.seed);
       if (store.done(u.key)) return progress.skipped(what);
       build_gp_field(u, cfg, store);
@@ -294,9 +333,20 @@ int run_path_study(const PathStudyConfig& cfg) {
           units.push_back({&f, p, a, &vessels.front(), d, false, {cfg.switch_distance_m},
                            stem + alpha_label(a) + "_dilation" + io::format_number(d)});
     }
-  io::Progress progress("path_study plans", static_cast<int>(units.size()));
-  io::parallel_for(static_cast<int>(units.size()), cfg.jobs, [&](int i) {
-    const PlanUnit& u = units[static_cast<std::size_t>(i)];
+  std::vector<std::string> keys, timing_keys, sensitivity_keys, every_file;
+  for (const auto& f : fields) every_file.push_back(f.key);
+  for (const auto& u : units) {
+    if (u.main) keys.push_back(u.key), timing_keys.push_back(u.key + "_timing");
+    if (!u.sensitivity_switches.empty()) sensitivity_keys.push_back(sensitivity_key(u));
+    every_file.push_back(u.key);
+  }
+  if (cfg.sweep.merge_only) io::require_units(store, every_file);
+  std::vector<const PlanUnit*> mine;  // the plans on this process's fields
+  for (const auto& u : units)
+    if (cfg.sweep.runs(static_cast<int>(u.field - fields.data()))) mine.push_back(&u);
+  io::Progress progress("path_study plans", static_cast<int>(mine.size()));
+  io::parallel_for(static_cast<int>(mine.size()), cfg.jobs, [&](int i) {
+    const PlanUnit& u = *mine[static_cast<std::size_t>(i)];
     std::string what = u.field->scenario->id + "/" + u.planner + "/alpha " + alpha_label(u.alpha) + "/seed " +
                        std::to_string(u.field->seed);
     if (!u.main)
@@ -309,11 +359,7 @@ int run_path_study(const PathStudyConfig& cfg) {
     progress.finished(what);
   });
 
-  std::vector<std::string> keys, timing_keys, sensitivity_keys;
-  for (const auto& u : units) {
-    if (u.main) keys.push_back(u.key), timing_keys.push_back(u.key + "_timing");
-    if (!u.sensitivity_switches.empty()) sensitivity_keys.push_back(sensitivity_key(u));
-  }
+  if (!cfg.sweep.assembles()) return computed;
   store.assemble(cfg.out_dir + "/paths.csv", kPathsHeader, keys);
   store.assemble(cfg.out_dir + "/paths_timing.csv", kTimingHeader, timing_keys);
   write_ompl_benchmark_logs(cfg.out_dir + "/paths.csv", cfg.out_dir + "/paths_timing.csv", cfg.out_dir + "/ompl");

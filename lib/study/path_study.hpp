@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "safepath/io/sweep.hpp"
 #include "safepath/scenario/scenario.hpp"
 #include "safepath/survey/lawnmower.hpp"
 
@@ -35,6 +36,8 @@ struct PathStudyConfig {
   std::vector<double> sensitivity_dilations{0};
   std::string out_dir = "reports/data";
   int jobs = 1;
+  int gp_threads = 0;  // OpenBLAS threads per unit (0 = cores / jobs); see KernelStudyConfig
+  io::Sweep sweep;     // every unit, one shard, or a merge of saved units (io/sweep.hpp)
 };
 
 // Writes into out_dir: paths.csv (docs/design.md §4.6 columns, one row per planned and
@@ -44,8 +47,13 @@ struct PathStudyConfig {
 // sensitivity setting), paths/ (polylines:
 // <scenario>_<planner>_a<alpha>_seed<seed>_{planned,executed}.csv), fields/
 // (<scenario>_<kernel>_seed<seed>_final.asc, the planners' input) and units/.
-// Returns the number of units computed (not resumed).
+// Returns the number of units computed (not resumed). A shard (config.sweep)
+// runs the GP fields of its units (scenario x seed) and every plan on them,
+// and writes no CSV; a merge computes nothing and needs every unit saved.
 int run_path_study(const PathStudyConfig& config);
+
+// The units (one GP field each: scenario x seed) in the study's fixed order.
+std::vector<std::string> path_study_units(const PathStudyConfig& config);
 
 // "0.75" → "0.75", 1000 → "1000": how α appears in file names and tables.
 std::string alpha_label(double alpha);

@@ -108,6 +108,31 @@ TEST(SweepEngines, GnuParallelRerunsOnlyTheFailedUnit) {
   expect_merged_equal(dir.file("one"), swept);
 }
 
+// The Snakefile's units and merges (not its report step, which reruns the
+// whole figure pipeline): both studies' CSVs equal one process each.
+TEST(SweepEngines, SnakemakeUnitsAndMergesEqualOneProcess) {
+  if (sh("command -v snakemake >/dev/null") != 0) GTEST_SKIP() << "snakemake not installed (scripts/install-deps)";
+  TempDir dir;
+  one_process(dir.file("one"));
+  const std::string path_args = "--scenarios c --alphas 0.75 --planners astar --no-sensitivity";
+  ASSERT_EQ(sh(kBuild + "/bench/path_study --quick --seeds 1,2 " + path_args + " --jobs 2 --gp-threads 1 --out " +
+               dir.file("one") + "/data --tables " + dir.file("one") + "/tables 2>/dev/null"), 0);
+  const std::string out = dir.file("snake");
+  const std::string config = "--config preset=quick seeds=1,2 build=" + kBuild + " out=" + out +
+                             " 'kernel_args=--scenarios b --kernels se,matern3 --turns 4 --regret-turns 3'"
+                             " 'path_args=" + path_args + "'";
+  ASSERT_EQ(sh("snakemake --quiet --cores 2 " + config + " " + out + "/sweep/kernel_rmse.merged " + out +
+               "/sweep/path_study.merged > " + dir.file("snake.log") + " 2>&1"), 0)
+      << slurp(dir.file("snake.log"));
+  expect_merged_equal(dir.file("one"), out);
+  for (const char* f : {"data/paths.csv", "tables/paths_summary.csv", "tables/paths.md"}) {
+    ASSERT_TRUE(fs::exists(out + "/" + f)) << f;
+    EXPECT_EQ(slurp(dir.file("one") + "/" + f), slurp(out + "/" + f)) << f;
+  }
+  EXPECT_TRUE(fs::exists(out + "/sweep/kernel_rmse/unit3.done"));
+  EXPECT_FALSE(fs::exists(out + "/sweep/kernel_rmse/unit4.done"));  // 4 units: 0-3
+}
+
 TEST(SweepEngines, SlurmArrayJobAndMergeOnALocalCluster) {
   if (::geteuid() != 0 || sh("command -v slurmctld >/dev/null && command -v munged >/dev/null") != 0)
     GTEST_SKIP() << "needs root and slurm-wlm + munge (scripts/install-deps); CI runs scripts/slurm-smoke itself";

@@ -93,7 +93,8 @@ void expect_same_tree(const fs::path& a, const fs::path& b) {
   EXPECT_EQ(in_a, in_b);
   ASSERT_FALSE(in_a.empty());
   for (const auto& f : in_a) {
-    if (f.find("timing") != std::string::npos) continue;
+    // Wall-clock seconds: timing files, and the OMPL logs (their format keeps times beside the values).
+    if (f.find("timing") != std::string::npos || f.rfind("data/ompl/", 0) == 0) continue;
     EXPECT_EQ(slurp((a / f).string()), slurp((b / f).string())) << f;
   }
 }
@@ -153,6 +154,42 @@ TEST(KernelStudySweep, ListsUnitsAndRefusesShardWithMerge) {
   const RunResult over = run_tool("kernel_rmse", kKernelSweep + "--shard 4/5 --out " + dir.file("d"), dir);
   EXPECT_EQ(over.exit_code, 2);
   EXPECT_NE(over.err.find("--shard: 4/5: N at most the study's 4 units"), std::string::npos) << over.err;
+}
+
+const std::string kPathSweep =
+    "--quick --scenarios c,b --seeds 1,2 --alphas 0,0.75 --planners astar,rrtstar --iterations 300 "
+    "--sensitivity-lengths 6 --sensitivity-switches 0,5 --sensitivity-dilations 0 --gp-threads 1 ";
+
+TEST(PathStudySweep, ShardsThenMergeEqualOneProcess) {
+  TempDir dir;
+  const std::string one = dir.file("one"), many = dir.file("many");
+  RunResult r = run_tool("path_study", kPathSweep + "--jobs 2 --out " + one + "/data --tables " + one + "/tables", dir);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  for (int i = 0; i < 4; ++i) {
+    r = run_tool("path_study", kPathSweep + "--jobs 1 --shard " + std::to_string(i) + "/4 --out " + many +
+                                   "/data --tables " + many + "/tables", dir);
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+  }
+  EXPECT_FALSE(fs::exists(many + "/data/paths.csv")) << "a shard wrote the study's CSV";
+  r = run_tool("path_study", kPathSweep + "--merge --out " + many + "/data --tables " + many + "/tables", dir);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  expect_same_tree(one, many);
+}
+
+TEST(PathStudySweep, ListsOneUnitPerScenarioAndSeedAndMergeNamesAMissingOne) {
+  TempDir dir;
+  const std::string listing = dir.file("units.txt");
+  const std::string cmd = std::string(SAFEPATH_BINARY_DIR) + "/bench/path_study " + kPathSweep + "--list-units > " + listing;
+  ASSERT_EQ(std::system(cmd.c_str()), 0);
+  const std::string text = slurp(listing);
+  EXPECT_EQ(std::count(text.begin(), text.end(), '\n'), 4);
+  EXPECT_EQ(text.rfind("0 field_c_matern_add_seed1_", 0), 0u) << text;
+  const std::string out = "--out " + dir.file("data") + " --tables " + dir.file("tables");
+  ASSERT_EQ(run_tool("path_study", kPathSweep + "--shard 3/4 " + out, dir).exit_code, 0);
+  const RunResult r = run_tool("path_study", kPathSweep + "--merge " + out, dir);
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("unit field_c_matern_add_seed1_"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("is missing"), std::string::npos) << r.err;
 }
 
 }  // namespace
