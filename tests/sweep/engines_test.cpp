@@ -121,8 +121,9 @@ TEST(SweepEngines, SnakemakeUnitsAndMergesEqualOneProcess) {
   const std::string config = "--config preset=quick seeds=1,2 build=" + kBuild + " out=" + out +
                              " 'kernel_args=--scenarios b --kernels se,matern3 --turns 4 --regret-turns 3'"
                              " 'path_args=" + path_args + "'";
-  ASSERT_EQ(sh("snakemake --quiet --cores 2 " + config + " " + out + "/sweep/kernel_rmse.merged " + out +
-               "/sweep/path_study.merged > " + dir.file("snake.log") + " 2>&1"), 0)
+  // Targets before --config, which takes every word after it.
+  ASSERT_EQ(sh("snakemake --quiet --cores 2 " + out + "/sweep/kernel_rmse.merged " + out + "/sweep/path_study.merged " +
+               config + " > " + dir.file("snake.log") + " 2>&1"), 0)
       << slurp(dir.file("snake.log"));
   expect_merged_equal(dir.file("one"), out);
   for (const char* f : {"data/paths.csv", "tables/paths_summary.csv", "tables/paths.md"}) {
