@@ -146,8 +146,7 @@ endif()
 # in place; examples/consumer/ is a project that uses it.
 include(CMakePackageConfigHelpers)
 set(SAFEPATH_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/safepath)
-install(TARGETS safepath EXPORT safepathTargets
-  ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(TARGETS safepath EXPORT safepathTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/lib/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/safepath
   FILES_MATCHING PATTERN "*.hpp" PATTERN "*.def" PATTERN "cli.hpp" EXCLUDE)
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/scenarios/ DESTINATION ${CMAKE_INSTALL_DATADIR}/safepath/scenarios)

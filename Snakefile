@@ -55,20 +55,23 @@ rule scenarios:
     shell: f"{BUILD}/bench/make_scenarios --check"
 
 
+# The command is a param, so a marker made under other settings is stale:
+# Snakemake reruns a job whose params changed.
 rule unit:
     input: f"{MARK}/scenarios.ok"
     output: touch(f"{MARK}/{{study}}/unit{{i}}.done")
     threads: 1
-    run:
-        shell(command(wildcards.study, "--jobs", "1", "--gp-threads", "1",
-                      "--shard", f"{wildcards.i}/{UNITS[wildcards.study]}"))
+    params:
+        cmd=lambda w: command(w.study, "--jobs", "1", "--gp-threads", "1", "--shard", f"{w.i}/{UNITS[w.study]}"),
+    shell: "{params.cmd}"
 
 
 rule merge:
     input: lambda w: [f"{MARK}/{w.study}/unit{i}.done" for i in range(UNITS[w.study])]
     output: touch(f"{MARK}/{{study}}.merged")
-    run:
-        shell(command(wildcards.study, "--merge"))
+    params:
+        cmd=lambda w: command(w.study, "--merge"),
+    shell: "{params.cmd}"
 
 
 rule report:

@@ -103,6 +103,8 @@ struct SweepFlags {
   }
   Sweep sweep() const {
     if (merge && !shard.empty()) throw InputError("--merge", "with --shard", "one of the two: a shard runs units, a merge assembles them");
+    if (list_units && (merge || !shard.empty()))
+      throw InputError("--list-units", "with --shard or --merge", "alone: it lists every unit of the study");
     Sweep s = shard.empty() ? Sweep{} : parse_shard(shard);
     s.merge_only = merge;
     return s;

@@ -187,6 +187,9 @@ const std::vector<Case> kCatalogue = {
     // scenario names and scenario files
     {"scenario_missing_json", "survey", "--out {d}/out --scenarios {d}/nope.json", 2, {"{d}/nope.json", "file"}},
     {"scenario_missing_json_study", "kernel_rmse", kKernelSmall + "--scenarios a,{d}/nope.json", 2, {"{d}/nope.json", "file"}},
+    {"list_units_with_shard", "kernel_rmse", kKernelSmall + "--list-units --shard 0/2", 2, {"--list-units", "alone"}},
+    {"merge_with_shard", "path_study", kStudy + "--scenarios {d}/ok.asc --merge --shard 0/2", 2, {"--merge", "with --shard"}},
+    {"bad_shard_text", "path_study", kStudy + "--scenarios {d}/ok.asc --shard 2/2", 2, {"--shard", "0 <= i < N", "'2/2'"}},
     {"scenario_dir_without_ids", "path_study", kStudy + "--scenarios b --scenario-dir {d}/none", 2, {"{d}/none/b.json", "file"}},
     {"scenario_malformed_json", "survey", "--out {d}/out --scenarios {d}/s_malformed.json", 2, {"{d}/s_malformed.json", "JSON"}},
     {"scenario_not_an_object", "survey", "--out {d}/out --scenarios {d}/s_array.json", 2, {"{d}/s_array.json", "top level"}},
