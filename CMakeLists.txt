@@ -95,8 +95,12 @@ target_compile_options(safepath PRIVATE ${SAFEPATH_WARNINGS})
 target_compile_definitions(safepath PRIVATE
   SAFEPATH_INSTALLED_SCENARIO_DIR="${CMAKE_INSTALL_FULL_DATADIR}/safepath/scenarios")
 add_library(safepath::safepath ALIAS safepath)
-# A sanitized static library needs the sanitizer runtimes in whatever links it.
+# A sanitized static library needs the sanitizer runtimes in whatever links it,
+# and its users compiled the same way: Eigen's inline allocator differs under
+# ASan, so an unsanitized caller frees with the wrong one (in-tree targets get
+# the flags from add_compile_options already).
 if(SAFEPATH_SANITIZE)
+  target_compile_options(safepath INTERFACE $<INSTALL_INTERFACE:-fsanitize=address,undefined>)
   target_link_options(safepath INTERFACE -fsanitize=address,undefined)
 endif()
 # What the provenance manifest reports about this build.
