@@ -119,13 +119,7 @@ TEST(ExtraKernel, FitsAndRunsAKernelStudyLikeTheBaselines) {
 
   // A reduced kernel study with it beside a baseline, through the library.
   safepath::testing::TempDir dir;
-  std::ostringstream asc;
-  asc << "ncols 40\nnrows 40\nxllcorner 0\nyllcorner 0\ncellsize 1\n";
-  for (int r = 39; r >= 0; --r) {
-    for (int c = 0; c < 40; ++c) asc << (c ? " " : "") << (c < 20 ? "0.2" : "0.7");
-    asc << '\n';
-  }
-  dir.write("step.asc", asc.str());
+  dir.write("step.asc", testing::step_asc());
   study::KernelStudyConfig cfg;
   cfg.scenarios = {(dir.path() / "step.asc").string()};
   cfg.kernels = {kName, "se"};

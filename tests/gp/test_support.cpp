@@ -86,4 +86,14 @@ double max_rel_diff(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b, double f
   return worst;
 }
 
+std::string step_asc() {
+  std::ostringstream asc;
+  asc << "ncols 40\nnrows 40\nxllcorner 0\nyllcorner 0\ncellsize 1\n";
+  for (int r = 39; r >= 0; --r) {
+    for (int c = 0; c < 40; ++c) asc << (c ? " " : "") << (c < 20 ? "0.2" : "0.7");
+    asc << '\n';
+  }
+  return asc.str();
+}
+
 }  // namespace safepath::gp::testing

@@ -30,6 +30,10 @@ std::string spec_test_name(const std::string& spec);
 Eigen::MatrixXd random_points(Eigen::Index n, std::uint64_t seed, double side = 100.0);
 Eigen::VectorXd step_field(const Eigen::MatrixXd& X, std::uint64_t seed, double noise = 0.05);
 
+// A 40 x 40 m .asc of 1 m cells: 0.2 west of x = 20 m, 0.7 east (a small
+// scenario with one sharp edge for kernel-study runs).
+std::string step_asc();
+
 // Largest |a - b| / max(|b|, floor) over entries.
 double max_rel_diff(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b, double floor = 1e-300);
 

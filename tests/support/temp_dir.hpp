@@ -49,12 +49,16 @@ struct RunResult {
   std::string err;  // stderr
 };
 
+// Runs a shell command; stdout is discarded, stderr kept (in `dir`).
+inline RunResult run_command(const std::string& cmd, const TempDir& dir, const std::string& name = "cmd") {
+  const std::string err_file = dir.file(name + ".stderr");
+  const int status = std::system((cmd + " >/dev/null 2>" + err_file).c_str());
+  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, slurp(err_file)};
+}
+
 // Runs `bench/<tool> args` from the build tree; stdout is discarded.
 inline RunResult run_tool(const std::string& tool, const std::string& args, const TempDir& dir) {
-  const std::string err_file = dir.file(tool + ".stderr");
-  const std::string cmd = std::string(SAFEPATH_BINARY_DIR) + "/bench/" + tool + " " + args + " >/dev/null 2>" + err_file;
-  const int status = std::system(cmd.c_str());
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, slurp(err_file)};
+  return run_command(std::string(SAFEPATH_BINARY_DIR) + "/bench/" + tool + " " + args, dir, tool);
 }
 
 }  // namespace safepath::testing

@@ -19,11 +19,7 @@ using safepath::testing::TempDir;
 
 const std::string kScripts = std::string(SAFEPATH_SOURCE_DIR) + "/scripts/";
 
-RunResult run(const std::string& cmd, const TempDir& dir) {
-  const std::string err = dir.file("cmd.stderr");
-  const int status = std::system((cmd + " >/dev/null 2>" + err).c_str());
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, slurp(err)};
-}
+RunResult run(const std::string& cmd, const TempDir& dir) { return safepath::testing::run_command(cmd, dir); }
 
 std::string entry(const std::string& name, double real_ms, const std::string& extra = "") {
   std::ostringstream s;
