@@ -1,5 +1,5 @@
-// gp_fit: one GP regression from CSV files, for checking the GP against other
-// implementations and for timing. Reads training data (x, y, value), a kernel
+// gp_fit: one GP regression from CSV files, exact or Vecchia, for checking
+// the GP against other implementations and for timing. Reads training data (x, y, value), a kernel
 // and its log hyperparameters (or estimates them), writes the NLML, its
 // gradient and the hyperparameters (fit.csv) and predictions at query points
 // (predictions.csv), each atomically.
@@ -12,6 +12,7 @@
 
 #include "safepath/gp/gaussian_process.hpp"
 #include "safepath/gp/hyper_fit.hpp"
+#include "safepath/gp/inference.hpp"
 #include "safepath/gp/parallel.hpp"
 #include "safepath/gp/registry.hpp"
 #include "safepath/io/cli.hpp"
@@ -37,7 +38,7 @@ io::NumericTable read_table(const std::string& path, std::size_t width, const st
   return t;
 }
 
-Eigen::VectorXd parse_hyper(const std::string& text, const gp::GaussianProcess& gp) {
+Eigen::VectorXd parse_hyper(const std::string& text, const gp::Regression& gp) {
   std::vector<double> values;
   std::stringstream ss(text);
   std::string cell;
@@ -61,14 +62,15 @@ Eigen::VectorXd parse_hyper(const std::string& text, const gp::GaussianProcess& 
 int main(int argc, char** argv) {
   return io::guarded_main("gp_fit", [&]() -> int {
     std::string train_path, query_path, kernel_name = "matern_add", hyp_text, out_dir = "out/gp_fit";
+    io::InferenceFlags inference_flags;
     bool optimize = false, list_kernels = false;
     double max_factor = 0.0;
     int local_k = 0, threads = 0, time_repeats = 0;
     std::string known;
     for (const auto& n : gp::kernel_names()) known += (known.empty() ? "" : ", ") + n;
 
-    CLI::App app{"Exact GP regression (GPML conventions: zero mean, Gaussian noise, log hyperparameters) on a CSV of "
-                 "observations. Writes <out>/fit.csv (key,value: hyperparameters, nlml, its gradient) and "
+    CLI::App app{"GP regression, exact or Vecchia (GPML conventions: zero mean, Gaussian noise, log hyperparameters), "
+                 "on a CSV of observations. Writes <out>/fit.csv (key,value: hyperparameters, nlml, its gradient) and "
                  "<out>/predictions.csv (x_m, y_m, mean, var_latent, var_noisy)."};
     app.add_option("--train", train_path, "training CSV with columns x, y, value (metres; header line optional); required");
     app.add_option("--kernel", kernel_name,
@@ -86,8 +88,10 @@ int main(int argc, char** argv) {
                    "with --optimize: box new in [old/F, F*old] per hyperparameter (3 in docs/design.md §4.3); 0 = no box")
         ->capture_default_str()
         ->check(io::non_negative());
+    inference_flags.add_to(app);
     app.add_option("--query", query_path, "query points CSV with columns x, y (header optional); none = no predictions");
-    app.add_option("--local-k", local_k, "predict each query from its k nearest observations only; 0 = exact GP")
+    app.add_option("--local-k", local_k,
+                   "with --inference exact: predict each query from its k nearest observations only; 0 = all")
         ->capture_default_str()
         ->check(io::whole_at_least(0));
     app.add_option("--out", out_dir, "output folder")->capture_default_str();
@@ -104,6 +108,10 @@ int main(int argc, char** argv) {
       return 0;
     }
     if (train_path.empty()) throw io::InputError("--train", "required", "a training CSV with columns x, y, value");
+    gp::InferenceOptions inference = inference_flags.options();
+    if (inference.method == gp::InferenceMethod::Vecchia && local_k > 0)
+      throw io::InputError("--local-k", "value", "0 with --inference vecchia (it predicts from --neighbours)");
+    inference.local_neighbours = local_k;
     gp::set_threads(threads);
 
     const io::NumericTable train = read_table(train_path, 3, "x, y, value");
@@ -113,13 +121,16 @@ int main(int argc, char** argv) {
     Eigen::MatrixXd Xs;
     if (!query_path.empty()) Xs = to_matrix(read_table(query_path, 2, "x, y"), 2);
 
-    gp::GaussianProcess model(gp::make_kernel(kernel_name, "--kernel"), std::log(0.1));
+    const std::unique_ptr<gp::Regression> made = gp::make_regression(gp::make_kernel(kernel_name, "--kernel"), std::log(0.1), inference);
+    gp::Regression& model = *made;
     if (!hyp_text.empty()) model.set_hyper(parse_hyper(hyp_text, model));
-    model.set_local_neighbours(local_k);
 
     io::CsvWriter fit(out_dir + "/fit.csv", {"key", "value"});
     fit.row("kernel", kernel.name);  // the file-safe spelling: an expression's commas would split the cell
     fit.row("n", static_cast<long>(X.rows()));
+    std::string method = model.inference();
+    std::replace(method.begin(), method.end(), ',', ';');  // keep the CSV two columns wide
+    fit.row("inference", method);
     if (optimize) {
       gp::FitOptions options;
       options.max_factor = max_factor;
@@ -143,16 +154,25 @@ int main(int argc, char** argv) {
     for (std::size_t i = 0; i < names.size(); ++i) fit.row("dnlml_" + names[i], g[static_cast<Eigen::Index>(i)]);
     fit.row("jitter", model.jitter());
     if (time_repeats > 0) {
+      // One evaluation as an optimiser step runs it. The exact GP starts
+      // unfitted, so that fit() factorises afresh (given the same data it
+      // would only re-solve), as scikit-learn's evaluation does; Vecchia keeps
+      // its ordering and neighbour sets, which do not depend on the
+      // hyperparameters, and set_hyper evaluates NLML and gradient in one pass.
       double best = INFINITY;
-      // Unfitted, so that fit() factorises afresh (a fitted GP given the same
-      // data would only re-solve): one evaluation as an optimiser step runs it.
-      gp::GaussianProcess timed(model);
+      const std::unique_ptr<gp::Regression> timed = model.clone();
+      const Eigen::VectorXd at = timed->hyper();
       for (int r = 0; r < time_repeats; ++r) {
-        timed.forget_data();
         const auto t0 = std::chrono::steady_clock::now();
-        timed.fit(X, y);  // Cholesky included, as scikit-learn's evaluation does it
-        if (timed.last_fit_extended()) throw std::logic_error("timed fit did not factorise");
-        const Eigen::VectorXd gr = timed.nlml_gradient();
+        if (inference.method == gp::InferenceMethod::Exact) {
+          timed->forget_data();
+          timed->fit(X, y);
+          if (dynamic_cast<const gp::GaussianProcess&>(*timed).last_fit_extended())
+            throw std::logic_error("timed fit did not factorise");
+        } else {
+          timed->set_hyper(at);
+        }
+        const Eigen::VectorXd gr = timed->nlml_gradient();
         best = std::min(best, std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
         if (!gr.allFinite()) throw std::runtime_error("non-finite gradient");
       }

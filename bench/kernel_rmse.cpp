@@ -46,6 +46,10 @@ int main(int argc, char** argv) {
   app.add_option("--eval-every", cfg.eval_every, "Record RMSE every N turns (turn 1 and the last always)")
       ->check(io::whole_at_least(1))->capture_default_str();
   app.add_option("--bin", cfg.survey.bin_size_m, "Bin size of the GP observations, m")->check(io::positive())->capture_default_str();
+  bool raw_samples = false;
+  app.add_flag("--raw-samples", raw_samples, "Every sonar sample, unbinned (instead of --bin); needs --inference vecchia");
+  io::InferenceFlags inference;
+  inference.add_to(app);
   app.add_option("--lane-spacing", cfg.survey.lane_spacing_m, "Distance between survey legs, m")->check(io::positive())->capture_default_str();
   app.add_option("--snapshot-turn", cfg.snapshot_turn, "Save the predicted field after this turn")->check(io::whole_at_least(1))->capture_default_str();
   app.add_option("--snapshot-kernels", snapshot_text, "Kernels whose predicted fields are saved, as --kernels")
@@ -90,6 +94,16 @@ int main(int argc, char** argv) {
       if (app.count("--bin") == 0) cfg.survey.bin_size_m = 10.0;
       if (app.count("--eval-every") == 0) cfg.eval_every = 4;
       if (app.count("--regret-iterations") == 0) cfg.regret.rrt_iterations = 1500;
+    }
+    const gp::InferenceOptions how = inference.options();
+    cfg.inference = how.method;
+    cfg.vecchia = how.vecchia;
+    if (raw_samples) {
+      if (app.count("--bin")) throw io::InputError("--raw-samples", "with --bin", "one of the two");
+      if (how.method != gp::InferenceMethod::Vecchia)
+        throw io::InputError("--raw-samples", "--inference", "vecchia (an exact GP on every sample is O(n^3) in "
+                                                             "hundreds of thousands of samples)");
+      cfg.survey.bin_size_m = 0.0;
     }
     cfg.regret_enabled = !no_regret;
     if (!regret_turns.empty()) cfg.regret.turns = regret_turns, cfg.regret.turns_given = true;

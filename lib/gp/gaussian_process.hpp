@@ -13,32 +13,21 @@
 #include "safepath/gp/cholesky.hpp"
 #include "safepath/gp/grid_prediction.hpp"
 #include "safepath/gp/kernel.hpp"
+#include "safepath/gp/neighbours.hpp"
+#include "safepath/gp/regression.hpp"
 
 namespace safepath::gp {
 
-struct Prediction {
-  Eigen::VectorXd mean;        // posterior mean of f (= of y: zero mean, Gaussian noise)
-  Eigen::VectorXd var_latent;  // posterior variance of f (negative round-off clipped to 0, as GPML)
-  Eigen::VectorXd var_noisy;   // var_latent + sn^2
-};
-
-class GaussianProcess {
+class GaussianProcess final : public Regression {
  public:
   GaussianProcess(std::unique_ptr<Kernel> kernel, double log_sn);
   GaussianProcess(const GaussianProcess& other);
   GaussianProcess& operator=(const GaussianProcess& other);
   GaussianProcess(GaussianProcess&&) noexcept;
   GaussianProcess& operator=(GaussianProcess&&) noexcept;
-  ~GaussianProcess();
-
-  const Kernel& kernel() const { return *kernel_; }
-  double log_sn() const { return log_sn_; }
-  int num_hyper() const { return kernel_->num_hyper() + 1; }
-  // [kernel's log hyperparameters..., log sn]; names end with "log_sn".
-  Eigen::VectorXd hyper() const;
-  std::vector<std::string> hyper_names() const;
-  // Throws std::invalid_argument on a wrong count; refactorises if fitted.
-  void set_hyper(const Eigen::VectorXd& log_hyper);
+  ~GaussianProcess() override;
+  std::unique_ptr<Regression> clone() const override { return std::make_unique<GaussianProcess>(*this); }
+  std::string inference() const override { return "exact"; }
 
   // k nearest observations per prediction (0 = exact GP, the default).
   void set_local_neighbours(int k);
@@ -50,32 +39,32 @@ class GaussianProcess {
   // the same hyperparameters), the factor is extended by the new rows in
   // O(n^2 k) instead of refactorised in O(n^3); y may change in full. The
   // result equals a refactorisation up to round-off.
-  void fit(const Eigen::MatrixXd& X, const Eigen::VectorXd& y);
+  void fit(const Eigen::MatrixXd& X, const Eigen::VectorXd& y) override;
   // Back to unfitted, keeping kernel and hyperparameters (so that a following
   // set_hyper does not refactorise data about to be replaced).
-  void forget_data();
-  bool fitted() const { return fitted_; }
+  void forget_data() override;
+  bool fitted() const override { return fitted_; }
   // Whether the last fit() extended the previous factor (rather than factorising).
   bool last_fit_extended() const { return last_fit_extended_; }
-  Eigen::Index size() const { return X_.rows(); }
-  double jitter() const { return jitter_; }
+  Eigen::Index size() const override { return X_.rows(); }
+  double jitter() const override { return jitter_; }
 
   // Negative log marginal likelihood of the fitted data, and its gradient
   // w.r.t. hyper() (1/2 tr((Ky^-1 - a a') dKy/dtheta), contracted elementwise).
   // nlml_gradient works in a scratch matrix of the object's own: one thread
   // at a time per GaussianProcess (copies are independent).
-  double nlml() const;
-  Eigen::VectorXd nlml_gradient() const;
+  double nlml() const override;
+  Eigen::VectorXd nlml_gradient() const override;
 
   // Predictions at the rows of Xs, in blocks (mean-only is much cheaper).
-  Prediction predict(const Eigen::MatrixXd& Xs, bool with_variance = true) const;
+  Prediction predict(const Eigen::MatrixXd& Xs, bool with_variance = true) const override;
   // The mean at every cell centre of a grid: through the offset table of
   // grid_prediction.hpp when the kernel is stationary, prediction is exact and
   // the data sit on the grid's lattice (binned survey data do), else predict().
-  Eigen::VectorXd predict_grid_mean(const GridGeometry& grid) const;
+  Eigen::VectorXd predict_grid_mean(const GridGeometry& grid) const override;
 
  private:
-  struct NeighbourIndex;
+  void on_hyper_changed() override;  // refactorises if fitted
   void require_fitted(const char* what) const;
   void factorize();
   bool condition_on_more(const Eigen::MatrixXd& X, const Eigen::VectorXd& y);
@@ -83,8 +72,6 @@ class GaussianProcess {
   Prediction predict_exact(const Eigen::MatrixXd& Xs, bool with_variance) const;
   Prediction predict_local(const Eigen::MatrixXd& Xs, bool with_variance) const;
 
-  std::unique_ptr<Kernel> kernel_;
-  double log_sn_;
   int local_k_ = 0;
   bool fitted_ = false;
   bool last_fit_extended_ = false;
@@ -95,7 +82,7 @@ class GaussianProcess {
   double nlml_ = 0.0;
   double jitter_ = 0.0;
   mutable Eigen::MatrixXd gradient_work_;  // scratch of nlml_gradient (not copied)
-  std::shared_ptr<const NeighbourIndex> neighbours_;  // immutable once built; shared by copies
+  std::shared_ptr<const NearestNeighbours> neighbours_;  // immutable once built; shared by copies
 };
 
 // 1/2 y' Ky^-1 y + sum log diag L + n/2 log 2 pi, from a factor and alpha.

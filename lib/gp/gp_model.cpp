@@ -9,11 +9,14 @@
 
 namespace safepath::gp {
 
-GpModel::GpModel(const std::string& kernel_name, GpModelOptions options)
-    : options_(std::move(options)), gp_(make_kernel(kernel_name), options_.initial_log_sn) {
+GpModel::GpModel(const std::string& kernel_name, GpModelOptions options) : options_(std::move(options)) {
   if (!options_.schedule) options_.schedule = std::make_shared<EveryFourthTurn>();
-  const int k = options_.local_neighbours < 0 ? kernel_info(kernel_name).local_neighbours : options_.local_neighbours;
-  gp_.set_local_neighbours(k);
+  InferenceOptions inference;
+  inference.method = options_.inference;
+  inference.vecchia = options_.vecchia;
+  inference.local_neighbours =
+      options_.local_neighbours < 0 ? kernel_info(kernel_name).local_neighbours : options_.local_neighbours;
+  gp_ = make_regression(make_kernel(kernel_name), options_.initial_log_sn, inference);
 }
 
 TurnUpdate GpModel::update(int turn, const Eigen::MatrixXd& X, const Eigen::VectorXd& y) {
@@ -24,23 +27,27 @@ TurnUpdate GpModel::update(int turn, const Eigen::MatrixXd& X, const Eigen::Vect
     // A different, reproducible half at every refit.
     const std::uint64_t seed = options_.seed * 0x9E3779B97F4A7C15ULL + static_cast<std::uint64_t>(turn);
     const auto half = random_half(X.rows(), seed);
-    u.fit = fit_hyperparameters(gp_, select_rows(X, half), select_rows(y, half), options_.fit);
+    u.fit = fit_hyperparameters(*gp_, select_rows(X, half), select_rows(y, half), options_.fit);
     // New hyperparameters: the next fit factorises afresh, in the survey's order.
-    gp_.forget_data();
+    gp_->forget_data();
     order_.clear();
-    gp_.set_hyper(u.fit.hyper);
+    gp_->set_hyper(u.fit.hyper);
     u.refitted = true;
   }
-  if (!options_.incremental) {
-    gp_.forget_data();
-    order_.clear();
+  if (options_.inference == InferenceMethod::Vecchia) {
+    gp_->fit(X, y);  // orders the data itself
+  } else {
+    if (!options_.incremental) {
+      gp_->forget_data();
+      order_.clear();
+    }
+    // Earlier observations first, in the order the GP holds them, so that it
+    // extends its factor by this turn's new bins instead of refactorising.
+    const std::vector<Eigen::Index> rows = conditioning_order(X);
+    gp_->fit(select_rows(X, rows), select_rows(y, rows));
   }
-  // Earlier observations first, in the order the GP holds them, so that it
-  // extends its factor by this turn's new bins instead of refactorising.
-  const std::vector<Eigen::Index> rows = conditioning_order(X);
-  gp_.fit(select_rows(X, rows), select_rows(y, rows));
-  u.nlml = gp_.nlml();
-  u.hyper = gp_.hyper();
+  u.nlml = gp_->nlml();
+  u.hyper = gp_->hyper();
   u.fit_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return u;
 }

@@ -11,21 +11,26 @@
 
 #include "safepath/gp/gaussian_process.hpp"
 #include "safepath/gp/hyper_fit.hpp"
+#include "safepath/gp/inference.hpp"
 #include "safepath/gp/refit_schedule.hpp"
 
 namespace safepath::gp {
 
 struct GpModelOptions {
   double initial_log_sn = -2.302585092994045684;  // log 0.1 (kernel's own initial ell = 10, sf = 1)
-  // Neighbours for local prediction: -1 = the kernel's own (kernels.def's
-  // local_k, 10 for `nn`; gp::KernelInfo), 0 = exact, k > 0 = k nearest.
+  // The paper's exact GP, or the Vecchia approximation with these settings.
+  InferenceMethod inference = InferenceMethod::Exact;
+  VecchiaOptions vecchia;
+  // Exact inference's neighbours for local prediction: -1 = the kernel's own
+  // (kernels.def's local_k, 10 for `nn`; gp::KernelInfo), 0 = exact, k > 0 =
+  // k nearest. (Vecchia predicts from its m nearest.)
   int local_neighbours = -1;
   FitOptions fit;                            // max_factor 3 = the 200 % box
   std::uint64_t seed = 1;                    // random halves: seed and turn together
   std::shared_ptr<const RefitSchedule> schedule;  // null = EveryFourthTurn
-  // Between refits, extend the Cholesky factor by each turn's new bins
-  // (O(n^2 k)); false refactorises every turn (O(n^3)), the reference the
-  // tests hold the incremental path to.
+  // Exact inference, between refits: extend the Cholesky factor by each
+  // turn's new bins (O(n^2 k)); false refactorises every turn (O(n^3)), the
+  // reference the tests hold the incremental path to.
   bool incremental = true;
 };
 
@@ -46,15 +51,15 @@ class GpModel {
   // After survey turn `turn` with all (binned) observations so far.
   TurnUpdate update(int turn, const Eigen::MatrixXd& X, const Eigen::VectorXd& y);
   // Mean (and, if asked, variances) at the rows of Xs, e.g. Field::cell_centers().
-  Prediction predict(const Eigen::MatrixXd& Xs, bool with_variance = false) const { return gp_.predict(Xs, with_variance); }
+  Prediction predict(const Eigen::MatrixXd& Xs, bool with_variance = false) const { return gp_->predict(Xs, with_variance); }
 
   // Mean at every cell centre of a grid (fast path for binned survey data).
-  Eigen::VectorXd predict_grid_mean(const GridGeometry& grid) const { return gp_.predict_grid_mean(grid); }
+  Eigen::VectorXd predict_grid_mean(const GridGeometry& grid) const { return gp_->predict_grid_mean(grid); }
 
-  const GaussianProcess& gp() const { return gp_; }
+  const Regression& regression() const { return *gp_; }
   const RefitSchedule& schedule() const { return *options_.schedule; }
-  std::string kernel_name() const { return gp_.kernel().name(); }
-  std::vector<std::string> hyper_names() const { return gp_.hyper_names(); }
+  std::string kernel_name() const { return gp_->kernel().name(); }
+  std::vector<std::string> hyper_names() const { return gp_->hyper_names(); }
 
  private:
   // The rows of X in conditioning order: the observations the GP already
@@ -62,7 +67,7 @@ class GpModel {
   std::vector<Eigen::Index> conditioning_order(const Eigen::MatrixXd& X);
 
   GpModelOptions options_;
-  GaussianProcess gp_;
+  std::unique_ptr<Regression> gp_;
   std::vector<std::pair<double, double>> order_;  // observation positions as the GP holds them
 };
 

@@ -21,14 +21,14 @@ void box_around(const Eigen::VectorXd& log_hyper, double max_factor, Eigen::Vect
   upper = log_hyper.array() + half;
 }
 
-FitResult fit_hyperparameters(const GaussianProcess& model, const Eigen::MatrixXd& X, const Eigen::VectorXd& y,
+FitResult fit_hyperparameters(const Regression& model, const Eigen::MatrixXd& X, const Eigen::VectorXd& y,
                               const FitOptions& options) {
-  GaussianProcess gp(model);
+  const std::unique_ptr<Regression> gp = model.clone();
   FitResult result;
-  result.start = gp.hyper();
+  result.start = gp->hyper();
   box_around(result.start, options.max_factor, result.lower, result.upper);
-  gp.fit(X, y);  // throws if the start itself cannot be factorised
-  result.start_nlml = gp.nlml();
+  gp->fit(X, y);  // throws if the start itself cannot be factorised
+  result.start_nlml = gp->nlml();
   result.hyper = result.start;
   result.nlml = result.start_nlml;
 
@@ -40,9 +40,11 @@ FitResult fit_hyperparameters(const GaussianProcess& model, const Eigen::MatrixX
     ++evaluations;
     // Guard against round-off just outside the box.
     const Eigen::VectorXd inside = h.cwiseMax(result.lower).cwiseMin(result.upper);
+    double f = 0.0;
     try {
-      gp.set_hyper(inside);
-      if (!gp.fitted()) gp.fit(X, y);
+      gp->set_hyper(inside);
+      if (!gp->fitted()) gp->fit(X, y);
+      f = gp->nlml_and_gradient(grad);
     } catch (const CholeskyError&) {
       // An unusable point: report it as far worse than anything seen, so the
       // line search backs off (finite, so LBFGSpp's arithmetic stays sane).
@@ -50,8 +52,6 @@ FitResult fit_hyperparameters(const GaussianProcess& model, const Eigen::MatrixX
       grad.setZero();
       return result.nlml + 1e10 * (1.0 + std::abs(result.nlml));
     }
-    const double f = gp.nlml();
-    grad = gp.nlml_gradient();
     if (f < result.nlml) {
       result.nlml = f;
       result.hyper = inside;
@@ -81,8 +81,8 @@ FitResult fit_hyperparameters(const GaussianProcess& model, const Eigen::MatrixX
   return result;
 }
 
-std::vector<Eigen::Index> random_half(Eigen::Index n, std::uint64_t seed) {
-  std::vector<Eigen::Index> idx(static_cast<std::size_t>(n));
+std::vector<Eigen::Index> random_permutation(Eigen::Index n, std::uint64_t seed) {
+  std::vector<Eigen::Index> idx(static_cast<std::size_t>(std::max<Eigen::Index>(0, n)));
   for (Eigen::Index i = 0; i < n; ++i) idx[static_cast<std::size_t>(i)] = i;
   std::mt19937_64 rng(seed);
   for (std::size_t i = idx.size(); i > 1; --i) {
@@ -90,8 +90,13 @@ std::vector<Eigen::Index> random_half(Eigen::Index n, std::uint64_t seed) {
     const auto j = static_cast<std::size_t>((static_cast<unsigned __int128>(rng()) * i) >> 64);
     std::swap(idx[i - 1], idx[j]);
   }
+  return idx;
+}
+
+std::vector<Eigen::Index> random_half(Eigen::Index n, std::uint64_t seed) {
+  std::vector<Eigen::Index> idx = random_permutation(n, seed);
+  if (n == 0) return idx;
   idx.resize(static_cast<std::size_t>(std::max<Eigen::Index>(1, n / 2)));
-  if (n == 0) idx.clear();
   std::sort(idx.begin(), idx.end());
   return idx;
 }

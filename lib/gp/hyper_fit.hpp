@@ -8,7 +8,8 @@
 #include <string>
 #include <vector>
 
-#include "safepath/gp/gaussian_process.hpp"
+#include "safepath/gp/cholesky.hpp"
+#include "safepath/gp/regression.hpp"
 
 namespace safepath::gp {
 
@@ -39,12 +40,15 @@ void box_around(const Eigen::VectorXd& log_hyper, double max_factor, Eigen::Vect
 // Starts from model's current hyperparameters; returns the best point found,
 // even when LBFGSpp's line search throws. `model` itself is not changed.
 // Throws CholeskyError if not even the start point can be factorised.
-FitResult fit_hyperparameters(const GaussianProcess& model, const Eigen::MatrixXd& X, const Eigen::VectorXd& y,
+FitResult fit_hyperparameters(const Regression& model, const Eigen::MatrixXd& X, const Eigen::VectorXd& y,
                               const FitOptions& options = {});
 
+// A seeded permutation of 0..n-1. Deterministic: a Fisher-Yates shuffle on
+// std::mt19937_64 with an explicit bounded transform, so no library
+// distribution is involved.
+std::vector<Eigen::Index> random_permutation(Eigen::Index n, std::uint64_t seed);
 // A seeded random half (floor(n/2), at least 1) of the row indices 0..n-1,
-// ascending. Deterministic: a Fisher-Yates shuffle on std::mt19937_64 with an
-// explicit bounded transform, so no library distribution is involved.
+// ascending: the first half of random_permutation(n, seed).
 std::vector<Eigen::Index> random_half(Eigen::Index n, std::uint64_t seed);
 // The rows of X and y at `rows`.
 Eigen::MatrixXd select_rows(const Eigen::MatrixXd& X, const std::vector<Eigen::Index>& rows);

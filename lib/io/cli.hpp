@@ -12,6 +12,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include "safepath/gp/inference.hpp"
 #include "safepath/io/error.hpp"
 #include "safepath/io/sweep.hpp"
 
@@ -108,6 +109,37 @@ struct SweepFlags {
     Sweep s = shard.empty() ? Sweep{} : parse_shard(shard);
     s.merge_only = merge;
     return s;
+  }
+};
+
+// How the GP conditions on its data (gp/inference.hpp): --inference,
+// --neighbours, --ordering, --ordering-seed. options() once the line is parsed.
+struct InferenceFlags {
+  std::string method = "exact", ordering = "maxmin";
+  gp::VecchiaOptions vecchia;
+
+  void add_to(CLI::App& app) {
+    app.add_option("--inference", method,
+                   "exact (the paper's: a Cholesky factor of all observations) or vecchia (each observation "
+                   "conditioned on its --neighbours nearest earlier ones, predictions on the nearest observations)")
+        ->capture_default_str()
+        ->check(one_of({"exact", "vecchia"}, "inference methods"));
+    app.add_option("--neighbours", vecchia.neighbours, "With --inference vecchia: m, the size of each conditioning set")
+        ->capture_default_str()
+        ->check(whole_at_least(1));
+    app.add_option("--ordering", ordering,
+                   "With --inference vecchia: maxmin (each next observation the farthest from those before it) or "
+                   "random")
+        ->capture_default_str()
+        ->check(one_of({"maxmin", "random"}, "orderings"));
+    app.add_option("--ordering-seed", vecchia.seed, "With --ordering random: its seed")->capture_default_str();
+  }
+  gp::InferenceOptions options() const {
+    gp::InferenceOptions o;
+    o.method = gp::parse_inference(method, "--inference");
+    o.vecchia = vecchia;
+    o.vecchia.ordering = gp::parse_ordering(ordering, "--ordering");
+    return o;
   }
 };
 

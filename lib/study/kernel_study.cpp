@@ -55,7 +55,10 @@ std::string hyper_text(const std::vector<std::string>& names, const Eigen::Vecto
 // One scenario × kernel × seed: the whole survey, a row per recorded turn.
 void run_unit(const Unit& u, const KernelStudyConfig& cfg, const io::UnitStore& store, io::Progress& progress) {
   const field::Field& truth = u.scenario->truth;
-  SurveyedGp run(truth, cfg.survey, u.seed, u.kernel);
+  gp::GpModelOptions options;
+  options.inference = cfg.inference;
+  options.vecchia = cfg.vecchia;
+  SurveyedGp run(truth, cfg.survey, u.seed, u.kernel, options);
   auto& sv = run.survey;
   auto& model = run.model;
   const int last = cfg.turns > 0 ? std::min(cfg.turns, sv.num_legs()) : sv.num_legs();
@@ -132,6 +135,8 @@ std::string settings_key(const KernelStudyConfig& c) {
   k << "kernel_rmse v3 turns=" << c.turns << " eval_every=" << c.eval_every << " snapshot=" << c.snapshot_turn
     << " " << survey::settings_key(s) << " "
     << (c.regret_enabled ? regret_settings(c.regret) : std::string("regret off"));
+  // Only a non-exact inference extends the key, so units of the paper's exact GP stay valid.
+  if (c.inference != gp::InferenceMethod::Exact) k << " inference=" << gp::settings_key({c.inference, c.vecchia, 0});
   return k.str();
 }
 

@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "safepath/gp/inference.hpp"
 #include "safepath/io/sweep.hpp"
 #include "safepath/scenario/scenario.hpp"
 #include "safepath/study/kernel_regret.hpp"
@@ -23,7 +24,10 @@ struct KernelStudyConfig {
   std::vector<std::uint64_t> seeds{1};
   int turns = 0;       // 0 = the whole survey
   int eval_every = 1;  // record a row every N turns (turn 1 and the last always)
-  survey::SurveyConfig survey;
+  survey::SurveyConfig survey;  // bin_size_m = 0: every sonar sample (with Vecchia inference)
+  // The paper's exact GP, or Vecchia (gp/vecchia.hpp) with these settings.
+  gp::InferenceMethod inference = gp::InferenceMethod::Exact;
+  gp::VecchiaOptions vecchia;
   int snapshot_turn = 36;  // predicted fields saved after this turn (the paper's Fig. 3) ...
   std::vector<std::string> snapshot_kernels{"matern_add", "se"};  // ... for these kernels
   // The regret study (study/kernel_regret.hpp) at these checkpoints, off

@@ -12,8 +12,10 @@
 namespace safepath::study {
 
 struct SurveyedGp {
-  SurveyedGp(const field::Field& truth, survey::SurveyConfig config, std::uint64_t seed, const std::string& kernel)
-      : survey(truth, with_seed(config, seed)), model(kernel, model_options(seed)) {}
+  // `options` beyond the seed (inference, schedule, ...): the seed is the unit's.
+  SurveyedGp(const field::Field& truth, survey::SurveyConfig config, std::uint64_t seed, const std::string& kernel,
+             gp::GpModelOptions options = {})
+      : survey(truth, with_seed(config, seed)), model(kernel, with_seed(std::move(options), seed)) {}
 
   survey::LawnmowerSurvey survey;
   gp::GpModel model;
@@ -23,8 +25,7 @@ struct SurveyedGp {
     c.seed = seed;
     return c;
   }
-  static gp::GpModelOptions model_options(std::uint64_t seed) {
-    gp::GpModelOptions o;
+  static gp::GpModelOptions with_seed(gp::GpModelOptions o, std::uint64_t seed) {
     o.seed = seed;
     return o;
   }

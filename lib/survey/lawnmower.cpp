@@ -21,7 +21,8 @@ const SurveyConfig& validated(const SurveyConfig& config) {
   check_positive(config.max_range_m, "max_range_m");
   check_positive(config.ping_spacing_m, "ping_spacing_m");
   check_positive(config.sample_spacing_m, "sample_spacing_m");
-  check_positive(config.bin_size_m, "bin_size_m");
+  if (!(config.bin_size_m >= 0) || !std::isfinite(config.bin_size_m))
+    throw io::InputError("survey settings", "bin_size_m", "a positive number, or 0 for every sample unbinned");
   if (!(config.min_range_m >= 0) || config.min_range_m > config.max_range_m)
     throw io::InputError("survey settings", "min_range_m", "a number in [0, max_range_m]");
   if (!(config.noise_fraction >= 0)) throw io::InputError("survey settings", "noise_fraction", "a number >= 0");
@@ -40,12 +41,28 @@ std::string settings_key(const SurveyConfig& c) {
 }
 
 LawnmowerSurvey::LawnmowerSurvey(const field::Field& truth, const SurveyConfig& config)
-    : truth_(truth), config_(validated(config)), bins_(truth, config_.bin_size_m),
+    : truth_(truth), config_(validated(config)),
       coverage_(truth.cols(), truth.rows(), truth.cell_size(), truth.x0(), truth.y0(), 0.0) {
   x_first_ = truth.x0() + config.first_leg_offset_m;
   num_legs_ = 0;
   while (leg_x(num_legs_) < truth.x0() + truth.width()) ++num_legs_;
   noise_amplitude_ = config.noise_fraction * truth.max_value();
+  if (config_.bin_size_m > 0) bins_.emplace(truth, config_.bin_size_m);
+}
+
+Observations LawnmowerSurvey::observations() const {
+  if (bins_) return bins_->observations();
+  Observations o;
+  o.X.resize(static_cast<Eigen::Index>(samples_.size()), 2);
+  o.y.resize(static_cast<Eigen::Index>(samples_.size()));
+  o.count.assign(samples_.size(), 1);
+  for (std::size_t i = 0; i < samples_.size(); ++i) {
+    const auto r = static_cast<Eigen::Index>(i);
+    o.X(r, 0) = samples_[i].x;
+    o.X(r, 1) = samples_[i].y;
+    o.y[r] = samples_[i].value;
+  }
+  return o;
 }
 
 bool LawnmowerSurvey::advance() {
@@ -70,7 +87,7 @@ bool LawnmowerSurvey::advance() {
         if (!truth_.contains(x, y) || x == truth_.x0() + truth_.width()) continue;
         const double value = truth_.sample(x, y) + noise;
         samples_.push_back({x, y, value, leg});
-        bins_.add(x, y, value);
+        if (bins_) bins_->add(x, y, value);
         coverage_.at(coverage_.col_of(x), coverage_.row_of(y)) = 1.0;
       }
   }

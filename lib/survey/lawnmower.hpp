@@ -4,6 +4,7 @@
 // sides between the occluded near range and the maximum range. A "turn" is the
 // end of one leg, so after turn t the survey has run t legs.
 #include <cstdint>
+#include <optional>
 #include <vector>
 
 #include <string>
@@ -21,7 +22,7 @@ struct SurveyConfig {
   double ping_spacing_m = 1.0;      // along-track
   double sample_spacing_m = 1.0;    // across-track
   double noise_fraction = 1e-4;     // uniform ±0.01 % of the field's maximum (paper)
-  double bin_size_m = 5.0;          // square bins the GP sees
+  double bin_size_m = 5.0;          // square bins the GP sees; 0 = every sample, unbinned
   std::uint64_t seed = 1;           // sensor noise
 };
 
@@ -56,8 +57,9 @@ class LawnmowerSurvey {
   bool leg_northbound(int k) const { return k % 2 == 0; }
 
   const std::vector<SonarSample>& samples() const { return samples_; }
-  // Binned observations so far (bin means at bin centres).
-  Observations observations() const { return bins_.observations(); }
+  // Binned observations so far (bin means at bin centres), or with
+  // bin_size_m = 0 every sample so far, in survey order.
+  Observations observations() const;
   // 1 where a cell has received at least one sonar sample, else 0.
   const field::Field& coverage() const { return coverage_; }
   const SurveyConfig& config() const { return config_; }
@@ -70,7 +72,7 @@ class LawnmowerSurvey {
   int turns_done_ = 0;
   double noise_amplitude_;
   std::vector<SonarSample> samples_;
-  BinGrid bins_;
+  std::optional<BinGrid> bins_;  // none when unbinned
   field::Field coverage_;
 };
 

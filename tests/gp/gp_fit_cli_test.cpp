@@ -9,6 +9,7 @@
 #include <fstream>
 
 #include "safepath/gp/gaussian_process.hpp"
+#include "safepath/gp/vecchia.hpp"
 #include "safepath/gp/registry.hpp"
 #include "safepath/io/atomic_file.hpp"
 #include "safepath/io/csv.hpp"
@@ -90,6 +91,36 @@ TEST_F(GpFitCli, ResultsMatchTheLibrary) {
     EXPECT_NEAR(row[3], p.var_latent[i], 1e-13);
     EXPECT_NEAR(row[4], p.var_noisy[i], 1e-13);
   }
+}
+
+TEST_F(GpFitCli, VecchiaResultsMatchTheLibrary) {
+  const CliResult r = run("--train " + path("train.csv") + " --kernel matern3 --hyp 2.5,-0.3,-2 --inference vecchia "
+                          "--neighbours 6 --ordering random --ordering-seed 9 --time-repeats 2 --query " + path("query.csv"));
+  ASSERT_EQ(r.code, 0) << r.err;
+  const auto kv = testing::read_key_values(path("out/fit.csv"));
+  VecchiaOptions o;
+  o.neighbours = 6;
+  o.ordering = VecchiaOrdering::Random;
+  o.seed = 9;
+  VecchiaGp gp(make_kernel("matern3"), -2.0, o);
+  gp.set_hyper(Eigen::Vector3d(2.5, -0.3, -2.0));
+  gp.fit(X, y);
+  EXPECT_NEAR(kv.at("nlml"), gp.nlml(), 1e-12 * std::abs(gp.nlml()));
+  EXPECT_NEAR(kv.at("dnlml_log_ell"), gp.nlml_gradient()[0], 1e-10);
+  EXPECT_GT(kv.at("nlml_grad_seconds"), 0.0);
+  EXPECT_NE(io::read_file(path("out/fit.csv")).find("\ninference,vecchia(m=6; random; seed 9)\n"), std::string::npos);
+  const auto pred = io::read_numeric_csv(path("out/predictions.csv"));
+  Eigen::MatrixXd Xs(3, 2);
+  Xs << 1.5, 2.5, 50, 50, 99, 3;
+  const Prediction p = gp.predict(Xs);
+  for (Eigen::Index i = 0; i < 3; ++i) EXPECT_NEAR(pred.rows[static_cast<std::size_t>(i)][2], p.mean[i], 1e-13);
+}
+
+TEST_F(GpFitCli, BadInferenceSettingsAreErrors) {
+  expect_error("--train " + path("train.csv") + " --inference laplace", {"--inference", "laplace", "exact, vecchia"});
+  expect_error("--train " + path("train.csv") + " --inference vecchia --ordering morton", {"--ordering", "morton"});
+  expect_error("--train " + path("train.csv") + " --inference vecchia --neighbours 0", {"--neighbours"});
+  expect_error("--train " + path("train.csv") + " --inference vecchia --local-k 5", {"--local-k", "--neighbours"});
 }
 
 TEST_F(GpFitCli, OptimizeLowersTheNlml) {

@@ -63,7 +63,7 @@ TEST(HyperFit, EveryUpdateStaysInsideTheBoxAndTheBoxBinds) {
     GpModelOptions options;
     options.schedule = std::make_shared<EveryTurn>();
     GpModel model(name, options);
-    Eigen::VectorXd previous = model.gp().hyper();
+    Eigen::VectorXd previous = model.regression().hyper();
     bool bound_hit = false;
     for (int turn = 1; turn <= 4; ++turn) {
       const TurnUpdate u = model.update(turn, X, y);
@@ -149,7 +149,7 @@ TEST(GpModel, RefitsOnScheduledTurnsAndConditionsOnAllData) {
   const Eigen::MatrixXd X = random_points(120, 131);
   const Eigen::VectorXd y = step_field(X, 132);
   GpModel model("matern3");
-  Eigen::VectorXd previous = model.gp().hyper();
+  Eigen::VectorXd previous = model.regression().hyper();
   for (int turn = 1; turn <= 9; ++turn) {
     const Eigen::Index n = 12 * turn + 10;  // data grows turn by turn
     const TurnUpdate u = model.update(turn, X.topRows(n), y.head(n));
@@ -157,27 +157,52 @@ TEST(GpModel, RefitsOnScheduledTurnsAndConditionsOnAllData) {
     if (!u.refitted) {
       EXPECT_EQ(u.hyper, previous) << turn;
     }
-    EXPECT_EQ(model.gp().size(), n);
-    EXPECT_DOUBLE_EQ(u.nlml, model.gp().nlml());
+    EXPECT_EQ(model.regression().size(), n);
+    EXPECT_DOUBLE_EQ(u.nlml, model.regression().nlml());
     previous = u.hyper;
   }
   // Deterministic: the same sequence gives the same hyperparameters.
   GpModel again("matern3");
   for (int turn = 1; turn <= 9; ++turn) again.update(turn, X.topRows(12 * turn + 10), y.head(12 * turn + 10));
-  EXPECT_EQ(again.gp().hyper(), model.gp().hyper());
+  EXPECT_EQ(again.regression().hyper(), model.regression().hyper());
   EXPECT_EQ(model.predict(X).mean.size(), X.rows());
 }
 
+int local_k(const GpModel& model) { return dynamic_cast<const GaussianProcess&>(model.regression()).local_neighbours(); }
+
 TEST(GpModel, NnPredictsLocallyByDefaultOthersExactly) {
-  EXPECT_EQ(GpModel("nn").gp().local_neighbours(), 10);
-  EXPECT_EQ(GpModel("matern_add").gp().local_neighbours(), 0);
+  EXPECT_EQ(local_k(GpModel("nn")), 10);
+  EXPECT_EQ(local_k(GpModel("matern_add")), 0);
   // From kernels.def, so an expression with an nn part predicts locally too.
-  EXPECT_EQ(GpModel("sum(scale(nn),scale(matern3))").gp().local_neighbours(), 10);
-  EXPECT_EQ(GpModel("prod(scale(se),matern1)").gp().local_neighbours(), 0);
+  EXPECT_EQ(local_k(GpModel("sum(scale(nn),scale(matern3))")), 10);
+  EXPECT_EQ(local_k(GpModel("prod(scale(se),matern1)")), 0);
   GpModelOptions o;
   o.local_neighbours = 7;
-  EXPECT_EQ(GpModel("se", o).gp().local_neighbours(), 7);
-  EXPECT_DOUBLE_EQ(GpModel("se").gp().log_sn(), std::log(0.1));
+  EXPECT_EQ(local_k(GpModel("se", o)), 7);
+  EXPECT_DOUBLE_EQ(GpModel("se").regression().log_sn(), std::log(0.1));
+  EXPECT_EQ(GpModel("se").regression().inference(), "exact");
+  o.inference = InferenceMethod::Vecchia;
+  o.vecchia.neighbours = 12;
+  EXPECT_EQ(GpModel("nn", o).regression().inference(), "vecchia(m=12, maxmin)");
+}
+
+TEST(GpModel, VecchiaInferenceRunsTheSurveyTimeSchedule) {
+  const Eigen::MatrixXd X = testing::random_points(600, 5);
+  const Eigen::VectorXd y = testing::step_field(X, 6);
+  GpModelOptions o;
+  o.inference = InferenceMethod::Vecchia;
+  o.vecchia.neighbours = 10;
+  GpModel model("matern3", o);
+  const TurnUpdate first = model.update(1, X.topRows(300), y.head(300));
+  EXPECT_TRUE(first.refitted);
+  EXPECT_LE(first.fit.nlml, first.fit.start_nlml);
+  const TurnUpdate second = model.update(2, X, y);
+  EXPECT_FALSE(second.refitted);
+  EXPECT_EQ(second.hyper, first.hyper);
+  VecchiaGp same(make_kernel("matern3"), 0.0, o.vecchia);
+  same.set_hyper(first.hyper);
+  same.fit(X, y);
+  EXPECT_EQ(second.nlml, same.nlml());
 }
 
 }  // namespace

@@ -142,8 +142,8 @@ TEST(IncrementalGp, SurveyRmseCurveEqualsRefactorisingEveryTurn) {
       b.survey.advance();
       const survey::Observations oa = a.survey.observations(), ob = b.survey.observations();
       const TurnUpdate ua = a.model.update(t, oa.X, oa.y), ub = b.model.update(t, ob.X, ob.y);
-      extended += a.model.gp().last_fit_extended();
-      EXPECT_FALSE(b.model.gp().last_fit_extended());
+      extended += dynamic_cast<const gp::GaussianProcess&>(a.model.regression()).last_fit_extended();
+      EXPECT_FALSE(dynamic_cast<const gp::GaussianProcess&>(b.model.regression()).last_fit_extended());
       const double ra = std::sqrt((a.model.predict_grid_mean(grid) - truth).squaredNorm() / truth.size());
       const double rb = std::sqrt((b.model.predict_grid_mean(grid) - truth).squaredNorm() / truth.size());
       EXPECT_NEAR(ra, rb, 1e-9 * rb) << kernel << " turn " << t;

@@ -79,6 +79,29 @@ TEST(LawnmowerSurvey, BinsAreTheMeansOfTheirSamplesAtTheBinCentre) {
   }
 }
 
+TEST(LawnmowerSurvey, BinSizeZeroGivesEverySampleUnbinnedInSurveyOrder) {
+  const field::Field truth = test_field();
+  SurveyConfig cfg;
+  cfg.bin_size_m = 0;
+  LawnmowerSurvey sv(truth, cfg);
+  sv.advance_to(3);
+  const Observations obs = sv.observations();
+  ASSERT_EQ(static_cast<std::size_t>(obs.size()), sv.samples().size());
+  ASSERT_GT(obs.size(), 0);
+  for (std::size_t i = 0; i < sv.samples().size(); ++i) {
+    const auto r = static_cast<Eigen::Index>(i);
+    EXPECT_EQ(obs.X(r, 0), sv.samples()[i].x);
+    EXPECT_EQ(obs.X(r, 1), sv.samples()[i].y);
+    EXPECT_EQ(obs.y[r], sv.samples()[i].value);
+    EXPECT_EQ(obs.count[i], 1);
+  }
+  // The same samples as a binned survey of the same seed sees.
+  LawnmowerSurvey binned(truth, SurveyConfig{});
+  binned.advance_to(3);
+  ASSERT_EQ(binned.samples().size(), sv.samples().size());
+  EXPECT_EQ(binned.samples().back().value, sv.samples().back().value);
+}
+
 TEST(LawnmowerSurvey, SameSeedSameDataDifferentSeedDifferentNoise) {
   const field::Field truth = test_field();
   SurveyConfig cfg;

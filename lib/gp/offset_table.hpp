@@ -1,0 +1,51 @@
+#pragma once
+// A stationary kernel on lattice data: when every input sits on one square
+// lattice (sonar samples at cell centres, bin centres), k(x_a, x_b) is a
+// function of the integer offset between the two lattice points, so a table
+// of k and its gradient over offsets replaces every kernel evaluation of a
+// likelihood pass with a lookup. Offsets beyond the table's radius fall back
+// to the kernel itself (the caller checks contains()).
+#include <Eigen/Core>
+#include <cstdint>
+#include <optional>
+#include <vector>
+
+#include "safepath/gp/kernel.hpp"
+
+namespace safepath::gp {
+
+// Integer lattice coordinates: x = x0 + ix * spacing, y = y0 + iy * spacing.
+struct LatticeCoordinates {
+  double spacing = 0.0, x0 = 0.0, y0 = 0.0;
+  std::vector<std::int32_t> ix, iy;
+};
+
+// The coarsest lattice the rows of X (n x 2) sit on, if any: spacing = the
+// smallest gap between distinct coordinates (so a lattice whose points are
+// never one step apart is missed: it only costs speed), every coordinate a whole number
+// of spacings from the minimum (within 1e-6 of a spacing). Nothing for
+// scattered points, fewer than two distinct coordinates, or a lattice wider
+// than 2^30 steps.
+std::optional<LatticeCoordinates> lattice_coordinates(const Eigen::MatrixXd& X);
+
+class OffsetTable {
+ public:
+  // k at every offset (dx, dy) * spacing with |dx|, |dy| <= radius, and with
+  // `with_gradient` its derivatives w.r.t. the kernel's log hyperparameters.
+  // Requires kernel.stationary().
+  OffsetTable(const Kernel& kernel, double spacing, int radius, bool with_gradient);
+
+  bool contains(int dx, int dy) const { return dx >= -radius_ && dx <= radius_ && dy >= -radius_ && dy <= radius_; }
+  // [k, dk/dtheta_0, ...] at offset (dx, dy); contains(dx, dy) must hold.
+  const double* at(int dx, int dy) const {
+    return values_.data() + (static_cast<std::size_t>(dy + radius_) * side_ + static_cast<std::size_t>(dx + radius_)) * stride_;
+  }
+  int stride() const { return static_cast<int>(stride_); }
+
+ private:
+  int radius_;
+  std::size_t side_, stride_;
+  std::vector<double> values_;
+};
+
+}  // namespace safepath::gp

@@ -1,0 +1,300 @@
+#include "safepath/gp/vecchia.hpp"
+
+#include <cmath>
+#include <optional>
+#include <stdexcept>
+
+#include "safepath/gp/cholesky.hpp"
+#include "safepath/gp/hyper_fit.hpp"
+#include "safepath/gp/parallel.hpp"
+
+namespace safepath::gp {
+namespace {
+
+constexpr double kLog2Pi = 1.8378770664093454836;
+constexpr Eigen::Index kTermsPerBlock = 512;  // fixed, so sums do not depend on the thread count
+
+}  // namespace
+
+VecchiaGp::VecchiaGp(std::unique_ptr<Kernel> kernel, double log_sn, VecchiaOptions options)
+    : Regression(std::move(kernel), log_sn), options_(options) {
+  if (options_.neighbours < 1)
+    throw std::invalid_argument("Vecchia GP: neighbours must be at least 1, found " + std::to_string(options_.neighbours));
+}
+
+VecchiaGp::VecchiaGp(const VecchiaGp& o)
+    : Regression(o),
+      options_(o.options_),
+      fitted_(o.fitted_),
+      X_(o.X_),
+      y_(o.y_),
+      Xo_(o.Xo_),
+      yo_(o.yo_),
+      order_(o.order_),
+      sets_(o.sets_),
+      neighbours_(o.neighbours_),
+      lattice_(o.lattice_),
+      nlml_(o.nlml_),
+      have_gradient_(o.have_gradient_),
+      gradient_(o.gradient_) {}
+
+VecchiaGp& VecchiaGp::operator=(const VecchiaGp& o) {
+  if (this != &o) *this = VecchiaGp(o);
+  return *this;
+}
+
+VecchiaGp::VecchiaGp(VecchiaGp&&) noexcept = default;
+VecchiaGp& VecchiaGp::operator=(VecchiaGp&&) noexcept = default;
+VecchiaGp::~VecchiaGp() = default;
+
+std::string VecchiaGp::inference() const {
+  std::string s = "vecchia(m=" + std::to_string(options_.neighbours) + ", " + to_string(options_.ordering);
+  if (options_.ordering == VecchiaOrdering::Random) s += ", seed " + std::to_string(options_.seed);
+  return s + ")";
+}
+
+void VecchiaGp::fit(const Eigen::MatrixXd& X, const Eigen::VectorXd& y) {
+  check_data(X, y, "VecchiaGp::fit");
+  fitted_ = false;
+  have_gradient_ = false;
+  X_ = X;
+  y_ = y;
+  order_ = options_.ordering == VecchiaOrdering::MaxMin ? maxmin_order(X_) : random_permutation(X_.rows(), options_.seed);
+  Xo_ = select_rows(X_, order_);
+  yo_ = select_rows(y_, order_);
+  sets_ = std::make_shared<const ConditioningSets>(nearest_earlier(Xo_, options_.neighbours));
+  lattice_.reset();
+  if (kernel_->stationary())
+    if (auto l = lattice_coordinates(Xo_)) lattice_ = std::make_shared<const LatticeCoordinates>(std::move(*l));
+  neighbours_ = std::make_shared<const NearestNeighbours>(X_);
+  nlml_ = evaluate(nullptr);
+  fitted_ = true;
+}
+
+void VecchiaGp::forget_data() {
+  fitted_ = false;
+  have_gradient_ = false;
+  X_.resize(0, 2);
+  y_.resize(0);
+  Xo_.resize(0, 2);
+  yo_.resize(0);
+  order_.clear();
+  sets_.reset();
+  neighbours_.reset();
+  lattice_.reset();
+  nlml_ = 0.0;
+}
+
+void VecchiaGp::on_hyper_changed() {
+  if (!fitted_) return;
+  fitted_ = false;  // stays so if a conditioning block fails
+  have_gradient_ = false;
+  Eigen::VectorXd g;
+  nlml_ = evaluate(&g);
+  gradient_ = std::move(g);
+  have_gradient_ = true;
+  fitted_ = true;
+}
+
+void VecchiaGp::require_fitted(const char* what) const {
+  if (!fitted_) throw std::logic_error(std::string("VecchiaGp::") + what + ": call fit() first");
+}
+
+double VecchiaGp::nlml() const {
+  require_fitted("nlml");
+  return nlml_;
+}
+
+Eigen::VectorXd VecchiaGp::nlml_gradient() const {
+  require_fitted("nlml_gradient");
+  if (!have_gradient_) {
+    evaluate(&gradient_);
+    have_gradient_ = true;
+  }
+  return gradient_;
+}
+
+double VecchiaGp::nlml_and_gradient(Eigen::VectorXd& gradient) const {
+  gradient = nlml_gradient();
+  return nlml_;
+}
+
+namespace {
+
+// In-place Cholesky factor of the symmetric q x q matrix at A (column-major,
+// leading dimension lda; lower triangle read and written), left-looking so
+// that every inner loop runs down a contiguous column. For the small blocks
+// here this is faster than a general library routine's dispatch. False if
+// the matrix is not positive definite.
+bool cholesky_in_place(double* A, Eigen::Index q, Eigen::Index lda) {
+  for (Eigen::Index j = 0; j < q; ++j) {
+    double* cj = A + j * lda;
+    Eigen::Index k = 0;
+    // Four earlier columns per sweep down column j: a quarter of the stores.
+    for (; k + 4 <= j; k += 4) {
+      const double l0 = A[k * lda + j], l1 = A[(k + 1) * lda + j], l2 = A[(k + 2) * lda + j], l3 = A[(k + 3) * lda + j];
+      const double *c0 = A + k * lda, *c1 = c0 + lda, *c2 = c1 + lda, *c3 = c2 + lda;
+      for (Eigen::Index i = j; i < q; ++i) cj[i] -= (l0 * c0[i] + l1 * c1[i]) + (l2 * c2[i] + l3 * c3[i]);
+    }
+    for (; k < j; ++k) {
+      const double ljk = A[k * lda + j];
+      const double* ck = A + k * lda;
+      for (Eigen::Index i = j; i < q; ++i) cj[i] -= ljk * ck[i];
+    }
+    if (!(cj[j] > 0.0)) return false;
+    const double s = std::sqrt(cj[j]);
+    cj[j] = s;
+    const double inv = 1.0 / s;
+    for (Eigen::Index i = j + 1; i < q; ++i) cj[i] *= inv;
+  }
+  return true;
+}
+
+// x := L^-1 x and x := L^-T x for the factor above.
+void forward_solve(const double* L, Eigen::Index q, Eigen::Index lda, double* x) {
+  for (Eigen::Index j = 0; j < q; ++j) {
+    const double* cj = L + j * lda;
+    const double xj = x[j] /= cj[j];
+    for (Eigen::Index i = j + 1; i < q; ++i) x[i] -= cj[i] * xj;
+  }
+}
+void backward_solve(const double* L, Eigen::Index q, Eigen::Index lda, double* x) {
+  for (Eigen::Index j = q - 1; j >= 0; --j) {
+    const double* cj = L + j * lda;
+    double s = x[j];
+    for (Eigen::Index i = j + 1; i < q; ++i) s -= cj[i] * x[i];
+    x[j] = s / cj[j];
+  }
+}
+
+constexpr int kTableRadius = 16;  // lattice steps (a table in L1 for a few hyperparameters); farther pairs, only early max-min points have them, use the kernel
+
+}  // namespace
+
+// Term i: the block C over (N(i), i), point i last, with L its Cholesky
+// factor. Solving L v = y_loc gives the conditional residual over sd in the
+// last entry, v_q = r / l_qq, and d = l_qq^2, so the term is
+// log l_qq + v_q^2 / 2 + log(2 pi) / 2. Its derivative w.r.t. any covariance
+// parameter is sum_jk W_jk dC_jk with
+//   W = a w w' - e/2 (w z' + z w'),  a = (1/d - r^2/d^2) / 2,  e = r / d,
+// where w = [-A^-1 b; 1] (A = C over N(i), b = C(N(i), i)), i.e. l_qq times
+// the last column of L^-T, and z = [A^-1 y_N; 0].
+double VecchiaGp::evaluate(Eigen::VectorXd* gradient) const {
+  const Eigen::Index n = Xo_.rows();
+  const int H = kernel_->num_hyper();
+  const double sn2 = std::exp(2.0 * log_sn_);
+  const Eigen::Index blocks = (n + kTermsPerBlock - 1) / kTermsPerBlock;
+  const bool with_gradient = gradient != nullptr;
+  std::optional<OffsetTable> table;
+  if (lattice_) table.emplace(*kernel_, lattice_->spacing, kTableRadius, with_gradient);
+  Eigen::MatrixXd partial = Eigen::MatrixXd::Zero(H + 2, blocks);  // row 0 the NLML, then the gradient
+  const Eigen::Index qmax = options_.neighbours + 1;
+  parallel_blocks(static_cast<std::size_t>(blocks), [&](std::size_t b) {
+    // dC/dtheta pair by pair (column by column of the lower triangle), the
+    // H derivatives of a pair side by side: the contraction is one product.
+    const Eigen::Index pairs_max = qmax * (qmax + 1) / 2;
+    Eigen::MatrixXd Xl(qmax, 2), C(qmax, qmax), column_grads(qmax, H);
+    Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> G(with_gradient ? pairs_max : 0, H);
+    Eigen::VectorXd yl(qmax), v(qmax), w(qmax), z(qmax), coef(pairs_max);
+    std::vector<std::int32_t> lx(static_cast<std::size_t>(qmax)), ly(static_cast<std::size_t>(qmax));
+    Eigen::VectorXd g = Eigen::VectorXd::Zero(H + 1);
+    double f = 0.0;
+    const Eigen::Index i0 = static_cast<Eigen::Index>(b) * kTermsPerBlock, i1 = std::min(n, i0 + kTermsPerBlock);
+    for (Eigen::Index i = i0; i < i1; ++i) {
+      const int c = sets_->count(i);
+      const Eigen::Index q = c + 1;
+      const std::int32_t* nb = sets_->of(i);
+      for (int a = 0; a <= c; ++a) {
+        const Eigen::Index p = a < c ? nb[a] : i;
+        Xl.row(a) = Xo_.row(p);
+        yl[a] = yo_[p];
+        if (table) {
+          lx[static_cast<std::size_t>(a)] = lattice_->ix[static_cast<std::size_t>(p)];
+          ly[static_cast<std::size_t>(a)] = lattice_->iy[static_cast<std::size_t>(p)];
+        }
+      }
+      // Lower triangle of C (and of each dC), column by column.
+      Eigen::Index pair = 0;
+      for (Eigen::Index j = 0; j < q; ++j) {
+        if (table) {
+          const auto uj = static_cast<std::size_t>(j);
+          for (Eigen::Index r = j; r < q; ++r, ++pair) {
+            const auto ur = static_cast<std::size_t>(r);
+            const int dx = lx[ur] - lx[uj], dy = ly[ur] - ly[uj];
+            if (table->contains(dx, dy)) {
+              const double* t = table->at(dx, dy);
+              C(r, j) = t[0];
+              if (with_gradient) std::copy(t + 1, t + 1 + H, G.row(pair).data());
+            } else if (with_gradient) {
+              C(r, j) = kernel_->value_grad(Xl.row(r).transpose(), Xl.row(j).transpose(), G.row(pair).data());
+            } else {
+              C(r, j) = kernel_->value(Xl.row(r).transpose(), Xl.row(j).transpose());
+            }
+          }
+        } else {
+          const Point zj = Xl.row(j).transpose();
+          const auto rows = Xl.middleRows(j, q - j);
+          if (with_gradient) {
+            kernel_->column_grad(rows, zj, C.col(j).segment(j, q - j), column_grads.topRows(q - j));
+            G.middleRows(pair, q - j) = column_grads.topRows(q - j);
+          } else {
+            kernel_->column(rows, zj, C.col(j).segment(j, q - j));
+          }
+          pair += q - j;
+        }
+        C(j, j) += sn2;
+      }
+      if (!cholesky_in_place(C.data(), q, qmax))
+        throw CholeskyError("Vecchia GP with " + describe() + ": the conditioning block of observation " +
+                            std::to_string(order_[static_cast<std::size_t>(i)]) + " (" + std::to_string(c) +
+                            " neighbours) is not positive definite");
+      v.head(q) = yl.head(q);
+      forward_solve(C.data(), q, qmax, v.data());
+      const double lqq = C(c, c), vq = v[c];
+      f += std::log(lqq) + 0.5 * vq * vq + 0.5 * kLog2Pi;
+      if (!with_gradient) continue;
+      const double d = lqq * lqq, r = vq * lqq;
+      const double a = 0.5 * (1.0 / d - r * r / (d * d)), e = r / d;
+      w.head(q).setZero();
+      w[c] = 1.0;
+      backward_solve(C.data(), q, qmax, w.data());
+      w.head(q) *= lqq;
+      z.head(q).setZero();
+      if (c > 0) {
+        z.head(c) = v.head(c);
+        backward_solve(C.data(), c, qmax, z.data());
+      }
+      // Off-diagonal pairs count twice in sum_jk W_jk dC_jk over the full block.
+      double diag = 0.0;
+      Eigen::Index p = 0;
+      for (Eigen::Index j = 0; j < q; ++j) {
+        const Eigen::Index len = q - j;
+        coef.segment(p, len) = 2.0 * (a * w[j] * w.segment(j, len) - 0.5 * e * (z[j] * w.segment(j, len) + w[j] * z.segment(j, len)));
+        coef[p] *= 0.5;
+        diag += coef[p];
+        p += len;
+      }
+      g.head(H).noalias() += G.topRows(p).transpose() * coef.head(p);
+      g[H] += 2.0 * sn2 * diag;  // dC/dlog sn = 2 sn^2 I
+    }
+    partial(0, static_cast<Eigen::Index>(b)) = f;
+    partial.col(static_cast<Eigen::Index>(b)).tail(H + 1) = g;
+  });
+  double total = 0.0;
+  Eigen::VectorXd g = Eigen::VectorXd::Zero(H + 1);
+  for (Eigen::Index b = 0; b < blocks; ++b) {
+    total += partial(0, b);
+    g += partial.col(b).tail(H + 1);
+  }
+  if (with_gradient) *gradient = g;
+  return total;
+}
+
+Prediction VecchiaGp::predict(const Eigen::MatrixXd& Xs, bool with_variance) const {
+  require_fitted("predict");
+  if (Xs.cols() != 2) throw std::invalid_argument("VecchiaGp::predict: query points must be m x 2");
+  return predict_from_neighbours(*kernel_, std::exp(2.0 * log_sn_), 0.0, *neighbours_, y_, Xs,
+                                 static_cast<std::size_t>(options_.neighbours), with_variance);
+}
+
+}  // namespace safepath::gp
