@@ -1,5 +1,5 @@
 # The reproduction pipeline as a Snakemake graph (docs/design.md §4.9):
-# scenarios -> one job per study unit -> merge per study -> figures, timing,
+# scenarios -> one job per shard of units -> merge per study -> figures, timing,
 # manifest and REPORT.md (scripts/reproduce, whose studies then find every
 # unit saved and only assemble). Build first (make build), then e.g.
 #
@@ -8,9 +8,11 @@
 #   snakemake --jobs 50 --cluster "sbatch --cpus-per-task=1 --time=120" --config preset=full
 #
 # config: preset (full|quick), seeds, out, build, kernel_args, path_args
-# (extra flags of kernel_rmse / path_study). Each unit runs with --jobs 1
-# --gp-threads 1, so the merged CSVs equal one process of the same settings
-# byte for byte. A failed or killed unit leaves no marker and is rerun.
+# (extra flags of kernel_rmse / path_study), units_per_job (default 1). A job
+# is one shard, --shard i/N with N = ceil(units / units_per_job): units i,
+# i+N, ...; each runs with --jobs 1 --gp-threads 1, so the merged CSVs equal
+# one process of the same settings byte for byte. A failed or killed job
+# leaves no marker and is rerun; the units it finished are kept.
 import shlex
 import subprocess
 
@@ -39,11 +41,15 @@ def unit_count(study):
     return len(listing.stdout.splitlines())
 
 
-UNITS = {s: unit_count(s) for s in STUDIES}
+UNITS_PER_JOB = int(config.get("units_per_job", 1))
+if UNITS_PER_JOB < 1:
+    raise ValueError(f"config units_per_job: a positive integer, found {UNITS_PER_JOB}")
+JOBS = {s: -(-unit_count(s) // UNITS_PER_JOB) for s in STUDIES}
 
 wildcard_constraints:
     study="|".join(STUDIES),
     i=r"\d+",
+    n=r"\d+",
 
 
 rule all:
@@ -57,17 +63,17 @@ rule scenarios:
 
 # The command is a param, so a marker made under other settings is stale:
 # Snakemake reruns a job whose params changed.
-rule unit:
+rule shard:
     input: f"{MARK}/scenarios.ok"
-    output: touch(f"{MARK}/{{study}}/unit{{i}}.done")
+    output: touch(f"{MARK}/{{study}}/shard{{i}}of{{n}}.done")
     threads: 1
     params:
-        cmd=lambda w: command(w.study, "--jobs", "1", "--gp-threads", "1", "--shard", f"{w.i}/{UNITS[w.study]}"),
+        cmd=lambda w: command(w.study, "--jobs", "1", "--gp-threads", "1", "--shard", f"{w.i}/{w.n}"),
     shell: "{params.cmd}"
 
 
 rule merge:
-    input: lambda w: [f"{MARK}/{w.study}/unit{i}.done" for i in range(UNITS[w.study])]
+    input: lambda w: [f"{MARK}/{w.study}/shard{i}of{JOBS[w.study]}.done" for i in range(JOBS[w.study])]
     output: touch(f"{MARK}/{{study}}.merged")
     params:
         cmd=lambda w: command(w.study, "--merge"),

@@ -1,6 +1,7 @@
 // Vecchia GP timings (Google Benchmark) on raw sonar samples, no binning:
-// every sample of the complete lawnmower survey of scenario b (256 m, about
-// 290 000 samples) with m = 30 neighbours under the max-min ordering:
+// every sample of the complete lawnmower survey of scenario b (256 m, 270 848
+// samples) with m = 30 neighbours under the max-min ordering (the last three
+// for matern_add only unless SAFEPATH_TIMING_LARGE=1):
 //   gp/vecchia/structure/<kernel>      fit(): ordering, neighbour sets, NLML
 //   gp/vecchia/nlml_gradient/<kernel>  one evaluation as the optimiser runs it
 //   gp/vecchia/hyper_fit/<kernel>      a full re-estimation on all samples
@@ -118,16 +119,20 @@ void repeated(B* b) { b->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(1
 
 int register_all() {
   const char* large = std::getenv("SAFEPATH_TIMING_LARGE");
+  const bool all = large && std::string(large) == "1";
   for (const auto& k : kernel_names()) {
     const auto reg = [&](const std::string& what, auto&&... args) {
       return benchmark::RegisterBenchmark(("gp/vecchia/" + what + "/" + k).c_str(), args...);
     };
-    reg("structure", BM_Structure, k, 256, Eigen::Index{0})->Apply(once);
+    // Every kernel's evaluation (beside the exact GP's, per kernel); the rest
+    // for the paper's preferred kernel, and for all with SAFEPATH_TIMING_LARGE=1.
     reg("nlml_gradient", BM_NlmlGradient, k, 256, Eigen::Index{0})->Apply(repeated);
+    if (!all && k != "matern_add") continue;
+    reg("structure", BM_Structure, k, 256, Eigen::Index{0})->Apply(once);
     reg("hyper_fit", BM_HyperFit, k)->Apply(once);
     reg("predict_grid", BM_PredictGrid, k)->Apply(repeated);
   }
-  if (large && std::string(large) == "1") {
+  if (all) {
     const std::string k = "matern3";
     for (const Eigen::Index n : {10000, 40000, 160000, 640000, 2560000, 0}) {
       const std::string size = n > 0 ? std::to_string(n) : "all";

@@ -205,7 +205,24 @@ void write_report(const std::string& dir) {
   r.table("tables/kernel_regret.md", "the kernel study ran without the regret study");
   r.table("tables/regret_claims.md", "the kernel study ran without the regret study", claims_preamble());
 
-  r.heading(2, "12. Timing");
+  r.heading(2, "12. Beyond the 5 m bins: a Vecchia GP on every sonar sample (beyond the paper)");
+  r.text("The paper bins the sonar samples into 5 m cells so that an exact GP fits; the bin means then differ from "
+         "the cells they cover, a floor under the late-turn RMSE. Here the same surveys are modelled with the Vecchia "
+         "approximation (each observation conditioned on its m = 30 nearest earlier ones under the max-min ordering, "
+         "predictions on the 30 nearest observations; `lib/gp/vecchia.hpp`), on every sample (about 270 000 in a "
+         "256 m scenario) and on 1 m bins, with the paper's refit schedule and box. One seed; RMSE every fourth turn.");
+  for (const char* s = kScenarios; *s; ++s)
+    if (r.exists(std::string("figures/vecchia_rmse_") + *s + ".png"))
+      r.figure(std::string("figures/vecchia_rmse_") + *s + ".png",
+               std::string("RMSE vs turn, exact GP on bins beside Vecchia on 1 m bins and every sample, scenario ") + *s);
+  r.figure("figures/vecchia_cost.png", "Final RMSE against the GP's seconds per survey, every scenario and kernel");
+  r.table("tables/vecchia.md", "the Vecchia study did not run");
+  r.text("How close Vecchia comes to the exact GP as m grows, on the complete 5 m-binned survey of scenario b at the "
+         "exact GP's estimated hyperparameters (NLML error relative to the exact NLML; RMSE of the predicted grid "
+         "against the truth, relative to the exact GP's; the time of one NLML + gradient):");
+  r.table("tables/vecchia_convergence.md", "the Vecchia study did not run");
+
+  r.heading(2, "13. Timing");
   if (r.exists("figures/timing_gp.png") || r.exists("figures/timing_planners.png")) {
     r.figure("figures/timing_gp.png",
              "GP: NLML + gradient and covariance time vs n per kernel (log-log, fitted exponents), Cholesky vs "
@@ -219,7 +236,7 @@ void write_report(const std::string& dir) {
   r.text("Side by side with scikit-learn (`make compare`, one run on one machine):");
   r.table("tables/compare.md", "no peer comparison in this run: `make compare` writes it");
 
-  r.heading(2, "13. Provenance");
+  r.heading(2, "14. Provenance");
   provenance(r, dir);
   r.write();
 }

@@ -130,8 +130,17 @@ TEST(SweepEngines, SnakemakeUnitsAndMergesEqualOneProcess) {
     ASSERT_TRUE(fs::exists(out + "/" + f)) << f;
     EXPECT_EQ(slurp(dir.file("one") + "/" + f), slurp(out + "/" + f)) << f;
   }
-  EXPECT_TRUE(fs::exists(out + "/sweep/kernel_rmse/unit3.done"));
-  EXPECT_FALSE(fs::exists(out + "/sweep/kernel_rmse/unit4.done"));  // 4 units: 0-3
+  EXPECT_TRUE(fs::exists(out + "/sweep/kernel_rmse/shard3of4.done"));
+  EXPECT_FALSE(fs::exists(out + "/sweep/kernel_rmse/shard4of4.done"));  // 4 units: 0-3
+  // Two units per job: shards 0/2 and 1/2, the same CSVs.
+  const std::string paired = dir.file("paired");
+  ASSERT_EQ(sh("snakemake --quiet --cores 2 " + paired + "/sweep/kernel_rmse.merged --config preset=quick seeds=1,2 build=" +
+               kBuild + " out=" + paired + " units_per_job=2 'kernel_args=--scenarios b --kernels se,matern3 --turns 4 "
+               "--regret-turns 3' > " + dir.file("paired.log") + " 2>&1"), 0)
+      << slurp(dir.file("paired.log"));
+  EXPECT_TRUE(fs::exists(paired + "/sweep/kernel_rmse/shard1of2.done"));
+  EXPECT_FALSE(fs::exists(paired + "/sweep/kernel_rmse/shard2of2.done"));
+  expect_merged_equal(dir.file("one"), paired);
 }
 
 TEST(SweepEngines, SlurmArrayJobAndMergeOnALocalCluster) {
