@@ -34,20 +34,7 @@ TEST_P(EveryGpKernel, NlmlGradientMatchesCentralDifferences) {
       for (Eigen::Index i = 0; i < h.size(); ++i) h[i] += 2.0 * (static_cast<double>(rng() >> 11) * 0x1.0p-53 - 0.5);
     gp.set_hyper(h);
     gp.fit(X, y);
-    const Eigen::VectorXd g = gp.nlml_gradient();
-    for (Eigen::Index k = 0; k < h.size(); ++k) {
-      const double step = 1e-5;
-      Eigen::VectorXd hp = h, hm = h;
-      hp[k] += step;
-      hm[k] -= step;
-      gp.set_hyper(hp);
-      const double fp = gp.nlml();
-      gp.set_hyper(hm);
-      const double fm = gp.nlml();
-      const double fd = (fp - fm) / (2 * step);
-      EXPECT_NEAR(g[k], fd, 1e-6 * std::max(1.0, std::abs(fd))) << GetParam() << " hyper " << k << " at " << h.transpose();
-    }
-    gp.set_hyper(h);
+    testing::expect_gradient_matches_central_differences(gp, h, GetParam());
   }
 }
 

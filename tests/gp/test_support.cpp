@@ -1,5 +1,8 @@
 #include "test_support.hpp"
 
+#include <gtest/gtest.h>
+
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 #include <stdexcept>
@@ -9,6 +12,24 @@
 #include "safepath/io/csv.hpp"
 
 namespace safepath::gp::testing {
+
+void expect_gradient_matches_central_differences(Regression& model, const Eigen::VectorXd& h, const std::string& what) {
+  model.set_hyper(h);
+  const Eigen::VectorXd g = model.nlml_gradient();
+  for (Eigen::Index k = 0; k < h.size(); ++k) {
+    const double step = 1e-5;
+    Eigen::VectorXd hp = h, hm = h;
+    hp[k] += step;
+    hm[k] -= step;
+    model.set_hyper(hp);
+    const double fp = model.nlml();
+    model.set_hyper(hm);
+    const double fm = model.nlml();
+    const double fd = (fp - fm) / (2 * step);
+    EXPECT_NEAR(g[k], fd, 1e-6 * std::max(1.0, std::abs(fd))) << what << ": hyper " << k << " at " << h.transpose();
+  }
+  model.set_hyper(h);
+}
 
 Eigen::MatrixXd read_matrix(const std::string& path) {
   const auto t = io::read_numeric_csv(path, io::Header::Absent);

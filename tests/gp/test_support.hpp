@@ -7,6 +7,8 @@
 #include <string>
 #include <vector>
 
+#include "safepath/gp/regression.hpp"
+
 namespace safepath::gp::testing {
 
 // A CSV of numbers without a header, as a matrix.
@@ -33,6 +35,11 @@ Eigen::VectorXd step_field(const Eigen::MatrixXd& X, std::uint64_t seed, double 
 // A 40 x 40 m .asc of 1 m cells: 0.2 west of x = 20 m, 0.7 east (a small
 // scenario with one sharp edge for kernel-study runs).
 std::string step_asc();
+
+// A fitted model's analytic NLML gradient at log hyperparameters h against
+// central differences of its NLML (step 1e-5, tolerance 1e-6 relative, at
+// least absolute); `what` labels failures. Leaves the model at h.
+void expect_gradient_matches_central_differences(Regression& model, const Eigen::VectorXd& h, const std::string& what);
 
 // Largest |a - b| / max(|b|, floor) over entries.
 double max_rel_diff(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b, double floor = 1e-300);

@@ -94,28 +94,12 @@ TEST_P(EveryVecchiaKernel, OnALatticeAllEarlierPointsAsNeighboursIsTheExactGpToo
 
 TEST_P(EveryVecchiaKernel, NlmlGradientMatchesCentralDifferences) {
   for (const bool lattice : {false, true}) {
-  const Eigen::MatrixXd X = lattice ? lattice_points(120, 61) : random_points(120, 61);
-  const Eigen::VectorXd y = step_field(X, 62);
-  VecchiaGp v(make_kernel(GetParam()), std::log(0.1), with(8));
-  v.fit(X, y);
-  for (const double by : {0.0, 0.4}) {
-    const Eigen::VectorXd h = perturbed(v, by);
-    v.set_hyper(h);
-    const Eigen::VectorXd g = v.nlml_gradient();
-    for (Eigen::Index k = 0; k < h.size(); ++k) {
-      const double step = 1e-5;
-      Eigen::VectorXd hp = h, hm = h;
-      hp[k] += step;
-      hm[k] -= step;
-      v.set_hyper(hp);
-      const double fp = v.nlml();
-      v.set_hyper(hm);
-      const double fm = v.nlml();
-      const double fd = (fp - fm) / (2 * step);
-      EXPECT_NEAR(g[k], fd, 1e-6 * std::max(1.0, std::abs(fd))) << GetParam() << " hyper " << k << " lattice " << lattice;
-    }
-    v.set_hyper(h);
-  }
+    const Eigen::MatrixXd X = lattice ? lattice_points(120, 61) : random_points(120, 61);
+    VecchiaGp v(make_kernel(GetParam()), std::log(0.1), with(8));
+    v.fit(X, step_field(X, 62));
+    for (const double by : {0.0, 0.4})
+      testing::expect_gradient_matches_central_differences(v, perturbed(v, by),
+                                                           GetParam() + (lattice ? " on a lattice" : " scattered"));
   }
 }
 
