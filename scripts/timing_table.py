@@ -219,6 +219,18 @@ def main():
             note = ("%.0f simulated s per wall s" % b["sim_s_per_wall_s"]) if "sim_s_per_wall_s" in b else ""
             w("| %s | %s | %s |" % (name.split("/")[1].replace("_", " "), fmt_ms(b["ms"]), note))
 
+    # The Vecchia GP on raw survey samples (bench/timing/vecchia.cpp).
+    vecchia = sorted((l, n, b) for (f, l), pts in series.items() if f == "gp/vecchia" for n, b in pts.items())
+    if vecchia:
+        w("\n**Vecchia GP on every sonar sample** (m = 30, max-min ordering; 256 m scenario b unless marked scaling: "
+          "a 1024 m field generated like b, the first n samples in survey order, \"all\" the whole survey)\n")
+        w("| case | n | time | per sample | note |")
+        w("|---|---:|---:|---:|---|")
+        for l, n, b in vecchia:
+            size = b.get("n", n or float("nan"))
+            note = "%d evaluations, NLML %.6g → %.6g" % (b["evaluations"], b["start_nlml"], b["nlml"]) if "evaluations" in b else (
+                "%d cells" % b["queries"] if "queries" in b else "")
+            w("| %s | %d | %s | %.3g µs | %s |" % (l, size, fmt_ms(b["ms"]), 1e3 * b["ms"] / size, note))
     # The speed goals of issue 8.
     goals = []
     chol = gflops("gp/cholesky", "", 4000)
@@ -237,6 +249,24 @@ def main():
         b = next(iter(hb.values()))
         goals.append(("re-estimation at n ≈ 1300 (half a 5 m survey) < 2 s, matern_add", "%s at n = %d (%d evaluations)"
                       % (fmt_ms(b["ms"]), b["n"], b["evaluations"]), b["ms"] < 2000))
+    for l, n, b in vecchia:
+        kind, _, kernel = l.partition("/")
+        if kind == "nlml_gradient":
+            t = ms("gp/nlml_gradient", kernel, 4000)
+            if t == t:
+                goals.append(("Vecchia NLML + gradient on the whole 256 m survey (n = %d, m = 30) faster than the exact GP's "
+                              "at n = 4000, %s" % (b["n"], kernel), "%s vs %s" % (fmt_ms(b["ms"]), fmt_ms(t)), b["ms"] < t))
+        elif kind == "hyper_fit":
+            goals.append(("Vecchia re-estimation on the whole 256 m survey < 60 s, %s" % kernel,
+                          "%s (%d evaluations)" % (fmt_ms(b["ms"]), b["evaluations"]), b["ms"] < 60000))
+        elif kind == "predict_grid":
+            goals.append(("Vecchia mean over the 65 536-cell grid < 10 s, %s" % kernel, fmt_ms(b["ms"]), b["ms"] < 10000))
+    per_sample = [1e3 * b["ms"] / b["n"] for l, n, b in vecchia
+                  if l.startswith("scaling/nlml_gradient/")]
+    if len(per_sample) >= 2:
+        spread = max(per_sample) / min(per_sample)
+        goals.append(("Vecchia NLML + gradient time per sample flat from 10 k to all samples of the 1024 m survey, within 1.5×",
+                      "%.3g to %.3g µs per sample (%.2f×)" % (min(per_sample), max(per_sample), spread), spread <= 1.5))
     if args.compare and os.path.exists(args.compare):
         with open(args.compare) as f:
             head = f.readline().rstrip("\n").split(",")
@@ -295,6 +325,17 @@ def main():
         if name.startswith("vessel/follow_300m"):
             bars.append('"vessel 300 m" %.6g' % b["ms"])
     write_atomically(os.path.join(d, "timing_planners.dat"), "\n".join(bars) + "\n")
+    # The Vecchia scaling runs: one block per operation, n and ms per sample.
+    scaling = []
+    for op, title in (("nlml_gradient", "NLML + gradient"), ("structure", "ordering, neighbours and NLML (fit)")):
+        pts = sorted((b["n"], b["ms"]) for l, n, b in vecchia if l.startswith("scaling/%s/" % op))
+        if pts:
+            scaling.append('"%s" "us_per_sample"\n' % title + "".join("%d %.6g\n" % (m, 1e3 * t / m) for m, t in pts))
+    vecchia_dat = os.path.join(d, "timing_vecchia.dat")
+    if scaling:
+        write_atomically(vecchia_dat, "\n\n".join(scaling))
+    elif os.path.exists(vecchia_dat):
+        os.remove(vecchia_dat)  # a run without the scaling cases leaves no stale figure data
     return 0
 
 

@@ -8,7 +8,8 @@
 //   gp/vecchia/predict_grid/<kernel>   the mean over the 65 536-cell grid
 // and, with SAFEPATH_TIMING_LARGE=1, the growth in n: prefixes (in survey
 // order) of the survey of a 1024 m field generated like b, 10 000 samples to
-// all of its 4.6 million (gp/vecchia/scaling/{nlml_gradient,structure}/matern3/<n|all>).
+// all of its 4.3 million (gp/vecchia/scaling/{nlml_gradient,structure}/matern3/<n|all>),
+// and the prediction of its whole 1024 x 1024 grid (gp/vecchia/scaling/predict_grid).
 // The exact GP's NLML + gradient at n = 4000 (gp/nlml_gradient, gp.cpp) runs
 // in the same binary, for the comparison docs/design.md §4.10 draws.
 #include <benchmark/benchmark.h>
@@ -103,9 +104,9 @@ void BM_HyperFit(benchmark::State& state, const std::string& kernel) {
   state.counters["nlml"] = r.nlml;
 }
 
-void BM_PredictGrid(benchmark::State& state, const std::string& kernel) {
-  const Data& d = raw_survey(256);
-  const Eigen::MatrixXd centres = timing::study_grid().centers();
+void BM_PredictGrid(benchmark::State& state, const std::string& kernel, int side) {
+  const Data& d = raw_survey(side);
+  const Eigen::MatrixXd centres = gp::GridGeometry{side, side, 1.0, 0.0, 0.0}.centers();
   VecchiaGp v = make_vecchia(kernel);
   v.fit(d.X, d.y);
   for (auto _ : state) benchmark::DoNotOptimize(v.predict(centres, false).mean.data());
@@ -130,7 +131,7 @@ int register_all() {
     if (!all && k != "matern_add") continue;
     reg("structure", BM_Structure, k, 256, Eigen::Index{0})->Apply(once);
     reg("hyper_fit", BM_HyperFit, k)->Apply(once);
-    reg("predict_grid", BM_PredictGrid, k)->Apply(repeated);
+    reg("predict_grid", BM_PredictGrid, k, 256)->Apply(repeated);
   }
   if (all) {
     const std::string k = "matern3";
@@ -142,6 +143,9 @@ int register_all() {
       benchmark::RegisterBenchmark(("gp/vecchia/scaling/structure/" + k + "/" + size).c_str(), BM_Structure, k, 1024, n)
           ->Apply(once);
     }
+    // The whole 1024 m grid (1 048 576 cells) from the whole survey.
+    benchmark::RegisterBenchmark(("gp/vecchia/scaling/predict_grid/" + k + "/all").c_str(), BM_PredictGrid, k, 1024)
+        ->Apply(once);
   }
   return 0;
 }
