@@ -7,7 +7,8 @@ every sample), per scenario and kernel.
       --method "vecchia_raw|Vecchia, every sample|reports/data/vecchia_raw" \
       --rmse reports/data/vecchia_rmse.csv --cost reports/data/vecchia_cost.csv --table reports/tables/vecchia.md
 
-A method is ID|LABEL|DIR: the CSVs name it by ID, the table by LABEL. Each
+A method is ID|LABEL|DIR: the CSVs name it by ID, the table by LABEL; the
+verdicts compare the last --method with the exact GP. Each
 DIR holds a kernel_rmse run (kernel_rmse.csv, kernel_rmse_timing.csv).
 Only the seeds of the first --method enter, for every method alike. Writes a
 long CSV of RMSE vs turn (for scripts/plot_vecchia_rmse.gp), a CSV of final
@@ -90,6 +91,8 @@ def main():
         parts = m.split("|")
         if len(parts) != 3 or not parts[0].isidentifier():
             fail("--method", m, "ID|LABEL|DIR (ID a plain word)")
+        if parts[0] in labels:
+            fail("--method", m, "an ID other than " + ", ".join(labels))
         labels[parts[0]] = parts[1]
         methods.append((parts[0], parts[2]))
     _, _, seeds = load(methods[0][1], None)
@@ -120,8 +123,7 @@ def main():
     md = [f"Seeds: {', '.join(sorted(seeds, key=int))} (every method on the same survey). Final RMSE is at the last "
           "turn every method recorded; \"mean\" is the mean RMSE over the turns every method recorded, the ranking's measure (as the paper's "
           "area under the RMSE curve). GP seconds: hyperparameter estimation, conditioning and prediction summed over "
-          "the unit's recorded turns up to that final turn (the exact study updates every turn, the Vecchia runs every "
-          "fourth), the mean over seeds.", ""]
+          "the turns each study updated its model on, up to that final turn, the mean over seeds.", ""]
     md.append("| scenario | kernel | " + " | ".join(f"final RMSE, {labels[m]}" for m in order) +
               f" | {labels[raw]} / exact | " + " | ".join(f"GP s, {labels[m]}" for m in order) + " |")
     md.append("|---" * (2 + 2 * len(order) + 1) + "|")

@@ -1,7 +1,7 @@
 // Vecchia GP timings (Google Benchmark) on raw sonar samples, no binning:
 // every sample of the complete lawnmower survey of scenario b (256 m, 270 848
-// samples) with m = 30 neighbours under the max-min ordering (the last three
-// for matern_add only unless SAFEPATH_TIMING_LARGE=1):
+// samples) with m = 30 neighbours under the max-min ordering (all but
+// nlml_gradient for matern_add only unless SAFEPATH_TIMING_LARGE=1):
 //   gp/vecchia/structure/<kernel>      fit(): ordering, neighbour sets, NLML
 //   gp/vecchia/nlml_gradient/<kernel>  one evaluation as the optimiser runs it
 //   gp/vecchia/hyper_fit/<kernel>      a full re-estimation on all samples

@@ -39,7 +39,8 @@ class Regression {
   Eigen::VectorXd hyper() const;
   std::vector<std::string> hyper_names() const;
   // Throws std::invalid_argument on a wrong count or a non-finite value; a
-  // fitted model conditions on its data again at the new values.
+  // fitted model conditions on its data again at the new values, and if that
+  // throws CholeskyError it is left unfitted at the new values (fit() again).
   void set_hyper(const Eigen::VectorXd& log_hyper);
 
   // Conditions on the data (X n x 2 metres, y n). Throws std::invalid_argument

@@ -1,5 +1,6 @@
 #include "safepath/gp/vecchia.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <optional>
 #include <stdexcept>
@@ -35,6 +36,7 @@ VecchiaGp::VecchiaGp(const VecchiaGp& o)
       neighbours_(o.neighbours_),
       lattice_(o.lattice_),
       nlml_(o.nlml_),
+      jitter_(o.jitter_),
       have_gradient_(o.have_gradient_),
       gradient_(o.gradient_) {}
 
@@ -67,7 +69,7 @@ void VecchiaGp::fit(const Eigen::MatrixXd& X, const Eigen::VectorXd& y) {
   if (kernel_->stationary())
     if (auto l = lattice_coordinates(Xo_)) lattice_ = std::make_shared<const LatticeCoordinates>(std::move(*l));
   neighbours_ = std::make_shared<const NearestNeighbours>(X_);
-  nlml_ = evaluate(nullptr);
+  nlml_ = evaluate_escalating(nullptr);
   fitted_ = true;
 }
 
@@ -83,6 +85,7 @@ void VecchiaGp::forget_data() {
   neighbours_.reset();
   lattice_.reset();
   nlml_ = 0.0;
+  jitter_ = 0.0;
 }
 
 void VecchiaGp::on_hyper_changed() {
@@ -90,10 +93,35 @@ void VecchiaGp::on_hyper_changed() {
   fitted_ = false;  // stays so if a conditioning block fails
   have_gradient_ = false;
   Eigen::VectorXd g;
-  nlml_ = evaluate(&g);
+  nlml_ = evaluate_escalating(&g);
   gradient_ = std::move(g);
   have_gradient_ = true;
   fitted_ = true;
+}
+
+const ConditioningSets& VecchiaGp::conditioning_sets() const {
+  require_fitted("conditioning_sets");
+  return *sets_;
+}
+
+double VecchiaGp::evaluate_escalating(Eigen::VectorXd* gradient) {
+  try {
+    jitter_ = 0.0;
+    return evaluate(gradient, 0.0);
+  } catch (const CholeskyError&) {
+    // Jitter relative to the mean of diag Ky, held fixed in the gradient.
+    double mean_diag = 0.0;
+    for (Eigen::Index i = 0; i < Xo_.rows(); ++i) mean_diag += kernel_->value(Xo_.row(i).transpose(), Xo_.row(i).transpose());
+    mean_diag = mean_diag / static_cast<double>(Xo_.rows()) + std::exp(2.0 * log_sn_);
+    for (double j = 1e-10;; j *= 10.0) {
+      try {
+        jitter_ = j * mean_diag;
+        return evaluate(gradient, jitter_);
+      } catch (const CholeskyError&) {
+        if (j >= 1e-4 * (1.0 - 1e-9)) throw;
+      }
+    }
+  }
 }
 
 void VecchiaGp::require_fitted(const char* what) const {
@@ -108,7 +136,7 @@ double VecchiaGp::nlml() const {
 Eigen::VectorXd VecchiaGp::nlml_gradient() const {
   require_fitted("nlml_gradient");
   if (!have_gradient_) {
-    evaluate(&gradient_);
+    evaluate(&gradient_, jitter_);  // the jitter the NLML was computed with
     have_gradient_ = true;
   }
   return gradient_;
@@ -125,7 +153,7 @@ namespace {
 // leading dimension lda; lower triangle read and written), left-looking so
 // that every inner loop runs down a contiguous column. For the small blocks
 // here this is faster than a general library routine's dispatch. False if
-// the matrix is not positive definite.
+// a pivot is not positive (as LAPACK's dpotrf decides).
 bool cholesky_in_place(double* A, Eigen::Index q, Eigen::Index lda) {
   for (Eigen::Index j = 0; j < q; ++j) {
     double* cj = A + j * lda;
@@ -179,16 +207,16 @@ constexpr int kTableRadius = 16;  // lattice steps (a table in L1 for a few hype
 //   W = a w w' - e/2 (w z' + z w'),  a = (1/d - r^2/d^2) / 2,  e = r / d,
 // where w = [-A^-1 b; 1] (A = C over N(i), b = C(N(i), i)), i.e. l_qq times
 // the last column of L^-T, and z = [A^-1 y_N; 0].
-double VecchiaGp::evaluate(Eigen::VectorXd* gradient) const {
+double VecchiaGp::evaluate(Eigen::VectorXd* gradient, double jitter) const {
   const Eigen::Index n = Xo_.rows();
   const int H = kernel_->num_hyper();
-  const double sn2 = std::exp(2.0 * log_sn_);
+  const double sn2 = std::exp(2.0 * log_sn_), diagonal = sn2 + jitter;
   const Eigen::Index blocks = (n + kTermsPerBlock - 1) / kTermsPerBlock;
   const bool with_gradient = gradient != nullptr;
   std::optional<OffsetTable> table;
   if (lattice_) table.emplace(*kernel_, lattice_->spacing, kTableRadius, with_gradient);
   Eigen::MatrixXd partial = Eigen::MatrixXd::Zero(H + 2, blocks);  // row 0 the NLML, then the gradient
-  const Eigen::Index qmax = options_.neighbours + 1;
+  const Eigen::Index qmax = 1 + std::min<Eigen::Index>(options_.neighbours, n - 1);  // the largest block
   parallel_blocks(static_cast<std::size_t>(blocks), [&](std::size_t b) {
     // dC/dtheta pair by pair (column by column of the lower triangle), the
     // H derivatives of a pair side by side: the contraction is one product.
@@ -242,12 +270,13 @@ double VecchiaGp::evaluate(Eigen::VectorXd* gradient) const {
           }
           pair += q - j;
         }
-        C(j, j) += sn2;
+        C(j, j) += diagonal;
       }
       if (!cholesky_in_place(C.data(), q, qmax))
         throw CholeskyError("Vecchia GP with " + describe() + ": the conditioning block of observation " +
                             std::to_string(order_[static_cast<std::size_t>(i)]) + " (" + std::to_string(c) +
-                            " neighbours) is not positive definite");
+                            " neighbours) is not positive definite" +
+                            (jitter > 0 ? " with jitter " + std::to_string(jitter) : std::string()));
       v.head(q) = yl.head(q);
       forward_solve(C.data(), q, qmax, v.data());
       const double lqq = C(c, c), vq = v[c];

@@ -41,13 +41,18 @@ class VecchiaGp final : public Regression {
 
   // Orders the data, finds each observation's conditioning set and evaluates
   // the NLML (the gradient on demand). O(n log n) for the structure, O(n m^3)
-  // for the likelihood. Throws CholeskyError (naming the observation) if a
-  // conditioning block is not positive definite.
+  // for the likelihood. If a conditioning block is not positive definite,
+  // jitter j * mean(diag Ky) is added to every diagonal for j = 1e-10 ...
+  // 1e-4, as the exact GP does (jitter()); throws CholeskyError naming the
+  // observation if even 1e-4 fails.
   void fit(const Eigen::MatrixXd& X, const Eigen::VectorXd& y) override;
   void forget_data() override;
   bool fitted() const override { return fitted_; }
   Eigen::Index size() const override { return X_.rows(); }
+  double jitter() const override { return jitter_; }
 
+  // The gradient is cached once computed: one thread at a time per VecchiaGp
+  // (copies are independent).
   double nlml() const override;
   Eigen::VectorXd nlml_gradient() const override;
   // One pass for both (the optimiser's call).
@@ -58,13 +63,15 @@ class VecchiaGp final : public Regression {
   // The rows of the fitted X in conditioning order, and the conditioning sets
   // (positions in that order), for tests and diagnostics.
   const std::vector<Eigen::Index>& order() const { return order_; }
-  const ConditioningSets& conditioning_sets() const { return *sets_; }
+  const ConditioningSets& conditioning_sets() const;
 
  private:
   void on_hyper_changed() override;  // a fitted model re-evaluates NLML and gradient
   void require_fitted(const char* what) const;
-  // The NLML, and with `gradient` non-null its gradient, over all terms.
-  double evaluate(Eigen::VectorXd* gradient) const;
+  // The NLML, and with `gradient` non-null its gradient, over all terms, with
+  // `jitter` on the diagonal; and the same escalating the jitter (sets jitter_).
+  double evaluate(Eigen::VectorXd* gradient, double jitter) const;
+  double evaluate_escalating(Eigen::VectorXd* gradient);
 
   VecchiaOptions options_;
   bool fitted_ = false;
@@ -78,6 +85,7 @@ class VecchiaGp final : public Regression {
   // Xo_ on a lattice, for a stationary kernel: the likelihood looks k up by offset.
   std::shared_ptr<const LatticeCoordinates> lattice_;
   double nlml_ = 0.0;
+  double jitter_ = 0.0;
   mutable bool have_gradient_ = false;
   mutable Eigen::VectorXd gradient_;
 };

@@ -56,6 +56,7 @@ VecchiaOrdering parse_ordering(const std::string& text, const std::string& what)
 std::vector<Eigen::Index> maxmin_order(const Eigen::MatrixXd& X) {
   if (X.cols() != 2) throw std::invalid_argument("maxmin_order: points must be n x 2");
   const Eigen::Index n = X.rows();
+  if (n > std::numeric_limits<std::int32_t>::max()) throw std::invalid_argument("maxmin_order: more than 2^31 - 1 points");
   std::vector<Eigen::Index> order;
   if (n == 0) return order;
   order.reserve(static_cast<std::size_t>(n));

@@ -272,17 +272,24 @@ TEST(Vecchia, BadInputIsRefusedWithAClearError) {
   bad(2, 1) = std::nan("");
   EXPECT_THROW(v.fit(bad, Eigen::VectorXd::Zero(4)), std::invalid_argument);
   EXPECT_THROW(v.set_hyper(Eigen::VectorXd::Zero(7)), std::invalid_argument);
-  // Two copies of each point and next to no noise: the blocks are singular.
+  EXPECT_THROW(v.conditioning_sets(), std::logic_error);
+}
+
+TEST(Vecchia, SingularBlocksGetTheExactGpsJitterEscalation) {
+  // Two copies of each point and next to no noise: a copy conditioned on its
+  // twin alone (m = 1) has a pivot of exactly 0 without jitter.
   Eigen::MatrixXd twice(20, 2);
   twice << random_points(10, 2), random_points(10, 2);
-  VecchiaGp singular(make_kernel("se"), -40.0, with(5));
-  try {
-    singular.fit(twice, step_field(twice, 3));
-    FAIL() << "no CholeskyError";
-  } catch (const CholeskyError& e) {
-    EXPECT_NE(std::string(e.what()).find("not positive definite"), std::string::npos) << e.what();
-  }
-  EXPECT_FALSE(singular.fitted());
+  const Eigen::VectorXd y = step_field(twice, 3);
+  VecchiaGp v(make_kernel("se"), -40.0, with(1));
+  v.fit(twice, y);
+  EXPECT_GT(v.jitter(), 0.0);
+  EXPECT_LE(v.jitter(), 1e-4 * (1.0 + 1e-12));
+  EXPECT_TRUE(std::isfinite(v.nlml()));
+  EXPECT_TRUE(v.nlml_gradient().allFinite());
+  VecchiaGp clean(make_kernel("se"), std::log(0.1), with(1));
+  clean.fit(twice, y);
+  EXPECT_EQ(clean.jitter(), 0.0);
 }
 
 }  // namespace
