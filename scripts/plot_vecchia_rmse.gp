@@ -24,7 +24,7 @@ set xlabel 'lawnmower turns completed'
 set ylabel 'RMSE'
 first = 1
 do for [k in kernels] {
-  set title k
+  set title k noenhanced
   if (first) { set key bottom left box opaque font ',10' } else { unset key }
   plot for [m in methods] rows(k, m) using 4:6 with linespoints pt 7 ps 0.4 lw 2 lc rgb color(m) title label(m)
   first = 0

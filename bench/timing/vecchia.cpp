@@ -8,7 +8,7 @@
 //   gp/vecchia/predict_grid/<kernel>   the mean over the 65 536-cell grid
 // and, with SAFEPATH_TIMING_LARGE=1, the growth in n: prefixes (in survey
 // order) of the survey of a 1024 m field generated like b, 10 000 samples to
-// all of its 4.3 million (gp/vecchia/scaling/{nlml_gradient,structure}/matern3/<n|all>),
+// all of its 4.5 million (gp/vecchia/scaling/{nlml_gradient,structure}/matern3/<n|all>),
 // and the prediction of its whole 1024 x 1024 grid (gp/vecchia/scaling/predict_grid).
 // The exact GP's NLML + gradient at n = 4000 (gp/nlml_gradient, gp.cpp) runs
 // in the same binary, for the comparison docs/design.md §4.10 draws.

@@ -236,6 +236,11 @@ void write_report(const std::string& dir) {
            "Stage wall times are in the provenance below.");
   }
   r.table("tables/timing.md", "no timing table in this run");
+  if (r.exists("tables/timing_vecchia.md")) {
+    r.text("The Vecchia GP on whole surveys, with the exact GP at n = 4000 in the same run "
+           "(`SAFEPATH_TIMING_LARGE=1 scripts/timing --filter 'gp/vecchia/|gp/nlml_gradient/.*/4000/'`):");
+    r.table("tables/timing_vecchia.md", "");
+  }
   r.text("Side by side with scikit-learn (`make compare`, one run on one machine):");
   r.table("tables/compare.md", "no peer comparison in this run: `make compare` writes it");
 
