@@ -7,6 +7,15 @@
 #include "safepath/gp/lapack.hpp"
 
 namespace safepath::gp {
+
+const std::vector<double>& jitter_factors() {
+  static const std::vector<double> factors = [] {
+    std::vector<double> f;
+    for (double j = 1e-10; j <= 1.5e-4; j *= 10.0) f.push_back(j);  // the values the escalation has always used
+    return f;
+  }();
+  return factors;
+}
 namespace {
 
 // Below this size the factorisation runs in the calling thread with Eigen's
@@ -43,7 +52,7 @@ double CholeskyFactor::factorize(const std::string& what) {
   const Eigen::VectorXd diagonal = A.diagonal();
   if (factor_in_place(A)) return 0.0;
   const double scale = diagonal.mean();
-  for (double j = 1e-10; j <= 1.5e-4; j *= 10.0) {
+  for (const double j : jitter_factors()) {
     for (Eigen::Index c = 0; c + 1 < n_; ++c) A.col(c).tail(n_ - c - 1) = A.row(c).tail(n_ - c - 1).transpose();
     A.diagonal() = diagonal.array() + j * scale;
     if (factor_in_place(A)) return j * scale;

@@ -5,6 +5,7 @@
 #include <Eigen/Core>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 namespace safepath::gp {
 
@@ -60,6 +61,10 @@ class CholeskyFactor {
   Eigen::MatrixXd storage_;  // capacity x capacity; L is its top-left n_ x n_ corner
   Eigen::Index n_ = 0;
 };
+
+// The jitter escalation's factors j, tried in order (j * mean(diag Ky) on
+// the diagonal): 1e-10, 1e-9, ..., 1e-4. Shared by the exact and the Vecchia GP.
+const std::vector<double>& jitter_factors();
 
 // Jitter escalation: first a plain Cholesky of Ky; if that fails, jitter
 // j * mean(diag Ky) is added for j = 1e-10, 1e-9, ..., 1e-4.

@@ -113,12 +113,13 @@ double VecchiaGp::evaluate_escalating(Eigen::VectorXd* gradient) {
     double mean_diag = 0.0;
     for (Eigen::Index i = 0; i < Xo_.rows(); ++i) mean_diag += kernel_->value(Xo_.row(i).transpose(), Xo_.row(i).transpose());
     mean_diag = mean_diag / static_cast<double>(Xo_.rows()) + std::exp(2.0 * log_sn_);
-    for (double j = 1e-10;; j *= 10.0) {
+    const auto& factors = jitter_factors();
+    for (std::size_t t = 0;; ++t) {
       try {
-        jitter_ = j * mean_diag;
+        jitter_ = factors[t] * mean_diag;
         return evaluate(gradient, jitter_);
       } catch (const CholeskyError&) {
-        if (j >= 1e-4 * (1.0 - 1e-9)) throw;
+        if (t + 1 == factors.size()) throw;
       }
     }
   }
