@@ -198,10 +198,12 @@ StudyUnits prepare(const KernelStudyConfig& cfg) {
     }
   }
 
-  for (const auto& s : scenarios)
+  for (const auto& s : scenarios) {
+    const std::string hash = s.truth.content_hash();  // once per grid: it reads every cell
     for (const auto& k : cfg.kernels)
       for (auto seed : cfg.seeds)
-        prepared.units.push_back({&s, k, seed, s.id + "_" + k + "_seed" + std::to_string(seed) + "_" + s.truth.content_hash()});
+        prepared.units.push_back({&s, k, seed, s.id + "_" + k + "_seed" + std::to_string(seed) + "_" + hash});
+  }
   return prepared;
 }
 
