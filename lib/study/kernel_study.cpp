@@ -40,11 +40,6 @@ struct Unit {
   std::string key;  // names the unit's files in the store
 };
 
-double rmse(const Eigen::VectorXd& predicted, const field::Field& truth) {
-  const Eigen::Map<const Eigen::VectorXd> t(truth.values().data(), static_cast<Eigen::Index>(truth.size()));
-  return std::sqrt((predicted - t).squaredNorm() / static_cast<double>(truth.size()));
-}
-
 std::string hyper_text(const std::vector<std::string>& names, const Eigen::VectorXd& values) {
   std::string s;
   for (Eigen::Index i = 0; i < values.size(); ++i)
@@ -107,10 +102,10 @@ void run_unit(const Unit& u, const KernelStudyConfig& cfg, const io::UnitStore& 
     if (check) {
       field::Field predicted = truth;
       std::copy(mean.data(), mean.data() + mean.size(), predicted.values().begin());
-      regret_rows << regret->rows(prefix + "," + io::format_number(rmse(mean, truth)), predicted);
+      regret_rows << regret->rows(prefix + "," + io::format_number(field_rmse(mean, truth)), predicted);
     }
     if (!record) continue;
-    rows << prefix << "," << obs.size() << "," << (update.refitted ? 1 : 0) << "," << io::format_number(rmse(mean, truth))
+    rows << prefix << "," << obs.size() << "," << (update.refitted ? 1 : 0) << "," << io::format_number(field_rmse(mean, truth))
          << "," << io::format_number(update.nlml) << "," << hyper_text(model.hyper_names(), update.hyper) << "\n";
     char buf[64];
     // Where a refit's time goes: its NLML + gradient evaluations (0 on other turns).

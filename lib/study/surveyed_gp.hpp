@@ -2,6 +2,7 @@
 // What both studies run per unit: a lawnmower survey over the truth and the GP
 // model fed by it, both driven by the unit's seed (sensor noise and the random
 // halves of the refits), plus the truth's grid as the GP's prediction grid.
+#include <cmath>
 #include <cstdint>
 #include <string>
 
@@ -32,5 +33,11 @@ struct SurveyedGp {
 };
 
 inline gp::GridGeometry grid_of(const field::Field& f) { return {f.cols(), f.rows(), f.cell_size(), f.x0(), f.y0()}; }
+
+// RMSE of a predicted mean over every cell of grid_of(truth) against the truth.
+inline double field_rmse(const Eigen::VectorXd& predicted, const field::Field& truth) {
+  const Eigen::Map<const Eigen::VectorXd> t(truth.values().data(), static_cast<Eigen::Index>(truth.size()));
+  return std::sqrt((predicted - t).squaredNorm() / static_cast<double>(truth.size()));
+}
 
 }  // namespace safepath::study

@@ -14,11 +14,6 @@
 namespace safepath::study {
 namespace {
 
-double rmse(const Eigen::VectorXd& predicted, const field::Field& truth) {
-  const Eigen::Map<const Eigen::VectorXd> t(truth.values().data(), static_cast<Eigen::Index>(truth.size()));
-  return std::sqrt((predicted - t).squaredNorm() / static_cast<double>(truth.size()));
-}
-
 // One evaluation as an optimiser runs it, timed.
 double time_evaluation(gp::Regression& model) {
   const Eigen::VectorXd h = model.hyper();
@@ -53,7 +48,7 @@ std::vector<ConvergenceRow> vecchia_convergence(const field::Field& truth, const
     e.n = static_cast<long>(obs.X.rows());
     e.nlml = exact.nlml();
     e.jitter = exact.jitter();
-    e.rmse = rmse(exact.predict(centres, false).mean, truth);
+    e.rmse = field_rmse(exact.predict(centres, false).mean, truth);
     e.nlml_grad_s = time_evaluation(exact);
     rows.push_back(e);
     for (const int m : cfg.neighbours) {
@@ -68,7 +63,7 @@ std::vector<ConvergenceRow> vecchia_convergence(const field::Field& truth, const
       r.m = m;
       r.nlml = v.nlml();
       r.nlml_rel_err = std::abs(r.nlml - e.nlml) / std::abs(e.nlml);
-      r.rmse = rmse(v.predict(centres, false).mean, truth);
+      r.rmse = field_rmse(v.predict(centres, false).mean, truth);
       r.rmse_rel_diff = (r.rmse - e.rmse) / e.rmse;
       r.nlml_grad_s = time_evaluation(v);
       rows.push_back(r);
