@@ -90,6 +90,11 @@ target_link_libraries(safepath
   PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json Threads::Threads
   PRIVATE nanoflann::nanoflann $<BUILD_INTERFACE:${SAFEPATH_OPENBLAS}> $<BUILD_INTERFACE:${OMPL_LIBRARIES}>)
 target_compile_options(safepath PRIVATE ${SAFEPATH_WARNINGS})
+# The nn kernel's pair loops vectorise only if sqrt may be inlined (no errno)
+# and the arcsine's selects may evaluate both sides (no trapping); neither
+# changes a result, and nothing in the library reads errno or FP traps.
+set_source_files_properties(${PROJECT_SOURCE_DIR}/lib/gp/kernels/nn.cpp
+  PROPERTIES COMPILE_OPTIONS "-fno-math-errno;-fno-trapping-math")
 # Where load_scenario finds the ids a-f by default: the installed copy (the
 # drivers built here pass the tree's scenarios/ instead; docs in scenario.hpp).
 target_compile_definitions(safepath PRIVATE

@@ -54,6 +54,30 @@ void Scaled::column_grad(const Eigen::Ref<const Eigen::MatrixXd>& X, const Point
   grads.col(m) = 2.0 * values;  // d(sf^2 k)/d log sf
 }
 
+void Scaled::lower_triangle(const Eigen::Ref<const Eigen::MatrixXd>& X, Eigen::Ref<Eigen::MatrixXd> C) const {
+  inner_->lower_triangle(X, C);
+  const Eigen::Index q = X.rows();
+  for (Eigen::Index j = 0; j < q; ++j) C.col(j).tail(q - j) *= sf2_;
+}
+
+void Scaled::lower_triangle_grad(const Eigen::Ref<const Eigen::MatrixXd>& X, Eigen::Ref<Eigen::MatrixXd> C,
+                                 PairGradients grads) const {
+  const int m = inner_->num_hyper();
+  const Eigen::Index q = X.rows(), stride = grads.outerStride();
+  inner_->lower_triangle_grad(X, C, grads.leftCols(m));
+  // One pass over the pairs; per-segment Eigen expressions on these short,
+  // strided rows cost as much as the nn kernel's own pair loop.
+  double* g = grads.data();
+  for (Eigen::Index j = 0; j < q; ++j) {
+    double* c = C.col(j).data();
+    for (Eigen::Index r = j; r < q; ++r, g += stride) {
+      c[r] *= sf2_;
+      for (int k = 0; k < m; ++k) g[k] *= sf2_;
+      g[m] = 2.0 * c[r];  // d(sf^2 k)/d log sf
+    }
+  }
+}
+
 BinaryComposite::BinaryComposite(std::unique_ptr<Kernel> a, std::unique_ptr<Kernel> b, std::string name,
                                  const char* symbol, std::array<std::string, 2> prefixes)
     : a_(std::move(a)), b_(std::move(b)), name_(std::move(name)), prefixes_(std::move(prefixes)) {

@@ -42,6 +42,9 @@ class Scaled final : public Kernel {
   }
   void column_grad(const Eigen::Ref<const Eigen::MatrixXd>& X, const Point& z, Eigen::Ref<Eigen::VectorXd> values,
                    Eigen::Ref<Eigen::MatrixXd> grads) const override;
+  void lower_triangle(const Eigen::Ref<const Eigen::MatrixXd>& X, Eigen::Ref<Eigen::MatrixXd> C) const override;
+  void lower_triangle_grad(const Eigen::Ref<const Eigen::MatrixXd>& X, Eigen::Ref<Eigen::MatrixXd> C,
+                           PairGradients grads) const override;
 
   const Kernel& inner() const { return *inner_; }
 

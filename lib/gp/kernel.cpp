@@ -60,6 +60,21 @@ void Kernel::column_grad(const Eigen::Ref<const Eigen::MatrixXd>& X, const Point
   }
 }
 
+void Kernel::lower_triangle(const Eigen::Ref<const Eigen::MatrixXd>& X, Eigen::Ref<Eigen::MatrixXd> C) const {
+  const Eigen::Index q = X.rows();
+  for (Eigen::Index j = 0; j < q; ++j) column(X.bottomRows(q - j), Point(X(j, 0), X(j, 1)), C.col(j).tail(q - j));
+}
+
+void Kernel::lower_triangle_grad(const Eigen::Ref<const Eigen::MatrixXd>& X, Eigen::Ref<Eigen::MatrixXd> C,
+                                 PairGradients grads) const {
+  const Eigen::Index q = X.rows();
+  Eigen::MatrixXd column_grads(q, num_hyper());
+  for (Eigen::Index j = 0, pair = 0; j < q; pair += q - j, ++j) {
+    column_grad(X.bottomRows(q - j), Point(X(j, 0), X(j, 1)), C.col(j).tail(q - j), column_grads.topRows(q - j));
+    grads.middleRows(pair, q - j) = column_grads.topRows(q - j);
+  }
+}
+
 Eigen::MatrixXd Kernel::K(const Eigen::MatrixXd& X1, const Eigen::MatrixXd& X2) const {
   const auto b = to_points(X2, "second point set");
   if (X1.cols() != 2) to_points(X1, "first point set");  // throws the column-count error

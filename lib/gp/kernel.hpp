@@ -18,6 +18,9 @@
 namespace safepath::gp {
 
 using Point = Eigen::Vector2d;  // metres
+// Per-pair hyperparameter derivatives, a pair per row (lower_triangle_grad).
+using PairGradients =
+    Eigen::Ref<Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>, 0, Eigen::OuterStride<>>;
 
 class Kernel {
  public:
@@ -57,6 +60,17 @@ class Kernel {
   // gradient's contraction fast, since it runs over all n^2/2 pairs.
   virtual void column_grad(const Eigen::Ref<const Eigen::MatrixXd>& X, const Point& z,
                            Eigen::Ref<Eigen::VectorXd> values, Eigen::Ref<Eigen::MatrixXd> grads) const;
+
+  // The lower triangle of K over a small point set X (q x 2), k(X_r, X_j)
+  // into C(r, j) for r >= j; the Vecchia GP builds its conditioning blocks
+  // with it. The _grad form also writes dk/dtheta_k of every pair into
+  // grads(p, k), pairs numbered column by column (column j's rows j..q-1
+  // follow the earlier columns'), q(q+1)/2 rows. The defaults call column() /
+  // column_grad() per column; a kernel with per-point work (nn) overrides
+  // them to do that work once per point instead of once per pair.
+  virtual void lower_triangle(const Eigen::Ref<const Eigen::MatrixXd>& X, Eigen::Ref<Eigen::MatrixXd> C) const;
+  virtual void lower_triangle_grad(const Eigen::Ref<const Eigen::MatrixXd>& X, Eigen::Ref<Eigen::MatrixXd> C,
+                                   PairGradients grads) const;
 
   // Derived point-set operations; X rows are points (n x 2, metres).
   Eigen::MatrixXd K(const Eigen::MatrixXd& X1, const Eigen::MatrixXd& X2) const;

@@ -222,7 +222,7 @@ double VecchiaGp::evaluate(Eigen::VectorXd* gradient, double jitter) const {
     // dC/dtheta pair by pair (column by column of the lower triangle), the
     // H derivatives of a pair side by side: the contraction is one product.
     const Eigen::Index pairs_max = qmax * (qmax + 1) / 2;
-    Eigen::MatrixXd Xl(qmax, 2), C(qmax, qmax), column_grads(qmax, H);
+    Eigen::MatrixXd Xl(qmax, 2), C(qmax, qmax);
     Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> G(with_gradient ? pairs_max : 0, H);
     Eigen::VectorXd yl(qmax), v(qmax), w(qmax), z(qmax), coef(pairs_max);
     std::vector<std::int32_t> lx(static_cast<std::size_t>(qmax)), ly(static_cast<std::size_t>(qmax));
@@ -243,9 +243,9 @@ double VecchiaGp::evaluate(Eigen::VectorXd* gradient, double jitter) const {
         }
       }
       // Lower triangle of C (and of each dC), column by column.
-      Eigen::Index pair = 0;
-      for (Eigen::Index j = 0; j < q; ++j) {
-        if (table) {
+      if (table) {
+        Eigen::Index pair = 0;
+        for (Eigen::Index j = 0; j < q; ++j) {
           const auto uj = static_cast<std::size_t>(j);
           for (Eigen::Index r = j; r < q; ++r, ++pair) {
             const auto ur = static_cast<std::size_t>(r);
@@ -260,19 +260,13 @@ double VecchiaGp::evaluate(Eigen::VectorXd* gradient, double jitter) const {
               C(r, j) = kernel_->value(Xl.row(r).transpose(), Xl.row(j).transpose());
             }
           }
-        } else {
-          const Point zj = Xl.row(j).transpose();
-          const auto rows = Xl.middleRows(j, q - j);
-          if (with_gradient) {
-            kernel_->column_grad(rows, zj, C.col(j).segment(j, q - j), column_grads.topRows(q - j));
-            G.middleRows(pair, q - j) = column_grads.topRows(q - j);
-          } else {
-            kernel_->column(rows, zj, C.col(j).segment(j, q - j));
-          }
-          pair += q - j;
         }
-        C(j, j) += diagonal;
+      } else if (with_gradient) {
+        kernel_->lower_triangle_grad(Xl.topRows(q), C.topLeftCorner(q, q), G.topRows(q * (q + 1) / 2));
+      } else {
+        kernel_->lower_triangle(Xl.topRows(q), C.topLeftCorner(q, q));
       }
+      C.diagonal().head(q).array() += diagonal;
       if (!cholesky_in_place(C.data(), q, qmax))
         throw CholeskyError("Vecchia GP with " + describe() + ": the conditioning block of observation " +
                             std::to_string(order_[static_cast<std::size_t>(i)]) + " (" + std::to_string(c) +

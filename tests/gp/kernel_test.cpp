@@ -172,6 +172,43 @@ TEST_P(EveryKernel, VectorisedGradientColumnEqualsThePairLevelOne) {
   }
 }
 
+TEST_P(EveryKernel, LowerTriangleBlocksMatchTheColumns) {
+  // The Vecchia GP's block form: the lower triangle of K over a small set and
+  // every pair's derivatives, pairs column by column, into a strided row-major
+  // store (a wider one, as the Vecchia GP's is for a scaled kernel's inner part).
+  auto kernel = make_kernel(GetParam());
+  const Eigen::MatrixXd X = random_points(13, 21);
+  const Eigen::Index q = X.rows(), pairs = q * (q + 1) / 2;
+  const int h = kernel->num_hyper();
+  for (const auto& hp : hyper_points(*kernel)) {
+    kernel->set_hyper(hp);
+    const Eigen::MatrixXd K = kernel->K(X);
+    Eigen::MatrixXd C = Eigen::MatrixXd::Constant(q, q, -7.0), C_only = C;
+    Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> G =
+        Eigen::MatrixXd::Constant(pairs, h + 2, -7.0);
+    kernel->lower_triangle_grad(X, C, G.leftCols(h));
+    kernel->lower_triangle(X, C_only);
+    std::vector<double> g(static_cast<std::size_t>(h));
+    for (Eigen::Index j = 0, pair = 0; j < q; ++j)
+      for (Eigen::Index r = 0; r < q; ++r) {
+        if (r < j) {  // the strict upper triangle is not written
+          EXPECT_EQ(C(r, j), -7.0);
+          EXPECT_EQ(C_only(r, j), -7.0);
+          continue;
+        }
+        const double k = kernel->value_grad(X.row(r).transpose(), X.row(j).transpose(), g.data());
+        EXPECT_EQ(C(r, j), K(r, j)) << GetParam() << " pair " << r << "," << j;
+        EXPECT_EQ(C_only(r, j), K(r, j)) << GetParam() << " pair " << r << "," << j;
+        EXPECT_NEAR(C(r, j), k, 1e-15 * (1.0 + std::abs(k)));
+        for (int i = 0; i < h; ++i)
+          EXPECT_NEAR(G(pair, i), g[static_cast<std::size_t>(i)], 1e-14 * (1.0 + std::abs(g[static_cast<std::size_t>(i)])))
+              << GetParam() << " pair " << r << "," << j << " hyperparameter " << i;
+        EXPECT_EQ(G(pair, h), -7.0);  // columns beyond the kernel's are left alone
+        ++pair;
+      }
+  }
+}
+
 TEST_P(EveryKernel, CloneIsDeepAndIndependent) {
   auto kernel = make_kernel(GetParam());
   auto copy = kernel->clone();
