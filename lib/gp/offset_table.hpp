@@ -41,6 +41,16 @@ class OffsetTable {
     return values_.data() + (static_cast<std::size_t>(dy + radius_) * side_ + static_cast<std::size_t>(dx + radius_)) * stride_;
   }
   int stride() const { return static_cast<int>(stride_); }
+  // The same lookup with the geometry in plain values, for a hot loop to hold
+  // in registers (what at() does: values + ((dy + radius) side + dx + radius) stride).
+  struct View {
+    const double* values;
+    std::ptrdiff_t side, stride;
+    int radius;
+  };
+  View view() const {
+    return {values_.data(), static_cast<std::ptrdiff_t>(side_), static_cast<std::ptrdiff_t>(stride_), radius_};
+  }
 
  private:
   int radius_;

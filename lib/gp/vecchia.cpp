@@ -196,6 +196,36 @@ void backward_solve(const double* L, Eigen::Index q, Eigen::Index lda, double* x
   }
 }
 
+// The lower triangle of a block, C (leading dimension ldc), and with G (pair
+// rows of H, column by column) the pair gradients, from the offset table;
+// pairs beyond its radius from the kernel. Only copies of table entries, so
+// the values are the same however they are gathered; the table's geometry is
+// held in locals, as the stores into C and G would otherwise reload it.
+void fill_from_table(const OffsetTable::View t, const std::int32_t* lx, const std::int32_t* ly,
+                     const Eigen::MatrixXd& Xl, Eigen::Index q, const Kernel& kernel, double* C, Eigen::Index ldc,
+                     double* G, int H) {
+  const int radius = t.radius;
+  const auto width = static_cast<unsigned>(2 * radius);
+  for (Eigen::Index j = 0; j < q; ++j) {
+    const std::int32_t xj = lx[j], yj = ly[j];
+    double* c = C + j * ldc;
+    for (Eigen::Index r = j; r < q; ++r) {
+      const int dx = lx[r] - xj, dy = ly[r] - yj;
+      if (static_cast<unsigned>(dx + radius) <= width && static_cast<unsigned>(dy + radius) <= width) {
+        const double* e = t.values + ((dy + radius) * t.side + (dx + radius)) * t.stride;
+        c[r] = e[0];
+        if (G)
+          for (int k = 0; k < H; ++k) G[k] = e[1 + k];
+      } else if (G) {
+        c[r] = kernel.value_grad(Xl.row(r).transpose(), Xl.row(j).transpose(), G);
+      } else {
+        c[r] = kernel.value(Xl.row(r).transpose(), Xl.row(j).transpose());
+      }
+      if (G) G += H;
+    }
+  }
+}
+
 constexpr int kTableRadius = 16;  // lattice steps (a table in L1 for a few hyperparameters); farther pairs, only early max-min points have them, use the kernel
 
 }  // namespace
@@ -244,23 +274,8 @@ double VecchiaGp::evaluate(Eigen::VectorXd* gradient, double jitter) const {
       }
       // Lower triangle of C (and of each dC), column by column.
       if (table) {
-        Eigen::Index pair = 0;
-        for (Eigen::Index j = 0; j < q; ++j) {
-          const auto uj = static_cast<std::size_t>(j);
-          for (Eigen::Index r = j; r < q; ++r, ++pair) {
-            const auto ur = static_cast<std::size_t>(r);
-            const int dx = lx[ur] - lx[uj], dy = ly[ur] - ly[uj];
-            if (table->contains(dx, dy)) {
-              const double* t = table->at(dx, dy);
-              C(r, j) = t[0];
-              if (with_gradient) std::copy(t + 1, t + 1 + H, G.row(pair).data());
-            } else if (with_gradient) {
-              C(r, j) = kernel_->value_grad(Xl.row(r).transpose(), Xl.row(j).transpose(), G.row(pair).data());
-            } else {
-              C(r, j) = kernel_->value(Xl.row(r).transpose(), Xl.row(j).transpose());
-            }
-          }
-        }
+        fill_from_table(table->view(), lx.data(), ly.data(), Xl, q, *kernel_, C.data(), qmax,
+                        with_gradient ? G.data() : nullptr, H);
       } else if (with_gradient) {
         kernel_->lower_triangle_grad(Xl.topRows(q), C.topLeftCorner(q, q), G.topRows(q * (q + 1) / 2));
       } else {
