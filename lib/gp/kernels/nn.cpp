@@ -31,12 +31,14 @@ Terms terms(double ell2, double x1, double x2) {
 }
 
 // The terms of a point set, one array per term, so that loops over its points
-// vectorise (the same arithmetic as terms(), so the same bits).
+// vectorise; filled by terms() itself, so every path has the same bits.
 struct TermArrays {
-  TermArrays(double ell2, const Eigen::Ref<const Eigen::MatrixXd>& X) : x1(X.col(0)), x2(X.col(1)) {
-    s = 1.0 + x1.square() + x2.square();
-    inv_a = 1.0 / (ell2 + s);
-    r = inv_a.sqrt();
+  TermArrays(double ell2, const Eigen::Ref<const Eigen::MatrixXd>& X)
+      : x1(X.rows()), x2(X.rows()), s(X.rows()), inv_a(X.rows()), r(X.rows()) {
+    for (Eigen::Index i = 0; i < X.rows(); ++i) {
+      const Terms t = terms(ell2, X(i, 0), X(i, 1));
+      x1[i] = t.x1, x2[i] = t.x2, s[i] = t.s, inv_a[i] = t.inv_a, r[i] = t.r;
+    }
   }
   Eigen::Index size() const { return x1.size(); }
   Terms operator[](Eigen::Index i) const { return {x1[i], x2[i], s[i], inv_a[i], r[i]}; }
