@@ -76,7 +76,7 @@ TEST(NeuralNetworkKernel, MatchesALongDoubleReferenceFarFromTheOrigin) {
   for (double log_ell : {std::log(0.3), std::log(10.0), std::log(200.0)}) {
     kernel->set_hyper(Eigen::VectorXd::Constant(1, log_ell));
     const long double ell2 = std::exp(2.0L * log_ell);
-    double worst_k = 0.0, worst_g = 0.0;
+    double worst_k = 0.0, worst_g = 0.0, worst_naive = 0.0;
     for (int i = 0; i < 20000; ++i) {
       const Point x(where(rng), where(rng));
       const Point z = i % 10 == 0 ? x : Point(x[0] + step(rng), x[1] + step(rng));
@@ -85,10 +85,17 @@ TEST(NeuralNetworkKernel, MatchesALongDoubleReferenceFarFromTheOrigin) {
       long double g_ref = 0.0L;
       const long double k_ref = nn_reference(x, z, ell2, &g_ref);
       worst_k = std::max(worst_k, static_cast<double>(std::abs(k - k_ref) / std::abs(k_ref)));
+      // The formula as GPML writes it, in double: what this kernel replaced.
+      const double ax = std::exp(2.0 * log_ell) + 1.0 + x.squaredNorm(), az = std::exp(2.0 * log_ell) + 1.0 + z.squaredNorm();
+      const double naive = std::asin((1.0 + x.dot(z)) / std::sqrt(ax * az));
+      worst_naive = std::max(worst_naive, static_cast<double>(std::abs(naive - k_ref) / std::abs(k_ref)));
       worst_g = std::max(worst_g, static_cast<double>(std::abs(g - g_ref) / (std::abs(g_ref) + 1e-300L)));
       EXPECT_EQ(kernel->value(x, z), k);
     }
     EXPECT_LT(worst_k, 1e-15) << "log ell " << log_ell;
+    if (log_ell < 0.0) {  // ell = 0.3 m: std::asin of the rounded ratio is off by 1.5e-13 here
+      EXPECT_GT(worst_naive, 1e-13) << "the reference no longer separates the two formulas";
+    }
     EXPECT_LT(worst_g, 1e-12) << "log ell " << log_ell;
   }
 }
