@@ -35,22 +35,25 @@ class OffsetTable {
   // Requires kernel.stationary().
   OffsetTable(const Kernel& kernel, double spacing, int radius, bool with_gradient);
 
-  bool contains(int dx, int dy) const { return dx >= -radius_ && dx <= radius_ && dy >= -radius_ && dy <= radius_; }
-  // [k, dk/dtheta_0, ...] at offset (dx, dy); contains(dx, dy) must hold.
-  const double* at(int dx, int dy) const {
-    return values_.data() + (static_cast<std::size_t>(dy + radius_) * side_ + static_cast<std::size_t>(dx + radius_)) * stride_;
-  }
-  int stride() const { return static_cast<int>(stride_); }
-  // The same lookup with the geometry in plain values, for a hot loop to hold
-  // in registers (what at() does: values + ((dy + radius) side + dx + radius) stride).
+  // The lookup, as a small value: a hot loop holds it in registers, where
+  // the table's members would be reloaded after every store the loop makes.
   struct View {
     const double* values;
     std::ptrdiff_t side, stride;
     int radius;
+    bool contains(int dx, int dy) const {
+      const auto width = static_cast<unsigned>(2 * radius);
+      return static_cast<unsigned>(dx + radius) <= width && static_cast<unsigned>(dy + radius) <= width;
+    }
+    // [k, dk/dtheta_0, ...] at offset (dx, dy); contains(dx, dy) must hold.
+    const double* at(int dx, int dy) const { return values + ((dy + radius) * side + (dx + radius)) * stride; }
   };
   View view() const {
     return {values_.data(), static_cast<std::ptrdiff_t>(side_), static_cast<std::ptrdiff_t>(stride_), radius_};
   }
+  bool contains(int dx, int dy) const { return view().contains(dx, dy); }
+  const double* at(int dx, int dy) const { return view().at(dx, dy); }
+  int stride() const { return static_cast<int>(stride_); }
 
  private:
   int radius_;

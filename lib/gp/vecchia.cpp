@@ -199,20 +199,18 @@ void backward_solve(const double* L, Eigen::Index q, Eigen::Index lda, double* x
 // The lower triangle of a block, C (leading dimension ldc), and with G (pair
 // rows of H, column by column) the pair gradients, from the offset table;
 // pairs beyond its radius from the kernel. Only copies of table entries, so
-// the values are the same however they are gathered; the table's geometry is
-// held in locals, as the stores into C and G would otherwise reload it.
+// the values are the same however they are gathered; `t` is a local copy of
+// the table's geometry, which the stores into C and G cannot alias.
 void fill_from_table(const OffsetTable::View t, const std::int32_t* lx, const std::int32_t* ly,
                      const Eigen::MatrixXd& Xl, Eigen::Index q, const Kernel& kernel, double* C, Eigen::Index ldc,
                      double* G, int H) {
-  const int radius = t.radius;
-  const auto width = static_cast<unsigned>(2 * radius);
   for (Eigen::Index j = 0; j < q; ++j) {
     const std::int32_t xj = lx[j], yj = ly[j];
     double* c = C + j * ldc;
     for (Eigen::Index r = j; r < q; ++r) {
       const int dx = lx[r] - xj, dy = ly[r] - yj;
-      if (static_cast<unsigned>(dx + radius) <= width && static_cast<unsigned>(dy + radius) <= width) {
-        const double* e = t.values + ((dy + radius) * t.side + (dx + radius)) * t.stride;
+      if (t.contains(dx, dy)) {
+        const double* e = t.at(dx, dy);
         c[r] = e[0];
         if (G)
           for (int k = 0; k < H; ++k) G[k] = e[1 + k];

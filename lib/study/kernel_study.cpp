@@ -89,9 +89,12 @@ void run_unit(const Unit& u, const KernelStudyConfig& cfg, const io::UnitStore& 
     const auto t0 = Clock::now();
     const Eigen::VectorXd mean = model.predict_grid_mean(grid);
     const double predict_s = seconds_since(t0);
-    if (snap) {
-      field::Field predicted = truth;
+    field::Field predicted;  // the mean as a field, for the snapshot and the regret study
+    if (snap || check) {
+      predicted = truth;
       std::copy(mean.data(), mean.data() + mean.size(), predicted.values().begin());
+    }
+    if (snap) {
       const std::string stem = cfg.out_dir + "/fields/" + u.scenario->id;
       field::write_asc(stem + "_" + u.kernel + "_seed" + std::to_string(u.seed) + "_t" + std::to_string(t) + ".asc",
                        predicted);
@@ -99,13 +102,12 @@ void run_unit(const Unit& u, const KernelStudyConfig& cfg, const io::UnitStore& 
                        sv.coverage());
     }
     const std::string prefix = u.scenario->id + "," + u.kernel + "," + std::to_string(u.seed) + "," + std::to_string(t);
+    const std::string rmse = io::format_number(field_rmse(mean, truth));
     if (check) {
-      field::Field predicted = truth;
-      std::copy(mean.data(), mean.data() + mean.size(), predicted.values().begin());
-      regret_rows << regret->rows(prefix + "," + io::format_number(field_rmse(mean, truth)), predicted);
+      regret_rows << regret->rows(prefix + "," + rmse, predicted);
     }
     if (!record) continue;
-    rows << prefix << "," << obs.size() << "," << (update.refitted ? 1 : 0) << "," << io::format_number(field_rmse(mean, truth))
+    rows << prefix << "," << obs.size() << "," << (update.refitted ? 1 : 0) << "," << rmse
          << "," << io::format_number(update.nlml) << "," << hyper_text(model.hyper_names(), update.hyper) << "\n";
     char buf[64];
     // Where a refit's time goes: its NLML + gradient evaluations (0 on other turns).
