@@ -95,6 +95,11 @@ target_compile_options(safepath PRIVATE ${SAFEPATH_WARNINGS})
 # changes a result, and nothing in the library reads errno or FP traps.
 set_source_files_properties(${PROJECT_SOURCE_DIR}/lib/gp/kernels/nn.cpp
   PROPERTIES COMPILE_OPTIONS "-fno-math-errno;-fno-trapping-math")
+# The small-block Cholesky's two forms (one block, blocks side by side) give
+# the same bits only if neither contracts a * b + c into an FMA (an option
+# such as SAFEPATH_NATIVE would allow it), so contraction is off there.
+set_source_files_properties(${PROJECT_SOURCE_DIR}/lib/gp/small_spd.cpp
+  PROPERTIES COMPILE_OPTIONS "-ffp-contract=off")
 # Where load_scenario finds the ids a-f by default: the installed copy (the
 # drivers built here pass the tree's scenarios/ instead; docs in scenario.hpp).
 target_compile_definitions(safepath PRIVATE

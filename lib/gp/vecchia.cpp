@@ -1,6 +1,7 @@
 #include "safepath/gp/vecchia.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <optional>
 #include <stdexcept>
@@ -8,6 +9,7 @@
 #include "safepath/gp/cholesky.hpp"
 #include "safepath/gp/hyper_fit.hpp"
 #include "safepath/gp/parallel.hpp"
+#include "safepath/gp/small_spd.hpp"
 
 namespace safepath::gp {
 namespace {
@@ -150,52 +152,6 @@ double VecchiaGp::nlml_and_gradient(Eigen::VectorXd& gradient) const {
 
 namespace {
 
-// In-place Cholesky factor of the symmetric q x q matrix at A (column-major,
-// leading dimension lda; lower triangle read and written), left-looking so
-// that every inner loop runs down a contiguous column. For the small blocks
-// here this is faster than a general library routine's dispatch. False if
-// a pivot is not positive (as LAPACK's dpotrf decides).
-bool cholesky_in_place(double* A, Eigen::Index q, Eigen::Index lda) {
-  for (Eigen::Index j = 0; j < q; ++j) {
-    double* cj = A + j * lda;
-    Eigen::Index k = 0;
-    // Four earlier columns per sweep down column j: a quarter of the stores.
-    for (; k + 4 <= j; k += 4) {
-      const double l0 = A[k * lda + j], l1 = A[(k + 1) * lda + j], l2 = A[(k + 2) * lda + j], l3 = A[(k + 3) * lda + j];
-      const double *c0 = A + k * lda, *c1 = c0 + lda, *c2 = c1 + lda, *c3 = c2 + lda;
-      for (Eigen::Index i = j; i < q; ++i) cj[i] -= (l0 * c0[i] + l1 * c1[i]) + (l2 * c2[i] + l3 * c3[i]);
-    }
-    for (; k < j; ++k) {
-      const double ljk = A[k * lda + j];
-      const double* ck = A + k * lda;
-      for (Eigen::Index i = j; i < q; ++i) cj[i] -= ljk * ck[i];
-    }
-    if (!(cj[j] > 0.0)) return false;
-    const double s = std::sqrt(cj[j]);
-    cj[j] = s;
-    const double inv = 1.0 / s;
-    for (Eigen::Index i = j + 1; i < q; ++i) cj[i] *= inv;
-  }
-  return true;
-}
-
-// x := L^-1 x and x := L^-T x for the factor above.
-void forward_solve(const double* L, Eigen::Index q, Eigen::Index lda, double* x) {
-  for (Eigen::Index j = 0; j < q; ++j) {
-    const double* cj = L + j * lda;
-    const double xj = x[j] /= cj[j];
-    for (Eigen::Index i = j + 1; i < q; ++i) x[i] -= cj[i] * xj;
-  }
-}
-void backward_solve(const double* L, Eigen::Index q, Eigen::Index lda, double* x) {
-  for (Eigen::Index j = q - 1; j >= 0; --j) {
-    const double* cj = L + j * lda;
-    double s = x[j];
-    for (Eigen::Index i = j + 1; i < q; ++i) s -= cj[i] * x[i];
-    x[j] = s / cj[j];
-  }
-}
-
 // The lower triangle of a block, C (leading dimension ldc), and with G (pair
 // rows of H, column by column) the pair gradients, from the offset table;
 // pairs beyond its radius from the kernel. Only copies of table entries, so
@@ -237,6 +193,8 @@ constexpr int kTableRadius = 16;  // lattice steps (a table in L1 for a few hype
 // where w = [-A^-1 b; 1] (A = C over N(i), b = C(N(i), i)), i.e. l_qq times
 // the last column of L^-T, and z = [A^-1 y_N; 0].
 double VecchiaGp::evaluate(Eigen::VectorXd* gradient, double jitter) const {
+  using small_spd::kLanes;
+  using PairRows = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
   const Eigen::Index n = Xo_.rows();
   const int H = kernel_->num_hyper();
   const double sn2 = std::exp(2.0 * log_sn_), diagonal = sn2 + jitter;
@@ -246,61 +204,63 @@ double VecchiaGp::evaluate(Eigen::VectorXd* gradient, double jitter) const {
   if (lattice_) table.emplace(*kernel_, lattice_->spacing, kTableRadius, with_gradient);
   Eigen::MatrixXd partial = Eigen::MatrixXd::Zero(H + 2, blocks);  // row 0 the NLML, then the gradient
   const Eigen::Index qmax = 1 + std::min<Eigen::Index>(options_.neighbours, n - 1);  // the largest block
+  const Eigen::Index pairs_max = qmax * (qmax + 1) / 2;
+  // One block's inputs, C, and dC/dtheta pair by pair (column by column of
+  // the lower triangle), the H derivatives of a pair side by side, so that
+  // the contraction is one product.
+  struct BlockScratch {
+    Eigen::MatrixXd Xl, C;
+    PairRows G;
+    Eigen::VectorXd yl;
+    std::vector<std::int32_t> lx, ly;
+  };
   parallel_blocks(static_cast<std::size_t>(blocks), [&](std::size_t b) {
-    // dC/dtheta pair by pair (column by column of the lower triangle), the
-    // H derivatives of a pair side by side: the contraction is one product.
-    const Eigen::Index pairs_max = qmax * (qmax + 1) / 2;
-    Eigen::MatrixXd Xl(qmax, 2), C(qmax, qmax);
-    Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> G(with_gradient ? pairs_max : 0, H);
-    Eigen::VectorXd yl(qmax), v(qmax), w(qmax), z(qmax), coef(pairs_max);
-    std::vector<std::int32_t> lx(static_cast<std::size_t>(qmax)), ly(static_cast<std::size_t>(qmax));
+    std::array<BlockScratch, kLanes> lanes;
+    for (BlockScratch& s : lanes) {
+      s.Xl.resize(qmax, 2);
+      s.C.resize(qmax, qmax);
+      s.G.resize(with_gradient ? pairs_max : 0, H);
+      s.yl.resize(qmax);
+      s.lx.resize(static_cast<std::size_t>(qmax));
+      s.ly.resize(static_cast<std::size_t>(qmax));
+    }
+    Eigen::VectorXd v(qmax), w(qmax), z(qmax), coef(pairs_max);
+    Eigen::VectorXd Lk(small_spd::lane_triangle_size(qmax)), vk(qmax * kLanes), wk(qmax * kLanes), zk(qmax * kLanes);
     Eigen::VectorXd g = Eigen::VectorXd::Zero(H + 1);
     double f = 0.0;
-    const Eigen::Index i0 = static_cast<Eigen::Index>(b) * kTermsPerBlock, i1 = std::min(n, i0 + kTermsPerBlock);
-    for (Eigen::Index i = i0; i < i1; ++i) {
+
+    // C over (N(i), i) with the noise on its diagonal, and G; returns q.
+    auto fill = [&](Eigen::Index i, BlockScratch& s) {
       const int c = sets_->count(i);
-      const Eigen::Index q = c + 1;
       const std::int32_t* nb = sets_->of(i);
       for (int a = 0; a <= c; ++a) {
         const Eigen::Index p = a < c ? nb[a] : i;
-        Xl.row(a) = Xo_.row(p);
-        yl[a] = yo_[p];
+        s.Xl.row(a) = Xo_.row(p);
+        s.yl[a] = yo_[p];
         if (table) {
-          lx[static_cast<std::size_t>(a)] = lattice_->ix[static_cast<std::size_t>(p)];
-          ly[static_cast<std::size_t>(a)] = lattice_->iy[static_cast<std::size_t>(p)];
+          s.lx[static_cast<std::size_t>(a)] = lattice_->ix[static_cast<std::size_t>(p)];
+          s.ly[static_cast<std::size_t>(a)] = lattice_->iy[static_cast<std::size_t>(p)];
         }
       }
-      // Lower triangle of C (and of each dC), column by column.
+      const Eigen::Index q = c + 1;
       if (table) {
-        fill_from_table(table->view(), lx.data(), ly.data(), Xl, q, *kernel_, C.data(), qmax,
-                        with_gradient ? G.data() : nullptr, H);
+        fill_from_table(table->view(), s.lx.data(), s.ly.data(), s.Xl, q, *kernel_, s.C.data(), qmax,
+                        with_gradient ? s.G.data() : nullptr, H);
       } else if (with_gradient) {
-        kernel_->lower_triangle_grad(Xl.topRows(q), C.topLeftCorner(q, q), G.topRows(q * (q + 1) / 2));
+        kernel_->lower_triangle_grad(s.Xl.topRows(q), s.C.topLeftCorner(q, q), s.G.topRows(q * (q + 1) / 2));
       } else {
-        kernel_->lower_triangle(Xl.topRows(q), C.topLeftCorner(q, q));
+        kernel_->lower_triangle(s.Xl.topRows(q), s.C.topLeftCorner(q, q));
       }
-      C.diagonal().head(q).array() += diagonal;
-      if (!cholesky_in_place(C.data(), q, qmax))
-        throw CholeskyError("Vecchia GP with " + describe() + ": the conditioning block of observation " +
-                            std::to_string(order_[static_cast<std::size_t>(i)]) + " (" + std::to_string(c) +
-                            " neighbours) is not positive definite" +
-                            (jitter > 0 ? " with jitter " + std::to_string(jitter) : std::string()));
-      v.head(q) = yl.head(q);
-      forward_solve(C.data(), q, qmax, v.data());
-      const double lqq = C(c, c), vq = v[c];
-      f += std::log(lqq) + 0.5 * vq * vq + 0.5 * kLog2Pi;
-      if (!with_gradient) continue;
+      s.C.diagonal().head(q).array() += diagonal;
+      return q;
+    };
+    // The term's value from l_qq and v_q ...
+    auto add_value = [&](double lqq, double vq) { f += std::log(lqq) + 0.5 * vq * vq + 0.5 * kLog2Pi; };
+    // ... and its gradient from w, z (w not yet scaled by l_qq) and G.
+    auto add_gradient = [&](Eigen::Index q, double lqq, double vq, const PairRows& G) {
       const double d = lqq * lqq, r = vq * lqq;
       const double a = 0.5 * (1.0 / d - r * r / (d * d)), e = r / d;
-      w.head(q).setZero();
-      w[c] = 1.0;
-      backward_solve(C.data(), q, qmax, w.data());
       w.head(q) *= lqq;
-      z.head(q).setZero();
-      if (c > 0) {
-        z.head(c) = v.head(c);
-        backward_solve(C.data(), c, qmax, z.data());
-      }
       // Off-diagonal pairs count twice in sum_jk W_jk dC_jk over the full block.
       double diag = 0.0;
       Eigen::Index p = 0;
@@ -313,6 +273,81 @@ double VecchiaGp::evaluate(Eigen::VectorXd* gradient, double jitter) const {
       }
       g.head(H).noalias() += G.topRows(p).transpose() * coef.head(p);
       g[H] += 2.0 * sn2 * diag;  // dC/dlog sn = 2 sn^2 I
+    };
+    // One term alone, in lanes[0]; it names a block that is not positive definite.
+    auto single_term = [&](Eigen::Index i) {
+      BlockScratch& s = lanes[0];
+      const Eigen::Index q = fill(i, s), c = q - 1;
+      if (!small_spd::cholesky(s.C.data(), q, qmax))
+        throw CholeskyError("Vecchia GP with " + describe() + ": the conditioning block of observation " +
+                            std::to_string(order_[static_cast<std::size_t>(i)]) + " (" + std::to_string(c) +
+                            " neighbours) is not positive definite" +
+                            (jitter > 0 ? " with jitter " + std::to_string(jitter) : std::string()));
+      v.head(q) = s.yl.head(q);
+      small_spd::forward_solve(s.C.data(), q, qmax, v.data());
+      const double lqq = s.C(c, c), vq = v[c];
+      add_value(lqq, vq);
+      if (!with_gradient) return;
+      w.head(q).setZero();
+      w[c] = 1.0;
+      small_spd::backward_solve(s.C.data(), q, qmax, w.data());
+      z.head(q).setZero();
+      if (c > 0) {
+        z.head(c) = v.head(c);
+        small_spd::backward_solve(s.C.data(), c, qmax, z.data());
+      }
+      add_gradient(q, lqq, vq, s.G);
+    };
+    // kLanes terms of equal block size side by side: the same arithmetic per
+    // term as single_term, so the same bits. False (nothing added) if a block
+    // is not positive definite.
+    auto lane_terms = [&](Eigen::Index i, Eigen::Index q) {
+      const Eigen::Index c = q - 1;
+      for (int l = 0; l < kLanes; ++l) {
+        BlockScratch& s = lanes[static_cast<std::size_t>(l)];
+        fill(i + l, s);
+        for (Eigen::Index j = 0; j < q; ++j) {
+          double* dst = Lk.data() + small_spd::lane_entry(j, j, q) * kLanes + l;
+          for (Eigen::Index r = j; r < q; ++r, dst += kLanes) *dst = s.C(r, j);
+          vk[j * kLanes + l] = s.yl[j];
+        }
+      }
+      if (!small_spd::cholesky_lanes(Lk.data(), q)) return false;
+      small_spd::forward_solve_lanes(Lk.data(), q, vk.data());
+      const double* Lqq = Lk.data() + small_spd::lane_entry(c, c, q) * kLanes;
+      for (int l = 0; l < kLanes; ++l) add_value(Lqq[l], vk[c * kLanes + l]);
+      if (!with_gradient) return true;
+      wk.head(q * kLanes).setZero();
+      wk.segment(c * kLanes, kLanes).setOnes();
+      small_spd::backward_solve_lanes(Lk.data(), q, q, wk.data());
+      zk.head(c * kLanes) = vk.head(c * kLanes);
+      zk.segment(c * kLanes, kLanes).setZero();
+      small_spd::backward_solve_lanes(Lk.data(), q, c, zk.data());
+      for (int l = 0; l < kLanes; ++l) {
+        for (Eigen::Index j = 0; j < q; ++j) {
+          w[j] = wk[j * kLanes + l];
+          z[j] = zk[j * kLanes + l];
+        }
+        add_gradient(q, Lqq[l], vk[c * kLanes + l], lanes[static_cast<std::size_t>(l)].G);
+      }
+      return true;
+    };
+
+    const Eigen::Index i0 = static_cast<Eigen::Index>(b) * kTermsPerBlock, i1 = std::min(n, i0 + kTermsPerBlock);
+    Eigen::Index alone_until = i0;  // after a failed lane group, its terms one by one
+    for (Eigen::Index i = i0; i < i1;) {
+      const int c = sets_->count(i);
+      bool equal = i >= alone_until && c > 0 && i + kLanes <= i1;
+      for (int l = 1; equal && l < kLanes; ++l) equal = sets_->count(i + l) == c;
+      if (equal) {
+        if (lane_terms(i, c + 1)) {
+          i += kLanes;
+          continue;
+        }
+        alone_until = i + kLanes;
+      }
+      single_term(i);
+      ++i;
     }
     partial(0, static_cast<Eigen::Index>(b)) = f;
     partial.col(static_cast<Eigen::Index>(b)).tail(H + 1) = g;

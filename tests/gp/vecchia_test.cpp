@@ -4,6 +4,7 @@
 // against the exact GP, determinism over thread counts, and bad input.
 #include <gtest/gtest.h>
 
+#include <Eigen/Cholesky>
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -100,6 +101,46 @@ TEST_P(EveryVecchiaKernel, NlmlGradientMatchesCentralDifferences) {
     for (const double by : {0.0, 0.4})
       testing::expect_gradient_matches_central_differences(v, perturbed(v, by),
                                                            GetParam() + (lattice ? " on a lattice" : " scattered"));
+  }
+}
+
+// The definition, term by term: -log N(y_i | the conditional mean and
+// variance given its conditioning set), from a dense block and Eigen's LLT.
+// With m = 6 of 150 points nearly every term is factorised four blocks side
+// by side (small_spd's lanes), which the exactness tests above (all counts
+// distinct) never reach.
+TEST_P(EveryVecchiaKernel, FewNeighboursGiveTheDefinitionsLikelihood) {
+  for (const bool lattice : {false, true}) {
+    const Eigen::MatrixXd X = lattice ? lattice_points(150, 63) : random_points(150, 63);
+    const Eigen::VectorXd y = step_field(X, 64);
+    VecchiaGp v(make_kernel(GetParam()), std::log(0.1), with(6));
+    v.set_hyper(perturbed(v, 0.3));
+    v.fit(X, y);
+    const auto kernel = make_kernel(GetParam());
+    kernel->set_hyper(v.hyper().head(kernel->num_hyper()));
+    const double sn2 = std::exp(2.0 * v.log_sn());
+    const ConditioningSets& sets = v.conditioning_sets();
+    double nlml = 0.0;
+    for (Eigen::Index i = 0; i < sets.size(); ++i) {
+      std::vector<Eigen::Index> rows;
+      for (int a = 0; a < sets.count(i); ++a) rows.push_back(v.order()[static_cast<std::size_t>(sets.of(i)[a])]);
+      const Eigen::Index self = v.order()[static_cast<std::size_t>(i)], c = sets.count(i);
+      Eigen::MatrixXd A(c, c);
+      Eigen::VectorXd b(c), yn(c);
+      for (Eigen::Index r = 0; r < c; ++r) {
+        yn[r] = y[rows[static_cast<std::size_t>(r)]];
+        b[r] = kernel->value(X.row(rows[static_cast<std::size_t>(r)]).transpose(), X.row(self).transpose());
+        for (Eigen::Index s = 0; s < c; ++s)
+          A(r, s) = kernel->value(X.row(rows[static_cast<std::size_t>(r)]).transpose(),
+                                  X.row(rows[static_cast<std::size_t>(s)]).transpose()) + (r == s ? sn2 : 0.0);
+      }
+      const Eigen::LLT<Eigen::MatrixXd> llt(A);
+      const double mean = c > 0 ? b.dot(llt.solve(yn)) : 0.0;
+      const double var = kernel->value(X.row(self).transpose(), X.row(self).transpose()) + sn2 -
+                         (c > 0 ? b.dot(llt.solve(b)) : 0.0);
+      nlml += 0.5 * std::log(2.0 * std::acos(-1.0) * var) + 0.5 * (y[self] - mean) * (y[self] - mean) / var;
+    }
+    EXPECT_NEAR(v.nlml(), nlml, 1e-10 * std::abs(nlml)) << GetParam() << (lattice ? " on a lattice" : " scattered");
   }
 }
 
