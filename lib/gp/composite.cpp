@@ -66,16 +66,25 @@ void Scaled::lower_triangle_grad(const Eigen::Ref<const Eigen::MatrixXd>& X, Eig
   const Eigen::Index q = X.rows(), stride = grads.outerStride();
   inner_->lower_triangle_grad(X, C, grads.leftCols(m));
   // One pass over the pairs; per-segment Eigen expressions on these short,
-  // strided rows cost as much as the nn kernel's own pair loop.
-  double* g = grads.data();
-  for (Eigen::Index j = 0; j < q; ++j) {
-    double* c = C.col(j).data();
-    for (Eigen::Index r = j; r < q; ++r, g += stride) {
-      c[r] *= sf2_;
-      for (int k = 0; k < m; ++k) g[k] *= sf2_;
-      g[m] = 2.0 * c[r];  // d(sf^2 k)/d log sf
+  // strided rows cost as much as the nn kernel's own pair loop. The value is
+  // kept in a register (a reload after the store waits on it), and the
+  // common inner kernel of one hyperparameter gets its own loop.
+  const auto scale = [&](auto inner_hyper) {
+    double* g = grads.data();
+    for (Eigen::Index j = 0; j < q; ++j) {
+      double* c = C.col(j).data();
+      for (Eigen::Index r = j; r < q; ++r, g += stride) {
+        const double value = c[r] * sf2_;
+        c[r] = value;
+        for (int k = 0; k < inner_hyper(); ++k) g[k] *= sf2_;
+        g[inner_hyper()] = 2.0 * value;  // d(sf^2 k)/d log sf
+      }
     }
-  }
+  };
+  if (m == 1)
+    scale([] { return 1; });
+  else
+    scale([m] { return m; });
 }
 
 BinaryComposite::BinaryComposite(std::unique_ptr<Kernel> a, std::unique_ptr<Kernel> b, std::string name,
