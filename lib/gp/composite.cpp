@@ -67,16 +67,18 @@ void Scaled::lower_triangle_grad(const Eigen::Ref<const Eigen::MatrixXd>& X, Eig
   inner_->lower_triangle_grad(X, C, grads.leftCols(m));
   // One pass over the pairs; per-segment Eigen expressions on these short,
   // strided rows cost as much as the nn kernel's own pair loop. The value is
-  // kept in a register (a reload after the store waits on it), and the
-  // common inner kernel of one hyperparameter gets its own loop.
+  // kept in a register (a reload after the store waits on it), so is sf^2
+  // (the stores might alias this), and the common inner kernel of one
+  // hyperparameter gets its own loop.
+  const double sf2 = sf2_;
   const auto scale = [&](auto inner_hyper) {
     double* g = grads.data();
     for (Eigen::Index j = 0; j < q; ++j) {
       double* c = C.col(j).data();
       for (Eigen::Index r = j; r < q; ++r, g += stride) {
-        const double value = c[r] * sf2_;
+        const double value = c[r] * sf2;
         c[r] = value;
-        for (int k = 0; k < inner_hyper(); ++k) g[k] *= sf2_;
+        for (int k = 0; k < inner_hyper(); ++k) g[k] *= sf2;
         g[inner_hyper()] = 2.0 * value;  // d(sf^2 k)/d log sf
       }
     }

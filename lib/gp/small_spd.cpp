@@ -5,114 +5,127 @@
 #include "safepath/gp/vector_clones.hpp"
 
 namespace safepath::gp::small_spd {
+namespace {
 
-// Left-looking, so that every inner loop runs down a contiguous column; four
-// earlier columns per sweep down column j, a quarter of the stores. For the
-// small blocks here this is faster than a library routine's dispatch.
-bool cholesky(double* A, Eigen::Index q, Eigen::Index lda) {
+// The element of the two forms: a double for one block, and for kLanes blocks
+// kLanes doubles as one GCC/Clang vector, on which arithmetic is element-wise
+// IEEE arithmetic, compiled to whatever vector width the clone targets. The
+// vector never crosses a function boundary by value (that would tie the ABI
+// to the vector width); it is aligned as a double and may alias doubles, so
+// any double buffer can hold lanes. The algorithms below take these structs,
+// not the element types, as template arguments: GCC drops a typedef's
+// attributes (here the lowered alignment) from a template argument.
+struct OneBlock {
+  typedef double type;
+};
+struct Lanes {
+  typedef double type
+      __attribute__((vector_size(kLanes * sizeof(double)), aligned(alignof(double)), may_alias));
+};
+using Lane = Lanes::type;
+static_assert(alignof(Lane) == alignof(double) && sizeof(Lane) == kLanes * sizeof(double));
+
+// Where column j starts, indexed by row (entry (i, j) at [i] for i >= j):
+// column-major with a leading dimension, or a packed lanes triangle.
+struct Strided {
+  Eigen::Index lda;
+  Eigen::Index operator()(Eigen::Index j) const { return j * lda; }
+};
+struct Packed {
+  Eigen::Index q;
+  Eigen::Index operator()(Eigen::Index j) const { return lane_entry(j, j, q) - j; }  // never negative
+};
+
+// A pivot replaced by its square root; false if it is not positive (the test
+// LAPACK's dpotrf makes, NaN included).
+inline bool take_sqrt(double& d) {
+  if (!(d > 0.0)) return false;
+  d = std::sqrt(d);
+  return true;
+}
+inline bool take_sqrt(Lane& d) {
+  for (int l = 0; l < kLanes; ++l)
+    if (!(d[l] > 0.0)) return false;
+  for (int l = 0; l < kLanes; ++l) d[l] = std::sqrt(d[l]);
+  return true;
+}
+
+// The algorithms, written once for either element: the same operations in the same order for both, so the same bits.
+// Always inlined, so that each clone of a caller compiles them for its target.
+//
+// Left-looking Cholesky, so that every inner loop runs down a contiguous
+// column; four earlier columns per sweep down column j, a quarter of the
+// stores. For blocks this small it is faster than a library routine's dispatch.
+template <typename E, typename Columns>
+__attribute__((always_inline)) inline bool factor(typename E::type* A, Eigen::Index q, Columns start) {
+  using T = typename E::type;
+  static_assert(alignof(T) == alignof(double), "an element must keep a double's alignment");
   for (Eigen::Index j = 0; j < q; ++j) {
-    double* cj = A + j * lda;
+    T* cj = A + start(j);
     Eigen::Index k = 0;
     for (; k + 4 <= j; k += 4) {
-      const double l0 = A[k * lda + j], l1 = A[(k + 1) * lda + j], l2 = A[(k + 2) * lda + j], l3 = A[(k + 3) * lda + j];
-      const double *c0 = A + k * lda, *c1 = c0 + lda, *c2 = c1 + lda, *c3 = c2 + lda;
+      const T *c0 = A + start(k), *c1 = A + start(k + 1), *c2 = A + start(k + 2), *c3 = A + start(k + 3);
+      const T l0 = c0[j], l1 = c1[j], l2 = c2[j], l3 = c3[j];
       for (Eigen::Index i = j; i < q; ++i) cj[i] -= (l0 * c0[i] + l1 * c1[i]) + (l2 * c2[i] + l3 * c3[i]);
     }
     for (; k < j; ++k) {
-      const double ljk = A[k * lda + j];
-      const double* ck = A + k * lda;
+      const T* ck = A + start(k);
+      const T ljk = ck[j];
       for (Eigen::Index i = j; i < q; ++i) cj[i] -= ljk * ck[i];
     }
-    if (!(cj[j] > 0.0)) return false;
-    const double s = std::sqrt(cj[j]);
-    cj[j] = s;
-    const double inv = 1.0 / s;
+    if (!take_sqrt(cj[j])) return false;
+    const T inv = 1.0 / cj[j];
     for (Eigen::Index i = j + 1; i < q; ++i) cj[i] *= inv;
   }
   return true;
 }
 
-void forward_solve(const double* L, Eigen::Index q, Eigen::Index lda, double* x) {
+template <typename E, typename Columns>
+__attribute__((always_inline)) inline void forward(const typename E::type* L, Eigen::Index q, Columns start,
+                                                   typename E::type* x) {
+  using T = typename E::type;
+  static_assert(alignof(T) == alignof(double), "an element must keep a double's alignment");
   for (Eigen::Index j = 0; j < q; ++j) {
-    const double* cj = L + j * lda;
-    const double xj = x[j] /= cj[j];
+    const T* cj = L + start(j);
+    const T xj = x[j] /= cj[j];
     for (Eigen::Index i = j + 1; i < q; ++i) x[i] -= cj[i] * xj;
   }
 }
 
-void backward_solve(const double* L, Eigen::Index rows, Eigen::Index lda, double* x) {
+template <typename E, typename Columns>
+__attribute__((always_inline)) inline void backward(const typename E::type* L, Eigen::Index rows, Columns start,
+                                                    typename E::type* x) {
+  using T = typename E::type;
+  static_assert(alignof(T) == alignof(double), "an element must keep a double's alignment");
   for (Eigen::Index j = rows - 1; j >= 0; --j) {
-    const double* cj = L + j * lda;
-    double s = x[j];
+    const T* cj = L + start(j);
+    T s = x[j];
     for (Eigen::Index i = j + 1; i < rows; ++i) s -= cj[i] * x[i];
     x[j] = s / cj[j];
   }
 }
 
-namespace {
-
-// kLanes doubles as one GCC/Clang vector: arithmetic on it is element-wise
-// IEEE arithmetic, compiled to whatever vector width the clone targets. It
-// never crosses a function boundary by value (that would tie the ABI to the
-// vector width). Aligned as a double, so any double buffer can hold lanes.
-typedef double Lane __attribute__((vector_size(kLanes * sizeof(double)), aligned(alignof(double))));
-
-// Column j of a lanes triangle, indexed by row: column(A, j, q)[i] is entry
-// (i, j) for i >= j (the offset lane_entry(j, j, q) - j is never negative).
-template <typename T>
-T* column(T* A, Eigen::Index j, Eigen::Index q) {
-  return A + (lane_entry(j, j, q) - j);
-}
+Lane* lanes(double* p) { return reinterpret_cast<Lane*>(p); }
+const Lane* lanes(const double* p) { return reinterpret_cast<const Lane*>(p); }
 
 }  // namespace
 
-SAFEPATH_VECTOR_CLONES bool cholesky_lanes(double* data, Eigen::Index q) {
-  Lane* A = reinterpret_cast<Lane*>(data);
-  for (Eigen::Index j = 0; j < q; ++j) {
-    Lane* cj = column(A, j, q);
-    Eigen::Index k = 0;
-    for (; k + 4 <= j; k += 4) {
-      const Lane *c0 = column(A, k, q), *c1 = column(A, k + 1, q), *c2 = column(A, k + 2, q), *c3 = column(A, k + 3, q);
-      const Lane l0 = c0[j], l1 = c1[j], l2 = c2[j], l3 = c3[j];
-      for (Eigen::Index i = j; i < q; ++i) cj[i] -= (l0 * c0[i] + l1 * c1[i]) + (l2 * c2[i] + l3 * c3[i]);
-    }
-    for (; k < j; ++k) {
-      const Lane* ck = column(A, k, q);
-      const Lane ljk = ck[j];
-      for (Eigen::Index i = j; i < q; ++i) cj[i] -= ljk * ck[i];
-    }
-    Lane s = cj[j];
-    for (int l = 0; l < kLanes; ++l) {
-      if (!(s[l] > 0.0)) return false;
-      s[l] = std::sqrt(s[l]);
-    }
-    cj[j] = s;
-    const Lane inv = 1.0 / s;
-    for (Eigen::Index i = j + 1; i < q; ++i) cj[i] *= inv;
-  }
-  return true;
+bool cholesky(double* A, Eigen::Index q, Eigen::Index lda) { return factor<OneBlock>(A, q, Strided{lda}); }
+
+void forward_solve(const double* L, Eigen::Index q, Eigen::Index lda, double* x) { forward<OneBlock>(L, q, Strided{lda}, x); }
+
+void backward_solve(const double* L, Eigen::Index rows, Eigen::Index lda, double* x) {
+  backward<OneBlock>(L, rows, Strided{lda}, x);
 }
 
-SAFEPATH_VECTOR_CLONES void forward_solve_lanes(const double* data, Eigen::Index q, double* xdata) {
-  const Lane* L = reinterpret_cast<const Lane*>(data);
-  Lane* x = reinterpret_cast<Lane*>(xdata);
-  for (Eigen::Index j = 0; j < q; ++j) {
-    const Lane* cj = column(L, j, q);
-    const Lane xj = x[j] /= cj[j];
-    for (Eigen::Index i = j + 1; i < q; ++i) x[i] -= cj[i] * xj;
-  }
+SAFEPATH_VECTOR_CLONES bool cholesky_lanes(double* A, Eigen::Index q) { return factor<Lanes>(lanes(A), q, Packed{q}); }
+
+SAFEPATH_VECTOR_CLONES void forward_solve_lanes(const double* L, Eigen::Index q, double* x) {
+  forward<Lanes>(lanes(L), q, Packed{q}, lanes(x));
 }
 
-SAFEPATH_VECTOR_CLONES void backward_solve_lanes(const double* data, Eigen::Index q, Eigen::Index rows,
-                                                 double* xdata) {
-  const Lane* L = reinterpret_cast<const Lane*>(data);
-  Lane* x = reinterpret_cast<Lane*>(xdata);
-  for (Eigen::Index j = rows - 1; j >= 0; --j) {
-    const Lane* cj = column(L, j, q);
-    Lane s = x[j];
-    for (Eigen::Index i = j + 1; i < rows; ++i) s -= cj[i] * x[i];
-    x[j] = s / cj[j];
-  }
+SAFEPATH_VECTOR_CLONES void backward_solve_lanes(const double* L, Eigen::Index q, Eigen::Index rows, double* x) {
+  backward<Lanes>(lanes(L), rows, Packed{q}, lanes(x));
 }
 
 }  // namespace safepath::gp::small_spd

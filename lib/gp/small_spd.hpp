@@ -7,12 +7,12 @@
 //    the lower triangle stored as kLanes consecutive doubles, one per block,
 //    at lane_entry(i, j, q) * kLanes (packed column by column).
 // Each operation of the one-block form becomes one vector operation across
-// the lanes. Per block both forms do the same IEEE operations in the same
-// order (this file is compiled without FMA contraction), so a block's factor
+// the lanes: both are one algorithm, written once for either element type,
+// and small_spd.cpp is compiled without FMA contraction, so a block's factor
 // and solutions are bit-identical whichever form computed them. The lanes
-// form exists for speed: a block of 31 rows has columns too short to fill
-// vector registers, and a backward solve is one dependent chain per row,
-// while kLanes independent blocks fill both.
+// form exists for speed: a backward solve is one dependent chain of
+// subtractions per row, and a 31-row block's columns are too short to fill
+// vector registers; kLanes independent blocks keep both busy.
 #include <Eigen/Core>
 
 namespace safepath::gp::small_spd {
@@ -36,9 +36,11 @@ constexpr Eigen::Index lane_entry(Eigen::Index i, Eigen::Index j, Eigen::Index q
 constexpr Eigen::Index lane_triangle_size(Eigen::Index q) { return q * (q + 1) / 2 * kLanes; }
 
 // As cholesky(), for every lane; false if any lane has a pivot that is not
-// positive (which lanes were factorised is then unspecified).
+// positive (the lanes are then partly overwritten).
 bool cholesky_lanes(double* A, Eigen::Index q);
-// Vectors side by side: element i of lane l at x[i * kLanes + l].
+// As forward_solve() and backward_solve(), for every lane, with L a lanes
+// triangle of q rows and its vectors side by side (element i of lane l at
+// x[i * kLanes + l]); the backward solve uses the leading rows x rows of L.
 void forward_solve_lanes(const double* L, Eigen::Index q, double* x);
 void backward_solve_lanes(const double* L, Eigen::Index q, Eigen::Index rows, double* x);
 

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <array>
+#include <cassert>
 #include <cmath>
 #include <optional>
 #include <stdexcept>
@@ -225,7 +226,9 @@ double VecchiaGp::evaluate(Eigen::VectorXd* gradient, double jitter) const {
       s.ly.resize(static_cast<std::size_t>(qmax));
     }
     Eigen::VectorXd v(qmax), w(qmax), z(qmax), coef(pairs_max);
-    Eigen::VectorXd Lk(small_spd::lane_triangle_size(qmax)), vk(qmax * kLanes), wk(qmax * kLanes), zk(qmax * kLanes);
+    // The same for kLanes terms side by side (small_spd's lanes layout).
+    Eigen::VectorXd L_lanes(small_spd::lane_triangle_size(qmax)), v_lanes(qmax * kLanes), w_lanes(qmax * kLanes),
+        z_lanes(qmax * kLanes);
     Eigen::VectorXd g = Eigen::VectorXd::Zero(H + 1);
     double f = 0.0;
 
@@ -305,36 +308,40 @@ double VecchiaGp::evaluate(Eigen::VectorXd* gradient, double jitter) const {
       const Eigen::Index c = q - 1;
       for (int l = 0; l < kLanes; ++l) {
         BlockScratch& s = lanes[static_cast<std::size_t>(l)];
-        fill(i + l, s);
+        [[maybe_unused]] const Eigen::Index filled = fill(i + l, s);
+        assert(filled == q);
         for (Eigen::Index j = 0; j < q; ++j) {
-          double* dst = Lk.data() + small_spd::lane_entry(j, j, q) * kLanes + l;
+          double* dst = L_lanes.data() + small_spd::lane_entry(j, j, q) * kLanes + l;
           for (Eigen::Index r = j; r < q; ++r, dst += kLanes) *dst = s.C(r, j);
-          vk[j * kLanes + l] = s.yl[j];
+          v_lanes[j * kLanes + l] = s.yl[j];
         }
       }
-      if (!small_spd::cholesky_lanes(Lk.data(), q)) return false;
-      small_spd::forward_solve_lanes(Lk.data(), q, vk.data());
-      const double* Lqq = Lk.data() + small_spd::lane_entry(c, c, q) * kLanes;
-      for (int l = 0; l < kLanes; ++l) add_value(Lqq[l], vk[c * kLanes + l]);
+      if (!small_spd::cholesky_lanes(L_lanes.data(), q)) return false;
+      small_spd::forward_solve_lanes(L_lanes.data(), q, v_lanes.data());
+      const double* Lqq = L_lanes.data() + small_spd::lane_entry(c, c, q) * kLanes;
+      for (int l = 0; l < kLanes; ++l) add_value(Lqq[l], v_lanes[c * kLanes + l]);
       if (!with_gradient) return true;
-      wk.head(q * kLanes).setZero();
-      wk.segment(c * kLanes, kLanes).setOnes();
-      small_spd::backward_solve_lanes(Lk.data(), q, q, wk.data());
-      zk.head(c * kLanes) = vk.head(c * kLanes);
-      zk.segment(c * kLanes, kLanes).setZero();
-      small_spd::backward_solve_lanes(Lk.data(), q, c, zk.data());
+      w_lanes.head(q * kLanes).setZero();
+      w_lanes.segment(c * kLanes, kLanes).setOnes();
+      small_spd::backward_solve_lanes(L_lanes.data(), q, q, w_lanes.data());
+      z_lanes.head(c * kLanes) = v_lanes.head(c * kLanes);
+      z_lanes.segment(c * kLanes, kLanes).setZero();
+      small_spd::backward_solve_lanes(L_lanes.data(), q, c, z_lanes.data());
       for (int l = 0; l < kLanes; ++l) {
         for (Eigen::Index j = 0; j < q; ++j) {
-          w[j] = wk[j * kLanes + l];
-          z[j] = zk[j * kLanes + l];
+          w[j] = w_lanes[j * kLanes + l];
+          z[j] = z_lanes[j * kLanes + l];
         }
-        add_gradient(q, Lqq[l], vk[c * kLanes + l], lanes[static_cast<std::size_t>(l)].G);
+        add_gradient(q, Lqq[l], v_lanes[c * kLanes + l], lanes[static_cast<std::size_t>(l)].G);
       }
       return true;
     };
 
     const Eigen::Index i0 = static_cast<Eigen::Index>(b) * kTermsPerBlock, i1 = std::min(n, i0 + kTermsPerBlock);
     Eigen::Index alone_until = i0;  // after a failed lane group, its terms one by one
+    // Groups of kLanes stay inside the block, so they do not depend on the
+    // thread count; a first term (no neighbours) is left alone, there being
+    // only one.
     for (Eigen::Index i = i0; i < i1;) {
       const int c = sets_->count(i);
       bool equal = i >= alone_until && c > 0 && i + kLanes <= i1;

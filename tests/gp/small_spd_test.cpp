@@ -53,8 +53,14 @@ const Eigen::Index kSizes[] = {1, 2, 3, 4, 5, 7, 8, 9, 16, 31, 40};
 TEST(SmallSpd, FactorAndSolvesAgreeWithEigen) {
   for (const Eigen::Index q : kSizes) {
     const Eigen::MatrixXd A = random_spd(q, 11 + static_cast<unsigned>(q));
-    Eigen::MatrixXd L = A;
-    ASSERT_TRUE(cholesky(L.data(), q, q));
+    // Stored with a leading dimension beyond q, as the Vecchia GP's early
+    // terms are; the rows below q must be left alone.
+    const Eigen::Index lda = q + 3;
+    Eigen::MatrixXd S = Eigen::MatrixXd::Constant(lda, q, 7.0);
+    S.topRows(q) = A;
+    ASSERT_TRUE(cholesky(S.data(), q, lda));
+    EXPECT_TRUE((S.bottomRows(lda - q).array() == 7.0).all()) << "q " << q;
+    const Eigen::MatrixXd L = S.topRows(q);
     const Eigen::MatrixXd Lref = A.llt().matrixL();
     const Eigen::MatrixXd Lmine = L.triangularView<Eigen::Lower>();
     EXPECT_LT((Lmine - Lref).norm(), 1e-13 * Lref.norm()) << "q " << q;
@@ -64,11 +70,11 @@ TEST(SmallSpd, FactorAndSolvesAgreeWithEigen) {
         << "the strict upper triangle is left alone, q " << q;
     const Eigen::VectorXd b = random_vector(q, 7);
     Eigen::VectorXd x = b;
-    forward_solve(L.data(), q, q, x.data());
+    forward_solve(S.data(), q, lda, x.data());
     EXPECT_LT((Lref * x - b).norm(), 1e-12 * b.norm()) << "q " << q;
     const Eigen::Index rows = q > 1 ? q - 1 : q;  // the leading rows x rows of L too
     Eigen::VectorXd xb = b.head(rows);
-    backward_solve(L.data(), rows, q, xb.data());
+    backward_solve(S.data(), rows, lda, xb.data());
     EXPECT_LT((Lref.topLeftCorner(rows, rows).transpose() * xb - b.head(rows)).norm(), 1e-12 * b.norm()) << "q " << q;
   }
 }

@@ -108,7 +108,8 @@ TEST_P(EveryVecchiaKernel, NlmlGradientMatchesCentralDifferences) {
 // variance given its conditioning set), from a dense block and Eigen's LLT.
 // With m = 6 of 150 points nearly every term is factorised four blocks side
 // by side (small_spd's lanes), which the exactness tests above (all counts
-// distinct) never reach.
+// distinct) never reach; the central-difference test below checks the
+// gradient on that path.
 TEST_P(EveryVecchiaKernel, FewNeighboursGiveTheDefinitionsLikelihood) {
   for (const bool lattice : {false, true}) {
     const Eigen::MatrixXd X = lattice ? lattice_points(150, 63) : random_points(150, 63);
