@@ -50,8 +50,9 @@ inline bool take_sqrt(Lane& d) {
   return true;
 }
 
-// The algorithms, written once for either element: the same operations in the same order for both, so the same bits.
-// Always inlined, so that each clone of a caller compiles them for its target.
+// The algorithms, written once for either element: the same operations in
+// the same order for both, so the same bits. Always inlined, so that each
+// clone of a caller compiles them for its target.
 //
 // Left-looking Cholesky, so that every inner loop runs down a contiguous
 // column; four earlier columns per sweep down column j, a quarter of the
