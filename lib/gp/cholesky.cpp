@@ -46,11 +46,15 @@ CholeskyFactor::View CholeskyFactor::prepare(Eigen::Index n) {
 
 double CholeskyFactor::factorize(const std::string& what) {
   View A = storage_.topLeftCorner(n_, n_);
-  if (!A.allFinite())
-    throw CholeskyError(what + ": Cholesky of K + sn^2 I impossible, the covariance has non-finite entries "
-                               "(overflowing hyperparameters?)");
   const Eigen::VectorXd diagonal = A.diagonal();
   if (factor_in_place(A)) return 0.0;
+  // Only a failed factorisation needs the finiteness check: a non-finite entry
+  // of the lower triangle reaches its row's pivot, so it never passes. The
+  // strict upper triangle still holds K_y as given (the factorisation reads
+  // and writes only the lower one).
+  if (!diagonal.allFinite() || !A.triangularView<Eigen::StrictlyUpper>().toDenseMatrix().allFinite())
+    throw CholeskyError(what + ": Cholesky of K + sn^2 I impossible, the covariance has non-finite entries "
+                               "(overflowing hyperparameters?)");
   const double scale = diagonal.mean();
   for (const double j : jitter_factors()) {
     for (Eigen::Index c = 0; c + 1 < n_; ++c) A.col(c).tail(n_ - c - 1) = A.row(c).tail(n_ - c - 1).transpose();

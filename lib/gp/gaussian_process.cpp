@@ -41,6 +41,12 @@ GaussianProcess::GaussianProcess(GaussianProcess&&) noexcept = default;
 GaussianProcess& GaussianProcess::operator=(GaussianProcess&&) noexcept = default;
 GaussianProcess::~GaussianProcess() = default;
 
+std::unique_ptr<Regression> GaussianProcess::unfitted_clone() const {
+  auto copy = std::make_unique<GaussianProcess>(kernel_->clone(), log_sn_);
+  copy->set_local_neighbours(local_k_);
+  return copy;
+}
+
 void GaussianProcess::on_hyper_changed() {
   if (fitted_) factorize();
 }

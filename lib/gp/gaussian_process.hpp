@@ -27,6 +27,7 @@ class GaussianProcess final : public Regression {
   GaussianProcess& operator=(GaussianProcess&&) noexcept;
   ~GaussianProcess() override;
   std::unique_ptr<Regression> clone() const override { return std::make_unique<GaussianProcess>(*this); }
+  std::unique_ptr<Regression> unfitted_clone() const override;
   std::string inference() const override { return "exact"; }
 
   // k nearest observations per prediction (0 = exact GP, the default).

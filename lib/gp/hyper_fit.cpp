@@ -23,7 +23,7 @@ void box_around(const Eigen::VectorXd& log_hyper, double max_factor, Eigen::Vect
 
 FitResult fit_hyperparameters(const Regression& model, const Eigen::MatrixXd& X, const Eigen::VectorXd& y,
                               const FitOptions& options) {
-  const std::unique_ptr<Regression> gp = model.clone();
+  const std::unique_ptr<Regression> gp = model.unfitted_clone();
   FitResult result;
   result.start = gp->hyper();
   box_around(result.start, options.max_factor, result.lower, result.upper);
@@ -42,7 +42,8 @@ FitResult fit_hyperparameters(const Regression& model, const Eigen::MatrixXd& X,
     const Eigen::VectorXd inside = h.cwiseMax(result.lower).cwiseMin(result.upper);
     double f = 0.0;
     try {
-      gp->set_hyper(inside);
+      // The solver's first point is the start, already conditioned on above.
+      if (!gp->fitted() || inside != gp->hyper()) gp->set_hyper(inside);
       if (!gp->fitted()) gp->fit(X, y);
       f = gp->nlml_and_gradient(grad);
     } catch (const CholeskyError&) {

@@ -28,6 +28,9 @@ class Regression {
   Regression(std::unique_ptr<Kernel> kernel, double log_sn);
   virtual ~Regression();
   virtual std::unique_ptr<Regression> clone() const = 0;
+  // The same kernel, hyperparameters and settings, without the data (unfitted):
+  // what a fit on other data starts from, without copying an n x n factor.
+  virtual std::unique_ptr<Regression> unfitted_clone() const = 0;
 
   // "exact", or the approximation and its settings, e.g. "vecchia(m=30, maxmin)".
   virtual std::string inference() const = 0;

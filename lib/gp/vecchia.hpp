@@ -36,6 +36,9 @@ class VecchiaGp final : public Regression {
   VecchiaGp& operator=(VecchiaGp&&) noexcept;
   ~VecchiaGp() override;
   std::unique_ptr<Regression> clone() const override { return std::make_unique<VecchiaGp>(*this); }
+  std::unique_ptr<Regression> unfitted_clone() const override {
+    return std::make_unique<VecchiaGp>(kernel_->clone(), log_sn_, options_);
+  }
   std::string inference() const override;  // "vecchia(m=30, maxmin)"
   const VecchiaOptions& options() const { return options_; }
 

@@ -189,6 +189,28 @@ TEST(ExactGp, CopiesAreIndependentAndSetHyperRefits) {
   EXPECT_EQ(a.hyper_names().back(), "log_sn");
 }
 
+// What a hyperparameter fit starts from: the settings without the data.
+TEST(ExactGp, AnUnfittedCloneKeepsKernelHyperparametersAndLocalPrediction) {
+  const Eigen::MatrixXd X = random_points(40, 73);
+  const Eigen::VectorXd y = step_field(X, 74);
+  GaussianProcess a(make_kernel("nn"), std::log(0.2));
+  a.set_local_neighbours(10);
+  Eigen::VectorXd h = a.hyper();
+  h[0] += 0.3;
+  a.set_hyper(h);
+  a.fit(X, y);
+  const std::unique_ptr<Regression> b = a.unfitted_clone();
+  EXPECT_FALSE(b->fitted());
+  EXPECT_EQ(b->size(), 0);
+  EXPECT_EQ(b->hyper(), a.hyper());
+  EXPECT_EQ(dynamic_cast<const GaussianProcess&>(*b).local_neighbours(), 10);
+  b->fit(X, y);
+  EXPECT_EQ(b->nlml(), a.nlml());
+  const Eigen::MatrixXd Xs = random_points(25, 75);
+  EXPECT_EQ(b->predict(Xs).mean, a.predict(Xs).mean);
+  EXPECT_TRUE(a.fitted());  // the original is untouched
+}
+
 TEST(ExactGp, NearlySingularMatrixIsRescuedByJitter) {
   // Duplicate inputs with almost no noise: plain Cholesky fails, jitter saves it.
   Eigen::MatrixXd X = random_points(20, 81);
@@ -228,7 +250,40 @@ TEST(ExactGp, CholeskyFailureIsAClearOneLineError) {
   // Non-finite covariance (sf^2 overflows) is reported too.
   GaussianProcess huge(make_kernel("se"), 0.0);
   huge.set_hyper(Eigen::Vector3d(1.0, 400.0, 0.0));
-  EXPECT_THROW(huge.fit(X, step_field(X, 92)), CholeskyError);
+  try {
+    huge.fit(X, step_field(X, 92));
+    FAIL() << "no error";
+  } catch (const CholeskyError& e) {
+    EXPECT_NE(std::string(e.what()).find("non-finite"), std::string::npos) << e.what();
+  }
+}
+
+// Finiteness is checked only once a factorisation fails: one non-finite pair
+// of entries, anywhere, on LAPACK's path (n >= 64) and on Eigen's, must still
+// fail with the non-finite message, not be factorised or jittered.
+TEST(Cholesky, ANonFiniteEntryAnywhereIsReportedAsSuch) {
+  for (const Eigen::Index n : {Eigen::Index{10}, Eigen::Index{200}}) {
+    const Eigen::MatrixXd X = random_points(n, 93);
+    GaussianProcess gp(make_kernel("se"), std::log(0.1));
+    const Eigen::MatrixXd K = gp.kernel().K(X) + 0.01 * Eigen::MatrixXd::Identity(n, n);
+    for (const double bad : {std::nan(""), HUGE_VAL, -HUGE_VAL}) {
+      for (const auto& [i, j] : {std::pair<Eigen::Index, Eigen::Index>{n - 1, 0}, {n / 2, n / 2 - 1}, {3, 2}}) {
+        CholeskyFactor f;
+        f.prepare(n) = K;
+        f.prepare(n)(i, j) = f.prepare(n)(j, i) = bad;
+        try {
+          f.factorize("test");
+          FAIL() << "n = " << n << ", (" << i << ", " << j << ") = " << bad << " was factorised";
+        } catch (const CholeskyError& e) {
+          EXPECT_NE(std::string(e.what()).find("non-finite"), std::string::npos) << e.what();
+        }
+      }
+      CholeskyFactor f;
+      f.prepare(n) = K;
+      f.prepare(n)(n - 1, n - 1) = bad;
+      EXPECT_THROW(f.factorize("test"), CholeskyError) << "diagonal " << bad;
+    }
+  }
 }
 
 TEST(ExactGp, BadInputsAreRejected) {

@@ -296,6 +296,10 @@ TEST(Vecchia, ChoosesThroughTheInferenceOptions) {
   o.vecchia = with(12, parse_ordering("random"), 4);
   const auto model = make_regression(make_kernel("se"), std::log(0.1), o);
   EXPECT_EQ(model->inference(), "vecchia(m=12, random, seed 4)");
+  const auto unfitted = model->unfitted_clone();  // what a fit starts from
+  EXPECT_EQ(unfitted->inference(), model->inference());
+  EXPECT_EQ(unfitted->hyper(), model->hyper());
+  EXPECT_FALSE(unfitted->fitted());
   EXPECT_EQ(settings_key(o), "vecchia m=12 random seed=4");
   EXPECT_EQ(make_regression(make_kernel("se"), std::log(0.1), {})->inference(), "exact");
   EXPECT_EQ(settings_key(InferenceOptions{}), "exact");
