@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "safepath/gp/parallel.hpp"
+#include "safepath/gp/vector_clones.hpp"
 
 namespace safepath::gp {
 
@@ -21,6 +22,32 @@ LatticeCoord lattice_coord(double v, double origin, double cell) {
   const double u = (v - origin) / cell - 0.5;
   const double w = std::floor(u + 0.5);  // nearest whole cell
   return {static_cast<long>(w), u - w};
+}
+
+// out[c] += w[j] * rows[j][c] for j = 0 .. count-1 in turn, c < cols. Four
+// rows per pass keep out[c] in a register between them; each cell still adds
+// its terms one by one in the order of j, so the sums are those of the plain
+// loop, bit for bit.
+SAFEPATH_VECTOR_CLONES
+void accumulate_rows(double* __restrict out, const double* const* rows, const double* w, std::size_t count, int cols) {
+  std::size_t j = 0;
+  for (; j + 4 <= count; j += 4) {
+    const double *t0 = rows[j], *t1 = rows[j + 1], *t2 = rows[j + 2], *t3 = rows[j + 3];
+    const double w0 = w[j], w1 = w[j + 1], w2 = w[j + 2], w3 = w[j + 3];
+    for (int c = 0; c < cols; ++c) {
+      double o = out[c];
+      o += w0 * t0[c];
+      o += w1 * t1[c];
+      o += w2 * t2[c];
+      o += w3 * t3[c];
+      out[c] = o;
+    }
+  }
+  for (; j < count; ++j) {
+    const double* t = rows[j];
+    const double wj = w[j];
+    for (int c = 0; c < cols; ++c) out[c] += wj * t[c];
+  }
 }
 
 }  // namespace
@@ -79,14 +106,15 @@ Eigen::VectorXd lattice_mean(const Kernel& kernel, const Eigen::MatrixXd& X, con
   const std::size_t blocks = static_cast<std::size_t>((g.rows + block_rows - 1) / block_rows);
   parallel_blocks(blocks, [&](std::size_t blk) {
     const int r0 = static_cast<int>(blk) * block_rows, r1 = std::min(g.rows, r0 + block_rows);
-    for (Eigen::Index j = 0; j < n; ++j) {
-      const double w = weights(j);
-      const long aj = a[static_cast<std::size_t>(j)], bj = b[static_cast<std::size_t>(j)];
-      for (int r = r0; r < r1; ++r) {
-        const double* t = table.col(r - bj - dj0).data() + (0 - aj - di0);
-        double* out = mean.data() + static_cast<Eigen::Index>(r) * g.cols;
-        for (int c = 0; c < g.cols; ++c) out[c] += w * t[c];
+    std::vector<const double*> rows(static_cast<std::size_t>(n));
+    for (int r = r0; r < r1; ++r) {
+      // Observation j's row of k(offset): the table row of this output row, shifted to column 0.
+      for (Eigen::Index j = 0; j < n; ++j) {
+        const std::size_t i = static_cast<std::size_t>(j);
+        rows[i] = table.col(r - b[i] - dj0).data() + (0 - a[i] - di0);
       }
+      accumulate_rows(mean.data() + static_cast<Eigen::Index>(r) * g.cols, rows.data(), weights.data(),
+                      static_cast<std::size_t>(n), g.cols);
     }
   });
   return mean;

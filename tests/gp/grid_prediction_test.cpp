@@ -47,6 +47,22 @@ TEST(GridPrediction, LatticeSumEqualsTheKernelMatrixProduct) {
   }
 }
 
+// The sum runs over observations four at a time, then one at a time: every
+// remainder, and the first observations alone, give the same as the product.
+TEST(GridPrediction, EveryCountOfObservationsSumsLikeTheKernelMatrixProduct) {
+  const field::Field truth = scenario::generate_scenario('d', 40, 36);
+  const GridGeometry grid{truth.cols(), truth.rows(), truth.cell_size(), truth.x0(), truth.y0()};
+  const survey::Observations obs = binned(truth, 5.0, 4);
+  ASSERT_GE(obs.size(), 12);
+  const auto k = make_kernel("matern5");
+  for (Eigen::Index n = 1; n <= 12; ++n) {
+    const Eigen::MatrixXd X = obs.X.topRows(n);
+    const Eigen::VectorXd w = Eigen::VectorXd::LinSpaced(n, 1.0, -2.0);
+    const Eigen::VectorXd brute = k->K(grid.centers(), X) * w;
+    EXPECT_LT((lattice_mean(*k, X, w, grid) - brute).cwiseAbs().maxCoeff(), 1e-12 * max_abs(brute)) << "n = " << n;
+  }
+}
+
 TEST(GridPrediction, GridMeanEqualsExactPrediction) {
   const field::Field truth = scenario::generate_scenario('c', 64, 48);
   const GridGeometry grid{truth.cols(), truth.rows(), truth.cell_size(), truth.x0(), truth.y0()};
