@@ -16,6 +16,16 @@ double nlml_from_factor(const CholeskyFactor& factor, const Eigen::VectorXd& y, 
   return 0.5 * y.dot(alpha) + 0.5 * factor.log_det() + 0.5 * static_cast<double>(y.size()) * kLog2Pi;
 }
 
+// What the last local grid mean was computed from, and the means themselves.
+struct GaussianProcess::LocalGridMemo {
+  GridGeometry grid;
+  Eigen::VectorXd hyper;
+  double jitter = 0.0;
+  Eigen::MatrixXd X;  // the observations then
+  Eigen::VectorXd y;
+  LocalMeans cells;
+};
+
 GaussianProcess::GaussianProcess(std::unique_ptr<Kernel> kernel, double log_sn)
     : Regression(std::move(kernel), log_sn) {}
 
@@ -143,6 +153,7 @@ Prediction GaussianProcess::predict(const Eigen::MatrixXd& Xs, bool with_varianc
 
 Eigen::VectorXd GaussianProcess::predict_grid_mean(const GridGeometry& grid) const {
   require_fitted("predict_grid_mean");
+  if (local_k_ > 0) return local_grid_mean(grid);
   if (local_k_ == 0 && kernel_->stationary() && on_lattice(X_, grid)) return lattice_mean(*kernel_, X_, alpha_, grid);
   return predict(grid.centers(), false).mean;
 }
@@ -188,6 +199,58 @@ Prediction GaussianProcess::predict_exact(const Eigen::MatrixXd& Xs, bool with_v
     }
   });
   return out;
+}
+
+Eigen::VectorXd GaussianProcess::local_grid_mean(const GridGeometry& grid) const {
+  const auto cells = to_points(grid.centers(), "grid cell centres");
+  const auto k = static_cast<std::size_t>(local_k_);
+  const Eigen::Index n = X_.rows();
+  LocalGridMemo* memo = local_memo_.get();
+  const bool same_grid = memo && memo->grid.cols == grid.cols && memo->grid.rows == grid.rows &&
+                         memo->grid.cell == grid.cell && memo->grid.x0 == grid.x0 && memo->grid.y0 == grid.y0;
+  const Eigen::Index n0 = memo ? memo->X.rows() : 0;
+  const bool only_added = same_grid && memo->hyper == hyper() && memo->jitter == jitter_ &&
+                          memo->cells.k == std::min(k, static_cast<std::size_t>(n)) && n >= n0 &&
+                          X_.topRows(n0) == memo->X;
+  std::vector<char> stale;  // empty: every cell
+  if (only_added) {
+    // A cell keeps its mean if no neighbour's target changed and every new
+    // observation lies beyond its farthest neighbour. The margin keeps the
+    // test on the safe side of nanoflann's own rounding of distances: a cell
+    // recomputed without need gets the same bits again.
+    std::vector<char> changed(static_cast<std::size_t>(n0));
+    for (Eigen::Index j = 0; j < n0; ++j) changed[static_cast<std::size_t>(j)] = y_[j] != memo->y[j];
+    const auto added = to_points(X_.bottomRows(n - n0), "observations");
+    stale.assign(cells.size(), 0);
+    const auto is_stale = [&](std::size_t c) {
+      const std::uint32_t* rows = memo->cells.rows.data() + c * memo->cells.k;
+      for (std::size_t a = 0; a < memo->cells.k; ++a)
+        if (changed[rows[a]]) return true;
+      const double reach2 = memo->cells.reach2[c] * (1.0 + 1e-9) + 1e-300;
+      for (const Point& p : added)
+        if ((p - cells[c]).squaredNorm() <= reach2) return true;
+      return false;
+    };
+    const std::size_t block = 1024;
+    parallel_blocks((cells.size() + block - 1) / block, [&](std::size_t b) {
+      for (std::size_t c = b * block; c < std::min(cells.size(), (b + 1) * block); ++c) stale[c] = is_stale(c);
+    });
+  } else {
+    local_memo_ = std::make_unique<LocalGridMemo>();
+    memo = local_memo_.get();
+  }
+  try {
+    update_local_means(*kernel_, std::exp(2.0 * log_sn_), jitter_, *neighbours_, y_, cells, k, stale, memo->cells);
+  } catch (...) {
+    local_memo_.reset();  // half updated
+    throw;
+  }
+  memo->grid = grid;
+  memo->hyper = hyper();
+  memo->jitter = jitter_;
+  memo->X = X_;
+  memo->y = y_;
+  return memo->cells.mean;
 }
 
 Prediction GaussianProcess::predict_local(const Eigen::MatrixXd& Xs, bool with_variance) const {

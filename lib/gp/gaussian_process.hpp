@@ -62,6 +62,11 @@ class GaussianProcess final : public Regression {
   // The mean at every cell centre of a grid: through the offset table of
   // grid_prediction.hpp when the kernel is stationary, prediction is exact and
   // the data sit on the grid's lattice (binned survey data do), else predict().
+  // A local GP keeps its last grid mean: if since then the observations were
+  // only added to at the same hyperparameters and jitter (a survey's turns
+  // between refits), only the cells whose neighbours or their targets changed
+  // are recomputed, and the others keep the same bits a full pass gives them.
+  // That memory makes this one thread at a time per object, as nlml_gradient.
   Eigen::VectorXd predict_grid_mean(const GridGeometry& grid) const override;
 
  private:
@@ -72,6 +77,7 @@ class GaussianProcess final : public Regression {
   void solve_for_targets();  // alpha and the NLML from the factor and y_
   Prediction predict_exact(const Eigen::MatrixXd& Xs, bool with_variance) const;
   Prediction predict_local(const Eigen::MatrixXd& Xs, bool with_variance) const;
+  Eigen::VectorXd local_grid_mean(const GridGeometry& grid) const;
 
   int local_k_ = 0;
   bool fitted_ = false;
@@ -84,6 +90,8 @@ class GaussianProcess final : public Regression {
   double jitter_ = 0.0;
   mutable Eigen::MatrixXd gradient_work_;  // scratch of nlml_gradient (not copied)
   std::shared_ptr<const NearestNeighbours> neighbours_;  // immutable once built; shared by copies
+  struct LocalGridMemo;
+  mutable std::unique_ptr<LocalGridMemo> local_memo_;  // the last local grid mean (not copied)
 };
 
 // 1/2 y' Ky^-1 y + sum log diag L + n/2 log 2 pi, from a factor and alpha.

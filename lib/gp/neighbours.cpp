@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <nanoflann.hpp>
+#include <stdexcept>
 
 #include "safepath/gp/cholesky.hpp"
 #include "safepath/gp/parallel.hpp"
@@ -61,6 +62,80 @@ std::vector<std::size_t> NearestNeighbours::nearest(const Point& q, std::size_t 
   return idx;
 }
 
+namespace {
+
+// One query's exact GP on its neighbours (rows `idx`, sorted by position):
+// K_y of the neighbours with the GP's noise and jitter, k(neighbours, q) and
+// their targets, factorised. Scratch for one thread, reused query after query.
+struct LocalSystem {
+  explicit LocalSystem(std::size_t k)
+      : Ky(static_cast<Eigen::Index>(k), static_cast<Eigen::Index>(k)),
+        ks(static_cast<Eigen::Index>(k)),
+        yl(static_cast<Eigen::Index>(k)) {}
+
+  void build(const Kernel& kernel, double sn2, double jitter, const std::vector<Point>& train,
+             const Eigen::VectorXd& y, const Point& q, const std::vector<std::size_t>& idx) {
+    const auto kk = static_cast<Eigen::Index>(idx.size());
+    for (Eigen::Index a = 0; a < kk; ++a) {
+      const Point& pa = train[idx[static_cast<std::size_t>(a)]];
+      yl[a] = y[static_cast<Eigen::Index>(idx[static_cast<std::size_t>(a)])];
+      ks[a] = kernel.value(pa, q);
+      for (Eigen::Index c = 0; c <= a; ++c) {
+        const double v = kernel.value(pa, train[idx[static_cast<std::size_t>(c)]]);
+        Ky(a, c) = v;
+        Ky(c, a) = v;
+      }
+      Ky(a, a) += sn2 + jitter;
+    }
+    chol = robust_cholesky(Ky, "local GP with kernel '" + kernel.name() + "'");
+  }
+  double mean() const { return ks.dot(chol.factor.solve(yl)); }
+
+  Eigen::MatrixXd Ky;
+  Eigen::VectorXd ks, yl;
+  CholeskyResult chol;
+};
+
+constexpr Eigen::Index kQueryBlock = 1024;  // queries per parallel block
+
+}  // namespace
+
+void update_local_means(const Kernel& kernel, double sn2, double jitter, const NearestNeighbours& index,
+                        const Eigen::VectorXd& y, const std::vector<Point>& queries, std::size_t k,
+                        const std::vector<char>& stale, LocalMeans& out) {
+  const auto& train = index.points();
+  k = std::min(k, train.size());
+  const auto m = static_cast<Eigen::Index>(queries.size());
+  if (stale.empty()) {
+    out.mean.resize(m);
+    out.rows.assign(queries.size() * k, 0);
+    out.reach2.assign(queries.size(), 0.0);
+    out.k = k;
+  } else if (stale.size() != queries.size() || out.mean.size() != m || out.k != k) {
+    throw std::invalid_argument("update_local_means: the kept means are not of these queries");
+  }
+  const Eigen::Index blocks = (m + kQueryBlock - 1) / kQueryBlock;
+  parallel_blocks(static_cast<std::size_t>(blocks), [&](std::size_t b) {
+    const Eigen::Index q0 = static_cast<Eigen::Index>(b) * kQueryBlock;
+    const Eigen::Index q1 = std::min(m, q0 + kQueryBlock);
+    LocalSystem local(k);
+    for (Eigen::Index qi = q0; qi < q1; ++qi) {
+      const auto i = static_cast<std::size_t>(qi);
+      if (!stale.empty() && !stale[i]) continue;
+      const Point& q = queries[i];
+      const auto idx = index.nearest(q, k);
+      local.build(kernel, sn2, jitter, train, y, q, idx);
+      out.mean[qi] = local.mean();
+      double reach2 = 0.0;
+      for (std::size_t a = 0; a < idx.size(); ++a) {
+        out.rows[i * k + a] = static_cast<std::uint32_t>(idx[a]);
+        reach2 = std::max(reach2, (train[idx[a]] - q).squaredNorm());
+      }
+      out.reach2[i] = reach2;
+    }
+  });
+}
+
 Prediction predict_from_neighbours(const Kernel& kernel, double sn2, double jitter, const NearestNeighbours& index,
                                         const Eigen::VectorXd& y, const Eigen::MatrixXd& Xs, std::size_t k,
                                         bool with_variance) {
@@ -74,32 +149,17 @@ Prediction predict_from_neighbours(const Kernel& kernel, double sn2, double jitt
     out.var_latent.resize(m);
     out.var_noisy.resize(m);
   }
-  const Eigen::Index width = 1024;
-  const Eigen::Index blocks = (m + width - 1) / width;
+  const Eigen::Index blocks = (m + kQueryBlock - 1) / kQueryBlock;
   parallel_blocks(static_cast<std::size_t>(blocks), [&](std::size_t b) {
-    const Eigen::Index q0 = static_cast<Eigen::Index>(b) * width;
-    const Eigen::Index q1 = std::min(m, q0 + width);
-    const auto kk = static_cast<Eigen::Index>(k);
-    Eigen::MatrixXd Ky(kk, kk);
-    Eigen::VectorXd ks(kk), yl(kk);
+    const Eigen::Index q0 = static_cast<Eigen::Index>(b) * kQueryBlock;
+    const Eigen::Index q1 = std::min(m, q0 + kQueryBlock);
+    LocalSystem local(k);
     for (Eigen::Index qi = q0; qi < q1; ++qi) {
       const Point& q = query[static_cast<std::size_t>(qi)];
-      const auto idx = index.nearest(q, k);
-      for (Eigen::Index a = 0; a < kk; ++a) {
-        const Point& pa = train[idx[static_cast<std::size_t>(a)]];
-        yl[a] = y[static_cast<Eigen::Index>(idx[static_cast<std::size_t>(a)])];
-        ks[a] = kernel.value(pa, q);
-        for (Eigen::Index c = 0; c <= a; ++c) {
-          const double v = kernel.value(pa, train[idx[static_cast<std::size_t>(c)]]);
-          Ky(a, c) = v;
-          Ky(c, a) = v;
-        }
-        Ky(a, a) += sn2 + jitter;
-      }
-      const auto chol = robust_cholesky(Ky, "local GP with kernel '" + kernel.name() + "'");
-      out.mean[qi] = ks.dot(chol.factor.solve(yl));
+      local.build(kernel, sn2, jitter, train, y, q, index.nearest(q, k));
+      out.mean[qi] = local.mean();
       if (with_variance) {
-        const Eigen::VectorXd v = chol.factor.matrixL().solve(ks);
+        const Eigen::VectorXd v = local.chol.factor.matrixL().solve(local.ks);
         const double fs2 = std::max(0.0, kernel.value(q, q) - v.squaredNorm());
         out.var_latent[qi] = fs2;
         out.var_noisy[qi] = fs2 + sn2;

@@ -154,5 +154,50 @@ TEST(IncrementalGp, SurveyRmseCurveEqualsRefactorisingEveryTurn) {
   }
 }
 
+// The local GP's grid mean keeps the cells whose neighbourhood did not change
+// between calls; it must be, bit for bit, the full pass of predict(): over a
+// survey (bins added, bins' values changing, refits), for new targets on the
+// same points, for rows in another order and in a copy.
+TEST(LocalGridMean, EqualsAFullPassBitForBitTurnAfterTurn) {
+  const scenario::Scenario sc = scenario::load_scenario("b", SAFEPATH_SCENARIO_DIR);
+  const GridGeometry grid = study::grid_of(sc.truth);
+  const Eigen::MatrixXd centres = grid.centers();
+  study::SurveyedGp a(sc.truth, {}, 3, "nn");
+  int changed_targets = 0;
+  Eigen::VectorXd last_y;
+  for (int t = 1; t <= 9; ++t) {
+    a.survey.advance();
+    const survey::Observations obs = a.survey.observations();
+    a.model.update(t, obs.X, obs.y);
+    const auto& gp = dynamic_cast<const gp::GaussianProcess&>(a.model.regression());
+    ASSERT_EQ(gp.local_neighbours(), 10);
+    const Eigen::VectorXd mean = a.model.predict_grid_mean(grid);
+    EXPECT_EQ(mean, gp.predict(centres, false).mean) << "turn " << t;
+    if (t > 1 && obs.size() >= last_y.size())
+      changed_targets += (obs.y.head(last_y.size()).array() != last_y.array()).count() > 0;
+    last_y = obs.y;
+  }
+  // Kept cells, and a reused mean next to changed targets, both happened.
+  EXPECT_GT(changed_targets, 0) << "the survey never changed a bin's value: the test lost its point";
+
+  const Eigen::MatrixXd X = random_points(300, 81);
+  Eigen::VectorXd y = step_field(X, 82);
+  GaussianProcess gp(make_kernel("nn"), std::log(0.1));
+  gp.set_local_neighbours(10);
+  gp.fit(X.topRows(250), y.head(250));
+  const GridGeometry small{30, 20, 3.0, 0.0, 0.0};
+  const Eigen::MatrixXd cells = small.centers();
+  EXPECT_EQ(gp.predict_grid_mean(small), gp.predict(cells, false).mean);
+  gp.fit(X, y);  // 50 rows added
+  EXPECT_EQ(gp.predict_grid_mean(small), gp.predict(cells, false).mean);
+  y[7] += 0.5;  // one target changed, no row added
+  gp.fit(X, y);
+  EXPECT_EQ(gp.predict_grid_mean(small), gp.predict(cells, false).mean);
+  const GaussianProcess copy = gp;
+  EXPECT_EQ(copy.predict_grid_mean(small), gp.predict_grid_mean(small));
+  gp.fit(X.colwise().reverse(), y.reverse());  // other order: every cell again
+  EXPECT_EQ(gp.predict_grid_mean(small), gp.predict(cells, false).mean);
+}
+
 }  // namespace
 }  // namespace safepath::gp
