@@ -81,16 +81,29 @@ void BM_Structure(benchmark::State& state, const std::string& kernel, int side, 
   counters(state, d.X.rows());
 }
 
+// A model fitted on the first n samples (0 = all) under `kernel`. The ordering
+// and conditioning sets depend on the points only: they are built once per
+// survey prefix and shared by every kernel's model (setup, not timed).
+VecchiaGp fitted_vecchia(const std::string& kernel, int side, Eigen::Index n) {
+  static std::map<std::pair<int, Eigen::Index>, VecchiaGp> structures;
+  auto it = structures.find({side, n});
+  if (it == structures.end()) {
+    const Data d = prefix(raw_survey(side), n);
+    VecchiaGp v = make_vecchia(kernel);
+    v.fit(d.X, d.y);
+    it = structures.emplace(std::make_pair(side, n), std::move(v)).first;
+  }
+  return it->second.with_kernel(make_kernel(kernel), std::log(0.1));
+}
+
 void BM_NlmlGradient(benchmark::State& state, const std::string& kernel, int side, Eigen::Index n) {
-  const Data d = prefix(raw_survey(side), n);
-  VecchiaGp v = make_vecchia(kernel);
-  v.fit(d.X, d.y);
+  VecchiaGp v = fitted_vecchia(kernel, side, n);
   const Eigen::VectorXd h = v.hyper();
   for (auto _ : state) {
     v.set_hyper(h);  // as an optimiser's evaluation: NLML and gradient in one pass
     benchmark::DoNotOptimize(v.nlml_gradient().data());
   }
-  counters(state, d.X.rows());
+  counters(state, v.size());
 }
 
 void BM_HyperFit(benchmark::State& state, const std::string& kernel) {
@@ -105,18 +118,18 @@ void BM_HyperFit(benchmark::State& state, const std::string& kernel) {
 }
 
 void BM_PredictGrid(benchmark::State& state, const std::string& kernel, int side) {
-  const Data& d = raw_survey(side);
   const Eigen::MatrixXd centres = gp::GridGeometry{side, side, 1.0, 0.0, 0.0}.centers();
-  VecchiaGp v = make_vecchia(kernel);
-  v.fit(d.X, d.y);
+  const VecchiaGp v = fitted_vecchia(kernel, side, 0);
   for (auto _ : state) benchmark::DoNotOptimize(v.predict(centres, false).mean.data());
-  counters(state, d.X.rows());
+  counters(state, v.size());
   state.counters["queries"] = static_cast<double>(centres.rows());
 }
 
 using B = benchmark::internal::Benchmark;
 void once(B* b) { b->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(1); }
-void repeated(B* b) { b->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(1.0); }
+// Half a second or more per iteration: a fixed count, since Google
+// Benchmark's trial run to size a minimum time would be one more, discarded.
+void repeated(B* b) { b->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(3); }
 
 int register_all() {
   const char* large = std::getenv("SAFEPATH_TIMING_LARGE");

@@ -76,6 +76,27 @@ void VecchiaGp::fit(const Eigen::MatrixXd& X, const Eigen::VectorXd& y) {
   fitted_ = true;
 }
 
+VecchiaGp VecchiaGp::with_kernel(std::unique_ptr<Kernel> kernel, double log_sn) const {
+  require_fitted("with_kernel");
+  VecchiaGp v(std::move(kernel), log_sn, options_);
+  v.X_ = X_;
+  v.y_ = y_;
+  v.order_ = order_;
+  v.Xo_ = Xo_;
+  v.yo_ = yo_;
+  v.sets_ = sets_;
+  v.neighbours_ = neighbours_;
+  // The lattice lookup serves stationary kernels only (as in fit()).
+  if (v.kernel_->stationary()) {
+    v.lattice_ = lattice_;
+    if (!v.lattice_)
+      if (auto l = lattice_coordinates(v.Xo_)) v.lattice_ = std::make_shared<const LatticeCoordinates>(std::move(*l));
+  }
+  v.nlml_ = v.evaluate_escalating(nullptr);
+  v.fitted_ = true;
+  return v;
+}
+
 void VecchiaGp::forget_data() {
   fitted_ = false;
   have_gradient_ = false;

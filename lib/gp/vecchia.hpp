@@ -49,6 +49,12 @@ class VecchiaGp final : public Regression {
   // 1e-4, as the exact GP does (jitter()); throws CholeskyError naming the
   // observation if even 1e-4 fails.
   void fit(const Eigen::MatrixXd& X, const Eigen::VectorXd& y) override;
+  // The same data, ordering and conditioning sets under another kernel and
+  // noise (they depend on the points only), conditioned at once: kernels
+  // compared on one survey share the O(n log n) structure. Equal, bit for
+  // bit, to a model with that kernel fitted on the same data. Throws
+  // std::logic_error if this model is not fitted, and as fit() otherwise.
+  VecchiaGp with_kernel(std::unique_ptr<Kernel> kernel, double log_sn) const;
   void forget_data() override;
   bool fitted() const override { return fitted_; }
   Eigen::Index size() const override { return X_.rows(); }

@@ -290,6 +290,31 @@ TEST(Vecchia, HyperparameterFitLowersItsNlmlAndIsDeterministic) {
   EXPECT_NEAR(at.nlml(), a.nlml, 1e-12 * std::abs(a.nlml));
 }
 
+// Kernels compared on one survey share the ordering and conditioning sets:
+// the model so made is the one a fit with that kernel gives, bit for bit.
+TEST(Vecchia, AnotherKernelOnTheSameStructureEqualsItsOwnFit) {
+  Eigen::MatrixXd lattice(400, 2);  // whole metres: the stationary kernels' lookup path
+  for (Eigen::Index i = 0; i < 400; ++i) lattice.row(i) << static_cast<double>(i % 20), static_cast<double>(i / 20);
+  VecchiaOptions o;
+  o.neighbours = 12;
+  for (const Eigen::MatrixXd& X : {random_points(400, 61), lattice}) {
+    const Eigen::VectorXd y = step_field(X, 62);
+    VecchiaGp first(make_kernel("nn"), std::log(0.1), o);  // not stationary: builds no lattice
+    first.fit(X, y);
+    for (const auto& name : kernel_names()) {
+      const VecchiaGp shared = first.with_kernel(make_kernel(name), std::log(0.2));
+      VecchiaGp own(make_kernel(name), std::log(0.2), o);
+      own.fit(X, y);
+      EXPECT_EQ(shared.nlml(), own.nlml()) << name;
+      EXPECT_EQ(shared.nlml_gradient(), own.nlml_gradient()) << name;
+      const Eigen::MatrixXd Xs = random_points(30, 63);
+      EXPECT_EQ(shared.predict(Xs).mean, own.predict(Xs).mean) << name;
+      EXPECT_EQ(shared.order(), own.order()) << name;
+    }
+  }
+  EXPECT_THROW(VecchiaGp(make_kernel("se"), 0.0, o).with_kernel(make_kernel("nn"), 0.0), std::logic_error);
+}
+
 TEST(Vecchia, ChoosesThroughTheInferenceOptions) {
   InferenceOptions o;
   o.method = parse_inference("vecchia");
