@@ -17,6 +17,8 @@
 #include <cmath>
 #include <cstdlib>
 #include <map>
+#include <memory>
+#include <utility>
 #include <string>
 
 #include "safepath/gp/hyper_fit.hpp"
@@ -84,16 +86,20 @@ void BM_Structure(benchmark::State& state, const std::string& kernel, int side, 
 // A model fitted on the first n samples (0 = all) under `kernel`. The ordering
 // and conditioning sets depend on the points only: they are built once per
 // survey prefix and shared by every kernel's model (setup, not timed).
+// Only the last prefix's structure is kept: the cases run prefix by prefix,
+// and the large ones (up to 4.5 M samples) must not pile up in memory.
 VecchiaGp fitted_vecchia(const std::string& kernel, int side, Eigen::Index n) {
-  static std::map<std::pair<int, Eigen::Index>, VecchiaGp> structures;
-  auto it = structures.find({side, n});
-  if (it == structures.end()) {
+  static std::pair<int, Eigen::Index> key{-1, -1};
+  static std::unique_ptr<VecchiaGp> structure;
+  if (!structure || key != std::make_pair(side, n)) {
+    structure.reset();
     const Data d = prefix(raw_survey(side), n);
-    VecchiaGp v = make_vecchia(kernel);
-    v.fit(d.X, d.y);
-    it = structures.emplace(std::make_pair(side, n), std::move(v)).first;
+    auto v = std::make_unique<VecchiaGp>(make_vecchia(kernel));
+    v->fit(d.X, d.y);
+    structure = std::move(v);
+    key = {side, n};
   }
-  return it->second.with_kernel(make_kernel(kernel), std::log(0.1));
+  return structure->with_kernel(make_kernel(kernel), std::log(0.1));
 }
 
 void BM_NlmlGradient(benchmark::State& state, const std::string& kernel, int side, Eigen::Index n) {
@@ -127,9 +133,10 @@ void BM_PredictGrid(benchmark::State& state, const std::string& kernel, int side
 
 using B = benchmark::internal::Benchmark;
 void once(B* b) { b->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(1); }
-// Half a second or more per iteration: a fixed count, since Google
-// Benchmark's trial run to size a minimum time would be one more, discarded.
-void repeated(B* b) { b->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(3); }
+void repeated(B* b) { b->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(1.0); }
+// The whole survey, half a second or more per iteration: a fixed count, since
+// Google Benchmark's trial run to size a minimum time would be one more, discarded.
+void whole_survey(B* b) { b->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(3); }
 
 int register_all() {
   const char* large = std::getenv("SAFEPATH_TIMING_LARGE");
@@ -140,11 +147,11 @@ int register_all() {
     };
     // Every kernel's evaluation (beside the exact GP's, per kernel); the rest
     // for the paper's preferred kernel, and for all with SAFEPATH_TIMING_LARGE=1.
-    reg("nlml_gradient", BM_NlmlGradient, k, 256, Eigen::Index{0})->Apply(repeated);
+    reg("nlml_gradient", BM_NlmlGradient, k, 256, Eigen::Index{0})->Apply(whole_survey);
     if (!all && k != "matern_add") continue;
     reg("structure", BM_Structure, k, 256, Eigen::Index{0})->Apply(once);
     reg("hyper_fit", BM_HyperFit, k)->Apply(once);
-    reg("predict_grid", BM_PredictGrid, k, 256)->Apply(repeated);
+    reg("predict_grid", BM_PredictGrid, k, 256)->Apply(whole_survey);
   }
   if (all) {
     const std::string k = "matern3";

@@ -49,10 +49,13 @@ double CholeskyFactor::factorize(const std::string& what) {
   const Eigen::VectorXd diagonal = A.diagonal();
   if (factor_in_place(A)) return 0.0;
   // Only a failed factorisation needs the finiteness check: a non-finite entry
-  // of the lower triangle reaches its row's pivot, so it never passes. The
-  // strict upper triangle still holds K_y as given (the factorisation reads
-  // and writes only the lower one).
-  if (!diagonal.allFinite() || !A.triangularView<Eigen::StrictlyUpper>().toDenseMatrix().allFinite())
+  // of the lower triangle reaches its row's pivot, and factor_in_place fails
+  // on a non-finite pivot as well as on a non-positive one (dpotrf and Eigen
+  // test only the latter). The strict upper triangle still holds K_y as given
+  // (the factorisation reads and writes only the lower one).
+  bool finite = diagonal.allFinite();
+  for (Eigen::Index c = 1; finite && c < n_; ++c) finite = A.col(c).head(c).allFinite();
+  if (!finite)
     throw CholeskyError(what + ": Cholesky of K + sn^2 I impossible, the covariance has non-finite entries "
                                "(overflowing hyperparameters?)");
   const double scale = diagonal.mean();

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 
 #include "safepath/gp/parallel.hpp"
 
@@ -213,13 +214,17 @@ Eigen::VectorXd GaussianProcess::local_grid_mean(const GridGeometry& grid) const
                           memo->cells.k == std::min(k, static_cast<std::size_t>(n)) && n >= n0 &&
                           X_.topRows(n0) == memo->X;
   std::vector<char> stale;  // empty: every cell
-  if (only_added) {
+  // Many new rows at once (not a survey turn): the check below would cost
+  // cells x rows, more than the full pass.
+  const Eigen::Index kMaxAdded = 1024;
+  if (only_added && n - n0 <= kMaxAdded) {
     // A cell keeps its mean if no neighbour's target changed and every new
     // observation lies beyond its farthest neighbour. The margin keeps the
     // test on the safe side of nanoflann's own rounding of distances: a cell
     // recomputed without need gets the same bits again.
     std::vector<char> changed(static_cast<std::size_t>(n0));
-    for (Eigen::Index j = 0; j < n0; ++j) changed[static_cast<std::size_t>(j)] = y_[j] != memo->y[j];
+    for (Eigen::Index j = 0; j < n0; ++j)  // bit patterns: -0 and +0 are other targets too
+      changed[static_cast<std::size_t>(j)] = std::memcmp(&y_[j], &memo->y[j], sizeof(double)) != 0;
     const auto added = to_points(X_.bottomRows(n - n0), "observations");
     stale.assign(cells.size(), 0);
     const auto is_stale = [&](std::size_t c) {
@@ -241,16 +246,16 @@ Eigen::VectorXd GaussianProcess::local_grid_mean(const GridGeometry& grid) const
   }
   try {
     update_local_means(*kernel_, std::exp(2.0 * log_sn_), jitter_, *neighbours_, y_, cells, k, stale, memo->cells);
+    memo->grid = grid;
+    memo->hyper = hyper();
+    memo->jitter = jitter_;
+    memo->X = X_;
+    memo->y = y_;
+    return memo->cells.mean;
   } catch (...) {
     local_memo_.reset();  // half updated
     throw;
   }
-  memo->grid = grid;
-  memo->hyper = hyper();
-  memo->jitter = jitter_;
-  memo->X = X_;
-  memo->y = y_;
-  return memo->cells.mean;
 }
 
 Prediction GaussianProcess::predict_local(const Eigen::MatrixXd& Xs, bool with_variance) const {

@@ -66,7 +66,8 @@ class Regression {
 
   // Predictions at the rows of Xs (mean-only is much cheaper).
   virtual Prediction predict(const Eigen::MatrixXd& Xs, bool with_variance = true) const = 0;
-  // The mean at every cell centre of a grid.
+  // The mean at every cell centre of a grid. A model may keep state between
+  // calls to reuse cells (the local exact GP does): one thread at a time per model.
   virtual Eigen::VectorXd predict_grid_mean(const GridGeometry& grid) const { return predict(grid.centers(), false).mean; }
 
  protected:

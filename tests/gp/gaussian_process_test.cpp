@@ -262,7 +262,7 @@ TEST(ExactGp, CholeskyFailureIsAClearOneLineError) {
 // of entries, anywhere, on LAPACK's path (n >= 64) and on Eigen's, must still
 // fail with the non-finite message, not be factorised or jittered.
 TEST(Cholesky, ANonFiniteEntryAnywhereIsReportedAsSuch) {
-  for (const Eigen::Index n : {Eigen::Index{10}, Eigen::Index{200}}) {
+  for (const Eigen::Index n : {Eigen::Index{10}, Eigen::Index{40}, Eigen::Index{200}}) {  // Eigen unblocked, blocked; LAPACK
     const Eigen::MatrixXd X = random_points(n, 93);
     GaussianProcess gp(make_kernel("se"), std::log(0.1));
     const Eigen::MatrixXd K = gp.kernel().K(X) + 0.01 * Eigen::MatrixXd::Identity(n, n);

@@ -9,6 +9,7 @@
 #include "safepath/gp/cholesky.hpp"
 #include "safepath/gp/gaussian_process.hpp"
 #include "safepath/gp/gp_model.hpp"
+#include "safepath/gp/hyper_fit.hpp"
 #include "safepath/gp/registry.hpp"
 #include "safepath/scenario/scenario.hpp"
 #include "safepath/study/surveyed_gp.hpp"
@@ -197,6 +198,25 @@ TEST(LocalGridMean, EqualsAFullPassBitForBitTurnAfterTurn) {
   EXPECT_EQ(copy.predict_grid_mean(small), gp.predict_grid_mean(small));
   gp.fit(X.colwise().reverse(), y.reverse());  // other order: every cell again
   EXPECT_EQ(gp.predict_grid_mean(small), gp.predict(cells, false).mean);
+}
+
+// On a lattice distances tie everywhere, and a new point often lies exactly at
+// a cell's farthest-neighbour distance: observations at the cell centres,
+// added a few at a time in a seeded order, then fewer neighbours.
+TEST(LocalGridMean, EqualsAFullPassWhereDistancesTie) {
+  const GridGeometry grid{12, 10, 1.0, 0.0, 0.0};
+  const Eigen::MatrixXd centres = grid.centers();
+  const std::vector<Eigen::Index> order = random_permutation(centres.rows(), 84);
+  const Eigen::MatrixXd X = select_rows(centres, order);
+  const Eigen::VectorXd y = step_field(X, 85);
+  GaussianProcess gp(make_kernel("nn"), std::log(0.1));
+  gp.set_local_neighbours(10);
+  for (Eigen::Index n = 3; n <= X.rows(); n += 7) {
+    gp.fit(X.topRows(n), y.head(n));
+    EXPECT_EQ(gp.predict_grid_mean(grid), gp.predict(centres, false).mean) << "n = " << n;
+  }
+  gp.set_local_neighbours(5);
+  EXPECT_EQ(gp.predict_grid_mean(grid), gp.predict(centres, false).mean) << "k = 5";
 }
 
 }  // namespace

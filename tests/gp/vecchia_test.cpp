@@ -315,6 +315,28 @@ TEST(Vecchia, AnotherKernelOnTheSameStructureEqualsItsOwnFit) {
   EXPECT_THROW(VecchiaGp(make_kernel("se"), 0.0, o).with_kernel(make_kernel("nn"), 0.0), std::logic_error);
 }
 
+// A fit starts its optimiser at the point fit() conditioned on, without
+// conditioning again: the NLML fit() computed (a pass without gradients) must
+// be the one the pass with gradients gives, bit for bit.
+TEST(Vecchia, TheNlmlOfAFitIsTheNlmlOfTheGradientPass) {
+  Eigen::MatrixXd lattice(300, 2);
+  for (Eigen::Index i = 0; i < 300; ++i) lattice.row(i) << static_cast<double>(i % 20), static_cast<double>(i / 20);
+  VecchiaOptions o;
+  o.neighbours = 10;
+  for (const Eigen::MatrixXd& X : {random_points(300, 64), lattice}) {
+    const Eigen::VectorXd y = step_field(X, 65);
+    for (const auto& name : kernel_names()) {
+      VecchiaGp v(make_kernel(name), std::log(0.1), o);
+      v.fit(X, y);
+      Eigen::VectorXd g;
+      const double start = v.nlml_and_gradient(g);
+      v.set_hyper(v.hyper());  // conditions again, gradient and NLML in one pass
+      EXPECT_EQ(start, v.nlml()) << name;
+      EXPECT_EQ(g, v.nlml_gradient()) << name;
+    }
+  }
+}
+
 TEST(Vecchia, ChoosesThroughTheInferenceOptions) {
   InferenceOptions o;
   o.method = parse_inference("vecchia");
