@@ -96,7 +96,17 @@ struct LocalSystem {
   CholeskyResult chol;
 };
 
-constexpr Eigen::Index kQueryBlock = 1024;  // queries per parallel block
+// body(q, local) for q in [0, m), in parallel blocks of 1024 queries, each
+// block with its own scratch.
+template <class Body>
+void for_each_query(Eigen::Index m, std::size_t k, const Body& body) {
+  const Eigen::Index width = 1024;
+  parallel_blocks(static_cast<std::size_t>((m + width - 1) / width), [&](std::size_t b) {
+    const Eigen::Index q0 = static_cast<Eigen::Index>(b) * width, q1 = std::min(m, q0 + width);
+    LocalSystem local(k);
+    for (Eigen::Index q = q0; q < q1; ++q) body(q, local);
+  });
+}
 
 }  // namespace
 
@@ -114,25 +124,19 @@ void update_local_means(const Kernel& kernel, double sn2, double jitter, const N
   } else if (stale.size() != queries.size() || out.mean.size() != m || out.k != k) {
     throw std::invalid_argument("update_local_means: the kept means are not of these queries");
   }
-  const Eigen::Index blocks = (m + kQueryBlock - 1) / kQueryBlock;
-  parallel_blocks(static_cast<std::size_t>(blocks), [&](std::size_t b) {
-    const Eigen::Index q0 = static_cast<Eigen::Index>(b) * kQueryBlock;
-    const Eigen::Index q1 = std::min(m, q0 + kQueryBlock);
-    LocalSystem local(k);
-    for (Eigen::Index qi = q0; qi < q1; ++qi) {
-      const auto i = static_cast<std::size_t>(qi);
-      if (!stale.empty() && !stale[i]) continue;
-      const Point& q = queries[i];
-      const auto idx = index.nearest(q, k);
-      local.build(kernel, sn2, jitter, train, y, q, idx);
-      out.mean[qi] = local.mean();
-      double reach2 = 0.0;
-      for (std::size_t a = 0; a < idx.size(); ++a) {
-        out.rows[i * k + a] = static_cast<std::uint32_t>(idx[a]);
-        reach2 = std::max(reach2, (train[idx[a]] - q).squaredNorm());
-      }
-      out.reach2[i] = reach2;
+  for_each_query(m, k, [&](Eigen::Index qi, LocalSystem& local) {
+    const auto i = static_cast<std::size_t>(qi);
+    if (!stale.empty() && !stale[i]) return;
+    const Point& q = queries[i];
+    const auto idx = index.nearest(q, k);
+    local.build(kernel, sn2, jitter, train, y, q, idx);
+    out.mean[qi] = local.mean();
+    double reach2 = 0.0;
+    for (std::size_t a = 0; a < idx.size(); ++a) {
+      out.rows[i * k + a] = static_cast<std::uint32_t>(idx[a]);
+      reach2 = std::max(reach2, (train[idx[a]] - q).squaredNorm());
     }
+    out.reach2[i] = reach2;
   });
 }
 
@@ -149,21 +153,15 @@ Prediction predict_from_neighbours(const Kernel& kernel, double sn2, double jitt
     out.var_latent.resize(m);
     out.var_noisy.resize(m);
   }
-  const Eigen::Index blocks = (m + kQueryBlock - 1) / kQueryBlock;
-  parallel_blocks(static_cast<std::size_t>(blocks), [&](std::size_t b) {
-    const Eigen::Index q0 = static_cast<Eigen::Index>(b) * kQueryBlock;
-    const Eigen::Index q1 = std::min(m, q0 + kQueryBlock);
-    LocalSystem local(k);
-    for (Eigen::Index qi = q0; qi < q1; ++qi) {
-      const Point& q = query[static_cast<std::size_t>(qi)];
-      local.build(kernel, sn2, jitter, train, y, q, index.nearest(q, k));
-      out.mean[qi] = local.mean();
-      if (with_variance) {
-        const Eigen::VectorXd v = local.chol.factor.matrixL().solve(local.ks);
-        const double fs2 = std::max(0.0, kernel.value(q, q) - v.squaredNorm());
-        out.var_latent[qi] = fs2;
-        out.var_noisy[qi] = fs2 + sn2;
-      }
+  for_each_query(m, k, [&](Eigen::Index qi, LocalSystem& local) {
+    const Point& q = query[static_cast<std::size_t>(qi)];
+    local.build(kernel, sn2, jitter, train, y, q, index.nearest(q, k));
+    out.mean[qi] = local.mean();
+    if (with_variance) {
+      const Eigen::VectorXd v = local.chol.factor.matrixL().solve(local.ks);
+      const double fs2 = std::max(0.0, kernel.value(q, q) - v.squaredNorm());
+      out.var_latent[qi] = fs2;
+      out.var_noisy[qi] = fs2 + sn2;
     }
   });
   return out;
