@@ -207,10 +207,8 @@ Eigen::VectorXd GaussianProcess::local_grid_mean(const GridGeometry& grid) const
   const auto k = static_cast<std::size_t>(local_k_);
   const Eigen::Index n = X_.rows();
   LocalGridMemo* memo = local_memo_.get();
-  const bool same_grid = memo && memo->grid.cols == grid.cols && memo->grid.rows == grid.rows &&
-                         memo->grid.cell == grid.cell && memo->grid.x0 == grid.x0 && memo->grid.y0 == grid.y0;
   const Eigen::Index n0 = memo ? memo->X.rows() : 0;
-  const bool only_added = same_grid && memo->hyper == hyper() && memo->jitter == jitter_ &&
+  const bool only_added = memo && memo->grid == grid && memo->hyper == hyper() && memo->jitter == jitter_ &&
                           memo->cells.k == std::min(k, static_cast<std::size_t>(n)) && n >= n0 &&
                           X_.topRows(n0) == memo->X;
   std::vector<char> stale;  // empty: every cell

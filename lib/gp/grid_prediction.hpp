@@ -16,6 +16,9 @@ struct GridGeometry {
   int cols = 0, rows = 0;
   double cell = 1.0, x0 = 0.0, y0 = 0.0;
   Eigen::MatrixXd centers() const;  // cols·rows × 2
+  bool operator==(const GridGeometry& o) const {
+    return cols == o.cols && rows == o.rows && cell == o.cell && x0 == o.x0 && y0 == o.y0;
+  }
 };
 
 // True if every row of X is a whole number of cells away from the grid's cell

@@ -263,9 +263,7 @@ TEST(ExactGp, CholeskyFailureIsAClearOneLineError) {
 // fail with the non-finite message, not be factorised or jittered.
 TEST(Cholesky, ANonFiniteEntryAnywhereIsReportedAsSuch) {
   for (const Eigen::Index n : {Eigen::Index{10}, Eigen::Index{40}, Eigen::Index{200}}) {  // Eigen unblocked, blocked; LAPACK
-    const Eigen::MatrixXd X = random_points(n, 93);
-    GaussianProcess gp(make_kernel("se"), std::log(0.1));
-    const Eigen::MatrixXd K = gp.kernel().K(X) + 0.01 * Eigen::MatrixXd::Identity(n, n);
+    const Eigen::MatrixXd K = make_kernel("se")->K(random_points(n, 93)) + 0.01 * Eigen::MatrixXd::Identity(n, n);
     for (const double bad : {std::nan(""), HUGE_VAL, -HUGE_VAL}) {
       for (const auto& [i, j] : {std::pair<Eigen::Index, Eigen::Index>{n - 1, 0}, {n / 2, n / 2 - 1}, {3, 2}}) {
         CholeskyFactor f;

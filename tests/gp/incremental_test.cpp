@@ -178,7 +178,8 @@ TEST(LocalGridMean, EqualsAFullPassBitForBitTurnAfterTurn) {
       changed_targets += (obs.y.head(last_y.size()).array() != last_y.array()).count() > 0;
     last_y = obs.y;
   }
-  // Kept cells, and a reused mean next to changed targets, both happened.
+  // The turns checked above must include changed bin values, or the check of
+  // neighbours' targets went untested.
   EXPECT_GT(changed_targets, 0) << "the survey never changed a bin's value: the test lost its point";
 
   const Eigen::MatrixXd X = random_points(300, 81);

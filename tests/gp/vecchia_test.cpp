@@ -26,6 +26,14 @@ using testing::max_rel_diff;
 using testing::random_points;
 using testing::step_field;
 
+// n points on the whole-metre lattice, 20 to a row: the stationary kernels'
+// lookup path.
+Eigen::MatrixXd metre_lattice(Eigen::Index n) {
+  Eigen::MatrixXd X(n, 2);
+  for (Eigen::Index i = 0; i < n; ++i) X.row(i) << static_cast<double>(i % 20), static_cast<double>(i / 20);
+  return X;
+}
+
 VecchiaOptions with(int m, VecchiaOrdering ordering = VecchiaOrdering::MaxMin, std::uint64_t seed = 1) {
   VecchiaOptions o;
   o.neighbours = m;
@@ -293,11 +301,9 @@ TEST(Vecchia, HyperparameterFitLowersItsNlmlAndIsDeterministic) {
 // Kernels compared on one survey share the ordering and conditioning sets:
 // the model so made is the one a fit with that kernel gives, bit for bit.
 TEST(Vecchia, AnotherKernelOnTheSameStructureEqualsItsOwnFit) {
-  Eigen::MatrixXd lattice(400, 2);  // whole metres: the stationary kernels' lookup path
-  for (Eigen::Index i = 0; i < 400; ++i) lattice.row(i) << static_cast<double>(i % 20), static_cast<double>(i / 20);
   VecchiaOptions o;
   o.neighbours = 12;
-  for (const Eigen::MatrixXd& X : {random_points(400, 61), lattice}) {
+  for (const Eigen::MatrixXd& X : {random_points(400, 61), metre_lattice(400)}) {
     const Eigen::VectorXd y = step_field(X, 62);
     VecchiaGp first(make_kernel("nn"), std::log(0.1), o);  // not stationary: builds no lattice
     first.fit(X, y);
@@ -319,11 +325,9 @@ TEST(Vecchia, AnotherKernelOnTheSameStructureEqualsItsOwnFit) {
 // conditioning again: the NLML fit() computed (a pass without gradients) must
 // be the one the pass with gradients gives, bit for bit.
 TEST(Vecchia, TheNlmlOfAFitIsTheNlmlOfTheGradientPass) {
-  Eigen::MatrixXd lattice(300, 2);
-  for (Eigen::Index i = 0; i < 300; ++i) lattice.row(i) << static_cast<double>(i % 20), static_cast<double>(i / 20);
   VecchiaOptions o;
   o.neighbours = 10;
-  for (const Eigen::MatrixXd& X : {random_points(300, 64), lattice}) {
+  for (const Eigen::MatrixXd& X : {random_points(300, 64), metre_lattice(300)}) {
     const Eigen::VectorXd y = step_field(X, 65);
     for (const auto& name : kernel_names()) {
       VecchiaGp v(make_kernel(name), std::log(0.1), o);
