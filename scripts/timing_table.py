@@ -123,6 +123,7 @@ def main():
 
     # GP scaling per kernel.
     gp_families = [("gp/kernel_matrix", "covariance matrix K"), ("gp/nlml_gradient", "NLML + gradient"),
+                   ("gp/nlml_gradient_bins", "NLML + gradient on 5 m bins (K and contraction by offset table)"),
                    ("gp/grad_contract", "gradient contraction alone"), ("gp/predict_exact_mean", "grid mean, exact"),
                    ("gp/predict_lattice_mean", "grid mean, lattice fast path"),
                    ("gp/predict_local_mean", "grid mean, local (k = 10)"),

@@ -138,9 +138,11 @@ void BM_GradContract(benchmark::State& state, const std::string& kernel) {
   set_n(state, 0);
 }
 
-// One evaluation as the optimiser sees it: covariance, factorise, NLML, gradient.
-void BM_NlmlGradient(benchmark::State& state, const std::string& kernel) {
-  const Data d = timing::uniform_data(state.range(0));
+// One evaluation as the optimiser sees it: covariance, factorise, NLML,
+// gradient. On scattered points, or on 5 m bins, where a stationary kernel's
+// K and contraction go through the offset table (gp/offset_covariance.hpp).
+void BM_NlmlGradient(benchmark::State& state, const std::string& kernel, bool bins) {
+  const Data d = bins ? timing::lattice_data(state.range(0)) : timing::uniform_data(state.range(0));
   GaussianProcess gp = make_gp(kernel);
   gp.fit(d.X, d.y);
   gp.nlml_gradient();  // first touch of its scratch matrix outside the timing
@@ -234,7 +236,9 @@ int register_all() {
     };
     reg("kernel_matrix", BM_KernelMatrix, k)->Apply(sizes)->Complexity(benchmark::oNSquared);
     reg("grad_contract", BM_GradContract, k)->Apply(sizes)->Complexity(benchmark::oNSquared);
-    reg("nlml_gradient", BM_NlmlGradient, k)->Apply(sizes)->Complexity(benchmark::oNCubed);
+    reg("nlml_gradient", BM_NlmlGradient, k, false)->Apply(sizes)->Complexity(benchmark::oNCubed);
+    if (make_kernel(k)->stationary())  // else the same as on scattered points
+      reg("nlml_gradient_bins", BM_NlmlGradient, k, true)->Apply(lattice_sizes)->Complexity(benchmark::oNCubed);
     reg("hyper_fit", BM_HyperFit, k)->Apply(gp_case);
     reg("predict_exact_mean", BM_PredictGrid, k, Predict::ExactMean)->Apply(lattice_sizes)->Complexity(benchmark::oN);
     if (make_kernel(k)->stationary())  // else predict_grid_mean is predict_exact_mean

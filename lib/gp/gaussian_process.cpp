@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstring>
 
+#include "safepath/gp/offset_covariance.hpp"
 #include "safepath/gp/parallel.hpp"
 
 namespace safepath::gp {
@@ -41,7 +42,8 @@ GaussianProcess::GaussianProcess(const GaussianProcess& o)
       alpha_(o.alpha_),
       nlml_(o.nlml_),
       jitter_(o.jitter_),
-      neighbours_(o.neighbours_) {}
+      neighbours_(o.neighbours_),
+      offsets_(o.offsets_) {}
 
 GaussianProcess& GaussianProcess::operator=(const GaussianProcess& o) {
   if (this != &o) *this = GaussianProcess(o);
@@ -76,6 +78,7 @@ void GaussianProcess::fit(const Eigen::MatrixXd& X, const Eigen::VectorXd& y) {
   X_ = X;
   y_ = y;
   neighbours_.reset();
+  find_offsets();
   factorize();
   if (local_k_ > 0) neighbours_ = std::make_shared<NearestNeighbours>(X_);
 }
@@ -91,7 +94,10 @@ bool GaussianProcess::condition_on_more(const Eigen::MatrixXd& X, const Eigen::V
   X_ = X;
   y_ = y;
   solve_for_targets();
-  if (k > 0) neighbours_.reset();
+  if (k > 0) {
+    neighbours_.reset();
+    find_offsets();
+  }
   if (local_k_ > 0 && !neighbours_) neighbours_ = std::make_shared<NearestNeighbours>(X_);
   return true;
 }
@@ -103,6 +109,7 @@ void GaussianProcess::forget_data() {
   factor_.clear();  // its storage serves the next fit
   alpha_.resize(0);
   neighbours_.reset();
+  offsets_.reset();
   nlml_ = 0.0;
   jitter_ = 0.0;
 }
@@ -111,11 +118,19 @@ void GaussianProcess::factorize() {
   fitted_ = false;
   // K_y straight into the factor's storage: no n x n allocation per fit.
   auto Ky = factor_.prepare(X_.rows());
-  kernel_->K_into(X_, Ky);
+  if (offsets_)
+    offsets_->K_into(*kernel_, Ky);
+  else
+    kernel_->K_into(X_, Ky);
   Ky.diagonal().array() += std::exp(2.0 * log_sn_);
   jitter_ = factor_.factorize("GP with " + describe() + ", n = " + std::to_string(X_.rows()));
   solve_for_targets();
   fitted_ = true;
+}
+
+void GaussianProcess::find_offsets() {
+  auto l = OffsetCovariance::of(*kernel_, X_);
+  offsets_ = l ? std::make_shared<const OffsetCovariance>(std::move(*l)) : nullptr;
 }
 
 void GaussianProcess::solve_for_targets() {
@@ -140,7 +155,7 @@ Eigen::VectorXd GaussianProcess::nlml_gradient() const {
   inverse_from_factor_lower(factor_, W);
   for (Eigen::Index j = 0; j < n; ++j) W.col(j).tail(n - j).noalias() -= alpha_.tail(n - j) * alpha_[j];
   Eigen::VectorXd g(num_hyper());
-  g.head(kernel_->num_hyper()) = 0.5 * kernel_->grad_contract(X_, W);
+  g.head(kernel_->num_hyper()) = 0.5 * (offsets_ ? offsets_->grad_contract(*kernel_, W) : kernel_->grad_contract(X_, W));
   // dKy/dlog sn = 2 sn^2 I (the jitter, if any, is held fixed).
   g[g.size() - 1] = std::exp(2.0 * log_sn_) * W.diagonal().sum();
   return g;

@@ -18,6 +18,8 @@
 
 namespace safepath::gp {
 
+class OffsetCovariance;
+
 class GaussianProcess final : public Regression {
  public:
   GaussianProcess(std::unique_ptr<Kernel> kernel, double log_sn);
@@ -35,6 +37,10 @@ class GaussianProcess final : public Regression {
   int local_neighbours() const { return local_k_; }
 
   // Conditions on the data (X n x 2 metres, y n): Cholesky, alpha = Ky^-1 y.
+  // K, and the NLML gradient's contraction, come from a table over the
+  // pairs' offsets when the kernel is stationary and X has few distinct
+  // offsets (binned survey data; offset_covariance.hpp), equal to the
+  // pairwise forms up to round-off.
   // Throws CholeskyError if Ky cannot be factorised. When the GP is fitted and
   // X begins with the rows it was fitted on (a survey adding observations at
   // the same hyperparameters), the factor is extended by the new rows in
@@ -75,6 +81,7 @@ class GaussianProcess final : public Regression {
   void factorize();
   bool condition_on_more(const Eigen::MatrixXd& X, const Eigen::VectorXd& y);
   void solve_for_targets();  // alpha and the NLML from the factor and y_
+  void find_offsets();       // offsets_ for X_ (or none)
   Prediction predict_exact(const Eigen::MatrixXd& Xs, bool with_variance) const;
   Prediction predict_local(const Eigen::MatrixXd& Xs, bool with_variance) const;
   Eigen::VectorXd local_grid_mean(const GridGeometry& grid) const;
@@ -92,6 +99,10 @@ class GaussianProcess final : public Regression {
   std::shared_ptr<const NearestNeighbours> neighbours_;  // immutable once built; shared by copies
   struct LocalGridMemo;
   mutable std::unique_ptr<LocalGridMemo> local_memo_;  // the last local grid mean (not copied)
+  // X_ with few distinct offsets, for a stationary kernel: K and the
+  // gradient's contraction by offset (offset_covariance.hpp). Immutable;
+  // shared by copies.
+  std::shared_ptr<const OffsetCovariance> offsets_;
 };
 
 // 1/2 y' Ky^-1 y + sum log diag L + n/2 log 2 pi, from a factor and alpha.

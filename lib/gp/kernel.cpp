@@ -7,26 +7,6 @@
 #include "safepath/gp/parallel.hpp"
 
 namespace safepath::gp {
-namespace {
-
-// Column ranges [b_k, b_k+1) of the lower triangle (j >= i in column i) with
-// about equal pair counts. The count is fixed by n alone, so the block-ordered
-// sums are the same whatever number of threads runs them.
-std::vector<Eigen::Index> triangle_blocks(Eigen::Index n) {
-  const Eigen::Index blocks = std::clamp<Eigen::Index>(n / 16, 1, 64);
-  const double total = 0.5 * static_cast<double>(n) * static_cast<double>(n + 1);
-  std::vector<Eigen::Index> bounds{0};
-  double done = 0.0;
-  for (Eigen::Index i = 0; i < n; ++i) {
-    done += static_cast<double>(n - i);
-    const auto k = static_cast<Eigen::Index>(bounds.size());
-    if (k < blocks && done >= total * static_cast<double>(k) / static_cast<double>(blocks)) bounds.push_back(i + 1);
-  }
-  if (bounds.back() != n) bounds.push_back(n);
-  return bounds;
-}
-
-}  // namespace
 
 std::vector<Point> to_points(const Eigen::MatrixXd& X, const char* what) {
   if (X.cols() != 2)
@@ -101,16 +81,13 @@ void Kernel::K_into(const Eigen::MatrixXd& X, Eigen::Ref<Eigen::MatrixXd> out) c
   const auto n = static_cast<Eigen::Index>(p.size());
   if (out.rows() != n || out.cols() != n)
     throw std::invalid_argument("kernel '" + name() + "': K_into needs an n x n matrix");
-  const auto bounds = triangle_blocks(n);
+  const auto bounds = triangle_blocks(n, 64);
   // Lower triangle by columns, then mirrored, so K is exactly symmetric.
   parallel_blocks(bounds.size() - 1, [&](std::size_t blk) {
     for (Eigen::Index j = bounds[blk]; j < bounds[blk + 1]; ++j)
       column(X.bottomRows(n - j), p[static_cast<std::size_t>(j)], out.col(j).tail(n - j));
   });
-  parallel_blocks(bounds.size() - 1, [&](std::size_t blk) {
-    for (Eigen::Index j = bounds[blk]; j < bounds[blk + 1]; ++j)
-      out.row(j).tail(n - j - 1) = out.col(j).tail(n - j - 1).transpose();
-  });
+  mirror_lower_triangle(out, bounds);
 }
 
 Eigen::VectorXd Kernel::diag(const Eigen::MatrixXd& X) const {
@@ -126,7 +103,7 @@ Eigen::VectorXd Kernel::grad_contract(const Eigen::MatrixXd& X, const Eigen::Mat
   if (W.rows() != n || W.cols() != n)
     throw std::invalid_argument("kernel '" + name() + "': grad_contract needs an n x n weight matrix");
   const int h = num_hyper();
-  const auto bounds = triangle_blocks(n);
+  const auto bounds = triangle_blocks(n, 64);
   const std::size_t blocks = bounds.size() - 1;
   // One partial sum per block, combined in block order (deterministic). Column
   // i contributes its diagonal pair once and each pair below it twice (W and

@@ -50,4 +50,26 @@ void parallel_blocks(std::size_t blocks, const std::function<void(std::size_t)>&
     if (e) std::rethrow_exception(e);
 }
 
+std::vector<Eigen::Index> triangle_blocks(Eigen::Index n, Eigen::Index max_blocks) {
+  const Eigen::Index blocks = std::clamp<Eigen::Index>(n / 16, 1, std::max<Eigen::Index>(1, max_blocks));
+  const double total = 0.5 * static_cast<double>(n) * static_cast<double>(n + 1);
+  std::vector<Eigen::Index> bounds{0};
+  double done = 0.0;
+  for (Eigen::Index i = 0; i < n; ++i) {
+    done += static_cast<double>(n - i);
+    const auto k = static_cast<Eigen::Index>(bounds.size());
+    if (k < blocks && done >= total * static_cast<double>(k) / static_cast<double>(blocks)) bounds.push_back(i + 1);
+  }
+  if (bounds.back() != n) bounds.push_back(n);
+  return bounds;
+}
+
+void mirror_lower_triangle(Eigen::Ref<Eigen::MatrixXd> m, const std::vector<Eigen::Index>& bounds) {
+  const Eigen::Index n = m.rows();
+  parallel_blocks(bounds.size() - 1, [&](std::size_t blk) {
+    for (Eigen::Index j = bounds[blk]; j < bounds[blk + 1]; ++j)
+      m.row(j).tail(n - j - 1) = m.col(j).tail(n - j - 1).transpose();
+  });
+}
+
 }  // namespace safepath::gp

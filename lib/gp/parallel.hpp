@@ -3,8 +3,10 @@
 // kernel sums, prediction blocks). Work is cut into a fixed number of blocks
 // whose results the caller combines in block order, so the output does not
 // depend on how many threads ran them (bit-identical across thread counts).
+#include <Eigen/Core>
 #include <cstddef>
 #include <functional>
+#include <vector>
 
 namespace safepath::gp {
 
@@ -16,5 +18,14 @@ int threads();
 // Calls body(b) for every b in [0, blocks), spread over threads(); the calls
 // for different b must be independent. Exceptions are rethrown (first block's).
 void parallel_blocks(std::size_t blocks, const std::function<void(std::size_t)>& body);
+
+// Column ranges [b_k, b_k+1) of an n x n lower triangle (rows j >= i in column
+// i) with about equal pair counts: min(n / 16, max_blocks) of them, at least
+// one. Fixed by n and max_blocks alone, so sums combined in block order are
+// the same whatever number of threads runs the blocks.
+std::vector<Eigen::Index> triangle_blocks(Eigen::Index n, Eigen::Index max_blocks);
+// Copies the strict lower triangle of a square matrix into its upper one, in
+// the column ranges of triangle_blocks, so the matrix is exactly symmetric.
+void mirror_lower_triangle(Eigen::Ref<Eigen::MatrixXd> m, const std::vector<Eigen::Index>& bounds);
 
 }  // namespace safepath::gp
