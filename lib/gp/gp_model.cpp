@@ -27,7 +27,7 @@ TurnUpdate GpModel::update(int turn, const Eigen::MatrixXd& X, const Eigen::Vect
     // A different, reproducible half at every refit.
     const std::uint64_t seed = options_.seed * 0x9E3779B97F4A7C15ULL + static_cast<std::uint64_t>(turn);
     const auto half = random_half(X.rows(), seed);
-    u.fit = fit_hyperparameters(*gp_, select_rows(X, half), select_rows(y, half), options_.fit);
+    u.fit = fit_on_half(select_rows(X, half), select_rows(y, half));
     // New hyperparameters: the next fit factorises afresh, in the survey's order.
     gp_->forget_data();
     order_.clear();
@@ -50,6 +50,17 @@ TurnUpdate GpModel::update(int turn, const Eigen::MatrixXd& X, const Eigen::Vect
   u.hyper = gp_->hyper();
   u.fit_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return u;
+}
+
+FitResult GpModel::fit_on_half(const Eigen::MatrixXd& X, const Eigen::VectorXd& y) const {
+  const RefitMemoUse& m = options_.refit_memo;
+  if (!m.memo || options_.inference != InferenceMethod::Exact) return fit_hyperparameters(*gp_, X, y, options_.fit);
+  const std::string key = refit_key(*gp_, X, y, options_.fit);
+  if (m.read)
+    if (auto hit = m.memo->find(key)) return *hit;
+  FitResult fit = fit_hyperparameters(*gp_, X, y, options_.fit);
+  m.memo->remember(key, fit);
+  return fit;
 }
 
 std::vector<Eigen::Index> GpModel::conditioning_order(const Eigen::MatrixXd& X) {

@@ -12,6 +12,7 @@
 #include "safepath/gp/gaussian_process.hpp"
 #include "safepath/gp/hyper_fit.hpp"
 #include "safepath/gp/inference.hpp"
+#include "safepath/gp/refit_memo.hpp"
 #include "safepath/gp/refit_schedule.hpp"
 
 namespace safepath::gp {
@@ -32,6 +33,8 @@ struct GpModelOptions {
   // turn's new bins (O(n^2 k)); false refactorises every turn (O(n^3)), the
   // reference the tests hold the incremental path to.
   bool incremental = true;
+  // Exact inference: re-estimations remembered across studies (refit_memo.hpp); none by default.
+  RefitMemoUse refit_memo;
 };
 
 struct TurnUpdate {
@@ -62,6 +65,8 @@ class GpModel {
   std::vector<std::string> hyper_names() const { return gp_->hyper_names(); }
 
  private:
+  // A refit on the random half, through the memo if there is one.
+  FitResult fit_on_half(const Eigen::MatrixXd& X, const Eigen::VectorXd& y) const;
   // The rows of X in conditioning order: the observations the GP already
   // holds, in its order, then the new ones (a permutation of 0..n-1).
   std::vector<Eigen::Index> conditioning_order(const Eigen::MatrixXd& X);

@@ -48,11 +48,15 @@ std::string hyper_text(const std::vector<std::string>& names, const Eigen::Vecto
 }
 
 // One scenario × kernel × seed: the whole survey, a row per recorded turn.
-void run_unit(const Unit& u, const KernelStudyConfig& cfg, const io::UnitStore& store, io::Progress& progress) {
+void run_unit(const Unit& u, const KernelStudyConfig& cfg, const io::UnitStore& store, io::Progress& progress,
+              const std::shared_ptr<const gp::RefitMemo>& refits) {
   const field::Field& truth = u.scenario->truth;
   gp::GpModelOptions options;
   options.inference = cfg.inference;
   options.vecchia = cfg.vecchia;
+  // Refits are written for the path study to read, never read here: the
+  // timing rows must time them.
+  options.refit_memo = {refits, false};
   SurveyedGp run(truth, cfg.survey, u.seed, u.kernel, options);
   auto& sv = run.survey;
   auto& model = run.model;
@@ -132,8 +136,13 @@ std::string settings_key(const KernelStudyConfig& c) {
   k << "kernel_rmse v3 turns=" << c.turns << " eval_every=" << c.eval_every << " snapshot=" << c.snapshot_turn
     << " " << survey::settings_key(s) << " "
     << (c.regret_enabled ? regret_settings(c.regret) : std::string("regret off"));
-  // Only a non-exact inference extends the key, so units of the paper's exact GP stay valid.
-  if (c.inference != gp::InferenceMethod::Exact) k << " inference=" << gp::settings_key({c.inference, c.vecchia, 0});
+  // Only a non-exact inference extends the key with its settings, and only
+  // the exact GP's numerics version, so a change to one path keeps the
+  // other's units (the Vecchia study's take about an hour).
+  if (c.inference != gp::InferenceMethod::Exact)
+    k << " inference=" << gp::settings_key({c.inference, c.vecchia, 0});
+  else
+    k << " numerics=" << gp::kFitNumerics;
   return k.str();
 }
 
@@ -235,6 +244,7 @@ int run_kernel_study(const KernelStudyConfig& config) {
   // Units in parallel; each GP then gets its share of the cores.
   const int hw = std::max(1u, std::thread::hardware_concurrency());
   gp::set_threads(cfg.gp_threads > 0 ? cfg.gp_threads : std::max(1, hw / std::max(1, cfg.jobs)));
+  const auto refits = std::make_shared<const gp::RefitMemo>(refit_memo_dir(cfg.out_dir));
   std::vector<const Unit*> mine;  // the units this process computes (all, a shard's, or none)
   for (std::size_t i = 0; i < units.size(); ++i)
     if (cfg.sweep.runs(static_cast<int>(i))) mine.push_back(&units[i]);
@@ -248,7 +258,7 @@ int run_kernel_study(const KernelStudyConfig& config) {
       progress.skipped(what);
       return;
     }
-    run_unit(u, cfg, store, progress);
+    run_unit(u, cfg, store, progress, refits);
     {
       std::lock_guard<std::mutex> lock(count_mutex);
       ++computed;

@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cmath>
 #include <iostream>
+#include <memory>
 #include <mutex>
 #include <optional>
 #include <sstream>
@@ -52,9 +53,10 @@ std::string list_of(const std::vector<double>& v) {
 std::string settings_key(const PathStudyConfig& c, double turning_radius) {
   const auto& s = c.survey;
   std::ostringstream k;
-  // v4: RRT* ends at the goal pose, LOS switching at the segment end, and the
+  // v5: the GP's K and gradient by offset table on bins (last bits); v4: RRT*
+  // ends at the goal pose, LOS switching at the segment end, and the
   // sensitivity rows (v3: the GP behind the planned field moved to LAPACK).
-  k << "paths v4 kernel=" << c.kernel << " rrt_iterations=" << c.rrt_iterations << " radius=" << turning_radius
+  k << "paths v5 kernel=" << c.kernel << " rrt_iterations=" << c.rrt_iterations << " radius=" << turning_radius
     << " vessel=" << c.vessel_length_m << " switch=" << c.switch_distance_m << " dilation=" << c.dilation_m
     << " sensitivity=" << c.sensitivity_alpha << "/" << list_of(c.sensitivity_vessel_lengths) << "/"
     << list_of(c.sensitivity_switch_distances) << "/" << list_of(c.sensitivity_dilations)
@@ -79,9 +81,12 @@ struct FieldUnit {
 // The GP prediction after the whole survey, hyperparameters re-estimated on
 // the kernel study's schedule; clamped to [0,1] (a complexity, and A*'s
 // heuristic needs c >= 0).
-void build_gp_field(const FieldUnit& u, const PathStudyConfig& cfg, const io::UnitStore& store) {
+void build_gp_field(const FieldUnit& u, const PathStudyConfig& cfg, const io::UnitStore& store,
+                    const std::shared_ptr<const gp::RefitMemo>& refits) {
   const field::Field& truth = u.scenario->truth;
-  SurveyedGp run(truth, cfg.survey, u.seed, cfg.kernel);
+  gp::GpModelOptions options;
+  options.refit_memo = {refits, true};  // the kernel study's refits of this kernel, if it ran into out_dir
+  SurveyedGp run(truth, cfg.survey, u.seed, cfg.kernel, options);
   auto& sv = run.survey;
   auto& model = run.model;
   gp::TurnUpdate update;
@@ -289,6 +294,7 @@ int run_path_study(const PathStudyConfig& cfg) {
     for (auto seed : cfg.seeds)
       fields.push_back({&s, seed, cfg.out_dir + "/fields/" + field_name(s, cfg.kernel, seed) + "_final.asc",
                         field_key(s, cfg.kernel, seed)});
+  const auto refits = std::make_shared<const gp::RefitMemo>(refit_memo_dir(cfg.out_dir));
   std::vector<const FieldUnit*> my_fields;
   for (std::size_t i = 0; i < fields.size(); ++i)
     if (cfg.sweep.runs(static_cast<int>(i))) my_fields.push_back(&fields[i]);
@@ -300,7 +306,7 @@ int run_path_study(const PathStudyConfig& cfg) {
       const FieldUnit& u = *my_fields[static_cast<std::size_t>(i)];
       const std::string what = u.scenario->id + "/" + cfg.kernel + "/seed " + std::to_string(u.seed);
       if (store.done(u.key)) return progress.skipped(what);
-      build_gp_field(u, cfg, store);
+      build_gp_field(u, cfg, store, refits);
       std::lock_guard<std::mutex> lock(count_mutex);
       ++computed;
       progress.finished(what);

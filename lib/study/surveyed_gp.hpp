@@ -32,6 +32,10 @@ struct SurveyedGp {
   }
 };
 
+// Where both studies, writing into one out_dir, keep the refits they share
+// (gp/refit_memo.hpp): the kernel study writes them, the path study reads them.
+inline std::string refit_memo_dir(const std::string& out_dir) { return out_dir + "/units/refits"; }
+
 inline gp::GridGeometry grid_of(const field::Field& f) { return {f.cols(), f.rows(), f.cell_size(), f.x0(), f.y0()}; }
 
 // RMSE of a predicted mean over every cell of grid_of(truth) against the truth.

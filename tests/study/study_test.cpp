@@ -5,8 +5,10 @@
 
 #include <cmath>
 #include <filesystem>
+#include <fstream>
 
 #include "safepath/field/esri_ascii.hpp"
+#include "safepath/gp/refit_memo.hpp"
 #include "safepath/io/csv.hpp"
 #include "safepath/study/kernel_ranking.hpp"
 #include "safepath/study/kernel_study.hpp"
@@ -125,6 +127,45 @@ TEST(PathStudyTool, PlansFollowsAndScoresEveryPathReproducibly) {
   // A rerun into the same folder computes nothing.
   const auto again = run_tool("path_study", path_args(field, dir.file("p1")), dir);
   EXPECT_NE(again.err.find("0 units computed"), std::string::npos) << again.err;
+}
+
+std::size_t files_in(const std::string& dir) {
+  if (!std::filesystem::exists(dir)) return 0;
+  return static_cast<std::size_t>(std::distance(std::filesystem::directory_iterator(dir), {}));
+}
+
+TEST(PathStudyTool, ReadsTheKernelStudysRefitsAndGivesTheSameBytes) {
+  // Run after the kernel study into the same folder, the path study reads its
+  // kernel's refits from the memo instead of repeating them; alone, it
+  // computes them. Either way the same paths, bit for bit.
+  TempDir dir;
+  const std::string field = tiny_field(dir);
+  const std::string shared = dir.file("shared");
+  const std::string kernel = "--scenarios " + field + " --kernels matern_add --bin 4 --seeds 1 --jobs 2 --out " +
+                             shared + " --tables " + shared + "/tables";
+  ASSERT_EQ(run_tool("kernel_rmse", kernel, dir).exit_code, 0);
+  const std::size_t remembered = files_in(shared + "/units/refits");
+  EXPECT_GE(remembered, 2u);  // turn 1 and every 4th of the tiny field's legs
+  const auto after = run_tool("path_study", path_args(field, shared), dir);
+  ASSERT_EQ(after.exit_code, 0) << after.err;
+  EXPECT_EQ(files_in(shared + "/units/refits"), remembered) << "every refit was found";
+  const auto alone = run_tool("path_study", path_args(field, dir.file("alone")), dir);
+  ASSERT_EQ(alone.exit_code, 0) << alone.err;
+  EXPECT_EQ(files_in(dir.file("alone/units/refits")), remembered) << "alone, it computes and keeps the same refits";
+  EXPECT_EQ(slurp(shared + "/paths.csv"), slurp(dir.file("alone/paths.csv")));
+  EXPECT_EQ(slurp(shared + "/fields/tiny_matern_add_seed1_final.asc"),
+            slurp(dir.file("alone/fields/tiny_matern_add_seed1_final.asc")));
+
+  // The memo is what it reads: other hyperparameters in it give another field.
+  std::filesystem::create_directories(dir.file("tampered/units/refits"));
+  for (const auto& entry : std::filesystem::directory_iterator(shared + "/units/refits")) {
+    gp::FitResult f = gp::fit_from_text(slurp(entry.path().string()), "memo");
+    f.hyper[0] += 0.5;
+    std::ofstream(dir.file("tampered/units/refits/" + entry.path().filename().string())) << gp::fit_to_text(f);
+  }
+  ASSERT_EQ(run_tool("path_study", path_args(field, dir.file("tampered")), dir).exit_code, 0);
+  EXPECT_NE(slurp(dir.file("tampered/fields/tiny_matern_add_seed1_final.asc")),
+            slurp(dir.file("alone/fields/tiny_matern_add_seed1_final.asc")));
 }
 
 TEST(PathStudyTool, RejectsNegativeAlphaAndUnknownPlanner) {
