@@ -197,7 +197,10 @@ void BM_PredictGrid(benchmark::State& state, const std::string& kernel, Predict 
 }
 
 using B = benchmark::internal::Benchmark;
-void gp_case(B* b) { b->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(0.2); }
+// 0.1 s of iterations a case (Google Benchmark sizes its runs up to it, and
+// the slow cases run once anyway): enough for these millisecond-scale cases,
+// and the table keeps the fastest of --repetitions.
+void gp_case(B* b) { b->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(0.1); }
 void sizes(B* b) {
   for (int n : {250, 500, 1000, 2000, 4000}) b->Arg(n);
   gp_case(b);
@@ -210,6 +213,11 @@ void eigen_sizes(B* b) {
 }
 void lattice_sizes(B* b) {
   for (int n : {250, 500, 1000, 2000}) b->Arg(n);
+  gp_case(b);
+}
+// Where the offset table is used at all (at n = 250 the pairs are too few).
+void bins_sizes(B* b) {
+  for (int n : {500, 1000, 2000}) b->Arg(n);
   gp_case(b);
 }
 
@@ -238,7 +246,7 @@ int register_all() {
     reg("grad_contract", BM_GradContract, k)->Apply(sizes)->Complexity(benchmark::oNSquared);
     reg("nlml_gradient", BM_NlmlGradient, k, false)->Apply(sizes)->Complexity(benchmark::oNCubed);
     if (make_kernel(k)->stationary())  // else the same as on scattered points
-      reg("nlml_gradient_bins", BM_NlmlGradient, k, true)->Apply(lattice_sizes)->Complexity(benchmark::oNCubed);
+      reg("nlml_gradient_bins", BM_NlmlGradient, k, true)->Apply(bins_sizes)->Complexity(benchmark::oNCubed);
     reg("hyper_fit", BM_HyperFit, k)->Apply(gp_case);
     reg("predict_exact_mean", BM_PredictGrid, k, Predict::ExactMean)->Apply(lattice_sizes)->Complexity(benchmark::oN);
     if (make_kernel(k)->stationary())  // else predict_grid_mean is predict_exact_mean
