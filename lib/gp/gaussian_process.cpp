@@ -155,7 +155,8 @@ Eigen::VectorXd GaussianProcess::nlml_gradient() const {
   inverse_from_factor_lower(factor_, W);
   for (Eigen::Index j = 0; j < n; ++j) W.col(j).tail(n - j).noalias() -= alpha_.tail(n - j) * alpha_[j];
   Eigen::VectorXd g(num_hyper());
-  g.head(kernel_->num_hyper()) = 0.5 * (offsets_ ? offsets_->grad_contract(*kernel_, W) : kernel_->grad_contract(X_, W));
+  g.head(kernel_->num_hyper()) =
+      0.5 * (offsets_ ? offsets_->grad_contract(*kernel_, W) : kernel_->grad_contract(X_, W));
   // dKy/dlog sn = 2 sn^2 I (the jitter, if any, is held fixed).
   g[g.size() - 1] = std::exp(2.0 * log_sn_) * W.diagonal().sum();
   return g;

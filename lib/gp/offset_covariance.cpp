@@ -25,7 +25,8 @@ std::vector<double> distinct(const Eigen::VectorXd& v, std::vector<std::int32_t>
   d.erase(std::unique(d.begin(), d.end()), d.end());
   index.resize(static_cast<std::size_t>(v.size()));
   for (Eigen::Index i = 0; i < v.size(); ++i)
-    index[static_cast<std::size_t>(i)] = static_cast<std::int32_t>(std::lower_bound(d.begin(), d.end(), v[i]) - d.begin());
+    index[static_cast<std::size_t>(i)] =
+        static_cast<std::int32_t>(std::lower_bound(d.begin(), d.end(), v[i]) - d.begin());
   return d;
 }
 

@@ -2,6 +2,7 @@
 
 #include <cstdio>
 #include <cstdlib>
+#include <set>
 #include <sstream>
 #include <vector>
 
@@ -95,7 +96,7 @@ FitResult fit_from_text(const std::string& text, const std::string& where) {
   std::istringstream in(text);
   std::string line;
   FitResult f;
-  int seen = 0;
+  std::set<std::string> seen;
   const auto scalar = [&](const std::string& value, const std::string& field) {
     const Eigen::VectorXd v = vector_from(value, where, field);
     if (v.size() != 1) throw io::InputError(where, field, "one number");
@@ -110,6 +111,7 @@ FitResult fit_from_text(const std::string& text, const std::string& where) {
   while (std::getline(in, line)) {
     const auto space = line.find(' ');
     const std::string field = line.substr(0, space), value = space == std::string::npos ? "" : line.substr(space + 1);
+    if (!seen.insert(field).second) throw io::InputError(where, field, "one line of it, found two");
     if (field == "start") f.start = vector_from(value, where, field);
     else if (field == "hyper") f.hyper = vector_from(value, where, field);
     else if (field == "lower") f.lower = vector_from(value, where, field);
@@ -119,10 +121,11 @@ FitResult fit_from_text(const std::string& text, const std::string& where) {
     else if (field == "evaluations") f.evaluations = count(value, field);
     else if (field == "failed_evaluations") f.failed_evaluations = count(value, field);
     else if (field == "stop") f.stop = value;
-    else throw io::InputError(where, field.empty() ? "line" : field, "one of start, hyper, lower, upper, start_nlml, nlml, evaluations, failed_evaluations, stop");
-    ++seen;
+    else
+      throw io::InputError(where, field.empty() ? "line" : field,
+                           "one of start, hyper, lower, upper, start_nlml, nlml, evaluations, failed_evaluations, stop");
   }
-  if (seen != 9) throw io::InputError(where, "fit", "the 9 fields of a remembered fit");
+  if (seen.size() != 9) throw io::InputError(where, "fit", "the 9 fields of a remembered fit");
   const Eigen::Index h = f.start.size();
   if (h == 0 || f.hyper.size() != h || f.lower.size() != h || f.upper.size() != h)
     throw io::InputError(where, "hyper", "start, hyper, lower and upper of one length");

@@ -157,7 +157,8 @@ TEST(OffsetCovariance, ExactGpOnBinsMatchesItsPairwiseLikelihood) {
                       0.5 * static_cast<double>(y.size()) * std::log(2.0 * M_PI);
   EXPECT_LT(std::abs(gp.nlml() - nlml) / std::abs(nlml), 1e-12);
 
-  const Eigen::MatrixXd W = Eigen::MatrixXd(llt.solve(Eigen::MatrixXd::Identity(X.rows(), X.rows()))) - alpha * alpha.transpose();
+  const Eigen::MatrixXd inverse = llt.solve(Eigen::MatrixXd::Identity(X.rows(), X.rows()));
+  const Eigen::MatrixXd W = inverse - alpha * alpha.transpose();
   const Eigen::VectorXd g = gp.nlml_gradient();
   const Eigen::VectorXd pairwise = 0.5 * gp.kernel().grad_contract(X, W);
   EXPECT_LT(max_rel_diff(g.head(pairwise.size()), pairwise, pairwise.cwiseAbs().maxCoeff()), 1e-10);

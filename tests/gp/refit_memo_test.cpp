@@ -124,11 +124,14 @@ TEST(RefitMemo, DamagedEntriesAreErrorsNamingTheFileAndField) {
     }
     return std::string("no error");
   };
-  EXPECT_NE(message(good.substr(0, good.find("\nnlml ") + 1)).find("units/refits/k.csv: fit: the 9 fields"), std::string::npos);
+  const std::string truncated = good.substr(0, good.find("\nnlml ") + 1);
+  EXPECT_NE(message(truncated).find("units/refits/k.csv: fit: the 9 fields"), std::string::npos);
   std::string bad = good;
   bad.replace(bad.find("hyper ") + 6, 1, "z");
-  EXPECT_NE(message(bad).find("units/refits/k.csv: hyper: hex floating-point numbers"), std::string::npos) << message(bad);
+  EXPECT_NE(message(bad).find("units/refits/k.csv: hyper: hex floating-point numbers"), std::string::npos)
+      << message(bad);
   EXPECT_NE(message(good + "colour blue\n").find("colour:"), std::string::npos);
+  EXPECT_NE(message(good + "nlml 0x1p+0\n").find("nlml: one line of it, found two"), std::string::npos);
   bad = good;
   bad.replace(bad.find("evaluations ") + 12, 2, "-1");
   EXPECT_NE(message(bad).find("evaluations: a whole number"), std::string::npos) << message(bad);
