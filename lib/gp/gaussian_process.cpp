@@ -78,13 +78,15 @@ void GaussianProcess::fit(const Eigen::MatrixXd& X, const Eigen::VectorXd& y) {
   X_ = X;
   y_ = y;
   neighbours_.reset();
-  find_offsets();
+  offsets_ = offsets_for(X_);
   factorize();
   if (local_k_ > 0) neighbours_ = std::make_shared<NearestNeighbours>(X_);
 }
 
 bool GaussianProcess::condition_on_more(const Eigen::MatrixXd& X, const Eigen::VectorXd& y) {
   const Eigen::Index n0 = X_.rows(), k = X.rows() - n0;
+  // Everything that can throw comes before the first change of state.
+  auto offsets = k > 0 ? offsets_for(X) : offsets_;
   if (k > 0) {
     const Eigen::MatrixXd added = X.bottomRows(k);
     Eigen::MatrixXd C = kernel_->K(added);
@@ -94,10 +96,8 @@ bool GaussianProcess::condition_on_more(const Eigen::MatrixXd& X, const Eigen::V
   X_ = X;
   y_ = y;
   solve_for_targets();
-  if (k > 0) {
-    neighbours_.reset();
-    find_offsets();
-  }
+  offsets_ = std::move(offsets);
+  if (k > 0) neighbours_.reset();
   if (local_k_ > 0 && !neighbours_) neighbours_ = std::make_shared<NearestNeighbours>(X_);
   return true;
 }
@@ -128,9 +128,9 @@ void GaussianProcess::factorize() {
   fitted_ = true;
 }
 
-void GaussianProcess::find_offsets() {
-  auto l = OffsetCovariance::of(*kernel_, X_);
-  offsets_ = l ? std::make_shared<const OffsetCovariance>(std::move(*l)) : nullptr;
+std::shared_ptr<const OffsetCovariance> GaussianProcess::offsets_for(const Eigen::MatrixXd& X) const {
+  auto table = OffsetCovariance::of(*kernel_, X);
+  return table ? std::make_shared<const OffsetCovariance>(std::move(*table)) : nullptr;
 }
 
 void GaussianProcess::solve_for_targets() {

@@ -81,7 +81,8 @@ class GaussianProcess final : public Regression {
   void factorize();
   bool condition_on_more(const Eigen::MatrixXd& X, const Eigen::VectorXd& y);
   void solve_for_targets();  // alpha and the NLML from the factor and y_
-  void find_offsets();       // offsets_ for X_ (or none)
+  // The offset table for data X with this kernel, or none.
+  std::shared_ptr<const OffsetCovariance> offsets_for(const Eigen::MatrixXd& X) const;
   Prediction predict_exact(const Eigen::MatrixXd& Xs, bool with_variance) const;
   Prediction predict_local(const Eigen::MatrixXd& Xs, bool with_variance) const;
   Eigen::VectorXd local_grid_mean(const GridGeometry& grid) const;

@@ -23,11 +23,12 @@ TurnUpdate GpModel::update(int turn, const Eigen::MatrixXd& X, const Eigen::Vect
   const auto t0 = std::chrono::steady_clock::now();
   TurnUpdate u;
   u.turn = turn;
+  std::string remember_as;  // a computed fit's memo key: written after the timing
   if (options_.schedule->should_refit(turn) && X.rows() >= 2) {
     // A different, reproducible half at every refit.
     const std::uint64_t seed = options_.seed * 0x9E3779B97F4A7C15ULL + static_cast<std::uint64_t>(turn);
     const auto half = random_half(X.rows(), seed);
-    u.fit = fit_on_half(select_rows(X, half), select_rows(y, half));
+    u.fit = fit_on_half(select_rows(X, half), select_rows(y, half), remember_as);
     // New hyperparameters: the next fit factorises afresh, in the survey's order.
     gp_->forget_data();
     order_.clear();
@@ -49,18 +50,21 @@ TurnUpdate GpModel::update(int turn, const Eigen::MatrixXd& X, const Eigen::Vect
   u.nlml = gp_->nlml();
   u.hyper = gp_->hyper();
   u.fit_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  if (!remember_as.empty()) options_.refit_memo.memo->remember(remember_as, u.fit);
   return u;
 }
 
-FitResult GpModel::fit_on_half(const Eigen::MatrixXd& X, const Eigen::VectorXd& y) const {
+FitResult GpModel::fit_on_half(const Eigen::MatrixXd& X, const Eigen::VectorXd& y, std::string& remember_as) const {
   const RefitMemoUse& m = options_.refit_memo;
   if (!m.memo || options_.inference != InferenceMethod::Exact) return fit_hyperparameters(*gp_, X, y, options_.fit);
   const std::string key = refit_key(*gp_, X, y, options_.fit);
-  if (m.read)
-    if (auto hit = m.memo->find(key)) return *hit;
-  FitResult fit = fit_hyperparameters(*gp_, X, y, options_.fit);
-  m.memo->remember(key, fit);
-  return fit;
+  if (m.read) {
+    auto hit = m.memo->find(key);
+    // A hit starts where this fit would (a cheap guard against a misplaced file).
+    if (hit && hit->start == gp_->hyper()) return *hit;
+  }
+  remember_as = key;
+  return fit_hyperparameters(*gp_, X, y, options_.fit);
 }
 
 std::vector<Eigen::Index> GpModel::conditioning_order(const Eigen::MatrixXd& X) {

@@ -65,8 +65,9 @@ class GpModel {
   std::vector<std::string> hyper_names() const { return gp_->hyper_names(); }
 
  private:
-  // A refit on the random half, through the memo if there is one.
-  FitResult fit_on_half(const Eigen::MatrixXd& X, const Eigen::VectorXd& y) const;
+  // A refit on the random half, through the memo if there is one; a fit it
+  // computed for the memo leaves its key in remember_as.
+  FitResult fit_on_half(const Eigen::MatrixXd& X, const Eigen::VectorXd& y, std::string& remember_as) const;
   // The rows of X in conditioning order: the observations the GP already
   // holds, in its order, then the new ones (a permutation of 0..n-1).
   std::vector<Eigen::Index> conditioning_order(const Eigen::MatrixXd& X);

@@ -5,7 +5,6 @@
 #include <string>
 
 #include "safepath/gp/parallel.hpp"
-#include "safepath/gp/vector_clones.hpp"
 
 namespace safepath::gp {
 namespace {
@@ -96,7 +95,7 @@ std::vector<double> OffsetCovariance::table(const Kernel& kernel, bool with_grad
     double* at = t.data() + o * stride;
     const Point d(dx_[o % mx], dy_[o / mx]);
     at[0] = with_gradient ? kernel.value_grad(d, origin, at + 1) : kernel.value(d, origin);
-    std::copy(at, at + stride, t.data() + (total - 1 - o) * stride);
+    if (o != total - 1 - o) std::copy(at, at + stride, t.data() + (total - 1 - o) * stride);
   }
   return t;
 }
@@ -111,7 +110,8 @@ void OffsetCovariance::K_into(const Kernel& kernel, Eigen::Ref<Eigen::MatrixXd> 
   parallel_blocks(bounds.size() - 1, [&](std::size_t blk) {
     for (Eigen::Index j = bounds[blk]; j < bounds[blk + 1]; ++j) {
       const auto uj = static_cast<std::size_t>(j);
-      const ColumnOffsets c{which_dx_.data() + ux_[uj] * nx_, which_dy_.data() + uy_[uj] * ny_, ux_.data() + j,
+      const ColumnOffsets c{which_dx_.data() + static_cast<std::ptrdiff_t>(ux_[uj]) * nx_,
+                            which_dy_.data() + static_cast<std::ptrdiff_t>(uy_[uj]) * ny_, ux_.data() + j,
                             uy_.data() + j, static_cast<std::int32_t>(dx_.size())};
       gather_column(t.data(), c, n - j, &out(j, j));
     }
@@ -135,7 +135,8 @@ Eigen::VectorXd OffsetCovariance::grad_contract(const Kernel& kernel, const Eige
       const auto uj = static_cast<std::size_t>(j);
       const double* w = &W(j, j);
       h[cells / 2] += w[0];  // the diagonal pair, at offset (0, 0)
-      const ColumnOffsets c{which_dx_.data() + ux_[uj] * nx_, which_dy_.data() + uy_[uj] * ny_, ux_.data() + j + 1,
+      const ColumnOffsets c{which_dx_.data() + static_cast<std::ptrdiff_t>(ux_[uj]) * nx_,
+                            which_dy_.data() + static_cast<std::ptrdiff_t>(uy_[uj]) * ny_, ux_.data() + j + 1,
                             uy_.data() + j + 1, static_cast<std::int32_t>(dx_.size())};
       scatter_column(h, c, n - j - 1, w + 1);
     }

@@ -2,10 +2,12 @@
 
 #include <cstdio>
 #include <cstdlib>
+#include <iostream>
 #include <set>
 #include <sstream>
 #include <vector>
 
+#include "safepath/gp/lapack.hpp"
 #include "safepath/gp/parallel.hpp"
 #include "safepath/io/error.hpp"
 #include "safepath/io/hash.hpp"
@@ -13,8 +15,9 @@
 namespace safepath::gp {
 namespace {
 
-// Two FNV-1a streams from different bases: 128 bits, so that a collision
-// between two of a study's few thousand fits is out of the question.
+// Two FNV-1a streams from different bases, each mixed by SplitMix64 at the
+// end: a collision between two of a study's few thousand fits is out of the
+// question.
 struct KeyHash {
   std::uint64_t a = 0xcbf29ce484222325ull, b = 0x84222325cbf29ce4ull;
   void add(const void* data, std::size_t bytes) {
@@ -57,6 +60,18 @@ Eigen::VectorXd vector_from(const std::string& text, const std::string& where, c
   return Eigen::Map<const Eigen::VectorXd>(v.data(), static_cast<Eigen::Index>(v.size()));
 }
 
+// The instruction sets the compiler may use beyond the baseline (a
+// -march=native build, SAFEPATH_NATIVE, adds FMA and wider vectors).
+#if defined(__AVX512F__)
+constexpr const char* kVectorBuild = "avx512";
+#elif defined(__FMA__)
+constexpr const char* kVectorBuild = "fma";
+#elif defined(__AVX2__)
+constexpr const char* kVectorBuild = "avx2";
+#else
+constexpr const char* kVectorBuild = "baseline";
+#endif
+
 std::string one_line(std::string s) {
   for (char& c : s)
     if (c == '\n' || c == '\r') c = ' ';
@@ -64,6 +79,8 @@ std::string one_line(std::string s) {
 }
 
 }  // namespace
+
+static_assert(sizeof(FitOptions) == 3 * sizeof(double) + 2 * sizeof(int), "a new FitOptions field must join refit_key");
 
 std::string refit_key(const Regression& model, const Eigen::MatrixXd& X, const Eigen::VectorXd& y,
                       const FitOptions& options) {
@@ -75,12 +92,16 @@ std::string refit_key(const Regression& model, const Eigen::MatrixXd& X, const E
   const double settings[] = {options.max_factor, static_cast<double>(options.max_iterations),
                              static_cast<double>(options.max_evaluations), options.epsilon, options.delta};
   h.add(settings, sizeof settings);
-  // The BLAS's thread count changes the factorisations' last bits.
-  const int threads = gp::threads();
-  h.add(&threads, sizeof threads);
+  // What changes the factorisations' and kernels' last bits beyond the
+  // inputs: the GP's and the BLAS's thread counts, the BLAS kernel the CPU
+  // got, and whether this build was compiled for the host's vector units.
+  const int threads[2] = {gp::threads(), lapack::blas_threads()};
+  h.add(threads, sizeof threads);
+  h.add(lapack::blas_kernel());
+  h.add(std::string(kVectorBuild));
   h.add_matrix(X);
   h.add_matrix(y);
-  return io::hex64(h.a) + io::hex64(h.b);
+  return io::hex64(io::splitmix64(h.a)) + io::hex64(io::splitmix64(h.b));
 }
 
 std::string fit_to_text(const FitResult& f) {
@@ -105,7 +126,7 @@ FitResult fit_from_text(const std::string& text, const std::string& where) {
   const auto count = [&](const std::string& value, const std::string& field) {
     char* end = nullptr;
     const long c = std::strtol(value.c_str(), &end, 10);
-    if (value.empty() || *end || c < 0) throw io::InputError(where, field, "a whole number >= 0");
+    if (value.empty() || *end || c < 0 || c > 1000000000L) throw io::InputError(where, field, "a whole number >= 0");
     return static_cast<int>(c);
   };
   while (std::getline(in, line)) {
@@ -136,9 +157,19 @@ RefitMemo::RefitMemo(const std::string& dir) : store_(dir, kFitNumerics) {}
 
 std::optional<FitResult> RefitMemo::find(const std::string& key) const {
   if (!store_.done(key)) return std::nullopt;
-  return fit_from_text(store_.load(key), store_.dir() + "/" + key);
+  return fit_from_text(store_.load(key), store_.path(key));
 }
 
-void RefitMemo::remember(const std::string& key, const FitResult& fit) const { store_.save(key, fit_to_text(fit)); }
+bool RefitMemo::remember(const std::string& key, const FitResult& fit) const {
+  try {
+    store_.save(key, fit_to_text(fit));
+    return true;
+  } catch (const std::exception& e) {
+    // A memo that cannot be written costs only what it would have saved.
+    if (!warned_.exchange(true))
+      std::cerr << "refit memo: " << e.what() << " (fits are not remembered in " << store_.dir() << ")\n";
+    return false;
+  }
+}
 
 }  // namespace safepath::gp

@@ -6,6 +6,7 @@
 // on (the kernel and its start, the data, the options) and the version of
 // the numerics, so a hit is, bit for bit, the fit that would be computed.
 #include <Eigen/Core>
+#include <atomic>
 #include <memory>
 #include <optional>
 #include <string>
@@ -20,8 +21,9 @@ namespace safepath::gp {
 // bit of a fit, so that remembered fits of the old code are not read.
 inline constexpr const char* kFitNumerics = "exact GP v2: K and gradient by offset table on bins";
 
-// fit_hyperparameters(model, X, y, options)'s inputs, and the GP's thread
-// count, as 32 hex digits.
+// fit_hyperparameters(model, X, y, options)'s inputs, and what else changes
+// its last bits (thread counts, the BLAS kernel, a host-tuned build), as 32
+// hex digits.
 std::string refit_key(const Regression& model, const Eigen::MatrixXd& X, const Eigen::VectorXd& y,
                       const FitOptions& options);
 
@@ -36,10 +38,13 @@ class RefitMemo {
  public:
   explicit RefitMemo(const std::string& dir);
   std::optional<FitResult> find(const std::string& key) const;
-  void remember(const std::string& key, const FitResult& fit) const;
+  // False if the fit could not be written (said once on stderr): the memo
+  // only saves work, so a study goes on without it.
+  bool remember(const std::string& key, const FitResult& fit) const;
 
  private:
   io::UnitStore store_;
+  mutable std::atomic<bool> warned_{false};
 };
 
 // How a GpModel uses a memo: a study whose timings must be real (the kernel

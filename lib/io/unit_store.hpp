@@ -26,6 +26,8 @@ class UnitStore {
   void assemble(const std::string& path, const std::string& header, const std::vector<std::string>& units) const;
 
   const std::string& dir() const { return dir_; }
+  // The file a unit is (or would be) saved in.
+  std::string path(const std::string& unit) const { return file(unit); }
   // Files in dir() of `unit` saved under other settings than this store's.
   std::vector<std::string> stale_files(const std::string& unit) const;
 

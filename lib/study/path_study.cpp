@@ -60,7 +60,7 @@ std::string settings_key(const PathStudyConfig& c, double turning_radius) {
     << " vessel=" << c.vessel_length_m << " switch=" << c.switch_distance_m << " dilation=" << c.dilation_m
     << " sensitivity=" << c.sensitivity_alpha << "/" << list_of(c.sensitivity_vessel_lengths) << "/"
     << list_of(c.sensitivity_switch_distances) << "/" << list_of(c.sensitivity_dilations)
-    << " " << survey::settings_key(s);
+    << " " << survey::settings_key(s) << " numerics=" << gp::kFitNumerics;
   return k.str();
 }
 

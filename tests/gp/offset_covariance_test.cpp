@@ -147,7 +147,10 @@ TEST(OffsetCovariance, ExactGpOnBinsMatchesItsPairwiseLikelihood) {
   const Eigen::MatrixXd X = survey_bins(130, 13);
   const Eigen::VectorXd y = step_field(X, 14);
   GaussianProcess gp(make_kernel("matern_add"), std::log(0.1));
-  perturb(const_cast<Kernel&>(gp.kernel()));
+  Eigen::VectorXd h = gp.hyper();
+  h.head(h.size() - 1).array() += 0.3;
+  gp.set_hyper(h);
+  ASSERT_TRUE(OffsetCovariance::of(gp.kernel(), X).has_value()) << "the GP takes the table on these bins";
   gp.fit(X, y);
   Eigen::MatrixXd Ky = gp.kernel().K(X);
   Ky.diagonal().array() += std::exp(2.0 * std::log(0.1));
@@ -163,6 +166,28 @@ TEST(OffsetCovariance, ExactGpOnBinsMatchesItsPairwiseLikelihood) {
   const Eigen::VectorXd pairwise = 0.5 * gp.kernel().grad_contract(X, W);
   EXPECT_LT(max_rel_diff(g.head(pairwise.size()), pairwise, pairwise.cwiseAbs().maxCoeff()), 1e-10);
   testing::expect_gradient_matches_central_differences(gp, gp.hyper(), "matern_add on bins");
+}
+
+TEST(OffsetCovariance, ExtendedGpOnBinsEqualsAFreshFit) {
+  // A survey turn adds bins to a fitted GP: the table is rebuilt for the new
+  // rows, so the next likelihood and gradient are those of a fresh fit.
+  const Eigen::MatrixXd X = survey_bins(130, 15);
+  const Eigen::VectorXd y = step_field(X, 16);
+  GaussianProcess grown(make_kernel("matern5"), std::log(0.1));
+  grown.fit(X.topRows(110), y.head(110));
+  grown.fit(X, y);
+  ASSERT_TRUE(grown.last_fit_extended());
+  GaussianProcess fresh(make_kernel("matern5"), std::log(0.1));
+  fresh.fit(X, y);
+  EXPECT_LT(std::abs(grown.nlml() - fresh.nlml()) / std::abs(fresh.nlml()), 1e-12);
+  const Eigen::VectorXd g = grown.nlml_gradient(), expected = fresh.nlml_gradient();
+  EXPECT_LT(max_rel_diff(g, expected, expected.cwiseAbs().maxCoeff()), 1e-10);
+  // New hyperparameters refactorise the grown data through its table.
+  Eigen::VectorXd h = fresh.hyper();
+  h[0] += 0.2;
+  grown.set_hyper(h);
+  fresh.set_hyper(h);
+  EXPECT_EQ(grown.nlml(), fresh.nlml());
 }
 
 }  // namespace

@@ -68,9 +68,16 @@ TEST(RefitMemo, KeyChangesWithEveryInput) {
   other_start.set_hyper(h);
   EXPECT_NE(refit_key(other_start, X, y, options), key);
   EXPECT_NE(refit_key(GaussianProcess(make_kernel("matern5"), std::log(0.1)), X, y, options), key);
-  FitOptions looser = options;
-  looser.epsilon *= 10;
-  EXPECT_NE(refit_key(gp, X, y, looser), key);
+  for (int field = 0; field < 5; ++field) {
+    FitOptions other = options;
+    if (field == 0) other.max_factor = 2.0;
+    if (field == 1) other.max_iterations += 1;
+    if (field == 2) other.max_evaluations += 1;
+    if (field == 3) other.epsilon *= 10;
+    if (field == 4) other.delta *= 10;
+    EXPECT_NE(refit_key(gp, X, y, other), key) << "option " << field;
+  }
+  EXPECT_NE(refit_key(GaussianProcess(make_kernel("matern3"), std::log(0.2)), X, y, options), key);  // log sn
   set_threads(threads() + 1);
   EXPECT_NE(refit_key(gp, X, y, options), key);
   set_threads(0);
@@ -109,6 +116,8 @@ TEST(RefitMemo, AModelWritesItsRefitsAndAnotherReadsThem) {
   GpModelOptions reading;
   reading.refit_memo = {memo, true};
   const auto read = turns.run(reading);
+  // Turn 1 read the replaced fit; turns 4 and 8 then start elsewhere, miss and are written.
+  EXPECT_EQ(std::distance(std::filesystem::directory_iterator(dir.file("refits")), {}), 5);
   const Eigen::VectorXd replaced = (plain[0].hyper.array() + 0.01).matrix();
   EXPECT_EQ(read[0].hyper, replaced);
   EXPECT_EQ(turns.run(writing)[0].hyper, plain[0].hyper);
