@@ -61,7 +61,8 @@ FitResult GpModel::fit_on_half(const Eigen::MatrixXd& X, const Eigen::VectorXd& 
   if (m.read) {
     auto hit = m.memo->find(key);
     // A hit starts where this fit would (a cheap guard against a misplaced file).
-    if (hit && hit->start == gp_->hyper()) return *hit;
+    const Eigen::VectorXd start = gp_->hyper();
+    if (hit && hit->start.size() == start.size() && hit->start == start) return *hit;
   }
   remember_as = key;
   return fit_hyperparameters(*gp_, X, y, options_.fit);
