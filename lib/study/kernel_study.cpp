@@ -244,7 +244,10 @@ int run_kernel_study(const KernelStudyConfig& config) {
   // Units in parallel; each GP then gets its share of the cores.
   const int hw = std::max(1u, std::thread::hardware_concurrency());
   gp::set_threads(cfg.gp_threads > 0 ? cfg.gp_threads : std::max(1, hw / std::max(1, cfg.jobs)));
-  const auto refits = std::make_shared<const gp::RefitMemo>(refit_memo_dir(cfg.out_dir));
+  // Only the exact GP's fits are shared (the path study runs no other).
+  const auto refits = cfg.inference == gp::InferenceMethod::Exact
+                          ? std::make_shared<const gp::RefitMemo>(refit_memo_dir(cfg.out_dir))
+                          : nullptr;
   std::vector<const Unit*> mine;  // the units this process computes (all, a shard's, or none)
   for (std::size_t i = 0; i < units.size(); ++i)
     if (cfg.sweep.runs(static_cast<int>(i))) mine.push_back(&units[i]);

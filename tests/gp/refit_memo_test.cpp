@@ -121,6 +121,16 @@ TEST(RefitMemo, AModelWritesItsRefitsAndAnotherReadsThem) {
   const Eigen::VectorXd replaced = (plain[0].hyper.array() + 0.01).matrix();
   EXPECT_EQ(read[0].hyper, replaced);
   EXPECT_EQ(turns.run(writing)[0].hyper, plain[0].hyper);
+
+  // An entry that does not start where the model stands is not taken (the
+  // writing run above put the true fits back; these would show if taken).
+  for (const auto& entry : std::filesystem::directory_iterator(dir.file("refits"))) {
+    FitResult f = fit_from_text(safepath::testing::slurp(entry.path().string()), "memo");
+    f.start[0] += 1.0;
+    f.hyper.array() += 0.01;
+    std::ofstream(entry.path()) << fit_to_text(f);
+  }
+  EXPECT_EQ(turns.run(reading)[0].hyper, plain[0].hyper);
 }
 
 TEST(RefitMemo, DamagedEntriesAreErrorsNamingTheFileAndField) {
