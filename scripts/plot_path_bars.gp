@@ -5,6 +5,9 @@
 # (it collapses onto the bar with one seed).
 # Usage: gnuplot -e "data='reports/data/paths_wide_a0.75.csv'; metric='cost'; alpha='0.75'; out='reports/figures/bars_cost_a0.75.png'" scripts/plot_path_bars.gp
 # metric: cost | complexity_gp | length_m
+# Units (docs/design.md §4.6): length l in m; accumulated complexity
+# χ = ∫ c ds in m, since the complexity c is dimensionless; the cost
+# g = l + α χ is then in m as well.
 if (!exists("metric")) metric = 'cost'
 if (!exists("alpha")) alpha = '0.75'
 if (!exists("data")) data = sprintf('reports/data/paths_wide_a%s.csv', alpha)
@@ -28,9 +31,9 @@ col0 = 2 + ns*m
 lo(k) = 2 + 3*ns + 2*(ns*m + k)
 colour(k) = k < np ? word(planned_colour, k + 1) : word(executed_colour, k - np + 1)
 label(k) = title_of(word(names, (k % np) + 1)).(k < np ? ' planned' : ' executed')
-name = metric eq 'cost' ? sprintf('path cost g = l + %s χ', alpha) : metric eq 'complexity_gp' ? 'accumulated complexity χ (GP field)' : 'path length (m)'
-set title sprintf('%s, α = %s', name, alpha)
-set ylabel name
+name = metric eq 'cost' ? sprintf('path cost g = l + %s χ', alpha) : metric eq 'complexity_gp' ? 'accumulated complexity χ = ∫ c ds (GP field)' : 'path length l'
+set title sprintf('%s, α = %s (mean over seeds, min–max bars)', name, alpha)
+set ylabel (metric eq 'cost' ? 'cost g' : metric eq 'complexity_gp' ? 'accumulated complexity χ' : 'length l').' (m)'
 set xlabel 'scenario'
 set style data histograms
 set style histogram errorbars gap 1 lw 1
