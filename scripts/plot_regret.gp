@@ -28,6 +28,9 @@ if (out[strlen(out)-2:] eq 'svg') { set terminal svg size 900,760 dynamic font '
 set output out
 set datafile separator ','
 
+# Every column the figure reads must be in the header: say which are not, once.
+missing = system(sprintf("awk -F, -v need='scenario kernel alpha turn planner phase regret_mean regret_min regret_max unsafe_rate unsolved_rate' 'NR == 1 { for (i = 1; i <= NF; i++) have[$i] = 1; n = split(need, w, \" \"); for (j = 1; j <= n; j++) if (!(w[j] in have)) printf \"%%s \", w[j]; exit }' '%s'", summary))
+if (missing ne '') { print sprintf('plot_regret.gp: %s lacks the column(s) %s', summary, missing); exit status 1 }
 # The rows of one kernel, columns picked by name in the order given in `want`
 # (comma-separated on output). A row with a NaN in any of them becomes an
 # empty line, which breaks lines and bands there. A missing column stops the

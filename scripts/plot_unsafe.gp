@@ -19,6 +19,9 @@ set datafile separator ','
 set datafile missing 'nan'
 set grid
 set style fill transparent solid 0.18 noborder
+# Every column the figure reads must be in the header: say which are not, once.
+missing = system(sprintf("awk -F, -v need='scenario kernel alpha turn planner phase unsafe_m_mean unsafe_m_min unsafe_m_max' 'NR == 1 { for (i = 1; i <= NF; i++) have[$i] = 1; n = split(need, w, \" \"); for (j = 1; j <= n; j++) if (!(w[j] in have)) printf \"%%s \", w[j]; exit }' '%s'", summary))
+if (missing ne '') { print sprintf('plot_unsafe.gp: %s lacks the column(s) %s', summary, missing); exit status 1 }
 # The values of column c in order of first appearance.
 distinct(c) = system(sprintf("awk -F, 'NR == 1 { for (i = 1; i <= NF; i++) col[$i] = i; next } !seen[$col[\"%s\"]]++ { printf \"%%s \", $col[\"%s\"] }' '%s'", c, c, summary))
 scenarios = distinct('scenario')
