@@ -73,7 +73,14 @@ set xtics () nomirror
 do for [t in turns] { set xtics add ('' t + 0) }
 set title 'relative regret: mean and min–max over the seeds with a safe, solved plan (a gap: no seed had one)' font ',11'
 set ylabel 'relative regret (C − C*) / C* (%)'
-set yrange [*<0:*]
+# Regret is >= 0 for A*: the axis starts at (just below) 0 unless the data go below, and
+# spans at least 1 % (gnuplot would centre an all-zero panel on 0).
+yr = system(sprintf("awk -F, -v s='%s' -v a='%s' -v p='%s' -v ph='%s' 'NR == 1 { for (i = 1; i <= NF; i++) col[$i] = i; next } $col[\"scenario\"] == s && $col[\"alpha\"] == a && $col[\"planner\"] == p && $col[\"phase\"] == ph { lo = $col[\"regret_min\"]; hi = $col[\"regret_max\"]; if (tolower(lo) !~ /nan/ && 100 * lo < ymin) ymin = 100 * lo; if (tolower(hi) !~ /nan/ && 100 * hi > ymax) ymax = 100 * hi } END { print ymin + 0, ymax + 0 }' '%s'", scenario, alpha, planner, phase, summary))
+ylo = real(word(yr, 1))
+yhi = real(word(yr, 2))
+yhi = yhi > 1 ? 1.05 * yhi : 1
+# A little room below 0 so that points at 0 are not hidden by the border.
+set yrange [ylo < 0 ? 1.05 * ylo : -0.03 * yhi : yhi]
 set xzeroaxis lt -1
 unset key
 plot for [k in kernels] rows(k, 'turn regret_min regret_max') using 1:(100*$2):(100*$3) with filledcurves lc rgb color(k) notitle, \
