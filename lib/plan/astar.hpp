@@ -24,10 +24,14 @@ struct AStarOptions {
 // cutting); a knight move needs a and b free. The heuristic is the Euclidean
 // distance between cell centres: admissible and consistent because c >= 0.
 //
-// Start and goal are metre coordinates; they are mapped to the cells that
-// contain them. The returned polyline starts exactly at start and ends exactly
-// at goal, with the centres of the intermediate cells between them.
-// PlanResult::cost is the grid cost between the start and goal cell centres.
+// Start and goal are metre coordinates. Each belongs to every free cell it
+// touches (endpoint_cells: one cell, or two or four on a cell edge or corner),
+// and the search runs from any start cell to the first goal cell it reaches.
+// The returned polyline starts exactly at start and ends exactly at goal, with
+// the centres of the intermediate cells between them; so the last segment
+// never doubles back into a cell past the goal (a goal on a corner would
+// otherwise be reached through the cell beyond it).
+// PlanResult::cost is the grid cost between the first and last cell centres.
 // Throws io::InputError for alpha < 0, connectivity not 8 or 16, and a start
 // or goal outside the field or inside an obstacle; returns NoPath if the goal
 // cell cannot be reached.
@@ -39,7 +43,8 @@ PlanResult plan_astar(const CostField& cost, const Pose& start, const Pose& goal
 // PlanResult::cost; of a path planned on another field it says what that path
 // costs in this field's search, where plan_astar's path is optimal. Infinity if
 // two consecutive cells are not one move apart or a move is not allowed here
-// (an obstacle, a cut corner).
+// (an obstacle, a cut corner). The first and last vertices take whichever of
+// their endpoint_cells continues the path most cheaply, as the search does.
 double astar_path_cost(const CostField& cost, const Path& path, const AStarOptions& options = {});
 
 // The search itself on cell indices (Field::index order): the optimal cell
@@ -52,5 +57,13 @@ struct GridSearchResult {
   long expanded = 0;
 };
 GridSearchResult astar_grid(const CostField& cost, int start_cell, int goal_cell, const AStarOptions& options);
+// The same from any of several start cells (cost 0 each) to the first of
+// several goal cells reached. Throws io::InputError if either list is empty.
+GridSearchResult astar_grid(const CostField& cost, const std::vector<int>& start_cells,
+                            const std::vector<int>& goal_cells, const AStarOptions& options);
+
+// The free cells (Field::index) whose closed square contains p: the cell
+// containing it, and on a lower or left edge or corner its neighbours there too.
+std::vector<int> endpoint_cells(const CostField& cost, const field::Point& p);
 
 }  // namespace safepath::plan

@@ -237,21 +237,70 @@ TEST(AStar, PathCostOfItsOwnPathIsItsCostAndNoOtherPathIsCheaper) {
   for (double alpha : {0.0, 0.75, 2.0, 1000.0}) {
     AStarOptions o;
     o.alpha = alpha;
-    const Pose start{1.5, 1.5, 0}, goal{28.5, 27.5, 0};
-    if (on_truth.is_blocked(start.x, start.y) || on_truth.is_blocked(goal.x, goal.y)) continue;
-    const PlanResult best = plan_astar(on_truth, start, goal, o);
-    ASSERT_EQ(best.status, PlanStatus::Solved);
-    EXPECT_NEAR(astar_path_cost(on_truth, best.path, o), best.cost, 1e-9 * best.cost) << alpha;
-    if (on_model.is_blocked(start.x, start.y) || on_model.is_blocked(goal.x, goal.y)) continue;
-    const PlanResult other = plan_astar(on_model, start, goal, o);
-    if (other.status != PlanStatus::Solved) continue;
-    const double c = astar_path_cost(on_truth, other.path, o);  // inf if it crosses a truth obstacle
-    EXPECT_GE(c, best.cost * (1 - 1e-12)) << alpha;
-    ++compared;
+    for (const auto& [start, goal] :
+         {std::pair<Pose, Pose>{{1.5, 1.5, 0}, {28.5, 27.5, 0}}, {{1, 1, 0}, {28, 27, 0}}}) {
+      if (on_truth.is_blocked(start.x, start.y) || on_truth.is_blocked(goal.x, goal.y)) continue;
+      const PlanResult best = plan_astar(on_truth, start, goal, o);
+      ASSERT_EQ(best.status, PlanStatus::Solved);
+      EXPECT_NEAR(astar_path_cost(on_truth, best.path, o), best.cost, 1e-9 * best.cost) << alpha;
+      if (on_model.is_blocked(start.x, start.y) || on_model.is_blocked(goal.x, goal.y)) continue;
+      const PlanResult other = plan_astar(on_model, start, goal, o);
+      if (other.status != PlanStatus::Solved) continue;
+      const double c = astar_path_cost(on_truth, other.path, o);  // inf if it crosses a truth obstacle
+      EXPECT_GE(c, best.cost) << alpha;  // exactly: the search's sums, in the same order
+      ++compared;
+    }
   }
   EXPECT_GT(compared, 0);
   // Not a path of grid moves: two cells apart.
   EXPECT_TRUE(std::isinf(astar_path_cost(on_truth, {{1.5, 1.5}, {3.5, 1.5}})));
+}
+
+TEST(AStar, AnEndpointOnACellEdgeOrCornerBelongsToEveryFreeCellItTouches) {
+  field::Field f(10, 10, 1.0, 0, 0, 0.1);
+  f.at(4, 4) = 1.0;  // an obstacle, undilated
+  const CostField cf(f, 0.0, 0.9);
+  EXPECT_EQ(endpoint_cells(cf, {2.5, 2.5}).size(), 1u);  // inside one cell
+  EXPECT_EQ(endpoint_cells(cf, {2.0, 2.5}).size(), 2u);  // on a vertical edge
+  EXPECT_EQ(endpoint_cells(cf, {2.0, 2.0}).size(), 4u);  // on a corner
+  EXPECT_EQ(endpoint_cells(cf, {5.0, 5.0}).size(), 3u);  // a corner of the obstacle: its free cells only
+  EXPECT_EQ(endpoint_cells(cf, {0.0, 0.0}).size(), 1u);  // the field's own corner
+  EXPECT_EQ(endpoint_cells(cf, {10.0, 10.0}).size(), 1u);
+}
+
+TEST(AStar, APathToACornerGoalNeverDoublesBackAtEitherEnd) {
+  // Start and goal on cell corners, as the scenarios' (10, 10) and (246, 246):
+  // the cell containing the goal lies beyond it for a path from the south-west.
+  const field::Field f = test::random_field(40, 40, 21, 1.0, 0.8);
+  const CostField cf(f, 1.0, 0.9);
+  for (const auto& [start, goal] : {std::pair<Pose, Pose>{{3, 3, 0}, {36, 36, 0}}, {{36, 3, 0}, {3, 30, 0}},
+                                    {{20, 20, 0}, {5, 5, 0}}}) {
+    for (double alpha : {0.0, 0.75, 1000.0}) {
+      AStarOptions o;
+      o.alpha = alpha;
+      const PlanResult r = plan_astar(cf, start, goal, o);
+      ASSERT_EQ(r.status, PlanStatus::Solved);
+      ASSERT_GE(r.path.size(), 3u);
+      const auto dot = [](field::Point a, field::Point b, field::Point c, field::Point d) {
+        return (b.x - a.x) * (d.x - c.x) + (b.y - a.y) * (d.y - c.y);
+      };
+      const std::size_t n = r.path.size();
+      if (n >= 4) {
+        // The stub into the goal runs with the last move, as the first leg with the second move.
+        EXPECT_GT(dot(r.path[n - 3], r.path[n - 2], r.path[n - 2], r.path[n - 1]), 0.0) << alpha;
+        EXPECT_GT(dot(r.path[0], r.path[1], r.path[1], r.path[2]), 0.0) << alpha;
+      }
+      // No interior vertex's cell touches the goal: the search stops at the first that does.
+      for (std::size_t i = 1; i + 1 < n; ++i)
+        EXPECT_GT(std::max(std::abs(r.path[i].x - goal.x), std::abs(r.path[i].y - goal.y)), 0.5 + 1e-12) << i;
+      // The cost is the search's, and astar_path_cost gives it back bit for bit.
+      EXPECT_EQ(astar_path_cost(cf, r.path, o), r.cost);
+      // Any of the touched cells may start and end the path: never dearer than the containing cells alone.
+      const auto single = astar_grid(cf, static_cast<int>(f.index(f.col_of(start.x), f.row_of(start.y))),
+                                     static_cast<int>(f.index(f.col_of(goal.x), f.row_of(goal.y))), o);
+      EXPECT_LE(r.cost, single.cost);
+    }
+  }
 }
 
 TEST(AStar, RejectsBadRequests) {

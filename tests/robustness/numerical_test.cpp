@@ -181,7 +181,9 @@ TEST(PlannerEdgeCases, AllZeroFieldIsStraightAllOneFieldIsAClearError) {
     const plan::PlanResult r = plan::plan_astar(free_cost, start, goal, opt);
     ASSERT_EQ(r.status, plan::PlanStatus::Solved);
     EXPECT_NEAR(field::polyline_length(r.path), std::hypot(30, 30), 1e-9);
-    EXPECT_NEAR(r.cost, std::hypot(30, 30), 1e-9) << "zero complexity adds nothing for any alpha";
+    // The grid cost runs between the first and last cells' centres, (5.5, 5.5)
+    // and (34.5, 34.5): the cells that touch the corner endpoints nearest each other.
+    EXPECT_NEAR(r.cost, std::hypot(29, 29), 1e-9) << "zero complexity adds nothing for any alpha";
   }
   const plan::CostField blocked = plan::cost_field(ones, 5.0, 0.9);
   try {
