@@ -96,6 +96,10 @@ FollowResult follow_path(const VesselModel& model, const std::vector<field::Poin
     res.trajectory.push_back({time_of(step), s, act.delta, act.thrust});
   };
   const field::Point goal = wp.back();
+  // The closest approach so far (checked every step, not only at samples).
+  double closest = std::numeric_limits<double>::infinity();
+  TrajectorySample at_closest;
+  long closest_step = 0;
   long step = 0;
   for (;;) {
     // Accelerations under the actuator settings of the previous step (for psi_d_ddot).
@@ -103,24 +107,34 @@ FollowResult follow_path(const VesselModel& model, const std::vector<field::Poin
     const LosOutput g = los.update(s, nu_dot(0), nu_dot(1));
     const double to_goal = std::hypot(s.x - goal.x, s.y - goal.y);
     const double t = time_of(step);
+    const bool approaching = to_goal <= closest;
+    if (approaching) {
+      closest = to_goal;
+      at_closest = {t, s, act.delta, act.thrust};
+      closest_step = step;
+    }
     bool done = true;
-    // The run ends where the vessel crosses the line through the goal normal
-    // to the final segment, so executed and planned lengths end at the same
-    // place; it reached the goal if it crossed within the tolerance.
-    if (g.final_segment && g.along_left <= 0.0)
-      res.status = to_goal <= o.goal_tolerance_m ? FollowStatus::Reached : FollowStatus::MissedGoal;
+    if (to_goal <= o.goal_tolerance_m)
+      res.status = FollowStatus::Reached;
+    else if (g.final_segment && g.along_left <= 0.0 && !approaching)
+      res.status = FollowStatus::MissedGoal;  // past the goal line and moving away
     else if (t >= time_limit)
       res.status = FollowStatus::TimeLimit;
     else
       done = false;
-    if (step % sample_every == 0 || done) record(step);
     if (done) break;
+    if (step % sample_every == 0) record(step);
     act = control_step(model, gains, s, act, g.psi_d, g.psi_d_dot, g.psi_d_ddot, speed_d, o.dt_s);
     s = rk4_step(model, s, act.thrust, act.delta, o.dt_s);
     ++step;
   }
-  res.time_s = time_of(step);
-  res.executed.reserve(res.trajectory.size());
+  // The run ends at the arrival step, or else at the closest approach: samples
+  // after it are dropped and its state is the last one.
+  while (!res.trajectory.empty() && res.trajectory.back().t >= at_closest.t) res.trajectory.pop_back();
+  res.trajectory.push_back(at_closest);
+  res.time_s = time_of(closest_step);
+  res.closest_approach_m = closest;
+  res.executed.reserve(res.trajectory.size() + 1);
   double sum = 0.0;
   for (const auto& smp : res.trajectory) {
     const field::Point p{smp.state.x, smp.state.y};
@@ -130,6 +144,7 @@ FollowResult follow_path(const VesselModel& model, const std::vector<field::Poin
     sum += d;
   }
   res.mean_cross_track_m = sum / static_cast<double>(res.trajectory.size());
+  if (res.status == FollowStatus::Reached && closest > 0.0) res.executed.push_back(goal);
   res.length_m = field::polyline_length(res.executed);
   return res;
 }

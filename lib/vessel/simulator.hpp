@@ -14,7 +14,7 @@ namespace safepath::vessel {
 struct FollowOptions {
   double lookahead_m = 20.0;        // LOS look-ahead Delta (paper: 20 m)
   double switch_distance_m = 0.0;   // R: advance when the along-track distance left <= R (guidance.hpp)
-  double goal_tolerance_m = 5.0;    // reached if the goal line is crossed within this of the goal
+  double goal_tolerance_m = 5.0;    // reached on first coming this close to the goal (the arrival rule below)
   double dt_s = 0.05;               // RK4 step (must be in (0, 0.05])
   double sample_interval_s = 0.5;   // trajectory recorded every this many seconds
   double time_limit_s = 0.0;        // 0 = automatic: 60 s + 3 x (path length / cruise speed)
@@ -23,9 +23,13 @@ struct FollowOptions {
   std::optional<field::Point> start_position;  // default: the first waypoint
 };
 
-// Reached: crossed the goal line (through the goal, normal to the final
-// segment) within goal_tolerance_m of the goal; MissedGoal: crossed it farther
-// away; TimeLimit: neither before time_limit_s.
+// The arrival rule, the same for every planner's path (docs/design.md §4.5):
+// Reached: the vessel came within goal_tolerance_m of the goal; the run ends
+// at the first sample that does. MissedGoal: it passed the goal line (through
+// the goal, normal to the final segment) and moved away again without coming
+// that close. TimeLimit: neither before time_limit_s. A run that never
+// arrives ends at its closest approach to the goal, so no executed path
+// includes an overshoot.
 enum class FollowStatus { Reached, MissedGoal, TimeLimit };
 std::string to_string(FollowStatus s);
 
@@ -37,10 +41,17 @@ struct TrajectorySample {
 };
 
 struct FollowResult {
-  std::vector<TrajectorySample> trajectory;  // every sample_interval_s, plus the final state
-  std::vector<field::Point> executed;        // the same samples as a polyline
+  // Every sample_interval_s up to the end (arrival, or the closest approach of
+  // a run that never arrives), plus the state at the end.
+  std::vector<TrajectorySample> trajectory;
+  // The samples as a polyline; a Reached run's is closed by the straight line
+  // (at most goal_tolerance_m) from the arrival point to the goal, so planned
+  // and executed paths both end at the goal and their lengths and costs
+  // compare like with like.
+  std::vector<field::Point> executed;
   FollowStatus status = FollowStatus::TimeLimit;
   double time_s = 0.0;                       // simulated time at the end
+  double closest_approach_m = 0.0;           // least distance to the goal over the run (every step)
   double length_m = 0.0;                     // length of `executed`
   double max_cross_track_m = 0.0;            // max over samples of distance to the planned polyline
   double mean_cross_track_m = 0.0;           // mean over samples (time-uniform) of that distance

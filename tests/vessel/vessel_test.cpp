@@ -227,6 +227,44 @@ TEST(Follow, StraightLineConvergesFromOffset) {
   EXPECT_LT(overshoot, 1.0);  // converges without swinging far across the line
 }
 
+// The arrival rule: a run ends where the vessel first comes within the goal
+// tolerance, whatever the direction of the path's last few centimetres.
+TEST(Follow, AFinalStubAgainstThePathStillArrivesWithoutOvershoot) {
+  const VesselModel m = default_vessel();
+  const field::Point goal{199.5, 0.5};
+  const FollowOptions opt;  // tolerance 5 m
+  const FollowResult r = follow_path(m, {{0, 0}, {200, 0}, goal});  // the last 0.71 m point back north-west
+  ASSERT_EQ(r.status, FollowStatus::Reached);
+  const auto to_goal = [&](const TrajectorySample& s) { return std::hypot(s.state.x - goal.x, s.state.y - goal.y); };
+  for (std::size_t i = 0; i + 1 < r.trajectory.size(); ++i) EXPECT_GT(to_goal(r.trajectory[i]), opt.goal_tolerance_m);
+  EXPECT_LE(to_goal(r.trajectory.back()), opt.goal_tolerance_m);
+  EXPECT_LT(r.trajectory.back().state.x, goal.x);  // it stops short, not past the goal
+  // The executed polyline is closed to the goal, so it compares with the planned one.
+  EXPECT_EQ(r.executed.back().x, goal.x);
+  EXPECT_EQ(r.executed.back().y, goal.y);
+  EXPECT_EQ(r.executed.size(), r.trajectory.size() + 1);
+  EXPECT_NEAR(r.length_m, 199.5, 0.5);
+  EXPECT_DOUBLE_EQ(r.closest_approach_m, to_goal(r.trajectory.back()));
+}
+
+TEST(Follow, ARunThatNeverArrivesEndsAtItsClosestApproach) {
+  const VesselModel m = default_vessel();
+  FollowOptions opt;
+  opt.goal_tolerance_m = 0.25;  // tighter than the vessel can settle after a sharp final turn
+  const field::Point goal{100, 25};
+  const FollowResult r = follow_path(m, {{0, 0}, {100, 0}, goal}, opt);
+  ASSERT_EQ(r.status, FollowStatus::MissedGoal);
+  double least = 1e9;
+  for (const auto& s : r.trajectory) least = std::min(least, std::hypot(s.state.x - goal.x, s.state.y - goal.y));
+  const auto& last = r.trajectory.back();
+  EXPECT_DOUBLE_EQ(std::hypot(last.state.x - goal.x, last.state.y - goal.y), least);  // the end is the closest
+  EXPECT_DOUBLE_EQ(r.closest_approach_m, least);
+  EXPECT_GT(r.closest_approach_m, opt.goal_tolerance_m);
+  EXPECT_EQ(r.time_s, last.t);
+  EXPECT_EQ(r.executed.size(), r.trajectory.size());  // not closed: it never arrived
+  for (std::size_t i = 1; i < r.trajectory.size(); ++i) EXPECT_LT(r.trajectory[i - 1].t, r.trajectory[i].t);
+}
+
 TEST(TurningCircle, StableUnderHalvedStepAndConsistent) {
   const VesselModel m = default_vessel();
   const TurningCircleResult a = turning_circle(m, 0.05), b = turning_circle(m, 0.025);
