@@ -1,10 +1,13 @@
 #include "safepath/plan/planner.hpp"
 
+#include <algorithm>
+#include <cmath>
 #include <limits>
 #include <mutex>
 #include <stdexcept>
 
 #include "safepath/io/error.hpp"
+#include "safepath/plan/path_objective.hpp"
 
 namespace safepath::plan {
 namespace {
@@ -50,8 +53,25 @@ std::string known_names(const std::vector<Entry>& entries) {
 
 }  // namespace
 
-double Planner::search_cost(const CostField&, const Path&, double, const PlannerSettings&) const {
-  return std::numeric_limits<double>::quiet_NaN();
+double Planner::search_cost(const CostField& cost, const Path& path, double alpha, const PlannerSettings&) const {
+  return polyline_search_cost(cost, path, alpha);
+}
+
+double polyline_search_cost(const CostField& cost, const Path& path, double alpha, double spacing_m) {
+  const PathObjective objective(alpha);
+  const field::Field& f = cost.dilated();
+  for (std::size_t i = 1; i < path.size(); ++i) {
+    const field::Point a = path[i - 1], b = path[i];
+    const double len = std::hypot(b.x - a.x, b.y - a.y);
+    const long steps = std::max(1L, static_cast<long>(std::ceil(len / spacing_m)));
+    for (long k = 0; k < steps; ++k) {
+      const double t = (static_cast<double>(k) + 0.5) / steps;
+      if (cost.is_obstacle(f.col_of(a.x + t * (b.x - a.x)), f.row_of(a.y + t * (b.y - a.y))))
+        return std::numeric_limits<double>::infinity();
+    }
+  }
+  const PolylineIntegral p = PathObjective::polyline(path, f, spacing_m);
+  return objective.cost(p.length_m, p.chi);
 }
 
 std::unique_ptr<Planner> make_planner(const std::string& name) {

@@ -35,13 +35,19 @@ class Planner {
   // dilated field. Bad inputs throw io::InputError as plan_astar does.
   virtual PlanResult plan(const CostField& cost, const Pose& start, const Pose& goal, double alpha,
                           const PlannerSettings& settings) const = 0;
-  // What this planner's search minimises, for any path on `cost`, where that
-  // is defined for paths it did not plan itself (A*: its grid cost,
-  // astar_path_cost); NaN otherwise (the sampling planners' cost depends on
-  // the poses along their curves, which a polyline does not carry).
+  // What this planner's search minimises, for any path on `cost`, also for
+  // paths it did not plan itself: A* its grid cost (astar_path_cost); by
+  // default polyline_search_cost, the sampling planners' curve objective on
+  // the polyline they return (the two differ by the polyline's chord error).
   virtual double search_cost(const CostField& cost, const Path& path, double alpha,
                              const PlannerSettings& settings) const;
 };
+
+// The polyline form of l + alpha * chi (PathObjective::polyline) on `cost`'s
+// dilated field, infinite if the path enters an obstacle there (a step
+// midpoint, at most spacing_m apart, in an obstacle cell; outside the grid
+// counts as the nearest edge cell). Throws io::InputError for a bad alpha.
+double polyline_search_cost(const CostField& cost, const Path& path, double alpha, double spacing_m = 0.25);
 
 // A planner by registry name; an unknown name throws io::InputError listing
 // the registered names.

@@ -63,7 +63,9 @@ std::vector<int> regret_checkpoints(const RegretConfig& config, int last_turn) {
 std::string regret_settings(const RegretConfig& c) {
   std::ostringstream k;
   std::vector<double> turns(c.turns.begin(), c.turns.end());
-  k << "regret v1 turns=" << list_of(turns) << " alphas=" << list_of(c.alphas) << " planners=";
+  // v2: safety-first scoring (the planner's objective on the dilated truth), A*'s
+  // endpoint cells and the vessel's arrival rule.
+  k << "regret v2 turns=" << list_of(turns) << " alphas=" << list_of(c.alphas) << " planners=";
   for (const auto& p : c.planners) k << p << ";";
   k << " rrt_iterations=" << c.rrt_iterations << " vessel=" << c.vessel_length_m << " switch=" << c.switch_distance_m
     << " dilation=" << c.dilation_m << " threshold=" << c.obstacle_threshold;
@@ -71,8 +73,9 @@ std::string regret_settings(const RegretConfig& c) {
 }
 
 const char* RegretScorer::header() {
-  return "scenario,kernel,seed,turn,rmse,alpha,planner,phase,status,cost,oracle_cost,regret,relative_regret,"
-         "complexity_truth,max_c_truth,unsafe_m,planner_cost,planner_oracle_cost,planner_regret";
+  return "scenario,kernel,seed,turn,rmse,alpha,planner,phase,status,safety,cost,oracle_cost,regret,relative_regret,"
+         "unsafe_m,margin_m,complexity_truth,max_c_truth,cost_undilated,oracle_cost_undilated,regret_undilated,"
+         "relative_regret_undilated";
 }
 
 RegretScorer::RegretScorer(const scenario::Scenario& scenario, const RegretConfig& config, std::uint64_t seed)
@@ -93,10 +96,11 @@ RegretScorer::RegretScorer(const scenario::Scenario& scenario, const RegretConfi
       } catch (const io::InputError&) {
         r.status = plan::PlanStatus::NoPath;  // the truth itself blocks the start or goal: no oracle, no regret
       }
-      Oracle o{p, a, r.status == plan::PlanStatus::Solved, kNan, kNan};
+      Oracle o{p, a, r.status == plan::PlanStatus::Solved, kNan, kNan, kNan};
       if (o.solved) {
-        o.cost = metrics::evaluate(r.path, scenario.truth, a).cost;
-        o.planner_cost = r.cost;
+        o.cost = plan::make_planner(p)->search_cost(truth_cost_, r.path, a, settings);
+        o.polyline_cost = plan::polyline_search_cost(truth_cost_, r.path, a);
+        o.undilated_cost = metrics::evaluate(r.path, scenario.truth, a).cost;
       }
       oracles_.push_back(o);
     }
@@ -111,23 +115,31 @@ std::string RegretScorer::rows(const std::string& prefix, const field::Field& pr
   std::ostringstream out;
   for (const Oracle& o : oracles_) {
     const std::string head = prefix + "," + io::format_number(o.alpha) + "," + o.planner + ",";
-    const auto row = [&](const char* phase, const std::string& status, const plan::Path* path, bool planner_scored) {
-      out << head << phase << "," << status;
-      double cost = kNan, chi = kNan, max_c = kNan, unsafe = kNan, planner_cost = kNan;
+    // planned: held to the planner's own objective and its oracle's; executed:
+    // to the polyline form and the oracle's planned path in that form.
+    const auto row = [&](const char* phase, const std::string& status, const plan::Path* path, bool planned) {
+      std::string safety = o.solved ? "unsolved" : "no_oracle";
+      double cost = kNan, oracle = planned ? o.cost : o.polyline_cost, chi = kNan, max_c = kNan, unsafe = kNan,
+             margin = kNan, undilated = kNan;
       if (path) {
         const metrics::PathMetrics m = metrics::evaluate(*path, truth, o.alpha);
-        cost = m.cost, chi = m.accumulated_complexity, max_c = m.max_complexity;
+        undilated = m.cost, chi = m.accumulated_complexity, max_c = m.max_complexity;
         unsafe = metrics::length_above(*path, truth, config_.obstacle_threshold);
-        if (planner_scored) planner_cost = plan::make_planner(o.planner)->search_cost(truth_cost_, *path, o.alpha, settings);
+        margin = metrics::length_above(*path, truth_cost_.dilated(), config_.obstacle_threshold);
+        cost = planned ? plan::make_planner(o.planner)->search_cost(truth_cost_, *path, o.alpha, settings)
+                       : plan::polyline_search_cost(truth_cost_, *path, o.alpha);
+        safety = unsafe > 0 ? "unsafe" : std::isfinite(cost) ? "safe" : "margin";
       }
-      const double regret = cost - o.cost;
-      for (double v : {cost, o.cost, regret, regret / o.cost, chi, max_c, unsafe, planner_cost, o.planner_cost,
-                       planner_cost - o.planner_cost})
+      // Without a finite oracle there is nothing to measure against (never a bonus).
+      const double regret = std::isfinite(oracle) ? cost - oracle : kNan, regret_u = undilated - o.undilated_cost;
+      out << head << phase << "," << status << "," << safety;
+      for (double v : {cost, oracle, regret, regret / oracle, unsafe, margin, chi, max_c, undilated, o.undilated_cost,
+                       regret_u, regret_u / o.undilated_cost})
         out << "," << io::format_number(v);
       out << "\n";
     };
     if (!o.solved) {  // nothing to measure regret against
-      row("planned", "no_oracle", nullptr, false);
+      row("planned", "no_oracle", nullptr, true);
       row("executed", "not_run", nullptr, false);
       continue;
     }
@@ -141,7 +153,7 @@ std::string RegretScorer::rows(const std::string& prefix, const field::Field& pr
       status = "endpoint_blocked";
     }
     if (planned.status != plan::PlanStatus::Solved || status == "endpoint_blocked") {
-      row("planned", status, nullptr, false);
+      row("planned", status, nullptr, true);
       row("executed", "not_run", nullptr, false);
       continue;
     }

@@ -6,19 +6,25 @@
 // same obstacle threshold), the vessel follows the plan, and both are scored
 // on the ground truth against the oracle: the same planner on the truth.
 //
-// Scorings (docs/design.md §4.8), all on the truth:
-//   cost     = l + alpha * chi on the undilated truth, as every study scores a
-//              path; oracle_cost is the oracle's. regret = cost - oracle_cost.
-//              The oracle minimised its objective on the dilated truth, not
-//              this, so regret can be slightly negative.
-//   planner_cost = the objective the planner minimises, on the truth (A*: its
-//              edge cost on the dilated truth, plan::astar_path_cost); the
-//              oracle is optimal there, so planner_regret >= 0 for A*'s
-//              planned paths that respect the truth's obstacles (inf if not).
-//              NaN for planners without one (Planner::search_cost: the
-//              sampling planners) and for executed paths.
-//   unsafe_m = metres of the path inside truth cells above the obstacle
-//              threshold (undilated truth).
+// Scorings (docs/design.md §4.8), all on the truth, safety first:
+//   safety   = "unsafe" if the path crosses a truth cell above the obstacle
+//              threshold (unsafe_m > 0, undilated truth); "margin" if it
+//              crosses none but enters the dilated truth's obstacles, which the
+//              oracle keeps out of; "safe" otherwise; "unsolved" without a
+//              plan, "no_oracle" when the truth has no path.
+//   cost     = the objective the planner minimised, on the dilated truth with
+//              the same threshold: A*'s planned paths its grid cost
+//              (plan::astar_path_cost), every other path the polyline form of
+//              l + alpha * chi (path_objective.hpp); infinite for a path that
+//              enters an obstacle of the dilated truth. oracle_cost is the
+//              oracle's, regret = cost - oracle_cost, relative_regret =
+//              regret / oracle_cost. A*'s oracle is optimal in its own cost, so
+//              A*'s planned regret is >= 0; no path earns a bonus by crossing
+//              an obstacle (its regret is infinite, its metres reported).
+//   unsafe_m, margin_m = metres inside obstacles of the truth, of the dilated truth.
+//   *_undilated = the earlier measure, l + alpha * chi on the undilated truth
+//              (which a path through an obstacle can undercut), kept as a
+//              labelled column only.
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -76,7 +82,9 @@ class RegretScorer {
     std::string planner;
     double alpha;
     bool solved;
-    double cost, planner_cost;
+    double cost;            // the planner's objective on the dilated truth (planned path)
+    double polyline_cost;   // the polyline form on the dilated truth (what executed paths are held to)
+    double undilated_cost;  // l + alpha * chi on the undilated truth
   };
   const scenario::Scenario& scenario_;
   RegretConfig config_;

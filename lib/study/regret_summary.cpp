@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <functional>
 #include <map>
 #include <numeric>
 #include <set>
@@ -38,67 +39,6 @@ void add_unique(std::vector<T>& v, const T& x) {
 
 double mean_of(const std::vector<double>& v) { return mean_sd(v).mean; }
 
-// RMSE and regret of one kernel in one scenario at one checkpoint: one seed's
-// values, or the means over seeds.
-struct Point {
-  double rmse = kNaN, regret = kNaN, relative = kNaN, unsafe = kNaN;
-};
-using Cell = std::pair<std::string, int>;  // scenario, turn
-using Table = std::map<Cell, std::map<std::string, Point>>;
-
-// The rows of one alpha, planner and phase; seed 0 = all seeds, averaged.
-Table table_of(const std::vector<RegretRow>& rows, double alpha, const std::string& planner, const std::string& phase,
-               std::uint64_t seed) {
-  std::map<Cell, std::map<std::string, std::vector<Point>>> acc;
-  for (const auto& r : rows)
-    if (r.alpha == alpha && r.planner == planner && r.phase == phase && (seed == 0 || r.seed == seed))
-      acc[{r.scenario, r.turn}][r.kernel].push_back({r.rmse, r.regret, r.relative_regret, r.unsafe_m});
-  Table t;
-  for (const auto& [cell, kernels] : acc)
-    for (const auto& [kernel, points] : kernels) {
-      std::vector<double> rm, rg, rel, un;
-      for (const auto& p : points) rm.push_back(p.rmse), rg.push_back(p.regret), rel.push_back(p.relative), un.push_back(p.unsafe);
-      t[cell][kernel] = {mean_of(rm), mean_of(rg), mean_of(rel), mean_of(un)};
-    }
-  return t;
-}
-
-// R1 on one table: in how many scenario x checkpoint cells the kernel with the
-// lowest RMSE also has the lowest regret (a tie for the lowest counts for it).
-// Cells where every kernel's regret is the same (early turns: one straight A*
-// path for all) cannot tell and are left out.
-Evaluation evaluate_r1(const Table& t) {
-  std::size_t match = 0, cells = 0;
-  std::vector<double> rhos;
-  for (const auto& [cell, kernels] : t) {
-    const std::pair<const std::string, Point>* best_rmse = nullptr;
-    double best_regret = kNaN;
-    std::vector<double> x, y;
-    for (const auto& k : kernels) {
-      if (!std::isfinite(k.second.rmse) || !std::isfinite(k.second.regret)) continue;
-      if (!best_rmse || k.second.rmse < best_rmse->second.rmse) best_rmse = &k;
-      if (std::isnan(best_regret) || k.second.regret < best_regret) best_regret = k.second.regret;
-      x.push_back(k.second.rmse), y.push_back(k.second.regret);
-    }
-    if (x.size() < 2) continue;
-    const double tol = 1e-9 * std::max(1.0, std::abs(best_regret));
-    if (*std::max_element(y.begin(), y.end()) - best_regret <= tol) continue;
-    ++cells;
-    match += best_rmse->second.regret <= best_regret + tol;
-    rhos.push_back(spearman(x, y));
-  }
-  if (cells == 0) return not_tested("needs two kernels whose paths differ in one scenario and checkpoint");
-  Evaluation e;
-  e.tested = true;
-  const double fraction = static_cast<double>(match) / static_cast<double>(cells);
-  e.holds = fraction > 0.5;
-  e.margin = fraction - 0.5;
-  e.found = "lowest-RMSE kernel also lowest regret in " + count_of(match, cells) +
-            " scenario-checkpoint cells where the kernels' regrets differ; mean Spearman ρ(RMSE, regret) across "
-            "kernels " + fixed(mean_of(rhos), 2);
-  return e;
-}
-
 std::vector<double> ranks(const std::vector<double>& v) {
   std::vector<std::size_t> order(v.size());
   std::iota(order.begin(), order.end(), 0);
@@ -114,31 +54,176 @@ std::vector<double> ranks(const std::vector<double>& v) {
   return r;
 }
 
+
+// One (scenario, checkpoint, seed) cell: each kernel's RMSE and outcome.
+struct Entry {
+  double rmse;
+  Outcome outcome;
+};
+using CellKey = std::tuple<std::string, int, std::uint64_t>;
+using Cells = std::map<CellKey, std::map<std::string, Entry>>;
+
+Cells cells_of(const std::vector<RegretRow>& rows, double alpha, const std::string& planner, const std::string& phase,
+               std::uint64_t seed) {
+  Cells cells;
+  for (const auto& r : rows)
+    if (r.alpha == alpha && r.planner == planner && r.phase == phase && (seed == 0 || r.seed == seed))
+      if (const auto o = outcome_of(r)) cells[{r.scenario, r.turn, r.seed}][r.kernel] = {r.rmse, *o};
+  return cells;
+}
+
+// Ranks from 1 (best) of outcomes; equal outcomes share their mean rank.
+std::vector<double> outcome_ranks(const std::vector<Outcome>& v) {
+  std::vector<double> r(v.size());
+  for (std::size_t i = 0; i < v.size(); ++i) {
+    double better = 0, same = 0;
+    for (std::size_t j = 0; j < v.size(); ++j) {
+      if (better_outcome(v[j], v[i]))
+        ++better;
+      else if (j != i && same_outcome(v[j], v[i]))
+        ++same;
+    }
+    r[i] = better + 1 + 0.5 * same;
+  }
+  return r;
+}
+
+// Each kernel's outcome rank in one cell.
+std::map<std::string, double> ranks_in(const std::map<std::string, Entry>& kernels) {
+  std::vector<Outcome> o;
+  for (const auto& [k, e] : kernels) o.push_back(e.outcome);
+  const std::vector<double> r = outcome_ranks(o);
+  std::map<std::string, double> out;
+  std::size_t i = 0;
+  for (const auto& [k, e] : kernels) out[k] = r[i++];
+  return out;
+}
+
+R1Counts count_cells(const Cells& cells) {
+  R1Counts c;
+  std::vector<double> rhos;
+  for (const auto& [key, kernels] : cells) {
+    if (kernels.size() < 2) continue;
+    const std::pair<const std::string, Entry>* best_rmse = nullptr;
+    std::vector<double> x, y;
+    const std::map<std::string, double> rank = ranks_in(kernels);
+    for (const auto& k : kernels) {
+      if (!best_rmse || k.second.rmse < best_rmse->second.rmse) best_rmse = &k;
+      x.push_back(k.second.rmse), y.push_back(rank.at(k.first));
+    }
+    const Outcome& first = kernels.begin()->second.outcome;
+    if (std::all_of(kernels.begin(), kernels.end(), [&](const auto& k) { return same_outcome(k.second.outcome, first); })) {
+      ++c.undecided;
+      continue;
+    }
+    const Outcome& mine = best_rmse->second.outcome;
+    bool beaten = false, tied = false;
+    for (const auto& [k, e] : kernels) {
+      if (k == best_rmse->first) continue;
+      beaten = beaten || better_outcome(e.outcome, mine);
+      tied = tied || same_outcome(e.outcome, mine);
+    }
+    if (beaten)
+      ++c.misses;
+    else if (tied)
+      ++c.ties;
+    else
+      ++c.hits;
+    const double rho = spearman(x, y);
+    if (std::isfinite(rho)) rhos.push_back(rho);
+  }
+  c.mean_rho = mean_of(rhos);
+  c.rho_cells = rhos.size();
+  return c;
+}
+
+Evaluation evaluate_r1(const R1Counts& c, TieRule rule) {
+  const std::size_t decided = c.hits + c.ties + c.misses;
+  if (decided == 0) return not_tested("needs two kernels whose outcomes differ in one scenario, checkpoint and seed");
+  const double f = r1_fraction(c, rule);
+  if (!std::isfinite(f)) return not_tested("every decided cell is a tie, which this rule leaves out");
+  Evaluation e;
+  e.tested = true;
+  e.holds = f > 0.5;
+  e.margin = f - 0.5;
+  e.found = "the lowest-RMSE kernel's plan is the best alone in " + count_of(c.hits, decided) +
+            " cells where the kernels' outcomes differ, tied for the best in " + std::to_string(c.ties) +
+            ", beaten in " + std::to_string(c.misses) + " (" + std::to_string(c.undecided) +
+            " cells with one outcome for all left out); score " + fixed(f, 2) + " with ties " + to_string(rule) +
+            "; mean Spearman ρ(RMSE, outcome rank) " + fixed(c.mean_rho, 2);
+  return e;
+}
+
 }  // namespace
+
 
 std::vector<RegretRow> read_regret_rows(const std::string& csv) {
   const io::TextTable t = io::read_text_csv(csv);
   const auto c = [&](const char* name) { return t.column_index(name); };
   const std::size_t cs = c("scenario"), ck = c("kernel"), cseed = c("seed"), ct = c("turn"), crm = c("rmse"),
-                    ca = c("alpha"), cp = c("planner"), cph = c("phase"), cst = c("status"), cc = c("cost"),
-                    cr = c("regret"), crel = c("relative_regret"), cu = c("unsafe_m"), cpr = c("planner_regret");
+                    ca = c("alpha"), cp = c("planner"), cph = c("phase"), cst = c("status"), csa = c("safety"),
+                    cc = c("cost"), cr = c("regret"), crel = c("relative_regret"), cu = c("unsafe_m"),
+                    cm = c("margin_m"), cold = c("relative_regret_undilated");
   std::vector<RegretRow> out;
   for (std::size_t i = 0; i < t.rows.size(); ++i) {
     const auto& r = t.rows[i];
     RegretRow row;
     row.scenario = r[cs], row.kernel = r[ck], row.planner = r[cp], row.phase = r[cph], row.status = r[cst];
+    row.safety = r[csa];
     try {
       row.seed = std::stoull(r[cseed]);
       row.turn = std::stoi(r[ct]);
       row.rmse = std::stod(r[crm]), row.alpha = std::stod(r[ca]), row.cost = std::stod(r[cc]);
       row.regret = std::stod(r[cr]), row.relative_regret = std::stod(r[crel]), row.unsafe_m = std::stod(r[cu]);
-      row.planner_regret = std::stod(r[cpr]);
+      row.margin_m = std::stod(r[cm]), row.relative_regret_undilated = std::stod(r[cold]);
     } catch (const std::exception&) {
       throw io::InputError(csv, "line " + std::to_string(i + 2), "numbers (or nan) in seed, turn and the metric columns");
     }
+    if (!outcome_of(row) && row.safety != "no_oracle")
+      throw io::InputError(csv, "line " + std::to_string(i + 2) + " safety '" + row.safety + "'",
+                           "safe, margin, unsafe, unsolved or no_oracle");
     out.push_back(row);
   }
   return out;
+}
+
+std::optional<Outcome> outcome_of(const RegretRow& r) {
+  if (r.safety == "safe") return Outcome{0, r.relative_regret};
+  if (r.safety == "margin") return Outcome{1, r.margin_m};
+  if (r.safety == "unsolved") return Outcome{2, 0.0};
+  if (r.safety == "unsafe") return Outcome{3, r.unsafe_m};
+  return std::nullopt;
+}
+
+bool same_outcome(const Outcome& a, const Outcome& b) {
+  return a.tier == b.tier && std::abs(a.value - b.value) <= 1e-9 * std::max(1.0, std::abs(b.value));
+}
+
+bool better_outcome(const Outcome& a, const Outcome& b) {
+  if (a.tier != b.tier) return a.tier < b.tier;
+  return !same_outcome(a, b) && a.value < b.value;
+}
+
+std::string to_string(TieRule rule) {
+  switch (rule) {
+    case TieRule::Half: return "as half a hit";
+    case TieRule::Miss: return "as misses";
+    case TieRule::Hit: return "as hits";
+    case TieRule::LeftOut: return "left out";
+  }
+  return "?";
+}
+
+double r1_fraction(const R1Counts& c, TieRule rule) {
+  const double h = static_cast<double>(c.hits), t = static_cast<double>(c.ties), m = static_cast<double>(c.misses);
+  const double n = h + t + m;
+  switch (rule) {
+    case TieRule::Half: return n > 0 ? (h + 0.5 * t) / n : kNaN;
+    case TieRule::Miss: return n > 0 ? h / n : kNaN;
+    case TieRule::Hit: return n > 0 ? (h + t) / n : kNaN;
+    case TieRule::LeftOut: return h + m > 0 ? h / (h + m) : kNaN;
+  }
+  return kNaN;
 }
 
 double spearman(const std::vector<double>& x, const std::vector<double>& y) {
@@ -160,18 +245,24 @@ int first_turn_staying_below(const std::vector<int>& turns, const std::vector<do
   return first;
 }
 
+R1Counts count_r1(const std::vector<RegretRow>& rows, double alpha, const std::string& planner,
+                  const std::string& phase, std::uint64_t seed) {
+  return count_cells(cells_of(rows, alpha, planner, phase, seed));
+}
+
 ClaimCheck check_lowest_rmse_lowest_regret(const std::vector<RegretRow>& rows, double alpha,
-                                           const std::string& planner, const std::string& phase) {
+                                           const std::string& planner, const std::string& phase, TieRule rule) {
   const Claim claim{"R1",
-                    "(not a claim of the paper; its method) the kernel with the lowest RMSE gives the lowest regret: "
-                    "picking a kernel by RMSE picks the safest path (α = " + io::format_number(alpha) + ", " +
-                        planner + ", " + phase + ")",
-                    "fraction of scenario-checkpoint cells where the lowest-RMSE kernel has the lowest regret − 0.5"};
+                    "(not a claim of the paper; its method) the kernel with the lowest RMSE gives the safest, then "
+                    "lowest-regret path: picking a kernel by RMSE picks the safest path (α = " +
+                        io::format_number(alpha) + ", " + planner + ", " + phase + ")",
+                    "score − 0.5, the score being the fraction of decided scenario × checkpoint × seed cells where the "
+                    "lowest-RMSE kernel's outcome is the best, ties " + to_string(rule)};
   std::set<std::uint64_t> seeds;
   for (const auto& r : rows) seeds.insert(r.seed);
   std::vector<Evaluation> per_seed;
-  for (auto s : seeds) per_seed.push_back(evaluate_r1(table_of(rows, alpha, planner, phase, s)));
-  return judge(claim, evaluate_r1(table_of(rows, alpha, planner, phase, 0)), per_seed);
+  for (auto s : seeds) per_seed.push_back(evaluate_r1(count_r1(rows, alpha, planner, phase, s), rule));
+  return judge(claim, evaluate_r1(count_r1(rows, alpha, planner, phase, 0), rule), per_seed);
 }
 
 void write_regret_tables(const std::string& regret_csv, const std::string& data_dir, const std::string& tables_dir) {
@@ -182,8 +273,11 @@ void write_regret_tables(const std::string& regret_csv, const std::string& data_
   for (const auto& r : rows) add_unique(scenarios, r.scenario), add_unique(kernels, r.kernel), add_unique(turns, r.turn),
                              seeds.insert(r.seed);
   std::sort(turns.begin(), turns.end());
+  const auto is_setting = [](const RegretRow& r, const char* phase) {
+    return r.alpha == kAlpha && r.planner == kPlanner && r.phase == phase;
+  };
 
-  // The figures' input: mean, min and max over seeds per scenario, kernel, alpha, turn, planner, phase.
+  // The figures' input: per scenario, kernel, alpha, turn, planner and phase over seeds.
   {
     using Key = std::tuple<std::string, std::string, double, int, std::string, std::string>;
     std::vector<Key> order;
@@ -194,87 +288,136 @@ void write_regret_tables(const std::string& regret_csv, const std::string& data_
       groups[k].push_back(&r);
     }
     io::CsvWriter out(data_dir + "/kernel_regret_summary.csv",
-                      {"scenario", "kernel", "alpha", "turn", "planner", "phase", "n_seeds", "rmse_mean",
-                       "relative_regret_mean", "relative_regret_min", "relative_regret_max", "unsafe_m_mean",
-                       "unsafe_m_min", "unsafe_m_max"});
+                      {"scenario", "kernel", "alpha", "turn", "planner", "phase", "n_seeds", "n_plans_safe",
+                       "rmse_mean", "regret_mean", "regret_min", "regret_max", "unsafe_rate", "unsolved_rate",
+                       "unsafe_m_mean", "unsafe_m_min", "unsafe_m_max", "old_relative_regret_mean"});
     for (const auto& k : order) {
-      std::vector<double> rm, rel, un;
-      for (const RegretRow* r : groups[k]) rm.push_back(r->rmse), rel.push_back(r->relative_regret), un.push_back(r->unsafe_m);
-      const MeanSd m = mean_sd(rel);
-      const MeanSd u = mean_sd(un);
+      std::vector<double> rm, rel, un, old;
+      std::size_t n = 0, unsafe = 0, unsolved = 0;
+      for (const RegretRow* r : groups[k]) {
+        if (r->safety == "no_oracle") continue;
+        ++n;
+        rm.push_back(r->rmse), old.push_back(r->relative_regret_undilated);
+        if (r->safety == "safe") rel.push_back(r->relative_regret);
+        if (r->safety == "unsafe") ++unsafe;
+        if (r->safety == "unsolved") ++unsolved;
+        if (r->safety != "unsolved") un.push_back(r->unsafe_m);
+      }
+      const MeanSd m = mean_sd(rel), u = mean_sd(un);
+      const double rate = n ? 1.0 / static_cast<double>(n) : kNaN;
       out.row(std::get<0>(k), std::get<1>(k), io::format_number(std::get<2>(k)), std::get<3>(k), std::get<4>(k),
-              std::get<5>(k), m.n, mean_of(rm), m.mean, m.min, m.max, u.mean, u.min, u.max);
+              std::get<5>(k), n, rel.size(), mean_of(rm), m.mean, m.min, m.max, static_cast<double>(unsafe) * rate,
+              static_cast<double>(unsolved) * rate, u.mean, u.min, u.max, mean_of(old));
     }
     out.commit();
   }
 
-  const Table means = table_of(rows, kAlpha, kPlanner, kPhase, 0);
+  const Cells cells = cells_of(rows, kAlpha, kPlanner, kPhase, 0);
+  const std::string n_seeds = std::to_string(seeds.size()) + " seed" + (seeds.size() == 1 ? "" : "s");
   std::ostringstream md;
-  md << "Regret = C − C\\*: C is the cost l + α·χ on the ground truth of the path planned on the kernel's GP field "
-        "at that survey turn, C\\* that of the path the same planner plans on the truth itself (same dilation and "
-        "obstacle threshold). Relative regret = (C − C\\*)/C\\*. A\\*, α = 0.75, planned paths unless stated; means "
-        "over "
-     << seeds.size() << " seed" << (seeds.size() == 1 ? "" : "s") << ". C is scored on the undilated truth, as every "
-        "path in this suite, while the oracle minimised its objective on the dilated truth and never enters an "
-        "obstacle: a path planned on a GP that has not yet seen an obstacle can cross it and cost *less* than the "
-        "oracle's (negative regret), which is why the unsafe metres (metres inside truth cells above the obstacle "
-        "threshold) stand beside it. `planner_regret` in kernel_regret.csv scores with A\\*'s own objective on the "
-        "dilated truth, where A\\*'s oracle is optimal: never negative, infinite for a path through an obstacle.\n\n";
+  md << "Safety first. Every plan is scored on the ground truth with the objective its planner minimised, on the "
+        "dilated truth with the same obstacle threshold (A\\*: its grid cost; the sampling planners and executed "
+        "paths: the polyline form of l + α·χ). Regret = C − C\\*, C\\* the cost of the path the same planner plans "
+        "on the truth; relative regret = (C − C\\*)/C\\*. A\\*'s oracle is optimal in its own cost, so A\\*'s "
+        "regret is never negative. A plan is **unsafe** if it crosses a truth cell above the threshold (reported as a "
+        "rate and in metres, never as a cost), **margin** if it crosses none but enters the dilated truth's "
+        "obstacles, which the oracle keeps out of (infinite cost), and **unsolved** without a plan. Kernels are "
+        "compared cell by cell (scenario × checkpoint × seed): safe plans by regret, then margin plans, then no "
+        "plan, then unsafe plans; equal outcomes tie. A\\*, α = 0.75, planned paths unless stated; "
+     << n_seeds << ". The earlier measure (cost on the undilated truth, which a path through an obstacle can undercut) "
+        "is kept in kernel_regret.csv as `*_undilated` only.\n\n";
 
   // 1. Rankings per checkpoint.
-  md << "### Kernels ranked by regret, beside their RMSE, per checkpoint\n\n"
-        "Mean over scenarios of each kernel's relative regret and RMSE at the turn; ρ is Spearman's rank correlation "
-        "between RMSE and regret across kernels within a scenario, averaged over scenarios (+1: the RMSE order is "
-        "the regret order).\n\n| turn | by regret (lowest first) | by RMSE (lowest first) | ρ |\n|---|---|---|---|\n";
-  std::vector<double> all_rho;
-  for (int t : turns) {
-    std::vector<std::pair<double, std::string>> by_regret, by_rmse;
-    std::vector<double> rhos;
-    for (const auto& k : kernels) {
-      std::vector<double> rel, rm;
-      for (const auto& s : scenarios) {
-        auto it = means.find({s, t});
-        if (it == means.end() || !it->second.count(k)) continue;
-        rel.push_back(it->second.at(k).relative), rm.push_back(it->second.at(k).rmse);
+  md << "### Kernels ranked safety first, beside their RMSE, per checkpoint\n\n"
+        "Per turn, over scenarios and seeds: the unsafe rate, then the mean outcome rank (1 = the best of the "
+        "kernels in a cell; ties share their mean rank), with the mean relative regret of the safe plans; beside the "
+        "ranking by mean RMSE. ρ is Spearman's rank correlation between RMSE and outcome rank across kernels within "
+        "a cell, averaged over the cells where both vary (+1: the RMSE order is the outcome order).\n\n"
+        "| turn | safety first, then regret (best first): kernel unsafe % / mean rank / regret of safe plans | by RMSE "
+        "(lowest first) | ρ |\n|---|---|---|---|\n";
+  struct Standing {
+    std::string kernel;
+    double unsafe_rate, mean_rank, safe_regret, rmse;
+  };
+  const auto standings = [&](const std::function<bool(const CellKey&)>& keep) {
+    std::map<std::string, std::vector<double>> rank, regret, rmse;
+    std::map<std::string, std::pair<std::size_t, std::size_t>> unsafe;  // unsafe, plans
+    for (const auto& [key, ks] : cells) {
+      if (!keep(key)) continue;
+      const auto r = ranks_in(ks);
+      for (const auto& [k, e] : ks) {
+        rank[k].push_back(r.at(k)), rmse[k].push_back(e.rmse);
+        unsafe[k].first += e.outcome.tier == 3, ++unsafe[k].second;
+        if (e.outcome.tier == 0) regret[k].push_back(e.outcome.value);
       }
-      if (rel.empty()) continue;
-      by_regret.push_back({mean_of(rel), k}), by_rmse.push_back({mean_of(rm), k});
     }
-    for (const auto& s : scenarios) {
-      auto it = means.find({s, t});
-      if (it == means.end()) continue;
-      std::vector<double> x, y;
-      for (const auto& [k, p] : it->second)
-        if (std::isfinite(p.rmse) && std::isfinite(p.regret)) x.push_back(p.rmse), y.push_back(p.regret);
-      const double rho = spearman(x, y);
-      if (std::isfinite(rho)) rhos.push_back(rho), all_rho.push_back(rho);
-    }
-    std::sort(by_regret.begin(), by_regret.end());
-    std::sort(by_rmse.begin(), by_rmse.end());
+    std::vector<Standing> out;
+    for (const auto& k : kernels)
+      if (unsafe.count(k))
+        out.push_back({k, static_cast<double>(unsafe[k].first) / static_cast<double>(unsafe[k].second),
+                       mean_of(rank[k]), mean_of(regret[k]), mean_of(rmse[k])});
+    std::sort(out.begin(), out.end(), [](const Standing& a, const Standing& b) {
+      return std::tie(a.unsafe_rate, a.mean_rank, a.kernel) < std::tie(b.unsafe_rate, b.mean_rank, b.kernel);
+    });
+    return out;
+  };
+  for (int t : turns) {
+    std::vector<Standing> st = standings([&](const CellKey& k) { return std::get<1>(k) == t; });
+    Cells at_turn;
+    for (const auto& [key, ks] : cells)
+      if (std::get<1>(key) == t) at_turn[key] = ks;
+    const R1Counts c = count_cells(at_turn);
     md << "| " << t << " |";
-    for (std::size_t i = 0; i < by_regret.size(); ++i)
-      md << (i ? " <" : "") << " " << by_regret[i].second << " " << pct(by_regret[i].first, 1);
+    for (std::size_t i = 0; i < st.size(); ++i)
+      md << (i ? "," : "") << " " << st[i].kernel << " " << pct(st[i].unsafe_rate, 0) << " / "
+         << fixed(st[i].mean_rank, 2) << " / " << pct(st[i].safe_regret, 1);
+    std::sort(st.begin(), st.end(), [](const Standing& a, const Standing& b) { return a.rmse < b.rmse; });
     md << " |";
-    for (std::size_t i = 0; i < by_rmse.size(); ++i)
-      md << (i ? " <" : "") << " " << by_rmse[i].second << " " << fixed(by_rmse[i].first, 4);
-    md << " | " << fixed(mean_of(rhos), 2) << " |\n";
+    for (std::size_t i = 0; i < st.size(); ++i) md << (i ? " <" : "") << " " << st[i].kernel << " " << fixed(st[i].rmse, 4);
+    md << " | " << fixed(c.mean_rho, 2) << " |\n";
   }
-  md << "\nOver every scenario and checkpoint: mean ρ = " << fixed(mean_of(all_rho), 2) << " (" << all_rho.size()
-     << " scenario-checkpoint cells).\n\n";
+  const R1Counts all = count_r1(rows, kAlpha, kPlanner, kPhase, 0);
+  // The earlier measure's rho, for comparison only: undilated-truth regret, unsolved plans dropped.
+  std::vector<double> old_rhos;
+  {
+    std::map<CellKey, std::pair<std::vector<double>, std::vector<double>>> xy;
+    for (const auto& r : rows)
+      if (is_setting(r, kPhase) && std::isfinite(r.relative_regret_undilated))
+        xy[{r.scenario, r.turn, r.seed}].first.push_back(r.rmse),
+            xy[{r.scenario, r.turn, r.seed}].second.push_back(r.relative_regret_undilated);
+    for (const auto& [k, v] : xy) {
+      const double rho = spearman(v.first, v.second);
+      if (std::isfinite(rho)) old_rhos.push_back(rho);
+    }
+  }
+  md << "\nOver every scenario, checkpoint and seed: mean ρ = " << fixed(all.mean_rho, 2) << " (" << all.rho_cells
+     << " cells). On the earlier measure (undilated-truth regret, unsolved plans dropped, paths through obstacles "
+        "allowed to score below the oracle), ρ = "
+     << fixed(mean_of(old_rhos), 2) << " (" << old_rhos.size() << " cells).\n\n";
 
-  // 2. The verdict.
+  // 2. The verdict, under every tie rule.
   const ClaimCheck r1 = check_lowest_rmse_lowest_regret(rows, kAlpha, kPlanner, kPhase);
   write_claims(tables_dir, "regret_claims", {r1});
-  md << "### Does the lowest-RMSE kernel give the lowest regret?\n\n**" << r1.verdict << "** on the means over "
-     << seeds.size() << " seed" << (seeds.size() == 1 ? "" : "s") << ": " << r1.found << ". Seed by seed it holds on "
+  {
+    io::CsvWriter rob(tables_dir + "/regret_robustness.csv", {"claim", "reading", "headline", "verdict", "found"});
+    for (TieRule rule : {TieRule::Half, TieRule::Miss, TieRule::Hit, TieRule::LeftOut}) {
+      const ClaimCheck c = rule == kR1TieRule ? r1 : check_lowest_rmse_lowest_regret(rows, kAlpha, kPlanner, kPhase, rule);
+      rob.row("R1", "ties " + to_string(rule), rule == kR1TieRule ? 1 : 0, c.verdict, c.found);
+    }
+    rob.commit();
+  }
+  md << "### Does the lowest-RMSE kernel give the safest, lowest-regret path?\n\n**" << r1.verdict
+     << "** over the cells of all " << n_seeds << ": " << r1.found << ". Seed by seed it holds on "
      << count_of(r1.seeds_holding, r1.n_seeds) << " seeds"
-     << (std::isfinite(r1.sign_p) ? " (one-sided sign test p = " + fixed(r1.sign_p, 3) + ")" : "") << ".\n\n";
+     << (std::isfinite(r1.sign_p) ? " (one-sided sign test p = " + fixed(r1.sign_p, 3) + ")" : "")
+     << ". With ties as misses the score is " << fixed(r1_fraction(all, TieRule::Miss), 2) << ", as hits "
+     << fixed(r1_fraction(all, TieRule::Hit), 2) << ", left out " << fixed(r1_fraction(all, TieRule::LeftOut), 2)
+     << " (the verdict robustness table lists each).\n\n";
 
   // 3. How much survey is enough.
-  md << "### How much survey is enough\n\nThe first checkpoint after which, at every later checkpoint, the planned "
-        "path crosses no ground-truth obstacle (mean unsafe metres 0) and the mean relative regret stays within ±5 % "
-        "/ ±1 % (– never). A path through an obstacle can cost less than the oracle's, which keeps its distance, so a "
-        "small regret alone is not enough.\n\n| scenario |";
+  md << "### How much survey is enough\n\nThe first checkpoint after which, at every later checkpoint, every seed's "
+        "planned path is safe (crosses no truth obstacle and keeps out of the dilated truth's) and the mean relative "
+        "regret stays under 5 % / 1 % (– never).\n\n| scenario |";
   for (const auto& k : kernels) md << " " << k << " |";
   md << "\n|---|";
   for (std::size_t i = 0; i < kernels.size(); ++i) md << "---|";
@@ -285,10 +428,17 @@ void write_regret_tables(const std::string& regret_csv, const std::string& data_
       std::vector<int> ts;
       std::vector<double> rel;
       for (int t : turns) {
-        auto it = means.find({s, t});
-        if (it == means.end() || !it->second.count(k)) continue;
-        const Point& p = it->second.at(k);
-        ts.push_back(t), rel.push_back(p.unsafe > 0 ? kNaN : std::abs(p.relative));
+        std::vector<double> v;
+        bool all_safe = true, any = false;
+        for (const auto& [key, ks] : cells)
+          if (std::get<0>(key) == s && std::get<1>(key) == t && ks.count(k)) {
+            any = true;
+            const Outcome& o = ks.at(k).outcome;
+            all_safe = all_safe && o.tier == 0;
+            if (o.tier == 0) v.push_back(o.value);
+          }
+        if (!any) continue;
+        ts.push_back(t), rel.push_back(all_safe ? mean_of(v) : kNaN);
       }
       const auto show = [](int t) { return t < 0 ? std::string("–") : std::to_string(t); };
       md << " " << show(first_turn_staying_below(ts, rel, 0.05)) << " / " << show(first_turn_staying_below(ts, rel, 0.01))
@@ -296,14 +446,23 @@ void write_regret_tables(const std::string& regret_csv, const std::string& data_
     }
     md << "\n";
   }
-  // Checkpoints without a plan leave gaps in the curves: say which and why.
+  // Plans by safety: the counts behind the rates.
+  std::map<std::string, std::map<std::string, int>> by_safety;  // kernel -> safety -> plans
   std::map<std::string, std::map<std::string, int>> unplanned;  // kernel -> status -> rows
   std::size_t planned_rows = 0;
   for (const auto& r : rows)
     if (r.phase == kPhase) {
       ++planned_rows;
       if (r.status != "solved") ++unplanned[r.kernel][r.status];
+      if (is_setting(r, kPhase)) ++by_safety[r.kernel][r.safety];
     }
+  md << "\n### Plans by safety (A\\*, α = 0.75, planned; every scenario, seed and checkpoint)\n\n"
+        "| kernel | safe | margin | unsolved | unsafe | no oracle |\n|---|---|---|---|---|---|\n";
+  for (const auto& k : kernels) {
+    auto& m = by_safety[k];
+    md << "| " << k << " | " << m["safe"] << " | " << m["margin"] << " | " << m["unsolved"] << " | " << m["unsafe"]
+       << " | " << m["no_oracle"] << " |\n";
+  }
   md << "\n### Checkpoints without a plan\n\n";
   if (unplanned.empty()) {
     md << "Every one of the " << planned_rows << " plans (all α) was solved.\n";
@@ -322,54 +481,67 @@ void write_regret_tables(const std::string& regret_csv, const std::string& data_
   // 4. The comparison page: every kernel on both scores, with seed spreads.
   struct Score {
     std::string kernel;
-    MeanSd rmse, regret, final_regret, unsafe;
-    std::size_t solved = 0, plans = 0;  // A* at α = 0.75, all scenarios, seeds and checkpoints
+    double unsafe_rate = kNaN, margin_rate = kNaN, unsolved_rate = kNaN, mean_rank = kNaN;
+    MeanSd rmse, regret, final_regret, unsafe_exec;
+    std::size_t plans = 0;
   };
   std::vector<Score> scores;
-  for (const auto& k : kernels) {
+  const std::vector<Standing> overall = standings([](const CellKey&) { return true; });
+  for (const auto& st : overall) {
+    Score sc;
+    sc.kernel = st.kernel, sc.unsafe_rate = st.unsafe_rate, sc.mean_rank = st.mean_rank;
+    std::size_t margin = 0, unsolved = 0;
+    for (const auto& [key, ks] : cells)
+      if (ks.count(st.kernel)) ++sc.plans, margin += ks.at(st.kernel).outcome.tier == 1,
+                                            unsolved += ks.at(st.kernel).outcome.tier == 2;
+    sc.margin_rate = sc.plans ? static_cast<double>(margin) / static_cast<double>(sc.plans) : kNaN;
+    sc.unsolved_rate = sc.plans ? static_cast<double>(unsolved) / static_cast<double>(sc.plans) : kNaN;
     std::vector<double> rm, rel, fin, un;
     for (auto seed : seeds) {
-      const Table t = table_of(rows, kAlpha, kPlanner, kPhase, seed), e = table_of(rows, kAlpha, kPlanner, "executed", seed);
       std::vector<double> a, b, c, d;
-      for (const auto& [cell, ks] : t)
-        if (ks.count(k)) {
-          a.push_back(ks.at(k).rmse), b.push_back(ks.at(k).relative);
-          if (cell.second == turns.back()) c.push_back(ks.at(k).relative);
+      for (const auto& [key, ks] : cells)
+        if (std::get<2>(key) == seed && ks.count(st.kernel)) {
+          const Entry& e = ks.at(st.kernel);
+          a.push_back(e.rmse);
+          if (e.outcome.tier == 0) {
+            b.push_back(e.outcome.value);
+            if (std::get<1>(key) == turns.back()) c.push_back(e.outcome.value);
+          }
         }
-      for (const auto& [cell, ks] : e)
-        if (ks.count(k)) d.push_back(ks.at(k).unsafe);
+      for (const auto& r : rows)
+        if (r.seed == seed && r.kernel == st.kernel && is_setting(r, "executed") && std::isfinite(r.unsafe_m))
+          d.push_back(r.unsafe_m);
       rm.push_back(mean_of(a)), rel.push_back(mean_of(b)), fin.push_back(mean_of(c)), un.push_back(mean_of(d));
     }
-    Score sc{k, mean_sd(rm), mean_sd(rel), mean_sd(fin), mean_sd(un)};
-    for (const auto& r : rows)
-      if (r.kernel == k && r.alpha == kAlpha && r.planner == kPlanner && r.phase == kPhase)
-        ++sc.plans, sc.solved += r.status == "solved";
+    sc.rmse = mean_sd(rm), sc.regret = mean_sd(rel), sc.final_regret = mean_sd(fin), sc.unsafe_exec = mean_sd(un);
     scores.push_back(sc);
   }
   std::vector<Score> by_rmse = scores;
-  std::sort(scores.begin(), scores.end(), [](const Score& a, const Score& b) { return a.regret.mean < b.regret.mean; });
   std::sort(by_rmse.begin(), by_rmse.end(), [](const Score& a, const Score& b) { return a.rmse.mean < b.rmse.mean; });
   std::ostringstream cmp;
   cmp << "# Kernels compared on model error and on path safety\n\n"
       << "Scenarios " << scenarios.size() << ", seeds " << seeds.size() << ", checkpoints";
   for (int t : turns) cmp << " " << t;
-  cmp << ". RMSE and relative regret (A\\*, α = 0.75, planned) are means over scenarios and checkpoints for each "
-         "seed, then mean ± sd over seeds; unsafe metres are those the vessel drove through truth obstacles when "
-         "following the plan. Checkpoints without a plan (see *solved*) are left out of the means, so a kernel "
-         "whose field blocks the start or goal early is scored on its later turns only.\n\n| rank by regret | kernel "
-         "| relative regret | at the last turn | RMSE | rank by RMSE | unsafe m (executed) | solved |\n"
-         "|---|---|---|---|---|---|---|---|\n";
+  cmp << ". A\\*, α = 0.75, planned paths, scored on the truth safety first (kernel_regret.md says how). Kernels are "
+         "ranked by the rate of plans through a truth obstacle, then by the mean outcome rank over every scenario × "
+         "checkpoint × seed cell (1 = best; no plan ranks below every plan that keeps out of truth obstacles, and "
+         "ties share their rank). Relative regret is over safe plans only: a mean per seed, then mean ± sd over "
+         "seeds. Unsafe metres are those the vessel drove through truth obstacles when following the plan.\n\n"
+         "| rank | kernel | unsafe plans | margin plans | no plan | mean outcome rank | relative regret (safe plans) "
+         "| at the last turn | RMSE | rank by RMSE | unsafe m (executed) |\n"
+         "|---|---|---|---|---|---|---|---|---|---|---|\n";
+  const auto pct_sd = [](const MeanSd& m) {
+    MeanSd p{100 * m.mean, 100 * m.sd, m.n};
+    return format_mean_sd(p, 2) + " %";
+  };
   for (std::size_t i = 0; i < scores.size(); ++i) {
     const Score& s = scores[i];
     const auto rank_rmse = std::find_if(by_rmse.begin(), by_rmse.end(), [&](const Score& x) { return x.kernel == s.kernel; }) -
                            by_rmse.begin() + 1;
-    const auto pct_sd = [](const MeanSd& m) {
-      MeanSd p{100 * m.mean, 100 * m.sd, m.n};
-      return format_mean_sd(p, 2) + " %";
-    };
-    cmp << "| " << i + 1 << " | " << s.kernel << " | " << pct_sd(s.regret) << " | " << pct_sd(s.final_regret) << " | "
-        << format_mean_sd(s.rmse, 4) << " | " << rank_rmse << " | " << format_mean_sd(s.unsafe, 2) << " | "
-        << s.solved << "/" << s.plans << " |\n";
+    cmp << "| " << i + 1 << " | " << s.kernel << " | " << pct(s.unsafe_rate, 1) << " | " << pct(s.margin_rate, 1)
+        << " | " << pct(s.unsolved_rate, 1) << " | " << fixed(s.mean_rank, 2) << " | " << pct_sd(s.regret) << " | "
+        << pct_sd(s.final_regret) << " | " << format_mean_sd(s.rmse, 4) << " | " << rank_rmse << " | "
+        << format_mean_sd(s.unsafe_exec, 2) << " |\n";
   }
   cmp << "\n" << r1.verdict << ": " << r1.found << " (seeds: " << count_of(r1.seeds_holding, r1.n_seeds) << ").\n";
   io::write_file_atomically(tables_dir + "/kernel_compare.md", cmp.str());

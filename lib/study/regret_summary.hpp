@@ -2,7 +2,9 @@
 // Summaries of the regret study (study/kernel_regret.hpp): does a kernel with
 // a lower RMSE give a safer path, and after how much survey is the path good
 // enough? Read from kernel_regret.csv.
+#include <cstddef>
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -10,15 +12,46 @@
 
 namespace safepath::study {
 
-// One row of kernel_regret.csv (read by column name).
+// One row of kernel_regret.csv (read by column name; kernel_regret.hpp says
+// what each score is).
 struct RegretRow {
   std::string scenario, kernel, planner, phase, status;
+  std::string safety;  // "safe", "margin", "unsafe", "unsolved", "no_oracle"
   std::uint64_t seed = 0;
   int turn = 0;
   double alpha = 0, rmse = kNaN, cost = kNaN, regret = kNaN, relative_regret = kNaN, unsafe_m = kNaN,
-         planner_regret = kNaN;
+         margin_m = kNaN, relative_regret_undilated = kNaN;
 };
 std::vector<RegretRow> read_regret_rows(const std::string& csv);
+
+// How a plan ranks among the kernels' plans for the same scenario, seed and
+// checkpoint, safety first: safe plans by relative regret, then plans that
+// enter the dilated truth's obstacles (by metres), then no plan, then plans
+// through a truth obstacle (by metres). Lower is better; equal outcomes tie.
+struct Outcome {
+  int tier = 0;        // 0 safe, 1 margin, 2 unsolved, 3 unsafe
+  double value = 0.0;  // relative regret, margin metres, 0, unsafe metres
+};
+// nullopt for a row with nothing to rank (no_oracle).
+std::optional<Outcome> outcome_of(const RegretRow& row);
+bool same_outcome(const Outcome& a, const Outcome& b);
+bool better_outcome(const Outcome& a, const Outcome& b);
+
+// R1's counts over scenario x checkpoint x seed cells where the kernels'
+// outcomes differ: the lowest-RMSE kernel's outcome is the best alone (hit),
+// shared with another kernel (tie) or not the best (miss).
+struct R1Counts {
+  std::size_t hits = 0, ties = 0, misses = 0, undecided = 0;  // undecided: every kernel's outcome the same
+  double mean_rho = kNaN;  // mean over cells of Spearman's rho(RMSE, outcome rank)
+  std::size_t rho_cells = 0;
+};
+// How R1 counts a tie for the best outcome (the headline counts it as half a
+// hit: what a fair coin deciding the tie would give).
+enum class TieRule { Half, Miss, Hit, LeftOut };
+inline constexpr TieRule kR1TieRule = TieRule::Half;
+std::string to_string(TieRule rule);
+// The fraction R1 compares with 1/2 under `rule`; NaN without a decided cell.
+double r1_fraction(const R1Counts& c, TieRule rule);
 
 // Spearman's rank correlation of x and y (ties share their mean rank); NaN
 // with fewer than two pairs or a constant side.
@@ -31,14 +64,21 @@ int first_turn_staying_below(const std::vector<int>& turns, const std::vector<do
 // R1, "the lowest-RMSE kernel gives the lowest regret", judged on the means
 // over seeds and on every seed (study/claims.hpp), for one alpha, planner and
 // phase, over every scenario x checkpoint.
+// Cells pool every seed for the headline; each seed's cells give its column.
 ClaimCheck check_lowest_rmse_lowest_regret(const std::vector<RegretRow>& rows, double alpha,
-                                           const std::string& planner, const std::string& phase);
+                                           const std::string& planner, const std::string& phase,
+                                           TieRule rule = kR1TieRule);
+// The counts behind it, over the rows of one seed (or every seed: seed 0).
+R1Counts count_r1(const std::vector<RegretRow>& rows, double alpha, const std::string& planner,
+                  const std::string& phase, std::uint64_t seed = 0);
 
-// data_dir: kernel_regret_summary.csv (mean, min, max over seeds; the
-// figures' input); tables_dir: kernel_regret.md (rankings by regret beside
-// RMSE per checkpoint with the rank correlation, R1, how much survey is
-// enough), regret_claims.{md,csv} and kernel_compare.md (the kernels ranked on
-// both, with seed spreads).
+// data_dir: kernel_regret_summary.csv (per scenario, kernel, alpha, turn,
+// planner and phase over seeds: safe plans' relative regret mean/min/max, the
+// unsafe and unsolved rates, unsafe metres; the figures' input); tables_dir:
+// kernel_regret.md (rankings safety first beside RMSE per checkpoint with the
+// rank correlation, R1, how much survey is enough), regret_claims.{md,csv},
+// regret_robustness.csv (R1 under every tie rule) and kernel_compare.md (the
+// kernels ranked on safety, then regret, beside RMSE, with seed spreads).
 void write_regret_tables(const std::string& regret_csv, const std::string& data_dir, const std::string& tables_dir);
 
 }  // namespace safepath::study

@@ -190,17 +190,20 @@ void write_report(const std::string& dir) {
          "6, 12 and 24 m (the Dubins planners replan with each hull's own Dubins radius), and once more planned on the undilated GP "
          "field. Bars: executed minus planned in % of planned, the mean over scenarios per seed, then the mean over "
          "seeds; error bars span the seeds.");
-  r.figure("figures/sensitivity.png", "Executed − planned length and cost (%) for each hull length / acceptance distance");
+  r.figure("figures/sensitivity.png", "Executed − planned length and cost (%) for each hull length / acceptance distance, "
+           "and the share of runs that reached the goal (labels: reached / runs)");
   r.table("tables/sensitivity.md", "the path study ran without its sensitivity settings");
 
   r.heading(2, "11. From model error to path safety (beyond the paper)");
   r.text("The paper picks a kernel by RMSE and then plans with it. Here every kernel's GP field at survey checkpoints "
          "is planned on (A*, every α; the path study's dilation and obstacle threshold), the vessel follows the plan, "
-         "and both are scored on the ground truth against the oracle, the same planner on the truth itself.");
+         "and both are scored on the ground truth against the oracle, the same planner on the truth itself, safety "
+         "first: a plan through a truth obstacle is unsafe (a rate and metres, never a cheaper cost), and the regret "
+         "of a safe plan is measured with the objective its planner minimised, on the dilated truth.");
   for (const char* s = kScenarios; *s; ++s)
     r.figure(std::string("figures/regret_") + *s + ".png",
-             std::string("Relative regret of the planned path vs survey turn, scenario ") + *s +
-                 " (A*, α = 0.75; band: min–max over seeds)");
+             std::string("Relative regret of the safe planned paths and the rate of unsafe plans vs survey turn, "
+                         "scenario ") + *s + " (A*, α = 0.75; band: min–max over seeds; gaps: no seed's plan was safe)");
   r.figure("figures/unsafe.png", "Metres the vessel drove through ground-truth obstacles vs survey turn (A*, α = 0.75)");
   r.table("tables/kernel_regret.md", "the kernel study ran without the regret study");
   r.table("tables/regret_claims.md", "the kernel study ran without the regret study", claims_preamble());

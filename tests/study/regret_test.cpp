@@ -1,7 +1,9 @@
-// The regret study: zero regret when the model is the truth, A*'s own regret
-// never negative, the summaries' rank correlation and "enough survey" turn
-// against hand computations, and the kernel_rmse tool's regret CSV:
-// byte-identical reruns, resume, and bad checkpoints.
+// The regret study: zero regret when the model is the truth, A*'s regret
+// never negative, a path through an unseen obstacle scored unsafe (never a
+// cost bonus), the safety-first ranking and R1's tie rules, the summaries'
+// rank correlation and "enough survey" turn against hand computations, and the
+// kernel_rmse tool's regret CSV: byte-identical reruns, resume, and bad
+// checkpoints.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -80,17 +82,19 @@ TEST(Regret, IsZeroForEveryAlphaWhenTheModelIsTheTruth) {
       ++planned;
       EXPECT_EQ(r[p.col("status")], "solved");
       EXPECT_EQ(std::stod(r[p.col("regret")]), 0.0) << planner << " alpha " << r[p.col("alpha")];
+      EXPECT_EQ(r[p.col("safety")], "safe");
       EXPECT_EQ(std::stod(r[p.col("unsafe_m")]), 0.0);
+      EXPECT_EQ(std::stod(r[p.col("margin_m")]), 0.0);
     }
     EXPECT_EQ(planned, static_cast<int>(c.alphas.size()));
   }
 }
 
-TEST(Regret, AStarsOwnRegretIsNeverNegativeForPathsThatRespectTheTruth) {
+TEST(Regret, AStarsRegretIsNeverNegativeAndOnlySafePlansHaveAFiniteOne) {
   const scenario::Scenario s = blocked_scenario();
   const RegretScorer scorer(s, config(), 1);
   // Models of the truth that know the block but blur the rest with noise.
-  int finite = 0;
+  int safe = 0;
   double largest = 0;
   for (std::uint64_t noise_seed : {5, 6, 7}) {
     field::Field model = s.truth;
@@ -100,15 +104,62 @@ TEST(Regret, AStarsOwnRegretIsNeverNegativeForPathsThatRespectTheTruth) {
     const Parsed p = parse(scorer.rows("blk,model,1,1,0", model));
     for (const auto& r : p.rows) {
       if (r[p.col("phase")] != "planned" || r[p.col("status")] != "solved") continue;
-      const double pr = std::stod(r[p.col("planner_regret")]);
-      if (std::isinf(pr)) continue;  // the path crosses a truth obstacle: A*'s oracle could not take it
-      EXPECT_GE(pr, -1e-9 * std::stod(r[p.col("planner_oracle_cost")])) << "alpha " << r[p.col("alpha")];
-      ++finite;
-      largest = std::max(largest, pr);
+      const double regret = std::stod(r[p.col("regret")]);
+      if (r[p.col("safety")] != "safe") {
+        EXPECT_TRUE(std::isinf(regret) && regret > 0) << r[p.col("safety")];
+        continue;
+      }
+      EXPECT_GE(regret, 0.0) << "alpha " << r[p.col("alpha")];  // exactly: same sums, same order
+      ++safe;
+      largest = std::max(largest, regret);
     }
   }
-  EXPECT_GT(finite, 0);
+  EXPECT_GT(safe, 0);
   EXPECT_GT(largest, 0.0);  // the models do mislead the planner: the bound is not met by equality alone
+}
+
+TEST(Regret, APathThroughAnUnseenObstacleIsUnsafeNotCheaper) {
+  const scenario::Scenario s = blocked_scenario();
+  RegretConfig c = config();
+  c.alphas = {0.75};
+  const RegretScorer scorer(s, c, 1);
+  // A model that has seen nothing: flat, so A* goes straight through the block.
+  field::Field blind = s.truth;
+  for (double& v : blind.values()) v = 0.1;
+  const Parsed p = parse(scorer.rows("blk,blind,1,1,0", blind));
+  ASSERT_EQ(p.rows.size(), 2u);
+  const auto& planned = p.rows[0];
+  ASSERT_EQ(planned[p.col("phase")], "planned");
+  EXPECT_EQ(planned[p.col("safety")], "unsafe");
+  EXPECT_GT(std::stod(planned[p.col("unsafe_m")]), 0.0);
+  EXPECT_TRUE(std::isinf(std::stod(planned[p.col("regret")])));
+  // The earlier measure, kept as a labelled column, scores the same path below
+  // the oracle: the defect the safety-first scoring removes.
+  EXPECT_LT(std::stod(planned[p.col("regret_undilated")]), 0.0);
+  RegretRow row;
+  row.safety = planned[p.col("safety")], row.unsafe_m = std::stod(planned[p.col("unsafe_m")]);
+  RegretRow unsolved;
+  unsolved.safety = "unsolved";
+  EXPECT_TRUE(better_outcome(*outcome_of(unsolved), *outcome_of(row)));  // no plan beats driving through one
+}
+
+TEST(RegretSummary, OutcomesRankSafetyFirstThenRegret) {
+  const auto of = [](const char* safety, double rel, double unsafe = 0, double margin = 0) {
+    RegretRow r;
+    r.safety = safety, r.relative_regret = rel, r.unsafe_m = unsafe, r.margin_m = margin;
+    return *outcome_of(r);
+  };
+  EXPECT_TRUE(better_outcome(of("safe", 0.01), of("safe", 0.02)));
+  EXPECT_TRUE(better_outcome(of("safe", 5.0), of("margin", 0, 0, 0.5)));  // any safe plan beats a margin one
+  EXPECT_TRUE(better_outcome(of("margin", 0, 0, 3), of("unsolved", 0)));
+  EXPECT_TRUE(better_outcome(of("unsolved", 0), of("unsafe", 0, 0.25)));
+  EXPECT_TRUE(better_outcome(of("unsafe", 0, 1), of("unsafe", 0, 2)));
+  EXPECT_TRUE(same_outcome(of("safe", 0.01), of("safe", 0.01)));
+  EXPECT_FALSE(better_outcome(of("safe", 0.01), of("safe", 0.01)));
+  EXPECT_TRUE(same_outcome(of("unsolved", 0), of("unsolved", 0)));
+  RegretRow none;
+  none.safety = "no_oracle";
+  EXPECT_FALSE(outcome_of(none).has_value());
 }
 
 TEST(Regret, CheckpointsAreValidatedAndEndWithTheSurvey) {
@@ -140,6 +191,16 @@ TEST(RegretSummary, EnoughSurveyIsTheFirstTurnThatStaysBelow) {
   EXPECT_EQ(first_turn_staying_below(turns, {0.01, 0.01, NAN, 0.01, 0.01}, 0.05), 24);  // NaN: not below
 }
 
+// Rows of one setting for a hand-made study: kernels x scenarios x turns x seeds.
+RegretRow summary_row(const char* sc, const char* k, std::uint64_t seed, int turn, double rmse, const char* safety,
+                      double relative) {
+  RegretRow r;
+  r.scenario = sc, r.kernel = k, r.planner = "astar", r.phase = "planned", r.status = "solved", r.safety = safety;
+  r.seed = seed, r.turn = turn, r.alpha = 0.75, r.rmse = rmse, r.relative_regret = relative, r.unsafe_m = 0;
+  if (std::string(safety) == "unsafe") r.unsafe_m = 4;
+  return r;
+}
+
 TEST(RegretSummary, LowestRmseLowestRegretIsCountedPerCellAndSeed) {
   // Two kernels, two scenarios x two checkpoints, three seeds: "good" has the
   // lower RMSE everywhere and the lower regret except on seed 3.
@@ -148,20 +209,46 @@ TEST(RegretSummary, LowestRmseLowestRegretIsCountedPerCellAndSeed) {
     for (const char* sc : {"a", "b"})
       for (int turn : {6, 51})
         for (const char* k : {"good", "bad"}) {
-          RegretRow r;
-          r.scenario = sc, r.kernel = k, r.planner = "astar", r.phase = "planned", r.status = "solved";
-          r.seed = seed, r.turn = turn, r.alpha = 0.75;
           const bool good = std::string(k) == "good";
-          r.rmse = good ? 0.1 : 0.2;
-          r.regret = (good == (seed != 3)) ? 1.0 : 2.0;
-          r.relative_regret = r.regret / 100, r.unsafe_m = 0;
-          rows.push_back(r);
+          rows.push_back(summary_row(sc, k, seed, turn, good ? 0.1 : 0.2, "safe", (good == (seed != 3)) ? 0.01 : 0.02));
         }
   const ClaimCheck c = check_lowest_rmse_lowest_regret(rows, 0.75, "astar", "planned");
-  EXPECT_EQ(c.verdict, kHoldsAsStated);  // means: good 1.33 < bad 1.67 in every cell
+  EXPECT_EQ(c.verdict, kHoldsAsStated);  // 8 of the 12 pooled cells
   EXPECT_EQ(c.n_seeds, 3u);
   EXPECT_EQ(c.seeds_holding, 2u);
   EXPECT_NEAR(c.sign_p, 0.5, 1e-12);  // P(X >= 2), X ~ B(3, 1/2)
+  const R1Counts n = count_r1(rows, 0.75, "astar", "planned");
+  EXPECT_EQ(n.hits, 8u);
+  EXPECT_EQ(n.misses, 4u);
+  EXPECT_EQ(n.ties, 0u);
+  EXPECT_NEAR(n.mean_rho, (8.0 - 4.0) / 12.0, 1e-12);  // +1 in hits, -1 in misses
+}
+
+TEST(RegretSummary, AnUnsafePlanIsAMissHoweverCheapAndTiesAreNotHits) {
+  std::vector<RegretRow> rows;
+  // Cell 1: the lowest-RMSE kernel crosses an obstacle; the other is safe.
+  rows.push_back(summary_row("a", "low", 1, 6, 0.1, "unsafe", -0.3));
+  rows.push_back(summary_row("a", "high", 1, 6, 0.2, "safe", 0.05));
+  // Cells 2 and 3: both plans the same (a tie for the best).
+  for (int turn : {12, 18}) {
+    rows.push_back(summary_row("a", "low", 1, turn, 0.1, "safe", 0.01));
+    rows.push_back(summary_row("a", "high", 1, turn, 0.2, "safe", 0.01));
+  }
+  // Cell 4: a third kernel ties the lowest-RMSE kernel for the best, one is worse.
+  rows.push_back(summary_row("a", "low", 1, 24, 0.1, "safe", 0.0));
+  rows.push_back(summary_row("a", "high", 1, 24, 0.2, "safe", 0.0));
+  rows.push_back(summary_row("a", "mid", 1, 24, 0.15, "unsolved", kNaN));
+  const R1Counts n = count_r1(rows, 0.75, "astar", "planned");
+  EXPECT_EQ(n.misses, 1u);
+  EXPECT_EQ(n.ties, 1u);      // cell 4
+  EXPECT_EQ(n.undecided, 2u);  // cells 2 and 3: one outcome for all
+  EXPECT_EQ(n.hits, 0u);
+  EXPECT_DOUBLE_EQ(r1_fraction(n, TieRule::Half), 0.25);
+  EXPECT_DOUBLE_EQ(r1_fraction(n, TieRule::Miss), 0.0);
+  EXPECT_DOUBLE_EQ(r1_fraction(n, TieRule::Hit), 0.5);
+  EXPECT_DOUBLE_EQ(r1_fraction(n, TieRule::LeftOut), 0.0);
+  EXPECT_EQ(check_lowest_rmse_lowest_regret(rows, 0.75, "astar", "planned").verdict, kDoesNotHold);
+  EXPECT_EQ(check_lowest_rmse_lowest_regret(rows, 0.75, "astar", "planned", TieRule::Hit).verdict, kDoesNotHold);
 }
 
 using test::tiny_field;
@@ -183,7 +270,7 @@ TEST(RegretTool, WritesEveryCheckpointReproduciblyAndResumes) {
   for (const auto& row : t.rows) turns.insert(row[t.column_index("turn")]);
   EXPECT_EQ(turns, (std::set<std::string>{"2", "5", "10"}));
   for (const char* f : {"k1/kernel_regret_summary.csv", "k1/tables/kernel_regret.md", "k1/tables/kernel_compare.md",
-                        "k1/tables/regret_claims.md"})
+                        "k1/tables/regret_claims.md", "k1/tables/regret_robustness.csv"})
     EXPECT_TRUE(std::filesystem::exists(dir.file(f))) << f;
   ASSERT_EQ(run_tool("kernel_rmse", args(field, dir.file("k2")), dir).exit_code, 0);
   EXPECT_EQ(slurp(dir.file("k1/kernel_regret.csv")), slurp(dir.file("k2/kernel_regret.csv")));
