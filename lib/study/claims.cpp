@@ -11,13 +11,13 @@
 
 namespace safepath::study {
 
-namespace {
-
 std::string verdict_of(const Evaluation& e) {
   if (!e.tested) return "not tested: " + e.why_not;
   if (!e.holds) return kDoesNotHold;
   return e.exception_as_stated.value_or(true) ? kHoldsAsStated : kHoldsExceptException;
 }
+
+namespace {
 
 using io::fixed;
 std::string format_p(double p) {

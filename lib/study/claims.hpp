@@ -60,6 +60,9 @@ inline const char* const kHoldsAsStated = "holds as stated";
 inline const char* const kHoldsExceptException = "holds except the stated exception";
 inline const char* const kDoesNotHold = "does not hold";
 
+// The verdict of one evaluation, as judge() gives it for the means.
+std::string verdict_of(const Evaluation& e);
+
 // The headline verdict from the means and the seed columns from each seed alone.
 ClaimCheck judge(const Claim& claim, const Evaluation& on_means, const std::vector<Evaluation>& on_seeds);
 
