@@ -4,6 +4,7 @@
 #include <array>
 #include <cmath>
 #include <cstdio>
+#include <functional>
 #include <limits>
 #include <map>
 #include <sstream>
@@ -15,6 +16,7 @@
 #include "safepath/io/text.hpp"
 #include "safepath/study/path_study.hpp"
 #include "safepath/study/planning.hpp"
+#include "safepath/study/verdict_robustness.hpp"
 
 namespace safepath::study {
 
@@ -194,11 +196,12 @@ Curve mean_curve(const Index& ix, const std::string& planner) {
   return c;
 }
 
-// P1: Fig. 4's curves (means over scenarios), per planner, monotone within 1 %.
-// Margin: smallest over planners and successive α of
-// min(1.01 − χ/χ_prev, l/l_prev − 0.99). Per scenario-planner pair only in the finding.
-Evaluation p1(const Index& ix) {
+// P1: Fig. 4's curves (means over scenarios), per planner, monotone within
+// `slack` (1 %). Margin: smallest over planners and successive α of
+// min(1 + slack − χ/χ_prev, l/l_prev − (1 − slack)). Per scenario-planner pair only in the finding.
+Evaluation p1(const Index& ix, double slack = kP1Slack) {
   if (ix.alphas.size() < 2) return not_tested("needs several α");
+  const double up = 1 + slack, down = 1 - slack;
   Evaluation e;
   e.margin = kInf;
   std::vector<std::string> monotone, not_monotone;
@@ -207,7 +210,7 @@ Evaluation p1(const Index& ix) {
     if (c.scenarios == 0) continue;
     double m = kInf;
     for (std::size_t i = 1; i < c.length.size(); ++i)
-      m = std::min({m, 1.01 - c.chi[i] / c.chi[i - 1], c.length[i] / c.length[i - 1] - 0.99});
+      m = std::min({m, up - c.chi[i] / c.chi[i - 1], c.length[i] / c.length[i - 1] - down});
     (m > 0 ? monotone : not_monotone).push_back(planner_title(p));
     e.margin = std::min(e.margin, m);
   }
@@ -222,7 +225,7 @@ Evaluation p1(const Index& ix) {
         const PathRecord* r = ix.get(s, p, a, "planned");
         if (!r) continue;
         any = true;
-        if (prev && (r->complexity_gp > prev->complexity_gp * 1.01 || r->length_m < prev->length_m * 0.99)) mono = false;
+        if (prev && (r->complexity_gp > prev->complexity_gp * up || r->length_m < prev->length_m * down)) mono = false;
         prev = r;
       }
       if (!any) continue;
@@ -232,7 +235,7 @@ Evaluation p1(const Index& ix) {
     }
   e.tested = true;
   e.holds = not_monotone.empty();
-  e.found = "mean over scenarios monotone (within 1 %) for " + join(monotone) +
+  e.found = "mean over scenarios monotone (within " + percent_label(slack) + ") for " + join(monotone) +
             (not_monotone.empty() ? "" : ", not for " + join(not_monotone)) + "; per scenario-planner pair " +
             count_of(ok, n) + (broken.empty() ? "" : ", not for: " + join(broken));
   return e;
@@ -295,29 +298,32 @@ Evaluation p3(const Index& ix) {
   return e;
 }
 
-// P4: planned cost in c at α = 0.75; "clearly" read as at least 5 % lower.
-// Margin: (0.95 · RRT* cost − A* cost) / RRT* cost.
-Evaluation p4(const Index& ix) {
+// P4: planned cost in c at α = 0.75; "clearly" read as at least `clearly` (5 %) lower.
+// Margin: ((1 − clearly) · RRT* cost − A* cost) / RRT* cost.
+Evaluation p4(const Index& ix, double clearly = kP4Clearly) {
   if (!planners_at_075(ix)) return not_tested("needs A*, RRT* and α = 0.75");
   auto* a = ix.get("c", "astar", kPaperAlpha, "planned");
   auto* r = ix.get("c", "rrtstar", kPaperAlpha, "planned");
   if (!a || !r) return not_tested("needs solved A* and RRT* paths in scenario c");
   Evaluation e;
   e.tested = true;
-  e.margin = (0.95 * r->cost - a->cost) / r->cost;
+  e.margin = ((1 - clearly) * r->cost - a->cost) / r->cost;
   e.holds = e.margin > 0;
   const double below = (r->cost - a->cost) / r->cost;
   e.found = "in c A* cost " + fixed(a->cost, 1) + ", RRT* " + fixed(r->cost, 1) + ": A* " + fixed(100 * std::abs(below), 1) +
-            (below >= 0 ? " % below" : " % above") + " RRT* (clearly: at least 5 % below)";
+            (below >= 0 ? " % below" : " % above") + " RRT* (clearly: at least " + percent_label(clearly) + " below)";
   return e;
 }
 
-// Executed against planned at α = 0.75, over the scenario-planner pairs with both.
+// Executed against planned at α = 0.75, over the scenario-planner pairs with both;
+// "longer", "costlier" and "χ rises" count a pair when the executed value
+// exceeds the planned one by more than the fraction `gap` (kExecutedGap: any excess).
 struct ExecutedGaps {
   std::size_t pairs = 0, longer_costlier = 0, chi_up = 0;
   std::map<std::string, MeanSd> cost_gap, chi_change;  // per planner: |Δg|/g_plan, Δχ/χ_plan
 };
-ExecutedGaps executed_gaps(const Index& ix) {
+ExecutedGaps executed_gaps(const Index& ix, double gap = kExecutedGap) {
+  const double above = 1 + gap;
   ExecutedGaps g;
   std::map<std::string, std::vector<double>> cost, chi;
   for (const auto& s : ix.scenarios)
@@ -326,8 +332,8 @@ ExecutedGaps executed_gaps(const Index& ix) {
       auto* ex = ix.get(s, p, kPaperAlpha, "executed");
       if (!pl || !ex) continue;
       ++g.pairs;
-      g.longer_costlier += ex->length_m > pl->length_m && ex->cost > pl->cost;
-      g.chi_up += ex->complexity_gp > pl->complexity_gp;
+      g.longer_costlier += ex->length_m > pl->length_m * above && ex->cost > pl->cost * above;
+      g.chi_up += ex->complexity_gp > pl->complexity_gp * above;
       cost[p].push_back(std::abs(ex->cost - pl->cost) / pl->cost);
       chi[p].push_back((ex->complexity_gp - pl->complexity_gp) / std::max(pl->complexity_gp, 1e-9));
     }
@@ -338,16 +344,20 @@ ExecutedGaps executed_gaps(const Index& ix) {
 
 double fraction(std::size_t k, std::size_t n) { return static_cast<double>(k) / static_cast<double>(n); }
 
+// " by more than 0.5 %" in a finding, nothing at the headline's any excess.
+std::string by_more_than(double gap) { return gap > 0 ? " by more than " + percent_label(gap) : ""; }
+
 // P5. Margin: fraction of pairs whose executed path is both longer and costlier, − 0.5.
-Evaluation p5(const Index& ix) {
+Evaluation p5(const Index& ix, double gap = kExecutedGap) {
   if (!ix.has_alpha(kPaperAlpha)) return not_tested("needs α = 0.75");
-  const ExecutedGaps g = executed_gaps(ix);
+  const ExecutedGaps g = executed_gaps(ix, gap);
   if (g.pairs == 0) return not_tested("needs planned and executed paths at α = 0.75");
   Evaluation e;
   e.tested = true;
   e.margin = fraction(g.longer_costlier, g.pairs) - 0.5;
   e.holds = e.margin > 0;
-  e.found = "executed both longer and costlier for " + count_of(g.longer_costlier, g.pairs) + " scenario-planner pairs";
+  e.found = "executed both longer and costlier" + by_more_than(gap) + " for " + count_of(g.longer_costlier, g.pairs) +
+            " scenario-planner pairs";
   return e;
 }
 
@@ -367,20 +377,21 @@ Evaluation p6(const Index& ix) {
   return e;
 }
 
-// P7: χ rises in most pairs, and its mean relative rise is larger for A*.
-// Margin: the smaller of (fraction of pairs whose executed χ exceeds planned
-// − 0.5) and (A*'s mean relative χ rise − RRT*'s), both fractions, so that it
-// is positive exactly where both parts hold.
-Evaluation p7(const Index& ix) {
+// P7: χ rises (by more than `gap`) in most pairs, and its mean relative rise is
+// larger for A*. Margin: the smaller of (fraction of pairs whose executed χ
+// exceeds planned − 0.5) and (A*'s mean relative χ rise − RRT*'s), both
+// fractions, so that it is positive exactly where both parts hold.
+Evaluation p7(const Index& ix, double gap = kExecutedGap) {
   if (!ix.has_alpha(kPaperAlpha)) return not_tested("needs α = 0.75");
-  const ExecutedGaps g = executed_gaps(ix);
+  const ExecutedGaps g = executed_gaps(ix, gap);
   if (!both_planners(g)) return not_tested("needs planned and executed paths of both planners at α = 0.75");
   const double ca = g.chi_change.at("astar").mean, cr = g.chi_change.at("rrtstar").mean;
   Evaluation e;
   e.tested = true;
   e.margin = std::min(fraction(g.chi_up, g.pairs) - 0.5, ca - cr);
   e.holds = e.margin > 0;
-  e.found = "executed χ above planned for " + count_of(g.chi_up, g.pairs) + " pairs; mean change A* " + fixed(100 * ca, 2) +
+  e.found = "executed χ above planned" + by_more_than(gap) + " for " + count_of(g.chi_up, g.pairs) +
+            " pairs; mean change A* " + fixed(100 * ca, 2) +
             " %, RRT* " + fixed(100 * cr, 2) + " %";
   return e;
 }
@@ -393,9 +404,10 @@ struct PathClaim {
 const std::vector<PathClaim>& path_claims() {
   static const std::vector<PathClaim> claims{
       {{"P1", "as α grows, accumulated complexity falls and length rises (Fig. 4: means over scenarios)",
-        "smallest over planners and successive α of min(1.01 − χ/χ_prev, l/l_prev − 0.99) on the mean planned "
-        "curve (positive: monotone within 1 %)"},
-       p1},
+        "smallest over planners and successive α of min(" + io::format_number(1 + kP1Slack) + " − χ/χ_prev, l/l_prev − " +
+            io::format_number(1 - kP1Slack) + ") on the mean planned curve (positive: monotone within " +
+            percent_label(kP1Slack) + ")"},
+       [](const Index& ix) { return p1(ix); }},
       {{"P2", "α = 0.75 lies near the knee of that trade-off",
         "smallest over planners of the distance of α = 0.75 from the chord (normalised mean length vs mean χ) "
         "minus the largest distance of any other α"},
@@ -406,19 +418,20 @@ const std::vector<PathClaim>& path_claims() {
         "smallest over c–f of (RRT* planned length − A*'s) / A*'s at α = 0.75"},
        p3},
       {{"P4", "in scenario c, A* has clearly lower cost than RRT* (α = 0.75)",
-        "(0.95 · RRT* planned cost − A*'s) / RRT*'s in c at α = 0.75 (clearly: at least 5 % lower)"},
-       p4},
+        "(" + io::format_number(1 - kP4Clearly) + " · RRT* planned cost − A*'s) / RRT*'s in c at α = 0.75 (clearly: at least " +
+            percent_label(kP4Clearly) + " lower)"},
+       [](const Index& ix) { return p4(ix); }},
       {{"P5", "executed paths are longer and costlier than planned ones in most scenarios",
         "fraction of scenario-planner pairs at α = 0.75 whose executed path is both longer and costlier than "
         "planned, − 0.5"},
-       p5},
+       [](const Index& ix) { return p5(ix); }},
       {{"P6", "the planned-vs-executed difference is smaller for RRT* than for A*",
         "A*'s mean |g_exec − g_plan| / g_plan − RRT*'s at α = 0.75"},
        p6},
       {{"P7", "executed accumulated complexity exceeds planned, most for A*",
         "the smaller of (fraction of pairs at α = 0.75 whose executed χ exceeds planned − 0.5) and (A*'s mean "
         "(χ_exec − χ_plan) / χ_plan − RRT*'s)"},
-       p7},
+       [](const Index& ix) { return p7(ix); }},
   };
   return claims;
 }
@@ -446,6 +459,46 @@ std::vector<ClaimCheck> check_path_claims(const std::vector<PathRow>& rows) {
 
 std::vector<ClaimCheck> check_executed_claims(const std::vector<PathRow>& rows) {
   return judge_path_claims(rows, {"P5", "P6", "P7"});
+}
+
+namespace {
+
+// The readings each threshold is judged under besides the headline (which is
+// among them): the alternatives are listed in docs/design.md §4.7.
+const double kP1Slacks[] = {0.0, kP1Slack, 0.02};
+const double kP4Clearlies[] = {0.0, kP4Clearly, 0.10};
+const double kExecutedGaps[] = {kExecutedGap, 0.005, 0.01};
+
+struct PathReading {
+  std::string claim, reading;
+  bool headline;
+  std::function<Evaluation(const Index&)> evaluate;
+};
+
+std::vector<PathReading> path_readings() {
+  std::vector<PathReading> out;
+  for (double s : kP1Slacks)
+    out.push_back({"P1", "slack " + percent_label(s), s == kP1Slack, [s](const Index& ix) { return p1(ix, s); }});
+  for (double c : kP4Clearlies)
+    out.push_back({"P4", "A* cost < " + io::format_number(1 - c) + " × RRT*'s", c == kP4Clearly,
+                   [c](const Index& ix) { return p4(ix, c); }});
+  for (double g : kExecutedGaps)
+    out.push_back({"P5", "gap > " + percent_label(g), g == kExecutedGap, [g](const Index& ix) { return p5(ix, g); }});
+  for (double g : kExecutedGaps)
+    out.push_back({"P7", "gap > " + percent_label(g), g == kExecutedGap, [g](const Index& ix) { return p7(ix, g); }});
+  return out;
+}
+
+}  // namespace
+
+std::vector<ReadingVerdict> path_robustness(const std::vector<PathRow>& rows) {
+  const Index means = index(path_means(rows));
+  std::vector<ReadingVerdict> out;
+  for (const auto& r : path_readings()) {
+    const Evaluation e = r.evaluate(means);
+    out.push_back({r.claim, r.reading, r.headline, verdict_of(e), e.found});
+  }
+  return out;
 }
 
 namespace {
@@ -577,6 +630,7 @@ void write_path_tables(const std::string& paths_csv, const std::string& data_dir
   io::write_file_atomically(tables_dir + "/paths.md", md.str());
 
   write_claims(tables_dir, "path_claims", check_path_claims(rows));
+  write_robustness(tables_dir, "path", path_robustness(rows));
 }
 
 }  // namespace safepath::study

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "safepath/study/claims.hpp"
+#include "safepath/study/verdict_robustness.hpp"
 
 namespace safepath::study {
 
@@ -42,6 +43,13 @@ struct PathRecord {
 std::vector<PathRecord> path_means(const std::vector<PathRow>& rows);
 std::vector<PathRecord> read_path_means(const std::string& paths_csv);  // path_means(read_path_rows(paths_csv))
 
+// The thresholds the suite chose where the paper gives none. Each sets its
+// claim's headline reading (the claims table's); path_robustness() judges the
+// claim again under the alternatives of docs/design.md §4.7.
+inline constexpr double kP1Slack = 0.01;     // P1: "monotone" within 1 %
+inline constexpr double kP4Clearly = 0.05;   // P4: "clearly" lower = at least 5 % lower
+inline constexpr double kExecutedGap = 0.0;  // P5, P7: executed exceeds planned by more than this fraction
+
 // P1–P7, each judged on the means over seeds and on every seed alone.
 std::vector<ClaimCheck> check_path_claims(const std::vector<PathRow>& rows);
 
@@ -49,8 +57,12 @@ std::vector<ClaimCheck> check_path_claims(const std::vector<PathRow>& rows);
 // for a sensitivity study, called once per setting on that setting's rows.
 std::vector<ClaimCheck> check_executed_claims(const std::vector<PathRow>& rows);
 
+// P1, P4, P5 and P7 on the means over seeds under each reading of their
+// threshold, the headline reading among them (tables/path_robustness.csv).
+std::vector<ReadingVerdict> path_robustness(const std::vector<PathRow>& rows);
+
 // data_dir: alpha_summary.csv, paths_wide_a<alpha>.csv; tables_dir:
-// paths_summary.csv, paths.md, path_claims.{md,csv}.
+// paths_summary.csv, paths.md, path_claims.{md,csv}, path_robustness.csv.
 void write_path_tables(const std::string& paths_csv, const std::string& data_dir, const std::string& tables_dir);
 
 }  // namespace safepath::study
