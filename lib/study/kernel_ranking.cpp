@@ -12,6 +12,7 @@
 #include "safepath/io/csv.hpp"
 #include "safepath/io/error.hpp"
 #include "safepath/io/text.hpp"
+#include "safepath/study/verdict_robustness.hpp"
 
 namespace safepath::study {
 
@@ -29,10 +30,12 @@ using io::join;
 struct ByScenario {
   std::vector<std::string> order;
   std::map<std::string, std::vector<KernelScore>> scores;
+  int early_turn = kK4EarlyTurn;  // the turn the scores' early_drop runs to
 };
 
-ByScenario group(const std::vector<KernelScore>& scores) {
+ByScenario group(const std::vector<KernelScore>& scores, int early_turn = kK4EarlyTurn) {
   ByScenario g;
+  g.early_turn = early_turn;
   for (const auto& s : scores) {
     if (!g.scores.count(s.scenario)) g.order.push_back(s.scenario);
     g.scores[s.scenario].push_back(s);
@@ -93,7 +96,7 @@ void write_kernel_summary(const std::string& rmse_csv, const std::string& summar
   out.commit();
 }
 
-std::vector<KernelScore> score_kernels(const std::vector<RmseRecord>& records) {
+std::vector<KernelScore> score_kernels(const std::vector<RmseRecord>& records, int early_turn) {
   // Mean over seeds per (scenario, kernel, turn) first, then over turns; beside
   // it each seed's own curve, for the spread over seeds.
   using Key = std::pair<std::string, std::string>;
@@ -117,7 +120,7 @@ std::vector<KernelScore> score_kernels(const std::vector<RmseRecord>& records) {
     s.mean_rmse = sum / curve.size();
     s.final_rmse = curve.rbegin()->second.first / curve.rbegin()->second.second;
     const double first = curve.begin()->second.first / curve.begin()->second.second;
-    auto early = curve.upper_bound(12);
+    auto early = curve.upper_bound(early_turn);
     if (early != curve.begin()) --early;
     const double at12 = early->second.first / early->second.second;
     s.early_drop = first > 0 ? (first - at12) / first : 0.0;
@@ -207,14 +210,26 @@ Evaluation k1(const ByScenario& g) {
   return e;
 }
 
-// K2. Margin: min over a, b, c, e, f of (SE − the higher of Matérn 3/2 and 5/2)/SE.
-Evaluation k2(const ByScenario& g) {
+// "Matérn 3/2 and 5/2 both": the kernels of a reading of K2, as its finding names them.
+std::string matern_phrase(MaternClass m) {
+  if (!m.with_additive) return m.every ? "Matérn 3/2 and 5/2 both" : "Matérn 3/2 or 5/2";
+  return m.every ? "Matérn 3/2, 5/2 and additive all" : "one of Matérn 3/2, 5/2 and additive";
+}
+
+// K2 under reading m (headline: matern3 and matern5 both). Margin: min over a,
+// b, c, e, f of (SE − the highest of the class, or the lowest when one member
+// suffices)/SE.
+Evaluation k2(const ByScenario& g, MaternClass m = kK2Reading) {
   if (!complete(g)) return not_tested(kNeeds);
+  std::vector<std::string> members{"matern3", "matern5"};
+  if (m.with_additive) members.push_back("matern_add");
   Evaluation e;
   e.tested = true;
   auto lead = [&](const std::string& sc) {
     const double se = rmse(g, sc, "se");
-    return (se - std::max(rmse(g, sc, "matern3"), rmse(g, sc, "matern5"))) / se;
+    double decisive = m.every ? -std::numeric_limits<double>::infinity() : std::numeric_limits<double>::infinity();
+    for (const auto& k : members) decisive = m.every ? std::max(decisive, rmse(g, sc, k)) : std::min(decisive, rmse(g, sc, k));
+    return (se - decisive) / se;
   };
   std::vector<std::string> beat;
   for (const auto& sc : g.order)
@@ -223,7 +238,7 @@ Evaluation k2(const ByScenario& g) {
   for (const auto& sc : kNotD) e.margin = std::min(e.margin, lead(sc));
   e.holds = e.margin > 0;
   e.exception_as_stated = lead("d") <= 0;
-  e.found = "Matérn 3/2 and 5/2 both below SE in " + join(beat) + " (" + count_of(beat.size(), g.order.size()) + ")";
+  e.found = matern_phrase(m) + " below SE in " + join(beat) + " (" + count_of(beat.size(), g.order.size()) + ")";
   return e;
 }
 
@@ -246,8 +261,15 @@ Evaluation k3(const ByScenario& g) {
   return e;
 }
 
-// K4. Margin: min over a, b, c, e, f of matern_add's relative early fall minus
-// the largest other kernel's (both fractions of the turn-1 RMSE).
+// "1-12", "1-last": turns 1 to the end of an early window.
+std::string turn_window(int early_turn) {
+  return "1-" + (early_turn == kToLastTurn ? std::string("last") : std::to_string(early_turn));
+}
+
+// K4 over the early window g was scored with (score_kernels' early_turn; the
+// headline's turns 1–12). Margin: min over a, b, c, e, f of matern_add's
+// relative early fall minus the largest other kernel's (both fractions of the
+// turn-1 RMSE).
 Evaluation k4(const ByScenario& g) {
   if (!complete(g)) return not_tested(kNeeds);
   Evaluation e;
@@ -265,7 +287,8 @@ Evaluation k4(const ByScenario& g) {
     e.margin = std::min(e.margin, find(v, "matern_add")->early_drop - rival);
   }
   e.holds = e.margin > 0;
-  e.found = "largest relative RMSE fall over turns 1-12 in " + join(fastest) + "; fastest elsewhere: " + join(other);
+  e.found = "largest relative RMSE fall over turns " + turn_window(g.early_turn) + " in " + join(fastest) +
+            "; fastest elsewhere: " + join(other);
   return e;
 }
 
@@ -281,15 +304,15 @@ const std::vector<KernelClaim>& kernel_claims() {
        k1},
       {{"K2", "the Matérn kernels beat SE in 5 of 6 scenarios, a, b, c, e, f (exception: d)",
         "smallest over a, b, c, e, f of (SE's mean RMSE − the higher of Matérn 3/2's and 5/2's) / SE's"},
-       k2},
+       [](const ByScenario& g) { return k2(g); }},
       {{"K3", "NN is worst in every scenario but b and d (exceptions: b, d)",
         "smallest over a, c, e, f of (NN's mean RMSE − the highest other kernel's) / NN's"},
        k3},
       {{"K4",
         "on feature-rich scenarios additive Matérn's RMSE falls fastest in early turns (tested on a, b, c, e, f; no "
         "exception stated)",
-        "smallest over a, b, c, e, f of additive Matérn's relative RMSE fall over turns 1–12 minus the largest "
-        "other kernel's"},
+        "smallest over a, b, c, e, f of additive Matérn's relative RMSE fall over turns 1–" +
+            std::to_string(kK4EarlyTurn) + " minus the largest other kernel's"},
        k4},
   };
   return claims;
@@ -310,6 +333,35 @@ std::vector<ClaimCheck> check_kernel_claims(const std::vector<RmseRecord>& recor
     for (const auto& g : seeds) on_seeds.push_back(kc.evaluate(g));
     out.push_back(judge(kc.claim, kc.evaluate(means), on_seeds));
   }
+  return out;
+}
+
+namespace {
+
+// The readings K2 and K4 are judged under besides the headline (which is among
+// them): the alternatives are listed in docs/design.md §4.7.
+const MaternClass kK2Readings[] = {kK2Reading, {false, false}, {true, true}, {true, false}};
+const int kK4Windows[] = {8, kK4EarlyTurn, 18, kToLastTurn};
+
+std::string matern_class_label(MaternClass m) {
+  const std::string members = m.with_additive ? "matern3 + matern5 + matern_add" : "matern3 + matern5";
+  return members + (m.every ? ": each below SE" : ": the best below SE");
+}
+
+ReadingVerdict reading_verdict(const std::string& claim, const std::string& reading, bool headline, const Evaluation& e) {
+  return {claim, reading, headline, verdict_of(e), e.found};
+}
+
+}  // namespace
+
+std::vector<ReadingVerdict> kernel_robustness(const std::vector<RmseRecord>& records) {
+  const ByScenario means = group(score_kernels(records));
+  std::vector<ReadingVerdict> out;
+  for (const MaternClass m : kK2Readings)
+    out.push_back(reading_verdict("K2", matern_class_label(m), m == kK2Reading, k2(means, m)));
+  for (const int turn : kK4Windows)
+    out.push_back(reading_verdict("K4", "turns " + turn_window(turn),
+                                  turn == kK4EarlyTurn, k4(group(score_kernels(records, turn), turn))));
   return out;
 }
 
@@ -354,6 +406,7 @@ void write_kernel_tables(const std::string& rmse_csv, const std::string& tables_
   io::write_file_atomically(tables_dir + "/kernel_ranking.md", md.str());
 
   write_claims(tables_dir, "kernel_claims", check_kernel_claims(records));
+  write_robustness(tables_dir, "kernel", kernel_robustness(records));
 }
 
 }  // namespace safepath::study
