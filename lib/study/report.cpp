@@ -10,6 +10,7 @@
 #include "safepath/io/csv.hpp"
 #include "safepath/plan/planner.hpp"
 #include "safepath/study/claims.hpp"
+#include "safepath/study/verdict_robustness.hpp"
 
 namespace safepath::study {
 
@@ -181,6 +182,14 @@ void write_report(const std::string& dir) {
   r.table("tables/kernel_claims.md", "the kernel study did not run");
   r.heading(3, "Planning claims (P1–P7)");
   r.table("tables/path_claims.md", "the path study did not run", claims_preamble());  // shown once, above
+  r.heading(3, "Verdict robustness");
+  r.text("Where the paper leaves a threshold or a term open (P1's slack, P4's \"clearly\", what counts as \"the "
+         "Matérn kernels\", ...), the suite chose one reading; here each such claim is judged again, on the means "
+         "over seeds and by the same code, under other defensible readings (docs/design.md §4.7). The headline "
+         "reading is the one the tables above use; a claim whose verdict changes with the reading \"depends on the "
+         "reading\". Gathered from every `tables/*_robustness.csv`.");
+  if (const std::string t = robustness_markdown(r.path("tables")); !t.empty()) r.raw() << t << "\n";
+  else r.text("> Missing: no `tables/*_robustness.csv` (the kernel and path studies did not run).");
 
   r.heading(2, "10. Sensitivity: executed vs planned under other hulls, switching rules and dilation");
   r.text("The paper does not give its vessel or its waypoint-switching rule, yet both decide how executed paths "
