@@ -100,6 +100,10 @@ set_source_files_properties(${PROJECT_SOURCE_DIR}/lib/gp/kernels/nn.cpp
 # such as SAFEPATH_NATIVE would allow it), so contraction is off there.
 set_source_files_properties(${PROJECT_SOURCE_DIR}/lib/gp/small_spd.cpp
   PROPERTIES COMPILE_OPTIONS "-ffp-contract=off")
+# Unit provenance records (lib/io/unit_store.hpp) name the commit of this
+# checkout, asked of git at run time (a configure-time commit would go stale).
+set_source_files_properties(${PROJECT_SOURCE_DIR}/lib/io/unit_store.cpp
+  PROPERTIES COMPILE_DEFINITIONS SAFEPATH_LIBRARY_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 # Where load_scenario finds the ids a-f by default: the installed copy (the
 # drivers built here pass the tree's scenarios/ instead; docs in scenario.hpp).
 target_compile_definitions(safepath PRIVATE

@@ -1,13 +1,29 @@
 // Writes the provenance manifest of a reproduction run (docs/design.md §4.6): the build
 // and machine facts from the library, plus what the pipeline passes in:
-// settings, seeds and the wall time of each stage.
+// settings, seeds and the wall time of each stage; the defaults of every
+// option struct that decides a number, each scenario's truth-grid hash, and
+// the units of each study (computed in this run or reused, and at which
+// commit).
 #include <CLI/CLI.hpp>
+#include <filesystem>
 #include <iostream>
+#include <optional>
 
+#include "safepath/gp/refit_memo.hpp"
+#include "safepath/gp/vecchia.hpp"
 #include "safepath/io/atomic_file.hpp"
 #include "safepath/io/cli.hpp"
 #include "safepath/io/error.hpp"
 #include "safepath/io/manifest.hpp"
+#include "safepath/plan/cost_field.hpp"
+#include "safepath/plan/planner.hpp"
+#include "safepath/scenario/scenario.hpp"
+#include "safepath/study/kernel_study.hpp"
+#include "safepath/study/path_study.hpp"
+#include "safepath/survey/lawnmower.hpp"
+#include "safepath/vessel/model.hpp"
+#include "safepath/vessel/simulator.hpp"
+#include "safepath/vessel/turning_circle.hpp"
 
 using namespace safepath;
 
@@ -24,6 +40,105 @@ std::pair<std::string, nlohmann::json> key_value(const std::string& flag, const 
   return {key, value};
 }
 
+// The defaults of the option structs whose values decide the studies'
+// numbers, read from the structs themselves (nothing re-typed). Each entry is
+// named by the one definition it comes from; where a study passes its own
+// value into another struct (PathStudyConfig::rrt_iterations becomes
+// PlannerSettings::iterations) the overridden field says so. Flags and the
+// --quick presets change some of these per run: a study's settings key
+// ("units"[].settings) is what its units were computed with.
+nlohmann::json code_settings() {
+  nlohmann::json j;
+  const plan::PlannerSettings planner;
+  j["plan::PlannerSettings"] = {
+      {"turning_radius_m", {{"value", planner.turning_radius}, {"used_by_studies", false},
+                            {"note", "the studies pass vessel::dubins_turning_radius of their hull"}}},
+      {"iterations", {{"value", planner.iterations}, {"used_by_studies", false},
+                      {"note", "the studies pass PathStudyConfig::rrt_iterations / RegretConfig::rrt_iterations"}}},
+      {"connectivity", planner.connectivity},
+      {"goal_radius_m", planner.goal_radius},
+      {"range_m", planner.range},
+      {"rewire_factor", planner.rewire_factor}};
+  // CostField's defaults are its constructor's arguments: read back from one.
+  const plan::CostField cost(field::Field(1, 1, 1.0, 0.0, 0.0, 0.0));
+  j["plan::CostField"] = {{"obstacle_threshold", cost.obstacle_threshold()},
+                          {"dilation_radius_m", {{"value", cost.dilation_radius()}, {"used_by_studies", false},
+                                                 {"note", "the studies pass PathStudyConfig::dilation_m / RegretConfig::dilation_m"}}}};
+  const vessel::FollowOptions follow;
+  j["vessel::FollowOptions"] = {
+      {"lookahead_m", follow.lookahead_m},
+      {"switch_distance_m", {{"value", follow.switch_distance_m}, {"used_by_studies", false},
+                             {"note", "the studies pass PathStudyConfig::switch_distance_m / RegretConfig::switch_distance_m"}}},
+      {"goal_tolerance_m", follow.goal_tolerance_m},
+      {"dt_s", follow.dt_s},
+      {"sample_interval_s", follow.sample_interval_s},
+      {"time_limit_s", follow.time_limit_s},
+      {"cruise_speed_mps", follow.cruise_speed_mps}};
+  const study::PathStudyConfig path;
+  const vessel::VesselModel hull = vessel::default_vessel(path.vessel_length_m);
+  j["vessel::default_vessel(PathStudyConfig::vessel_length_m)"] = {
+      {"length_m", hull.length_m},
+      {"cruise_speed_mps", hull.cruise_speed_mps},
+      {"rudder_max_rad", hull.rudder_max_rad},
+      {"rudder_rate_rad_s", hull.rudder_rate_rad_s},
+      {"thrust_max_N", hull.thrust_max_N},
+      {"dubins_radius_margin", vessel::kDubinsRadiusMargin}};
+  const survey::SurveyConfig sv;
+  j["survey::SurveyConfig"] = {{"lane_spacing_m", sv.lane_spacing_m}, {"first_leg_offset_m", sv.first_leg_offset_m},
+                               {"min_range_m", sv.min_range_m},       {"max_range_m", sv.max_range_m},
+                               {"ping_spacing_m", sv.ping_spacing_m}, {"sample_spacing_m", sv.sample_spacing_m},
+                               {"noise_fraction", sv.noise_fraction}, {"bin_size_m", sv.bin_size_m},
+                               {"key", survey::settings_key(sv)}};
+  const study::KernelStudyConfig kernel;
+  j["study::KernelStudyConfig"] = {{"scenarios", kernel.scenarios},         {"kernels", kernel.kernels},
+                                   {"turns", kernel.turns},                 {"eval_every", kernel.eval_every},
+                                   {"snapshot_turn", kernel.snapshot_turn}, {"snapshot_kernels", kernel.snapshot_kernels},
+                                   {"inference", gp::to_string(kernel.inference)},
+                                   {"regret_enabled", kernel.regret_enabled}};
+  const study::RegretConfig& regret = kernel.regret;
+  j["study::RegretConfig"] = {{"turns", regret.turns},
+                              {"alphas", regret.alphas},
+                              {"planners", regret.planners},
+                              {"rrt_iterations", regret.rrt_iterations},
+                              {"vessel_length_m", regret.vessel_length_m},
+                              {"switch_distance_m", regret.switch_distance_m},
+                              {"dilation_m", regret.dilation_m},
+                              {"obstacle_threshold", regret.obstacle_threshold},
+                              {"key", study::regret_settings(regret)}};
+  j["study::PathStudyConfig"] = {{"scenarios", path.scenarios},
+                                 {"kernel", path.kernel},
+                                 {"alphas", path.alphas},
+                                 {"planners", path.planners},
+                                 {"rrt_iterations", path.rrt_iterations},
+                                 {"vessel_length_m", path.vessel_length_m},
+                                 {"switch_distance_m", path.switch_distance_m},
+                                 {"dilation_m", path.dilation_m},
+                                 {"obstacle_threshold", {{"from", "plan::CostField"}}},
+                                 {"sensitivity_alpha", path.sensitivity_alpha},
+                                 {"sensitivity_vessel_lengths", path.sensitivity_vessel_lengths},
+                                 {"sensitivity_switch_distances", path.sensitivity_switch_distances},
+                                 {"sensitivity_dilations", path.sensitivity_dilations}};
+  const gp::VecchiaOptions vecchia;
+  j["gp"] = {{"fit_numerics", gp::kFitNumerics},
+             {"VecchiaOptions", {{"neighbours", vecchia.neighbours}, {"seed", vecchia.seed}}}};
+  return j;
+}
+
+// Each scenario's truth grid by its content hash (the hash that ends the
+// studies' unit names), with its size.
+nlohmann::json scenario_hashes(const std::vector<std::string>& ids, const std::string& dir) {
+  nlohmann::json j = nlohmann::json::object();
+  for (const auto& id : ids) {
+    const scenario::Scenario s = scenario::load_scenario(id, dir);
+    j[id] = {{"grid", std::filesystem::path(s.grid_path).filename().string()},
+             {"truth_hash", s.truth.content_hash()},
+             {"cols", s.truth.cols()},
+             {"rows", s.truth.rows()},
+             {"cell_m", s.truth.cell_size()}};
+  }
+  return j;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -33,12 +148,21 @@ int main(int argc, char** argv) {
   std::string seeds;
   double wall = 0;
   std::string source = SAFEPATH_SOURCE_DIR;
+  std::string scenario_dir = SAFEPATH_TREE_SCENARIO_DIR;
+  std::vector<std::string> scenarios = study::KernelStudyConfig{}.scenarios;
+  long long since = -1;
   app.add_option("--out", out, "Manifest path")->capture_default_str();
   app.add_option("--source", source, "The checkout whose git commit the manifest names")->capture_default_str();
   app.add_option("--setting", settings, "A setting of the run, key=value (repeatable)");
   app.add_option("--stage", stages, "Wall time of a stage in seconds, name=seconds (repeatable, in order)");
   app.add_option("--seeds", seeds, "Seeds used by the run");
   app.add_option("--wall", wall, "Total wall time, s");
+  app.add_option("--since", since,
+                 "The run's start, Unix seconds: units saved since were computed in this run, the others reused")
+      ->check(io::whole_at_least(0));
+  app.add_option("--scenario-dir", scenario_dir, "Folder of the scenarios whose truth grids are hashed")->capture_default_str();
+  app.add_option("--scenarios", scenarios, "Scenario ids whose truth grids are hashed, comma-separated")
+      ->delimiter(',')->capture_default_str();
   SAFEPATH_CLI_PARSE(app, argc, argv);
   return io::guarded_main("manifest", [&] {
     nlohmann::json m = io::environment_manifest(source);
@@ -54,6 +178,11 @@ int main(int argc, char** argv) {
     }
     m["seeds"] = seeds;
     m["wall_s"] = wall;
+    m["code_settings"] = code_settings();
+    m["scenarios"] = scenario_hashes(scenarios, scenario_dir);
+    const std::string reports = std::filesystem::path(out).parent_path().string();
+    m["units"] = io::units_manifest(reports.empty() ? "." : reports,
+                                    since >= 0 ? std::optional<long long>(since) : std::nullopt);
     io::write_file_atomically(out, m.dump(2) + "\n");
     return 0;
   });

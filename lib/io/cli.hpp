@@ -23,6 +23,8 @@ namespace safepath::io {
 inline int guarded_main(const char* program, const std::function<int()>& body) {
   try {
     return body();
+  } catch (const UnitCheckDone& done) {  // --check-units said what it found (io/sweep.hpp)
+    return done.status;
   } catch (const std::exception& e) {
     std::string msg = e.what();
     for (char& c : msg)
@@ -93,6 +95,8 @@ struct SweepFlags {
   std::string shard;
   bool merge = false;
   bool list_units = false;
+  bool check_units = false;
+  std::string units_record;
 
   void add_to(CLI::App& app) {
     app.add_option("--shard", shard,
@@ -101,13 +105,24 @@ struct SweepFlags {
     app.add_flag("--merge", merge,
                  "Compute nothing: assemble the CSVs and tables from the saved units, which must all be there");
     app.add_flag("--list-units", list_units, "Print the study's units, one 'index key' line each, and exit");
+    app.add_flag("--check-units", check_units,
+                 "Compute and write nothing: print every unit saved under other settings than these (or not saved), "
+                 "one line each; exit 1 if any, else 0");
+    app.add_option("--units-record", units_record,
+                   "With --check-units: a manifest.json whose recorded units stand in for a units folder that holds none");
   }
   Sweep sweep() const {
     if (merge && !shard.empty()) throw InputError("--merge", "with --shard", "one of the two: a shard runs units, a merge assembles them");
     if (list_units && (merge || !shard.empty()))
       throw InputError("--list-units", "with --shard or --merge", "alone: it lists every unit of the study");
+    if (check_units && (merge || list_units || !shard.empty()))
+      throw InputError("--check-units", "with --shard, --merge or --list-units", "alone: it checks every unit of the study");
+    if (!units_record.empty() && !check_units)
+      throw InputError("--units-record", "without --check-units", "--check-units as well");
     Sweep s = shard.empty() ? Sweep{} : parse_shard(shard);
-    s.merge_only = merge;
+    s.merge_only = merge || check_units;
+    s.check_only = check_units;
+    if (check_units) start_unit_check(units_record);
     return s;
   }
 };

@@ -1,13 +1,19 @@
 #include "safepath/io/manifest.hpp"
 
 #include "safepath/gp/lapack.hpp"
+#include "safepath/io/unit_store.hpp"
 
 #include <sys/utsname.h>
 #include <unistd.h>
 
 #include <Eigen/Core>
+#include <algorithm>
+#include <chrono>
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
+#include <map>
+#include <set>
 #include <string>
 #include <thread>
 
@@ -42,13 +48,21 @@ std::string cpu_model() {
 
 }  // namespace
 
+SourceRevision source_revision(const std::string& src) {
+  SourceRevision r;
+  const std::string commit = command_output("git -C '" + src + "' rev-parse HEAD");
+  if (commit.empty()) return r;
+  r.commit = commit;
+  // reports/ is what a reproduction run rewrites; dirty means the code differed from the commit.
+  r.dirty = !command_output("git -C '" + src + "' status --porcelain --untracked-files=no -- . ':(exclude)reports'", false)
+                 .empty();
+  return r;
+}
+
 nlohmann::json environment_manifest(const std::string& src) {
   nlohmann::json m;
-  const std::string commit = command_output("git -C '" + src + "' rev-parse HEAD");
-  m["git"] = {{"commit", commit.empty() ? "unknown" : commit},
-              // reports/ is what a reproduction run rewrites; dirty means the code differed from the commit.
-              {"dirty", !command_output("git -C '" + src + "' status --porcelain --untracked-files=no -- . "
-                                        "':(exclude)reports'", false).empty()}};
+  const SourceRevision rev = source_revision(src);
+  m["git"] = {{"commit", rev.commit}, {"dirty", rev.dirty}};
   m["build"] = {{"compiler", std::string("g++ ") + __VERSION__},
                 {"build_type", SAFEPATH_BUILD_TYPE},
                 {"flags", SAFEPATH_CXX_FLAGS},
@@ -92,6 +106,72 @@ nlohmann::json environment_manifest(const std::string& src) {
                   {"system", std::string(u.sysname) + " " + u.release + " " + u.machine},
                   {"os", command_output("sh -c '. /etc/os-release && echo $PRETTY_NAME'")}};
   return m;
+}
+
+namespace {
+
+namespace fs = std::filesystem;
+
+// Unix seconds of a file's last write.
+long long modified_unix(const fs::path& p) {
+  const auto t = fs::last_write_time(p);
+  const auto sys = std::chrono::time_point_cast<std::chrono::seconds>(t - fs::file_time_type::clock::now() +
+                                                                      std::chrono::system_clock::now());
+  return sys.time_since_epoch().count();
+}
+
+nlohmann::json store_manifest(const fs::path& dir, const std::string& rel, std::optional<long long> since) {
+  std::set<std::string> names;
+  for (const auto& entry : fs::directory_iterator(dir)) {
+    const std::string name = entry.path().filename().string();
+    if (entry.is_regular_file() && name.find(".tmp.") == std::string::npos && !settings_hash_of(name).empty())
+      names.insert(name);
+  }
+  std::map<std::string, std::string> settings;
+  std::map<std::string, std::vector<std::string>> files;
+  std::map<std::string, int> commits, computed, reused;
+  for (const auto& name : names) {
+    const std::string path = (dir / name).string();
+    const std::optional<UnitRecord> r = read_record(path);
+    const std::string commit = r ? r->commit + (r->dirty ? "+dirty" : "") : "unknown";
+    auto& key = settings[settings_hash_of(name)];
+    if (r && key.empty()) key = r->settings;
+    files[commit].push_back(name);
+    ++commits[commit];
+    if (since) ++(modified_unix(dir / name) >= *since ? computed : reused)[commit];
+  }
+  const auto total = [](const std::map<std::string, int>& by) {
+    int n = 0;
+    for (const auto& [c, k] : by) n += k;
+    return n;
+  };
+  nlohmann::json j = {{"dir", rel}, {"settings", settings}, {"unit_files", names.size()}, {"commits", commits}};
+  if (since) {
+    j["computed"] = {{"unit_files", total(computed)}, {"commits", computed}};
+    j["reused"] = {{"unit_files", total(reused)}, {"commits", reused}};
+  }
+  j["files"] = files;
+  return j;
+}
+
+}  // namespace
+
+nlohmann::json units_manifest(const std::string& reports_dir, std::optional<long long> since) {
+  const fs::path data = fs::path(reports_dir) / "data";
+  std::vector<fs::path> unit_dirs;  // .../units
+  std::error_code ec;
+  if (fs::is_directory(data / "units", ec)) unit_dirs.push_back(data / "units");
+  for (const auto& entry : fs::directory_iterator(data, ec))
+    if (entry.is_directory() && fs::is_directory(entry.path() / "units")) unit_dirs.push_back(entry.path() / "units");
+  std::vector<std::pair<std::string, fs::path>> stores;
+  for (const auto& u : unit_dirs)
+    for (const auto& entry : fs::directory_iterator(u, ec))
+      if (entry.is_directory() && entry.path().filename() != "refits")
+        stores.push_back({entry.path().lexically_relative(reports_dir).generic_string(), entry.path()});
+  std::sort(stores.begin(), stores.end());
+  nlohmann::json out = nlohmann::json::array();
+  for (const auto& [rel, path] : stores) out.push_back(store_manifest(path, rel, since));
+  return out;
 }
 
 }  // namespace safepath::io

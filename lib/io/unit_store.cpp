@@ -12,8 +12,81 @@
 #include "safepath/io/atomic_file.hpp"
 #include "safepath/io/error.hpp"
 #include "safepath/io/hash.hpp"
+#include "safepath/io/manifest.hpp"
+
+#ifndef SAFEPATH_LIBRARY_SOURCE_DIR
+#define SAFEPATH_LIBRARY_SOURCE_DIR ""
+#endif
 
 namespace safepath::io {
+
+namespace {
+
+const char* kRecordHeader = "safepath unit record v1";
+const std::size_t kHashDigits = 12;
+
+}  // namespace
+
+const UnitRecord& build_revision() {
+  static const UnitRecord revision = [] {
+    UnitRecord r;
+    const std::string source = SAFEPATH_LIBRARY_SOURCE_DIR;
+    if (source.empty()) return r;
+    const SourceRevision s = source_revision(source);
+    r.commit = s.commit;
+    r.dirty = s.dirty;
+    return r;
+  }();
+  return revision;
+}
+
+std::string record_path(const std::string& unit_file) {
+  const std::string csv = ".csv";
+  if (unit_file.size() > csv.size() && unit_file.compare(unit_file.size() - csv.size(), csv.size(), csv) == 0)
+    return unit_file.substr(0, unit_file.size() - csv.size()) + ".prov";
+  return unit_file + ".prov";
+}
+
+std::optional<UnitRecord> read_record(const std::string& unit_file) {
+  const std::string path = record_path(unit_file);
+  if (!std::filesystem::exists(path)) return std::nullopt;
+  const std::string text = read_file(path);
+  UnitRecord r;
+  std::size_t begin = 0;
+  int line_no = 0;
+  bool header = false;
+  while (begin < text.size()) {
+    std::size_t end = text.find('\n', begin);
+    if (end == std::string::npos) end = text.size();
+    const std::string line = text.substr(begin, end - begin);
+    begin = end + 1;
+    ++line_no;
+    if (line_no == 1) {
+      if (line != kRecordHeader) throw InputError(path, "line 1", std::string("'") + kRecordHeader + "'");
+      header = true;
+      continue;
+    }
+    const auto space = line.find(' ');
+    const std::string field = line.substr(0, space), value = space == std::string::npos ? "" : line.substr(space + 1);
+    if (field == "commit") r.commit = value;
+    else if (field == "dirty") r.dirty = value == "true";
+    else if (field == "settings") r.settings = value;
+    // Other fields are a later version's: skipped, so old readers go on.
+  }
+  if (!header) throw InputError(path, "line 1", std::string("'") + kRecordHeader + "'");
+  return r;
+}
+
+std::string settings_hash_of(const std::string& unit_file) {
+  const std::string name = std::filesystem::path(unit_file).filename().string();
+  const std::size_t tail = kHashDigits + 5;  // ".<hash>.csv"
+  if (name.size() <= tail || name[name.size() - tail] != '.' || name.compare(name.size() - 4, 4, ".csv") != 0)
+    return "";
+  const std::string hash = name.substr(name.size() - tail + 1, kHashDigits);
+  for (char c : hash)
+    if (!std::isxdigit(static_cast<unsigned char>(c))) return "";
+  return hash;
+}
 
 
 UnitStore::UnitStore(std::string dir, std::string settings_key)
@@ -27,12 +100,20 @@ std::string UnitStore::file(const std::string& unit) const {
   std::string safe;
   for (char c : unit) safe += (std::isalnum(static_cast<unsigned char>(c)) || c == '-' || c == '_') ? c : '_';
   // The settings hash in the name keeps units of different settings apart.
-  return dir_ + "/" + safe + "." + hex64(fnv1a64(settings_key_)).substr(0, 12) + ".csv";
+  return dir_ + "/" + safe + "." + settings_hash() + ".csv";
 }
+
+std::string UnitStore::settings_hash() const { return hex64(fnv1a64(settings_key_)).substr(0, kHashDigits); }
 
 bool UnitStore::done(const std::string& unit) const { return std::filesystem::exists(file(unit)); }
 
 void UnitStore::save(const std::string& unit, const std::string& rows) const {
+  // The record first: a unit is done once its rows exist, and then its record
+  // does too (a record without rows is overwritten when the unit is redone).
+  const UnitRecord& rev = build_revision();
+  write_file_atomically(record_path(file(unit)), std::string(kRecordHeader) + "\ncommit " + rev.commit + "\ndirty " +
+                                                     (rev.dirty ? "true" : "false") + "\nsettings " + settings_key_ +
+                                                     "\n");
   write_file_atomically(file(unit), rows);
 }
 

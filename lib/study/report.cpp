@@ -113,11 +113,101 @@ void provenance(Report& r, const std::string& dir) {
   if (m.contains("libraries") && m["libraries"].contains("debian"))
     for (auto& [pkg, v] : m["libraries"]["debian"].items()) md << "| " << pkg << " | " << v.get<std::string>() << " |\n";
   md << "| seeds | " << get(m, "seeds") << " |\n";
+  if (m.contains("scenarios") && m["scenarios"].is_object()) {
+    md << "| truth grids (content hash) |";
+    for (auto& [id, sc] : m["scenarios"].items()) md << " " << id << " `" << sc.value("truth_hash", "?") << "`";
+    md << " |\n";
+  }
+  // Each study's units: how many this run computed, how many it reused, and
+  // the commits they were computed at (docs/design.md §4.6).
+  const auto by_commit = [](const nlohmann::json& commits) {
+    std::string s;
+    for (auto& [c, n] : commits.items()) s += (s.empty() ? "" : ", ") + ("`" + c.substr(0, 12) + "` ") + n.dump();
+    return s.empty() ? std::string("none") : s;
+  };
+  if (m.contains("units") && m["units"].is_array())
+    for (const auto& u : m["units"]) {
+      md << "| units `" << u.value("dir", "?") << "` | " << u.value("unit_files", 0) << " files";
+      if (u.contains("computed"))
+        md << "; computed in this run " << u["computed"].value("unit_files", 0) << ", reused "
+           << u["reused"].value("unit_files", 0) << " (computed at: " << by_commit(u["reused"]["commits"]) << ")";
+      else
+        md << " (computed at: " << by_commit(u.value("commits", nlohmann::json::object())) << ")";
+      md << " |\n";
+    }
   if (m.contains("settings"))
     for (auto& [k, v] : m["settings"].items()) md << "| setting `" << k << "` | " << (v.is_string() ? v.get<std::string>() : v.dump()) << " |\n";
   if (m.contains("stages"))
     for (const auto& s : m["stages"]) md << "| wall time: " << s.value("stage", "?") << " | " << s["wall_s"].dump() << " s |\n";
   md << "| wall time: total | " << get(m, "wall_s") << " s |\n\n";
+}
+
+// Where a timing block came from, as "commit `abc`, run DATE": a table's first
+// line (scripts/timing_table.py names both), or the context of
+// data/timing.json for the figures drawn from it; "" if it names neither.
+std::string timing_source(const Report& r, const std::string& rel) {
+  std::ifstream in(r.path(rel));
+  if (rel.size() > 5 && rel.compare(rel.size() - 5, 5, ".json") == 0) {
+    try {
+      const nlohmann::json ctx = nlohmann::json::parse(in).at("context");
+      return "commit `" + ctx.value("safepath_git_commit", std::string("unknown")).substr(0, 12) + "`, run " +
+             ctx.value("date", std::string("unknown"));
+    } catch (const std::exception&) {
+      return "";
+    }
+  }
+  std::string line;
+  std::getline(in, line);
+  const auto c = line.find("commit `");
+  if (c == std::string::npos) return "";
+  const auto e = line.find('`', c + 8);
+  std::string source = line.substr(c, e == std::string::npos ? std::string::npos : e + 1 - c);
+  const auto d = line.find(", run ", c);
+  if (d != std::string::npos) source += line.substr(d, line.find_first_of(". ", d + 6) - d);
+  return source;
+}
+
+// The timing section's blocks and where each came from; a block is
+// labelled with its source when they do not all share one.
+struct TimingSources {
+  std::vector<std::pair<std::string, std::string>> blocks;  // what, source
+  bool mixed = false;
+  std::string label(const std::string& source) const {
+    return mixed ? "*From " + (source.empty() ? std::string("a run that recorded no commit") : source) + ".*" : "";
+  }
+};
+
+TimingSources timing_sources(Report& r) {
+  TimingSources t;
+  const std::pair<const char*, const char*> parts[] = {{"data/timing.json", "the figures"},
+                                                       {"tables/timing.md", "the Google Benchmark tables"},
+                                                       {"tables/timing_vecchia.md", "the Vecchia whole-survey table"},
+                                                       {"tables/compare.md", "the scikit-learn comparison"}};
+  std::vector<std::string> commits;
+  for (const auto& [rel, what] : parts) {
+    if (!r.exists(rel)) continue;
+    const std::string source = timing_source(r, rel);
+    t.blocks.push_back({what, source});
+    const std::string commit = source.substr(0, source.find(','));
+    if (std::find(commits.begin(), commits.end(), commit) == commits.end()) commits.push_back(commit);
+  }
+  t.mixed = commits.size() > 1;
+  if (t.blocks.empty()) return t;
+  std::string text = t.mixed ? "This section's timing blocks come from " + std::to_string(commits.size()) +
+                                   " different runs, not from one: "
+                             : "This section's timing blocks come from one run: ";
+  for (std::size_t i = 0; i < t.blocks.size(); ++i)
+    text += (i ? "; " : "") + t.blocks[i].first + " from " +
+            (t.blocks[i].second.empty() ? "a run that recorded no commit" : t.blocks[i].second);
+  r.text(text + ". The studies of this report ran at the commit the provenance (section 14) names.");
+  return t;
+}
+
+const std::string& source_of(const TimingSources& t, const std::string& what) {
+  static const std::string none;
+  for (const auto& b : t.blocks)
+    if (b.first == what) return b.second;
+  return none;
 }
 
 }  // namespace
@@ -223,7 +313,9 @@ void write_report(const std::string& dir) {
   r.table("tables/vecchia_convergence.md", "the Vecchia study did not run");
 
   r.heading(2, "13. Timing");
+  const TimingSources sources = timing_sources(r);
   if (r.exists("figures/timing_gp.png") || r.exists("figures/timing_planners.png")) {
+    if (sources.mixed) r.text(sources.label(source_of(sources, "the figures")));
     r.figure("figures/timing_gp.png",
              "GP: NLML + gradient and covariance time vs n per kernel (log-log, fitted exponents), Cholesky vs "
              "matrix-multiply GFLOP/s, grid prediction");
@@ -235,12 +327,15 @@ void write_report(const std::string& dir) {
     r.text("Timing figures are produced by `make timing` (Google Benchmark, `bench/timing`); this run did not include them. "
            "Stage wall times are in the provenance below.");
   }
+  if (sources.mixed && r.exists("tables/timing.md")) r.text(sources.label(source_of(sources, "the Google Benchmark tables")));
   r.table("tables/timing.md", "no timing table in this run");
   if (r.exists("tables/timing_vecchia.md")) {
+    if (sources.mixed) r.text(sources.label(source_of(sources, "the Vecchia whole-survey table")));
     r.text("The Vecchia GP on whole surveys, with the exact GP at n = 4000 in the same run "
            "(`SAFEPATH_TIMING_LARGE=1 scripts/timing --filter 'gp/vecchia/|gp/nlml_gradient/.*/4000/'`):");
     r.table("tables/timing_vecchia.md", "");
   }
+  if (sources.mixed && r.exists("tables/compare.md")) r.text(sources.label(source_of(sources, "the scikit-learn comparison")));
   r.text("Side by side with scikit-learn (`make compare`, one run on one machine):");
   r.table("tables/compare.md", "no peer comparison in this run: `make compare` writes it");
 

@@ -2,7 +2,16 @@
 
 #include <gtest/gtest.h>
 
+#include <chrono>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
 #include <regex>
+#include <thread>
+
+#include "safepath/io/unit_store.hpp"
+#include "safepath/scenario/scenario.hpp"
+#include "support/temp_dir.hpp"
 
 namespace safepath::io {
 namespace {
@@ -17,6 +26,62 @@ TEST(Manifest, NamesCommitBuildLibrariesAndMachine) {
   EXPECT_EQ(m["libraries"]["ompl"], "1.5.2");
   EXPECT_TRUE(std::regex_match(m["libraries"]["eigen"].get<std::string>(), std::regex("3\\.[0-9]+\\.[0-9]+")));
   EXPECT_GE(m["machine"]["hardware_threads"].get<int>(), 1);
+}
+
+TEST(UnitsManifest, CountsEachStoresFilesByCommitAndSplitsComputedFromReused) {
+  safepath::testing::TempDir dir;
+  const UnitStore kernel(dir.file("data/units/kernel_rmse"), "kernel v1"), memo(dir.file("data/units/refits"), "memo");
+  const UnitStore vecchia(dir.file("data/vecchia_raw/units/kernel_rmse"), "kernel v1 vecchia");
+  kernel.save("old", "1\n");
+  std::filesystem::remove(record_path(kernel.path("old")));  // saved before unit records
+  std::filesystem::last_write_time(kernel.path("old"), std::filesystem::file_time_type::clock::now() - std::chrono::hours(2));
+  const long long since =
+      std::chrono::duration_cast<std::chrono::seconds>(std::chrono::system_clock::now().time_since_epoch()).count() - 60;
+  kernel.save("new", "2\n");
+  memo.save("fit", "3\n");
+  vecchia.save("v", "4\n");
+  const nlohmann::json u = units_manifest(dir.path().string(), since);
+  ASSERT_EQ(u.size(), 2u) << u.dump(1) << " (the refit memo is no study's results)";
+  EXPECT_EQ(u[0]["dir"], "data/units/kernel_rmse");
+  EXPECT_EQ(u[1]["dir"], "data/vecchia_raw/units/kernel_rmse");
+  const std::string commit = build_revision().commit + (build_revision().dirty ? "+dirty" : "");
+  EXPECT_EQ(u[0]["unit_files"], 2);
+  EXPECT_EQ(u[0]["commits"][commit], 1);
+  EXPECT_EQ(u[0]["commits"]["unknown"], 1);
+  EXPECT_EQ(u[0]["computed"]["unit_files"], 1);
+  EXPECT_EQ(u[0]["computed"]["commits"][commit], 1);
+  EXPECT_EQ(u[0]["reused"]["unit_files"], 1);
+  EXPECT_EQ(u[0]["reused"]["commits"]["unknown"], 1);
+  EXPECT_EQ(u[0]["settings"][kernel.settings_hash()], "kernel v1");
+  EXPECT_EQ(u[0]["files"]["unknown"][0], "old." + kernel.settings_hash() + ".csv");
+  // Without the run's start there is no split; the same folder gives the same record.
+  const nlohmann::json plain = units_manifest(dir.path().string());
+  EXPECT_FALSE(plain[0].contains("computed"));
+  EXPECT_EQ(plain.dump(), units_manifest(dir.path().string()).dump());
+}
+
+TEST(ManifestDriver, RecordsCodeSettingsTruthHashesAndUnits) {
+  safepath::testing::TempDir dir;
+  const std::string out = dir.file("manifest.json");
+  ASSERT_EQ(std::system((std::string(SAFEPATH_BINARY_DIR) + "/bench/manifest --out " + out + " --since 0 2>/dev/null").c_str()), 0);
+  std::ifstream in(out);
+  const nlohmann::json m = nlohmann::json::parse(in);
+  const auto& code = m["code_settings"];
+  for (const char* key : {"connectivity", "goal_radius_m", "range_m", "rewire_factor"})
+    EXPECT_TRUE(code["plan::PlannerSettings"][key].is_number()) << key;
+  EXPECT_TRUE(code["plan::CostField"]["obstacle_threshold"].is_number());
+  EXPECT_TRUE(code["vessel::FollowOptions"]["lookahead_m"].is_number());
+  EXPECT_TRUE(code["vessel::FollowOptions"]["goal_tolerance_m"].is_number());
+  EXPECT_TRUE(code["survey::SurveyConfig"]["max_range_m"].is_number());
+  EXPECT_TRUE(code["study::RegretConfig"]["turns"].is_array());
+  EXPECT_TRUE(code["study::PathStudyConfig"]["dilation_m"].is_number());
+  ASSERT_EQ(m["scenarios"].size(), 6u);
+  EXPECT_EQ(m["scenarios"]["c"]["truth_hash"], scenario::load_scenario("c", SAFEPATH_SCENARIO_DIR).truth.content_hash());
+  EXPECT_TRUE(m["units"].is_array());
+  // Byte-identical for the same inputs.
+  const std::string again = dir.file("again.json");
+  ASSERT_EQ(std::system((std::string(SAFEPATH_BINARY_DIR) + "/bench/manifest --out " + again + " --since 0 2>/dev/null").c_str()), 0);
+  EXPECT_EQ(safepath::testing::slurp(out), safepath::testing::slurp(again));
 }
 
 }  // namespace
