@@ -13,6 +13,7 @@
 #include "safepath/io/error.hpp"
 #include "safepath/io/hash.hpp"
 #include "safepath/io/manifest.hpp"
+#include "safepath/io/sweep.hpp"
 
 #ifndef SAFEPATH_LIBRARY_SOURCE_DIR
 #define SAFEPATH_LIBRARY_SOURCE_DIR ""
@@ -91,6 +92,7 @@ std::string settings_hash_of(const std::string& unit_file) {
 
 UnitStore::UnitStore(std::string dir, std::string settings_key)
     : dir_(std::move(dir)), settings_key_(std::move(settings_key)) {
+  if (unit_check_started()) return;  // a check writes nothing, not even a folder (io/sweep.hpp)
   std::error_code ec;
   std::filesystem::create_directories(dir_, ec);
   if (ec) throw InputError(dir_, "output folder", "a folder that can be created (" + ec.message() + ")");

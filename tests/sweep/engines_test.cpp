@@ -75,7 +75,8 @@ TEST(SweepEngines, GnuParallelRerunsOnlyTheFailedUnit) {
   // alone (--resume-failed) and the merge is whole again.
   std::vector<std::string> units;
   for (const auto& e : fs::directory_iterator(swept + "/data/units/kernel_rmse"))
-    if (e.path().filename().string().rfind("b_matern3_seed1_", 0) == 0) units.push_back(e.path().string());
+    if (e.path().filename().string().rfind("b_matern3_seed1_", 0) == 0 && e.path().extension() == ".csv")
+      units.push_back(e.path().string());  // not the units' provenance records (.prov)
   ASSERT_EQ(units.size(), 3u);  // rows, timing, regret
   for (const auto& u : units) fs::remove(u);
   std::istringstream log(slurp(state + "/joblog"));

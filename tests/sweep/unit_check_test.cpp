@@ -75,12 +75,12 @@ TEST_F(UnitCheck, PassesOnUnitsSavedUnderTheseSettingsAndWritesNothing) {
 }
 
 TEST_F(UnitCheck, OtherSettingsFailNamingTheFileAndTheDifference) {
-  // The same study asked for 3 turns: HEAD's key says turns=3, the units turns=2.
-  const Output r = check("--turns 3 ");
+  // The same study recording every 2nd turn: HEAD's key says eval_every=2, the units eval_every=1.
+  const Output r = check("--eval-every 2 ");
   EXPECT_EQ(r.exit_code, 1) << r.err;
   EXPECT_EQ(lines(r.out), 2) << r.out;  // one line per stale unit file
   for (const auto& f : unit_files(units_)) {
-    EXPECT_NE(r.out.find(f.filename().string() + ": stale: settings differ from HEAD's: turns=2 -> 3\n"),
+    EXPECT_NE(r.out.find(f.filename().string() + ": stale: settings differ from HEAD's: eval_every=1 -> 2\n"),
               std::string::npos)
         << r.out;
   }
@@ -142,10 +142,10 @@ TEST_F(UnitCheck, AManifestStandsInForAnAbsentUnitsFolder) {
   Output r = check("--units-record " + out_ + "/manifest.json ");
   EXPECT_EQ(r.exit_code, 0) << r.out << r.err;
   EXPECT_NE(r.err.find("records it): 2 unit files, 0 stale, 0 missing"), std::string::npos) << r.err;
-  r = check("--turns 3 --units-record " + out_ + "/manifest.json ");
+  r = check("--eval-every 2 --units-record " + out_ + "/manifest.json ");
   EXPECT_EQ(r.exit_code, 1);
   EXPECT_EQ(lines(r.out), 2) << r.out;
-  EXPECT_NE(r.out.find("records it): settings differ from HEAD's: turns=2 -> 3"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("records it): settings differ from HEAD's: eval_every=1 -> 2"), std::string::npos) << r.out;
   // Without the record, nothing stands behind the results.
   r = check();
   EXPECT_EQ(r.exit_code, 1);
