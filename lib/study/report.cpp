@@ -320,6 +320,9 @@ void write_report(const std::string& dir) {
              "GP: NLML + gradient and covariance time vs n per kernel (log-log, fitted exponents), Cholesky vs "
              "matrix-multiply GFLOP/s, grid prediction");
     r.figure("figures/timing_planners.png", "Planner and simulator times");
+    if (r.exists("figures/timing_vecchia.png") && sources.mixed)
+      r.text("*From a `SAFEPATH_TIMING_LARGE=1` run, not necessarily the one above: the figure records no commit "
+             "(the Vecchia whole-survey table below names its run's).*");
     if (r.exists("figures/timing_vecchia.png"))
       r.figure("figures/timing_vecchia.png",
                "Vecchia GP: time per sample vs samples, surveys of a 1024 m field (SAFEPATH_TIMING_LARGE=1)");
