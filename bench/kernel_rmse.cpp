@@ -50,6 +50,22 @@ int main(int argc, char** argv) {
   app.add_flag("--raw-samples", raw_samples, "Every sonar sample, unbinned (instead of --bin); needs --inference vecchia");
   io::InferenceFlags inference;
   inference.add_to(app);
+  // Sensitivity variants of the paper's method (docs/design.md §4.3, nn); the
+  // defaults are the paper's. Checked after parsing (study::parse_*), so a bad
+  // value is one line naming the flag, the value and what was expected.
+  std::string input_frame = "raw", refit_box = "3";
+  app.add_option("--input-frame", input_frame,
+                 "GP input coordinates: raw (the field's metres, the paper's) or centred (centred on the field, "
+                 "its longer side mapped to [-1, 1]; lengths start at 10 m in that unit)")
+      ->capture_default_str();
+  app.add_option("--refit-box", refit_box,
+                 "Each refit keeps every hyperparameter in [old/f, f*old]: f > 1 (3 = the paper's +-200 %) or none")
+      ->capture_default_str();
+  std::string prediction = "kernel";
+  app.add_option("--prediction", prediction,
+                 "Grid prediction: kernel (each kernel's own: the local GP on 10 neighbours for nn, kernels.def) or "
+                 "exact (the exact GP for every kernel)")
+      ->capture_default_str();
   app.add_option("--lane-spacing", cfg.survey.lane_spacing_m, "Distance between survey legs, m")->check(io::positive())->capture_default_str();
   app.add_option("--snapshot-turn", cfg.snapshot_turn, "Save the predicted field after this turn")->check(io::whole_at_least(1))->capture_default_str();
   app.add_option("--snapshot-kernels", snapshot_text, "Kernels whose predicted fields are saved, as --kernels")
@@ -95,6 +111,11 @@ int main(int argc, char** argv) {
       if (app.count("--eval-every") == 0) cfg.eval_every = 4;
       if (app.count("--regret-iterations") == 0) cfg.regret.rrt_iterations = 1500;
     }
+    cfg.input_frame = study::parse_input_frame(input_frame, "--input-frame");
+    cfg.refit_box = study::parse_refit_box(refit_box, "--refit-box");
+    if (prediction != "kernel" && prediction != "exact")
+      throw io::InputError("--prediction", "'" + prediction + "'", "kernel or exact");
+    cfg.exact_prediction = prediction == "exact";
     const gp::InferenceOptions how = inference.options();
     cfg.inference = how.method;
     cfg.vecchia = how.vecchia;

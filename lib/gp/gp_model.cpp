@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
+#include <stdexcept>
 #include <map>
 #include <utility>
 
@@ -17,6 +19,19 @@ GpModel::GpModel(const std::string& kernel_name, GpModelOptions options) : optio
   inference.local_neighbours =
       options_.local_neighbours < 0 ? kernel_info(kernel_name).local_neighbours : options_.local_neighbours;
   gp_ = make_regression(make_kernel(kernel_name), options_.initial_log_sn, inference);
+  if (options_.length_unit_m != 1.0) {
+    if (!(options_.length_unit_m > 0.0) || !std::isfinite(options_.length_unit_m))
+      throw std::invalid_argument("GpModel: length_unit_m must be positive and finite");
+    Eigen::VectorXd h = gp_->hyper();
+    const std::vector<std::string> names = gp_->hyper_names();
+    const std::string suffix = "log_ell";
+    for (Eigen::Index i = 0; i < h.size(); ++i) {
+      const std::string& n = names[static_cast<std::size_t>(i)];
+      if (n.size() >= suffix.size() && n.compare(n.size() - suffix.size(), suffix.size(), suffix) == 0)
+        h[i] -= std::log(options_.length_unit_m);
+    }
+    gp_->set_hyper(h);
+  }
 }
 
 TurnUpdate GpModel::update(int turn, const Eigen::MatrixXd& X, const Eigen::VectorXd& y) {

@@ -19,6 +19,12 @@ namespace safepath::gp {
 
 struct GpModelOptions {
   double initial_log_sn = -2.302585092994045684;  // log 0.1 (kernel's own initial ell = 10, sf = 1)
+  // The inputs' length unit in metres (1 = metres). A study that feeds the GP
+  // scaled coordinates (say the field's half-extent as the unit) keeps the
+  // start of 10 m: every length hyperparameter (a name ending in "log_ell")
+  // starts at log(10 m / unit). For a stationary kernel the fit is then the
+  // metre fit expressed in the new unit; for `nn` the unit changes the model.
+  double length_unit_m = 1.0;
   // The paper's exact GP, or the Vecchia approximation with these settings.
   InferenceMethod inference = InferenceMethod::Exact;
   VecchiaOptions vecchia;

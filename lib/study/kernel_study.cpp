@@ -3,7 +3,9 @@
 #include <algorithm>
 #include <chrono>
 #include <memory>
+#include <cerrno>
 #include <cmath>
+#include <cstdlib>
 #include <set>
 #include <sstream>
 #include <thread>
@@ -57,6 +59,10 @@ void run_unit(const Unit& u, const KernelStudyConfig& cfg, const io::UnitStore& 
   // Refits are written for the path study to read, never read here: the
   // timing rows must time them.
   options.refit_memo = {refits, false};
+  const FrameMap frame = frame_map(cfg.input_frame, truth);
+  options.length_unit_m = frame.unit;
+  options.fit.max_factor = cfg.refit_box;
+  if (cfg.exact_prediction) options.local_neighbours = 0;
   SurveyedGp run(truth, cfg.survey, u.seed, u.kernel, options);
   auto& sv = run.survey;
   auto& model = run.model;
@@ -66,7 +72,11 @@ void run_unit(const Unit& u, const KernelStudyConfig& cfg, const io::UnitStore& 
   const int snapshot = std::min(cfg.snapshot_turn, last);
   const bool snapshots =
       std::find(cfg.snapshot_kernels.begin(), cfg.snapshot_kernels.end(), u.kernel) != cfg.snapshot_kernels.end();
-  const gp::GridGeometry grid = grid_of(truth);
+  // The prediction grid in the GP's frame (the raw frame: the field's own).
+  gp::GridGeometry grid = grid_of(truth);
+  if (cfg.input_frame != InputFrame::Raw)
+    grid = {grid.cols, grid.rows, grid.cell / frame.unit, (grid.x0 - frame.cx) / frame.unit,
+            (grid.y0 - frame.cy) / frame.unit};
   const std::string where = u.scenario->id + "/" + u.kernel + "/seed " + std::to_string(u.seed);
   std::set<int> checkpoints;
   std::unique_ptr<RegretScorer> regret;
@@ -82,7 +92,12 @@ void run_unit(const Unit& u, const KernelStudyConfig& cfg, const io::UnitStore& 
     const int t = sv.turns_done();
     const bool record = recorded.count(t) > 0, snap = snapshots && t == snapshot, check = checkpoints.count(t) > 0;
     if (!record && !snap && !check && !model.schedule().should_refit(t)) continue;
-    const survey::Observations obs = sv.observations();
+    survey::Observations obs = sv.observations();
+    if (cfg.input_frame != InputFrame::Raw) {
+      obs.X.col(0).array() -= frame.cx;
+      obs.X.col(1).array() -= frame.cy;
+      obs.X /= frame.unit;
+    }
     gp::TurnUpdate update;
     try {
       update = model.update(t, obs.X, obs.y);
@@ -139,6 +154,11 @@ std::string settings_key(const KernelStudyConfig& c) {
   // Only a non-exact inference extends the key with its settings, and only
   // the exact GP's numerics version, so a change to one path keeps the
   // other's units (the Vecchia study's take about an hour).
+  // The sensitivity variants only where they differ from the paper's method,
+  // so the default key (and every unit saved under it) stays as it was.
+  if (c.input_frame != InputFrame::Raw) k << " input_frame=centred";
+  if (c.refit_box != 3.0) k << " refit_box=" << (c.refit_box > 1.0 ? io::format_number(c.refit_box) : "none");
+  if (c.exact_prediction) k << " prediction=exact";
   if (c.inference != gp::InferenceMethod::Exact)
     k << " inference=" << gp::settings_key({c.inference, c.vecchia, 0});
   else
@@ -147,6 +167,29 @@ std::string settings_key(const KernelStudyConfig& c) {
 }
 
 }  // namespace
+
+FrameMap frame_map(InputFrame frame, const field::Field& f) {
+  if (frame == InputFrame::Raw) return {};
+  const double w = f.cols() * f.cell_size(), h = f.rows() * f.cell_size();
+  return {f.x0() + 0.5 * w, f.y0() + 0.5 * h, 0.5 * std::max(w, h)};
+}
+
+InputFrame parse_input_frame(const std::string& text, const std::string& flag) {
+  if (text == "raw") return InputFrame::Raw;
+  if (text == "centred") return InputFrame::Centred;
+  throw io::InputError(flag, "'" + text + "'", "raw or centred");
+}
+
+double parse_refit_box(const std::string& text, const std::string& flag) {
+  if (text == "none") return 0.0;
+  const char* begin = text.c_str();
+  char* end = nullptr;
+  errno = 0;
+  const double v = std::strtod(begin, &end);
+  if (text.empty() || end != begin + text.size() || errno != 0 || !std::isfinite(v) || !(v > 1.0))
+    throw io::InputError(flag, "'" + text + "'", "a factor > 1 (new in [old/f, f*old]; 3 = the paper's) or none");
+  return v;
+}
 
 std::vector<int> recorded_turns(int last_turn, int eval_every) {
   std::vector<int> turns;

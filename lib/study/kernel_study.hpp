@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "safepath/field/field.hpp"
 #include "safepath/gp/inference.hpp"
 #include "safepath/io/sweep.hpp"
 #include "safepath/scenario/scenario.hpp"
@@ -16,6 +17,25 @@
 #include "safepath/survey/lawnmower.hpp"
 
 namespace safepath::study {
+
+// The GP's input coordinates (docs/design.md §4.3, "nn sensitivity"). Raw: the
+// field's metre coordinates, as they are (the paper's, via GPML covNNone).
+// Centred: centred on the field and divided by half its longer side, so the
+// field spans [-1, 1] along it; length hyperparameters start at 10 m in that
+// unit (gp::GpModelOptions::length_unit_m), so a stationary kernel fits the
+// same model either way and only a non-stationary one (nn) changes.
+enum class InputFrame { Raw, Centred };
+
+// The frame's map x' = (x - centre) / unit for a field.
+struct FrameMap {
+  double cx = 0.0, cy = 0.0, unit = 1.0;
+};
+FrameMap frame_map(InputFrame frame, const field::Field& f);
+
+// The flags' texts: "raw"/"centred" and a box factor > 1 or "none" (0).
+// Anything else: io::InputError naming `flag`, the value and what was expected.
+InputFrame parse_input_frame(const std::string& text, const std::string& flag);
+double parse_refit_box(const std::string& text, const std::string& flag);
 
 struct KernelStudyConfig {
   std::vector<std::string> scenarios{"a", "b", "c", "d", "e", "f"};
@@ -28,6 +48,14 @@ struct KernelStudyConfig {
   // The paper's exact GP, or Vecchia (gp/vecchia.hpp) with these settings.
   gp::InferenceMethod inference = gp::InferenceMethod::Exact;
   gp::VecchiaOptions vecchia;
+  // Sensitivity variants of the paper's method (docs/design.md §4.3, nn): the
+  // input frame, the refit box (the factor of gp::FitOptions::max_factor; 3 =
+  // the paper's +-200 %, 0 = no box) and the exact GP's prediction for every
+  // kernel (false: each kernel's own, the local GP of `nn`). The defaults are
+  // the paper's and leave every output and the unit store's key as they were.
+  InputFrame input_frame = InputFrame::Raw;
+  double refit_box = 3.0;
+  bool exact_prediction = false;
   int snapshot_turn = 36;  // predicted fields saved after this turn (the paper's Fig. 3) ...
   std::vector<std::string> snapshot_kernels{"matern_add", "se"};  // ... for these kernels
   // The regret study (study/kernel_regret.hpp) at these checkpoints, off
