@@ -221,6 +221,13 @@ const std::vector<Case> kCatalogue = {
     {"iterations_zero", "path_study", "--scenarios {d}/ok.asc --iterations 0", 2, {"--iterations: a whole number >= 1"}},
     {"turns_negative", "survey", "--out {d}/out --scenarios {d}/ok.asc --turns -1", 2, {"--turns: a whole number >= 0, found '-1'"}},
     {"bin_zero", "kernel_rmse", kKernelSmall + "--scenarios {d}/ok.asc --bin 0", 2, {"--bin: a number > 0, found '0'"}},
+    // the nn sensitivity variants (docs/design.md §4.3, nn) and their table
+    {"input_frame_unknown", "kernel_rmse", kKernelSmall + "--scenarios {d}/ok.asc --input-frame centered", 2, {"--input-frame: 'centered': raw or centred"}},
+    {"refit_box_one", "kernel_rmse", kKernelSmall + "--scenarios {d}/ok.asc --refit-box 1", 2, {"--refit-box: '1': a factor > 1", "or none"}},
+    {"refit_box_text", "kernel_rmse", kKernelSmall + "--scenarios {d}/ok.asc --refit-box off", 2, {"--refit-box: 'off': a factor > 1"}},
+    {"prediction_unknown", "kernel_rmse", kKernelSmall + "--scenarios {d}/ok.asc --prediction local", 2, {"--prediction: 'local': kernel or exact"}},
+    {"nn_variant_without_name", "nn_sensitivity", "--main {d}/nope.csv --variant {d}/v.csv --tables {d}/out", 2, {"--variant: '{d}/v.csv': name=path"}},
+    {"nn_main_missing", "nn_sensitivity", "--main {d}/nope.csv --variant x={d}/v.csv --tables {d}/out", 2, {"{d}/nope.csv"}},
     {"threads_negative", "gp_fit", "--out {d}/out --train {d}/train_good.csv --threads -2", 2, {"--threads: a whole number >= 0"}},
     {"grid_size_too_small", "make_scenarios", "--out {d}/out --size 4", 2, {"--size: a whole number in [8, 4096], found '4'"}},
     {"time_step_too_large", "follow", "--out {d}/out/t.csv --path {d}/path_good.csv --dt 1", 2, {"--dt: a number in (0, 0.05], found '1'"}},
