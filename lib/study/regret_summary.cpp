@@ -14,6 +14,7 @@
 #include "safepath/io/csv.hpp"
 #include "safepath/io/error.hpp"
 #include "safepath/io/text.hpp"
+#include "safepath/study/verdict_robustness.hpp"
 
 namespace safepath::study {
 
@@ -399,12 +400,12 @@ void write_regret_tables(const std::string& regret_csv, const std::string& data_
   const ClaimCheck r1 = check_lowest_rmse_lowest_regret(rows, kAlpha, kPlanner, kPhase);
   write_claims(tables_dir, "regret_claims", {r1});
   {
-    io::CsvWriter rob(tables_dir + "/regret_robustness.csv", {"claim", "reading", "headline", "verdict", "found"});
+    std::vector<ReadingVerdict> readings;
     for (TieRule rule : {TieRule::Half, TieRule::Miss, TieRule::Hit, TieRule::LeftOut}) {
       const ClaimCheck c = rule == kR1TieRule ? r1 : check_lowest_rmse_lowest_regret(rows, kAlpha, kPlanner, kPhase, rule);
-      rob.row("R1", "ties " + to_string(rule), rule == kR1TieRule ? 1 : 0, c.verdict, c.found);
+      readings.push_back({"R1", "ties " + to_string(rule), rule == kR1TieRule, c.verdict, c.found});
     }
-    rob.commit();
+    write_robustness(tables_dir, "regret", readings);
   }
   md << "### Does the lowest-RMSE kernel give the safest, lowest-regret path?\n\n**" << r1.verdict
      << "** over the cells of all " << n_seeds << ": " << r1.found << ". Seed by seed it holds on "
