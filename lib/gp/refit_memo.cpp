@@ -153,7 +153,7 @@ FitResult fit_from_text(const std::string& text, const std::string& where) {
   return f;
 }
 
-RefitMemo::RefitMemo(const std::string& dir) : store_(dir, kFitNumerics) {}
+RefitMemo::RefitMemo(const std::string& dir) : store_(dir, kFitNumerics, /*keep_records=*/false) {}
 
 std::optional<FitResult> RefitMemo::find(const std::string& key) const {
   if (!store_.done(key)) return std::nullopt;

@@ -90,8 +90,8 @@ std::string settings_hash_of(const std::string& unit_file) {
 }
 
 
-UnitStore::UnitStore(std::string dir, std::string settings_key)
-    : dir_(std::move(dir)), settings_key_(std::move(settings_key)) {
+UnitStore::UnitStore(std::string dir, std::string settings_key, bool keep_records)
+    : dir_(std::move(dir)), settings_key_(std::move(settings_key)), keep_records_(keep_records) {
   if (unit_check_started()) return;  // a check writes nothing, not even a folder (io/sweep.hpp)
   std::error_code ec;
   std::filesystem::create_directories(dir_, ec);
@@ -113,7 +113,8 @@ void UnitStore::save(const std::string& unit, const std::string& rows) const {
   // The record first: a unit is done once its rows exist, and then its record
   // does too (a record without rows is overwritten when the unit is redone).
   const UnitRecord& rev = build_revision();
-  write_file_atomically(record_path(file(unit)), std::string(kRecordHeader) + "\ncommit " + rev.commit + "\ndirty " +
+  if (keep_records_)
+    write_file_atomically(record_path(file(unit)), std::string(kRecordHeader) + "\ncommit " + rev.commit + "\ndirty " +
                                                      (rev.dirty ? "true" : "false") + "\nsettings " + settings_key_ +
                                                      "\n");
   write_file_atomically(file(unit), rows);

@@ -35,7 +35,9 @@ class UnitStore {
   // `dir` holds one file per finished unit; `settings_key` names the settings
   // the units were computed with: units saved under other settings are stale
   // and recomputed.
-  UnitStore(std::string dir, std::string settings_key);
+  // keep_records = false for a cache whose entries no result stands on (the
+  // refit memo): its files are then only the entries.
+  UnitStore(std::string dir, std::string settings_key, bool keep_records = true);
 
   bool done(const std::string& unit) const;
   // Saves the rows (CSV body lines without the header) of a finished unit,
@@ -59,6 +61,7 @@ class UnitStore {
   std::string file(const std::string& unit) const;
   std::string dir_;
   std::string settings_key_;
+  bool keep_records_ = true;
 };
 
 // "<dir>/x.<hash>.csv" -> "<dir>/x.<hash>.prov": where a unit file's record is.
