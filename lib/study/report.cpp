@@ -270,6 +270,12 @@ void write_report(const std::string& dir) {
          "defines them.");
   r.heading(3, "Kernel claims (K1–K4)");
   r.table("tables/kernel_claims.md", "the kernel study did not run");
+  r.heading(3, "K3 and the nn kernel's inputs");
+  r.text("nn's RMSE leaves [0, 1] because the paper's covNNone on raw metre coordinates extrapolates far into the "
+         "part of the field the survey has not reached (docs/design.md §4.3, nn). K3 is judged again with nn rerun "
+         "on inputs centred and scaled to the field, and with no ±200 % box on its refits; every other kernel's "
+         "rows are the main run's.");
+  r.table("tables/nn_sensitivity.md", "the nn sensitivity runs did not run");
   r.heading(3, "Planning claims (P1–P7)");
   r.table("tables/path_claims.md", "the path study did not run", claims_preamble());  // shown once, above
   r.heading(3, "Verdict robustness");
