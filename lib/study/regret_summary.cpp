@@ -189,10 +189,10 @@ std::vector<RegretRow> read_regret_rows(const std::string& csv) {
 }
 
 std::optional<Outcome> outcome_of(const RegretRow& r) {
-  if (r.safety == "safe") return Outcome{0, r.relative_regret};
-  if (r.safety == "margin") return Outcome{1, r.margin_m};
-  if (r.safety == "unsolved") return Outcome{2, 0.0};
-  if (r.safety == "unsafe") return Outcome{3, r.unsafe_m};
+  if (r.safety == "safe") return Outcome{Tier::Safe, r.relative_regret};
+  if (r.safety == "margin") return Outcome{Tier::Margin, r.margin_m};
+  if (r.safety == "unsafe") return Outcome{Tier::Unsafe, r.unsafe_m};
+  if (r.safety == "unsolved") return Outcome{Tier::Unsolved, 0.0};
   return std::nullopt;
 }
 
@@ -323,42 +323,55 @@ void write_regret_tables(const std::string& regret_csv, const std::string& data_
         "regret is never negative. A plan is **unsafe** if it crosses a truth cell above the threshold (reported as a "
         "rate and in metres, never as a cost), **margin** if it crosses none but enters the dilated truth's "
         "obstacles, which the oracle keeps out of (infinite cost), and **unsolved** without a plan. Kernels are "
-        "compared cell by cell (scenario × checkpoint × seed): safe plans by regret, then margin plans, then no "
-        "plan, then unsafe plans; equal outcomes tie. A\\*, α = 0.75, planned paths unless stated; "
+        "compared cell by cell (scenario × checkpoint × seed): safe plans by regret, then margin plans, then unsafe "
+        "plans, then no plan (a kernel that fails to plan ranks last); equal outcomes tie. A\\*, α = 0.75, planned "
+        "paths unless stated; "
      << n_seeds << ". The earlier measure (cost on the undilated truth, which a path through an obstacle can undercut) "
         "is kept in kernel_regret.csv as `*_undilated` only.\n\n";
 
   // 1. Rankings per checkpoint.
   md << "### Kernels ranked safety first, beside their RMSE, per checkpoint\n\n"
-        "Per turn, over scenarios and seeds: the unsafe rate, then the mean outcome rank (1 = the best of the "
-        "kernels in a cell; ties share their mean rank), with the mean relative regret of the safe plans; beside the "
-        "ranking by mean RMSE. ρ is Spearman's rank correlation between RMSE and outcome rank across kernels within "
+        "Per turn, over scenarios and seeds: the share of safe plans (a plan through an obstacle and a missing plan "
+        "both count against it), then the mean outcome rank (1 = the best of the kernels in a cell; ties share their "
+        "mean rank), with the unsafe rate and the mean relative regret of the safe plans; beside the ranking by mean "
+        "RMSE. ρ is Spearman's rank correlation between RMSE and outcome rank across kernels within "
         "a cell, averaged over the cells where both vary (+1: the RMSE order is the outcome order).\n\n"
-        "| turn | safety first, then regret (best first): kernel unsafe % / mean rank / regret of safe plans | by RMSE "
-        "(lowest first) | ρ |\n|---|---|---|---|\n";
+        "| turn | safety first, then regret (best first): kernel safe % / unsafe % / mean rank / regret of safe plans | "
+        "by RMSE (lowest first) | ρ |\n|---|---|---|---|\n";
+  // A kernel's standing: first the share of its plans that are safe (a plan
+  // that enters an obstacle and a missing plan both count against it, so
+  // failing to plan never ranks a kernel above one that plans safely), then
+  // its mean outcome rank.
   struct Standing {
     std::string kernel;
-    double unsafe_rate, mean_rank, safe_regret, rmse;
+    double safe_rate, unsafe_rate, mean_rank, safe_regret, rmse;
   };
   const auto standings = [&](const std::function<bool(const CellKey&)>& keep) {
     std::map<std::string, std::vector<double>> rank, regret, rmse;
-    std::map<std::string, std::pair<std::size_t, std::size_t>> unsafe;  // unsafe, plans
+    struct Count {
+      std::size_t safe = 0, unsafe = 0, plans = 0;
+    };
+    std::map<std::string, Count> count;
     for (const auto& [key, ks] : cells) {
       if (!keep(key)) continue;
       const auto r = ranks_in(ks);
       for (const auto& [k, e] : ks) {
         rank[k].push_back(r.at(k)), rmse[k].push_back(e.rmse);
-        unsafe[k].first += e.outcome.tier == 3, ++unsafe[k].second;
-        if (e.outcome.tier == 0) regret[k].push_back(e.outcome.value);
+        Count& c = count[k];
+        c.safe += e.outcome.tier == Tier::Safe, c.unsafe += e.outcome.tier == Tier::Unsafe, ++c.plans;
+        if (e.outcome.tier == Tier::Safe) regret[k].push_back(e.outcome.value);
       }
     }
     std::vector<Standing> out;
     for (const auto& k : kernels)
-      if (unsafe.count(k))
-        out.push_back({k, static_cast<double>(unsafe[k].first) / static_cast<double>(unsafe[k].second),
-                       mean_of(rank[k]), mean_of(regret[k]), mean_of(rmse[k])});
+      if (count.count(k)) {
+        const Count& c = count[k];
+        const double n = static_cast<double>(c.plans);
+        out.push_back({k, static_cast<double>(c.safe) / n, static_cast<double>(c.unsafe) / n, mean_of(rank[k]),
+                       mean_of(regret[k]), mean_of(rmse[k])});
+      }
     std::sort(out.begin(), out.end(), [](const Standing& a, const Standing& b) {
-      return std::tie(a.unsafe_rate, a.mean_rank, a.kernel) < std::tie(b.unsafe_rate, b.mean_rank, b.kernel);
+      return std::make_tuple(-a.safe_rate, a.mean_rank, a.kernel) < std::make_tuple(-b.safe_rate, b.mean_rank, b.kernel);
     });
     return out;
   };
@@ -370,8 +383,8 @@ void write_regret_tables(const std::string& regret_csv, const std::string& data_
     const R1Counts c = count_cells(at_turn);
     md << "| " << t << " |";
     for (std::size_t i = 0; i < st.size(); ++i)
-      md << (i ? "," : "") << " " << st[i].kernel << " " << pct(st[i].unsafe_rate, 0) << " / "
-         << fixed(st[i].mean_rank, 2) << " / " << pct(st[i].safe_regret, 1);
+      md << (i ? "," : "") << " " << st[i].kernel << " " << pct(st[i].safe_rate, 0) << " / "
+         << pct(st[i].unsafe_rate, 0) << " / " << fixed(st[i].mean_rank, 2) << " / " << pct(st[i].safe_regret, 1);
     std::sort(st.begin(), st.end(), [](const Standing& a, const Standing& b) { return a.rmse < b.rmse; });
     md << " |";
     for (std::size_t i = 0; i < st.size(); ++i) md << (i ? " <" : "") << " " << st[i].kernel << " " << fixed(st[i].rmse, 4);
@@ -435,8 +448,8 @@ void write_regret_tables(const std::string& regret_csv, const std::string& data_
           if (std::get<0>(key) == s && std::get<1>(key) == t && ks.count(k)) {
             any = true;
             const Outcome& o = ks.at(k).outcome;
-            all_safe = all_safe && o.tier == 0;
-            if (o.tier == 0) v.push_back(o.value);
+            all_safe = all_safe && o.tier == Tier::Safe;
+            if (o.tier == Tier::Safe) v.push_back(o.value);
           }
         if (!any) continue;
         ts.push_back(t), rel.push_back(all_safe ? mean_of(v) : kNaN);
@@ -482,7 +495,7 @@ void write_regret_tables(const std::string& regret_csv, const std::string& data_
   // 4. The comparison page: every kernel on both scores, with seed spreads.
   struct Score {
     std::string kernel;
-    double unsafe_rate = kNaN, margin_rate = kNaN, unsolved_rate = kNaN, mean_rank = kNaN;
+    double safe_rate = kNaN, unsafe_rate = kNaN, margin_rate = kNaN, unsolved_rate = kNaN, mean_rank = kNaN;
     MeanSd rmse, regret, final_regret, unsafe_exec;
     std::size_t plans = 0;
   };
@@ -490,11 +503,11 @@ void write_regret_tables(const std::string& regret_csv, const std::string& data_
   const std::vector<Standing> overall = standings([](const CellKey&) { return true; });
   for (const auto& st : overall) {
     Score sc;
-    sc.kernel = st.kernel, sc.unsafe_rate = st.unsafe_rate, sc.mean_rank = st.mean_rank;
+    sc.kernel = st.kernel, sc.safe_rate = st.safe_rate, sc.unsafe_rate = st.unsafe_rate, sc.mean_rank = st.mean_rank;
     std::size_t margin = 0, unsolved = 0;
     for (const auto& [key, ks] : cells)
-      if (ks.count(st.kernel)) ++sc.plans, margin += ks.at(st.kernel).outcome.tier == 1,
-                                            unsolved += ks.at(st.kernel).outcome.tier == 2;
+      if (ks.count(st.kernel)) ++sc.plans, margin += ks.at(st.kernel).outcome.tier == Tier::Margin,
+                                            unsolved += ks.at(st.kernel).outcome.tier == Tier::Unsolved;
     sc.margin_rate = sc.plans ? static_cast<double>(margin) / static_cast<double>(sc.plans) : kNaN;
     sc.unsolved_rate = sc.plans ? static_cast<double>(unsolved) / static_cast<double>(sc.plans) : kNaN;
     std::vector<double> rm, rel, fin, un;
@@ -504,7 +517,7 @@ void write_regret_tables(const std::string& regret_csv, const std::string& data_
         if (std::get<2>(key) == seed && ks.count(st.kernel)) {
           const Entry& e = ks.at(st.kernel);
           a.push_back(e.rmse);
-          if (e.outcome.tier == 0) {
+          if (e.outcome.tier == Tier::Safe) {
             b.push_back(e.outcome.value);
             if (std::get<1>(key) == turns.back()) c.push_back(e.outcome.value);
           }
@@ -524,13 +537,14 @@ void write_regret_tables(const std::string& regret_csv, const std::string& data_
       << "Scenarios " << scenarios.size() << ", seeds " << seeds.size() << ", checkpoints";
   for (int t : turns) cmp << " " << t;
   cmp << ". A\\*, α = 0.75, planned paths, scored on the truth safety first (kernel_regret.md says how). Kernels are "
-         "ranked by the rate of plans through a truth obstacle, then by the mean outcome rank over every scenario × "
-         "checkpoint × seed cell (1 = best; no plan ranks below every plan that keeps out of truth obstacles, and "
+         "ranked by the share of their plans that are safe (a plan through a truth obstacle, one into the dilated "
+         "truth's and a missing plan all count against it, so failing to plan never ranks a kernel above one that "
+         "plans safely), then by the mean outcome rank over every scenario × checkpoint × seed cell (1 = best; "
          "ties share their rank). Relative regret is over safe plans only: a mean per seed, then mean ± sd over "
          "seeds. Unsafe metres are those the vessel drove through truth obstacles when following the plan.\n\n"
-         "| rank | kernel | unsafe plans | margin plans | no plan | mean outcome rank | relative regret (safe plans) "
-         "| at the last turn | RMSE | rank by RMSE | unsafe m (executed) |\n"
-         "|---|---|---|---|---|---|---|---|---|---|---|\n";
+         "| rank | kernel | safe plans | unsafe plans | margin plans | no plan | mean outcome rank | relative regret "
+         "(safe plans) | at the last turn | RMSE | rank by RMSE | unsafe m (executed) |\n"
+         "|---|---|---|---|---|---|---|---|---|---|---|---|\n";
   const auto pct_sd = [](const MeanSd& m) {
     MeanSd p{100 * m.mean, 100 * m.sd, m.n};
     return format_mean_sd(p, 2) + " %";
@@ -539,7 +553,8 @@ void write_regret_tables(const std::string& regret_csv, const std::string& data_
     const Score& s = scores[i];
     const auto rank_rmse = std::find_if(by_rmse.begin(), by_rmse.end(), [&](const Score& x) { return x.kernel == s.kernel; }) -
                            by_rmse.begin() + 1;
-    cmp << "| " << i + 1 << " | " << s.kernel << " | " << pct(s.unsafe_rate, 1) << " | " << pct(s.margin_rate, 1)
+    cmp << "| " << i + 1 << " | " << s.kernel << " | " << pct(s.safe_rate, 1) << " | " << pct(s.unsafe_rate, 1) << " | "
+        << pct(s.margin_rate, 1)
         << " | " << pct(s.unsolved_rate, 1) << " | " << fixed(s.mean_rank, 2) << " | " << pct_sd(s.regret) << " | "
         << pct_sd(s.final_regret) << " | " << format_mean_sd(s.rmse, 4) << " | " << rank_rmse << " | "
         << format_mean_sd(s.unsafe_exec, 2) << " |\n";

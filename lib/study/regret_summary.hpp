@@ -26,11 +26,13 @@ std::vector<RegretRow> read_regret_rows(const std::string& csv);
 
 // How a plan ranks among the kernels' plans for the same scenario, seed and
 // checkpoint, safety first: safe plans by relative regret, then plans that
-// enter the dilated truth's obstacles (by metres), then no plan, then plans
-// through a truth obstacle (by metres). Lower is better; equal outcomes tie.
+// enter the dilated truth's obstacles (by metres), then plans through a truth
+// obstacle (by metres), then no plan: a kernel that fails to deliver a plan
+// ranks last, never above one that delivers. Lower is better; equal outcomes tie.
+enum class Tier { Safe = 0, Margin = 1, Unsafe = 2, Unsolved = 3 };
 struct Outcome {
-  int tier = 0;        // 0 safe, 1 margin, 2 unsolved, 3 unsafe
-  double value = 0.0;  // relative regret, margin metres, 0, unsafe metres
+  Tier tier = Tier::Safe;
+  double value = 0.0;  // relative regret, margin metres, unsafe metres, 0
 };
 // nullopt for a row with nothing to rank (no_oracle).
 std::optional<Outcome> outcome_of(const RegretRow& row);

@@ -8,6 +8,7 @@
 
 #include <cmath>
 #include <filesystem>
+#include <fstream>
 #include <sstream>
 
 #include "safepath/field/esri_ascii.hpp"
@@ -136,11 +137,10 @@ TEST(Regret, APathThroughAnUnseenObstacleIsUnsafeNotCheaper) {
   // The earlier measure, kept as a labelled column, scores the same path below
   // the oracle: the defect the safety-first scoring removes.
   EXPECT_LT(std::stod(planned[p.col("regret_undilated")]), 0.0);
-  RegretRow row;
+  RegretRow row, safe;
   row.safety = planned[p.col("safety")], row.unsafe_m = std::stod(planned[p.col("unsafe_m")]);
-  RegretRow unsolved;
-  unsolved.safety = "unsolved";
-  EXPECT_TRUE(better_outcome(*outcome_of(unsolved), *outcome_of(row)));  // no plan beats driving through one
+  safe.safety = "safe", safe.relative_regret = 10.0;  // however dear
+  EXPECT_TRUE(better_outcome(*outcome_of(safe), *outcome_of(row)));
 }
 
 TEST(RegretSummary, OutcomesRankSafetyFirstThenRegret) {
@@ -151,9 +151,9 @@ TEST(RegretSummary, OutcomesRankSafetyFirstThenRegret) {
   };
   EXPECT_TRUE(better_outcome(of("safe", 0.01), of("safe", 0.02)));
   EXPECT_TRUE(better_outcome(of("safe", 5.0), of("margin", 0, 0, 0.5)));  // any safe plan beats a margin one
-  EXPECT_TRUE(better_outcome(of("margin", 0, 0, 3), of("unsolved", 0)));
-  EXPECT_TRUE(better_outcome(of("unsolved", 0), of("unsafe", 0, 0.25)));
+  EXPECT_TRUE(better_outcome(of("margin", 0, 0, 3), of("unsafe", 0, 0.25)));
   EXPECT_TRUE(better_outcome(of("unsafe", 0, 1), of("unsafe", 0, 2)));
+  EXPECT_TRUE(better_outcome(of("unsafe", 0, 60), of("unsolved", 0)));  // no plan ranks last, never dropped
   EXPECT_TRUE(same_outcome(of("safe", 0.01), of("safe", 0.01)));
   EXPECT_FALSE(better_outcome(of("safe", 0.01), of("safe", 0.01)));
   EXPECT_TRUE(same_outcome(of("unsolved", 0), of("unsolved", 0)));
@@ -222,6 +222,30 @@ TEST(RegretSummary, LowestRmseLowestRegretIsCountedPerCellAndSeed) {
   EXPECT_EQ(n.misses, 4u);
   EXPECT_EQ(n.ties, 0u);
   EXPECT_NEAR(n.mean_rho, (8.0 - 4.0) / 12.0, 1e-12);  // +1 in hits, -1 in misses
+}
+
+TEST(RegretSummary, AKernelThatFailsToPlanNeverRanksAboveOneThatPlansSafely) {
+  // "blind" never plans (so never crosses an obstacle); "careful" plans safely
+  // in every cell but one, where it crosses an obstacle. Ranked on the unsafe
+  // rate alone, "blind" would come first.
+  TempDir dir;
+  std::ostringstream csv;
+  csv << RegretScorer::header() << "\n";
+  for (int turn : {6, 12, 18, 24}) {
+    const bool bad = turn == 24;
+    for (const char* phase : {"planned", "executed"}) {
+      csv << "a,careful,1," << turn << ",0.1,0.75,astar," << phase << ",solved," << (bad ? "unsafe" : "safe")
+          << ",100,100,0,0.01," << (bad ? "3" : "0") << ",0,1,0.5,101,100,1,0.01\n";
+      csv << "a,blind,1," << turn << ",0.3,0.75,astar," << phase << ",endpoint_blocked,unsolved"
+          << ",nan,100,nan,nan,nan,nan,nan,nan,nan,100,nan,nan\n";
+    }
+  }
+  const std::string rows = dir.write("kernel_regret.csv", csv.str());
+  write_regret_tables(rows, dir.path().string(), dir.path().string());
+  const std::string page = slurp(dir.file("kernel_compare.md"));
+  const auto careful = page.find("| 1 | careful |"), blind = page.find("| 2 | blind |");
+  EXPECT_NE(careful, std::string::npos) << page;
+  EXPECT_NE(blind, std::string::npos) << page;
 }
 
 TEST(RegretSummary, AnUnsafePlanIsAMissHoweverCheapAndTiesAreNotHits) {
