@@ -158,11 +158,18 @@ nlohmann::json store_manifest(const fs::path& dir, const std::string& rel, std::
 
 nlohmann::json units_manifest(const std::string& reports_dir, std::optional<long long> since) {
   const fs::path data = fs::path(reports_dir) / "data";
-  std::vector<fs::path> unit_dirs;  // .../units
+  // Every ".../units" folder below data/, at any depth (data/units,
+  // data/vecchia_raw/units, data/nn_sensitivity/centred/units, ...), not
+  // descending into the units folders themselves.
+  std::vector<fs::path> unit_dirs;
   std::error_code ec;
-  if (fs::is_directory(data / "units", ec)) unit_dirs.push_back(data / "units");
-  for (const auto& entry : fs::directory_iterator(data, ec))
-    if (entry.is_directory() && fs::is_directory(entry.path() / "units")) unit_dirs.push_back(entry.path() / "units");
+  if (fs::is_directory(data, ec))
+    for (auto it = fs::recursive_directory_iterator(data, ec); !ec && it != fs::recursive_directory_iterator();
+         it.increment(ec))
+      if (it->is_directory() && it->path().filename() == "units") {
+        unit_dirs.push_back(it->path());
+        it.disable_recursion_pending();
+      }
   std::vector<std::pair<std::string, fs::path>> stores;
   for (const auto& u : unit_dirs)
     for (const auto& entry : fs::directory_iterator(u, ec))

@@ -32,6 +32,7 @@ TEST(UnitsManifest, CountsEachStoresFilesByCommitAndSplitsComputedFromReused) {
   safepath::testing::TempDir dir;
   const UnitStore kernel(dir.file("data/units/kernel_rmse"), "kernel v1"), memo(dir.file("data/units/refits"), "memo");
   const UnitStore vecchia(dir.file("data/vecchia_raw/units/kernel_rmse"), "kernel v1 vecchia");
+  const UnitStore variant(dir.file("data/nn_sensitivity/centred/units/kernel_rmse"), "kernel v1 centred");  // deeper
   kernel.save("old", "1\n");
   std::filesystem::remove(record_path(kernel.path("old")));  // saved before unit records
   std::filesystem::last_write_time(kernel.path("old"), std::filesystem::file_time_type::clock::now() - std::chrono::hours(2));
@@ -40,23 +41,25 @@ TEST(UnitsManifest, CountsEachStoresFilesByCommitAndSplitsComputedFromReused) {
   kernel.save("new", "2\n");
   memo.save("fit", "3\n");
   vecchia.save("v", "4\n");
+  variant.save("c", "5\n");
   const nlohmann::json u = units_manifest(dir.path().string(), since);
-  ASSERT_EQ(u.size(), 2u) << u.dump(1) << " (the refit memo is no study's results)";
-  EXPECT_EQ(u[0]["dir"], "data/units/kernel_rmse");
-  EXPECT_EQ(u[1]["dir"], "data/vecchia_raw/units/kernel_rmse");
+  ASSERT_EQ(u.size(), 3u) << u.dump(1) << " (the refit memo is no study's results)";
+  EXPECT_EQ(u[0]["dir"], "data/nn_sensitivity/centred/units/kernel_rmse");
+  EXPECT_EQ(u[1]["dir"], "data/units/kernel_rmse");
+  EXPECT_EQ(u[2]["dir"], "data/vecchia_raw/units/kernel_rmse");
   const std::string commit = build_revision().commit + (build_revision().dirty ? "+dirty" : "");
-  EXPECT_EQ(u[0]["unit_files"], 2);
-  EXPECT_EQ(u[0]["commits"][commit], 1);
-  EXPECT_EQ(u[0]["commits"]["unknown"], 1);
-  EXPECT_EQ(u[0]["computed"]["unit_files"], 1);
-  EXPECT_EQ(u[0]["computed"]["commits"][commit], 1);
-  EXPECT_EQ(u[0]["reused"]["unit_files"], 1);
-  EXPECT_EQ(u[0]["reused"]["commits"]["unknown"], 1);
-  EXPECT_EQ(u[0]["settings"][kernel.settings_hash()], "kernel v1");
-  EXPECT_EQ(u[0]["files"]["unknown"][0], "old." + kernel.settings_hash() + ".csv");
+  EXPECT_EQ(u[1]["unit_files"], 2);
+  EXPECT_EQ(u[1]["commits"][commit], 1);
+  EXPECT_EQ(u[1]["commits"]["unknown"], 1);
+  EXPECT_EQ(u[1]["computed"]["unit_files"], 1);
+  EXPECT_EQ(u[1]["computed"]["commits"][commit], 1);
+  EXPECT_EQ(u[1]["reused"]["unit_files"], 1);
+  EXPECT_EQ(u[1]["reused"]["commits"]["unknown"], 1);
+  EXPECT_EQ(u[1]["settings"][kernel.settings_hash()], "kernel v1");
+  EXPECT_EQ(u[1]["files"]["unknown"][0], "old." + kernel.settings_hash() + ".csv");
   // Without the run's start there is no split; the same folder gives the same record.
   const nlohmann::json plain = units_manifest(dir.path().string());
-  EXPECT_FALSE(plain[0].contains("computed"));
+  EXPECT_FALSE(plain[1].contains("computed"));
   EXPECT_EQ(plain.dump(), units_manifest(dir.path().string()).dump());
 }
 
