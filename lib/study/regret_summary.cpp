@@ -65,11 +65,11 @@ using CellKey = std::tuple<std::string, int, std::uint64_t>;
 using Cells = std::map<CellKey, std::map<std::string, Entry>>;
 
 Cells cells_of(const std::vector<RegretRow>& rows, double alpha, const std::string& planner, const std::string& phase,
-               std::uint64_t seed) {
+               std::uint64_t seed, NoPlanRank no_plan = kNoPlanRank) {
   Cells cells;
   for (const auto& r : rows)
     if (r.alpha == alpha && r.planner == planner && r.phase == phase && (seed == 0 || r.seed == seed))
-      if (const auto o = outcome_of(r)) cells[{r.scenario, r.turn, r.seed}][r.kernel] = {r.rmse, *o};
+      if (const auto o = outcome_of(r, no_plan)) cells[{r.scenario, r.turn, r.seed}][r.kernel] = {r.rmse, *o};
   return cells;
 }
 
@@ -188,11 +188,12 @@ std::vector<RegretRow> read_regret_rows(const std::string& csv) {
   return out;
 }
 
-std::optional<Outcome> outcome_of(const RegretRow& r) {
-  if (r.safety == "safe") return Outcome{Tier::Safe, r.relative_regret};
-  if (r.safety == "margin") return Outcome{Tier::Margin, r.margin_m};
-  if (r.safety == "unsafe") return Outcome{Tier::Unsafe, r.unsafe_m};
-  if (r.safety == "unsolved") return Outcome{Tier::Unsolved, 0.0};
+std::optional<Outcome> outcome_of(const RegretRow& r, NoPlanRank no_plan) {
+  const bool last = no_plan == NoPlanRank::Last;
+  if (r.safety == "safe") return Outcome{Tier::Safe, 0, r.relative_regret};
+  if (r.safety == "margin") return Outcome{Tier::Margin, 1, r.margin_m};
+  if (r.safety == "unsafe") return Outcome{Tier::Unsafe, last ? 2 : 3, r.unsafe_m};
+  if (r.safety == "unsolved") return Outcome{Tier::Unsolved, last ? 3 : 2, 0.0};
   return std::nullopt;
 }
 
@@ -201,7 +202,7 @@ bool same_outcome(const Outcome& a, const Outcome& b) {
 }
 
 bool better_outcome(const Outcome& a, const Outcome& b) {
-  if (a.tier != b.tier) return a.tier < b.tier;
+  if (a.tier != b.tier) return a.order < b.order;
   return !same_outcome(a, b) && a.value < b.value;
 }
 
@@ -246,13 +247,20 @@ int first_turn_staying_below(const std::vector<int>& turns, const std::vector<do
   return first;
 }
 
+std::string to_string(const R1Reading& reading) {
+  return "ties " + to_string(reading.ties) +
+         (reading.no_plan == NoPlanRank::Last ? ", no plan last" : ", no plan above unsafe plans");
+}
+
 R1Counts count_r1(const std::vector<RegretRow>& rows, double alpha, const std::string& planner,
-                  const std::string& phase, std::uint64_t seed) {
-  return count_cells(cells_of(rows, alpha, planner, phase, seed));
+                  const std::string& phase, std::uint64_t seed, NoPlanRank no_plan) {
+  return count_cells(cells_of(rows, alpha, planner, phase, seed, no_plan));
 }
 
 ClaimCheck check_lowest_rmse_lowest_regret(const std::vector<RegretRow>& rows, double alpha,
-                                           const std::string& planner, const std::string& phase, TieRule rule) {
+                                           const std::string& planner, const std::string& phase,
+                                           const R1Reading& reading) {
+  const TieRule rule = reading.ties;
   const Claim claim{"R1",
                     "(not a claim of the paper; its method) the kernel with the lowest RMSE gives the safest, then "
                     "lowest-regret path: picking a kernel by RMSE picks the safest path (α = " +
@@ -262,8 +270,8 @@ ClaimCheck check_lowest_rmse_lowest_regret(const std::vector<RegretRow>& rows, d
   std::set<std::uint64_t> seeds;
   for (const auto& r : rows) seeds.insert(r.seed);
   std::vector<Evaluation> per_seed;
-  for (auto s : seeds) per_seed.push_back(evaluate_r1(count_r1(rows, alpha, planner, phase, s), rule));
-  return judge(claim, evaluate_r1(count_r1(rows, alpha, planner, phase, 0), rule), per_seed);
+  for (auto s : seeds) per_seed.push_back(evaluate_r1(count_r1(rows, alpha, planner, phase, s, reading.no_plan), rule));
+  return judge(claim, evaluate_r1(count_r1(rows, alpha, planner, phase, 0, reading.no_plan), rule), per_seed);
 }
 
 void write_regret_tables(const std::string& regret_csv, const std::string& data_dir, const std::string& tables_dir) {
@@ -414,9 +422,14 @@ void write_regret_tables(const std::string& regret_csv, const std::string& data_
   write_claims(tables_dir, "regret_claims", {r1});
   {
     std::vector<ReadingVerdict> readings;
-    for (TieRule rule : {TieRule::Half, TieRule::Miss, TieRule::Hit, TieRule::LeftOut}) {
-      const ClaimCheck c = rule == kR1TieRule ? r1 : check_lowest_rmse_lowest_regret(rows, kAlpha, kPlanner, kPhase, rule);
-      readings.push_back({"R1", "ties " + to_string(rule), rule == kR1TieRule, c.verdict, c.found});
+    std::vector<R1Reading> alternatives;
+    for (TieRule rule : {TieRule::Half, TieRule::Miss, TieRule::Hit, TieRule::LeftOut})
+      alternatives.push_back({rule, kNoPlanRank});
+    alternatives.push_back({kR1TieRule, NoPlanRank::AboveUnsafe});
+    for (const R1Reading& reading : alternatives) {
+      const bool headline = reading.ties == kR1TieRule && reading.no_plan == kNoPlanRank;
+      const ClaimCheck c = headline ? r1 : check_lowest_rmse_lowest_regret(rows, kAlpha, kPlanner, kPhase, reading);
+      readings.push_back({"R1", to_string(reading), headline, c.verdict, c.found});
     }
     write_robustness(tables_dir, "regret", readings);
   }

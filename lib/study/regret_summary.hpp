@@ -29,13 +29,18 @@ std::vector<RegretRow> read_regret_rows(const std::string& csv);
 // enter the dilated truth's obstacles (by metres), then plans through a truth
 // obstacle (by metres), then no plan: a kernel that fails to deliver a plan
 // ranks last, never above one that delivers. Lower is better; equal outcomes tie.
-enum class Tier { Safe = 0, Margin = 1, Unsafe = 2, Unsolved = 3 };
+enum class Tier { Safe, Margin, Unsafe, Unsolved };
+// Where no plan ranks: last (the headline), or above unsafe plans (a reading
+// that counts declining to plan as the safer failure; verdict robustness).
+enum class NoPlanRank { Last, AboveUnsafe };
+inline constexpr NoPlanRank kNoPlanRank = NoPlanRank::Last;
 struct Outcome {
   Tier tier = Tier::Safe;
+  int order = 0;       // the tier's place under the NoPlanRank used (lower is better)
   double value = 0.0;  // relative regret, margin metres, unsafe metres, 0
 };
 // nullopt for a row with nothing to rank (no_oracle).
-std::optional<Outcome> outcome_of(const RegretRow& row);
+std::optional<Outcome> outcome_of(const RegretRow& row, NoPlanRank no_plan = kNoPlanRank);
 bool same_outcome(const Outcome& a, const Outcome& b);
 bool better_outcome(const Outcome& a, const Outcome& b);
 
@@ -54,6 +59,12 @@ inline constexpr TieRule kR1TieRule = TieRule::Half;
 std::string to_string(TieRule rule);
 // The fraction R1 compares with 1/2 under `rule`; NaN without a decided cell.
 double r1_fraction(const R1Counts& c, TieRule rule);
+// R1's readings: how ties count and where no plan ranks.
+struct R1Reading {
+  TieRule ties = kR1TieRule;
+  NoPlanRank no_plan = kNoPlanRank;
+};
+std::string to_string(const R1Reading& reading);
 
 // Spearman's rank correlation of x and y (ties share their mean rank); NaN
 // with fewer than two pairs or a constant side.
@@ -69,10 +80,10 @@ int first_turn_staying_below(const std::vector<int>& turns, const std::vector<do
 // Cells pool every seed for the headline; each seed's cells give its column.
 ClaimCheck check_lowest_rmse_lowest_regret(const std::vector<RegretRow>& rows, double alpha,
                                            const std::string& planner, const std::string& phase,
-                                           TieRule rule = kR1TieRule);
+                                           const R1Reading& reading = {});
 // The counts behind it, over the rows of one seed (or every seed: seed 0).
 R1Counts count_r1(const std::vector<RegretRow>& rows, double alpha, const std::string& planner,
-                  const std::string& phase, std::uint64_t seed = 0);
+                  const std::string& phase, std::uint64_t seed = 0, NoPlanRank no_plan = kNoPlanRank);
 
 // data_dir: kernel_regret_summary.csv (per scenario, kernel, alpha, turn,
 // planner and phase over seeds: safe plans' relative regret mean/min/max, the

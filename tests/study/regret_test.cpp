@@ -154,12 +154,17 @@ TEST(RegretSummary, OutcomesRankSafetyFirstThenRegret) {
   EXPECT_TRUE(better_outcome(of("margin", 0, 0, 3), of("unsafe", 0, 0.25)));
   EXPECT_TRUE(better_outcome(of("unsafe", 0, 1), of("unsafe", 0, 2)));
   EXPECT_TRUE(better_outcome(of("unsafe", 0, 60), of("unsolved", 0)));  // no plan ranks last, never dropped
+  // The other reading puts declining to plan above an unsafe plan, still below a margin plan.
+  RegretRow none, through, near;
+  none.safety = "unsolved", through.safety = "unsafe", through.unsafe_m = 1, near.safety = "margin", near.margin_m = 9;
+  EXPECT_TRUE(better_outcome(*outcome_of(none, NoPlanRank::AboveUnsafe), *outcome_of(through, NoPlanRank::AboveUnsafe)));
+  EXPECT_TRUE(better_outcome(*outcome_of(near, NoPlanRank::AboveUnsafe), *outcome_of(none, NoPlanRank::AboveUnsafe)));
   EXPECT_TRUE(same_outcome(of("safe", 0.01), of("safe", 0.01)));
   EXPECT_FALSE(better_outcome(of("safe", 0.01), of("safe", 0.01)));
   EXPECT_TRUE(same_outcome(of("unsolved", 0), of("unsolved", 0)));
-  RegretRow none;
-  none.safety = "no_oracle";
-  EXPECT_FALSE(outcome_of(none).has_value());
+  RegretRow no_oracle;
+  no_oracle.safety = "no_oracle";
+  EXPECT_FALSE(outcome_of(no_oracle).has_value());
 }
 
 TEST(Regret, CheckpointsAreValidatedAndEndWithTheSurvey) {
@@ -224,6 +229,15 @@ TEST(RegretSummary, LowestRmseLowestRegretIsCountedPerCellAndSeed) {
   EXPECT_NEAR(n.mean_rho, (8.0 - 4.0) / 12.0, 1e-12);  // +1 in hits, -1 in misses
 }
 
+TEST(RegretSummary, WhereNoPlanRanksDecidesACellAndIsAReading) {
+  // The lowest-RMSE kernel crosses an obstacle; the other plans nothing.
+  std::vector<RegretRow> rows{summary_row("a", "low", 1, 6, 0.1, "unsafe", kNaN),
+                              summary_row("a", "high", 1, 6, 0.2, "unsolved", kNaN)};
+  EXPECT_EQ(count_r1(rows, 0.75, "astar", "planned").hits, 1u);  // no plan last: the unsafe plan is the best
+  EXPECT_EQ(count_r1(rows, 0.75, "astar", "planned", 0, NoPlanRank::AboveUnsafe).misses, 1u);
+  EXPECT_EQ(to_string(R1Reading{}), "ties as half a hit, no plan last");
+}
+
 TEST(RegretSummary, AKernelThatFailsToPlanNeverRanksAboveOneThatPlansSafely) {
   // "blind" never plans (so never crosses an obstacle); "careful" plans safely
   // in every cell but one, where it crosses an obstacle. Ranked on the unsafe
@@ -272,7 +286,7 @@ TEST(RegretSummary, AnUnsafePlanIsAMissHoweverCheapAndTiesAreNotHits) {
   EXPECT_DOUBLE_EQ(r1_fraction(n, TieRule::Hit), 0.5);
   EXPECT_DOUBLE_EQ(r1_fraction(n, TieRule::LeftOut), 0.0);
   EXPECT_EQ(check_lowest_rmse_lowest_regret(rows, 0.75, "astar", "planned").verdict, kDoesNotHold);
-  EXPECT_EQ(check_lowest_rmse_lowest_regret(rows, 0.75, "astar", "planned", TieRule::Hit).verdict, kDoesNotHold);
+  EXPECT_EQ(check_lowest_rmse_lowest_regret(rows, 0.75, "astar", "planned", {TieRule::Hit}).verdict, kDoesNotHold);
 }
 
 using test::tiny_field;
