@@ -230,6 +230,8 @@ const std::vector<Case> kCatalogue = {
     {"nn_main_missing", "nn_sensitivity", "--main {d}/nope.csv --variant x={d}/v.csv --tables {d}/out", 2, {"{d}/nope.csv"}},
     // the stale-report check and the manifest's unit accounting (docs/design.md §4.6)
     {"units_record_missing", "kernel_rmse", kKernelSmall + "--scenarios {d}/ok.asc --check-units --units-record {d}/none.json", 2, {"{d}/none.json: units record: a manifest.json that can be read"}},
+    {"check_units_with_merge", "kernel_rmse", kKernelSmall + "--scenarios {d}/ok.asc --check-units --merge", 2, {"--check-units: with --shard, --merge or --list-units"}},
+    {"units_record_alone", "path_study", "--scenarios {d}/ok.asc --units-record {d}/m.json", 2, {"--units-record: without --check-units"}},
     {"manifest_since_negative", "manifest", "--out {d}/m.json --since -1", 2, {"--since: a whole number >= 0, found '-1'"}},
     {"threads_negative", "gp_fit", "--out {d}/out --train {d}/train_good.csv --threads -2", 2, {"--threads: a whole number >= 0"}},
     {"grid_size_too_small", "make_scenarios", "--out {d}/out --size 4", 2, {"--size: a whole number in [8, 4096], found '4'"}},
