@@ -299,7 +299,7 @@ void write_regret_tables(const std::string& regret_csv, const std::string& data_
     io::CsvWriter out(data_dir + "/kernel_regret_summary.csv",
                       {"scenario", "kernel", "alpha", "turn", "planner", "phase", "n_seeds", "n_plans_safe",
                        "rmse_mean", "regret_mean", "regret_min", "regret_max", "unsafe_rate", "unsolved_rate",
-                       "unsafe_m_mean", "unsafe_m_min", "unsafe_m_max", "old_relative_regret_mean"});
+                       "unsafe_m_mean", "unsafe_m_min", "unsafe_m_max", "relative_regret_undilated_mean"});
     for (const auto& k : order) {
       std::vector<double> rm, rel, un, old;
       std::size_t n = 0, unsafe = 0, unsolved = 0;
