@@ -68,6 +68,9 @@ find_path(LBFGSPP_INCLUDE_DIR LBFGSB.h REQUIRED)
 # (lib/gp/lapack.cpp calls its Fortran interface directly, so one OpenBLAS
 # with one thread pool serves both BLAS and LAPACK calls).
 find_library(SAFEPATH_OPENBLAS NAMES openblas REQUIRED)
+# The real fields' .npz archives are zip files whose entries may be deflated
+# (lib/io/zip_archive.cpp inflates them with zlib).
+find_package(ZLIB REQUIRED)
 
 # The library -----------------------------------------------------------------
 # One target; each concept folder under lib/ contributes its .cpp files, so a
@@ -88,7 +91,7 @@ target_include_directories(safepath SYSTEM PRIVATE ${LBFGSPP_INCLUDE_DIR} ${OMPL
 # machine (cmake/safepathConfig.cmake.in) rather than carrying this one's paths.
 target_link_libraries(safepath
   PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json Threads::Threads
-  PRIVATE nanoflann::nanoflann $<BUILD_INTERFACE:${SAFEPATH_OPENBLAS}> $<BUILD_INTERFACE:${OMPL_LIBRARIES}>)
+  PRIVATE nanoflann::nanoflann ZLIB::ZLIB $<BUILD_INTERFACE:${SAFEPATH_OPENBLAS}> $<BUILD_INTERFACE:${OMPL_LIBRARIES}>)
 target_compile_options(safepath PRIVATE ${SAFEPATH_WARNINGS})
 # The nn kernel's pair loops vectorise only if sqrt may be inlined (no errno)
 # and the arcsine's selects may evaluate both sides (no trapping); neither
@@ -159,8 +162,8 @@ if(SAFEPATH_BUILD_TIMING AND SAFEPATH_TIMING)
 endif()
 
 # Installed package: cmake --install <build> [--prefix P] puts libsafepath.a,
-# the headers under include/safepath/<concept>/, the scenarios a-f under
-# share/safepath/scenarios and safepathConfig.cmake (target safepath::safepath)
+# the headers under include/safepath/<concept>/, the scenarios a-f and the
+# real fields (scenarios/real/) under share/safepath/scenarios and safepathConfig.cmake (target safepath::safepath)
 # in place; examples/consumer/ is a project that uses it.
 include(CMakePackageConfigHelpers)
 set(SAFEPATH_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/safepath)
