@@ -67,6 +67,14 @@ Scenario load_scenario(const std::string& spec, const std::string& scenario_dir)
   if (spec.size() == 1 && spec[0] >= 'a' && spec[0] <= 'f')
     return load_scenario(scenario_dir + "/" + spec + ".json", scenario_dir);
   if (spec.empty()) throw InputError("--scenarios", "scenario", "an id a-f or a path to a .asc or .json file");
+  // A bare name ("volcano") is a real field under <dir>/real/: its .json, else its .asc.
+  if (spec.find('/') == std::string::npos && spec.find('.') == std::string::npos) {
+    for (const std::string ext : {".json", ".asc"})
+      if (fs::exists(scenario_dir + "/real/" + spec + ext))
+        return load_scenario(scenario_dir + "/real/" + spec + ext, scenario_dir);
+    throw InputError(spec, "scenario", "an id a-f, the name of a field in " + scenario_dir +
+                                           "/real/ (its .json or .asc), or a path ending in .asc or .json");
+  }
   Scenario s;
   if (ends_with(spec, ".asc")) {
     s.grid_path = spec;

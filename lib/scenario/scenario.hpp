@@ -35,7 +35,8 @@ void set_default_start_goal(Scenario& s, double inset = 10.0);
 // built in the source tree pass its scenarios/ folder instead (--scenario-dir).
 std::string default_scenario_dir();
 
-// Resolves "a".."f", "path/to/file.json" or "path/to/grid.asc". Relative grid
+// Resolves "a".."f", "path/to/file.json" or "path/to/grid.asc", or a bare name
+// ("volcano"): <scenario_dir>/real/volcano.json, else real/volcano.asc. Relative grid
 // paths inside a .json are relative to the .json. Errors name the file and field.
 Scenario load_scenario(const std::string& spec, const std::string& scenario_dir = default_scenario_dir());
 

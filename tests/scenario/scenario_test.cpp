@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <cstdlib>
+#include <filesystem>
 #include <string>
 
 #include "safepath/field/esri_ascii.hpp"
@@ -109,6 +110,29 @@ TEST(ScenarioFiles, AUserAscIsAScenario) {
   EXPECT_EQ(s.id, "mine");
   EXPECT_DOUBLE_EQ(s.goal.x, 30);
   EXPECT_DOUBLE_EQ(s.goal.y, 10);
+}
+
+// A bare name is a real field under <dir>/real/: its .json first, else its .asc.
+TEST(ScenarioFiles, ABareNameResolvesUnderReal) {
+  TempDir dir;
+  std::filesystem::create_directories(dir.path() / "real");
+  field::write_asc(dir.file("real/mine.asc"), field::Field(40, 40, 1.0, 0, 0, 0.3));
+  const Scenario from_asc = load_scenario("mine", dir.path().string());
+  EXPECT_EQ(from_asc.id, "mine");
+  EXPECT_EQ(from_asc.grid_path, dir.file("real/mine.asc"));
+  EXPECT_DOUBLE_EQ(from_asc.goal.x, 30);  // the defaults
+  dir.write("real/mine.json", R"({"id": "mine", "name": "Mine", "grid": "mine.asc", "goal": {"x": 20, "y": 25}})");
+  const Scenario from_json = load_scenario("mine", dir.path().string());
+  EXPECT_EQ(from_json.name, "Mine");
+  EXPECT_DOUBLE_EQ(from_json.goal.y, 25);
+  try {
+    load_scenario("nosuchfield", dir.path().string());
+    ADD_FAILURE() << "an unknown name was accepted";
+  } catch (const io::InputError& e) {
+    const std::string m = e.what();
+    EXPECT_NE(m.find("nosuchfield: scenario: an id a-f"), std::string::npos) << m;
+    EXPECT_NE(m.find(dir.path().string() + "/real/ (its .json or .asc)"), std::string::npos) << m;
+  }
 }
 
 TEST(ScenarioFiles, JsonOverridesStartGoalAndKeepsSettings) {
