@@ -1,16 +1,104 @@
 // Generates the six synthetic scenarios a–f (docs/design.md §4.1) as .asc grids plus
 // scenario .json files. With --check, compares against the files on disk and
 // fails if any byte differs (the committed scenarios must be reproducible).
+// With --real, regenerates the real fields instead (scenarios/real/*.json, each
+// with its recipe in "source") from the Debian packages that ship their data;
+// --check checks those too. A package that is not installed is skipped, not
+// an error: the committed .asc files serve without it.
 #include <CLI/CLI.hpp>
+#include <algorithm>
+#include <filesystem>
 #include <iostream>
+#include <sstream>
 
+#include "safepath/field/bin_variance.hpp"
 #include "safepath/field/esri_ascii.hpp"
 #include "safepath/io/atomic_file.hpp"
 #include "safepath/io/cli.hpp"
+#include "safepath/io/text.hpp"
+#include "safepath/plan/cost_field.hpp"
 #include "safepath/scenario/generator.hpp"
+#include "safepath/scenario/real_field.hpp"
 #include "safepath/scenario/scenario.hpp"
 
 using namespace safepath;
+
+namespace {
+
+// The recipes: the listed .json files, else every <out>/real/*.json that has
+// a "source" (one without is a user's field, its .asc made elsewhere).
+std::vector<std::string> real_recipes(const std::string& out, const std::string& listed) {
+  std::vector<std::string> jsons;
+  if (!listed.empty()) {
+    std::istringstream items(listed);
+    for (std::string item; std::getline(items, item, ',');)
+      if (!item.empty()) jsons.push_back(item);
+    return jsons;
+  }
+  const std::filesystem::path dir = std::filesystem::path(out) / "real";
+  if (std::filesystem::is_directory(dir))
+    for (const auto& e : std::filesystem::directory_iterator(dir))
+      if (e.path().extension() == ".json" &&
+          scenario::has_real_source(nlohmann::json::parse(io::read_file(e.path().string()), nullptr, false)))
+        jsons.push_back(e.path().string());
+  std::sort(jsons.begin(), jsons.end());
+  return jsons;
+}
+
+// What a planner meets in the field (docs/design.md §4.1, Real fields): the
+// share of cells above the obstacle threshold, before and after the 5 m
+// dilation, and the share of variance the survey's 5 m bins cannot hold.
+std::string real_field_summary(const field::Field& f) {
+  const field::Field dilated = plan::dilate_disc(f, 5.0);
+  auto share = [](const field::Field& g) {
+    return std::count_if(g.values().begin(), g.values().end(), [](double v) { return v > 0.9; }) /
+           static_cast<double>(g.size());
+  };
+  return "obstacles (c > 0.9) " + io::fixed(100 * share(f), 1) + " %, dilated by 5 m " +
+         io::fixed(100 * share(dilated), 1) + " %; variance inside 5 m bins " +
+         io::fixed(100 * field::sub_bin_variance_share(f, 5.0), 1) + " %; start " +
+         io::fixed(dilated.sample(10, 10), 3) + ", goal " + io::fixed(dilated.sample(246, 246), 3) + " (dilated)";
+}
+
+// Regenerates every recipe's field; with `check`, compares it with the
+// committed .asc instead of writing. Returns how many differ.
+int make_real_fields(const std::vector<std::string>& jsons, bool check) {
+  int differing = 0;
+  for (const std::string& json : jsons) {
+    const scenario::RealSource source = scenario::read_real_source(json);
+    const scenario::RealField made = scenario::make_real_field(source);
+    if (made.absent) {
+      std::cerr << "make_scenarios: " << source.id << ": " << made.missing << " not installed (package "
+                << source.package << "): skipped\n";
+      continue;
+    }
+    const std::string asc = field::format_asc(made.field);
+    if (check) {
+      std::string disk;
+      try {
+        disk = io::read_file(source.grid_path);
+      } catch (const std::exception&) {
+      }
+      if (disk != asc) {
+        std::cerr << "make_scenarios: " << source.grid_path << " differs from a regeneration from " << source.package
+                  << " (committed from version " << (source.package_version.empty() ? "?" : source.package_version)
+                  << ")\n";
+        ++differing;
+      }
+    } else {
+      io::write_file_atomically(source.grid_path, asc);
+      const auto& k = source.crop;
+      std::cerr << "real field " << source.id << " (" << source.name << "): " << source.grid_path << ": crop "
+                << k.rows << " x " << k.cols << " cells of " << io::fixed(made.native_dy_m, 1) << " x "
+                << io::fixed(made.native_dx_m, 1) << " m, one cell " << io::fixed(made.field.height() / k.rows, 2)
+                << " x " << io::fixed(made.field.width() / k.cols, 2) << " m here; " << real_field_summary(made.field)
+                << "\n";
+    }
+  }
+  return differing;
+}
+
+}  // namespace
 
 int main(int argc, char** argv) {
   CLI::App app{"Generate the built-in synthetic seabed-complexity scenarios a-f."};
@@ -22,7 +110,20 @@ int main(int argc, char** argv) {
   app.add_option("--scenarios", ids, "Scenario ids to generate, e.g. 'ac'")->capture_default_str();
   app.add_option("--size", size, "Grid cells per side (1 m cells)")->capture_default_str()->check(io::whole_in(8, 4096));
   app.add_flag("--check", check, "Do not write; exit 1 if the files in --out differ from a fresh generation");
+  bool real = false;
+  std::string real_sources;
+  app.add_flag("--real", real,
+               "Regenerate the real fields (<out>/real/*.json) from their packages' data instead of a-f; "
+               "with --check, check only them");
+  app.add_option("--real-sources", real_sources,
+                 "Comma-separated scenario .json files whose \"source\" to regenerate (default: every <out>/real/*.json)");
   SAFEPATH_CLI_PARSE(app, argc, argv);
+  if (real)
+    return io::guarded_main("make_scenarios", [&] {
+      const int differing = make_real_fields(real_recipes(out, real_sources), check);
+      if (check && differing == 0) std::cerr << "make_scenarios: the real fields reproduce byte for byte\n";
+      return differing == 0 ? 0 : 1;
+    });
 
   return io::guarded_main("make_scenarios", [&] {
     int differing = 0;
@@ -54,6 +155,7 @@ int main(int argc, char** argv) {
         std::cerr << "scenario " << id << " (" << info.name << "): " << base << ".asc\n";
       }
     }
+    if (check) differing += make_real_fields(real_recipes(out, real_sources), true);
     if (check && differing == 0) std::cerr << "make_scenarios: all scenarios reproduce byte for byte\n";
     return differing == 0 ? 0 : 1;
   });

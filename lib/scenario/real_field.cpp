@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <tuple>
+#include <utility>
 
 #include "safepath/field/ruggedness.hpp"
 #include "safepath/io/atomic_file.hpp"
@@ -200,6 +202,8 @@ RealField make_real_field(const RealSource& s) {
                      "a crop whose VRM " + std::to_string(s.quantile) + "-quantile is above 0 (the crop is flat)");
   for (double& v : f.values()) v = std::round(std::min(1.0, v / q) * 1e6) / 1e6;
   out.field = std::move(f);
+  out.native_dx_m = g.dx;
+  out.native_dy_m = g.dy;
   return out;
 }
 

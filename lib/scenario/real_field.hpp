@@ -24,6 +24,7 @@ struct RealField {
   bool absent = false;
   std::string missing;  // when absent: the file or program that is not there
   field::Field field;   // when made: values in [0,1]
+  double native_dx_m = 0, native_dy_m = 0;  // when made: the raster's cells in metres at the crop
 };
 
 // The domain real fields are mapped onto: the synthetic scenarios' grid.

@@ -106,11 +106,41 @@ void write_fixtures(const TempDir& d) {
   d.write("path_text.csv", "x_m,y_m\n5,5\nfive,35\n");
   d.write("path_inf.csv", "x_m,y_m\n5,5\ninf,35\n");
   d.write("path_empty.csv", "");
+
+  // Real-field recipes (docs/design.md §4.1) over the .npz fixtures of
+  // tests/data/npz, and a truncated copy of one.
+  const std::string npz = std::string(SAFEPATH_SOURCE_DIR) + "/tests/data/npz/";
+  for (const char* name : {"stored.npz", "fortran.npz", "unsupported.npz"}) d.write(name, slurp(npz + name));
+  const std::string stored = slurp(npz + "stored.npz");
+  d.write("trunc.npz", stored.substr(0, stored.size() / 2));
+  auto recipe = [&](const std::string& name, const std::string& file, const std::string& array,
+                    const std::string& kind = "npz", const std::string& crop = "\"rows\": 2, \"cols\": 2",
+                    const std::string& extra = "") {
+    d.write(name, R"({"id": "r", "grid": "r.asc", "source": {"kind": ")" + kind +
+                      R"(", "package": "p", "file": ")" + file + R"(", "array": ")" + array +
+                      R"(", "first_row": "south", "first_col": "west", "cell": {"metres": [1, 1]},
+                      "crop": {"row": 0, "col": 0, )" + crop +
+                      R"(}, "normalisation": {"rule": "quantile", "q": 0.95})" + extra + "}}");
+  };
+  recipe("r_trunc.json", "trunc.npz", "f4");
+  recipe("r_noarray.json", "stored.npz", "topo");
+  recipe("r_dtype.json", "unsupported.npz", "complex");
+  recipe("r_fortran.json", "fortran.npz", "a");
+  recipe("r_1d.json", "stored.npz", "f8");
+  recipe("r_kind.json", "stored.npz", "f4", "zip");
+  recipe("r_crop.json", "stored.npz", "f4", "npz", "\"rows\": 2, \"cols\": 5");
+  recipe("r_nocrop.json", "stored.npz", "f4", "npz", "\"rows\": 2");
+  recipe("r_window.json", "stored.npz", "f4", "npz", "\"rows\": 2, \"cols\": 2", ", \"vrm_window\": 2");
+  d.write("r_rname.json", R"({"grid": "r.asc", "source": {"kind": "r_dataset", "package": "r-base-core",
+          "dataset": "volcano; rm -rf x", "first_row": "south", "first_col": "east", "cell": {"metres": [10, 10]},
+          "crop": {"row": 0, "col": 0, "rows": 2, "cols": 2}, "normalisation": {"rule": "quantile", "q": 0.95}}})");
+  d.write("r_nosource.json", R"({"grid": "r.asc"})");
 }
 
 const std::string kPlan = "--out {d}/out/p.csv ";
 const std::string kStudy = "--out {d}/out --tables {d}/out/tables --jobs 1 ";
 const std::string kKernelSmall = "--kernels se --turns 1 " + kStudy;
+const std::string kReal = "--real --out {d}/out --real-sources ";
 
 const std::vector<Case> kCatalogue = {
     // .asc grids (through the planner, the survey and the studies)
@@ -204,6 +234,21 @@ const std::vector<Case> kCatalogue = {
     {"scenario_settings_not_object", "survey", "--out {d}/out --scenarios {d}/s_settings.json", 2, {"{d}/s_settings.json", "settings"}},
     {"scenario_unknown_id", "survey", "--out {d}/out --scenarios zz", 2, {"zz", "scenario", "a-f"}},
     {"scenario_wrong_extension", "survey", "--out {d}/out --scenarios {d}/field.txt", 2, {"{d}/field.txt", "scenario", ".asc or .json"}},
+
+    // real fields: their recipes ("source" in scenarios/real/*.json) and the .npz data they read
+    {"npz_truncated", "make_scenarios", kReal + "{d}/r_trunc.json", 2, {"{d}/trunc.npz", "zip end-of-central-directory record", "truncated"}},
+    {"npz_missing_array", "make_scenarios", kReal + "{d}/r_noarray.json", 2, {"{d}/stored.npz", "array 'topo'", "it holds: f4, f8"}},
+    {"npz_unsupported_dtype", "make_scenarios", kReal + "{d}/r_dtype.json", 2, {"{d}/unsupported.npz", "array 'complex' descr", "'<c16'"}},
+    {"npz_fortran_order", "make_scenarios", kReal + "{d}/r_fortran.json", 2, {"{d}/fortran.npz", "array 'a' fortran_order", "C order"}},
+    {"npz_not_a_grid", "make_scenarios", kReal + "{d}/r_1d.json", 2, {"{d}/stored.npz", "array 'f8'", "2-D array"}},
+    {"real_unknown_kind", "make_scenarios", kReal + "{d}/r_kind.json", 2, {"{d}/r_kind.json", "source.kind", "'npz' or 'r_dataset'", "\"zip\""}},
+    {"real_crop_outside_raster", "make_scenarios", kReal + "{d}/r_crop.json", 2, {"{d}/r_crop.json", "source.crop", "columns 0..4 inside the 2 × 3 raster"}},
+    {"real_crop_incomplete", "make_scenarios", kReal + "{d}/r_nocrop.json", 2, {"{d}/r_nocrop.json", "source.crop.cols", "a whole number >= 2"}},
+    {"real_even_vrm_window", "make_scenarios", kReal + "{d}/r_window.json", 2, {"{d}/r_window.json", "source.vrm_window", "odd"}},
+    {"real_r_dataset_not_a_name", "make_scenarios", kReal + "{d}/r_rname.json", 2, {"{d}/r_rname.json", "source.dataset", "plain R data set name"}},
+    {"real_without_source", "make_scenarios", kReal + "{d}/r_nosource.json", 2, {"{d}/r_nosource.json", "source", "an object"}},
+    {"real_missing_recipe", "make_scenarios", kReal + "{d}/nope.json", 2, {"{d}/nope.json", "file"}},
+    {"scenario_unknown_real_name", "survey", "--out {d}/out --scenario-dir {d} --scenarios nosuchfield", 2, {"nosuchfield", "scenario", "a-f", "{d}/real/"}},
 
     // output folders that cannot be written
     {"out_under_proc", "gp_fit", "--out /proc/safepath_x --train {d}/train_good.csv --kernel se", 2, {"/proc/safepath_x", "folder"}},

@@ -30,7 +30,7 @@ std::string error_of(F&& f) {
   return "";
 }
 
-TEST(RealFields, MetresPerDegreeOnWgs84) {
+TEST(RealSource, MetresPerDegreeOnWgs84) {
   // At the equator: a · π/180 and a (1 − e²) · π/180.
   EXPECT_NEAR(metres_per_degree(0).lon, 111319.4908, 1e-4);
   EXPECT_NEAR(metres_per_degree(0).lat, 110574.2758, 1e-4);
@@ -53,7 +53,7 @@ const std::string kGood = R"("kind": "npz", "package": "p", "file": ")" + npz_fi
                           R"(", "array": "f4", "first_row": "south", "first_col": "west", "cell": {"metres": [3, 2]},
       "crop": {"row": 0, "col": 0, "rows": 2, "cols": 3}, "normalisation": {"rule": "quantile", "q": 0.9})";
 
-TEST(RealFields, AFixtureRecipeMakesAUnitField) {
+TEST(RealSource, AFixtureRecipeMakesAUnitField) {
   TempDir dir;
   const RealSource s = parse_real_source(recipe(kGood), dir.file("t.json"));
   EXPECT_EQ(s.grid_path, dir.file("t.asc"));
@@ -66,7 +66,7 @@ TEST(RealFields, AFixtureRecipeMakesAUnitField) {
   for (double v : made.field.values()) EXPECT_EQ(v, std::round(v * 1e6) / 1e6);
 }
 
-TEST(RealFields, AnUninstalledPackageIsAbsentNotAnError) {
+TEST(RealSource, AnUninstalledPackageIsAbsentNotAnError) {
   std::string fields = kGood;
   fields.replace(fields.find(npz_fixture("stored.npz")), npz_fixture("stored.npz").size(), "/nonexistent/data.npz");
   const RealField made = make_real_field(parse_real_source(recipe(fields), "t.json"));
@@ -76,7 +76,7 @@ TEST(RealFields, AnUninstalledPackageIsAbsentNotAnError) {
   EXPECT_FALSE(io::read_r_dataset("datasets", "volcano", "t.json", "no-such-Rscript-program").has_value());
 }
 
-TEST(RealFields, AnRDataSetIsReadWhenRIsInstalled) {
+TEST(RealSource, AnRDataSetIsReadWhenRIsInstalled) {
   if (!io::program_on_path("Rscript")) GTEST_SKIP() << "Rscript not installed (package r-base-core)";
   const auto m = io::read_r_dataset("datasets", "volcano", "t.json");
   ASSERT_TRUE(m.has_value());
@@ -90,7 +90,7 @@ TEST(RealFields, AnRDataSetIsReadWhenRIsInstalled) {
 }
 
 // Bad recipes (the binary's view of the same is in tests/catalogue/).
-TEST(RealFields, BadSourceFieldsAreNamed) {
+TEST(RealSource, BadSourceFieldsAreNamed) {
   struct Bad {
     std::string from, to, expected;
   };
@@ -124,7 +124,7 @@ TEST(RealFields, BadSourceFieldsAreNamed) {
             std::string::npos);
 }
 
-TEST(RealFields, DataThatDoNotFitTheRecipeAreNamed) {
+TEST(RealSource, DataThatDoNotFitTheRecipeAreNamed) {
   using Edits = std::vector<std::pair<std::string, std::string>>;
   auto made_with = [](const Edits& edits) {
     std::string fields = kGood;
