@@ -68,10 +68,9 @@ std::vector<double> axis(const std::string& bytes, const RealSource& s, const st
 }
 
 // Cell sizes in metres (dx east-west, dy north-south) at the crop. Geographic
-// rasters are converted at the crop's mid-latitude: over the few kilometres
-// to a few hundred kilometres of a crop, metres per degree of longitude
-// changes by under 2 % (topobathy's 1.25° crop at 49° N), and a single dx, dy
-// is what a grid of cells is.
+// rasters are converted at the crop's mid-latitude: a grid of cells has one
+// dx and one dy, and across the largest crop (topobathy's 1.3° of latitude)
+// the true dx stays within 1.4 % of the mid-latitude one.
 std::pair<double, double> cell_metres(const std::string& bytes, const RealSource& s, const Raster& r, int south_row) {
   const CellSize& c = s.cell;
   if (c.kind == CellSize::Kind::metres) return {c.dx_m, c.dy_m};
