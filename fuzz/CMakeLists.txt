@@ -9,16 +9,18 @@ add_library(safepath_readers STATIC
   ${PROJECT_SOURCE_DIR}/lib/field/esri_ascii.cpp
   ${PROJECT_SOURCE_DIR}/lib/io/atomic_file.cpp
   ${PROJECT_SOURCE_DIR}/lib/io/csv.cpp
+  ${PROJECT_SOURCE_DIR}/lib/io/npz.cpp
+  ${PROJECT_SOURCE_DIR}/lib/io/zip_archive.cpp
   ${PROJECT_SOURCE_DIR}/lib/scenario/scenario.cpp
   ${PROJECT_SOURCE_DIR}/lib/scenario/generator.cpp
   ${PROJECT_SOURCE_DIR}/lib/scenario/noise.cpp
   ${PROJECT_SOURCE_DIR}/lib/plan/path_csv.cpp)
 target_include_directories(safepath_readers PUBLIC ${SAFEPATH_BUILD_INCLUDE})
-target_link_libraries(safepath_readers PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json)
+target_link_libraries(safepath_readers PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json ZLIB::ZLIB)
 target_compile_definitions(safepath_readers PRIVATE SAFEPATH_INSTALLED_SCENARIO_DIR="${PROJECT_SOURCE_DIR}/scenarios")
 target_compile_options(safepath_readers PRIVATE ${SAFEPATH_FUZZ_FLAGS} ${SAFEPATH_WARNINGS})
 
-foreach(name asc scenario_json csv path_csv)
+foreach(name asc scenario_json csv path_csv npz)
   add_executable(fuzz_${name} ${name}.cpp)
   target_link_libraries(fuzz_${name} PRIVATE safepath_readers)
   target_compile_options(fuzz_${name} PRIVATE ${SAFEPATH_FUZZ_FLAGS} ${SAFEPATH_WARNINGS})
