@@ -7,8 +7,9 @@
 // Wright 2018, "Unified geomorphological analysis workflows with Benthic
 // Terrain Modeler", Geosciences 8(3):94). docs/design.md §4.1 (Real fields).
 //
-// Each cell's slope β and aspect α (Horn's 3 × 3 gradient, as ArcGIS's Slope
-// and Aspect tools that BTM calls) give its unit normal
+// Each cell's slope β and aspect α (the 3 × 3 gradient of Horn 1981, "Hill
+// shading and the reflectance map", Proc. IEEE 69(1):14-47, which ArcGIS's
+// Slope and Aspect tools that BTM calls use) give its unit normal
 //   (x, y, z) = (sin β · sin α, sin β · cos α, cos β);
 // over an n × n window the normals' resultant R gives VRM = 1 − |R| / n²:
 // 0 for a plane of any slope, towards 1 where normals point every way.
