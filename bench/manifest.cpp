@@ -17,6 +17,7 @@
 #include "safepath/io/manifest.hpp"
 #include "safepath/plan/cost_field.hpp"
 #include "safepath/plan/planner.hpp"
+#include "safepath/scenario/family.hpp"
 #include "safepath/scenario/scenario.hpp"
 #include "safepath/study/kernel_study.hpp"
 #include "safepath/study/path_study.hpp"
@@ -125,8 +126,10 @@ nlohmann::json code_settings() {
 }
 
 // Each scenario's truth grid by its content hash (the hash that ends the
-// studies' unit names), with its size.
-nlohmann::json scenario_hashes(const std::vector<std::string>& ids, const std::string& dir) {
+// studies' unit names), with its size; for a family, also the hash of the
+// realisation each of the run's seeds ran on (scenario/family.hpp).
+nlohmann::json scenario_hashes(const std::vector<std::string>& ids, const std::string& dir,
+                               const std::vector<std::uint64_t>& seeds) {
   nlohmann::json j = nlohmann::json::object();
   for (const auto& id : ids) {
     const scenario::Scenario s = scenario::load_scenario(id, dir);
@@ -135,8 +138,27 @@ nlohmann::json scenario_hashes(const std::vector<std::string>& ids, const std::s
              {"cols", s.truth.cols()},
              {"rows", s.truth.rows()},
              {"cell_m", s.truth.cell_size()}};
+    if (!scenario::is_family(s.id)) continue;
+    nlohmann::json realisations = nlohmann::json::object();
+    for (auto seed : seeds)
+      realisations[std::to_string(seed)] = scenario::realisation_of(s, scenario::realisation_for_seed(s.id, seed)).truth.content_hash();
+    j[id]["realisation_hashes"] = realisations;
   }
   return j;
+}
+
+// "1,2,3" as seeds; an empty list for text that is not one.
+std::vector<std::uint64_t> seed_list(const std::string& text) {
+  std::vector<std::uint64_t> seeds;
+  std::size_t at = 0;
+  while (at < text.size()) {
+    const std::size_t comma = std::min(text.find(',', at), text.size());
+    const std::string item = text.substr(at, comma - at);
+    if (item.empty() || item.find_first_not_of("0123456789") != std::string::npos) return {};
+    seeds.push_back(std::stoull(item));
+    at = comma + 1;
+  }
+  return seeds;
 }
 
 }  // namespace
@@ -179,7 +201,7 @@ int main(int argc, char** argv) {
     m["seeds"] = seeds;
     m["wall_s"] = wall;
     m["code_settings"] = code_settings();
-    m["scenarios"] = scenario_hashes(scenarios, scenario_dir);
+    m["scenarios"] = scenario_hashes(scenarios, scenario_dir, seed_list(seeds));
     const std::string reports = std::filesystem::path(out).parent_path().string();
     m["units"] = io::units_manifest(reports.empty() ? "." : reports,
                                     since >= 0 ? std::optional<long long>(since) : std::nullopt);

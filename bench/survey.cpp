@@ -30,7 +30,7 @@ int main(int argc, char** argv) {
   SAFEPATH_CLI_PARSE(app, argc, argv);
 
   return io::guarded_main("survey", [&] {
-    const scenario::Scenario s = scenario::load_scenario(spec, scenario_dir);
+    const scenario::Scenario s = scenario::load_study_field(spec, cfg.seed, scenario_dir);  // seed k: realisation k
     survey::LawnmowerSurvey sv(s.truth, cfg);
     const int last = turns > 0 ? std::min(turns, sv.num_legs()) : sv.num_legs();
     io::CsvWriter summary(out + "/survey_" + s.id + "_turns.csv",

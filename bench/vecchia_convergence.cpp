@@ -39,7 +39,7 @@ int main(int argc, char** argv) {
     cfg.kernels = gp::split_kernel_list(kernels_text, "--kernels");
     cfg.ordering = gp::parse_ordering(ordering, "--ordering");
     gp::set_threads(threads);
-    const scenario::Scenario s = scenario::load_scenario(scenario_id, scenario_dir);
+    const scenario::Scenario s = scenario::load_study_field(scenario_id, cfg.seed, scenario_dir);  // seed k: realisation k
     const auto rows = study::vecchia_convergence(s.truth, cfg);
     study::write_convergence(rows, out + "/vecchia_convergence.csv", tables + "/vecchia_convergence.md");
     std::cerr << "vecchia_convergence: " << rows.size() << " rows; " << out << "/vecchia_convergence.csv, " << tables

@@ -1,8 +1,11 @@
 #pragma once
-// The six synthetic seabed-complexity scenarios a–f (docs/design.md §4.1). The paper's
-// HUGIN data sets are not public; these stand-ins have the same character:
-// sharp boundaries and patches as well as smooth variation. Each is a pure
-// function of its fixed seed, so regenerating reproduces the committed .asc.
+// The six synthetic seabed-complexity scenario families a–f (docs/design.md §4.1).
+// The paper's HUGIN data sets are not public; these stand-ins have the same
+// character: sharp boundaries and patches as well as smooth variation. Each
+// family is a kind of seabed whose feature positions, sizes, orientations and
+// levels are drawn per realisation; realisation 1 is the committed .asc (the
+// paper-facing figures), and every realisation is a pure function of the
+// family's seed and its number, so regenerating reproduces it byte for byte.
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -15,8 +18,21 @@ struct BuiltinScenario {
   char id;                  // 'a'..'f'
   std::string name;         // short title for figures
   std::string description;  // one sentence
-  std::uint64_t seed;       // fixed generator seed
+  std::uint64_t seed;       // the family's generator seed (realisation 1's)
+  // Non-empty for a family that holds features finer than the survey's 5 m
+  // bins resolve (a wavelength under two bins) on purpose: what they are.
+  std::string sub_bin_features;
 };
+
+// Realisations are numbered from 1 (study seed k runs on realisation k); a
+// draw that is no safe-path problem is drawn again, at most this often.
+inline constexpr int kMaxDrawAttempts = 64;
+// A drawn realisation is kept only if it is a safe-path problem for the
+// planners' defaults (plan/cost_field.hpp): start and goal, `inset` metres in
+// from opposite corners, joined by cells below this level and outside this
+// dilation of any cell at or above it.
+inline constexpr double kAcceptObstacleLevel = 0.9;
+inline constexpr double kAcceptDilationM = 5.0;
 
 const std::vector<BuiltinScenario>& builtin_scenarios();
 const BuiltinScenario& builtin_scenario(char id);  // throws io::InputError for unknown ids
@@ -25,5 +41,17 @@ const BuiltinScenario& builtin_scenario(char id);  // throws io::InputError for 
 // default is 256 × 256 at 1 m). Values are in [0,1] and rounded to the six
 // decimals the .asc format stores, so the in-memory field equals the file.
 field::Field generate_scenario(char id, int cols = 256, int rows = 256, double cell = 1.0);
+
+// Realisation `realisation` (≥ 1) of family `id`; 1 is generate_scenario's field.
+// Throws io::InputError for an unknown id or a realisation out of range.
+field::Field generate_realisation(char id, std::uint64_t realisation, int cols = 256, int rows = 256,
+                                  double cell = 1.0);
+
+// The generator seed of a realisation's `attempt`-th draw (realisation 1: the family's seed).
+std::uint64_t realisation_seed(char id, std::uint64_t realisation, int attempt);
+
+// Whether start and goal (`inset` m in from the south-west and north-east
+// corners) are joined by a path of free cells (see kAcceptObstacleLevel).
+bool is_safe_path_problem(const field::Field& f, double inset = 10.0);
 
 }  // namespace safepath::scenario

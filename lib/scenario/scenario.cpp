@@ -9,6 +9,7 @@
 #include "safepath/field/esri_ascii.hpp"
 #include "safepath/io/atomic_file.hpp"
 #include "safepath/io/error.hpp"
+#include "safepath/scenario/family.hpp"
 #include "safepath/scenario/generator.hpp"
 
 namespace safepath::scenario {
@@ -79,6 +80,22 @@ Scenario load_scenario(const std::string& spec, const std::string& scenario_dir)
   if (!ends_with(spec, ".json"))
     throw InputError(spec, "scenario", "an id a-f or a path ending in .asc or .json");
   return parse_scenario_json(io::read_file(spec), spec);
+}
+
+Scenario realisation_of(const Scenario& base, std::uint64_t realisation) {
+  if (!is_family(base.id))
+    throw InputError(base.grid_path, "scenario " + base.id, "a family id a-f to take realisation " + std::to_string(realisation) + " of");
+  Scenario s = base;
+  if (realisation == 1) return s;
+  s.truth = generate_realisation(base.id[0], realisation, base.truth.cols(), base.truth.rows(), base.truth.cell_size());
+  s.realisation = realisation;
+  s.grid_path = base.grid_path + "#" + std::to_string(realisation);
+  return s;
+}
+
+Scenario load_study_field(const std::string& spec, std::uint64_t seed, const std::string& scenario_dir) {
+  Scenario s = load_scenario(spec, scenario_dir);
+  return is_family(s.id) ? realisation_of(s, realisation_for_seed(s.id, seed)) : s;
 }
 
 Scenario parse_scenario_json(const std::string& text, const std::string& spec) {

@@ -2,6 +2,7 @@
 // A scenario: the ground-truth complexity field plus the planning problem on
 // it (start and goal poses) and any per-scenario settings. Named on command
 // lines by id ('a'..'f'), by a path to a scenario .json, or by a bare .asc.
+#include <cstdint>
 #include <string>
 
 #include <nlohmann/json.hpp>
@@ -17,7 +18,8 @@ struct Pose {
 };
 
 struct Scenario {
-  std::string id;          // 'a'..'f', or the file's stem for user scenarios
+  std::string id;          // 'a'..'f' (a family), or the file's stem for user scenarios
+  std::uint64_t realisation = 1;  // which of a family's realisations `truth` is (1: the committed grid)
   std::string name;        // human-readable title
   std::string grid_path;   // the .asc it was loaded from
   field::Field truth;      // ground-truth complexity in [0,1]
@@ -38,6 +40,16 @@ std::string default_scenario_dir();
 // Resolves "a".."f", "path/to/file.json" or "path/to/grid.asc". Relative grid
 // paths inside a .json are relative to the .json. Errors name the file and field.
 Scenario load_scenario(const std::string& spec, const std::string& scenario_dir = default_scenario_dir());
+
+// The field study seed `seed` runs on (scenario/family.hpp): for a family
+// (id a–f, however it was named) its realisation `seed`, generated at the size
+// of the committed grid, with the .json's start, goal and settings; any other
+// scenario as loaded. Realisation 1 is the committed grid itself.
+Scenario load_study_field(const std::string& spec, std::uint64_t seed,
+                          const std::string& scenario_dir = default_scenario_dir());
+
+// `base` (realisation 1 of a family) with its truth replaced by realisation `realisation`.
+Scenario realisation_of(const Scenario& base, std::uint64_t realisation);
 
 // A scenario .json's text, as if read from `spec` (errors name `spec`; the
 // grid it names is read from disk, relative to `spec`'s folder).

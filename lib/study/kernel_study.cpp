@@ -23,6 +23,7 @@
 #include "safepath/scenario/scenario.hpp"
 #include "safepath/study/kernel_ranking.hpp"
 #include "safepath/study/planning.hpp"
+#include "safepath/study/study_fields.hpp"
 #include "safepath/study/surveyed_gp.hpp"
 
 namespace safepath::study {
@@ -202,8 +203,8 @@ namespace {
 
 // The study's units in their fixed order (the order of the CSVs and of shards).
 struct StudyUnits {
-  std::vector<scenario::Scenario> scenarios;
-  std::vector<Unit> units;  // point into scenarios
+  std::vector<std::vector<scenario::Scenario>> fields;  // [scenario][seed] (study_fields.hpp)
+  std::vector<Unit> units;  // point into fields
 };
 
 // The config with every kernel by its file-safe name (gp/registry.hpp): they
@@ -224,21 +225,20 @@ KernelStudyConfig with_kernel_names(const KernelStudyConfig& config, std::vector
 // Expects a config from with_kernel_names.
 StudyUnits prepare(const KernelStudyConfig& cfg) {
   StudyUnits prepared;
-  auto& scenarios = prepared.scenarios;
   // A shard loads only the scenarios of its own units (a sweep of one unit per
   // process would otherwise read every grid in every process); the others stay
   // empty and their units are never run or assembled here.
   const std::size_t per_scenario = cfg.kernels.size() * cfg.seeds.size();
   io::check_shard_count(cfg.sweep, cfg.scenarios.size() * per_scenario);
-  int first_loaded = 0;
-  for (std::size_t si = 0; si < cfg.scenarios.size(); ++si) {
+  std::size_t first_loaded = cfg.scenarios.size();
+  prepared.fields = load_study_fields(cfg.scenarios, cfg.seeds, cfg.scenario_dir, [&](std::size_t si) {
     bool needed = !cfg.sweep.sharded();
     for (std::size_t j = 0; j < per_scenario && !needed; ++j) needed = cfg.sweep.runs(static_cast<int>(si * per_scenario + j));
-    scenarios.push_back(needed ? scenario::load_scenario(cfg.scenarios[si], cfg.scenario_dir) : scenario::Scenario{});
-    if (!needed && first_loaded == static_cast<int>(si)) ++first_loaded;
-  }
+    if (needed) first_loaded = std::min(first_loaded, si);
+    return needed;
+  });
   {
-    survey::LawnmowerSurvey probe(scenarios[static_cast<std::size_t>(first_loaded)].truth, cfg.survey);  // settings fail early too
+    survey::LawnmowerSurvey probe(prepared.fields[first_loaded].front().truth, cfg.survey);  // settings fail early too
     if (cfg.regret_enabled) {
       const int last = cfg.turns > 0 ? std::min(cfg.turns, probe.num_legs()) : probe.num_legs();
       regret_checkpoints(cfg.regret, last);
@@ -247,11 +247,14 @@ StudyUnits prepare(const KernelStudyConfig& cfg) {
     }
   }
 
-  for (const auto& s : scenarios) {
-    const std::string hash = s.truth.content_hash();  // once per grid: it reads every cell
+  for (const auto& by_seed : prepared.fields) {
+    std::vector<std::string> hashes;  // once per grid: it reads every cell
+    for (const auto& s : by_seed) hashes.push_back(s.truth.content_hash());
     for (const auto& k : cfg.kernels)
-      for (auto seed : cfg.seeds)
-        prepared.units.push_back({&s, k, seed, s.id + "_" + k + "_seed" + std::to_string(seed) + "_" + hash});
+      for (std::size_t j = 0; j < cfg.seeds.size(); ++j) {
+        const scenario::Scenario& s = by_seed[j];
+        prepared.units.push_back({&s, k, cfg.seeds[j], s.id + "_" + k + "_seed" + std::to_string(cfg.seeds[j]) + "_" + hashes[j]});
+      }
   }
   return prepared;
 }

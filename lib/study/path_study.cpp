@@ -25,6 +25,7 @@
 #include "safepath/scenario/scenario.hpp"
 #include "safepath/study/ompl_benchmark_log.hpp"
 #include "safepath/study/planning.hpp"
+#include "safepath/study/study_fields.hpp"
 #include "safepath/study/surveyed_gp.hpp"
 #include "safepath/vessel/model.hpp"
 #include "safepath/vessel/simulator.hpp"
@@ -239,17 +240,16 @@ void check_config(const PathStudyConfig& cfg) {
   io::check_shard_count(cfg.sweep, cfg.scenarios.size() * cfg.seeds.size());
 }
 
-// The scenarios, in order; a shard loads only those of its own units (one
-// unit per scenario and seed), the others stay empty and are never run here.
-std::vector<scenario::Scenario> load_scenarios(const PathStudyConfig& cfg) {
-  std::vector<scenario::Scenario> scenarios;
-  for (std::size_t si = 0; si < cfg.scenarios.size(); ++si) {
+// The fields, [scenario][seed] (study_fields.hpp); a shard loads only those of
+// its own units (one unit per scenario and seed), the others stay empty and
+// are never run here.
+std::vector<std::vector<scenario::Scenario>> load_fields(const PathStudyConfig& cfg) {
+  return load_study_fields(cfg.scenarios, cfg.seeds, cfg.scenario_dir, [&](std::size_t si) {
     bool needed = !cfg.sweep.sharded();
     for (std::size_t j = 0; j < cfg.seeds.size() && !needed; ++j)
       needed = cfg.sweep.runs(static_cast<int>(si * cfg.seeds.size() + j));
-    scenarios.push_back(needed ? scenario::load_scenario(cfg.scenarios[si], cfg.scenario_dir) : scenario::Scenario{});
-  }
-  return scenarios;
+    return needed;
+  });
 }
 
 std::string field_name(const scenario::Scenario& s, const std::string& kernel, std::uint64_t seed) {
@@ -264,14 +264,14 @@ std::string field_key(const scenario::Scenario& s, const std::string& kernel, st
 std::vector<std::string> path_study_units(const PathStudyConfig& cfg) {
   check_config(cfg);
   std::vector<std::string> keys;
-  for (const auto& s : load_scenarios(cfg))
-    for (auto seed : cfg.seeds) keys.push_back(field_key(s, cfg.kernel, seed));
+  for (const auto& by_seed : load_fields(cfg))
+    for (std::size_t j = 0; j < cfg.seeds.size(); ++j) keys.push_back(field_key(by_seed[j], cfg.kernel, cfg.seeds[j]));
   return keys;
 }
 
 int run_path_study(const PathStudyConfig& cfg) {
   check_config(cfg);
-  const std::vector<scenario::Scenario> scenarios = load_scenarios(cfg);
+  const std::vector<std::vector<scenario::Scenario>> study_fields = load_fields(cfg);
 
   // Every hull the study drives, the main one first; each gets the Dubins
   // radius of its own measured turning circle.
@@ -292,10 +292,13 @@ int run_path_study(const PathStudyConfig& cfg) {
   // Stage 1: one GP field per scenario and seed (the sweep's unit: a shard
   // runs field i and every plan on it).
   std::vector<FieldUnit> fields;
-  for (const auto& s : scenarios)
-    for (auto seed : cfg.seeds)
+  for (const auto& by_seed : study_fields)
+    for (std::size_t j = 0; j < cfg.seeds.size(); ++j) {
+      const scenario::Scenario& s = by_seed[j];
+      const std::uint64_t seed = cfg.seeds[j];
       fields.push_back({&s, seed, cfg.out_dir + "/fields/" + field_name(s, cfg.kernel, seed) + "_final.asc",
                         field_key(s, cfg.kernel, seed)});
+    }
   const auto refits = std::make_shared<const gp::RefitMemo>(refit_memo_dir(cfg.out_dir));
   std::vector<const FieldUnit*> my_fields;
   for (std::size_t i = 0; i < fields.size(); ++i)

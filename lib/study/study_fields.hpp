@@ -1,0 +1,21 @@
+#pragma once
+// The fields a study runs on (scenario/family.hpp): one per scenario and seed.
+#include <cstddef>
+#include <cstdint>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "safepath/scenario/scenario.hpp"
+
+namespace safepath::study {
+
+// fields[si][j]: scenario `specs[si]` under `seeds[j]` (a family's realisation
+// seeds[j], a fixed field as loaded). Scenarios for which `needed(si)` is false
+// (a shard's other scenarios) stay default-constructed and are never run.
+std::vector<std::vector<scenario::Scenario>> load_study_fields(const std::vector<std::string>& specs,
+                                                               const std::vector<std::uint64_t>& seeds,
+                                                               const std::string& scenario_dir,
+                                                               const std::function<bool(std::size_t)>& needed);
+
+}  // namespace safepath::study
