@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <iostream>
 
+#include "safepath/scenario/family.hpp"
 #include "safepath/gp/registry.hpp"
 #include "safepath/io/cli.hpp"
 #include "safepath/io/progress.hpp"
@@ -42,6 +43,11 @@ int main(int argc, char** argv) {
       ->capture_default_str();
   app.add_option("--seeds", cfg.seeds, "Seeds (sensor noise and the random halves of refits), comma-separated")
       ->delimiter(',')->capture_default_str();
+  std::string fields_text = scenario::to_string(cfg.fields);
+  app.add_option("--fields", fields_text,
+                 "realisations: study seed k runs on realisation k of each family a-f (a new field per seed); "
+                 "fixed: every seed on the committed grid (the seeds change only the noise)")
+      ->check(io::one_of({"realisations", "fixed"}, "field modes"))->capture_default_str();
   app.add_option("--turns", cfg.turns, "Survey turns to run (0 = the whole survey)")->check(io::whole_at_least(0))->capture_default_str();
   app.add_option("--eval-every", cfg.eval_every, "Record RMSE every N turns (turn 1 and the last always)")
       ->check(io::whole_at_least(1))->capture_default_str();
@@ -99,6 +105,7 @@ int main(int argc, char** argv) {
   SAFEPATH_CLI_PARSE(app, argc, argv);
 
   return io::guarded_main("kernel_rmse", [&] {
+    cfg.fields = scenario::field_mode_named(fields_text);
     cfg.kernels = gp::split_kernel_list(kernels_text, "--kernels");
     cfg.snapshot_kernels = gp::split_kernel_list(snapshot_text, "--snapshot-kernels");
     if (list_kernels) {
@@ -142,9 +149,9 @@ int main(int argc, char** argv) {
                 << io::format_duration(s) << " into " << cfg.out_dir << "/units/\n";
       return 0;
     }
-    study::write_kernel_tables(cfg.out_dir + "/kernel_rmse.csv", tables);
+    study::write_kernel_tables(cfg.out_dir + "/kernel_rmse.csv", tables, cfg.fields);
     if (cfg.regret_enabled)
-      study::write_regret_tables(cfg.out_dir + "/kernel_regret.csv", cfg.out_dir, tables);
+      study::write_regret_tables(cfg.out_dir + "/kernel_regret.csv", cfg.out_dir, tables, cfg.fields);
     std::cerr << "kernel_rmse: " << computed << " units computed in " << io::format_duration(s) << "; "
               << cfg.out_dir << "/kernel_rmse.csv, " << tables << "/kernel_ranking.md\n";
     return 0;

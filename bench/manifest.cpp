@@ -129,7 +129,7 @@ nlohmann::json code_settings() {
 // studies' unit names), with its size; for a family, also the hash of the
 // realisation each of the run's seeds ran on (scenario/family.hpp).
 nlohmann::json scenario_hashes(const std::vector<std::string>& ids, const std::string& dir,
-                               const std::vector<std::uint64_t>& seeds) {
+                               const std::vector<std::uint64_t>& seeds, scenario::FieldMode mode) {
   nlohmann::json j = nlohmann::json::object();
   for (const auto& id : ids) {
     const scenario::Scenario s = scenario::load_scenario(id, dir);
@@ -138,7 +138,7 @@ nlohmann::json scenario_hashes(const std::vector<std::string>& ids, const std::s
              {"cols", s.truth.cols()},
              {"rows", s.truth.rows()},
              {"cell_m", s.truth.cell_size()}};
-    if (!scenario::is_family(s.id)) continue;
+    if (!scenario::is_family(s.id) || mode == scenario::FieldMode::Fixed) continue;
     nlohmann::json realisations = nlohmann::json::object();
     for (auto seed : seeds)
       realisations[std::to_string(seed)] = scenario::realisation_of(s, scenario::realisation_for_seed(s.id, seed)).truth.content_hash();
@@ -183,6 +183,9 @@ int main(int argc, char** argv) {
                  "The run's start, Unix seconds: units saved since were computed in this run, the others reused")
       ->check(io::whole_at_least(0));
   app.add_option("--scenario-dir", scenario_dir, "Folder of the scenarios whose truth grids are hashed")->capture_default_str();
+  std::string fields_text = "realisations";
+  app.add_option("--fields", fields_text, "How the run's seeds chose the families' fields (kernel_rmse --fields)")
+      ->check(io::one_of({"realisations", "fixed"}, "field modes"))->capture_default_str();
   app.add_option("--scenarios", scenarios, "Scenario ids whose truth grids are hashed, comma-separated")
       ->delimiter(',')->capture_default_str();
   SAFEPATH_CLI_PARSE(app, argc, argv);
@@ -201,7 +204,7 @@ int main(int argc, char** argv) {
     m["seeds"] = seeds;
     m["wall_s"] = wall;
     m["code_settings"] = code_settings();
-    m["scenarios"] = scenario_hashes(scenarios, scenario_dir, seed_list(seeds));
+    m["scenarios"] = scenario_hashes(scenarios, scenario_dir, seed_list(seeds), scenario::field_mode_named(fields_text));
     const std::string reports = std::filesystem::path(out).parent_path().string();
     m["units"] = io::units_manifest(reports.empty() ? "." : reports,
                                     since >= 0 ? std::optional<long long>(since) : std::nullopt);

@@ -5,6 +5,7 @@
 #include <chrono>
 #include <iostream>
 
+#include "safepath/scenario/family.hpp"
 #include "safepath/gp/registry.hpp"
 #include "safepath/io/cli.hpp"
 #include "safepath/io/progress.hpp"
@@ -33,6 +34,11 @@ int main(int argc, char** argv) {
       ->delimiter(',')->capture_default_str();
   app.add_option("--seeds", cfg.seeds, "Seeds (survey noise, GP refit halves, sampling planners' draws), comma-separated")
       ->delimiter(',')->capture_default_str();
+  std::string fields_text = scenario::to_string(cfg.fields);
+  app.add_option("--fields", fields_text,
+                 "realisations: study seed k runs on realisation k of each family a-f (a new field per seed); "
+                 "fixed: every seed on the committed grid (the seeds change only the noise)")
+      ->check(io::one_of({"realisations", "fixed"}, "field modes"))->capture_default_str();
   app.add_option("--iterations", cfg.rrt_iterations, "Iteration budget of the sampling planners (RRT*, Informed RRT*)")->check(io::whole_at_least(1))->capture_default_str();
   app.add_option("--bin", cfg.survey.bin_size_m, "Bin size of the GP observations, m")->check(io::positive())->capture_default_str();
   app.add_option("--vessel-length", cfg.vessel_length_m, "Hull length the vessel model is Froude-scaled to, m")
@@ -68,6 +74,7 @@ int main(int argc, char** argv) {
   SAFEPATH_CLI_PARSE(app, argc, argv);
 
   return io::guarded_main("path_study", [&] {
+    cfg.fields = scenario::field_mode_named(fields_text);
     cfg.kernel = gp::kernel_info(cfg.kernel, "--kernel").name;  // the file-safe spelling: it names output files
     if (quick) {
       if (app.count("--bin") == 0) cfg.survey.bin_size_m = 10.0;
@@ -88,7 +95,7 @@ int main(int argc, char** argv) {
                 << io::format_duration(s) << " into " << cfg.out_dir << "/units/\n";
       return 0;
     }
-    study::write_path_tables(cfg.out_dir + "/paths.csv", cfg.out_dir, tables);
+    study::write_path_tables(cfg.out_dir + "/paths.csv", cfg.out_dir, tables, cfg.fields);
     if (!no_sensitivity)
       study::write_sensitivity_tables(cfg.out_dir + "/paths_sensitivity.csv", cfg.out_dir, tables);
     const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();

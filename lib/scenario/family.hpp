@@ -9,21 +9,36 @@
 
 namespace safepath::scenario {
 
+// How a study treats a family's seeds: each seed a new realisation (the
+// design), or every seed on realisation 1 (the committed grid: the seeds then
+// change only the noise, as before the families; kept so a result made that
+// way can be reproduced and checked).
+enum class FieldMode { Realisations, Fixed };
+
 // True for the family ids 'a'..'f'.
 inline bool is_family(const std::string& scenario_id) {
   return scenario_id.size() == 1 && scenario_id[0] >= 'a' && scenario_id[0] <= 'f';
 }
 
 // The realisation a study seed runs on: the seed itself for a family, 1 (the
-// one field there is) for a fixed field.
-inline std::uint64_t realisation_for_seed(const std::string& scenario_id, std::uint64_t seed) {
-  return is_family(scenario_id) ? seed : 1;
+// one field there is) for a fixed field or in FieldMode::Fixed.
+inline std::uint64_t realisation_for_seed(const std::string& scenario_id, std::uint64_t seed,
+                                          FieldMode mode = FieldMode::Realisations) {
+  return is_family(scenario_id) && mode == FieldMode::Realisations ? seed : 1;
 }
 
 // The per-field label of tables and figures: "a#3" (family a, realisation 3)
-// or the fixed field's id ("volcano").
-inline std::string field_label(const std::string& scenario_id, std::uint64_t seed) {
-  return is_family(scenario_id) ? scenario_id + "#" + std::to_string(seed) : scenario_id;
+// or the fixed field's id ("volcano"; also a family in FieldMode::Fixed).
+inline std::string field_label(const std::string& scenario_id, std::uint64_t seed,
+                               FieldMode mode = FieldMode::Realisations) {
+  return is_family(scenario_id) && mode == FieldMode::Realisations ? scenario_id + "#" + std::to_string(seed)
+                                                                  : scenario_id;
+}
+
+// "realisations" / "fixed", the command lines' spelling (--fields).
+inline const char* to_string(FieldMode mode) { return mode == FieldMode::Realisations ? "realisations" : "fixed"; }
+inline FieldMode field_mode_named(const std::string& name) {
+  return name == "fixed" ? FieldMode::Fixed : FieldMode::Realisations;  // the drivers' --fields check allows these two only
 }
 
 }  // namespace safepath::scenario

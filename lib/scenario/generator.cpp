@@ -201,6 +201,13 @@ const std::vector<BuiltinScenario>& builtin_scenarios() {
   return all;
 }
 
+std::vector<std::string> sub_bin_families() {
+  std::vector<std::string> ids;
+  for (const auto& s : builtin_scenarios())
+    if (!s.sub_bin_features.empty()) ids.push_back(std::string(1, s.id));
+  return ids;
+}
+
 const BuiltinScenario& builtin_scenario(char id) {
   for (const auto& s : builtin_scenarios())
     if (s.id == id) return s;

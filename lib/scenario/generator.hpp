@@ -35,7 +35,9 @@ inline constexpr double kAcceptObstacleLevel = 0.9;
 inline constexpr double kAcceptDilationM = 5.0;
 
 const std::vector<BuiltinScenario>& builtin_scenarios();
-const BuiltinScenario& builtin_scenario(char id);  // throws io::InputError for unknown ids
+const BuiltinScenario& builtin_scenario(char id);
+// The ids of the families that hold sub-bin features on purpose ("e", "f").
+std::vector<std::string> sub_bin_families();  // throws io::InputError for unknown ids
 
 // Generates scenario `id` on a cols × rows grid of `cell` metres (the suite's
 // default is 256 × 256 at 1 m). Values are in [0,1] and rounded to the six

@@ -12,6 +12,8 @@
 #include "safepath/io/csv.hpp"
 #include "safepath/io/error.hpp"
 #include "safepath/io/text.hpp"
+#include "safepath/scenario/family.hpp"
+#include "safepath/scenario/generator.hpp"
 #include "safepath/study/verdict_robustness.hpp"
 
 namespace safepath::study {
@@ -216,21 +218,25 @@ std::string matern_phrase(MaternClass m) {
   return m.every ? "Matérn 3/2, 5/2 and additive all" : "one of Matérn 3/2, 5/2 and additive";
 }
 
+// K2's rule in one scenario under reading m: (SE − the highest of the class,
+// or the lowest when one member suffices)/SE, positive where the rule holds.
+double k2_lead(const ByScenario& g, const std::string& sc, MaternClass m) {
+  std::vector<std::string> members{"matern3", "matern5"};
+  if (m.with_additive) members.push_back("matern_add");
+  const double se = rmse(g, sc, "se");
+  double decisive = m.every ? -std::numeric_limits<double>::infinity() : std::numeric_limits<double>::infinity();
+  for (const auto& k : members) decisive = m.every ? std::max(decisive, rmse(g, sc, k)) : std::min(decisive, rmse(g, sc, k));
+  return (se - decisive) / se;
+}
+
 // K2 under reading m (headline: matern3 and matern5 both). Margin: min over a,
 // b, c, e, f of (SE − the highest of the class, or the lowest when one member
 // suffices)/SE.
 Evaluation k2(const ByScenario& g, MaternClass m = kK2Reading) {
   if (!complete(g)) return not_tested(kNeeds);
-  std::vector<std::string> members{"matern3", "matern5"};
-  if (m.with_additive) members.push_back("matern_add");
   Evaluation e;
   e.tested = true;
-  auto lead = [&](const std::string& sc) {
-    const double se = rmse(g, sc, "se");
-    double decisive = m.every ? -std::numeric_limits<double>::infinity() : std::numeric_limits<double>::infinity();
-    for (const auto& k : members) decisive = m.every ? std::max(decisive, rmse(g, sc, k)) : std::min(decisive, rmse(g, sc, k));
-    return (se - decisive) / se;
-  };
+  auto lead = [&](const std::string& sc) { return k2_lead(g, sc, m); };
   std::vector<std::string> beat;
   for (const auto& sc : g.order)
     if (lead(sc) > 0) beat.push_back(sc);
@@ -336,6 +342,37 @@ std::vector<ClaimCheck> check_kernel_claims(const std::vector<RmseRecord>& recor
   return out;
 }
 
+std::vector<FieldOutcome> kernel_field_outcomes(const std::vector<RmseRecord>& records, scenario::FieldMode fields) {
+  std::vector<std::string> order;
+  std::map<std::string, std::vector<RmseRecord>> by_field;
+  for (const auto& r : records) {
+    const std::string field = scenario::field_label(r.scenario, r.seed, fields);
+    if (!by_field.count(field)) order.push_back(field);
+    by_field[field].push_back(r);
+  }
+  std::vector<FieldOutcome> out;
+  for (const auto& field : order) {
+    const ByScenario g = group(score_kernels(by_field[field]));  // one scenario: this field
+    const std::string& sc = g.order.front();
+    bool paper_kernels = true;
+    for (const auto& k : kPaperKernels) paper_kernels = paper_kernels && find(g.scores.at(sc), k);
+    if (!paper_kernels) continue;
+    auto add = [&](const char* claim, FieldRole role, bool holds) { out.push_back({claim, sc, field, role, holds}); };
+    const FieldRole k1_role = sc == "d" ? FieldRole::Exception : FieldRole::Claimed;
+    add("K1", k1_role, best(g, sc).kernel == "matern_add");
+    add("K2", k1_role, k2_lead(g, sc, kK2Reading) > 0);
+    add("K3", sc == "b" || sc == "d" ? FieldRole::Exception : FieldRole::Claimed, worst(g, sc).kernel == "nn");
+    if (sc != "d") {  // K4 is about the feature-rich scenarios; it says nothing of d
+      const auto& v = g.scores.at(sc);
+      double rival = -std::numeric_limits<double>::infinity();
+      for (const auto& s : v)
+        if (s.kernel != "matern_add") rival = std::max(rival, s.early_drop);
+      add("K4", FieldRole::Claimed, find(v, "matern_add")->early_drop > rival);
+    }
+  }
+  return out;
+}
+
 namespace {
 
 // The readings K2 and K4 are judged under besides the headline (which is among
@@ -365,7 +402,7 @@ std::vector<ReadingVerdict> kernel_robustness(const std::vector<RmseRecord>& rec
   return out;
 }
 
-void write_kernel_tables(const std::string& rmse_csv, const std::string& tables_dir) {
+void write_kernel_tables(const std::string& rmse_csv, const std::string& tables_dir, scenario::FieldMode fields) {
   const auto records = read_kernel_rmse(rmse_csv);
   const auto scores = score_kernels(records);
   const ByScenario g = group(scores);
@@ -406,6 +443,7 @@ void write_kernel_tables(const std::string& rmse_csv, const std::string& tables_
   io::write_file_atomically(tables_dir + "/kernel_ranking.md", md.str());
 
   write_claims(tables_dir, "kernel_claims", check_kernel_claims(records));
+  write_field_verdicts(tables_dir, "kernel_fields", kernel_field_outcomes(records, fields), scenario::sub_bin_families());
   write_robustness(tables_dir, "kernel", kernel_robustness(records));
 }
 

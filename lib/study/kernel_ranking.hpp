@@ -7,7 +7,9 @@
 #include <string>
 #include <vector>
 
+#include "safepath/scenario/family.hpp"
 #include "safepath/study/claims.hpp"
+#include "safepath/study/field_verdicts.hpp"
 #include "safepath/study/verdict_robustness.hpp"
 
 namespace safepath::study {
@@ -58,11 +60,19 @@ std::vector<KernelScore> score_kernels(const std::vector<RmseRecord>& records, i
 // K1–K4, each judged on the means over seeds and on every seed alone.
 std::vector<ClaimCheck> check_kernel_claims(const std::vector<RmseRecord>& records);
 
+// K1–K4's rules in every field (study/field_verdicts.hpp): a family's
+// realisation per seed, a fixed field over its seeds' mean; K1 and K2 count d
+// as their exception, K3 b and d, K4 leaves d out.
+std::vector<FieldOutcome> kernel_field_outcomes(const std::vector<RmseRecord>& records,
+                                               scenario::FieldMode fields = scenario::FieldMode::Realisations);
+
 // K2 and K4 on the means over seeds under each of their readings, the headline
 // reading among them (tables/kernel_robustness.csv).
 std::vector<ReadingVerdict> kernel_robustness(const std::vector<RmseRecord>& records);
 
-// kernel_ranking.{md,csv}, kernel_claims.{md,csv} and kernel_robustness.csv into `tables_dir`.
-void write_kernel_tables(const std::string& rmse_csv, const std::string& tables_dir);
+// kernel_ranking.{md,csv}, kernel_claims.{md,csv}, kernel_fields{.md,.csv,_outcomes.csv}
+// and kernel_robustness.csv into `tables_dir`.
+void write_kernel_tables(const std::string& rmse_csv, const std::string& tables_dir,
+                         scenario::FieldMode fields = scenario::FieldMode::Realisations);
 
 }  // namespace safepath::study

@@ -12,6 +12,7 @@
 #include "safepath/field/field.hpp"
 #include "safepath/gp/inference.hpp"
 #include "safepath/io/sweep.hpp"
+#include "safepath/scenario/family.hpp"
 #include "safepath/scenario/scenario.hpp"
 #include "safepath/study/kernel_regret.hpp"
 #include "safepath/survey/lawnmower.hpp"
@@ -42,6 +43,9 @@ struct KernelStudyConfig {
   std::string scenario_dir = scenario::default_scenario_dir();  // where the ids a-f resolve
   std::vector<std::string> kernels{"se", "matern3", "matern5", "nn", "matern_add"};
   std::vector<std::uint64_t> seeds{1};
+  // Realisations: study seed k runs on realisation k of each family
+  // (scenario/family.hpp); Fixed: every seed on the committed grid.
+  scenario::FieldMode fields = scenario::FieldMode::Realisations;
   int turns = 0;       // 0 = the whole survey
   int eval_every = 1;  // record a row every N turns (turn 1 and the last always)
   survey::SurveyConfig survey;  // bin_size_m = 0: every sonar sample (with Vecchia inference)

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "safepath/io/sweep.hpp"
+#include "safepath/scenario/family.hpp"
 #include "safepath/scenario/scenario.hpp"
 #include "safepath/survey/lawnmower.hpp"
 
@@ -21,6 +22,9 @@ struct PathStudyConfig {
   std::vector<double> alphas{0, 0.25, 0.75, 2, 1000};
   std::vector<std::string> planners{"astar", "rrtstar", "informed_rrtstar"};  // any registered names (plan/planner.hpp)
   std::vector<std::uint64_t> seeds{1};  // survey noise, GP refit halves and RRT* sampling
+  // Realisations: study seed k runs on realisation k of each family
+  // (scenario/family.hpp); Fixed: every seed on the committed grid.
+  scenario::FieldMode fields = scenario::FieldMode::Realisations;
   survey::SurveyConfig survey;
   unsigned rrt_iterations = 5000;
   double vessel_length_m = 6.0;

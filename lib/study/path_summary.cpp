@@ -14,6 +14,8 @@
 #include "safepath/io/csv.hpp"
 #include "safepath/io/error.hpp"
 #include "safepath/io/text.hpp"
+#include "safepath/scenario/family.hpp"
+#include "safepath/scenario/generator.hpp"
 #include "safepath/study/path_study.hpp"
 #include "safepath/study/planning.hpp"
 #include "safepath/study/verdict_robustness.hpp"
@@ -457,6 +459,42 @@ std::vector<ClaimCheck> check_path_claims(const std::vector<PathRow>& rows) {
   return judge_path_claims(rows, {"P1", "P2", "P3", "P4", "P5", "P6", "P7"});
 }
 
+std::vector<FieldOutcome> path_field_outcomes(const std::vector<PathRow>& rows, scenario::FieldMode fields) {
+  std::vector<std::string> order;
+  std::map<std::string, std::vector<PathRow>> by_field;
+  for (const auto& r : rows) {
+    const std::string field = scenario::field_label(r.scenario, r.seed, fields);
+    if (!by_field.count(field)) order.push_back(field);
+    by_field[field].push_back(r);
+  }
+  std::vector<FieldOutcome> out;
+  for (const auto& field : order) {
+    const Index ix = index(path_means(by_field[field]));  // one scenario: this field
+    const std::string& sc = ix.scenarios.front();
+    auto add = [&](const char* claim, FieldRole role, const Evaluation& e) {
+      if (e.tested) out.push_back({claim, sc, field, role, e.holds});
+    };
+    add("P1", FieldRole::Claimed, p1(ix));
+    add("P2", FieldRole::Claimed, p2(ix));
+    // P3 names the families: longer in c-f, not in a and b; of other fields it says nothing.
+    if (scenario::is_family(sc) && planners_at_075(ix)) {
+      auto* a = ix.get(sc, "astar", kPaperAlpha, "planned");
+      auto* r = ix.get(sc, "rrtstar", kPaperAlpha, "planned");
+      if (a && r) {
+        Evaluation e;
+        e.tested = true;
+        e.holds = r->length_m > a->length_m;
+        add("P3", sc == "a" || sc == "b" ? FieldRole::Exception : FieldRole::Claimed, e);
+      }
+    }
+    if (sc == "c") add("P4", FieldRole::Claimed, p4(ix));  // P4 speaks of c alone
+    add("P5", FieldRole::Claimed, p5(ix));
+    add("P6", FieldRole::Claimed, p6(ix));
+    add("P7", FieldRole::Claimed, p7(ix));
+  }
+  return out;
+}
+
 std::vector<ClaimCheck> check_executed_claims(const std::vector<PathRow>& rows) {
   return judge_path_claims(rows, {"P5", "P6", "P7"});
 }
@@ -552,7 +590,8 @@ void write_alpha_summary(const std::vector<PathRow>& rows, const Index& ix, cons
 
 }  // namespace
 
-void write_path_tables(const std::string& paths_csv, const std::string& data_dir, const std::string& tables_dir) {
+void write_path_tables(const std::string& paths_csv, const std::string& data_dir, const std::string& tables_dir,
+                       scenario::FieldMode fields) {
   const std::vector<PathRow> rows = read_path_rows(paths_csv);
   const std::vector<PathRecord> means = path_means(rows);
   const Index ix = index(means);
@@ -630,6 +669,7 @@ void write_path_tables(const std::string& paths_csv, const std::string& data_dir
   io::write_file_atomically(tables_dir + "/paths.md", md.str());
 
   write_claims(tables_dir, "path_claims", check_path_claims(rows));
+  write_field_verdicts(tables_dir, "path_fields", path_field_outcomes(rows, fields), scenario::sub_bin_families());
   write_robustness(tables_dir, "path", path_robustness(rows));
 }
 

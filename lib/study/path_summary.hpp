@@ -7,7 +7,9 @@
 #include <string>
 #include <vector>
 
+#include "safepath/scenario/family.hpp"
 #include "safepath/study/claims.hpp"
+#include "safepath/study/field_verdicts.hpp"
 #include "safepath/study/verdict_robustness.hpp"
 
 namespace safepath::study {
@@ -53,6 +55,12 @@ inline constexpr double kExecutedGap = 0.0;  // P5, P7: executed exceeds planned
 // P1–P7, each judged on the means over seeds and on every seed alone.
 std::vector<ClaimCheck> check_path_claims(const std::vector<PathRow>& rows);
 
+// P1–P7's rules in every field (study/field_verdicts.hpp): a family's
+// realisation per seed, a fixed field over its seeds' mean. P3 covers the
+// families only (a and b its exceptions), P4 the fields of family c only.
+std::vector<FieldOutcome> path_field_outcomes(const std::vector<PathRow>& rows,
+                                             scenario::FieldMode fields = scenario::FieldMode::Realisations);
+
 // P5–P7 only (executed vs planned at α = 0.75), with the same seed statistics:
 // for a sensitivity study, called once per setting on that setting's rows.
 std::vector<ClaimCheck> check_executed_claims(const std::vector<PathRow>& rows);
@@ -63,6 +71,7 @@ std::vector<ReadingVerdict> path_robustness(const std::vector<PathRow>& rows);
 
 // data_dir: alpha_summary.csv, paths_wide_a<alpha>.csv; tables_dir:
 // paths_summary.csv, paths.md, path_claims.{md,csv}, path_robustness.csv.
-void write_path_tables(const std::string& paths_csv, const std::string& data_dir, const std::string& tables_dir);
+void write_path_tables(const std::string& paths_csv, const std::string& data_dir, const std::string& tables_dir,
+                       scenario::FieldMode fields = scenario::FieldMode::Realisations);
 
 }  // namespace safepath::study

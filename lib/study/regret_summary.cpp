@@ -14,6 +14,8 @@
 #include "safepath/io/csv.hpp"
 #include "safepath/io/error.hpp"
 #include "safepath/io/text.hpp"
+#include "safepath/scenario/family.hpp"
+#include "safepath/scenario/generator.hpp"
 #include "safepath/study/verdict_robustness.hpp"
 
 namespace safepath::study {
@@ -274,7 +276,27 @@ ClaimCheck check_lowest_rmse_lowest_regret(const std::vector<RegretRow>& rows, d
   return judge(claim, evaluate_r1(count_r1(rows, alpha, planner, phase, 0, reading.no_plan), rule), per_seed);
 }
 
-void write_regret_tables(const std::string& regret_csv, const std::string& data_dir, const std::string& tables_dir) {
+std::vector<FieldOutcome> regret_field_outcomes(const std::vector<RegretRow>& rows, double alpha,
+                                                const std::string& planner, const std::string& phase,
+                                                scenario::FieldMode fields) {
+  std::vector<std::string> order;
+  std::map<std::string, std::vector<RegretRow>> by_field;
+  std::map<std::string, std::string> scenario_of;
+  for (const auto& r : rows) {
+    const std::string field = scenario::field_label(r.scenario, r.seed, fields);
+    if (!by_field.count(field)) order.push_back(field), scenario_of[field] = r.scenario;
+    by_field[field].push_back(r);
+  }
+  std::vector<FieldOutcome> out;
+  for (const auto& field : order) {
+    const Evaluation e = evaluate_r1(count_r1(by_field[field], alpha, planner, phase, 0), kR1TieRule);
+    if (e.tested) out.push_back({"R1", scenario_of[field], field, FieldRole::Claimed, e.holds});
+  }
+  return out;
+}
+
+void write_regret_tables(const std::string& regret_csv, const std::string& data_dir, const std::string& tables_dir,
+                         scenario::FieldMode fields) {
   const std::vector<RegretRow> rows = read_regret_rows(regret_csv);
   std::vector<std::string> scenarios, kernels;
   std::vector<int> turns;
@@ -420,6 +442,8 @@ void write_regret_tables(const std::string& regret_csv, const std::string& data_
   // 2. The verdict, under every tie rule.
   const ClaimCheck r1 = check_lowest_rmse_lowest_regret(rows, kAlpha, kPlanner, kPhase);
   write_claims(tables_dir, "regret_claims", {r1});
+  write_field_verdicts(tables_dir, "regret_fields", regret_field_outcomes(rows, kAlpha, kPlanner, kPhase, fields),
+                       scenario::sub_bin_families());
   {
     std::vector<ReadingVerdict> readings;
     std::vector<R1Reading> alternatives;

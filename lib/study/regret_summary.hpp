@@ -8,7 +8,9 @@
 #include <string>
 #include <vector>
 
+#include "safepath/scenario/family.hpp"
 #include "safepath/study/claims.hpp"
+#include "safepath/study/field_verdicts.hpp"
 
 namespace safepath::study {
 
@@ -85,6 +87,13 @@ ClaimCheck check_lowest_rmse_lowest_regret(const std::vector<RegretRow>& rows, d
 R1Counts count_r1(const std::vector<RegretRow>& rows, double alpha, const std::string& planner,
                   const std::string& phase, std::uint64_t seed = 0, NoPlanRank no_plan = kNoPlanRank);
 
+// R1's rule in every field (study/field_verdicts.hpp): the score over the
+// field's checkpoints (a family's realisation: its seed's; a fixed field: all
+// its seeds') above 1/2, ties as half a hit.
+std::vector<FieldOutcome> regret_field_outcomes(const std::vector<RegretRow>& rows, double alpha,
+                                                const std::string& planner, const std::string& phase,
+                                                scenario::FieldMode fields = scenario::FieldMode::Realisations);
+
 // data_dir: kernel_regret_summary.csv (per scenario, kernel, alpha, turn,
 // planner and phase over seeds: safe plans' relative regret mean/min/max, the
 // unsafe and unsolved rates, unsafe metres; the figures' input); tables_dir:
@@ -92,6 +101,7 @@ R1Counts count_r1(const std::vector<RegretRow>& rows, double alpha, const std::s
 // rank correlation, R1, how much survey is enough), regret_claims.{md,csv},
 // regret_robustness.csv (R1 under every tie rule) and kernel_compare.md (the
 // kernels ranked on safety, then regret, beside RMSE, with seed spreads).
-void write_regret_tables(const std::string& regret_csv, const std::string& data_dir, const std::string& tables_dir);
+void write_regret_tables(const std::string& regret_csv, const std::string& data_dir, const std::string& tables_dir,
+                         scenario::FieldMode fields = scenario::FieldMode::Realisations);
 
 }  // namespace safepath::study

@@ -225,6 +225,16 @@ void write_report(const std::string& dir) {
 
   r.heading(2, "1. The scenarios (paper Fig. 1)");
   r.figure("figures/scenarios.png", "Fig. 1: the six seabed-complexity scenarios (blue low, yellow high complexity)");
+  r.text("Each of a–f is a seeded family (docs/design.md §4.1): the figure above is realisation 1 of each, the "
+         "committed grid; study seed k runs on realisation k, so every seed is a new field of every family. e and "
+         "f hold features finer than the survey's 5 m bins resolve on purpose (boulders of 1.5–4.5 m radius, "
+         "ripples of 6–10 m wavelength); the verdicts over fields say where a verdict turns on them. The real "
+         "fields are one fixed field each: their seeds change only the sonar noise, the refit half and the "
+         "planners' samples.");
+  if (r.exists("figures/realisations.png"))
+    r.figure("figures/realisations.png", "The families' realisations this run used (a row per family, a column per seed)");
+  if (r.exists("figures/real_fields.png"))
+    r.figure("figures/real_fields.png", "The real fields: terrain ruggedness of public elevation rasters as seabed complexity");
 
   r.heading(2, "2. GP kernels: RMSE during the lawnmower survey (paper Fig. 2 and appendix)");
   r.text("After each lawnmower turn the GP is updated (hyperparameters re-estimated after turn 1 and every 4th turn on "
@@ -286,6 +296,19 @@ void write_report(const std::string& dir) {
          "reading\". Gathered from every `tables/*_robustness.csv`.");
   if (const std::string t = robustness_markdown(r.path("tables")); !t.empty()) r.raw() << t << "\n";
   else r.text("> Missing: no `tables/*_robustness.csv` (the kernel and path studies did not run).");
+  r.heading(3, "Verdicts over fields");
+  r.text("The tables above judge each claim on the paper's six scenarios as a whole. Here each claim's rule is "
+         "judged in every field on its own (docs/design.md §4.7): a family's realisation (one seed) or a real "
+         "field (the mean over its seeds). *holds in* counts the fields the paper says the rule holds in (its "
+         "exceptions apart), with a 95 % Clopper–Pearson interval; the verdict is **holds in most fields** when "
+         "the whole interval lies above 1/2, **does not hold** when below, **undecided** when it straddles 1/2. "
+         "*exception fields* counts, in the paper's exception scenarios, the fields where the rule holds anyway. "
+         "The last two columns judge again at a boundary of 0.8 (\"nearly always\") and without the sub-bin "
+         "families e and f (\"same\": the verdict does not change; a bold verdict: it does). P3 speaks only of "
+         "the families, P4 only of family c, K4 leaves d out.");
+  r.table("tables/kernel_fields.md", "the kernel study did not run");
+  r.table("tables/path_fields.md", "the path study did not run");
+  r.table("tables/regret_fields.md", "the kernel study ran without the regret study");
 
   r.heading(2, "10. Sensitivity: executed vs planned under other hulls, switching rules and dilation");
   r.text("The paper does not give its vessel or its waypoint-switching rule, yet both decide how executed paths "

@@ -6,16 +6,18 @@
 #include <string>
 #include <vector>
 
+#include "safepath/scenario/family.hpp"
 #include "safepath/scenario/scenario.hpp"
 
 namespace safepath::study {
 
 // fields[si][j]: scenario `specs[si]` under `seeds[j]` (a family's realisation
-// seeds[j], a fixed field as loaded). Scenarios for which `needed(si)` is false
+// seeds[j] in FieldMode::Realisations, else the scenario as loaded). Scenarios for which `needed(si)` is false
 // (a shard's other scenarios) stay default-constructed and are never run.
 std::vector<std::vector<scenario::Scenario>> load_study_fields(const std::vector<std::string>& specs,
                                                                const std::vector<std::uint64_t>& seeds,
                                                                const std::string& scenario_dir,
-                                                               const std::function<bool(std::size_t)>& needed);
+                                                               const std::function<bool(std::size_t)>& needed,
+                                                               scenario::FieldMode mode);
 
 }  // namespace safepath::study
