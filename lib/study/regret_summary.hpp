@@ -100,7 +100,9 @@ std::vector<FieldOutcome> regret_field_outcomes(const std::vector<RegretRow>& ro
 // kernel_regret.md (rankings safety first beside RMSE per checkpoint with the
 // rank correlation, R1, how much survey is enough), regret_claims.{md,csv},
 // regret_robustness.csv (R1 under every tie rule) and kernel_compare.md (the
-// kernels ranked on safety, then regret, beside RMSE, with seed spreads).
+// kernels ranked on safety, then regret, beside RMSE, with seed spreads; then
+// the first kernel paired with each other over fields, study/kernel_paired.hpp,
+// which also writes tables_dir/kernel_paired.csv and data_dir/kernel_paired_fields.csv).
 void write_regret_tables(const std::string& regret_csv, const std::string& data_dir, const std::string& tables_dir,
                          scenario::FieldMode fields = scenario::FieldMode::Realisations);
 
