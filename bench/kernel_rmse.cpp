@@ -95,6 +95,10 @@ int main(int argc, char** argv) {
   app.add_option("--regret-iterations", cfg.regret.rrt_iterations, "RRT* iteration budget of the regret study")
       ->check(io::whole_at_least(1))->capture_default_str();
   app.add_flag("--no-regret", no_regret, "Skip the regret study (no kernel_regret.csv)");
+  bool tables_only = false;
+  app.add_flag("--tables-only", tables_only,
+               "Compute nothing: write the tables (and their summaries) anew from the kernel_rmse.csv and "
+               "kernel_regret.csv already in --out");
   app.add_flag("--quick", quick, "Reduced preset for a first look (10 m bins, RMSE every 4th turn)");
   app.add_flag("--verbose", cfg.verbose, "A progress line per recorded turn, not only per unit");
   io::SweepFlags sweep;
@@ -139,6 +143,12 @@ int main(int argc, char** argv) {
     if (sweep.list_units) {
       const auto keys = study::kernel_study_units(cfg);
       for (std::size_t i = 0; i < keys.size(); ++i) std::cout << i << ' ' << keys[i] << '\n';
+      return 0;
+    }
+    if (tables_only) {  // the assembled CSVs are the study's results; the tables are read off them
+      study::write_kernel_tables(cfg.out_dir + "/kernel_rmse.csv", tables, cfg.fields);
+      if (cfg.regret_enabled)
+        study::write_regret_tables(cfg.out_dir + "/kernel_regret.csv", cfg.out_dir, tables, cfg.fields);
       return 0;
     }
     const auto t0 = std::chrono::steady_clock::now();

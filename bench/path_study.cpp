@@ -71,6 +71,10 @@ int main(int argc, char** argv) {
   app.add_flag("--quick", quick, "Reduced preset for a first look (10 m bins, 1500 sampling-planner iterations)");
   io::SweepFlags sweep;
   sweep.add_to(app);
+  bool tables_only = false;
+  app.add_flag("--tables-only", tables_only,
+               "Compute nothing: write the tables (and their summaries) anew from the paths.csv and "
+               "paths_sensitivity.csv already in --out");
   SAFEPATH_CLI_PARSE(app, argc, argv);
 
   return io::guarded_main("path_study", [&] {
@@ -85,6 +89,12 @@ int main(int argc, char** argv) {
     if (sweep.list_units) {
       const auto keys = study::path_study_units(cfg);
       for (std::size_t i = 0; i < keys.size(); ++i) std::cout << i << ' ' << keys[i] << '\n';
+      return 0;
+    }
+    if (tables_only) {  // the assembled CSVs are the study's results; the tables are read off them
+      study::write_path_tables(cfg.out_dir + "/paths.csv", cfg.out_dir, tables, cfg.fields);
+      if (!no_sensitivity)
+        study::write_sensitivity_tables(cfg.out_dir + "/paths_sensitivity.csv", cfg.out_dir, tables);
       return 0;
     }
     const auto t0 = std::chrono::steady_clock::now();

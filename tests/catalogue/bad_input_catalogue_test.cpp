@@ -54,6 +54,7 @@ std::string field40(const std::string& kind) {
 
 void write_fixtures(const TempDir& d) {
   d.write("ok.asc", field40("ok"));
+  d.write("ok.json", R"({"scenarios": {}})");  // a manifest without realisation hashes
   d.write("block.asc", field40("block"));
   d.write("wall.asc", field40("wall"));
   d.write("small.asc", grid(2, "0 0\n0 0\n"));
@@ -235,6 +236,15 @@ const std::vector<Case> kCatalogue = {
     {"manifest_since_negative", "manifest", "--out {d}/m.json --since -1", 2, {"--since: a whole number >= 0, found '-1'"}},
     {"threads_negative", "gp_fit", "--out {d}/out --train {d}/train_good.csv --threads -2", 2, {"--threads: a whole number >= 0"}},
     {"grid_size_too_small", "make_scenarios", "--out {d}/out --size 4", 2, {"--size: a whole number in [8, 4096], found '4'"}},
+    // scenario families and their realisations (docs/design.md §4.1)
+    {"realisation_zero", "make_scenarios", "--out {d}/out --realisations 0", 2, {"--realisations: '0': realisations >= 1"}},
+    {"realisation_not_a_list", "make_scenarios", "--out {d}/out --realisations two", 2, {"--realisations: 'two': realisations >= 1"}},
+    {"realisation_range_backwards", "make_scenarios", "--out {d}/out --realisations 5-2", 2, {"--realisations: '5-2'"}},
+    {"realisation_manifest_without_check", "make_scenarios", "--out {d}/out --manifest {d}/m.json", 2, {"--manifest: {d}/m.json: --check beside it"}},
+    {"realisation_missing_in_manifest", "make_scenarios", "--check --scenarios a --realisations 2 --manifest {d}/ok.json", 2, {"{d}/ok.json: scenarios.a.realisation_hashes.2"}},
+    {"family_seed_zero", "kernel_rmse", kKernelSmall + "--scenarios a --seeds 0", 2, {"scenario a: realisation 0: a realisation >= 1"}},
+    {"field_mode_unknown", "kernel_rmse", kKernelSmall + "--scenarios {d}/ok.asc --fields some", 2, {"--fields"}},
+    {"field_mode_unknown_paths", "path_study", "--scenarios {d}/ok.asc --fields some", 2, {"--fields"}},
     {"time_step_too_large", "follow", "--out {d}/out/t.csv --path {d}/path_good.csv --dt 1", 2, {"--dt: a number in (0, 0.05], found '1'"}},
     {"time_step_not_a_number", "turning_circle", "--dt fast", 2, {"--dt: a number in (0, 0.05], found 'fast'"}},
     {"negative_vessel_length", "follow", "--out {d}/out/t.csv --path {d}/path_good.csv --length -6", 2, {"--length: a number > 0, found '-6'"}},
