@@ -73,7 +73,8 @@ template <class Visit>
 void for_each_cell(const std::vector<RegretRow>& rows, const PlanSetting& setting, const Visit& visit) {
   const auto cells = outcome_cells(rows, setting);
   for (const auto& sc : scenario_order(rows))
-    for (auto it = cells.lower_bound({sc, 0, std::numeric_limits<int>::min()}); it != cells.end() && std::get<0>(it->first) == sc; ++it)
+    for (auto it = cells.lower_bound({sc, 0, std::numeric_limits<int>::min()});
+         it != cells.end() && std::get<0>(it->first) == sc; ++it)
       visit(it->first, it->second);
 }
 
