@@ -26,13 +26,15 @@ void add_unique(std::vector<T>& v, const T& x) {
 
 // Fields in order of first appearance, each with its values' running sums.
 struct FieldSums {
+  explicit FieldSums(FieldMode m) : mode(m) {}
+  FieldMode mode;
   std::vector<std::string> order;
   std::map<std::string, std::string> scenario;
   std::map<std::string, std::set<std::uint64_t>> seeds;
   std::map<std::string, std::map<std::string, std::pair<double, std::size_t>>> sums;  // field -> kernel -> (sum, n)
 
   void add(const std::string& scenario_id, std::uint64_t seed, const std::string& kernel, double value) {
-    const std::string f = scenario::field_label(scenario_id, seed);
+    const std::string f = scenario::field_label(scenario_id, seed, mode);
     if (!scenario.count(f)) order.push_back(f), scenario[f] = scenario_id;
     seeds[f].insert(seed);
     auto& s = sums[f][kernel];
@@ -124,7 +126,7 @@ std::vector<std::string> header(const char* const (&names)[N]) {
 
 std::string to_string(PairedQuantity q) { return q == PairedQuantity::FinalRmse ? "final_rmse" : "outcome"; }
 
-std::vector<FieldValues> final_rmse_by_field(const std::vector<RmseRecord>& rows) {
+std::vector<FieldValues> final_rmse_by_field(const std::vector<RmseRecord>& rows, FieldMode fields) {
   // The last recorded turn of each scenario × seed × kernel first.
   using Key = std::tuple<std::string, std::uint64_t, std::string>;
   std::vector<Key> order;
@@ -143,13 +145,14 @@ std::vector<FieldValues> final_rmse_by_field(const std::vector<RmseRecord>& rows
     const auto ib = std::find(scenarios.begin(), scenarios.end(), std::get<0>(b)) - scenarios.begin();
     return std::make_pair(ia, std::get<1>(a)) < std::make_pair(ib, std::get<1>(b));
   });
-  FieldSums sums;
+  FieldSums sums(fields);
   for (const auto& k : order) sums.add(std::get<0>(k), std::get<1>(k), std::get<2>(k), last[k]->rmse);
   return sums.means();
 }
 
-std::vector<FieldValues> outcome_rank_by_field(const std::vector<RegretRow>& rows, const PlanSetting& setting) {
-  FieldSums sums;
+std::vector<FieldValues> outcome_rank_by_field(const std::vector<RegretRow>& rows, const PlanSetting& setting,
+                                               FieldMode fields) {
+  FieldSums sums(fields);
   for_each_cell(rows, setting, [&](const CellKey& key, const std::map<std::string, Outcome>& kernels) {
     for (const auto& [k, o] : kernels) {
       double better = 0, same = 0;
@@ -174,10 +177,11 @@ std::vector<FieldDifference> rmse_differences(const std::vector<FieldValues>& rm
 }
 
 std::vector<FieldDifference> outcome_differences(const std::vector<RegretRow>& rows, const PlanSetting& setting,
-                                                 const std::string& candidate, const std::string& baseline) {
+                                                 const std::string& candidate, const std::string& baseline,
+                                                 FieldMode fields) {
   // Per cell −1 (the candidate's plan better), 0 (equal outcomes) or +1;
   // integer sums, so a field whose cells balance is exactly 0.
-  FieldSums sums;
+  FieldSums sums(fields);
   for_each_cell(rows, setting, [&](const CellKey& key, const std::map<std::string, Outcome>& kernels) {
     const auto c = kernels.find(candidate), b = kernels.find(baseline);
     if (c == kernels.end() || b == kernels.end()) return;
@@ -208,7 +212,7 @@ PairedTest paired_test(PairedQuantity quantity, const std::string& baseline,
 }
 
 PairedComparison compare_paired(const std::vector<RmseRecord>& rmse, const std::vector<RegretRow>& regret,
-                                const PlanSetting& setting) {
+                                const PlanSetting& setting, FieldMode fields) {
   PairedComparison pc;
   std::vector<std::string> kernels;
   for (const auto& r : rmse) add_unique(kernels, r.kernel);
@@ -217,13 +221,13 @@ PairedComparison compare_paired(const std::vector<RmseRecord>& rmse, const std::
   pc.candidate = kernels.front();
   pc.baselines.assign(kernels.begin() + 1, kernels.end());
 
-  const std::vector<FieldValues> rmse_fields = final_rmse_by_field(rmse);
-  const std::vector<FieldValues> outcome_fields = outcome_rank_by_field(regret, setting);
+  const std::vector<FieldValues> rmse_fields = final_rmse_by_field(rmse, fields);
+  const std::vector<FieldValues> outcome_fields = outcome_rank_by_field(regret, setting, fields);
   for (const auto& k : kernels) pc.standings.push_back({k});
-  const auto accumulate = [&](const std::vector<FieldValues>& fields, double KernelStanding::*rank,
+  const auto accumulate = [&](const std::vector<FieldValues>& by_field, double KernelStanding::*rank,
                               double KernelStanding::*value, std::size_t KernelStanding::*count) {
     std::map<std::string, std::vector<double>> ranks, values;
-    for (const auto& f : fields)
+    for (const auto& f : by_field)
       for (const auto& [k, r] : ranks_within(f.by_kernel)) ranks[k].push_back(r), values[k].push_back(f.by_kernel.at(k));
     for (auto& s : pc.standings) {
       s.*rank = mean_sd(ranks[s.kernel]).mean;
@@ -237,7 +241,7 @@ PairedComparison compare_paired(const std::vector<RmseRecord>& rmse, const std::
   for (const auto& b : pc.baselines) {
     pc.tests.push_back(paired_test(PairedQuantity::FinalRmse, b, rmse_differences(rmse_fields, pc.candidate, b)));
     pc.tests.push_back(
-        paired_test(PairedQuantity::Outcome, b, outcome_differences(regret, setting, pc.candidate, b)));
+        paired_test(PairedQuantity::Outcome, b, outcome_differences(regret, setting, pc.candidate, b, fields)));
   }
   // The best baseline on each quantity: the lowest mean over fields (the first in the run's order on a tie).
   const auto best = [&](double KernelStanding::*value) {
@@ -251,17 +255,17 @@ PairedComparison compare_paired(const std::vector<RmseRecord>& rmse, const std::
   if (!pc.best_rmse_baseline.empty())
     pc.rmse_vs_best = rmse_differences(rmse_fields, pc.candidate, pc.best_rmse_baseline);
   if (!pc.best_outcome_baseline.empty())
-    pc.outcome_vs_best = outcome_differences(regret, setting, pc.candidate, pc.best_outcome_baseline);
+    pc.outcome_vs_best = outcome_differences(regret, setting, pc.candidate, pc.best_outcome_baseline, fields);
   return pc;
 }
 
 std::string write_paired_comparison(const std::string& regret_csv, const std::vector<RegretRow>& regret,
                                     const PlanSetting& setting, const std::string& data_dir,
-                                    const std::string& tables_dir) {
+                                    const std::string& tables_dir, FieldMode fields) {
   const std::string rmse_csv = (std::filesystem::path(regret_csv).parent_path() / "kernel_rmse.csv").string();
   const bool have_rmse = std::filesystem::exists(rmse_csv);
   const PairedComparison pc = compare_paired(have_rmse ? read_kernel_rmse(rmse_csv) : std::vector<RmseRecord>{},
-                                             regret, setting);
+                                             regret, setting, fields);
   io::CsvWriter tests(tables_dir + "/kernel_paired.csv", header(kTestHeader));
   for (const auto& t : pc.tests) {
     const WilcoxonResult& w = t.wilcoxon;
@@ -269,15 +273,15 @@ std::string write_paired_comparison(const std::string& regret_csv, const std::ve
               t.better_share.lower, t.better_share.upper, w.n, w.zeros, w.w_plus, w.w_minus, w.p, w.exact ? 1 : 0,
               w.z, w.rank_biserial, w.median, w.hodges_lehmann);
   }
-  io::CsvWriter fields(data_dir + "/kernel_paired_fields.csv", header(kFieldHeader));
+  io::CsvWriter per_field(data_dir + "/kernel_paired_fields.csv", header(kFieldHeader));
   for (const auto& [q, baseline, diffs] :
        {std::make_tuple(PairedQuantity::FinalRmse, pc.best_rmse_baseline, &pc.rmse_vs_best),
         std::make_tuple(PairedQuantity::Outcome, pc.best_outcome_baseline, &pc.outcome_vs_best)})
     for (const auto& f : *diffs)
-      fields.row(to_string(q), pc.candidate, baseline, f.field, f.scenario, f.seeds, f.candidate, f.baseline,
+      per_field.row(to_string(q), pc.candidate, baseline, f.field, f.scenario, f.seeds, f.candidate, f.baseline,
                  f.difference);
   tests.commit();
-  fields.commit();
+  per_field.commit();
 
   std::ostringstream md;
   md << "\n## Paired over fields: " << (pc.candidate.empty() ? "–" : pc.candidate) << " against each baseline\n\n";
@@ -289,7 +293,9 @@ std::string write_paired_comparison(const std::string& regret_csv, const std::ve
   }
   md << "The candidate is the first kernel of --kernels, " << pc.candidate << "; every other is a baseline. A field is "
         "one realisation of a scenario family (a#1, a#2, ...: study seed k runs on realisation k) or one fixed field "
-        "(its seeds averaged). Per field two quantities, both lower-is-better: the **final RMSE** (at the last "
+        "(its seeds averaged)"
+     << (fields == FieldMode::Fixed ? "; this run has --fields fixed, so each family is one fixed field too" : "")
+     << ". Per field two quantities, both lower-is-better: the **final RMSE** (at the last "
         "recorded turn) and the **outcome** of the plans (A\\*, α = "
      << io::format_number(setting.alpha) << ", " << setting.phase
      << "), compared with the baseline's cell by cell, safety first as above but in the pair alone: −1 where the "

@@ -30,6 +30,7 @@
 #include <string>
 #include <vector>
 
+#include "safepath/scenario/family.hpp"
 #include "safepath/study/kernel_ranking.hpp"
 #include "safepath/study/regret_summary.hpp"
 #include "safepath/study/stats.hpp"
@@ -52,13 +53,20 @@ struct FieldValues {
   std::map<std::string, double> by_kernel;
 };
 
+// `fields` says what a field is (scenario/family.hpp): under
+// FieldMode::Fixed every seed of a family is on its committed grid, so a
+// family is one field like any fixed field.
+using scenario::FieldMode;
+
 // The RMSE at the last recorded turn of every scenario × seed × kernel,
 // averaged per field over its seeds; fields in the order they first appear.
-std::vector<FieldValues> final_rmse_by_field(const std::vector<RmseRecord>& rows);
+std::vector<FieldValues> final_rmse_by_field(const std::vector<RmseRecord>& rows,
+                                             FieldMode fields = FieldMode::Realisations);
 
 // Per field, each kernel's mean outcome rank among every kernel of the cell
 // (1 = best; equal outcomes share their mean rank) over the field's cells.
-std::vector<FieldValues> outcome_rank_by_field(const std::vector<RegretRow>& rows, const PlanSetting& setting);
+std::vector<FieldValues> outcome_rank_by_field(const std::vector<RegretRow>& rows, const PlanSetting& setting,
+                                               FieldMode fields = FieldMode::Realisations);
 
 // One field of a paired comparison.
 struct FieldDifference {
@@ -73,7 +81,8 @@ std::vector<FieldDifference> rmse_differences(const std::vector<FieldValues>& rm
 // Per field over the cells where both kernels have an outcome: each kernel's
 // mean rank in the pair (1 = better, 1.5 = equal, 2 = worse).
 std::vector<FieldDifference> outcome_differences(const std::vector<RegretRow>& rows, const PlanSetting& setting,
-                                                 const std::string& candidate, const std::string& baseline);
+                                                 const std::string& candidate, const std::string& baseline,
+                                                 FieldMode fields = FieldMode::Realisations);
 
 struct PairedTest {
   PairedQuantity quantity = PairedQuantity::FinalRmse;
@@ -107,7 +116,7 @@ struct PairedComparison {
 
 // Kernels in the order they first appear in `rmse`, then in `regret`.
 PairedComparison compare_paired(const std::vector<RmseRecord>& rmse, const std::vector<RegretRow>& regret,
-                                const PlanSetting& setting);
+                                const PlanSetting& setting, FieldMode fields = FieldMode::Realisations);
 
 // tables_dir/kernel_paired.csv (one row per baseline and quantity) and
 // data_dir/kernel_paired_fields.csv (the differences against each
@@ -119,6 +128,6 @@ PairedComparison compare_paired(const std::vector<RmseRecord>& rmse, const std::
 // their headers only.
 std::string write_paired_comparison(const std::string& regret_csv, const std::vector<RegretRow>& regret,
                                     const PlanSetting& setting, const std::string& data_dir,
-                                    const std::string& tables_dir);
+                                    const std::string& tables_dir, FieldMode fields = FieldMode::Realisations);
 
 }  // namespace safepath::study

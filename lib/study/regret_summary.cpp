@@ -598,13 +598,9 @@ void write_regret_tables(const std::string& regret_csv, const std::string& data_
         << format_mean_sd(s.unsafe_exec, 2) << " |\n";
   }
   cmp << "\n" << r1.verdict << ": " << r1.found << " (seeds: " << count_of(r1.seeds_holding, r1.n_seeds) << ").\n";
-  // Pairs are fields; under --fields fixed a family's seeds are one field, not
-  // several, and pairing them would count it several times over.
-  if (fields == scenario::FieldMode::Realisations)
-    cmp << write_paired_comparison(regret_csv, rows, {kAlpha, kPlanner, kPhase}, data_dir, tables_dir);
-  else
-    cmp << "\nThe paired comparison over fields needs `--fields realisations` (each seed a new field of every family); "
-           "this run held every family on one field.\n";
+  // Under --fields fixed a family's seeds are one field (averaged), so no
+  // field is paired more than once in either mode.
+  cmp << write_paired_comparison(regret_csv, rows, {kAlpha, kPlanner, kPhase}, data_dir, tables_dir, fields);
   io::write_file_atomically(tables_dir + "/kernel_compare.md", cmp.str());
 }
 

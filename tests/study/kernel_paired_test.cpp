@@ -1,8 +1,9 @@
 // The candidate kernel paired with each baseline over fields: family rows
-// make one field per seed and a fixed field averages its seeds; the
-// Wilcoxon test and counts on a hand-made pair of CSVs; a candidate equal to
-// its baseline ties on every field (p = 1); one kernel has no baseline; and
-// kernel_rmse writes the tables and the figure's data.
+// make one field per seed (one field under --fields fixed) and a fixed field
+// averages its seeds; the Wilcoxon test and counts on a hand-made pair of
+// CSVs; a candidate equal to its baseline ties on every field (p = 1); one
+// kernel has no baseline; and kernel_rmse writes the tables and the figure's
+// data.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -62,6 +63,12 @@ TEST(KernelPaired, AFamilyGivesAFieldPerSeedAndAFixedFieldAveragesItsSeeds) {
   EXPECT_DOUBLE_EQ(f[1].by_kernel.at("new"), 0.2);
   EXPECT_DOUBLE_EQ(f[2].by_kernel.at("new"), 0.3);  // (0.2 + 0.4) / 2
   EXPECT_DOUBLE_EQ(f[2].by_kernel.at("old"), 0.4);
+  // --fields fixed: every seed of a family is on its committed grid, one field.
+  const std::vector<FieldValues> fixed = final_rmse_by_field(rows, FieldMode::Fixed);
+  ASSERT_EQ(fixed.size(), 2u);
+  EXPECT_EQ(fixed[0].field, "a");
+  EXPECT_EQ(fixed[0].seeds, 2u);
+  EXPECT_DOUBLE_EQ(fixed[0].by_kernel.at("new"), 0.15);
 
   // The outcome: volcano's two seeds are one field, its cells pooled.
   std::vector<RegretRow> plans{plan("a", "new", 1, 6, "safe", 0.01),     plan("a", "old", 1, 6, "unsafe"),
@@ -78,6 +85,9 @@ TEST(KernelPaired, AFamilyGivesAFieldPerSeedAndAFixedFieldAveragesItsSeeds) {
   EXPECT_EQ(d[2].seeds, 2u);
   EXPECT_DOUBLE_EQ(d[2].difference, (1.0 - 1.0 - 1.0) / 3.0);  // no plan loses; lower regret wins twice
   EXPECT_DOUBLE_EQ(d[2].candidate + d[2].baseline, 3.0);        // ranks in the pair
+  const auto pooled = outcome_differences(plans, {}, "new", "old", FieldMode::Fixed);
+  ASSERT_EQ(pooled.size(), 2u);
+  EXPECT_DOUBLE_EQ(pooled[0].difference, -0.5);  // a's two seeds: one cell won, one equal
   // Rows of another setting are not read.
   plans.push_back(plan("a", "new", 1, 12, "unsafe"));
   plans.back().alpha = 2;
