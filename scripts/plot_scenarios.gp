@@ -3,11 +3,13 @@
 if (!exists("dir")) dir = 'scenarios'
 if (!exists("out")) out = 'reports/figures/scenarios.png'
 if (!exists("ids")) ids = 'a b c d e f'
+if (!exists("title")) title = 'Synthetic seabed-complexity scenarios (colour: complexity 0-1; axes in m)'
+if (!exists("layout_rows")) layout_rows = 2
 
 if (out[strlen(out)-2:] eq 'svg') {
-  set terminal svg size 1500,1000 dynamic font 'sans,12'
+  set terminal svg size 1500,500*layout_rows dynamic font 'sans,12'
 } else {
-  set terminal pngcairo size 1500,1000 font 'sans,12'
+  set terminal pngcairo size 1500,500*layout_rows font 'sans,12'
 }
 set output out
 # Parula-like map: deep blue (low complexity) to yellow (high), as the paper.
@@ -16,7 +18,7 @@ set cbrange [0:1]
 set size ratio -1
 set tics out
 unset key
-set multiplot layout 2,3 title 'Synthetic seabed-complexity scenarios (colour: complexity 0-1; axes in m)'
+set multiplot layout layout_rows,3 title title
 do for [i=1:words(ids)] {
   id = word(ids, i)
   f = sprintf('%s/%s.asc', dir, id)

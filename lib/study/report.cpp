@@ -9,6 +9,7 @@
 #include "safepath/io/atomic_file.hpp"
 #include "safepath/io/csv.hpp"
 #include "safepath/plan/planner.hpp"
+#include "safepath/scenario/family.hpp"
 #include "safepath/study/claims.hpp"
 #include "safepath/study/verdict_robustness.hpp"
 
@@ -83,7 +84,23 @@ void planners_text(Report& r) {
   r.text(t.str());
 }
 
-const char* kScenarios = "abcdef";
+// The scenarios the report shows, in order: the families a–f, then every other
+// scenario the run's manifest hashed (the real fields), whose figures are
+// shown where the run drew them.
+std::vector<std::string> scenario_ids(const std::string& dir) {
+  std::vector<std::string> ids{"a", "b", "c", "d", "e", "f"};
+  std::ifstream in(dir + "/manifest.json");
+  nlohmann::json m;
+  try {
+    if (in) in >> m;
+  } catch (const std::exception&) {
+    return ids;
+  }
+  if (m.contains("scenarios") && m["scenarios"].is_object())
+    for (const auto& [id, v] : m["scenarios"].items())
+      if (std::find(ids.begin(), ids.end(), id) == ids.end()) ids.push_back(id);
+  return ids;
+}
 const char* kAlphas[] = {"0", "0.25", "0.75", "2", "1000"};
 
 void provenance(Report& r, const std::string& dir) {
@@ -241,14 +258,17 @@ void write_report(const std::string& dir) {
          "a random half of the binned data, within ±200 % per update) and the whole field is predicted; RMSE is over "
          "every cell against the ground truth.");
   r.figure("figures/rmse_b.png", "Fig. 2: RMSE vs turn, all kernels, scenario b");
-  for (const char* s = kScenarios; *s; ++s)
-    if (*s != 'b') r.figure(std::string("figures/rmse_") + *s + ".png", std::string("Appendix: RMSE vs turn, scenario ") + *s);
+  const std::vector<std::string> ids = scenario_ids(r.path(""));
+  for (const auto& s : ids)
+    if (s != "b" && (scenario::is_family(s) || r.exists("figures/rmse_" + s + ".png")))
+      r.figure("figures/rmse_" + s + ".png",
+               (scenario::is_family(s) ? "Appendix: RMSE vs turn, scenario " : "RMSE vs turn, real field ") + s);
 
   r.heading(2, "3. Extrapolation after 36 turns (paper Fig. 3)");
   r.figure("figures/extrapolation_b.png", "Fig. 3: predicted field after 36 turns, additive Matérn vs SE, beside the truth (scenario b)");
-  for (const char* s = kScenarios; *s; ++s)
-    if (*s != 'b' && r.exists(std::string("figures/extrapolation_") + *s + ".png"))
-      r.figure(std::string("figures/extrapolation_") + *s + ".png", std::string("The same for scenario ") + *s);
+  for (const auto& s : ids)
+    if (s != "b" && r.exists("figures/extrapolation_" + s + ".png"))
+      r.figure("figures/extrapolation_" + s + ".png", "The same for scenario " + s);
 
   r.heading(2, "4. Kernel ranking");
   r.table("tables/kernel_ranking.md", "the kernel study did not run");
@@ -328,10 +348,11 @@ void write_report(const std::string& dir) {
          "and both are scored on the ground truth against the oracle, the same planner on the truth itself, safety "
          "first: a plan through a truth obstacle is unsafe (a rate and metres, never a cheaper cost), and the regret "
          "of a safe plan is measured with the objective its planner minimised, on the dilated truth.");
-  for (const char* s = kScenarios; *s; ++s)
-    r.figure(std::string("figures/regret_") + *s + ".png",
-             std::string("Relative regret of the safe planned paths and the rate of unsafe plans vs survey turn, "
-                         "scenario ") + *s + " (A*, α = 0.75; band: min–max over seeds; gaps: no seed's plan was safe)");
+  for (const auto& s : ids)
+    if (scenario::is_family(s) || r.exists("figures/regret_" + s + ".png"))
+      r.figure("figures/regret_" + s + ".png",
+               "Relative regret of the safe planned paths and the rate of unsafe plans vs survey turn, scenario " + s +
+                   " (A*, α = 0.75; band: min–max over seeds; gaps: no seed's plan was safe)");
   r.figure("figures/unsafe.png", "Metres the vessel drove through ground-truth obstacles vs survey turn (A*, α = 0.75)");
   r.table("tables/kernel_regret.md", "the kernel study ran without the regret study");
   r.table("tables/regret_claims.md", "the kernel study ran without the regret study", claims_preamble());
@@ -342,10 +363,10 @@ void write_report(const std::string& dir) {
          "approximation (each observation conditioned on its m = 30 nearest earlier ones under the max-min ordering, "
          "predictions on the 30 nearest observations; `lib/gp/vecchia.hpp`), on every sample (about 270 000 in a "
          "256 m scenario) and on 1 m bins, with the paper's refit schedule and box. One seed; RMSE every fourth turn.");
-  for (const char* s = kScenarios; *s; ++s)
-    if (r.exists(std::string("figures/vecchia_rmse_") + *s + ".png"))
-      r.figure(std::string("figures/vecchia_rmse_") + *s + ".png",
-               std::string("RMSE vs turn, exact GP on bins beside Vecchia on 1 m bins and every sample, scenario ") + *s);
+  for (const auto& s : scenario_ids(r.path("")))
+    if (r.exists("figures/vecchia_rmse_" + s + ".png"))
+      r.figure("figures/vecchia_rmse_" + s + ".png",
+               "RMSE vs turn, exact GP on bins beside Vecchia on 1 m bins and every sample, scenario " + s);
   r.figure("figures/vecchia_cost.png", "Final RMSE against the GP's seconds per survey, every scenario and kernel");
   r.table("tables/vecchia.md", "the Vecchia study did not run");
   r.text("How close Vecchia comes to the exact GP as m grows, on the complete 5 m-binned survey of scenario b at the "
