@@ -11,8 +11,10 @@
 #include <cstddef>
 #include <map>
 #include <string>
+#include <utility>
 #include <vector>
 
+#include "safepath/scenario/family.hpp"
 #include "safepath/study/stats.hpp"
 
 namespace safepath::study {
@@ -57,6 +59,22 @@ struct FieldVerdict {
   // features (sub-bin families left out), and whether that differs.
   std::string verdict_resolvable;
 };
+
+// Rows (anything with .scenario and .seed) split by field
+// (scenario::field_label), fields in the order they first appear.
+template <class Row>
+std::vector<std::pair<std::string, std::vector<Row>>> rows_by_field(const std::vector<Row>& rows,
+                                                                    scenario::FieldMode fields) {
+  std::vector<std::pair<std::string, std::vector<Row>>> out;
+  std::map<std::string, std::size_t> at;
+  for (const auto& r : rows) {
+    const std::string field = scenario::field_label(r.scenario, r.seed, fields);
+    auto [it, fresh] = at.emplace(field, out.size());
+    if (fresh) out.push_back({field, {}});
+    out[it->second].second.push_back(r);
+  }
+  return out;
+}
 
 // "holds in most fields" / "does not hold" / "undecided" for a rate against `boundary`.
 std::string verdict_over_fields(const Rate& r, double boundary = kFieldBoundary);

@@ -343,16 +343,9 @@ std::vector<ClaimCheck> check_kernel_claims(const std::vector<RmseRecord>& recor
 }
 
 std::vector<FieldOutcome> kernel_field_outcomes(const std::vector<RmseRecord>& records, scenario::FieldMode fields) {
-  std::vector<std::string> order;
-  std::map<std::string, std::vector<RmseRecord>> by_field;
-  for (const auto& r : records) {
-    const std::string field = scenario::field_label(r.scenario, r.seed, fields);
-    if (!by_field.count(field)) order.push_back(field);
-    by_field[field].push_back(r);
-  }
   std::vector<FieldOutcome> out;
-  for (const auto& field : order) {
-    const ByScenario g = group(score_kernels(by_field[field]));  // one scenario: this field
+  for (const auto& [field, rows] : rows_by_field(records, fields)) {
+    const ByScenario g = group(score_kernels(rows));  // one scenario: this field
     const std::string& sc = g.order.front();
     bool paper_kernels = true;
     for (const auto& k : kPaperKernels) paper_kernels = paper_kernels && find(g.scores.at(sc), k);

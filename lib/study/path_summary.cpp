@@ -460,16 +460,9 @@ std::vector<ClaimCheck> check_path_claims(const std::vector<PathRow>& rows) {
 }
 
 std::vector<FieldOutcome> path_field_outcomes(const std::vector<PathRow>& rows, scenario::FieldMode fields) {
-  std::vector<std::string> order;
-  std::map<std::string, std::vector<PathRow>> by_field;
-  for (const auto& r : rows) {
-    const std::string field = scenario::field_label(r.scenario, r.seed, fields);
-    if (!by_field.count(field)) order.push_back(field);
-    by_field[field].push_back(r);
-  }
   std::vector<FieldOutcome> out;
-  for (const auto& field : order) {
-    const Index ix = index(path_means(by_field[field]));  // one scenario: this field
+  for (const auto& [field, field_rows] : rows_by_field(rows, fields)) {
+    const Index ix = index(path_means(field_rows));  // one scenario: this field
     const std::string& sc = ix.scenarios.front();
     auto add = [&](const char* claim, FieldRole role, const Evaluation& e) {
       if (e.tested) out.push_back({claim, sc, field, role, e.holds});

@@ -280,18 +280,10 @@ ClaimCheck check_lowest_rmse_lowest_regret(const std::vector<RegretRow>& rows, d
 std::vector<FieldOutcome> regret_field_outcomes(const std::vector<RegretRow>& rows, double alpha,
                                                 const std::string& planner, const std::string& phase,
                                                 scenario::FieldMode fields) {
-  std::vector<std::string> order;
-  std::map<std::string, std::vector<RegretRow>> by_field;
-  std::map<std::string, std::string> scenario_of;
-  for (const auto& r : rows) {
-    const std::string field = scenario::field_label(r.scenario, r.seed, fields);
-    if (!by_field.count(field)) order.push_back(field), scenario_of[field] = r.scenario;
-    by_field[field].push_back(r);
-  }
   std::vector<FieldOutcome> out;
-  for (const auto& field : order) {
-    const Evaluation e = evaluate_r1(count_r1(by_field[field], alpha, planner, phase, 0), kR1TieRule);
-    if (e.tested) out.push_back({"R1", scenario_of[field], field, FieldRole::Claimed, e.holds});
+  for (const auto& [field, field_rows] : rows_by_field(rows, fields)) {
+    const Evaluation e = evaluate_r1(count_r1(field_rows, alpha, planner, phase, 0), kR1TieRule);
+    if (e.tested) out.push_back({"R1", field_rows.front().scenario, field, FieldRole::Claimed, e.holds});
   }
   return out;
 }

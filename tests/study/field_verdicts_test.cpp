@@ -1,0 +1,84 @@
+// Verdicts over fields (docs/design.md §4.7): rates, intervals, the undecided
+// verdict, exceptions counted apart, and fields that follow --fields.
+#include "safepath/study/field_verdicts.hpp"
+
+#include <gtest/gtest.h>
+
+#include "safepath/study/kernel_ranking.hpp"
+
+namespace safepath::study {
+namespace {
+
+FieldOutcome outcome(const std::string& scenario, int realisation, bool holds, FieldRole role = FieldRole::Claimed) {
+  return {"X", scenario, realisation > 0 ? scenario + "#" + std::to_string(realisation) : scenario, role, holds};
+}
+
+TEST(FieldVerdicts, IntervalDecidesHoldsFailsOrUndecided) {
+  // 27 of 30: Clopper-Pearson 0.7347-0.9789 (R: binom.test(27, 30)), wholly above 1/2.
+  EXPECT_EQ(verdict_over_fields(rate_of(27, 30)), kHoldsOverFields);
+  EXPECT_NEAR(rate_of(27, 30).ci.lower, 0.73471154952579187, 1e-12);
+  EXPECT_EQ(verdict_over_fields(rate_of(0, 10)), kFailsOverFields);  // upper 0.3085
+  EXPECT_EQ(verdict_over_fields(rate_of(5, 5)), kUndecided);         // lower 0.478: five fields cannot decide
+  EXPECT_EQ(verdict_over_fields(rate_of(27, 30), 0.8), kUndecided);  // the strict boundary lies inside
+  EXPECT_EQ(format_rate(rate_of(27, 30)), "27 of 30 (73–98 %)");
+  EXPECT_EQ(format_rate(rate_of(0, 0)), "–");
+  EXPECT_NE(verdict_over_fields(rate_of(0, 0)).find("not tested"), std::string::npos);
+}
+
+TEST(FieldVerdicts, ExceptionsRealFieldsAndSubBinFamiliesAreCountedApart) {
+  std::vector<FieldOutcome> o;
+  for (int k = 1; k <= 10; ++k) o.push_back(outcome("a", k, true));
+  for (int k = 1; k <= 10; ++k) o.push_back(outcome("e", k, false));  // a sub-bin family where the rule fails
+  for (int k = 1; k <= 5; ++k) o.push_back(outcome("d", k, true, FieldRole::Exception));
+  o.push_back(outcome("volcano", 0, true));
+  o.push_back(outcome("vancouver", 0, false));
+  const auto v = judge_over_fields(o, {"e"});
+  ASSERT_EQ(v.size(), 1u);
+  EXPECT_EQ(v[0].claimed.k, 11u);
+  EXPECT_EQ(v[0].claimed.n, 22u);  // the exception's fields are not among them
+  EXPECT_EQ(v[0].synthetic.n, 20u);
+  EXPECT_EQ(v[0].real.k, 1u);
+  EXPECT_EQ(v[0].real.n, 2u);
+  EXPECT_EQ(v[0].exception.k, 5u);
+  EXPECT_EQ(v[0].verdict, kUndecided);
+  EXPECT_EQ(v[0].verdict_resolvable, kHoldsOverFields);  // 11 of 12 without e
+  EXPECT_EQ(v[0].by_scenario.at("e").k, 0u);
+  EXPECT_EQ(v[0].order.front(), "a");
+}
+
+TEST(FieldVerdicts, KernelRulesFollowTheFieldMode) {
+  // Two seeds of family b and of a fixed field: matern_add lowest in b#1, se in b#2.
+  std::vector<RmseRecord> records;
+  auto add = [&](const std::string& sc, std::uint64_t seed, const std::string& k, double rmse) {
+    for (int t : {1, 12}) records.push_back({sc, k, seed, t, rmse});
+  };
+  const char* kernels[] = {"se", "matern3", "matern5", "nn", "matern_add"};
+  for (std::uint64_t seed : {1, 2})
+    for (const char* k : kernels) {
+      const bool add_best = seed == 1;
+      double v = std::string(k) == "nn" ? 0.5 : 0.2;
+      if (std::string(k) == "matern_add") v = add_best ? 0.1 : 0.3;
+      if (std::string(k) == "se") v = add_best ? 0.25 : 0.05;
+      add("b", seed, k, v);
+      add("mine", seed, k, v);
+    }
+  auto k1 = [](const std::vector<FieldOutcome>& all) {
+    std::vector<FieldOutcome> out;
+    for (const auto& o : all)
+      if (o.claim == "K1") out.push_back(o);
+    return out;
+  };
+  const auto realisations = k1(kernel_field_outcomes(records, scenario::FieldMode::Realisations));
+  ASSERT_EQ(realisations.size(), 3u);  // in first appearance: b#1, mine (both seeds), b#2
+  EXPECT_EQ(realisations[0].field, "b#1");
+  EXPECT_TRUE(realisations[0].holds);
+  EXPECT_EQ(realisations[1].field, "mine");
+  EXPECT_EQ(realisations[2].field, "b#2");
+  EXPECT_FALSE(realisations[2].holds);
+  const auto fixed = k1(kernel_field_outcomes(records, scenario::FieldMode::Fixed));
+  ASSERT_EQ(fixed.size(), 2u);  // b and mine, each the mean over its seeds
+  EXPECT_EQ(fixed[0].field, "b");
+}
+
+}  // namespace
+}  // namespace safepath::study
