@@ -37,7 +37,7 @@ PREFIX ?= /usr/local
 install: build
 	cmake --install $(BUILD) --prefix $(PREFIX)
 
-# The whole pipeline on the reduced presets (about two minutes), into reports/quick/.
+# The whole pipeline on the reduced presets (about three minutes once built), into reports/quick/.
 reproduce-quick: build
 	scripts/reproduce --quick --build $(BUILD)
 
