@@ -57,7 +57,7 @@ std::vector<FieldVerdict> judge_over_fields(const std::vector<FieldOutcome>& out
       if (o.claim != claim) continue;
       if (!by.count(o.scenario)) v.order.push_back(o.scenario);
       by[o.scenario].add(o.holds);
-      const bool family = o.field != o.scenario;  // field_label: a family's field is "<id>#<k>"
+      const bool family = scenario::is_family(o.scenario);  // synthetic, under either --fields mode
       if (o.role == FieldRole::Exception) {
         exception.add(o.holds);
         continue;

@@ -46,6 +46,16 @@ TEST(FieldVerdicts, ExceptionsRealFieldsAndSubBinFamiliesAreCountedApart) {
   EXPECT_EQ(v[0].order.front(), "a");
 }
 
+TEST(FieldVerdicts, AFamilyHeldOnOneFieldIsStillSynthetic) {
+  // Under --fields fixed a family's field is labelled by its id alone; it is
+  // still a synthetic field, never a real one.
+  const auto v = judge_over_fields({outcome("a", 0, true), outcome("volcano", 0, false)}, {});
+  ASSERT_EQ(v.size(), 1u);
+  EXPECT_EQ(v[0].synthetic.n, 1u);
+  EXPECT_EQ(v[0].real.n, 1u);
+  EXPECT_EQ(v[0].real.k, 0u);
+}
+
 TEST(FieldVerdicts, KernelRulesFollowTheFieldMode) {
   // Two seeds of family b and of a fixed field: matern_add lowest in b#1, se in b#2.
   std::vector<RmseRecord> records;
