@@ -218,6 +218,22 @@ Prediction GaussianProcess::predict_exact(const Eigen::MatrixXd& Xs, bool with_v
   return out;
 }
 
+Eigen::MatrixXd GaussianProcess::posterior_covariance(const Eigen::MatrixXd& Xs) const {
+  require_fitted("posterior_covariance");
+  const auto query = to_points(Xs, "query points");
+  const Eigen::Index n = X_.rows(), m = Xs.rows();
+  Eigen::MatrixXd V(n, m);  // L^-1 k(X, x*)
+  for (Eigen::Index c = 0; c < m; ++c) kernel_->column(X_, query[static_cast<std::size_t>(c)], V.col(c));
+  factor_.matrixL().solveInPlace(V);
+  Eigen::MatrixXd cov(m, m);
+  cov.triangularView<Eigen::Lower>() = -(V.transpose() * V);
+  for (Eigen::Index j = 0; j < m; ++j)
+    for (Eigen::Index i = j; i < m; ++i)
+      cov(i, j) += kernel_->value(query[static_cast<std::size_t>(i)], query[static_cast<std::size_t>(j)]);
+  cov.triangularView<Eigen::StrictlyUpper>() = cov.transpose();
+  return cov;
+}
+
 Eigen::VectorXd GaussianProcess::local_grid_mean(const GridGeometry& grid) const {
   const auto cells = to_points(grid.centers(), "grid cell centres");
   const auto k = static_cast<std::size_t>(local_k_);

@@ -74,6 +74,8 @@ class GaussianProcess final : public Regression {
   // are recomputed, and the others keep the same bits a full pass gives them.
   // That memory makes this one thread at a time per object, as nlml_gradient.
   Eigen::VectorXd predict_grid_mean(const GridGeometry& grid) const override;
+  // K** - K*X Ky^-1 KX* from the factor, whatever the local prediction setting.
+  Eigen::MatrixXd posterior_covariance(const Eigen::MatrixXd& Xs) const override;
 
  private:
   void on_hyper_changed() override;  // refactorises if fitted

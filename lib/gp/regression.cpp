@@ -72,4 +72,8 @@ std::string Regression::describe() const {
   return s.str();
 }
 
+Eigen::MatrixXd Regression::posterior_covariance(const Eigen::MatrixXd&) const {
+  throw std::invalid_argument("posterior_covariance: the joint posterior needs exact inference, not " + inference());
+}
+
 }  // namespace safepath::gp

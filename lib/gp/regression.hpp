@@ -69,6 +69,10 @@ class Regression {
   // The mean at every cell centre of a grid. A model may keep state between
   // calls to reuse cells (the local exact GP does): one thread at a time per model.
   virtual Eigen::VectorXd predict_grid_mean(const GridGeometry& grid) const { return predict(grid.centers(), false).mean; }
+  // The joint posterior covariance of f (latent) at the rows of Xs, m x m:
+  // what posterior draws along a path need (online/path_posterior.hpp). The
+  // exact GP's; an approximate inference throws std::invalid_argument.
+  virtual Eigen::MatrixXd posterior_covariance(const Eigen::MatrixXd& Xs) const;
 
  protected:
   Regression(const Regression& other);  // clones the kernel

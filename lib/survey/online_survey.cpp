@@ -19,13 +19,15 @@ void check_inside(const field::Field& f, const field::Point& p, const char* what
 }  // namespace
 
 OnlineSurvey::OnlineSurvey(const field::Field& truth, const SurveyConfig& config, const field::Point& launch)
-    : record_(truth, config), position_(launch) {
+    : record_(truth, config),
+      extent_(truth.cols(), truth.rows(), truth.cell_size(), truth.x0(), truth.y0(), 0.0),
+      position_(launch) {
   check_inside(truth, launch, "launch");
 }
 
 void OnlineSurvey::fly(const Leg& leg) {
-  check_inside(record_.truth(), leg.from, "leg start");
-  check_inside(record_.truth(), leg.to, "leg end");
+  check_inside(extent_, leg.from, "leg start");
+  check_inside(extent_, leg.to, "leg end");
   transit_m_ += std::hypot(leg.from.x - position_.x, leg.from.y - position_.y);
   record_.sense(leg, legs_flown());
   sensed_m_ += leg.length();

@@ -32,10 +32,12 @@ class OnlineSurvey {
   Observations observations() const { return record_.observations(); }
   const field::Field& coverage() const { return record_.coverage(); }
   const SurveyConfig& config() const { return record_.config(); }
-  const field::Field& truth() const { return record_.truth(); }
+  // The field's grid with every value 0: its geometry, without the truth.
+  const field::Field& extent() const { return extent_; }
 
  private:
   SonarRecord record_;
+  field::Field extent_;
   field::Point position_;
   std::vector<Leg> legs_;
   double sensed_m_ = 0.0, transit_m_ = 0.0;

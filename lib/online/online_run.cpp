@@ -1,0 +1,149 @@
+#include "safepath/online/online_run.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <limits>
+#include <memory>
+
+#include "safepath/io/error.hpp"
+#include "safepath/io/hash.hpp"
+#include "safepath/online/strategy.hpp"
+#include "safepath/plan/astar.hpp"
+#include "safepath/plan/cost_field.hpp"
+
+namespace safepath::online {
+
+void check_rule(const StoppingRule& rule, const std::string& epsilon_flag, const std::string& delta_flag) {
+  if (!(rule.epsilon > 0 && rule.epsilon <= 1))
+    throw io::InputError(epsilon_flag, std::to_string(rule.epsilon), "a crossing probability in (0, 1]");
+  if (!(rule.delta > 0) || !std::isfinite(rule.delta))
+    throw io::InputError(delta_flag, std::to_string(rule.delta), "a relative cost spread > 0");
+}
+
+namespace {
+
+// The runner decides each refit (by distance flown) and tells the model.
+class RefitWhenTold final : public gp::RefitSchedule {
+ public:
+  bool should_refit(int) const override { return next; }
+  std::string name() const override { return "after the first leg and every refit_every_m metres"; }
+  bool next = false;
+};
+
+gp::GridGeometry grid_of(const field::Field& f) { return {f.cols(), f.rows(), f.cell_size(), f.x0(), f.y0()}; }
+
+// A* on the model's mean, clamped to [0, 1] as the planners take a field.
+bool plan_on(const field::Field& mean, const plan::Pose& start, const plan::Pose& goal, const OnlineOptions& o,
+             plan::Path& path) {
+  field::Field f = mean;
+  for (double& v : f.values()) v = std::clamp(v, 0.0, 1.0);
+  const plan::CostField cost(f, o.dilation_m, o.obstacle_threshold);
+  try {
+    const plan::PlanResult r = plan::plan_astar(cost, start, goal, {o.posterior.alpha, 8});
+    if (r.status != plan::PlanStatus::Solved) return false;
+    path = r.path;
+    return true;
+  } catch (const io::InputError&) {
+    return false;  // the model puts the start or goal in an obstacle
+  }
+}
+
+// `leg` shortened so that its transit and length fit in `left` metres, or none.
+std::optional<survey::Leg> within(const survey::Leg& leg, const field::Point& at, double left) {
+  const double transit = std::hypot(leg.from.x - at.x, leg.from.y - at.y);
+  if (transit + leg.length() <= left) return leg;
+  const double keep = left - transit;
+  if (!(keep > 0)) return std::nullopt;
+  const double t = keep / leg.length();
+  return survey::Leg{leg.from, {leg.from.x + t * (leg.to.x - leg.from.x), leg.from.y + t * (leg.to.y - leg.from.y)}};
+}
+
+}  // namespace
+
+OnlineRun run_online_survey(const field::Field& truth, const plan::Pose& start, const plan::Pose& goal,
+                            const OnlineOptions& o, const StepObserver& on_step) {
+  check_rule(o.rule);
+  if (!(o.budget_m >= 0) || !std::isfinite(o.budget_m))
+    throw io::InputError("--budget-m", std::to_string(o.budget_m), "a survey distance >= 0 (0: none)");
+  const StrategyInfo& info = strategy_info(o.strategy);
+  auto strategy = make_strategy(o.strategy);
+  survey::SurveyConfig sc = o.survey;
+  sc.seed = o.seed;
+  if (!(o.refit_every_m > 0)) throw io::InputError("--refit-every", std::to_string(o.refit_every_m), "a distance > 0");
+  gp::GpModelOptions go = o.gp;
+  go.seed = o.seed;
+  const auto schedule = std::make_shared<RefitWhenTold>();
+  go.schedule = schedule;
+  double last_refit_m = -std::numeric_limits<double>::infinity();
+  gp::GpModel model(o.kernel, go);
+  survey::OnlineSurvey survey(truth, sc, start.position());
+  const CandidateSet candidates(survey.extent(), sc);
+  const gp::GridGeometry grid = grid_of(truth);
+
+  OnlineRun run;
+  // Before the first leg: no data, the plan on an empty field.
+  plan::Path prior_path;
+  plan_on(survey.extent(), start, goal, o, prior_path);
+  SurveyView view{survey, candidates, nullptr, nullptr, prior_path.empty() ? nullptr : &prior_path, o.rule, o.posterior};
+  PathPosterior posterior;
+  plan::Path path;
+  for (;;) {
+    std::optional<survey::Leg> leg = strategy->next_leg(view);
+    if (!leg) {
+      run.end = "exhausted";
+      break;
+    }
+    if (o.budget_m > 0) {
+      leg = within(*leg, survey.position(), o.budget_m - survey.distance_m());
+      if (!leg) {
+        run.end = "budget";
+        break;
+      }
+    }
+    survey.fly(*leg);
+    run.legs.push_back(*leg);
+    const auto t0 = std::chrono::steady_clock::now();
+    const survey::Observations obs = survey.observations();
+    schedule->next = survey.distance_m() - last_refit_m >= o.refit_every_m;
+    if (schedule->next) last_refit_m = survey.distance_m();
+    const gp::TurnUpdate update = model.update(survey.legs_flown(), obs.X, obs.y);
+    field::Field mean(truth.cols(), truth.rows(), truth.cell_size(), truth.x0(), truth.y0());
+    const Eigen::VectorXd m = model.predict_grid_mean(grid);
+    std::copy(m.data(), m.data() + m.size(), mean.values().begin());
+    OnlineStep step;
+    step.legs = survey.legs_flown();
+    step.distance_m = survey.distance_m();
+    step.transit_m = survey.transit_m();
+    step.refitted = update.refitted;
+    step.planned = plan_on(mean, start, goal, o, path);
+    view.gp = &model.regression();
+    view.path = step.planned ? &path : nullptr;
+    view.plan = nullptr;
+    if (step.planned) {
+      PosteriorOptions po = o.posterior;
+      po.seed = io::splitmix64(o.seed) ^ io::splitmix64(static_cast<std::uint64_t>(step.legs) + 0x5eed);
+      posterior = path_posterior(model.regression(), obs, survey.extent(), path, po);
+      view.plan = &posterior;
+      step.path = path;
+      step.crossing_probability = posterior.crossing_probability;
+      step.path_crossing_probability = posterior.path_crossing_probability;
+      step.relative_spread = posterior.relative_spread();
+      step.rule_met = rule_met(o.rule, posterior);
+    }
+    step.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    run.steps.push_back(step);
+    if (on_step) on_step(step, mean, survey);
+    if (o.stop_at_rule && info.stops && step.rule_met) {
+      run.end = "rule";
+      break;
+    }
+    if (o.budget_m > 0 && survey.distance_m() >= o.budget_m - 1e-9) {
+      run.end = "budget";
+      break;
+    }
+  }
+  return run;
+}
+
+}  // namespace safepath::online

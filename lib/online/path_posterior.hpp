@@ -1,0 +1,69 @@
+#pragma once
+// What the GP says about a planned path (docs/design.md §4.11): joint
+// posterior draws of the field along it give the probability that the path
+// crosses an obstacle and the spread of its cost. The online survey's
+// stopping rule reads both; `path_aware` steers by the points' risk.
+//
+// "Crossing" is read as the planners read an obstacle: a draw crosses if it
+// exceeds the obstacle threshold anywhere within the dilation radius of the
+// path (the corridor), the measure the safety-first scoring holds a plan to
+// (a plan through the dilated truth's obstacles is a failure). The crossing
+// of the centre line alone is kept beside it as a sensitivity.
+#include <cstdint>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "safepath/field/field.hpp"
+#include "safepath/gp/regression.hpp"
+#include "safepath/plan/path.hpp"
+#include "safepath/survey/binning.hpp"
+
+namespace safepath::online {
+
+struct PosteriorOptions {
+  double spacing_m = 2.5;           // points along the path at most this far apart, ends included
+  double corridor_m = 5.0;          // the planners' dilation radius (§4.4): points at ±corridor across the path
+  int draws = 256;                  // joint posterior draws
+  double alpha = 0.75;              // the cost l + alpha * chi (the paper's central weight, §4.4)
+  double obstacle_threshold = 0.9;  // a draw crosses an obstacle where it exceeds this (§4.4)
+  // The draws condition on the observations within this distance of a
+  // corridor point (0: on all): a covariance of a few hundred points instead
+  // of the survey's thousands, exact to round-off wherever the kernel has
+  // decayed at that distance (tested against the whole data).
+  double reach_m = 20.0;
+  std::uint64_t seed = 1;
+};
+
+// The path resampled: points (m x 2) at most spacing_m apart along each
+// segment, ends included, and each point's share of the path's length (the
+// trapezoid weights, summing to the length), so chi ~ sum_i weight_i c_i.
+struct PathPoints {
+  Eigen::MatrixXd xy;
+  Eigen::VectorXd weight;
+  double length = 0.0;
+};
+PathPoints path_points(const plan::Path& path, double spacing_m);
+
+struct PathPosterior {
+  PathPoints points;           // the centre line
+  Eigen::MatrixXd corridor;    // the other corridor points inside the field (k x 2)
+  Eigen::VectorXd mean, sd;    // marginal posterior at points then corridor rows
+  double crossing_probability = 1.0;       // share of draws exceeding the threshold in the corridor
+  double path_crossing_probability = 1.0;  // ... on the centre line
+  double cost_mean = 0.0, cost_sd = 0.0;   // of l + alpha * sum_i weight_i clamp(f_i, 0, 1) on the centre line
+  double relative_spread() const { return cost_mean > 0 ? cost_sd / cost_mean : 0.0; }
+};
+
+// Draws of f along `path` from the posterior of `gp` (fitted to `data`; its
+// kernel and hyperparameters) given the observations within reach. The
+// draws come from `options.seed` only: the same model and path give the
+// same numbers. Corridor points outside `extent` are left out.
+PathPosterior path_posterior(const gp::Regression& gp, const survey::Observations& data, const field::Field& extent,
+                             const plan::Path& path, const PosteriorOptions& options);
+
+// Standard normal draws, deterministic in `seed` (Box–Muller on splitmix64),
+// so results do not depend on the standard library's distributions.
+Eigen::MatrixXd standard_normal(Eigen::Index rows, Eigen::Index cols, std::uint64_t seed);
+
+}  // namespace safepath::online
