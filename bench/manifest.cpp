@@ -8,6 +8,8 @@
 #include <filesystem>
 #include <iostream>
 #include <optional>
+#include <set>
+#include <algorithm>
 
 #include "safepath/gp/refit_memo.hpp"
 #include "safepath/gp/vecchia.hpp"
@@ -161,6 +163,46 @@ std::vector<std::uint64_t> seed_list(const std::string& text) {
   return seeds;
 }
 
+// The stages and units of `previous_path` that the run `m` did not redo
+// (manifest --carry): stages in the previous order, each replaced by this
+// run's time if it ran again; units of the stores this run has no folder of.
+void carry_from(nlohmann::json& m, const std::string& previous_path) {
+  nlohmann::json previous;
+  try {
+    previous = nlohmann::json::parse(io::read_file(previous_path));
+  } catch (const nlohmann::json::exception& e) {
+    throw io::InputError(previous_path, "JSON", std::string("a manifest.json (") + e.what() + ")");
+  }
+  if (!previous.contains("stages") || !previous.contains("units"))
+    throw io::InputError(previous_path, "stages, units", "a manifest.json with both");
+  nlohmann::json stages = nlohmann::json::array();
+  double wall = m["wall_s"].get<double>();
+  const auto ran = [&](const std::string& stage) {
+    for (const auto& s : m["stages"])
+      if (s["stage"] == stage) return true;
+    return false;
+  };
+  for (auto s : previous["stages"]) {
+    if (ran(s["stage"].get<std::string>())) continue;
+    s["carried"] = true;
+    wall += s["wall_s"].get<double>();
+    stages.push_back(s);
+  }
+  for (const auto& s : m["stages"]) stages.push_back(s);
+  m["stages"] = stages;
+  m["wall_s"] = wall;
+  std::set<std::string> dirs;
+  for (const auto& u : m["units"]) dirs.insert(u["dir"].get<std::string>());
+  for (auto u : previous["units"])
+    if (!dirs.count(u["dir"].get<std::string>())) {
+      u["carried"] = true;
+      m["units"].push_back(u);
+    }
+  std::sort(m["units"].begin(), m["units"].end(),
+            [](const nlohmann::json& a, const nlohmann::json& b) { return a["dir"] < b["dir"]; });
+  if (previous.contains("git")) m["carried_from"] = previous["git"];
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -188,6 +230,11 @@ int main(int argc, char** argv) {
       ->check(io::one_of({"realisations", "fixed"}, "field modes"))->capture_default_str();
   app.add_option("--scenarios", scenarios, "Scenario ids whose truth grids are hashed, comma-separated")
       ->delimiter(',')->capture_default_str();
+  std::string carry;
+  app.add_option("--carry", carry,
+                 "A run that redid some stages only (scripts/reproduce --only): this folder's previous manifest, whose "
+                 "stages not given with --stage and whose units of the studies not rerun here (their units folders "
+                 "absent) are kept, each marked \"carried\"");
   SAFEPATH_CLI_PARSE(app, argc, argv);
   return io::guarded_main("manifest", [&] {
     nlohmann::json m = io::environment_manifest(source);
@@ -208,6 +255,7 @@ int main(int argc, char** argv) {
     const std::string reports = std::filesystem::path(out).parent_path().string();
     m["units"] = io::units_manifest(reports.empty() ? "." : reports,
                                     since >= 0 ? std::optional<long long>(since) : std::nullopt);
+    if (!carry.empty()) carry_from(m, carry);
     io::write_file_atomically(out, m.dump(2) + "\n");
     return 0;
   });

@@ -63,6 +63,8 @@ int main(int argc, char** argv) {
       ->check(io::whole_at_least(0))->capture_default_str();
   app.add_flag("--quick", quick, "Reduced preset for a first look (10 m bins, 64 draws)");
   app.add_flag("--tables-only", tables_only, "Compute nothing: write the tables anew from the survey_study.csv in --out");
+  io::SweepFlags sweep;
+  sweep.add_to(app);
   SAFEPATH_CLI_PARSE(app, argc, argv);
 
   return io::guarded_main("survey_study", [&] {
@@ -71,6 +73,12 @@ int main(int argc, char** argv) {
       if (app.count("--bin") == 0) cfg.survey.bin_size_m = 10.0;
       if (app.count("--draws") == 0) cfg.draws = 64;
     }
+    cfg.sweep = sweep.sweep();
+    if (sweep.list_units) {
+      const auto keys = study::survey_study_units(cfg);
+      for (std::size_t i = 0; i < keys.size(); ++i) std::cout << i << ' ' << keys[i] << '\n';
+      return 0;
+    }
     const study::SurveySummaryOptions summary{cfg.rule};
     if (tables_only) {
       study::write_survey_tables(cfg.out_dir, tables, summary);
@@ -78,6 +86,11 @@ int main(int argc, char** argv) {
     }
     const auto t0 = std::chrono::steady_clock::now();
     const int computed = study::run_survey_study(cfg);
+    if (!cfg.sweep.assembles()) {
+      std::cerr << "survey_study: shard " << sweep.shard << ": " << computed << " units computed into " << cfg.out_dir
+                << "/units/\n";
+      return 0;
+    }
     study::write_survey_tables(cfg.out_dir, tables, summary);
     const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     std::cerr << "survey_study: " << computed << " units computed in " << io::format_duration(s) << "; " << cfg.out_dir

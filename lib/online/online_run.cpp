@@ -23,16 +23,6 @@ void check_rule(const StoppingRule& rule, const std::string& epsilon_flag, const
 
 namespace {
 
-// The runner decides each refit (by distance flown) and tells the model.
-class RefitWhenTold final : public gp::RefitSchedule {
- public:
-  bool should_refit(int) const override { return next; }
-  std::string name() const override { return "after the first leg and every refit_every_m metres"; }
-  bool next = false;
-};
-
-gp::GridGeometry grid_of(const field::Field& f) { return {f.cols(), f.rows(), f.cell_size(), f.x0(), f.y0()}; }
-
 // A* on the model's mean, clamped to [0, 1] as the planners take a field.
 bool plan_on(const field::Field& mean, const plan::Pose& start, const plan::Pose& goal, const OnlineOptions& o,
              plan::Path& path) {
@@ -62,7 +52,7 @@ std::optional<survey::Leg> within(const survey::Leg& leg, const field::Point& at
 }  // namespace
 
 OnlineRun run_online_survey(const field::Field& truth, const plan::Pose& start, const plan::Pose& goal,
-                            const OnlineOptions& o, const StepObserver& on_step) {
+                            const OnlineOptions& o, const StepObserver& on_step, FieldBelief* given) {
   check_rule(o.rule);
   if (!(o.budget_m >= 0) || !std::isfinite(o.budget_m))
     throw io::InputError("--budget-m", std::to_string(o.budget_m), "a survey distance >= 0 (0: none)");
@@ -70,24 +60,57 @@ OnlineRun run_online_survey(const field::Field& truth, const plan::Pose& start, 
   auto strategy = make_strategy(o.strategy);
   survey::SurveyConfig sc = o.survey;
   sc.seed = o.seed;
-  if (!(o.refit_every_m > 0)) throw io::InputError("--refit-every", std::to_string(o.refit_every_m), "a distance > 0");
-  gp::GpModelOptions go = o.gp;
-  go.seed = o.seed;
-  const auto schedule = std::make_shared<RefitWhenTold>();
-  go.schedule = schedule;
-  double last_refit_m = -std::numeric_limits<double>::infinity();
-  gp::GpModel model(o.kernel, go);
+  std::unique_ptr<FieldBelief> own;
+  if (!given) {
+    gp::GpModelOptions go = o.gp;
+    go.seed = o.seed;
+    own = std::make_unique<GpBelief>(o.kernel, go, o.refit_every_m);
+  }
+  FieldBelief& belief = given ? *given : *own;
   survey::OnlineSurvey survey(truth, sc, start.position());
   const CandidateSet candidates(survey.extent(), sc);
-  const gp::GridGeometry grid = grid_of(truth);
 
   OnlineRun run;
-  // Before the first leg: no data, the plan on an empty field.
-  plan::Path prior_path;
-  plan_on(survey.extent(), start, goal, o, prior_path);
-  SurveyView view{survey, candidates, nullptr, nullptr, prior_path.empty() ? nullptr : &prior_path, o.rule, o.posterior};
-  PathPosterior posterior;
   plan::Path path;
+  PathPosterior posterior;
+  SurveyView view{survey, candidates, belief, nullptr, nullptr, o.rule, o.posterior};
+  // Plans on the belief and reads the plan's posterior: one step of the trace.
+  const auto assess = [&](bool refitted, std::chrono::steady_clock::time_point t0) {
+    const field::Field mean = belief.mean(survey.extent());
+    OnlineStep step;
+    step.legs = survey.legs_flown();
+    step.distance_m = survey.distance_m();
+    step.transit_m = survey.transit_m();
+    step.refitted = refitted;
+    step.planned = plan_on(mean, start, goal, o, path);
+    view.path = step.planned ? &path : nullptr;
+    view.plan = nullptr;
+    if (step.planned) {
+      PosteriorOptions po = o.posterior;
+      po.seed = io::splitmix64(o.seed) ^ io::splitmix64(static_cast<std::uint64_t>(step.legs) + 0x5eed);
+      posterior = belief.posterior(path, survey.extent(), po);
+      view.plan = &posterior;
+      step.path = path;
+      step.crossing_probability = posterior.crossing_probability;
+      step.path_crossing_probability = posterior.path_crossing_probability;
+      step.relative_spread = posterior.relative_spread();
+      step.rule_met = rule_met(o.rule, posterior);
+    }
+    step.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    run.steps.push_back(step);
+    if (on_step) on_step(step, mean, survey);
+    return o.stop_at_rule && info.stops && step.rule_met;
+  };
+  if (belief.ready()) {
+    if (assess(false, std::chrono::steady_clock::now())) {
+      run.end = "rule";
+      return run;
+    }
+  } else {
+    // No data yet: the plan on an empty field steers the first choice.
+    plan_on(survey.extent(), start, goal, o, path);
+    view.path = path.empty() ? nullptr : &path;
+  }
   for (;;) {
     std::optional<survey::Leg> leg = strategy->next_leg(view);
     if (!leg) {
@@ -104,37 +127,8 @@ OnlineRun run_online_survey(const field::Field& truth, const plan::Pose& start, 
     survey.fly(*leg);
     run.legs.push_back(*leg);
     const auto t0 = std::chrono::steady_clock::now();
-    const survey::Observations obs = survey.observations();
-    schedule->next = survey.distance_m() - last_refit_m >= o.refit_every_m;
-    if (schedule->next) last_refit_m = survey.distance_m();
-    const gp::TurnUpdate update = model.update(survey.legs_flown(), obs.X, obs.y);
-    field::Field mean(truth.cols(), truth.rows(), truth.cell_size(), truth.x0(), truth.y0());
-    const Eigen::VectorXd m = model.predict_grid_mean(grid);
-    std::copy(m.data(), m.data() + m.size(), mean.values().begin());
-    OnlineStep step;
-    step.legs = survey.legs_flown();
-    step.distance_m = survey.distance_m();
-    step.transit_m = survey.transit_m();
-    step.refitted = update.refitted;
-    step.planned = plan_on(mean, start, goal, o, path);
-    view.gp = &model.regression();
-    view.path = step.planned ? &path : nullptr;
-    view.plan = nullptr;
-    if (step.planned) {
-      PosteriorOptions po = o.posterior;
-      po.seed = io::splitmix64(o.seed) ^ io::splitmix64(static_cast<std::uint64_t>(step.legs) + 0x5eed);
-      posterior = path_posterior(model.regression(), obs, survey.extent(), path, po);
-      view.plan = &posterior;
-      step.path = path;
-      step.crossing_probability = posterior.crossing_probability;
-      step.path_crossing_probability = posterior.path_crossing_probability;
-      step.relative_spread = posterior.relative_spread();
-      step.rule_met = rule_met(o.rule, posterior);
-    }
-    step.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    run.steps.push_back(step);
-    if (on_step) on_step(step, mean, survey);
-    if (o.stop_at_rule && info.stops && step.rule_met) {
+    const bool refitted = belief.update(survey);
+    if (assess(refitted, t0)) {
       run.end = "rule";
       break;
     }

@@ -11,6 +11,7 @@
 
 #include "safepath/field/field.hpp"
 #include "safepath/gp/gp_model.hpp"
+#include "safepath/online/belief.hpp"
 #include "safepath/online/path_posterior.hpp"
 #include "safepath/online/stopping_rule.hpp"
 #include "safepath/plan/path.hpp"
@@ -39,7 +40,7 @@ struct OnlineOptions {
   std::uint64_t seed = 1;
 };
 
-// After each leg.
+// After each leg (and, for a belief ready before any data, before the first: legs = 0).
 struct OnlineStep {
   int legs = 0;
   double distance_m = 0.0, transit_m = 0.0;
@@ -62,9 +63,11 @@ struct OnlineRun {
 // (unclamped) and the survey so far, e.g. to score the plan on the truth.
 using StepObserver = std::function<void(const OnlineStep&, const field::Field& predicted, const survey::OnlineSurvey&)>;
 
-// Launches at the scenario's start. Throws io::InputError for an unknown
-// strategy or kernel, a bad rule or a negative budget.
+// Launches at the scenario's start. The belief is a GpBelief of the
+// options' kernel unless one is given (it must outlive the call). Throws
+// io::InputError for an unknown strategy or kernel, a bad rule or a negative budget.
 OnlineRun run_online_survey(const field::Field& truth, const plan::Pose& start, const plan::Pose& goal,
-                            const OnlineOptions& options, const StepObserver& on_step = {});
+                            const OnlineOptions& options, const StepObserver& on_step = {},
+                            FieldBelief* belief = nullptr);
 
 }  // namespace safepath::online

@@ -54,12 +54,11 @@ Eigen::MatrixXd standard_normal(Eigen::Index rows, Eigen::Index cols, std::uint6
   return z;
 }
 
-PathPosterior path_posterior(const gp::Regression& gp, const survey::Observations& data, const field::Field& extent,
-                             const plan::Path& path, const PosteriorOptions& o) {
-  if (o.draws < 1) throw std::invalid_argument("path_posterior: at least one draw");
+PathPosterior corridor_of(const plan::Path& path, const field::Field& extent, const PosteriorOptions& o) {
   PathPosterior out;
   out.points = path_points(path, o.spacing_m);
   const Eigen::Index m = out.points.xy.rows();
+  out.corridor.resize(0, 2);
   if (m == 0) return out;
   // The corridor: across the path at each point, the normal of the segment ahead.
   std::vector<field::Point> side;
@@ -76,11 +75,50 @@ PathPosterior path_posterior(const gp::Regression& gp, const survey::Observation
       if (o.corridor_m > 0 && p.x >= extent.x0() && p.x < x1 && p.y >= extent.y0() && p.y < y1) side.push_back(p);
     }
   }
-  const auto k = static_cast<Eigen::Index>(side.size());
-  Eigen::MatrixXd Z(m + k, 2);
-  Z.topRows(m) = out.points.xy;
-  for (Eigen::Index j = 0; j < k; ++j) Z(m + j, 0) = side[static_cast<std::size_t>(j)].x, Z(m + j, 1) = side[static_cast<std::size_t>(j)].y;
-  out.corridor = Z.bottomRows(k);
+  out.corridor.resize(static_cast<Eigen::Index>(side.size()), 2);
+  for (std::size_t j = 0; j < side.size(); ++j)
+    out.corridor(static_cast<Eigen::Index>(j), 0) = side[j].x, out.corridor(static_cast<Eigen::Index>(j), 1) = side[j].y;
+  return out;
+}
+
+void draw_statistics(PathPosterior& out, const Eigen::MatrixXd& cov, const PosteriorOptions& o) {
+  if (o.draws < 1) throw std::invalid_argument("path_posterior: at least one draw");
+  const Eigen::Index m = out.points.xy.rows(), rows = out.mean.size();
+  out.sd = cov.diagonal().cwiseMax(0.0).cwiseSqrt();
+  // Neighbouring points are nearly collinear in the posterior: a jitter
+  // relative to the largest variance, raised until the factor exists.
+  const double scale = std::max(cov.diagonal().maxCoeff(), 1e-300);
+  Eigen::LLT<Eigen::MatrixXd> llt;
+  for (double jitter = 1e-10;; jitter *= 10) {
+    llt.compute(cov + Eigen::MatrixXd::Identity(rows, rows) * (jitter * scale));
+    if (llt.info() == Eigen::Success) break;
+    if (jitter > 1e-2) throw std::runtime_error("path_posterior: the path's posterior covariance is not positive");
+  }
+  const Eigen::MatrixXd f = (llt.matrixL() * standard_normal(rows, o.draws, o.seed)).colwise() + out.mean;
+  int crossing = 0, path_crossing = 0;
+  double sum = 0, sum2 = 0;
+  for (int d = 0; d < o.draws; ++d) {
+    const auto draw = f.col(d);
+    if (draw.maxCoeff() > o.obstacle_threshold) ++crossing;
+    if (draw.head(m).maxCoeff() > o.obstacle_threshold) ++path_crossing;
+    const double chi = out.points.weight.dot(draw.head(m).cwiseMax(0.0).cwiseMin(1.0));
+    const double cost = out.points.length + o.alpha * chi;
+    sum += cost, sum2 += cost * cost;
+  }
+  out.crossing_probability = static_cast<double>(crossing) / o.draws;
+  out.path_crossing_probability = static_cast<double>(path_crossing) / o.draws;
+  out.cost_mean = sum / o.draws;
+  out.cost_sd = o.draws > 1 ? std::sqrt(std::max(0.0, (sum2 - sum * sum / o.draws) / (o.draws - 1))) : 0.0;
+}
+
+PathPosterior path_posterior(const gp::Regression& gp, const survey::Observations& data, const field::Field& extent,
+                             const plan::Path& path, const PosteriorOptions& o) {
+  if (o.draws < 1) throw std::invalid_argument("path_posterior: at least one draw");
+  PathPosterior out = corridor_of(path, extent, o);
+  const Eigen::Index m = out.points.xy.rows();
+  if (m == 0) return out;
+  Eigen::MatrixXd Z(m + out.corridor.rows(), 2);
+  Z << out.points.xy, out.corridor;
   // Condition on the observations within reach of some query point.
   std::vector<Eigen::Index> near;
   for (Eigen::Index r = 0; r < data.X.rows(); ++r) {
@@ -114,31 +152,7 @@ PathPosterior path_posterior(const gp::Regression& gp, const survey::Observation
     out.mean = local->predict(Z, false).mean;
     cov = local->posterior_covariance(Z);
   }
-  out.sd = cov.diagonal().cwiseMax(0.0).cwiseSqrt();
-  // Neighbouring points are nearly collinear in the posterior: a jitter
-  // relative to the largest variance, raised until the factor exists.
-  const double scale = std::max(cov.diagonal().maxCoeff(), 1e-300);
-  Eigen::LLT<Eigen::MatrixXd> llt;
-  for (double jitter = 1e-10;; jitter *= 10) {
-    llt.compute(cov + Eigen::MatrixXd::Identity(Z.rows(), Z.rows()) * (jitter * scale));
-    if (llt.info() == Eigen::Success) break;
-    if (jitter > 1e-2) throw std::runtime_error("path_posterior: the path's posterior covariance is not positive");
-  }
-  const Eigen::MatrixXd f = (llt.matrixL() * standard_normal(Z.rows(), o.draws, o.seed)).colwise() + out.mean;
-  int crossing = 0, path_crossing = 0;
-  double sum = 0, sum2 = 0;
-  for (int d = 0; d < o.draws; ++d) {
-    const auto draw = f.col(d);
-    if (draw.maxCoeff() > o.obstacle_threshold) ++crossing;
-    if (draw.head(m).maxCoeff() > o.obstacle_threshold) ++path_crossing;
-    const double chi = out.points.weight.dot(draw.head(m).cwiseMax(0.0).cwiseMin(1.0));
-    const double cost = out.points.length + o.alpha * chi;
-    sum += cost, sum2 += cost * cost;
-  }
-  out.crossing_probability = static_cast<double>(crossing) / o.draws;
-  out.path_crossing_probability = static_cast<double>(path_crossing) / o.draws;
-  out.cost_mean = sum / o.draws;
-  out.cost_sd = o.draws > 1 ? std::sqrt(std::max(0.0, (sum2 - sum * sum / o.draws) / (o.draws - 1))) : 0.0;
+  draw_statistics(out, cov, o);
   return out;
 }
 

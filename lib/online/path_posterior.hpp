@@ -55,6 +55,12 @@ struct PathPosterior {
   double relative_spread() const { return cost_mean > 0 ? cost_sd / cost_mean : 0.0; }
 };
 
+// The path's points and corridor (mean and sd left empty).
+PathPosterior corridor_of(const plan::Path& path, const field::Field& extent, const PosteriorOptions& options);
+// Fills the statistics of `p` from draws of its points (centre line, then
+// corridor) with mean p.mean and covariance `cov`; sets p.sd.
+void draw_statistics(PathPosterior& p, const Eigen::MatrixXd& cov, const PosteriorOptions& options);
+
 // Draws of f along `path` from the posterior of `gp` (fitted to `data`; its
 // kernel and hyperparameters) given the observations within reach. The
 // draws come from `options.seed` only: the same model and path give the

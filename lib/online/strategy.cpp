@@ -1,6 +1,5 @@
 #include "safepath/online/strategy.hpp"
 
-#include "safepath/gp/neighbours.hpp"
 #include "safepath/io/error.hpp"
 
 namespace safepath::online {
@@ -42,15 +41,8 @@ std::vector<std::string> strategy_names() {
   return out;
 }
 
-std::vector<double> bin_variance(const SurveyView& view, int neighbours) {
-  const BinMap& map = view.candidates.map;
-  if (!view.gp) return std::vector<double>(static_cast<std::size_t>(map.size()), 1.0);
-  const survey::Observations obs = view.survey.observations();
-  const gp::NearestNeighbours index(obs.X);
-  const double sn2 = std::exp(2 * view.gp->log_sn());
-  const gp::Prediction p = gp::predict_from_neighbours(view.gp->kernel(), sn2, view.gp->jitter(), index, obs.y,
-                                                       map.centres(), static_cast<std::size_t>(neighbours), true);
-  return {p.var_latent.data(), p.var_latent.data() + p.var_latent.size()};
+std::vector<double> bin_variance(const SurveyView& view) {
+  return view.belief.bin_variance(view.candidates.map, view.survey);
 }
 
 }  // namespace safepath::online

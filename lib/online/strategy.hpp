@@ -2,14 +2,14 @@
 // Survey strategies (docs/design.md §4.11): what the AUV flies next, given
 // what it has seen. Each is a small class behind one interface, made by name
 // from strategies.def (a new strategy is one file in strategies/ and one line
-// there). A strategy sees the survey so far, the GP fitted to it and the
-// current best plan with its posterior, never the truth.
+// there). A strategy sees the survey so far, the belief fitted to it (the
+// GP) and the current best plan with its posterior, never the truth.
 #include <memory>
 #include <optional>
 #include <string>
 #include <vector>
 
-#include "safepath/gp/regression.hpp"
+#include "safepath/online/belief.hpp"
 #include "safepath/online/candidates.hpp"
 #include "safepath/online/path_posterior.hpp"
 #include "safepath/online/stopping_rule.hpp"
@@ -22,9 +22,9 @@ namespace safepath::online {
 struct SurveyView {
   const survey::OnlineSurvey& survey;
   const CandidateSet& candidates;
-  const gp::Regression* gp = nullptr;        // null before the first leg (no data yet)
-  const PathPosterior* plan = nullptr;       // the current best plan's posterior; null without a plan or a GP
-  const plan::Path* path = nullptr;          // that plan (on the prior: the plan on an empty field)
+  const FieldBelief& belief;
+  const PathPosterior* plan = nullptr;       // the current best plan's posterior; null without a plan or a belief ready
+  const plan::Path* path = nullptr;          // that plan (before any data: the plan on an empty field)
   StoppingRule rule;                         // the thresholds, for strategies that weigh by them
   PosteriorOptions posterior;                // alpha and the obstacle threshold
 };
@@ -46,10 +46,8 @@ std::unique_ptr<SurveyStrategy> make_strategy(const std::string& name, const std
 const StrategyInfo& strategy_info(const std::string& name, const std::string& flag = "--strategies");
 std::vector<std::string> strategy_names();
 
-// Each bin's latent posterior variance, from its k nearest observations (a
-// local GP: the exact variance is dominated by them for these nearly
-// noise-free bin means, and costs n^2 per bin); the prior's 1 without a GP.
-std::vector<double> bin_variance(const SurveyView& view, int neighbours = 24);
+// Each bin's latent variance under the view's belief (FieldBelief::bin_variance).
+std::vector<double> bin_variance(const SurveyView& view);
 
 namespace strategies {
 // The factories, one per strategies.def line's `factory` (strategies/<factory>.cpp).

@@ -156,7 +156,13 @@ void provenance(Report& r, const std::string& dir) {
   if (m.contains("settings"))
     for (auto& [k, v] : m["settings"].items()) md << "| setting `" << k << "` | " << (v.is_string() ? v.get<std::string>() : v.dump()) << " |\n";
   if (m.contains("stages"))
-    for (const auto& s : m["stages"]) md << "| wall time: " << s.value("stage", "?") << " | " << s["wall_s"].dump() << " s |\n";
+    for (const auto& s : m["stages"]) {
+      md << "| wall time: " << s.value("stage", "?") << " | " << s["wall_s"].dump() << " s";
+      // A stage a partial rerun (scripts/reproduce --only) kept from the run before it.
+      if (s.value("carried", false) && m.contains("carried_from"))
+        md << " (kept from the run at " << m["carried_from"].value("commit", "?").substr(0, 7) << ")";
+      md << " |\n";
+    }
   md << "| wall time: total | " << get(m, "wall_s") << " s |\n\n";
 }
 
@@ -217,7 +223,7 @@ TimingSources timing_sources(Report& r) {
   for (std::size_t i = 0; i < t.blocks.size(); ++i)
     text += (i ? "; " : "") + t.blocks[i].first + " from " +
             (t.blocks[i].second.empty() ? "a run that recorded no commit" : t.blocks[i].second);
-  r.text(text + ". The studies of this report ran at the commit the provenance (section 14) names.");
+  r.text(text + ". The studies of this report ran at the commit the provenance (section 15) names.");
   return t;
 }
 
@@ -374,7 +380,26 @@ void write_report(const std::string& dir) {
          "against the truth, relative to the exact GP's; the time of one NLML + gradient):");
   r.table("tables/vecchia_convergence.md", "the Vecchia study did not run");
 
-  r.heading(2, "13. Timing");
+  r.heading(2, "13. An online survey that stops when the safe path is known (beyond the paper)");
+  r.text("The paper surveys the whole field with the lawnmower and then plans. Here the AUV is steered online "
+         "(docs/design.md §4.11): after every leg the GP is updated, A* plans on its mean (α = 0.75, dilated 5 m, "
+         "obstacles above 0.9), and the survey stops once the plan's posterior probability of entering an obstacle "
+         "within the dilation radius is below ε and its relative cost spread is below δ (joint posterior draws "
+         "along the plan's corridor). `variance` flies the leg whose sonar swath holds the most posterior variance per "
+         "metre flown, the classic informative-path-planning baseline; `path_aware` the leg whose swath holds the most "
+         "risk to the current plan; `lawnmower_stop` the paper's legs under the same rule. Legs are straight, "
+         "40–160 m, of 16 headings; transits are flown and counted. Every plan is scored on the truth as in "
+         "section 11, safety first: a plan through the dilated truth's obstacles has no finite regret. Each strategy "
+         "is flown past its stop to half the full lawnmower's distance, so every other stopping rule is read off the "
+         "same traces (the sensitivity table).");
+  r.figure("figures/survey_tracks.png", "Legs flown up to the stop and the plan there, two fields");
+  r.figure("figures/survey_curves.png",
+           "Relative regret (median and quartiles over fields; failed plans at 100 %) and the share of unsafe plans "
+           "against the survey distance");
+  r.figure("figures/survey_saved.png", "Survey distance at each strategy's stop, per field (filled: a good plan there)");
+  r.table("tables/survey_study.md", "the online survey study did not run");
+
+  r.heading(2, "14. Timing");
   const TimingSources sources = timing_sources(r);
   if (r.exists("figures/timing_gp.png") || r.exists("figures/timing_planners.png")) {
     if (sources.mixed) r.text(sources.label(source_of(sources, "the figures")));
@@ -404,7 +429,7 @@ void write_report(const std::string& dir) {
   r.text("Side by side with scikit-learn (`make compare`, one run on one machine):");
   r.table("tables/compare.md", "no peer comparison in this run: `make compare` writes it");
 
-  r.heading(2, "14. Provenance");
+  r.heading(2, "15. Provenance");
   provenance(r, dir);
   r.write();
 }

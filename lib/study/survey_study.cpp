@@ -77,7 +77,7 @@ void run_unit(const Unit& u, const SurveyStudyConfig& cfg, const io::UnitStore& 
   }
   const std::string prefix = s.id + "," + scenario::field_label(s.id, u.seed, cfg.fields) + "," +
                              std::to_string(u.seed) + "," + u.kernel + "," + u.strategy + ",";
-  std::ostringstream rows, plans;
+  std::ostringstream rows, plans, timing;
   plan::Path final_path;
   bool stop_saved = false;
   const auto save_plan = [&](const char* which, int legs, const plan::Path& path) {
@@ -103,7 +103,8 @@ void run_unit(const Unit& u, const SurveyStudyConfig& cfg, const io::UnitStore& 
       rows << "," << io::format_number(v);
     rows << "," << (step.planned ? 1 : 0) << "," << io::format_number(step.crossing_probability) << ","
          << io::format_number(step.path_crossing_probability) << "," << io::format_number(step.relative_spread) << "," << (step.rule_met ? 1 : 0) << "," << safety;
-    for (double v : {cost, oracle, regret, unsafe, margin, step.seconds}) rows << "," << io::format_number(v);
+    for (double v : {cost, oracle, regret, unsafe, margin}) rows << "," << io::format_number(v);
+    timing << prefix << step.legs << "," << io::format_number(step.seconds) << "\n";  // wall time: apart, so the rows stay byte-identical
     rows << "\n";
     // The plans the figures draw: at the headline rule's first hold, and the last.
     if (step.rule_met && !stop_saved) save_plan("stop", step.legs, step.path), stop_saved = true;
@@ -120,6 +121,7 @@ void run_unit(const Unit& u, const SurveyStudyConfig& cfg, const io::UnitStore& 
   if (!run.steps.empty()) save_plan("final", run.steps.back().legs, final_path);
   store.save(u.key + "_track", track.str());
   store.save(u.key + "_plans", plans.str());
+  store.save(u.key + "_timing", timing.str());
   store.save(u.key, rows.str());
 }
 
@@ -127,7 +129,7 @@ void run_unit(const Unit& u, const SurveyStudyConfig& cfg, const io::UnitStore& 
 
 const char* survey_study_header() {
   return "scenario,field,seed,kernel,strategy,legs,distance_m,transit_m,fraction_of_lawnmower,rmse,planned,"
-         "crossing_probability,path_crossing_probability,relative_spread,rule_met,safety,cost,oracle_cost,relative_regret,unsafe_m,margin_m,step_s";
+         "crossing_probability,path_crossing_probability,relative_spread,rule_met,safety,cost,oracle_cost,relative_regret,unsafe_m,margin_m";
 }
 
 double full_lawnmower_distance(const field::Field& extent, const survey::SurveyConfig& config,
@@ -143,36 +145,68 @@ double full_lawnmower_distance(const field::Field& extent, const survey::SurveyC
   return d;
 }
 
-int run_survey_study(const SurveyStudyConfig& cfg) {
-  check_config(cfg);
-  const auto fields = load_study_fields(cfg.scenarios, cfg.seeds, cfg.scenario_dir, [](std::size_t) { return true; },
-                                        cfg.fields);
+namespace {
+
+std::vector<Unit> study_units(const SurveyStudyConfig& cfg, const std::vector<std::vector<scenario::Scenario>>& fields) {
   std::vector<Unit> units;
   for (std::size_t si = 0; si < fields.size(); ++si)
     for (std::size_t j = 0; j < cfg.seeds.size(); ++j) {
       const scenario::Scenario& s = fields[si][j];
       // A fixed field is one field whatever the seed: its seeds would change
       // only the sensor noise, which measures determinism, not generality.
-      if (j > 0 && scenario::realisation_for_seed(s.id, cfg.seeds[j], cfg.fields) == 1 &&
-          scenario::field_label(s.id, cfg.seeds[j], cfg.fields) == scenario::field_label(s.id, cfg.seeds[0], cfg.fields))
+      if (j > 0 && scenario::field_label(s.id, cfg.seeds[j], cfg.fields) == scenario::field_label(s.id, cfg.seeds[0], cfg.fields))
         continue;
-      for (const auto& k : cfg.kernels)
+      for (const auto& k : cfg.kernels) {
+        const std::string kernel = gp::kernel_info(k).name;
         for (const auto& st : cfg.strategies)
-          units.push_back({&s, cfg.seeds[j], gp::kernel_info(k).name, st,
-                           "survey_" + s.id + "_seed" + std::to_string(cfg.seeds[j]) + "_" + gp::kernel_info(k).name +
-                               "_" + st + "_" + s.truth.content_hash()});
+          units.push_back({&s, cfg.seeds[j], kernel, st,
+                           "survey_" + s.id + "_seed" + std::to_string(cfg.seeds[j]) + "_" + kernel + "_" + st + "_" +
+                               s.truth.content_hash()});
+      }
     }
+  return units;
+}
+
+}  // namespace
+
+std::vector<std::string> survey_study_units(const SurveyStudyConfig& cfg) {
+  check_config(cfg);
+  const auto fields = load_study_fields(cfg.scenarios, cfg.seeds, cfg.scenario_dir, [](std::size_t) { return true; },
+                                        cfg.fields);
+  std::vector<std::string> keys;
+  for (const Unit& u : study_units(cfg, fields)) keys.push_back(u.key);
+  return keys;
+}
+
+int run_survey_study(const SurveyStudyConfig& cfg) {
+  check_config(cfg);
+  const auto fields = load_study_fields(cfg.scenarios, cfg.seeds, cfg.scenario_dir, [](std::size_t) { return true; },
+                                        cfg.fields);
+  const std::vector<Unit> units = study_units(cfg, fields);
+  io::check_shard_count(cfg.sweep, units.size());
   const io::UnitStore store(cfg.out_dir + "/units/survey", settings_key(cfg));
   const int hw = std::max(1u, std::thread::hardware_concurrency());
   gp::set_threads(cfg.gp_threads > 0 ? cfg.gp_threads : std::max(1, hw / std::max(1, cfg.jobs)));
+  std::vector<std::string> keys, tracks, plan_keys, timing_keys, every_file;
+  for (const auto& u : units) {
+    keys.push_back(u.key), tracks.push_back(u.key + "_track"), plan_keys.push_back(u.key + "_plans");
+    timing_keys.push_back(u.key + "_timing");
+    every_file.insert(every_file.end(), {u.key, u.key + "_track", u.key + "_plans", u.key + "_timing"});
+  }
+  if (cfg.sweep.merge_only) io::require_units(store, every_file);
+  std::vector<const Unit*> mine;
+  for (std::size_t i = 0; i < units.size(); ++i)
+    if (cfg.sweep.runs(static_cast<int>(i))) mine.push_back(&units[i]);
   int computed = 0;
   std::mutex count_mutex;
   {
-    io::Progress progress("survey_study", static_cast<int>(units.size()));
-    io::parallel_for(static_cast<int>(units.size()), cfg.jobs, [&](int i) {
-      const Unit& u = units[static_cast<std::size_t>(i)];
+    io::Progress progress("survey_study", static_cast<int>(mine.size()));
+    io::parallel_for(static_cast<int>(mine.size()), cfg.jobs, [&](int i) {
+      const Unit& u = *mine[static_cast<std::size_t>(i)];
       const std::string what = scenario::field_label(u.field->id, u.seed, cfg.fields) + "/" + u.kernel + "/" + u.strategy;
-      if (store.done(u.key) && store.done(u.key + "_track") && store.done(u.key + "_plans")) return progress.skipped(what);
+      if (store.done(u.key) && store.done(u.key + "_track") && store.done(u.key + "_plans") &&
+          store.done(u.key + "_timing"))
+        return progress.skipped(what);
       run_unit(u, cfg, store);
       std::lock_guard<std::mutex> lock(count_mutex);
       ++computed;
@@ -180,12 +214,13 @@ int run_survey_study(const SurveyStudyConfig& cfg) {
     });
   }
   gp::set_threads(0);
-  std::vector<std::string> keys, tracks, plan_keys;
-  for (const auto& u : units) keys.push_back(u.key), tracks.push_back(u.key + "_track"), plan_keys.push_back(u.key + "_plans");
+  if (!cfg.sweep.assembles()) return computed;
   store.assemble(cfg.out_dir + "/survey_study.csv", survey_study_header(), keys);
   store.assemble(cfg.out_dir + "/survey_tracks.csv",
                  "scenario,field,seed,kernel,strategy,leg,from_x,from_y,to_x,to_y,end", tracks);
   store.assemble(cfg.out_dir + "/survey_plans.csv", "scenario,field,seed,kernel,strategy,plan,legs,vertex,x,y", plan_keys);
+  // Seconds of each leg's GP update, plan and posterior (not the strategy's choice).
+  store.assemble(cfg.out_dir + "/survey_study_timing.csv", "scenario,field,seed,kernel,strategy,legs,step_s", timing_keys);
   return computed;
 }
 

@@ -12,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "safepath/io/sweep.hpp"
 #include "safepath/online/stopping_rule.hpp"
 #include "safepath/scenario/family.hpp"
 #include "safepath/scenario/scenario.hpp"
@@ -37,6 +38,7 @@ struct SurveyStudyConfig {
   std::string out_dir = "reports/data";
   int jobs = 1;
   int gp_threads = 0;  // OpenBLAS threads per unit (0: cores / jobs)
+  io::Sweep sweep;     // every unit, one shard, or a merge of saved units (io/sweep.hpp)
 };
 
 // The CSV header of survey_study.csv's rows (one per unit and leg).
@@ -48,8 +50,13 @@ double full_lawnmower_distance(const field::Field& extent, const survey::SurveyC
                                const field::Point& launch);
 
 // Writes out_dir/survey_study.csv (every leg of every unit), survey_tracks.csv
-// (every leg flown) and units/survey/ (resume state). Returns the number of
-// units computed (not resumed).
+// (every leg flown), survey_plans.csv (the plans at the headline stop and at
+// the end) and units/survey/ (resume state). Returns the number of units
+// computed (not resumed). A shard computes its units and writes no CSV; a
+// merge computes nothing and fails, naming the unit, unless all are saved.
 int run_survey_study(const SurveyStudyConfig& config);
+
+// The units' keys in the study's fixed order (shard i/N runs every N-th from i).
+std::vector<std::string> survey_study_units(const SurveyStudyConfig& config);
 
 }  // namespace safepath::study

@@ -294,6 +294,16 @@ const std::vector<Case> kCatalogue = {
     {"time_step_not_a_number", "turning_circle", "--dt fast", 2, {"--dt: a number in (0, 0.05], found 'fast'"}},
     {"negative_vessel_length", "follow", "--out {d}/out/t.csv --path {d}/path_good.csv --length -6", 2, {"--length: a number > 0, found '-6'"}},
     {"missing_required_flag", "gp_fit", "--out {d}/out", 2, {"--train"}},
+    // The online survey study (docs/design.md §4.11).
+    {"survey_epsilon_zero", "survey_study", kStudy + "--scenarios {d}/ok.asc --epsilon 0", 2, {"--epsilon", "(0, 1]", "'0'"}},
+    {"survey_epsilon_above_one", "survey_study", kStudy + "--scenarios {d}/ok.asc --epsilon 1.5", 2, {"--epsilon", "'1.5'"}},
+    {"survey_delta_negative", "survey_study", kStudy + "--scenarios {d}/ok.asc --delta -0.1", 2, {"--delta", "> 0", "'-0.1'"}},
+    {"survey_budget_zero", "survey_study", kStudy + "--scenarios {d}/ok.asc --budget-fraction 0", 2, {"--budget-fraction", "(0, 1]"}},
+    {"survey_budget_not_a_number", "survey_study", kStudy + "--scenarios {d}/ok.asc --budget-fraction half", 2, {"--budget-fraction", "'half'"}},
+    {"survey_unknown_strategy", "survey_study", kStudy + "--scenarios {d}/ok.asc --strategies variance,zigzag", 2, {"--strategies", "zigzag", "path_aware"}},
+    {"survey_too_few_draws", "survey_study", kStudy + "--scenarios {d}/ok.asc --draws 1", 2, {"--draws", ">= 2"}},
+    {"survey_unknown_kernel", "survey_study", kStudy + "--scenarios {d}/ok.asc --kernels foo", 2, {"--kernels", "foo"}},
+    {"survey_tables_only_without_study", "survey_study", kStudy + "--tables-only", 2, {"survey_study.csv"}},
 };
 
 class BadInput : public ::testing::TestWithParam<Case> {};

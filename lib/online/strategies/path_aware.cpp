@@ -54,12 +54,12 @@ class PathAware final : public SurveyStrategy {
         const double x = j < m ? p.points.xy(j, 0) : p.corridor(j - m, 0), y = j < m ? p.points.xy(j, 1) : p.corridor(j - m, 1);
         spread(x, y, rho);
       }
-    } else if (view.path && !view.gp) {
+    } else if (view.path && !view.belief.ready()) {
       // No data yet: every point of the prior's plan is equally at risk.
       const PathPoints pts = path_points(*view.path, view.posterior.spacing_m);
       for (Eigen::Index i = 0; i < pts.xy.rows(); ++i) spread(pts.xy(i, 0), pts.xy(i, 1), 1.0);
     }
-    const double prior = view.gp ? view.gp->kernel().value({0, 0}, {0, 0}) : 1.0;
+    const double prior = view.belief.prior_variance();
     for (std::size_t b = 0; b < risk.size(); ++b) risk[b] *= std::min(1.0, variance[b] / prior);
     if (auto leg = view.candidates.best_gain_per_metre(risk, view.survey.position())) return leg;
     return view.candidates.best_gain_per_metre(variance, view.survey.position());
