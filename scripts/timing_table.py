@@ -183,6 +183,19 @@ def main():
             w("| %s | %s | %s | %s | %s |" % (k, fmt_ms(b35["ms"]) if b35 else "–", fmt_ms(b36["ms"]) if b36 else "–",
                                               "%d" % b36["n"] if b36 else "–", "%d" % b36["evaluations"] if b36 else "–"))
 
+    post = series.get(("online/path_posterior", ""), {})
+    best_leg = series.get(("online/best_leg", ""), {}).get(None)
+    if post or best_leg:
+        w("\n**The online survey's work per leg** (`online/*`: scenario b after 24 lawnmower turns, exact GP; "
+          "docs/design.md §4.11)\n")
+        w("| case | time | detail |")
+        w("|---|---:|---|")
+        for draws, b in sorted(post.items()):
+            w("| joint posterior along the plan's corridor, %d draws | %s | %d bins, %d points |"
+              % (draws, fmt_ms(b["ms"]), b.get("n", 0), b.get("points", 0)))
+        if best_leg:
+            w("| the next leg: best gain per metre | %s | %d candidates |" % (fmt_ms(best_leg["ms"]), best_leg.get("candidates", 0)))
+
     # Planners and vessel.
     def plan_order(item):  # cost field first, then A* by connectivity and numeric alpha
         (f, l), _ = item

@@ -262,31 +262,42 @@ void write_survey_tables(const std::string& out_dir, const std::string& tables_d
     }
 
   // 3. Paired over fields at equal distance.
-  md << "\n### path_aware against the others at equal distance, field by field\n\n"
-     << "At path_aware's stop (its last leg if it never stops), each other survey's plan once it has flown the same "
-        "distance: the variance strategy (flown past its own stop), the lawnmower truncated there, and the full "
-        "lawnmower. Outcomes compare safety first (safe by regret, then margin, unsafe and no plan); p is the one-sided "
-        "sign test that path_aware wins more often than it loses.\n\n"
-     << "| kernel | against | fields | path_aware better | equal | worse | p |\n|---|---|---|---|---|---|---|\n";
-  for (const auto& k : s.kernels) {
-    if (std::find(s.strategies.begin(), s.strategies.end(), "path_aware") == s.strategies.end()) break;
-    for (const char* against : {"variance", "lawnmower (truncated)", "lawnmower (full)"}) {
+  md << "\n### Each strategy against the lawnmower, and path_aware against variance, field by field\n\n"
+     << "At a strategy's stop (its last leg if it never stops), the other survey's plan once it has flown the same "
+        "distance (`variance` flown past its own stop; the lawnmower truncated there), or the full lawnmower's. "
+        "Outcomes compare safety first (safe by regret, then margin, unsafe and no plan); p is the one-sided sign "
+        "test that the strategy wins more often than it loses.\n\n"
+     << "| kernel | strategy | against | fields | better | equal | worse | p |\n|---|---|---|---|---|---|---|---|\n";
+  struct Pair {
+    std::string strategy, against;
+  };
+  std::vector<Pair> pairs;
+  const auto has = [&](const std::string& st) { return std::find(s.strategies.begin(), s.strategies.end(), st) != s.strategies.end(); };
+  if (has("path_aware") && has("variance")) pairs.push_back({"path_aware", "variance"});
+  for (const auto& st : s.strategies) {
+    if (st == "lawnmower" || !strategy_stops(st)) continue;
+    if (st != "lawnmower_stop") pairs.push_back({st, "lawnmower (truncated)"});  // lawnmower_stop is the truncated lawnmower
+    pairs.push_back({st, "lawnmower (full)"});
+  }
+  for (const auto& k : s.kernels)
+    for (const Pair& pr : pairs) {
       std::size_t n = 0, better = 0, equal = 0, worse = 0;
+      const std::string other_name = pr.against.substr(0, pr.against.find(' '));
       for (const auto& f : s.fields) {
-        const Outcome pa = outcome(s, k, "path_aware", f, headline);
-        const Trace* other = s.trace(k, std::string(against).substr(0, std::string(against).find(' ')), f);
-        if (!pa.row || !other || other->rows.empty()) continue;
-        const bool full = std::string(against) == "lawnmower (full)";
-        const SurveyRow* o = full ? &other->rows.back() : at_distance(other->rows, pa.row->distance_m);
+        const Outcome mine = outcome(s, k, pr.strategy, f, headline);
+        const Trace* other = s.trace(k, other_name, f);
+        if (!mine.row || !other || other->rows.empty()) continue;
+        const bool full = pr.against == "lawnmower (full)";
+        const SurveyRow* o = full ? &other->rows.back() : at_distance(other->rows, mine.row->distance_m);
         ++n;
-        const int c = o ? compare_outcomes(*pa.row, *o) : -1;
+        const int c = o ? compare_outcomes(*mine.row, *o) : -1;
         (c < 0 ? better : c > 0 ? worse : equal)++;
       }
       if (!n) continue;
-      md << "| " << k << " | " << against << " | " << n << " | " << better << " | " << equal << " | " << worse << " | "
-         << (better + worse ? io::fixed(sign_test_p(better, better + worse), 4) : std::string("–")) << " |\n";
+      md << "| " << k << " | " << pr.strategy << " | " << pr.against << " | " << n << " | " << better << " | " << equal
+         << " | " << worse << " | " << (better + worse ? io::fixed(sign_test_p(better, better + worse), 4) : std::string("–"))
+         << " |\n";
     }
-  }
 
   // 4. The stopping rule's sensitivity.
   md << "\n### How the verdict depends on the stopping rule\n\n"
