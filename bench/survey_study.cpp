@@ -61,7 +61,7 @@ int main(int argc, char** argv) {
   app.add_option("--gp-threads", cfg.gp_threads,
                  "OpenBLAS threads per unit (0 = cores / --jobs); outputs are byte-identical at equal counts")
       ->check(io::whole_at_least(0))->capture_default_str();
-  app.add_flag("--quick", quick, "Reduced preset for a first look (10 m bins, 64 draws)");
+  app.add_flag("--quick", quick, "Reduced preset for a first look (10 m bins, 64 draws, traces to a quarter of the lawnmower)");
   app.add_flag("--tables-only", tables_only, "Compute nothing: write the tables anew from the survey_study.csv in --out");
   io::SweepFlags sweep;
   sweep.add_to(app);
@@ -72,6 +72,7 @@ int main(int argc, char** argv) {
     if (quick) {
       if (app.count("--bin") == 0) cfg.survey.bin_size_m = 10.0;
       if (app.count("--draws") == 0) cfg.draws = 64;
+      if (app.count("--budget-fraction") == 0) cfg.budget_fraction = 0.25;
     }
     cfg.sweep = sweep.sweep();
     if (sweep.list_units) {

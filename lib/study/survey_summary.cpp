@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <fstream>
 #include <limits>
 #include <map>
 #include <sstream>
@@ -11,6 +12,7 @@
 #include "safepath/io/error.hpp"
 #include "safepath/io/text.hpp"
 #include "safepath/online/strategy.hpp"
+#include "safepath/scenario/generator.hpp"
 #include "safepath/study/claims.hpp"
 #include "safepath/study/field_verdicts.hpp"
 #include "safepath/study/stats.hpp"
@@ -241,16 +243,25 @@ void write_survey_tables(const std::string& out_dir, const std::string& tables_d
     }
   fields_csv.commit();
 
-  // 2. The goal.
+  // 2. The goal, over every field and over the fields where it can be met.
+  const std::vector<std::string> sub_bin = scenario::sub_bin_families();
   md << "\n### The goal: a good plan within " << io::fixed(100 * kDistanceGoal, 0) << " % of the lawnmower's distance on "
      << io::fixed(100 * kFieldGoal, 0) << " % of fields\n\n"
-     << "| kernel | strategy | fields meeting it (95 % interval) | goal met? |\n|---|---|---|---|\n";
+     << "Over every field; over the fields where the full lawnmower's own final plan is good (what a survey of the "
+        "whole field achieves with this GP: the rest fail for the model, not the survey); and without the families "
+        "whose features are smaller than the bins (" << io::join(sub_bin) << ").\n\n"
+     << "| kernel | strategy | every field (95 % interval) | goal met? | where the full lawnmower's plan is good | "
+        "without the sub-bin families |\n|---|---|---|---|---|---|\n";
   for (const auto& k : s.kernels)
     for (const auto& st : s.strategies) {
-      std::size_t n = 0, goal = 0;
+      std::size_t n = 0, goal = 0, n_lm = 0, goal_lm = 0, n_res = 0, goal_res = 0;
       for (const auto& f : s.fields) {
         const Outcome o = outcome(s, k, st, f, headline);
-        if (o.row) ++n, goal += o.meets_goal();
+        if (!o.row) continue;
+        ++n, goal += o.meets_goal();
+        const Trace* lm = s.trace(k, "lawnmower", f);
+        if (lm && !lm->rows.empty() && good_plan(lm->rows.back())) ++n_lm, goal_lm += o.meets_goal();
+        if (std::find(sub_bin.begin(), sub_bin.end(), s.scenario_of.at(f)) == sub_bin.end()) ++n_res, goal_res += o.meets_goal();
       }
       if (!n) continue;
       const Rate r = rate_of(goal, n);
@@ -258,7 +269,9 @@ void write_survey_tables(const std::string& out_dir, const std::string& tables_d
                             : static_cast<double>(goal) / n >= kFieldGoal ? "yes (point estimate only)"
                             : r.ci.upper < kFieldGoal                     ? "no"
                                                                           : "no (point estimate; the interval reaches it)";
-      md << "| " << k << " | " << st << " | " << format_rate(r) << " | " << verdict << " |\n";
+      md << "| " << k << " | " << st << " | " << format_rate(r) << " | " << verdict << " | "
+         << (n_lm ? format_rate(rate_of(goal_lm, n_lm)) : std::string("–")) << " | "
+         << (n_res ? format_rate(rate_of(goal_res, n_res)) : std::string("–")) << " |\n";
     }
 
   // 3. Paired over fields at equal distance.
@@ -354,6 +367,23 @@ void write_survey_tables(const std::string& out_dir, const std::string& tables_d
       }
       if (n) md << "| " << k << " | " << scn << " | " << n << " | " << goal << " | " << io::fixed(100 * quantile(share, 0.5), 0) << " % |\n";
     }
+  }
+  // What the study cost, from the units' own timing (the same whatever a rerun reused).
+  const std::string timing_csv = out_dir + "/survey_study_timing.csv";
+  if (std::ifstream(timing_csv).good()) {
+    const io::TextTable t = io::read_text_csv(timing_csv);
+    const std::size_t c_strategy = t.column_index("strategy"), c_s = t.column_index("step_s");
+    std::map<std::string, double> by_strategy;
+    double total = 0;
+    for (std::size_t i = 0; i < t.rows.size(); ++i) {
+      const double v = number(t.rows[i][c_s], t, i, "step_s");
+      by_strategy[t.rows[i][c_strategy]] += v, total += v;
+    }
+    md << "\nComputation: the legs' GP updates, plans and posteriors took " << io::fixed(total / 60, 1)
+       << " min of one core in all (";
+    bool first = true;
+    for (const auto& [st, v] : by_strategy) md << (first ? "" : ", ") << st << " " << io::fixed(v / 60, 1) << " min", first = false;
+    md << "; `survey_study_timing.csv`), the strategies' choices of legs not counted.\n";
   }
   io::write_file_atomically(tables_dir + "/survey_study.md", md.str());
 
