@@ -394,8 +394,8 @@ void write_report(const std::string& dir) {
          "same traces (the sensitivity table).");
   r.figure("figures/survey_tracks.png", "Legs flown up to the stop and the plan there, two fields");
   r.figure("figures/survey_curves.png",
-           "Relative regret (median and quartiles over fields; failed plans at 100 %) and the share of unsafe plans "
-           "against the survey distance");
+           "Against the survey distance: relative regret (median and quartiles over fields; a failed plan is off the "
+           "top), the share of fields with a good plan, and the share whose plan crosses a truth obstacle");
   r.figure("figures/survey_saved.png", "Survey distance at each strategy's stop, per field (filled: a good plan there)");
   r.table("tables/survey_study.md", "the online survey study did not run");
 

@@ -61,6 +61,10 @@ Outcome outcome_of(const std::vector<SurveyRow>& rows, bool stops, const StopRea
 }
 
 std::string pct(std::size_t k, std::size_t n) { return n ? io::fixed(100.0 * k / n, 0) + " %" : "–"; }
+// A share (0.25 -> "25 %"), "–" for none.
+std::string percent(double share, int decimals = 0) {
+  return std::isfinite(share) ? io::fixed(100 * share, decimals) + " %" : "–";
+}
 
 double quantile(std::vector<double> v, double q) {
   if (v.empty()) return std::numeric_limits<double>::quiet_NaN();
@@ -235,10 +239,9 @@ void write_survey_tables(const std::string& out_dir, const std::string& tables_d
                        r.unsafe_m, good_plan(r) ? 1 : 0, o.meets_goal() ? 1 : 0);
       }
       if (!n) continue;
-      md << "| " << k << " | " << st << " | " << n << " | " << stopped << " | " << io::fixed(100 * quantile(share, 0.5), 0)
-         << " % [" << io::fixed(100 * quantile(share, 0.25), 0) << "–" << io::fixed(100 * quantile(share, 0.75), 0)
-         << " %] | " << pct(good, n) << " | " << pct(safe, n) << " | " << pct(unsafe, n) << " | " << pct(margin, n)
-         << " | " << pct(none, n) << " | " << io::fixed(100 * quantile(regret, 0.5), 2) << " % | " << goal << " of " << n
+      md << "| " << k << " | " << st << " | " << n << " | " << stopped << " | " << percent(quantile(share, 0.5)) << " ["
+         << percent(quantile(share, 0.25)) << "–" << percent(quantile(share, 0.75)) << "] | " << pct(good, n) << " | " << pct(safe, n) << " | " << pct(unsafe, n) << " | " << pct(margin, n)
+         << " | " << pct(none, n) << " | " << percent(quantile(regret, 0.5), 2) << " | " << goal << " of " << n
          << " |\n";
     }
   fields_csv.commit();
@@ -342,7 +345,7 @@ void write_survey_tables(const std::string& out_dir, const std::string& tables_d
         ++n, goal += o.meets_goal();
         if (o.stopped) ++stops, share.push_back(o.row->fraction), unsafe += o.row->safety == "unsafe";
       }
-      md << " " << goal << " of " << n << " / " << io::fixed(100 * quantile(share, 0.5), 0) << " % / "
+      md << " " << goal << " of " << n << " / " << percent(quantile(share, 0.5)) << " / "
          << pct(unsafe, stops) << " |";
     }
     md << "\n";
@@ -365,7 +368,7 @@ void write_survey_tables(const std::string& out_dir, const std::string& tables_d
         ++n, goal += o.meets_goal();
         if (o.stopped) share.push_back(o.row->fraction);
       }
-      if (n) md << "| " << k << " | " << scn << " | " << n << " | " << goal << " | " << io::fixed(100 * quantile(share, 0.5), 0) << " % |\n";
+      if (n) md << "| " << k << " | " << scn << " | " << n << " | " << goal << " | " << percent(quantile(share, 0.5)) << " |\n";
     }
   }
   // What the study cost, from the units' own timing (the same whatever a rerun reused).
