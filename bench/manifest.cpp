@@ -164,8 +164,10 @@ std::vector<std::uint64_t> seed_list(const std::string& text) {
 }
 
 // The stages and units of `previous_path` that the run `m` did not redo
-// (manifest --carry): stages in the previous order, each replaced by this
-// run's time if it ran again; units of the stores this run has no folder of.
+// (manifest --carry): stages in the previous order, then this run's; units
+// of the stores this run has no folder of. Each carried entry names the
+// commit of the run that measured it ("carried_from"), kept through later
+// partial reruns.
 void carry_from(nlohmann::json& m, const std::string& previous_path) {
   nlohmann::json previous;
   try {
@@ -175,6 +177,11 @@ void carry_from(nlohmann::json& m, const std::string& previous_path) {
   }
   if (!previous.contains("stages") || !previous.contains("units"))
     throw io::InputError(previous_path, "stages, units", "a manifest.json with both");
+  const std::string commit = previous.contains("git") ? previous["git"].value("commit", "unknown") : "unknown";
+  const auto carried = [&](nlohmann::json entry) {
+    if (!entry.contains("carried_from")) entry["carried_from"] = commit;
+    return entry;
+  };
   nlohmann::json stages = nlohmann::json::array();
   double wall = m["wall_s"].get<double>();
   const auto ran = [&](const std::string& stage) {
@@ -182,25 +189,20 @@ void carry_from(nlohmann::json& m, const std::string& previous_path) {
       if (s["stage"] == stage) return true;
     return false;
   };
-  for (auto s : previous["stages"]) {
+  for (const auto& s : previous["stages"]) {
     if (ran(s["stage"].get<std::string>())) continue;
-    s["carried"] = true;
     wall += s["wall_s"].get<double>();
-    stages.push_back(s);
+    stages.push_back(carried(s));
   }
   for (const auto& s : m["stages"]) stages.push_back(s);
   m["stages"] = stages;
   m["wall_s"] = wall;
   std::set<std::string> dirs;
   for (const auto& u : m["units"]) dirs.insert(u["dir"].get<std::string>());
-  for (auto u : previous["units"])
-    if (!dirs.count(u["dir"].get<std::string>())) {
-      u["carried"] = true;
-      m["units"].push_back(u);
-    }
+  for (const auto& u : previous["units"])
+    if (!dirs.count(u["dir"].get<std::string>())) m["units"].push_back(carried(u));
   std::sort(m["units"].begin(), m["units"].end(),
             [](const nlohmann::json& a, const nlohmann::json& b) { return a["dir"] < b["dir"]; });
-  if (previous.contains("git")) m["carried_from"] = previous["git"];
 }
 
 }  // namespace
@@ -234,7 +236,7 @@ int main(int argc, char** argv) {
   app.add_option("--carry", carry,
                  "A run that redid some stages only (scripts/reproduce --only): this folder's previous manifest, whose "
                  "stages not given with --stage and whose units of the studies not rerun here (their units folders "
-                 "absent) are kept, each marked \"carried\"");
+                 "absent) are kept, each naming the commit of the run that measured it (carried_from)");
   SAFEPATH_CLI_PARSE(app, argc, argv);
   return io::guarded_main("manifest", [&] {
     nlohmann::json m = io::environment_manifest(source);

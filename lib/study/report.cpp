@@ -158,9 +158,8 @@ void provenance(Report& r, const std::string& dir) {
   if (m.contains("stages"))
     for (const auto& s : m["stages"]) {
       md << "| wall time: " << s.value("stage", "?") << " | " << s["wall_s"].dump() << " s";
-      // A stage a partial rerun (scripts/reproduce --only) kept from the run before it.
-      if (s.value("carried", false) && m.contains("carried_from"))
-        md << " (kept from the run at " << m["carried_from"].value("commit", "?").substr(0, 7) << ")";
+      // A stage a partial rerun (scripts/reproduce --only) kept from the run that measured it.
+      if (s.contains("carried_from")) md << " (kept from the run at " << s["carried_from"].get<std::string>().substr(0, 7) << ")";
       md << " |\n";
     }
   md << "| wall time: total | " << get(m, "wall_s") << " s |\n\n";
