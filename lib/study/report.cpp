@@ -397,6 +397,7 @@ void write_report(const std::string& dir) {
            "top), the share of fields with a good plan, and the share whose plan crosses a truth obstacle");
   r.figure("figures/survey_saved.png", "Survey distance at each strategy's stop, per field (filled: a good plan there)");
   r.table("tables/survey_study.md", "the online survey study did not run");
+  if (r.exists("tables/survey_study_cost.md")) r.table("tables/survey_study_cost.md", "");
 
   r.heading(2, "14. Timing");
   const TimingSources sources = timing_sources(r);

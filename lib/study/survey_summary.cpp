@@ -371,7 +371,9 @@ void write_survey_tables(const std::string& out_dir, const std::string& tables_d
       if (n) md << "| " << k << " | " << scn << " | " << n << " | " << goal << " | " << percent(quantile(share, 0.5)) << " |\n";
     }
   }
-  // What the study cost, from the units' own timing (the same whatever a rerun reused).
+  io::write_file_atomically(tables_dir + "/survey_study.md", md.str());
+  // What the study cost, from the units' own timing (the same whatever a rerun reused): apart
+  // from survey_study.md, which stays byte-identical per seed.
   const std::string timing_csv = out_dir + "/survey_study_timing.csv";
   if (std::ifstream(timing_csv).good()) {
     const io::TextTable t = io::read_text_csv(timing_csv);
@@ -382,13 +384,15 @@ void write_survey_tables(const std::string& out_dir, const std::string& tables_d
       const double v = number(t.rows[i][c_s], t, i, "step_s");
       by_strategy[t.rows[i][c_strategy]] += v, total += v;
     }
-    md << "\nComputation: the legs' GP updates, plans and posteriors took " << io::fixed(total / 60, 1)
+    std::ostringstream cost;
+    cost << "Computation: the legs' GP updates, plans and posteriors took " << io::fixed(total / 60, 1)
        << " min of one core in all (";
     bool first = true;
-    for (const auto& [st, v] : by_strategy) md << (first ? "" : ", ") << st << " " << io::fixed(v / 60, 1) << " min", first = false;
-    md << "; `survey_study_timing.csv`), the strategies' choices of legs not counted.\n";
+    for (const auto& [st, v] : by_strategy) cost << (first ? "" : ", ") << st << " " << io::fixed(v / 60, 1) << " min", first = false;
+    cost << "; `survey_study_timing.csv`), the strategies' choices of legs not counted.\n";
+    io::write_file_atomically(tables_dir + "/survey_study_cost.md", cost.str());
   }
-  io::write_file_atomically(tables_dir + "/survey_study.md", md.str());
+
 
   // The figures' data: curves over distance and the distance saved per field.
   io::CsvWriter curves(out_dir + "/survey_curves.csv",

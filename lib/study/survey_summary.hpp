@@ -58,7 +58,8 @@ struct SurveySummaryOptions {
 };
 
 // Writes <tables>/survey_study.md and survey_fields.csv, and <out>/survey_curves.csv
-// and survey_saved.csv (the figures' data), from <out>/survey_study.csv.
+// and survey_saved.csv (the figures' data), from <out>/survey_study.csv; and
+// <tables>/survey_study_cost.md (its computing time) from survey_study_timing.csv.
 void write_survey_tables(const std::string& out_dir, const std::string& tables_dir, const SurveySummaryOptions& options);
 
 }  // namespace safepath::study
