@@ -67,7 +67,7 @@ void run_unit(const Unit& u, const KernelStudyConfig& cfg, const io::UnitStore& 
   SurveyedGp run(truth, cfg.survey, u.seed, u.kernel, options);
   auto& sv = run.survey;
   auto& model = run.model;
-  const int last = cfg.turns > 0 ? std::min(cfg.turns, sv.num_legs()) : sv.num_legs();
+  const int last = survey::last_turn(cfg.turns, sv.num_legs(), u.scenario->id);
   const std::vector<int> turns = recorded_turns(last, cfg.eval_every);
   const std::set<int> recorded(turns.begin(), turns.end());
   const int snapshot = std::min(cfg.snapshot_turn, last);
@@ -239,8 +239,15 @@ StudyUnits prepare(const KernelStudyConfig& cfg) {
   }, cfg.fields);
   {
     survey::LawnmowerSurvey probe(prepared.fields[first_loaded].front().truth, cfg.survey);  // settings fail early too
+    // --turns beyond any loaded scenario's survey fails here, before a unit runs.
+    // (A scenario's realisations share its extent, so its first stands for all; a
+    // scenario this shard does not run is not loaded.)
+    for (const auto& by_seed : prepared.fields)
+      if (!by_seed.empty() && by_seed.front().truth.size() > 0)
+        survey::last_turn(cfg.turns, survey::LawnmowerSurvey(by_seed.front().truth, cfg.survey).num_legs(),
+                          by_seed.front().id);
     if (cfg.regret_enabled) {
-      const int last = cfg.turns > 0 ? std::min(cfg.turns, probe.num_legs()) : probe.num_legs();
+      const int last = survey::last_turn(cfg.turns, probe.num_legs(), prepared.fields[first_loaded].front().id);
       regret_checkpoints(cfg.regret, last);
       check_planners(cfg.regret.planners, "--regret-planners");
       for (double a : cfg.regret.alphas) plan::check_alpha(a, "--regret-alphas");

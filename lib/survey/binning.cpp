@@ -10,8 +10,10 @@ BinGrid::BinGrid(const field::Field& extent, double bin_size)
     : x0_(extent.x0()), y0_(extent.y0()), size_(bin_size), x1_(extent.x0() + extent.width()),
       y1_(extent.y0() + extent.height()) {
   if (!(bin_size > 0) || !std::isfinite(bin_size)) throw std::invalid_argument("bin size must be > 0");
-  cols_ = static_cast<int>(std::ceil(extent.width() / bin_size - 1e-9));
-  rows_ = static_cast<int>(std::ceil(extent.height() / bin_size - 1e-9));
+  // At least one bin: a bin wider than the field by 1e9 would round to none
+  // and every sample then indexes outside the grid (found by scripts/cli_fuzz.py).
+  cols_ = std::max(1, static_cast<int>(std::ceil(extent.width() / bin_size - 1e-9)));
+  rows_ = std::max(1, static_cast<int>(std::ceil(extent.height() / bin_size - 1e-9)));
   sum_.assign(static_cast<std::size_t>(cols_) * rows_, 0.0);
   count_.assign(sum_.size(), 0);
 }

@@ -76,4 +76,9 @@ class LawnmowerSurvey {
   field::Field coverage_;
 };
 
+// The last turn a run of `turns` turns reaches (0 = the whole survey of
+// `num_legs` legs). A count beyond the survey is an InputError naming --turns
+// and the scenario, never clamped to the whole survey (issue 32).
+int last_turn(int turns, int num_legs, const std::string& scenario);
+
 }  // namespace safepath::survey

@@ -163,5 +163,31 @@ TEST(SurveyTool, WritesObservationsAndIsDeterministic) {
   EXPECT_NE(r.err.find("nowhere.asc"), std::string::npos) << r.err;
 }
 
+// Found by the command-line fuzzer (vecchia_convergence --bin 1.8e19 crashed):
+// a bin a billion times wider than the field rounded to no bins at all.
+TEST(LawnmowerSurvey, ABinWiderThanTheFieldIsOneBinHoldingEverySample) {
+  const field::Field truth = test_field();
+  SurveyConfig config;
+  config.bin_size_m = 1.8e19;
+  LawnmowerSurvey sv(truth, config);
+  sv.advance_to(sv.num_legs());
+  const Observations obs = sv.observations();
+  ASSERT_EQ(obs.size(), 1);
+  EXPECT_EQ(static_cast<std::size_t>(obs.count[0]), sv.samples().size());
+}
+
+// A turn count beyond the survey is refused, never clamped (issue 32).
+TEST(LawnmowerSurvey, TurnsBeyondTheSurveyAreAnErrorNotTheWholeSurvey) {
+  EXPECT_EQ(last_turn(0, 13, "b"), 13);
+  EXPECT_EQ(last_turn(13, 13, "b"), 13);
+  EXPECT_EQ(last_turn(4, 13, "b"), 4);
+  try {
+    last_turn(14, 13, "b");
+    FAIL() << "14 of 13 legs was accepted";
+  } catch (const io::InputError& e) {
+    EXPECT_STREQ(e.what(), "--turns: 14: at most 13, the legs of the survey over scenario b (0 = the whole survey)");
+  }
+}
+
 }  // namespace
 }  // namespace safepath::survey
