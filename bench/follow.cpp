@@ -45,7 +45,7 @@ int main(int argc, char** argv) {
     app.add_option("--metrics", metrics_file, "also write the metrics row to this CSV");
     app.add_option("--length", length, "hull length L (m); the Mariner is Froude-scaled to it")
         ->capture_default_str()
-        ->check(io::positive());
+        ->check(io::hull_length());
     app.add_option("--lookahead", opt.lookahead_m, "LOS look-ahead distance Delta (m)")
         ->capture_default_str()
         ->check(io::positive());

@@ -125,6 +125,16 @@ int main(int argc, char** argv) {
     gp::Regression& model = *made;
     if (!hyp_text.empty()) model.set_hyper(parse_hyper(hyp_text, model));
 
+    // No NaN or Inf leaves gp_fit as a result (issue 32): a stage whose number
+    // is not finite (data whose squares overflow, say) is one error line naming
+    // the stage and the input, exit 2, and no fit.csv or predictions.csv.
+    const std::string run = "kernel " + kernel.name + (optimize ? ", --optimize" : "");
+    const auto finite = [&](const std::string& stage, const std::string& what, double v) {
+      if (!std::isfinite(v))
+        throw io::InputError(train_path, stage + ": " + what + " " + io::format_number(v),
+                             "a finite number (" + run + "; values this large or this alike overflow the GP)");
+      return v;
+    };
     io::CsvWriter fit(out_dir + "/fit.csv", {"key", "value"});
     fit.row("kernel", kernel.name);  // the file-safe spelling: an expression's commas would split the cell
     fit.row("n", static_cast<long>(X.rows()));
@@ -138,6 +148,8 @@ int main(int argc, char** argv) {
       const gp::FitResult r = gp::fit_hyperparameters(model, X, y, options);
       const double fit_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_fit).count();
       model.set_hyper(r.hyper);
+      finite("estimation", "start_nlml", r.start_nlml);
+      for (Eigen::Index i = 0; i < r.hyper.size(); ++i) finite("estimation", "hyperparameter", r.hyper[i]);
       fit.row("start_nlml", r.start_nlml);
       fit.row("evaluations", r.evaluations);
       fit.row("fit_seconds", fit_seconds);  // wall time of the estimation alone (scripts/compare_sklearn.py)
@@ -149,10 +161,11 @@ int main(int argc, char** argv) {
     const Eigen::VectorXd h = model.hyper();
     const Eigen::VectorXd g = model.nlml_gradient();
     const auto names = model.hyper_names();
-    for (std::size_t i = 0; i < names.size(); ++i) fit.row(names[i], h[static_cast<Eigen::Index>(i)]);
-    fit.row("nlml", model.nlml());
-    for (std::size_t i = 0; i < names.size(); ++i) fit.row("dnlml_" + names[i], g[static_cast<Eigen::Index>(i)]);
-    fit.row("jitter", model.jitter());
+    for (std::size_t i = 0; i < names.size(); ++i) fit.row(names[i], finite("fit", names[i], h[static_cast<Eigen::Index>(i)]));
+    fit.row("nlml", finite("fit", "nlml", model.nlml()));
+    for (std::size_t i = 0; i < names.size(); ++i)
+      fit.row("dnlml_" + names[i], finite("fit", "dnlml_" + names[i], g[static_cast<Eigen::Index>(i)]));
+    fit.row("jitter", finite("fit", "jitter", model.jitter()));
     if (time_repeats > 0) {
       // One evaluation as an optimiser step runs it. The exact GP starts
       // unfitted, so that fit() factorises afresh (given the same data it
@@ -174,7 +187,7 @@ int main(int argc, char** argv) {
         }
         const Eigen::VectorXd gr = timed->nlml_gradient();
         best = std::min(best, std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
-        if (!gr.allFinite()) throw std::runtime_error("non-finite gradient");
+        for (Eigen::Index i = 0; i < gr.size(); ++i) finite("timing", "dnlml", gr[i]);
       }
       fit.row("nlml_grad_seconds", best);
       std::cout << "nlml_grad_seconds " << io::format_number(best) << '\n';
@@ -184,7 +197,8 @@ int main(int argc, char** argv) {
       const gp::Prediction p = model.predict(Xs);
       io::CsvWriter pred(out_dir + "/predictions.csv", {"x_m", "y_m", "mean", "var_latent", "var_noisy"});
       for (Eigen::Index i = 0; i < Xs.rows(); ++i)
-        pred.row(Xs(i, 0), Xs(i, 1), p.mean[i], p.var_latent[i], p.var_noisy[i]);
+        pred.row(Xs(i, 0), Xs(i, 1), finite("prediction", "mean", p.mean[i]), finite("prediction", "var_latent", p.var_latent[i]),
+                 finite("prediction", "var_noisy", p.var_noisy[i]));
       pred.commit();
     }
     fit.commit();

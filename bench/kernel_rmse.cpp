@@ -110,8 +110,8 @@ int main(int argc, char** argv) {
 
   return io::guarded_main("kernel_rmse", [&] {
     cfg.fields = scenario::field_mode_named(fields_text);
-    cfg.kernels = gp::split_kernel_list(kernels_text, "--kernels");
-    cfg.snapshot_kernels = gp::split_kernel_list(snapshot_text, "--snapshot-kernels");
+    cfg.kernels = io::kernel_list(kernels_text, "--kernels");
+    cfg.snapshot_kernels = io::kernel_list(snapshot_text, "--snapshot-kernels");
     if (list_kernels) {
       std::cout << gp::kernels_csv(app.count("--kernels") ? gp::parse_kernel_list(kernels_text, "--kernels")
                                                           : gp::registered_kernels());

@@ -31,38 +31,19 @@ using namespace safepath;
 
 namespace {
 
-// "1-5", "1,3,7" or a mix ("1-3,9"): realisations, each at least 1.
-std::vector<std::uint64_t> parse_realisations(const std::string& text) {
-  std::vector<std::uint64_t> out;
-  const io::InputError bad("--realisations", "'" + text + "'", "realisations >= 1 as a list such as 1-5 or 1,3,7");
-  std::size_t at = 0;
-  while (at <= text.size()) {
-    const std::size_t comma = std::min(text.find(',', at), text.size());
-    const std::string item = text.substr(at, comma - at);
-    const std::size_t dash = item.find('-');
-    auto number = [&](const std::string& s) {
-      if (s.empty() || s.size() > 18 || s.find_first_not_of("0123456789") != std::string::npos) throw bad;
-      const std::uint64_t v = std::stoull(s);
-      if (v < 1) throw bad;
-      return v;
-    };
-    const std::uint64_t lo = number(dash == std::string::npos ? item : item.substr(0, dash));
-    const std::uint64_t hi = dash == std::string::npos ? lo : number(item.substr(dash + 1));
-    if (hi < lo || hi - lo > 100000) throw bad;
-    for (std::uint64_t r = lo; r <= hi; ++r) out.push_back(r);
-    at = comma + 1;
-  }
-  return out;
-}
-
 // The recipes: the listed .json files, else every <out>/real/*.json that has
 // a "source" (one without is a user's field, its .asc made elsewhere).
 std::vector<std::string> real_recipes(const std::string& out, const std::string& listed) {
   std::vector<std::string> jsons;
   if (!listed.empty()) {
-    std::istringstream items(listed);
-    for (std::string item; std::getline(items, item, ',');)
-      if (!item.empty()) jsons.push_back(item);
+    std::size_t at = 0;
+    while (at <= listed.size()) {
+      const std::size_t comma = std::min(listed.find(',', at), listed.size());
+      jsons.push_back(listed.substr(at, comma - at));
+      if (jsons.back().empty()) throw io::InputError("--real-sources", "'" + listed + "'", "a .json file per item, none empty");
+      at = comma + 1;
+    }
+    io::check_distinct("--real-sources", jsons, [](const std::string& j) { return j; });
     return jsons;
   }
   const std::filesystem::path dir = std::filesystem::path(out) / "real";
@@ -139,9 +120,9 @@ int main(int argc, char** argv) {
   int size = 256;
   bool check = false;
   app.add_option("--out", out, "Folder for <id>.asc and <id>.json (realisation 1) and <id>_r<k>.asc")->capture_default_str();
-  app.add_option("--scenarios", ids, "Scenario family ids to generate, e.g. 'ac'")->capture_default_str();
+  app.add_option("--scenarios", ids, "Scenario family ids to generate, e.g. 'ac', each once")->capture_default_str();
   app.add_option("--realisations", realisations_text,
-                 "Realisations, e.g. 1-5 or 1,3 (study seed k runs on realisation k)")->capture_default_str();
+                 "Realisations, e.g. 1-5 or 1,3 (study seed k runs on realisation k), each once")->capture_default_str();
   app.add_option("--size", size, "Grid cells per side (1 m cells)")->capture_default_str()->check(io::whole_in(8, 4096));
   app.add_flag("--check", check, "Do not write; exit 1 if a fresh generation differs (see --manifest)");
   app.add_option("--manifest", manifest_path,
@@ -162,7 +143,10 @@ int main(int argc, char** argv) {
     });
 
   return io::guarded_main("make_scenarios", [&] {
-    const std::vector<std::uint64_t> realisations = parse_realisations(realisations_text);
+    const std::vector<std::uint64_t> realisations = io::whole_list(realisations_text, "--realisations", 1, false);
+    io::check_distinct("--scenarios", std::vector<char>(ids.begin(), ids.end()), [](char id) { return std::string(1, id); });
+    if (ids.empty()) throw io::InputError("--scenarios", "''", "at least one family id a-f");
+    for (char id : ids) (void)scenario::builtin_scenario(id);  // every id known before any file is written
     nlohmann::json manifest;
     if (!manifest_path.empty()) {
       if (!check) throw io::InputError("--manifest", manifest_path, "--check beside it (a manifest is only compared with)");

@@ -147,20 +147,6 @@ nlohmann::json scenario_hashes(const std::vector<std::string>& ids, const std::s
   return j;
 }
 
-// "1,2,3" as seeds; an empty list for text that is not one.
-std::vector<std::uint64_t> seed_list(const std::string& text) {
-  std::vector<std::uint64_t> seeds;
-  std::size_t at = 0;
-  while (at < text.size()) {
-    const std::size_t comma = std::min(text.find(',', at), text.size());
-    const std::string item = text.substr(at, comma - at);
-    if (item.empty() || item.find_first_not_of("0123456789") != std::string::npos) return {};
-    seeds.push_back(std::stoull(item));
-    at = comma + 1;
-  }
-  return seeds;
-}
-
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -177,7 +163,7 @@ int main(int argc, char** argv) {
   app.add_option("--source", source, "The checkout whose git commit the manifest names")->capture_default_str();
   app.add_option("--setting", settings, "A setting of the run, key=value (repeatable)");
   app.add_option("--stage", stages, "Wall time of a stage in seconds, name=seconds (repeatable, in order)");
-  app.add_option("--seeds", seeds, "Seeds used by the run");
+  app.add_option("--seeds", seeds, "Seeds used by the run, comma-separated (ranges such as 1-5 too), each once");
   app.add_option("--wall", wall, "Total wall time, s");
   app.add_option("--since", since,
                  "The run's start, Unix seconds: units saved since were computed in this run, the others reused")
@@ -204,7 +190,7 @@ int main(int argc, char** argv) {
     m["seeds"] = seeds;
     m["wall_s"] = wall;
     m["code_settings"] = code_settings();
-    m["scenarios"] = scenario_hashes(scenarios, scenario_dir, seed_list(seeds), scenario::field_mode_named(fields_text));
+    m["scenarios"] = scenario_hashes(scenarios, scenario_dir, io::whole_list(seeds, "--seeds", 0, true), scenario::field_mode_named(fields_text));
     const std::string reports = std::filesystem::path(out).parent_path().string();
     m["units"] = io::units_manifest(reports.empty() ? "." : reports,
                                     since >= 0 ? std::optional<long long>(since) : std::nullopt);

@@ -42,7 +42,7 @@ int main(int argc, char** argv) {
   app.add_option("--iterations", cfg.rrt_iterations, "Iteration budget of the sampling planners (RRT*, Informed RRT*)")->check(io::whole_at_least(1))->capture_default_str();
   app.add_option("--bin", cfg.survey.bin_size_m, "Bin size of the GP observations, m")->check(io::positive())->capture_default_str();
   app.add_option("--vessel-length", cfg.vessel_length_m, "Hull length the vessel model is Froude-scaled to, m")
-      ->check(io::positive())->capture_default_str();
+      ->check(io::hull_length())->capture_default_str();
   app.add_option("--switch-distance", cfg.switch_distance_m,
                  "LOS acceptance distance R, m: a segment is left once the along-track distance left is <= R "
                  "(0 = when the progress passes its end)")
@@ -53,7 +53,7 @@ int main(int argc, char** argv) {
       ->check(io::non_negative())->capture_default_str();
   app.add_option("--sensitivity-lengths", cfg.sensitivity_vessel_lengths,
                  "Hull lengths of the sensitivity runs, m, comma-separated (each x every --sensitivity-switches)")
-      ->delimiter(',')->capture_default_str();
+      ->delimiter(',')->capture_default_str()->check(io::hull_length());
   app.add_option("--sensitivity-switches", cfg.sensitivity_switch_distances,
                  "LOS acceptance distances of the sensitivity runs, m, comma-separated")
       ->delimiter(',')->capture_default_str();

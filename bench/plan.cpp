@@ -72,7 +72,9 @@ int main(int argc, char** argv) {
       "complexity dilated by a disc (max within --dilation m) and treat dilated complexity > --threshold\n"
       "as obstacle. Writes the path polyline (x_m,y_m) to --out and one metrics row to --metrics.\n"
       "Exit status: 0 solved, 1 no path found (outputs still written, status column says why),\n"
-      "2 bad input (one line on stderr)."};
+      "2 bad input (one line on stderr). A metrics cell is nan only where there is no value: the path's\n"
+      "numbers when the status is not solved, the *_truth columns without --truth; a solved path whose\n"
+      "metrics are not finite is an error (exit 2)."};
   std::string field_path, truth_path, planner = "astar", start_text, goal_text, out = "path.csv", metrics_out;
   double alpha = 0.75, turning_radius = 0.0, dilation = 5.0, threshold = 0.9, range = 60.0, rewire = 6.0;
   double goal_radius = 5.0;
@@ -85,7 +87,9 @@ int main(int argc, char** argv) {
   std::string planner_help = "One of:";
   for (const auto& n : plan::planner_names()) planner_help += "\n  " + n + ": " + plan::planner_description(n);
   app.add_option("--planner", planner, planner_help)->capture_default_str();
-  app.add_option("--alpha", alpha, "Weight of accumulated complexity against length (>= 0)")->capture_default_str();
+  app.add_option("--alpha", alpha, "Weight of accumulated complexity against length")
+      ->capture_default_str()
+      ->check(io::non_negative());
   app.add_option("--start", start_text,
                  "Start x,y[,heading_deg] in metres (heading: degrees counter-clockwise from east, Dubins planners only). "
                  "Default: 10 m in from the lower-left corner, heading towards the goal");
@@ -95,23 +99,34 @@ int main(int argc, char** argv) {
                  "--goal-radius). "
                  "Default: 10 m in from the upper-right corner");
   app.add_option("--seed", seed, "Seed of every random choice (sampling planners)")->capture_default_str();
-  app.add_option("--iterations", iterations, "Iteration budget of the sampling planners (never a time budget)")->capture_default_str();
-  app.add_option("--turning-radius", turning_radius, "Dubins turning radius of the sampling planners, metres (0 = the vessel model's: turning circle + margin)")->capture_default_str();
+  app.add_option("--iterations", iterations, "Iteration budget of the sampling planners (never a time budget)")
+      ->capture_default_str()
+      ->check(io::whole_at_least(1));
+  app.add_option("--turning-radius", turning_radius, "Dubins turning radius of the sampling planners, metres (0 = the vessel model's: turning circle + margin)")
+      ->capture_default_str()
+      ->check(io::non_negative());
   app.add_option("--goal-radius", goal_radius, "Sampling planners' goal region radius around the goal position, metres")
-      ->capture_default_str();
-  app.add_option("--range", range, "Sampling planners' longest extension, metres")->capture_default_str();
-  app.add_option("--rewire-factor", rewire, "Sampling planners' rewire factor (radius mode)")->capture_default_str();
-  app.add_option("--connectivity", connectivity, "A* neighbourhood: 8 or 16")->capture_default_str();
+      ->capture_default_str()
+      ->check(io::positive());
+  app.add_option("--range", range, "Sampling planners' longest extension, metres")->capture_default_str()->check(io::positive());
+  app.add_option("--rewire-factor", rewire, "Sampling planners' rewire factor (radius mode)")
+      ->capture_default_str()
+      ->check(io::positive());
+  app.add_option("--connectivity", connectivity, "A* neighbourhood: 8 or 16")
+      ->capture_default_str()
+      ->check(io::one_of({"8", "16"}, "A* neighbourhoods"));
   app.add_option("--dilation", dilation, "Dilation radius, metres (max complexity within this disc)")
-      ->capture_default_str();
-  app.add_option("--threshold", threshold, "Obstacle threshold on dilated complexity")->capture_default_str();
+      ->capture_default_str()
+      ->check(io::non_negative());
+  app.add_option("--threshold", threshold, "Obstacle threshold on dilated complexity")
+      ->capture_default_str()
+      ->check(io::number_in(0, 1));
   app.add_option("--out", out, "Path polyline CSV (x_m,y_m), written atomically")->capture_default_str();
   app.add_option("--metrics", metrics_out, "Metrics CSV (one row); default: --out with .metrics.csv");
   SAFEPATH_CLI_PARSE(app, argc, argv);
 
   return io::guarded_main("plan", [&]() -> int {
     plan::check_planners({planner}, "--planner");
-    plan::check_alpha(alpha, "--alpha");
     const field::Field complexity = field::read_asc(field_path);
     std::optional<field::Field> truth;
     if (!truth_path.empty()) {
@@ -121,10 +136,6 @@ int main(int argc, char** argv) {
           std::abs(truth->height() - complexity.height()) > 1e-9)
         throw io::InputError("--truth", truth_path + " extent", "the same extent as --field " + field_path);
     }
-    if (!std::isfinite(dilation) || dilation < 0)
-      throw io::InputError("--dilation", "value " + io::format_number(dilation), "a radius >= 0 metres");
-    if (!(threshold >= 0 && threshold <= 1))
-      throw io::InputError("--threshold", "value " + io::format_number(threshold), "a value in [0,1]");
     const plan::CostField cost = plan::cost_field(complexity, dilation, threshold);
 
     PoseArg s{complexity.x0() + 10, complexity.y0() + 10, std::nullopt};
@@ -137,12 +148,7 @@ int main(int argc, char** argv) {
     plan::check_endpoint(cost, start, "--start");
     plan::check_endpoint(cost, goal, "--goal");
 
-    if (connectivity != 8 && connectivity != 16)
-      throw io::InputError("--connectivity", "value " + std::to_string(connectivity), "8 or 16");
     if (turning_radius == 0.0) turning_radius = vessel::dubins_turning_radius(vessel::default_vessel());
-    if (!(turning_radius > 0) || !std::isfinite(turning_radius))
-      throw io::InputError("--turning-radius", "value " + io::format_number(turning_radius), "a radius > 0 metres");
-    if (iterations == 0) throw io::InputError("--iterations", "value 0", "at least 1");
     plan::PlannerSettings settings;
     settings.turning_radius = turning_radius;
     settings.iterations = iterations;
@@ -158,7 +164,13 @@ int main(int argc, char** argv) {
     const metrics::PathMetrics m = solved ? metrics::evaluate(result.path, complexity, alpha) : metrics::PathMetrics{};
     metrics::PathMetrics mt;
     if (solved && truth) mt = metrics::evaluate(result.path, *truth, alpha);
-    const auto v = [&](double x, bool ok) { return ok ? x : nan; };
+    // No NaN or Inf as a result (issue 32): nan marks "no value" only (see --help).
+    const auto v = [&](double x, bool ok) {
+      if (ok && !std::isfinite(x))
+        throw io::InputError("--field", field_path + ": path metrics " + io::format_number(x),
+                             "finite metrics of the solved path (planner " + planner + ")");
+      return ok ? x : nan;
+    };
     const bool has_t = solved && truth.has_value();
     io::CsvWriter metrics_csv(metrics_out.empty() ? default_metrics_path(out) : metrics_out,
                               {"planner", "alpha", "seed", "length_m", "complexity", "cost", "mean_c", "max_c",

@@ -32,7 +32,7 @@ int main(int argc, char** argv) {
   return io::guarded_main("survey", [&] {
     const scenario::Scenario s = scenario::load_study_field(spec, cfg.seed, scenario_dir);  // seed k: realisation k
     survey::LawnmowerSurvey sv(s.truth, cfg);
-    const int last = turns > 0 ? std::min(turns, sv.num_legs()) : sv.num_legs();
+    const int last = survey::last_turn(turns, sv.num_legs(), s.id);
     io::CsvWriter summary(out + "/survey_" + s.id + "_turns.csv",
                           {"scenario", "seed", "turn", "leg_x_m", "n_samples", "n_obs", "covered_fraction"});
     while (sv.turns_done() < last) {

@@ -20,7 +20,8 @@ int main(int argc, char** argv) {
     double dt = 0.05;
     std::string out_file;
     app.add_option("--length", length, "hull length L (m); the Mariner is Froude-scaled to it")
-        ->capture_default_str();
+        ->capture_default_str()
+        ->check(io::hull_length());
     app.add_option("--dt", dt, "RK4 time step (s), in (0, 0.05]")->capture_default_str()
         ->check(io::above_at_most(0.0, 0.05));
     app.add_option("--out", out_file, "write the manoeuvre's track to this CSV");

@@ -36,7 +36,7 @@ int main(int argc, char** argv) {
   SAFEPATH_CLI_PARSE(app, argc, argv);
 
   return io::guarded_main("vecchia_convergence", [&] {
-    cfg.kernels = gp::split_kernel_list(kernels_text, "--kernels");
+    cfg.kernels = io::kernel_list(kernels_text, "--kernels");
     cfg.ordering = gp::parse_ordering(ordering, "--ordering");
     gp::set_threads(threads);
     const scenario::Scenario s = scenario::load_study_field(scenario_id, cfg.seed, scenario_dir);  // seed k: realisation k

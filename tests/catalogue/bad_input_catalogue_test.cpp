@@ -98,6 +98,7 @@ void write_fixtures(const TempDir& d) {
   d.write("train_text.csv", "x,y,value\n1,2,0.5\nabc,4,0.5\n");
   d.write("train_wide.csv", "x,y,value,extra\n1,2,0.5,1\n");
   d.write("train_empty.csv", "");
+  d.write("train_huge.csv", "x,y,value\n1,2,1e200\n3,4,-1e200\n5,1,2e200\n");  // finite values whose squares overflow
   d.write("query_bad.csv", "x,y\n1,oops\n");
 
   d.write("path_good.csv", "x_m,y_m\n5,5\n35,35\n");
@@ -173,7 +174,7 @@ const std::vector<Case> kCatalogue = {
     {"no_path_astar", "plan", kPlan + "--field {d}/wall.asc --start 5,5 --goal 35,35", 1, {"no_path", "--start", "--goal"}, true},
     {"no_path_rrtstar", "plan", kPlan + "--field {d}/wall.asc --planner rrtstar --iterations 200 --turning-radius 3 --start 5,5 --goal 35,35", 1, {"budget_exhausted", "--start", "--goal"}, true},
     {"negative_alpha", "plan", kPlan + "--field {d}/ok.asc --alpha -1", 2, {"--alpha", "-1", ">= 0"}},
-    {"nan_alpha", "plan", kPlan + "--field {d}/ok.asc --alpha nan", 2, {"--alpha", "finite"}},
+    {"nan_alpha", "plan", kPlan + "--field {d}/ok.asc --alpha nan", 2, {"--alpha: a number >= 0, found 'nan'"}},
     {"negative_alpha_in_study", "path_study", kStudy + "--scenarios {d}/ok.asc --planners astar --alphas 0,-0.5", 2, {"--alphas", "-0.5", ">= 0"}},
     {"unknown_planner", "plan", kPlan + "--field {d}/ok.asc --planner dijkstra", 2, {"--planner", "dijkstra"}},
     {"unknown_planner_in_study", "path_study", kStudy + "--scenarios {d}/ok.asc --planners astar,prm", 2, {"--planners", "prm"}},
@@ -181,8 +182,8 @@ const std::vector<Case> kCatalogue = {
     {"unknown_planner_in_regret_study", "kernel_rmse", kKernelSmall + "--scenarios {d}/ok.asc --regret-planners astar,bitstar", 2, {"--regret-planners", "'bitstar'", "informed_rrtstar"}},
     {"ompl_log_missing_paths_csv", "ompl_log", "--data {d}/nowhere --out {d}/out", 2, {"{d}/nowhere/paths.csv", "file"}},
     {"ompl_log_unknown_status", "ompl_log", "--data {d} --out {d}/out", 2, {"{d}/paths.csv", "row 1 column 'status'", "exploded"}},
-    {"threshold_out_of_range", "plan", kPlan + "--field {d}/ok.asc --threshold 2", 2, {"--threshold", "[0,1]"}},
-    {"bad_connectivity", "plan", kPlan + "--field {d}/ok.asc --connectivity 5", 2, {"--connectivity", "8 or 16"}},
+    {"threshold_out_of_range", "plan", kPlan + "--field {d}/ok.asc --threshold 2", 2, {"--threshold", "[0, 1]"}},
+    {"bad_connectivity", "plan", kPlan + "--field {d}/ok.asc --connectivity 5", 2, {"--connectivity", "'5'", "8, 16"}},
 
     // kernels and hyperparameters
     {"unknown_kernel_gp_fit", "gp_fit", "--out {d}/out --train {d}/train_good.csv --kernel foo", 2, {"--kernel", "foo"}},
@@ -282,8 +283,8 @@ const std::vector<Case> kCatalogue = {
     {"threads_negative", "gp_fit", "--out {d}/out --train {d}/train_good.csv --threads -2", 2, {"--threads: a whole number >= 0"}},
     {"grid_size_too_small", "make_scenarios", "--out {d}/out --size 4", 2, {"--size: a whole number in [8, 4096], found '4'"}},
     // scenario families and their realisations (docs/design.md §4.1)
-    {"realisation_zero", "make_scenarios", "--out {d}/out --realisations 0", 2, {"--realisations: '0': realisations >= 1"}},
-    {"realisation_not_a_list", "make_scenarios", "--out {d}/out --realisations two", 2, {"--realisations: 'two': realisations >= 1"}},
+    {"realisation_zero", "make_scenarios", "--out {d}/out --realisations 0", 2, {"--realisations: '0': whole numbers >= 1", "found 0"}},
+    {"realisation_not_a_list", "make_scenarios", "--out {d}/out --realisations two", 2, {"--realisations: 'two': whole numbers >= 1"}},
     {"realisation_range_backwards", "make_scenarios", "--out {d}/out --realisations 5-2", 2, {"--realisations: '5-2'"}},
     {"realisation_manifest_without_check", "make_scenarios", "--out {d}/out --manifest {d}/m.json", 2, {"--manifest: {d}/m.json: --check beside it"}},
     {"realisation_missing_in_manifest", "make_scenarios", "--check --scenarios a --realisations 2 --manifest {d}/ok.json", 2, {"{d}/ok.json: scenarios.a.realisation_hashes.2"}},
@@ -292,7 +293,55 @@ const std::vector<Case> kCatalogue = {
     {"field_mode_unknown_paths", "path_study", "--scenarios {d}/ok.asc --fields some", 2, {"--fields"}},
     {"time_step_too_large", "follow", "--out {d}/out/t.csv --path {d}/path_good.csv --dt 1", 2, {"--dt: a number in (0, 0.05], found '1'"}},
     {"time_step_not_a_number", "turning_circle", "--dt fast", 2, {"--dt: a number in (0, 0.05], found 'fast'"}},
-    {"negative_vessel_length", "follow", "--out {d}/out/t.csv --path {d}/path_good.csv --length -6", 2, {"--length: a number > 0, found '-6'"}},
+    {"negative_vessel_length", "follow", "--out {d}/out/t.csv --path {d}/path_good.csv --length -6", 2, {"--length: a number in [1, 1000], found '-6'"}},
+
+    // Every flag, every value (issue 32; docs/design.md §5, Flags): the rules of
+    // the shared command-line layer (io/cli.hpp), for every driver alike.
+    // 1. A negative number never wraps around into an unsigned flag, nor does
+    //    any spelling CLI11 would read otherwise (octal, hex, beyond 64 bits).
+    {"seed_negative_study", "kernel_rmse", kKernelSmall + "--scenarios {d}/ok.asc --seeds -1", 2, {"--seeds: a whole number >= 0 (decimal digits, no sign), found '-1'"}},
+    {"seed_negative_plan", "plan", kPlan + "--field {d}/ok.asc --seed -1", 2, {"--seed: a whole number >= 0 (decimal digits, no sign), found '-1'"}},
+    {"iterations_negative_plan", "plan", kPlan + "--field {d}/ok.asc --iterations -1", 2, {"--iterations: a whole number >= 1, found '-1'"}},
+    {"ordering_seed_negative", "kernel_rmse", kKernelSmall + "--scenarios {d}/ok.asc --ordering-seed -3", 2, {"--ordering-seed", "no sign", "'-3'"}},
+    {"seed_beyond_64_bits", "path_study", kStudy + "--scenarios {d}/ok.asc --seeds 18446744073709551616", 2, {"--seeds", "at most 64 bits", "'18446744073709551616'"}},
+    {"seed_octal", "vecchia_convergence", "--scenario {d}/ok.asc --out {d}/out --tables {d}/out/t --seed 010", 2, {"--seed", "no leading zero", "'010'"}},
+    {"seed_hex", "survey", "--out {d}/out --scenarios {d}/ok.asc --seeds 0x10", 2, {"--seeds", "decimal digits", "'0x10'"}},
+    {"seed_plus_sign", "plan", kPlan + "--field {d}/ok.asc --seed +1", 2, {"--seed", "no sign", "'+1'"}},
+    {"manifest_seed_negative", "manifest", "--out {d}/out/m.json --scenarios {d}/ok.asc --seeds 1,-1", 2, {"--seeds: '1,-1'", "item '-1'", "no sign"}},
+    {"realisation_negative", "make_scenarios", "--out {d}/out --realisations -2", 2, {"--realisations: '-2'", "no sign"}},
+    // 2. A list takes each item once: a repeat would run its work twice and
+    //    write its rows twice (and count them twice in the merged tables).
+    {"seeds_repeated", "kernel_rmse", kKernelSmall + "--scenarios {d}/ok.asc --seeds 1,2,1", 2, {"--seeds: each item once, found '1' twice"}},
+    {"kernels_repeated", "kernel_rmse", kStudy + "--scenarios {d}/ok.asc --turns 1 --kernels se,nn,se", 2, {"--kernels: 'se': each item once"}},
+    {"snapshot_kernels_repeated", "kernel_rmse", kKernelSmall + "--scenarios {d}/ok.asc --snapshot-kernels nn,nn", 2, {"--snapshot-kernels: 'nn': each item once"}},
+    {"kernels_repeated_convergence", "vecchia_convergence", "--scenario {d}/ok.asc --out {d}/out --tables {d}/out/t --kernels matern3,matern3", 2, {"--kernels: 'matern3': each item once"}},
+    {"alphas_repeated_by_value", "path_study", kStudy + "--scenarios {d}/ok.asc --planners astar --alphas 1,1.0", 2, {"--alphas: each item once, found '1.0' twice"}},
+    {"planners_repeated", "path_study", kStudy + "--scenarios {d}/ok.asc --planners astar,astar", 2, {"--planners: each item once, found 'astar' twice"}},
+    {"scenarios_repeated", "kernel_rmse", kKernelSmall + "--scenarios {d}/ok.asc,{d}/ok.asc", 2, {"--scenarios: each item once, found '{d}/ok.asc' twice"}},
+    {"neighbours_repeated", "vecchia_convergence", "--scenario {d}/ok.asc --out {d}/out --tables {d}/out/t --neighbours 5,5", 2, {"--neighbours: each item once, found '5' twice"}},
+    {"list_empty_item", "path_study", kStudy + "--scenarios {d}/ok.asc --planners astar,,rrtstar", 2, {"--planners: a list without empty items"}},
+    {"list_trailing_comma", "kernel_rmse", kKernelSmall + "--scenarios {d}/ok.asc --seeds 1,", 2, {"--seeds: a list without empty items, found '1,'"}},
+    {"variant_repeated", "nn_sensitivity", "--main {d}/k.csv --variant x={d}/v.csv --variant x={d}/v.csv --tables {d}/out", 2, {"--variant: each item once, found 'x={d}/v.csv' twice"}},
+    {"realisations_overlap", "make_scenarios", "--out {d}/out --realisations 1-3,2", 2, {"--realisations: '2': each item once"}},
+    {"family_ids_repeated", "make_scenarios", "--out {d}/out --scenarios aba", 2, {"--scenarios: 'a': each item once"}},
+    {"manifest_seeds_repeated", "manifest", "--out {d}/out/m.json --scenarios {d}/ok.asc --seeds 1,2,1", 2, {"--seeds: '1': each item once"}},
+    // 3. No NaN or Inf as a result or as a value: a fit that overflows is an
+    //    error naming the stage and the input, never a "nlml,nan" row.
+    {"fit_overflows_in_estimation", "gp_fit", "--out {d}/out --train {d}/train_huge.csv --kernel se --optimize", 2, {"{d}/train_huge.csv: estimation: start_nlml inf", "a finite number", "--optimize"}},
+    {"fit_overflows", "gp_fit", "--out {d}/out --train {d}/train_huge.csv --kernel se", 2, {"{d}/train_huge.csv: fit: nlml inf", "a finite number"}},
+    {"bin_nan", "kernel_rmse", kKernelSmall + "--scenarios {d}/ok.asc --bin nan", 2, {"--bin: a number > 0, found 'nan'"}},
+    {"lane_spacing_infinite", "survey", "--out {d}/out --scenarios {d}/ok.asc --lane-spacing inf", 2, {"--lane-spacing: a finite number, found 'inf'"}},
+    {"max_factor_overflow", "gp_fit", "--out {d}/out --train {d}/train_good.csv --max-factor 1e400", 2, {"--max-factor: a number >= 0, found '1e400'"}},
+    {"start_heading_nan", "follow", "--out {d}/out/t.csv --path {d}/path_good.csv --start-heading nan", 2, {"--start-heading: a finite number, found 'nan'"}},
+    {"alphas_nan_in_study", "path_study", kStudy + "--scenarios {d}/ok.asc --planners astar --alphas 0,nan", 2, {"--alphas: a finite number, found 'nan'"}},
+    // 4. A value out of range is refused, never clamped.
+    {"turns_beyond_survey", "survey", "--out {d}/out --scenarios {d}/ok.asc --turns 99", 2, {"--turns: 99: at most 8, the legs of the survey over scenario ok"}},
+    {"turns_beyond_survey_study", "kernel_rmse", kStudy + "--scenarios {d}/ok.asc --kernels se --turns 9", 2, {"--turns: 9: at most 8, the legs of the survey over scenario ok"}},
+    {"hull_length_too_small", "path_study", kStudy + "--scenarios {d}/ok.asc --vessel-length 0.001", 2, {"--vessel-length: a number in [1, 1000], found '0.001'"}},
+    // Found by the command-line fuzzer (scripts/cli_fuzz.py): a hull of 1.8e19 m
+    // ran the turning circle for ever (its simulated time grows as sqrt(L)).
+    {"fuzz_hull_length_huge", "turning_circle", "--length 18446744073709551616", 2, {"--length: a number in [1, 1000], found '18446744073709551616'"}},
+    {"fuzz_sensitivity_length_huge", "path_study", kStudy + "--scenarios {d}/ok.asc --sensitivity-lengths 24,1e19", 2, {"--sensitivity-lengths: a number in [1, 1000], found '1e19'"}},
     {"missing_required_flag", "gp_fit", "--out {d}/out", 2, {"--train"}},
 };
 
