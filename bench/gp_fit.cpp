@@ -113,6 +113,7 @@ int main(int argc, char** argv) {
       throw io::InputError("--local-k", "value", "0 with --inference vecchia (it predicts from --neighbours)");
     inference.local_neighbours = local_k;
     gp::set_threads(threads);
+    const io::OutputLock lock(out_dir, "gp_fit");
 
     const io::NumericTable train = read_table(train_path, 3, "x, y, value");
     const Eigen::MatrixXd data = to_matrix(train, 3);

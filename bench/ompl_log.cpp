@@ -19,6 +19,7 @@ int main(int argc, char** argv) {
 
   return io::guarded_main("ompl_log", [&] {
     if (out.empty()) out = data + "/ompl";
+    const io::OutputLock lock(out, "ompl_log");
     const auto logs = study::write_ompl_benchmark_logs(data + "/paths.csv", data + "/paths_timing.csv", out);
     std::cerr << "ompl_log: " << logs.size() << " experiment logs in " << out << "\n";
     return 0;

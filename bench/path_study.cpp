@@ -91,6 +91,8 @@ int main(int argc, char** argv) {
       for (std::size_t i = 0; i < keys.size(); ++i) std::cout << i << ' ' << keys[i] << '\n';
       return 0;
     }
+    std::optional<io::OutputLock> lock;  // held until the run ends
+    io::lock_output(lock, cfg.sweep, cfg.out_dir, "path_study");
     if (tables_only) {  // the assembled CSVs are the study's results; the tables are read off them
       study::write_path_tables(cfg.out_dir + "/paths.csv", cfg.out_dir, tables, cfg.fields);
       if (!no_sensitivity)

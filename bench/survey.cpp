@@ -30,6 +30,7 @@ int main(int argc, char** argv) {
   SAFEPATH_CLI_PARSE(app, argc, argv);
 
   return io::guarded_main("survey", [&] {
+    const io::OutputLock lock(out, "survey");
     const scenario::Scenario s = scenario::load_study_field(spec, cfg.seed, scenario_dir);  // seed k: realisation k
     survey::LawnmowerSurvey sv(s.truth, cfg);
     const int last = survey::last_turn(turns, sv.num_legs(), s.id);

@@ -39,6 +39,7 @@ int main(int argc, char** argv) {
     cfg.kernels = io::kernel_list(kernels_text, "--kernels");
     cfg.ordering = gp::parse_ordering(ordering, "--ordering");
     gp::set_threads(threads);
+    const io::OutputLock lock(out, "vecchia_convergence");
     const scenario::Scenario s = scenario::load_study_field(scenario_id, cfg.seed, scenario_dir);  // seed k: realisation k
     const auto rows = study::vecchia_convergence(s.truth, cfg);
     study::write_convergence(rows, out + "/vecchia_convergence.csv", tables + "/vecchia_convergence.md");

@@ -7,6 +7,7 @@
 #include <cstdint>
 #include <functional>
 #include <iostream>
+#include <optional>
 #include <set>
 #include <sstream>
 #include <string>
@@ -17,6 +18,7 @@
 #include "safepath/gp/inference.hpp"
 #include "safepath/gp/registry.hpp"
 #include "safepath/io/error.hpp"
+#include "safepath/io/output_lock.hpp"
 #include "safepath/io/sweep.hpp"
 
 namespace safepath::io {
@@ -301,6 +303,15 @@ struct SweepFlags {
     return s;
   }
 };
+
+// The output lock of a study run (io/output_lock.hpp): none for --check-units
+// (it writes nothing), shared for a shard (shards of one study run side by
+// side, each writing its own units), exclusive for a run that assembles.
+inline void lock_output(std::optional<OutputLock>& lock, const Sweep& sweep, const std::string& dir,
+                        const std::string& program) {
+  if (sweep.check_only) return;
+  lock.emplace(dir, program, sweep.assembles() ? OutputLock::Mode::Exclusive : OutputLock::Mode::Shared);
+}
 
 // How the GP conditions on its data (gp/inference.hpp): --inference,
 // --neighbours, --ordering, --ordering-seed. options() once the line is parsed.
