@@ -111,7 +111,7 @@ int main(int argc, char** argv) {
   return io::guarded_main("kernel_rmse", [&] {
     cfg.fields = scenario::field_mode_named(fields_text);
     cfg.kernels = io::kernel_list(kernels_text, "--kernels");
-    cfg.snapshot_kernels = io::kernel_list(snapshot_text, "--snapshot-kernels");
+    cfg.snapshot_kernels = io::kernel_list(snapshot_text, "--snapshot-kernels", true);
     if (list_kernels) {
       std::cout << gp::kernels_csv(app.count("--kernels") ? gp::parse_kernel_list(kernels_text, "--kernels")
                                                           : gp::registered_kernels());

@@ -129,6 +129,9 @@ int main(int argc, char** argv) {
     plan::check_planners({planner}, "--planner");
     const field::Field complexity = field::read_asc(field_path);
     std::optional<field::Field> truth;
+    // An empty --truth (an unset shell variable, say) is not "no truth": its
+    // columns would come out nan with no word (found by scripts/cli_fuzz.py).
+    if (app.count("--truth") && truth_path.empty()) throw io::InputError("--truth", "''", "a ground-truth field (.asc)");
     if (!truth_path.empty()) {
       truth = field::read_asc(truth_path);
       if (std::abs(truth->x0() - complexity.x0()) > 1e-9 || std::abs(truth->y0() - complexity.y0()) > 1e-9 ||

@@ -258,10 +258,12 @@ inline std::vector<std::uint64_t> whole_list(const std::string& text, const std:
 }
 
 // A list of kernels (gp::split_kernel_list: commas inside an expression's
-// parentheses do not separate) in which no kernel appears twice, by its
-// canonical name ("scale(se)" and "scale( se )" are one kernel).
-inline std::vector<std::string> kernel_list(const std::string& text, const std::string& flag) {
+// parentheses do not separate) in which no kernel appears twice, by the
+// name it has in CSVs and file names. An empty list only where `may_be_empty` (no snapshots,
+// say): a study of no kernels would write empty tables and exit 0.
+inline std::vector<std::string> kernel_list(const std::string& text, const std::string& flag, bool may_be_empty = false) {
   std::vector<std::string> items = gp::split_kernel_list(text, flag);
+  if (items.empty() && !may_be_empty) throw InputError(flag, "'" + text + "'", "at least one kernel");
   check_distinct(flag, gp::parse_kernel_list(text, flag), [](const gp::KernelInfo& k) { return k.name; });
   return items;
 }

@@ -318,6 +318,7 @@ const std::vector<Case> kCatalogue = {
     {"alphas_repeated_by_value", "path_study", kStudy + "--scenarios {d}/ok.asc --planners astar --alphas 1,1.0", 2, {"--alphas: each item once, found '1.0' twice"}},
     {"planners_repeated", "path_study", kStudy + "--scenarios {d}/ok.asc --planners astar,astar", 2, {"--planners: each item once, found 'astar' twice"}},
     {"scenarios_repeated", "kernel_rmse", kKernelSmall + "--scenarios {d}/ok.asc,{d}/ok.asc", 2, {"--scenarios: each item once, found '{d}/ok.asc' twice"}},
+    {"kernels_none_convergence", "vecchia_convergence", "--scenario {d}/ok.asc --out {d}/out --tables {d}/out/t --kernels ''", 2, {"--kernels: '': at least one kernel"}},
     {"neighbours_repeated", "vecchia_convergence", "--scenario {d}/ok.asc --out {d}/out --tables {d}/out/t --neighbours 5,5", 2, {"--neighbours: each item once, found '5' twice"}},
     {"list_empty_item", "path_study", kStudy + "--scenarios {d}/ok.asc --planners astar,,rrtstar", 2, {"--planners: a list without empty items"}},
     {"list_trailing_comma", "kernel_rmse", kKernelSmall + "--scenarios {d}/ok.asc --seeds 1,", 2, {"--seeds: a list without empty items, found '1,'"}},
@@ -341,6 +342,7 @@ const std::vector<Case> kCatalogue = {
     // Found by the command-line fuzzer (scripts/cli_fuzz.py): a hull of 1.8e19 m
     // ran the turning circle for ever (its simulated time grows as sqrt(L)).
     {"fuzz_hull_length_huge", "turning_circle", "--length 18446744073709551616", 2, {"--length: a number in [1, 1000], found '18446744073709551616'"}},
+    {"fuzz_truth_empty", "plan", kPlan + "--field {d}/ok.asc --truth ''", 2, {"--truth: '': a ground-truth field (.asc)"}},
     {"fuzz_sensitivity_length_huge", "path_study", kStudy + "--scenarios {d}/ok.asc --sensitivity-lengths 24,1e19", 2, {"--sensitivity-lengths: a number in [1, 1000], found '1e19'"}},
     {"missing_required_flag", "gp_fit", "--out {d}/out", 2, {"--train"}},
 };

@@ -34,6 +34,11 @@ bool is_timing(const std::string& relative) {
   return relative.find("timing") != std::string::npos || relative.rfind("ompl/", 0) == 0;
 }
 bool is_temporary(const std::string& relative) { return relative.find(".tmp.") != std::string::npos; }
+// A killed run's output lock (io/output_lock.hpp): an empty file, unlocked by
+// the kernel when the run died; not an output. The next run that ends removes it.
+bool is_lock_file(const std::string& relative) {
+  return relative.size() > 6 && relative[0] == '.' && relative.compare(relative.size() - 5, 5, ".lock") == 0;
+}
 
 std::map<std::string, std::string> files_under(const fs::path& root) {
   std::map<std::string, std::string> out;
@@ -139,7 +144,7 @@ TEST(CrashSafety, KilledAndRestartedRunsEndWithTheUninterruptedOutputs) {
   // a complete CSV with the reference header); temporaries may be left over.
   auto check_visible_files = [&](const std::string& when) {
     for (const auto& [name, text] : files_under(run_dir)) {
-      if (is_temporary(name)) continue;
+      if (is_temporary(name) || is_lock_file(name)) continue;
       ASSERT_TRUE(reference.count(name)) << when << ": unexpected file " << name;
       if (is_timing(name)) {
         EXPECT_EQ(shape(text), shape(reference.at(name))) << when << ": " << name;
