@@ -137,6 +137,7 @@ int main(int argc, char** argv) {
                                                              "hundreds of thousands of samples)");
       cfg.survey.bin_size_m = 0.0;
     }
+    cfg.snapshot_turn_given = app.count("--snapshot-turn") > 0;
     cfg.regret_enabled = !no_regret;
     if (!regret_turns.empty()) cfg.regret.turns = regret_turns, cfg.regret.turns_given = true;
     cfg.sweep = sweep.sweep();

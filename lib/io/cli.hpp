@@ -2,9 +2,9 @@
 // Shared by every driver in bench/: one-line errors and a non-zero exit.
 #include <cerrno>
 #include <cmath>
+#include <cstdint>
 #include <cstdlib>
 #include <exception>
-#include <cstdint>
 #include <functional>
 #include <iostream>
 #include <optional>
@@ -159,7 +159,8 @@ inline std::string base_type(const CLI::Option& o) {
 }
 inline bool is_list(const CLI::Option& o) { return o.get_items_expected_max() > 1; }
 
-// Checks are added once per option (parse_command_line may run twice on one app in tests).
+// Adds the rules' checks to every option that takes a value, after the
+// driver's own (so "-1" for a "whole number >= 1" reads as that range).
 inline void add_shared_rules(CLI::App& app) {
   for (CLI::Option* o : app.get_options()) {
     if (o->get_items_expected_max() == 0) continue;  // a switch takes no value

@@ -243,9 +243,14 @@ StudyUnits prepare(const KernelStudyConfig& cfg) {
     // (A scenario's realisations share its extent, so its first stands for all; a
     // scenario this shard does not run is not loaded.)
     for (const auto& by_seed : prepared.fields)
-      if (!by_seed.empty() && by_seed.front().truth.size() > 0)
-        survey::last_turn(cfg.turns, survey::LawnmowerSurvey(by_seed.front().truth, cfg.survey).num_legs(),
-                          by_seed.front().id);
+      if (!by_seed.empty() && by_seed.front().truth.size() > 0) {
+        const int last = survey::last_turn(
+            cfg.turns, survey::LawnmowerSurvey(by_seed.front().truth, cfg.survey).num_legs(), by_seed.front().id);
+        if (cfg.snapshot_turn_given && cfg.snapshot_turn > last)
+          throw io::InputError("--snapshot-turn", std::to_string(cfg.snapshot_turn),
+                               "at most " + std::to_string(last) + ", the run's last turn over scenario " +
+                                   by_seed.front().id);
+      }
     if (cfg.regret_enabled) {
       const int last = survey::last_turn(cfg.turns, probe.num_legs(), prepared.fields[first_loaded].front().id);
       regret_checkpoints(cfg.regret, last);

@@ -61,6 +61,9 @@ struct KernelStudyConfig {
   double refit_box = 3.0;
   bool exact_prediction = false;
   int snapshot_turn = 36;  // predicted fields saved after this turn (the paper's Fig. 3) ...
+  // The default turn stands for "the last" on a shorter run (--turns 12); a
+  // turn given beyond the run is an error, never clamped (issue 32).
+  bool snapshot_turn_given = false;
   std::vector<std::string> snapshot_kernels{"matern_add", "se"};  // ... for these kernels
   // The regret study (study/kernel_regret.hpp) at these checkpoints, off
   // with regret_enabled = false.

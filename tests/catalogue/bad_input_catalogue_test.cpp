@@ -338,6 +338,7 @@ const std::vector<Case> kCatalogue = {
     // 4. A value out of range is refused, never clamped.
     {"turns_beyond_survey", "survey", "--out {d}/out --scenarios {d}/ok.asc --turns 99", 2, {"--turns: 99: at most 8, the legs of the survey over scenario ok"}},
     {"turns_beyond_survey_study", "kernel_rmse", kStudy + "--scenarios {d}/ok.asc --kernels se --turns 9", 2, {"--turns: 9: at most 8, the legs of the survey over scenario ok"}},
+    {"snapshot_turn_beyond_run", "kernel_rmse", kKernelSmall + "--scenarios {d}/ok.asc --snapshot-turn 2", 2, {"--snapshot-turn: 2: at most 1, the run's last turn over scenario ok"}},
     {"hull_length_too_small", "path_study", kStudy + "--scenarios {d}/ok.asc --vessel-length 0.001", 2, {"--vessel-length: a number in [1, 1000], found '0.001'"}},
     // Found by the command-line fuzzer (scripts/cli_fuzz.py): a hull of 1.8e19 m
     // ran the turning circle for ever (its simulated time grows as sqrt(L)).
