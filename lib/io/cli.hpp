@@ -212,6 +212,20 @@ inline void check_lists(CLI::App& app) {
     }
   }
 }
+// CLI11's "Could not convert: --turns = 99999999999" (text the rules
+// passed but the flag's C++ type cannot hold, such as a whole number beyond
+// an int) in the suite's words: the flag, what was expected, the value.
+inline std::string in_suite_words(CLI::App& app, const std::string& message) {
+  const std::string head = "Could not convert: ";
+  const std::size_t eq = message.find(" = ");
+  if (message.rfind(head, 0) != 0 || eq == std::string::npos) return message;
+  const std::string flag = message.substr(head.size(), eq - head.size()), value = message.substr(eq + 3);
+  const CLI::Option* o = app.get_option_no_throw(flag);
+  const std::string type = o ? base_type(*o) : "";
+  const std::string expected = type == "INT" || type == "UINT" ? "a whole number the flag can hold (32 bits at most)"
+                                                                : "a value of the flag's type " + type;
+  return flag + ": " + expected + ", found '" + value + "'";
+}
 }  // namespace detail
 
 // Items of a list flag whose items are parsed here rather than by CLI11
@@ -362,7 +376,7 @@ inline int parse_command_line(CLI::App& app, int argc, char** argv) {
     if (e.get_exit_code() == 0) return app.exit(e);  // --help, --help-all
     std::string program = argc > 0 ? argv[0] : "safepath";
     program = program.substr(program.find_last_of('/') + 1);
-    std::string msg = e.what();
+    std::string msg = detail::in_suite_words(app, e.what());
     for (char& c : msg)
       if (c == '\n') c = ' ';
     std::cerr << program << ": error: " << msg << " (see --help)\n";

@@ -304,6 +304,7 @@ const std::vector<Case> kCatalogue = {
     {"iterations_negative_plan", "plan", kPlan + "--field {d}/ok.asc --iterations -1", 2, {"--iterations: a whole number >= 1, found '-1'"}},
     {"ordering_seed_negative", "kernel_rmse", kKernelSmall + "--scenarios {d}/ok.asc --ordering-seed -3", 2, {"--ordering-seed", "no sign", "'-3'"}},
     {"seed_beyond_64_bits", "path_study", kStudy + "--scenarios {d}/ok.asc --seeds 18446744073709551616", 2, {"--seeds", "at most 64 bits", "'18446744073709551616'"}},
+    {"turns_beyond_int", "survey", "--out {d}/out --scenarios {d}/ok.asc --turns 99999999999", 2, {"--turns: a whole number the flag can hold (32 bits at most), found '99999999999'"}},
     {"seed_octal", "vecchia_convergence", "--scenario {d}/ok.asc --out {d}/out --tables {d}/out/t --seed 010", 2, {"--seed", "no leading zero", "'010'"}},
     {"seed_hex", "survey", "--out {d}/out --scenarios {d}/ok.asc --seeds 0x10", 2, {"--seeds", "decimal digits", "'0x10'"}},
     {"seed_plus_sign", "plan", kPlan + "--field {d}/ok.asc --seed +1", 2, {"--seed", "no sign", "'+1'"}},
