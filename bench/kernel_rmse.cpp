@@ -110,8 +110,8 @@ int main(int argc, char** argv) {
 
   return io::guarded_main("kernel_rmse", [&] {
     cfg.fields = scenario::field_mode_named(fields_text);
-    cfg.kernels = gp::split_kernel_list(kernels_text, "--kernels");
-    cfg.snapshot_kernels = gp::split_kernel_list(snapshot_text, "--snapshot-kernels");
+    cfg.kernels = io::kernel_list(kernels_text, "--kernels");
+    cfg.snapshot_kernels = io::kernel_list(snapshot_text, "--snapshot-kernels", true);
     if (list_kernels) {
       std::cout << gp::kernels_csv(app.count("--kernels") ? gp::parse_kernel_list(kernels_text, "--kernels")
                                                           : gp::registered_kernels());
@@ -137,6 +137,7 @@ int main(int argc, char** argv) {
                                                              "hundreds of thousands of samples)");
       cfg.survey.bin_size_m = 0.0;
     }
+    cfg.snapshot_turn_given = app.count("--snapshot-turn") > 0;
     cfg.regret_enabled = !no_regret;
     if (!regret_turns.empty()) cfg.regret.turns = regret_turns, cfg.regret.turns_given = true;
     cfg.sweep = sweep.sweep();
@@ -145,6 +146,8 @@ int main(int argc, char** argv) {
       for (std::size_t i = 0; i < keys.size(); ++i) std::cout << i << ' ' << keys[i] << '\n';
       return 0;
     }
+    std::optional<io::OutputLock> lock;  // held until the run ends
+    io::lock_output(lock, cfg.sweep, cfg.out_dir, "kernel_rmse");
     if (tables_only) {  // the assembled CSVs are the study's results; the tables are read off them
       study::write_kernel_tables(cfg.out_dir + "/kernel_rmse.csv", tables, cfg.fields);
       if (cfg.regret_enabled)

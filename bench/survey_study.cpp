@@ -5,6 +5,7 @@
 #include <CLI/CLI.hpp>
 #include <chrono>
 #include <iostream>
+#include <optional>
 
 #include "safepath/io/cli.hpp"
 #include "safepath/io/progress.hpp"
@@ -81,6 +82,8 @@ int main(int argc, char** argv) {
       return 0;
     }
     const study::SurveySummaryOptions summary{cfg.rule};
+    std::optional<io::OutputLock> lock;  // held until the run ends
+    io::lock_output(lock, cfg.sweep, cfg.out_dir, "survey_study");
     if (tables_only) {
       study::write_survey_tables(cfg.out_dir, tables, summary);
       return 0;

@@ -36,9 +36,10 @@ int main(int argc, char** argv) {
   SAFEPATH_CLI_PARSE(app, argc, argv);
 
   return io::guarded_main("vecchia_convergence", [&] {
-    cfg.kernels = gp::split_kernel_list(kernels_text, "--kernels");
+    cfg.kernels = io::kernel_list(kernels_text, "--kernels");
     cfg.ordering = gp::parse_ordering(ordering, "--ordering");
     gp::set_threads(threads);
+    const io::OutputLock lock(out, "vecchia_convergence");
     const scenario::Scenario s = scenario::load_study_field(scenario_id, cfg.seed, scenario_dir);  // seed k: realisation k
     const auto rows = study::vecchia_convergence(s.truth, cfg);
     study::write_convergence(rows, out + "/vecchia_convergence.csv", tables + "/vecchia_convergence.md");

@@ -1,5 +1,9 @@
 #include "safepath/survey/lawnmower.hpp"
 
+#include <string>
+
+#include "safepath/io/error.hpp"
+
 namespace safepath::survey {
 
 LawnmowerSurvey::LawnmowerSurvey(const field::Field& truth, const SurveyConfig& config) : record_(truth, config) {
@@ -24,6 +28,14 @@ bool LawnmowerSurvey::advance() {
 void LawnmowerSurvey::advance_to(int turn) {
   while (turns_done_ < turn && advance()) {
   }
+}
+
+int last_turn(int turns, int num_legs, const std::string& scenario) {
+  if (turns > num_legs)
+    throw io::InputError("--turns", std::to_string(turns),
+                         "at most " + std::to_string(num_legs) + ", the legs of the survey over scenario " + scenario +
+                             " (0 = the whole survey)");
+  return turns > 0 ? turns : num_legs;
 }
 
 }  // namespace safepath::survey

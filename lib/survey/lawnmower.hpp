@@ -3,6 +3,7 @@
 // (docs/design.md §4.2, paper §II-B): north–south legs, each sensed by the side-scan
 // sonar of side_scan.hpp. A "turn" is the
 // end of one leg, so after turn t the survey has run t legs.
+#include <string>
 #include <vector>
 
 #include "safepath/field/field.hpp"
@@ -47,5 +48,10 @@ class LawnmowerSurvey {
   int num_legs_;
   int turns_done_ = 0;
 };
+
+// The last turn a run of `turns` turns reaches (0 = the whole survey of
+// `num_legs` legs). A count beyond the survey is an InputError naming --turns
+// and the scenario, never clamped to the whole survey (issue 32).
+int last_turn(int turns, int num_legs, const std::string& scenario);
 
 }  // namespace safepath::survey
