@@ -137,12 +137,25 @@ TEST(HyperFit, ConvergedFitIsAStationaryPointOrOnTheBox) {
   at.set_hyper(r.hyper);
   at.fit(X, y);
   const Eigen::VectorXd g = at.nlml_gradient();
+  // The bound-constrained optimum's conditions, component by component (so
+  // no component goes unchecked): inside the box the gradient vanishes; on
+  // its lower face the NLML may only rise inwards (g >= 0), on its upper face
+  // likewise (g <= 0). And some component of this problem's optimum lies
+  // inside (here the signal and noise levels; the length scale is on its
+  // upper face), so the stationarity check always has something to test.
+  int interior = 0;
   for (Eigen::Index i = 0; i < g.size(); ++i) {
-    const bool on_box = std::abs(r.hyper[i] - r.lower[i]) < 1e-9 || std::abs(r.hyper[i] - r.upper[i]) < 1e-9;
-    if (!on_box) {
+    const bool at_lower = std::abs(r.hyper[i] - r.lower[i]) < 1e-9, at_upper = std::abs(r.hyper[i] - r.upper[i]) < 1e-9;
+    if (at_lower)
+      EXPECT_GT(g[i], -1e-3) << "component " << i << " on its lower bound (" << r.stop << ")";
+    else if (at_upper)
+      EXPECT_LT(g[i], 1e-3) << "component " << i << " on its upper bound (" << r.stop << ")";
+    else {
       EXPECT_LT(std::abs(g[i]), 1e-3) << "component " << i << " (" << r.stop << ")";
+      ++interior;
     }
   }
+  EXPECT_GT(interior, 0) << "every component on the box: nothing stationary was tested (" << r.stop << ")";
 }
 
 TEST(GpModel, RefitsOnScheduledTurnsAndConditionsOnAllData) {

@@ -3,6 +3,8 @@
 // the schedule, byte-identical reruns, and resuming without recomputation.
 #include <gtest/gtest.h>
 
+#include <sstream>
+
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -82,18 +84,32 @@ TEST(KernelRmseTool, SameSeedGivesAByteIdenticalCsvAndResumeSkipsFinishedUnits) 
   EXPECT_EQ(slurp(dir.file("fresh/kernel_rmse.csv")), slurp(dir.file("step/kernel_rmse.csv")));
 }
 
+// The one line of stderr that says what went wrong, starting with the
+// program ("" unless there is exactly one such line: progress lines may precede it).
+std::string the_error_line(const std::string& err, const std::string& program) {
+  std::istringstream lines(err);
+  std::vector<std::string> errors;
+  for (std::string line; std::getline(lines, line);)
+    if (line.find(": error: ") != std::string::npos) errors.push_back(line);
+  return errors.size() == 1 && errors[0].rfind(program + ": error: ", 0) == 0 ? errors[0] : "";
+}
+
 TEST(KernelRmseTool, BadInputsAreOneLineErrors) {
   TempDir dir;
   const std::string field = tiny_field(dir);
   auto r = run_tool("kernel_rmse", kernel_args(field, dir.file("x"), "matern3,bogus"), dir);
   EXPECT_EQ(r.exit_code, 2);
-  EXPECT_NE(r.err.find("bogus"), std::string::npos) << r.err;
-  EXPECT_NE(r.err.find("matern_add"), std::string::npos) << "lists the known kernels: " << r.err;
+  std::string line = the_error_line(r.err, "kernel_rmse");
+  EXPECT_NE(line.find("bogus"), std::string::npos) << r.err;
+  EXPECT_NE(line.find("matern_add"), std::string::npos) << "lists the known kernels: " << r.err;
   r = run_tool("kernel_rmse", kernel_args(dir.file("missing.asc"), dir.file("x"), "se"), dir);
   EXPECT_EQ(r.exit_code, 2);
-  EXPECT_NE(r.err.find("missing.asc"), std::string::npos) << r.err;
+  EXPECT_NE(the_error_line(r.err, "kernel_rmse").find("missing.asc"), std::string::npos) << r.err;
   r = run_tool("kernel_rmse", "--bin -1", dir);
-  EXPECT_NE(r.exit_code, 0);
+  EXPECT_EQ(r.exit_code, 2);
+  line = the_error_line(r.err, "kernel_rmse");
+  EXPECT_NE(line.find("--bin"), std::string::npos) << r.err;
+  EXPECT_NE(line.find("'-1'"), std::string::npos) << r.err;
 }
 
 std::string path_args(const std::string& field, const std::string& out) {

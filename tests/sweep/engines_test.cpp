@@ -147,7 +147,10 @@ TEST(SweepEngines, SnakemakeUnitsAndMergesEqualOneProcess) {
 TEST(SweepEngines, SlurmArrayJobAndMergeOnALocalCluster) {
   if (::geteuid() != 0 || sh("command -v slurmctld >/dev/null && command -v munged >/dev/null") != 0)
     GTEST_SKIP() << "needs root and slurm-wlm + munge (scripts/install-deps); CI runs scripts/slurm-smoke itself";
-  EXPECT_EQ(sh("scripts/slurm-smoke --build " + kBuild + " 2>&1 | tail -3"), 0);
+  // The script's own status (a pipe into tail would report tail's), its log shown on failure.
+  TempDir dir;
+  EXPECT_EQ(sh("scripts/slurm-smoke --build " + kBuild + " > " + dir.file("slurm.log") + " 2>&1"), 0)
+      << slurp(dir.file("slurm.log"));
 }
 
 }  // namespace
