@@ -33,6 +33,7 @@
 #include "safepath/io/hash.hpp"
 #include "safepath/plan/dubins.hpp"
 #include "safepath/plan/path_objective.hpp"
+#include "safepath/plan/position_buckets.hpp"
 
 namespace safepath::plan {
 namespace {
@@ -347,118 +348,37 @@ class GoalDisc : public ob::GoalSampleableRegion {
 
 // Nearest neighbours for a Dubins space, exact. OMPL's default for a
 // non-metric space is a linear scan (O(n) Dubins curves per rewire query,
-// which dominates RRT* at a few thousand nodes). Elements are bucketed by
+// which dominates RRT* at a few thousand nodes). PositionBuckets
+// (position_buckets.hpp, tested against brute force) buckets the elements by
 // position; since a Dubins curve is never shorter than the chord, the
-// Euclidean distance is a lower bound that prunes whole buckets and most
-// candidates before the curve is computed.
+// Euclidean distance prunes whole buckets and most candidates before the
+// curve is computed. This is its face as OMPL's NearestNeighbors.
 template <typename T>
-class PositionBuckets : public ompl::NearestNeighbors<T> {
+class OmplPositionBuckets : public ompl::NearestNeighbors<T> {
  public:
-  using PositionFn = std::function<field::Point(const T&)>;
-  PositionBuckets(PositionFn position, const field::Field& f, double bucket_m)
-      : position_(std::move(position)), x0_(f.x0()), y0_(f.y0()), b_(bucket_m) {
-    nx_ = std::max(1, static_cast<int>(std::ceil(f.width() / b_)));
-    ny_ = std::max(1, static_cast<int>(std::ceil(f.height() / b_)));
-    buckets_.resize(static_cast<std::size_t>(nx_) * ny_);
-  }
+  OmplPositionBuckets(typename PositionBuckets<T>::PositionFn position, const field::Field& f, double bucket_m)
+      : buckets_(std::move(position), [this](const T& a, const T& b) { return this->distFun_(a, b); }, f, bucket_m) {}
+  OmplPositionBuckets(const OmplPositionBuckets&) = delete;  // the distance refers to this object
+  OmplPositionBuckets& operator=(const OmplPositionBuckets&) = delete;
   bool reportsSortedResults() const override { return true; }
-  void clear() override {
-    for (auto& b : buckets_) b.clear();
-    all_.clear();
-  }
-  void add(const T& data) override {
-    const field::Point p = position_(data);
-    buckets_[bucket(bx(p.x), by(p.y))].push_back({data, p});
-    all_.push_back(data);
-  }
-  bool remove(const T& data) override {
-    const field::Point p = position_(data);
-    auto& v = buckets_[bucket(bx(p.x), by(p.y))];
-    for (std::size_t i = 0; i < v.size(); ++i)
-      if (v[i].data == data) {
-        v.erase(v.begin() + static_cast<long>(i));
-        all_.erase(std::find(all_.begin(), all_.end(), data));
-        return true;
-      }
-    return false;
-  }
+  void clear() override { buckets_.clear(); }
+  void add(const T& data) override { buckets_.add(data); }
+  bool remove(const T& data) override { return buckets_.remove(data); }
   T nearest(const T& data) const override {
     std::vector<T> nbh;
-    nearestK(data, 1, nbh);
+    buckets_.nearest_k(data, 1, nbh);
     if (nbh.empty()) throw ompl::Exception("No elements found in nearest neighbors data structure");
     return nbh.front();
   }
-  void nearestK(const T& data, std::size_t k, std::vector<T>& nbh) const override {
-    nbh.clear();
-    if (k == 0 || all_.empty()) return;
-    const field::Point q = position_(data);
-    const int cx = bx(q.x), cy = by(q.y);
-    std::vector<std::pair<double, T>> best;  // max-heap on distance, at most k
-    const int rings = std::max(nx_, ny_);
-    for (int ring = 0; ring <= rings; ++ring) {
-      // Every element in this ring or beyond is at least (ring - 1) buckets away.
-      const double lower = std::max(0, ring - 1) * b_;
-      if (best.size() == k && best.front().first <= lower) break;
-      for (int y = cy - ring; y <= cy + ring; ++y) {
-        if (y < 0 || y >= ny_) continue;
-        const bool edge_row = (y == cy - ring || y == cy + ring);
-        for (int x = cx - ring; x <= cx + ring; x += (edge_row || ring == 0) ? 1 : 2 * ring) {
-          if (x < 0 || x >= nx_) continue;
-          for (const Entry& e : buckets_[bucket(x, y)]) {
-            const double chord = std::hypot(e.p.x - q.x, e.p.y - q.y);
-            if (best.size() == k && chord > best.front().first) continue;
-            const double d = this->distFun_(e.data, data);
-            if (best.size() < k) {
-              best.push_back({d, e.data});
-              std::push_heap(best.begin(), best.end(), by_distance);
-            } else if (d < best.front().first) {
-              std::pop_heap(best.begin(), best.end(), by_distance);
-              best.back() = {d, e.data};
-              std::push_heap(best.begin(), best.end(), by_distance);
-            }
-          }
-        }
-      }
-    }
-    std::sort_heap(best.begin(), best.end(), by_distance);
-    for (const auto& e : best) nbh.push_back(e.second);
-  }
+  void nearestK(const T& data, std::size_t k, std::vector<T>& nbh) const override { buckets_.nearest_k(data, k, nbh); }
   void nearestR(const T& data, double radius, std::vector<T>& nbh) const override {
-    nbh.clear();
-    const field::Point q = position_(data);
-    const int x_lo = bx(q.x - radius), x_hi = bx(q.x + radius);
-    const int y_lo = by(q.y - radius), y_hi = by(q.y + radius);
-    std::vector<std::pair<double, T>> found;
-    for (int y = y_lo; y <= y_hi; ++y)
-      for (int x = x_lo; x <= x_hi; ++x)
-        for (const Entry& e : buckets_[bucket(x, y)]) {
-          if (std::hypot(e.p.x - q.x, e.p.y - q.y) > radius) continue;
-          const double d = this->distFun_(e.data, data);
-          if (d <= radius) found.push_back({d, e.data});
-        }
-    std::sort(found.begin(), found.end(), by_distance);
-    for (const auto& e : found) nbh.push_back(e.second);
+    buckets_.nearest_r(data, radius, nbh);
   }
-  std::size_t size() const override { return all_.size(); }
-  void list(std::vector<T>& data) const override { data = all_; }
+  std::size_t size() const override { return buckets_.size(); }
+  void list(std::vector<T>& data) const override { data = buckets_.elements(); }
 
  private:
-  struct Entry {
-    T data;
-    field::Point p;
-  };
-  // Ties broken by insertion-independent content would need more; distance
-  // then pointer order is deterministic within a run and matches OMPL's sort.
-  static bool by_distance(const std::pair<double, T>& a, const std::pair<double, T>& b) { return a.first < b.first; }
-  int bx(double x) const { return std::clamp(static_cast<int>(std::floor((x - x0_) / b_)), 0, nx_ - 1); }
-  int by(double y) const { return std::clamp(static_cast<int>(std::floor((y - y0_) / b_)), 0, ny_ - 1); }
-  std::size_t bucket(int x, int y) const { return static_cast<std::size_t>(y) * nx_ + x; }
-
-  PositionFn position_;
-  double x0_, y0_, b_;
-  int nx_ = 1, ny_ = 1;
-  std::vector<std::vector<Entry>> buckets_;
-  std::vector<T> all_;
+  PositionBuckets<T> buckets_;
 };
 
 // The tree path to the goal pose: tree state, then one exact Dubins curve.
@@ -477,7 +397,7 @@ class SeededRRTstar : public og::RRTstar {
   }
   void setup() override {
     if (!nn_)
-      nn_ = std::make_shared<PositionBuckets<Motion*>>(
+      nn_ = std::make_shared<OmplPositionBuckets<Motion*>>(
           [](Motion* const& m) { return pose_of(m->state).position(); }, field_, bucket_m_);
     og::RRTstar::setup();
   }
