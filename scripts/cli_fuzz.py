@@ -218,7 +218,10 @@ def write_fixtures(f, build):
 def non_finite_cells(folder, args):
     """(file, line, column, cell) of every NaN/Inf cell not documented as 'no value'."""
     found = []
-    for root, _, files in os.walk(folder):
+    for root, dirs, files in os.walk(folder):
+        # A unit file is rows of an assembled CSV without its header
+        # (io/unit_store.hpp): the assembled CSV, header and all, is read instead.
+        dirs[:] = [d for d in dirs if d != "units"]
         for name in files:
             if not name.endswith(".csv"):
                 continue
