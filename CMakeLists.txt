@@ -65,11 +65,11 @@ find_package(ompl REQUIRED)
 find_path(LBFGSPP_INCLUDE_DIR LBFGSB.h REQUIRED)
 # Dense linear algebra (the GP's Cholesky, inverse and large products) on
 # OpenBLAS, which carries LAPACK and picks its kernels for the CPU at run time
-# (lib/gp/lapack.cpp calls its Fortran interface directly, so one OpenBLAS
+# (lib/safepath/gp/linalg/lapack.cpp calls its Fortran interface directly, so one OpenBLAS
 # with one thread pool serves both BLAS and LAPACK calls).
 find_library(SAFEPATH_OPENBLAS NAMES openblas REQUIRED)
 # The real fields' .npz archives are zip files whose entries may be deflated
-# (lib/io/zip_archive.cpp inflates them with zlib).
+# (lib/safepath/io/zip_archive.cpp inflates them with zlib).
 find_package(ZLIB REQUIRED)
 
 # The library -----------------------------------------------------------------
@@ -77,12 +77,10 @@ find_package(ZLIB REQUIRED)
 # new kernel or planner is a new file and nothing else in the build changes.
 file(GLOB_RECURSE SAFEPATH_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/lib/*.cpp)
 add_library(safepath STATIC ${SAFEPATH_SOURCES})
-# Headers are included as "safepath/<concept>/<file>.hpp", so they cannot clash
-# with a user's own. In the build tree include/safepath is a link to lib/; an
-# installed tree has the headers themselves under include/safepath.
-set(SAFEPATH_BUILD_INCLUDE ${PROJECT_BINARY_DIR}/include)
-file(MAKE_DIRECTORY ${SAFEPATH_BUILD_INCLUDE})
-file(CREATE_LINK ${PROJECT_SOURCE_DIR}/lib ${SAFEPATH_BUILD_INCLUDE}/safepath SYMBOLIC)
+# Headers are included as "safepath/<module>/<file>.hpp", so they cannot clash
+# with a user's own: lib/ is the include root and lib/safepath/ the library, in
+# the source tree as in an installed one (include/safepath/).
+set(SAFEPATH_BUILD_INCLUDE ${PROJECT_SOURCE_DIR}/lib)
 target_include_directories(safepath PUBLIC
   $<BUILD_INTERFACE:${SAFEPATH_BUILD_INCLUDE}> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_include_directories(safepath SYSTEM PRIVATE ${LBFGSPP_INCLUDE_DIR} ${OMPL_INCLUDE_DIRS})
@@ -96,16 +94,16 @@ target_compile_options(safepath PRIVATE ${SAFEPATH_WARNINGS})
 # The nn kernel's pair loops vectorise only if sqrt may be inlined (no errno)
 # and the arcsine's selects may evaluate both sides (no trapping); neither
 # changes a result, and nothing in the library reads errno or FP traps.
-set_source_files_properties(${PROJECT_SOURCE_DIR}/lib/gp/kernels/nn.cpp
+set_source_files_properties(${PROJECT_SOURCE_DIR}/lib/safepath/gp/kernels/nn.cpp
   PROPERTIES COMPILE_OPTIONS "-fno-math-errno;-fno-trapping-math")
 # The small-block Cholesky's two forms (one block, blocks side by side) give
 # the same bits only if neither contracts a * b + c into an FMA (an option
 # such as SAFEPATH_NATIVE would allow it), so contraction is off there.
-set_source_files_properties(${PROJECT_SOURCE_DIR}/lib/gp/small_spd.cpp
+set_source_files_properties(${PROJECT_SOURCE_DIR}/lib/safepath/gp/linalg/small_spd.cpp
   PROPERTIES COMPILE_OPTIONS "-ffp-contract=off")
-# Unit provenance records (lib/io/unit_store.hpp) name the commit of this
+# Unit provenance records (lib/safepath/core/unit_store.hpp) name the commit of this
 # checkout, asked of git at run time (a configure-time commit would go stale).
-set_source_files_properties(${PROJECT_SOURCE_DIR}/lib/io/unit_store.cpp
+set_source_files_properties(${PROJECT_SOURCE_DIR}/lib/safepath/core/unit_store.cpp
   PROPERTIES COMPILE_DEFINITIONS SAFEPATH_LIBRARY_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 # Where load_scenario finds the ids a-f by default: the installed copy (the
 # drivers built here pass the tree's scenarios/ instead; docs in scenario.hpp).
@@ -168,8 +166,18 @@ endif()
 include(CMakePackageConfigHelpers)
 set(SAFEPATH_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/safepath)
 install(TARGETS safepath EXPORT safepathTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
-install(DIRECTORY ${PROJECT_SOURCE_DIR}/lib/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/safepath
-  FILES_MATCHING PATTERN "*.hpp" PATTERN "*.def" PATTERN "cli.hpp" EXCLUDE)
+# The public headers only: a header with a line "// safepath: internal" is the
+# library's own business and stays out (scripts/check-layers checks that no
+# public header includes one, and check-install compiles each installed header).
+file(GLOB_RECURSE SAFEPATH_HEADERS RELATIVE ${PROJECT_SOURCE_DIR}/lib CONFIGURE_DEPENDS
+  ${PROJECT_SOURCE_DIR}/lib/safepath/*.hpp ${PROJECT_SOURCE_DIR}/lib/safepath/*.def)
+foreach(header ${SAFEPATH_HEADERS})
+  file(STRINGS ${PROJECT_SOURCE_DIR}/lib/${header} internal REGEX "^// safepath: internal")
+  if(NOT internal)
+    get_filename_component(dir ${header} DIRECTORY)
+    install(FILES ${PROJECT_SOURCE_DIR}/lib/${header} DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/${dir})
+  endif()
+endforeach()
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/scenarios/ DESTINATION ${CMAKE_INSTALL_DATADIR}/safepath/scenarios)
 install(EXPORT safepathTargets NAMESPACE safepath:: DESTINATION ${SAFEPATH_CMAKE_DIR})
 configure_package_config_file(cmake/safepathConfig.cmake.in ${PROJECT_BINARY_DIR}/safepathConfig.cmake
@@ -186,6 +194,9 @@ if(SAFEPATH_BUILD_TESTS)
   add_test(NAME InstalledPackage.ConsumerFindsLinksAndPlans
            COMMAND ${PROJECT_SOURCE_DIR}/scripts/check-install ${PROJECT_BINARY_DIR})
   set_tests_properties(InstalledPackage.ConsumerFindsLinksAndPlans PROPERTIES LABELS install)
+  # The modules' order (core < io < ... < study < app): no include goes up.
+  add_test(NAME Layout.ModulesIncludeOnlyModulesBelowThem COMMAND ${PROJECT_SOURCE_DIR}/scripts/check-layers)
+  set_tests_properties(Layout.ModulesIncludeOnlyModulesBelowThem PROPERTIES LABELS "layout;unit")
 endif()
 
 # Fuzz targets (a separate clang build dir: scripts/fuzz) ----------------------

@@ -11,9 +11,9 @@
 #include <sstream>
 
 #include "safepath/field/angles.hpp"
-#include "safepath/io/cli.hpp"
+#include "safepath/app/cli.hpp"
 #include "safepath/io/csv.hpp"
-#include "safepath/io/error.hpp"
+#include "safepath/core/error.hpp"
 #include "safepath/plan/path_csv.hpp"
 #include "safepath/vessel/model.hpp"
 #include "safepath/vessel/simulator.hpp"

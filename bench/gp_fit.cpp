@@ -10,14 +10,14 @@
 #include <iostream>
 #include <sstream>
 
-#include "safepath/gp/gaussian_process.hpp"
-#include "safepath/gp/hyper_fit.hpp"
+#include "safepath/gp/exact/gaussian_process.hpp"
+#include "safepath/gp/fit/hyper_fit.hpp"
 #include "safepath/gp/inference.hpp"
 #include "safepath/gp/parallel.hpp"
 #include "safepath/gp/registry.hpp"
-#include "safepath/io/cli.hpp"
+#include "safepath/app/cli.hpp"
 #include "safepath/io/csv.hpp"
-#include "safepath/io/error.hpp"
+#include "safepath/core/error.hpp"
 
 using namespace safepath;
 

@@ -7,11 +7,11 @@
 
 #include "safepath/scenario/family.hpp"
 #include "safepath/gp/registry.hpp"
-#include "safepath/io/cli.hpp"
-#include "safepath/io/progress.hpp"
-#include "safepath/study/kernel_ranking.hpp"
-#include "safepath/study/kernel_study.hpp"
-#include "safepath/study/regret_summary.hpp"
+#include "safepath/app/cli.hpp"
+#include "safepath/core/progress.hpp"
+#include "safepath/study/analysis/kernel_ranking.hpp"
+#include "safepath/study/run/kernel_study.hpp"
+#include "safepath/study/analysis/regret_summary.hpp"
 
 using namespace safepath;
 

@@ -4,8 +4,8 @@
 #include <CLI/CLI.hpp>
 #include <iostream>
 
-#include "safepath/io/cli.hpp"
-#include "safepath/study/nn_sensitivity.hpp"
+#include "safepath/app/cli.hpp"
+#include "safepath/study/run/nn_sensitivity.hpp"
 
 using namespace safepath;
 

@@ -1,12 +1,12 @@
-// The path study's runs as OMPL benchmark logs (study/ompl_benchmark_log.hpp)
+// The path study's runs as OMPL benchmark logs (study/report/ompl_benchmark_log.hpp)
 // from an existing data folder, without rerunning the study: DATA/paths.csv
 // and DATA/paths_timing.csv -> DATA/ompl/<scenario>_alpha<alpha>.log, the same
 // bytes path_study writes. `make arena` runs it before ompl_benchmark_statistics.
 #include <CLI/CLI.hpp>
 #include <iostream>
 
-#include "safepath/io/cli.hpp"
-#include "safepath/study/ompl_benchmark_log.hpp"
+#include "safepath/app/cli.hpp"
+#include "safepath/study/report/ompl_benchmark_log.hpp"
 
 using namespace safepath;
 

@@ -7,13 +7,13 @@
 
 #include "safepath/scenario/family.hpp"
 #include "safepath/gp/registry.hpp"
-#include "safepath/io/cli.hpp"
-#include "safepath/io/progress.hpp"
-#include "safepath/io/text.hpp"
+#include "safepath/app/cli.hpp"
+#include "safepath/core/progress.hpp"
+#include "safepath/core/text.hpp"
 #include "safepath/plan/planner.hpp"
-#include "safepath/study/path_study.hpp"
-#include "safepath/study/path_sensitivity.hpp"
-#include "safepath/study/path_summary.hpp"
+#include "safepath/study/run/path_study.hpp"
+#include "safepath/study/run/path_sensitivity.hpp"
+#include "safepath/study/analysis/path_summary.hpp"
 
 using namespace safepath;
 

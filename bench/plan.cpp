@@ -1,6 +1,6 @@
 // plan: one safe-path planning run on a complexity field (.asc), writing the
-// path polyline and one row of path metrics. A thin driver over lib/plan and
-// lib/metrics; the path study runs the same functions in-process.
+// path polyline and one row of path metrics. A thin driver over lib/safepath/plan and
+// lib/safepath/metrics; the path study runs the same functions in-process.
 #include <CLI/CLI.hpp>
 
 #include <cmath>
@@ -12,9 +12,9 @@
 
 #include "safepath/field/angles.hpp"
 #include "safepath/field/esri_ascii.hpp"
-#include "safepath/io/cli.hpp"
+#include "safepath/app/cli.hpp"
 #include "safepath/io/csv.hpp"
-#include "safepath/io/error.hpp"
+#include "safepath/core/error.hpp"
 #include "safepath/metrics/path_metrics.hpp"
 #include "safepath/plan/cost_field.hpp"
 #include "safepath/plan/path_csv.hpp"

@@ -2,8 +2,8 @@
 #include <CLI/CLI.hpp>
 #include <iostream>
 
-#include "safepath/io/cli.hpp"
-#include "safepath/study/report.hpp"
+#include "safepath/app/cli.hpp"
+#include "safepath/study/report/report.hpp"
 
 int main(int argc, char** argv) {
   std::string dir = "reports";

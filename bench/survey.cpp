@@ -4,7 +4,7 @@
 #include <iostream>
 
 #include "safepath/field/esri_ascii.hpp"
-#include "safepath/io/cli.hpp"
+#include "safepath/app/cli.hpp"
 #include "safepath/io/csv.hpp"
 #include "safepath/scenario/scenario.hpp"
 #include "safepath/survey/lawnmower.hpp"

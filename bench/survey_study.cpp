@@ -7,13 +7,13 @@
 #include <iostream>
 #include <optional>
 
-#include "safepath/io/cli.hpp"
-#include "safepath/io/progress.hpp"
-#include "safepath/io/text.hpp"
+#include "safepath/app/cli.hpp"
+#include "safepath/core/progress.hpp"
+#include "safepath/core/text.hpp"
 #include "safepath/online/strategy.hpp"
 #include "safepath/scenario/family.hpp"
-#include "safepath/study/survey_study.hpp"
-#include "safepath/study/survey_summary.hpp"
+#include "safepath/study/run/survey_study.hpp"
+#include "safepath/study/analysis/survey_summary.hpp"
 
 using namespace safepath;
 

@@ -6,7 +6,7 @@
 #include <iostream>
 
 #include "safepath/field/angles.hpp"
-#include "safepath/io/cli.hpp"
+#include "safepath/app/cli.hpp"
 #include "safepath/io/csv.hpp"
 #include "safepath/vessel/model.hpp"
 #include "safepath/vessel/turning_circle.hpp"

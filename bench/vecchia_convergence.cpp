@@ -1,15 +1,15 @@
 // vecchia_convergence: the Vecchia GP against the exact one as the number of
 // neighbours m grows, on the complete binned survey of one scenario
-// (study/vecchia_convergence.hpp). Writes <out>/vecchia_convergence.csv and
+// (study/run/vecchia_convergence.hpp). Writes <out>/vecchia_convergence.csv and
 // <tables>/vecchia_convergence.md.
 #include <CLI/CLI.hpp>
 #include <iostream>
 
 #include "safepath/gp/parallel.hpp"
 #include "safepath/gp/registry.hpp"
-#include "safepath/io/cli.hpp"
+#include "safepath/app/cli.hpp"
 #include "safepath/scenario/scenario.hpp"
-#include "safepath/study/vecchia_convergence.hpp"
+#include "safepath/study/run/vecchia_convergence.hpp"
 
 using namespace safepath;
 

@@ -5,16 +5,16 @@
 set(SAFEPATH_FUZZ_FLAGS -fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=undefined
     -fno-omit-frame-pointer -g)
 add_library(safepath_readers STATIC
-  ${PROJECT_SOURCE_DIR}/lib/field/field.cpp
-  ${PROJECT_SOURCE_DIR}/lib/field/esri_ascii.cpp
-  ${PROJECT_SOURCE_DIR}/lib/io/atomic_file.cpp
-  ${PROJECT_SOURCE_DIR}/lib/io/csv.cpp
-  ${PROJECT_SOURCE_DIR}/lib/io/npz.cpp
-  ${PROJECT_SOURCE_DIR}/lib/io/zip_archive.cpp
-  ${PROJECT_SOURCE_DIR}/lib/scenario/scenario.cpp
-  ${PROJECT_SOURCE_DIR}/lib/scenario/generator.cpp
-  ${PROJECT_SOURCE_DIR}/lib/scenario/noise.cpp
-  ${PROJECT_SOURCE_DIR}/lib/plan/path_csv.cpp)
+  ${PROJECT_SOURCE_DIR}/lib/safepath/field/field.cpp
+  ${PROJECT_SOURCE_DIR}/lib/safepath/field/esri_ascii.cpp
+  ${PROJECT_SOURCE_DIR}/lib/safepath/core/atomic_file.cpp
+  ${PROJECT_SOURCE_DIR}/lib/safepath/io/csv.cpp
+  ${PROJECT_SOURCE_DIR}/lib/safepath/io/npz.cpp
+  ${PROJECT_SOURCE_DIR}/lib/safepath/io/zip_archive.cpp
+  ${PROJECT_SOURCE_DIR}/lib/safepath/scenario/scenario.cpp
+  ${PROJECT_SOURCE_DIR}/lib/safepath/scenario/generator.cpp
+  ${PROJECT_SOURCE_DIR}/lib/safepath/scenario/noise.cpp
+  ${PROJECT_SOURCE_DIR}/lib/safepath/plan/path_csv.cpp)
 target_include_directories(safepath_readers PUBLIC ${SAFEPATH_BUILD_INCLUDE})
 target_link_libraries(safepath_readers PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json ZLIB::ZLIB)
 target_compile_definitions(safepath_readers PRIVATE SAFEPATH_INSTALLED_SCENARIO_DIR="${PROJECT_SOURCE_DIR}/scenarios")

@@ -8,7 +8,7 @@
 #include <string>
 
 #include "safepath/field/esri_ascii.hpp"
-#include "safepath/io/error.hpp"
+#include "safepath/core/error.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   using namespace safepath;

@@ -7,7 +7,7 @@
 #include <string>
 
 #include "safepath/io/csv.hpp"
-#include "safepath/io/error.hpp"
+#include "safepath/core/error.hpp"
 
 namespace {
 

@@ -6,7 +6,7 @@
 #include <cstdlib>
 #include <string>
 
-#include "safepath/io/error.hpp"
+#include "safepath/core/error.hpp"
 #include "safepath/io/npz.hpp"
 #include "safepath/io/zip_archive.hpp"
 

@@ -5,7 +5,7 @@
 #include <cstdlib>
 #include <string>
 
-#include "safepath/io/error.hpp"
+#include "safepath/core/error.hpp"
 #include "safepath/plan/path_csv.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {

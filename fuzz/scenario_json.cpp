@@ -14,7 +14,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "safepath/io/error.hpp"
+#include "safepath/core/error.hpp"
 #include "safepath/scenario/scenario.hpp"
 
 namespace {

@@ -220,7 +220,7 @@ def non_finite_cells(folder, args):
     found = []
     for root, dirs, files in os.walk(folder):
         # A unit file is rows of an assembled CSV without its header
-        # (io/unit_store.hpp): the assembled CSV, header and all, is read instead.
+        # (core/unit_store.hpp): the assembled CSV, header and all, is read instead.
         dirs[:] = [d for d in dirs if d != "units"]
         for name in files:
             if not name.endswith(".csv"):

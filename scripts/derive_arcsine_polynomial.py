@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""Derives the polynomial behind lib/gp/arcsine.hpp.
+"""Derives the polynomial behind lib/safepath/gp/kernels/arcsine.hpp.
 
 asin(x) = x + x s P(s) with s = x^2. arcsine() only needs |x| <= sin(pi/8)
 (0 <= s <= sin^2(pi/8) = 0.146), where P is smooth, P(0) = 1/6, and a

@@ -1,5 +1,5 @@
 # The candidate kernel (the first of --kernels) against the best baseline,
-# field by field (lib/study/kernel_paired.hpp): one panel per quantity, one
+# field by field (lib/safepath/study/analysis/kernel_paired.hpp): one panel per quantity, one
 # dot per field at its difference candidate − baseline (jittered sideways;
 # blue below 0, the candidate better; red above, worse; grey equal), the
 # median difference as a thick line and 0 as a thin black one. Both

@@ -26,7 +26,7 @@ set style fill transparent solid 0.18 noborder
 # Kernels in the order they appear in the summary; known ones keep their colours.
 kernels = system(sprintf("awk -F, 'NR>1 && $1==\"%s\" && !seen[$2]++ {printf \"%%s \", $2}' %s", scenario, summary))
 color(k) = k eq 'se' ? '#d62728' : k eq 'matern3' ? '#1f77b4' : k eq 'matern5' ? '#2ca02c' : k eq 'nn' ? '#9467bd' : k eq 'matern_add' ? '#ff7f0e' : k eq 'matern1' ? '#8c564b' : '#17becf'
-# Legend text: the kernel's label (lib/gp/kernels.def, or derived for an
+# Legend text: the kernel's label (lib/safepath/gp/kernels.def, or derived for an
 # expression) from the kernel_labels.csv kernel_rmse writes beside the summary;
 # the kernel's name if there is none.
 if (!exists("labels")) labels = system(sprintf("dirname '%s'", summary)) . '/kernel_labels.csv'

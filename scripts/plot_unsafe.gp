@@ -27,7 +27,7 @@ distinct(c) = system(sprintf("awk -F, 'NR == 1 { for (i = 1; i <= NF; i++) col[$
 scenarios = distinct('scenario')
 kernels = distinct('kernel')
 color(k) = k eq 'se' ? '#d62728' : k eq 'matern3' ? '#1f77b4' : k eq 'matern5' ? '#2ca02c' : k eq 'nn' ? '#9467bd' : k eq 'matern_add' ? '#ff7f0e' : k eq 'matern1' ? '#8c564b' : '#17becf'
-# Legend text: the kernel's label (lib/gp/kernels.def, or derived for an
+# Legend text: the kernel's label (lib/safepath/gp/kernels.def, or derived for an
 # expression) from the kernel_labels.csv kernel_rmse writes beside the summary;
 # the kernel's name if there is none.
 if (!exists("labels")) labels = system(sprintf("dirname '%s'", summary)) . '/kernel_labels.csv'

@@ -8,7 +8,7 @@
 #include <string>
 
 #include "safepath/gp/parallel.hpp"
-#include "safepath/io/manifest.hpp"
+#include "safepath/app/manifest.hpp"
 
 namespace {
 

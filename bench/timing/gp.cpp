@@ -19,12 +19,12 @@
 #include <iostream>
 #include <string>
 
-#include "safepath/gp/gaussian_process.hpp"
-#include "safepath/gp/hyper_fit.hpp"
-#include "safepath/gp/lapack.hpp"
+#include "safepath/gp/exact/gaussian_process.hpp"
+#include "safepath/gp/fit/hyper_fit.hpp"
+#include "safepath/gp/linalg/lapack.hpp"
 #include "safepath/gp/parallel.hpp"
 #include "safepath/gp/registry.hpp"
-#include "safepath/io/error.hpp"
+#include "safepath/core/error.hpp"
 #include "safepath/survey/binning.hpp"
 #include "timing_data.hpp"
 
@@ -140,7 +140,7 @@ void BM_GradContract(benchmark::State& state, const std::string& kernel) {
 
 // One evaluation as the optimiser sees it: covariance, factorise, NLML,
 // gradient. On scattered points, or on 5 m bins, where a stationary kernel's
-// K and contraction go through the offset table (gp/offset_covariance.hpp).
+// K and contraction go through the offset table (gp/exact/offset_covariance.hpp).
 void BM_NlmlGradient(benchmark::State& state, const std::string& kernel, bool bins) {
   const Data d = bins ? timing::lattice_data(state.range(0)) : timing::uniform_data(state.range(0));
   GaussianProcess gp = make_gp(kernel);

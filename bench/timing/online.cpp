@@ -5,7 +5,7 @@
 // strategies' choice of the next leg among the candidates.
 #include <benchmark/benchmark.h>
 
-#include "safepath/gp/gaussian_process.hpp"
+#include "safepath/gp/exact/gaussian_process.hpp"
 #include "safepath/gp/registry.hpp"
 #include "safepath/online/candidates.hpp"
 #include "safepath/online/path_posterior.hpp"

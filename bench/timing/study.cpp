@@ -7,7 +7,7 @@
 
 #include <string>
 
-#include "safepath/gp/gp_model.hpp"
+#include "safepath/gp/fit/survey_model.hpp"
 #include "safepath/gp/registry.hpp"
 #include "timing_data.hpp"
 

@@ -10,7 +10,7 @@
 #include <random>
 #include <string>
 
-#include "safepath/gp/grid_prediction.hpp"
+#include "safepath/gp/exact/grid_prediction.hpp"
 
 namespace safepath::timing {
 

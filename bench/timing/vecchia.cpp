@@ -21,9 +21,9 @@
 #include <utility>
 #include <string>
 
-#include "safepath/gp/hyper_fit.hpp"
+#include "safepath/gp/fit/hyper_fit.hpp"
 #include "safepath/gp/registry.hpp"
-#include "safepath/gp/vecchia.hpp"
+#include "safepath/gp/vecchia/vecchia.hpp"
 #include "timing_data.hpp"
 
 namespace {

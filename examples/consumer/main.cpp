@@ -5,7 +5,7 @@
 #include <exception>
 
 #include "safepath/field/field.hpp"
-#include "safepath/gp/gp_model.hpp"
+#include "safepath/gp/fit/survey_model.hpp"
 #include "safepath/plan/astar.hpp"
 #include "safepath/plan/cost_field.hpp"
 #include "safepath/scenario/scenario.hpp"

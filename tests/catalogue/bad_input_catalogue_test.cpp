@@ -296,7 +296,7 @@ const std::vector<Case> kCatalogue = {
     {"negative_vessel_length", "follow", "--out {d}/out/t.csv --path {d}/path_good.csv --length -6", 2, {"--length: a number in [1, 1000], found '-6'"}},
 
     // Every flag, every value (issue 32; docs/design.md §5, Flags): the rules of
-    // the shared command-line layer (io/cli.hpp), for every driver alike.
+    // the shared command-line layer (app/cli.hpp), for every driver alike.
     // 1. A negative number never wraps around into an unsigned flag, nor does
     //    any spelling CLI11 would read otherwise (octal, hex, beyond 64 bits).
     {"seed_negative_study", "kernel_rmse", kKernelSmall + "--scenarios {d}/ok.asc --seeds -1", 2, {"--seeds: a whole number >= 0 (decimal digits, no sign), found '-1'"}},

@@ -2,7 +2,7 @@
 
 #include <gtest/gtest.h>
 
-#include "safepath/io/error.hpp"
+#include "safepath/core/error.hpp"
 #include "support/temp_dir.hpp"
 
 namespace safepath::field {

@@ -5,7 +5,7 @@
 #include <cmath>
 #include <functional>
 
-#include "safepath/io/error.hpp"
+#include "safepath/core/error.hpp"
 
 namespace safepath::field {
 namespace {

@@ -5,7 +5,7 @@
 #include <cmath>
 #include <random>
 
-#include "safepath/gp/arcsine.hpp"
+#include "safepath/gp/kernels/arcsine.hpp"
 #include "safepath/gp/registry.hpp"
 
 namespace safepath::gp {

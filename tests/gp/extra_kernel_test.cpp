@@ -14,11 +14,11 @@
 #include <sstream>
 
 #include "safepath/gp/composite.hpp"
-#include "safepath/gp/gaussian_process.hpp"
-#include "safepath/gp/hyper_fit.hpp"
+#include "safepath/gp/exact/gaussian_process.hpp"
+#include "safepath/gp/fit/hyper_fit.hpp"
 #include "safepath/gp/registry.hpp"
 #include "safepath/io/csv.hpp"
-#include "safepath/study/kernel_study.hpp"
+#include "safepath/study/run/kernel_study.hpp"
 #include "support/temp_dir.hpp"
 #include "test_support.hpp"
 

@@ -9,7 +9,7 @@
 #include <numeric>
 #include <tuple>
 
-#include "safepath/gp/gaussian_process.hpp"
+#include "safepath/gp/exact/gaussian_process.hpp"
 #include "safepath/gp/parallel.hpp"
 #include "safepath/gp/registry.hpp"
 #include "test_support.hpp"

@@ -8,10 +8,10 @@
 #include <filesystem>
 #include <fstream>
 
-#include "safepath/gp/gaussian_process.hpp"
-#include "safepath/gp/vecchia.hpp"
+#include "safepath/gp/exact/gaussian_process.hpp"
+#include "safepath/gp/vecchia/vecchia.hpp"
 #include "safepath/gp/registry.hpp"
-#include "safepath/io/atomic_file.hpp"
+#include "safepath/core/atomic_file.hpp"
 #include "safepath/io/csv.hpp"
 #include "test_support.hpp"
 

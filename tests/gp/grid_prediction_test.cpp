@@ -1,12 +1,12 @@
 // The offset-table grid mean must equal the ordinary exact computation at the
 // cell centres, for every stationary kernel and the lattices survey bins make.
-#include "safepath/gp/grid_prediction.hpp"
+#include "safepath/gp/exact/grid_prediction.hpp"
 
 #include <gtest/gtest.h>
 
 #include <random>
 
-#include "safepath/gp/gaussian_process.hpp"
+#include "safepath/gp/exact/gaussian_process.hpp"
 #include "safepath/gp/registry.hpp"
 #include "safepath/scenario/generator.hpp"
 #include "safepath/survey/lawnmower.hpp"

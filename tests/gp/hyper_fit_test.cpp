@@ -5,9 +5,9 @@
 #include <cmath>
 #include <set>
 
-#include "safepath/gp/gp_model.hpp"
-#include "safepath/gp/hyper_fit.hpp"
-#include "safepath/gp/refit_schedule.hpp"
+#include "safepath/gp/fit/survey_model.hpp"
+#include "safepath/gp/fit/hyper_fit.hpp"
+#include "safepath/gp/fit/refit_schedule.hpp"
 #include "safepath/gp/registry.hpp"
 #include "test_support.hpp"
 

@@ -6,13 +6,13 @@
 
 #include <cmath>
 
-#include "safepath/gp/cholesky.hpp"
-#include "safepath/gp/gaussian_process.hpp"
-#include "safepath/gp/gp_model.hpp"
-#include "safepath/gp/hyper_fit.hpp"
+#include "safepath/gp/linalg/cholesky.hpp"
+#include "safepath/gp/exact/gaussian_process.hpp"
+#include "safepath/gp/fit/survey_model.hpp"
+#include "safepath/gp/fit/hyper_fit.hpp"
 #include "safepath/gp/registry.hpp"
 #include "safepath/scenario/scenario.hpp"
-#include "safepath/study/surveyed_gp.hpp"
+#include "safepath/study/run/surveyed_gp.hpp"
 #include "test_support.hpp"
 
 namespace safepath::gp {

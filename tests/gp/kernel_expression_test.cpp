@@ -7,12 +7,12 @@
 #include <filesystem>
 
 #include "safepath/gp/composite.hpp"
-#include "safepath/gp/gaussian_process.hpp"
+#include "safepath/gp/exact/gaussian_process.hpp"
 #include "safepath/gp/registry.hpp"
-#include "safepath/io/atomic_file.hpp"
+#include "safepath/core/atomic_file.hpp"
 #include "safepath/io/csv.hpp"
-#include "safepath/io/error.hpp"
-#include "safepath/study/kernel_study.hpp"
+#include "safepath/core/error.hpp"
+#include "safepath/study/run/kernel_study.hpp"
 #include "support/temp_dir.hpp"
 #include "test_support.hpp"
 

@@ -10,7 +10,7 @@
 #include "safepath/gp/composite.hpp"
 #include "safepath/gp/parallel.hpp"
 #include "safepath/gp/registry.hpp"
-#include "safepath/io/error.hpp"
+#include "safepath/core/error.hpp"
 #include "test_support.hpp"
 
 namespace safepath::gp {

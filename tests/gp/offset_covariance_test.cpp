@@ -7,8 +7,8 @@
 #include <cmath>
 #include <random>
 
-#include "safepath/gp/gaussian_process.hpp"
-#include "safepath/gp/offset_covariance.hpp"
+#include "safepath/gp/exact/gaussian_process.hpp"
+#include "safepath/gp/exact/offset_covariance.hpp"
 #include "safepath/gp/parallel.hpp"
 #include "safepath/gp/registry.hpp"
 #include "test_support.hpp"

@@ -7,8 +7,8 @@
 #include <string>
 #include <vector>
 
-#include "safepath/gp/gaussian_process.hpp"
-#include "safepath/gp/hyper_fit.hpp"
+#include "safepath/gp/exact/gaussian_process.hpp"
+#include "safepath/gp/fit/hyper_fit.hpp"
 #include "safepath/gp/registry.hpp"
 #include "test_support.hpp"
 

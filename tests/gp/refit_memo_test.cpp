@@ -6,11 +6,11 @@
 #include <filesystem>
 #include <fstream>
 
-#include "safepath/gp/gp_model.hpp"
+#include "safepath/gp/fit/survey_model.hpp"
 #include "safepath/gp/parallel.hpp"
-#include "safepath/gp/refit_memo.hpp"
+#include "safepath/gp/fit/refit_memo.hpp"
 #include "safepath/gp/registry.hpp"
-#include "safepath/io/error.hpp"
+#include "safepath/core/error.hpp"
 #include "support/temp_dir.hpp"
 #include "test_support.hpp"
 

@@ -1,7 +1,7 @@
 // The small-block Cholesky and solves: the factor and solutions are right
 // (against Eigen), the lanes form gives every lane the one-block form's bits
 // exactly, and a pivot that is not positive is reported by both.
-#include "safepath/gp/small_spd.hpp"
+#include "safepath/gp/linalg/small_spd.hpp"
 
 #include <gtest/gtest.h>
 

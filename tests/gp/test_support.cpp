@@ -8,7 +8,7 @@
 #include <stdexcept>
 
 #include "safepath/gp/registry.hpp"
-#include "safepath/io/atomic_file.hpp"
+#include "safepath/core/atomic_file.hpp"
 #include "safepath/io/csv.hpp"
 
 namespace safepath::gp::testing {

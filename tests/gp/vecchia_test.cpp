@@ -10,13 +10,13 @@
 #include <limits>
 #include <numeric>
 
-#include "safepath/gp/gaussian_process.hpp"
-#include "safepath/gp/hyper_fit.hpp"
+#include "safepath/gp/exact/gaussian_process.hpp"
+#include "safepath/gp/fit/hyper_fit.hpp"
 #include "safepath/gp/inference.hpp"
 #include "safepath/gp/parallel.hpp"
 #include "safepath/gp/registry.hpp"
-#include "safepath/gp/offset_table.hpp"
-#include "safepath/gp/vecchia.hpp"
+#include "safepath/gp/exact/offset_table.hpp"
+#include "safepath/gp/vecchia/vecchia.hpp"
 #include "test_support.hpp"
 
 namespace safepath::gp {

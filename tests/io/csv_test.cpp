@@ -4,7 +4,7 @@
 
 #include <filesystem>
 
-#include "safepath/io/error.hpp"
+#include "safepath/core/error.hpp"
 #include "support/temp_dir.hpp"
 
 namespace safepath::io {

@@ -1,4 +1,4 @@
-#include "safepath/io/manifest.hpp"
+#include "safepath/app/manifest.hpp"
 
 #include <gtest/gtest.h>
 
@@ -9,7 +9,7 @@
 #include <regex>
 #include <thread>
 
-#include "safepath/io/unit_store.hpp"
+#include "safepath/core/unit_store.hpp"
 #include "safepath/scenario/scenario.hpp"
 #include "support/temp_dir.hpp"
 

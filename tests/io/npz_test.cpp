@@ -5,7 +5,7 @@
 #include <string>
 #include <vector>
 
-#include "safepath/io/error.hpp"
+#include "safepath/core/error.hpp"
 #include "support/temp_dir.hpp"
 
 namespace safepath::io {

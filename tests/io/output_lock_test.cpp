@@ -1,7 +1,7 @@
-// The output lock (io/output_lock.hpp, issue 32): a second run of a driver
+// The output lock (app/output_lock.hpp, issue 32): a second run of a driver
 // into a folder that a run holds is refused with one line, the lock goes
 // when the run ends, and a run that dies (kill -9) leaves no lock behind.
-#include "safepath/io/output_lock.hpp"
+#include "safepath/app/output_lock.hpp"
 
 #include <gtest/gtest.h>
 #include <signal.h>
@@ -12,7 +12,7 @@
 #include <sstream>
 #include <string>
 
-#include "safepath/io/error.hpp"
+#include "safepath/core/error.hpp"
 #include "support/temp_dir.hpp"
 
 namespace safepath::io {

@@ -7,9 +7,9 @@
 #include <set>
 #include <sstream>
 
-#include "safepath/gp/gaussian_process.hpp"
+#include "safepath/gp/exact/gaussian_process.hpp"
 #include "safepath/gp/registry.hpp"
-#include "safepath/io/error.hpp"
+#include "safepath/core/error.hpp"
 #include "safepath/online/belief.hpp"
 #include "safepath/online/online_run.hpp"
 #include "safepath/online/path_posterior.hpp"

@@ -8,7 +8,7 @@
 #include <limits>
 #include <vector>
 
-#include "safepath/io/error.hpp"
+#include "safepath/core/error.hpp"
 #include "plan/fixtures.hpp"
 
 namespace safepath::plan {

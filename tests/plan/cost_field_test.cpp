@@ -6,7 +6,7 @@
 #include <cmath>
 #include <limits>
 
-#include "safepath/io/error.hpp"
+#include "safepath/core/error.hpp"
 #include "plan/fixtures.hpp"
 
 namespace safepath::plan {

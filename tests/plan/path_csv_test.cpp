@@ -5,8 +5,8 @@
 
 #include <filesystem>
 
-#include "safepath/io/atomic_file.hpp"
-#include "safepath/io/error.hpp"
+#include "safepath/core/atomic_file.hpp"
+#include "safepath/core/error.hpp"
 
 namespace safepath::plan {
 namespace {

@@ -6,7 +6,7 @@
 #include <limits>
 #include <string>
 
-#include "safepath/io/error.hpp"
+#include "safepath/core/error.hpp"
 #include "safepath/metrics/path_metrics.hpp"
 #include "plan/fixtures.hpp"
 

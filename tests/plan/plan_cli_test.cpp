@@ -9,7 +9,7 @@
 #include <string>
 
 #include "safepath/field/esri_ascii.hpp"
-#include "safepath/io/atomic_file.hpp"
+#include "safepath/core/atomic_file.hpp"
 #include "safepath/io/csv.hpp"
 #include "plan/fixtures.hpp"
 

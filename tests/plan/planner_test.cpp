@@ -11,7 +11,7 @@
 #include <string>
 #include <thread>
 
-#include "safepath/io/error.hpp"
+#include "safepath/core/error.hpp"
 #include "safepath/plan/path_objective.hpp"
 #include "safepath/plan/rrtstar.hpp"
 #include "plan/fixtures.hpp"

@@ -4,7 +4,7 @@
 
 #include <cmath>
 
-#include "safepath/io/error.hpp"
+#include "safepath/core/error.hpp"
 #include "safepath/metrics/path_metrics.hpp"
 #include "plan/fixtures.hpp"
 

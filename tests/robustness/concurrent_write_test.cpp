@@ -10,7 +10,7 @@
 #include <thread>
 #include <vector>
 
-#include "safepath/io/atomic_file.hpp"
+#include "safepath/core/atomic_file.hpp"
 #include "support/temp_dir.hpp"
 
 namespace safepath::testing {

@@ -34,7 +34,7 @@ bool is_timing(const std::string& relative) {
   return relative.find("timing") != std::string::npos || relative.rfind("ompl/", 0) == 0;
 }
 bool is_temporary(const std::string& relative) { return relative.find(".tmp.") != std::string::npos; }
-// A killed run's output lock (io/output_lock.hpp): an empty file, unlocked by
+// A killed run's output lock (app/output_lock.hpp): an empty file, unlocked by
 // the kernel when the run died; not an output. The next run that ends removes it.
 bool is_lock_file(const std::string& relative) {
   return relative.size() > 6 && relative[0] == '.' && relative.compare(relative.size() - 5, 5, ".lock") == 0;

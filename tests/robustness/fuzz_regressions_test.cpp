@@ -8,7 +8,7 @@
 
 #include "safepath/field/esri_ascii.hpp"
 #include "safepath/io/csv.hpp"
-#include "safepath/io/error.hpp"
+#include "safepath/core/error.hpp"
 #include "safepath/plan/path_csv.hpp"
 #include "safepath/scenario/scenario.hpp"
 #include "support/temp_dir.hpp"

@@ -10,11 +10,11 @@
 #include <string>
 
 #include "safepath/field/esri_ascii.hpp"
-#include "safepath/gp/gaussian_process.hpp"
-#include "safepath/gp/hyper_fit.hpp"
+#include "safepath/gp/exact/gaussian_process.hpp"
+#include "safepath/gp/fit/hyper_fit.hpp"
 #include "safepath/gp/registry.hpp"
 #include "safepath/io/csv.hpp"
-#include "safepath/io/error.hpp"
+#include "safepath/core/error.hpp"
 #include "safepath/metrics/path_metrics.hpp"
 #include "safepath/plan/astar.hpp"
 #include "safepath/plan/cost_field.hpp"

@@ -5,7 +5,7 @@
 
 #include "safepath/field/esri_ascii.hpp"
 #include "safepath/field/resolution.hpp"
-#include "safepath/io/error.hpp"
+#include "safepath/core/error.hpp"
 #include "safepath/plan/astar.hpp"
 #include "safepath/plan/cost_field.hpp"
 #include "safepath/scenario/family.hpp"

@@ -1,4 +1,4 @@
-// Real-field recipes (lib/scenario/real_source.hpp) over the small .npz
+// Real-field recipes (lib/safepath/scenario/real_source.hpp) over the small .npz
 // fixtures of tests/data/npz: what a recipe makes, what an uninstalled package
 // gives, and every bad field named.
 #include "safepath/scenario/real_field.hpp"
@@ -9,7 +9,7 @@
 #include <cmath>
 #include <vector>
 
-#include "safepath/io/error.hpp"
+#include "safepath/core/error.hpp"
 #include "safepath/io/r_dataset.hpp"
 #include "support/temp_dir.hpp"
 

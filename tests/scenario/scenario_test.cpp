@@ -8,8 +8,8 @@
 #include <string>
 
 #include "safepath/field/esri_ascii.hpp"
-#include "safepath/io/atomic_file.hpp"
-#include "safepath/io/error.hpp"
+#include "safepath/core/atomic_file.hpp"
+#include "safepath/core/error.hpp"
 #include "safepath/scenario/generator.hpp"
 #include "support/temp_dir.hpp"
 

@@ -9,10 +9,10 @@
 #include <stdexcept>
 
 #include "safepath/io/csv.hpp"
-#include "safepath/io/error.hpp"
-#include "safepath/study/claims.hpp"
-#include "safepath/study/kernel_ranking.hpp"
-#include "safepath/study/path_summary.hpp"
+#include "safepath/core/error.hpp"
+#include "safepath/study/analysis/claims.hpp"
+#include "safepath/study/analysis/kernel_ranking.hpp"
+#include "safepath/study/analysis/path_summary.hpp"
 #include "support/temp_dir.hpp"
 
 namespace safepath::study {

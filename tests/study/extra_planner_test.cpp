@@ -9,11 +9,11 @@
 #include <cmath>
 
 #include "safepath/io/csv.hpp"
-#include "safepath/io/text.hpp"
+#include "safepath/core/text.hpp"
 #include "safepath/plan/path_objective.hpp"
 #include "safepath/plan/planner.hpp"
-#include "safepath/study/path_study.hpp"
-#include "safepath/study/path_summary.hpp"
+#include "safepath/study/run/path_study.hpp"
+#include "safepath/study/analysis/path_summary.hpp"
 #include "study/fixtures.hpp"
 #include "support/temp_dir.hpp"
 

@@ -1,10 +1,10 @@
 // Verdicts over fields (docs/design.md §4.7): rates, intervals, the undecided
 // verdict, exceptions counted apart, and fields that follow --fields.
-#include "safepath/study/field_verdicts.hpp"
+#include "safepath/study/analysis/field_verdicts.hpp"
 
 #include <gtest/gtest.h>
 
-#include "safepath/study/kernel_ranking.hpp"
+#include "safepath/study/analysis/kernel_ranking.hpp"
 
 namespace safepath::study {
 namespace {

@@ -12,8 +12,8 @@
 #include <vector>
 
 #include "safepath/io/csv.hpp"
-#include "safepath/study/kernel_paired.hpp"
-#include "safepath/study/kernel_regret.hpp"
+#include "safepath/study/analysis/kernel_paired.hpp"
+#include "safepath/study/run/kernel_regret.hpp"
 #include "study/fixtures.hpp"
 #include "support/temp_dir.hpp"
 

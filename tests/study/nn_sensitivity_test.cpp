@@ -7,12 +7,12 @@
 #include <map>
 #include <sstream>
 
-#include "safepath/gp/gp_model.hpp"
+#include "safepath/gp/fit/survey_model.hpp"
 #include "safepath/io/csv.hpp"
-#include "safepath/io/error.hpp"
+#include "safepath/core/error.hpp"
 #include "study/fixtures.hpp"
-#include "safepath/study/kernel_study.hpp"
-#include "safepath/study/nn_sensitivity.hpp"
+#include "safepath/study/run/kernel_study.hpp"
+#include "safepath/study/run/nn_sensitivity.hpp"
 #include "safepath/survey/lawnmower.hpp"
 #include "support/temp_dir.hpp"
 

@@ -1,4 +1,4 @@
-// The path study's OMPL benchmark logs (study/ompl_benchmark_log.hpp): one log
+// The path study's OMPL benchmark logs (study/report/ompl_benchmark_log.hpp): one log
 // per scenario × α with every planner the rows name, read back by OMPL's own
 // ompl_benchmark_statistics into SQLite, where every value must equal the
 // CSV cell it came from; byte-identical reruns; malformed rows rejected.
@@ -12,8 +12,8 @@
 #include <set>
 
 #include "safepath/io/csv.hpp"
-#include "safepath/io/error.hpp"
-#include "safepath/study/ompl_benchmark_log.hpp"
+#include "safepath/core/error.hpp"
+#include "safepath/study/report/ompl_benchmark_log.hpp"
 #include "study/fixtures.hpp"
 #include "support/temp_dir.hpp"
 

@@ -13,10 +13,10 @@
 
 #include "safepath/field/esri_ascii.hpp"
 #include "safepath/io/csv.hpp"
-#include "safepath/io/error.hpp"
+#include "safepath/core/error.hpp"
 #include "plan/fixtures.hpp"
-#include "safepath/study/kernel_regret.hpp"
-#include "safepath/study/regret_summary.hpp"
+#include "safepath/study/run/kernel_regret.hpp"
+#include "safepath/study/analysis/regret_summary.hpp"
 #include "study/fixtures.hpp"
 #include "support/temp_dir.hpp"
 

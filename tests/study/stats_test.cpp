@@ -12,8 +12,8 @@
 #include <random>
 #include <vector>
 
-#include "safepath/io/error.hpp"
-#include "safepath/study/stats.hpp"
+#include "safepath/core/error.hpp"
+#include "safepath/study/analysis/stats.hpp"
 
 namespace safepath::study {
 namespace {

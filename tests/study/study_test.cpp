@@ -10,11 +10,11 @@
 #include <fstream>
 
 #include "safepath/field/esri_ascii.hpp"
-#include "safepath/gp/refit_memo.hpp"
+#include "safepath/gp/fit/refit_memo.hpp"
 #include "safepath/io/csv.hpp"
-#include "safepath/study/kernel_ranking.hpp"
-#include "safepath/study/kernel_study.hpp"
-#include "safepath/study/path_summary.hpp"
+#include "safepath/study/analysis/kernel_ranking.hpp"
+#include "safepath/study/run/kernel_study.hpp"
+#include "safepath/study/analysis/path_summary.hpp"
 #include "study/fixtures.hpp"
 #include "support/temp_dir.hpp"
 

@@ -7,7 +7,7 @@
 #include <fstream>
 #include <sstream>
 
-#include "safepath/study/survey_summary.hpp"
+#include "safepath/study/analysis/survey_summary.hpp"
 #include "support/temp_dir.hpp"
 
 namespace safepath::study {

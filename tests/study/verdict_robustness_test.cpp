@@ -10,11 +10,11 @@
 #include <stdexcept>
 
 #include "safepath/io/csv.hpp"
-#include "safepath/io/error.hpp"
-#include "safepath/study/kernel_ranking.hpp"
-#include "safepath/study/path_summary.hpp"
-#include "safepath/study/report.hpp"
-#include "safepath/study/verdict_robustness.hpp"
+#include "safepath/core/error.hpp"
+#include "safepath/study/analysis/kernel_ranking.hpp"
+#include "safepath/study/analysis/path_summary.hpp"
+#include "safepath/study/report/report.hpp"
+#include "safepath/study/analysis/verdict_robustness.hpp"
 #include "support/temp_dir.hpp"
 
 namespace safepath::study {

@@ -5,7 +5,7 @@
 #include <cmath>
 #include <map>
 
-#include "safepath/io/error.hpp"
+#include "safepath/core/error.hpp"
 #include "safepath/scenario/generator.hpp"
 #include "support/temp_dir.hpp"
 

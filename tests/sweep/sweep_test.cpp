@@ -1,6 +1,6 @@
-// Sweeps (io/sweep.hpp): shards that cover every unit once, a merge that is
+// Sweeps (core/sweep.hpp): shards that cover every unit once, a merge that is
 // byte-identical to one process, and a merge that refuses missing or stale units.
-#include "safepath/io/sweep.hpp"
+#include "safepath/core/sweep.hpp"
 
 #include <gtest/gtest.h>
 
@@ -11,7 +11,7 @@
 #include <string>
 #include <vector>
 
-#include "safepath/io/error.hpp"
+#include "safepath/core/error.hpp"
 #include "support/temp_dir.hpp"
 
 namespace safepath {

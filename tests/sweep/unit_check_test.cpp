@@ -1,4 +1,4 @@
-// The stale-report check (--check-units, io/sweep.hpp; scripts/reproduce
+// The stale-report check (--check-units, core/sweep.hpp; scripts/reproduce
 // --check): a study forms its settings key and unit names by its own code and
 // compares them with the saved units, computing nothing.
 #include <gtest/gtest.h>
@@ -12,9 +12,9 @@
 #include <sstream>
 #include <string>
 
-#include "safepath/io/hash.hpp"
-#include "safepath/io/sweep.hpp"
-#include "safepath/io/unit_store.hpp"
+#include "safepath/core/hash.hpp"
+#include "safepath/core/sweep.hpp"
+#include "safepath/core/unit_store.hpp"
 #include "support/temp_dir.hpp"
 
 namespace safepath {

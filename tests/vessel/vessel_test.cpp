@@ -1,4 +1,4 @@
-// Physics and behaviour of the vessel simulator (lib/vessel/).
+// Physics and behaviour of the vessel simulator (lib/safepath/vessel/).
 #include <gtest/gtest.h>
 
 #include <Eigen/Eigenvalues>
@@ -13,7 +13,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
-#include "safepath/io/error.hpp"
+#include "safepath/core/error.hpp"
 #include "safepath/vessel/component_form.hpp"
 #include "safepath/vessel/controller.hpp"
 #include "safepath/vessel/guidance.hpp"

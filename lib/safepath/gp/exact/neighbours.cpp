@@ -1,0 +1,170 @@
+#include "safepath/gp/exact/neighbours.hpp"
+
+#include <algorithm>
+#include <nanoflann.hpp>
+#include <stdexcept>
+
+#include "safepath/gp/linalg/cholesky.hpp"
+#include "safepath/gp/parallel.hpp"
+
+namespace safepath::gp {
+
+struct NearestNeighbours::Tree {
+  struct Cloud {
+    std::vector<Point> pts;
+    std::size_t kdtree_get_point_count() const { return pts.size(); }
+    double kdtree_get_pt(std::size_t i, std::size_t dim) const { return pts[i][static_cast<Eigen::Index>(dim)]; }
+    template <class Box>
+    bool kdtree_get_bbox(Box&) const {
+      return false;
+    }
+  };
+  using Index = nanoflann::KDTreeSingleIndexAdaptor<nanoflann::L2_Simple_Adaptor<double, Cloud>, Cloud, 2, std::size_t>;
+
+  explicit Tree(const Eigen::MatrixXd& X) : cloud{to_points(X, "training inputs")}, index(2, cloud) {}
+  Cloud cloud;
+  Index index;
+};
+
+NearestNeighbours::NearestNeighbours(const Eigen::MatrixXd& X) : tree_(std::make_unique<Tree>(X)) {}
+NearestNeighbours::~NearestNeighbours() = default;
+
+const std::vector<Point>& NearestNeighbours::points() const { return tree_->cloud.pts; }
+
+std::vector<std::size_t> NearestNeighbours::nearest(const Point& q, std::size_t k) const {
+  const auto& pts = tree_->cloud.pts;
+  if (k == 0 || pts.empty()) return {};
+  auto by_position = [&pts](std::size_t a, std::size_t b) {
+    const Point &pa = pts[a], &pb = pts[b];
+    return pa[0] != pb[0] ? pa[0] < pb[0] : pa[1] != pb[1] ? pa[1] < pb[1] : a < b;
+  };
+  // One more than needed: if the (k+1)-th is farther than the k-th, the k
+  // nearest are one set whatever the order; only a tie across that edge
+  // needs every point as near as the k-th (nanoflann's radius is squared).
+  std::vector<std::size_t> idx(k + 1);
+  std::vector<double> d2(k + 1);
+  const double query[2] = {q[0], q[1]};
+  idx.resize(tree_->index.knnSearch(query, k + 1, idx.data(), d2.data()));
+  const std::size_t found = std::min(k, idx.size());
+  const double edge = d2[found - 1] * (1.0 + 1e-12) + 1e-300;
+  if (idx.size() > k && d2[k] <= edge) {
+    std::vector<std::pair<std::size_t, double>> within;
+    tree_->index.radiusSearch(query, edge, within, nanoflann::SearchParams(32, 0.0f, false));
+    std::sort(within.begin(), within.end(), [&](const auto& a, const auto& b) {
+      return a.second != b.second ? a.second < b.second : by_position(a.first, b.first);
+    });
+    idx.clear();
+    for (std::size_t i = 0; i < within.size() && idx.size() < k; ++i) idx.push_back(within[i].first);
+  } else {
+    idx.resize(found);
+  }
+  std::sort(idx.begin(), idx.end(), by_position);
+  return idx;
+}
+
+namespace {
+
+// One query's exact GP on its neighbours (rows `idx`, sorted by position):
+// K_y of the neighbours with the GP's noise and jitter, k(neighbours, q) and
+// their targets, factorised. Scratch for one thread, reused query after query.
+struct LocalSystem {
+  explicit LocalSystem(std::size_t k)
+      : Ky(static_cast<Eigen::Index>(k), static_cast<Eigen::Index>(k)),
+        ks(static_cast<Eigen::Index>(k)),
+        yl(static_cast<Eigen::Index>(k)) {}
+
+  void build(const Kernel& kernel, double sn2, double jitter, const std::vector<Point>& train,
+             const Eigen::VectorXd& y, const Point& q, const std::vector<std::size_t>& idx) {
+    const auto kk = static_cast<Eigen::Index>(idx.size());
+    for (Eigen::Index a = 0; a < kk; ++a) {
+      const Point& pa = train[idx[static_cast<std::size_t>(a)]];
+      yl[a] = y[static_cast<Eigen::Index>(idx[static_cast<std::size_t>(a)])];
+      ks[a] = kernel.value(pa, q);
+      for (Eigen::Index c = 0; c <= a; ++c) {
+        const double v = kernel.value(pa, train[idx[static_cast<std::size_t>(c)]]);
+        Ky(a, c) = v;
+        Ky(c, a) = v;
+      }
+      Ky(a, a) += sn2 + jitter;
+    }
+    chol = robust_cholesky(Ky, "local GP with kernel '" + kernel.name() + "'");
+  }
+  double mean() const { return ks.dot(chol.factor.solve(yl)); }
+
+  Eigen::MatrixXd Ky;
+  Eigen::VectorXd ks, yl;
+  CholeskyResult chol;
+};
+
+// body(q, local) for q in [0, m), in parallel blocks of 1024 queries, each
+// block with its own scratch.
+template <class Body>
+void for_each_query(Eigen::Index m, std::size_t k, const Body& body) {
+  const Eigen::Index width = 1024;
+  parallel_blocks(static_cast<std::size_t>((m + width - 1) / width), [&](std::size_t b) {
+    const Eigen::Index q0 = static_cast<Eigen::Index>(b) * width, q1 = std::min(m, q0 + width);
+    LocalSystem local(k);
+    for (Eigen::Index q = q0; q < q1; ++q) body(q, local);
+  });
+}
+
+}  // namespace
+
+void update_local_means(const Kernel& kernel, double sn2, double jitter, const NearestNeighbours& index,
+                        const Eigen::VectorXd& y, const std::vector<Point>& queries, std::size_t k,
+                        const std::vector<char>& stale, LocalMeans& out) {
+  const auto& train = index.points();
+  k = std::min(k, train.size());
+  const auto m = static_cast<Eigen::Index>(queries.size());
+  if (stale.empty()) {
+    out.mean.resize(m);
+    out.rows.assign(queries.size() * k, 0);
+    out.reach2.assign(queries.size(), 0.0);
+    out.k = k;
+  } else if (stale.size() != queries.size() || out.mean.size() != m || out.k != k) {
+    throw std::invalid_argument("update_local_means: the kept means are not of these queries");
+  }
+  for_each_query(m, k, [&](Eigen::Index qi, LocalSystem& local) {
+    const auto i = static_cast<std::size_t>(qi);
+    if (!stale.empty() && !stale[i]) return;
+    const Point& q = queries[i];
+    const auto idx = index.nearest(q, k);
+    local.build(kernel, sn2, jitter, train, y, q, idx);
+    out.mean[qi] = local.mean();
+    double reach2 = 0.0;
+    for (std::size_t a = 0; a < idx.size(); ++a) {
+      out.rows[i * k + a] = static_cast<std::uint32_t>(idx[a]);
+      reach2 = std::max(reach2, (train[idx[a]] - q).squaredNorm());
+    }
+    out.reach2[i] = reach2;
+  });
+}
+
+Prediction predict_from_neighbours(const Kernel& kernel, double sn2, double jitter, const NearestNeighbours& index,
+                                        const Eigen::VectorXd& y, const Eigen::MatrixXd& Xs, std::size_t k,
+                                        bool with_variance) {
+  const auto query = to_points(Xs, "query points");
+  const auto& train = index.points();
+  k = std::min(k, train.size());
+  const Eigen::Index m = Xs.rows();
+  Prediction out;
+  out.mean.resize(m);
+  if (with_variance) {
+    out.var_latent.resize(m);
+    out.var_noisy.resize(m);
+  }
+  for_each_query(m, k, [&](Eigen::Index qi, LocalSystem& local) {
+    const Point& q = query[static_cast<std::size_t>(qi)];
+    local.build(kernel, sn2, jitter, train, y, q, index.nearest(q, k));
+    out.mean[qi] = local.mean();
+    if (with_variance) {
+      const Eigen::VectorXd v = local.chol.factor.matrixL().solve(local.ks);
+      const double fs2 = std::max(0.0, kernel.value(q, q) - v.squaredNorm());
+      out.var_latent[qi] = fs2;
+      out.var_noisy[qi] = fs2 + sn2;
+    }
+  });
+  return out;
+}
+
+}  // namespace safepath::gp

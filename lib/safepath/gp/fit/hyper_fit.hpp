@@ -1,0 +1,57 @@
+#pragma once
+// Type-II maximum likelihood: minimise the NLML over the log hyperparameters
+// (kernel's and log sn) with L-BFGS-B (LBFGSpp) inside a box. docs/design.md §4.3: each
+// update may change every hyperparameter by at most 200 %, new in
+// [old/3, 3 old], i.e. the box +-log 3 around the current log values.
+#include <Eigen/Core>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "safepath/gp/linalg/cholesky.hpp"
+#include "safepath/gp/regression.hpp"
+
+namespace safepath::gp {
+
+struct FitOptions {
+  // Box half-width as a factor: new in [old / max_factor, old * max_factor].
+  // 0 (or any value <= 1) means no box (bounds +-1e3 in log space).
+  double max_factor = 3.0;
+  int max_iterations = 100;   // L-BFGS-B iterations
+  int max_evaluations = 300;  // NLML + gradient evaluations, including the start
+  double epsilon = 1e-5;      // projected-gradient tolerance (absolute)
+  double delta = 1e-10;       // relative NLML decrease tolerance
+};
+
+struct FitResult {
+  Eigen::VectorXd start;  // [kernel..., log sn] at the start
+  Eigen::VectorXd hyper;  // the best point found (never worse than the start)
+  Eigen::VectorXd lower, upper;
+  double start_nlml = 0.0;
+  double nlml = 0.0;
+  int evaluations = 0;
+  int failed_evaluations = 0;  // Cholesky failures met on the way (treated as +huge)
+  std::string stop;            // "converged", "iteration limit", "evaluation limit", or the solver's message
+};
+
+// Bounds around `log_hyper` for a given factor (see FitOptions::max_factor).
+void box_around(const Eigen::VectorXd& log_hyper, double max_factor, Eigen::VectorXd& lower, Eigen::VectorXd& upper);
+
+// Starts from model's current hyperparameters; returns the best point found,
+// even when LBFGSpp's line search throws. `model` itself is not changed.
+// Throws CholeskyError if not even the start point can be factorised.
+FitResult fit_hyperparameters(const Regression& model, const Eigen::MatrixXd& X, const Eigen::VectorXd& y,
+                              const FitOptions& options = {});
+
+// A seeded permutation of 0..n-1. Deterministic: a Fisher-Yates shuffle on
+// std::mt19937_64 with an explicit bounded transform, so no library
+// distribution is involved.
+std::vector<Eigen::Index> random_permutation(Eigen::Index n, std::uint64_t seed);
+// A seeded random half (floor(n/2), at least 1) of the row indices 0..n-1,
+// ascending: the first half of random_permutation(n, seed).
+std::vector<Eigen::Index> random_half(Eigen::Index n, std::uint64_t seed);
+// The rows of X and y at `rows`.
+Eigen::MatrixXd select_rows(const Eigen::MatrixXd& X, const std::vector<Eigen::Index>& rows);
+Eigen::VectorXd select_rows(const Eigen::VectorXd& y, const std::vector<Eigen::Index>& rows);
+
+}  // namespace safepath::gp

@@ -1,0 +1,159 @@
+#include "safepath/io/csv.hpp"
+
+#include <cmath>
+#include <cstdio>
+#include <sstream>
+
+#include "safepath/core/error.hpp"
+
+namespace safepath::io {
+
+std::string format_number(double value) {
+  if (std::isnan(value)) return "nan";
+  if (std::isinf(value)) return value > 0 ? "inf" : "-inf";
+  char buf[32];
+  // Shortest of %.15g / %.17g that reads back to the same double.
+  for (int precision : {15, 17}) {
+    std::snprintf(buf, sizeof buf, "%.*g", precision, value);
+    if (std::strtod(buf, nullptr) == value) break;
+  }
+  return buf;
+}
+
+namespace {
+
+std::vector<std::string> split_line(const std::string& line) {
+  std::vector<std::string> cells;
+  std::string cell;
+  std::istringstream ss(line);
+  while (std::getline(ss, cell, ',')) cells.push_back(cell);
+  if (!line.empty() && line.back() == ',') cells.emplace_back();
+  return cells;
+}
+
+std::string trim(const std::string& s) {
+  const auto b = s.find_first_not_of(" \t\r");
+  if (b == std::string::npos) return "";
+  const auto e = s.find_last_not_of(" \t\r");
+  return s.substr(b, e - b + 1);
+}
+
+bool parse_double(const std::string& text, double& out) {
+  if (text.empty()) return false;
+  char* end = nullptr;
+  out = std::strtod(text.c_str(), &end);
+  return end == text.c_str() + text.size();
+}
+
+}  // namespace
+
+std::size_t NumericTable::column_index(const std::string& name) const {
+  for (std::size_t i = 0; i < columns.size(); ++i)
+    if (columns[i] == name) return i;
+  throw InputError(source, "column '" + name + "'", "a header naming that column");
+}
+
+std::vector<double> NumericTable::column(const std::string& name) const {
+  const std::size_t c = column_index(name);
+  std::vector<double> out;
+  out.reserve(rows.size());
+  for (const auto& r : rows) out.push_back(r[c]);
+  return out;
+}
+
+NumericTable read_numeric_csv(const std::string& path, Header header, std::size_t expected_width) {
+  return parse_numeric_csv(read_file(path), path, header, expected_width);
+}
+
+NumericTable parse_numeric_csv(const std::string& text, const std::string& path, Header header,
+                               std::size_t expected_width) {
+  std::istringstream in(text);
+  NumericTable table;
+  table.source = path;
+  std::string line;
+  std::size_t line_no = 0;
+  bool first = true;
+  while (std::getline(in, line)) {
+    ++line_no;
+    if (trim(line).empty()) continue;
+    std::vector<std::string> cells = split_line(line);
+    for (auto& c : cells) c = trim(c);
+    if (first) {
+      first = false;
+      bool numeric = true;
+      double unused;
+      for (const auto& c : cells) numeric = numeric && parse_double(c, unused);
+      const bool is_header = header == Header::Present || (header == Header::Auto && !numeric);
+      if (is_header) {
+        table.columns = cells;
+        if (expected_width && cells.size() != expected_width)
+          throw InputError(path, "header (line 1)",
+                           std::to_string(expected_width) + " columns, found " + std::to_string(cells.size()));
+        continue;
+      }
+    }
+    const std::size_t width = table.rows.empty() ? (table.columns.empty() ? expected_width : table.columns.size())
+                                                 : table.rows.front().size();
+    if (width && cells.size() != width)
+      throw InputError(path, "line " + std::to_string(line_no),
+                       std::to_string(width) + " columns, found " + std::to_string(cells.size()));
+    std::vector<double> row(cells.size());
+    for (std::size_t c = 0; c < cells.size(); ++c) {
+      if (!parse_double(cells[c], row[c]))
+        throw InputError(path, "line " + std::to_string(line_no) + " column " + std::to_string(c + 1),
+                         "a number, found '" + cells[c] + "'");
+      if (!std::isfinite(row[c]))
+        throw InputError(path, "line " + std::to_string(line_no) + " column " + std::to_string(c + 1),
+                         "a finite number, found '" + cells[c] + "'");
+    }
+    table.rows.push_back(std::move(row));
+  }
+  return table;
+}
+
+std::size_t TextTable::column_index(const std::string& name) const {
+  for (std::size_t i = 0; i < columns.size(); ++i)
+    if (columns[i] == name) return i;
+  throw InputError(source, "column '" + name + "'", "a header naming that column");
+}
+
+TextTable read_text_csv(const std::string& path) { return parse_text_csv(read_file(path), path); }
+
+TextTable parse_text_csv(const std::string& text, const std::string& path) {
+  std::istringstream in(text);
+  TextTable table;
+  table.source = path;
+  std::string line;
+  std::size_t line_no = 0;
+  while (std::getline(in, line)) {
+    ++line_no;
+    if (trim(line).empty()) continue;
+    std::vector<std::string> cells = split_line(line);
+    for (auto& c : cells) c = trim(c);
+    if (table.columns.empty()) {
+      table.columns = std::move(cells);
+      continue;
+    }
+    if (cells.size() != table.columns.size())
+      throw InputError(path, "line " + std::to_string(line_no),
+                       std::to_string(table.columns.size()) + " columns, found " + std::to_string(cells.size()));
+    table.rows.push_back(std::move(cells));
+  }
+  if (table.columns.empty()) throw InputError(path, "header", "a header line");
+  return table;
+}
+
+CsvWriter::CsvWriter(std::string path, const std::vector<std::string>& header)
+    : out_(std::move(path)), width_(header.size()) {
+  write_row(header);
+}
+
+void CsvWriter::write_row(const std::vector<std::string>& cells) {
+  if (cells.size() != width_)
+    throw std::logic_error(out_.path() + ": CSV row has " + std::to_string(cells.size()) + " cells, header has " +
+                           std::to_string(width_));
+  for (std::size_t i = 0; i < cells.size(); ++i) out_.stream() << (i ? "," : "") << cells[i];
+  out_.stream() << '\n';
+}
+
+}  // namespace safepath::io

@@ -1,0 +1,73 @@
+#pragma once
+// One online survey (docs/design.md §4.11): the strategy picks a leg, the AUV
+// flies it, the GP is updated on everything seen, A* plans on the GP's mean
+// (alpha = 0.75, dilated 5 m, obstacles above 0.9, as the path study), and
+// the plan's posterior decides whether the safe path is known. The run never
+// reads the truth except through the sonar.
+#include <cstdint>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "safepath/field/field.hpp"
+#include "safepath/gp/fit/survey_model.hpp"
+#include "safepath/online/belief.hpp"
+#include "safepath/online/path_posterior.hpp"
+#include "safepath/online/stopping_rule.hpp"
+#include "safepath/plan/path.hpp"
+#include "safepath/survey/online_survey.hpp"
+
+namespace safepath::online {
+
+struct OnlineOptions {
+  std::string strategy = "path_aware";
+  std::string kernel = "matern3";
+  survey::SurveyConfig survey;  // its seed is the run's (sensor noise)
+  gp::GpModelOptions gp;        // its seed is set to the run's (refit halves)
+  double dilation_m = 5.0;           // the planners' (§4.4)
+  double obstacle_threshold = 0.9;   // the planners' (§4.4)
+  PosteriorOptions posterior;        // alpha, draws; its seed is derived per leg from the run's
+  StoppingRule rule;
+  // Obey the rule when the strategy says it stops (StrategyInfo::stops); false
+  // records the rule's statistics at every leg but flies on (the study's traces).
+  bool stop_at_rule = true;
+  double budget_m = 0.0;  // > 0: stop once the survey has flown this far (the last leg cut to fit)
+  // Hyperparameters are re-estimated after the first leg and then whenever
+  // the survey has flown this far since the last estimate: four lawnmower
+  // legs of a 256 m field, the distance of the paper's every-fourth-turn
+  // schedule, since online legs are shorter and more numerous than turns.
+  double refit_every_m = 1024.0;
+  std::uint64_t seed = 1;
+};
+
+// After each leg (and, for a belief ready before any data, before the first: legs = 0).
+struct OnlineStep {
+  int legs = 0;
+  double distance_m = 0.0, transit_m = 0.0;
+  bool planned = false;         // A* found a path on the GP's mean
+  plan::Path path;              // that path
+  // The plan's posterior (path_posterior.hpp; all 1 without a plan).
+  double crossing_probability = 1.0, path_crossing_probability = 1.0, relative_spread = 1.0;
+  bool refitted = false;
+  bool rule_met = false;
+  double seconds = 0.0;         // this step's GP update, plan and posterior
+};
+
+struct OnlineRun {
+  std::vector<OnlineStep> steps;
+  std::vector<survey::Leg> legs;
+  std::string end;  // "rule", "budget" or "exhausted" (the strategy had no leg left)
+};
+
+// `on_step` sees each step with the GP's predicted mean on the truth's grid
+// (unclamped) and the survey so far, e.g. to score the plan on the truth.
+using StepObserver = std::function<void(const OnlineStep&, const field::Field& predicted, const survey::OnlineSurvey&)>;
+
+// Launches at the scenario's start. The belief is a GpBelief of the
+// options' kernel unless one is given (it must outlive the call). Throws
+// io::InputError for an unknown strategy or kernel, a bad rule or a negative budget.
+OnlineRun run_online_survey(const field::Field& truth, const plan::Pose& start, const plan::Pose& goal,
+                            const OnlineOptions& options, const StepObserver& on_step = {},
+                            FieldBelief* belief = nullptr);
+
+}  // namespace safepath::online

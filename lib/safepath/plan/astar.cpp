@@ -1,0 +1,238 @@
+#include "safepath/plan/astar.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdint>
+#include <functional>
+#include <limits>
+#include <utility>
+#include <vector>
+
+#include "safepath/core/error.hpp"
+#include "safepath/plan/path_objective.hpp"
+
+namespace safepath::plan {
+namespace {
+
+struct Move {
+  int dc, dr;
+  // Cells that must be free besides the target (corner cells of a diagonal,
+  // crossed cells of a knight move), as offsets from the source.
+  int n_extra;
+  int ec[2], er[2];
+  bool extra_in_cost;  // knight moves integrate over the crossed cells too
+};
+
+std::vector<Move> moves_for(int connectivity) {
+  std::vector<Move> m;
+  for (int dr = -1; dr <= 1; ++dr)
+    for (int dc = -1; dc <= 1; ++dc) {
+      if (dc == 0 && dr == 0) continue;
+      if (dc != 0 && dr != 0)
+        m.push_back({dc, dr, 2, {dc, 0}, {0, dr}, false});
+      else
+        m.push_back({dc, dr, 0, {0, 0}, {0, 0}, false});
+    }
+  if (connectivity == 16) {
+    for (int sc : {-1, 1})
+      for (int sr : {-1, 1}) {
+        // (2, 1) crosses (1, 0) and (1, 1); (1, 2) crosses (0, 1) and (1, 1).
+        m.push_back({2 * sc, sr, 2, {sc, sc}, {0, sr}, true});
+        m.push_back({sc, 2 * sr, 2, {0, sc}, {sr, sr}, true});
+      }
+  }
+  return m;
+}
+
+// The edge cost of `m` from cell (uc, ur), both ends inside the grid and the
+// target free: L * (1 + alpha * mean c) over the move's cells (astar.hpp);
+// infinity when a cell beside or crossed by the move is blocked.
+inline double move_cost(const std::vector<double>& c, const std::vector<std::uint8_t>& blocked, int cols, int uc,
+                        int ur, const Move& m, double length, const PathObjective& objective) {
+  const std::int32_t u = ur * cols + uc, v = (ur + m.dr) * cols + (uc + m.dc);
+  double csum = c[u] + c[v];
+  double cnt = 2;
+  for (int e = 0; e < m.n_extra; ++e) {
+    const std::int32_t w = (ur + m.er[e]) * cols + (uc + m.ec[e]);  // lies between u and v: inside the grid
+    if (blocked[w]) return std::numeric_limits<double>::infinity();
+    if (m.extra_in_cost) {
+      csum += c[w];
+      cnt += 1;
+    }
+  }
+  return objective.grid_move(length, csum, cnt);
+}
+
+PathObjective check_options(const AStarOptions& options) {
+  PathObjective objective(options.alpha);
+  if (options.connectivity != 8 && options.connectivity != 16)
+    throw io::InputError("A*", "connectivity " + std::to_string(options.connectivity), "8 or 16");
+  return objective;
+}
+
+}  // namespace
+
+GridSearchResult astar_grid(const CostField& cost, int start_cell, int goal_cell, const AStarOptions& options) {
+  return astar_grid(cost, std::vector<int>{start_cell}, std::vector<int>{goal_cell}, options);
+}
+
+std::vector<int> endpoint_cells(const CostField& cost, const field::Point& p) {
+  const field::Field& f = cost.dilated();
+  const int c = f.col_of(p.x), r = f.row_of(p.y);
+  // On a cell's lower or left edge (exactly: the lattice coordinates are
+  // whole) the point also touches the cell below or to the left.
+  const bool on_col_edge = c > 0 && (p.x - f.x0()) / f.cell_size() == c;
+  const bool on_row_edge = r > 0 && (p.y - f.y0()) / f.cell_size() == r;
+  std::vector<int> cells;
+  for (int dr = 0; dr <= (on_row_edge ? 1 : 0); ++dr)
+    for (int dc = 0; dc <= (on_col_edge ? 1 : 0); ++dc)
+      if (!cost.is_obstacle(c - dc, r - dr)) cells.push_back(static_cast<int>(f.index(c - dc, r - dr)));
+  return cells;
+}
+
+GridSearchResult astar_grid(const CostField& cost, const std::vector<int>& start_cells,
+                            const std::vector<int>& goal_cells, const AStarOptions& options) {
+  const PathObjective objective = check_options(options);
+  const field::Field& f = cost.dilated();
+  const int cols = f.cols();
+  const int rows = f.rows();
+  const double cell = f.cell_size();
+  const std::vector<double>& c = f.values();
+  const std::vector<std::uint8_t>& blocked = cost.obstacle_mask();
+  const std::vector<Move> moves = moves_for(options.connectivity);
+  std::vector<double> move_len(moves.size());
+  for (std::size_t i = 0; i < moves.size(); ++i) move_len[i] = cell * std::hypot(moves[i].dc, moves[i].dr);
+
+  const std::size_t n = f.size();
+  if (start_cells.empty() || goal_cells.empty())
+    throw io::InputError("A*", "endpoint cells", "at least one free start and one free goal cell");
+  std::vector<std::uint8_t> is_goal(n, 0);
+  for (int g : goal_cells) is_goal[static_cast<std::size_t>(g)] = 1;
+  std::vector<double> gcost(n, std::numeric_limits<double>::infinity());
+  std::vector<std::int32_t> parent(n, -1);
+  std::vector<std::uint8_t> closed(n, 0);
+  using Entry = std::pair<double, std::int32_t>;  // (f = g + h, node)
+  std::vector<Entry> heap;
+  heap.reserve(1024);
+  // The distance to the nearest goal cell's centre: the least of consistent
+  // heuristics is consistent.
+  const auto heuristic = [&](int col, int row) {
+    double h = std::numeric_limits<double>::infinity();
+    for (int g : goal_cells) h = std::min(h, cell * std::hypot(double(col - g % cols), double(row - g / cols)));
+    return h;
+  };
+
+  GridSearchResult result;
+  for (int s : start_cells) {
+    gcost[s] = 0;
+    heap.push_back({heuristic(s % cols, s / cols), s});
+  }
+  std::make_heap(heap.begin(), heap.end(), std::greater<>());
+  std::int32_t g = -1;  // the goal cell reached
+  while (!heap.empty()) {
+    std::pop_heap(heap.begin(), heap.end(), std::greater<>());
+    const std::int32_t u = heap.back().second;
+    heap.pop_back();
+    if (closed[u]) continue;  // stale entry (lazy decrease-key)
+    closed[u] = 1;
+    ++result.expanded;
+    if (is_goal[u]) {
+      g = u;
+      break;
+    }
+    const int uc = u % cols, ur = u / cols;
+    for (std::size_t mi = 0; mi < moves.size(); ++mi) {
+      const Move& m = moves[mi];
+      const int vc = uc + m.dc, vr = ur + m.dr;
+      if (vc < 0 || vr < 0 || vc >= cols || vr >= rows) continue;
+      const std::int32_t v = vr * cols + vc;
+      if (blocked[v] || closed[v]) continue;
+      const double edge = move_cost(c, blocked, cols, uc, ur, m, move_len[mi], objective);
+      if (!std::isfinite(edge)) continue;
+      const double ng = gcost[u] + edge;
+      if (ng < gcost[v]) {
+        gcost[v] = ng;
+        parent[v] = u;
+        heap.push_back({ng + heuristic(vc, vr), v});
+        std::push_heap(heap.begin(), heap.end(), std::greater<>());
+      }
+    }
+  }
+  if (g >= 0) {
+    for (std::int32_t v = g; v != -1; v = parent[v]) result.cells.push_back(v);
+    std::reverse(result.cells.begin(), result.cells.end());
+    result.cost = gcost[g];
+  } else {
+    result.cost = std::numeric_limits<double>::infinity();
+  }
+  return result;
+}
+
+double astar_path_cost(const CostField& cost, const Path& path, const AStarOptions& options) {
+  const PathObjective objective = check_options(options);
+  const double inf = std::numeric_limits<double>::infinity();
+  if (path.size() < 2) return 0.0;
+  const field::Field& f = cost.dilated();
+  const int cols = f.cols();
+  const std::vector<Move> moves = moves_for(options.connectivity);
+  // The edge cost of one move between cells u and v (0 if the same cell).
+  const auto move = [&](int u, int v) {
+    if (u == v) return 0.0;
+    const int uc = u % cols, ur = u / cols, vc = v % cols, vr = v / cols;
+    const auto m = std::find_if(moves.begin(), moves.end(),
+                                [&](const Move& mv) { return mv.dc == vc - uc && mv.dr == vr - ur; });
+    if (m == moves.end() || cost.is_obstacle(vc, vr) || cost.is_obstacle(uc, ur)) return inf;
+    return move_cost(f.values(), cost.obstacle_mask(), cols, uc, ur, *m, f.cell_size() * std::hypot(m->dc, m->dr),
+                     objective);
+  };
+  // Interior vertices lie in their cells; each endpoint takes whichever of
+  // the free cells it touches continues the path most cheaply, as the search
+  // may start and end in any of them (endpoint_cells).
+  std::vector<int> interior;
+  for (std::size_t i = 1; i + 1 < path.size(); ++i) {
+    const int c = static_cast<int>(f.index(f.col_of(path[i].x), f.row_of(path[i].y)));
+    if (interior.empty() || interior.back() != c) interior.push_back(c);
+  }
+  const std::vector<int> starts = endpoint_cells(cost, path.front()), goals = endpoint_cells(cost, path.back());
+  const auto cheapest = [&](const std::vector<int>& from, const std::vector<int>& to) {
+    double b = inf;
+    for (int u : from)
+      for (int v : to) b = std::min(b, move(u, v));
+    return b;
+  };
+  if (interior.empty()) return cheapest(starts, goals);
+  double total = cheapest(starts, {interior.front()});
+  for (std::size_t i = 1; i < interior.size(); ++i) total += move(interior[i - 1], interior[i]);
+  return total + cheapest({interior.back()}, goals);
+}
+
+PlanResult plan_astar(const CostField& cost, const Pose& start, const Pose& goal, const AStarOptions& options) {
+  const auto t0 = std::chrono::steady_clock::now();
+  check_options(options);
+  check_endpoint(cost, start, "start");
+  check_endpoint(cost, goal, "goal");
+  const field::Field& f = cost.dilated();
+  const GridSearchResult grid =
+      astar_grid(cost, endpoint_cells(cost, start.position()), endpoint_cells(cost, goal.position()), options);
+
+  PlanResult result;
+  result.iterations = grid.expanded;
+  result.cost = grid.cost;
+  if (!grid.cells.empty()) {
+    // Exact endpoints replace the first and last cell centres. Each endpoint
+    // touches its cell, and the search stops at the first cell touching the
+    // goal, so the last segment runs with the last move (never back against it).
+    result.path.push_back(start.position());
+    for (std::size_t i = 1; i + 1 < grid.cells.size(); ++i)
+      result.path.push_back(f.cell_center(grid.cells[i] % f.cols(), grid.cells[i] / f.cols()));
+    result.path.push_back(goal.position());
+    result.status = PlanStatus::Solved;
+  } else {
+    result.status = PlanStatus::NoPath;
+  }
+  result.plan_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return result;
+}
+
+}  // namespace safepath::plan

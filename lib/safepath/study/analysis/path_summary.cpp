@@ -1,0 +1,669 @@
+#include "safepath/study/analysis/path_summary.hpp"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdio>
+#include <functional>
+#include <limits>
+#include <map>
+#include <sstream>
+#include <tuple>
+
+#include "safepath/core/atomic_file.hpp"
+#include "safepath/io/csv.hpp"
+#include "safepath/core/error.hpp"
+#include "safepath/core/text.hpp"
+#include "safepath/scenario/family.hpp"
+#include "safepath/scenario/generator.hpp"
+#include "safepath/study/run/path_study.hpp"
+#include "safepath/study/run/planning.hpp"
+#include "safepath/study/analysis/verdict_robustness.hpp"
+
+namespace safepath::study {
+
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+
+using io::fixed;
+using io::join;
+template <class T>
+void add_once(std::vector<T>& v, const T& x) {
+  if (std::find(v.begin(), v.end(), x) == v.end()) v.push_back(x);
+}
+
+using Key = std::tuple<std::string, std::string, double, std::string>;  // scenario, planner, alpha, phase
+
+// One data set's means (over all seeds, or one seed's rows) by key.
+struct Index {
+  std::map<Key, PathRecord> by_key;
+  std::vector<std::string> scenarios, planners;
+  std::vector<double> alphas;
+  // The record if some seed solved it, else nullptr.
+  const PathRecord* get(const std::string& s, const std::string& p, double a, const std::string& phase) const {
+    auto it = by_key.find({s, p, a, phase});
+    return it == by_key.end() || it->second.n == 0 ? nullptr : &it->second;
+  }
+  bool has_alpha(double a) const { return std::find(alphas.begin(), alphas.end(), a) != alphas.end(); }
+  bool has_planner(const std::string& p) const { return std::find(planners.begin(), planners.end(), p) != planners.end(); }
+};
+
+Index index(const std::vector<PathRecord>& means) {
+  Index ix;
+  for (const auto& r : means) {
+    ix.by_key[{r.scenario, r.planner, r.alpha, r.phase}] = r;
+    add_once(ix.scenarios, r.scenario);
+    add_once(ix.planners, r.planner);
+    add_once(ix.alphas, r.alpha);
+  }
+  std::sort(ix.alphas.begin(), ix.alphas.end());
+  return ix;
+}
+
+
+Spread spread(const std::vector<double>& v) {
+  Spread s;
+  if (v.empty()) return s;
+  s.sd = mean_sd(v).sd;
+  s.min = *std::min_element(v.begin(), v.end());
+  s.max = *std::max_element(v.begin(), v.end());
+  return s;
+}
+
+// "12.3 ± 0.4" with several seeds, "12.3" with one.
+std::string with_sd(double mean, const Spread& s, int n, int decimals = 1) {
+  if (!std::isfinite(mean)) return "–";
+  return format_mean_sd(MeanSd{mean, s.sd, static_cast<std::size_t>(n)}, decimals);
+}
+
+// The rows split by seed, seeds ascending.
+std::map<std::uint64_t, std::vector<PathRow>> by_seed(const std::vector<PathRow>& rows) {
+  std::map<std::uint64_t, std::vector<PathRow>> out;
+  for (const auto& r : rows) out[r.seed].push_back(r);
+  return out;
+}
+
+}  // namespace
+
+std::vector<PathRow> read_path_rows(const std::string& paths_csv) {
+  const io::TextTable t = io::read_text_csv(paths_csv);
+  const auto c = [&](const char* name) { return t.column_index(name); };
+  const auto cs = c("scenario"), cp = c("planner"), ca = c("alpha"), cseed = c("seed"), cph = c("phase"),
+             cl = c("length_m"), cg = c("complexity_gp"), ct = c("complexity_truth"), cc = c("cost"), cm = c("mean_c"),
+             cx = c("max_c"), cst = c("status");
+  std::vector<PathRow> out;
+  for (std::size_t i = 0; i < t.rows.size(); ++i) {
+    const auto& r = t.rows[i];
+    PathRow row;
+    row.scenario = r[cs], row.planner = r[cp], row.phase = r[cph], row.status = r[cst];
+    const std::string line = "line " + std::to_string(i + 2);
+    try {
+      row.alpha = std::stod(r[ca]);
+    } catch (const std::exception&) {
+      throw io::InputError(paths_csv, line + " alpha", "a number");
+    }
+    try {
+      std::size_t used = 0;
+      row.seed = std::stoull(r[cseed], &used);
+      if (used != r[cseed].size() || r[cseed].front() == '-') throw std::invalid_argument("seed");
+    } catch (const std::exception&) {
+      throw io::InputError(paths_csv, line + " seed", "a non-negative integer");
+    }
+    try {
+      double* metrics[6] = {&row.length_m, &row.complexity_gp, &row.complexity_truth, &row.cost, &row.mean_c, &row.max_c};
+      const std::size_t cols[6] = {cl, cg, ct, cc, cm, cx};
+      for (int k = 0; k < 6; ++k) *metrics[k] = std::stod(r[cols[k]]);
+    } catch (const std::exception&) {
+      throw io::InputError(paths_csv, line, "numbers (or nan) in the metric columns");
+    }
+    out.push_back(row);
+  }
+  return out;
+}
+
+std::vector<PathRecord> path_means(const std::vector<PathRow>& rows) {
+  std::vector<PathRecord> out;
+  std::map<Key, std::size_t> at;
+  // Per record, the solved seeds' values of the metrics the tables show with a spread.
+  std::vector<std::array<std::vector<double>, 4>> values;
+  for (const auto& r : rows) {
+    const Key key{r.scenario, r.planner, r.alpha, r.phase};
+    if (!at.count(key)) {
+      at[key] = out.size();
+      PathRecord rec;
+      rec.scenario = r.scenario, rec.planner = r.planner, rec.alpha = r.alpha, rec.phase = r.phase, rec.status = r.status;
+      out.push_back(rec);
+      values.emplace_back();
+    }
+    PathRecord& rec = out[at[key]];
+    if (!r.solved()) continue;  // unsolved: not in the means
+    rec.length_m += r.length_m, rec.complexity_gp += r.complexity_gp, rec.complexity_truth += r.complexity_truth;
+    rec.cost += r.cost, rec.mean_c += r.mean_c, rec.max_c += r.max_c;
+    auto& v = values[at[key]];
+    v[0].push_back(r.length_m), v[1].push_back(r.complexity_gp), v[2].push_back(r.complexity_truth), v[3].push_back(r.cost);
+    ++rec.n;
+    if (rec.n > 1 && rec.status != r.status) rec.status = "mixed";
+  }
+  for (std::size_t i = 0; i < out.size(); ++i) {
+    PathRecord& rec = out[i];
+    if (rec.n == 0) {
+      rec.length_m = rec.complexity_gp = rec.complexity_truth = rec.cost = rec.mean_c = rec.max_c = NAN;
+      continue;
+    }
+    rec.length_m /= rec.n, rec.complexity_gp /= rec.n, rec.complexity_truth /= rec.n, rec.cost /= rec.n;
+    rec.mean_c /= rec.n, rec.max_c /= rec.n;
+    rec.length_spread = spread(values[i][0]), rec.complexity_gp_spread = spread(values[i][1]);
+    rec.complexity_truth_spread = spread(values[i][2]), rec.cost_spread = spread(values[i][3]);
+  }
+  return out;
+}
+
+std::vector<PathRecord> read_path_means(const std::string& paths_csv) { return path_means(read_path_rows(paths_csv)); }
+
+namespace {
+
+// P1–P7 each evaluate one data set: the means over seeds or one seed's rows.
+// Each margin is positive exactly where the main part holds; all are
+// dimensionless (relative differences, fractions, or P2's normalised distance).
+
+const double kPaperAlpha = 0.75;
+const std::vector<std::string> kScenarios{"a", "b", "c", "d", "e", "f"};
+
+// Planned mean length and χ_GP over the scenarios this planner solved at every α
+// (the same scenarios at every α, so a run it missed does not bend the curve).
+struct Curve {
+  std::vector<double> length, chi;
+  std::size_t scenarios = 0;
+};
+Curve mean_curve(const Index& ix, const std::string& planner) {
+  std::vector<std::string> common;
+  for (const auto& s : ix.scenarios) {
+    bool all = true;
+    for (double a : ix.alphas) all = all && ix.get(s, planner, a, "planned");
+    if (all) common.push_back(s);
+  }
+  Curve c;
+  c.scenarios = common.size();
+  if (common.empty()) return c;
+  for (double a : ix.alphas) {
+    double l = 0, x = 0;
+    for (const auto& s : common) {
+      const PathRecord* r = ix.get(s, planner, a, "planned");
+      l += r->length_m, x += r->complexity_gp;
+    }
+    c.length.push_back(l / common.size()), c.chi.push_back(x / common.size());
+  }
+  return c;
+}
+
+// P1: Fig. 4's curves (means over scenarios), per planner, monotone within
+// `slack` (1 %). Margin: smallest over planners and successive α of
+// min(1 + slack − χ/χ_prev, l/l_prev − (1 − slack)). Per scenario-planner pair only in the finding.
+Evaluation p1(const Index& ix, double slack = kP1Slack) {
+  if (ix.alphas.size() < 2) return not_tested("needs several α");
+  const double up = 1 + slack, down = 1 - slack;
+  Evaluation e;
+  e.margin = kInf;
+  std::vector<std::string> monotone, not_monotone;
+  for (const auto& p : ix.planners) {
+    const Curve c = mean_curve(ix, p);
+    if (c.scenarios == 0) continue;
+    double m = kInf;
+    for (std::size_t i = 1; i < c.length.size(); ++i)
+      m = std::min({m, up - c.chi[i] / c.chi[i - 1], c.length[i] / c.length[i - 1] - down});
+    (m > 0 ? monotone : not_monotone).push_back(planner_title(p));
+    e.margin = std::min(e.margin, m);
+  }
+  if (monotone.empty() && not_monotone.empty()) return not_tested("needs a planner solved at every α");
+  std::size_t ok = 0, n = 0;
+  std::vector<std::string> broken;
+  for (const auto& s : ix.scenarios)
+    for (const auto& p : ix.planners) {
+      bool mono = true, any = false;
+      const PathRecord* prev = nullptr;
+      for (double a : ix.alphas) {
+        const PathRecord* r = ix.get(s, p, a, "planned");
+        if (!r) continue;
+        any = true;
+        if (prev && (r->complexity_gp > prev->complexity_gp * up || r->length_m < prev->length_m * down)) mono = false;
+        prev = r;
+      }
+      if (!any) continue;
+      ++n;
+      if (mono) ++ok;
+      else broken.push_back(s + " " + planner_title(p));
+    }
+  e.tested = true;
+  e.holds = not_monotone.empty();
+  e.found = "mean over scenarios monotone (within " + percent_label(slack) + ") for " + join(monotone) +
+            (not_monotone.empty() ? "" : ", not for " + join(not_monotone)) + "; per scenario-planner pair " +
+            count_of(ok, n) + (broken.empty() ? "" : ", not for: " + join(broken));
+  return e;
+}
+
+// P2: the knee of the mean (length, χ) curve: the α farthest from the chord, normalised axes.
+// Margin: smallest over planners of that distance at α = 0.75 minus the largest at any other α.
+Evaluation p2(const Index& ix) {
+  if (!ix.has_alpha(kPaperAlpha) || ix.alphas.size() < 3) return not_tested("needs α = 0.75 and at least 3 α");
+  const auto i075 = static_cast<std::size_t>(std::find(ix.alphas.begin(), ix.alphas.end(), kPaperAlpha) - ix.alphas.begin());
+  Evaluation e;
+  e.margin = kInf;
+  std::vector<std::string> knees;
+  for (const auto& p : ix.planners) {
+    const Curve c = mean_curve(ix, p);
+    if (c.scenarios == 0) continue;
+    const double l0 = c.length.front(), l1 = c.length.back(), x0 = c.chi.front(), x1 = c.chi.back();
+    std::vector<double> d;
+    for (std::size_t i = 0; i < c.length.size(); ++i) {
+      const double u = (l1 != l0) ? (c.length[i] - l0) / (l1 - l0) : 0, w = (x1 != x0) ? (c.chi[i] - x0) / (x1 - x0) : 0;
+      d.push_back(std::abs(u - w) / std::sqrt(2.0));  // distance to the chord from (0,0) to (1,1)
+    }
+    const auto knee = static_cast<std::size_t>(std::max_element(d.begin(), d.end()) - d.begin());
+    knees.push_back(std::string(planner_title(p)) + ": α = " + alpha_label(ix.alphas[knee]));
+    double other = -kInf;
+    for (std::size_t i = 0; i < d.size(); ++i)
+      if (i != i075) other = std::max(other, d[i]);
+    e.margin = std::min(e.margin, d[i075] - other);
+  }
+  if (knees.empty()) return not_tested("needs a planner solved at every α");
+  e.tested = true;
+  e.holds = e.margin > 0;
+  e.found = "knee (farthest from the chord of mean length vs mean χ) at " + join(knees);
+  return e;
+}
+
+bool planners_at_075(const Index& ix) {
+  return ix.has_alpha(kPaperAlpha) && ix.has_planner("astar") && ix.has_planner("rrtstar");
+}
+
+// P3: planned length at α = 0.75, RRT* above A* in c–f; exceptions a and b.
+// Margin: smallest over c–f of (RRT* length − A*'s) / A*'s.
+Evaluation p3(const Index& ix) {
+  if (!planners_at_075(ix)) return not_tested("needs A*, RRT* and α = 0.75");
+  std::vector<std::string> longer;
+  std::map<std::string, double> excess;  // (RRT* − A*) / A*
+  for (const auto& s : kScenarios) {
+    auto* a = ix.get(s, "astar", kPaperAlpha, "planned");
+    auto* r = ix.get(s, "rrtstar", kPaperAlpha, "planned");
+    if (!a || !r) return not_tested("needs solved A* and RRT* paths in scenarios a–f");
+    excess[s] = (r->length_m - a->length_m) / a->length_m;
+    if (excess[s] > 0) longer.push_back(s);
+  }
+  Evaluation e;
+  e.tested = true;
+  e.margin = std::min({excess["c"], excess["d"], excess["e"], excess["f"]});
+  e.holds = e.margin > 0;
+  e.exception_as_stated = excess["a"] <= 0 && excess["b"] <= 0;
+  e.found = "RRT* longer than A* (planned, α = 0.75) in " + join(longer) + " (" + count_of(longer.size(), kScenarios.size()) + ")";
+  return e;
+}
+
+// P4: planned cost in c at α = 0.75; "clearly" read as at least `clearly` (5 %) lower.
+// Margin: ((1 − clearly) · RRT* cost − A* cost) / RRT* cost.
+Evaluation p4(const Index& ix, double clearly = kP4Clearly) {
+  if (!planners_at_075(ix)) return not_tested("needs A*, RRT* and α = 0.75");
+  auto* a = ix.get("c", "astar", kPaperAlpha, "planned");
+  auto* r = ix.get("c", "rrtstar", kPaperAlpha, "planned");
+  if (!a || !r) return not_tested("needs solved A* and RRT* paths in scenario c");
+  Evaluation e;
+  e.tested = true;
+  e.margin = ((1 - clearly) * r->cost - a->cost) / r->cost;
+  e.holds = e.margin > 0;
+  const double below = (r->cost - a->cost) / r->cost;
+  e.found = "in c A* cost " + fixed(a->cost, 1) + ", RRT* " + fixed(r->cost, 1) + ": A* " + fixed(100 * std::abs(below), 1) +
+            (below >= 0 ? " % below" : " % above") + " RRT* (clearly: at least " + percent_label(clearly) + " below)";
+  return e;
+}
+
+// Executed against planned at α = 0.75, over the scenario-planner pairs with both;
+// "longer", "costlier" and "χ rises" count a pair when the executed value
+// exceeds the planned one by more than the fraction `gap` (kExecutedGap: any excess).
+struct ExecutedGaps {
+  std::size_t pairs = 0, longer_costlier = 0, chi_up = 0;
+  std::map<std::string, MeanSd> cost_gap, chi_change;  // per planner: |Δg|/g_plan, Δχ/χ_plan
+};
+ExecutedGaps executed_gaps(const Index& ix, double gap = kExecutedGap) {
+  const double above = 1 + gap;
+  ExecutedGaps g;
+  std::map<std::string, std::vector<double>> cost, chi;
+  for (const auto& s : ix.scenarios)
+    for (const auto& p : ix.planners) {
+      auto* pl = ix.get(s, p, kPaperAlpha, "planned");
+      auto* ex = ix.get(s, p, kPaperAlpha, "executed");
+      if (!pl || !ex) continue;
+      ++g.pairs;
+      g.longer_costlier += ex->length_m > pl->length_m * above && ex->cost > pl->cost * above;
+      g.chi_up += ex->complexity_gp > pl->complexity_gp * above;
+      cost[p].push_back(std::abs(ex->cost - pl->cost) / pl->cost);
+      chi[p].push_back((ex->complexity_gp - pl->complexity_gp) / std::max(pl->complexity_gp, 1e-9));
+    }
+  for (const auto& [p, v] : cost) g.cost_gap[p] = mean_sd(v);
+  for (const auto& [p, v] : chi) g.chi_change[p] = mean_sd(v);
+  return g;
+}
+
+double fraction(std::size_t k, std::size_t n) { return static_cast<double>(k) / static_cast<double>(n); }
+
+// " by more than 0.5 %" in a finding, nothing at the headline's any excess.
+std::string by_more_than(double gap) { return gap > 0 ? " by more than " + percent_label(gap) : ""; }
+
+// P5. Margin: fraction of pairs whose executed path is both longer and costlier, − 0.5.
+Evaluation p5(const Index& ix, double gap = kExecutedGap) {
+  if (!ix.has_alpha(kPaperAlpha)) return not_tested("needs α = 0.75");
+  const ExecutedGaps g = executed_gaps(ix, gap);
+  if (g.pairs == 0) return not_tested("needs planned and executed paths at α = 0.75");
+  Evaluation e;
+  e.tested = true;
+  e.margin = fraction(g.longer_costlier, g.pairs) - 0.5;
+  e.holds = e.margin > 0;
+  e.found = "executed both longer and costlier" + by_more_than(gap) + " for " + count_of(g.longer_costlier, g.pairs) +
+            " scenario-planner pairs";
+  return e;
+}
+
+bool both_planners(const ExecutedGaps& g) { return g.cost_gap.count("astar") && g.cost_gap.count("rrtstar"); }
+
+// P6. Margin: A*'s mean |g_exec − g_plan|/g_plan − RRT*'s.
+Evaluation p6(const Index& ix) {
+  if (!ix.has_alpha(kPaperAlpha)) return not_tested("needs α = 0.75");
+  const ExecutedGaps g = executed_gaps(ix);
+  if (!both_planners(g)) return not_tested("needs planned and executed paths of both planners at α = 0.75");
+  const double ga = g.cost_gap.at("astar").mean, gr = g.cost_gap.at("rrtstar").mean;
+  Evaluation e;
+  e.tested = true;
+  e.margin = ga - gr;
+  e.holds = e.margin > 0;
+  e.found = "mean absolute executed-vs-planned cost difference: A* " + fixed(100 * ga, 2) + " %, RRT* " + fixed(100 * gr, 2) + " %";
+  return e;
+}
+
+// P7: χ rises (by more than `gap`) in most pairs, and its mean relative rise is
+// larger for A*. Margin: the smaller of (fraction of pairs whose executed χ
+// exceeds planned − 0.5) and (A*'s mean relative χ rise − RRT*'s), both
+// fractions, so that it is positive exactly where both parts hold.
+Evaluation p7(const Index& ix, double gap = kExecutedGap) {
+  if (!ix.has_alpha(kPaperAlpha)) return not_tested("needs α = 0.75");
+  const ExecutedGaps g = executed_gaps(ix, gap);
+  if (!both_planners(g)) return not_tested("needs planned and executed paths of both planners at α = 0.75");
+  const double ca = g.chi_change.at("astar").mean, cr = g.chi_change.at("rrtstar").mean;
+  Evaluation e;
+  e.tested = true;
+  e.margin = std::min(fraction(g.chi_up, g.pairs) - 0.5, ca - cr);
+  e.holds = e.margin > 0;
+  e.found = "executed χ above planned" + by_more_than(gap) + " for " + count_of(g.chi_up, g.pairs) +
+            " pairs; mean change A* " + fixed(100 * ca, 2) +
+            " %, RRT* " + fixed(100 * cr, 2) + " %";
+  return e;
+}
+
+struct PathClaim {
+  Claim claim;
+  Evaluation (*evaluate)(const Index&);
+};
+
+const std::vector<PathClaim>& path_claims() {
+  static const std::vector<PathClaim> claims{
+      {{"P1", "as α grows, accumulated complexity falls and length rises (Fig. 4: means over scenarios)",
+        "smallest over planners and successive α of min(" + io::format_number(1 + kP1Slack) + " − χ/χ_prev, l/l_prev − " +
+            io::format_number(1 - kP1Slack) + ") on the mean planned curve (positive: monotone within " +
+            percent_label(kP1Slack) + ")"},
+       [](const Index& ix) { return p1(ix); }},
+      {{"P2", "α = 0.75 lies near the knee of that trade-off",
+        "smallest over planners of the distance of α = 0.75 from the chord (normalised mean length vs mean χ) "
+        "minus the largest distance of any other α"},
+       p2},
+      {{"P3",
+        "RRT* paths are longer than A* paths in scenarios c–f; \"four of the scenarios\" (conclusion) implies not "
+        "in a and b (exceptions: a, b)",
+        "smallest over c–f of (RRT* planned length − A*'s) / A*'s at α = 0.75"},
+       p3},
+      {{"P4", "in scenario c, A* has clearly lower cost than RRT* (α = 0.75)",
+        "(" + io::format_number(1 - kP4Clearly) + " · RRT* planned cost − A*'s) / RRT*'s in c at α = 0.75 (clearly: at least " +
+            percent_label(kP4Clearly) + " lower)"},
+       [](const Index& ix) { return p4(ix); }},
+      {{"P5", "executed paths are longer and costlier than planned ones in most scenarios",
+        "fraction of scenario-planner pairs at α = 0.75 whose executed path is both longer and costlier than "
+        "planned, − 0.5"},
+       [](const Index& ix) { return p5(ix); }},
+      {{"P6", "the planned-vs-executed difference is smaller for RRT* than for A*",
+        "A*'s mean |g_exec − g_plan| / g_plan − RRT*'s at α = 0.75"},
+       p6},
+      {{"P7", "executed accumulated complexity exceeds planned, most for A*",
+        "the smaller of (fraction of pairs at α = 0.75 whose executed χ exceeds planned − 0.5) and (A*'s mean "
+        "(χ_exec − χ_plan) / χ_plan − RRT*'s)"},
+       [](const Index& ix) { return p7(ix); }},
+  };
+  return claims;
+}
+
+// The named claims, each judged on the means over seeds and on every seed alone.
+std::vector<ClaimCheck> judge_path_claims(const std::vector<PathRow>& rows, const std::vector<std::string>& ids) {
+  const Index means = index(path_means(rows));
+  std::vector<Index> seeds;
+  for (const auto& [seed, rs] : by_seed(rows)) seeds.push_back(index(path_means(rs)));
+  std::vector<ClaimCheck> out;
+  for (const auto& pc : path_claims()) {
+    if (std::find(ids.begin(), ids.end(), pc.claim.id) == ids.end()) continue;
+    std::vector<Evaluation> on_seeds;
+    for (const auto& ix : seeds) on_seeds.push_back(pc.evaluate(ix));
+    out.push_back(judge(pc.claim, pc.evaluate(means), on_seeds));
+  }
+  return out;
+}
+
+}  // namespace
+
+std::vector<ClaimCheck> check_path_claims(const std::vector<PathRow>& rows) {
+  return judge_path_claims(rows, {"P1", "P2", "P3", "P4", "P5", "P6", "P7"});
+}
+
+std::vector<FieldOutcome> path_field_outcomes(const std::vector<PathRow>& rows, scenario::FieldMode fields) {
+  std::vector<FieldOutcome> out;
+  for (const auto& [field, field_rows] : rows_by_field(rows, fields)) {
+    const Index ix = index(path_means(field_rows));  // one scenario: this field
+    const std::string& sc = ix.scenarios.front();
+    auto add = [&](const char* claim, FieldRole role, const Evaluation& e) {
+      if (e.tested) out.push_back({claim, sc, field, role, e.holds});
+    };
+    add("P1", FieldRole::Claimed, p1(ix));
+    add("P2", FieldRole::Claimed, p2(ix));
+    // P3 names the families: longer in c-f, not in a and b; of other fields it says nothing.
+    if (scenario::is_family(sc) && planners_at_075(ix)) {
+      auto* a = ix.get(sc, "astar", kPaperAlpha, "planned");
+      auto* r = ix.get(sc, "rrtstar", kPaperAlpha, "planned");
+      if (a && r) {
+        Evaluation e;
+        e.tested = true;
+        e.holds = r->length_m > a->length_m;
+        add("P3", sc == "a" || sc == "b" ? FieldRole::Exception : FieldRole::Claimed, e);
+      }
+    }
+    if (sc == "c") add("P4", FieldRole::Claimed, p4(ix));  // P4 speaks of c alone
+    add("P5", FieldRole::Claimed, p5(ix));
+    add("P6", FieldRole::Claimed, p6(ix));
+    add("P7", FieldRole::Claimed, p7(ix));
+  }
+  return out;
+}
+
+std::vector<ClaimCheck> check_executed_claims(const std::vector<PathRow>& rows) {
+  return judge_path_claims(rows, {"P5", "P6", "P7"});
+}
+
+namespace {
+
+// The readings each threshold is judged under besides the headline (which is
+// among them): the alternatives are listed in docs/design.md §4.7.
+const double kP1Slacks[] = {0.0, kP1Slack, 0.02};
+const double kP4Clearlies[] = {0.0, kP4Clearly, 0.10};
+const double kExecutedGaps[] = {kExecutedGap, 0.005, 0.01};
+
+struct PathReading {
+  std::string claim, reading;
+  bool headline;
+  std::function<Evaluation(const Index&)> evaluate;
+};
+
+std::vector<PathReading> path_readings() {
+  std::vector<PathReading> out;
+  for (double s : kP1Slacks)
+    out.push_back({"P1", "slack " + percent_label(s), s == kP1Slack, [s](const Index& ix) { return p1(ix, s); }});
+  for (double c : kP4Clearlies)
+    out.push_back({"P4", "A* cost < " + io::format_number(1 - c) + " × RRT*'s", c == kP4Clearly,
+                   [c](const Index& ix) { return p4(ix, c); }});
+  for (double g : kExecutedGaps)
+    out.push_back({"P5", "gap > " + percent_label(g), g == kExecutedGap, [g](const Index& ix) { return p5(ix, g); }});
+  for (double g : kExecutedGaps)
+    out.push_back({"P7", "gap > " + percent_label(g), g == kExecutedGap, [g](const Index& ix) { return p7(ix, g); }});
+  return out;
+}
+
+}  // namespace
+
+std::vector<ReadingVerdict> path_robustness(const std::vector<PathRow>& rows) {
+  const Index means = index(path_means(rows));
+  std::vector<ReadingVerdict> out;
+  for (const auto& r : path_readings()) {
+    const Evaluation e = r.evaluate(means);
+    out.push_back({r.claim, r.reading, r.headline, verdict_of(e), e.found});
+  }
+  return out;
+}
+
+namespace {
+
+// alpha_summary.csv: Fig. 4's curves, planned paths, mean over scenarios, and for
+// each metric the min and max over seeds of that seed's own mean over the same
+// scenarios (a seed that missed one of them is left out of the range).
+void write_alpha_summary(const std::vector<PathRow>& rows, const Index& ix, const std::string& path) {
+  const std::vector<std::string> metrics{"length_m", "mean_c", "max_c", "complexity_gp"};
+  std::vector<std::string> header{"planner", "alpha", "alpha_index"};
+  header.insert(header.end(), metrics.begin(), metrics.end());
+  for (const auto& m : metrics) header.push_back(m + "_min"), header.push_back(m + "_max");
+  io::CsvWriter alpha(path, header);
+  const auto seeds = by_seed(rows);
+  for (const auto& p : ix.planners)
+    for (std::size_t i = 0; i < ix.alphas.size(); ++i) {
+      const double a = ix.alphas[i];
+      std::vector<std::string> scenarios;
+      double sum[4] = {0, 0, 0, 0};
+      for (const auto& s : ix.scenarios)
+        if (const PathRecord* r = ix.get(s, p, a, "planned")) {
+          scenarios.push_back(s);
+          const double v[4] = {r->length_m, r->mean_c, r->max_c, r->complexity_gp};
+          for (int k = 0; k < 4; ++k) sum[k] += v[k];
+        }
+      if (scenarios.empty()) continue;
+      std::vector<double> per_seed[4];
+      for (const auto& [seed, rs] : seeds) {
+        double seed_sum[4] = {0, 0, 0, 0};
+        std::size_t found = 0;
+        for (const auto& r : rs)
+          if (r.planner == p && r.alpha == a && r.phase == "planned" && r.solved() &&
+              std::find(scenarios.begin(), scenarios.end(), r.scenario) != scenarios.end()) {
+            const double v[4] = {r.length_m, r.mean_c, r.max_c, r.complexity_gp};
+            for (int k = 0; k < 4; ++k) seed_sum[k] += v[k];
+            ++found;
+          }
+        if (found != scenarios.size()) continue;
+        for (int k = 0; k < 4; ++k) per_seed[k].push_back(seed_sum[k] / found);
+      }
+      std::vector<std::string> cells{p, alpha_label(a), std::to_string(i)};
+      for (int k = 0; k < 4; ++k) cells.push_back(io::format_number(sum[k] / scenarios.size()));
+      for (int k = 0; k < 4; ++k) {
+        const Spread s = spread(per_seed[k]);
+        cells.push_back(io::format_number(s.min)), cells.push_back(io::format_number(s.max));
+      }
+      alpha.write_row(cells);
+    }
+  alpha.commit();
+}
+
+}  // namespace
+
+void write_path_tables(const std::string& paths_csv, const std::string& data_dir, const std::string& tables_dir,
+                       scenario::FieldMode fields) {
+  const std::vector<PathRow> rows = read_path_rows(paths_csv);
+  const std::vector<PathRecord> means = path_means(rows);
+  const Index ix = index(means);
+
+  // New columns go at the end, so readers by position keep working.
+  io::CsvWriter summary(tables_dir + "/paths_summary.csv",
+                        {"scenario", "planner", "alpha", "phase", "n_seeds", "length_m", "complexity_gp",
+                         "complexity_truth", "cost", "mean_c", "max_c", "status", "length_m_sd", "complexity_gp_sd",
+                         "complexity_truth_sd", "cost_sd"});
+  for (const auto& r : means)
+    summary.row(r.scenario, r.planner, alpha_label(r.alpha), r.phase, r.n, r.length_m, r.complexity_gp,
+                r.complexity_truth, r.cost, r.mean_c, r.max_c, r.status, r.length_spread.sd, r.complexity_gp_spread.sd,
+                r.complexity_truth_spread.sd, r.cost_spread.sd);
+  summary.commit();
+
+  write_alpha_summary(rows, ix, data_dir + "/alpha_summary.csv");
+
+  // Wide tables for the clustered bar charts, one file per alpha: the means,
+  // then each series' min and max over seeds for the error bars.
+  const std::vector<std::string> metrics{"cost", "complexity_gp", "length_m"};
+  // Series: every planner planned, then every planner executed, in the
+  // order of paths.csv (the study's --planners order).
+  std::vector<std::pair<std::string, std::string>> series;
+  for (const char* phase : {"planned", "executed"})
+    for (const auto& p : ix.planners) series.emplace_back(p, phase);
+  // The planners and their titles, for the figures' legends.
+  {
+    io::CsvWriter titles(data_dir + "/planners.csv", {"planner", "title"});
+    for (const auto& p : ix.planners) titles.row(p, planner_title(p));
+    titles.commit();
+  }
+  auto metric_of = [](const PathRecord& r, const std::string& m) {
+    return m == "cost" ? std::make_pair(r.cost, r.cost_spread)
+           : m == "complexity_gp" ? std::make_pair(r.complexity_gp, r.complexity_gp_spread)
+                                  : std::make_pair(r.length_m, r.length_spread);
+  };
+  std::ostringstream md;
+  md << "Means over seeds, ± the sd over seeds (n − 1) when there are several; χ is the accumulated complexity "
+        "∫c ds on the GP field (as the paper) and on the ground truth; cost = length + α·χ_GP; mean c and max c are "
+        "means over seeds of each path's mean and largest complexity.\n";
+  for (double a : ix.alphas) {
+    std::vector<std::string> header{"scenario"};
+    for (const auto& m : metrics)
+      for (const auto& [p, ph] : series) header.push_back(m + "_" + p + "_" + ph);
+    for (const auto& m : metrics)
+      for (const auto& [p, ph] : series)
+        header.push_back(m + "_" + p + "_" + ph + "_min"), header.push_back(m + "_" + p + "_" + ph + "_max");
+    io::CsvWriter wide(data_dir + "/paths_wide_a" + alpha_label(a) + ".csv", header);
+    md << "\n### α = " << alpha_label(a) << "\n\n| scenario | planner | phase | cost | length (m) | χ GP | χ truth | mean c | max c | status |\n"
+       << "|---|---|---|---|---|---|---|---|---|---|\n";
+    for (const auto& s : ix.scenarios) {
+      std::vector<std::string> cells{s}, ranges;
+      for (const auto& m : metrics)
+        for (const auto& [p, ph] : series) {
+          const PathRecord* r = ix.get(s, p, a, ph);
+          const auto [v, sp] = r ? metric_of(*r, m) : std::make_pair(kNaN, Spread{});
+          cells.push_back(io::format_number(v));
+          ranges.push_back(io::format_number(sp.min)), ranges.push_back(io::format_number(sp.max));
+        }
+      cells.insert(cells.end(), ranges.begin(), ranges.end());
+      wide.write_row(cells);
+      for (const auto& [p, ph] : series) {
+        auto it = ix.by_key.find({s, p, a, ph});
+        if (it == ix.by_key.end()) continue;
+        const PathRecord& r = it->second;
+        md << "| " << s << " | " << planner_title(p) << " | " << ph << " | " << with_sd(r.cost, r.cost_spread, r.n)
+           << " | " << with_sd(r.length_m, r.length_spread, r.n) << " | "
+           << with_sd(r.complexity_gp, r.complexity_gp_spread, r.n) << " | "
+           << with_sd(r.complexity_truth, r.complexity_truth_spread, r.n) << " | " << fixed(r.mean_c, 3) << " | "
+           << fixed(r.max_c, 3) << " | " << r.status << " |\n";
+      }
+    }
+    wide.commit();
+  }
+  io::write_file_atomically(tables_dir + "/paths.md", md.str());
+
+  write_claims(tables_dir, "path_claims", check_path_claims(rows));
+  write_field_verdicts(tables_dir, "path_fields", path_field_outcomes(rows, fields), scenario::sub_bin_families());
+  write_robustness(tables_dir, "path", path_robustness(rows));
+}
+
+}  // namespace safepath::study

@@ -1,0 +1,157 @@
+#include "safepath/study/analysis/stats.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <string>
+
+#include "safepath/io/csv.hpp"
+#include "safepath/core/error.hpp"
+
+namespace safepath::study {
+
+namespace {
+
+constexpr double kNoValue = std::numeric_limits<double>::quiet_NaN();
+
+// Σ_{i = from..to} C(n, i) p^i (1 − p)^(n − i) for 0 < p < 1, each term in log
+// space and summed relative to the largest, so neither a tiny p nor a large n
+// underflows the terms that matter or overflows C(n, i).
+double binomial_range(std::size_t from, std::size_t to, std::size_t n, double p) {
+  const double nd = static_cast<double>(n), lp = std::log(p), lq = std::log1p(-p);
+  const double lgn = std::lgamma(nd + 1);
+  std::vector<double> logs;
+  logs.reserve(to - from + 1);
+  for (std::size_t i = from; i <= to; ++i) {
+    const double id = static_cast<double>(i);
+    logs.push_back(lgn - std::lgamma(id + 1) - std::lgamma(nd - id + 1) + id * lp + (nd - id) * lq);
+  }
+  const double top = *std::max_element(logs.begin(), logs.end());
+  double sum = 0;
+  for (double l : logs) sum += std::exp(l - top);
+  return std::exp(top) * sum;
+}
+
+// The p in (0, 1) where the monotone tail(p) crosses `target`: bisection
+// until the bracket cannot shrink in double precision. `rising`: tail
+// increases with p.
+template <class Tail>
+double solve_tail(const Tail& tail, double target, bool rising) {
+  double lo = 0.0, hi = 1.0;
+  for (int i = 0; i < 200; ++i) {
+    const double mid = 0.5 * (lo + hi);
+    if (mid <= lo || mid >= hi) break;
+    if ((tail(mid) < target) == rising)
+      lo = mid;
+    else
+      hi = mid;
+  }
+  return 0.5 * (lo + hi);
+}
+
+}  // namespace
+
+Interval clopper_pearson(std::size_t k, std::size_t n, double confidence) {
+  const std::string where = "clopper_pearson";
+  if (n == 0) throw io::InputError(where, "n = 0 trials", "at least one trial");
+  if (k > n)
+    throw io::InputError(where, "k = " + std::to_string(k) + " successes of n = " + std::to_string(n),
+                         "k between 0 and n");
+  if (!(confidence > 0.0 && confidence < 1.0))
+    throw io::InputError(where, "confidence " + io::format_number(confidence), "a level in (0, 1), e.g. 0.95");
+  const double a = 0.5 * (1.0 - confidence);
+  Interval ci;
+  // P(X ≥ k | p) rises with p; the lower limit is where it reaches a.
+  if (k > 0) ci.lower = solve_tail([&](double p) { return binomial_range(k, n, n, p); }, a, true);
+  // P(X ≤ k | p) falls with p; the upper limit is where it falls to a.
+  if (k < n) ci.upper = solve_tail([&](double p) { return binomial_range(0, k, n, p); }, a, false);
+  return ci;
+}
+
+double median_of(std::vector<double> values) {
+  if (values.empty()) return kNoValue;
+  const std::size_t m = values.size() / 2;
+  std::nth_element(values.begin(), values.begin() + static_cast<std::ptrdiff_t>(m), values.end());
+  const double upper = values[m];
+  if (values.size() % 2) return upper;
+  return 0.5 * (*std::max_element(values.begin(), values.begin() + static_cast<std::ptrdiff_t>(m)) + upper);
+}
+
+WilcoxonResult wilcoxon_signed_rank(const std::vector<double>& differences) {
+  WilcoxonResult w;
+  std::vector<double> nonzero;
+  for (std::size_t i = 0; i < differences.size(); ++i) {
+    const double d = differences[i];
+    if (!std::isfinite(d))
+      throw io::InputError("wilcoxon_signed_rank", "difference " + std::to_string(i + 1) + " (" + io::format_number(d) + ")",
+                           "a finite number");
+    if (d == 0.0)
+      ++w.zeros;
+    else
+      nonzero.push_back(d);
+  }
+  w.median = median_of(differences);
+  if (!differences.empty()) {
+    std::vector<double> walsh;
+    walsh.reserve(differences.size() * (differences.size() + 1) / 2);
+    for (std::size_t i = 0; i < differences.size(); ++i)
+      for (std::size_t j = i; j < differences.size(); ++j) walsh.push_back(0.5 * (differences[i] + differences[j]));
+    w.hodges_lehmann = median_of(std::move(walsh));
+  }
+  const std::size_t n = nonzero.size();
+  w.n = n;
+  if (n == 0) return w;  // p = 1: nothing speaks for either side
+
+  // Midranks of |d|, doubled so that they are integers: 2·rank = i + j + 2
+  // for the tied run at sorted positions i..j.
+  std::sort(nonzero.begin(), nonzero.end(), [](double a, double b) { return std::abs(a) < std::abs(b); });
+  std::vector<std::uint64_t> twice(n);
+  double tie_term = 0;  // Σ (t³ − t) over runs of t equal |d|
+  for (std::size_t i = 0; i < n;) {
+    std::size_t j = i;
+    while (j + 1 < n && std::abs(nonzero[j + 1]) == std::abs(nonzero[i])) ++j;
+    for (std::size_t k = i; k <= j; ++k) twice[k] = i + j + 2;
+    const double t = static_cast<double>(j - i + 1);
+    tie_term += t * t * t - t;
+    i = j + 1;
+  }
+  std::uint64_t twice_plus = 0, twice_total = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    twice_total += twice[i];
+    if (nonzero[i] > 0) twice_plus += twice[i];
+  }
+  w.w_plus = 0.5 * static_cast<double>(twice_plus);
+  w.w_minus = 0.5 * static_cast<double>(twice_total - twice_plus);
+  w.rank_biserial = (w.w_plus - w.w_minus) / (w.w_plus + w.w_minus);
+
+  const double nd = static_cast<double>(n);
+  const double mean = nd * (nd + 1) / 4;
+  const double sd = std::sqrt(nd * (nd + 1) * (2 * nd + 1) / 24 - tie_term / 48);
+  const double off = w.w_plus - mean;
+  const double correction = off > 0 ? 0.5 : off < 0 ? -0.5 : 0.0;
+  w.z = sd > 0 ? (off - correction) / sd : kNoValue;
+
+  w.exact = n <= kWilcoxonExactMax;
+  if (w.exact) {
+    // count[s]: sign assignments whose doubled W+ is s. At most 2^50 of
+    // them, exact in 64 bits; the doubled sums reach n(n + 1) ≤ 2550.
+    std::vector<std::uint64_t> count(twice_total + 1, 0);
+    count[0] = 1;
+    std::uint64_t reached = 0;
+    for (std::uint64_t r : twice) {
+      for (std::uint64_t s = reached + 1; s-- > 0;)
+        if (count[s]) count[s + r] += count[s];
+      reached += r;
+    }
+    std::uint64_t at_most = 0, at_least = 0;
+    for (std::uint64_t s = 0; s <= twice_total; ++s) (s <= twice_plus ? at_most : at_least) += count[s];
+    at_least += count[twice_plus];  // the observed sum belongs to both tails
+    const double all = std::ldexp(1.0, static_cast<int>(n));
+    w.p = std::min(1.0, 2.0 * static_cast<double>(std::min(at_most, at_least)) / all);
+  } else {
+    w.p = std::isfinite(w.z) ? std::erfc(std::abs(w.z) / std::sqrt(2.0)) : 1.0;
+  }
+  return w;
+}
+
+}  // namespace safepath::study

@@ -1,0 +1,441 @@
+#include "safepath/study/analysis/survey_summary.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <limits>
+#include <map>
+#include <sstream>
+
+#include "safepath/core/atomic_file.hpp"
+#include "safepath/io/csv.hpp"
+#include "safepath/core/error.hpp"
+#include "safepath/core/text.hpp"
+#include "safepath/online/strategy.hpp"
+#include "safepath/scenario/generator.hpp"
+#include "safepath/study/analysis/claims.hpp"
+#include "safepath/study/analysis/field_verdicts.hpp"
+#include "safepath/study/analysis/stats.hpp"
+
+namespace safepath::study {
+
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+double number(const std::string& text, const io::TextTable& t, std::size_t line, const char* column) {
+  char* end = nullptr;
+  const double v = std::strtod(text.c_str(), &end);
+  if (text.empty() || end != text.c_str() + text.size())
+    throw io::InputError(t.source, std::string("line ") + std::to_string(line + 2) + ", column " + column,
+                         "a number, found '" + text + "'");
+  return v;
+}
+
+// One unit's legs.
+struct Trace {
+  std::string kernel, strategy, field, scenario;
+  std::vector<SurveyRow> rows;
+};
+
+// Where a strategy ended up on one field, under one reading of the rule.
+struct Outcome {
+  const SurveyRow* row = nullptr;  // the stop (or, without one, the trace's last row)
+  bool stopped = false;
+  bool meets_goal() const { return stopped && row && good_plan(*row) && row->fraction <= kDistanceGoal + 1e-12; }
+};
+
+bool strategy_stops(const std::string& name) {
+  for (const auto& n : online::strategy_names())
+    if (n == name) return online::strategy_info(n).stops;
+  return true;
+}
+
+Outcome outcome_of(const std::vector<SurveyRow>& rows, bool stops, const StopReading& reading) {
+  Outcome o;
+  if (rows.empty()) return o;
+  if (!stops) return {&rows.back(), true};
+  const int i = stop_index(rows, reading);
+  if (i >= 0) return {&rows[static_cast<std::size_t>(i)], true};
+  return {&rows.back(), false};
+}
+
+std::string pct(std::size_t k, std::size_t n) { return n ? io::fixed(100.0 * k / n, 0) + " %" : "–"; }
+// A share (0.25 -> "25 %"), "–" for none.
+std::string percent(double share, int decimals = 0) {
+  return std::isfinite(share) ? io::fixed(100 * share, decimals) + " %" : "–";
+}
+
+double quantile(std::vector<double> v, double q) {
+  if (v.empty()) return std::numeric_limits<double>::quiet_NaN();
+  std::sort(v.begin(), v.end());
+  const double at = q * (v.size() - 1);
+  const auto lo = static_cast<std::size_t>(std::floor(at)), hi = static_cast<std::size_t>(std::ceil(at));
+  if (std::isinf(v[lo]) || std::isinf(v[hi])) return v[hi];
+  return v[lo] + (at - lo) * (v[hi] - v[lo]);
+}
+
+// The study's traces by kernel, then strategy (as they appear), then field.
+struct Study {
+  std::vector<std::string> kernels, strategies, fields;
+  std::map<std::string, std::string> scenario_of;  // field -> scenario
+  std::map<std::string, Trace> traces;             // kernel|strategy|field
+  const Trace* trace(const std::string& k, const std::string& s, const std::string& f) const {
+    const auto it = traces.find(k + "|" + s + "|" + f);
+    return it == traces.end() ? nullptr : &it->second;
+  }
+};
+
+void add_unique(std::vector<std::string>& v, const std::string& x) {
+  if (std::find(v.begin(), v.end(), x) == v.end()) v.push_back(x);
+}
+
+Study study_of(const std::vector<SurveyRow>& rows) {
+  Study s;
+  for (const auto& r : rows) {
+    add_unique(s.kernels, r.kernel), add_unique(s.strategies, r.strategy), add_unique(s.fields, r.field);
+    s.scenario_of[r.field] = r.scenario;
+    Trace& t = s.traces[r.kernel + "|" + r.strategy + "|" + r.field];
+    t.kernel = r.kernel, t.strategy = r.strategy, t.field = r.field, t.scenario = r.scenario;
+    t.rows.push_back(r);
+  }
+  // The lawnmower's legs under the rule, unless lawnmower_stop was flown on its own.
+  if (std::find(s.strategies.begin(), s.strategies.end(), "lawnmower") != s.strategies.end())
+    add_unique(s.strategies, "lawnmower_stop");
+  return s;
+}
+
+// The trace a table row reads: lawnmower_stop's own, or the lawnmower's.
+const Trace* trace_for(const Study& s, const std::string& k, const std::string& strategy, const std::string& f) {
+  if (const Trace* t = s.trace(k, strategy, f)) return t;
+  return strategy == "lawnmower_stop" ? s.trace(k, "lawnmower", f) : nullptr;
+}
+
+Outcome outcome(const Study& s, const std::string& k, const std::string& strategy, const std::string& f,
+                const StopReading& reading) {
+  const Trace* t = trace_for(s, k, strategy, f);
+  return t ? outcome_of(t->rows, strategy_stops(strategy), reading) : Outcome{};
+}
+
+std::string rule_text(const StopReading& r) {
+  std::ostringstream o;
+  o << "ε = " << io::format_number(r.rule.epsilon) << ", δ = " << io::format_number(r.rule.delta);
+  if (r.persistence > 1) o << ", held " << r.persistence << " legs";
+  if (r.centre_line) o << ", centre line only";
+  return o.str();
+}
+
+}  // namespace
+
+std::vector<SurveyRow> read_survey_rows(const std::string& csv) {
+  const io::TextTable t = io::read_text_csv(csv);
+  const auto col = [&](const char* name) { return t.column_index(name); };
+  const std::size_t c_scn = col("scenario"), c_field = col("field"), c_seed = col("seed"), c_kernel = col("kernel"),
+                    c_strategy = col("strategy"), c_legs = col("legs"), c_dist = col("distance_m"),
+                    c_frac = col("fraction_of_lawnmower"), c_rmse = col("rmse"), c_planned = col("planned"),
+                    c_cp = col("crossing_probability"), c_pcp = col("path_crossing_probability"),
+                    c_spread = col("relative_spread"), c_safety = col("safety"), c_regret = col("relative_regret"),
+                    c_unsafe = col("unsafe_m"), c_margin = col("margin_m");
+  std::vector<SurveyRow> out;
+  for (std::size_t i = 0; i < t.rows.size(); ++i) {
+    const auto& c = t.rows[i];
+    SurveyRow r;
+    r.scenario = c[c_scn], r.field = c[c_field], r.kernel = c[c_kernel], r.strategy = c[c_strategy];
+    r.safety = c[c_safety];
+    r.seed = static_cast<std::uint64_t>(number(c[c_seed], t, i, "seed"));
+    r.legs = static_cast<int>(number(c[c_legs], t, i, "legs"));
+    r.distance_m = number(c[c_dist], t, i, "distance_m");
+    r.fraction = number(c[c_frac], t, i, "fraction_of_lawnmower");
+    r.rmse = number(c[c_rmse], t, i, "rmse");
+    r.planned = c[c_planned] == "1";
+    r.crossing_probability = number(c[c_cp], t, i, "crossing_probability");
+    r.path_crossing_probability = number(c[c_pcp], t, i, "path_crossing_probability");
+    r.relative_spread = number(c[c_spread], t, i, "relative_spread");
+    r.relative_regret = number(c[c_regret], t, i, "relative_regret");
+    r.unsafe_m = number(c[c_unsafe], t, i, "unsafe_m");
+    r.margin_m = number(c[c_margin], t, i, "margin_m");
+    out.push_back(r);
+  }
+  return out;
+}
+
+int stop_index(const std::vector<SurveyRow>& trace, const StopReading& reading) {
+  int run = 0;
+  for (std::size_t i = 0; i < trace.size(); ++i) {
+    const SurveyRow& r = trace[i];
+    const double cp = reading.centre_line ? r.path_crossing_probability : r.crossing_probability;
+    run = r.planned && online::rule_met(reading.rule, cp, r.relative_spread) ? run + 1 : 0;
+    if (run >= std::max(1, reading.persistence)) return static_cast<int>(i);
+  }
+  return -1;
+}
+
+bool good_plan(const SurveyRow& r) { return r.safety == "safe" && r.relative_regret <= kRegretGoal + 1e-12; }
+
+int compare_outcomes(const SurveyRow& a, const SurveyRow& b) {
+  const auto tier = [](const SurveyRow& r) {
+    if (r.safety == "safe") return 0;
+    if (r.safety == "margin") return 1;
+    if (r.safety == "unsafe") return 2;
+    return 3;
+  };
+  const auto measure = [](const SurveyRow& r) {
+    return r.safety == "safe" ? r.relative_regret : r.safety == "margin" ? r.margin_m : r.unsafe_m;
+  };
+  const int ta = tier(a), tb = tier(b);
+  if (ta != tb) return ta < tb ? -1 : 1;
+  if (ta == 3) return 0;
+  const double ma = measure(a), mb = measure(b);
+  if (std::fabs(ma - mb) <= 1e-9 * std::max({1.0, std::fabs(ma), std::fabs(mb)})) return 0;
+  return ma < mb ? -1 : 1;
+}
+
+const SurveyRow* at_distance(const std::vector<SurveyRow>& trace, double distance_m) {
+  const SurveyRow* out = nullptr;
+  for (const auto& r : trace)
+    if (r.distance_m <= distance_m + 1e-9) out = &r;
+  return out;
+}
+
+void write_survey_tables(const std::string& out_dir, const std::string& tables_dir, const SurveySummaryOptions& options) {
+  const std::vector<SurveyRow> rows = read_survey_rows(out_dir + "/survey_study.csv");
+  const Study s = study_of(rows);
+  const StopReading headline{options.rule, 1, false};
+  std::ostringstream md;
+  md << "Stopping rule (headline): the plan's posterior probability of entering an obstacle within the dilation "
+        "radius below ε and its relative cost spread below δ ("
+     << rule_text(headline) << "). A *good* plan is safe on the truth and within "
+     << io::fixed(100 * kRegretGoal, 0) << " % of the oracle's cost. Distances are shares of the full lawnmower's survey "
+     << "distance on the same field (its legs and transits). " << s.fields.size() << " fields.\n\n";
+
+  // 1. Where each strategy stops.
+  md << "### Where each strategy stops\n\n"
+     << "Per strategy over the fields: how many stopped (the rule held within the budget), the survey distance at the "
+        "stop (median and quartiles), and the plan there on the truth. `lawnmower` is the full survey; "
+        "`lawnmower_stop` flies its legs under the rule.\n\n"
+     << "| kernel | strategy | fields | stopped | distance at stop: median [quartiles] | good | safe | unsafe | margin | no plan | "
+        "median regret of safe plans | good within " << io::fixed(100 * kDistanceGoal, 0) << " % |\n"
+     << "|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+  io::CsvWriter fields_csv(tables_dir + "/survey_fields.csv",
+                           {"kernel", "strategy", "scenario", "field", "stopped", "legs", "fraction_of_lawnmower",
+                            "safety", "relative_regret", "unsafe_m", "good", "meets_goal"});
+  for (const auto& k : s.kernels)
+    for (const auto& st : s.strategies) {
+      std::size_t n = 0, stopped = 0, good = 0, safe = 0, unsafe = 0, margin = 0, none = 0, goal = 0;
+      std::vector<double> share, regret;
+      for (const auto& f : s.fields) {
+        const Outcome o = outcome(s, k, st, f, headline);
+        if (!o.row) continue;
+        ++n;
+        const SurveyRow& r = *o.row;
+        stopped += o.stopped;
+        if (o.stopped) share.push_back(r.fraction);
+        good += good_plan(r), goal += o.meets_goal();
+        if (r.safety == "safe") ++safe, regret.push_back(r.relative_regret);
+        else if (r.safety == "unsafe") ++unsafe;
+        else if (r.safety == "margin") ++margin;
+        else ++none;
+        fields_csv.row(k, st, s.scenario_of.at(f), f, o.stopped ? 1 : 0, r.legs, r.fraction, r.safety, r.relative_regret,
+                       r.unsafe_m, good_plan(r) ? 1 : 0, o.meets_goal() ? 1 : 0);
+      }
+      if (!n) continue;
+      md << "| " << k << " | " << st << " | " << n << " | " << stopped << " | " << percent(quantile(share, 0.5)) << " ["
+         << percent(quantile(share, 0.25)) << "–" << percent(quantile(share, 0.75)) << "] | " << pct(good, n) << " | " << pct(safe, n) << " | " << pct(unsafe, n) << " | " << pct(margin, n)
+         << " | " << pct(none, n) << " | " << percent(quantile(regret, 0.5), 2) << " | " << goal << " of " << n
+         << " |\n";
+    }
+  fields_csv.commit();
+
+  // 2. The goal, over every field and over the fields where it can be met.
+  const std::vector<std::string> sub_bin = scenario::sub_bin_families();
+  md << "\n### The goal: a good plan within " << io::fixed(100 * kDistanceGoal, 0) << " % of the lawnmower's distance on "
+     << io::fixed(100 * kFieldGoal, 0) << " % of fields\n\n"
+     << "Over every field; over the fields where the full lawnmower's own final plan is good (what a survey of the "
+        "whole field achieves with this GP: the rest fail for the model, not the survey); and without the families "
+        "whose features are smaller than the bins (" << io::join(sub_bin) << ").\n\n"
+     << "| kernel | strategy | every field (95 % interval) | goal met? | where the full lawnmower's plan is good | "
+        "without the sub-bin families |\n|---|---|---|---|---|---|\n";
+  for (const auto& k : s.kernels)
+    for (const auto& st : s.strategies) {
+      std::size_t n = 0, goal = 0, n_lm = 0, goal_lm = 0, n_res = 0, goal_res = 0;
+      for (const auto& f : s.fields) {
+        const Outcome o = outcome(s, k, st, f, headline);
+        if (!o.row) continue;
+        ++n, goal += o.meets_goal();
+        const Trace* lm = s.trace(k, "lawnmower", f);
+        if (lm && !lm->rows.empty() && good_plan(lm->rows.back())) ++n_lm, goal_lm += o.meets_goal();
+        if (std::find(sub_bin.begin(), sub_bin.end(), s.scenario_of.at(f)) == sub_bin.end()) ++n_res, goal_res += o.meets_goal();
+      }
+      if (!n) continue;
+      const Rate r = rate_of(goal, n);
+      const char* verdict = r.ci.lower >= kFieldGoal ? "yes, with confidence"
+                            : static_cast<double>(goal) / n >= kFieldGoal ? "yes (point estimate only)"
+                            : r.ci.upper < kFieldGoal                     ? "no"
+                                                                          : "no (point estimate; the interval reaches it)";
+      md << "| " << k << " | " << st << " | " << format_rate(r) << " | " << verdict << " | "
+         << (n_lm ? format_rate(rate_of(goal_lm, n_lm)) : std::string("–")) << " | "
+         << (n_res ? format_rate(rate_of(goal_res, n_res)) : std::string("–")) << " |\n";
+    }
+
+  // 3. Paired over fields at equal distance.
+  md << "\n### Each strategy against the lawnmower, and path_aware against variance, field by field\n\n"
+     << "At a strategy's stop (its last leg if it never stops), the other survey's plan once it has flown the same "
+        "distance (`variance` flown past its own stop; the lawnmower truncated there), or the full lawnmower's. "
+        "Outcomes compare safety first (safe by regret, then margin, unsafe and no plan); p is the one-sided sign "
+        "test that the strategy wins more often than it loses.\n\n"
+     << "| kernel | strategy | against | fields | better | equal | worse | p |\n|---|---|---|---|---|---|---|---|\n";
+  struct Pair {
+    std::string strategy, against;
+  };
+  std::vector<Pair> pairs;
+  const auto has = [&](const std::string& st) { return std::find(s.strategies.begin(), s.strategies.end(), st) != s.strategies.end(); };
+  if (has("path_aware") && has("variance")) pairs.push_back({"path_aware", "variance"});
+  for (const auto& st : s.strategies) {
+    if (st == "lawnmower" || !strategy_stops(st)) continue;
+    if (st != "lawnmower_stop") pairs.push_back({st, "lawnmower (truncated)"});  // lawnmower_stop is the truncated lawnmower
+    pairs.push_back({st, "lawnmower (full)"});
+  }
+  for (const auto& k : s.kernels)
+    for (const Pair& pr : pairs) {
+      std::size_t n = 0, better = 0, equal = 0, worse = 0;
+      const std::string other_name = pr.against.substr(0, pr.against.find(' '));
+      for (const auto& f : s.fields) {
+        const Outcome mine = outcome(s, k, pr.strategy, f, headline);
+        const Trace* other = s.trace(k, other_name, f);
+        if (!mine.row || !other || other->rows.empty()) continue;
+        const bool full = pr.against == "lawnmower (full)";
+        const SurveyRow* o = full ? &other->rows.back() : at_distance(other->rows, mine.row->distance_m);
+        ++n;
+        const int c = o ? compare_outcomes(*mine.row, *o) : -1;
+        (c < 0 ? better : c > 0 ? worse : equal)++;
+      }
+      if (!n) continue;
+      md << "| " << k << " | " << pr.strategy << " | " << pr.against << " | " << n << " | " << better << " | " << equal
+         << " | " << worse << " | " << (better + worse ? io::fixed(sign_test_p(better, better + worse), 4) : std::string("–"))
+         << " |\n";
+    }
+
+  // 4. The stopping rule's sensitivity.
+  md << "\n### How the verdict depends on the stopping rule\n\n"
+     << "The same traces read with other rules (none of the strategies' choices depends on the rule): fields meeting "
+        "the goal / median distance at the stop / share of stops whose plan is unsafe.\n\n| rule |";
+  std::vector<std::string> stoppers;
+  for (const auto& st : s.strategies)
+    if (strategy_stops(st)) stoppers.push_back(st), md << " " << st << " |";
+  md << "\n|---|";
+  for (std::size_t i = 0; i < stoppers.size(); ++i) md << "---|";
+  md << "\n";
+  std::vector<StopReading> readings;
+  for (double e : {0.01, 0.05, 0.1})
+    for (double d : {0.01, 0.02, 0.05}) readings.push_back({{e, d}, 1, false});
+  readings.push_back({options.rule, 2, false});
+  readings.push_back({options.rule, 3, false});
+  readings.push_back({options.rule, 1, true});
+  const std::string kernel = s.kernels.empty() ? "" : s.kernels.front();
+  for (const StopReading& reading : readings) {
+    const bool is_headline = reading.rule.epsilon == options.rule.epsilon && reading.rule.delta == options.rule.delta &&
+                             reading.persistence == 1 && !reading.centre_line;
+    md << "| " << rule_text(reading) << (is_headline ? " (headline)" : "") << " |";
+    for (const auto& st : stoppers) {
+      std::size_t n = 0, goal = 0, stops = 0, unsafe = 0;
+      std::vector<double> share;
+      for (const auto& f : s.fields) {
+        const Outcome o = outcome(s, kernel, st, f, reading);
+        if (!o.row) continue;
+        ++n, goal += o.meets_goal();
+        if (o.stopped) ++stops, share.push_back(o.row->fraction), unsafe += o.row->safety == "unsafe";
+      }
+      md << " " << goal << " of " << n << " / " << percent(quantile(share, 0.5)) << " / "
+         << pct(unsafe, stops) << " |";
+    }
+    md << "\n";
+  }
+  if (s.kernels.size() > 1) md << "\n(Sensitivity for kernel " << kernel << ".)\n";
+
+  // 5. Per family.
+  md << "\n### path_aware per scenario\n\n| kernel | scenario | fields | meeting the goal | median distance at stop |\n"
+     << "|---|---|---|---|---|\n";
+  for (const auto& k : s.kernels) {
+    std::vector<std::string> scenarios;
+    for (const auto& f : s.fields) add_unique(scenarios, s.scenario_of.at(f));
+    for (const auto& scn : scenarios) {
+      std::size_t n = 0, goal = 0;
+      std::vector<double> share;
+      for (const auto& f : s.fields) {
+        if (s.scenario_of.at(f) != scn) continue;
+        const Outcome o = outcome(s, k, "path_aware", f, headline);
+        if (!o.row) continue;
+        ++n, goal += o.meets_goal();
+        if (o.stopped) share.push_back(o.row->fraction);
+      }
+      if (n) md << "| " << k << " | " << scn << " | " << n << " | " << goal << " | " << percent(quantile(share, 0.5)) << " |\n";
+    }
+  }
+  io::write_file_atomically(tables_dir + "/survey_study.md", md.str());
+  // What the study cost, from the units' own timing (the same whatever a rerun reused): apart
+  // from survey_study.md, which stays byte-identical per seed.
+  const std::string timing_csv = out_dir + "/survey_study_timing.csv";
+  if (std::ifstream(timing_csv).good()) {
+    const io::TextTable t = io::read_text_csv(timing_csv);
+    const std::size_t c_strategy = t.column_index("strategy"), c_s = t.column_index("step_s");
+    std::map<std::string, double> by_strategy;
+    double total = 0;
+    for (std::size_t i = 0; i < t.rows.size(); ++i) {
+      const double v = number(t.rows[i][c_s], t, i, "step_s");
+      by_strategy[t.rows[i][c_strategy]] += v, total += v;
+    }
+    std::ostringstream cost;
+    cost << "Computation: the legs' GP updates, plans and posteriors took " << io::fixed(total / 60, 1)
+       << " min of one core in all (";
+    bool first = true;
+    for (const auto& [st, v] : by_strategy) cost << (first ? "" : ", ") << st << " " << io::fixed(v / 60, 1) << " min", first = false;
+    cost << "; `survey_study_timing.csv`), the strategies' choices of legs not counted.\n";
+    io::write_file_atomically(tables_dir + "/survey_study_cost.md", cost.str());
+  }
+
+
+  // The figures' data: curves over distance and the distance saved per field.
+  io::CsvWriter curves(out_dir + "/survey_curves.csv",
+                       {"kernel", "strategy", "fraction", "fields", "regret_q25", "regret_median", "regret_q75",
+                        "good_rate", "unsafe_rate"});
+  for (const auto& k : s.kernels)
+    for (const auto& st : s.strategies) {
+      if (st == "lawnmower_stop") continue;  // the lawnmower's curve
+      for (int step = 1; step <= 50; ++step) {
+        const double share = step / 50.0;
+        std::vector<double> regret;
+        std::size_t n = 0, good = 0, unsafe = 0;
+        for (const auto& f : s.fields) {
+          const Trace* t = s.trace(k, st, f);
+          if (!t || t->rows.empty()) continue;
+          const double full = t->rows.front().distance_m / t->rows.front().fraction;
+          if (t->rows.back().fraction + 1e-9 < share) continue;  // this trace ended before
+          const SurveyRow* r = at_distance(t->rows, share * full);
+          ++n;
+          // Safety first: a plan that is not safe (or none) has no finite regret.
+          regret.push_back(r && r->safety == "safe" ? r->relative_regret : kInf);
+          good += r && good_plan(*r), unsafe += r && r->safety == "unsafe";
+        }
+        if (!n) continue;
+        // Plotted capped at 1 (100 %): a failed plan draws at the top.
+        const auto cap = [](double v) { return std::min(v, 1.0); };
+        curves.row(k, st, share, static_cast<unsigned long>(n), cap(quantile(regret, 0.25)), cap(quantile(regret, 0.5)),
+                   cap(quantile(regret, 0.75)), static_cast<double>(good) / n, static_cast<double>(unsafe) / n);
+      }
+    }
+  curves.commit();
+  io::CsvWriter saved(out_dir + "/survey_saved.csv",
+                      {"kernel", "field", "index", "strategy", "fraction_at_stop", "stopped", "good"});
+  for (const auto& k : s.kernels)
+    for (std::size_t i = 0; i < s.fields.size(); ++i)
+      for (const auto& st : s.strategies) {
+        if (st == "lawnmower") continue;
+        const Outcome o = outcome(s, k, st, s.fields[i], headline);
+        if (!o.row) continue;
+        saved.row(k, s.fields[i], static_cast<unsigned long>(i), st, o.row->fraction, o.stopped ? 1 : 0,
+                  good_plan(*o.row) ? 1 : 0);
+      }
+  saved.commit();
+}
+
+}  // namespace safepath::study

@@ -1,0 +1,437 @@
+#include "safepath/study/report/report.hpp"
+
+#include <algorithm>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "safepath/core/atomic_file.hpp"
+#include "safepath/io/csv.hpp"
+#include "safepath/plan/planner.hpp"
+#include "safepath/scenario/family.hpp"
+#include "safepath/study/analysis/claims.hpp"
+#include "safepath/study/analysis/verdict_robustness.hpp"
+
+namespace safepath::study {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+class Report {
+ public:
+  explicit Report(std::string dir) : dir_(std::move(dir)) {}
+
+  void heading(int level, const std::string& text) { md_ << "\n" << std::string(level, '#') << " " << text << "\n\n"; }
+  void text(const std::string& t) { md_ << t << "\n\n"; }
+
+  // A figure if it exists, else a line saying which stage would make it.
+  void figure(const std::string& rel, const std::string& caption) {
+    if (fs::exists(dir_ + "/" + rel)) md_ << "![" << caption << "](" << rel << ")\n\n*" << caption << "*\n\n";
+    else md_ << "> Missing: `" << rel << "` (" << caption << ") was not produced by this run.\n\n";
+  }
+
+  // A markdown table written by a study, embedded as it is, less a leading
+  // `skip` the report has already shown (e.g. a second table's preamble).
+  void table(const std::string& rel, const std::string& missing_note, const std::string& skip = "") {
+    std::ifstream in(dir_ + "/" + rel);
+    if (!in) {
+      md_ << "> Missing: `" << rel << "` (" << missing_note << ").\n\n";
+      return;
+    }
+    std::ostringstream text;
+    text << in.rdbuf();
+    std::string t = text.str();
+    if (!skip.empty() && t.compare(0, skip.size(), skip) == 0) t.erase(0, skip.size());
+    md_ << t << "\n";
+  }
+
+  bool exists(const std::string& rel) const { return fs::exists(dir_ + "/" + rel); }
+  std::string path(const std::string& rel) const { return dir_ + "/" + rel; }
+  void write() { io::write_file_atomically(dir_ + "/REPORT.md", md_.str()); }
+  std::ostringstream& raw() { return md_; }
+
+ private:
+  std::string dir_;
+  std::ostringstream md_;
+};
+
+// Section 6's legend: the planners of this run (data/planners.csv, in the
+// figures' order and colours) with the registry's description of each.
+void planners_text(Report& r) {
+  const char* planned[] = {"blue", "red", "green", "orange", "grey"};
+  const char* executed[] = {"yellow", "purple", "teal", "pink", "light grey"};
+  std::vector<std::vector<std::string>> rows;
+  if (r.exists("data/planners.csv")) rows = io::read_text_csv(r.path("data/planners.csv")).rows;
+  if (rows.empty()) rows = {{"astar", "A*"}, {"rrtstar", "RRT*"}};
+  std::ostringstream t;
+  t << "Planned paths and the paths the vessel simulator executed when following them; complexity on the "
+       "GP-predicted field, as the paper. The planners (bars and paths: planned colour / executed colour):\n\n";
+  const auto names = plan::planner_names();
+  for (std::size_t i = 0; i < rows.size() && rows[i].size() >= 2; ++i) {
+    t << "- " << rows[i][1] << " (`" << rows[i][0] << "`, " << planned[i % 5] << " / " << executed[i % 5] << ")";
+    if (std::find(names.begin(), names.end(), rows[i][0]) != names.end())
+      t << ": " << plan::planner_description(rows[i][0]);
+    t << "\n";
+  }
+  t << "\nThe paper has A* and RRT*. Informed RRT* is this suite's addition: RRT* with the same Dubins space, "
+       "collision checks, objective, budget and goal rule (the cheapest tree state within 60 m of the goal joined "
+       "to the goal pose by a Dubins curve), whose samples, once the goal disc is reached at cost c, come from the "
+       "ellipse where a path could still cost less than c (an admissible bound: chord length times 1 + α · the "
+       "least dilated complexity). When the best path costs about 1.5 times that bound on the start-to-goal chord or "
+       "more, the ellipse covers the whole field and it samples as RRT* does.";
+  r.text(t.str());
+}
+
+// The scenarios the report shows, in order: the families a–f, then every other
+// scenario the run's manifest hashed (the real fields), whose figures are
+// shown where the run drew them.
+std::vector<std::string> scenario_ids(const std::string& dir) {
+  std::vector<std::string> ids{"a", "b", "c", "d", "e", "f"};
+  std::ifstream in(dir + "/manifest.json");
+  nlohmann::json m;
+  try {
+    if (in) in >> m;
+  } catch (const std::exception&) {
+    return ids;
+  }
+  if (m.contains("scenarios") && m["scenarios"].is_object())
+    for (const auto& [id, v] : m["scenarios"].items())
+      if (std::find(ids.begin(), ids.end(), id) == ids.end()) ids.push_back(id);
+  return ids;
+}
+const char* kAlphas[] = {"0", "0.25", "0.75", "2", "1000"};
+
+void provenance(Report& r, const std::string& dir) {
+  std::ifstream in(dir + "/manifest.json");
+  if (!in) {
+    r.text("> Missing: `manifest.json`.");
+    return;
+  }
+  nlohmann::json m;
+  try {
+    in >> m;
+  } catch (const std::exception&) {
+    r.text("> `manifest.json` could not be read.");
+    return;
+  }
+  auto get = [&](const nlohmann::json& j, const char* key) -> std::string {
+    if (!j.contains(key)) return "unknown";
+    return j[key].is_string() ? j[key].get<std::string>() : j[key].dump();
+  };
+  auto& md = r.raw();
+  md << "| item | value |\n|---|---|\n";
+  md << "| git commit | `" << get(m["git"], "commit") << "`" << (m["git"].value("dirty", false) ? " (working tree had uncommitted changes)" : "") << " |\n";
+  md << "| compiler | " << get(m["build"], "compiler") << " |\n";
+  md << "| build type and flags | " << get(m["build"], "build_type") << ": `" << get(m["build"], "flags") << "` |\n";
+  md << "| CPU | " << get(m["machine"], "cpu") << ", " << get(m["machine"], "hardware_threads") << " hardware threads, "
+     << get(m["machine"], "memory_gib").substr(0, 5) << " GiB |\n";
+  md << "| system | " << get(m["machine"], "os") << " (" << get(m["machine"], "system") << ") |\n";
+  if (m.contains("libraries") && m["libraries"].contains("debian"))
+    for (auto& [pkg, v] : m["libraries"]["debian"].items()) md << "| " << pkg << " | " << v.get<std::string>() << " |\n";
+  md << "| seeds | " << get(m, "seeds") << " |\n";
+  if (m.contains("scenarios") && m["scenarios"].is_object()) {
+    md << "| truth grids (content hash) |";
+    for (auto& [id, sc] : m["scenarios"].items()) md << " " << id << " `" << sc.value("truth_hash", "?") << "`";
+    md << " |\n";
+  }
+  // Each study's units: how many this run computed, how many it reused, and
+  // the commits they were computed at (docs/design.md §4.6).
+  const auto by_commit = [](const nlohmann::json& commits) {
+    std::string s;
+    for (auto& [c, n] : commits.items()) s += (s.empty() ? "" : ", ") + ("`" + c.substr(0, 12) + "` ") + n.dump();
+    return s.empty() ? std::string("none") : s;
+  };
+  if (m.contains("units") && m["units"].is_array())
+    for (const auto& u : m["units"]) {
+      md << "| units `" << u.value("dir", "?") << "` | " << u.value("unit_files", 0) << " files";
+      if (u.contains("computed"))
+        md << "; computed in this run " << u["computed"].value("unit_files", 0) << ", reused "
+           << u["reused"].value("unit_files", 0) << " (computed at: " << by_commit(u["reused"]["commits"]) << ")";
+      else
+        md << " (computed at: " << by_commit(u.value("commits", nlohmann::json::object())) << ")";
+      md << " |\n";
+    }
+  if (m.contains("settings"))
+    for (auto& [k, v] : m["settings"].items()) md << "| setting `" << k << "` | " << (v.is_string() ? v.get<std::string>() : v.dump()) << " |\n";
+  if (m.contains("stages"))
+    for (const auto& s : m["stages"]) {
+      md << "| wall time: " << s.value("stage", "?") << " | " << s["wall_s"].dump() << " s";
+      // A stage a partial rerun (scripts/reproduce --only) kept from the run that measured it.
+      if (s.contains("carried_from")) md << " (kept from the run at " << s["carried_from"].get<std::string>().substr(0, 7) << ")";
+      md << " |\n";
+    }
+  md << "| wall time: total | " << get(m, "wall_s") << " s |\n\n";
+}
+
+// Where a timing block came from, as "commit `abc`, run DATE": a table's first
+// line (scripts/timing_table.py names both), or the context of
+// data/timing.json for the figures drawn from it; "" if it names neither.
+std::string timing_source(const Report& r, const std::string& rel) {
+  std::ifstream in(r.path(rel));
+  if (rel.size() > 5 && rel.compare(rel.size() - 5, 5, ".json") == 0) {
+    try {
+      const nlohmann::json ctx = nlohmann::json::parse(in).at("context");
+      return "commit `" + ctx.value("safepath_git_commit", std::string("unknown")).substr(0, 12) + "`, run " +
+             ctx.value("date", std::string("unknown"));
+    } catch (const std::exception&) {
+      return "";
+    }
+  }
+  std::string line;
+  std::getline(in, line);
+  const auto c = line.find("commit `");
+  if (c == std::string::npos) return "";
+  const auto e = line.find('`', c + 8);
+  std::string source = line.substr(c, e == std::string::npos ? std::string::npos : e + 1 - c);
+  const auto d = line.find(", run ", c);
+  if (d != std::string::npos) source += line.substr(d, line.find_first_of(". ", d + 6) - d);
+  return source;
+}
+
+// The timing section's blocks and where each came from; a block is
+// labelled with its source when they do not all share one.
+struct TimingSources {
+  std::vector<std::pair<std::string, std::string>> blocks;  // what, source
+  bool mixed = false;
+  std::string label(const std::string& source) const {
+    return mixed ? "*From " + (source.empty() ? std::string("a run that recorded no commit") : source) + ".*" : "";
+  }
+};
+
+TimingSources timing_sources(Report& r) {
+  TimingSources t;
+  const std::pair<const char*, const char*> parts[] = {{"data/timing.json", "the figures"},
+                                                       {"tables/timing.md", "the Google Benchmark tables"},
+                                                       {"tables/timing_vecchia.md", "the Vecchia whole-survey table"},
+                                                       {"tables/compare.md", "the scikit-learn comparison"}};
+  std::vector<std::string> commits;
+  for (const auto& [rel, what] : parts) {
+    if (!r.exists(rel)) continue;
+    const std::string source = timing_source(r, rel);
+    t.blocks.push_back({what, source});
+    const std::string commit = source.substr(0, source.find(','));
+    if (std::find(commits.begin(), commits.end(), commit) == commits.end()) commits.push_back(commit);
+  }
+  t.mixed = commits.size() > 1;
+  if (t.blocks.empty()) return t;
+  std::string text = t.mixed ? "This section's timing blocks come from " + std::to_string(commits.size()) +
+                                   " different runs, not from one: "
+                             : "This section's timing blocks come from one run: ";
+  for (std::size_t i = 0; i < t.blocks.size(); ++i)
+    text += (i ? "; " : "") + t.blocks[i].first + " from " +
+            (t.blocks[i].second.empty() ? "a run that recorded no commit" : t.blocks[i].second);
+  r.text(text + ". The studies of this report ran at the commit the provenance (section 15) names.");
+  return t;
+}
+
+const std::string& source_of(const TimingSources& t, const std::string& what) {
+  static const std::string none;
+  for (const auto& b : t.blocks)
+    if (b.first == what) return b.second;
+  return none;
+}
+
+}  // namespace
+
+void write_report(const std::string& dir) {
+  Report r(dir);
+  r.raw() << "# Planning safe paths through hazardous environments: reproduction report\n\n";
+  r.text(
+      "Generated by `scripts/reproduce` from nothing but the code and the committed scenarios. The paper's six "
+      "HUGIN seabed-complexity data sets are not public: scenarios a–f are synthetic stand-ins "
+      "(docs/design.md §4.1), so where a result differs from the paper's it is reported as found, not tuned "
+      "towards. Section numbers follow the "
+      "paper's figures. CSVs behind every figure are in `data/`, tables in `tables/`.");
+
+  r.heading(2, "1. The scenarios (paper Fig. 1)");
+  r.figure("figures/scenarios.png", "Fig. 1: the six seabed-complexity scenarios (blue low, yellow high complexity)");
+  r.text("Each of a–f is a seeded family (docs/design.md §4.1): the figure above is realisation 1 of each, the "
+         "committed grid; study seed k runs on realisation k, so every seed is a new field of every family. e and "
+         "f hold features finer than the survey's 5 m bins resolve on purpose (boulders of 1.5–4.5 m radius, "
+         "ripples of 6–10 m wavelength); the verdicts over fields say where a verdict turns on them. The real "
+         "fields are one fixed field each: their seeds change only the sonar noise, the refit half and the "
+         "planners' samples.");
+  if (r.exists("figures/realisations.png"))
+    r.figure("figures/realisations.png", "The families' realisations this run used (a row per family, a column per seed)");
+  if (r.exists("figures/real_fields.png"))
+    r.figure("figures/real_fields.png", "The real fields: terrain ruggedness of public elevation rasters as seabed complexity");
+
+  r.heading(2, "2. GP kernels: RMSE during the lawnmower survey (paper Fig. 2 and appendix)");
+  r.text("After each lawnmower turn the GP is updated (hyperparameters re-estimated after turn 1 and every 4th turn on "
+         "a random half of the binned data, within ±200 % per update) and the whole field is predicted; RMSE is over "
+         "every cell against the ground truth.");
+  r.figure("figures/rmse_b.png", "Fig. 2: RMSE vs turn, all kernels, scenario b");
+  const std::vector<std::string> ids = scenario_ids(r.path(""));
+  for (const auto& s : ids)
+    if (s != "b" && (scenario::is_family(s) || r.exists("figures/rmse_" + s + ".png")))
+      r.figure("figures/rmse_" + s + ".png",
+               (scenario::is_family(s) ? "Appendix: RMSE vs turn, scenario " : "RMSE vs turn, real field ") + s);
+
+  r.heading(2, "3. Extrapolation after 36 turns (paper Fig. 3)");
+  r.figure("figures/extrapolation_b.png", "Fig. 3: predicted field after 36 turns, additive Matérn vs SE, beside the truth (scenario b)");
+  for (const auto& s : ids)
+    if (s != "b" && r.exists("figures/extrapolation_" + s + ".png"))
+      r.figure("figures/extrapolation_" + s + ".png", "The same for scenario " + s);
+
+  r.heading(2, "4. Kernel ranking");
+  r.table("tables/kernel_ranking.md", "the kernel study did not run");
+
+  r.heading(2, "5. The choice of α (paper Fig. 4)");
+  r.figure("figures/alpha.png", "Fig. 4: path length and mean/max complexity of the planned paths vs α");
+
+  r.heading(2, "6. Path cost, accumulated complexity and length (paper Figs. 5–7 and appendix)");
+  planners_text(r);
+  for (const char* a : kAlphas) {
+    r.heading(3, std::string("α = ") + a + (std::string(a) == "0.75" ? " (the paper's main figures)" : " (appendix)"));
+    r.figure(std::string("figures/bars_cost_a") + a + ".png", std::string("path cost g = l + αχ, α = ") + a);
+    r.figure(std::string("figures/bars_complexity_gp_a") + a + ".png", std::string("accumulated complexity χ, α = ") + a);
+    r.figure(std::string("figures/bars_length_m_a") + a + ".png", std::string("path length, α = ") + a);
+  }
+
+  r.heading(2, "7. Planned and executed paths in scenario c (paper Fig. 8)");
+  r.figure("figures/paths_c.png", "Fig. 8: planned and executed paths, scenario c, α ∈ {0, 0.75, 2, 1000}");
+
+  r.heading(2, "8. Tables: cost, length and complexity for every α");
+  r.table("tables/paths.md", "the path study did not run");
+
+  r.heading(2, "9. The paper's claims beside this run");
+  r.text("Each claim as the paper states it, exceptions included, what this run measured on the means over seeds, "
+         "and whether it holds here. \"Best\" and \"worst\" kernels are by mean RMSE over all recorded turns (the "
+         "area under the RMSE curve). The seed columns judge the claim again on every seed alone: on how many seeds "
+         "its main part holds and its stated exceptions are exceptions, its deciding margin over seeds, and a sign "
+         "test of whether the seeds agree with the headline verdict more often than chance; each table's preamble "
+         "defines them.");
+  r.heading(3, "Kernel claims (K1–K4)");
+  r.table("tables/kernel_claims.md", "the kernel study did not run");
+  r.heading(3, "K3 and the nn kernel's inputs");
+  r.text("nn's RMSE leaves [0, 1] because the paper's covNNone on raw metre coordinates extrapolates far into the "
+         "part of the field the survey has not reached (docs/design.md §4.3, nn). K3 is judged again with nn rerun "
+         "on inputs centred and scaled to the field, and with no ±200 % box on its refits; every other kernel's "
+         "rows are the main run's.");
+  r.table("tables/nn_sensitivity.md", "the nn sensitivity runs did not run");
+  r.heading(3, "Planning claims (P1–P7)");
+  r.table("tables/path_claims.md", "the path study did not run", claims_preamble());  // shown once, above
+  r.heading(3, "Verdict robustness");
+  r.text("Where the paper leaves a threshold or a term open (P1's slack, P4's \"clearly\", what counts as \"the "
+         "Matérn kernels\", ...), the suite chose one reading; here each such claim is judged again, on the means "
+         "over seeds and by the same code, under other defensible readings (docs/design.md §4.7). The headline "
+         "reading is the one the tables above use; a claim whose verdict changes with the reading \"depends on the "
+         "reading\". Gathered from every `tables/*_robustness.csv`.");
+  if (const std::string t = robustness_markdown(r.path("tables")); !t.empty()) r.raw() << t << "\n";
+  else r.text("> Missing: no `tables/*_robustness.csv` (the kernel and path studies did not run).");
+  r.heading(3, "Verdicts over fields");
+  r.text("The tables above judge each claim on the paper's six scenarios as a whole. Here each claim's rule is "
+         "judged in every field on its own (docs/design.md §4.7): a family's realisation (one seed) or a real "
+         "field (the mean over its seeds). *holds in* counts the fields the paper says the rule holds in (its "
+         "exceptions apart), with a 95 % Clopper–Pearson interval; the verdict is **holds in most fields** when "
+         "the whole interval lies above 1/2, **does not hold** when below, **undecided** when it straddles 1/2. "
+         "*exception fields* counts, in the paper's exception scenarios, the fields where the rule holds anyway. "
+         "The last two columns judge again at a boundary of 0.8 (\"nearly always\") and without the sub-bin "
+         "families e and f (\"same\": the verdict does not change; a bold verdict: it does). P3 speaks only of "
+         "the families, P4 only of family c, K4 leaves d out.");
+  r.table("tables/kernel_fields.md", "the kernel study did not run");
+  r.table("tables/path_fields.md", "the path study did not run");
+  r.table("tables/regret_fields.md", "the kernel study ran without the regret study");
+
+  r.heading(2, "10. Sensitivity: executed vs planned under other hulls, switching rules and dilation");
+  r.text("The paper does not give its vessel or its waypoint-switching rule, yet both decide how executed paths "
+         "differ from planned ones (P5–P7). At α = 0.75 every plan is therefore followed again with the LOS "
+         "acceptance distance R ∈ {0, 5, 10} m (a segment is left once the along-track distance left on it is at "
+         "most R; R = 0, the default, switches when the progress passes its end) by the same Mariner Froude-scaled to "
+         "6, 12 and 24 m (the Dubins planners replan with each hull's own Dubins radius), and once more planned on the undilated GP "
+         "field. Bars: executed minus planned in % of planned, the mean over scenarios per seed, then the mean over "
+         "seeds; error bars span the seeds.");
+  r.figure("figures/sensitivity.png", "Executed − planned length and cost (%) for each hull length / acceptance distance, "
+           "and the share of runs that reached the goal (labels: reached / runs)");
+  r.table("tables/sensitivity.md", "the path study ran without its sensitivity settings");
+
+  r.heading(2, "11. From model error to path safety (beyond the paper)");
+  r.text("The paper picks a kernel by RMSE and then plans with it. Here every kernel's GP field at survey checkpoints "
+         "is planned on (A*, every α; the path study's dilation and obstacle threshold), the vessel follows the plan, "
+         "and both are scored on the ground truth against the oracle, the same planner on the truth itself, safety "
+         "first: a plan through a truth obstacle is unsafe (a rate and metres, never a cheaper cost), and the regret "
+         "of a safe plan is measured with the objective its planner minimised, on the dilated truth.");
+  for (const auto& s : ids)
+    if (scenario::is_family(s) || r.exists("figures/regret_" + s + ".png"))
+      r.figure("figures/regret_" + s + ".png",
+               "Relative regret of the safe planned paths and the rate of unsafe plans vs survey turn, scenario " + s +
+                   " (A*, α = 0.75; band: min–max over seeds; gaps: no seed's plan was safe)");
+  r.figure("figures/unsafe.png", "Metres the vessel drove through ground-truth obstacles vs survey turn (A*, α = 0.75)");
+  r.table("tables/kernel_regret.md", "the kernel study ran without the regret study");
+  r.table("tables/regret_claims.md", "the kernel study ran without the regret study", claims_preamble());
+
+  r.heading(2, "12. Beyond the 5 m bins: a Vecchia GP on every sonar sample (beyond the paper)");
+  r.text("The paper bins the sonar samples into 5 m cells so that an exact GP fits; the bin means then differ from "
+         "the cells they cover, a floor under the late-turn RMSE. Here the same surveys are modelled with the Vecchia "
+         "approximation (each observation conditioned on its m = 30 nearest earlier ones under the max-min ordering, "
+         "predictions on the 30 nearest observations; `lib/safepath/gp/vecchia/vecchia.hpp`), on every sample (about 270 000 in a "
+         "256 m scenario) and on 1 m bins, with the paper's refit schedule and box. One seed; RMSE every fourth turn.");
+  for (const auto& s : scenario_ids(r.path("")))
+    if (r.exists("figures/vecchia_rmse_" + s + ".png"))
+      r.figure("figures/vecchia_rmse_" + s + ".png",
+               "RMSE vs turn, exact GP on bins beside Vecchia on 1 m bins and every sample, scenario " + s);
+  r.figure("figures/vecchia_cost.png", "Final RMSE against the GP's seconds per survey, every scenario and kernel");
+  r.table("tables/vecchia.md", "the Vecchia study did not run");
+  r.text("How close Vecchia comes to the exact GP as m grows, on the complete 5 m-binned survey of scenario b at the "
+         "exact GP's estimated hyperparameters (NLML error relative to the exact NLML; RMSE of the predicted grid "
+         "against the truth, relative to the exact GP's; the time of one NLML + gradient):");
+  r.table("tables/vecchia_convergence.md", "the Vecchia study did not run");
+
+  r.heading(2, "13. An online survey that stops when the safe path is known (beyond the paper)");
+  r.text("The paper surveys the whole field with the lawnmower and then plans. Here the AUV is steered online "
+         "(docs/design.md §4.11): after every leg the GP is updated, A* plans on its mean (α = 0.75, dilated 5 m, "
+         "obstacles above 0.9), and the survey stops once the plan's posterior probability of entering an obstacle "
+         "within the dilation radius is below ε and its relative cost spread is below δ (joint posterior draws "
+         "along the plan's corridor). `variance` flies the leg whose sonar swath holds the most posterior variance per "
+         "metre flown, the classic informative-path-planning baseline; `path_aware` the leg whose swath holds the most "
+         "risk to the current plan; `lawnmower_stop` the paper's legs under the same rule. Legs are straight, "
+         "40–160 m, of 16 headings; transits are flown and counted. Every plan is scored on the truth as in "
+         "section 11, safety first: a plan through the dilated truth's obstacles has no finite regret. Each strategy "
+         "is flown past its stop to half the full lawnmower's distance, so every other stopping rule is read off the "
+         "same traces (the sensitivity table).");
+  r.figure("figures/survey_tracks.png", "Legs flown up to the stop and the plan there, two fields");
+  r.figure("figures/survey_curves.png",
+           "Against the survey distance: relative regret (median and quartiles over fields; a failed plan is off the "
+           "top), the share of fields with a good plan, and the share whose plan crosses a truth obstacle");
+  r.figure("figures/survey_saved.png", "Survey distance at each strategy's stop, per field (filled: a good plan there)");
+  r.table("tables/survey_study.md", "the online survey study did not run");
+  if (r.exists("tables/survey_study_cost.md")) r.table("tables/survey_study_cost.md", "");
+
+  r.heading(2, "14. Timing");
+  const TimingSources sources = timing_sources(r);
+  if (r.exists("figures/timing_gp.png") || r.exists("figures/timing_planners.png")) {
+    if (sources.mixed) r.text(sources.label(source_of(sources, "the figures")));
+    r.figure("figures/timing_gp.png",
+             "GP: NLML + gradient and covariance time vs n per kernel (log-log, fitted exponents), Cholesky vs "
+             "matrix-multiply GFLOP/s, grid prediction");
+    r.figure("figures/timing_planners.png", "Planner and simulator times");
+    if (r.exists("figures/timing_vecchia.png") && sources.mixed)
+      r.text("*From a `SAFEPATH_TIMING_LARGE=1` run, not necessarily the one above: the figure records no commit "
+             "(the Vecchia whole-survey table below names its run's).*");
+    if (r.exists("figures/timing_vecchia.png"))
+      r.figure("figures/timing_vecchia.png",
+               "Vecchia GP: time per sample vs samples, surveys of a 1024 m field (SAFEPATH_TIMING_LARGE=1)");
+  } else {
+    r.text("Timing figures are produced by `make timing` (Google Benchmark, `bench/timing`); this run did not include them. "
+           "Stage wall times are in the provenance below.");
+  }
+  if (sources.mixed && r.exists("tables/timing.md")) r.text(sources.label(source_of(sources, "the Google Benchmark tables")));
+  r.table("tables/timing.md", "no timing table in this run");
+  if (r.exists("tables/timing_vecchia.md")) {
+    if (sources.mixed) r.text(sources.label(source_of(sources, "the Vecchia whole-survey table")));
+    r.text("The Vecchia GP on whole surveys, with the exact GP at n = 4000 in the same run "
+           "(`SAFEPATH_TIMING_LARGE=1 scripts/timing --filter 'gp/vecchia/|gp/nlml_gradient/.*/4000/'`):");
+    r.table("tables/timing_vecchia.md", "");
+  }
+  if (sources.mixed && r.exists("tables/compare.md")) r.text(sources.label(source_of(sources, "the scikit-learn comparison")));
+  r.text("Side by side with scikit-learn (`make compare`, one run on one machine):");
+  r.table("tables/compare.md", "no peer comparison in this run: `make compare` writes it");
+
+  r.heading(2, "15. Provenance");
+  provenance(r, dir);
+  r.write();
+}
+
+}  // namespace safepath::study

@@ -1,0 +1,178 @@
+#include "safepath/study/run/kernel_regret.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <sstream>
+
+#include "safepath/io/csv.hpp"
+#include "safepath/core/error.hpp"
+#include "safepath/metrics/path_metrics.hpp"
+#include "safepath/plan/cost_field.hpp"
+#include "safepath/study/run/planning.hpp"
+#include "safepath/vessel/simulator.hpp"
+#include "safepath/vessel/turning_circle.hpp"
+
+namespace safepath::study {
+
+namespace {
+
+constexpr double kNan = std::numeric_limits<double>::quiet_NaN();
+
+std::string list_of(const std::vector<double>& v) {
+  std::string s;
+  for (double x : v) s += (s.empty() ? "" : ":") + io::format_number(x);
+  return s;
+}
+
+plan::Pose pose(const scenario::Pose& p) { return {p.x, p.y, p.heading_rad}; }
+
+// The predicted field as the planners take it: a complexity in [0, 1].
+field::Field clamped(const field::Field& predicted) {
+  field::Field f = predicted;
+  for (double& v : f.values()) v = std::clamp(v, 0.0, 1.0);
+  return f;
+}
+
+}  // namespace
+
+TruthScore score_on_truth(const plan::Path& path, const field::Field& truth, const plan::CostField& truth_cost,
+                          double cost) {
+  const double threshold = truth_cost.obstacle_threshold();
+  TruthScore s;
+  s.unsafe_m = metrics::length_above(path, truth, threshold);
+  s.margin_m = metrics::length_above(path, truth_cost.dilated(), threshold);
+  s.safety = s.unsafe_m > 0 ? "unsafe" : std::isfinite(cost) ? "safe" : "margin";
+  return s;
+}
+
+std::vector<int> regret_checkpoints(const std::vector<int>& turns, int last_turn, const std::string& flag) {
+  std::vector<int> out;
+  for (std::size_t i = 0; i < turns.size(); ++i) {
+    const int t = turns[i];
+    if (t < 1 || t > last_turn)
+      throw io::InputError(flag, "turn " + std::to_string(t),
+                           "a survey turn in 1.." + std::to_string(last_turn) + " (the survey's last)");
+    if (i > 0 && t <= turns[i - 1])
+      throw io::InputError(flag, "turn " + std::to_string(t) + " after " + std::to_string(turns[i - 1]),
+                           "strictly increasing turns");
+    out.push_back(t);
+  }
+  if (out.empty() || out.back() != last_turn) out.push_back(last_turn);
+  return out;
+}
+
+std::vector<int> regret_checkpoints(const RegretConfig& config, int last_turn) {
+  if (config.turns_given) return regret_checkpoints(config.turns, last_turn);
+  std::vector<int> within;
+  for (int t : config.turns)
+    if (t < last_turn) within.push_back(t);
+  return regret_checkpoints(within, last_turn);
+}
+
+std::string regret_settings(const RegretConfig& c) {
+  std::ostringstream k;
+  std::vector<double> turns(c.turns.begin(), c.turns.end());
+  // v2: safety-first scoring (the planner's objective on the dilated truth), A*'s
+  // endpoint cells and the vessel's arrival rule.
+  k << "regret v2 turns=" << list_of(turns) << " alphas=" << list_of(c.alphas) << " planners=";
+  for (const auto& p : c.planners) k << p << ";";
+  k << " rrt_iterations=" << c.rrt_iterations << " vessel=" << c.vessel_length_m << " switch=" << c.switch_distance_m
+    << " dilation=" << c.dilation_m << " threshold=" << c.obstacle_threshold;
+  return k.str();
+}
+
+const char* RegretScorer::header() {
+  return "scenario,kernel,seed,turn,rmse,alpha,planner,phase,status,safety,cost,oracle_cost,regret,relative_regret,"
+         "unsafe_m,margin_m,complexity_truth,max_c_truth,cost_undilated,oracle_cost_undilated,regret_undilated,"
+         "relative_regret_undilated";
+}
+
+RegretScorer::RegretScorer(const scenario::Scenario& scenario, const RegretConfig& config, std::uint64_t seed)
+    : scenario_(scenario),
+      config_(config),
+      seed_(seed),
+      vessel_(vessel::default_vessel(config.vessel_length_m)),
+      turning_radius_(vessel::dubins_turning_radius(vessel_)),
+      truth_cost_(plan::cost_field(scenario.truth, config.dilation_m, config.obstacle_threshold)) {
+  check_planners(config.planners, "--regret-planners");
+  for (double a : config.alphas) plan::check_alpha(a, "--regret-alphas");
+  const PlannerSettings settings{turning_radius_, config.rrt_iterations, seed};
+  for (const auto& p : config.planners)
+    for (double a : config.alphas) {
+      plan::PlanResult r;
+      try {
+        r = plan_path(p, truth_cost_, pose(scenario.start), pose(scenario.goal), a, settings);
+      } catch (const io::InputError&) {
+        r.status = plan::PlanStatus::NoPath;  // the truth itself blocks the start or goal: no oracle, no regret
+      }
+      Oracle o{p, a, r.status == plan::PlanStatus::Solved, kNan, kNan, kNan};
+      if (o.solved) {
+        o.cost = plan::make_planner(p)->search_cost(truth_cost_, r.path, a, settings);
+        o.polyline_cost = plan::polyline_search_cost(truth_cost_, r.path, a);
+        o.undilated_cost = metrics::evaluate(r.path, scenario.truth, a).cost;
+      }
+      oracles_.push_back(o);
+    }
+}
+
+std::string RegretScorer::rows(const std::string& prefix, const field::Field& predicted) const {
+  const field::Field& truth = scenario_.truth;
+  const field::Field model = clamped(predicted);
+  const plan::CostField model_cost = plan::cost_field(model, config_.dilation_m, config_.obstacle_threshold);
+  const plan::Pose start = pose(scenario_.start), goal = pose(scenario_.goal);
+  const PlannerSettings settings{turning_radius_, config_.rrt_iterations, seed_};
+  std::ostringstream out;
+  for (const Oracle& o : oracles_) {
+    const std::string head = prefix + "," + io::format_number(o.alpha) + "," + o.planner + ",";
+    // planned: held to the planner's own objective and its oracle's; executed:
+    // to the polyline form and the oracle's planned path in that form.
+    const auto row = [&](const char* phase, const std::string& status, const plan::Path* path, bool planned) {
+      std::string safety = o.solved ? "unsolved" : "no_oracle";
+      double cost = kNan, oracle = planned ? o.cost : o.polyline_cost, chi = kNan, max_c = kNan, unsafe = kNan,
+             margin = kNan, undilated = kNan;
+      if (path) {
+        const metrics::PathMetrics m = metrics::evaluate(*path, truth, o.alpha);
+        undilated = m.cost, chi = m.accumulated_complexity, max_c = m.max_complexity;
+        cost = planned ? plan::make_planner(o.planner)->search_cost(truth_cost_, *path, o.alpha, settings)
+                       : plan::polyline_search_cost(truth_cost_, *path, o.alpha);
+        const TruthScore score = score_on_truth(*path, truth, truth_cost_, cost);
+        unsafe = score.unsafe_m, margin = score.margin_m, safety = score.safety;
+      }
+      // Without a finite oracle there is nothing to measure against (never a bonus).
+      const double regret = std::isfinite(oracle) ? cost - oracle : kNan, regret_u = undilated - o.undilated_cost;
+      out << head << phase << "," << status << "," << safety;
+      for (double v : {cost, oracle, regret, regret / oracle, unsafe, margin, chi, max_c, undilated, o.undilated_cost,
+                       regret_u, regret_u / o.undilated_cost})
+        out << "," << io::format_number(v);
+      out << "\n";
+    };
+    if (!o.solved) {  // nothing to measure regret against
+      row("planned", "no_oracle", nullptr, true);
+      row("executed", "not_run", nullptr, false);
+      continue;
+    }
+    plan::PlanResult planned;
+    std::string status;
+    try {
+      planned = plan_path(o.planner, model_cost, start, goal, o.alpha, settings);
+      status = plan::to_string(planned.status);
+    } catch (const io::InputError&) {
+      // The model puts the start or goal inside an obstacle: no plan at this turn.
+      status = "endpoint_blocked";
+    }
+    if (planned.status != plan::PlanStatus::Solved || status == "endpoint_blocked") {
+      row("planned", status, nullptr, true);
+      row("executed", "not_run", nullptr, false);
+      continue;
+    }
+    row("planned", status, &planned.path, true);
+    vessel::FollowOptions fo;
+    fo.switch_distance_m = config_.switch_distance_m;
+    const vessel::FollowResult executed = vessel::follow_path(vessel_, planned.path, start.heading, fo);
+    row("executed", vessel::to_string(executed.status), &executed.executed, false);
+  }
+  return out.str();
+}
+
+}  // namespace safepath::study

@@ -1,0 +1,346 @@
+#include "safepath/study/run/kernel_study.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <memory>
+#include <cerrno>
+#include <cmath>
+#include <cstdlib>
+#include <set>
+#include <sstream>
+#include <thread>
+
+#include "safepath/field/esri_ascii.hpp"
+#include "safepath/gp/fit/survey_model.hpp"
+#include "safepath/gp/parallel.hpp"
+#include "safepath/gp/registry.hpp"
+#include "safepath/io/csv.hpp"
+#include "safepath/core/error.hpp"
+#include "safepath/core/progress.hpp"
+#include "safepath/core/text.hpp"
+#include "safepath/core/unit_store.hpp"
+#include "safepath/plan/plan_result.hpp"
+#include "safepath/scenario/scenario.hpp"
+#include "safepath/study/analysis/kernel_ranking.hpp"
+#include "safepath/study/run/planning.hpp"
+#include "safepath/study/run/study_fields.hpp"
+#include "safepath/study/run/surveyed_gp.hpp"
+
+namespace safepath::study {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+using io::seconds_since;
+
+const char* kRmseHeader = "scenario,kernel,seed,turn,n_obs,refit,rmse,nlml,hyperparameters";
+const char* kTimingHeader = "scenario,kernel,seed,turn,fit_s,predict_s,fit_evaluations";
+
+struct Unit {
+  const scenario::Scenario* scenario;
+  std::string kernel;
+  std::uint64_t seed;
+  std::string key;  // names the unit's files in the store
+};
+
+std::string hyper_text(const std::vector<std::string>& names, const Eigen::VectorXd& values) {
+  std::string s;
+  for (Eigen::Index i = 0; i < values.size(); ++i)
+    s += (i ? ";" : "") + names[static_cast<std::size_t>(i)] + "=" + io::format_number(values(i));
+  return s;
+}
+
+// One scenario × kernel × seed: the whole survey, a row per recorded turn.
+void run_unit(const Unit& u, const KernelStudyConfig& cfg, const io::UnitStore& store, io::Progress& progress,
+              const std::shared_ptr<const gp::RefitMemo>& refits) {
+  const field::Field& truth = u.scenario->truth;
+  gp::GpModelOptions options;
+  options.inference = cfg.inference;
+  options.vecchia = cfg.vecchia;
+  // Refits are written for the path study to read, never read here: the
+  // timing rows must time them.
+  options.refit_memo = {refits, false};
+  const FrameMap frame = frame_map(cfg.input_frame, truth);
+  options.length_unit_m = frame.unit;
+  options.fit.max_factor = cfg.refit_box;
+  if (cfg.exact_prediction) options.local_neighbours = 0;
+  SurveyedGp run(truth, cfg.survey, u.seed, u.kernel, options);
+  auto& sv = run.survey;
+  auto& model = run.model;
+  const int last = survey::last_turn(cfg.turns, sv.num_legs(), u.scenario->id);
+  const std::vector<int> turns = recorded_turns(last, cfg.eval_every);
+  const std::set<int> recorded(turns.begin(), turns.end());
+  const int snapshot = std::min(cfg.snapshot_turn, last);
+  const bool snapshots =
+      std::find(cfg.snapshot_kernels.begin(), cfg.snapshot_kernels.end(), u.kernel) != cfg.snapshot_kernels.end();
+  // The prediction grid in the GP's frame (the raw frame: the field's own).
+  gp::GridGeometry grid = grid_of(truth);
+  if (cfg.input_frame != InputFrame::Raw)
+    grid = {grid.cols, grid.rows, grid.cell / frame.unit, (grid.x0 - frame.cx) / frame.unit,
+            (grid.y0 - frame.cy) / frame.unit};
+  const std::string where = u.scenario->id + "/" + u.kernel + "/seed " + std::to_string(u.seed);
+  std::set<int> checkpoints;
+  std::unique_ptr<RegretScorer> regret;
+  if (cfg.regret_enabled) {
+    const std::vector<int> c = regret_checkpoints(cfg.regret, last);
+    checkpoints.insert(c.begin(), c.end());
+    regret = std::make_unique<RegretScorer>(*u.scenario, cfg.regret, u.seed);
+  }
+
+  std::ostringstream rows, timing, regret_rows;
+  while (sv.turns_done() < last) {
+    sv.advance();
+    const int t = sv.turns_done();
+    const bool record = recorded.count(t) > 0, snap = snapshots && t == snapshot, check = checkpoints.count(t) > 0;
+    if (!record && !snap && !check && !model.schedule().should_refit(t)) continue;
+    survey::Observations obs = sv.observations();
+    if (cfg.input_frame != InputFrame::Raw) {
+      obs.X.col(0).array() -= frame.cx;
+      obs.X.col(1).array() -= frame.cy;
+      obs.X /= frame.unit;
+    }
+    gp::TurnUpdate update;
+    try {
+      update = model.update(t, obs.X, obs.y);
+    } catch (const std::exception& e) {
+      throw io::InputError(where, "turn " + std::to_string(t), std::string("a GP that can be fitted (") + e.what() + ")");
+    }
+    if (!record && !snap && !check) continue;
+    const auto t0 = Clock::now();
+    const Eigen::VectorXd mean = model.predict_grid_mean(grid);
+    const double predict_s = seconds_since(t0);
+    field::Field predicted;  // the mean as a field, for the snapshot and the regret study
+    if (snap || check) {
+      predicted = truth;
+      std::copy(mean.data(), mean.data() + mean.size(), predicted.values().begin());
+    }
+    if (snap) {
+      const std::string stem = cfg.out_dir + "/fields/" + u.scenario->id;
+      field::write_asc(stem + "_" + u.kernel + "_seed" + std::to_string(u.seed) + "_t" + std::to_string(t) + ".asc",
+                       predicted);
+      field::write_asc(stem + "_coverage_seed" + std::to_string(u.seed) + "_t" + std::to_string(t) + ".asc",
+                       sv.coverage());
+    }
+    const std::string prefix = u.scenario->id + "," + u.kernel + "," + std::to_string(u.seed) + "," + std::to_string(t);
+    const std::string rmse = io::format_number(field_rmse(mean, truth));
+    if (check) {
+      regret_rows << regret->rows(prefix + "," + rmse, predicted);
+    }
+    if (!record) continue;
+    rows << prefix << "," << obs.size() << "," << (update.refitted ? 1 : 0) << "," << rmse
+         << "," << io::format_number(update.nlml) << "," << hyper_text(model.hyper_names(), update.hyper) << "\n";
+    char buf[64];
+    // Where a refit's time goes: its NLML + gradient evaluations (0 on other turns).
+    std::snprintf(buf, sizeof buf, ",%.4f,%.4f,%d\n", update.fit_seconds, predict_s,
+                  update.refitted ? update.fit.evaluations : 0);
+    timing << prefix << buf;
+    if (cfg.verbose) progress.note(where + " turn " + std::to_string(t) + "/" + std::to_string(last));
+  }
+  // Timing and regret first: the unit counts as done once its result rows exist.
+  store.save(u.key + "_timing", timing.str());
+  if (regret) store.save(u.key + "_regret", regret_rows.str());
+  store.save(u.key, rows.str());
+}
+
+// Everything that changes a unit's rows; units saved under other settings are
+// recomputed rather than mixed in.
+std::string settings_key(const KernelStudyConfig& c) {
+  const auto& s = c.survey;
+  std::ostringstream k;
+  // v2: LAPACK linear algebra and incremental conditioning (v1 units differ in the last bits; nn in its ties).
+  // v3: the timing sidecar gained fit_evaluations.
+  k << "kernel_rmse v3 turns=" << c.turns << " eval_every=" << c.eval_every << " snapshot=" << c.snapshot_turn
+    << " " << survey::settings_key(s) << " "
+    << (c.regret_enabled ? regret_settings(c.regret) : std::string("regret off"));
+  // Only a non-exact inference extends the key with its settings, and only
+  // the exact GP's numerics version, so a change to one path keeps the
+  // other's units (the Vecchia study's take about an hour).
+  // The sensitivity variants only where they differ from the paper's method,
+  // so the default key (and every unit saved under it) stays as it was.
+  if (c.input_frame != InputFrame::Raw) k << " input_frame=centred";
+  if (c.refit_box != 3.0) k << " refit_box=" << (c.refit_box > 1.0 ? io::format_number(c.refit_box) : "none");
+  if (c.exact_prediction) k << " prediction=exact";
+  if (c.inference != gp::InferenceMethod::Exact)
+    k << " inference=" << gp::settings_key({c.inference, c.vecchia, 0});
+  else
+    k << " numerics=" << gp::kFitNumerics;
+  return k.str();
+}
+
+}  // namespace
+
+FrameMap frame_map(InputFrame frame, const field::Field& f) {
+  if (frame == InputFrame::Raw) return {};
+  const double w = f.cols() * f.cell_size(), h = f.rows() * f.cell_size();
+  return {f.x0() + 0.5 * w, f.y0() + 0.5 * h, 0.5 * std::max(w, h)};
+}
+
+InputFrame parse_input_frame(const std::string& text, const std::string& flag) {
+  if (text == "raw") return InputFrame::Raw;
+  if (text == "centred") return InputFrame::Centred;
+  throw io::InputError(flag, "'" + text + "'", "raw or centred");
+}
+
+double parse_refit_box(const std::string& text, const std::string& flag) {
+  if (text == "none") return 0.0;
+  const char* begin = text.c_str();
+  char* end = nullptr;
+  errno = 0;
+  const double v = std::strtod(begin, &end);
+  if (text.empty() || end != begin + text.size() || errno != 0 || !std::isfinite(v) || !(v > 1.0))
+    throw io::InputError(flag, "'" + text + "'", "a factor > 1 (new in [old/f, f*old]; 3 = the paper's) or none");
+  return v;
+}
+
+std::vector<int> recorded_turns(int last_turn, int eval_every) {
+  std::vector<int> turns;
+  for (int t = 1; t <= last_turn; ++t)
+    if (t == 1 || t == last_turn || t % std::max(1, eval_every) == 0) turns.push_back(t);
+  return turns;
+}
+
+namespace {
+
+// The study's units in their fixed order (the order of the CSVs and of shards).
+struct StudyUnits {
+  std::vector<std::vector<scenario::Scenario>> fields;  // [scenario][seed] (study_fields.hpp)
+  std::vector<Unit> units;  // point into fields
+};
+
+// The config with every kernel by its file-safe name (gp/registry.hpp): they
+// become CSV cells and file names. Bad specs fail before any work.
+KernelStudyConfig with_kernel_names(const KernelStudyConfig& config, std::vector<gp::KernelInfo>& kernels) {
+  KernelStudyConfig cfg = config;
+  if (cfg.kernels.empty()) throw io::InputError("--kernels", "kernel list", "at least one kernel");
+  if (cfg.seeds.empty()) throw io::InputError("--seeds", "seed list", "at least one seed");
+  if (cfg.scenarios.empty()) throw io::InputError("--scenarios", "scenario list", "at least one scenario");
+  for (auto& k : cfg.kernels) {
+    kernels.push_back(gp::kernel_info(k, "--kernels"));
+    k = kernels.back().name;
+  }
+  for (auto& k : cfg.snapshot_kernels) k = gp::kernel_info(k, "--snapshot-kernels").name;
+  return cfg;
+}
+
+// Expects a config from with_kernel_names.
+StudyUnits prepare(const KernelStudyConfig& cfg) {
+  StudyUnits prepared;
+  // A shard loads only the scenarios of its own units (a sweep of one unit per
+  // process would otherwise read every grid in every process); the others stay
+  // empty and their units are never run or assembled here.
+  const std::size_t per_scenario = cfg.kernels.size() * cfg.seeds.size();
+  io::check_shard_count(cfg.sweep, cfg.scenarios.size() * per_scenario);
+  std::size_t first_loaded = cfg.scenarios.size();
+  prepared.fields = load_study_fields(cfg.scenarios, cfg.seeds, cfg.scenario_dir, [&](std::size_t si) {
+    bool needed = !cfg.sweep.sharded();
+    for (std::size_t j = 0; j < per_scenario && !needed; ++j) needed = cfg.sweep.runs(static_cast<int>(si * per_scenario + j));
+    if (needed) first_loaded = std::min(first_loaded, si);
+    return needed;
+  }, cfg.fields);
+  {
+    survey::LawnmowerSurvey probe(prepared.fields[first_loaded].front().truth, cfg.survey);  // settings fail early too
+    // --turns beyond any loaded scenario's survey fails here, before a unit runs.
+    // (A scenario's realisations share its extent, so its first stands for all; a
+    // scenario this shard does not run is not loaded.)
+    for (const auto& by_seed : prepared.fields)
+      if (!by_seed.empty() && by_seed.front().truth.size() > 0) {
+        const int last = survey::last_turn(
+            cfg.turns, survey::LawnmowerSurvey(by_seed.front().truth, cfg.survey).num_legs(), by_seed.front().id);
+        if (cfg.snapshot_turn_given && cfg.snapshot_turn > last)
+          throw io::InputError("--snapshot-turn", std::to_string(cfg.snapshot_turn),
+                               "at most " + std::to_string(last) + ", the run's last turn over scenario " +
+                                   by_seed.front().id);
+      }
+    if (cfg.regret_enabled) {
+      const int last = survey::last_turn(cfg.turns, probe.num_legs(), prepared.fields[first_loaded].front().id);
+      regret_checkpoints(cfg.regret, last);
+      check_planners(cfg.regret.planners, "--regret-planners");
+      for (double a : cfg.regret.alphas) plan::check_alpha(a, "--regret-alphas");
+    }
+  }
+
+  for (const auto& by_seed : prepared.fields) {
+    std::vector<std::string> hashes;  // once per grid: it reads every cell
+    for (const auto& s : by_seed) hashes.push_back(s.truth.content_hash());
+    for (const auto& k : cfg.kernels)
+      for (std::size_t j = 0; j < cfg.seeds.size(); ++j) {
+        const scenario::Scenario& s = by_seed[j];
+        prepared.units.push_back({&s, k, cfg.seeds[j], s.id + "_" + k + "_seed" + std::to_string(cfg.seeds[j]) + "_" + hashes[j]});
+      }
+  }
+  return prepared;
+}
+
+// Every file a unit saves: its RMSE rows, their timings and its regret rows.
+std::vector<std::string> unit_files(const KernelStudyConfig& cfg, const std::vector<Unit>& units) {
+  std::vector<std::string> files;
+  for (const auto& u : units) {
+    files.push_back(u.key);
+    files.push_back(u.key + "_timing");
+    if (cfg.regret_enabled) files.push_back(u.key + "_regret");
+  }
+  return files;
+}
+
+}  // namespace
+
+std::vector<std::string> kernel_study_units(const KernelStudyConfig& config) {
+  std::vector<gp::KernelInfo> kernels;
+  std::vector<std::string> keys;
+  for (const auto& u : prepare(with_kernel_names(config, kernels)).units) keys.push_back(u.key);
+  return keys;
+}
+
+int run_kernel_study(const KernelStudyConfig& config) {
+  std::vector<gp::KernelInfo> kernels;
+  const KernelStudyConfig cfg = with_kernel_names(config, kernels);
+  const StudyUnits prepared = prepare(cfg);
+  const std::vector<Unit>& units = prepared.units;
+  const io::UnitStore store(cfg.out_dir + "/units/kernel_rmse", settings_key(cfg));
+  if (cfg.sweep.merge_only) io::require_units(store, unit_files(cfg, units));
+
+  // Units in parallel; each GP then gets its share of the cores.
+  const int hw = std::max(1u, std::thread::hardware_concurrency());
+  gp::set_threads(cfg.gp_threads > 0 ? cfg.gp_threads : std::max(1, hw / std::max(1, cfg.jobs)));
+  // Only the exact GP's fits are shared (the path study runs no other).
+  const auto refits = cfg.inference == gp::InferenceMethod::Exact
+                          ? std::make_shared<const gp::RefitMemo>(refit_memo_dir(cfg.out_dir))
+                          : nullptr;
+  std::vector<const Unit*> mine;  // the units this process computes (all, a shard's, or none)
+  for (std::size_t i = 0; i < units.size(); ++i)
+    if (cfg.sweep.runs(static_cast<int>(i))) mine.push_back(&units[i]);
+  io::Progress progress("kernel_rmse", static_cast<int>(mine.size()));
+  int computed = 0;
+  std::mutex count_mutex;
+  io::parallel_for(static_cast<int>(mine.size()), cfg.jobs, [&](int i) {
+    const Unit& u = *mine[static_cast<std::size_t>(i)];
+    const std::string what = u.scenario->id + "/" + u.kernel + "/seed " + std::to_string(u.seed);
+    if (store.done(u.key)) {
+      progress.skipped(what);
+      return;
+    }
+    run_unit(u, cfg, store, progress, refits);
+    {
+      std::lock_guard<std::mutex> lock(count_mutex);
+      ++computed;
+    }
+    progress.finished(what);
+  });
+  gp::set_threads(0);
+  if (!cfg.sweep.assembles()) return computed;
+
+  std::vector<std::string> keys, timing_keys, regret_keys;
+  for (const auto& u : units)
+    keys.push_back(u.key), timing_keys.push_back(u.key + "_timing"), regret_keys.push_back(u.key + "_regret");
+  store.assemble(cfg.out_dir + "/kernel_rmse.csv", kRmseHeader, keys);
+  store.assemble(cfg.out_dir + "/kernel_rmse_timing.csv", kTimingHeader, timing_keys);
+  if (cfg.regret_enabled) store.assemble(cfg.out_dir + "/kernel_regret.csv", RegretScorer::header(), regret_keys);
+  write_kernel_summary(cfg.out_dir + "/kernel_rmse.csv", cfg.out_dir + "/kernel_rmse_summary.csv");
+  // The figures' legend text (kernels.def labels; scripts/plot_rmse.gp reads it).
+  io::CsvWriter labels(cfg.out_dir + "/kernel_labels.csv", {"kernel", "label"});
+  for (const auto& k : kernels) labels.row(k.name, k.label);
+  labels.commit();
+  return computed;
+}
+
+}  // namespace safepath::study

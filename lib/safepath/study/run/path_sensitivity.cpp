@@ -1,0 +1,204 @@
+#include "safepath/study/run/path_sensitivity.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <sstream>
+#include <tuple>
+
+#include "safepath/core/atomic_file.hpp"
+#include "safepath/io/csv.hpp"
+#include "safepath/core/error.hpp"
+#include "safepath/study/analysis/path_summary.hpp"
+#include "safepath/study/run/planning.hpp"
+
+namespace safepath::study {
+
+namespace {
+
+using SettingKey = std::tuple<double, double, double>;  // hull length, acceptance distance, dilation
+
+double relative_gap_pct(double executed, double planned) {
+  return planned > 0 ? 100.0 * (executed - planned) / planned : kNaN;
+}
+
+// Per planner: the gaps of one setting. Each seed's value is the mean over
+// the scenarios where both its planned and executed paths exist.
+SensitivitySetting::Gap gap_of(const std::string& planner, const std::vector<PathRow>& rows) {
+  SensitivitySetting::Gap g;
+  g.planner = planner;
+  std::map<std::tuple<std::string, std::uint64_t>, const PathRow*> planned;
+  for (const auto& r : rows)
+    if (r.planner == planner && r.phase == "planned" && r.solved()) planned[{r.scenario, r.seed}] = &r;
+  struct Sums {
+    double length = 0, cost = 0, gp = 0, truth = 0;
+    int n = 0;
+  };
+  std::map<std::uint64_t, Sums> per_seed;
+  for (const auto& r : rows) {
+    if (r.planner != planner || r.phase != "executed" || r.status == "not_run") continue;
+    ++g.runs;
+    g.reached += r.status == "reached";
+    auto it = planned.find({r.scenario, r.seed});
+    if (it == planned.end() || !r.solved()) continue;
+    const PathRow& p = *it->second;
+    Sums& s = per_seed[r.seed];
+    s.length += relative_gap_pct(r.length_m, p.length_m);
+    s.cost += relative_gap_pct(r.cost, p.cost);
+    s.gp += relative_gap_pct(r.complexity_gp, p.complexity_gp);
+    s.truth += relative_gap_pct(r.complexity_truth, p.complexity_truth);
+    ++s.n;
+  }
+  std::vector<double> length, cost, gp, truth;
+  for (const auto& [seed, s] : per_seed) {
+    length.push_back(s.length / s.n), cost.push_back(s.cost / s.n);
+    gp.push_back(s.gp / s.n), truth.push_back(s.truth / s.n);
+  }
+  g.length = mean_sd(length), g.cost = mean_sd(cost), g.complexity_gp = mean_sd(gp), g.complexity_truth = mean_sd(truth);
+  return g;
+}
+
+std::string label_of(double length, double r, double dilation, double main_dilation) {
+  std::string s = io::format_number(length) + " m hull, R = " + io::format_number(r) + " m";
+  if (dilation != main_dilation) s += ", dilation " + io::format_number(dilation) + " m";
+  return s;
+}
+
+std::string pct(const MeanSd& m) { return m.n == 0 ? "–" : format_mean_sd(m, 2); }
+
+}  // namespace
+
+std::vector<SensitivitySetting> read_sensitivity(const std::string& csv) {
+  const io::TextTable t = io::read_text_csv(csv);
+  const std::vector<PathRow> rows = read_path_rows(csv);
+  const std::size_t cl = t.column_index("vessel_length_m"), cr = t.column_index("switch_distance_m"),
+                    cd = t.column_index("dilation_m"), crho = t.column_index("turning_radius_m");
+  std::vector<SettingKey> order;
+  std::map<SettingKey, std::vector<PathRow>> by_setting;
+  std::map<SettingKey, double> radius;
+  for (std::size_t i = 0; i < t.rows.size(); ++i) {
+    SettingKey key;
+    try {
+      key = {std::stod(t.rows[i][cl]), std::stod(t.rows[i][cr]), std::stod(t.rows[i][cd])};
+      radius[key] = std::stod(t.rows[i][crho]);
+    } catch (const std::exception&) {
+      throw io::InputError(csv, "line " + std::to_string(i + 2),
+                           "numbers in vessel_length_m, switch_distance_m, dilation_m and turning_radius_m");
+    }
+    if (!by_setting.count(key)) order.push_back(key);
+    by_setting[key].push_back(rows[i]);
+  }
+  // The dilation most settings share is the study's own; the others are its variations.
+  std::map<double, int> dilation_count;
+  for (const auto& k : order) ++dilation_count[std::get<2>(k)];
+  const double main_dilation =
+      order.empty() ? 0
+                    : std::max_element(dilation_count.begin(), dilation_count.end(),
+                                       [](auto& a, auto& b) { return a.second < b.second; })->first;
+  std::vector<SensitivitySetting> out;
+  for (const auto& key : order) {
+    const auto& [length, r, dilation] = key;
+    SensitivitySetting s;
+    s.vessel_length_m = length, s.switch_distance_m = r, s.dilation_m = dilation, s.turning_radius_m = radius[key];
+    s.label = label_of(length, r, dilation, main_dilation);
+    const auto& rs = by_setting[key];
+    std::vector<std::string> planners;
+    for (const auto& row : rs)
+      if (std::find(planners.begin(), planners.end(), row.planner) == planners.end()) planners.push_back(row.planner);
+    for (const auto& p : planners) s.gaps.push_back(gap_of(p, rs));
+    s.claims = check_executed_claims(rs);
+    out.push_back(std::move(s));
+  }
+  return out;
+}
+
+void write_sensitivity_tables(const std::string& csv, const std::string& data_dir, const std::string& tables_dir) {
+  const std::vector<SensitivitySetting> settings = read_sensitivity(csv);
+  std::vector<std::string> planners;
+  for (const auto& s : settings)
+    for (const auto& g : s.gaps)
+      if (std::find(planners.begin(), planners.end(), g.planner) == planners.end()) planners.push_back(g.planner);
+
+  // The figure's input: one row per setting, mean and min-max over seeds.
+  std::vector<std::string> header{"setting", "tick", "vessel_length_m", "switch_distance_m", "dilation_m"};
+  for (const auto& p : planners)
+    for (const char* m : {"length", "cost"})
+      for (const char* stat : {"mean", "min", "max"}) header.push_back(p + "_" + m + "_gap_pct_" + stat);
+  io::CsvWriter wide(data_dir + "/sensitivity_wide.csv", header);
+  io::CsvWriter table(tables_dir + "/sensitivity.csv",
+                      {"vessel_length_m", "switch_distance_m", "dilation_m", "turning_radius_m", "planner", "n_seeds",
+                       "length_gap_pct", "length_gap_sd", "cost_gap_pct", "cost_gap_sd", "complexity_gp_gap_pct",
+                       "complexity_gp_gap_sd", "complexity_truth_gap_pct", "complexity_truth_gap_sd", "runs",
+                       "reached"});
+  io::CsvWriter claims_csv(tables_dir + "/sensitivity_claims.csv",
+                           {"vessel_length_m", "switch_distance_m", "dilation_m", "claim", "verdict", "n_seeds",
+                            "seeds_holding", "margin_mean", "margin_sd", "sign_p", "found"});
+
+  std::ostringstream md;
+  md << "Executed minus planned, in % of planned, at α = 0.75: the mean over scenarios for each seed, then mean ± sd "
+        "over seeds. ρ is RRT*'s Dubins radius (1.25 × the hull's measured turning circle); R is the LOS acceptance "
+        "distance. Reached: executed runs that crossed the goal line within 5 m of the goal. P5–P7 are judged per "
+        "setting on the means over seeds; (k/N) counts the seeds on which the claim holds alone.\n\n| setting | ρ (m) |";
+  for (const auto& p : planners) md << " " << planner_title(p) << " length |";
+  for (const auto& p : planners) md << " " << planner_title(p) << " cost |";
+  for (const auto& p : planners) md << " " << planner_title(p) << " χ truth |";
+  md << " reached | P5 | P6 | P7 |\n|---|---|";
+  for (std::size_t i = 0; i < 3 * planners.size() + 4; ++i) md << "---|";
+  md << "\n";
+
+  std::vector<std::string> executed_longer;
+  for (std::size_t i = 0; i < settings.size(); ++i) {
+    const SensitivitySetting& s = settings[i];
+    // The figure's tick: hull / acceptance distance (/ dilation), no commas.
+    std::string tick = io::format_number(s.vessel_length_m) + " m/R " + io::format_number(s.switch_distance_m);
+    if (s.label.find("dilation") != std::string::npos) tick += "/dil " + io::format_number(s.dilation_m);
+    std::vector<std::string> cells{std::to_string(i), tick, io::format_number(s.vessel_length_m),
+                                   io::format_number(s.switch_distance_m), io::format_number(s.dilation_m)};
+    const auto gap = [&](const std::string& p) -> const SensitivitySetting::Gap* {
+      for (const auto& g : s.gaps)
+        if (g.planner == p) return &g;
+      return nullptr;
+    };
+    for (const auto& p : planners) {
+      const auto* g = gap(p);
+      for (double v : {g ? g->length.mean : kNaN, g ? g->length.min : kNaN, g ? g->length.max : kNaN,
+                       g ? g->cost.mean : kNaN, g ? g->cost.min : kNaN, g ? g->cost.max : kNaN})
+        cells.push_back(io::format_number(v));
+      if (g)
+        table.row(s.vessel_length_m, s.switch_distance_m, s.dilation_m, s.turning_radius_m, p, g->length.n,
+                  g->length.mean, g->length.sd, g->cost.mean, g->cost.sd, g->complexity_gp.mean, g->complexity_gp.sd,
+                  g->complexity_truth.mean, g->complexity_truth.sd, g->runs, g->reached);
+    }
+    wide.write_row(cells);
+
+    md << "| " << s.label << " | " << io::format_number(std::round(s.turning_radius_m * 10) / 10) << " |";
+    for (const char* what : {"length", "cost", "truth"})
+      for (const auto& p : planners) {
+        const auto* g = gap(p);
+        const MeanSd none;
+        md << " " << pct(!g ? none : what[0] == 'l' ? g->length : what[0] == 'c' ? g->cost : g->complexity_truth) << " |";
+      }
+    std::size_t runs = 0, reached = 0;
+    for (const auto& g : s.gaps) runs += g.runs, reached += g.reached;
+    md << " " << reached << "/" << runs << " |";
+    for (const auto& c : s.claims) {
+      md << " " << c.verdict << (c.n_seeds ? " (" + std::to_string(c.seeds_holding) + "/" + std::to_string(c.n_seeds) + ")" : "")
+         << " |";
+      claims_csv.row(s.vessel_length_m, s.switch_distance_m, s.dilation_m, c.id, c.verdict, c.n_seeds, c.seeds_holding,
+                     c.margin_mean, c.margin_sd, c.sign_p, c.found);
+      if (c.id == "P5" && c.verdict == kHoldsAsStated) executed_longer.push_back(s.label);
+    }
+    md << "\n";
+  }
+  md << "\nSettings in which executed paths are longer and costlier than planned in most scenario-planner pairs "
+        "(P5, the paper's finding): "
+     << (executed_longer.empty() ? std::string("none") : "") ;
+  for (std::size_t i = 0; i < executed_longer.size(); ++i) md << (i ? "; " : "") << executed_longer[i];
+  md << ".\n";
+  wide.commit();
+  table.commit();
+  claims_csv.commit();
+  io::write_file_atomically(tables_dir + "/sensitivity.md", md.str());
+}
+
+}  // namespace safepath::study

@@ -1,0 +1,382 @@
+#include "safepath/study/run/path_study.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <iostream>
+#include <memory>
+#include <mutex>
+#include <optional>
+#include <sstream>
+#include <thread>
+
+#include "safepath/field/esri_ascii.hpp"
+#include "safepath/gp/fit/survey_model.hpp"
+#include "safepath/gp/parallel.hpp"
+#include "safepath/gp/registry.hpp"
+#include "safepath/io/csv.hpp"
+#include "safepath/core/error.hpp"
+#include "safepath/core/progress.hpp"
+#include "safepath/core/text.hpp"
+#include "safepath/core/unit_store.hpp"
+#include "safepath/metrics/path_metrics.hpp"
+#include "safepath/plan/cost_field.hpp"
+#include "safepath/plan/path_csv.hpp"
+#include "safepath/scenario/scenario.hpp"
+#include "safepath/study/report/ompl_benchmark_log.hpp"
+#include "safepath/study/run/planning.hpp"
+#include "safepath/study/run/study_fields.hpp"
+#include "safepath/study/run/surveyed_gp.hpp"
+#include "safepath/vessel/model.hpp"
+#include "safepath/vessel/simulator.hpp"
+#include "safepath/vessel/turning_circle.hpp"
+
+namespace safepath::study {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+using io::seconds_since;
+
+const char* kPathsHeader =
+    "scenario,planner,alpha,seed,phase,length_m,complexity_gp,complexity_truth,cost,mean_c,max_c,status";
+const char* kSensitivityHeader =
+    "scenario,planner,alpha,seed,vessel_length_m,switch_distance_m,dilation_m,turning_radius_m,phase,length_m,"
+    "complexity_gp,complexity_truth,cost,mean_c,max_c,status";
+const char* kTimingHeader = "scenario,planner,alpha,seed,plan_s,follow_s";
+
+std::string list_of(const std::vector<double>& v) {
+  std::string s;
+  for (double x : v) s += (s.empty() ? "" : ":") + io::format_number(x);
+  return s;
+}
+
+std::string settings_key(const PathStudyConfig& c, double turning_radius) {
+  const auto& s = c.survey;
+  std::ostringstream k;
+  // v6: A*'s endpoints belong to every cell they touch, and the vessel's
+  // arrival rule (first within the goal tolerance, else the closest approach);
+  // v5: the GP's K and gradient by offset table on bins (last bits); v4: RRT*
+  // ends at the goal pose, LOS switching at the segment end, and the
+  // sensitivity rows (v3: the GP behind the planned field moved to LAPACK).
+  k << "paths v6 kernel=" << c.kernel << " rrt_iterations=" << c.rrt_iterations << " radius=" << turning_radius
+    << " vessel=" << c.vessel_length_m << " switch=" << c.switch_distance_m << " dilation=" << c.dilation_m
+    << " sensitivity=" << c.sensitivity_alpha << "/" << list_of(c.sensitivity_vessel_lengths) << "/"
+    << list_of(c.sensitivity_switch_distances) << "/" << list_of(c.sensitivity_dilations)
+    << " " << survey::settings_key(s) << " numerics=" << gp::kFitNumerics;
+  return k.str();
+}
+
+// A hull and the Dubins radius measured for it.
+struct Vessel {
+  double length_m;
+  vessel::VesselModel model;
+  double turning_radius;
+};
+
+struct FieldUnit {
+  const scenario::Scenario* scenario;
+  std::uint64_t seed;
+  std::string path;  // the GP field's .asc
+  std::string key;
+};
+
+// The GP prediction after the whole survey, hyperparameters re-estimated on
+// the kernel study's schedule; clamped to [0,1] (a complexity, and A*'s
+// heuristic needs c >= 0).
+void build_gp_field(const FieldUnit& u, const PathStudyConfig& cfg, const io::UnitStore& store,
+                    const std::shared_ptr<const gp::RefitMemo>& refits) {
+  const field::Field& truth = u.scenario->truth;
+  gp::GpModelOptions options;
+  options.refit_memo = {refits, true};  // the kernel study's refits of this kernel, if it ran into out_dir
+  SurveyedGp run(truth, cfg.survey, u.seed, cfg.kernel, options);
+  auto& sv = run.survey;
+  auto& model = run.model;
+  gp::TurnUpdate update;
+  while (sv.advance()) {
+    const int t = sv.turns_done();
+    if (!sv.finished() && !model.schedule().should_refit(t)) continue;
+    const survey::Observations obs = sv.observations();
+    update = model.update(t, obs.X, obs.y);
+  }
+  const Eigen::VectorXd mean = model.predict_grid_mean(grid_of(truth));
+  field::Field predicted = truth;
+  for (std::size_t i = 0; i < predicted.size(); ++i)
+    predicted.values()[i] = std::clamp(mean(static_cast<Eigen::Index>(i)), 0.0, 1.0);
+  field::write_asc(u.path, predicted);
+  store.save(u.key, u.scenario->id + "," + std::to_string(u.seed) + "," + io::format_number(update.nlml) + "\n");
+}
+
+// One plan on one field (planner, alpha, hull, dilation), followed by the
+// vessel once per acceptance distance. `main` units are the study proper
+// (paths.csv, polylines, timing); every (switch distance) listed in
+// `sensitivity_switches` also gives a row of paths_sensitivity.csv.
+struct PlanUnit {
+  const FieldUnit* field;
+  std::string planner;
+  double alpha;
+  const Vessel* vessel;
+  double dilation_m;
+  bool main;
+  std::vector<double> sensitivity_switches;
+  std::string key;
+};
+
+// A main unit's own key marks it done (its sensitivity rows are saved
+// before it); a sensitivity-only unit's rows are its key.
+std::string sensitivity_key(const PlanUnit& u) { return u.main ? u.key + "_sens" : u.key; }
+
+std::string metrics_cells(const std::vector<field::Point>& path, const field::Field& gp, const field::Field& truth,
+                          double alpha) {
+  const metrics::PathMetrics m = metrics::evaluate(path, gp, alpha);
+  const metrics::PathMetrics t = metrics::evaluate(path, truth, alpha);
+  std::ostringstream s;
+  s << io::format_number(m.length_m) << "," << io::format_number(m.accumulated_complexity) << ","
+    << io::format_number(t.accumulated_complexity) << "," << io::format_number(m.cost) << ","
+    << io::format_number(m.mean_complexity) << "," << io::format_number(m.max_complexity);
+  return s.str();
+}
+
+void run_plan_unit(const PlanUnit& u, const PathStudyConfig& cfg, const io::UnitStore& store) {
+  const scenario::Scenario& sc = *u.field->scenario;
+  const field::Field gp_field = field::read_asc(u.field->path);
+  const plan::CostField cost = plan::cost_field(gp_field, u.dilation_m);
+  const plan::Pose start{sc.start.x, sc.start.y, sc.start.heading_rad};
+  const plan::Pose goal{sc.goal.x, sc.goal.y, sc.goal.heading_rad};
+  const std::string where = sc.id + "/" + u.planner + "/alpha " + alpha_label(u.alpha);
+  plan::PlanResult planned;
+  try {
+    planned = plan_path(u.planner, cost, start, goal, u.alpha,
+                        {u.vessel->turning_radius, cfg.rrt_iterations, u.field->seed});
+  } catch (const io::InputError& e) {
+    // The GP field can turn a start or goal into an obstacle: say which run.
+    throw io::InputError(where + " (" + u.field->path + ")", "planning", e.what());
+  }
+  const bool solved = planned.status == plan::PlanStatus::Solved;
+  const std::string none = "nan,nan,nan,nan,nan,nan";
+  const std::string planned_cells =
+      solved ? metrics_cells(planned.path, gp_field, sc.truth, u.alpha) + ",solved" : none + "," + plan::to_string(planned.status);
+  const auto follow = [&](double switch_distance, double& seconds) {
+    vessel::FollowOptions o;
+    o.switch_distance_m = switch_distance;
+    const auto t0 = Clock::now();
+    vessel::FollowResult r = vessel::follow_path(u.vessel->model, planned.path, start.heading, o);
+    seconds = seconds_since(t0);
+    return r;
+  };
+  const std::string prefix = sc.id + "," + u.planner + "," + alpha_label(u.alpha) + "," + std::to_string(u.field->seed);
+  const auto executed_cells = [&](const vessel::FollowResult& e) {
+    return metrics_cells(e.executed, gp_field, sc.truth, u.alpha) + "," + vessel::to_string(e.status);
+  };
+  // The study's own run; the sensitivity row with the same acceptance distance reuses it.
+  std::optional<vessel::FollowResult> main_run;
+  double follow_s = 0;
+  if (u.main && solved) main_run = follow(cfg.switch_distance_m, follow_s);
+
+  std::ostringstream sens;
+  for (double r : u.sensitivity_switches) {
+    const std::string setting = prefix + "," + io::format_number(u.vessel->length_m) + "," + io::format_number(r) +
+                                "," + io::format_number(u.dilation_m) + "," + io::format_number(u.vessel->turning_radius);
+    sens << setting << ",planned," << planned_cells << "\n";
+    if (!solved) {
+      sens << setting << ",executed," << none << ",not_run\n";
+      continue;
+    }
+    double seconds = 0;
+    sens << setting << ",executed,"
+         << executed_cells(main_run && r == cfg.switch_distance_m ? *main_run : follow(r, seconds)) << "\n";
+  }
+  if (!u.sensitivity_switches.empty()) store.save(sensitivity_key(u), sens.str());
+  if (!u.main) return;
+
+  const std::string stem = cfg.out_dir + "/paths/" + sc.id + "_" + u.planner + "_a" + alpha_label(u.alpha) + "_seed" +
+                           std::to_string(u.field->seed);
+  std::ostringstream rows;
+  rows << prefix << ",planned," << planned_cells << "\n";
+  if (!solved) {
+    rows << prefix << ",executed," << none << ",not_run\n";
+  } else {
+    plan::write_path_csv(stem + "_planned.csv", planned.path);
+    plan::write_path_csv(stem + "_executed.csv", main_run->executed);
+    rows << prefix << ",executed," << executed_cells(*main_run) << "\n";
+  }
+  char timing[64];
+  std::snprintf(timing, sizeof timing, ",%.4f,%.4f\n", planned.plan_s, follow_s);
+  store.save(u.key + "_timing", prefix + timing);
+  store.save(u.key, rows.str());
+}
+
+bool contains(const std::vector<double>& v, double x) { return std::find(v.begin(), v.end(), x) != v.end(); }
+
+}  // namespace
+
+std::string alpha_label(double alpha) { return io::format_number(alpha); }
+
+namespace {
+
+// Every flag checked before any work (and before a unit list is printed).
+void check_config(const PathStudyConfig& cfg) {
+  if (cfg.scenarios.empty()) throw io::InputError("--scenarios", "scenario list", "at least one scenario");
+  if (cfg.seeds.empty()) throw io::InputError("--seeds", "seed list", "at least one seed");
+  if (cfg.alphas.empty()) throw io::InputError("--alphas", "alpha list", "at least one alpha");
+  for (double a : cfg.alphas) plan::check_alpha(a, "--alphas");
+  check_planners(cfg.planners, "--planners");
+  if (cfg.rrt_iterations == 0) throw io::InputError("--iterations", "RRT* budget", "at least 1 iteration");
+  const auto check_each = [](const std::vector<double>& v, const char* flag, bool zero_ok) {
+    for (double x : v)
+      if (!std::isfinite(x) || x < 0 || (!zero_ok && x == 0))
+        throw io::InputError(flag, "'" + io::format_number(x) + "'", zero_ok ? "metres >= 0" : "metres > 0");
+  };
+  check_each({cfg.vessel_length_m}, "--vessel-length", false);
+  check_each({cfg.switch_distance_m}, "--switch-distance", true);
+  check_each({cfg.dilation_m}, "--dilation", true);
+  check_each(cfg.sensitivity_vessel_lengths, "--sensitivity-lengths", false);
+  check_each(cfg.sensitivity_switch_distances, "--sensitivity-switches", true);
+  check_each(cfg.sensitivity_dilations, "--sensitivity-dilations", true);
+  if (!cfg.sensitivity_vessel_lengths.empty() && cfg.sensitivity_switch_distances.empty())
+    throw io::InputError("--sensitivity-switches", "switch distance list", "at least one distance when hull lengths are given");
+  plan::check_alpha(cfg.sensitivity_alpha, "--sensitivity-alpha");
+  gp::make_kernel(cfg.kernel);
+  io::check_shard_count(cfg.sweep, cfg.scenarios.size() * cfg.seeds.size());
+}
+
+// The fields, [scenario][seed] (study_fields.hpp); a shard loads only those of
+// its own units (one unit per scenario and seed), the others stay empty and
+// are never run here.
+std::vector<std::vector<scenario::Scenario>> load_fields(const PathStudyConfig& cfg) {
+  return load_study_fields(cfg.scenarios, cfg.seeds, cfg.scenario_dir, [&](std::size_t si) {
+    bool needed = !cfg.sweep.sharded();
+    for (std::size_t j = 0; j < cfg.seeds.size() && !needed; ++j)
+      needed = cfg.sweep.runs(static_cast<int>(si * cfg.seeds.size() + j));
+    return needed;
+  }, cfg.fields);
+}
+
+std::string field_name(const scenario::Scenario& s, const std::string& kernel, std::uint64_t seed) {
+  return s.id + "_" + kernel + "_seed" + std::to_string(seed);
+}
+std::string field_key(const scenario::Scenario& s, const std::string& kernel, std::uint64_t seed) {
+  return "field_" + field_name(s, kernel, seed) + "_" + s.truth.content_hash();
+}
+
+}  // namespace
+
+std::vector<std::string> path_study_units(const PathStudyConfig& cfg) {
+  check_config(cfg);
+  std::vector<std::string> keys;
+  for (const auto& by_seed : load_fields(cfg))
+    for (std::size_t j = 0; j < cfg.seeds.size(); ++j) keys.push_back(field_key(by_seed[j], cfg.kernel, cfg.seeds[j]));
+  return keys;
+}
+
+int run_path_study(const PathStudyConfig& cfg) {
+  check_config(cfg);
+  const std::vector<std::vector<scenario::Scenario>> study_fields = load_fields(cfg);
+
+  // Every hull the study drives, the main one first; each gets the Dubins
+  // radius of its own measured turning circle.
+  std::vector<double> lengths{cfg.vessel_length_m};
+  for (double l : cfg.sensitivity_vessel_lengths)
+    if (!contains(lengths, l)) lengths.push_back(l);
+  std::vector<Vessel> vessels;
+  for (double l : lengths) {
+    const vessel::VesselModel m = vessel::default_vessel(l);
+    vessels.push_back({l, m, vessel::dubins_turning_radius(m)});
+  }
+  const double turning_radius = vessels.front().turning_radius;
+  std::cerr << "path_study: Dubins turning radius " << turning_radius << " m (vessel turning circle + margin)\n";
+  const io::UnitStore store(cfg.out_dir + "/units/paths", settings_key(cfg, turning_radius));
+  const int hw = std::max(1u, std::thread::hardware_concurrency());
+  gp::set_threads(cfg.gp_threads > 0 ? cfg.gp_threads : std::max(1, hw / std::max(1, cfg.jobs)));
+
+  // Stage 1: one GP field per scenario and seed (the sweep's unit: a shard
+  // runs field i and every plan on it).
+  std::vector<FieldUnit> fields;
+  for (const auto& by_seed : study_fields)
+    for (std::size_t j = 0; j < cfg.seeds.size(); ++j) {
+      const scenario::Scenario& s = by_seed[j];
+      const std::uint64_t seed = cfg.seeds[j];
+      fields.push_back({&s, seed, cfg.out_dir + "/fields/" + field_name(s, cfg.kernel, seed) + "_final.asc",
+                        field_key(s, cfg.kernel, seed)});
+    }
+  const auto refits = std::make_shared<const gp::RefitMemo>(refit_memo_dir(cfg.out_dir));
+  std::vector<const FieldUnit*> my_fields;
+  for (std::size_t i = 0; i < fields.size(); ++i)
+    if (cfg.sweep.runs(static_cast<int>(i))) my_fields.push_back(&fields[i]);
+  int computed = 0;
+  std::mutex count_mutex;
+  {
+    io::Progress progress("path_study GP fields", static_cast<int>(my_fields.size()));
+    io::parallel_for(static_cast<int>(my_fields.size()), cfg.jobs, [&](int i) {
+      const FieldUnit& u = *my_fields[static_cast<std::size_t>(i)];
+      const std::string what = u.scenario->id + "/" + cfg.kernel + "/seed " + std::to_string(u.seed);
+      if (store.done(u.key)) return progress.skipped(what);
+      build_gp_field(u, cfg, store, refits);
+      std::lock_guard<std::mutex> lock(count_mutex);
+      ++computed;
+      progress.finished(what);
+    });
+  }
+  gp::set_threads(0);
+
+  // Stage 2: every planner and alpha on every field, then the vessel; then
+  // the sensitivity settings at sensitivity_alpha.
+  const bool sensitivity = !cfg.sensitivity_vessel_lengths.empty() || !cfg.sensitivity_dilations.empty();
+  std::vector<PlanUnit> units;
+  for (const auto& f : fields)
+    for (const auto& p : cfg.planners) {
+      const std::string stem = "plan_" + f.key.substr(6) + "_" + p + "_a";
+      for (double a : cfg.alphas) {
+        PlanUnit u{&f, p, a, &vessels.front(), cfg.dilation_m, true, {}, stem + alpha_label(a)};
+        if (sensitivity && a == cfg.sensitivity_alpha && contains(cfg.sensitivity_vessel_lengths, cfg.vessel_length_m))
+          u.sensitivity_switches = cfg.sensitivity_switch_distances;
+        units.push_back(u);
+      }
+      if (!sensitivity) continue;
+      const double a = cfg.sensitivity_alpha;
+      for (const Vessel& v : vessels)
+        if ((v.length_m != cfg.vessel_length_m || !contains(cfg.alphas, a)) &&
+            contains(cfg.sensitivity_vessel_lengths, v.length_m))
+          units.push_back({&f, p, a, &v, cfg.dilation_m, false, cfg.sensitivity_switch_distances,
+                           stem + alpha_label(a) + "_L" + io::format_number(v.length_m)});
+      for (double d : cfg.sensitivity_dilations)
+        if (d != cfg.dilation_m)
+          units.push_back({&f, p, a, &vessels.front(), d, false, {cfg.switch_distance_m},
+                           stem + alpha_label(a) + "_dilation" + io::format_number(d)});
+    }
+  std::vector<std::string> keys, timing_keys, sensitivity_keys, every_file;
+  for (const auto& f : fields) every_file.push_back(f.key);
+  for (const auto& u : units) {
+    if (u.main) keys.push_back(u.key), timing_keys.push_back(u.key + "_timing");
+    if (!u.sensitivity_switches.empty()) sensitivity_keys.push_back(sensitivity_key(u));
+    every_file.push_back(u.key);
+  }
+  if (cfg.sweep.merge_only) io::require_units(store, every_file);
+  std::vector<const PlanUnit*> mine;  // the plans on this process's fields
+  for (const auto& u : units)
+    if (cfg.sweep.runs(static_cast<int>(u.field - fields.data()))) mine.push_back(&u);
+  io::Progress progress("path_study plans", static_cast<int>(mine.size()));
+  io::parallel_for(static_cast<int>(mine.size()), cfg.jobs, [&](int i) {
+    const PlanUnit& u = *mine[static_cast<std::size_t>(i)];
+    std::string what = u.field->scenario->id + "/" + u.planner + "/alpha " + alpha_label(u.alpha) + "/seed " +
+                       std::to_string(u.field->seed);
+    if (!u.main)
+      what += " (sensitivity: " + io::format_number(u.vessel->length_m) + " m hull, dilation " +
+              io::format_number(u.dilation_m) + " m)";
+    if (store.done(u.key)) return progress.skipped(what);
+    run_plan_unit(u, cfg, store);
+    std::lock_guard<std::mutex> lock(count_mutex);
+    ++computed;
+    progress.finished(what);
+  });
+
+  if (!cfg.sweep.assembles()) return computed;
+  store.assemble(cfg.out_dir + "/paths.csv", kPathsHeader, keys);
+  store.assemble(cfg.out_dir + "/paths_timing.csv", kTimingHeader, timing_keys);
+  write_ompl_benchmark_logs(cfg.out_dir + "/paths.csv", cfg.out_dir + "/paths_timing.csv", cfg.out_dir + "/ompl");
+  if (!sensitivity_keys.empty())
+    store.assemble(cfg.out_dir + "/paths_sensitivity.csv", kSensitivityHeader, sensitivity_keys);
+  return computed;
+}
+
+}  // namespace safepath::study

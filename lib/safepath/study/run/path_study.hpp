@@ -1,0 +1,65 @@
+#pragma once
+// The path study (paper §III, docs/design.md §4.4–4.6): after the full survey, the GP
+// prediction of each scenario (additive Matérn by default) becomes the cost
+// field; every planner (A*, RRT*, Informed RRT*) plans for every α; the vessel simulator follows every
+// planned path; planned and executed paths are scored on the GP field and on
+// the ground truth. Resumable and parallel like the kernel study.
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "safepath/core/sweep.hpp"
+#include "safepath/scenario/family.hpp"
+#include "safepath/scenario/scenario.hpp"
+#include "safepath/survey/lawnmower.hpp"
+
+namespace safepath::study {
+
+struct PathStudyConfig {
+  std::vector<std::string> scenarios{"a", "b", "c", "d", "e", "f"};
+  std::string scenario_dir = scenario::default_scenario_dir();  // where the ids a-f resolve
+  std::string kernel = "matern_add";  // the paper's choice for planning
+  std::vector<double> alphas{0, 0.25, 0.75, 2, 1000};
+  std::vector<std::string> planners{"astar", "rrtstar", "informed_rrtstar"};  // any registered names (plan/planner.hpp)
+  std::vector<std::uint64_t> seeds{1};  // survey noise, GP refit halves and RRT* sampling
+  // Realisations: study seed k runs on realisation k of each family
+  // (scenario/family.hpp); Fixed: every seed on the committed grid.
+  scenario::FieldMode fields = scenario::FieldMode::Realisations;
+  survey::SurveyConfig survey;
+  unsigned rrt_iterations = 5000;
+  double vessel_length_m = 6.0;
+  double switch_distance_m = 0.0;  // LOS acceptance distance R (vessel/guidance.hpp)
+  double dilation_m = 5.0;         // disc the GP field is dilated by before planning (0 = raw field)
+  // The sensitivity of the executed-vs-planned comparison (docs/design.md §4.5):
+  // at sensitivity_alpha, every hull length x acceptance distance, plus one
+  // run per sensitivity_dilations entry at the main hull and R. Empty lengths
+  // and dilations switch it off.
+  double sensitivity_alpha = 0.75;
+  std::vector<double> sensitivity_vessel_lengths{6, 12, 24};
+  std::vector<double> sensitivity_switch_distances{0, 5, 10};
+  std::vector<double> sensitivity_dilations{0};
+  std::string out_dir = "reports/data";
+  int jobs = 1;
+  int gp_threads = 0;  // OpenBLAS threads per unit (0 = cores / jobs); see KernelStudyConfig
+  io::Sweep sweep;     // every unit, one shard, or a merge of saved units (core/sweep.hpp)
+};
+
+// Writes into out_dir: paths.csv (docs/design.md §4.6 columns, one row per planned and
+// per executed path), paths_timing.csv (plan_s, follow_s), paths_sensitivity.csv
+// (the same columns after the seed plus vessel_length_m, switch_distance_m,
+// dilation_m, turning_radius_m: one planned and one executed row per
+// sensitivity setting), paths/ (polylines:
+// <scenario>_<planner>_a<alpha>_seed<seed>_{planned,executed}.csv), fields/
+// (<scenario>_<kernel>_seed<seed>_final.asc, the planners' input) and units/.
+// Returns the number of units computed (not resumed). A shard (config.sweep)
+// runs the GP fields of its units (scenario x seed) and every plan on them,
+// and writes no CSV; a merge computes nothing and needs every unit saved.
+int run_path_study(const PathStudyConfig& config);
+
+// The units (one GP field each: scenario x seed) in the study's fixed order.
+std::vector<std::string> path_study_units(const PathStudyConfig& config);
+
+// "0.75" → "0.75", 1000 → "1000": how α appears in file names and tables.
+std::string alpha_label(double alpha);
+
+}  // namespace safepath::study

@@ -1,0 +1,227 @@
+#include "safepath/study/run/survey_study.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <mutex>
+#include <sstream>
+#include <thread>
+
+#include "safepath/gp/parallel.hpp"
+#include "safepath/gp/registry.hpp"
+#include "safepath/io/csv.hpp"
+#include "safepath/core/error.hpp"
+#include "safepath/core/progress.hpp"
+#include "safepath/core/unit_store.hpp"
+#include "safepath/online/online_run.hpp"
+#include "safepath/online/strategy.hpp"
+#include "safepath/plan/astar.hpp"
+#include "safepath/plan/cost_field.hpp"
+#include "safepath/study/run/kernel_regret.hpp"
+#include "safepath/study/run/study_fields.hpp"
+#include "safepath/study/run/surveyed_gp.hpp"
+#include "safepath/survey/lawnmower.hpp"
+
+namespace safepath::study {
+
+namespace {
+
+constexpr double kNan = std::numeric_limits<double>::quiet_NaN();
+
+plan::Pose pose(const scenario::Pose& p) { return {p.x, p.y, p.heading_rad}; }
+
+struct Unit {
+  const scenario::Scenario* field;
+  std::uint64_t seed;
+  std::string kernel, strategy, key;
+};
+
+std::string settings_key(const SurveyStudyConfig& c) {
+  std::ostringstream k;
+  k << "survey_study v1 " << survey::settings_key(c.survey) << " epsilon=" << c.rule.epsilon
+    << " delta=" << c.rule.delta << " draws=" << c.draws << " budget=" << c.budget_fraction;
+  return k.str();
+}
+
+void check_config(const SurveyStudyConfig& c) {
+  for (const auto& s : c.strategies) online::strategy_info(s);
+  for (const auto& k : c.kernels) gp::kernel_info(k, "--kernels");
+  online::check_rule(c.rule);
+  if (!(c.budget_fraction > 0 && c.budget_fraction <= 1))
+    throw io::InputError("--budget-fraction", io::format_number(c.budget_fraction),
+                         "a share of the full lawnmower's distance in (0, 1]");
+  if (c.draws < 2) throw io::InputError("--draws", std::to_string(c.draws), "a whole number >= 2");
+}
+
+// The unit's rows: one per leg, and its track.
+void run_unit(const Unit& u, const SurveyStudyConfig& cfg, const io::UnitStore& store) {
+  const scenario::Scenario& s = *u.field;
+  const plan::Pose start = pose(s.start), goal = pose(s.goal);
+  online::OnlineOptions o;
+  o.strategy = u.strategy;
+  o.kernel = u.kernel;
+  o.survey = cfg.survey;
+  o.rule = cfg.rule;
+  o.posterior.draws = cfg.draws;
+  o.stop_at_rule = false;
+  o.seed = u.seed;
+  const double full = full_lawnmower_distance(s.truth, cfg.survey, start.position());
+  if (u.strategy != "lawnmower" && u.strategy != "lawnmower_stop") o.budget_m = cfg.budget_fraction * full;
+  const plan::CostField truth_cost(s.truth, o.dilation_m, o.obstacle_threshold);
+  const plan::AStarOptions astar{o.posterior.alpha, 8};
+  double oracle = kNan;
+  try {
+    const plan::PlanResult r = plan::plan_astar(truth_cost, start, goal, astar);
+    if (r.status == plan::PlanStatus::Solved) oracle = plan::astar_path_cost(truth_cost, r.path, astar);
+  } catch (const io::InputError&) {
+    // the truth blocks the start or goal: no oracle, no regret
+  }
+  const std::string prefix = s.id + "," + scenario::field_label(s.id, u.seed, cfg.fields) + "," +
+                             std::to_string(u.seed) + "," + u.kernel + "," + u.strategy + ",";
+  std::ostringstream rows, plans, timing;
+  plan::Path final_path;
+  bool stop_saved = false;
+  const auto save_plan = [&](const char* which, int legs, const plan::Path& path) {
+    for (std::size_t i = 0; i < path.size(); ++i)
+      plans << prefix << which << "," << legs << "," << i << "," << io::format_number(path[i].x) << ","
+            << io::format_number(path[i].y) << "\n";
+  };
+  const auto on_step = [&](const online::OnlineStep& step, const field::Field& predicted, const survey::OnlineSurvey&) {
+    std::string safety = "unsolved";
+    double cost = kNan, unsafe = kNan, margin = kNan;
+    if (step.planned) {
+      cost = plan::astar_path_cost(truth_cost, step.path, astar);
+      const TruthScore score = score_on_truth(step.path, s.truth, truth_cost, cost);
+      safety = score.safety, unsafe = score.unsafe_m, margin = score.margin_m;
+    }
+    if (!std::isfinite(oracle)) safety = "no_oracle";
+    const double regret = std::isfinite(oracle) ? (cost - oracle) / oracle : kNan;
+    rows << prefix << step.legs;
+    for (double v : {step.distance_m, step.transit_m, step.distance_m / full, field_rmse(
+                         Eigen::Map<const Eigen::VectorXd>(predicted.values().data(),
+                                                           static_cast<Eigen::Index>(predicted.size())),
+                         s.truth)})
+      rows << "," << io::format_number(v);
+    rows << "," << (step.planned ? 1 : 0) << "," << io::format_number(step.crossing_probability) << ","
+         << io::format_number(step.path_crossing_probability) << "," << io::format_number(step.relative_spread) << "," << (step.rule_met ? 1 : 0) << "," << safety;
+    for (double v : {cost, oracle, regret, unsafe, margin}) rows << "," << io::format_number(v);
+    timing << prefix << step.legs << "," << io::format_number(step.seconds) << "\n";  // wall time: apart, so the rows stay byte-identical
+    rows << "\n";
+    // The plans the figures draw: at the headline rule's first hold, and the last.
+    if (step.rule_met && !stop_saved) save_plan("stop", step.legs, step.path), stop_saved = true;
+    final_path = step.path;
+  };
+  const online::OnlineRun run = online::run_online_survey(s.truth, start, goal, o, on_step);
+  std::ostringstream track;
+  for (std::size_t i = 0; i < run.legs.size(); ++i) {
+    const survey::Leg& l = run.legs[i];
+    track << prefix << i + 1;
+    for (double v : {l.from.x, l.from.y, l.to.x, l.to.y}) track << "," << io::format_number(v);
+    track << "," << run.end << "\n";
+  }
+  if (!run.steps.empty()) save_plan("final", run.steps.back().legs, final_path);
+  store.save(u.key + "_track", track.str());
+  store.save(u.key + "_plans", plans.str());
+  store.save(u.key + "_timing", timing.str());
+  store.save(u.key, rows.str());
+}
+
+}  // namespace
+
+const char* survey_study_header() {
+  return "scenario,field,seed,kernel,strategy,legs,distance_m,transit_m,fraction_of_lawnmower,rmse,planned,"
+         "crossing_probability,path_crossing_probability,relative_spread,rule_met,safety,cost,oracle_cost,relative_regret,unsafe_m,margin_m";
+}
+
+double full_lawnmower_distance(const field::Field& extent, const survey::SurveyConfig& config,
+                               const field::Point& launch) {
+  const survey::LawnmowerSurvey lawnmower(extent, config);
+  double d = 0;
+  field::Point at = launch;
+  for (int k = 0; k < lawnmower.num_legs(); ++k) {
+    const survey::Leg leg = lawnmower.leg(k);
+    d += std::hypot(leg.from.x - at.x, leg.from.y - at.y) + leg.length();
+    at = leg.to;
+  }
+  return d;
+}
+
+namespace {
+
+std::vector<Unit> study_units(const SurveyStudyConfig& cfg, const std::vector<std::vector<scenario::Scenario>>& fields) {
+  std::vector<Unit> units;
+  for (std::size_t si = 0; si < fields.size(); ++si)
+    for (std::size_t j = 0; j < cfg.seeds.size(); ++j) {
+      const scenario::Scenario& s = fields[si][j];
+      // A fixed field is one field whatever the seed: its seeds would change
+      // only the sensor noise, which measures determinism, not generality.
+      if (j > 0 && scenario::field_label(s.id, cfg.seeds[j], cfg.fields) == scenario::field_label(s.id, cfg.seeds[0], cfg.fields))
+        continue;
+      for (const auto& k : cfg.kernels) {
+        const std::string kernel = gp::kernel_info(k).name;
+        for (const auto& st : cfg.strategies)
+          units.push_back({&s, cfg.seeds[j], kernel, st,
+                           "survey_" + s.id + "_seed" + std::to_string(cfg.seeds[j]) + "_" + kernel + "_" + st + "_" +
+                               s.truth.content_hash()});
+      }
+    }
+  return units;
+}
+
+}  // namespace
+
+std::vector<std::string> survey_study_units(const SurveyStudyConfig& cfg) {
+  check_config(cfg);
+  const auto fields = load_study_fields(cfg.scenarios, cfg.seeds, cfg.scenario_dir, [](std::size_t) { return true; },
+                                        cfg.fields);
+  std::vector<std::string> keys;
+  for (const Unit& u : study_units(cfg, fields)) keys.push_back(u.key);
+  return keys;
+}
+
+int run_survey_study(const SurveyStudyConfig& cfg) {
+  check_config(cfg);
+  const auto fields = load_study_fields(cfg.scenarios, cfg.seeds, cfg.scenario_dir, [](std::size_t) { return true; },
+                                        cfg.fields);
+  const std::vector<Unit> units = study_units(cfg, fields);
+  io::check_shard_count(cfg.sweep, units.size());
+  const io::UnitStore store(cfg.out_dir + "/units/survey", settings_key(cfg));
+  const int hw = std::max(1u, std::thread::hardware_concurrency());
+  gp::set_threads(cfg.gp_threads > 0 ? cfg.gp_threads : std::max(1, hw / std::max(1, cfg.jobs)));
+  std::vector<std::string> keys, tracks, plan_keys, timing_keys, every_file;
+  for (const auto& u : units) {
+    keys.push_back(u.key), tracks.push_back(u.key + "_track"), plan_keys.push_back(u.key + "_plans");
+    timing_keys.push_back(u.key + "_timing");
+    every_file.insert(every_file.end(), {u.key, u.key + "_track", u.key + "_plans", u.key + "_timing"});
+  }
+  if (cfg.sweep.merge_only) io::require_units(store, every_file);
+  std::vector<const Unit*> mine;
+  for (std::size_t i = 0; i < units.size(); ++i)
+    if (cfg.sweep.runs(static_cast<int>(i))) mine.push_back(&units[i]);
+  int computed = 0;
+  std::mutex count_mutex;
+  {
+    io::Progress progress("survey_study", static_cast<int>(mine.size()));
+    io::parallel_for(static_cast<int>(mine.size()), cfg.jobs, [&](int i) {
+      const Unit& u = *mine[static_cast<std::size_t>(i)];
+      const std::string what = scenario::field_label(u.field->id, u.seed, cfg.fields) + "/" + u.kernel + "/" + u.strategy;
+      if (store.done(u.key) && store.done(u.key + "_track") && store.done(u.key + "_plans") &&
+          store.done(u.key + "_timing"))
+        return progress.skipped(what);
+      run_unit(u, cfg, store);
+      std::lock_guard<std::mutex> lock(count_mutex);
+      ++computed;
+      progress.finished(what);
+    });
+  }
+  gp::set_threads(0);
+  if (!cfg.sweep.assembles()) return computed;
+  store.assemble(cfg.out_dir + "/survey_study.csv", survey_study_header(), keys);
+  store.assemble(cfg.out_dir + "/survey_tracks.csv",
+                 "scenario,field,seed,kernel,strategy,leg,from_x,from_y,to_x,to_y,end", tracks);
+  store.assemble(cfg.out_dir + "/survey_plans.csv", "scenario,field,seed,kernel,strategy,plan,legs,vertex,x,y", plan_keys);
+  // Seconds of each leg's GP update, plan and posterior (not the strategy's choice).
+  store.assemble(cfg.out_dir + "/survey_study_timing.csv", "scenario,field,seed,kernel,strategy,legs,step_s", timing_keys);
+  return computed;
+}
+
+}  // namespace safepath::study

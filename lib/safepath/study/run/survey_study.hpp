@@ -1,0 +1,62 @@
+#pragma once
+// The online survey study (docs/design.md §4.11, beyond the paper): per field
+// (each family's realisation per seed, each fixed field once), kernel and
+// survey strategy, an online survey's trace: after every leg the survey
+// distance, the stopping rule's statistics and the A* plan on the GP's mean
+// scored on the truth, safety first, against the oracle (A* on the truth).
+// Each strategy is flown past its stop, to a budget, so that one run gives
+// both where it stops (the first leg at which the rule holds: the same as a
+// run that obeys the rule, tested) and its whole curve of regret against
+// distance; every other stopping rule is read from the same traces.
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "safepath/core/sweep.hpp"
+#include "safepath/online/stopping_rule.hpp"
+#include "safepath/scenario/family.hpp"
+#include "safepath/scenario/scenario.hpp"
+#include "safepath/survey/survey_config.hpp"
+
+namespace safepath::study {
+
+struct SurveyStudyConfig {
+  std::vector<std::string> scenarios{"a", "b", "c", "d", "e", "f"};
+  std::string scenario_dir = scenario::default_scenario_dir();
+  std::vector<std::string> kernels{"matern3"};
+  // lawnmower_stop flies the lawnmower's legs, so the summary reads it from
+  // the lawnmower's trace; name it here to run it on its own.
+  std::vector<std::string> strategies{"lawnmower", "variance", "path_aware"};
+  std::vector<std::uint64_t> seeds{1};
+  scenario::FieldMode fields = scenario::FieldMode::Realisations;
+  survey::SurveyConfig survey;
+  online::StoppingRule rule;
+  int draws = 256;
+  // Strategies other than the lawnmower fly to this share of the full
+  // lawnmower's survey distance (the lawnmower flies all its legs).
+  double budget_fraction = 0.5;
+  std::string out_dir = "reports/data";
+  int jobs = 1;
+  int gp_threads = 0;  // OpenBLAS threads per unit (0: cores / jobs)
+  io::Sweep sweep;     // every unit, one shard, or a merge of saved units (core/sweep.hpp)
+};
+
+// The CSV header of survey_study.csv's rows (one per unit and leg).
+const char* survey_study_header();
+
+// The full lawnmower's survey distance over `extent` launched at `launch`:
+// its legs and the transits to and between them.
+double full_lawnmower_distance(const field::Field& extent, const survey::SurveyConfig& config,
+                               const field::Point& launch);
+
+// Writes out_dir/survey_study.csv (every leg of every unit), survey_tracks.csv
+// (every leg flown), survey_plans.csv (the plans at the headline stop and at
+// the end) and units/survey/ (resume state). Returns the number of units
+// computed (not resumed). A shard computes its units and writes no CSV; a
+// merge computes nothing and fails, naming the unit, unless all are saved.
+int run_survey_study(const SurveyStudyConfig& config);
+
+// The units' keys in the study's fixed order (shard i/N runs every N-th from i).
+std::vector<std::string> survey_study_units(const SurveyStudyConfig& config);
+
+}  // namespace safepath::study
