@@ -4,7 +4,7 @@ BUILD ?= build
 JOBS  ?= $(shell nproc)
 CMAKE_FLAGS ?=
 
-.PHONY: all deps configure build install test reproduce reproduce-quick timing compare compare-kernels clean
+.PHONY: all deps configure build install test test-unit reproduce reproduce-quick timing compare compare-kernels clean
 
 all: build
 
@@ -27,6 +27,13 @@ build: configure
 
 test: build
 	cd $(BUILD) && ctest --output-on-failure -j $(JOBS)
+
+# The unit tier alone: builds the library and its unit tests, no driver, and
+# runs the tests labelled unit (tests/unit/, the layering check); make test runs
+# every tier (unit, slow, cli, e2e, install).
+test-unit: configure
+	cmake --build $(BUILD) -j $(JOBS) --target safepath_unit_tests
+	cd $(BUILD) && ctest -L '^unit$$' --output-on-failure -j $(JOBS)
 
 clean:
 	rm -rf $(BUILD)

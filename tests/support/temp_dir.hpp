@@ -56,9 +56,12 @@ inline RunResult run_command(const std::string& cmd, const TempDir& dir, const s
   return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, slurp(err_file)};
 }
 
-// Runs `bench/<tool> args` from the build tree; stdout is discarded.
+#ifdef SAFEPATH_BINARY_DIR
+// Runs `bench/<tool> args` from the build tree; stdout is discarded. Only the
+// cli/, catalogue/ and e2e/ tests have it: unit tests link the library alone.
 inline RunResult run_tool(const std::string& tool, const std::string& args, const TempDir& dir) {
   return run_command(std::string(SAFEPATH_BINARY_DIR) + "/bench/" + tool + " " + args, dir, tool);
 }
+#endif
 
 }  // namespace safepath::testing

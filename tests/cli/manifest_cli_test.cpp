@@ -1,0 +1,44 @@
+#include "safepath/app/manifest.hpp"
+
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <regex>
+#include <thread>
+
+#include "safepath/core/unit_store.hpp"
+#include "safepath/scenario/scenario.hpp"
+#include "support/temp_dir.hpp"
+
+namespace safepath::io {
+namespace {
+
+TEST(ManifestDriver, RecordsCodeSettingsTruthHashesAndUnits) {
+  safepath::testing::TempDir dir;
+  const std::string out = dir.file("manifest.json");
+  ASSERT_EQ(std::system((std::string(SAFEPATH_BINARY_DIR) + "/bench/manifest --out " + out + " --since 0 2>/dev/null").c_str()), 0);
+  std::ifstream in(out);
+  const nlohmann::json m = nlohmann::json::parse(in);
+  const auto& code = m["code_settings"];
+  for (const char* key : {"connectivity", "goal_radius_m", "range_m", "rewire_factor"})
+    EXPECT_TRUE(code["plan::PlannerSettings"][key].is_number()) << key;
+  EXPECT_TRUE(code["plan::CostField"]["obstacle_threshold"].is_number());
+  EXPECT_TRUE(code["vessel::FollowOptions"]["lookahead_m"].is_number());
+  EXPECT_TRUE(code["vessel::FollowOptions"]["goal_tolerance_m"].is_number());
+  EXPECT_TRUE(code["survey::SurveyConfig"]["max_range_m"].is_number());
+  EXPECT_TRUE(code["study::RegretConfig"]["turns"].is_array());
+  EXPECT_TRUE(code["study::PathStudyConfig"]["dilation_m"].is_number());
+  ASSERT_EQ(m["scenarios"].size(), 6u);
+  EXPECT_EQ(m["scenarios"]["c"]["truth_hash"], scenario::load_scenario("c", SAFEPATH_SCENARIO_DIR).truth.content_hash());
+  EXPECT_TRUE(m["units"].is_array());
+  // Byte-identical for the same inputs.
+  const std::string again = dir.file("again.json");
+  ASSERT_EQ(std::system((std::string(SAFEPATH_BINARY_DIR) + "/bench/manifest --out " + again + " --since 0 2>/dev/null").c_str()), 0);
+  EXPECT_EQ(safepath::testing::slurp(out), safepath::testing::slurp(again));
+}
+
+}  // namespace
+}  // namespace safepath::io

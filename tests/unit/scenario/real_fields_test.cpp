@@ -1,0 +1,87 @@
+// The committed real fields (scenarios/real/, docs/design.md §4.1): each
+// regenerates from its package to the byte and is a safe-path problem.
+#include "safepath/scenario/real_field.hpp"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <filesystem>
+#include <vector>
+
+#include "safepath/field/esri_ascii.hpp"
+#include "safepath/plan/astar.hpp"
+#include "safepath/plan/cost_field.hpp"
+#include "safepath/scenario/scenario.hpp"
+#include "support/temp_dir.hpp"
+
+namespace safepath::scenario {
+namespace {
+
+namespace fs = std::filesystem;
+using safepath::testing::slurp;
+
+const std::string kRealDir = std::string(SAFEPATH_SCENARIO_DIR) + "/real";
+const std::vector<std::string> kRealFields = {"jacksboro", "vancouver", "volcano"};
+
+TEST(RealFields, EveryCommittedRecipeIsListedHere) {
+  std::vector<std::string> ids;
+  for (const auto& e : fs::directory_iterator(kRealDir))
+    if (e.path().extension() == ".json" && has_real_source(nlohmann::json::parse(slurp(e.path().string()))))
+      ids.push_back(e.path().stem().string());
+  std::sort(ids.begin(), ids.end());
+  EXPECT_EQ(ids, kRealFields);
+}
+
+// The committed .asc is what the recipe makes from the installed package, to
+// the byte (skipped where the package is not installed).
+TEST(RealFields, RegenerateByteForByteFromThePackageData) {
+  std::vector<std::string> absent;
+  for (const std::string& id : kRealFields) {
+    SCOPED_TRACE(id);
+    const RealSource source = read_real_source(kRealDir + "/" + id + ".json");
+    EXPECT_EQ(source.id, id);
+    EXPECT_EQ(source.grid_path, kRealDir + "/" + id + ".asc");
+    const RealField made = make_real_field(source);
+    if (made.absent) {
+      absent.push_back(id + ": " + made.missing + " not installed (package " + source.package + ")");
+      continue;
+    }
+    EXPECT_EQ(field::format_asc(made.field), slurp(source.grid_path))
+        << id << " no longer regenerates from " << source.package << " (committed from " << source.package_version << ")";
+  }
+  if (!absent.empty()) {
+    std::string why;
+    for (const auto& a : absent) why += (why.empty() ? "" : "; ") + a;
+    GTEST_SKIP() << why;
+  }
+}
+
+// Each real field is a safe-path problem (docs/design.md §4.1): obstacles on
+// the straight line from start to goal, start and goal well clear of them, and
+// a path around (A* on the planners' default 5 m dilation and 0.9 threshold).
+TEST(RealFields, AreSafePathProblemsBetweenTheDefaultStartAndGoal) {
+  for (const std::string& id : kRealFields) {
+    SCOPED_TRACE(id);
+    const Scenario s = load_scenario(id, SAFEPATH_SCENARIO_DIR);
+    EXPECT_EQ(s.truth.cols(), kRealFieldCells);
+    EXPECT_EQ(s.truth.rows(), kRealFieldCells);
+    EXPECT_EQ(s.truth.max_value(), 1.0);
+    const plan::CostField cost(s.truth);
+    const auto& mask = cost.obstacle_mask();
+    const double share = std::count(mask.begin(), mask.end(), 1) / static_cast<double>(mask.size());
+    EXPECT_GT(share, 0.05);
+    EXPECT_LT(share, 0.40);
+    EXPECT_LT(cost.dilated().sample(s.start.x, s.start.y), 0.5);
+    EXPECT_LT(cost.dilated().sample(s.goal.x, s.goal.y), 0.5);
+    bool blocked = false;
+    for (double t = 0; t <= 1; t += 1e-3)
+      blocked |= cost.is_blocked(s.start.x + t * (s.goal.x - s.start.x), s.start.y + t * (s.goal.y - s.start.y));
+    EXPECT_TRUE(blocked) << "the straight line misses every obstacle";
+    const auto result = plan::plan_astar(cost, {s.start.x, s.start.y, s.start.heading_rad},
+                                         {s.goal.x, s.goal.y, s.goal.heading_rad});
+    EXPECT_EQ(result.status, plan::PlanStatus::Solved);
+  }
+}
+
+}  // namespace
+}  // namespace safepath::scenario
