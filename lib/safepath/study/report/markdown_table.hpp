@@ -1,0 +1,32 @@
+#pragma once
+// The one writer of the studies' markdown tables: a header line, the alignment
+// line, then one line per row, each "| a | b |\n". Every table of tables/*.md and
+// REPORT.md is written through it, so that they share one layout.
+#include <string>
+#include <vector>
+
+namespace safepath::study {
+
+// A column's alignment row cell: "---" (the renderer's default), ":---", "---:".
+enum class Align { Default, Left, Right };
+
+class MarkdownTable {
+ public:
+  // No alignments: every column Default (all of the suite's tables today).
+  explicit MarkdownTable(std::vector<std::string> header, std::vector<Align> align = {});
+  // A row of the header's width; another width is the caller's bug (std::logic_error).
+  void row(const std::vector<std::string>& cells);
+  bool empty() const { return lines_.empty(); }
+  // The header, the alignment line and the rows; each line ends in '\n'.
+  std::string str() const;
+
+ private:
+  std::vector<std::string> header_;
+  std::vector<Align> align_;
+  std::string lines_;
+};
+
+// A cell as markdown shows it: '|' escaped as "\|" so that it does not end the cell.
+std::string markdown_cell(const std::string& text);
+
+}  // namespace safepath::study
