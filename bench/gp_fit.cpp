@@ -16,6 +16,7 @@
 #include "safepath/gp/parallel.hpp"
 #include "safepath/gp/registry.hpp"
 #include "safepath/app/cli.hpp"
+#include "safepath/study/paper.hpp"
 #include "safepath/io/csv.hpp"
 #include "safepath/core/error.hpp"
 
@@ -61,7 +62,7 @@ Eigen::VectorXd parse_hyper(const std::string& text, const gp::Regression& gp) {
 
 int main(int argc, char** argv) {
   return io::guarded_main("gp_fit", [&]() -> int {
-    std::string train_path, query_path, kernel_name = "matern_add", hyp_text, out_dir = "out/gp_fit";
+    std::string train_path, query_path, kernel_name = study::paper::kAdditiveKernel, hyp_text, out_dir = "out/gp_fit";
     io::InferenceFlags inference_flags;
     bool optimize = false, list_kernels = false;
     double max_factor = 0.0;

@@ -15,6 +15,7 @@
 #include "safepath/plan/astar.hpp"
 #include "safepath/plan/cost_field.hpp"
 #include "safepath/plan/rrtstar.hpp"
+#include "safepath/study/paper.hpp"
 
 namespace {
 
@@ -45,7 +46,6 @@ const plan::CostField& synthetic_cost() {
   return cf;
 }
 
-constexpr double kAlphas[] = {0, 0.25, 0.75, 2, 1000};
 const plan::Pose kStart{10, 10, kPi / 4};
 const plan::Pose kGoal{246, 246, kPi / 4};
 
@@ -76,7 +76,7 @@ void BM_AStar256(benchmark::State& state, double alpha, int connectivity) {
 // RRT* by iteration budget; "ms_per_1k" is the time per 1000 iterations.
 void BM_RrtStar(benchmark::State& state, plan::RrtObjective objective) {
   plan::RrtStarOptions o;  // library defaults: turning radius 15 m, range 60 m, rewire factor 6
-  o.alpha = 0.75;
+  o.alpha = study::paper::kHeadlineAlpha;
   o.objective = objective;
   o.iterations = static_cast<unsigned>(state.range(0));
   o.seed = 1;
@@ -100,7 +100,7 @@ std::string alpha_text(double a) {
 int register_all() {
   benchmark::RegisterBenchmark("plan/cost_field", BM_CostField256)->Unit(benchmark::kMillisecond);
   for (int conn : {8, 16})
-    for (double a : kAlphas)
+    for (double a : study::paper::kAlphas)
       benchmark::RegisterBenchmark(("plan/astar/conn" + std::to_string(conn) + "/alpha" + alpha_text(a)).c_str(),
                                    BM_AStar256, a, conn)
           ->Unit(benchmark::kMillisecond)

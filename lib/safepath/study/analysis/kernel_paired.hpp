@@ -34,6 +34,7 @@
 #include "safepath/study/analysis/kernel_ranking.hpp"
 #include "safepath/study/analysis/regret_summary.hpp"
 #include "safepath/study/analysis/stats.hpp"
+#include "safepath/study/paper.hpp"
 
 namespace safepath::study {
 
@@ -42,8 +43,8 @@ std::string to_string(PairedQuantity q);  // "final_rmse", "outcome" (the CSVs' 
 
 // The plans the outcome is read from (the comparison page's: A*, α = 0.75, planned).
 struct PlanSetting {
-  double alpha = 0.75;
-  std::string planner = "astar", phase = "planned";
+  double alpha = paper::kHeadlineAlpha;
+  std::string planner = paper::kAStar, phase = "planned";
 };
 
 // One field's value of a quantity for each kernel that has one there.

@@ -15,6 +15,8 @@
 #include "safepath/scenario/family.hpp"
 #include "safepath/scenario/generator.hpp"
 #include "safepath/study/analysis/verdict_robustness.hpp"
+#include "safepath/study/paper.hpp"
+#include "safepath/study/report/markdown_table.hpp"
 
 namespace safepath::study {
 
@@ -147,9 +149,14 @@ namespace {
 // Their margins are relative, so that seeds and scenarios of different RMSE
 // scale compare; each is positive exactly where the main part holds.
 
-const std::vector<std::string> kPaperKernels{"se", "matern3", "matern5", "nn", "matern_add"};
-const std::vector<std::string> kScenarios{"a", "b", "c", "d", "e", "f"};
-const std::vector<std::string> kNotD{"a", "b", "c", "e", "f"};
+const std::vector<std::string> kPaperKernels = paper::names(paper::kKernels);
+const std::vector<std::string> kScenarios = paper::names(paper::kScenarios);
+// The scenarios K1 and K4 speak of: all but d, K1's stated exception.
+const std::vector<std::string> kNotD = [] {
+  std::vector<std::string> v = kScenarios;
+  v.erase(std::find(v.begin(), v.end(), "d"));
+  return v;
+}();
 
 // The paper's claims speak of its six scenarios and five kernels.
 bool complete(const ByScenario& g) {
@@ -198,16 +205,16 @@ Evaluation k1(const ByScenario& g) {
   std::vector<std::string> wins, others;
   for (const auto& sc : g.order) {
     const std::string& top = best(g, sc).kernel;
-    if (top == "matern_add") wins.push_back(sc);
+    if (top == paper::kAdditiveKernel) wins.push_back(sc);
     else others.push_back(with_kernel(sc, top));
   }
   e.margin = std::numeric_limits<double>::infinity();
   for (const auto& sc : kNotD) {
-    const double add = rmse(g, sc, "matern_add");
-    e.margin = std::min(e.margin, (best_other(g, sc, "matern_add") - add) / add);
+    const double add = rmse(g, sc, paper::kAdditiveKernel);
+    e.margin = std::min(e.margin, (best_other(g, sc, paper::kAdditiveKernel) - add) / add);
   }
   e.holds = e.margin > 0;
-  e.exception_as_stated = best(g, "d").kernel != "matern_add";
+  e.exception_as_stated = best(g, "d").kernel != paper::kAdditiveKernel;
   e.found = "lowest in " + join(wins) + " (" + count_of(wins.size(), g.order.size()) + "); best elsewhere: " + join(others);
   return e;
 }
@@ -222,7 +229,7 @@ std::string matern_phrase(MaternClass m) {
 // or the lowest when one member suffices)/SE, positive where the rule holds.
 double k2_lead(const ByScenario& g, const std::string& sc, MaternClass m) {
   std::vector<std::string> members{"matern3", "matern5"};
-  if (m.with_additive) members.push_back("matern_add");
+  if (m.with_additive) members.push_back(paper::kAdditiveKernel);
   const double se = rmse(g, sc, "se");
   double decisive = m.every ? -std::numeric_limits<double>::infinity() : std::numeric_limits<double>::infinity();
   for (const auto& k : members) decisive = m.every ? std::max(decisive, rmse(g, sc, k)) : std::min(decisive, rmse(g, sc, k));
@@ -285,12 +292,12 @@ Evaluation k4(const ByScenario& g) {
   for (const auto& sc : kNotD) {
     const auto& v = g.scores.at(sc);
     const auto& top = *std::max_element(v.begin(), v.end(), [](auto& a, auto& b) { return a.early_drop < b.early_drop; });
-    if (top.kernel == "matern_add") fastest.push_back(sc);
+    if (top.kernel == paper::kAdditiveKernel) fastest.push_back(sc);
     else other.push_back(with_kernel(sc, top.kernel));
     double rival = -std::numeric_limits<double>::infinity();
     for (const auto& s : v)
-      if (s.kernel != "matern_add") rival = std::max(rival, s.early_drop);
-    e.margin = std::min(e.margin, find(v, "matern_add")->early_drop - rival);
+      if (s.kernel != paper::kAdditiveKernel) rival = std::max(rival, s.early_drop);
+    e.margin = std::min(e.margin, find(v, paper::kAdditiveKernel)->early_drop - rival);
   }
   e.holds = e.margin > 0;
   e.found = "largest relative RMSE fall over turns " + turn_window(g.early_turn) + " in " + join(fastest) +
@@ -352,15 +359,15 @@ std::vector<FieldOutcome> kernel_field_outcomes(const std::vector<RmseRecord>& r
     if (!paper_kernels) continue;
     auto add = [&](const char* claim, FieldRole role, bool holds) { out.push_back({claim, sc, field, role, holds}); };
     const FieldRole k1_role = sc == "d" ? FieldRole::Exception : FieldRole::Claimed;
-    add("K1", k1_role, best(g, sc).kernel == "matern_add");
+    add("K1", k1_role, best(g, sc).kernel == paper::kAdditiveKernel);
     add("K2", k1_role, k2_lead(g, sc, kK2Reading) > 0);
     add("K3", sc == "b" || sc == "d" ? FieldRole::Exception : FieldRole::Claimed, worst(g, sc).kernel == "nn");
     if (sc != "d") {  // K4 is about the feature-rich scenarios; it says nothing of d
       const auto& v = g.scores.at(sc);
       double rival = -std::numeric_limits<double>::infinity();
       for (const auto& s : v)
-        if (s.kernel != "matern_add") rival = std::max(rival, s.early_drop);
-      add("K4", FieldRole::Claimed, find(v, "matern_add")->early_drop > rival);
+        if (s.kernel != paper::kAdditiveKernel) rival = std::max(rival, s.early_drop);
+      add("K4", FieldRole::Claimed, find(v, paper::kAdditiveKernel)->early_drop > rival);
     }
   }
   return out;
@@ -407,32 +414,31 @@ void write_kernel_tables(const std::string& rmse_csv, const std::string& tables_
                                                          "early_drop", "n_seeds", "final_rmse_sd", "mean_rmse_sd"});
   std::ostringstream md;
   md << "Mean RMSE over all recorded turns / final RMSE, per scenario (lower is better; **bold**: best mean "
-        "in the scenario; means over seeds, the mean RMSE ± its sd over seeds when there are several).\n\n"
-        "| scenario |";
-  for (const auto& k : kernels) md << " " << k << " |";
-  md << "\n|---|";
-  for (std::size_t i = 0; i < kernels.size(); ++i) md << "---|";
-  md << "\n";
+        "in the scenario; means over seeds, the mean RMSE ± its sd over seeds when there are several).\n\n";
+  std::vector<std::string> header{"scenario"};
+  header.insert(header.end(), kernels.begin(), kernels.end());
+  MarkdownTable table(header);
   for (const auto& sc : g.order) {
     auto v = g.scores.at(sc);
     std::stable_sort(v.begin(), v.end(), [](auto& a, auto& b) { return a.mean_rmse < b.mean_rmse; });
-    md << "| " << sc << " |";
+    std::vector<std::string> cells{sc};
     for (const auto& k : kernels) {
       const KernelScore* s = find(v, k);
       if (!s) {
-        md << " – |";
+        cells.push_back("–");
         continue;
       }
       const bool top = s == &v.front();
       const std::string mean = format_mean_sd(MeanSd{s->mean_rmse, s->mean_rmse_sd, static_cast<std::size_t>(s->n_seeds)}, 4);
-      md << " " << (top ? "**" : "") << mean << (top ? "**" : "") << " / " << fixed(s->final_rmse, 4) << " |";
+      cells.push_back((top ? "**" + mean + "**" : mean) + " / " + fixed(s->final_rmse, 4));
     }
-    md << "\n";
+    table.row(cells);
     for (std::size_t rank = 0; rank < v.size(); ++rank)
       csv.row(sc, v[rank].kernel, v[rank].final_rmse, v[rank].mean_rmse, static_cast<int>(rank + 1), v[rank].early_drop,
               v[rank].n_seeds, v[rank].final_rmse_sd, v[rank].mean_rmse_sd);
   }
   csv.commit();
+  md << table.str();
   io::write_file_atomically(tables_dir + "/kernel_ranking.md", md.str());
 
   write_claims(tables_dir, "kernel_claims", check_kernel_claims(records));

@@ -12,6 +12,8 @@
 #include "safepath/scenario/family.hpp"
 #include "safepath/study/analysis/claims.hpp"
 #include "safepath/study/analysis/verdict_robustness.hpp"
+#include "safepath/study/paper.hpp"
+#include "safepath/study/run/path_study.hpp"
 
 namespace safepath::study {
 
@@ -64,7 +66,8 @@ void planners_text(Report& r) {
   const char* executed[] = {"yellow", "purple", "teal", "pink", "light grey"};
   std::vector<std::vector<std::string>> rows;
   if (r.exists("data/planners.csv")) rows = io::read_text_csv(r.path("data/planners.csv")).rows;
-  if (rows.empty()) rows = {{"astar", "A*"}, {"rrtstar", "RRT*"}};
+  if (rows.empty())
+    for (const char* p : {paper::kAStar, paper::kRrtStar}) rows.push_back({p, plan::planner_title(p)});
   std::ostringstream t;
   t << "Planned paths and the paths the vessel simulator executed when following them; complexity on the "
        "GP-predicted field, as the paper. The planners (bars and paths: planned colour / executed colour):\n\n";
@@ -88,7 +91,7 @@ void planners_text(Report& r) {
 // scenario the run's manifest hashed (the real fields), whose figures are
 // shown where the run drew them.
 std::vector<std::string> scenario_ids(const std::string& dir) {
-  std::vector<std::string> ids{"a", "b", "c", "d", "e", "f"};
+  std::vector<std::string> ids = paper::names(paper::kScenarios);
   std::ifstream in(dir + "/manifest.json");
   nlohmann::json m;
   try {
@@ -101,7 +104,6 @@ std::vector<std::string> scenario_ids(const std::string& dir) {
       if (std::find(ids.begin(), ids.end(), id) == ids.end()) ids.push_back(id);
   return ids;
 }
-const char* kAlphas[] = {"0", "0.25", "0.75", "2", "1000"};
 
 void provenance(Report& r, const std::string& dir) {
   std::ifstream in(dir + "/manifest.json");
@@ -283,8 +285,9 @@ void write_report(const std::string& dir) {
 
   r.heading(2, "6. Path cost, accumulated complexity and length (paper Figs. 5–7 and appendix)");
   planners_text(r);
-  for (const char* a : kAlphas) {
-    r.heading(3, std::string("α = ") + a + (std::string(a) == "0.75" ? " (the paper's main figures)" : " (appendix)"));
+  for (double alpha : paper::kAlphas) {
+    const std::string a = alpha_label(alpha);
+    r.heading(3, "α = " + a + (alpha == paper::kHeadlineAlpha ? " (the paper's main figures)" : " (appendix)"));
     r.figure(std::string("figures/bars_cost_a") + a + ".png", std::string("path cost g = l + αχ, α = ") + a);
     r.figure(std::string("figures/bars_complexity_gp_a") + a + ".png", std::string("accumulated complexity χ, α = ") + a);
     r.figure(std::string("figures/bars_length_m_a") + a + ".png", std::string("path length, α = ") + a);

@@ -34,6 +34,7 @@
 #include "safepath/plan/path.hpp"
 #include "safepath/scenario/scenario.hpp"
 #include "safepath/vessel/model.hpp"
+#include "safepath/study/paper.hpp"
 
 namespace safepath::study {
 
@@ -51,8 +52,8 @@ TruthScore score_on_truth(const plan::Path& path, const field::Field& truth, con
 struct RegretConfig {
   std::vector<int> turns{6, 12, 18, 24, 36};  // checkpoints; the full survey is always one too
   bool turns_given = false;  // false: the defaults, and those past a short survey's end are dropped
-  std::vector<double> alphas{0, 0.25, 0.75, 2, 1000};
-  std::vector<std::string> planners{"astar"};
+  std::vector<double> alphas{paper::kAlphas.begin(), paper::kAlphas.end()};
+  std::vector<std::string> planners{paper::kAStar};
   unsigned rrt_iterations = 5000;
   double vessel_length_m = 6.0;
   double switch_distance_m = 0.0;  // LOS acceptance distance (vessel/guidance.hpp)

@@ -16,6 +16,7 @@
 #include "safepath/scenario/scenario.hpp"
 #include "safepath/study/run/kernel_regret.hpp"
 #include "safepath/survey/lawnmower.hpp"
+#include "safepath/study/paper.hpp"
 
 namespace safepath::study {
 
@@ -39,9 +40,9 @@ InputFrame parse_input_frame(const std::string& text, const std::string& flag);
 double parse_refit_box(const std::string& text, const std::string& flag);
 
 struct KernelStudyConfig {
-  std::vector<std::string> scenarios{"a", "b", "c", "d", "e", "f"};
+  std::vector<std::string> scenarios = paper::names(paper::kScenarios);
   std::string scenario_dir = scenario::default_scenario_dir();  // where the ids a-f resolve
-  std::vector<std::string> kernels{"se", "matern3", "matern5", "nn", "matern_add"};
+  std::vector<std::string> kernels = paper::names(paper::kKernels);
   std::vector<std::uint64_t> seeds{1};
   // Realisations: study seed k runs on realisation k of each family
   // (scenario/family.hpp); Fixed: every seed on the committed grid.
@@ -64,7 +65,7 @@ struct KernelStudyConfig {
   // The default turn stands for "the last" on a shorter run (--turns 12); a
   // turn given beyond the run is an error, never clamped (issue 32).
   bool snapshot_turn_given = false;
-  std::vector<std::string> snapshot_kernels{"matern_add", "se"};  // ... for these kernels
+  std::vector<std::string> snapshot_kernels{paper::kAdditiveKernel, "se"};  // ... for these kernels
   // The regret study (study/run/kernel_regret.hpp) at these checkpoints, off
   // with regret_enabled = false.
   bool regret_enabled = true;

@@ -12,15 +12,16 @@
 #include "safepath/scenario/family.hpp"
 #include "safepath/scenario/scenario.hpp"
 #include "safepath/survey/lawnmower.hpp"
+#include "safepath/study/paper.hpp"
 
 namespace safepath::study {
 
 struct PathStudyConfig {
-  std::vector<std::string> scenarios{"a", "b", "c", "d", "e", "f"};
+  std::vector<std::string> scenarios = paper::names(paper::kScenarios);
   std::string scenario_dir = scenario::default_scenario_dir();  // where the ids a-f resolve
-  std::string kernel = "matern_add";  // the paper's choice for planning
-  std::vector<double> alphas{0, 0.25, 0.75, 2, 1000};
-  std::vector<std::string> planners{"astar", "rrtstar", "informed_rrtstar"};  // any registered names (plan/planner.hpp)
+  std::string kernel = paper::kAdditiveKernel;  // the paper's choice for planning
+  std::vector<double> alphas{paper::kAlphas.begin(), paper::kAlphas.end()};
+  std::vector<std::string> planners{paper::kAStar, paper::kRrtStar, "informed_rrtstar"};  // any registered names (plan/planner.hpp)
   std::vector<std::uint64_t> seeds{1};  // survey noise, GP refit halves and RRT* sampling
   // Realisations: study seed k runs on realisation k of each family
   // (scenario/family.hpp); Fixed: every seed on the committed grid.
@@ -34,7 +35,7 @@ struct PathStudyConfig {
   // at sensitivity_alpha, every hull length x acceptance distance, plus one
   // run per sensitivity_dilations entry at the main hull and R. Empty lengths
   // and dilations switch it off.
-  double sensitivity_alpha = 0.75;
+  double sensitivity_alpha = paper::kHeadlineAlpha;
   std::vector<double> sensitivity_vessel_lengths{6, 12, 24};
   std::vector<double> sensitivity_switch_distances{0, 5, 10};
   std::vector<double> sensitivity_dilations{0};

@@ -17,11 +17,12 @@
 #include "safepath/scenario/family.hpp"
 #include "safepath/scenario/scenario.hpp"
 #include "safepath/survey/survey_config.hpp"
+#include "safepath/study/paper.hpp"
 
 namespace safepath::study {
 
 struct SurveyStudyConfig {
-  std::vector<std::string> scenarios{"a", "b", "c", "d", "e", "f"};
+  std::vector<std::string> scenarios = paper::names(paper::kScenarios);
   std::string scenario_dir = scenario::default_scenario_dir();
   std::vector<std::string> kernels{"matern3"};
   // lawnmower_stop flies the lawnmower's legs, so the summary reads it from

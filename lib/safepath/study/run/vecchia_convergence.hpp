@@ -12,11 +12,12 @@
 #include "safepath/field/field.hpp"
 #include "safepath/gp/vecchia/vecchia.hpp"
 #include "safepath/survey/lawnmower.hpp"
+#include "safepath/study/paper.hpp"
 
 namespace safepath::study {
 
 struct ConvergenceConfig {
-  std::vector<std::string> kernels{"se", "matern3", "matern5", "nn", "matern_add"};
+  std::vector<std::string> kernels = paper::names(paper::kKernels);
   std::vector<int> neighbours{5, 10, 20, 30, 50};
   gp::VecchiaOrdering ordering = gp::VecchiaOrdering::MaxMin;
   survey::SurveyConfig survey;  // 5 m bins: about 2 700 observations over 256 m
