@@ -8,6 +8,7 @@
 #include "safepath/core/atomic_file.hpp"
 #include "safepath/io/csv.hpp"
 #include "safepath/core/text.hpp"
+#include "safepath/study/report/markdown_table.hpp"
 
 namespace safepath::study {
 
@@ -125,6 +126,10 @@ std::string claims_preamble() {
          "smallest p is 1/32 ≈ 0.031, reached only when all 5 agree; with one seed there is no test (–).\n\n";
 }
 
+std::string as_percent(double share, int decimals) {
+  return std::isfinite(share) ? io::fixed(100 * share, decimals) + " %" : "–";
+}
+
 void write_claims(const std::string& tables_dir, const std::string& stem, const std::vector<ClaimCheck>& claims) {
   // The suite's CSVs are unquoted, so cells must not hold commas.
   auto nocomma = [](std::string s) {
@@ -135,15 +140,15 @@ void write_claims(const std::string& tables_dir, const std::string& stem, const 
                     {"claim", "paper", "found", "verdict", "seeds_holding", "exception", "margin", "sign_p"});
   std::ostringstream md;
   md << claims_preamble();
-  md << "| claim | the paper | this run (means over seeds) | verdict | seeds holding | exception | margin | sign p |\n"
-        "|---|---|---|---|---|---|---|---|\n";
+  MarkdownTable table({"claim", "the paper", "this run (means over seeds)", "verdict", "seeds holding", "exception",
+                       "margin", "sign p"});
   for (const auto& c : claims) {
     csv.row(c.id, nocomma(c.paper), nocomma(c.found), nocomma(c.verdict), seeds_holding_cell(c), exception_cell(c),
             margin_cell(c), format_p(c.sign_p));
-    md << "| " << c.id << " | " << c.paper << " | " << (c.found.empty() ? "–" : c.found) << " | " << c.verdict
-       << " | " << seeds_holding_cell(c) << " | " << exception_cell(c) << " | " << margin_cell(c) << " | "
-       << format_p(c.sign_p) << " |\n";
+    table.row({c.id, c.paper, c.found.empty() ? "–" : c.found, c.verdict, seeds_holding_cell(c), exception_cell(c),
+               margin_cell(c), format_p(c.sign_p)});
   }
+  md << table.str();
   md << "\nMargins:\n";
   for (const auto& c : claims)
     if (!c.margin_definition.empty()) md << "- " << c.id << ": " << c.margin_definition << "\n";

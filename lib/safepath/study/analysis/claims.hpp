@@ -82,6 +82,9 @@ MeanSd mean_sd(const std::vector<double>& values);  // non-finite values are lef
 // "1.23 ± 0.04" with several values, "1.23" with one, "–" with none.
 std::string format_mean_sd(const MeanSd& m, int decimals);
 
+// A share as a percentage: 0.25 -> "25.0 %" at one decimal; "–" when not finite.
+std::string as_percent(double share, int decimals);
+
 // A margin with three significant digits (of the larger of mean and sd).
 std::string format_margin(const MeanSd& m);
 

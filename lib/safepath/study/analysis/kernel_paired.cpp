@@ -12,6 +12,7 @@
 #include "safepath/io/csv.hpp"
 #include "safepath/core/text.hpp"
 #include "safepath/scenario/family.hpp"
+#include "safepath/study/report/markdown_table.hpp"
 
 namespace safepath::study {
 
@@ -109,7 +110,6 @@ std::string format_difference(PairedQuantity q, double d) {
 }
 
 // One decimal: an upper limit of 99.6 % must not read as 100 %.
-std::string pct(double v) { return std::isfinite(v) ? fixed(100 * v, 1) + " %" : "–"; }
 
 const char* kTestHeader[] = {"candidate", "baseline", "quantity", "fields", "better", "equal", "worse",
                              "better_share_lower", "better_share_upper", "n", "zeros", "w_plus", "w_minus", "p",
@@ -308,21 +308,21 @@ std::string write_paired_comparison(const std::string& regret_csv, const std::ve
         "(the candidate better on every field) to +1 (worse on every field). p is per comparison, not adjusted for "
         "the number of baselines (with B baselines, p < 0.05/B keeps the family-wise error at 5 %).\n\n";
   if (!have_rmse) md << "No kernel_rmse.csv beside kernel_regret.csv: the final RMSE is not compared.\n\n";
-  md << "| baseline | quantity | fields | better / equal / worse | candidate better (95 % CI) | W+ | W− | p | r | "
-        "median difference |\n|---|---|---|---|---|---|---|---|---|---|\n";
+  MarkdownTable comparisons({"baseline", "quantity", "fields", "better / equal / worse", "candidate better (95 % CI)", "W+",
+                       "W−", "p", "r", "median difference"});
   for (const auto& t : pc.tests) {
     if (t.quantity == PairedQuantity::FinalRmse && !have_rmse) continue;
     const WilcoxonResult& w = t.wilcoxon;
     const std::size_t decided = t.better + t.worse;
-    md << "| " << t.baseline << " | " << (t.quantity == PairedQuantity::FinalRmse ? "final RMSE" : "outcome") << " | "
-       << t.fields << " | " << t.better << " / " << t.equal << " / " << t.worse << " | "
-       << (decided ? pct(static_cast<double>(t.better) / static_cast<double>(decided)) + " [" +
-                         pct(t.better_share.lower) + ", " + pct(t.better_share.upper) + "]"
-                   : "–")
-       << " | " << io::format_number(w.w_plus) << " | " << io::format_number(w.w_minus) << " | "
-       << (t.fields ? format_p(w) : "–") << " | " << fixed(w.rank_biserial, 2) << " | "
-       << format_difference(t.quantity, w.median) << " |\n";
+    comparisons.row({t.baseline, t.quantity == PairedQuantity::FinalRmse ? "final RMSE" : "outcome", std::to_string(t.fields),
+               std::to_string(t.better) + " / " + std::to_string(t.equal) + " / " + std::to_string(t.worse),
+               decided ? as_percent(static_cast<double>(t.better) / static_cast<double>(decided), 1) + " [" +
+                             as_percent(t.better_share.lower, 1) + ", " + as_percent(t.better_share.upper, 1) + "]"
+                       : "–",
+               io::format_number(w.w_plus), io::format_number(w.w_minus), t.fields ? format_p(w) : "–",
+               fixed(w.rank_biserial, 2), format_difference(t.quantity, w.median)});
   }
+  md << comparisons.str();
   md << "\nBest baseline (lowest mean over fields): on final RMSE "
      << (pc.best_rmse_baseline.empty() ? "–" : pc.best_rmse_baseline) << ", on outcome "
      << (pc.best_outcome_baseline.empty() ? "–" : pc.best_outcome_baseline)
@@ -341,14 +341,14 @@ std::string write_paired_comparison(const std::string& regret_csv, const std::ve
   md << "### Every kernel ranked within each field, averaged over fields\n\n"
         "Within each field the kernels are ranked (1 = best; ties share their mean rank) on their mean outcome rank "
         "among all kernels over the field's cells, and on their final RMSE; the table gives the mean of those ranks "
-        "over fields, sorted safety first, beside the means of the values themselves.\n\n"
-        "| kernel | mean rank by outcome | mean outcome rank in a cell | mean rank by final RMSE | mean final RMSE | "
-        "fields |\n|---|---|---|---|---|---|\n";
+        "over fields, sorted safety first, beside the means of the values themselves.\n\n";
+  MarkdownTable ranks({"kernel", "mean rank by outcome", "mean outcome rank in a cell", "mean rank by final RMSE",
+                       "mean final RMSE", "fields"});
   for (const auto& s : st)
-    md << "| " << s.kernel << (s.kernel == pc.candidate ? " (candidate)" : "") << " | " << fixed(s.outcome_rank, 2)
-       << " | " << fixed(s.outcome, 2) << " | " << fixed(s.rmse_rank, 2) << " | " << fixed(s.rmse, 4) << " | "
-       << std::max(s.outcome_fields, s.rmse_fields) << " |\n";
-  return md.str();
+    ranks.row({s.kernel + (s.kernel == pc.candidate ? " (candidate)" : ""), fixed(s.outcome_rank, 2),
+               fixed(s.outcome, 2), fixed(s.rmse_rank, 2), fixed(s.rmse, 4),
+               std::to_string(std::max(s.outcome_fields, s.rmse_fields))});
+  return md.str() + ranks.str();
 }
 
 }  // namespace safepath::study

@@ -18,22 +18,17 @@
 #include "safepath/scenario/generator.hpp"
 #include "safepath/study/analysis/kernel_paired.hpp"
 #include "safepath/study/analysis/verdict_robustness.hpp"
+#include "safepath/study/paper.hpp"
+#include "safepath/study/report/markdown_table.hpp"
 
 namespace safepath::study {
 
 namespace {
 
 // The headline setting of the tables and figures: the paper's α, A*, the planned path.
-constexpr double kAlpha = 0.75;
-const char* const kPlanner = "astar";
+constexpr double kAlpha = paper::kHeadlineAlpha;
+const char* const kPlanner = paper::kAStar;
 const char* const kPhase = "planned";
-
-std::string pct(double v, int decimals = 2) {
-  if (!std::isfinite(v)) return "–";
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.*f %%", decimals, 100 * v);
-  return buf;
-}
 
 using io::fixed;
 template <class T>
@@ -358,9 +353,10 @@ void write_regret_tables(const std::string& regret_csv, const std::string& data_
         "both count against it), then the mean outcome rank (1 = the best of the kernels in a cell; ties share their "
         "mean rank), with the unsafe rate and the mean relative regret of the safe plans; beside the ranking by mean "
         "RMSE. ρ is Spearman's rank correlation between RMSE and outcome rank across kernels within "
-        "a cell, averaged over the cells where both vary (+1: the RMSE order is the outcome order).\n\n"
-        "| turn | safety first, then regret (best first): kernel safe % / unsafe % / mean rank / regret of safe plans | "
-        "by RMSE (lowest first) | ρ |\n|---|---|---|---|\n";
+        "a cell, averaged over the cells where both vary (+1: the RMSE order is the outcome order).\n\n";
+  MarkdownTable by_turn({"turn",
+                         "safety first, then regret (best first): kernel safe % / unsafe % / mean rank / regret of safe plans",
+                         "by RMSE (lowest first)", "ρ"});
   // A kernel's standing: first the share of its plans that are safe (a plan
   // that enters an obstacle and a missing plan both count against it, so
   // failing to plan never ranks a kernel above one that plans safely), then
@@ -404,15 +400,16 @@ void write_regret_tables(const std::string& regret_csv, const std::string& data_
     for (const auto& [key, ks] : cells)
       if (std::get<1>(key) == t) at_turn[key] = ks;
     const R1Counts c = count_cells(at_turn);
-    md << "| " << t << " |";
+    std::string by_outcome, by_rmse;
     for (std::size_t i = 0; i < st.size(); ++i)
-      md << (i ? "," : "") << " " << st[i].kernel << " " << pct(st[i].safe_rate, 0) << " / "
-         << pct(st[i].unsafe_rate, 0) << " / " << fixed(st[i].mean_rank, 2) << " / " << pct(st[i].safe_regret, 1);
+      by_outcome += (i ? ", " : "") + st[i].kernel + " " + as_percent(st[i].safe_rate, 0) + " / " +
+                    as_percent(st[i].unsafe_rate, 0) + " / " + fixed(st[i].mean_rank, 2) + " / " +
+                    as_percent(st[i].safe_regret, 1);
     std::sort(st.begin(), st.end(), [](const Standing& a, const Standing& b) { return a.rmse < b.rmse; });
-    md << " |";
-    for (std::size_t i = 0; i < st.size(); ++i) md << (i ? " <" : "") << " " << st[i].kernel << " " << fixed(st[i].rmse, 4);
-    md << " | " << fixed(c.mean_rho, 2) << " |\n";
+    for (std::size_t i = 0; i < st.size(); ++i) by_rmse += (i ? " < " : "") + st[i].kernel + " " + fixed(st[i].rmse, 4);
+    by_turn.row({std::to_string(t), by_outcome, by_rmse, fixed(c.mean_rho, 2)});
   }
+  md << by_turn.str();
   const R1Counts all = count_r1(rows, kAlpha, kPlanner, kPhase, 0);
   // The earlier measure's rho, for comparison only: undilated-truth regret, unsolved plans dropped.
   std::vector<double> old_rhos;
@@ -461,13 +458,12 @@ void write_regret_tables(const std::string& regret_csv, const std::string& data_
   // 3. How much survey is enough.
   md << "### How much survey is enough\n\nThe first checkpoint after which, at every later checkpoint, every seed's "
         "planned path is safe (crosses no truth obstacle and keeps out of the dilated truth's) and the mean relative "
-        "regret stays under 5 % / 1 % (– never).\n\n| scenario |";
-  for (const auto& k : kernels) md << " " << k << " |";
-  md << "\n|---|";
-  for (std::size_t i = 0; i < kernels.size(); ++i) md << "---|";
-  md << "\n";
+        "regret stays under 5 % / 1 % (– never).\n\n";
+  std::vector<std::string> enough_header{"scenario"};
+  enough_header.insert(enough_header.end(), kernels.begin(), kernels.end());
+  MarkdownTable enough(enough_header);
   for (const auto& s : scenarios) {
-    md << "| " << s << " |";
+    std::vector<std::string> cells_of_row{s};
     for (const auto& k : kernels) {
       std::vector<int> ts;
       std::vector<double> rel;
@@ -485,11 +481,12 @@ void write_regret_tables(const std::string& regret_csv, const std::string& data_
         ts.push_back(t), rel.push_back(all_safe ? mean_of(v) : kNaN);
       }
       const auto show = [](int t) { return t < 0 ? std::string("–") : std::to_string(t); };
-      md << " " << show(first_turn_staying_below(ts, rel, 0.05)) << " / " << show(first_turn_staying_below(ts, rel, 0.01))
-         << " |";
+      cells_of_row.push_back(show(first_turn_staying_below(ts, rel, 0.05)) + " / " +
+                             show(first_turn_staying_below(ts, rel, 0.01)));
     }
-    md << "\n";
+    enough.row(cells_of_row);
   }
+  md << enough.str();
   // Plans by safety: the counts behind the rates.
   std::map<std::string, std::map<std::string, int>> by_safety;  // kernel -> safety -> plans
   std::map<std::string, std::map<std::string, int>> unplanned;  // kernel -> status -> rows
@@ -500,13 +497,14 @@ void write_regret_tables(const std::string& regret_csv, const std::string& data_
       if (r.status != "solved") ++unplanned[r.kernel][r.status];
       if (is_setting(r, kPhase)) ++by_safety[r.kernel][r.safety];
     }
-  md << "\n### Plans by safety (A\\*, α = 0.75, planned; every scenario, seed and checkpoint)\n\n"
-        "| kernel | safe | margin | unsolved | unsafe | no oracle |\n|---|---|---|---|---|---|\n";
+  md << "\n### Plans by safety (A\\*, α = 0.75, planned; every scenario, seed and checkpoint)\n\n";
+  MarkdownTable plans({"kernel", "safe", "margin", "unsolved", "unsafe", "no oracle"});
   for (const auto& k : kernels) {
     auto& m = by_safety[k];
-    md << "| " << k << " | " << m["safe"] << " | " << m["margin"] << " | " << m["unsolved"] << " | " << m["unsafe"]
-       << " | " << m["no_oracle"] << " |\n";
+    plans.row({k, std::to_string(m["safe"]), std::to_string(m["margin"]), std::to_string(m["unsolved"]),
+               std::to_string(m["unsafe"]), std::to_string(m["no_oracle"])});
   }
+  md << plans.str();
   md << "\n### Checkpoints without a plan\n\n";
   if (unplanned.empty()) {
     md << "Every one of the " << planned_rows << " plans (all α) was solved.\n";
@@ -571,10 +569,10 @@ void write_regret_tables(const std::string& regret_csv, const std::string& data_
          "truth's and a missing plan all count against it, so failing to plan never ranks a kernel above one that "
          "plans safely), then by the mean outcome rank over every scenario × checkpoint × seed cell (1 = best; "
          "ties share their rank). Relative regret is over safe plans only: a mean per seed, then mean ± sd over "
-         "seeds. Unsafe metres are those the vessel drove through truth obstacles when following the plan.\n\n"
-         "| rank | kernel | safe plans | unsafe plans | margin plans | no plan | mean outcome rank | relative regret "
-         "(safe plans) | at the last turn | RMSE | rank by RMSE | unsafe m (executed) |\n"
-         "|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+         "seeds. Unsafe metres are those the vessel drove through truth obstacles when following the plan.\n\n";
+  MarkdownTable ranking({"rank", "kernel", "safe plans", "unsafe plans", "margin plans", "no plan", "mean outcome rank",
+                         "relative regret (safe plans)", "at the last turn", "RMSE", "rank by RMSE",
+                         "unsafe m (executed)"});
   const auto pct_sd = [](const MeanSd& m) {
     MeanSd p{100 * m.mean, 100 * m.sd, m.n};
     return format_mean_sd(p, 2) + " %";
@@ -583,12 +581,12 @@ void write_regret_tables(const std::string& regret_csv, const std::string& data_
     const Score& s = scores[i];
     const auto rank_rmse = std::find_if(by_rmse.begin(), by_rmse.end(), [&](const Score& x) { return x.kernel == s.kernel; }) -
                            by_rmse.begin() + 1;
-    cmp << "| " << i + 1 << " | " << s.kernel << " | " << pct(s.safe_rate, 1) << " | " << pct(s.unsafe_rate, 1) << " | "
-        << pct(s.margin_rate, 1)
-        << " | " << pct(s.unsolved_rate, 1) << " | " << fixed(s.mean_rank, 2) << " | " << pct_sd(s.regret) << " | "
-        << pct_sd(s.final_regret) << " | " << format_mean_sd(s.rmse, 4) << " | " << rank_rmse << " | "
-        << format_mean_sd(s.unsafe_exec, 2) << " |\n";
+    ranking.row({std::to_string(i + 1), s.kernel, as_percent(s.safe_rate, 1), as_percent(s.unsafe_rate, 1),
+                 as_percent(s.margin_rate, 1), as_percent(s.unsolved_rate, 1), fixed(s.mean_rank, 2),
+                 pct_sd(s.regret), pct_sd(s.final_regret), format_mean_sd(s.rmse, 4), std::to_string(rank_rmse),
+                 format_mean_sd(s.unsafe_exec, 2)});
   }
+  cmp << ranking.str();
   cmp << "\n" << r1.verdict << ": " << r1.found << " (seeds: " << count_of(r1.seeds_holding, r1.n_seeds) << ").\n";
   // Under --fields fixed a family's seeds are one field (averaged), so no
   // field is paired more than once in either mode.

@@ -16,6 +16,7 @@
 #include "safepath/study/analysis/claims.hpp"
 #include "safepath/study/analysis/field_verdicts.hpp"
 #include "safepath/study/analysis/stats.hpp"
+#include "safepath/study/report/markdown_table.hpp"
 
 namespace safepath::study {
 
@@ -60,11 +61,9 @@ Outcome outcome_of(const std::vector<SurveyRow>& rows, bool stops, const StopRea
   return {&rows.back(), false};
 }
 
-std::string pct(std::size_t k, std::size_t n) { return n ? io::fixed(100.0 * k / n, 0) + " %" : "–"; }
-// A share (0.25 -> "25 %"), "–" for none.
-std::string percent(double share, int decimals = 0) {
-  return std::isfinite(share) ? io::fixed(100 * share, decimals) + " %" : "–";
-}
+// k of n as a whole percentage ("–" for none), computed as 100·k/n: not as_percent(k/n), whose
+// rounding can differ at a half.
+std::string percent_of(std::size_t k, std::size_t n) { return n ? io::fixed(100.0 * k / n, 0) + " %" : "–"; }
 
 double quantile(std::vector<double> v, double q) {
   if (v.empty()) return std::numeric_limits<double>::quiet_NaN();
@@ -212,10 +211,10 @@ void write_survey_tables(const std::string& out_dir, const std::string& tables_d
   md << "### Where each strategy stops\n\n"
      << "Per strategy over the fields: how many stopped (the rule held within the budget), the survey distance at the "
         "stop (median and quartiles), and the plan there on the truth. `lawnmower` is the full survey; "
-        "`lawnmower_stop` flies its legs under the rule.\n\n"
-     << "| kernel | strategy | fields | stopped | distance at stop: median [quartiles] | good | safe | unsafe | margin | no plan | "
-        "median regret of safe plans | good within " << io::fixed(100 * kDistanceGoal, 0) << " % |\n"
-     << "|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+        "`lawnmower_stop` flies its legs under the rule.\n\n";
+  MarkdownTable stops({"kernel", "strategy", "fields", "stopped", "distance at stop: median [quartiles]", "good", "safe",
+                       "unsafe", "margin", "no plan", "median regret of safe plans",
+                       "good within " + io::fixed(100 * kDistanceGoal, 0) + " %"});
   io::CsvWriter fields_csv(tables_dir + "/survey_fields.csv",
                            {"kernel", "strategy", "scenario", "field", "stopped", "legs", "fraction_of_lawnmower",
                             "safety", "relative_regret", "unsafe_m", "good", "meets_goal"});
@@ -239,12 +238,15 @@ void write_survey_tables(const std::string& out_dir, const std::string& tables_d
                        r.unsafe_m, good_plan(r) ? 1 : 0, o.meets_goal() ? 1 : 0);
       }
       if (!n) continue;
-      md << "| " << k << " | " << st << " | " << n << " | " << stopped << " | " << percent(quantile(share, 0.5)) << " ["
-         << percent(quantile(share, 0.25)) << "–" << percent(quantile(share, 0.75)) << "] | " << pct(good, n) << " | " << pct(safe, n) << " | " << pct(unsafe, n) << " | " << pct(margin, n)
-         << " | " << pct(none, n) << " | " << percent(quantile(regret, 0.5), 2) << " | " << goal << " of " << n
-         << " |\n";
+      stops.row({k, st, std::to_string(n), std::to_string(stopped),
+                 as_percent(quantile(share, 0.5), 0) + " [" + as_percent(quantile(share, 0.25), 0) + "–" +
+                     as_percent(quantile(share, 0.75), 0) + "]",
+                 percent_of(good, n), percent_of(safe, n), percent_of(unsafe, n), percent_of(margin, n),
+                 percent_of(none, n), as_percent(quantile(regret, 0.5), 2),
+                 std::to_string(goal) + " of " + std::to_string(n)});
     }
   fields_csv.commit();
+  md << stops.str();
 
   // 2. The goal, over every field and over the fields where it can be met.
   const std::vector<std::string> sub_bin = scenario::sub_bin_families();
@@ -252,9 +254,9 @@ void write_survey_tables(const std::string& out_dir, const std::string& tables_d
      << io::fixed(100 * kFieldGoal, 0) << " % of fields\n\n"
      << "Over every field; over the fields where the full lawnmower's own final plan is good (what a survey of the "
         "whole field achieves with this GP: the rest fail for the model, not the survey); and without the families "
-        "whose features are smaller than the bins (" << io::join(sub_bin) << ").\n\n"
-     << "| kernel | strategy | every field (95 % interval) | goal met? | where the full lawnmower's plan is good | "
-        "without the sub-bin families |\n|---|---|---|---|---|---|\n";
+        "whose features are smaller than the bins (" << io::join(sub_bin) << ").\n\n";
+  MarkdownTable goals({"kernel", "strategy", "every field (95 % interval)", "goal met?",
+                       "where the full lawnmower's plan is good", "without the sub-bin families"});
   for (const auto& k : s.kernels)
     for (const auto& st : s.strategies) {
       std::size_t n = 0, goal = 0, n_lm = 0, goal_lm = 0, n_res = 0, goal_res = 0;
@@ -272,18 +274,18 @@ void write_survey_tables(const std::string& out_dir, const std::string& tables_d
                             : static_cast<double>(goal) / n >= kFieldGoal ? "yes (point estimate only)"
                             : r.ci.upper < kFieldGoal                     ? "no"
                                                                           : "no (point estimate; the interval reaches it)";
-      md << "| " << k << " | " << st << " | " << format_rate(r) << " | " << verdict << " | "
-         << (n_lm ? format_rate(rate_of(goal_lm, n_lm)) : std::string("–")) << " | "
-         << (n_res ? format_rate(rate_of(goal_res, n_res)) : std::string("–")) << " |\n";
+      goals.row({k, st, format_rate(r), verdict, n_lm ? format_rate(rate_of(goal_lm, n_lm)) : std::string("–"),
+                 n_res ? format_rate(rate_of(goal_res, n_res)) : std::string("–")});
     }
+  md << goals.str();
 
   // 3. Paired over fields at equal distance.
   md << "\n### Each strategy against the lawnmower, and path_aware against variance, field by field\n\n"
      << "At a strategy's stop (its last leg if it never stops), the other survey's plan once it has flown the same "
         "distance (`variance` flown past its own stop; the lawnmower truncated there), or the full lawnmower's. "
         "Outcomes compare safety first (safe by regret, then margin, unsafe and no plan); p is the one-sided sign "
-        "test that the strategy wins more often than it loses.\n\n"
-     << "| kernel | strategy | against | fields | better | equal | worse | p |\n|---|---|---|---|---|---|---|---|\n";
+        "test that the strategy wins more often than it loses.\n\n";
+  MarkdownTable paired({"kernel", "strategy", "against", "fields", "better", "equal", "worse", "p"});
   struct Pair {
     std::string strategy, against;
   };
@@ -310,21 +312,21 @@ void write_survey_tables(const std::string& out_dir, const std::string& tables_d
         (c < 0 ? better : c > 0 ? worse : equal)++;
       }
       if (!n) continue;
-      md << "| " << k << " | " << pr.strategy << " | " << pr.against << " | " << n << " | " << better << " | " << equal
-         << " | " << worse << " | " << (better + worse ? io::fixed(sign_test_p(better, better + worse), 4) : std::string("–"))
-         << " |\n";
+      paired.row({k, pr.strategy, pr.against, std::to_string(n), std::to_string(better), std::to_string(equal),
+                  std::to_string(worse), better + worse ? io::fixed(sign_test_p(better, better + worse), 4) : std::string("–")});
     }
+  md << paired.str();
 
   // 4. The stopping rule's sensitivity.
   md << "\n### How the verdict depends on the stopping rule\n\n"
      << "The same traces read with other rules (none of the strategies' choices depends on the rule): fields meeting "
-        "the goal / median distance at the stop / share of stops whose plan is unsafe.\n\n| rule |";
+        "the goal / median distance at the stop / share of stops whose plan is unsafe.\n\n";
   std::vector<std::string> stoppers;
   for (const auto& st : s.strategies)
-    if (strategy_stops(st)) stoppers.push_back(st), md << " " << st << " |";
-  md << "\n|---|";
-  for (std::size_t i = 0; i < stoppers.size(); ++i) md << "---|";
-  md << "\n";
+    if (strategy_stops(st)) stoppers.push_back(st);
+  std::vector<std::string> rule_header{"rule"};
+  rule_header.insert(rule_header.end(), stoppers.begin(), stoppers.end());
+  MarkdownTable rules(rule_header);
   std::vector<StopReading> readings;
   for (double e : {0.01, 0.05, 0.1})
     for (double d : {0.01, 0.02, 0.05}) readings.push_back({{e, d}, 1, false});
@@ -335,7 +337,7 @@ void write_survey_tables(const std::string& out_dir, const std::string& tables_d
   for (const StopReading& reading : readings) {
     const bool is_headline = reading.rule.epsilon == options.rule.epsilon && reading.rule.delta == options.rule.delta &&
                              reading.persistence == 1 && !reading.centre_line;
-    md << "| " << rule_text(reading) << (is_headline ? " (headline)" : "") << " |";
+    std::vector<std::string> cells{rule_text(reading) + (is_headline ? " (headline)" : "")};
     for (const auto& st : stoppers) {
       std::size_t n = 0, goal = 0, stops = 0, unsafe = 0;
       std::vector<double> share;
@@ -345,16 +347,17 @@ void write_survey_tables(const std::string& out_dir, const std::string& tables_d
         ++n, goal += o.meets_goal();
         if (o.stopped) ++stops, share.push_back(o.row->fraction), unsafe += o.row->safety == "unsafe";
       }
-      md << " " << goal << " of " << n << " / " << percent(quantile(share, 0.5)) << " / "
-         << pct(unsafe, stops) << " |";
+      cells.push_back(std::to_string(goal) + " of " + std::to_string(n) + " / " + as_percent(quantile(share, 0.5), 0) +
+                      " / " + percent_of(unsafe, stops));
     }
-    md << "\n";
+    rules.row(cells);
   }
+  md << rules.str();
   if (s.kernels.size() > 1) md << "\n(Sensitivity for kernel " << kernel << ".)\n";
 
   // 5. Per family.
-  md << "\n### path_aware per scenario\n\n| kernel | scenario | fields | meeting the goal | median distance at stop |\n"
-     << "|---|---|---|---|---|\n";
+  md << "\n### path_aware per scenario\n\n";
+  MarkdownTable per_scenario({"kernel", "scenario", "fields", "meeting the goal", "median distance at stop"});
   for (const auto& k : s.kernels) {
     std::vector<std::string> scenarios;
     for (const auto& f : s.fields) add_unique(scenarios, s.scenario_of.at(f));
@@ -368,9 +371,11 @@ void write_survey_tables(const std::string& out_dir, const std::string& tables_d
         ++n, goal += o.meets_goal();
         if (o.stopped) share.push_back(o.row->fraction);
       }
-      if (n) md << "| " << k << " | " << scn << " | " << n << " | " << goal << " | " << percent(quantile(share, 0.5)) << " |\n";
+      if (n)
+        per_scenario.row({k, scn, std::to_string(n), std::to_string(goal), as_percent(quantile(share, 0.5), 0)});
     }
   }
+  md << per_scenario.str();
   io::write_file_atomically(tables_dir + "/survey_study.md", md.str());
   // What the study cost, from the units' own timing (the same whatever a rerun reused): apart
   // from survey_study.md, which stays byte-identical per seed.
