@@ -6,6 +6,7 @@
 
 #include "safepath/core/atomic_file.hpp"
 #include "safepath/io/csv.hpp"
+#include "safepath/study/report/markdown_table.hpp"
 
 namespace safepath::study {
 
@@ -90,9 +91,10 @@ void write_field_verdicts(const std::string& tables_dir, const std::string& stem
   io::CsvWriter csv(tables_dir + "/" + stem + ".csv",
                     {"claim", "verdict", "k", "n", "ci_lower", "ci_upper", "synthetic_k", "synthetic_n", "real_k",
                      "real_n", "exception_k", "exception_n", "verdict_strict", "verdict_resolvable"});
-  std::ostringstream md;
-  md << "| claim | verdict over fields | holds in (95 % CI) | synthetic fields | real fields | exception fields | per "
-        "family or field | at " << kFieldBoundaries[1] << " | without sub-bin families |\n|---|---|---|---|---|---|---|---|---|\n";
+  std::ostringstream strict;  // the boundary as the stream prints a double ("0.8")
+  strict << "at " << kFieldBoundaries[1];
+  MarkdownTable md({"claim", "verdict over fields", "holds in (95 % CI)", "synthetic fields", "real fields",
+                    "exception fields", "per family or field", strict.str(), "without sub-bin families"});
   for (const auto& v : verdicts) {
     csv.row(v.claim, v.verdict, static_cast<unsigned long>(v.claimed.k), static_cast<unsigned long>(v.claimed.n),
             v.claimed.ci.lower, v.claimed.ci.upper, static_cast<unsigned long>(v.synthetic.k),
@@ -105,9 +107,8 @@ void write_field_verdicts(const std::string& tables_dir, const std::string& stem
       per += (per.empty() ? "" : ", ") + s + " " + std::to_string(r.k) + "/" + std::to_string(r.n);
     }
     auto mark = [&](const std::string& other) { return other == v.verdict ? std::string("same") : "**" + other + "**"; };
-    md << "| " << v.claim << " | " << v.verdict << " | " << format_rate(v.claimed) << " | " << format_rate(v.synthetic)
-       << " | " << format_rate(v.real) << " | " << format_rate(v.exception) << " | " << per << " | "
-       << mark(v.verdict_strict) << " | " << mark(v.verdict_resolvable) << " |\n";
+    md.row({v.claim, v.verdict, format_rate(v.claimed), format_rate(v.synthetic), format_rate(v.real),
+            format_rate(v.exception), per, mark(v.verdict_strict), mark(v.verdict_resolvable)});
   }
   csv.commit();
   io::write_file_atomically(tables_dir + "/" + stem + ".md", md.str());

@@ -16,9 +16,12 @@
 #include "safepath/core/text.hpp"
 #include "safepath/scenario/family.hpp"
 #include "safepath/scenario/generator.hpp"
+#include "safepath/study/paper.hpp"
+#include "safepath/study/report/markdown_table.hpp"
 #include "safepath/study/run/path_study.hpp"
-#include "safepath/study/run/planning.hpp"
+#include "safepath/plan/planner.hpp"
 #include "safepath/study/analysis/verdict_robustness.hpp"
+#include "safepath/study/report/markdown_table.hpp"
 
 namespace safepath::study {
 
@@ -168,8 +171,8 @@ namespace {
 // Each margin is positive exactly where the main part holds; all are
 // dimensionless (relative differences, fractions, or P2's normalised distance).
 
-const double kPaperAlpha = 0.75;
-const std::vector<std::string> kScenarios{"a", "b", "c", "d", "e", "f"};
+const double kPaperAlpha = paper::kHeadlineAlpha;
+const std::vector<std::string> kScenarios = paper::names(paper::kScenarios);
 
 // Planned mean length and χ_GP over the scenarios this planner solved at every α
 // (the same scenarios at every α, so a run it missed does not bend the curve).
@@ -201,7 +204,7 @@ Curve mean_curve(const Index& ix, const std::string& planner) {
 // P1: Fig. 4's curves (means over scenarios), per planner, monotone within
 // `slack` (1 %). Margin: smallest over planners and successive α of
 // min(1 + slack − χ/χ_prev, l/l_prev − (1 − slack)). Per scenario-planner pair only in the finding.
-Evaluation p1(const Index& ix, double slack = kP1Slack) {
+Evaluation alpha_trade_off_is_monotone(const Index& ix, double slack = kP1Slack) {
   if (ix.alphas.size() < 2) return not_tested("needs several α");
   const double up = 1 + slack, down = 1 - slack;
   Evaluation e;
@@ -213,7 +216,7 @@ Evaluation p1(const Index& ix, double slack = kP1Slack) {
     double m = kInf;
     for (std::size_t i = 1; i < c.length.size(); ++i)
       m = std::min({m, up - c.chi[i] / c.chi[i - 1], c.length[i] / c.length[i - 1] - down});
-    (m > 0 ? monotone : not_monotone).push_back(planner_title(p));
+    (m > 0 ? monotone : not_monotone).push_back(plan::planner_title(p));
     e.margin = std::min(e.margin, m);
   }
   if (monotone.empty() && not_monotone.empty()) return not_tested("needs a planner solved at every α");
@@ -233,7 +236,7 @@ Evaluation p1(const Index& ix, double slack = kP1Slack) {
       if (!any) continue;
       ++n;
       if (mono) ++ok;
-      else broken.push_back(s + " " + planner_title(p));
+      else broken.push_back(s + " " + plan::planner_title(p));
     }
   e.tested = true;
   e.holds = not_monotone.empty();
@@ -245,7 +248,7 @@ Evaluation p1(const Index& ix, double slack = kP1Slack) {
 
 // P2: the knee of the mean (length, χ) curve: the α farthest from the chord, normalised axes.
 // Margin: smallest over planners of that distance at α = 0.75 minus the largest at any other α.
-Evaluation p2(const Index& ix) {
+Evaluation knee_is_at_headline_alpha(const Index& ix) {
   if (!ix.has_alpha(kPaperAlpha) || ix.alphas.size() < 3) return not_tested("needs α = 0.75 and at least 3 α");
   const auto i075 = static_cast<std::size_t>(std::find(ix.alphas.begin(), ix.alphas.end(), kPaperAlpha) - ix.alphas.begin());
   Evaluation e;
@@ -261,7 +264,7 @@ Evaluation p2(const Index& ix) {
       d.push_back(std::abs(u - w) / std::sqrt(2.0));  // distance to the chord from (0,0) to (1,1)
     }
     const auto knee = static_cast<std::size_t>(std::max_element(d.begin(), d.end()) - d.begin());
-    knees.push_back(std::string(planner_title(p)) + ": α = " + alpha_label(ix.alphas[knee]));
+    knees.push_back(std::string(plan::planner_title(p)) + ": α = " + alpha_label(ix.alphas[knee]));
     double other = -kInf;
     for (std::size_t i = 0; i < d.size(); ++i)
       if (i != i075) other = std::max(other, d[i]);
@@ -274,19 +277,19 @@ Evaluation p2(const Index& ix) {
   return e;
 }
 
-bool planners_at_075(const Index& ix) {
-  return ix.has_alpha(kPaperAlpha) && ix.has_planner("astar") && ix.has_planner("rrtstar");
+bool planners_at_headline_alpha(const Index& ix) {
+  return ix.has_alpha(kPaperAlpha) && ix.has_planner(paper::kAStar) && ix.has_planner(paper::kRrtStar);
 }
 
 // P3: planned length at α = 0.75, RRT* above A* in c–f; exceptions a and b.
 // Margin: smallest over c–f of (RRT* length − A*'s) / A*'s.
-Evaluation p3(const Index& ix) {
-  if (!planners_at_075(ix)) return not_tested("needs A*, RRT* and α = 0.75");
+Evaluation rrtstar_longer_in_c_to_f(const Index& ix) {
+  if (!planners_at_headline_alpha(ix)) return not_tested("needs A*, RRT* and α = 0.75");
   std::vector<std::string> longer;
   std::map<std::string, double> excess;  // (RRT* − A*) / A*
   for (const auto& s : kScenarios) {
-    auto* a = ix.get(s, "astar", kPaperAlpha, "planned");
-    auto* r = ix.get(s, "rrtstar", kPaperAlpha, "planned");
+    auto* a = ix.get(s, paper::kAStar, kPaperAlpha, "planned");
+    auto* r = ix.get(s, paper::kRrtStar, kPaperAlpha, "planned");
     if (!a || !r) return not_tested("needs solved A* and RRT* paths in scenarios a–f");
     excess[s] = (r->length_m - a->length_m) / a->length_m;
     if (excess[s] > 0) longer.push_back(s);
@@ -302,10 +305,10 @@ Evaluation p3(const Index& ix) {
 
 // P4: planned cost in c at α = 0.75; "clearly" read as at least `clearly` (5 %) lower.
 // Margin: ((1 − clearly) · RRT* cost − A* cost) / RRT* cost.
-Evaluation p4(const Index& ix, double clearly = kP4Clearly) {
-  if (!planners_at_075(ix)) return not_tested("needs A*, RRT* and α = 0.75");
-  auto* a = ix.get("c", "astar", kPaperAlpha, "planned");
-  auto* r = ix.get("c", "rrtstar", kPaperAlpha, "planned");
+Evaluation astar_clearly_cheaper_in_c(const Index& ix, double clearly = kP4Clearly) {
+  if (!planners_at_headline_alpha(ix)) return not_tested("needs A*, RRT* and α = 0.75");
+  auto* a = ix.get("c", paper::kAStar, kPaperAlpha, "planned");
+  auto* r = ix.get("c", paper::kRrtStar, kPaperAlpha, "planned");
   if (!a || !r) return not_tested("needs solved A* and RRT* paths in scenario c");
   Evaluation e;
   e.tested = true;
@@ -350,7 +353,7 @@ double fraction(std::size_t k, std::size_t n) { return static_cast<double>(k) / 
 std::string by_more_than(double gap) { return gap > 0 ? " by more than " + percent_label(gap) : ""; }
 
 // P5. Margin: fraction of pairs whose executed path is both longer and costlier, − 0.5.
-Evaluation p5(const Index& ix, double gap = kExecutedGap) {
+Evaluation executed_longer_and_costlier(const Index& ix, double gap = kExecutedGap) {
   if (!ix.has_alpha(kPaperAlpha)) return not_tested("needs α = 0.75");
   const ExecutedGaps g = executed_gaps(ix, gap);
   if (g.pairs == 0) return not_tested("needs planned and executed paths at α = 0.75");
@@ -363,14 +366,14 @@ Evaluation p5(const Index& ix, double gap = kExecutedGap) {
   return e;
 }
 
-bool both_planners(const ExecutedGaps& g) { return g.cost_gap.count("astar") && g.cost_gap.count("rrtstar"); }
+bool both_planners(const ExecutedGaps& g) { return g.cost_gap.count(paper::kAStar) && g.cost_gap.count(paper::kRrtStar); }
 
 // P6. Margin: A*'s mean |g_exec − g_plan|/g_plan − RRT*'s.
-Evaluation p6(const Index& ix) {
+Evaluation rrtstar_executes_closer_to_plan(const Index& ix) {
   if (!ix.has_alpha(kPaperAlpha)) return not_tested("needs α = 0.75");
   const ExecutedGaps g = executed_gaps(ix);
   if (!both_planners(g)) return not_tested("needs planned and executed paths of both planners at α = 0.75");
-  const double ga = g.cost_gap.at("astar").mean, gr = g.cost_gap.at("rrtstar").mean;
+  const double ga = g.cost_gap.at(paper::kAStar).mean, gr = g.cost_gap.at(paper::kRrtStar).mean;
   Evaluation e;
   e.tested = true;
   e.margin = ga - gr;
@@ -383,11 +386,11 @@ Evaluation p6(const Index& ix) {
 // larger for A*. Margin: the smaller of (fraction of pairs whose executed χ
 // exceeds planned − 0.5) and (A*'s mean relative χ rise − RRT*'s), both
 // fractions, so that it is positive exactly where both parts hold.
-Evaluation p7(const Index& ix, double gap = kExecutedGap) {
+Evaluation executed_complexity_rises_most_for_astar(const Index& ix, double gap = kExecutedGap) {
   if (!ix.has_alpha(kPaperAlpha)) return not_tested("needs α = 0.75");
   const ExecutedGaps g = executed_gaps(ix, gap);
   if (!both_planners(g)) return not_tested("needs planned and executed paths of both planners at α = 0.75");
-  const double ca = g.chi_change.at("astar").mean, cr = g.chi_change.at("rrtstar").mean;
+  const double ca = g.chi_change.at(paper::kAStar).mean, cr = g.chi_change.at(paper::kRrtStar).mean;
   Evaluation e;
   e.tested = true;
   e.margin = std::min(fraction(g.chi_up, g.pairs) - 0.5, ca - cr);
@@ -409,31 +412,31 @@ const std::vector<PathClaim>& path_claims() {
         "smallest over planners and successive α of min(" + io::format_number(1 + kP1Slack) + " − χ/χ_prev, l/l_prev − " +
             io::format_number(1 - kP1Slack) + ") on the mean planned curve (positive: monotone within " +
             percent_label(kP1Slack) + ")"},
-       [](const Index& ix) { return p1(ix); }},
+       [](const Index& ix) { return alpha_trade_off_is_monotone(ix); }},
       {{"P2", "α = 0.75 lies near the knee of that trade-off",
         "smallest over planners of the distance of α = 0.75 from the chord (normalised mean length vs mean χ) "
         "minus the largest distance of any other α"},
-       p2},
+       knee_is_at_headline_alpha},
       {{"P3",
         "RRT* paths are longer than A* paths in scenarios c–f; \"four of the scenarios\" (conclusion) implies not "
         "in a and b (exceptions: a, b)",
         "smallest over c–f of (RRT* planned length − A*'s) / A*'s at α = 0.75"},
-       p3},
+       rrtstar_longer_in_c_to_f},
       {{"P4", "in scenario c, A* has clearly lower cost than RRT* (α = 0.75)",
         "(" + io::format_number(1 - kP4Clearly) + " · RRT* planned cost − A*'s) / RRT*'s in c at α = 0.75 (clearly: at least " +
             percent_label(kP4Clearly) + " lower)"},
-       [](const Index& ix) { return p4(ix); }},
+       [](const Index& ix) { return astar_clearly_cheaper_in_c(ix); }},
       {{"P5", "executed paths are longer and costlier than planned ones in most scenarios",
         "fraction of scenario-planner pairs at α = 0.75 whose executed path is both longer and costlier than "
         "planned, − 0.5"},
-       [](const Index& ix) { return p5(ix); }},
+       [](const Index& ix) { return executed_longer_and_costlier(ix); }},
       {{"P6", "the planned-vs-executed difference is smaller for RRT* than for A*",
         "A*'s mean |g_exec − g_plan| / g_plan − RRT*'s at α = 0.75"},
-       p6},
+       rrtstar_executes_closer_to_plan},
       {{"P7", "executed accumulated complexity exceeds planned, most for A*",
         "the smaller of (fraction of pairs at α = 0.75 whose executed χ exceeds planned − 0.5) and (A*'s mean "
         "(χ_exec − χ_plan) / χ_plan − RRT*'s)"},
-       [](const Index& ix) { return p7(ix); }},
+       [](const Index& ix) { return executed_complexity_rises_most_for_astar(ix); }},
   };
   return claims;
 }
@@ -467,12 +470,12 @@ std::vector<FieldOutcome> path_field_outcomes(const std::vector<PathRow>& rows, 
     auto add = [&](const char* claim, FieldRole role, const Evaluation& e) {
       if (e.tested) out.push_back({claim, sc, field, role, e.holds});
     };
-    add("P1", FieldRole::Claimed, p1(ix));
-    add("P2", FieldRole::Claimed, p2(ix));
+    add("P1", FieldRole::Claimed, alpha_trade_off_is_monotone(ix));
+    add("P2", FieldRole::Claimed, knee_is_at_headline_alpha(ix));
     // P3 names the families: longer in c-f, not in a and b; of other fields it says nothing.
-    if (scenario::is_family(sc) && planners_at_075(ix)) {
-      auto* a = ix.get(sc, "astar", kPaperAlpha, "planned");
-      auto* r = ix.get(sc, "rrtstar", kPaperAlpha, "planned");
+    if (scenario::is_family(sc) && planners_at_headline_alpha(ix)) {
+      auto* a = ix.get(sc, paper::kAStar, kPaperAlpha, "planned");
+      auto* r = ix.get(sc, paper::kRrtStar, kPaperAlpha, "planned");
       if (a && r) {
         Evaluation e;
         e.tested = true;
@@ -480,10 +483,10 @@ std::vector<FieldOutcome> path_field_outcomes(const std::vector<PathRow>& rows, 
         add("P3", sc == "a" || sc == "b" ? FieldRole::Exception : FieldRole::Claimed, e);
       }
     }
-    if (sc == "c") add("P4", FieldRole::Claimed, p4(ix));  // P4 speaks of c alone
-    add("P5", FieldRole::Claimed, p5(ix));
-    add("P6", FieldRole::Claimed, p6(ix));
-    add("P7", FieldRole::Claimed, p7(ix));
+    if (sc == "c") add("P4", FieldRole::Claimed, astar_clearly_cheaper_in_c(ix));  // P4 speaks of c alone
+    add("P5", FieldRole::Claimed, executed_longer_and_costlier(ix));
+    add("P6", FieldRole::Claimed, rrtstar_executes_closer_to_plan(ix));
+    add("P7", FieldRole::Claimed, executed_complexity_rises_most_for_astar(ix));
   }
   return out;
 }
@@ -509,14 +512,14 @@ struct PathReading {
 std::vector<PathReading> path_readings() {
   std::vector<PathReading> out;
   for (double s : kP1Slacks)
-    out.push_back({"P1", "slack " + percent_label(s), s == kP1Slack, [s](const Index& ix) { return p1(ix, s); }});
+    out.push_back({"P1", "slack " + percent_label(s), s == kP1Slack, [s](const Index& ix) { return alpha_trade_off_is_monotone(ix, s); }});
   for (double c : kP4Clearlies)
     out.push_back({"P4", "A* cost < " + io::format_number(1 - c) + " × RRT*'s", c == kP4Clearly,
-                   [c](const Index& ix) { return p4(ix, c); }});
+                   [c](const Index& ix) { return astar_clearly_cheaper_in_c(ix, c); }});
   for (double g : kExecutedGaps)
-    out.push_back({"P5", "gap > " + percent_label(g), g == kExecutedGap, [g](const Index& ix) { return p5(ix, g); }});
+    out.push_back({"P5", "gap > " + percent_label(g), g == kExecutedGap, [g](const Index& ix) { return executed_longer_and_costlier(ix, g); }});
   for (double g : kExecutedGaps)
-    out.push_back({"P7", "gap > " + percent_label(g), g == kExecutedGap, [g](const Index& ix) { return p7(ix, g); }});
+    out.push_back({"P7", "gap > " + percent_label(g), g == kExecutedGap, [g](const Index& ix) { return executed_complexity_rises_most_for_astar(ix, g); }});
   return out;
 }
 
@@ -613,7 +616,7 @@ void write_path_tables(const std::string& paths_csv, const std::string& data_dir
   // The planners and their titles, for the figures' legends.
   {
     io::CsvWriter titles(data_dir + "/planners.csv", {"planner", "title"});
-    for (const auto& p : ix.planners) titles.row(p, planner_title(p));
+    for (const auto& p : ix.planners) titles.row(p, plan::planner_title(p));
     titles.commit();
   }
   auto metric_of = [](const PathRecord& r, const std::string& m) {
@@ -633,8 +636,8 @@ void write_path_tables(const std::string& paths_csv, const std::string& data_dir
       for (const auto& [p, ph] : series)
         header.push_back(m + "_" + p + "_" + ph + "_min"), header.push_back(m + "_" + p + "_" + ph + "_max");
     io::CsvWriter wide(data_dir + "/paths_wide_a" + alpha_label(a) + ".csv", header);
-    md << "\n### α = " << alpha_label(a) << "\n\n| scenario | planner | phase | cost | length (m) | χ GP | χ truth | mean c | max c | status |\n"
-       << "|---|---|---|---|---|---|---|---|---|---|\n";
+    MarkdownTable table(
+        {"scenario", "planner", "phase", "cost", "length (m)", "χ GP", "χ truth", "mean c", "max c", "status"});
     for (const auto& s : ix.scenarios) {
       std::vector<std::string> cells{s}, ranges;
       for (const auto& m : metrics)
@@ -650,14 +653,14 @@ void write_path_tables(const std::string& paths_csv, const std::string& data_dir
         auto it = ix.by_key.find({s, p, a, ph});
         if (it == ix.by_key.end()) continue;
         const PathRecord& r = it->second;
-        md << "| " << s << " | " << planner_title(p) << " | " << ph << " | " << with_sd(r.cost, r.cost_spread, r.n)
-           << " | " << with_sd(r.length_m, r.length_spread, r.n) << " | "
-           << with_sd(r.complexity_gp, r.complexity_gp_spread, r.n) << " | "
-           << with_sd(r.complexity_truth, r.complexity_truth_spread, r.n) << " | " << fixed(r.mean_c, 3) << " | "
-           << fixed(r.max_c, 3) << " | " << r.status << " |\n";
+        table.row({s, plan::planner_title(p), ph, with_sd(r.cost, r.cost_spread, r.n),
+                   with_sd(r.length_m, r.length_spread, r.n), with_sd(r.complexity_gp, r.complexity_gp_spread, r.n),
+                   with_sd(r.complexity_truth, r.complexity_truth_spread, r.n), fixed(r.mean_c, 3), fixed(r.max_c, 3),
+                   r.status});
       }
     }
     wide.commit();
+    md << "\n### α = " << alpha_label(a) << "\n\n" << table.str();
   }
   io::write_file_atomically(tables_dir + "/paths.md", md.str());
 

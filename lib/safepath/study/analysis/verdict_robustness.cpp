@@ -8,6 +8,7 @@
 
 #include "safepath/io/csv.hpp"
 #include "safepath/core/error.hpp"
+#include "safepath/study/report/markdown_table.hpp"
 
 namespace safepath::study {
 
@@ -96,8 +97,8 @@ std::string robustness_markdown(const std::string& tables_dir) {
   }
   if (files.empty()) return "";
   std::sort(files.begin(), files.end());
-  std::ostringstream table, summaries;
-  table << "| claim | reading | verdict | this run under that reading (means over seeds) |\n|---|---|---|---|\n";
+  std::ostringstream summaries;
+  MarkdownTable table({"claim", "reading", "verdict", "this run under that reading (means over seeds)"});
   for (const auto& f : files) {
     const std::vector<ReadingVerdict> rows = read_robustness(f);
     for (std::size_t i = 0; i < rows.size();) {
@@ -106,8 +107,8 @@ std::string robustness_markdown(const std::string& tables_dir) {
       const std::vector<ReadingVerdict> claim(rows.begin() + static_cast<std::ptrdiff_t>(i),
                                               rows.begin() + static_cast<std::ptrdiff_t>(j));
       for (const auto& r : claim)
-        table << "| " << r.claim << " | " << (r.headline ? "**" + r.reading + "** (headline)" : r.reading) << " | "
-              << r.verdict << " | " << (r.found.empty() ? "–" : r.found) << " |\n";
+        table.row({r.claim, r.headline ? "**" + r.reading + "** (headline)" : r.reading, r.verdict,
+                   r.found.empty() ? "–" : r.found});
       summaries << "- **" << claim.front().claim << "**: " << robustness_summary(claim) << "\n";
       i = j;
     }

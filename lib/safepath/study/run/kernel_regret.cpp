@@ -9,7 +9,7 @@
 #include "safepath/core/error.hpp"
 #include "safepath/metrics/path_metrics.hpp"
 #include "safepath/plan/cost_field.hpp"
-#include "safepath/study/run/planning.hpp"
+#include "safepath/plan/planner.hpp"
 #include "safepath/vessel/simulator.hpp"
 #include "safepath/vessel/turning_circle.hpp"
 
@@ -95,14 +95,14 @@ RegretScorer::RegretScorer(const scenario::Scenario& scenario, const RegretConfi
       vessel_(vessel::default_vessel(config.vessel_length_m)),
       turning_radius_(vessel::dubins_turning_radius(vessel_)),
       truth_cost_(plan::cost_field(scenario.truth, config.dilation_m, config.obstacle_threshold)) {
-  check_planners(config.planners, "--regret-planners");
+  plan::check_planners(config.planners, "--regret-planners");
   for (double a : config.alphas) plan::check_alpha(a, "--regret-alphas");
-  const PlannerSettings settings{turning_radius_, config.rrt_iterations, seed};
+  const plan::PlannerSettings settings{turning_radius_, config.rrt_iterations, seed};
   for (const auto& p : config.planners)
     for (double a : config.alphas) {
       plan::PlanResult r;
       try {
-        r = plan_path(p, truth_cost_, pose(scenario.start), pose(scenario.goal), a, settings);
+        r = plan::plan_path(p, truth_cost_, pose(scenario.start), pose(scenario.goal), a, settings);
       } catch (const io::InputError&) {
         r.status = plan::PlanStatus::NoPath;  // the truth itself blocks the start or goal: no oracle, no regret
       }
@@ -121,7 +121,7 @@ std::string RegretScorer::rows(const std::string& prefix, const field::Field& pr
   const field::Field model = clamped(predicted);
   const plan::CostField model_cost = plan::cost_field(model, config_.dilation_m, config_.obstacle_threshold);
   const plan::Pose start = pose(scenario_.start), goal = pose(scenario_.goal);
-  const PlannerSettings settings{turning_radius_, config_.rrt_iterations, seed_};
+  const plan::PlannerSettings settings{turning_radius_, config_.rrt_iterations, seed_};
   std::ostringstream out;
   for (const Oracle& o : oracles_) {
     const std::string head = prefix + "," + io::format_number(o.alpha) + "," + o.planner + ",";
@@ -155,7 +155,7 @@ std::string RegretScorer::rows(const std::string& prefix, const field::Field& pr
     plan::PlanResult planned;
     std::string status;
     try {
-      planned = plan_path(o.planner, model_cost, start, goal, o.alpha, settings);
+      planned = plan::plan_path(o.planner, model_cost, start, goal, o.alpha, settings);
       status = plan::to_string(planned.status);
     } catch (const io::InputError&) {
       // The model puts the start or goal inside an obstacle: no plan at this turn.

@@ -22,7 +22,7 @@
 #include "safepath/plan/plan_result.hpp"
 #include "safepath/scenario/scenario.hpp"
 #include "safepath/study/analysis/kernel_ranking.hpp"
-#include "safepath/study/run/planning.hpp"
+#include "safepath/plan/planner.hpp"
 #include "safepath/study/run/study_fields.hpp"
 #include "safepath/study/run/surveyed_gp.hpp"
 
@@ -254,7 +254,7 @@ StudyUnits prepare(const KernelStudyConfig& cfg) {
     if (cfg.regret_enabled) {
       const int last = survey::last_turn(cfg.turns, probe.num_legs(), prepared.fields[first_loaded].front().id);
       regret_checkpoints(cfg.regret, last);
-      check_planners(cfg.regret.planners, "--regret-planners");
+      plan::check_planners(cfg.regret.planners, "--regret-planners");
       for (double a : cfg.regret.alphas) plan::check_alpha(a, "--regret-alphas");
     }
   }

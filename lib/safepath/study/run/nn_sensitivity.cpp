@@ -9,6 +9,7 @@
 #include "safepath/core/atomic_file.hpp"
 #include "safepath/io/csv.hpp"
 #include "safepath/core/error.hpp"
+#include "safepath/study/report/markdown_table.hpp"
 #include <cstdio>
 
 namespace safepath::study {
@@ -94,12 +95,10 @@ void write_nn_sensitivity(const std::string& main_csv, const std::vector<NnVaria
   std::ostringstream md;
   md << "Claim K3 (" << rows.front().k3.paper << ") with nn's rows from each variant's run and every other "
         "kernel's from the main run (docs/design.md §4.3, nn). Per scenario: nn's mean RMSE over recorded turns "
-        "(means over seeds) and, in brackets, how many kernels have a higher one (0: nn is worst).\n\n"
-        "| variant | K3 verdict | found | seeds holding |";
-  for (const auto& s : scenarios) md << " " << s << " |";
-  md << "\n|---|---|---|---|";
-  for (std::size_t i = 0; i < scenarios.size(); ++i) md << "---|";
-  md << "\n";
+        "(means over seeds) and, in brackets, how many kernels have a higher one (0: nn is worst).\n\n";
+  std::vector<std::string> md_header{"variant", "K3 verdict", "found", "seeds holding"};
+  md_header.insert(md_header.end(), scenarios.begin(), scenarios.end());
+  MarkdownTable table(md_header);
   for (const auto& r : rows) {
     // The suite's CSVs are unquoted, so cells hold no commas (as claims.cpp's).
     std::string found = r.k3.found;
@@ -107,23 +106,23 @@ void write_nn_sensitivity(const std::string& main_csv, const std::vector<NnVaria
     std::vector<std::string> cells{r.variant, r.k3.verdict, found,
                                    count_of(r.k3.seeds_holding, r.k3.n_seeds),
                                    io::format_number(r.k3.margin_mean), io::format_number(r.k3.margin_sd)};
-    md << "| " << r.variant << " | " << r.k3.verdict << " | " << r.k3.found << " | "
-       << count_of(r.k3.seeds_holding, r.k3.n_seeds) << " |";
+    std::vector<std::string> md_cells{r.variant, r.k3.verdict, r.k3.found, count_of(r.k3.seeds_holding, r.k3.n_seeds)};
     for (std::size_t i = 0; i < scenarios.size(); ++i) {
       // Variants come from the main run's records, so their scenarios are its own.
       const double m = i < r.nn_mean_rmse.size() ? r.nn_mean_rmse[i] : kNaN;
       const int above = i < r.kernels_above_nn.size() ? r.kernels_above_nn[i] : -1;
       cells.push_back(io::format_number(m));
       char buf[48];
-      std::snprintf(buf, sizeof buf, " %.4f (%d) |", m, above);
-      md << buf;
+      std::snprintf(buf, sizeof buf, "%.4f (%d)", m, above);
+      md_cells.push_back(buf);
     }
     for (std::size_t i = 0; i < scenarios.size(); ++i)
       cells.push_back(std::to_string(i < r.kernels_above_nn.size() ? r.kernels_above_nn[i] : -1));
     csv.write_row(cells);
-    md << "\n";
+    table.row(md_cells);
   }
   csv.commit();
+  md << table.str();
   io::write_file_atomically(tables_dir + "/nn_sensitivity.md", md.str());
 }
 

@@ -10,7 +10,8 @@
 #include "safepath/io/csv.hpp"
 #include "safepath/core/error.hpp"
 #include "safepath/study/analysis/path_summary.hpp"
-#include "safepath/study/run/planning.hpp"
+#include "safepath/plan/planner.hpp"
+#include "safepath/study/report/markdown_table.hpp"
 
 namespace safepath::study {
 
@@ -64,7 +65,8 @@ std::string label_of(double length, double r, double dilation, double main_dilat
   return s;
 }
 
-std::string pct(const MeanSd& m) { return m.n == 0 ? "–" : format_mean_sd(m, 2); }
+// An executed-vs-planned gap (already in % of planned) as mean ± sd over seeds, "–" without runs.
+std::string gap_mean_sd(const MeanSd& m) { return m.n == 0 ? "–" : format_mean_sd(m, 2); }
 
 }  // namespace
 
@@ -138,13 +140,12 @@ void write_sensitivity_tables(const std::string& csv, const std::string& data_di
   md << "Executed minus planned, in % of planned, at α = 0.75: the mean over scenarios for each seed, then mean ± sd "
         "over seeds. ρ is RRT*'s Dubins radius (1.25 × the hull's measured turning circle); R is the LOS acceptance "
         "distance. Reached: executed runs that crossed the goal line within 5 m of the goal. P5–P7 are judged per "
-        "setting on the means over seeds; (k/N) counts the seeds on which the claim holds alone.\n\n| setting | ρ (m) |";
-  for (const auto& p : planners) md << " " << planner_title(p) << " length |";
-  for (const auto& p : planners) md << " " << planner_title(p) << " cost |";
-  for (const auto& p : planners) md << " " << planner_title(p) << " χ truth |";
-  md << " reached | P5 | P6 | P7 |\n|---|---|";
-  for (std::size_t i = 0; i < 3 * planners.size() + 4; ++i) md << "---|";
-  md << "\n";
+        "setting on the means over seeds; (k/N) counts the seeds on which the claim holds alone.\n\n";
+  std::vector<std::string> md_header{"setting", "ρ (m)"};
+  for (const char* what : {" length", " cost", " χ truth"})
+    for (const auto& p : planners) md_header.push_back(plan::planner_title(p) + what);
+  for (const char* last : {"reached", "P5", "P6", "P7"}) md_header.push_back(last);
+  MarkdownTable md_table(md_header);
 
   std::vector<std::string> executed_longer;
   for (std::size_t i = 0; i < settings.size(); ++i) {
@@ -171,25 +172,28 @@ void write_sensitivity_tables(const std::string& csv, const std::string& data_di
     }
     wide.write_row(cells);
 
-    md << "| " << s.label << " | " << io::format_number(std::round(s.turning_radius_m * 10) / 10) << " |";
+    std::vector<std::string> md_cells{s.label, io::format_number(std::round(s.turning_radius_m * 10) / 10)};
     for (const char* what : {"length", "cost", "truth"})
       for (const auto& p : planners) {
         const auto* g = gap(p);
         const MeanSd none;
-        md << " " << pct(!g ? none : what[0] == 'l' ? g->length : what[0] == 'c' ? g->cost : g->complexity_truth) << " |";
+        md_cells.push_back(
+            gap_mean_sd(!g ? none : what[0] == 'l' ? g->length : what[0] == 'c' ? g->cost : g->complexity_truth));
       }
     std::size_t runs = 0, reached = 0;
     for (const auto& g : s.gaps) runs += g.runs, reached += g.reached;
-    md << " " << reached << "/" << runs << " |";
+    md_cells.push_back(std::to_string(reached) + "/" + std::to_string(runs));
     for (const auto& c : s.claims) {
-      md << " " << c.verdict << (c.n_seeds ? " (" + std::to_string(c.seeds_holding) + "/" + std::to_string(c.n_seeds) + ")" : "")
-         << " |";
+      md_cells.push_back(c.verdict + (c.n_seeds ? " (" + std::to_string(c.seeds_holding) + "/" +
+                                                      std::to_string(c.n_seeds) + ")"
+                                                : std::string()));
       claims_csv.row(s.vessel_length_m, s.switch_distance_m, s.dilation_m, c.id, c.verdict, c.n_seeds, c.seeds_holding,
                      c.margin_mean, c.margin_sd, c.sign_p, c.found);
       if (c.id == "P5" && c.verdict == kHoldsAsStated) executed_longer.push_back(s.label);
     }
-    md << "\n";
+    md_table.row(md_cells);
   }
+  md << md_table.str();
   md << "\nSettings in which executed paths are longer and costlier than planned in most scenario-planner pairs "
         "(P5, the paper's finding): "
      << (executed_longer.empty() ? std::string("none") : "") ;

@@ -24,7 +24,7 @@
 #include "safepath/plan/path_csv.hpp"
 #include "safepath/scenario/scenario.hpp"
 #include "safepath/study/report/ompl_benchmark_log.hpp"
-#include "safepath/study/run/planning.hpp"
+#include "safepath/plan/planner.hpp"
 #include "safepath/study/run/study_fields.hpp"
 #include "safepath/study/run/surveyed_gp.hpp"
 #include "safepath/vessel/model.hpp"
@@ -146,7 +146,7 @@ void run_plan_unit(const PlanUnit& u, const PathStudyConfig& cfg, const io::Unit
   const std::string where = sc.id + "/" + u.planner + "/alpha " + alpha_label(u.alpha);
   plan::PlanResult planned;
   try {
-    planned = plan_path(u.planner, cost, start, goal, u.alpha,
+    planned = plan::plan_path(u.planner, cost, start, goal, u.alpha,
                         {u.vessel->turning_radius, cfg.rrt_iterations, u.field->seed});
   } catch (const io::InputError& e) {
     // The GP field can turn a start or goal into an obstacle: say which run.
@@ -220,7 +220,7 @@ void check_config(const PathStudyConfig& cfg) {
   if (cfg.seeds.empty()) throw io::InputError("--seeds", "seed list", "at least one seed");
   if (cfg.alphas.empty()) throw io::InputError("--alphas", "alpha list", "at least one alpha");
   for (double a : cfg.alphas) plan::check_alpha(a, "--alphas");
-  check_planners(cfg.planners, "--planners");
+  plan::check_planners(cfg.planners, "--planners");
   if (cfg.rrt_iterations == 0) throw io::InputError("--iterations", "RRT* budget", "at least 1 iteration");
   const auto check_each = [](const std::vector<double>& v, const char* flag, bool zero_ok) {
     for (double x : v)
