@@ -1,7 +1,8 @@
 #pragma once
 // The one writer of the studies' markdown tables: a header line, the alignment
-// line, then one line per row, each "| a | b |\n". Every table of tables/*.md and
-// REPORT.md is written through it, so that they share one layout.
+// line, then one line per row, each "| a | b |\n", so that the tables share one
+// layout. (vecchia_convergence.md writes its empty cells "| |" and stays printf;
+// REPORT.md's provenance table is still streamed.)
 #include <string>
 #include <vector>
 
