@@ -8,6 +8,7 @@
 #include "safepath/gp/parallel.hpp"
 #include "safepath/gp/registry.hpp"
 #include "safepath/app/cli.hpp"
+#include "safepath/core/text.hpp"
 #include "safepath/scenario/scenario.hpp"
 #include "safepath/study/run/vecchia_convergence.hpp"
 
@@ -16,7 +17,7 @@ using namespace safepath;
 int main(int argc, char** argv) {
   study::ConvergenceConfig cfg;
   std::string scenario_id = "b", scenario_dir = SAFEPATH_TREE_SCENARIO_DIR, out = "reports/data", tables = "reports/tables",
-              kernels_text = "se,matern3,matern5,nn,matern_add", ordering = "maxmin";
+              kernels_text = io::join(cfg.kernels, ","), ordering = "maxmin";
   int threads = 0;
   CLI::App app{"Vecchia against the exact GP for m neighbours, per kernel, on a complete binned survey: NLML, RMSE of the "
                "predicted grid and the time of one NLML + gradient (hyperparameters estimated once, by the exact GP)."};
