@@ -10,6 +10,7 @@
 #include <iostream>
 #include <sstream>
 
+#include "safepath/core/math.hpp"
 #include "safepath/field/angles.hpp"
 #include "safepath/app/cli.hpp"
 #include "safepath/io/csv.hpp"
@@ -37,7 +38,7 @@ int main(int argc, char** argv) {
         "heading control, RK4). Writes the executed trajectory and prints one metrics row."};
     std::string path_file, out_file, metrics_file;
     double length = vessel::default_vessel().length_m;
-    double start_heading_deg = std::nan("");
+    double start_heading_deg = kNaN;
     bool print_radius = false;
     vessel::FollowOptions opt;
     app.add_option("--path", path_file, "planned path polyline CSV with header x_m,y_m (metres)");

@@ -18,6 +18,7 @@
 #include "safepath/app/cli.hpp"
 #include "safepath/io/csv.hpp"
 #include "safepath/core/error.hpp"
+#include "safepath/core/math.hpp"
 
 using namespace safepath;
 
@@ -173,7 +174,7 @@ int main(int argc, char** argv) {
       // would only re-solve), as scikit-learn's evaluation does; Vecchia keeps
       // its ordering and neighbour sets, which do not depend on the
       // hyperparameters, and set_hyper evaluates NLML and gradient in one pass.
-      double best = INFINITY;
+      double best = kInf;
       const std::unique_ptr<gp::Regression> timed = model.clone();
       const Eigen::VectorXd at = timed->hyper();
       for (int r = 0; r < time_repeats; ++r) {

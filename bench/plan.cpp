@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "safepath/core/math.hpp"
 #include "safepath/field/angles.hpp"
 #include "safepath/field/esri_ascii.hpp"
 #include "safepath/app/cli.hpp"
@@ -163,7 +164,7 @@ int main(int argc, char** argv) {
     const plan::PlanResult result = plan::plan_path(planner, cost, start, goal, alpha, settings);
 
     const bool solved = result.status == plan::PlanStatus::Solved;
-    const double nan = std::nan("");
+    const double nan = kNaN;
     const metrics::PathMetrics m = solved ? metrics::evaluate(result.path, complexity, alpha) : metrics::PathMetrics{};
     metrics::PathMetrics mt;
     if (solved && truth) mt = metrics::evaluate(result.path, *truth, alpha);

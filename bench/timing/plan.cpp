@@ -10,6 +10,7 @@
 #include <string>
 #include <utility>
 
+#include "safepath/core/math.hpp"
 #include "safepath/field/angles.hpp"
 #include "safepath/field/field.hpp"
 #include "safepath/plan/astar.hpp"
@@ -80,7 +81,7 @@ void BM_RrtStar(benchmark::State& state, plan::RrtObjective objective) {
   o.objective = objective;
   o.iterations = static_cast<unsigned>(state.range(0));
   o.seed = 1;
-  double cost = NAN;
+  double cost = kNaN;
   for (auto _ : state) {
     const plan::PlanResult r = plan::plan_rrtstar(synthetic_cost(), kStart, kGoal, o);
     cost = r.cost;

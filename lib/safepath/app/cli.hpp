@@ -19,6 +19,7 @@
 #include "safepath/gp/inference.hpp"
 #include "safepath/gp/registry.hpp"
 #include "safepath/core/error.hpp"
+#include "safepath/core/math.hpp"
 #include "safepath/app/output_lock.hpp"
 #include "safepath/core/sweep.hpp"
 
@@ -85,13 +86,13 @@ inline CLI::Validator bounded(double lo, bool lo_open, double hi, bool hi_open, 
 }  // namespace detail
 
 inline CLI::Validator whole_at_least(long long lo) {
-  return detail::bounded(static_cast<double>(lo), false, INFINITY, false, true);
+  return detail::bounded(static_cast<double>(lo), false, kInf, false, true);
 }
 inline CLI::Validator whole_in(long long lo, long long hi) {
   return detail::bounded(static_cast<double>(lo), false, static_cast<double>(hi), false, true);
 }
-inline CLI::Validator positive() { return detail::bounded(0.0, true, INFINITY, false, false); }
-inline CLI::Validator non_negative() { return detail::bounded(0.0, false, INFINITY, false, false); }
+inline CLI::Validator positive() { return detail::bounded(0.0, true, kInf, false, false); }
+inline CLI::Validator non_negative() { return detail::bounded(0.0, false, kInf, false, false); }
 // [lo, hi]: a threshold on values in [0, 1], say.
 inline CLI::Validator number_in(double lo, double hi) { return detail::bounded(lo, false, hi, false, false); }
 // A hull length the Mariner is Froude-scaled to, metres: [1, 1000]. The

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "safepath/core/math.hpp"
+
 namespace safepath::online {
 
 std::vector<survey::Leg> candidate_legs(const field::Field& f, const CandidateOptions& o) {
@@ -12,7 +14,7 @@ std::vector<survey::Leg> candidate_legs(const field::Field& f, const CandidateOp
   for (double cy = f.y0() + o.centre_spacing_m / 2; cy < y1; cy += o.centre_spacing_m)
     for (double cx = f.x0() + o.centre_spacing_m / 2; cx < x1; cx += o.centre_spacing_m)
       for (int h = 0; h < o.headings; ++h) {
-        const double a = 2 * M_PI * h / o.headings, ux = std::cos(a), uy = std::sin(a);
+        const double a = 2 * kPi * h / o.headings, ux = std::cos(a), uy = std::sin(a);
         for (double len : o.lengths_m) {
           const survey::Leg leg{{cx - ux * len / 2, cy - uy * len / 2}, {cx + ux * len / 2, cy + uy * len / 2}};
           if (inside(leg.from) && inside(leg.to)) out.push_back(leg);

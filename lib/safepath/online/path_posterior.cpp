@@ -6,6 +6,7 @@
 
 #include <Eigen/Cholesky>
 
+#include "safepath/core/math.hpp"
 #include "safepath/scenario/noise.hpp"
 
 namespace safepath::online {
@@ -47,7 +48,7 @@ Eigen::MatrixXd standard_normal(Eigen::Index rows, Eigen::Index cols, std::uint6
   const Eigen::Index n = z.size();
   for (Eigen::Index i = 0; i < n; i += 2) {
     const double u1 = 1.0 - rng.uniform(), u2 = rng.uniform();  // u1 in (0, 1]
-    const double r = std::sqrt(-2.0 * std::log(u1)), t = 2.0 * M_PI * u2;
+    const double r = std::sqrt(-2.0 * std::log(u1)), t = 2.0 * kPi * u2;
     v[i] = r * std::cos(t);
     if (i + 1 < n) v[i + 1] = r * std::sin(t);
   }

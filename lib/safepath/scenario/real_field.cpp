@@ -9,6 +9,7 @@
 #include "safepath/field/ruggedness.hpp"
 #include "safepath/core/atomic_file.hpp"
 #include "safepath/core/error.hpp"
+#include "safepath/core/math.hpp"
 #include "safepath/io/npz.hpp"
 #include "safepath/io/r_dataset.hpp"
 
@@ -17,8 +18,6 @@ namespace {
 
 namespace fs = std::filesystem;
 using io::InputError;
-
-constexpr double kPi = 3.14159265358979323846;
 
 // The raster as the package stores it: v[i * cols + j], array row i, column j.
 struct Raster {

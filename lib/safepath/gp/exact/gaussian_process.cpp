@@ -4,15 +4,11 @@
 #include <cmath>
 #include <cstring>
 
+#include "safepath/core/math.hpp"
 #include "safepath/gp/exact/offset_covariance.hpp"
 #include "safepath/gp/parallel.hpp"
 
 namespace safepath::gp {
-namespace {
-
-constexpr double kLog2Pi = 1.8378770664093454836;
-
-}  // namespace
 
 double nlml_from_factor(const CholeskyFactor& factor, const Eigen::VectorXd& y, const Eigen::VectorXd& alpha) {
   return 0.5 * y.dot(alpha) + 0.5 * factor.log_det() + 0.5 * static_cast<double>(y.size()) * kLog2Pi;

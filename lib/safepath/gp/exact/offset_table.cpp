@@ -4,13 +4,15 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "safepath/core/math.hpp"
+
 namespace safepath::gp {
 namespace {
 
 // The smallest positive gap between distinct sorted values (infinity if none).
 double smallest_gap(std::vector<double> v) {
   std::sort(v.begin(), v.end());
-  double gap = INFINITY;
+  double gap = kInf;
   for (std::size_t i = 1; i < v.size(); ++i)
     if (v[i] > v[i - 1]) gap = std::min(gap, v[i] - v[i - 1]);
   return gap;

@@ -7,6 +7,7 @@
 #include <optional>
 #include <stdexcept>
 
+#include "safepath/core/math.hpp"
 #include "safepath/gp/linalg/cholesky.hpp"
 #include "safepath/gp/fit/hyper_fit.hpp"
 #include "safepath/gp/parallel.hpp"
@@ -15,7 +16,6 @@
 namespace safepath::gp {
 namespace {
 
-constexpr double kLog2Pi = 1.8378770664093454836;
 constexpr Eigen::Index kTermsPerBlock = 512;  // fixed, so sums do not depend on the thread count
 
 }  // namespace

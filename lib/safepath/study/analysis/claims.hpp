@@ -7,14 +7,13 @@
 // of that). One function per claim evaluates a data set of either kind and
 // returns an Evaluation; judge() turns the evaluations into a ClaimCheck.
 #include <cstddef>
-#include <limits>
 #include <optional>
 #include <string>
 #include <vector>
 
-namespace safepath::study {
+#include "safepath/core/math.hpp"
 
-inline constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+namespace safepath::study {
 
 // One claim judged on one data set (the means over seeds, or one seed's rows).
 struct Evaluation {

@@ -13,6 +13,7 @@
 #include "safepath/core/atomic_file.hpp"
 #include "safepath/io/csv.hpp"
 #include "safepath/core/error.hpp"
+#include "safepath/core/math.hpp"
 #include "safepath/core/text.hpp"
 #include "safepath/scenario/family.hpp"
 #include "safepath/scenario/generator.hpp"
@@ -23,9 +24,6 @@
 namespace safepath::study {
 
 namespace {
-
-constexpr double kInf = std::numeric_limits<double>::infinity();
-
 
 using io::fixed;
 using io::join;
@@ -149,7 +147,7 @@ std::vector<PathRecord> path_means(const std::vector<PathRow>& rows) {
   for (std::size_t i = 0; i < out.size(); ++i) {
     PathRecord& rec = out[i];
     if (rec.n == 0) {
-      rec.length_m = rec.complexity_gp = rec.complexity_truth = rec.cost = rec.mean_c = rec.max_c = NAN;
+      rec.length_m = rec.complexity_gp = rec.complexity_truth = rec.cost = rec.mean_c = rec.max_c = kNaN;
       continue;
     }
     rec.length_m /= rec.n, rec.complexity_gp /= rec.n, rec.complexity_truth /= rec.n, rec.cost /= rec.n;

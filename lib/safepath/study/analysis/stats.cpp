@@ -7,12 +7,11 @@
 
 #include "safepath/io/csv.hpp"
 #include "safepath/core/error.hpp"
+#include "safepath/core/math.hpp"
 
 namespace safepath::study {
 
 namespace {
-
-constexpr double kNoValue = std::numeric_limits<double>::quiet_NaN();
 
 // Σ_{i = from..to} C(n, i) p^i (1 − p)^(n − i) for 0 < p < 1, each term in log
 // space and summed relative to the largest, so neither a tiny p nor a large n
@@ -69,7 +68,7 @@ Interval clopper_pearson(std::size_t k, std::size_t n, double confidence) {
 }
 
 double median_of(std::vector<double> values) {
-  if (values.empty()) return kNoValue;
+  if (values.empty()) return kNaN;
   const std::size_t m = values.size() / 2;
   std::nth_element(values.begin(), values.begin() + static_cast<std::ptrdiff_t>(m), values.end());
   const double upper = values[m];
@@ -129,7 +128,7 @@ WilcoxonResult wilcoxon_signed_rank(const std::vector<double>& differences) {
   const double sd = std::sqrt(nd * (nd + 1) * (2 * nd + 1) / 24 - tie_term / 48);
   const double off = w.w_plus - mean;
   const double correction = off > 0 ? 0.5 : off < 0 ? -0.5 : 0.0;
-  w.z = sd > 0 ? (off - correction) / sd : kNoValue;
+  w.z = sd > 0 ? (off - correction) / sd : kNaN;
 
   w.exact = n <= kWilcoxonExactMax;
   if (w.exact) {

@@ -6,8 +6,9 @@
 // to a few dozen fields), so a p-value or an interval never rests on a
 // large-sample approximation that the sample cannot support.
 #include <cstddef>
-#include <limits>
 #include <vector>
+
+#include "safepath/core/math.hpp"
 
 namespace safepath::study {
 
@@ -61,18 +62,18 @@ struct WilcoxonResult {
   bool exact = true;                   // p from the exact null distribution (else the normal approximation)
   // (W+ − n(n+1)/4 ∓ 1/2) / sd: the normal approximation's statistic, given
   // whichever p is reported (NaN for n = 0).
-  double z = std::numeric_limits<double>::quiet_NaN();
+  double z = kNaN;
   // The matched-pairs rank-biserial correlation r = (W+ − W−)/(W+ + W−)
   // (D. S. Kerby, "The simple difference formula: an approach to teaching
   // nonparametric correlation", Comprehensive Psychology 3 (2014)): the share
   // of the rank weight on the positive side minus that on the negative, in
   // [−1, 1]; NaN for n = 0.
-  double rank_biserial = std::numeric_limits<double>::quiet_NaN();
+  double rank_biserial = kNaN;
   // Of every difference given, zeros included; NaN without differences.
-  double median = std::numeric_limits<double>::quiet_NaN();
+  double median = kNaN;
   // The Hodges–Lehmann estimator: the median of the Walsh averages
   // (d_i + d_j)/2, i ≤ j, of every difference given (O(N²) of them).
-  double hodges_lehmann = std::numeric_limits<double>::quiet_NaN();
+  double hodges_lehmann = kNaN;
 };
 
 WilcoxonResult wilcoxon_signed_rank(const std::vector<double>& differences);

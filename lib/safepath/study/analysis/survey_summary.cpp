@@ -10,6 +10,7 @@
 #include "safepath/core/atomic_file.hpp"
 #include "safepath/io/csv.hpp"
 #include "safepath/core/error.hpp"
+#include "safepath/core/math.hpp"
 #include "safepath/core/text.hpp"
 #include "safepath/online/strategy.hpp"
 #include "safepath/scenario/generator.hpp"
@@ -20,8 +21,6 @@
 namespace safepath::study {
 
 namespace {
-
-constexpr double kInf = std::numeric_limits<double>::infinity();
 
 double number(const std::string& text, const io::TextTable& t, std::size_t line, const char* column) {
   char* end = nullptr;
@@ -67,7 +66,7 @@ std::string percent(double share, int decimals = 0) {
 }
 
 double quantile(std::vector<double> v, double q) {
-  if (v.empty()) return std::numeric_limits<double>::quiet_NaN();
+  if (v.empty()) return kNaN;
   std::sort(v.begin(), v.end());
   const double at = q * (v.size() - 1);
   const auto lo = static_cast<std::size_t>(std::floor(at)), hi = static_cast<std::size_t>(std::ceil(at));

@@ -7,6 +7,7 @@
 
 #include "safepath/io/csv.hpp"
 #include "safepath/core/error.hpp"
+#include "safepath/core/math.hpp"
 #include "safepath/metrics/path_metrics.hpp"
 #include "safepath/plan/cost_field.hpp"
 #include "safepath/study/run/planning.hpp"
@@ -16,8 +17,6 @@
 namespace safepath::study {
 
 namespace {
-
-constexpr double kNan = std::numeric_limits<double>::quiet_NaN();
 
 std::string list_of(const std::vector<double>& v) {
   std::string s;
@@ -106,7 +105,7 @@ RegretScorer::RegretScorer(const scenario::Scenario& scenario, const RegretConfi
       } catch (const io::InputError&) {
         r.status = plan::PlanStatus::NoPath;  // the truth itself blocks the start or goal: no oracle, no regret
       }
-      Oracle o{p, a, r.status == plan::PlanStatus::Solved, kNan, kNan, kNan};
+      Oracle o{p, a, r.status == plan::PlanStatus::Solved, kNaN, kNaN, kNaN};
       if (o.solved) {
         o.cost = plan::make_planner(p)->search_cost(truth_cost_, r.path, a, settings);
         o.polyline_cost = plan::polyline_search_cost(truth_cost_, r.path, a);
@@ -129,8 +128,8 @@ std::string RegretScorer::rows(const std::string& prefix, const field::Field& pr
     // to the polyline form and the oracle's planned path in that form.
     const auto row = [&](const char* phase, const std::string& status, const plan::Path* path, bool planned) {
       std::string safety = o.solved ? "unsolved" : "no_oracle";
-      double cost = kNan, oracle = planned ? o.cost : o.polyline_cost, chi = kNan, max_c = kNan, unsafe = kNan,
-             margin = kNan, undilated = kNan;
+      double cost = kNaN, oracle = planned ? o.cost : o.polyline_cost, chi = kNaN, max_c = kNaN, unsafe = kNaN,
+             margin = kNaN, undilated = kNaN;
       if (path) {
         const metrics::PathMetrics m = metrics::evaluate(*path, truth, o.alpha);
         undilated = m.cost, chi = m.accumulated_complexity, max_c = m.max_complexity;
@@ -140,7 +139,7 @@ std::string RegretScorer::rows(const std::string& prefix, const field::Field& pr
         unsafe = score.unsafe_m, margin = score.margin_m, safety = score.safety;
       }
       // Without a finite oracle there is nothing to measure against (never a bonus).
-      const double regret = std::isfinite(oracle) ? cost - oracle : kNan, regret_u = undilated - o.undilated_cost;
+      const double regret = std::isfinite(oracle) ? cost - oracle : kNaN, regret_u = undilated - o.undilated_cost;
       out << head << phase << "," << status << "," << safety;
       for (double v : {cost, oracle, regret, regret / oracle, unsafe, margin, chi, max_c, undilated, o.undilated_cost,
                        regret_u, regret_u / o.undilated_cost})

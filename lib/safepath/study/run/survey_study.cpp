@@ -10,6 +10,7 @@
 #include "safepath/gp/registry.hpp"
 #include "safepath/io/csv.hpp"
 #include "safepath/core/error.hpp"
+#include "safepath/core/math.hpp"
 #include "safepath/core/progress.hpp"
 #include "safepath/core/unit_store.hpp"
 #include "safepath/online/online_run.hpp"
@@ -24,8 +25,6 @@
 namespace safepath::study {
 
 namespace {
-
-constexpr double kNan = std::numeric_limits<double>::quiet_NaN();
 
 plan::Pose pose(const scenario::Pose& p) { return {p.x, p.y, p.heading_rad}; }
 
@@ -68,7 +67,7 @@ void run_unit(const Unit& u, const SurveyStudyConfig& cfg, const io::UnitStore& 
   if (u.strategy != "lawnmower" && u.strategy != "lawnmower_stop") o.budget_m = cfg.budget_fraction * full;
   const plan::CostField truth_cost(s.truth, o.dilation_m, o.obstacle_threshold);
   const plan::AStarOptions astar{o.posterior.alpha, 8};
-  double oracle = kNan;
+  double oracle = kNaN;
   try {
     const plan::PlanResult r = plan::plan_astar(truth_cost, start, goal, astar);
     if (r.status == plan::PlanStatus::Solved) oracle = plan::astar_path_cost(truth_cost, r.path, astar);
@@ -87,14 +86,14 @@ void run_unit(const Unit& u, const SurveyStudyConfig& cfg, const io::UnitStore& 
   };
   const auto on_step = [&](const online::OnlineStep& step, const field::Field& predicted, const survey::OnlineSurvey&) {
     std::string safety = "unsolved";
-    double cost = kNan, unsafe = kNan, margin = kNan;
+    double cost = kNaN, unsafe = kNaN, margin = kNaN;
     if (step.planned) {
       cost = plan::astar_path_cost(truth_cost, step.path, astar);
       const TruthScore score = score_on_truth(step.path, s.truth, truth_cost, cost);
       safety = score.safety, unsafe = score.unsafe_m, margin = score.margin_m;
     }
     if (!std::isfinite(oracle)) safety = "no_oracle";
-    const double regret = std::isfinite(oracle) ? (cost - oracle) / oracle : kNan;
+    const double regret = std::isfinite(oracle) ? (cost - oracle) / oracle : kNaN;
     rows << prefix << step.legs;
     for (double v : {step.distance_m, step.transit_m, step.distance_m / full, field_rmse(
                          Eigen::Map<const Eigen::VectorXd>(predicted.values().data(),
