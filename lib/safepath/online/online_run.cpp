@@ -7,7 +7,7 @@
 #include <memory>
 
 #include "safepath/core/error.hpp"
-#include "safepath/core/hash.hpp"
+#include "safepath/core/seeds.hpp"
 #include "safepath/online/strategy.hpp"
 #include "safepath/plan/astar.hpp"
 #include "safepath/plan/cost_field.hpp"
@@ -80,7 +80,7 @@ OnlineRun run_online_survey(const field::Field& truth, const plan::Pose& start, 
     view.plan = nullptr;
     if (step.planned) {
       PosteriorOptions po = o.posterior;
-      po.seed = io::splitmix64(o.seed) ^ io::splitmix64(static_cast<std::uint64_t>(step.legs) + 0x5eed);
+      po.seed = seeds::posterior_draws(o.seed, step.legs);
       posterior = belief.posterior(path, survey.extent(), po);
       view.plan = &posterior;
       step.path = path;

@@ -30,7 +30,7 @@
 #include "safepath/field/angles.hpp"
 #include "safepath/io/csv.hpp"
 #include "safepath/core/error.hpp"
-#include "safepath/core/hash.hpp"
+#include "safepath/core/seeds.hpp"
 #include "safepath/plan/dubins.hpp"
 #include "safepath/plan/path_objective.hpp"
 #include "safepath/plan/position_buckets.hpp"
@@ -55,7 +55,7 @@ void set_pose(ob::State* s, const Pose& p) {
 // Independent 32-bit seeds for the RNGs of one run: SplitMix64 of the seed
 // advanced by `stream` steps of its increment.
 std::uint_fast32_t sub_seed(std::uint64_t seed, std::uint64_t stream) {
-  return static_cast<std::uint_fast32_t>(io::splitmix64(seed + 0x9E3779B97F4A7C15ULL * stream) & 0xFFFFFFFFULL);
+  return seeds::planner_stream(seed, stream);
 }
 
 // OMPL's Dubins space with every curve computation replaced by the robust

@@ -6,6 +6,7 @@
 
 #include "safepath/field/angles.hpp"
 #include "safepath/core/error.hpp"
+#include "safepath/core/seeds.hpp"
 #include "safepath/scenario/noise.hpp"
 
 namespace safepath::scenario {
@@ -30,7 +31,7 @@ struct Extent {
 // byte; realisation r ≥ 2 draws each from its range.
 class Draw {
  public:
-  Draw(std::uint64_t seed, bool first) : rng_(splitmix64(seed ^ 0x5CE9A410D1A5EEDull)), first_(first) {}
+  Draw(std::uint64_t seed, bool first) : rng_(seeds::parameter_draws(seed)), first_(first) {}
   double pick(double fixed, double lo, double hi) { return first_ ? fixed : rng_.uniform(lo, hi); }
   bool first() const { return first_; }
   int pick_int(int fixed, int lo, int hi) {  // in [lo, hi]
@@ -56,9 +57,9 @@ ValueFn outcrop(std::uint64_t seed, Extent e, Draw& d) {
     const double rim = r0 * (0.75 + 0.5 * fractal_noise(seed, 40 * std::cos(theta) + 100,
                                                           40 * std::sin(theta) + 100, 30, 3));
     const double dist = std::hypot(dx, dy);
-    const double sand = 0.08 + 0.07 * fractal_noise(seed + 1, x, y, 40, 3);
+    const double sand = 0.08 + 0.07 * fractal_noise(seeds::noise_layer(seed, 1), x, y, 40, 3);
     if (dist > rim) return sand;
-    const double rough = fractal_noise(seed + 2, x, y, 12, 4);
+    const double rough = fractal_noise(seeds::noise_layer(seed, 2), x, y, 12, 4);
     const double core = smoothstep(rim, 0.35 * rim, dist);  // higher towards the middle
     return clamp01(rock + 0.25 * core + 0.25 * rough);
   };
@@ -76,14 +77,14 @@ ValueFn mosaic(std::uint64_t seed, Extent e, Draw& d) {
   for (int k = 0; k < count; ++k) sites.push_back({rng.uniform(0, e.w), rng.uniform(0, e.h), rng.uniform(0.05, 0.8)});
   return [=](double x, double y) {
     // Jitter the query point so region borders are ragged rather than straight.
-    const double jx = x + 8 * (fractal_noise(seed + 1, x, y, 25, 2) - 0.5);
-    const double jy = y + 8 * (fractal_noise(seed + 2, x, y, 25, 2) - 0.5);
+    const double jx = x + 8 * (fractal_noise(seeds::noise_layer(seed, 1), x, y, 25, 2) - 0.5);
+    const double jy = y + 8 * (fractal_noise(seeds::noise_layer(seed, 2), x, y, 25, 2) - 0.5);
     double best = 1e300, level = 0;
     for (const auto& s : sites) {
       const double dd = (jx - s.x) * (jx - s.x) + (jy - s.y) * (jy - s.y);
       if (dd < best) best = dd, level = s.level;
     }
-    return clamp01(level + 0.06 * (fractal_noise(seed + 3, x, y, 10, 3) - 0.5));
+    return clamp01(level + 0.06 * (fractal_noise(seeds::noise_layer(seed, 3), x, y, 10, 3) - 0.5));
   };
 }
 
@@ -113,8 +114,8 @@ ValueFn ridges(std::uint64_t seed, Extent e, Draw& d) {
     const double d2 = std::abs(t - wobble - half_channel - ridge_width / 2);  // ridge on the goal side
     const double gap1 = std::abs(s - gap1_at) < gap_half;                      // gap near the SE end
     const double gap2 = std::abs(s - gap2_at) < gap_half;                      // gap near the NW end
-    double val = 0.12 + 0.1 * fractal_noise(seed + 1, x, y, 30, 3);
-    const double texture = 0.06 * fractal_noise(seed + 2, x, y, 8, 3);
+    double val = 0.12 + 0.1 * fractal_noise(seeds::noise_layer(seed, 1), x, y, 30, 3);
+    const double texture = 0.06 * fractal_noise(seeds::noise_layer(seed, 2), x, y, 8, 3);
     if (d1 < ridge_width / 2 && !gap1) val = std::max(val, level + texture + 0.06 * smoothstep(ridge_width / 2, 0, d1));
     if (d2 < ridge_width / 2 && !gap2) val = std::max(val, level + texture + 0.06 * smoothstep(ridge_width / 2, 0, d2));
     return clamp01(val);
@@ -159,7 +160,7 @@ ValueFn boulders(std::uint64_t seed, Extent e, Draw& d) {
     discs.push_back({x, y, rng.uniform(1.5, 4.5), rng.uniform(0.6, 0.92)});
   }
   return [=](double x, double y) {
-    double v = 0.1 + 0.08 * fractal_noise(seed + 1, x, y, 35, 3);
+    double v = 0.1 + 0.08 * fractal_noise(seeds::noise_layer(seed, 1), x, y, 35, 3);
     for (const auto& disc : discs) {
       const double dist = std::hypot(x - disc.x, y - disc.y);
       if (dist < disc.r) v = std::max(v, disc.level * (1 - 0.3 * (dist / disc.r) * (dist / disc.r)));
@@ -178,10 +179,10 @@ ValueFn ripples(std::uint64_t seed, Extent e, Draw& d) {
   const double boundary_at = d.pick(0.55, 0.4, 0.65);
   return [=](double x, double y) {
     const double boundary = boundary_at * e.w + 18 * (fractal_noise(seed, 0, y, 60, 2) - 0.5) * 2;
-    if (x > boundary) return clamp01(0.12 + 0.08 * fractal_noise(seed + 1, x, y, 30, 3));
+    if (x > boundary) return clamp01(0.12 + 0.08 * fractal_noise(seeds::noise_layer(seed, 1), x, y, 30, 3));
     const double phase = 2 * kPi * (x * std::cos(angle) + y * std::sin(angle)) / wavelength;
-    const double envelope = 0.6 + 0.4 * fractal_noise(seed + 2, x, y, 50, 2);
-    return clamp01(0.45 + 0.3 * envelope * std::sin(phase + 1.5 * fractal_noise(seed + 3, x, y, 40, 2)));
+    const double envelope = 0.6 + 0.4 * fractal_noise(seeds::noise_layer(seed, 2), x, y, 50, 2);
+    return clamp01(0.45 + 0.3 * envelope * std::sin(phase + 1.5 * fractal_noise(seeds::noise_layer(seed, 3), x, y, 40, 2)));
   };
 }
 
@@ -243,7 +244,7 @@ field::Field render(char id, std::uint64_t seed, bool first, int cols, int rows,
 std::uint64_t realisation_seed(char id, std::uint64_t realisation, int attempt) {
   const std::uint64_t family = builtin_scenario(id).seed;
   if (realisation == 1) return family;
-  return splitmix64(splitmix64(family ^ (realisation * 0x9E3779B97F4A7C15ull)) + static_cast<std::uint64_t>(attempt));
+  return seeds::realisation(family, realisation, attempt);
 }
 
 bool is_safe_path_problem(const field::Field& f, double inset) {

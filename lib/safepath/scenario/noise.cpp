@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include "safepath/core/seeds.hpp"
+
 namespace safepath::scenario {
 
 double lattice_uniform(std::uint64_t seed, long i, long j) {
@@ -27,7 +29,7 @@ double value_noise(std::uint64_t seed, double x, double y, double scale) {
 double fractal_noise(std::uint64_t seed, double x, double y, double scale, int octaves, double gain) {
   double sum = 0, norm = 0, amp = 1;
   for (int o = 0; o < octaves; ++o) {
-    sum += amp * value_noise(seed + 977 * o, x, y, scale);
+    sum += amp * value_noise(seeds::noise_octave(seed, o), x, y, scale);
     norm += amp;
     amp *= gain;
     scale *= 0.5;

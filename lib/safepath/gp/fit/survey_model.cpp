@@ -7,6 +7,7 @@
 #include <map>
 #include <utility>
 
+#include "safepath/core/seeds.hpp"
 #include "safepath/gp/registry.hpp"
 
 namespace safepath::gp {
@@ -41,7 +42,7 @@ TurnUpdate GpModel::update(int turn, const Eigen::MatrixXd& X, const Eigen::Vect
   std::string remember_as;  // a computed fit's memo key: written after the timing
   if (options_.schedule->should_refit(turn) && X.rows() >= 2) {
     // A different, reproducible half at every refit.
-    const std::uint64_t seed = options_.seed * 0x9E3779B97F4A7C15ULL + static_cast<std::uint64_t>(turn);
+    const std::uint64_t seed = seeds::refit_subsample(options_.seed, turn);
     const auto half = random_half(X.rows(), seed);
     u.fit = fit_on_half(select_rows(X, half), select_rows(y, half), remember_as);
     // New hyperparameters: the next fit factorises afresh, in the survey's order.
