@@ -2,9 +2,7 @@
 
 #include <gtest/gtest.h>
 
-#include <atomic>
 #include <filesystem>
-#include <stdexcept>
 
 #include "safepath/core/error.hpp"
 #include "support/temp_dir.hpp"
@@ -71,16 +69,6 @@ TEST(UnitStore, AMalformedRecordNamesItsFile) {
   } catch (const InputError& e) {
     EXPECT_NE(std::string(e.what()).find(".prov: line 1: 'safepath unit record v1'"), std::string::npos) << e.what();
   }
-}
-
-TEST(ParallelFor, RunsEveryIndexOnceAndPropagatesErrors) {
-  std::vector<std::atomic<int>> hits(50);
-  parallel_for(50, 2, [&](int i) { ++hits[i]; });
-  for (auto& h : hits) EXPECT_EQ(h.load(), 1);
-  EXPECT_THROW(parallel_for(10, 2, [](int i) {
-                 if (i == 3) throw std::runtime_error("unit 3 failed");
-               }),
-               std::runtime_error);
 }
 
 }  // namespace

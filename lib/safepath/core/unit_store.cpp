@@ -1,13 +1,9 @@
 #include "safepath/core/unit_store.hpp"
 
 #include <algorithm>
-#include <atomic>
 #include <cctype>
 #include <cstdint>
-#include <exception>
 #include <filesystem>
-#include <mutex>
-#include <thread>
 
 #include "safepath/core/atomic_file.hpp"
 #include "safepath/core/error.hpp"
@@ -144,34 +140,6 @@ void UnitStore::assemble(const std::string& path, const std::string& header,
   if (!text.empty() && text.back() != '\n') text += '\n';
   for (const auto& u : units) text += load(u);
   write_file_atomically(path, text);
-}
-
-void parallel_for(int n, int jobs, const std::function<void(int)>& body) {
-  if (jobs <= 1 || n <= 1) {
-    for (int i = 0; i < n; ++i) body(i);
-    return;
-  }
-  std::atomic<int> next{0};
-  std::exception_ptr error;
-  std::mutex error_mutex;
-  auto worker = [&] {
-    for (int i = next++; i < n; i = next++) {
-      {
-        std::lock_guard<std::mutex> lock(error_mutex);
-        if (error) return;
-      }
-      try {
-        body(i);
-      } catch (...) {
-        std::lock_guard<std::mutex> lock(error_mutex);
-        if (!error) error = std::current_exception();
-      }
-    }
-  };
-  std::vector<std::thread> pool;
-  for (int t = 0; t < std::min(jobs, n); ++t) pool.emplace_back(worker);
-  for (auto& t : pool) t.join();
-  if (error) std::rethrow_exception(error);
 }
 
 }  // namespace safepath::io

@@ -11,7 +11,6 @@
 // the whole settings key. The rows file stays exactly the rows, so units
 // saved before records existed are still reused (their record reads as
 // "unknown"). docs/design.md §4.6.
-#include <functional>
 #include <optional>
 #include <string>
 #include <vector>
@@ -72,9 +71,5 @@ std::optional<UnitRecord> read_record(const std::string& unit_file);
 // The settings hash in a unit file's name ("x.0123456789ab.csv" ->
 // "0123456789ab"); "" if the name has none.
 std::string settings_hash_of(const std::string& unit_file);
-
-// Runs body(i) for i in [0, n) on `jobs` threads (jobs <= 1: in order, on this
-// thread). The first exception is rethrown after all threads stop.
-void parallel_for(int n, int jobs, const std::function<void(int)>& body);
 
 }  // namespace safepath::io

@@ -1,10 +1,10 @@
 #include "safepath/gp/parallel.hpp"
 
+#include "safepath/core/parallel.hpp"
 #include "safepath/gp/linalg/lapack.hpp"
 
 #include <algorithm>
 #include <atomic>
-#include <exception>
 #include <thread>
 #include <vector>
 
@@ -24,30 +24,13 @@ int threads() {
   return std::max(1u, std::thread::hardware_concurrency());
 }
 
+void share_cores(int jobs, int gp_threads) {
+  const int hw = std::max(1u, std::thread::hardware_concurrency());
+  set_threads(gp_threads > 0 ? gp_threads : std::max(1, hw / std::max(1, jobs)));
+}
+
 void parallel_blocks(std::size_t blocks, const std::function<void(std::size_t)>& body) {
-  const std::size_t workers = std::min<std::size_t>(static_cast<std::size_t>(threads()), blocks);
-  if (workers <= 1) {
-    for (std::size_t b = 0; b < blocks; ++b) body(b);
-    return;
-  }
-  std::atomic<std::size_t> next{0};
-  std::vector<std::exception_ptr> errors(blocks);
-  auto run = [&] {
-    for (std::size_t b = next++; b < blocks; b = next++) {
-      try {
-        body(b);
-      } catch (...) {
-        errors[b] = std::current_exception();
-      }
-    }
-  };
-  std::vector<std::thread> pool;
-  pool.reserve(workers - 1);
-  for (std::size_t w = 1; w < workers; ++w) pool.emplace_back(run);
-  run();
-  for (auto& t : pool) t.join();
-  for (auto& e : errors)
-    if (e) std::rethrow_exception(e);
+  io::parallel_for(static_cast<int>(blocks), threads(), [&](int b) { body(static_cast<std::size_t>(b)); });
 }
 
 std::vector<Eigen::Index> triangle_blocks(Eigen::Index n, Eigen::Index max_blocks) {

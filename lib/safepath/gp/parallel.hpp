@@ -1,8 +1,9 @@
 #pragma once
-// A tiny fork-join helper for the GP's embarrassingly parallel loops (pairwise
-// kernel sums, prediction blocks). Work is cut into a fixed number of blocks
-// whose results the caller combines in block order, so the output does not
-// depend on how many threads ran them (bit-identical across thread counts).
+// The GP's share of the cores and its embarrassingly parallel loops (pairwise
+// kernel sums, prediction blocks), on core/parallel.hpp's pool. Work is cut
+// into a fixed number of blocks whose results the caller combines in block
+// order, so the output does not depend on how many threads ran them
+// (bit-identical across thread counts).
 #include <Eigen/Core>
 #include <cstddef>
 #include <functional>
@@ -14,9 +15,14 @@ namespace safepath::gp {
 // least 1). set_threads(0) restores the default.
 void set_threads(int threads);
 int threads();
+// A study's split of the cores between `jobs` units running at once:
+// set_threads(gp_threads) if gp_threads > 0, else the hardware threads
+// divided among the jobs (at least 1 each).
+void share_cores(int jobs, int gp_threads);
 
 // Calls body(b) for every b in [0, blocks), spread over threads(); the calls
-// for different b must be independent. Exceptions are rethrown (first block's).
+// for different b must be independent. Errors: core/parallel.hpp's rule (no
+// block starts after one threw; the lowest-numbered block's is rethrown).
 void parallel_blocks(std::size_t blocks, const std::function<void(std::size_t)>& body);
 
 // Column ranges [b_k, b_k+1) of an n x n lower triangle (rows j >= i in column

@@ -8,7 +8,6 @@
 #include <cstdlib>
 #include <set>
 #include <sstream>
-#include <thread>
 
 #include "safepath/field/esri_ascii.hpp"
 #include "safepath/gp/fit/survey_model.hpp"
@@ -18,6 +17,7 @@
 #include "safepath/core/error.hpp"
 #include "safepath/core/progress.hpp"
 #include "safepath/core/text.hpp"
+#include "safepath/core/unit_runner.hpp"
 #include "safepath/core/unit_store.hpp"
 #include "safepath/plan/plan_result.hpp"
 #include "safepath/scenario/scenario.hpp"
@@ -300,8 +300,7 @@ int run_kernel_study(const KernelStudyConfig& config) {
   if (cfg.sweep.merge_only) io::require_units(store, unit_files(cfg, units));
 
   // Units in parallel; each GP then gets its share of the cores.
-  const int hw = std::max(1u, std::thread::hardware_concurrency());
-  gp::set_threads(cfg.gp_threads > 0 ? cfg.gp_threads : std::max(1, hw / std::max(1, cfg.jobs)));
+  gp::share_cores(cfg.jobs, cfg.gp_threads);
   // Only the exact GP's fits are shared (the path study runs no other).
   const auto refits = cfg.inference == gp::InferenceMethod::Exact
                           ? std::make_shared<const gp::RefitMemo>(refit_memo_dir(cfg.out_dir))
@@ -309,23 +308,12 @@ int run_kernel_study(const KernelStudyConfig& config) {
   std::vector<const Unit*> mine;  // the units this process computes (all, a shard's, or none)
   for (std::size_t i = 0; i < units.size(); ++i)
     if (cfg.sweep.runs(static_cast<int>(i))) mine.push_back(&units[i]);
-  io::Progress progress("kernel_rmse", static_cast<int>(mine.size()));
-  int computed = 0;
-  std::mutex count_mutex;
-  io::parallel_for(static_cast<int>(mine.size()), cfg.jobs, [&](int i) {
-    const Unit& u = *mine[static_cast<std::size_t>(i)];
-    const std::string what = u.scenario->id + "/" + u.kernel + "/seed " + std::to_string(u.seed);
-    if (store.done(u.key)) {
-      progress.skipped(what);
-      return;
-    }
-    run_unit(u, cfg, store, progress, refits);
-    {
-      std::lock_guard<std::mutex> lock(count_mutex);
-      ++computed;
-    }
-    progress.finished(what);
-  });
+  const auto unit = [&](int i) -> const Unit& { return *mine[static_cast<std::size_t>(i)]; };
+  const int computed = io::run_units(
+      {"kernel_rmse", static_cast<int>(mine.size()), cfg.jobs,
+       [&](int i) { return unit(i).scenario->id + "/" + unit(i).kernel + "/seed " + std::to_string(unit(i).seed); },
+       [&](int i) { return store.done(unit(i).key); },
+       [&](int i, io::Progress& progress) { run_unit(unit(i), cfg, store, progress, refits); }});
   gp::set_threads(0);
   if (!cfg.sweep.assembles()) return computed;
 

@@ -5,10 +5,8 @@
 #include <cmath>
 #include <iostream>
 #include <memory>
-#include <mutex>
 #include <optional>
 #include <sstream>
-#include <thread>
 
 #include "safepath/field/esri_ascii.hpp"
 #include "safepath/gp/fit/survey_model.hpp"
@@ -18,6 +16,7 @@
 #include "safepath/core/error.hpp"
 #include "safepath/core/progress.hpp"
 #include "safepath/core/text.hpp"
+#include "safepath/core/unit_runner.hpp"
 #include "safepath/core/unit_store.hpp"
 #include "safepath/metrics/path_metrics.hpp"
 #include "safepath/plan/cost_field.hpp"
@@ -286,8 +285,7 @@ int run_path_study(const PathStudyConfig& cfg) {
   const double turning_radius = vessels.front().turning_radius;
   std::cerr << "path_study: Dubins turning radius " << turning_radius << " m (vessel turning circle + margin)\n";
   const io::UnitStore store(cfg.out_dir + "/units/paths", settings_key(cfg, turning_radius));
-  const int hw = std::max(1u, std::thread::hardware_concurrency());
-  gp::set_threads(cfg.gp_threads > 0 ? cfg.gp_threads : std::max(1, hw / std::max(1, cfg.jobs)));
+  gp::share_cores(cfg.jobs, cfg.gp_threads);
 
   // Stage 1: one GP field per scenario and seed (the sweep's unit: a shard
   // runs field i and every plan on it).
@@ -303,20 +301,12 @@ int run_path_study(const PathStudyConfig& cfg) {
   std::vector<const FieldUnit*> my_fields;
   for (std::size_t i = 0; i < fields.size(); ++i)
     if (cfg.sweep.runs(static_cast<int>(i))) my_fields.push_back(&fields[i]);
-  int computed = 0;
-  std::mutex count_mutex;
-  {
-    io::Progress progress("path_study GP fields", static_cast<int>(my_fields.size()));
-    io::parallel_for(static_cast<int>(my_fields.size()), cfg.jobs, [&](int i) {
-      const FieldUnit& u = *my_fields[static_cast<std::size_t>(i)];
-      const std::string what = u.scenario->id + "/" + cfg.kernel + "/seed " + std::to_string(u.seed);
-      if (store.done(u.key)) return progress.skipped(what);
-      build_gp_field(u, cfg, store, refits);
-      std::lock_guard<std::mutex> lock(count_mutex);
-      ++computed;
-      progress.finished(what);
-    });
-  }
+  const auto field_unit = [&](int i) -> const FieldUnit& { return *my_fields[static_cast<std::size_t>(i)]; };
+  int computed = io::run_units(
+      {"path_study GP fields", static_cast<int>(my_fields.size()), cfg.jobs,
+       [&](int i) { return field_unit(i).scenario->id + "/" + cfg.kernel + "/seed " + std::to_string(field_unit(i).seed); },
+       [&](int i) { return store.done(field_unit(i).key); },
+       [&](int i, io::Progress&) { build_gp_field(field_unit(i), cfg, store, refits); }});
   gp::set_threads(0);
 
   // Stage 2: every planner and alpha on every field, then the vessel; then
@@ -355,20 +345,19 @@ int run_path_study(const PathStudyConfig& cfg) {
   std::vector<const PlanUnit*> mine;  // the plans on this process's fields
   for (const auto& u : units)
     if (cfg.sweep.runs(static_cast<int>(u.field - fields.data()))) mine.push_back(&u);
-  io::Progress progress("path_study plans", static_cast<int>(mine.size()));
-  io::parallel_for(static_cast<int>(mine.size()), cfg.jobs, [&](int i) {
-    const PlanUnit& u = *mine[static_cast<std::size_t>(i)];
-    std::string what = u.field->scenario->id + "/" + u.planner + "/alpha " + alpha_label(u.alpha) + "/seed " +
-                       std::to_string(u.field->seed);
-    if (!u.main)
-      what += " (sensitivity: " + io::format_number(u.vessel->length_m) + " m hull, dilation " +
-              io::format_number(u.dilation_m) + " m)";
-    if (store.done(u.key)) return progress.skipped(what);
-    run_plan_unit(u, cfg, store);
-    std::lock_guard<std::mutex> lock(count_mutex);
-    ++computed;
-    progress.finished(what);
-  });
+  const auto plan_unit = [&](int i) -> const PlanUnit& { return *mine[static_cast<std::size_t>(i)]; };
+  computed += io::run_units({"path_study plans", static_cast<int>(mine.size()), cfg.jobs,
+                             [&](int i) {
+                               const PlanUnit& u = plan_unit(i);
+                               std::string what = u.field->scenario->id + "/" + u.planner + "/alpha " +
+                                                  alpha_label(u.alpha) + "/seed " + std::to_string(u.field->seed);
+                               if (!u.main)
+                                 what += " (sensitivity: " + io::format_number(u.vessel->length_m) +
+                                         " m hull, dilation " + io::format_number(u.dilation_m) + " m)";
+                               return what;
+                             },
+                             [&](int i) { return store.done(plan_unit(i).key); },
+                             [&](int i, io::Progress&) { run_plan_unit(plan_unit(i), cfg, store); }});
 
   if (!cfg.sweep.assembles()) return computed;
   store.assemble(cfg.out_dir + "/paths.csv", kPathsHeader, keys);

@@ -2,9 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
-#include <mutex>
 #include <sstream>
-#include <thread>
 
 #include "safepath/gp/parallel.hpp"
 #include "safepath/gp/registry.hpp"
@@ -12,6 +10,7 @@
 #include "safepath/core/error.hpp"
 #include "safepath/core/math.hpp"
 #include "safepath/core/progress.hpp"
+#include "safepath/core/unit_runner.hpp"
 #include "safepath/core/unit_store.hpp"
 #include "safepath/online/online_run.hpp"
 #include "safepath/online/strategy.hpp"
@@ -184,8 +183,7 @@ int run_survey_study(const SurveyStudyConfig& cfg) {
   const std::vector<Unit> units = study_units(cfg, fields);
   io::check_shard_count(cfg.sweep, units.size());
   const io::UnitStore store(cfg.out_dir + "/units/survey", settings_key(cfg));
-  const int hw = std::max(1u, std::thread::hardware_concurrency());
-  gp::set_threads(cfg.gp_threads > 0 ? cfg.gp_threads : std::max(1, hw / std::max(1, cfg.jobs)));
+  gp::share_cores(cfg.jobs, cfg.gp_threads);
   std::vector<std::string> keys, tracks, plan_keys, timing_keys, every_file;
   for (const auto& u : units) {
     keys.push_back(u.key), tracks.push_back(u.key + "_track"), plan_keys.push_back(u.key + "_plans");
@@ -196,22 +194,19 @@ int run_survey_study(const SurveyStudyConfig& cfg) {
   std::vector<const Unit*> mine;
   for (std::size_t i = 0; i < units.size(); ++i)
     if (cfg.sweep.runs(static_cast<int>(i))) mine.push_back(&units[i]);
-  int computed = 0;
-  std::mutex count_mutex;
-  {
-    io::Progress progress("survey_study", static_cast<int>(mine.size()));
-    io::parallel_for(static_cast<int>(mine.size()), cfg.jobs, [&](int i) {
-      const Unit& u = *mine[static_cast<std::size_t>(i)];
-      const std::string what = scenario::field_label(u.field->id, u.seed, cfg.fields) + "/" + u.kernel + "/" + u.strategy;
-      if (store.done(u.key) && store.done(u.key + "_track") && store.done(u.key + "_plans") &&
-          store.done(u.key + "_timing"))
-        return progress.skipped(what);
-      run_unit(u, cfg, store);
-      std::lock_guard<std::mutex> lock(count_mutex);
-      ++computed;
-      progress.finished(what);
-    });
-  }
+  const auto unit = [&](int i) -> const Unit& { return *mine[static_cast<std::size_t>(i)]; };
+  const int computed = io::run_units(
+      {"survey_study", static_cast<int>(mine.size()), cfg.jobs,
+       [&](int i) {
+         return scenario::field_label(unit(i).field->id, unit(i).seed, cfg.fields) + "/" + unit(i).kernel + "/" +
+                unit(i).strategy;
+       },
+       [&](int i) {
+         const std::string& key = unit(i).key;
+         return store.done(key) && store.done(key + "_track") && store.done(key + "_plans") &&
+                store.done(key + "_timing");
+       },
+       [&](int i, io::Progress&) { run_unit(unit(i), cfg, store); }});
   gp::set_threads(0);
   if (!cfg.sweep.assembles()) return computed;
   store.assemble(cfg.out_dir + "/survey_study.csv", survey_study_header(), keys);
