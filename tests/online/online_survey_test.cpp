@@ -94,6 +94,15 @@ TEST(PathPoints, SpacingAndTrapezoidWeightsSumToTheLength) {
   EXPECT_EQ(p.xy(p.xy.rows() - 1, 0), 10.0);
 }
 
+// The path points' step count keeps its 1e-9 slack (plan::segment_steps):
+// a path a rounding error longer than 3 spacings gets 3 steps (4 points),
+// not 4; a longer one gets the extra step.
+TEST(PathPoints, LengthARoundingErrorAboveAWholeNumberOfSpacingsAddsNoStep) {
+  EXPECT_EQ(path_points(plan::Path{{0, 0}, {3.0 + 1e-12, 0}}, 1.0).xy.rows(), 4);
+  EXPECT_EQ(path_points(plan::Path{{0, 0}, {3.0 + 1e-6, 0}}, 1.0).xy.rows(), 5);
+  EXPECT_EQ(path_points(plan::Path{{0, 0}, {0, 0}}, 1.0).xy.rows(), 1);  // no length: one point, no step
+}
+
 // One observation y0 at x0: the posterior at x is, by hand,
 // mean k(x, x0) y0 / (k0 + sn^2) and variance k0 - k(x, x0)^2 / (k0 + sn^2).
 struct OneObservation {

@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <string>
@@ -29,6 +30,40 @@ double brute_chi(const std::vector<field::Point>& path, const field::Field& f) {
     chi += sum * len / n;
   }
   return chi;
+}
+
+// The step rule every discretisation along a path shares (segment_steps),
+// against the formula each caller wrote before it was defined once: the
+// planners, sample_dubins and the metrics rounded ceil(len / spacing) up to
+// at least 1 step; the online survey's path points subtracted 1e-9 first.
+// Lengths on, just above and between whole multiples of the spacing.
+TEST(SegmentSteps, GivesEachCallerTheCountItsOwnFormulaGave) {
+  const double spacings[] = {0.25, 1.0, 2.5};
+  const double lengths[] = {0.0, 1e-12, 0.3, 1.0, 1.0 + 1e-12, 2.5, 7.5 + 1e-10, 10.0, 12.0, 334.2, 1e4};
+  for (double s : spacings)
+    for (double l : lengths) {
+      SCOPED_TRACE("length " + std::to_string(l) + ", spacing " + std::to_string(s));
+      EXPECT_EQ(segment_steps(l, s), std::max(1L, static_cast<long>(std::ceil(l / s))));
+      EXPECT_EQ(segment_steps(l, s, 1e-9), std::max(1L, static_cast<long>(std::ceil(l / s - 1e-9))));
+    }
+  // By hand: a whole multiple is that many steps, a bit more is one more
+  // unless the slack absorbs it, nothing is still one step.
+  EXPECT_EQ(segment_steps(10.0, 1.0), 10);
+  EXPECT_EQ(segment_steps(10.5, 1.0), 11);
+  EXPECT_EQ(segment_steps(12.0, 2.5), 5);
+  EXPECT_EQ(segment_steps(0.0, 1.0), 1);
+  EXPECT_EQ(segment_steps(3.0 + 1e-12, 1.0), 4);
+  EXPECT_EQ(segment_steps(3.0 + 1e-12, 1.0, 1e-9), 3);
+}
+
+// sample_dubins takes its count from the rule: steps + 1 points, ends included.
+TEST(SegmentSteps, SetTheNumberOfPointsSampleDubinsReturns) {
+  DubinsCurve straight;
+  straight.turning_radius = 1.0;
+  straight.segment = {0.0, 10.5, 0.0};  // 10.5 m east
+  EXPECT_EQ(sample_dubins(straight, 1.0).size(), static_cast<std::size_t>(segment_steps(10.5, 1.0) + 1));
+  EXPECT_EQ(sample_dubins(straight, 1.0).size(), 12u);
+  EXPECT_EQ(sample_dubins(straight, 3.5).size(), 4u);
 }
 
 TEST(PathObjective, PolylineMatchesABruteForceIntegralOnASmallField) {

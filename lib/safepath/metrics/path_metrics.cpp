@@ -30,7 +30,7 @@ double length_above(const std::vector<field::Point>& path, const field::Field& v
     const field::Point a = path[i - 1], b = path[i];
     const double len = std::hypot(b.x - a.x, b.y - a.y);
     if (len == 0) continue;
-    const long steps = std::max(1L, static_cast<long>(std::ceil(len / spacing_m)));
+    const long steps = plan::segment_steps(len, spacing_m);
     for (long k = 0; k < steps; ++k) {
       const double t = (static_cast<double>(k) + 0.5) / steps;
       const int col = values.col_of(a.x + t * (b.x - a.x));  // clamped to the grid

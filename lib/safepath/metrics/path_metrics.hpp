@@ -18,7 +18,7 @@ struct PathMetrics {
 // l, chi and cost are plan::PathObjective's polyline form (the planners' cost,
 // path_objective.hpp): chi is the trapezoid rule on the bilinear field (field::Field::sample) at
 // samples no more than `spacing_m` apart along each segment (segment split into
-// ceil(len / spacing_m) equal steps; vertices are samples). It is exact for a
+// plan::segment_steps(len, spacing_m) equal steps; vertices are samples). It is exact for a
 // field that is linear along the path. Points outside the field are sampled
 // with the edge value held (Field::sample), so an executed path that leaves
 // the field slightly still gets a score.

@@ -6,6 +6,7 @@
 
 #include <Eigen/Cholesky>
 
+#include "safepath/plan/path_objective.hpp"
 #include "safepath/scenario/noise.hpp"
 
 namespace safepath::online {
@@ -23,7 +24,7 @@ PathPoints path_points(const plan::Path& path, double spacing_m) {
     return out;
   }
   out.length = at.back();
-  const int steps = out.length > 0 ? std::max(1, static_cast<int>(std::ceil(out.length / spacing_m - 1e-9))) : 0;
+  const int steps = out.length > 0 ? static_cast<int>(plan::segment_steps(out.length, spacing_m, 1e-9)) : 0;
   out.xy.resize(steps + 1, 2);
   out.weight = Eigen::VectorXd::Zero(steps + 1);
   std::size_t seg = 1;

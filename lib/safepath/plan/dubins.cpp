@@ -5,6 +5,7 @@
 #include <limits>
 
 #include "safepath/field/angles.hpp"
+#include "safepath/plan/path_objective.hpp"
 
 namespace safepath::plan {
 namespace {
@@ -202,7 +203,7 @@ Pose DubinsCurve::at(double s) const {
 
 std::vector<field::Point> sample_dubins(const DubinsCurve& curve, double spacing_m) {
   const double len = curve.length();
-  const long steps = std::max(1L, static_cast<long>(std::ceil(len / spacing_m)));
+  const long steps = segment_steps(len, spacing_m);
   std::vector<field::Point> pts;
   pts.reserve(steps + 1);
   curve.walk(steps, [&](double x, double y) {

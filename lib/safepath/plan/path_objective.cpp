@@ -19,7 +19,7 @@ PolylineIntegral PathObjective::polyline(const std::vector<field::Point>& path, 
     const field::Point a = path[i - 1], b = path[i];
     const double len = std::hypot(b.x - a.x, b.y - a.y);
     if (len == 0) continue;
-    const long steps = std::max(1L, static_cast<long>(std::ceil(len / spacing_m)));
+    const long steps = segment_steps(len, spacing_m);
     double prev = field.sample(a);
     double integral = 0;
     for (long k = 1; k <= steps; ++k) {

@@ -30,6 +30,20 @@
 
 namespace safepath::plan {
 
+// How many equal steps a segment (a straight piece, a Dubins curve) of length
+// length_m is cut into so that none is longer than spacing_m: ceil(length /
+// spacing), at least one (a zero-length segment is one step of length 0).
+// Every discretisation along a path takes its count from here: the integrals
+// below, the planners' collision checks (RRT*'s motion validator and segment
+// count, polyline_search_cost), sample_dubins, the metrics' length above a
+// threshold and the online survey's path points. `slack` is subtracted from
+// the ratio before rounding up, so a ratio a rounding error above a whole
+// number adds no step; only the online survey's path points use it (1e-9),
+// every other caller rounds the bare ratio.
+inline long segment_steps(double length_m, double spacing_m, double slack = 0.0) {
+  return std::max(1L, static_cast<long>(std::ceil(length_m / spacing_m - slack)));
+}
+
 // Throws io::InputError(name, ...) unless alpha is finite and >= 0.
 void check_alpha(double alpha, const std::string& name = "alpha");
 
@@ -58,12 +72,12 @@ class PathObjective {
     return length_m * (1.0 + alpha_ * c_sum / cells);
   }
 
-  // A Dubins curve's cost on `field`: ceil(length / spacing) equal steps
-  // (at least one), trapezoid with the end samples weighed one half.
+  // A Dubins curve's cost on `field`: segment_steps(length, spacing) equal
+  // steps, trapezoid with the end samples weighed one half.
   double curve(const DubinsCurve& c, const field::Field& field, double spacing_m) const {
     const double len = c.length();
     if (alpha_ == 0 || len == 0) return len;
-    const long steps = std::max(1L, static_cast<long>(std::ceil(len / spacing_m)));
+    const long steps = segment_steps(len, spacing_m);
     double sum = 0;
     long i = 0;
     c.walk(steps, [&](double x, double y) {
@@ -75,7 +89,7 @@ class PathObjective {
   }
 
   // A polyline's l, chi and max c on `field`: each segment split into
-  // ceil(len / spacing) equal steps (vertices are samples), pairwise
+  // segment_steps(len, spacing) equal steps (vertices are samples), pairwise
   // trapezoid on Field::sample (edge value held outside the field). Exact
   // for a field linear along the path. The caller checks the points.
   static PolylineIntegral polyline(const std::vector<field::Point>& path, const field::Field& field, double spacing_m);

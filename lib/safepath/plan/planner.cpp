@@ -63,7 +63,7 @@ double polyline_search_cost(const CostField& cost, const Path& path, double alph
   for (std::size_t i = 1; i < path.size(); ++i) {
     const field::Point a = path[i - 1], b = path[i];
     const double len = std::hypot(b.x - a.x, b.y - a.y);
-    const long steps = std::max(1L, static_cast<long>(std::ceil(len / spacing_m)));
+    const long steps = segment_steps(len, spacing_m);
     for (long k = 0; k < steps; ++k) {
       const double t = (static_cast<double>(k) + 0.5) / steps;
       if (cost.is_obstacle(f.col_of(a.x + t * (b.x - a.x)), f.row_of(a.y + t * (b.y - a.y))))

@@ -78,9 +78,9 @@ class RobustDubinsSpace : public ob::DubinsStateSpace {
     interpolate(from, to, t, state);
   }
   // Upstream undercounts on loops (it measures the SE2 chord); count along
-  // the curve instead.
+  // the curve instead (segment_steps, path_objective.hpp).
   unsigned int validSegmentCount(const ob::State* a, const ob::State* b) const override {
-    return std::max(1u, static_cast<unsigned int>(std::ceil(distance(a, b) / check_spacing_)));
+    return static_cast<unsigned int>(segment_steps(distance(a, b), check_spacing_));
   }
 
  protected:
@@ -134,7 +134,7 @@ class DubinsCurveValidator : public ob::MotionValidator {
   bool check(const ob::State* a, const ob::State* b, std::pair<ob::State*, double>* last_valid) const {
     const DubinsCurve c = dubins_shortest(pose_of(a), pose_of(b), rho_);
     const double len = c.length();
-    const long steps = std::max(1L, static_cast<long>(std::ceil(len / spacing_)));
+    const long steps = segment_steps(len, spacing_);
     long first_bad = -1, i = 0;
     c.walk(steps, [&](double x, double y) {
       if (cost_.is_blocked(x, y)) {
