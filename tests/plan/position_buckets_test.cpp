@@ -1,9 +1,9 @@
-// The sampling planners' neighbour search (plan/position_buckets.hpp) against
+// The sampling planners' neighbour search (plan/ompl/position_buckets.hpp) against
 // brute force, as OMPL tests its structures: the same neighbours at the same
 // distances for k-nearest and radius queries, before and after removals,
 // under the chord and under a distance that exceeds it (as a Dubins curve
 // does), with elements crowded into a few buckets and spread over the field.
-#include "safepath/plan/position_buckets.hpp"
+#include "safepath/plan/ompl/position_buckets.hpp"
 
 #include <gtest/gtest.h>
 

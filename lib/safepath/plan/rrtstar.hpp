@@ -1,7 +1,8 @@
 #pragma once
 // RRT* with Dubins curves (paper §RRT* with kinematic constraints): OMPL's
 // RRTstar on a Dubins state space bounded by the field, edge cost
-// l_d + alpha * chi along the Dubins curve. OMPL stays inside rrtstar.cpp.
+// l_d + alpha * chi along the Dubins curve. OMPL stays inside rrtstar.cpp and
+// its parts in plan/ompl/ (internal headers, not installed).
 #include <cstdint>
 #include <utility>
 #include <vector>

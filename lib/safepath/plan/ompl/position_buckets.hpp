@@ -1,9 +1,9 @@
 #pragma once
-// safepath: internal (RRT*'s neighbour structure; not installed)
+// safepath: internal (RRT*'s neighbour structure, behind neighbours.hpp; not installed)
 // Exact nearest neighbours of elements placed in the plane, under any
 // distance that is never shorter than the straight line between their
 // positions (a Dubins curve's length, say): the sampling planners' tree
-// search (rrtstar.cpp wraps it as OMPL's NearestNeighbors). Elements are kept
+// search (neighbours.hpp wraps it as OMPL's NearestNeighbors). Elements are kept
 // in square buckets over a field; a query visits rings of buckets outwards
 // and stops once no farther ring can hold anything closer, since a bucket
 // ring r away is at least (r - 1) bucket widths away in a straight line.
