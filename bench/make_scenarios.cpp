@@ -22,6 +22,7 @@
 #include "safepath/app/cli.hpp"
 #include "safepath/core/error.hpp"
 #include "safepath/core/text.hpp"
+#include "safepath/io/csv.hpp"
 #include "safepath/plan/cost_field.hpp"
 #include "safepath/scenario/generator.hpp"
 #include "safepath/scenario/real_field.hpp"
@@ -57,15 +58,16 @@ std::vector<std::string> real_recipes(const std::string& out, const std::string&
 }
 
 // What a planner meets in the field (docs/design.md §4.1, Real fields): the
-// share of cells above the obstacle threshold, before and after the 5 m
-// dilation, and the share of variance the survey's 5 m bins cannot hold.
+// share of cells above the planners' obstacle threshold, before and after
+// their dilation, and the share of variance the survey's 5 m bins cannot hold.
 std::string real_field_summary(const field::Field& f) {
-  const field::Field dilated = plan::dilate_disc(f, 5.0);
+  const field::Field dilated = plan::dilate_disc(f, plan::kDilationRadiusM);
   auto share = [](const field::Field& g) {
-    return std::count_if(g.values().begin(), g.values().end(), [](double v) { return v > 0.9; }) /
+    return std::count_if(g.values().begin(), g.values().end(), [](double v) { return v > plan::kObstacleThreshold; }) /
            static_cast<double>(g.size());
   };
-  return "obstacles (c > 0.9) " + io::fixed(100 * share(f), 1) + " %, dilated by 5 m " +
+  return "obstacles (c > " + io::format_number(plan::kObstacleThreshold) + ") " + io::fixed(100 * share(f), 1) +
+         " %, dilated by " + io::format_number(plan::kDilationRadiusM) + " m " +
          io::fixed(100 * share(dilated), 1) + " %; variance inside 5 m bins " +
          io::fixed(100 * field::sub_bin_variance_share(f, 5.0), 1) + " %; start " +
          io::fixed(dilated.sample(10, 10), 3) + ", goal " + io::fixed(dilated.sample(246, 246), 3) + " (dilated)";

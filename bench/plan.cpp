@@ -76,7 +76,7 @@ int main(int argc, char** argv) {
       "numbers when the status is not solved, the *_truth columns without --truth; a solved path whose\n"
       "metrics are not finite is an error (exit 2)."};
   std::string field_path, truth_path, planner = "astar", start_text, goal_text, out = "path.csv", metrics_out;
-  double alpha = 0.75, turning_radius = 0.0, dilation = 5.0, threshold = 0.9, range = 60.0, rewire = 6.0;
+  double alpha = 0.75, turning_radius = 0.0, dilation = plan::kDilationRadiusM, threshold = plan::kObstacleThreshold, range = 60.0, rewire = 6.0;
   double goal_radius = 5.0;
   std::uint64_t seed = 1;
   unsigned iterations = 5000;

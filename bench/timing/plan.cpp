@@ -41,7 +41,7 @@ const field::Field& synthetic_field() {
 }
 
 const plan::CostField& synthetic_cost() {
-  static const plan::CostField cf(synthetic_field(), 5.0, 0.9);
+  static const plan::CostField cf(synthetic_field(), plan::kDilationRadiusM, plan::kObstacleThreshold);
   return cf;
 }
 
@@ -52,7 +52,7 @@ const plan::Pose kGoal{246, 246, kPi / 4};
 void BM_CostField256(benchmark::State& state) {
   const field::Field& f = synthetic_field();
   for (auto _ : state) {
-    plan::CostField cf(f, 5.0, 0.9);
+    plan::CostField cf(f, plan::kDilationRadiusM, plan::kObstacleThreshold);
     benchmark::DoNotOptimize(cf.obstacle_mask().data());
   }
 }

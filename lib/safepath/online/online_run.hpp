@@ -14,6 +14,7 @@
 #include "safepath/online/belief.hpp"
 #include "safepath/online/path_posterior.hpp"
 #include "safepath/online/stopping_rule.hpp"
+#include "safepath/plan/cost_field.hpp"
 #include "safepath/plan/path.hpp"
 #include "safepath/survey/online_survey.hpp"
 
@@ -24,8 +25,8 @@ struct OnlineOptions {
   std::string kernel = "matern3";
   survey::SurveyConfig survey;  // its seed is the run's (sensor noise)
   gp::GpModelOptions gp;        // its seed is set to the run's (refit halves)
-  double dilation_m = 5.0;           // the planners' (§4.4)
-  double obstacle_threshold = 0.9;   // the planners' (§4.4)
+  double dilation_m = plan::kDilationRadiusM;            // the planners' (§4.4)
+  double obstacle_threshold = plan::kObstacleThreshold;  // the planners' (§4.4)
   PosteriorOptions posterior;        // alpha, draws; its seed is derived per leg from the run's
   StoppingRule rule;
   // Obey the rule when the strategy says it stops (StrategyInfo::stops); false

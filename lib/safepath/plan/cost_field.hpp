@@ -10,11 +10,18 @@
 
 namespace safepath::plan {
 
+// The planners' defaults, the paper's (§A*): complexity dilated by 5 m, and
+// dilated complexity above 0.9 is an obstacle. Every default in the library
+// and the drivers that means "as the planners" is these.
+inline constexpr double kDilationRadiusM = 5.0;
+inline constexpr double kObstacleThreshold = 0.9;
+
 class CostField {
  public:
   // Throws io::InputError for values outside [0,1] or NaN, a negative or
   // non-finite radius, or a threshold outside [0,1].
-  CostField(const field::Field& complexity, double dilation_radius_m = 5.0, double obstacle_threshold = 0.9);
+  CostField(const field::Field& complexity, double dilation_radius_m = kDilationRadiusM,
+            double obstacle_threshold = kObstacleThreshold);
 
   // Dilated complexity, same grid as the input.
   const field::Field& dilated() const { return dilated_; }
@@ -37,8 +44,8 @@ class CostField {
 };
 
 // The API name the path study uses.
-inline CostField cost_field(const field::Field& complexity, double dilation_radius_m = 5.0,
-                            double obstacle_threshold = 0.9) {
+inline CostField cost_field(const field::Field& complexity, double dilation_radius_m = kDilationRadiusM,
+                            double obstacle_threshold = kObstacleThreshold) {
   return CostField(complexity, dilation_radius_m, obstacle_threshold);
 }
 

@@ -8,6 +8,7 @@
 
 #include "safepath/core/atomic_file.hpp"
 #include "safepath/io/csv.hpp"
+#include "safepath/plan/cost_field.hpp"
 #include "safepath/plan/planner.hpp"
 #include "safepath/scenario/family.hpp"
 #include "safepath/study/analysis/claims.hpp"
@@ -381,8 +382,10 @@ void write_report(const std::string& dir) {
 
   r.heading(2, "13. An online survey that stops when the safe path is known (beyond the paper)");
   r.text("The paper surveys the whole field with the lawnmower and then plans. Here the AUV is steered online "
-         "(docs/design.md §4.11): after every leg the GP is updated, A* plans on its mean (α = 0.75, dilated 5 m, "
-         "obstacles above 0.9), and the survey stops once the plan's posterior probability of entering an obstacle "
+         "(docs/design.md §4.11): after every leg the GP is updated, A* plans on its mean (α = 0.75, dilated " +
+         io::format_number(plan::kDilationRadiusM) + " m, obstacles above " +
+         io::format_number(plan::kObstacleThreshold) +
+         "), and the survey stops once the plan's posterior probability of entering an obstacle "
          "within the dilation radius is below ε and its relative cost spread is below δ (joint posterior draws "
          "along the plan's corridor). `variance` flies the leg whose sonar swath holds the most posterior variance per "
          "metre flown, the classic informative-path-planning baseline; `path_aware` the leg whose swath holds the most "

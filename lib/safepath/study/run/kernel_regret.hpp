@@ -56,8 +56,8 @@ struct RegretConfig {
   unsigned rrt_iterations = 5000;
   double vessel_length_m = 6.0;
   double switch_distance_m = 0.0;  // LOS acceptance distance (vessel/guidance.hpp)
-  double dilation_m = 5.0;
-  double obstacle_threshold = 0.9;
+  double dilation_m = plan::kDilationRadiusM;
+  double obstacle_threshold = plan::kObstacleThreshold;
 };
 
 // The checkpoints of a survey with last_turn turns: `turns` (each in

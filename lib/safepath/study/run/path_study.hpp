@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "safepath/core/sweep.hpp"
+#include "safepath/plan/cost_field.hpp"
 #include "safepath/scenario/family.hpp"
 #include "safepath/scenario/scenario.hpp"
 #include "safepath/survey/lawnmower.hpp"
@@ -29,7 +30,7 @@ struct PathStudyConfig {
   unsigned rrt_iterations = 5000;
   double vessel_length_m = 6.0;
   double switch_distance_m = 0.0;  // LOS acceptance distance R (vessel/guidance.hpp)
-  double dilation_m = 5.0;         // disc the GP field is dilated by before planning (0 = raw field)
+  double dilation_m = plan::kDilationRadiusM;  // disc the GP field is dilated by before planning (0 = raw field)
   // The sensitivity of the executed-vs-planned comparison (docs/design.md §4.5):
   // at sensitivity_alpha, every hull length x acceptance distance, plus one
   // run per sensitivity_dilations entry at the main hull and R. Empty lengths
