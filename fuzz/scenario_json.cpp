@@ -43,7 +43,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   try {
     const scenario::Scenario s = scenario::parse_scenario_json(text, scratch_dir() + "/fuzz.json");
     if (!s.truth.contains(s.start.x, s.start.y) || !s.truth.contains(s.goal.x, s.goal.y)) std::abort();
-    if (!std::isfinite(s.start.heading_rad) || !std::isfinite(s.goal.heading_rad)) std::abort();
+    if (!std::isfinite(s.start.heading) || !std::isfinite(s.goal.heading)) std::abort();
     if (!s.settings.is_object()) std::abort();
   } catch (const io::InputError&) {
   }

@@ -25,7 +25,7 @@ int main() try {
   const Eigen::VectorXd mean = model.predict_grid_mean(
       {predicted.cols(), predicted.rows(), predicted.cell_size(), predicted.x0(), predicted.y0()});
   for (Eigen::Index i = 0; i < mean.size(); ++i) predicted.values()[i] = mean[i];
-  const plan::Pose start{s.start.x, s.start.y, s.start.heading_rad}, goal{s.goal.x, s.goal.y, s.goal.heading_rad};
+  const plan::Pose start = s.start, goal = s.goal;
   const plan::PlanResult path = plan::plan_astar(plan::CostField(predicted), start, goal, {0.75});
   std::printf("%s: %d observations, path of %zu points, cost %.3f (%s)\n", s.id.c_str(),
               static_cast<int>(survey.observations().y.size()), path.path.size(), path.cost,

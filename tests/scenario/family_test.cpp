@@ -74,8 +74,8 @@ TEST(Families, EveryRealisationIsASafePathProblemForTheGridPlanner) {
       const Scenario s = load_study_field(std::string(1, info.id), r, SAFEPATH_SCENARIO_DIR);
       EXPECT_TRUE(is_safe_path_problem(s.truth)) << info.id << " #" << r;
       const plan::CostField cost = plan::cost_field(s.truth);
-      const plan::PlanResult result = plan::plan_astar(cost, {s.start.x, s.start.y, s.start.heading_rad},
-                                                       {s.goal.x, s.goal.y, s.goal.heading_rad});
+      const plan::PlanResult result = plan::plan_astar(cost, {s.start.x, s.start.y, s.start.heading},
+                                                       {s.goal.x, s.goal.y, s.goal.heading});
       EXPECT_EQ(result.status, plan::PlanStatus::Solved) << info.id << " #" << r << ": A* finds no path on the truth";
     }
 }

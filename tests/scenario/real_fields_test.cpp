@@ -93,8 +93,8 @@ TEST(RealFields, AreSafePathProblemsBetweenTheDefaultStartAndGoal) {
     for (double t = 0; t <= 1; t += 1e-3)
       blocked |= cost.is_blocked(s.start.x + t * (s.goal.x - s.start.x), s.start.y + t * (s.goal.y - s.start.y));
     EXPECT_TRUE(blocked) << "the straight line misses every obstacle";
-    const auto result = plan::plan_astar(cost, {s.start.x, s.start.y, s.start.heading_rad},
-                                         {s.goal.x, s.goal.y, s.goal.heading_rad});
+    const auto result = plan::plan_astar(cost, {s.start.x, s.start.y, s.start.heading},
+                                         {s.goal.x, s.goal.y, s.goal.heading});
     EXPECT_EQ(result.status, plan::PlanStatus::Solved);
   }
 }

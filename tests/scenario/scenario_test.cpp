@@ -99,7 +99,7 @@ TEST(ScenarioFiles, BuiltinsLoadWithDefaultCornersAndHeadings) {
   EXPECT_DOUBLE_EQ(s.start.y, 10);
   EXPECT_DOUBLE_EQ(s.goal.x, 246);
   EXPECT_DOUBLE_EQ(s.goal.y, 246);
-  EXPECT_NEAR(s.start.heading_rad, std::atan(1.0), 1e-9);
+  EXPECT_NEAR(s.start.heading, std::atan(1.0), 1e-9);
 }
 
 TEST(ScenarioFiles, AUserAscIsAScenario) {
@@ -143,7 +143,7 @@ TEST(ScenarioFiles, JsonOverridesStartGoalAndKeepsSettings) {
   const Scenario s = load_scenario(dir.file("s.json"));
   EXPECT_EQ(s.name, "test");
   EXPECT_DOUBLE_EQ(s.start.y, 6);
-  EXPECT_NEAR(s.start.heading_rad, std::acos(-1.0) / 2, 1e-12);
+  EXPECT_NEAR(s.start.heading, std::acos(-1.0) / 2, 1e-12);
   EXPECT_DOUBLE_EQ(s.goal.x, 40);
   EXPECT_EQ(s.settings["lane_spacing_m"].get<double>(), 4);
 }

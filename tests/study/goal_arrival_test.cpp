@@ -84,7 +84,7 @@ TEST(GoalArrival, EveryPlannersRunOnTheTruthOfBAndEEndsWithoutOvershoot) {
   for (const char* id : {"b", "e"}) {
     const scenario::Scenario sc = scenario::load_scenario(id, SAFEPATH_SCENARIO_DIR);
     const plan::CostField cost = plan::cost_field(sc.truth);
-    const plan::Pose start{sc.start.x, sc.start.y, sc.start.heading_rad}, goal{sc.goal.x, sc.goal.y, sc.goal.heading_rad};
+    const plan::Pose start = sc.start, goal = sc.goal;
     for (const char* planner : {"astar", "rrtstar"}) {
       const plan::PlanResult p = plan::plan_path(planner, cost, start, goal, 0.75, settings);
       ASSERT_EQ(p.status, plan::PlanStatus::Solved) << id << " " << planner;

@@ -38,8 +38,8 @@ Pose read_pose(const nlohmann::json& j, const std::string& file, const std::stri
   Pose p;
   p.x = number_at(j, file, "x", key + ".x");
   p.y = number_at(j, file, "y", key + ".y");
-  p.heading_rad = j.contains("heading_deg") ? radians(number_at(j, file, "heading_deg", key + ".heading_deg")) : 0.0;
-  if (!std::isfinite(p.heading_rad)) throw InputError(file, key + ".heading_deg", "a finite angle in degrees");
+  p.heading = j.contains("heading_deg") ? radians(number_at(j, file, "heading_deg", key + ".heading_deg")) : 0.0;
+  if (!std::isfinite(p.heading)) throw InputError(file, key + ".heading_deg", "a finite angle in degrees");
   if (!grid.contains(p.x, p.y))
     throw InputError(file, key, "a position inside the field [" + std::to_string(grid.x0()) + ", " +
                                     std::to_string(grid.x0() + grid.width()) + "] × [" + std::to_string(grid.y0()) +
@@ -138,7 +138,7 @@ Scenario parse_scenario_json(const std::string& text, const std::string& spec) {
 
 nlohmann::json scenario_json(const Scenario& s, const std::string& grid_file_name) {
   auto pose = [](const Pose& p) {
-    return nlohmann::json{{"x", p.x}, {"y", p.y}, {"heading_deg", std::round(degrees(p.heading_rad) * 1e6) / 1e6}};
+    return nlohmann::json{{"x", p.x}, {"y", p.y}, {"heading_deg", std::round(degrees(p.heading) * 1e6) / 1e6}};
   };
   return {{"id", s.id}, {"name", s.name}, {"grid", grid_file_name},
           {"start", pose(s.start)}, {"goal", pose(s.goal)}, {"settings", s.settings}};

@@ -8,14 +8,9 @@
 #include <nlohmann/json.hpp>
 
 #include "safepath/field/field.hpp"
+#include "safepath/scenario/pose.hpp"
 
 namespace safepath::scenario {
-
-struct Pose {
-  double x = 0.0;
-  double y = 0.0;
-  double heading_rad = 0.0;  // mathematical convention: 0 = east, counter-clockwise
-};
 
 struct Scenario {
   std::string id;          // 'a'..'f' (a family), or the file's stem for user scenarios

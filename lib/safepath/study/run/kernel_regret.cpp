@@ -25,8 +25,6 @@ std::string list_of(const std::vector<double>& v) {
   return s;
 }
 
-plan::Pose pose(const scenario::Pose& p) { return {p.x, p.y, p.heading_rad}; }
-
 // The predicted field as the planners take it: a complexity in [0, 1].
 field::Field clamped(const field::Field& predicted) {
   field::Field f = predicted;
@@ -102,7 +100,7 @@ RegretScorer::RegretScorer(const scenario::Scenario& scenario, const RegretConfi
     for (double a : config.alphas) {
       plan::PlanResult r;
       try {
-        r = plan_path(p, truth_cost_, pose(scenario.start), pose(scenario.goal), a, settings);
+        r = plan_path(p, truth_cost_, scenario.start, scenario.goal, a, settings);
       } catch (const io::InputError&) {
         r.status = plan::PlanStatus::NoPath;  // the truth itself blocks the start or goal: no oracle, no regret
       }
@@ -120,7 +118,7 @@ std::string RegretScorer::rows(const std::string& prefix, const field::Field& pr
   const field::Field& truth = scenario_.truth;
   const field::Field model = clamped(predicted);
   const plan::CostField model_cost = plan::cost_field(model, config_.dilation_m, config_.obstacle_threshold);
-  const plan::Pose start = pose(scenario_.start), goal = pose(scenario_.goal);
+  const plan::Pose start = scenario_.start, goal = scenario_.goal;
   const PlannerSettings settings{turning_radius_, config_.rrt_iterations, seed_};
   std::ostringstream out;
   for (const Oracle& o : oracles_) {

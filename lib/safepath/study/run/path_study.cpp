@@ -141,8 +141,7 @@ void run_plan_unit(const PlanUnit& u, const PathStudyConfig& cfg, const io::Unit
   const scenario::Scenario& sc = *u.field->scenario;
   const field::Field gp_field = field::read_asc(u.field->path);
   const plan::CostField cost = plan::cost_field(gp_field, u.dilation_m);
-  const plan::Pose start{sc.start.x, sc.start.y, sc.start.heading_rad};
-  const plan::Pose goal{sc.goal.x, sc.goal.y, sc.goal.heading_rad};
+  const plan::Pose start = sc.start, goal = sc.goal;
   const std::string where = sc.id + "/" + u.planner + "/alpha " + alpha_label(u.alpha);
   plan::PlanResult planned;
   try {

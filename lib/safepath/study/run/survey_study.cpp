@@ -27,8 +27,6 @@ namespace {
 
 constexpr double kNan = std::numeric_limits<double>::quiet_NaN();
 
-plan::Pose pose(const scenario::Pose& p) { return {p.x, p.y, p.heading_rad}; }
-
 struct Unit {
   const scenario::Scenario* field;
   std::uint64_t seed;
@@ -55,7 +53,7 @@ void check_config(const SurveyStudyConfig& c) {
 // The unit's rows: one per leg, and its track.
 void run_unit(const Unit& u, const SurveyStudyConfig& cfg, const io::UnitStore& store) {
   const scenario::Scenario& s = *u.field;
-  const plan::Pose start = pose(s.start), goal = pose(s.goal);
+  const plan::Pose start = s.start, goal = s.goal;
   online::OnlineOptions o;
   o.strategy = u.strategy;
   o.kernel = u.kernel;
