@@ -29,7 +29,7 @@ if(SAFEPATH_WERROR)
   list(APPEND SAFEPATH_WARNINGS -Werror)
 endif()
 # GCC 12's -Wmaybe-uninitialized misfires inside libstdc++'s <regex> and
-# std::function under -fsanitize=address (tests/io/manifest_test.cpp failed
+# std::function under -fsanitize=address (tests/unit/app/manifest_test.cpp failed
 # the ASan -Werror build); the Release build keeps the warning.
 if(SAFEPATH_SANITIZE AND CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
   list(APPEND SAFEPATH_WARNINGS -Wno-maybe-uninitialized)

@@ -29,7 +29,7 @@ namespace fs = std::filesystem;
 
 // Timing sidecars hold wall times, which legitimately differ between runs; so
 // do the OMPL benchmark logs, which carry paths_timing.csv's times beside
-// paths.csv's values (tests/study/ompl_log_test.cpp checks them against both).
+// paths.csv's values (tests/cli/ompl_log_cli_test.cpp checks them against both).
 bool is_timing(const std::string& relative) {
   return relative.find("timing") != std::string::npos || relative.rfind("ompl/", 0) == 0;
 }

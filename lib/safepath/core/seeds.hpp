@@ -4,7 +4,7 @@
 // random streams inside the unit are these functions of it, so a unit's
 // results depend on its seed alone, never on which thread or shard ran it.
 // The formulas are frozen: saved units, the committed scenarios and the
-// paper's numbers were made with them (tests/core/seeds_test.cpp pins them).
+// paper's numbers were made with them (tests/unit/core/seeds_test.cpp pins them).
 #include <cstdint>
 
 #include "safepath/core/hash.hpp"

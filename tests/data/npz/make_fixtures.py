@@ -1,4 +1,4 @@
-"""Writes the .npz fixtures of tests/io/npz_test.cpp and the bad-input catalogue.
+"""Writes the .npz fixtures of tests/unit/io/npz_test.cpp and the bad-input catalogue.
 
 Run once with Debian's NumPy: /usr/bin/python3 tests/data/npz/make_fixtures.py
 (from the repository root). The values are what the tests expect back.

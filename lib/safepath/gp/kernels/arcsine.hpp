@@ -6,7 +6,7 @@
 // 1 - s^2 formed from a rounded s keeps few correct digits; the caller passes
 // c computed without that cancellation, and the angle comes from whichever of
 // s and c is small, so the result is as accurate as its inputs (within a few
-// ulp, tests/gp/arcsine_test.cpp). Branch-free and inline, so a loop over
+// ulp, tests/unit/gp/arcsine_test.cpp). Branch-free and inline, so a loop over
 // point pairs vectorises (nn.cpp is compiled for that), where std::asin,
 // most of that kernel's former cost, is a call per pair.
 #include <cmath>
