@@ -8,9 +8,6 @@
 #include <filesystem>
 #include <vector>
 
-#include "safepath/field/esri_ascii.hpp"
-#include "safepath/plan/astar.hpp"
-#include "safepath/plan/cost_field.hpp"
 #include "safepath/scenario/scenario.hpp"
 #include "support/temp_dir.hpp"
 
@@ -19,9 +16,6 @@ namespace {
 
 namespace fs = std::filesystem;
 using safepath::testing::slurp;
-
-const std::string kRealDir = std::string(SAFEPATH_SCENARIO_DIR) + "/real";
-const std::vector<std::string> kRealFields = {"jacksboro", "vancouver", "volcano"};
 
 TEST(MakeScenariosTool, SkipsAnUninstalledPackageWithOneLine) {
   safepath::testing::TempDir dir;

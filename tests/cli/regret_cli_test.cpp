@@ -27,19 +27,6 @@ using safepath::testing::run_tool;
 using safepath::testing::slurp;
 using safepath::testing::TempDir;
 
-struct Parsed {
-  std::vector<std::vector<std::string>> rows;
-  std::size_t col(const char* name) const {
-    const std::string h = RegretScorer::header();
-    std::stringstream ss(h);
-    std::string c;
-    for (std::size_t i = 0; std::getline(ss, c, ','); ++i)
-      if (c == name) return i;
-    ADD_FAILURE() << name;
-    return 0;
-  }
-};
-
 using test::tiny_field;
 
 std::string args(const std::string& field, const std::string& out) {
