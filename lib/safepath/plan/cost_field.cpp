@@ -7,15 +7,8 @@
 
 #include "safepath/io/csv.hpp"
 #include "safepath/core/error.hpp"
-#include "safepath/scenario/generator.hpp"
 
 namespace safepath::plan {
-
-// The scenario generator keeps a realisation only if it is a safe-path
-// problem for these defaults; it sits below plan and cannot name them, so
-// its copies are held to them here.
-static_assert(scenario::kAcceptDilationM == kDilationRadiusM && scenario::kAcceptObstacleLevel == kObstacleThreshold,
-              "scenario/generator.hpp accepts realisations for the planners' defaults (cost_field.hpp)");
 
 namespace {
 

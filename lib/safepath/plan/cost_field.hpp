@@ -7,14 +7,15 @@
 #include <vector>
 
 #include "safepath/field/field.hpp"
+#include "safepath/field/obstacles.hpp"
 
 namespace safepath::plan {
 
-// The planners' defaults, the paper's (§A*): complexity dilated by 5 m, and
-// dilated complexity above 0.9 is an obstacle. Every default in the library
-// and the drivers that means "as the planners" is these.
-inline constexpr double kDilationRadiusM = 5.0;
-inline constexpr double kObstacleThreshold = 0.9;
+// The planners' defaults, the paper's (field/obstacles.hpp): complexity
+// dilated by 5 m, and dilated complexity above 0.9 is an obstacle. Every
+// default in the library and the drivers that means "as the planners" is these.
+using field::kDilationRadiusM;
+using field::kObstacleThreshold;
 
 class CostField {
  public:

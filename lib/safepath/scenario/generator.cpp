@@ -251,16 +251,16 @@ bool is_safe_path_problem(const field::Field& f, double inset) {
   // Cells the planners cannot enter: at or above the obstacle level, or
   // within the dilation of one (plan/cost_field.hpp's defaults).
   const int cols = f.cols(), rows = f.rows();
-  const int reach = static_cast<int>(std::ceil(kAcceptDilationM / f.cell_size()));
+  const int reach = static_cast<int>(std::ceil(field::kDilationRadiusM / f.cell_size()));
   std::vector<char> blocked(static_cast<std::size_t>(cols) * static_cast<std::size_t>(rows), 0);
   for (int r = 0; r < rows; ++r)
     for (int c = 0; c < cols; ++c) {
-      if (f.at(c, r) < kAcceptObstacleLevel) continue;
+      if (f.at(c, r) < field::kObstacleThreshold) continue;
       for (int dr = -reach; dr <= reach; ++dr)
         for (int dc = -reach; dc <= reach; ++dc) {
           const int cc = c + dc, rr = r + dr;
           if (cc < 0 || rr < 0 || cc >= cols || rr >= rows) continue;
-          if (std::hypot(dc, dr) * f.cell_size() > kAcceptDilationM) continue;
+          if (std::hypot(dc, dr) * f.cell_size() > field::kDilationRadiusM) continue;
           blocked[static_cast<std::size_t>(rr) * cols + cc] = 1;
         }
     }

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "safepath/field/field.hpp"
+#include "safepath/field/obstacles.hpp"
 
 namespace safepath::scenario {
 
@@ -28,11 +29,9 @@ struct BuiltinScenario {
 // draw that is no safe-path problem is drawn again, at most this often.
 inline constexpr int kMaxDrawAttempts = 64;
 // A drawn realisation is kept only if it is a safe-path problem for the
-// planners' defaults (plan/cost_field.hpp): start and goal, `inset` metres in
-// from opposite corners, joined by cells below this level and outside this
-// dilation of any cell at or above it.
-inline constexpr double kAcceptObstacleLevel = 0.9;
-inline constexpr double kAcceptDilationM = 5.0;
+// planners' defaults (field/obstacles.hpp): start and goal, `inset` metres in
+// from opposite corners, joined by cells below field::kObstacleThreshold and
+// outside field::kDilationRadiusM of any cell at or above it.
 
 const std::vector<BuiltinScenario>& builtin_scenarios();
 const BuiltinScenario& builtin_scenario(char id);
@@ -53,7 +52,7 @@ field::Field generate_realisation(char id, std::uint64_t realisation, int cols =
 std::uint64_t realisation_seed(char id, std::uint64_t realisation, int attempt);
 
 // Whether start and goal (`inset` m in from the south-west and north-east
-// corners) are joined by a path of free cells (see kAcceptObstacleLevel).
+// corners) are joined by a path of free cells (see field/obstacles.hpp).
 bool is_safe_path_problem(const field::Field& f, double inset = 10.0);
 
 }  // namespace safepath::scenario

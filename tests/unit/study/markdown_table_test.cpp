@@ -27,10 +27,10 @@ TEST(MarkdownTable, EmptyTableIsHeaderAndRule) {
   EXPECT_EQ(t.str(), "| a | b | c |\n|---|---|---|\n");
 }
 
-TEST(MarkdownTable, Alignments) {
-  MarkdownTable t({"kernel", "RMSE", "note"}, {Align::Left, Align::Right, Align::Default});
+TEST(MarkdownTable, AnEmptyCellIsTwoSpaces) {
+  MarkdownTable t({"kernel", "RMSE", "note"});
   t.row({"se", "0.1", ""});
-  EXPECT_EQ(t.str(), "| kernel | RMSE | note |\n|:---|---:|---|\n| se | 0.1 |  |\n");
+  EXPECT_EQ(t.str(), "| kernel | RMSE | note |\n|---|---|---|\n| se | 0.1 |  |\n");
 }
 
 TEST(MarkdownTable, PipesInCellsAreEscaped) {
@@ -44,7 +44,6 @@ TEST(MarkdownTable, RowsOfAnotherWidthAreRefused) {
   MarkdownTable t({"a", "b"});
   EXPECT_THROW(t.row({"1"}), std::logic_error);
   EXPECT_THROW(t.row({"1", "2", "3"}), std::logic_error);
-  EXPECT_THROW(MarkdownTable({"a"}, {Align::Left, Align::Right}), std::logic_error);
 }
 
 }  // namespace

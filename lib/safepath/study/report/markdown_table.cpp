@@ -15,11 +15,7 @@ std::string line(const std::vector<std::string>& cells) {
 
 }  // namespace
 
-MarkdownTable::MarkdownTable(std::vector<std::string> header, std::vector<Align> align)
-    : header_(std::move(header)), align_(std::move(align)) {
-  if (align_.empty()) align_.assign(header_.size(), Align::Default);
-  if (align_.size() != header_.size()) throw std::logic_error("markdown table: one alignment per column");
-}
+MarkdownTable::MarkdownTable(std::vector<std::string> header) : header_(std::move(header)) {}
 
 void MarkdownTable::row(const std::vector<std::string>& cells) {
   if (cells.size() != header_.size()) throw std::logic_error("markdown table: a row of the header's width");
@@ -28,7 +24,7 @@ void MarkdownTable::row(const std::vector<std::string>& cells) {
 
 std::string MarkdownTable::str() const {
   std::string rule = "|";
-  for (Align a : align_) rule += a == Align::Left ? ":---|" : a == Align::Right ? "---:|" : "---|";
+  for (std::size_t i = 0; i < header_.size(); ++i) rule += "---|";
   return line(header_) + rule + "\n" + lines_;
 }
 

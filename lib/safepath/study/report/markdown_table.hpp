@@ -8,13 +8,11 @@
 
 namespace safepath::study {
 
-// A column's alignment row cell: "---" (the renderer's default), ":---", "---:".
-enum class Align { Default, Left, Right };
-
 class MarkdownTable {
  public:
-  // No alignments: every column Default (all of the suite's tables today).
-  explicit MarkdownTable(std::vector<std::string> header, std::vector<Align> align = {});
+  // The alignment line is "|---|" per column (the renderer's default) for
+  // every table of the suite.
+  explicit MarkdownTable(std::vector<std::string> header);
   // A row of the header's width; another width is the caller's bug (std::logic_error).
   void row(const std::vector<std::string>& cells);
   bool empty() const { return lines_.empty(); }
@@ -23,7 +21,6 @@ class MarkdownTable {
 
  private:
   std::vector<std::string> header_;
-  std::vector<Align> align_;
   std::string lines_;
 };
 
