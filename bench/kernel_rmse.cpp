@@ -72,6 +72,10 @@ int main(int argc, char** argv) {
                  "Grid prediction: kernel (each kernel's own: the local GP on 10 neighbours for nn, kernels.def) or "
                  "exact (the exact GP for every kernel)")
       ->capture_default_str();
+  app.add_option("--max-estimation-points", cfg.max_estimation_points,
+                 "Each re-estimation on at most N points of its random half (0 = the whole half, the paper's); "
+                 "every point is still conditioned on")
+      ->check(io::whole_at_least(0))->capture_default_str();
   app.add_option("--lane-spacing", cfg.survey.lane_spacing_m, "Distance between survey legs, m")->check(io::positive())->capture_default_str();
   app.add_option("--snapshot-turn", cfg.snapshot_turn, "Save the predicted field after this turn")->check(io::whole_at_least(1))->capture_default_str();
   app.add_option("--snapshot-kernels", snapshot_text, "Kernels whose predicted fields are saved, as --kernels")

@@ -10,7 +10,11 @@ every sample), per scenario and kernel.
 A method is ID|LABEL|DIR: the CSVs name it by ID, the table by LABEL; the
 verdicts compare the last --method with the exact GP. Each
 DIR holds a kernel_rmse run (kernel_rmse.csv, kernel_rmse_timing.csv).
-Only the seeds of the first --method enter, for every method alike. Writes a
+Only the seeds of the first --method enter, for every method alike.
+A --sensitivity is ID|LABEL|DIR|OF: a rerun of method OF on some of its pairs
+with one setting changed (LABEL says which); the table then shows, per pair it
+holds, both runs' final and mean RMSE and GP seconds, and whether each verdict
+against the exact GP comes out the same. Writes a
 long CSV of RMSE vs turn (for scripts/plot_vecchia_rmse.gp), a CSV of final
 RMSE against GP seconds per unit (scripts/plot_vecchia_cost.gp) and a
 markdown table with the verdicts; each file under a temporary name, then
@@ -76,11 +80,50 @@ def ranking(curves, kernels, scenario):
     return sorted(kernels, key=lambda k: curves[k])
 
 
+def sensitivity_section(spec, labels, seeds, data, final):
+    """Markdown lines: method OF beside its rerun with one setting changed."""
+    parts = spec.split("|")
+    if len(parts) != 4 or not parts[0].isidentifier() or parts[3] not in labels or parts[3] == EXACT:
+        fail("--sensitivity", spec, "ID|LABEL|DIR|OF (OF one of the --method IDs: " +
+             ", ".join(m for m in labels if m != EXACT) + ")")
+    sid, label, directory, of = parts
+    curves, seconds, _ = load(directory, seeds)
+    pairs = sorted(p for p in curves if (p[0], p[1], of) in final)
+    if not pairs:
+        fail(directory, "scenario, kernel pairs", f"some in common with {of}")
+    md = [f"**Sensitivity: {labels[of]}, {label}** (seeds: {', '.join(sorted(seeds, key=int))}). The same runs "
+          "with that one setting changed, on the pairs below; the verdicts are those of the table above against "
+          f"{labels[EXACT]}.", "",
+          f"| scenario | kernel | final RMSE, {labels[of]} | final RMSE, {label} | mean RMSE, {labels[of]} | "
+          f"mean RMSE, {label} | GP s, {labels[of]} | GP s, {label} | beats exact at the end, both | "
+          "lower over the survey, both |", "|---" * 10 + "|"]
+    same_final = same_area = 0
+    for s, k in pairs:
+        runs = {m: data[m][0][(s, k)] for m in (EXACT, of)}
+        runs[sid] = curves[(s, k)]
+        common = sorted(set.intersection(*(set(c) for c in runs.values())))
+        last = common[-1]
+        fin = {m: c[last][0] for m, c in runs.items()}
+        mean = {m: statistics.fmean(c[t][0] for t in common) for m, c in runs.items()}
+        c1, c2 = gp_seconds(data[of][1].get((s, k), []), last), gp_seconds(seconds.get((s, k), []), last)
+        sf = (fin[of] < fin[EXACT]) == (fin[sid] < fin[EXACT])
+        sa = (mean[of] < mean[EXACT]) == (mean[sid] < mean[EXACT])
+        same_final += sf
+        same_area += sa
+        md.append(f"| {s} | {k} | {fin[of]:.4g} | {fin[sid]:.4g} | {mean[of]:.4g} | {mean[sid]:.4g} | "
+                  f"{c1:.1f} | {c2:.1f} | {'same' if sf else 'differs'} | {'same' if sa else 'differs'} |")
+    md += ["", f"Of {len(pairs)} pairs, the final-turn verdict is the same in {same_final} and the whole-survey "
+           f"verdict in {same_area}."]
+    return md
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--exact", required=True, help="folder of the paper's kernel study (exact GP on bins)")
     ap.add_argument("--exact-label", default="exact GP, 5 m bins", help="its name in the table")
     ap.add_argument("--method", action="append", required=True, help="ID|LABEL|DIR of a Vecchia kernel study")
+    ap.add_argument("--sensitivity", action="append", default=[],
+                    help="ID|LABEL|DIR|OF: method OF rerun with one setting changed, on some of its pairs")
     ap.add_argument("--rmse", required=True)
     ap.add_argument("--cost", required=True)
     ap.add_argument("--table", required=True)
@@ -153,6 +196,9 @@ def main():
                   f" | {'yes' if sr else 'no'} | {'yes' if sb else 'no'} |")
     md += ["", f"The kernel ranking by mean RMSE (best first) is the same for {labels[raw]} as for {labels[EXACT]} in "
            f"{same_rank} of {len(scenarios)} scenarios; the best kernel is the same in {same_best} of {len(scenarios)}."]
+
+    for spec in a.sensitivity:
+        md += [""] + sensitivity_section(spec, labels, seeds, data, final)
 
     for path, text in ((a.rmse, "\n".join(rmse_lines) + "\n"), (a.cost, "\n".join(cost_lines) + "\n"),
                        (a.table, "\n".join(md) + "\n")):

@@ -110,6 +110,30 @@ TEST(VecchiaTable, ComparesTheStudiesAndNamesAMissingOne) {
   EXPECT_NE(md.find(" of 2 scenario-kernel pairs"), std::string::npos) << md;
   const io::TextTable cost = io::read_text_csv(dir.file("c.csv"));
   EXPECT_EQ(cost.rows.size(), 4u);  // 2 kernels x 2 methods
+  // The same study estimated on at most 40 points of each half: other
+  // hyperparameters, units under another key, and the sensitivity table
+  // setting the two runs side by side.
+  const std::string capped = dir.file("capped");
+  ASSERT_EQ(run_tool("kernel_rmse", common + "--eval-every 3 --inference vecchia --raw-samples --max-estimation-points 40 --out " +
+                                        capped + " --tables " + capped, dir)
+                .exit_code,
+            0);
+  const io::TextTable whole = io::read_text_csv(raw + "/kernel_rmse.csv"), few = io::read_text_csv(capped + "/kernel_rmse.csv");
+  ASSERT_EQ(whole.rows.size(), few.rows.size());
+  EXPECT_NE(whole.rows.back(), few.rows.back());
+  r = run_command("/usr/bin/python3 " + script + " --exact " + exact + " --method 'vecchia_raw|Vecchia, every sample|" + capped +
+                      "' --sensitivity 'vecchia_raw_half|on the whole half|" + raw + "|vecchia_raw'" + outputs,
+                  dir, "sensitivity");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const std::string with_sensitivity = slurp(dir.file("v.md"));
+  EXPECT_NE(with_sensitivity.find("**Sensitivity: Vecchia, every sample, on the whole half**"), std::string::npos)
+      << with_sensitivity;
+  EXPECT_NE(with_sensitivity.find("Of 2 pairs, the final-turn verdict is the same in"), std::string::npos) << with_sensitivity;
+  r = run_command("/usr/bin/python3 " + script + " --exact " + exact + " --method 'vecchia_raw|x|" + capped +
+                      "' --sensitivity 'h|y|" + raw + "|exact_bin5'" + outputs,
+                  dir, "bad_sensitivity");
+  EXPECT_NE(r.exit_code, 0);
+  EXPECT_NE(r.err.find("error: --sensitivity"), std::string::npos) << r.err;
   r = run_command("/usr/bin/python3 " + script + " --exact " + exact + " --method 'vecchia_raw|x|" + dir.file("none") + "'" +
                       outputs,
                   dir, "missing");

@@ -3,11 +3,14 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <algorithm>
 #include <set>
+#include <stdexcept>
 
 #include "safepath/gp/fit/survey_model.hpp"
 #include "safepath/gp/fit/hyper_fit.hpp"
 #include "safepath/gp/fit/refit_schedule.hpp"
+#include "safepath/core/seeds.hpp"
 #include "safepath/gp/registry.hpp"
 #include "support/gp_test_support.hpp"
 
@@ -43,6 +46,19 @@ TEST(RandomHalf, IsASeededSortedHalfOfDistinctRows) {
   for (std::uint64_t s = 0; s < 2000; ++s)
     for (auto i : random_half(20, s)) ++count[static_cast<std::size_t>(i)];
   for (int c : count) EXPECT_NEAR(c, 1000, 120);
+}
+
+TEST(RandomSubset, IsThePermutationsSortedPrefixSoSubsetsOfOneSeedNest) {
+  const auto half = random_half(1000, 9);
+  EXPECT_EQ(random_subset(1000, 500, 9), half);
+  const auto small = random_subset(1000, 64, 9);
+  EXPECT_EQ(small.size(), 64u);
+  EXPECT_TRUE(std::is_sorted(small.begin(), small.end()));
+  EXPECT_TRUE(std::includes(half.begin(), half.end(), small.begin(), small.end()));
+  EXPECT_NE(small, random_subset(1000, 64, 10));
+  EXPECT_TRUE(random_subset(5, 0, 1).empty());
+  EXPECT_THROW(random_subset(5, 6, 1), std::invalid_argument);
+  EXPECT_THROW(random_subset(5, -1, 1), std::invalid_argument);
 }
 
 TEST(HyperFit, BoxIsPlusMinusLogThree) {
@@ -179,6 +195,29 @@ TEST(GpModel, RefitsOnScheduledTurnsAndConditionsOnAllData) {
   for (int turn = 1; turn <= 9; ++turn) again.update(turn, X.topRows(12 * turn + 10), y.head(12 * turn + 10));
   EXPECT_EQ(again.regression().hyper(), model.regression().hyper());
   EXPECT_EQ(model.predict(X).mean.size(), X.rows());
+}
+
+TEST(GpModel, EstimationCapFitsOnThatManyPointsOfTheHalfAndConditionsOnAll) {
+  const Eigen::MatrixXd X = random_points(240, 141);
+  const Eigen::VectorXd y = step_field(X, 142);
+  GpModelOptions capped;
+  capped.max_estimation_points = 40;
+  GpModel model("matern3", capped);
+  const TurnUpdate u = model.update(1, X, y);
+  ASSERT_TRUE(u.refitted);
+  EXPECT_EQ(model.regression().size(), X.rows());  // every point is conditioned on
+  // The estimate is the fit on exactly the capped subset the seed picks.
+  const auto rows = random_subset(X.rows(), 40, seeds::refit_subsample(capped.seed, 1));
+  const FitResult direct = fit_hyperparameters(GpModel("matern3").regression(), select_rows(X, rows), select_rows(y, rows));
+  EXPECT_EQ(u.fit.hyper, direct.hyper);
+  EXPECT_NE(u.fit.hyper, GpModel("matern3").update(1, X, y).fit.hyper);  // the cap bound: another estimate
+  // A cap at or above the half changes nothing, bit for bit.
+  GpModelOptions loose;
+  loose.max_estimation_points = 120;
+  EXPECT_EQ(GpModel("matern3", loose).update(1, X, y).fit.hyper, GpModel("matern3").update(1, X, y).fit.hyper);
+  GpModelOptions bad;
+  bad.max_estimation_points = -1;
+  EXPECT_THROW(GpModel("matern3", bad).update(1, X, y), std::invalid_argument);
 }
 
 int local_k(const GpModel& model) { return dynamic_cast<const GaussianProcess&>(model.regression()).local_neighbours(); }

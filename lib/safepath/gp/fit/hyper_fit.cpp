@@ -6,6 +6,8 @@
 #include <cmath>
 #include <limits>
 #include <random>
+#include <stdexcept>
+#include <string>
 
 namespace safepath::gp {
 namespace {
@@ -94,12 +96,17 @@ std::vector<Eigen::Index> random_permutation(Eigen::Index n, std::uint64_t seed)
   return idx;
 }
 
-std::vector<Eigen::Index> random_half(Eigen::Index n, std::uint64_t seed) {
+std::vector<Eigen::Index> random_subset(Eigen::Index n, Eigen::Index count, std::uint64_t seed) {
+  if (count < 0 || count > std::max<Eigen::Index>(0, n))
+    throw std::invalid_argument("random_subset: " + std::to_string(count) + " of " + std::to_string(n) + " rows");
   std::vector<Eigen::Index> idx = random_permutation(n, seed);
-  if (n == 0) return idx;
-  idx.resize(static_cast<std::size_t>(std::max<Eigen::Index>(1, n / 2)));
+  idx.resize(static_cast<std::size_t>(count));
   std::sort(idx.begin(), idx.end());
   return idx;
+}
+
+std::vector<Eigen::Index> random_half(Eigen::Index n, std::uint64_t seed) {
+  return random_subset(n, n == 0 ? 0 : std::max<Eigen::Index>(1, n / 2), seed);
 }
 
 Eigen::MatrixXd select_rows(const Eigen::MatrixXd& X, const std::vector<Eigen::Index>& rows) {

@@ -47,8 +47,12 @@ FitResult fit_hyperparameters(const Regression& model, const Eigen::MatrixXd& X,
 // std::mt19937_64 with an explicit bounded transform, so no library
 // distribution is involved.
 std::vector<Eigen::Index> random_permutation(Eigen::Index n, std::uint64_t seed);
+// A seeded random subset of `count` of the row indices 0..n-1 (count <= n),
+// ascending: the first `count` of random_permutation(n, seed). Subsets of one
+// seed are nested: a smaller count keeps a subset of a larger one's rows.
+std::vector<Eigen::Index> random_subset(Eigen::Index n, Eigen::Index count, std::uint64_t seed);
 // A seeded random half (floor(n/2), at least 1) of the row indices 0..n-1,
-// ascending: the first half of random_permutation(n, seed).
+// ascending: random_subset(n, max(1, n / 2), seed).
 std::vector<Eigen::Index> random_half(Eigen::Index n, std::uint64_t seed);
 // The rows of X and y at `rows`.
 Eigen::MatrixXd select_rows(const Eigen::MatrixXd& X, const std::vector<Eigen::Index>& rows);

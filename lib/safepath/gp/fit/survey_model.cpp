@@ -43,7 +43,10 @@ TurnUpdate GpModel::update(int turn, const Eigen::MatrixXd& X, const Eigen::Vect
   if (options_.schedule->should_refit(turn) && X.rows() >= 2) {
     // A different, reproducible half at every refit.
     const std::uint64_t seed = seeds::refit_subsample(options_.seed, turn);
-    const auto half = random_half(X.rows(), seed);
+    const Eigen::Index cap = options_.max_estimation_points;
+    if (cap < 0) throw std::invalid_argument("GpModel: max_estimation_points must be >= 0");
+    const Eigen::Index half_size = std::max<Eigen::Index>(1, X.rows() / 2);
+    const auto half = cap > 0 && half_size > cap ? random_subset(X.rows(), cap, seed) : random_half(X.rows(), seed);
     u.fit = fit_on_half(select_rows(X, half), select_rows(y, half), remember_as);
     // New hyperparameters: the next fit factorises afresh, in the survey's order.
     gp_->forget_data();

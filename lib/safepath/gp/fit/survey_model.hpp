@@ -34,6 +34,13 @@ struct GpModelOptions {
   int local_neighbours = -1;
   FitOptions fit;                            // max_factor 3 = the 200 % box
   std::uint64_t seed = 1;                    // random halves: seed and turn together
+  // At most this many points of the random half go into a re-estimation
+  // (0: the whole half, the paper's method). Every point is still conditioned
+  // on. A random subset of a random half is a random subset of the data, so
+  // the estimate is of the same model, from fewer points; the Vecchia study
+  // caps it to bound the cost of a survey of every sonar sample
+  // (docs/design.md §4.10).
+  Eigen::Index max_estimation_points = 0;
   std::shared_ptr<const RefitSchedule> schedule;  // null = EveryFourthTurn
   // Exact inference, between refits: extend the Cholesky factor by each
   // turn's new bins (O(n^2 k)); false refactorises every turn (O(n^3)), the

@@ -57,6 +57,7 @@ void run_unit(const Unit& u, const KernelStudyConfig& cfg, const io::UnitStore& 
   gp::GpModelOptions options;
   options.inference = cfg.inference;
   options.vecchia = cfg.vecchia;
+  options.max_estimation_points = cfg.max_estimation_points;
   // Refits are written for the path study to read, never read here: the
   // timing rows must time them.
   options.refit_memo = {refits, false};
@@ -160,6 +161,7 @@ std::string settings_key(const KernelStudyConfig& c) {
   if (c.input_frame != InputFrame::Raw) k << " input_frame=centred";
   if (c.refit_box != 3.0) k << " refit_box=" << (c.refit_box > 1.0 ? io::format_number(c.refit_box) : "none");
   if (c.exact_prediction) k << " prediction=exact";
+  if (c.max_estimation_points > 0) k << " estimation_points=" << c.max_estimation_points;
   if (c.inference != gp::InferenceMethod::Exact)
     k << " inference=" << gp::settings_key({c.inference, c.vecchia, 0});
   else

@@ -53,6 +53,9 @@ struct KernelStudyConfig {
   // The paper's exact GP, or Vecchia (gp/vecchia/vecchia.hpp) with these settings.
   gp::InferenceMethod inference = gp::InferenceMethod::Exact;
   gp::VecchiaOptions vecchia;
+  // Re-estimations on at most this many points of their random half (0: the
+  // whole half, the paper's method); gp::GpModelOptions::max_estimation_points.
+  long max_estimation_points = 0;
   // Sensitivity variants of the paper's method (docs/design.md §4.3, nn): the
   // input frame, the refit box (the factor of gp::FitOptions::max_factor; 3 =
   // the paper's +-200 %, 0 = no box) and the exact GP's prediction for every
