@@ -159,6 +159,16 @@ if(SAFEPATH_BUILD_TIMING AND SAFEPATH_TIMING)
   set_target_properties(safepath_timing PROPERTIES OUTPUT_NAME timing RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bench)
 endif()
 
+# What scripts/reproduce runs: every driver and the timing suite, no test, so
+# that `make reproduce-quick` on a new machine builds only these.
+add_custom_target(safepath_pipeline)
+if(SAFEPATH_DRIVER_TARGETS)
+  add_dependencies(safepath_pipeline ${SAFEPATH_DRIVER_TARGETS})
+endif()
+if(TARGET safepath_timing)
+  add_dependencies(safepath_pipeline safepath_timing)
+endif()
+
 # Installed package: cmake --install <build> [--prefix P] puts libsafepath.a,
 # the headers under include/safepath/<concept>/, the scenarios a-f and the
 # real fields (scenarios/real/) under share/safepath/scenarios and safepathConfig.cmake (target safepath::safepath)

@@ -4,7 +4,7 @@ BUILD ?= build
 JOBS  ?= $(shell nproc)
 CMAKE_FLAGS ?=
 
-.PHONY: all deps configure build install test test-unit reproduce reproduce-quick timing compare compare-kernels clean
+.PHONY: all deps configure build pipeline install test test-unit reproduce reproduce-quick timing compare compare-kernels clean
 
 all: build
 
@@ -44,25 +44,30 @@ PREFIX ?= /usr/local
 install: build
 	cmake --install $(BUILD) --prefix $(PREFIX)
 
+# The programs the pipeline runs (the drivers and the timing suite), no test:
+# make test builds the rest.
+pipeline: configure
+	cmake --build $(BUILD) -j $(JOBS) --target safepath_pipeline
+
 # The whole pipeline on the reduced presets (about three minutes once built), into reports/quick/.
-reproduce-quick: build
+reproduce-quick: pipeline
 	scripts/reproduce --quick --build $(BUILD)
 
 # Every figure and table of the paper, into reports/ (resumable).
-reproduce: build
+reproduce: pipeline
 	scripts/reproduce --build $(BUILD)
 
 # Google Benchmark timings (build/bench/timing) into reports/data/timing.json,
 # reports/tables/timing.md and reports/figures/timing_*.png. TIMING_FLAGS adds
 # flags, e.g. make timing TIMING_FLAGS="--repetitions 3" or "--quick".
 TIMING_FLAGS ?=
-timing: build
+timing: pipeline
 	scripts/timing --build $(BUILD) --out reports $(TIMING_FLAGS)
 
 # safepath beside scikit-learn (NLML + gradient, full fits) and the Cholesky
 # beside the measured GEMM rate, one run on one machine: reports/tables/compare.{md,csv}.
 COMPARE_FLAGS ?=
-compare: build
+compare: pipeline
 	/usr/bin/python3 scripts/compare_sklearn.py --binary $(BUILD)/bench/gp_fit --timing $(BUILD)/bench/timing --tables reports/tables $(COMPARE_FLAGS)
 
 # A new kernel beside the baselines, on RMSE and on the regret of the paths it
@@ -71,7 +76,7 @@ compare: build
 #   make compare-kernels KERNELS='matern_add,sum(scale(matern3),scale(matern5))'  (expressions: no rebuild)
 KERNELS ?= matern_add,matern3,se
 SEEDS ?= 1,2,3
-compare-kernels: build
+compare-kernels: pipeline
 	scripts/compare-kernels --kernels '$(KERNELS)' --seeds $(SEEDS) --build $(BUILD)
 
 .PHONY: arena compare-builds
@@ -79,7 +84,7 @@ compare-kernels: build
 # The path study as OMPL benchmark logs (reports/data/ompl/*.log, written from
 # paths.csv and paths_timing.csv) and, through OMPL's ompl_benchmark_statistics,
 # the SQLite database Planner Arena opens: reports/data/paths_arena.db.
-arena: build
+arena: pipeline
 	scripts/arena --build $(BUILD) --data reports/data --db reports/data/paths_arena.db
 
 # Two builds (or two Google Benchmark JSONs) through Google Benchmark's

@@ -187,6 +187,7 @@ const std::vector<Case> kCatalogue = {
 
     // kernels and hyperparameters
     {"unknown_kernel_gp_fit", "gp_fit", "--out {d}/out --train {d}/train_good.csv --kernel foo", 2, {"--kernel", "foo"}},
+    {"negative_estimation_cap", "kernel_rmse", kStudy + "--scenarios {d}/ok.asc --turns 1 --max-estimation-points -5", 2, {"--max-estimation-points", "-5"}},
     {"unknown_kernel_study", "kernel_rmse", kStudy + "--scenarios {d}/ok.asc --turns 1 --kernels se,foo", 2, {"--kernels", "foo"}},
     {"kernel_expression_unclosed", "kernel_rmse", kStudy + "--scenarios {d}/ok.asc --turns 1 --kernels 'se,sum(scale(matern3),scale(matern5)'", 2, {"--kernels", "at character 34", "')' closing 'sum('"}},
     {"kernel_expression_unknown_leaf", "gp_fit", "--out {d}/out --train {d}/train_good.csv --kernel 'prod(scale(se),matern7)'", 2, {"--kernel", "at character 16", "'matern7'", "one of the known kernels"}},
