@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <nanoflann.hpp>
 #include <stdexcept>
+#include <string>
 
 #include "safepath/gp/linalg/cholesky.hpp"
 #include "safepath/gp/parallel.hpp"
@@ -69,31 +70,37 @@ namespace {
 // their targets, factorised. Scratch for one thread, reused query after query.
 struct LocalSystem {
   explicit LocalSystem(std::size_t k)
-      : Ky(static_cast<Eigen::Index>(k), static_cast<Eigen::Index>(k)),
-        ks(static_cast<Eigen::Index>(k)),
-        yl(static_cast<Eigen::Index>(k)) {}
+      : ks(static_cast<Eigen::Index>(k)), yl(static_cast<Eigen::Index>(k)), Xl(static_cast<Eigen::Index>(k), 2) {}
 
+  // The block by the kernel's block form (lower_triangle, column): a kernel
+  // with per-point work (nn) does it once per point, not once per pair. It is
+  // written straight into the factor's storage, which every query of a block
+  // reuses (the same arithmetic as robust_cholesky, without its copies).
   void build(const Kernel& kernel, double sn2, double jitter, const std::vector<Point>& train,
              const Eigen::VectorXd& y, const Point& q, const std::vector<std::size_t>& idx) {
     const auto kk = static_cast<Eigen::Index>(idx.size());
+    if (ks.size() != kk) ks.resize(kk), yl.resize(kk), Xl.resize(kk, 2);
     for (Eigen::Index a = 0; a < kk; ++a) {
-      const Point& pa = train[idx[static_cast<std::size_t>(a)]];
-      yl[a] = y[static_cast<Eigen::Index>(idx[static_cast<std::size_t>(a)])];
-      ks[a] = kernel.value(pa, q);
-      for (Eigen::Index c = 0; c <= a; ++c) {
-        const double v = kernel.value(pa, train[idx[static_cast<std::size_t>(c)]]);
-        Ky(a, c) = v;
-        Ky(c, a) = v;
-      }
+      const auto i = idx[static_cast<std::size_t>(a)];
+      Xl.row(a) = train[i].transpose();
+      yl[a] = y[static_cast<Eigen::Index>(i)];
+    }
+    kernel.column(Xl, q, ks);
+    auto Ky = chol.factor.prepare(kk);
+    kernel.lower_triangle(Xl, Ky);
+    for (Eigen::Index a = 0; a < kk; ++a) {
+      for (Eigen::Index c = 0; c < a; ++c) Ky(c, a) = Ky(a, c);
       Ky(a, a) += sn2 + jitter;
     }
-    chol = robust_cholesky(Ky, "local GP with kernel '" + kernel.name() + "'");
+    if (what.empty()) what = "local GP with kernel '" + kernel.name() + "'";
+    chol.jitter = chol.factor.factorize(what);
   }
   double mean() const { return ks.dot(chol.factor.solve(yl)); }
 
-  Eigen::MatrixXd Ky;
   Eigen::VectorXd ks, yl;
+  Eigen::MatrixXd Xl;  // the neighbours' points, one per row
   CholeskyResult chol;
+  std::string what;  // names the model in a factorisation error
 };
 
 // body(q, local) for q in [0, m), in parallel blocks of 1024 queries, each
