@@ -105,6 +105,7 @@ TEST_P(Gpml, OptimisationReachesGpmlsOptimum) {
   wide.max_iterations = 500;
   wide.max_evaluations = 1000;
   wide.epsilon = 1e-7;
+  wide.delta = 1e-12;  // the solver polished to GPML's digits; the studies stop earlier (below)
   const FitResult r = fit_hyperparameters(start, X, y, wide);
   // GPML's own optimum (CG, 100 evaluations); L-BFGS-B gets as low or lower.
   EXPECT_LE(r.nlml, opt.kv.at("nlZ") + 1e-6) << "stop: " << r.stop << ", evaluations " << r.evaluations;
@@ -115,6 +116,12 @@ TEST_P(Gpml, OptimisationReachesGpmlsOptimum) {
   check.set_hyper(r.hyper);
   check.fit(X, y);
   EXPECT_DOUBLE_EQ(check.nlml(), r.nlml);
+  // The studies' stopping rule (FitOptions::delta) ends within a small share
+  // of the likelihood's resolution (0.5 in NLML) of the optimum.
+  FitOptions studies;
+  studies.max_factor = 0.0;
+  const FitResult s = fit_hyperparameters(start, X, y, studies);
+  EXPECT_LE(s.nlml, opt.kv.at("nlZ") + 1e-3) << "stop: " << s.stop << ", evaluations " << s.evaluations;
 }
 
 // The reference data ship inside the tree; a missing or empty file fails here

@@ -20,8 +20,19 @@ struct FitOptions {
   int max_iterations = 100;   // L-BFGS-B iterations
   int max_evaluations = 300;  // NLML + gradient evaluations, including the start
   double epsilon = 1e-5;      // projected-gradient tolerance (absolute)
-  double delta = 1e-10;       // relative NLML decrease tolerance
+  // Stop once an iteration lowers the NLML by less than delta * |NLML|. At
+  // 1e-6 that is about 1e-3 for a survey's thousand bins, far below the
+  // likelihood's own resolution (a likelihood-ratio interval spans 0.5 in
+  // NLML), where 1e-10 spent a third of the evaluations polishing digits no
+  // estimate carries (issue 31: 39 % fewer evaluations over nine units of
+  // the kernel study; each unit's mean RMSE moved by at most 0.3 %).
+  double delta = 1e-6;
 };
+
+// The options that change a fit's result, as text for the studies' unit keys
+// ("lbfgsb iterations=100 evaluations=300 epsilon=1e-05 delta=1e-06"; the box
+// is keyed by the studies themselves).
+std::string fit_settings_key(const FitOptions& options);
 
 struct FitResult {
   Eigen::VectorXd start;  // [kernel..., log sn] at the start

@@ -166,6 +166,7 @@ std::string settings_key(const KernelStudyConfig& c) {
     k << " inference=" << gp::settings_key({c.inference, c.vecchia, 0});
   else
     k << " numerics=" << gp::kFitNumerics;
+  k << " fit=" << gp::fit_settings_key(gp::FitOptions{});
   return k.str();
 }
 

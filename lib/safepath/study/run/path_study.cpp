@@ -62,7 +62,8 @@ std::string settings_key(const PathStudyConfig& c, double turning_radius) {
     << " vessel=" << c.vessel_length_m << " switch=" << c.switch_distance_m << " dilation=" << c.dilation_m
     << " sensitivity=" << c.sensitivity_alpha << "/" << list_of(c.sensitivity_vessel_lengths) << "/"
     << list_of(c.sensitivity_switch_distances) << "/" << list_of(c.sensitivity_dilations)
-    << " " << survey::settings_key(s) << " numerics=" << gp::kFitNumerics;
+    << " " << survey::settings_key(s) << " numerics=" << gp::kFitNumerics
+    << " fit=" << gp::fit_settings_key(gp::FitOptions{});
   return k.str();
 }
 

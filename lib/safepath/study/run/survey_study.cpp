@@ -4,6 +4,8 @@
 #include <cmath>
 #include <sstream>
 
+#include "safepath/gp/fit/hyper_fit.hpp"
+#include "safepath/gp/fit/refit_memo.hpp"
 #include "safepath/gp/parallel.hpp"
 #include "safepath/gp/registry.hpp"
 #include "safepath/io/csv.hpp"
@@ -35,7 +37,8 @@ struct Unit {
 std::string settings_key(const SurveyStudyConfig& c) {
   std::ostringstream k;
   k << "survey_study v1 " << survey::settings_key(c.survey) << " epsilon=" << c.rule.epsilon
-    << " delta=" << c.rule.delta << " draws=" << c.draws << " budget=" << c.budget_fraction;
+    << " delta=" << c.rule.delta << " draws=" << c.draws << " budget=" << c.budget_fraction
+    << " numerics=" << gp::kFitNumerics << " fit=" << gp::fit_settings_key(gp::FitOptions{});
   return k.str();
 }
 
