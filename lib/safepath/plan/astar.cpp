@@ -4,12 +4,12 @@
 #include <chrono>
 #include <cmath>
 #include <cstdint>
-#include <functional>
 #include <limits>
 #include <utility>
 #include <vector>
 
 #include "safepath/core/error.hpp"
+#include "safepath/plan/open_list.hpp"
 #include "safepath/plan/path_objective.hpp"
 
 namespace safepath::plan {
@@ -112,9 +112,8 @@ GridSearchResult astar_grid(const CostField& cost, const std::vector<int>& start
   std::vector<double> gcost(n, std::numeric_limits<double>::infinity());
   std::vector<std::int32_t> parent(n, -1);
   std::vector<std::uint8_t> closed(n, 0);
-  using Entry = std::pair<double, std::int32_t>;  // (f = g + h, node)
-  std::vector<Entry> heap;
-  heap.reserve(1024);
+  OpenList open;  // (f = g + h, node)
+  open.reserve(1024);
   // The distance to the nearest goal cell's centre: the least of consistent
   // heuristics is consistent.
   const auto heuristic = [&](int col, int row) {
@@ -126,14 +125,12 @@ GridSearchResult astar_grid(const CostField& cost, const std::vector<int>& start
   GridSearchResult result;
   for (int s : start_cells) {
     gcost[s] = 0;
-    heap.push_back({heuristic(s % cols, s / cols), s});
+    open.push(heuristic(s % cols, s / cols), s);
   }
-  std::make_heap(heap.begin(), heap.end(), std::greater<>());
   std::int32_t g = -1;  // the goal cell reached
-  while (!heap.empty()) {
-    std::pop_heap(heap.begin(), heap.end(), std::greater<>());
-    const std::int32_t u = heap.back().second;
-    heap.pop_back();
+  while (!open.empty()) {
+    const std::int32_t u = open.top_node();
+    open.pop();
     if (closed[u]) continue;  // stale entry (lazy decrease-key)
     closed[u] = 1;
     ++result.expanded;
@@ -154,8 +151,7 @@ GridSearchResult astar_grid(const CostField& cost, const std::vector<int>& start
       if (ng < gcost[v]) {
         gcost[v] = ng;
         parent[v] = u;
-        heap.push_back({ng + heuristic(vc, vr), v});
-        std::push_heap(heap.begin(), heap.end(), std::greater<>());
+        open.push(ng + heuristic(vc, vr), v);
       }
     }
   }
