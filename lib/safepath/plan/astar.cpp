@@ -3,12 +3,15 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstddef>
 #include <cstdint>
+#include <cstdlib>
 #include <limits>
 #include <utility>
 #include <vector>
 
 #include "safepath/core/error.hpp"
+#include "safepath/plan/grid_hypot.hpp"
 #include "safepath/plan/open_list.hpp"
 #include "safepath/plan/path_objective.hpp"
 
@@ -91,22 +94,37 @@ std::vector<int> endpoint_cells(const CostField& cost, const field::Point& p) {
   return cells;
 }
 
-GridSearchResult astar_grid(const CostField& cost, const std::vector<int>& start_cells,
-                            const std::vector<int>& goal_cells, const AStarOptions& options) {
-  const PathObjective objective = check_options(options);
+namespace {
+
+// std::hypot(dc, dr) of cell offsets, from the table (grids that fit it) or
+// from libm, the same bits either way (grid_hypot.hpp).
+struct TableHypot {
+  const double* table;
+  double operator()(int dc, int dr) const {
+    return table[static_cast<std::size_t>(std::abs(dc)) * kGridHypotTable + static_cast<std::size_t>(std::abs(dr))];
+  }
+};
+struct LibmHypot {
+  double operator()(int dc, int dr) const { return std::hypot(double(dc), double(dr)); }
+};
+
+// The search of astar_grid, its arguments checked. Hypot is std::hypot of two
+// cell offsets: a type rather than a branch, so the common case's loop calls
+// nothing (a call in it alone costs a few per cent).
+template <class Hypot>
+GridSearchResult search(const CostField& cost, const std::vector<int>& start_cells, const std::vector<int>& goal_cells,
+                        int connectivity, const PathObjective& objective, Hypot hypot) {
   const field::Field& f = cost.dilated();
   const int cols = f.cols();
   const int rows = f.rows();
   const double cell = f.cell_size();
   const std::vector<double>& c = f.values();
   const std::vector<std::uint8_t>& blocked = cost.obstacle_mask();
-  const std::vector<Move> moves = moves_for(options.connectivity);
+  const std::vector<Move> moves = moves_for(connectivity);
   std::vector<double> move_len(moves.size());
   for (std::size_t i = 0; i < moves.size(); ++i) move_len[i] = cell * std::hypot(moves[i].dc, moves[i].dr);
 
   const std::size_t n = f.size();
-  if (start_cells.empty() || goal_cells.empty())
-    throw io::InputError("A*", "endpoint cells", "at least one free start and one free goal cell");
   std::vector<std::uint8_t> is_goal(n, 0);
   for (int g : goal_cells) is_goal[static_cast<std::size_t>(g)] = 1;
   std::vector<double> gcost(n, std::numeric_limits<double>::infinity());
@@ -118,7 +136,7 @@ GridSearchResult astar_grid(const CostField& cost, const std::vector<int>& start
   // heuristics is consistent.
   const auto heuristic = [&](int col, int row) {
     double h = std::numeric_limits<double>::infinity();
-    for (int g : goal_cells) h = std::min(h, cell * std::hypot(double(col - g % cols), double(row - g / cols)));
+    for (int g : goal_cells) h = std::min(h, cell * hypot(col - g % cols, row - g / cols));
     return h;
   };
 
@@ -163,6 +181,20 @@ GridSearchResult astar_grid(const CostField& cost, const std::vector<int>& start
     result.cost = std::numeric_limits<double>::infinity();
   }
   return result;
+}
+
+}  // namespace
+
+GridSearchResult astar_grid(const CostField& cost, const std::vector<int>& start_cells,
+                            const std::vector<int>& goal_cells, const AStarOptions& options) {
+  const PathObjective objective = check_options(options);
+  if (start_cells.empty() || goal_cells.empty())
+    throw io::InputError("A*", "endpoint cells", "at least one free start and one free goal cell");
+  const field::Field& f = cost.dilated();
+  // No offset between two cells of such a grid falls outside the table.
+  if (f.cols() <= kGridHypotTable && f.rows() <= kGridHypotTable)
+    return search(cost, start_cells, goal_cells, options.connectivity, objective, TableHypot{grid_hypot_table()});
+  return search(cost, start_cells, goal_cells, options.connectivity, objective, LibmHypot{});
 }
 
 double astar_path_cost(const CostField& cost, const Path& path, const AStarOptions& options) {

@@ -6,9 +6,11 @@
 #include <cmath>
 #include <cstdio>
 #include <limits>
+#include <utility>
 #include <vector>
 
 #include "safepath/core/error.hpp"
+#include "safepath/plan/grid_hypot.hpp"
 #include "support/plan_fixtures.hpp"
 
 namespace safepath::plan {
@@ -301,6 +303,37 @@ TEST(AStar, APathToACornerGoalNeverDoublesBackAtEitherEnd) {
       EXPECT_LE(r.cost, single.cost);
     }
   }
+}
+
+TEST(AStar, AGridWiderThanTheHypotTableSearchesAsItsCrop) {
+  // A* reads the heuristic's hypot from a table for grids of up to
+  // kGridHypotTable cells a side and from libm beyond. A grid one cell too wide
+  // for it, its extra columns all obstacle, has the same moves as its crop to
+  // that width, the same offsets to the goal and the same order of cell
+  // indices, so both searches must expand and return the same cells, bit for bit.
+  const int w = kGridHypotTable, rows = 24;
+  const field::Field crop = test::random_field(w, rows, 5, 1.0, 0.85);
+  field::Field wide(w + 1, rows, 1.0, 0, 0, 1.0);
+  for (int r = 0; r < rows; ++r)
+    for (int c = 0; c < w; ++c) wide.at(c, r) = crop.at(c, r);
+  const CostField on_crop(crop, 0.0, 0.9), on_wide(wide, 0.0, 0.9);
+  const auto to_wide = [&](int cell) { return cell / w * (w + 1) + cell % w; };
+  for (int connectivity : {8, 16})
+    for (double alpha : {0.0, 0.75, 1000.0})
+      for (const auto& [s, t] : {std::pair<int, int>{0, rows * w - 6}, {w - 1, (rows - 3) * w + 2}}) {
+        AStarOptions o;
+        o.alpha = alpha;
+        o.connectivity = connectivity;
+        const GridSearchResult a = astar_grid(on_crop, s, t, o);
+        const GridSearchResult b = astar_grid(on_wide, to_wide(s), to_wide(t), o);
+        SCOPED_TRACE(::testing::Message() << "conn " << connectivity << " alpha " << alpha << " from " << s);
+        ASSERT_FALSE(a.cells.empty());
+        EXPECT_EQ(a.cost, b.cost);
+        EXPECT_EQ(a.expanded, b.expanded);
+        std::vector<int> mapped;
+        for (int cell : a.cells) mapped.push_back(to_wide(cell));
+        EXPECT_EQ(mapped, b.cells);
+      }
 }
 
 TEST(AStar, RejectsBadRequests) {
