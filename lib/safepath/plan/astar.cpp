@@ -18,53 +18,59 @@
 namespace safepath::plan {
 namespace {
 
+// A move on one grid, its cells as index offsets from the source, so the
+// search adds rather than multiplies.
 struct Move {
   int dc, dr;
-  // Cells that must be free besides the target (corner cells of a diagonal,
-  // crossed cells of a knight move), as offsets from the source.
-  int n_extra;
-  int ec[2], er[2];
-  bool extra_in_cost;  // knight moves integrate over the crossed cells too
+  // Two cells must be free besides the target (corner cells of a diagonal,
+  // crossed cells of a knight move).
+  bool extra;
+  bool extra_in_cost;        // knight moves integrate over the crossed cells too
+  std::ptrdiff_t dv, dw[2];  // the target, the two extra cells
+  double length;             // cell size * hypot(dc, dr)
 };
 
-std::vector<Move> moves_for(int connectivity) {
+std::vector<Move> moves_for(int connectivity, const field::Field& f) {
+  const std::ptrdiff_t cols = f.cols();
   std::vector<Move> m;
+  // A move by (dc, dr); with `extra`, the cells (ec0, er0) and (ec1, er1) from the source too.
+  const auto add = [&](int dc, int dr, bool extra, int ec0, int er0, int ec1, int er1, bool in_cost) {
+    m.push_back({dc, dr, extra, in_cost, dr * cols + dc, {er0 * cols + ec0, er1 * cols + ec1},
+                 f.cell_size() * std::hypot(dc, dr)});
+  };
   for (int dr = -1; dr <= 1; ++dr)
     for (int dc = -1; dc <= 1; ++dc) {
       if (dc == 0 && dr == 0) continue;
       if (dc != 0 && dr != 0)
-        m.push_back({dc, dr, 2, {dc, 0}, {0, dr}, false});
+        add(dc, dr, true, dc, 0, 0, dr, false);
       else
-        m.push_back({dc, dr, 0, {0, 0}, {0, 0}, false});
+        add(dc, dr, false, 0, 0, 0, 0, false);
     }
   if (connectivity == 16) {
     for (int sc : {-1, 1})
       for (int sr : {-1, 1}) {
         // (2, 1) crosses (1, 0) and (1, 1); (1, 2) crosses (0, 1) and (1, 1).
-        m.push_back({2 * sc, sr, 2, {sc, sc}, {0, sr}, true});
-        m.push_back({sc, 2 * sr, 2, {0, sc}, {sr, sr}, true});
+        add(2 * sc, sr, true, sc, 0, sc, sr, true);
+        add(sc, 2 * sr, true, 0, sr, sc, sr, true);
       }
   }
   return m;
 }
 
-// The edge cost of `m` from cell (uc, ur), both ends inside the grid and the
-// target free: L * (1 + alpha * mean c) over the move's cells (astar.hpp);
-// infinity when a cell beside or crossed by the move is blocked.
-inline double move_cost(const std::vector<double>& c, const std::vector<std::uint8_t>& blocked, int cols, int uc,
-                        int ur, const Move& m, double length, const PathObjective& objective) {
-  const std::int32_t u = ur * cols + uc, v = (ur + m.dr) * cols + (uc + m.dc);
-  double csum = c[u] + c[v];
-  double cnt = 2;
-  for (int e = 0; e < m.n_extra; ++e) {
-    const std::int32_t w = (ur + m.er[e]) * cols + (uc + m.ec[e]);  // lies between u and v: inside the grid
-    if (blocked[w]) return std::numeric_limits<double>::infinity();
-    if (m.extra_in_cost) {
-      csum += c[w];
-      cnt += 1;
-    }
-  }
-  return objective.grid_move(length, csum, cnt);
+// The edge cost of `m` from cell u, both ends inside the grid and the target
+// free: L * (1 + alpha * mean c) over the move's cells (astar.hpp); infinity
+// when a cell beside or crossed by the move is blocked. The cell count is a
+// constant in each branch (2, or 4 with a knight move's crossed cells), so
+// the division by it compiles to an exact multiplication.
+inline double move_cost(const double* c, const std::uint8_t* blocked, std::ptrdiff_t u, const Move& m,
+                        const PathObjective& objective) {
+  // The extra cells lie between u and its target: inside the grid.
+  if (m.extra && (blocked[u + m.dw[0]] || blocked[u + m.dw[1]])) return std::numeric_limits<double>::infinity();
+  double csum = c[u] + c[u + m.dv];
+  if (!m.extra_in_cost) return objective.grid_move(m.length, csum, 2);
+  csum += c[u + m.dw[0]];
+  csum += c[u + m.dw[1]];
+  return objective.grid_move(m.length, csum, 4);
 }
 
 PathObjective check_options(const AStarOptions& options) {
@@ -118,11 +124,9 @@ GridSearchResult search(const CostField& cost, const std::vector<int>& start_cel
   const int cols = f.cols();
   const int rows = f.rows();
   const double cell = f.cell_size();
-  const std::vector<double>& c = f.values();
-  const std::vector<std::uint8_t>& blocked = cost.obstacle_mask();
-  const std::vector<Move> moves = moves_for(connectivity);
-  std::vector<double> move_len(moves.size());
-  for (std::size_t i = 0; i < moves.size(); ++i) move_len[i] = cell * std::hypot(moves[i].dc, moves[i].dr);
+  const double* const c = f.values().data();
+  const std::uint8_t* const blocked = cost.obstacle_mask().data();
+  const std::vector<Move> moves = moves_for(connectivity, f);
 
   const std::size_t n = f.size();
   std::vector<std::uint8_t> is_goal(n, 0);
@@ -157,15 +161,15 @@ GridSearchResult search(const CostField& cost, const std::vector<int>& start_cel
       break;
     }
     const int uc = u % cols, ur = u / cols;
-    for (std::size_t mi = 0; mi < moves.size(); ++mi) {
-      const Move& m = moves[mi];
+    const double gu = gcost[u];
+    for (const Move& m : moves) {
       const int vc = uc + m.dc, vr = ur + m.dr;
       if (vc < 0 || vr < 0 || vc >= cols || vr >= rows) continue;
-      const std::int32_t v = vr * cols + vc;
+      const std::int32_t v = static_cast<std::int32_t>(u + m.dv);
       if (blocked[v] || closed[v]) continue;
-      const double edge = move_cost(c, blocked, cols, uc, ur, m, move_len[mi], objective);
+      const double edge = move_cost(c, blocked, u, m, objective);
       if (!std::isfinite(edge)) continue;
-      const double ng = gcost[u] + edge;
+      const double ng = gu + edge;
       if (ng < gcost[v]) {
         gcost[v] = ng;
         parent[v] = u;
@@ -203,7 +207,7 @@ double astar_path_cost(const CostField& cost, const Path& path, const AStarOptio
   if (path.size() < 2) return 0.0;
   const field::Field& f = cost.dilated();
   const int cols = f.cols();
-  const std::vector<Move> moves = moves_for(options.connectivity);
+  const std::vector<Move> moves = moves_for(options.connectivity, f);
   // The edge cost of one move between cells u and v (0 if the same cell).
   const auto move = [&](int u, int v) {
     if (u == v) return 0.0;
@@ -211,8 +215,7 @@ double astar_path_cost(const CostField& cost, const Path& path, const AStarOptio
     const auto m = std::find_if(moves.begin(), moves.end(),
                                 [&](const Move& mv) { return mv.dc == vc - uc && mv.dr == vr - ur; });
     if (m == moves.end() || cost.is_obstacle(vc, vr) || cost.is_obstacle(uc, ur)) return inf;
-    return move_cost(f.values(), cost.obstacle_mask(), cols, uc, ur, *m, f.cell_size() * std::hypot(m->dc, m->dr),
-                     objective);
+    return move_cost(f.values().data(), cost.obstacle_mask().data(), u, *m, objective);
   };
   // Interior vertices lie in their cells; each endpoint takes whichever of
   // the free cells it touches continues the path most cheaply, as the search
