@@ -136,11 +136,15 @@ GridSearchResult search(const CostField& cost, const std::vector<int>& start_cel
   std::vector<std::uint8_t> closed(n, 0);
   OpenList open;  // (f = g + h, node)
   open.reserve(1024);
+  // The goal cells' (col, row), in goal_cells' order, found once: two integer
+  // divisions per goal cell and push cost some 8% of the search.
+  std::vector<std::pair<int, int>> goal_cr;
+  for (int g : goal_cells) goal_cr.emplace_back(g % cols, g / cols);
   // The distance to the nearest goal cell's centre: the least of consistent
   // heuristics is consistent.
   const auto heuristic = [&](int col, int row) {
     double h = std::numeric_limits<double>::infinity();
-    for (int g : goal_cells) h = std::min(h, cell * hypot(col - g % cols, row - g / cols));
+    for (const auto& [gc, gr] : goal_cr) h = std::min(h, cell * hypot(col - gc, row - gr));
     return h;
   };
 
