@@ -102,6 +102,26 @@ std::vector<int> endpoint_cells(const CostField& cost, const field::Point& p) {
 
 namespace {
 
+// The search's per-cell arrays and open list, kept by each thread from one
+// search to the next. Fresh arrays of a grid's size are fresh pages whenever
+// malloc has handed the last ones back to the system (it trims the top of its
+// heap), and their page faults then cost as much as the search.
+struct Scratch {
+  std::vector<double> gcost;
+  std::vector<std::int32_t> parent;
+  std::vector<std::uint8_t> closed, is_goal;
+  OpenList open;
+};
+Scratch& scratch() {
+  thread_local Scratch s;
+  return s;
+}
+// Storage for more cells than this (about 15 MB) is not kept.
+constexpr std::size_t kKeptCells = std::size_t(1) << 20;
+void release_if_large(Scratch& s) {
+  if (s.gcost.size() > kKeptCells) s = Scratch{};
+}
+
 // std::hypot(dc, dr) of cell offsets, from the table (grids that fit it) or
 // from libm, the same bits either way (grid_hypot.hpp).
 struct TableHypot {
@@ -129,13 +149,18 @@ GridSearchResult search(const CostField& cost, const std::vector<int>& start_cel
   const std::vector<Move> moves = moves_for(connectivity, f);
 
   const std::size_t n = f.size();
-  std::vector<std::uint8_t> is_goal(n, 0);
+  Scratch& s = scratch();
+  std::vector<std::uint8_t>& is_goal = s.is_goal;
+  std::vector<double>& gcost = s.gcost;
+  std::vector<std::int32_t>& parent = s.parent;
+  std::vector<std::uint8_t>& closed = s.closed;
+  OpenList& open = s.open;  // (f = g + h, node)
+  is_goal.assign(n, 0);
   for (int g : goal_cells) is_goal[static_cast<std::size_t>(g)] = 1;
-  std::vector<double> gcost(n, std::numeric_limits<double>::infinity());
-  std::vector<std::int32_t> parent(n, -1);
-  std::vector<std::uint8_t> closed(n, 0);
-  OpenList open;  // (f = g + h, node)
-  open.reserve(1024);
+  gcost.assign(n, std::numeric_limits<double>::infinity());
+  parent.assign(n, -1);
+  closed.assign(n, 0);
+  open.clear();
   // The goal cells' (col, row), in goal_cells' order, found once: two integer
   // divisions per goal cell and push cost some 8% of the search.
   std::vector<std::pair<int, int>> goal_cr;
@@ -149,9 +174,9 @@ GridSearchResult search(const CostField& cost, const std::vector<int>& start_cel
   };
 
   GridSearchResult result;
-  for (int s : start_cells) {
-    gcost[s] = 0;
-    open.push(heuristic(s % cols, s / cols), s);
+  for (int st : start_cells) {
+    gcost[st] = 0;
+    open.push(heuristic(st % cols, st / cols), st);
   }
   std::int32_t g = -1;  // the goal cell reached
   while (!open.empty()) {
@@ -188,6 +213,7 @@ GridSearchResult search(const CostField& cost, const std::vector<int>& start_cel
   } else {
     result.cost = std::numeric_limits<double>::infinity();
   }
+  release_if_large(s);
   return result;
 }
 

@@ -22,7 +22,7 @@ class OpenList {
  public:
   bool empty() const { return a_.empty(); }
   std::size_t size() const { return a_.size(); }
-  void clear() { a_.clear(); }
+  void clear() { a_.clear(); }  // keeps the storage
   void reserve(std::size_t n) { a_.reserve(n); }
 
   void push(double f, std::int32_t node) {
