@@ -116,7 +116,7 @@ Scratch& scratch() {
   thread_local Scratch s;
   return s;
 }
-// Storage for more cells than this (about 15 MB) is not kept.
+// Storage for more cells than this (about 19 MB) is not kept.
 constexpr std::size_t kKeptCells = std::size_t(1) << 20;
 void release_if_large(Scratch& s) {
   if (s.gcost.size() > kKeptCells) s = Scratch{};
@@ -154,13 +154,13 @@ GridSearchResult search(const CostField& cost, const std::vector<int>& start_cel
   std::vector<double>& gcost = s.gcost;
   std::vector<std::int32_t>& parent = s.parent;
   std::vector<std::uint8_t>& closed = s.closed;
-  OpenList& open = s.open;  // (f = g + h, node)
+  OpenList& open = s.open;  // (f = g + h, node), each open node once
   is_goal.assign(n, 0);
   for (int g : goal_cells) is_goal[static_cast<std::size_t>(g)] = 1;
   gcost.assign(n, std::numeric_limits<double>::infinity());
   parent.assign(n, -1);
   closed.assign(n, 0);
-  open.clear();
+  open.reset(n);
   // The goal cells' (col, row), in goal_cells' order, found once: two integer
   // divisions per goal cell and push cost some 8% of the search.
   std::vector<std::pair<int, int>> goal_cr;
@@ -182,8 +182,7 @@ GridSearchResult search(const CostField& cost, const std::vector<int>& start_cel
   while (!open.empty()) {
     const std::int32_t u = open.top_node();
     open.pop();
-    if (closed[u]) continue;  // stale entry (lazy decrease-key)
-    closed[u] = 1;
+    closed[u] = 1;  // the list holds a node once: no pop is stale
     ++result.expanded;
     if (is_goal[u]) {
       g = u;
@@ -202,7 +201,7 @@ GridSearchResult search(const CostField& cost, const std::vector<int>& start_cel
       if (ng < gcost[v]) {
         gcost[v] = ng;
         parent[v] = u;
-        open.push(ng + heuristic(vc, vr), v);
+        open.push(ng + heuristic(vc, vr), v);  // or lowers v's f: g fell, h is the same
       }
     }
   }
