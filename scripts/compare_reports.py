@@ -32,7 +32,8 @@ TABLES = [
      ["verdict", "seeds_holding", "found"]),
     ("nn_sensitivity.csv", ["variant"], ["k3_verdict", "k3_found", "seeds_holding"]),
 ]
-# Markdown tables whose bold lines are the headline verdicts (compared line by line).
+# Markdown tables whose bold lines and table rows are the headline verdicts
+# and numbers (compared line by line, in order).
 HEADLINES = ["vecchia.md", "survey_study.md", "kernel_regret.md", "paths.md"]
 
 
@@ -103,14 +104,16 @@ def headlines(name, before_dir, after_dir):
         if not os.path.isfile(p):
             return [f"- `{name}`: not in {d}"]
         with open(p) as f:
-            texts.append([line.strip() for line in f if line.lstrip().startswith("**")])
-    if texts[0] == texts[1]:
-        return [f"**`{name}`**: its {len(texts[0])} headline lines are the same."]
-    out = [f"**`{name}`**: headline lines, before then after:", ""]
-    for i in range(max(len(texts[0]), len(texts[1]))):
-        a = texts[0][i] if i < len(texts[0]) else "–"
-        b = texts[1][i] if i < len(texts[1]) else "–"
-        out += [f"- before: {a}", f"- after: {b}" if a != b else "- after: (the same)"]
+            texts.append([line.strip() for line in f if line.lstrip().startswith(("**", "|"))
+                          and not line.lstrip().startswith("|---")])
+    pairs = [(texts[0][i] if i < len(texts[0]) else "–", texts[1][i] if i < len(texts[1]) else "–")
+             for i in range(max(len(texts[0]), len(texts[1])))]
+    moved = [(a, b) for a, b in pairs if a != b]
+    if not moved:
+        return [f"**`{name}`**: its {len(pairs)} headline lines and table rows are the same."]
+    out = [f"**`{name}`**: {len(moved)} of its {len(pairs)} headline lines and table rows differ, before then after:", ""]
+    for a, b in moved:
+        out += [f"- before: {a}", f"- after: {b}"]
     return out
 
 
@@ -118,14 +121,14 @@ def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--before", required=True, help="reports folder before the change")
     ap.add_argument("--after", required=True, help="reports folder after it")
-    ap.add_argument("--label-before", default="before")
-    ap.add_argument("--label-after", default="after")
+    ap.add_argument("--label-before", help="what the before folder is (default: its path)")
+    ap.add_argument("--label-after", help="what the after folder is (default: its path)")
     ap.add_argument("--out", required=True, help="markdown file to write")
     a = ap.parse_args()
     for d in (a.before, a.after):
         if not os.path.isdir(os.path.join(d, "tables")):
             fail(d, "tables/", "a reports folder (with tables/)")
-    md = [f"Before: {a.label_before} (`{a.before}`). After: {a.label_after} (`{a.after}`). Numbers that agree to "
+    md = [f"Before: {a.label_before or a.before}. After: {a.label_after or a.after}. Numbers that agree to "
           "4 significant digits count as the same.", ""]
     total = total_kept = 0
     for name, keys, columns in TABLES:
