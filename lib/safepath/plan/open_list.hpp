@@ -56,13 +56,7 @@ class OpenList {
     } else {
       i = static_cast<std::size_t>(at);
     }
-    while (i > 0) {
-      const std::size_t p = (i - 1) / kD;
-      if (!(x < a_[p])) break;
-      place(i, a_[p]);
-      i = p;
-    }
-    place(i, x);
+    sift_up(i, x);
   }
 
   // The least entry's node and f (f for the tests); the list must not be empty.
@@ -102,13 +96,7 @@ class OpenList {
       place(i, a_[c]);
       i = c;
     }
-    while (i > 0) {
-      const std::size_t p = (i - 1) / kD;
-      if (!(x < a_[p])) break;
-      place(i, a_[p]);
-      i = p;
-    }
-    place(i, x);
+    sift_up(i, x);
   }
 
  private:
@@ -133,6 +121,17 @@ class OpenList {
   void place(std::size_t i, Key k) {
     a_[i] = k;
     pos_[static_cast<std::size_t>(node_of(k))] = static_cast<std::int32_t>(i);
+  }
+
+  // x into the hole at i, moving greater parents down until its place.
+  void sift_up(std::size_t i, Key x) {
+    while (i > 0) {
+      const std::size_t p = (i - 1) / kD;
+      if (!(x < a_[p])) break;
+      place(i, a_[p]);
+      i = p;
+    }
+    place(i, x);
   }
 
   std::vector<Key> a_;
