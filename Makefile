@@ -49,7 +49,7 @@ install: build
 pipeline: configure
 	cmake --build $(BUILD) -j $(JOBS) --target safepath_pipeline
 
-# The whole pipeline on the reduced presets (about 2½ minutes once built), into reports/quick/.
+# The whole pipeline on the reduced presets (about 2 minutes once built), into reports/quick/.
 reproduce-quick: pipeline
 	scripts/reproduce --quick --build $(BUILD)
 
