@@ -20,6 +20,7 @@
 #include "safepath/plan/cost_field.hpp"
 #include "safepath/plan/path_csv.hpp"
 #include "safepath/plan/planner.hpp"
+#include "safepath/study/paper.hpp"
 #include "safepath/vessel/model.hpp"
 #include "safepath/vessel/turning_circle.hpp"
 
@@ -77,11 +78,11 @@ int main(int argc, char** argv) {
       "numbers when the status is not solved, the *_truth columns without --truth; a solved path whose\n"
       "metrics are not finite is an error (exit 2)."};
   std::string field_path, truth_path, planner = "astar", start_text, goal_text, out = "path.csv", metrics_out;
-  double alpha = 0.75, turning_radius = 0.0, dilation = plan::kDilationRadiusM, threshold = plan::kObstacleThreshold, range = 60.0, rewire = 6.0;
-  double goal_radius = 5.0;
-  std::uint64_t seed = 1;
-  unsigned iterations = 5000;
-  int connectivity = 8;
+  double alpha = study::paper::kHeadlineAlpha, dilation = plan::kDilationRadiusM, threshold = plan::kObstacleThreshold;
+  // The flags default to the planners' own defaults; a turning radius of 0
+  // asks for the vessel model's.
+  plan::PlannerSettings settings;
+  settings.turning_radius = 0.0;
   app.add_option("--field", field_path, "Complexity field (.asc) the planner searches (in the suite: the GP prediction)")
       ->required();
   app.add_option("--truth", truth_path, "Optional ground-truth field (.asc, same extent) to score the path on as well");
@@ -99,21 +100,21 @@ int main(int argc, char** argv) {
                  "arriving with the heading, from a tree state within --range of it once the tree has reached "
                  "--goal-radius). "
                  "Default: 10 m in from the upper-right corner");
-  app.add_option("--seed", seed, "Seed of every random choice (sampling planners)")->capture_default_str();
-  app.add_option("--iterations", iterations, "Iteration budget of the sampling planners (never a time budget)")
+  app.add_option("--seed", settings.seed, "Seed of every random choice (sampling planners)")->capture_default_str();
+  app.add_option("--iterations", settings.iterations, "Iteration budget of the sampling planners (never a time budget)")
       ->capture_default_str()
       ->check(io::whole_at_least(1));
-  app.add_option("--turning-radius", turning_radius, "Dubins turning radius of the sampling planners, metres (0 = the vessel model's: turning circle + margin)")
+  app.add_option("--turning-radius", settings.turning_radius, "Dubins turning radius of the sampling planners, metres (0 = the vessel model's: turning circle + margin)")
       ->capture_default_str()
       ->check(io::non_negative());
-  app.add_option("--goal-radius", goal_radius, "Sampling planners' goal region radius around the goal position, metres")
+  app.add_option("--goal-radius", settings.goal_radius, "Sampling planners' goal region radius around the goal position, metres")
       ->capture_default_str()
       ->check(io::positive());
-  app.add_option("--range", range, "Sampling planners' longest extension, metres")->capture_default_str()->check(io::positive());
-  app.add_option("--rewire-factor", rewire, "Sampling planners' rewire factor (radius mode)")
+  app.add_option("--range", settings.range, "Sampling planners' longest extension, metres")->capture_default_str()->check(io::positive());
+  app.add_option("--rewire-factor", settings.rewire_factor, "Sampling planners' rewire factor (radius mode)")
       ->capture_default_str()
       ->check(io::positive());
-  app.add_option("--connectivity", connectivity, "A* neighbourhood: 8 or 16")
+  app.add_option("--connectivity", settings.connectivity, "A* neighbourhood: 8 or 16")
       ->capture_default_str()
       ->check(io::one_of({"8", "16"}, "A* neighbourhoods"));
   app.add_option("--dilation", dilation, "Dilation radius, metres (max complexity within this disc)")
@@ -152,19 +153,10 @@ int main(int argc, char** argv) {
     plan::check_endpoint(cost, start, "--start");
     plan::check_endpoint(cost, goal, "--goal");
 
-    if (turning_radius == 0.0) turning_radius = vessel::dubins_turning_radius(vessel::default_vessel());
-    plan::PlannerSettings settings;
-    settings.turning_radius = turning_radius;
-    settings.iterations = iterations;
-    settings.seed = seed;
-    settings.connectivity = connectivity;
-    settings.goal_radius = goal_radius;
-    settings.range = range;
-    settings.rewire_factor = rewire;
+    if (settings.turning_radius == 0.0) settings.turning_radius = vessel::dubins_turning_radius(vessel::default_vessel());
     const plan::PlanResult result = plan::plan_path(planner, cost, start, goal, alpha, settings);
 
     const bool solved = result.status == plan::PlanStatus::Solved;
-    const double nan = kNaN;
     const metrics::PathMetrics m = solved ? metrics::evaluate(result.path, complexity, alpha) : metrics::PathMetrics{};
     metrics::PathMetrics mt;
     if (solved && truth) mt = metrics::evaluate(result.path, *truth, alpha);
@@ -173,14 +165,14 @@ int main(int argc, char** argv) {
       if (ok && !std::isfinite(x))
         throw io::InputError("--field", field_path + ": path metrics " + io::format_number(x),
                              "finite metrics of the solved path (planner " + planner + ")");
-      return ok ? x : nan;
+      return ok ? x : kNaN;
     };
     const bool has_t = solved && truth.has_value();
     io::CsvWriter metrics_csv(metrics_out.empty() ? default_metrics_path(out) : metrics_out,
                               {"planner", "alpha", "seed", "length_m", "complexity", "cost", "mean_c", "max_c",
                                "complexity_truth", "cost_truth", "mean_c_truth", "max_c_truth", "planner_cost",
                                "iterations", "plan_s", "status"});
-    metrics_csv.row(planner, alpha, static_cast<unsigned long long>(seed), v(m.length_m, solved),
+    metrics_csv.row(planner, alpha, static_cast<unsigned long long>(settings.seed), v(m.length_m, solved),
                     v(m.accumulated_complexity, solved), v(m.cost, solved), v(m.mean_complexity, solved),
                     v(m.max_complexity, solved), v(mt.accumulated_complexity, has_t), v(mt.cost, has_t),
                     v(mt.mean_complexity, has_t), v(mt.max_complexity, has_t), result.cost, result.iterations,

@@ -15,16 +15,25 @@
 
 namespace safepath::plan {
 
+// The sampling planners' defaults, defined once: PlannerSettings and
+// RrtStarOptions start from them, and the plan driver's flags default to them.
+// rrtstar.hpp says why the rewiring is wider than OMPL's own default.
+inline constexpr double kTurningRadiusM = 15.0;  // until the vessel's turning-circle test supplies one
+inline constexpr unsigned kSamplingIterations = 5000;
+inline constexpr double kGoalRadiusM = 5.0;
+inline constexpr double kRangeM = 60.0;
+inline constexpr double kRewireFactor = 6.0;
+
 // Settings every planner receives; each uses the ones that apply to it (A*
 // has no turning radius, RRT* no connectivity). The defaults are the suite's.
 struct PlannerSettings {
-  double turning_radius = 15.0;   // m, Dubins radius of the sampling planners
-  unsigned iterations = 5000;     // iteration budget of the sampling planners (never a time budget)
-  std::uint64_t seed = 1;         // every random draw of a run derives from it
-  int connectivity = 8;           // A*: 8 or 16 neighbours
-  double goal_radius = 5.0;       // m: sampling planners' goal disc
-  double range = 60.0;            // m: sampling planners' longest extension / rewiring cap
-  double rewire_factor = 6.0;     // sampling planners' rewiring radius factor
+  double turning_radius = kTurningRadiusM;     // m, Dubins radius of the sampling planners
+  unsigned iterations = kSamplingIterations;   // iteration budget of the sampling planners (never a time budget)
+  std::uint64_t seed = 1;                      // every random draw of a run derives from it
+  int connectivity = 8;                        // A*: 8 or 16 neighbours
+  double goal_radius = kGoalRadiusM;           // m: sampling planners' goal disc
+  double range = kRangeM;                      // m: sampling planners' longest extension / rewiring cap
+  double rewire_factor = kRewireFactor;        // sampling planners' rewiring radius factor
 };
 
 class Planner {

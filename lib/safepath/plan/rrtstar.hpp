@@ -35,17 +35,17 @@ enum class RrtSampling {
 };
 
 struct RrtStarOptions {
-  double alpha = 0.75;           // weight of accumulated complexity (>= 0)
-  double turning_radius = 15.0;  // m; default until the vessel's turning-circle test supplies it
-  unsigned iterations = 5000;    // planner iterations (IterationTerminationCondition), never a time budget
+  double alpha = kHeadlineAlpha;  // weight of accumulated complexity (>= 0)
+  double turning_radius = kTurningRadiusM;  // m
+  unsigned iterations = kSamplingIterations;  // planner iterations (IterationTerminationCondition), never a time budget
   std::uint64_t seed = 1;        // every random draw of a run derives from this
-  double goal_radius = 5.0;      // m: the tree has found the goal once a state is this close to its position
+  double goal_radius = kGoalRadiusM;  // m: the tree has found the goal once a state is this close to its position
   // Radius mode: OMPL rewires within r = min(range, rewire_factor * r0 * (log n / n)^(1/3)) of Dubins
   // distance (r0 from the SE2 measure: ~64 m on a 256 m field). OMPL's default factor 1.1 gives
   // r ~ 10 m, which with a 15 m turning radius holds about one Dubins neighbour: no rewiring at
   // all. Factor 6 with a 60 m cap (4 turning radii) lets the tree actually improve.
-  double range = 60.0;           // m: longest extension and cap on the rewiring radius (RRTstar::setRange)
-  double rewire_factor = 6.0;    // RRTstar::setRewireFactor
+  double range = kRangeM;  // m: longest extension and cap on the rewiring radius (RRTstar::setRange)
+  double rewire_factor = kRewireFactor;  // RRTstar::setRewireFactor
   double goal_bias = 0.05;       // probability of sampling the goal disc
   double check_spacing = 1.0;    // m: obstacle checks along each motion at most this far apart
   double cost_spacing = 1.0;     // m: trapezoid step of the complexity integral along each motion

@@ -31,6 +31,7 @@
 
 #include "safepath/field/field.hpp"
 #include "safepath/plan/cost_field.hpp"
+#include "safepath/plan/planner.hpp"
 #include "safepath/plan/path.hpp"
 #include "safepath/scenario/scenario.hpp"
 #include "safepath/vessel/model.hpp"
@@ -54,7 +55,7 @@ struct RegretConfig {
   bool turns_given = false;  // false: the defaults, and those past a short survey's end are dropped
   std::vector<double> alphas{paper::kAlphas.begin(), paper::kAlphas.end()};
   std::vector<std::string> planners{paper::kAStar};
-  unsigned rrt_iterations = 5000;
+  unsigned rrt_iterations = plan::kSamplingIterations;
   double vessel_length_m = 6.0;
   double switch_distance_m = 0.0;  // LOS acceptance distance (vessel/guidance.hpp)
   double dilation_m = plan::kDilationRadiusM;

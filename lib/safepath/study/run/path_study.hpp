@@ -10,6 +10,7 @@
 
 #include "safepath/core/sweep.hpp"
 #include "safepath/plan/cost_field.hpp"
+#include "safepath/plan/planner.hpp"
 #include "safepath/scenario/family.hpp"
 #include "safepath/scenario/scenario.hpp"
 #include "safepath/survey/lawnmower.hpp"
@@ -28,7 +29,7 @@ struct PathStudyConfig {
   // (scenario/family.hpp); Fixed: every seed on the committed grid.
   scenario::FieldMode fields = scenario::FieldMode::Realisations;
   survey::SurveyConfig survey;
-  unsigned rrt_iterations = 5000;
+  unsigned rrt_iterations = plan::kSamplingIterations;
   double vessel_length_m = 6.0;
   double switch_distance_m = 0.0;  // LOS acceptance distance R (vessel/guidance.hpp)
   double dilation_m = plan::kDilationRadiusM;  // disc the GP field is dilated by before planning (0 = raw field)
