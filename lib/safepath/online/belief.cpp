@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 
+#include "safepath/core/math.hpp"
 #include "safepath/gp/exact/neighbours.hpp"
 #include "safepath/gp/fit/refit_schedule.hpp"
 #include "safepath/core/error.hpp"
@@ -31,7 +32,7 @@ GpBelief::GpBelief(const std::string& kernel, gp::GpModelOptions options, double
     : schedule_(std::make_shared<Schedule>()),
       model_(kernel, with_schedule(std::move(options), schedule_)),
       refit_every_m_(refit_every_m),
-      last_refit_m_(-std::numeric_limits<double>::infinity()) {
+      last_refit_m_(-kInf) {
   if (!(refit_every_m > 0) || !std::isfinite(refit_every_m))
     throw io::InputError("--refit-every", std::to_string(refit_every_m), "a distance > 0");
 }

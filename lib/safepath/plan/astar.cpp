@@ -10,6 +10,7 @@
 #include <utility>
 #include <vector>
 
+#include "safepath/core/math.hpp"
 #include "safepath/core/error.hpp"
 #include "safepath/plan/grid_hypot.hpp"
 #include "safepath/plan/open_list.hpp"
@@ -65,7 +66,7 @@ std::vector<Move> moves_for(int connectivity, const field::Field& f) {
 inline double move_cost(const double* c, const std::uint8_t* blocked, std::ptrdiff_t u, const Move& m,
                         const PathObjective& objective) {
   // The extra cells lie between u and its target: inside the grid.
-  if (m.extra && (blocked[u + m.dw[0]] || blocked[u + m.dw[1]])) return std::numeric_limits<double>::infinity();
+  if (m.extra && (blocked[u + m.dw[0]] || blocked[u + m.dw[1]])) return kInf;
   double csum = c[u] + c[u + m.dv];
   if (!m.extra_in_cost) return objective.grid_move(m.length, csum, 2);
   csum += c[u + m.dw[0]];
@@ -157,7 +158,7 @@ GridSearchResult search(const CostField& cost, const std::vector<int>& start_cel
   OpenList& open = s.open;  // (f = g + h, node), each open node once
   is_goal.assign(n, 0);
   for (int g : goal_cells) is_goal[static_cast<std::size_t>(g)] = 1;
-  gcost.assign(n, std::numeric_limits<double>::infinity());
+  gcost.assign(n, kInf);
   parent.assign(n, -1);
   closed.assign(n, 0);
   open.reset(n);
@@ -168,7 +169,7 @@ GridSearchResult search(const CostField& cost, const std::vector<int>& start_cel
   // The distance to the nearest goal cell's centre: the least of consistent
   // heuristics is consistent.
   const auto heuristic = [&](int col, int row) {
-    double h = std::numeric_limits<double>::infinity();
+    double h = kInf;
     for (const auto& [gc, gr] : goal_cr) h = std::min(h, cell * hypot(col - gc, row - gr));
     return h;
   };
@@ -210,7 +211,7 @@ GridSearchResult search(const CostField& cost, const std::vector<int>& start_cel
     std::reverse(result.cells.begin(), result.cells.end());
     result.cost = gcost[g];
   } else {
-    result.cost = std::numeric_limits<double>::infinity();
+    result.cost = kInf;
   }
   release_if_large(s);
   return result;
@@ -232,7 +233,6 @@ GridSearchResult astar_grid(const CostField& cost, const std::vector<int>& start
 
 double astar_path_cost(const CostField& cost, const Path& path, const AStarOptions& options) {
   const PathObjective objective = check_options(options);
-  const double inf = std::numeric_limits<double>::infinity();
   if (path.size() < 2) return 0.0;
   const field::Field& f = cost.dilated();
   const int cols = f.cols();
@@ -243,7 +243,7 @@ double astar_path_cost(const CostField& cost, const Path& path, const AStarOptio
     const int uc = u % cols, ur = u / cols, vc = v % cols, vr = v / cols;
     const auto m = std::find_if(moves.begin(), moves.end(),
                                 [&](const Move& mv) { return mv.dc == vc - uc && mv.dr == vr - ur; });
-    if (m == moves.end() || cost.is_obstacle(vc, vr) || cost.is_obstacle(uc, ur)) return inf;
+    if (m == moves.end() || cost.is_obstacle(vc, vr) || cost.is_obstacle(uc, ur)) return kInf;
     return move_cost(f.values().data(), cost.obstacle_mask().data(), u, *m, objective);
   };
   // Interior vertices lie in their cells; each endpoint takes whichever of
@@ -256,7 +256,7 @@ double astar_path_cost(const CostField& cost, const Path& path, const AStarOptio
   }
   const std::vector<int> starts = endpoint_cells(cost, path.front()), goals = endpoint_cells(cost, path.back());
   const auto cheapest = [&](const std::vector<int>& from, const std::vector<int>& to) {
-    double b = inf;
+    double b = kInf;
     for (int u : from)
       for (int v : to) b = std::min(b, move(u, v));
     return b;

@@ -5,6 +5,7 @@
 #include <limits>
 #include <string>
 
+#include "safepath/core/math.hpp"
 #include "safepath/io/csv.hpp"
 #include "safepath/core/error.hpp"
 
@@ -22,8 +23,8 @@ void running_max(const double* in, int n, int w, double* out, std::vector<double
   }
   const int W = 2 * w + 1;
   const int len = ((n + 2 * w + W - 1) / W) * W;
-  g.assign(len, -std::numeric_limits<double>::infinity());
-  h.assign(len, -std::numeric_limits<double>::infinity());
+  g.assign(len, -kInf);
+  h.assign(len, -kInf);
   for (int j = 0; j < n; ++j) g[j + w] = in[j];
   std::copy(g.begin(), g.end(), h.begin());
   for (int b = 0; b < len; b += W) {
@@ -63,7 +64,7 @@ field::Field dilate_disc(const field::Field& in, double radius_m) {
   field::Field out(cols, rows, in.cell_size(), in.x0(), in.y0(), 0.0);
   for (int r = 0; r < rows; ++r) {
     double* o = out.values().data() + out.index(0, r);
-    std::fill(o, o + cols, -std::numeric_limits<double>::infinity());
+    std::fill(o, o + cols, -kInf);
     for (int dy = -k; dy <= k; ++dy) {
       const int rr = r + dy;
       if (rr < 0 || rr >= rows) continue;

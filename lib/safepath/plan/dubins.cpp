@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 
+#include "safepath/core/math.hpp"
 #include "safepath/field/angles.hpp"
 #include "safepath/plan/path_objective.hpp"
 
@@ -171,7 +172,7 @@ DubinsCurve dubins_shortest(const Pose& from, const Pose& to, double turning_rad
   DubinsCurve best;
   best.start = from;
   best.turning_radius = turning_radius;
-  double best_len = std::numeric_limits<double>::infinity();
+  double best_len = kInf;
   std::array<double, 3> s{};
   for (DubinsWord w : kWords) {
     if (!solve(n, w, s)) continue;

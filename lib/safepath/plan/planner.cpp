@@ -6,6 +6,7 @@
 #include <mutex>
 #include <stdexcept>
 
+#include "safepath/core/math.hpp"
 #include "safepath/core/error.hpp"
 #include "safepath/plan/path_objective.hpp"
 
@@ -67,7 +68,7 @@ double polyline_search_cost(const CostField& cost, const Path& path, double alph
     for (long k = 0; k < steps; ++k) {
       const double t = (static_cast<double>(k) + 0.5) / steps;
       if (cost.is_obstacle(f.col_of(a.x + t * (b.x - a.x)), f.row_of(a.y + t * (b.y - a.y))))
-        return std::numeric_limits<double>::infinity();
+        return kInf;
     }
   }
   const PolylineIntegral p = PathObjective::polyline(path, f, spacing_m);

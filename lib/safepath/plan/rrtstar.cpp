@@ -15,6 +15,7 @@
 #include <ompl/util/Console.h>
 #include <ompl/util/RandomNumbers.h>
 
+#include "safepath/core/math.hpp"
 #include "safepath/io/csv.hpp"
 #include "safepath/core/error.hpp"
 #include "safepath/core/seeds.hpp"
@@ -140,7 +141,7 @@ PlanResult plan_rrtstar(const CostField& cost, const Pose& start, const Pose& go
 
   PlanResult result;
   result.iterations = planner->numIterations();
-  result.cost = std::numeric_limits<double>::infinity();
+  result.cost = kInf;
   result.status = PlanStatus::BudgetExhausted;
   if (status == ob::PlannerStatus::EXACT_SOLUTION && pdef->hasExactSolution()) {
     ob::ScopedState<> goal_state(space);

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 
+#include "safepath/core/math.hpp"
 #include "safepath/io/csv.hpp"
 #include "safepath/core/error.hpp"
 #include "safepath/vessel/guidance.hpp"
@@ -21,7 +22,7 @@ std::string to_string(FollowStatus s) {
 
 double distance_to_polyline(const field::Point& p, const std::vector<field::Point>& line) {
   if (line.size() == 1) return std::hypot(p.x - line[0].x, p.y - line[0].y);
-  double best = std::numeric_limits<double>::infinity();
+  double best = kInf;
   for (std::size_t i = 0; i + 1 < line.size(); ++i) {
     const double dx = line[i + 1].x - line[i].x, dy = line[i + 1].y - line[i].y;
     const double l2 = dx * dx + dy * dy;
@@ -97,7 +98,7 @@ FollowResult follow_path(const VesselModel& model, const std::vector<field::Poin
   };
   const field::Point goal = wp.back();
   // The closest approach so far (checked every step, not only at samples).
-  double closest = std::numeric_limits<double>::infinity();
+  double closest = kInf;
   TrajectorySample at_closest;
   long closest_step = 0;
   long step = 0;

@@ -7,6 +7,7 @@
 #include <queue>
 #include <stdexcept>
 
+#include "safepath/core/math.hpp"
 #include "safepath/gp/parallel.hpp"
 
 namespace safepath::gp {
@@ -62,7 +63,7 @@ std::vector<Eigen::Index> maxmin_order(const Eigen::MatrixXd& X) {
   order.reserve(static_cast<std::size_t>(n));
   const Eigen::RowVector2d centroid = X.colwise().mean();
   Eigen::Index first = 0;
-  double best = std::numeric_limits<double>::infinity();
+  double best = kInf;
   for (Eigen::Index i = 0; i < n; ++i) {
     const double d = (X.row(i) - centroid).squaredNorm();
     if (d < best) best = d, first = i;

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 
+#include "safepath/core/math.hpp"
 #include "safepath/field/angles.hpp"
 #include "safepath/plan/ompl/space.hpp"
 
@@ -48,7 +49,7 @@ SeededEllipseSampler::SeededEllipseSampler(const ob::ProblemDefinitionPtr& pdef,
 }
 
 bool SeededEllipseSampler::sampleUniform(ob::State* s, const ob::Cost& max_cost) {
-  return draw(s, -std::numeric_limits<double>::infinity(), max_cost.value());
+  return draw(s, -kInf, max_cost.value());
 }
 
 bool SeededEllipseSampler::sampleUniform(ob::State* s, const ob::Cost& min_cost, const ob::Cost& max_cost) {

@@ -9,6 +9,7 @@
 
 #include <ompl/geometric/planners/rrt/RRTstar.h>
 
+#include "safepath/core/math.hpp"
 #include "safepath/field/field.hpp"
 
 namespace safepath::plan::ompl_adapters {
@@ -16,7 +17,7 @@ namespace safepath::plan::ompl_adapters {
 // The tree path to the goal pose: tree states, then one exact Dubins curve.
 struct GoalConnection {
   std::vector<const ompl::base::State*> states;  // start ... tree state (the goal pose is not among them)
-  double cost = std::numeric_limits<double>::infinity();
+  double cost = kInf;
 };
 
 class SeededRRTstar : public ompl::geometric::RRTstar {

@@ -8,6 +8,7 @@
 #include <set>
 #include <sstream>
 
+#include "safepath/core/math.hpp"
 #include "safepath/core/atomic_file.hpp"
 #include "safepath/io/csv.hpp"
 #include "safepath/core/error.hpp"
@@ -80,7 +81,7 @@ std::vector<RmseRecord> read_kernel_rmse(const std::string& csv_path) {
 void write_kernel_summary(const std::string& rmse_csv, const std::string& summary_csv) {
   const auto records = read_kernel_rmse(rmse_csv);
   struct Acc {
-    double sum = 0, lo = std::numeric_limits<double>::infinity(), hi = -lo;
+    double sum = 0, lo = kInf, hi = -lo;
     int n = 0;
   };
   // Keyed by first appearance so the summary keeps the study's order.
@@ -182,13 +183,13 @@ double rmse(const ByScenario& g, const std::string& sc, const std::string& kerne
 }
 // The lowest / highest mean RMSE among the kernels other than `kernel`.
 double best_other(const ByScenario& g, const std::string& sc, const std::string& kernel) {
-  double v = std::numeric_limits<double>::infinity();
+  double v = kInf;
   for (const auto& s : g.scores.at(sc))
     if (s.kernel != kernel) v = std::min(v, s.mean_rmse);
   return v;
 }
 double worst_other(const ByScenario& g, const std::string& sc, const std::string& kernel) {
-  double v = -std::numeric_limits<double>::infinity();
+  double v = -kInf;
   for (const auto& s : g.scores.at(sc))
     if (s.kernel != kernel) v = std::max(v, s.mean_rmse);
   return v;
@@ -208,7 +209,7 @@ Evaluation k1(const ByScenario& g) {
     if (top == paper::kAdditiveKernel) wins.push_back(sc);
     else others.push_back(with_kernel(sc, top));
   }
-  e.margin = std::numeric_limits<double>::infinity();
+  e.margin = kInf;
   for (const auto& sc : kNotD) {
     const double add = rmse(g, sc, paper::kAdditiveKernel);
     e.margin = std::min(e.margin, (best_other(g, sc, paper::kAdditiveKernel) - add) / add);
@@ -231,7 +232,7 @@ double k2_lead(const ByScenario& g, const std::string& sc, MaternClass m) {
   std::vector<std::string> members{"matern3", "matern5"};
   if (m.with_additive) members.push_back(paper::kAdditiveKernel);
   const double se = rmse(g, sc, "se");
-  double decisive = m.every ? -std::numeric_limits<double>::infinity() : std::numeric_limits<double>::infinity();
+  double decisive = m.every ? -kInf : kInf;
   for (const auto& k : members) decisive = m.every ? std::max(decisive, rmse(g, sc, k)) : std::min(decisive, rmse(g, sc, k));
   return (se - decisive) / se;
 }
@@ -247,7 +248,7 @@ Evaluation k2(const ByScenario& g, MaternClass m = kK2Reading) {
   std::vector<std::string> beat;
   for (const auto& sc : g.order)
     if (lead(sc) > 0) beat.push_back(sc);
-  e.margin = std::numeric_limits<double>::infinity();
+  e.margin = kInf;
   for (const auto& sc : kNotD) e.margin = std::min(e.margin, lead(sc));
   e.holds = e.margin > 0;
   e.exception_as_stated = lead("d") <= 0;
@@ -263,7 +264,7 @@ Evaluation k3(const ByScenario& g) {
   std::vector<std::string> worst_in;
   for (const auto& sc : g.order)
     if (worst(g, sc).kernel == "nn") worst_in.push_back(sc);
-  e.margin = std::numeric_limits<double>::infinity();
+  e.margin = kInf;
   for (const std::string sc : {"a", "c", "e", "f"}) {
     const double nn = rmse(g, sc, "nn");
     e.margin = std::min(e.margin, (nn - worst_other(g, sc, "nn")) / nn);
@@ -288,13 +289,13 @@ Evaluation k4(const ByScenario& g) {
   Evaluation e;
   e.tested = true;
   std::vector<std::string> fastest, other;
-  e.margin = std::numeric_limits<double>::infinity();
+  e.margin = kInf;
   for (const auto& sc : kNotD) {
     const auto& v = g.scores.at(sc);
     const auto& top = *std::max_element(v.begin(), v.end(), [](auto& a, auto& b) { return a.early_drop < b.early_drop; });
     if (top.kernel == paper::kAdditiveKernel) fastest.push_back(sc);
     else other.push_back(with_kernel(sc, top.kernel));
-    double rival = -std::numeric_limits<double>::infinity();
+    double rival = -kInf;
     for (const auto& s : v)
       if (s.kernel != paper::kAdditiveKernel) rival = std::max(rival, s.early_drop);
     e.margin = std::min(e.margin, find(v, paper::kAdditiveKernel)->early_drop - rival);
@@ -364,7 +365,7 @@ std::vector<FieldOutcome> kernel_field_outcomes(const std::vector<RmseRecord>& r
     add("K3", sc == "b" || sc == "d" ? FieldRole::Exception : FieldRole::Claimed, worst(g, sc).kernel == "nn");
     if (sc != "d") {  // K4 is about the feature-rich scenarios; it says nothing of d
       const auto& v = g.scores.at(sc);
-      double rival = -std::numeric_limits<double>::infinity();
+      double rival = -kInf;
       for (const auto& s : v)
         if (s.kernel != paper::kAdditiveKernel) rival = std::max(rival, s.early_drop);
       add("K4", FieldRole::Claimed, find(v, paper::kAdditiveKernel)->early_drop > rival);
