@@ -26,7 +26,7 @@ struct PosteriorOptions {
   double spacing_m = 2.5;           // points along the path at most this far apart, ends included
   double corridor_m = plan::kDilationRadiusM;  // the planners' dilation radius (§4.4): points at ±corridor across the path
   int draws = 256;                  // joint posterior draws
-  double alpha = 0.75;              // the cost l + alpha * chi (the paper's central weight, §4.4)
+  double alpha = plan::kHeadlineAlpha;  // the cost l + alpha * chi (the paper's central weight, §4.4)
   double obstacle_threshold = plan::kObstacleThreshold;  // a draw crosses an obstacle where it exceeds this (§4.4)
   // The draws condition on the observations within this distance of a
   // corridor point (0: on all): a covariance of a few hundred points instead

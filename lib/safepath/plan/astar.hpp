@@ -11,7 +11,7 @@
 namespace safepath::plan {
 
 struct AStarOptions {
-  double alpha = 0.75;    // weight of accumulated complexity against length (>= 0)
+  double alpha = kHeadlineAlpha;  // weight of accumulated complexity against length (>= 0)
   int connectivity = 8;   // 8 (king moves) or 16 (plus knight moves)
 };
 

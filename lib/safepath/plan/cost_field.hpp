@@ -16,6 +16,9 @@ namespace safepath::plan {
 // default in the library and the drivers that means "as the planners" is these.
 using field::kDilationRadiusM;
 using field::kObstacleThreshold;
+// The paper's headline weight of the cost l + alpha * chi (its main figures and
+// claims P2-P7): every planner's default alpha, and study::paper's.
+inline constexpr double kHeadlineAlpha = 0.75;
 
 class CostField {
  public:

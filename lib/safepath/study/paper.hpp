@@ -6,6 +6,8 @@
 #include <string>
 #include <vector>
 
+#include "safepath/plan/cost_field.hpp"
+
 namespace safepath::study::paper {
 
 // The six scenarios a–f (Fig. 1; §4.1), in the paper's order.
@@ -22,8 +24,9 @@ inline constexpr const char* kAdditiveKernel = "matern_add";
 // The weights α of the cost g = l + α χ (Fig. 4's abscissa, Figs. 5–7 and 14–25; §4.4).
 inline constexpr std::array<double, 5> kAlphas{0, 0.25, 0.75, 2, 1000};
 
-// The headline α: the main figures (Figs. 5–7) and claims P2–P7 (§4.7).
-inline constexpr double kHeadlineAlpha = 0.75;
+// The headline α: the main figures (Figs. 5–7) and claims P2–P7 (§4.7); the
+// planners' default (plan/cost_field.hpp).
+inline constexpr double kHeadlineAlpha = plan::kHeadlineAlpha;
 
 // The paper's two planners (Figs. 5–7; §4.4), by their registered names (plan/planner.hpp).
 inline constexpr const char* kAStar = "astar";

@@ -342,7 +342,7 @@ void write_regret_tables(const std::string& regret_csv, const std::string& data_
         "rate and in metres, never as a cost), **margin** if it crosses none but enters the dilated truth's "
         "obstacles, which the oracle keeps out of (infinite cost), and **unsolved** without a plan. Kernels are "
         "compared cell by cell (scenario × checkpoint × seed): safe plans by regret, then margin plans, then unsafe "
-        "plans, then no plan (a kernel that fails to plan ranks last); equal outcomes tie. A\\*, α = 0.75, planned "
+        "plans, then no plan (a kernel that fails to plan ranks last); equal outcomes tie. A\\*, α = " + io::format_number(kAlpha) + ", planned "
         "paths unless stated; "
      << n_seeds << ". The earlier measure (cost on the undilated truth, which a path through an obstacle can undercut) "
         "is kept in kernel_regret.csv as `*_undilated` only.\n\n";
@@ -497,7 +497,7 @@ void write_regret_tables(const std::string& regret_csv, const std::string& data_
       if (r.status != "solved") ++unplanned[r.kernel][r.status];
       if (is_setting(r, kPhase)) ++by_safety[r.kernel][r.safety];
     }
-  md << "\n### Plans by safety (A\\*, α = 0.75, planned; every scenario, seed and checkpoint)\n\n";
+  md << "\n### Plans by safety (A\\*, α = " << io::format_number(kAlpha) << ", planned; every scenario, seed and checkpoint)\n\n";
   MarkdownTable plans({"kernel", "safe", "margin", "unsolved", "unsafe", "no oracle"});
   for (const auto& k : kernels) {
     auto& m = by_safety[k];
@@ -564,7 +564,7 @@ void write_regret_tables(const std::string& regret_csv, const std::string& data_
   cmp << "# Kernels compared on model error and on path safety\n\n"
       << "Scenarios " << scenarios.size() << ", seeds " << seeds.size() << ", checkpoints";
   for (int t : turns) cmp << " " << t;
-  cmp << ". A\\*, α = 0.75, planned paths, scored on the truth safety first (kernel_regret.md says how). Kernels are "
+  cmp << ". A\\*, α = " << io::format_number(kAlpha) << ", planned paths, scored on the truth safety first (kernel_regret.md says how). Kernels are "
          "ranked by the share of their plans that are safe (a plan through a truth obstacle, one into the dilated "
          "truth's and a missing plan all count against it, so failing to plan never ranks a kernel above one that "
          "plans safely), then by the mean outcome rank over every scenario × checkpoint × seed cell (1 = best; "

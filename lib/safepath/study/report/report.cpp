@@ -22,6 +22,9 @@ namespace fs = std::filesystem;
 
 namespace {
 
+// The headline alpha as the captions and texts print it ("0.75").
+std::string headline_alpha() { return alpha_label(paper::kHeadlineAlpha); }
+
 class Report {
  public:
   explicit Report(std::string dir) : dir_(std::move(dir)) {}
@@ -341,7 +344,7 @@ void write_report(const std::string& dir) {
 
   r.heading(2, "10. Sensitivity: executed vs planned under other hulls, switching rules and dilation");
   r.text("The paper does not give its vessel or its waypoint-switching rule, yet both decide how executed paths "
-         "differ from planned ones (P5–P7). At α = 0.75 every plan is therefore followed again with the LOS "
+         "differ from planned ones (P5–P7). At α = " + headline_alpha() + " every plan is therefore followed again with the LOS "
          "acceptance distance R ∈ {0, 5, 10} m (a segment is left once the along-track distance left on it is at "
          "most R; R = 0, the default, switches when the progress passes its end) by the same Mariner Froude-scaled to "
          "6, 12 and 24 m (the Dubins planners replan with each hull's own Dubins radius), and once more planned on the undilated GP "
@@ -361,8 +364,8 @@ void write_report(const std::string& dir) {
     if (scenario::is_family(s) || r.exists("figures/regret_" + s + ".png"))
       r.figure("figures/regret_" + s + ".png",
                "Relative regret of the safe planned paths and the rate of unsafe plans vs survey turn, scenario " + s +
-                   " (A*, α = 0.75; band: min–max over seeds; gaps: no seed's plan was safe)");
-  r.figure("figures/unsafe.png", "Metres the vessel drove through ground-truth obstacles vs survey turn (A*, α = 0.75)");
+                   " (A*, α = " + headline_alpha() + "; band: min–max over seeds; gaps: no seed's plan was safe)");
+  r.figure("figures/unsafe.png", "Metres the vessel drove through ground-truth obstacles vs survey turn (A*, α = " + headline_alpha() + ")");
   r.table("tables/kernel_regret.md", "the kernel study ran without the regret study");
   r.table("tables/regret_claims.md", "the kernel study ran without the regret study", claims_preamble());
 
@@ -385,7 +388,7 @@ void write_report(const std::string& dir) {
 
   r.heading(2, "13. An online survey that stops when the safe path is known (beyond the paper)");
   r.text("The paper surveys the whole field with the lawnmower and then plans. Here the AUV is steered online "
-         "(docs/design.md §4.11): after every leg the GP is updated, A* plans on its mean (α = 0.75, dilated " +
+         "(docs/design.md §4.11): after every leg the GP is updated, A* plans on its mean (α = " + headline_alpha() + ", dilated " +
          io::format_number(plan::kDilationRadiusM) + " m, obstacles above " +
          io::format_number(plan::kObstacleThreshold) +
          "), and the survey stops once the plan's posterior probability of entering an obstacle "

@@ -104,6 +104,7 @@ std::vector<SensitivitySetting> read_sensitivity(const std::string& csv) {
     s.vessel_length_m = length, s.switch_distance_m = r, s.dilation_m = dilation, s.turning_radius_m = radius[key];
     s.label = label_of(length, r, dilation, main_dilation);
     const auto& rs = by_setting[key];
+    s.alpha = rs.front().alpha;
     std::vector<std::string> planners;
     for (const auto& row : rs)
       if (std::find(planners.begin(), planners.end(), row.planner) == planners.end()) planners.push_back(row.planner);
@@ -137,7 +138,15 @@ void write_sensitivity_tables(const std::string& csv, const std::string& data_di
                             "seeds_holding", "margin_mean", "margin_sd", "sign_p", "found"});
 
   std::ostringstream md;
-  md << "Executed minus planned, in % of planned, at α = 0.75: the mean over scenarios for each seed, then mean ± sd "
+  // The α the runs planned with, as the study was told (its default is the headline α).
+  std::vector<double> seen;
+  std::string alphas;
+  for (const auto& s : settings)
+    if (std::find(seen.begin(), seen.end(), s.alpha) == seen.end()) {
+      alphas += (seen.empty() ? "" : ", ") + io::format_number(s.alpha);
+      seen.push_back(s.alpha);
+    }
+  md << "Executed minus planned, in % of planned, at α = " << alphas << ": the mean over scenarios for each seed, then mean ± sd "
         "over seeds. ρ is RRT*'s Dubins radius (1.25 × the hull's measured turning circle); R is the LOS acceptance "
         "distance. Reached: executed runs that crossed the goal line within 5 m of the goal. P5–P7 are judged per "
         "setting on the means over seeds; (k/N) counts the seeds on which the claim holds alone.\n\n";

@@ -13,6 +13,7 @@ namespace safepath::study {
 // One sensitivity setting and what it gave.
 struct SensitivitySetting {
   double vessel_length_m = 0, switch_distance_m = 0, dilation_m = 0, turning_radius_m = 0;
+  double alpha = 0;  // the weight every run of the setting planned with (path_study --sensitivity-alpha)
   std::string label;  // "6 m hull, R = 0 m" (+ ", dilation 0 m" when not the main one)
   // Per planner: (executed − planned) / planned in %, averaged over scenarios
   // for each seed, then mean / sd / min / max over seeds.
