@@ -1,8 +1,7 @@
 #pragma once
 // The one writer of the studies' markdown tables: a header line, the alignment
 // line, then one line per row, each "| a | b |\n", so that the tables share one
-// layout. (vecchia_convergence.md writes its empty cells "| |" and stays printf;
-// REPORT.md's provenance table is still streamed.)
+// layout (an empty cell is "|  |").
 #include <string>
 #include <vector>
 

@@ -14,6 +14,7 @@
 #include "safepath/study/analysis/claims.hpp"
 #include "safepath/study/analysis/verdict_robustness.hpp"
 #include "safepath/study/paper.hpp"
+#include "safepath/study/report/markdown_table.hpp"
 #include "safepath/study/run/path_study.hpp"
 
 namespace safepath::study {
@@ -126,21 +127,23 @@ void provenance(Report& r, const std::string& dir) {
     if (!j.contains(key)) return "unknown";
     return j[key].is_string() ? j[key].get<std::string>() : j[key].dump();
   };
-  auto& md = r.raw();
-  md << "| item | value |\n|---|---|\n";
-  md << "| git commit | `" << get(m["git"], "commit") << "`" << (m["git"].value("dirty", false) ? " (working tree had uncommitted changes)" : "") << " |\n";
-  md << "| compiler | " << get(m["build"], "compiler") << " |\n";
-  md << "| build type and flags | " << get(m["build"], "build_type") << ": `" << get(m["build"], "flags") << "` |\n";
-  md << "| CPU | " << get(m["machine"], "cpu") << ", " << get(m["machine"], "hardware_threads") << " hardware threads, "
-     << get(m["machine"], "memory_gib").substr(0, 5) << " GiB |\n";
-  md << "| system | " << get(m["machine"], "os") << " (" << get(m["machine"], "system") << ") |\n";
+  MarkdownTable table({"item", "value"});
+  const auto& git = m["git"];
+  table.row({"git commit", "`" + get(git, "commit") + "`" +
+                               (git.value("dirty", false) ? " (working tree had uncommitted changes)" : "")});
+  table.row({"compiler", get(m["build"], "compiler")});
+  table.row({"build type and flags", get(m["build"], "build_type") + ": `" + get(m["build"], "flags") + "`"});
+  table.row({"CPU", get(m["machine"], "cpu") + ", " + get(m["machine"], "hardware_threads") + " hardware threads, " +
+                        get(m["machine"], "memory_gib").substr(0, 5) + " GiB"});
+  table.row({"system", get(m["machine"], "os") + " (" + get(m["machine"], "system") + ")"});
   if (m.contains("libraries") && m["libraries"].contains("debian"))
-    for (auto& [pkg, v] : m["libraries"]["debian"].items()) md << "| " << pkg << " | " << v.get<std::string>() << " |\n";
-  md << "| seeds | " << get(m, "seeds") << " |\n";
+    for (auto& [pkg, v] : m["libraries"]["debian"].items()) table.row({pkg, v.get<std::string>()});
+  table.row({"seeds", get(m, "seeds")});
   if (m.contains("scenarios") && m["scenarios"].is_object()) {
-    md << "| truth grids (content hash) |";
-    for (auto& [id, sc] : m["scenarios"].items()) md << " " << id << " `" << sc.value("truth_hash", "?") << "`";
-    md << " |\n";
+    std::string grids;
+    for (auto& [id, sc] : m["scenarios"].items())
+      grids += (grids.empty() ? "" : " ") + id + " `" + sc.value("truth_hash", "?") + "`";
+    table.row({"truth grids (content hash)", grids});
   }
   // Each study's units: how many this run computed, how many it reused, and
   // the commits they were computed at (docs/design.md §4.6).
@@ -151,24 +154,28 @@ void provenance(Report& r, const std::string& dir) {
   };
   if (m.contains("units") && m["units"].is_array())
     for (const auto& u : m["units"]) {
-      md << "| units `" << u.value("dir", "?") << "` | " << u.value("unit_files", 0) << " files";
+      std::string cell = std::to_string(u.value("unit_files", 0)) + " files";
       if (u.contains("computed"))
-        md << "; computed in this run " << u["computed"].value("unit_files", 0) << ", reused "
-           << u["reused"].value("unit_files", 0) << " (computed at: " << by_commit(u["reused"]["commits"]) << ")";
+        cell += "; computed in this run " + std::to_string(u["computed"].value("unit_files", 0)) + ", reused " +
+                std::to_string(u["reused"].value("unit_files", 0)) + " (computed at: " +
+                by_commit(u["reused"]["commits"]) + ")";
       else
-        md << " (computed at: " << by_commit(u.value("commits", nlohmann::json::object())) << ")";
-      md << " |\n";
+        cell += " (computed at: " + by_commit(u.value("commits", nlohmann::json::object())) + ")";
+      table.row({"units `" + u.value("dir", std::string("?")) + "`", cell});
     }
   if (m.contains("settings"))
-    for (auto& [k, v] : m["settings"].items()) md << "| setting `" << k << "` | " << (v.is_string() ? v.get<std::string>() : v.dump()) << " |\n";
+    for (auto& [k, v] : m["settings"].items())
+      table.row({"setting `" + k + "`", v.is_string() ? v.get<std::string>() : v.dump()});
   if (m.contains("stages"))
     for (const auto& s : m["stages"]) {
-      md << "| wall time: " << s.value("stage", "?") << " | " << s["wall_s"].dump() << " s";
+      std::string cell = s["wall_s"].dump() + " s";
       // A stage a partial rerun (scripts/reproduce --only) kept from the run that measured it.
-      if (s.contains("carried_from")) md << " (kept from the run at " << s["carried_from"].get<std::string>().substr(0, 7) << ")";
-      md << " |\n";
+      if (s.contains("carried_from"))
+        cell += " (kept from the run at " + s["carried_from"].get<std::string>().substr(0, 7) + ")";
+      table.row({"wall time: " + s.value("stage", std::string("?")), cell});
     }
-  md << "| wall time: total | " << get(m, "wall_s") << " s |\n\n";
+  table.row({"wall time: total", get(m, "wall_s") + " s"});
+  r.raw() << table.str() << "\n";
 }
 
 // Where a timing block came from, as "commit `abc`, run DATE": a table's first
