@@ -32,7 +32,7 @@ std::vector<field::Point> read_path(const std::string& file) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  return io::guarded_main("follow", [&]() -> int {
+  return app::guarded_main("follow", [&]() -> int {
     CLI::App app{
         "Follow a planned path with the 3-DOF vessel simulator (LOS guidance, feedback-linearising "
         "heading control, RK4). Writes the executed trajectory and prints one metrics row."};
@@ -46,30 +46,30 @@ int main(int argc, char** argv) {
     app.add_option("--metrics", metrics_file, "also write the metrics row to this CSV");
     app.add_option("--length", length, "hull length L (m); the Mariner is Froude-scaled to it")
         ->capture_default_str()
-        ->check(io::hull_length());
+        ->check(app::hull_length());
     app.add_option("--lookahead", opt.lookahead_m, "LOS look-ahead distance Delta (m)")
         ->capture_default_str()
-        ->check(io::positive());
+        ->check(app::positive());
     app.add_option("--switch-distance", opt.switch_distance_m,
                    "acceptance distance R (m): leave a segment once the along-track distance left on it is <= R; 0 = when the progress passes its end")
         ->capture_default_str()
-        ->check(io::non_negative());
+        ->check(app::non_negative());
     app.add_option("--goal-tolerance", opt.goal_tolerance_m, "reached if the goal line (through the goal, normal to the last segment) is crossed within this distance of the goal (m)")
         ->capture_default_str()
-        ->check(io::positive());
+        ->check(app::positive());
     app.add_option("--dt", opt.dt_s, "RK4 time step (s), in (0, 0.05]")
         ->capture_default_str()
-        ->check(io::above_at_most(0.0, 0.05));
+        ->check(app::above_at_most(0.0, 0.05));
     app.add_option("--sample-interval", opt.sample_interval_s, "trajectory sample spacing (s), at least the time step")
         ->capture_default_str()
-        ->check(io::positive());
+        ->check(app::positive());
     app.add_option("--time-limit", opt.time_limit_s,
                    "simulated time limit (s); 0 = 60 s + 3 x path length / cruise speed")
         ->capture_default_str()
-        ->check(io::non_negative());
+        ->check(app::non_negative());
     app.add_option("--speed", opt.cruise_speed_mps, "cruise speed (m/s); 0 = the model's Froude-scaled 15 kn")
         ->capture_default_str()
-        ->check(io::non_negative());
+        ->check(app::non_negative());
     app.add_option("--start-heading", start_heading_deg,
                    "start heading (deg from +x, counter-clockwise); default: along the first segment");
     app.add_flag("--print-turning-radius", print_radius,
@@ -84,11 +84,11 @@ int main(int argc, char** argv) {
                 << io::format_number(r * vessel::kDubinsRadiusMargin) << '\n';
       return 0;
     }
-    if (path_file.empty()) throw io::InputError("--path", "value", "a path CSV file (x_m,y_m)");
-    if (out_file.empty()) throw io::InputError("--out", "value", "an output CSV file name");
+    if (path_file.empty()) throw core::InputError("--path", "value", "a path CSV file (x_m,y_m)");
+    if (out_file.empty()) throw core::InputError("--out", "value", "an output CSV file name");
     const std::vector<field::Point> path = read_path(path_file);
     if (!std::isnan(start_heading_deg) && !std::isfinite(start_heading_deg))
-      throw io::InputError("--start-heading", "value", "a finite angle in degrees");
+      throw core::InputError("--start-heading", "value", "a finite angle in degrees");
     const vessel::FollowResult res =
         std::isnan(start_heading_deg)
             ? vessel::follow_path(model, path, opt)

@@ -34,9 +34,9 @@ Eigen::MatrixXd to_matrix(const io::NumericTable& t, std::size_t cols) {
 
 io::NumericTable read_table(const std::string& path, std::size_t width, const std::string& layout) {
   io::NumericTable t = io::read_numeric_csv(path, io::Header::Auto, width);
-  if (t.rows.empty()) throw io::InputError(path, "rows", "at least one data row (" + layout + ")");
+  if (t.rows.empty()) throw core::InputError(path, "rows", "at least one data row (" + layout + ")");
   if (t.width() != width)
-    throw io::InputError(path, "columns", std::to_string(width) + " (" + layout + "), found " + std::to_string(t.width()));
+    throw core::InputError(path, "columns", std::to_string(width) + " (" + layout + "), found " + std::to_string(t.width()));
   return t;
 }
 
@@ -48,13 +48,13 @@ Eigen::VectorXd parse_hyper(const std::string& text, const gp::Regression& gp) {
     char* end = nullptr;
     const double v = std::strtod(cell.c_str(), &end);
     if (cell.empty() || end != cell.c_str() + cell.size() || !std::isfinite(v))
-      throw io::InputError("--hyp", "value '" + cell + "'", "a finite number (log scale)");
+      throw core::InputError("--hyp", "value '" + cell + "'", "a finite number (log scale)");
     values.push_back(v);
   }
   std::string names;
   for (const auto& n : gp.hyper_names()) names += (names.empty() ? "" : ", ") + n;
   if (static_cast<int>(values.size()) != gp.num_hyper())
-    throw io::InputError("--hyp", "count", std::to_string(gp.num_hyper()) + " values for kernel '" + gp.kernel().name() +
+    throw core::InputError("--hyp", "count", std::to_string(gp.num_hyper()) + " values for kernel '" + gp.kernel().name() +
                                                "' (" + names + "), found " + std::to_string(values.size()));
   return Eigen::Map<const Eigen::VectorXd>(values.data(), static_cast<Eigen::Index>(values.size()));
 }
@@ -62,9 +62,9 @@ Eigen::VectorXd parse_hyper(const std::string& text, const gp::Regression& gp) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  return io::guarded_main("gp_fit", [&]() -> int {
+  return app::guarded_main("gp_fit", [&]() -> int {
     std::string train_path, query_path, kernel_name = study::paper::kAdditiveKernel, hyp_text, out_dir = "out/gp_fit";
-    io::InferenceFlags inference_flags;
+    app::InferenceFlags inference_flags;
     bool optimize = false, list_kernels = false;
     double max_factor = 0.0;
     int local_k = 0, threads = 0, time_repeats = 0;
@@ -89,33 +89,33 @@ int main(int argc, char** argv) {
     app.add_option("--max-factor", max_factor,
                    "with --optimize: box new in [old/F, F*old] per hyperparameter (3 in docs/design.md §4.3); 0 = no box")
         ->capture_default_str()
-        ->check(io::non_negative());
+        ->check(app::non_negative());
     inference_flags.add_to(app);
     app.add_option("--query", query_path, "query points CSV with columns x, y (header optional); none = no predictions");
     app.add_option("--local-k", local_k,
                    "with --inference exact: predict each query from its k nearest observations only; 0 = all")
         ->capture_default_str()
-        ->check(io::whole_at_least(0));
+        ->check(app::whole_at_least(0));
     app.add_option("--out", out_dir, "output folder")->capture_default_str();
-    app.add_option("--threads", threads, "threads for the GP (0 = all cores)")->capture_default_str()->check(io::whole_at_least(0));
+    app.add_option("--threads", threads, "threads for the GP (0 = all cores)")->capture_default_str()->check(app::whole_at_least(0));
     app.add_option("--time-repeats", time_repeats,
                    "time N evaluations of NLML + gradient at the final hyperparameters; the fastest is written as "
                    "nlml_grad_seconds and printed")
         ->capture_default_str()
-        ->check(io::whole_at_least(0));
+        ->check(app::whole_at_least(0));
     SAFEPATH_CLI_PARSE(app, argc, argv);
     const gp::KernelInfo kernel = gp::kernel_info(kernel_name, "--kernel");
     if (list_kernels) {
       std::cout << gp::kernels_csv(app.count("--kernel") ? std::vector<gp::KernelInfo>{kernel} : gp::registered_kernels());
       return 0;
     }
-    if (train_path.empty()) throw io::InputError("--train", "required", "a training CSV with columns x, y, value");
+    if (train_path.empty()) throw core::InputError("--train", "required", "a training CSV with columns x, y, value");
     gp::InferenceOptions inference = inference_flags.options();
     if (inference.method == gp::InferenceMethod::Vecchia && local_k > 0)
-      throw io::InputError("--local-k", "value", "0 with --inference vecchia (it predicts from --neighbours)");
+      throw core::InputError("--local-k", "value", "0 with --inference vecchia (it predicts from --neighbours)");
     inference.local_neighbours = local_k;
     gp::set_threads(threads);
-    const io::OutputLock lock(out_dir, "gp_fit");
+    const app::OutputLock lock(out_dir, "gp_fit");
 
     const io::NumericTable train = read_table(train_path, 3, "x, y, value");
     const Eigen::MatrixXd data = to_matrix(train, 3);
@@ -134,7 +134,7 @@ int main(int argc, char** argv) {
     const std::string run = "kernel " + kernel.name + (optimize ? ", --optimize" : "");
     const auto finite = [&](const std::string& stage, const std::string& what, double v) {
       if (!std::isfinite(v))
-        throw io::InputError(train_path, stage + ": " + what + " " + io::format_number(v),
+        throw core::InputError(train_path, stage + ": " + what + " " + io::format_number(v),
                              "a finite number (" + run + "; values this large or this alike overflow the GP)");
       return v;
     };

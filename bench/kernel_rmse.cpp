@@ -47,14 +47,14 @@ int main(int argc, char** argv) {
   app.add_option("--fields", fields_text,
                  "realisations: study seed k runs on realisation k of each family a-f (a new field per seed); "
                  "fixed: every seed on the committed grid (the seeds change only the noise)")
-      ->check(io::one_of({"realisations", "fixed"}, "field modes"))->capture_default_str();
-  app.add_option("--turns", cfg.turns, "Survey turns to run (0 = the whole survey)")->check(io::whole_at_least(0))->capture_default_str();
+      ->check(app::one_of({"realisations", "fixed"}, "field modes"))->capture_default_str();
+  app.add_option("--turns", cfg.turns, "Survey turns to run (0 = the whole survey)")->check(app::whole_at_least(0))->capture_default_str();
   app.add_option("--eval-every", cfg.eval_every, "Record RMSE every N turns (turn 1 and the last always)")
-      ->check(io::whole_at_least(1))->capture_default_str();
-  app.add_option("--bin", cfg.survey.bin_size_m, "Bin size of the GP observations, m")->check(io::positive())->capture_default_str();
+      ->check(app::whole_at_least(1))->capture_default_str();
+  app.add_option("--bin", cfg.survey.bin_size_m, "Bin size of the GP observations, m")->check(app::positive())->capture_default_str();
   bool raw_samples = false;
   app.add_flag("--raw-samples", raw_samples, "Every sonar sample, unbinned (instead of --bin); needs --inference vecchia");
-  io::InferenceFlags inference;
+  app::InferenceFlags inference;
   inference.add_to(app);
   // Sensitivity variants of the paper's method (docs/design.md §4.3, nn); the
   // defaults are the paper's. Checked after parsing (study::parse_*), so a bad
@@ -75,17 +75,17 @@ int main(int argc, char** argv) {
   app.add_option("--max-estimation-points", cfg.max_estimation_points,
                  "Each re-estimation on at most N points of its random half (0 = the whole half, the paper's); "
                  "every point is still conditioned on")
-      ->check(io::whole_at_least(0))->capture_default_str();
-  app.add_option("--lane-spacing", cfg.survey.lane_spacing_m, "Distance between survey legs, m")->check(io::positive())->capture_default_str();
-  app.add_option("--snapshot-turn", cfg.snapshot_turn, "Save the predicted field after this turn")->check(io::whole_at_least(1))->capture_default_str();
+      ->check(app::whole_at_least(0))->capture_default_str();
+  app.add_option("--lane-spacing", cfg.survey.lane_spacing_m, "Distance between survey legs, m")->check(app::positive())->capture_default_str();
+  app.add_option("--snapshot-turn", cfg.snapshot_turn, "Save the predicted field after this turn")->check(app::whole_at_least(1))->capture_default_str();
   app.add_option("--snapshot-kernels", snapshot_text, "Kernels whose predicted fields are saved, as --kernels")
       ->capture_default_str();
   app.add_option("--out", cfg.out_dir, "Folder for kernel_rmse.csv, fields/ and the resume state units/")->capture_default_str();
   app.add_option("--tables", tables, "Folder for kernel_ranking.{md,csv} and kernel_claims.{md,csv}")->capture_default_str();
-  app.add_option("--jobs", cfg.jobs, "Units of work run in parallel")->check(io::whole_at_least(1))->capture_default_str();
+  app.add_option("--jobs", cfg.jobs, "Units of work run in parallel")->check(app::whole_at_least(1))->capture_default_str();
   app.add_option("--gp-threads", cfg.gp_threads,
                  "OpenBLAS threads per unit (0 = cores / --jobs); outputs are byte-identical at equal counts")
-      ->check(io::whole_at_least(0))->capture_default_str();
+      ->check(app::whole_at_least(0))->capture_default_str();
   std::vector<int> regret_turns;
   bool no_regret = false;
   app.add_option("--regret-turns", regret_turns,
@@ -97,7 +97,7 @@ int main(int argc, char** argv) {
   app.add_option("--regret-planners", cfg.regret.planners, "Planners of the regret study: astar, rrtstar (slower)")
       ->delimiter(',')->capture_default_str();
   app.add_option("--regret-iterations", cfg.regret.rrt_iterations, "RRT* iteration budget of the regret study")
-      ->check(io::whole_at_least(1))->capture_default_str();
+      ->check(app::whole_at_least(1))->capture_default_str();
   app.add_flag("--no-regret", no_regret, "Skip the regret study (no kernel_regret.csv)");
   bool tables_only = false;
   app.add_flag("--tables-only", tables_only,
@@ -105,17 +105,17 @@ int main(int argc, char** argv) {
                "kernel_regret.csv already in --out");
   app.add_flag("--quick", quick, "Reduced preset for a first look (10 m bins, RMSE every 4th turn)");
   app.add_flag("--verbose", cfg.verbose, "A progress line per recorded turn, not only per unit");
-  io::SweepFlags sweep;
+  app::SweepFlags sweep;
   sweep.add_to(app);
   app.add_flag("--list-kernels", list_kernels,
                "Print the registered kernels (or with --kernels, those) as CSV: name (the spelling in CSVs and file "
                "names), label, local_k, stationary, structure, hyperparameters; then exit");
   SAFEPATH_CLI_PARSE(app, argc, argv);
 
-  return io::guarded_main("kernel_rmse", [&] {
+  return app::guarded_main("kernel_rmse", [&] {
     cfg.fields = scenario::field_mode_named(fields_text);
-    cfg.kernels = io::kernel_list(kernels_text, "--kernels");
-    cfg.snapshot_kernels = io::kernel_list(snapshot_text, "--snapshot-kernels", true);
+    cfg.kernels = app::kernel_list(kernels_text, "--kernels");
+    cfg.snapshot_kernels = app::kernel_list(snapshot_text, "--snapshot-kernels", true);
     if (list_kernels) {
       std::cout << gp::kernels_csv(app.count("--kernels") ? gp::parse_kernel_list(kernels_text, "--kernels")
                                                           : gp::registered_kernels());
@@ -129,15 +129,15 @@ int main(int argc, char** argv) {
     cfg.input_frame = study::parse_input_frame(input_frame, "--input-frame");
     cfg.refit_box = study::parse_refit_box(refit_box, "--refit-box");
     if (prediction != "kernel" && prediction != "exact")
-      throw io::InputError("--prediction", "'" + prediction + "'", "kernel or exact");
+      throw core::InputError("--prediction", "'" + prediction + "'", "kernel or exact");
     cfg.exact_prediction = prediction == "exact";
     const gp::InferenceOptions how = inference.options();
     cfg.inference = how.method;
     cfg.vecchia = how.vecchia;
     if (raw_samples) {
-      if (app.count("--bin")) throw io::InputError("--raw-samples", "with --bin", "one of the two");
+      if (app.count("--bin")) throw core::InputError("--raw-samples", "with --bin", "one of the two");
       if (how.method != gp::InferenceMethod::Vecchia)
-        throw io::InputError("--raw-samples", "--inference", "vecchia (an exact GP on every sample is O(n^3) in "
+        throw core::InputError("--raw-samples", "--inference", "vecchia (an exact GP on every sample is O(n^3) in "
                                                              "hundreds of thousands of samples)");
       cfg.survey.bin_size_m = 0.0;
     }
@@ -150,8 +150,8 @@ int main(int argc, char** argv) {
       for (std::size_t i = 0; i < keys.size(); ++i) std::cout << i << ' ' << keys[i] << '\n';
       return 0;
     }
-    std::optional<io::OutputLock> lock;  // held until the run ends
-    io::lock_output(lock, cfg.sweep, cfg.out_dir, "kernel_rmse");
+    std::optional<app::OutputLock> lock;  // held until the run ends
+    app::lock_output(lock, cfg.sweep, cfg.out_dir, "kernel_rmse");
     if (tables_only) {  // the assembled CSVs are the study's results; the tables are read off them
       study::write_kernel_tables(cfg.out_dir + "/kernel_rmse.csv", tables, cfg.fields);
       if (cfg.regret_enabled)
@@ -163,13 +163,13 @@ int main(int argc, char** argv) {
     const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     if (!cfg.sweep.assembles()) {
       std::cerr << "kernel_rmse: shard " << sweep.shard << ": " << computed << " units computed in "
-                << io::format_duration(s) << " into " << cfg.out_dir << "/units/\n";
+                << core::format_duration(s) << " into " << cfg.out_dir << "/units/\n";
       return 0;
     }
     study::write_kernel_tables(cfg.out_dir + "/kernel_rmse.csv", tables, cfg.fields);
     if (cfg.regret_enabled)
       study::write_regret_tables(cfg.out_dir + "/kernel_regret.csv", cfg.out_dir, tables, cfg.fields);
-    std::cerr << "kernel_rmse: " << computed << " units computed in " << io::format_duration(s) << "; "
+    std::cerr << "kernel_rmse: " << computed << " units computed in " << core::format_duration(s) << "; "
               << cfg.out_dir << "/kernel_rmse.csv, " << tables << "/kernel_ranking.md\n";
     return 0;
   });

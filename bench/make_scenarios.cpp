@@ -41,17 +41,17 @@ std::vector<std::string> real_recipes(const std::string& out, const std::string&
     while (at <= listed.size()) {
       const std::size_t comma = std::min(listed.find(',', at), listed.size());
       jsons.push_back(listed.substr(at, comma - at));
-      if (jsons.back().empty()) throw io::InputError("--real-sources", "'" + listed + "'", "a .json file per item, none empty");
+      if (jsons.back().empty()) throw core::InputError("--real-sources", "'" + listed + "'", "a .json file per item, none empty");
       at = comma + 1;
     }
-    io::check_distinct("--real-sources", jsons, [](const std::string& j) { return j; });
+    app::check_distinct("--real-sources", jsons, [](const std::string& j) { return j; });
     return jsons;
   }
   const std::filesystem::path dir = std::filesystem::path(out) / "real";
   if (std::filesystem::is_directory(dir))
     for (const auto& e : std::filesystem::directory_iterator(dir))
       if (e.path().extension() == ".json" &&
-          scenario::has_real_source(nlohmann::json::parse(io::read_file(e.path().string()), nullptr, false)))
+          scenario::has_real_source(nlohmann::json::parse(core::read_file(e.path().string()), nullptr, false)))
         jsons.push_back(e.path().string());
   std::sort(jsons.begin(), jsons.end());
   return jsons;
@@ -66,11 +66,11 @@ std::string real_field_summary(const field::Field& f) {
     return std::count_if(g.values().begin(), g.values().end(), [](double v) { return v > plan::kObstacleThreshold; }) /
            static_cast<double>(g.size());
   };
-  return "obstacles (c > " + io::format_number(plan::kObstacleThreshold) + ") " + io::fixed(100 * share(f), 1) +
+  return "obstacles (c > " + io::format_number(plan::kObstacleThreshold) + ") " + core::fixed(100 * share(f), 1) +
          " %, dilated by " + io::format_number(plan::kDilationRadiusM) + " m " +
-         io::fixed(100 * share(dilated), 1) + " %; variance inside 5 m bins " +
-         io::fixed(100 * field::sub_bin_variance_share(f, 5.0), 1) + " %; start " +
-         io::fixed(dilated.sample(10, 10), 3) + ", goal " + io::fixed(dilated.sample(246, 246), 3) + " (dilated)";
+         core::fixed(100 * share(dilated), 1) + " %; variance inside 5 m bins " +
+         core::fixed(100 * field::sub_bin_variance_share(f, 5.0), 1) + " %; start " +
+         core::fixed(dilated.sample(10, 10), 3) + ", goal " + core::fixed(dilated.sample(246, 246), 3) + " (dilated)";
 }
 
 // Regenerates every recipe's field; with `check`, compares it with the
@@ -89,7 +89,7 @@ int make_real_fields(const std::vector<std::string>& jsons, bool check) {
     if (check) {
       std::string disk;
       try {
-        disk = io::read_file(source.grid_path);
+        disk = core::read_file(source.grid_path);
       } catch (const std::exception&) {
       }
       if (disk != asc) {
@@ -99,12 +99,12 @@ int make_real_fields(const std::vector<std::string>& jsons, bool check) {
         ++differing;
       }
     } else {
-      io::write_file_atomically(source.grid_path, asc);
+      core::write_file_atomically(source.grid_path, asc);
       const auto& k = source.crop;
       std::cerr << "real field " << source.id << " (" << source.name << "): " << source.grid_path << ": crop "
-                << k.rows << " x " << k.cols << " cells of " << io::fixed(made.native_dy_m, 1) << " x "
-                << io::fixed(made.native_dx_m, 1) << " m, one cell " << io::fixed(made.field.height() / k.rows, 2)
-                << " x " << io::fixed(made.field.width() / k.cols, 2) << " m here; " << real_field_summary(made.field)
+                << k.rows << " x " << k.cols << " cells of " << core::fixed(made.native_dy_m, 1) << " x "
+                << core::fixed(made.native_dx_m, 1) << " m, one cell " << core::fixed(made.field.height() / k.rows, 2)
+                << " x " << core::fixed(made.field.width() / k.cols, 2) << " m here; " << real_field_summary(made.field)
                 << "\n";
     }
   }
@@ -125,7 +125,7 @@ int main(int argc, char** argv) {
   app.add_option("--scenarios", ids, "Scenario family ids to generate, e.g. 'ac', each once")->capture_default_str();
   app.add_option("--realisations", realisations_text,
                  "Realisations, e.g. 1-5 or 1,3 (study seed k runs on realisation k), each once")->capture_default_str();
-  app.add_option("--size", size, "Grid cells per side (1 m cells)")->capture_default_str()->check(io::whole_in(8, 4096));
+  app.add_option("--size", size, "Grid cells per side (1 m cells)")->capture_default_str()->check(app::whole_in(8, 4096));
   app.add_flag("--check", check, "Do not write; exit 1 if a fresh generation differs (see --manifest)");
   app.add_option("--manifest", manifest_path,
                  "With --check: a run's manifest.json, whose realisation hashes realisations >= 2 must match");
@@ -138,24 +138,24 @@ int main(int argc, char** argv) {
                  "Comma-separated scenario .json files whose \"source\" to regenerate (default: every <out>/real/*.json)");
   SAFEPATH_CLI_PARSE(app, argc, argv);
   if (real)
-    return io::guarded_main("make_scenarios", [&] {
+    return app::guarded_main("make_scenarios", [&] {
       const int differing = make_real_fields(real_recipes(out, real_sources), check);
       if (check && differing == 0) std::cerr << "make_scenarios: the real fields reproduce byte for byte\n";
       return differing == 0 ? 0 : 1;
     });
 
-  return io::guarded_main("make_scenarios", [&] {
-    const std::vector<std::uint64_t> realisations = io::whole_list(realisations_text, "--realisations", 1, false);
-    io::check_distinct("--scenarios", std::vector<char>(ids.begin(), ids.end()), [](char id) { return std::string(1, id); });
-    if (ids.empty()) throw io::InputError("--scenarios", "''", "at least one family id a-f");
+  return app::guarded_main("make_scenarios", [&] {
+    const std::vector<std::uint64_t> realisations = app::whole_list(realisations_text, "--realisations", 1, false);
+    app::check_distinct("--scenarios", std::vector<char>(ids.begin(), ids.end()), [](char id) { return std::string(1, id); });
+    if (ids.empty()) throw core::InputError("--scenarios", "''", "at least one family id a-f");
     for (char id : ids) (void)scenario::builtin_scenario(id);  // every id known before any file is written
     nlohmann::json manifest;
     if (!manifest_path.empty()) {
-      if (!check) throw io::InputError("--manifest", manifest_path, "--check beside it (a manifest is only compared with)");
+      if (!check) throw core::InputError("--manifest", manifest_path, "--check beside it (a manifest is only compared with)");
       try {
-        manifest = nlohmann::json::parse(io::read_file(manifest_path));
+        manifest = nlohmann::json::parse(core::read_file(manifest_path));
       } catch (const nlohmann::json::exception& e) {
-        throw io::InputError(manifest_path, "JSON", std::string("valid JSON (") + e.what() + ")");
+        throw core::InputError(manifest_path, "JSON", std::string("valid JSON (") + e.what() + ")");
       }
     }
     int differing = 0, compared = 0;
@@ -178,12 +178,12 @@ int main(int argc, char** argv) {
           const std::string base = out + "/" + s.id;
           for (const auto& [path, text] : {std::pair{base + ".asc", asc}, std::pair{base + ".json", json}}) {
             if (!check) {
-              io::write_file_atomically(path, text);
+              core::write_file_atomically(path, text);
               continue;
             }
             std::string disk;
             try {
-              disk = io::read_file(path);
+              disk = core::read_file(path);
             } catch (const std::exception&) {
             }
             ++compared;
@@ -195,7 +195,7 @@ int main(int argc, char** argv) {
         const std::string label = std::string(1, id) + " realisation " + std::to_string(r);
         const std::string path = out + "/" + std::string(1, id) + "_r" + std::to_string(r) + ".asc";
         if (!check) {
-          io::write_file_atomically(path, asc);
+          core::write_file_atomically(path, asc);
           std::cerr << "scenario " << id << " (" << info.name << "), realisation " << r << ": " << path << "\n";
           continue;
         }
@@ -206,7 +206,7 @@ int main(int argc, char** argv) {
                                    .value("realisation_hashes", nlohmann::json::object());
           const std::string key = std::to_string(r);
           if (!hashes.contains(key) || !hashes[key].is_string())
-            throw io::InputError(manifest_path, "scenarios." + std::string(1, id) + ".realisation_hashes." + key,
+            throw core::InputError(manifest_path, "scenarios." + std::string(1, id) + ".realisation_hashes." + key,
                                  "the hash of realisation " + key + " (a run whose seeds include " + key + ")");
           if (hashes[key].get<std::string>() != truth.content_hash()) differs(label + " (hash in " + manifest_path + ")");
         } else if (field::format_asc(scenario::generate_realisation(id, r, size, size, 1.0)) != asc) {

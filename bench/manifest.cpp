@@ -35,7 +35,7 @@ namespace {
 // "key=value" → (key, value); value kept as a number when it is one.
 std::pair<std::string, nlohmann::json> key_value(const std::string& flag, const std::string& kv) {
   const auto eq = kv.find('=');
-  if (eq == std::string::npos || eq == 0) throw io::InputError(flag, "'" + kv + "'", "key=value");
+  if (eq == std::string::npos || eq == 0) throw core::InputError(flag, "'" + kv + "'", "key=value");
   const std::string key = kv.substr(0, eq), value = kv.substr(eq + 1);
   char* end = nullptr;
   const double num = std::strtod(value.c_str(), &end);
@@ -157,12 +157,12 @@ nlohmann::json scenario_hashes(const std::vector<std::string>& ids, const std::s
 void carry_from(nlohmann::json& m, const std::string& previous_path) {
   nlohmann::json previous;
   try {
-    previous = nlohmann::json::parse(io::read_file(previous_path));
+    previous = nlohmann::json::parse(core::read_file(previous_path));
   } catch (const nlohmann::json::exception& e) {
-    throw io::InputError(previous_path, "JSON", std::string("a manifest.json (") + e.what() + ")");
+    throw core::InputError(previous_path, "JSON", std::string("a manifest.json (") + e.what() + ")");
   }
   if (!previous.contains("stages") || !previous.contains("units"))
-    throw io::InputError(previous_path, "stages, units", "a manifest.json with both");
+    throw core::InputError(previous_path, "stages, units", "a manifest.json with both");
   const std::string commit = previous.contains("git") ? previous["git"].value("commit", "unknown") : "unknown";
   const auto carried = [&](nlohmann::json entry) {
     if (!entry.contains("carried_from")) entry["carried_from"] = commit;
@@ -211,11 +211,11 @@ int main(int argc, char** argv) {
   app.add_option("--wall", wall, "Total wall time, s");
   app.add_option("--since", since,
                  "The run's start, Unix seconds: units saved since were computed in this run, the others reused")
-      ->check(io::whole_at_least(0));
+      ->check(app::whole_at_least(0));
   app.add_option("--scenario-dir", scenario_dir, "Folder of the scenarios whose truth grids are hashed")->capture_default_str();
   std::string fields_text = "realisations";
   app.add_option("--fields", fields_text, "How the run's seeds chose the families' fields (kernel_rmse --fields)")
-      ->check(io::one_of({"realisations", "fixed"}, "field modes"))->capture_default_str();
+      ->check(app::one_of({"realisations", "fixed"}, "field modes"))->capture_default_str();
   app.add_option("--scenarios", scenarios, "Scenario ids whose truth grids are hashed, comma-separated")
       ->delimiter(',')->capture_default_str();
   std::string carry;
@@ -224,8 +224,8 @@ int main(int argc, char** argv) {
                  "stages not given with --stage and whose units of the studies not rerun here (their units folders "
                  "absent) are kept, each naming the commit of the run that measured it (carried_from)");
   SAFEPATH_CLI_PARSE(app, argc, argv);
-  return io::guarded_main("manifest", [&] {
-    nlohmann::json m = io::environment_manifest(source);
+  return app::guarded_main("manifest", [&] {
+    nlohmann::json m = app::environment_manifest(source);
     m["settings"] = nlohmann::json::object();
     for (const auto& s : settings) {
       auto [k, v] = key_value("--setting", s);
@@ -239,12 +239,12 @@ int main(int argc, char** argv) {
     m["seeds"] = seeds;
     m["wall_s"] = wall;
     m["code_settings"] = code_settings();
-    m["scenarios"] = scenario_hashes(scenarios, scenario_dir, io::whole_list(seeds, "--seeds", 0, true), scenario::field_mode_named(fields_text));
+    m["scenarios"] = scenario_hashes(scenarios, scenario_dir, app::whole_list(seeds, "--seeds", 0, true), scenario::field_mode_named(fields_text));
     const std::string reports = std::filesystem::path(out).parent_path().string();
-    m["units"] = io::units_manifest(reports.empty() ? "." : reports,
+    m["units"] = app::units_manifest(reports.empty() ? "." : reports,
                                     since >= 0 ? std::optional<long long>(since) : std::nullopt);
     if (!carry.empty()) carry_from(m, carry);
-    io::write_file_atomically(out, m.dump(2) + "\n");
+    core::write_file_atomically(out, m.dump(2) + "\n");
     return 0;
   });
 }

@@ -20,12 +20,12 @@ int main(int argc, char** argv) {
       ->required();
   app.add_option("--tables", tables, "Folder for nn_sensitivity.{md,csv}")->capture_default_str();
   SAFEPATH_CLI_PARSE(app, argc, argv);
-  return io::guarded_main("nn_sensitivity", [&] {
+  return app::guarded_main("nn_sensitivity", [&] {
     std::vector<study::NnVariant> variants;
     for (const auto& spec : variant_specs) {
       const auto eq = spec.find('=');
       if (eq == std::string::npos || eq == 0 || eq + 1 == spec.size())
-        throw io::InputError("--variant", "'" + spec + "'", "name=path to a kernel_rmse.csv");
+        throw core::InputError("--variant", "'" + spec + "'", "name=path to a kernel_rmse.csv");
       variants.push_back({spec.substr(0, eq), spec.substr(eq + 1)});
     }
     study::write_nn_sensitivity(main_csv, variants, tables);

@@ -17,9 +17,9 @@ int main(int argc, char** argv) {
   app.add_option("--out", out, "Folder for the .log files (default DATA/ompl)");
   SAFEPATH_CLI_PARSE(app, argc, argv);
 
-  return io::guarded_main("ompl_log", [&] {
+  return app::guarded_main("ompl_log", [&] {
     if (out.empty()) out = data + "/ompl";
-    const io::OutputLock lock(out, "ompl_log");
+    const app::OutputLock lock(out, "ompl_log");
     const auto logs = study::write_ompl_benchmark_logs(data + "/paths.csv", data + "/paths_timing.csv", out);
     std::cerr << "ompl_log: " << logs.size() << " experiment logs in " << out << "\n";
     return 0;

@@ -30,7 +30,7 @@ int main(int argc, char** argv) {
   app.add_option("--kernel", cfg.kernel, "GP kernel of the predicted field: a name or an expression (README, Add a kernel)")->capture_default_str();
   app.add_option("--alphas", cfg.alphas, "Weights of accumulated complexity (>= 0), comma-separated")
       ->delimiter(',')->capture_default_str();
-  app.add_option("--planners", cfg.planners, "Planners, comma-separated; registered: " + io::join(plan::planner_names(), ", "))
+  app.add_option("--planners", cfg.planners, "Planners, comma-separated; registered: " + core::join(plan::planner_names(), ", "))
       ->delimiter(',')->capture_default_str();
   app.add_option("--seeds", cfg.seeds, "Seeds (survey noise, GP refit halves, sampling planners' draws), comma-separated")
       ->delimiter(',')->capture_default_str();
@@ -38,22 +38,22 @@ int main(int argc, char** argv) {
   app.add_option("--fields", fields_text,
                  "realisations: study seed k runs on realisation k of each family a-f (a new field per seed); "
                  "fixed: every seed on the committed grid (the seeds change only the noise)")
-      ->check(io::one_of({"realisations", "fixed"}, "field modes"))->capture_default_str();
-  app.add_option("--iterations", cfg.rrt_iterations, "Iteration budget of the sampling planners (RRT*, Informed RRT*)")->check(io::whole_at_least(1))->capture_default_str();
-  app.add_option("--bin", cfg.survey.bin_size_m, "Bin size of the GP observations, m")->check(io::positive())->capture_default_str();
+      ->check(app::one_of({"realisations", "fixed"}, "field modes"))->capture_default_str();
+  app.add_option("--iterations", cfg.rrt_iterations, "Iteration budget of the sampling planners (RRT*, Informed RRT*)")->check(app::whole_at_least(1))->capture_default_str();
+  app.add_option("--bin", cfg.survey.bin_size_m, "Bin size of the GP observations, m")->check(app::positive())->capture_default_str();
   app.add_option("--vessel-length", cfg.vessel_length_m, "Hull length the vessel model is Froude-scaled to, m")
-      ->check(io::hull_length())->capture_default_str();
+      ->check(app::hull_length())->capture_default_str();
   app.add_option("--switch-distance", cfg.switch_distance_m,
                  "LOS acceptance distance R, m: a segment is left once the along-track distance left is <= R "
                  "(0 = when the progress passes its end)")
-      ->check(io::non_negative())->capture_default_str();
+      ->check(app::non_negative())->capture_default_str();
   app.add_option("--dilation", cfg.dilation_m, "Radius the GP field is dilated by before planning, m (0 = plan on the raw field)")
-      ->check(io::non_negative())->capture_default_str();
+      ->check(app::non_negative())->capture_default_str();
   app.add_option("--sensitivity-alpha", cfg.sensitivity_alpha, "Alpha of the sensitivity runs")
-      ->check(io::non_negative())->capture_default_str();
+      ->check(app::non_negative())->capture_default_str();
   app.add_option("--sensitivity-lengths", cfg.sensitivity_vessel_lengths,
                  "Hull lengths of the sensitivity runs, m, comma-separated (each x every --sensitivity-switches)")
-      ->delimiter(',')->capture_default_str()->check(io::hull_length());
+      ->delimiter(',')->capture_default_str()->check(app::hull_length());
   app.add_option("--sensitivity-switches", cfg.sensitivity_switch_distances,
                  "LOS acceptance distances of the sensitivity runs, m, comma-separated")
       ->delimiter(',')->capture_default_str();
@@ -64,12 +64,12 @@ int main(int argc, char** argv) {
   app.add_flag("--no-sensitivity", no_sensitivity, "Skip the sensitivity runs (no paths_sensitivity.csv)");
   app.add_option("--out", cfg.out_dir, "Folder for paths.csv, paths/, fields/ and the resume state units/")->capture_default_str();
   app.add_option("--tables", tables, "Folder for paths.md, paths_summary.csv and path_claims.{md,csv}")->capture_default_str();
-  app.add_option("--jobs", cfg.jobs, "Units of work run in parallel")->check(io::whole_at_least(1))->capture_default_str();
+  app.add_option("--jobs", cfg.jobs, "Units of work run in parallel")->check(app::whole_at_least(1))->capture_default_str();
   app.add_option("--gp-threads", cfg.gp_threads,
                  "OpenBLAS threads per unit (0 = cores / --jobs); outputs are byte-identical at equal counts")
-      ->check(io::whole_at_least(0))->capture_default_str();
+      ->check(app::whole_at_least(0))->capture_default_str();
   app.add_flag("--quick", quick, "Reduced preset for a first look (10 m bins, 1500 sampling-planner iterations)");
-  io::SweepFlags sweep;
+  app::SweepFlags sweep;
   sweep.add_to(app);
   bool tables_only = false;
   app.add_flag("--tables-only", tables_only,
@@ -77,7 +77,7 @@ int main(int argc, char** argv) {
                "paths_sensitivity.csv already in --out");
   SAFEPATH_CLI_PARSE(app, argc, argv);
 
-  return io::guarded_main("path_study", [&] {
+  return app::guarded_main("path_study", [&] {
     cfg.fields = scenario::field_mode_named(fields_text);
     cfg.kernel = gp::kernel_info(cfg.kernel, "--kernel").name;  // the file-safe spelling: it names output files
     if (quick) {
@@ -91,8 +91,8 @@ int main(int argc, char** argv) {
       for (std::size_t i = 0; i < keys.size(); ++i) std::cout << i << ' ' << keys[i] << '\n';
       return 0;
     }
-    std::optional<io::OutputLock> lock;  // held until the run ends
-    io::lock_output(lock, cfg.sweep, cfg.out_dir, "path_study");
+    std::optional<app::OutputLock> lock;  // held until the run ends
+    app::lock_output(lock, cfg.sweep, cfg.out_dir, "path_study");
     if (tables_only) {  // the assembled CSVs are the study's results; the tables are read off them
       study::write_path_tables(cfg.out_dir + "/paths.csv", cfg.out_dir, tables, cfg.fields);
       if (!no_sensitivity)
@@ -104,14 +104,14 @@ int main(int argc, char** argv) {
     if (!cfg.sweep.assembles()) {
       const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
       std::cerr << "path_study: shard " << sweep.shard << ": " << computed << " units computed in "
-                << io::format_duration(s) << " into " << cfg.out_dir << "/units/\n";
+                << core::format_duration(s) << " into " << cfg.out_dir << "/units/\n";
       return 0;
     }
     study::write_path_tables(cfg.out_dir + "/paths.csv", cfg.out_dir, tables, cfg.fields);
     if (!no_sensitivity)
       study::write_sensitivity_tables(cfg.out_dir + "/paths_sensitivity.csv", cfg.out_dir, tables);
     const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    std::cerr << "path_study: " << computed << " units computed in " << io::format_duration(s) << "; " << cfg.out_dir
+    std::cerr << "path_study: " << computed << " units computed in " << core::format_duration(s) << "; " << cfg.out_dir
               << "/paths.csv\n";
     return 0;
   });

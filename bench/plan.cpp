@@ -47,11 +47,11 @@ PoseArg parse_pose(const std::string& text, const std::string& flag) {
       used = 0;
     }
     if (used == 0 || used != part.size() || !std::isfinite(d))
-      throw io::InputError(flag, "value '" + text + "'", "x,y or x,y,heading_deg (numbers, metres and degrees)");
+      throw core::InputError(flag, "value '" + text + "'", "x,y or x,y,heading_deg (numbers, metres and degrees)");
     v.push_back(d);
   }
   if (v.size() != 2 && v.size() != 3)
-    throw io::InputError(flag, "value '" + text + "'", "x,y or x,y,heading_deg (numbers, metres and degrees)");
+    throw core::InputError(flag, "value '" + text + "'", "x,y or x,y,heading_deg (numbers, metres and degrees)");
   PoseArg p{v[0], v[1], std::nullopt};
   if (v.size() == 3) p.heading_deg = v[2];
   return p;
@@ -91,7 +91,7 @@ int main(int argc, char** argv) {
   app.add_option("--planner", planner, planner_help)->capture_default_str();
   app.add_option("--alpha", alpha, "Weight of accumulated complexity against length")
       ->capture_default_str()
-      ->check(io::non_negative());
+      ->check(app::non_negative());
   app.add_option("--start", start_text,
                  "Start x,y[,heading_deg] in metres (heading: degrees counter-clockwise from east, Dubins planners only). "
                  "Default: 10 m in from the lower-left corner, heading towards the goal");
@@ -103,43 +103,43 @@ int main(int argc, char** argv) {
   app.add_option("--seed", settings.seed, "Seed of every random choice (sampling planners)")->capture_default_str();
   app.add_option("--iterations", settings.iterations, "Iteration budget of the sampling planners (never a time budget)")
       ->capture_default_str()
-      ->check(io::whole_at_least(1));
+      ->check(app::whole_at_least(1));
   app.add_option("--turning-radius", settings.turning_radius, "Dubins turning radius of the sampling planners, metres (0 = the vessel model's: turning circle + margin)")
       ->capture_default_str()
-      ->check(io::non_negative());
+      ->check(app::non_negative());
   app.add_option("--goal-radius", settings.goal_radius, "Sampling planners' goal region radius around the goal position, metres")
       ->capture_default_str()
-      ->check(io::positive());
-  app.add_option("--range", settings.range, "Sampling planners' longest extension, metres")->capture_default_str()->check(io::positive());
+      ->check(app::positive());
+  app.add_option("--range", settings.range, "Sampling planners' longest extension, metres")->capture_default_str()->check(app::positive());
   app.add_option("--rewire-factor", settings.rewire_factor, "Sampling planners' rewire factor (radius mode)")
       ->capture_default_str()
-      ->check(io::positive());
+      ->check(app::positive());
   app.add_option("--connectivity", settings.connectivity, "A* neighbourhood: 8 or 16")
       ->capture_default_str()
-      ->check(io::one_of({"8", "16"}, "A* neighbourhoods"));
+      ->check(app::one_of({"8", "16"}, "A* neighbourhoods"));
   app.add_option("--dilation", dilation, "Dilation radius, metres (max complexity within this disc)")
       ->capture_default_str()
-      ->check(io::non_negative());
+      ->check(app::non_negative());
   app.add_option("--threshold", threshold, "Obstacle threshold on dilated complexity")
       ->capture_default_str()
-      ->check(io::number_in(0, 1));
+      ->check(app::number_in(0, 1));
   app.add_option("--out", out, "Path polyline CSV (x_m,y_m), written atomically")->capture_default_str();
   app.add_option("--metrics", metrics_out, "Metrics CSV (one row); default: --out with .metrics.csv");
   SAFEPATH_CLI_PARSE(app, argc, argv);
 
-  return io::guarded_main("plan", [&]() -> int {
+  return app::guarded_main("plan", [&]() -> int {
     plan::check_planners({planner}, "--planner");
     const field::Field complexity = field::read_asc(field_path);
     std::optional<field::Field> truth;
     // An empty --truth (an unset shell variable, say) is not "no truth": its
     // columns would come out nan with no word (found by scripts/cli_fuzz.py).
-    if (app.count("--truth") && truth_path.empty()) throw io::InputError("--truth", "''", "a ground-truth field (.asc)");
+    if (app.count("--truth") && truth_path.empty()) throw core::InputError("--truth", "''", "a ground-truth field (.asc)");
     if (!truth_path.empty()) {
       truth = field::read_asc(truth_path);
       if (std::abs(truth->x0() - complexity.x0()) > 1e-9 || std::abs(truth->y0() - complexity.y0()) > 1e-9 ||
           std::abs(truth->width() - complexity.width()) > 1e-9 ||
           std::abs(truth->height() - complexity.height()) > 1e-9)
-        throw io::InputError("--truth", truth_path + " extent", "the same extent as --field " + field_path);
+        throw core::InputError("--truth", truth_path + " extent", "the same extent as --field " + field_path);
     }
     const plan::CostField cost = plan::cost_field(complexity, dilation, threshold);
 
@@ -163,7 +163,7 @@ int main(int argc, char** argv) {
     // No NaN or Inf as a result (issue 32): nan marks "no value" only (see --help).
     const auto v = [&](double x, bool ok) {
       if (ok && !std::isfinite(x))
-        throw io::InputError("--field", field_path + ": path metrics " + io::format_number(x),
+        throw core::InputError("--field", field_path + ": path metrics " + io::format_number(x),
                              "finite metrics of the solved path (planner " + planner + ")");
       return ok ? x : kNaN;
     };

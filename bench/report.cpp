@@ -10,7 +10,7 @@ int main(int argc, char** argv) {
   CLI::App app{"Write REPORT.md (figures, tables, claims, provenance) for a reports folder."};
   app.add_option("--out", dir, "Reports folder (holds figures/, tables/, data/, manifest.json)")->capture_default_str();
   SAFEPATH_CLI_PARSE(app, argc, argv);
-  return safepath::io::guarded_main("report", [&] {
+  return safepath::app::guarded_main("report", [&] {
     safepath::study::write_report(dir);
     std::cerr << "report: " << dir << "/REPORT.md\n";
     return 0;

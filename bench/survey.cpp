@@ -20,7 +20,7 @@ int main(int argc, char** argv) {
   survey::SurveyConfig cfg;
   app.add_option("--scenarios", spec, "Scenario: id a-f, or a path to a .asc or scenario .json")->capture_default_str();
   app.add_option("--scenario-dir", scenario_dir, "Folder where the ids a-f resolve")->capture_default_str();
-  app.add_option("--turns", turns, "Legs to run (0 = the whole survey)")->capture_default_str()->check(io::whole_at_least(0));
+  app.add_option("--turns", turns, "Legs to run (0 = the whole survey)")->capture_default_str()->check(app::whole_at_least(0));
   app.add_option("--seeds", cfg.seed, "Seed of the sensor noise")->capture_default_str();
   app.add_option("--lane-spacing", cfg.lane_spacing_m, "Distance between legs, m")->capture_default_str();
   app.add_option("--bin", cfg.bin_size_m, "Bin size for the GP observations, m")->capture_default_str();
@@ -29,8 +29,8 @@ int main(int argc, char** argv) {
   app.add_option("--out", out, "Output folder")->capture_default_str();
   SAFEPATH_CLI_PARSE(app, argc, argv);
 
-  return io::guarded_main("survey", [&] {
-    const io::OutputLock lock(out, "survey");
+  return app::guarded_main("survey", [&] {
+    const app::OutputLock lock(out, "survey");
     const scenario::Scenario s = scenario::load_study_field(spec, cfg.seed, scenario_dir);  // seed k: realisation k
     survey::LawnmowerSurvey sv(s.truth, cfg);
     const int last = survey::last_turn(turns, sv.num_legs(), s.id);

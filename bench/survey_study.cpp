@@ -33,7 +33,7 @@ int main(int argc, char** argv) {
   app.add_option("--kernels", cfg.kernels, "GP kernels, comma-separated: names or expressions (README, Add a kernel)")
       ->delimiter(',')->capture_default_str();
   app.add_option("--strategies", cfg.strategies, "Survey strategies, comma-separated" + strategy_help)
-      ->delimiter(',')->capture_default_str()->check(io::one_of(online::strategy_names(), "survey strategies"));
+      ->delimiter(',')->capture_default_str()->check(app::one_of(online::strategy_names(), "survey strategies"));
   app.add_option("--seeds", cfg.seeds,
                  "Seeds (sensor noise, refit halves, posterior draws; with --fields realisations also the family "
                  "realisation), comma-separated; a fixed field runs at the first seed only")
@@ -41,34 +41,34 @@ int main(int argc, char** argv) {
   std::string fields_text = scenario::to_string(cfg.fields);
   app.add_option("--fields", fields_text,
                  "realisations: seed k runs on realisation k of each family a-f; fixed: the committed grids")
-      ->check(io::one_of({"realisations", "fixed"}, "field modes"))->capture_default_str();
+      ->check(app::one_of({"realisations", "fixed"}, "field modes"))->capture_default_str();
   app.add_option("--epsilon", cfg.rule.epsilon,
                  "Stopping rule: the plan's posterior probability of crossing an obstacle must be below this")
-      ->check(io::above_at_most(0, 1))->capture_default_str();
+      ->check(app::above_at_most(0, 1))->capture_default_str();
   app.add_option("--delta", cfg.rule.delta,
                  "Stopping rule: the plan's relative cost spread (sd / mean over posterior draws) must be below this")
-      ->check(io::positive())->capture_default_str();
+      ->check(app::positive())->capture_default_str();
   app.add_option("--budget-fraction", cfg.budget_fraction,
                  "Strategies other than the lawnmower fly to this share of the full lawnmower's survey distance "
                  "(their traces go past the stop, so other rules can be read off them)")
-      ->check(io::above_at_most(0, 1))->capture_default_str();
+      ->check(app::above_at_most(0, 1))->capture_default_str();
   app.add_option("--draws", cfg.draws, "Joint posterior draws along the plan per leg")
-      ->check(io::whole_at_least(2))->capture_default_str();
-  app.add_option("--bin", cfg.survey.bin_size_m, "Bin size of the GP observations, m")->check(io::positive())->capture_default_str();
+      ->check(app::whole_at_least(2))->capture_default_str();
+  app.add_option("--bin", cfg.survey.bin_size_m, "Bin size of the GP observations, m")->check(app::positive())->capture_default_str();
   app.add_option("--out", cfg.out_dir, "Folder for survey_study.csv, survey_tracks.csv and the resume state units/")
       ->capture_default_str();
   app.add_option("--tables", tables, "Folder for survey_study.md and its CSVs")->capture_default_str();
-  app.add_option("--jobs", cfg.jobs, "Units of work run in parallel")->check(io::whole_at_least(1))->capture_default_str();
+  app.add_option("--jobs", cfg.jobs, "Units of work run in parallel")->check(app::whole_at_least(1))->capture_default_str();
   app.add_option("--gp-threads", cfg.gp_threads,
                  "OpenBLAS threads per unit (0 = cores / --jobs); outputs are byte-identical at equal counts")
-      ->check(io::whole_at_least(0))->capture_default_str();
+      ->check(app::whole_at_least(0))->capture_default_str();
   app.add_flag("--quick", quick, "Reduced preset for a first look (10 m bins, 64 draws, traces to a quarter of the lawnmower)");
   app.add_flag("--tables-only", tables_only, "Compute nothing: write the tables anew from the survey_study.csv in --out");
-  io::SweepFlags sweep;
+  app::SweepFlags sweep;
   sweep.add_to(app);
   SAFEPATH_CLI_PARSE(app, argc, argv);
 
-  return io::guarded_main("survey_study", [&] {
+  return app::guarded_main("survey_study", [&] {
     cfg.fields = scenario::field_mode_named(fields_text);
     if (quick) {
       if (app.count("--bin") == 0) cfg.survey.bin_size_m = 10.0;
@@ -82,8 +82,8 @@ int main(int argc, char** argv) {
       return 0;
     }
     const study::SurveySummaryOptions summary{cfg.rule};
-    std::optional<io::OutputLock> lock;  // held until the run ends
-    io::lock_output(lock, cfg.sweep, cfg.out_dir, "survey_study");
+    std::optional<app::OutputLock> lock;  // held until the run ends
+    app::lock_output(lock, cfg.sweep, cfg.out_dir, "survey_study");
     if (tables_only) {
       study::write_survey_tables(cfg.out_dir, tables, summary);
       return 0;
@@ -97,7 +97,7 @@ int main(int argc, char** argv) {
     }
     study::write_survey_tables(cfg.out_dir, tables, summary);
     const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    std::cerr << "survey_study: " << computed << " units computed in " << io::format_duration(s) << "; " << cfg.out_dir
+    std::cerr << "survey_study: " << computed << " units computed in " << core::format_duration(s) << "; " << cfg.out_dir
               << "/survey_study.csv, " << tables << "/survey_study.md\n";
     return 0;
   });

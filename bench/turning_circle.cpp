@@ -14,16 +14,16 @@
 using namespace safepath;
 
 int main(int argc, char** argv) {
-  return io::guarded_main("turning_circle", [&]() -> int {
+  return app::guarded_main("turning_circle", [&]() -> int {
     CLI::App app{"Turning-circle manoeuvre of the vessel model (rudder hard over at cruise speed)."};
     double length = vessel::default_vessel().length_m;
     double dt = 0.05;
     std::string out_file;
     app.add_option("--length", length, "hull length L (m); the Mariner is Froude-scaled to it")
         ->capture_default_str()
-        ->check(io::hull_length());
+        ->check(app::hull_length());
     app.add_option("--dt", dt, "RK4 time step (s), in (0, 0.05]")->capture_default_str()
-        ->check(io::above_at_most(0.0, 0.05));
+        ->check(app::above_at_most(0.0, 0.05));
     app.add_option("--out", out_file, "write the manoeuvre's track to this CSV");
     SAFEPATH_CLI_PARSE(app, argc, argv);
     const vessel::VesselModel model = vessel::default_vessel(length);

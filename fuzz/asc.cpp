@@ -1,5 +1,5 @@
 // Fuzzes the ESRI ASCII reader: any text either parses into a valid field or
-// raises io::InputError; anything else (another exception, a crash, a hang,
+// raises core::InputError; anything else (another exception, a crash, a hang,
 // an allocation blown up by the header) is a bug. A parsed field must hold
 // values in [0,1] and survive a write/read round trip.
 #include <cmath>
@@ -16,7 +16,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   field::Field f;
   try {
     f = field::parse_asc(text, "fuzz.asc");
-  } catch (const io::InputError&) {
+  } catch (const core::InputError&) {
     return 0;
   }
   if (f.cols() < 1 || f.rows() < 1 || f.size() != static_cast<std::size_t>(f.cols()) * f.rows()) std::abort();

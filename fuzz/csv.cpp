@@ -1,5 +1,5 @@
 // Fuzzes the CSV readers (training data, query points, the suite's own
-// tables): any text either parses or raises io::InputError. A parsed numeric
+// tables): any text either parses or raises core::InputError. A parsed numeric
 // table is rectangular and finite; a text table is rectangular.
 #include <cmath>
 #include <cstdint>
@@ -27,7 +27,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   const std::string text(reinterpret_cast<const char*>(data), size);
   try {
     check(io::parse_numeric_csv(text, "fuzz.csv"));
-  } catch (const io::InputError&) {
+  } catch (const core::InputError&) {
   }
   try {
     const io::NumericTable t = io::parse_numeric_csv(text, "fuzz.csv", io::Header::Present, 3);
@@ -36,14 +36,14 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     // (then the caller's column lookup names the missing column).
     if (t.columns.empty() ? !t.rows.empty() : t.columns.size() != 3) std::abort();
     if (!t.columns.empty()) (void)t.column("x_m");
-  } catch (const io::InputError&) {
+  } catch (const core::InputError&) {
   }
   try {
     const io::TextTable t = io::parse_text_csv(text, "fuzz.csv");
     for (const auto& row : t.rows)
       if (row.size() != t.columns.size()) std::abort();
     (void)t.column_index("scenario");
-  } catch (const io::InputError&) {
+  } catch (const core::InputError&) {
   }
   return 0;
 }

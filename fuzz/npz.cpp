@@ -1,6 +1,6 @@
 // Fuzzes the .npz reader (zip directory, stored and deflated entries, .npy
 // headers): any bytes either give arrays whose value count is the product of
-// their shape, or raise io::InputError; anything else (another exception, a
+// their shape, or raise core::InputError; anything else (another exception, a
 // crash, an allocation blown up by a header) is a bug.
 #include <cstdint>
 #include <cstdlib>
@@ -21,10 +21,10 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
         std::size_t count = 1;
         for (std::size_t d : a.shape) count *= d;
         if (a.values.size() != count) std::abort();
-      } catch (const io::InputError&) {
+      } catch (const core::InputError&) {
       }
     }
-  } catch (const io::InputError&) {
+  } catch (const core::InputError&) {
   }
   return 0;
 }

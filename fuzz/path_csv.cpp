@@ -1,5 +1,5 @@
 // Fuzzes the path polyline reader used by the vessel follower: any text
-// either gives at least two finite waypoints or raises io::InputError.
+// either gives at least two finite waypoints or raises core::InputError.
 #include <cmath>
 #include <cstdint>
 #include <cstdlib>
@@ -16,7 +16,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     if (path.size() < 2) std::abort();
     for (const auto& p : path)
       if (!std::isfinite(p.x) || !std::isfinite(p.y)) std::abort();
-  } catch (const io::InputError&) {
+  } catch (const core::InputError&) {
   }
   return 0;
 }

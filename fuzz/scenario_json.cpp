@@ -1,5 +1,5 @@
 // Fuzzes the scenario .json reader: any text either gives a scenario whose
-// start and goal lie inside its field, or raises io::InputError. The grid a
+// start and goal lie inside its field, or raises core::InputError. The grid a
 // fuzzed file names is looked up in a scratch folder holding one valid and
 // one truncated grid; names with a '/' are skipped so the fuzzer never reads
 // files elsewhere on the machine (or /dev/zero).
@@ -45,7 +45,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     if (!s.truth.contains(s.start.x, s.start.y) || !s.truth.contains(s.goal.x, s.goal.y)) std::abort();
     if (!std::isfinite(s.start.heading) || !std::isfinite(s.goal.heading)) std::abort();
     if (!s.settings.is_object()) std::abort();
-  } catch (const io::InputError&) {
+  } catch (const core::InputError&) {
   }
   return 0;
 }

@@ -13,7 +13,7 @@
 namespace {
 
 int add_context() {
-  const nlohmann::json m = safepath::io::environment_manifest(SAFEPATH_SOURCE_DIR);
+  const nlohmann::json m = safepath::app::environment_manifest(SAFEPATH_SOURCE_DIR);
   auto text = [](const nlohmann::json& v) { return v.is_string() ? v.get<std::string>() : v.dump(); };
   benchmark::AddCustomContext("safepath_git_commit", text(m["git"]["commit"]));
   benchmark::AddCustomContext("safepath_git_dirty", text(m["git"]["dirty"]));

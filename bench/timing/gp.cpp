@@ -230,7 +230,7 @@ std::vector<std::string> timed_kernels() {
     std::vector<std::string> names;
     for (const auto& info : parse_kernel_list(env, "SAFEPATH_TIMING_KERNELS")) names.push_back(info.name);
     return names;
-  } catch (const io::InputError& e) {
+  } catch (const core::InputError& e) {
     std::cerr << "timing: error: " << e.what() << '\n';
     std::exit(2);
   }

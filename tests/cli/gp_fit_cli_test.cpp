@@ -51,7 +51,7 @@ class GpFitCli : public ::testing::Test {
     const std::string cmd = std::string(SAFEPATH_BINARY_DIR) + "/bench/gp_fit " + args + " --out " +
                             (dir / "out").string() + " > /dev/null 2> " + err;
     const int status = std::system(cmd.c_str());
-    return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, io::read_file(err)};
+    return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, core::read_file(err)};
   }
   void expect_error(const std::string& args, const std::vector<std::string>& mentions) {
     const CliResult r = run(args);
@@ -108,7 +108,7 @@ TEST_F(GpFitCli, VecchiaResultsMatchTheLibrary) {
   EXPECT_NEAR(kv.at("nlml"), gp.nlml(), 1e-12 * std::abs(gp.nlml()));
   EXPECT_NEAR(kv.at("dnlml_log_ell"), gp.nlml_gradient()[0], 1e-10);
   EXPECT_GT(kv.at("nlml_grad_seconds"), 0.0);
-  EXPECT_NE(io::read_file(path("out/fit.csv")).find("\ninference,vecchia(m=6; random; seed 9)\n"), std::string::npos);
+  EXPECT_NE(core::read_file(path("out/fit.csv")).find("\ninference,vecchia(m=6; random; seed 9)\n"), std::string::npos);
   const auto pred = io::read_numeric_csv(path("out/predictions.csv"));
   Eigen::MatrixXd Xs(3, 2);
   Xs << 1.5, 2.5, 50, 50, 99, 3;
@@ -179,7 +179,7 @@ TEST_F(GpFitCli, AKernelExpressionRunsWithoutARebuild) {
   EXPECT_NEAR(kv.at("dnlml_k2.log_sf"), add.nlml_gradient()[3], 1e-10 * std::max(1.0, std::abs(add.nlml_gradient()[3])));
   EXPECT_EQ(kv.at("k1.log_ell"), 2.1);
   // The kernel cell is the file-safe spelling: no comma splits the row.
-  EXPECT_NE(io::read_file(path("out/fit.csv")).find("\nkernel,sum-scale-matern3-scale-matern5\n"), std::string::npos);
+  EXPECT_NE(core::read_file(path("out/fit.csv")).find("\nkernel,sum-scale-matern3-scale-matern5\n"), std::string::npos);
 }
 
 TEST_F(GpFitCli, ListKernelsPrintsTheShippedKernelsWithoutTrainingData) {
@@ -200,7 +200,7 @@ TEST_F(GpFitCli, ListKernelsPrintsTheShippedKernelsWithoutTrainingData) {
   }
   // With --kernel, that kernel alone (an expression too).
   ASSERT_EQ(std::system((tool + " --list-kernels --kernel 'prod(scale(se),matern1)' > " + out).c_str()), 0);
-  EXPECT_EQ(io::read_file(out),
+  EXPECT_EQ(core::read_file(out),
             "name,label,local_k,stationary,structure,hyperparameters\n"
             "prod-scale-se-matern1,squared exponential × Matérn 1/2,0,1,prod-scale-se-matern1,k1.log_ell;k1.log_sf;k2.log_ell\n");
 }

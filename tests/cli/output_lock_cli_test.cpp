@@ -15,7 +15,7 @@
 #include "safepath/core/error.hpp"
 #include "support/temp_dir.hpp"
 
-namespace safepath::io {
+namespace safepath::app {
 namespace {
 
 using safepath::testing::RunResult;
@@ -81,4 +81,4 @@ TEST(OutputLock, ARunKilledWhileHoldingTheLockLeavesItFree) {
 }
 
 }  // namespace
-}  // namespace safepath::io
+}  // namespace safepath::app

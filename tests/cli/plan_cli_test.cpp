@@ -38,7 +38,7 @@ class PlanCli : public ::testing::Test {
     const std::string err = (dir_ / "stderr.txt").string();
     const std::string cmd = std::string(SAFEPATH_BINARY_DIR) + "/bench/plan " + args + " 2> " + err + " > /dev/null";
     const int rc = std::system(cmd.c_str());
-    return {WIFEXITED(rc) ? WEXITSTATUS(rc) : -1, io::read_file(err)};
+    return {WIFEXITED(rc) ? WEXITSTATUS(rc) : -1, core::read_file(err)};
   }
   std::string out(const std::string& name) const { return (dir_ / name).string(); }
   fs::path dir_;
@@ -51,8 +51,8 @@ TEST_F(PlanCli, SameSeedGivesByteIdenticalPathsAcrossProcesses) {
   ASSERT_EQ(run(common + " --seed 5 --out " + out("a.csv")).status, 0);
   ASSERT_EQ(run(common + " --seed 5 --out " + out("b.csv")).status, 0);
   ASSERT_EQ(run(common + " --seed 6 --out " + out("c.csv")).status, 0);
-  EXPECT_EQ(io::read_file(out("a.csv")), io::read_file(out("b.csv")));
-  EXPECT_NE(io::read_file(out("a.csv")), io::read_file(out("c.csv")));
+  EXPECT_EQ(core::read_file(out("a.csv")), core::read_file(out("b.csv")));
+  EXPECT_NE(core::read_file(out("a.csv")), core::read_file(out("c.csv")));
   const io::NumericTable path = io::read_numeric_csv(out("a.csv"));
   ASSERT_EQ(path.columns, (std::vector<std::string>{"x_m", "y_m"}));
   EXPECT_DOUBLE_EQ(path.rows.front()[0], 10);
@@ -64,7 +64,7 @@ TEST_F(PlanCli, WritesAMetricsRowScoredOnFieldAndTruth) {
                 out("astar.csv"))
                 .status,
             0);
-  const std::string text = io::read_file(out("astar.metrics.csv"));
+  const std::string text = core::read_file(out("astar.metrics.csv"));
   EXPECT_EQ(text.rfind("planner,alpha,seed,length_m,complexity,cost,mean_c,max_c,complexity_truth,", 0), 0u) << text;
   EXPECT_NE(text.find(",solved"), std::string::npos);
   // Scored on the same field twice: GP and truth columns agree.
@@ -91,7 +91,7 @@ TEST_F(PlanCli, NoPathIsAStatusAndExitOne) {
   field::write_asc(wall, f);
   const CliRun r = run("--field " + wall + " --start 5,20 --goal 35,20 --out " + out("wall.csv"));
   EXPECT_EQ(r.status, 1);
-  EXPECT_NE(io::read_file(out("wall.metrics.csv")).find(",no_path"), std::string::npos);
+  EXPECT_NE(core::read_file(out("wall.metrics.csv")).find(",no_path"), std::string::npos);
 }
 
 TEST_F(PlanCli, BadInputsAreOneLineAndExitTwo) {

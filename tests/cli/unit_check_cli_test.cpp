@@ -90,16 +90,16 @@ TEST_F(UnitCheck, AnAlteredKeyInAUnitsRecordFailsWithTheChangedWord) {
   // A unit computed by an older version of the code: its record names another
   // settings key and its name that key's hash.
   for (const auto& f : unit_files(units_)) {
-    const auto rec = io::read_record(f.string());
+    const auto rec = core::read_record(f.string());
     ASSERT_TRUE(rec);
     const std::string old_key = std::regex_replace(rec->settings, std::regex("kernel_rmse v[0-9]+"), "kernel_rmse v0");
     ASSERT_NE(old_key, rec->settings);
-    const std::string hash = io::hex64(io::fnv1a64(old_key)).substr(0, 12);
+    const std::string hash = core::hex64(core::fnv1a64(old_key)).substr(0, 12);
     const std::string name = f.filename().string();
     const fs::path moved = f.parent_path() / (name.substr(0, name.size() - 16) + hash + ".csv");
     fs::rename(f, moved);
-    fs::remove(io::record_path(f.string()));
-    std::ofstream(io::record_path(moved.string())) << "safepath unit record v1\ncommit 0123abc\ndirty false\nsettings "
+    fs::remove(core::record_path(f.string()));
+    std::ofstream(core::record_path(moved.string())) << "safepath unit record v1\ncommit 0123abc\ndirty false\nsettings "
                                                    << old_key << "\n";
   }
   const Output r = check();
@@ -113,7 +113,7 @@ TEST_F(UnitCheck, AnAlteredKeyInAUnitsRecordFailsWithTheChangedWord) {
 
 TEST_F(UnitCheck, AUnitSavedBeforeRecordsIsStaleWithItsHashNamed) {
   for (const auto& f : unit_files(units_)) {
-    fs::remove(io::record_path(f.string()));
+    fs::remove(core::record_path(f.string()));
     const std::string name = f.filename().string();
     fs::rename(f, f.parent_path() / (name.substr(0, name.size() - 16) + "000000000000.csv"));
   }

@@ -41,7 +41,7 @@ Eigen::MatrixXd read_matrix(const std::string& path) {
 }
 
 std::map<std::string, double> read_key_values(const std::string& path) {
-  std::istringstream in(io::read_file(path));
+  std::istringstream in(core::read_file(path));
   std::map<std::string, double> kv;
   std::string line;
   while (std::getline(in, line)) {

@@ -23,14 +23,14 @@
 #include "safepath/app/output_lock.hpp"
 #include "safepath/core/sweep.hpp"
 
-namespace safepath::io {
+namespace safepath::app {
 
 // Runs a driver body; any exception becomes "<program>: error: <what>" on one
 // line and exit status 2 (usage errors too: see SAFEPATH_CLI_PARSE).
 inline int guarded_main(const char* program, const std::function<int()>& body) {
   try {
     return body();
-  } catch (const UnitCheckDone& done) {  // --check-units said what it found (core/sweep.hpp)
+  } catch (const core::UnitCheckDone& done) {  // --check-units said what it found (core/sweep.hpp)
     return done.status;
   } catch (const std::exception& e) {
     std::string msg = e.what();
@@ -238,7 +238,7 @@ void check_distinct(const std::string& flag, const std::vector<T>& items, Key ke
   std::set<decltype(key(items.front()))> seen;
   for (const T& item : items)
     if (!seen.insert(key(item)).second)
-      throw InputError(flag, "'" + std::string(key(item)) + "'", "each item once (it is in the list twice)");
+      throw core::InputError(flag, "'" + std::string(key(item)) + "'", "each item once (it is in the list twice)");
 }
 
 // A comma-separated list of whole numbers >= lo, each an item or a range
@@ -258,15 +258,15 @@ inline std::vector<std::uint64_t> whole_list(const std::string& text, const std:
     const std::size_t dash = item.find('-', 1);  // a leading '-' is a sign, refused below
     auto number = [&](const std::string& s) {
       const std::string problem = detail::whole_text_problem(s, false);
-      if (!problem.empty()) throw InputError(flag, "'" + text + "'", expected + " (item '" + item + "': " + problem + ")");
+      if (!problem.empty()) throw core::InputError(flag, "'" + text + "'", expected + " (item '" + item + "': " + problem + ")");
       const std::uint64_t v = std::stoull(s);
-      if (v < lo) throw InputError(flag, "'" + text + "'", expected + " (found " + s + ")");
+      if (v < lo) throw core::InputError(flag, "'" + text + "'", expected + " (found " + s + ")");
       return v;
     };
     const std::uint64_t first = number(dash == std::string::npos ? item : item.substr(0, dash));
     const std::uint64_t last = dash == std::string::npos ? first : number(item.substr(dash + 1));
     if (last < first || last - first > 100000)
-      throw InputError(flag, "'" + text + "'", expected + " (range '" + item + "': increasing, at most 100000 wide)");
+      throw core::InputError(flag, "'" + text + "'", expected + " (range '" + item + "': increasing, at most 100000 wide)");
     for (std::uint64_t r = first; r <= last; ++r) out.push_back(r);
     at = comma + 1;
   }
@@ -280,7 +280,7 @@ inline std::vector<std::uint64_t> whole_list(const std::string& text, const std:
 // say): a study of no kernels would write empty tables and exit 0.
 inline std::vector<std::string> kernel_list(const std::string& text, const std::string& flag, bool may_be_empty = false) {
   std::vector<std::string> items = gp::split_kernel_list(text, flag);
-  if (items.empty() && !may_be_empty) throw InputError(flag, "'" + text + "'", "at least one kernel");
+  if (items.empty() && !may_be_empty) throw core::InputError(flag, "'" + text + "'", "at least one kernel");
   check_distinct(flag, gp::parse_kernel_list(text, flag), [](const gp::KernelInfo& k) { return k.name; });
   return items;
 }
@@ -307,18 +307,18 @@ struct SweepFlags {
     app.add_option("--units-record", units_record,
                    "With --check-units: a manifest.json whose recorded units stand in for a units folder that holds none");
   }
-  Sweep sweep() const {
-    if (merge && !shard.empty()) throw InputError("--merge", "with --shard", "one of the two: a shard runs units, a merge assembles them");
+  core::Sweep sweep() const {
+    if (merge && !shard.empty()) throw core::InputError("--merge", "with --shard", "one of the two: a shard runs units, a merge assembles them");
     if (list_units && (merge || !shard.empty()))
-      throw InputError("--list-units", "with --shard or --merge", "alone: it lists every unit of the study");
+      throw core::InputError("--list-units", "with --shard or --merge", "alone: it lists every unit of the study");
     if (check_units && (merge || list_units || !shard.empty()))
-      throw InputError("--check-units", "with --shard, --merge or --list-units", "alone: it checks every unit of the study");
+      throw core::InputError("--check-units", "with --shard, --merge or --list-units", "alone: it checks every unit of the study");
     if (!units_record.empty() && !check_units)
-      throw InputError("--units-record", "without --check-units", "--check-units as well");
-    Sweep s = shard.empty() ? Sweep{} : parse_shard(shard);
+      throw core::InputError("--units-record", "without --check-units", "--check-units as well");
+    core::Sweep s = shard.empty() ? core::Sweep{} : core::parse_shard(shard);
     s.merge_only = merge || check_units;
     s.check_only = check_units;
-    if (check_units) start_unit_check(units_record);
+    if (check_units) core::start_unit_check(units_record);
     return s;
   }
 };
@@ -326,7 +326,7 @@ struct SweepFlags {
 // The output lock of a study run (app/output_lock.hpp): none for --check-units
 // (it writes nothing), shared for a shard (shards of one study run side by
 // side, each writing its own units), exclusive for a run that assembles.
-inline void lock_output(std::optional<OutputLock>& lock, const Sweep& sweep, const std::string& dir,
+inline void lock_output(std::optional<OutputLock>& lock, const core::Sweep& sweep, const std::string& dir,
                         const std::string& program) {
   if (sweep.check_only) return;
   lock.emplace(dir, program, sweep.assembles() ? OutputLock::Mode::Exclusive : OutputLock::Mode::Shared);
@@ -386,11 +386,11 @@ inline int parse_command_line(CLI::App& app, int argc, char** argv) {
   }
 }
 
-}  // namespace safepath::io
+}  // namespace safepath::app
 
 // Drop-in for CLI11_PARSE with the suite's exit status and one-line message.
 #define SAFEPATH_CLI_PARSE(app, argc, argv)                                            \
   do {                                                                                 \
-    const int safepath_cli_status_ = ::safepath::io::parse_command_line(app, argc, argv); \
+    const int safepath_cli_status_ = ::safepath::app::parse_command_line(app, argc, argv); \
     if (safepath_cli_status_ >= 0) return safepath_cli_status_;                        \
   } while (0)

@@ -20,7 +20,7 @@
 
 extern char** environ;
 
-namespace safepath::io {
+namespace safepath::app {
 
 namespace {
 
@@ -36,7 +36,7 @@ std::string cpu_model() {
 
 nlohmann::json environment_manifest(const std::string& src) {
   nlohmann::json m;
-  const SourceRevision rev = source_revision(src);
+  const core::SourceRevision rev = core::source_revision(src);
   m["git"] = {{"commit", rev.commit}, {"dirty", rev.dirty}};
   m["build"] = {{"compiler", std::string("g++ ") + __VERSION__},
                 {"build_type", SAFEPATH_BUILD_TYPE},
@@ -53,11 +53,11 @@ nlohmann::json environment_manifest(const std::string& src) {
   libs["ompl"] = SAFEPATH_OMPL_VERSION;
   for (const char* pkg : {"libompl-dev", "libeigen3-dev", "libbenchmark-dev", "libcli11-dev", "libgtest-dev",
                           "liblbfgspp-dev", "libnanoflann-dev", "nlohmann-json3-dev", "gnuplot-nox"}) {
-    const std::string v = command_output(std::string("dpkg-query -W -f='${Version}' ") + pkg);
+    const std::string v = core::command_output(std::string("dpkg-query -W -f='${Version}' ") + pkg);
     libs["debian"][pkg] = v.empty() ? "unknown" : v;
   }
   libs["debian"]["libopenblas0-pthread"] = [] {
-    const std::string v = command_output("dpkg-query -W -f='${Version}' libopenblas0-pthread");
+    const std::string v = core::command_output("dpkg-query -W -f='${Version}' libopenblas0-pthread");
     return v.empty() ? std::string("unknown") : v;
   }();
   // The dense linear algebra the GP ran on, as the process sees it: the kernel
@@ -79,7 +79,7 @@ nlohmann::json environment_manifest(const std::string& src) {
                   {"hardware_threads", std::thread::hardware_concurrency()},
                   {"memory_gib", static_cast<double>(::sysconf(_SC_PHYS_PAGES)) * ::sysconf(_SC_PAGE_SIZE) / (1 << 30)},
                   {"system", std::string(u.sysname) + " " + u.release + " " + u.machine},
-                  {"os", command_output("sh -c '. /etc/os-release && echo $PRETTY_NAME'")}};
+                  {"os", core::command_output("sh -c '. /etc/os-release && echo $PRETTY_NAME'")}};
   return m;
 }
 
@@ -99,7 +99,7 @@ nlohmann::json store_manifest(const fs::path& dir, const std::string& rel, std::
   std::set<std::string> names;
   for (const auto& entry : fs::directory_iterator(dir)) {
     const std::string name = entry.path().filename().string();
-    if (entry.is_regular_file() && name.find(".tmp.") == std::string::npos && !settings_hash_of(name).empty())
+    if (entry.is_regular_file() && name.find(".tmp.") == std::string::npos && !core::settings_hash_of(name).empty())
       names.insert(name);
   }
   std::map<std::string, std::string> settings;
@@ -107,9 +107,9 @@ nlohmann::json store_manifest(const fs::path& dir, const std::string& rel, std::
   std::map<std::string, int> commits, computed, reused;
   for (const auto& name : names) {
     const std::string path = (dir / name).string();
-    const std::optional<UnitRecord> r = read_record(path);
+    const std::optional<core::UnitRecord> r = core::read_record(path);
     const std::string commit = r ? r->commit + (r->dirty ? "+dirty" : "") : "unknown";
-    auto& key = settings[settings_hash_of(name)];
+    auto& key = settings[core::settings_hash_of(name)];
     if (r && key.empty()) key = r->settings;
     files[commit].push_back(name);
     ++commits[commit];
@@ -156,4 +156,4 @@ nlohmann::json units_manifest(const std::string& reports_dir, std::optional<long
   return out;
 }
 
-}  // namespace safepath::io
+}  // namespace safepath::app

@@ -9,7 +9,7 @@
 
 #include <nlohmann/json.hpp>
 
-namespace safepath::io {
+namespace safepath::app {
 
 // Collected once per call; shells out to git (in `source_dir`, the checkout the
 // programs were built from) and dpkg-query (absent tools give "unknown" rather
@@ -28,4 +28,4 @@ nlohmann::json environment_manifest(const std::string& source_dir);
 // and "reused" (the others), each with its commits.
 nlohmann::json units_manifest(const std::string& reports_dir, std::optional<long long> since = std::nullopt);
 
-}  // namespace safepath::io
+}  // namespace safepath::app

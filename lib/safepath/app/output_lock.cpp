@@ -11,13 +11,13 @@
 
 #include "safepath/core/error.hpp"
 
-namespace safepath::io {
+namespace safepath::app {
 
 OutputLock::OutputLock(const std::string& dir, const std::string& program, Mode mode)
     : path_((std::filesystem::path(dir.empty() ? "." : dir) / ("." + program + ".lock")).string()), mode_(mode) {
   std::error_code ec;
   std::filesystem::create_directories(dir.empty() ? "." : dir, ec);
-  if (ec) throw InputError(dir, "output folder", "a folder that can be created (" + ec.message() + ")");
+  if (ec) throw core::InputError(dir, "output folder", "a folder that can be created (" + ec.message() + ")");
   // An exclusive holder removes the file when it is done (below). A run that
   // opened it just before could then lock the removed file while a third run
   // locks a new one: so a lock counts only if the path is still the file
@@ -25,16 +25,16 @@ OutputLock::OutputLock(const std::string& dir, const std::string& program, Mode 
   for (;;) {
     fd_ = ::open(path_.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
     if (fd_ < 0)
-      throw InputError(dir, "output folder", std::string("a folder where ") + path_ + " can be made (" + std::strerror(errno) + ")");
+      throw core::InputError(dir, "output folder", std::string("a folder where ") + path_ + " can be made (" + std::strerror(errno) + ")");
     if (::flock(fd_, (mode == Mode::Exclusive ? LOCK_EX : LOCK_SH) | LOCK_NB) != 0) {
       const int err = errno;
       ::close(fd_);
       fd_ = -1;
       if (err == EWOULDBLOCK)
-        throw InputError(dir, "output folder",
+        throw core::InputError(dir, "output folder",
                          "no other " + program + " run writing into it (one holds " + path_ +
                              " now: wait for it to end or choose another --out)");
-      throw InputError(dir, "output folder", std::string("a folder that can be locked (") + std::strerror(err) + ")");
+      throw core::InputError(dir, "output folder", std::string("a folder that can be locked (") + std::strerror(err) + ")");
     }
     struct stat held {}, named {};
     if (::fstat(fd_, &held) == 0 && ::stat(path_.c_str(), &named) == 0 && held.st_ino == named.st_ino &&
@@ -51,4 +51,4 @@ OutputLock::~OutputLock() {
   ::close(fd_);
 }
 
-}  // namespace safepath::io
+}  // namespace safepath::app

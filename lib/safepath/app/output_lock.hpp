@@ -16,7 +16,7 @@
 // assembling run (a whole run, --merge, --tables-only) but not each other.
 #include <string>
 
-namespace safepath::io {
+namespace safepath::app {
 
 class OutputLock {
  public:
@@ -35,4 +35,4 @@ class OutputLock {
   Mode mode_;
 };
 
-}  // namespace safepath::io
+}  // namespace safepath::app

@@ -12,7 +12,7 @@
 
 #include "safepath/core/error.hpp"
 
-namespace safepath::io {
+namespace safepath::core {
 
 void write_file_atomically(const std::string& path, const std::string& content) {
   namespace fs = std::filesystem;
@@ -60,4 +60,4 @@ std::string read_file(const std::string& path) {
   return ss.str();
 }
 
-}  // namespace safepath::io
+}  // namespace safepath::core

@@ -4,7 +4,7 @@
 #include <sstream>
 #include <string>
 
-namespace safepath::io {
+namespace safepath::core {
 
 // Writes `content` to `path` atomically (temp file + fsync + rename). Creates
 // parent directories. Throws InputError if the folder cannot be written.
@@ -32,4 +32,4 @@ class AtomicWriter {
 // Reads a whole file; throws InputError naming the file if it cannot be read.
 std::string read_file(const std::string& path);
 
-}  // namespace safepath::io
+}  // namespace safepath::core

@@ -4,7 +4,7 @@
 #include <stdexcept>
 #include <string>
 
-namespace safepath::io {
+namespace safepath::core {
 
 class InputError : public std::runtime_error {
  public:
@@ -15,4 +15,4 @@ class InputError : public std::runtime_error {
   explicit InputError(const std::string& message) : std::runtime_error(message) {}
 };
 
-}  // namespace safepath::io
+}  // namespace safepath::core

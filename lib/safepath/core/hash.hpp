@@ -6,7 +6,7 @@
 #include <cstdint>
 #include <string>
 
-namespace safepath::io {
+namespace safepath::core {
 
 inline std::uint64_t fnv1a64(const void* data, std::size_t bytes, std::uint64_t h = 0xcbf29ce484222325ull) {
   const auto* p = static_cast<const unsigned char*>(data);
@@ -31,4 +31,4 @@ inline std::string hex64(std::uint64_t v) {
   return s;
 }
 
-}  // namespace safepath::io
+}  // namespace safepath::core

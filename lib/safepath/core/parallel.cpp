@@ -7,7 +7,7 @@
 #include <thread>
 #include <vector>
 
-namespace safepath::io {
+namespace safepath::core {
 
 void parallel_for(int n, int workers, const std::function<void(int)>& job) {
   const int threads = std::min(workers, n);
@@ -39,4 +39,4 @@ void parallel_for(int n, int workers, const std::function<void(int)>& job) {
   if (error) std::rethrow_exception(error);
 }
 
-}  // namespace safepath::io
+}  // namespace safepath::core

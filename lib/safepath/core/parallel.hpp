@@ -11,10 +11,10 @@
 // saved units of the jobs that did finish stay for the resume.
 #include <functional>
 
-namespace safepath::io {
+namespace safepath::core {
 
 // Runs job(i) for i in [0, n) on min(workers, n) threads; workers <= 1: in
 // order, on this thread. The jobs must be independent.
 void parallel_for(int n, int workers, const std::function<void(int)>& job);
 
-}  // namespace safepath::io
+}  // namespace safepath::core

@@ -3,7 +3,7 @@
 #include <cstdio>
 #include <iostream>
 
-namespace safepath::io {
+namespace safepath::core {
 
 std::string format_duration(double s) {
   char buf[32];
@@ -42,4 +42,4 @@ void Progress::print(const std::string& what, const char* verb) {
             << format_duration(elapsed) << "  eta " << eta << std::endl;
 }
 
-}  // namespace safepath::io
+}  // namespace safepath::core

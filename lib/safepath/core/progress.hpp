@@ -5,7 +5,7 @@
 #include <mutex>
 #include <string>
 
-namespace safepath::io {
+namespace safepath::core {
 
 class Progress {
  public:
@@ -30,4 +30,4 @@ class Progress {
 
 std::string format_duration(double seconds);
 
-}  // namespace safepath::io
+}  // namespace safepath::core

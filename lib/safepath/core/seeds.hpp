@@ -19,12 +19,12 @@ inline constexpr std::uint64_t kGolden = 0x9E3779B97F4A7C15ull;
 // realisation that is a safe-path problem). Realisation 1 is the family's own
 // seed; scenario/generator.cpp decides that.
 inline std::uint64_t realisation(std::uint64_t family, std::uint64_t realisation, int attempt) {
-  return io::splitmix64(io::splitmix64(family ^ (realisation * kGolden)) + static_cast<std::uint64_t>(attempt));
+  return core::splitmix64(core::splitmix64(family ^ (realisation * kGolden)) + static_cast<std::uint64_t>(attempt));
 }
 
 // The stream a realisation draws its parameters (feature counts, scales) from.
 inline std::uint64_t parameter_draws(std::uint64_t realisation_seed) {
-  return io::splitmix64(realisation_seed ^ 0x5CE9A410D1A5EEDull);
+  return core::splitmix64(realisation_seed ^ 0x5CE9A410D1A5EEDull);
 }
 
 // Layer k of a generated field (sand, roughness, jitter, ...): its own noise.
@@ -37,7 +37,7 @@ inline std::uint64_t noise_octave(std::uint64_t seed, int octave) {
 
 // The side-scan sonar's measurement noise on one survey leg.
 inline std::uint64_t sonar_leg(std::uint64_t survey_seed, int leg) {
-  return io::splitmix64(survey_seed) ^ io::splitmix64(static_cast<std::uint64_t>(leg) + 17);
+  return core::splitmix64(survey_seed) ^ core::splitmix64(static_cast<std::uint64_t>(leg) + 17);
 }
 
 // The random half of the observations a hyperparameter refit at `turn` fits on.
@@ -47,13 +47,13 @@ inline std::uint64_t refit_subsample(std::uint64_t unit_seed, int turn) {
 
 // The path-posterior draws after `legs` survey legs of an online run.
 inline std::uint64_t posterior_draws(std::uint64_t unit_seed, int legs) {
-  return io::splitmix64(unit_seed) ^ io::splitmix64(static_cast<std::uint64_t>(legs) + 0x5eed);
+  return core::splitmix64(unit_seed) ^ core::splitmix64(static_cast<std::uint64_t>(legs) + 0x5eed);
 }
 
 // Stream k of one planner run (sampler, goal region, planner, ...): 32 bits,
 // as OMPL's RNGs take.
 inline std::uint_fast32_t planner_stream(std::uint64_t run_seed, std::uint64_t stream) {
-  return static_cast<std::uint_fast32_t>(io::splitmix64(run_seed + kGolden * stream) & 0xFFFFFFFFull);
+  return static_cast<std::uint_fast32_t>(core::splitmix64(run_seed + kGolden * stream) & 0xFFFFFFFFull);
 }
 
 }  // namespace safepath::seeds

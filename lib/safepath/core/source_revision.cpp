@@ -2,7 +2,7 @@
 
 #include <cstdio>
 
-namespace safepath::io {
+namespace safepath::core {
 
 std::string command_output(const std::string& cmd, bool first_line_only) {
   std::string out;
@@ -29,4 +29,4 @@ SourceRevision source_revision(const std::string& src) {
   return r;
 }
 
-}  // namespace safepath::io
+}  // namespace safepath::core

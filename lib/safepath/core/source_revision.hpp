@@ -4,7 +4,7 @@
 // (unit_store.hpp) and the provenance manifest (app/manifest.hpp) both name it.
 #include <string>
 
-namespace safepath::io {
+namespace safepath::core {
 
 // The git commit of the checkout in `source_dir` and whether its tracked
 // files differ from it (changes under reports/, which a reproduction run
@@ -19,4 +19,4 @@ SourceRevision source_revision(const std::string& source_dir);
 // `first_line_only` is false), or "" if the command failed; stderr is dropped.
 std::string command_output(const std::string& cmd, bool first_line_only = true);
 
-}  // namespace safepath::io
+}  // namespace safepath::core

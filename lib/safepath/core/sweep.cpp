@@ -14,7 +14,7 @@
 #include "safepath/core/atomic_file.hpp"
 #include "safepath/core/error.hpp"
 
-namespace safepath::io {
+namespace safepath::core {
 
 Sweep parse_shard(const std::string& text, const std::string& flag) {
   const std::string expected = "i/N with whole numbers 0 <= i < N, found '" + text + "'";
@@ -225,4 +225,4 @@ void require_units(const UnitStore& store, const std::vector<std::string>& units
                          std::to_string(units.size()) + " units missing; run their shards first)");
 }
 
-}  // namespace safepath::io
+}  // namespace safepath::core

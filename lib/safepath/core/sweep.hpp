@@ -11,7 +11,7 @@
 
 #include "safepath/core/unit_store.hpp"
 
-namespace safepath::io {
+namespace safepath::core {
 
 struct Sweep {
   int shard = 0;
@@ -54,7 +54,7 @@ void start_unit_check(const std::string& record);
 bool unit_check_started();
 
 // Thrown by require_units at the end of a unit check (not an error: it ends
-// the study before anything is assembled); io::guarded_main returns `status`,
+// the study before anything is assembled); app::guarded_main returns `status`,
 // 0 if every unit is saved under the current settings, else 1.
 struct UnitCheckDone {
   int status;
@@ -65,4 +65,4 @@ struct UnitCheckDone {
 // unit"); "" if they are equal.
 std::string settings_difference(const std::string& recorded, const std::string& current);
 
-}  // namespace safepath::io
+}  // namespace safepath::core

@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-namespace safepath::io {
+namespace safepath::core {
 
 // v with a fixed number of decimals ("1.50"); "–" for NaN or infinity.
 inline std::string fixed(double v, int decimals) {
@@ -28,4 +28,4 @@ inline double seconds_since(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
 
-}  // namespace safepath::io
+}  // namespace safepath::core

@@ -4,7 +4,7 @@
 
 #include "safepath/core/parallel.hpp"
 
-namespace safepath::io {
+namespace safepath::core {
 
 int run_units(const UnitLoop& loop) {
   Progress progress(loop.task, loop.units);
@@ -19,4 +19,4 @@ int run_units(const UnitLoop& loop) {
   return computed;
 }
 
-}  // namespace safepath::io
+}  // namespace safepath::core

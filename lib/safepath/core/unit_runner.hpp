@@ -9,7 +9,7 @@
 
 #include "safepath/core/progress.hpp"
 
-namespace safepath::io {
+namespace safepath::core {
 
 struct UnitLoop {
   std::string task;  // the progress lines' task name, e.g. "kernel_rmse"
@@ -25,4 +25,4 @@ struct UnitLoop {
 // exception is rethrown once the running ones have finished and saved.
 int run_units(const UnitLoop& loop);
 
-}  // namespace safepath::io
+}  // namespace safepath::core

@@ -15,7 +15,7 @@
 #define SAFEPATH_LIBRARY_SOURCE_DIR ""
 #endif
 
-namespace safepath::io {
+namespace safepath::core {
 
 namespace {
 
@@ -142,4 +142,4 @@ void UnitStore::assemble(const std::string& path, const std::string& header,
   write_file_atomically(path, text);
 }
 
-}  // namespace safepath::io
+}  // namespace safepath::core

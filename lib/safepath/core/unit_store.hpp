@@ -15,7 +15,7 @@
 #include <string>
 #include <vector>
 
-namespace safepath::io {
+namespace safepath::core {
 
 // What a unit's provenance record says.
 struct UnitRecord {
@@ -72,4 +72,4 @@ std::optional<UnitRecord> read_record(const std::string& unit_file);
 // "0123456789ab"); "" if the name has none.
 std::string settings_hash_of(const std::string& unit_file);
 
-}  // namespace safepath::io
+}  // namespace safepath::core

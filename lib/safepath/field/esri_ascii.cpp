@@ -13,7 +13,7 @@
 
 namespace safepath::field {
 
-using io::InputError;
+using core::InputError;
 
 namespace {
 
@@ -108,7 +108,7 @@ Field parse_asc(const std::string& text, const std::string& source, const AscRea
 }
 
 Field read_asc(const std::string& path, const AscReadOptions& options) {
-  return parse_asc(io::read_file(path), path, options);
+  return parse_asc(core::read_file(path), path, options);
 }
 
 std::string format_asc(const Field& f) {
@@ -128,6 +128,6 @@ std::string format_asc(const Field& f) {
   return out.str();
 }
 
-void write_asc(const std::string& path, const Field& field) { io::write_file_atomically(path, format_asc(field)); }
+void write_asc(const std::string& path, const Field& field) { core::write_file_atomically(path, format_asc(field)); }
 
 }  // namespace safepath::field

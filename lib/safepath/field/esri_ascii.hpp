@@ -16,7 +16,7 @@ struct AscReadOptions {
   std::optional<double> nodata_fill;
 };
 
-// Throws io::InputError naming the file, the header key or row/column, and
+// Throws core::InputError naming the file, the header key or row/column, and
 // what was expected, for every malformed input.
 Field read_asc(const std::string& path, const AscReadOptions& options = {});
 Field parse_asc(const std::string& text, const std::string& source, const AscReadOptions& options = {});

@@ -57,7 +57,7 @@ double Field::sample(double x, double y) const {
 }
 
 std::string Field::content_hash() const {
-  return io::hex64(io::fnv1a64(values_.data(), values_.size() * sizeof(double))).substr(0, 8);
+  return core::hex64(core::fnv1a64(values_.data(), values_.size() * sizeof(double))).substr(0, 8);
 }
 
 double Field::min_value() const { return *std::min_element(values_.begin(), values_.end()); }

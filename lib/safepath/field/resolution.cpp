@@ -10,10 +10,10 @@ namespace safepath::field {
 double sub_bin_variance_share(const Field& f, double bin_m) {
   const int per_bin = static_cast<int>(std::lround(bin_m / f.cell_size()));
   if (!(bin_m > 0) || per_bin < 1 || std::abs(per_bin * f.cell_size() - bin_m) > 1e-9 * bin_m)
-    throw io::InputError("sub_bin_variance_share", "bin " + std::to_string(bin_m) + " m",
+    throw core::InputError("sub_bin_variance_share", "bin " + std::to_string(bin_m) + " m",
                          "a whole multiple of the cell size " + std::to_string(f.cell_size()) + " m");
   const int bins_x = f.cols() / per_bin, bins_y = f.rows() / per_bin;
-  if (bins_x < 1 || bins_y < 1) throw io::InputError("sub_bin_variance_share", "bin", "a bin no larger than the field");
+  if (bins_x < 1 || bins_y < 1) throw core::InputError("sub_bin_variance_share", "bin", "a bin no larger than the field");
   double sum = 0, sum_sq = 0, residual_sq = 0;
   long n = 0;
   for (int by = 0; by < bins_y; ++by)

@@ -11,12 +11,12 @@ namespace {
 
 void check(const ElevationGrid& g) {
   if (g.cols < 1 || g.rows < 1 || g.z.size() != static_cast<std::size_t>(g.cols) * g.rows)
-    throw io::InputError("elevation grid", "size", "cols × rows elevations, at least 1 × 1");
+    throw core::InputError("elevation grid", "size", "cols × rows elevations, at least 1 × 1");
   if (!(g.dx > 0) || !(g.dy > 0) || !std::isfinite(g.dx) || !std::isfinite(g.dy))
-    throw io::InputError("elevation grid", "cell size", "finite cell sizes > 0 m");
+    throw core::InputError("elevation grid", "cell size", "finite cell sizes > 0 m");
   for (std::size_t k = 0; k < g.z.size(); ++k)
     if (!std::isfinite(g.z[k]))
-      throw io::InputError("elevation grid", "row " + std::to_string(k / g.cols) + " column " + std::to_string(k % g.cols),
+      throw core::InputError("elevation grid", "row " + std::to_string(k / g.cols) + " column " + std::to_string(k % g.cols),
                            "a finite elevation");
 }
 
@@ -53,7 +53,7 @@ std::vector<UnitNormal> unit_normals(const ElevationGrid& g) {
 
 std::vector<double> vector_ruggedness(const ElevationGrid& g, int window) {
   if (window < 3 || window % 2 == 0)
-    throw io::InputError("vector ruggedness", "window", "an odd number of cells >= 3, found " + std::to_string(window));
+    throw core::InputError("vector ruggedness", "window", "an odd number of cells >= 3, found " + std::to_string(window));
   const std::vector<UnitNormal> normal = unit_normals(g);
   const int h = window / 2;
   std::vector<double> out(normal.size());

@@ -40,7 +40,7 @@ struct UnitNormal {
 // row or column is missing, the difference is one-sided (the cell itself
 // stands in for the missing side, over one cell instead of two), so a plane
 // has its true slope up to the edge; a grid one cell wide is flat across it.
-// Throws io::InputError for an empty grid, a ragged z, non-positive or
+// Throws core::InputError for an empty grid, a ragged z, non-positive or
 // non-finite cell sizes or non-finite elevations.
 std::vector<UnitNormal> unit_normals(const ElevationGrid& grid);
 

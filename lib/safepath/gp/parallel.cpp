@@ -30,7 +30,7 @@ void share_cores(int jobs, int gp_threads) {
 }
 
 void parallel_blocks(std::size_t blocks, const std::function<void(std::size_t)>& body) {
-  io::parallel_for(static_cast<int>(blocks), threads(), [&](int b) { body(static_cast<std::size_t>(b)); });
+  core::parallel_for(static_cast<int>(blocks), threads(), [&](int b) { body(static_cast<std::size_t>(b)); });
 }
 
 std::vector<Eigen::Index> triangle_blocks(Eigen::Index n, Eigen::Index max_blocks) {

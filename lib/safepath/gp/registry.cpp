@@ -100,8 +100,8 @@ class Parser {
       while (end < text_.size() && name_char(text_[end])) ++end;
       found = "'" + text_.substr(at, std::max<std::size_t>(end - at, 1)) + "'";
     }
-    if (found == "'" + text_ + "'") throw io::InputError(where_, found, expected);  // a bare name: no position needed
-    throw io::InputError(where_, "'" + text_ + "' at character " + std::to_string(at + 1) + " (" + found + ")",
+    if (found == "'" + text_ + "'") throw core::InputError(where_, found, expected);  // a bare name: no position needed
+    throw core::InputError(where_, "'" + text_ + "' at character " + std::to_string(at + 1) + " (" + found + ")",
                          expected);
   }
 
@@ -275,7 +275,7 @@ std::unique_ptr<Kernel> make_leaf(const std::string& name) {
     std::string leaves;
     for (const auto& k : known)
       if (k.make_unit) leaves += (leaves.empty() ? "" : ", ") + k.name;
-    throw io::InputError("kernel leaf '" + name + "'", "name", "one of the unit-variance leaves: " + leaves);
+    throw core::InputError("kernel leaf '" + name + "'", "name", "one of the unit-variance leaves: " + leaves);
   }
   return e->make_unit();
 }
@@ -289,7 +289,7 @@ std::vector<std::string> kernel_names() {
 std::string kernel_description(const std::string& name) {
   const auto known = entries();
   const Entry* e = find(known, name);
-  if (!e) throw io::InputError("kernel '" + name + "'", "name", "one of the known kernels: " + known_names(known));
+  if (!e) throw core::InputError("kernel '" + name + "'", "name", "one of the known kernels: " + known_names(known));
   return e->description;
 }
 
@@ -302,13 +302,13 @@ std::vector<std::string> split_kernel_list(const std::string& text, const std::s
     const char c = i < text.size() ? text[i] : ',';
     if (c == '(') ++depth;
     if (c == ')' && depth-- == 0)
-      throw io::InputError(flag, "'" + text + "' at character " + std::to_string(i + 1) + " (')')",
+      throw core::InputError(flag, "'" + text + "' at character " + std::to_string(i + 1) + " (')')",
                            "a '(' before it");
     if (c != ',' || (depth > 0 && i < text.size())) continue;
     std::string item = text.substr(start, i - start);
     const auto first = item.find_first_not_of(" \t"), last = item.find_last_not_of(" \t");
     if (first == std::string::npos)
-      throw io::InputError(flag, "kernel " + std::to_string(items.size() + 1) + " of '" + text + "'",
+      throw core::InputError(flag, "kernel " + std::to_string(items.size() + 1) + " of '" + text + "'",
                            "a kernel name or expression, found nothing");
     items.push_back(item.substr(first, last - first + 1));
     start = i + 1;
@@ -337,7 +337,7 @@ std::string kernels_csv(const std::vector<KernelInfo>& kernels) {
     std::string structure = info.name;  // a kernel built of parts the registry does not know: itself
     try {
       structure = kernel_info(k->expression()).name;
-    } catch (const io::InputError&) {
+    } catch (const core::InputError&) {
     }
     out += info.name + "," + info.label + "," + std::to_string(info.local_neighbours) + "," +
            (k->stationary() ? "1" : "0") + "," + structure + "," + names + "\n";

@@ -49,7 +49,7 @@ struct KernelInfo {
 // nn, imposes it on the whole; 0 = exact).
 
 // A fresh kernel at the initial hyperparameters (ell = 10 m, sf = 1). A bad
-// spec throws io::InputError, one line, naming `where` (a flag such as
+// spec throws core::InputError, one line, naming `where` (a flag such as
 // "--kernels"), the offending character position and token, and what was
 // expected there (an unknown name lists the known ones).
 std::unique_ptr<Kernel> make_kernel(const std::string& spec, const std::string& where = "kernel");

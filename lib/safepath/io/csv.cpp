@@ -50,7 +50,7 @@ bool parse_double(const std::string& text, double& out) {
 std::size_t NumericTable::column_index(const std::string& name) const {
   for (std::size_t i = 0; i < columns.size(); ++i)
     if (columns[i] == name) return i;
-  throw InputError(source, "column '" + name + "'", "a header naming that column");
+  throw core::InputError(source, "column '" + name + "'", "a header naming that column");
 }
 
 std::vector<double> NumericTable::column(const std::string& name) const {
@@ -62,7 +62,7 @@ std::vector<double> NumericTable::column(const std::string& name) const {
 }
 
 NumericTable read_numeric_csv(const std::string& path, Header header, std::size_t expected_width) {
-  return parse_numeric_csv(read_file(path), path, header, expected_width);
+  return parse_numeric_csv(core::read_file(path), path, header, expected_width);
 }
 
 NumericTable parse_numeric_csv(const std::string& text, const std::string& path, Header header,
@@ -87,7 +87,7 @@ NumericTable parse_numeric_csv(const std::string& text, const std::string& path,
       if (is_header) {
         table.columns = cells;
         if (expected_width && cells.size() != expected_width)
-          throw InputError(path, "header (line 1)",
+          throw core::InputError(path, "header (line 1)",
                            std::to_string(expected_width) + " columns, found " + std::to_string(cells.size()));
         continue;
       }
@@ -95,15 +95,15 @@ NumericTable parse_numeric_csv(const std::string& text, const std::string& path,
     const std::size_t width = table.rows.empty() ? (table.columns.empty() ? expected_width : table.columns.size())
                                                  : table.rows.front().size();
     if (width && cells.size() != width)
-      throw InputError(path, "line " + std::to_string(line_no),
+      throw core::InputError(path, "line " + std::to_string(line_no),
                        std::to_string(width) + " columns, found " + std::to_string(cells.size()));
     std::vector<double> row(cells.size());
     for (std::size_t c = 0; c < cells.size(); ++c) {
       if (!parse_double(cells[c], row[c]))
-        throw InputError(path, "line " + std::to_string(line_no) + " column " + std::to_string(c + 1),
+        throw core::InputError(path, "line " + std::to_string(line_no) + " column " + std::to_string(c + 1),
                          "a number, found '" + cells[c] + "'");
       if (!std::isfinite(row[c]))
-        throw InputError(path, "line " + std::to_string(line_no) + " column " + std::to_string(c + 1),
+        throw core::InputError(path, "line " + std::to_string(line_no) + " column " + std::to_string(c + 1),
                          "a finite number, found '" + cells[c] + "'");
     }
     table.rows.push_back(std::move(row));
@@ -114,10 +114,10 @@ NumericTable parse_numeric_csv(const std::string& text, const std::string& path,
 std::size_t TextTable::column_index(const std::string& name) const {
   for (std::size_t i = 0; i < columns.size(); ++i)
     if (columns[i] == name) return i;
-  throw InputError(source, "column '" + name + "'", "a header naming that column");
+  throw core::InputError(source, "column '" + name + "'", "a header naming that column");
 }
 
-TextTable read_text_csv(const std::string& path) { return parse_text_csv(read_file(path), path); }
+TextTable read_text_csv(const std::string& path) { return parse_text_csv(core::read_file(path), path); }
 
 TextTable parse_text_csv(const std::string& text, const std::string& path) {
   std::istringstream in(text);
@@ -135,11 +135,11 @@ TextTable parse_text_csv(const std::string& text, const std::string& path) {
       continue;
     }
     if (cells.size() != table.columns.size())
-      throw InputError(path, "line " + std::to_string(line_no),
+      throw core::InputError(path, "line " + std::to_string(line_no),
                        std::to_string(table.columns.size()) + " columns, found " + std::to_string(cells.size()));
     table.rows.push_back(std::move(cells));
   }
-  if (table.columns.empty()) throw InputError(path, "header", "a header line");
+  if (table.columns.empty()) throw core::InputError(path, "header", "a header line");
   return table;
 }
 

@@ -69,7 +69,7 @@ class CsvWriter {
   static std::string to_cell(const char* v) { return v; }
 
  private:
-  AtomicWriter out_;
+  core::AtomicWriter out_;
   std::size_t width_;
 };
 

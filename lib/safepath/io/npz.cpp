@@ -56,7 +56,7 @@ class HeaderParser {
 
  private:
   [[noreturn]] void fail(const std::string& expected) const {
-    throw InputError(where_, field_, expected + " at character " + std::to_string(at_ + 1) + " of \"" + s_ + "\"");
+    throw core::InputError(where_, field_, expected + " at character " + std::to_string(at_ + 1) + " of \"" + s_ + "\"");
   }
   char peek() {
     while (at_ < s_.size() && std::isspace(static_cast<unsigned char>(s_[at_]))) ++at_;
@@ -147,36 +147,36 @@ double decode(const char* p, const Dtype& t) {
 NpyArray parse_npy(const std::string& bytes, const std::string& where, const std::string& field) {
   static const std::string magic = "\x93NUMPY";
   if (bytes.size() < 10 || bytes.compare(0, magic.size(), magic) != 0)
-    throw InputError(where, field, "a .npy file starting with \\x93NUMPY");
+    throw core::InputError(where, field, "a .npy file starting with \\x93NUMPY");
   const int major = static_cast<unsigned char>(bytes[6]);
   if (major < 1 || major > 3)
-    throw InputError(where, field, ".npy format version 1, 2 or 3, found " + std::to_string(major));
+    throw core::InputError(where, field, ".npy format version 1, 2 or 3, found " + std::to_string(major));
   const int length_bytes = major == 1 ? 2 : 4;
-  if (bytes.size() < 8u + length_bytes) throw InputError(where, field, "a complete .npy header (truncated)");
+  if (bytes.size() < 8u + length_bytes) throw core::InputError(where, field, "a complete .npy header (truncated)");
   const std::uint64_t header_length = little_endian(bytes.data() + 8, length_bytes);
   const std::uint64_t data = 8 + length_bytes + header_length;
-  if (data > bytes.size()) throw InputError(where, field, "a complete .npy header (truncated)");
+  if (data > bytes.size()) throw core::InputError(where, field, "a complete .npy header (truncated)");
   const std::string header = bytes.substr(8 + length_bytes, header_length);
   auto dict = HeaderParser(header, where, field).dict();
 
   for (const char* key : {"descr", "fortran_order", "shape"})
-    if (!dict.count(key)) throw InputError(where, field + " .npy header", std::string("a '") + key + "' entry");
+    if (!dict.count(key)) throw core::InputError(where, field + " .npy header", std::string("a '") + key + "' entry");
   const Literal& descr = dict["descr"];
   const Literal& fortran = dict["fortran_order"];
   const Literal& shape = dict["shape"];
-  if (descr.kind != Literal::Kind::text) throw InputError(where, field + " descr", "a dtype string such as '<f4'");
-  if (fortran.kind != Literal::Kind::boolean) throw InputError(where, field + " fortran_order", "True or False");
-  if (shape.kind != Literal::Kind::tuple) throw InputError(where, field + " shape", "a tuple of whole numbers");
+  if (descr.kind != Literal::Kind::text) throw core::InputError(where, field + " descr", "a dtype string such as '<f4'");
+  if (fortran.kind != Literal::Kind::boolean) throw core::InputError(where, field + " fortran_order", "True or False");
+  if (shape.kind != Literal::Kind::tuple) throw core::InputError(where, field + " shape", "a tuple of whole numbers");
   const auto type = dtypes().find(descr.text);
   if (type == dtypes().end())
-    throw InputError(where, field + " descr",
+    throw core::InputError(where, field + " descr",
                      "a little-endian integer or float dtype (|i1 |u1 <i2 <u2 <i4 <u4 <i8 <u8 <f4 <f8), found '" +
                          descr.text + "'");
   // Fortran order is refused rather than transposed: the grids read here are
   // written by np.savez from C-ordered arrays, and a silent transpose would
   // turn a field on its side.
   if (fortran.boolean)
-    throw InputError(where, field + " fortran_order", "False (C order); this array is stored in Fortran order");
+    throw core::InputError(where, field + " fortran_order", "False (C order); this array is stored in Fortran order");
 
   NpyArray out;
   out.descr = descr.text;
@@ -184,12 +184,12 @@ NpyArray parse_npy(const std::string& bytes, const std::string& where, const std
   std::size_t count = 1;
   for (std::size_t d : out.shape) {
     if (d != 0 && count > std::numeric_limits<std::size_t>::max() / d / 8)
-      throw InputError(where, field + " shape", "a shape whose size fits in memory");
+      throw core::InputError(where, field + " shape", "a shape whose size fits in memory");
     count *= d;
   }
   const std::size_t expected = count * type->second.bytes;
   if (bytes.size() - data != expected)
-    throw InputError(where, field, std::to_string(expected) + " bytes of data after the header (shape × " +
+    throw core::InputError(where, field, std::to_string(expected) + " bytes of data after the header (shape × " +
                                        std::to_string(type->second.bytes) + " bytes), found " +
                                        std::to_string(bytes.size() - data));
   out.values.resize(count);
@@ -206,14 +206,14 @@ NpyArray parse_npz_array(const std::string& bytes, const std::string& where, con
       if (n.size() > 4 && n.compare(n.size() - 4, 4, ".npy") == 0) n.resize(n.size() - 4);
       arrays += (arrays.empty() ? "" : ", ") + n;
     }
-    throw InputError(where, "array '" + name + "'",
+    throw core::InputError(where, "array '" + name + "'",
                      "an array of the .npz (it holds: " + (arrays.empty() ? std::string("nothing") : arrays) + ")");
   }
   return parse_npy(zip.extract(entry), where, "array '" + name + "'");
 }
 
 NpyArray read_npz_array(const std::string& path, const std::string& name) {
-  return parse_npz_array(read_file(path), path, name);
+  return parse_npz_array(core::read_file(path), path, name);
 }
 
 }  // namespace safepath::io

@@ -5,7 +5,7 @@
 // {'descr': ..., 'fortran_order': ..., 'shape': (...)} and the raw values.
 // Read: little-endian integers of 1, 2, 4 and 8 bytes (signed and unsigned)
 // and floats of 4 and 8 bytes, C order only. Everything else, and every
-// malformed file, is an io::InputError naming the file, the array and what was
+// malformed file, is an core::InputError naming the file, the array and what was
 // expected, on one line.
 #include <cstddef>
 #include <string>

@@ -35,11 +35,11 @@ bool program_on_path(const std::string& program) {
 
 std::optional<RMatrix> read_r_dataset(const std::string& r_package, const std::string& dataset,
                                       const std::string& where, const std::string& rscript) {
-  if (!plain_r_name(r_package)) throw InputError(where, "source.r_package", "a plain R package name, found '" + r_package + "'");
-  if (!plain_r_name(dataset)) throw InputError(where, "source.dataset", "a plain R data set name, found '" + dataset + "'");
+  if (!plain_r_name(r_package)) throw core::InputError(where, "source.r_package", "a plain R package name, found '" + r_package + "'");
+  if (!plain_r_name(dataset)) throw core::InputError(where, "source.dataset", "a plain R data set name, found '" + dataset + "'");
   for (char c : rscript)
     if (!std::isalnum(static_cast<unsigned char>(c)) && std::string("._-/+").find(c) == std::string::npos)
-      throw InputError(where, "Rscript", "a program name or path without shell characters, found '" + rscript + "'");
+      throw core::InputError(where, "Rscript", "a program name or path without shell characters, found '" + rscript + "'");
   if (!program_on_path(rscript)) return std::nullopt;
   // Dimensions first, then every value in R's column-major order, one a line,
   // with 17 significant digits so a double survives the text.
@@ -48,7 +48,7 @@ std::optional<RMatrix> read_r_dataset(const std::string& r_package, const std::s
                            "cat(dim(x), sprintf('%.17g', x), sep = '\\n')";
   const std::string command = rscript + " --vanilla -e \"" + expr + "\" 2>&1";
   FILE* pipe = ::popen(command.c_str(), "r");
-  if (pipe == nullptr) throw InputError(where, "Rscript", "a program that can be started");
+  if (pipe == nullptr) throw core::InputError(where, "Rscript", "a program that can be started");
   std::string text;
   char buffer[65536];
   for (std::size_t n; (n = std::fread(buffer, 1, sizeof buffer, pipe)) > 0;) text.append(buffer, n);
@@ -64,22 +64,22 @@ std::optional<RMatrix> read_r_dataset(const std::string& r_package, const std::s
       if (!std::isspace(static_cast<unsigned char>(c))) last += c;
       else if (!last.empty() && last.back() != ' ') last += ' ';
     while (!last.empty() && last.back() == ' ') last.pop_back();
-    throw InputError(where, what, "a numeric matrix R can load (Rscript failed: " + last + ")");
+    throw core::InputError(where, what, "a numeric matrix R can load (Rscript failed: " + last + ")");
   }
   std::istringstream in(text);
   RMatrix m;
   if (!(in >> m.rows >> m.cols) || m.rows < 1 || m.cols < 1)
-    throw InputError(where, what, "a matrix's dimensions first in Rscript's output");
+    throw core::InputError(where, what, "a matrix's dimensions first in Rscript's output");
   m.values.reserve(static_cast<std::size_t>(m.rows) * m.cols);
   for (std::string token; in >> token;) {
     char* end = nullptr;
     const double v = std::strtod(token.c_str(), &end);
     if (end == token.c_str() || *end != '\0' || !std::isfinite(v))
-      throw InputError(where, what + " value " + std::to_string(m.values.size() + 1), "a finite number, found '" + token + "'");
+      throw core::InputError(where, what + " value " + std::to_string(m.values.size() + 1), "a finite number, found '" + token + "'");
     m.values.push_back(v);
   }
   if (m.values.size() != static_cast<std::size_t>(m.rows) * m.cols)
-    throw InputError(where, what, std::to_string(m.rows * m.cols) + " values for a " + std::to_string(m.rows) + " × " +
+    throw core::InputError(where, what, std::to_string(m.rows * m.cols) + " values for a " + std::to_string(m.rows) + " × " +
                                       std::to_string(m.cols) + " matrix, found " + std::to_string(m.values.size()));
   return m;
 }

@@ -21,7 +21,7 @@ bool program_on_path(const std::string& program);
 // `dataset` of R package `r_package` as a matrix, or nothing when `rscript` is
 // not on PATH (R is not installed: the caller reports that, it is no error).
 // Both names must be plain R names (letters, digits, '.', '_'). Throws
-// io::InputError naming `where` if R fails or prints anything but a numeric
+// core::InputError naming `where` if R fails or prints anything but a numeric
 // matrix.
 std::optional<RMatrix> read_r_dataset(const std::string& r_package, const std::string& dataset,
                                       const std::string& where, const std::string& rscript = "Rscript");

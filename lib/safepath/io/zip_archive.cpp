@@ -31,7 +31,7 @@ class Reader {
   std::uint64_t size() const { return bytes_.size(); }
   void need(std::uint64_t offset, std::uint64_t length, const std::string& field) const {
     if (offset > bytes_.size() || length > bytes_.size() - offset)
-      throw InputError(where_, field, "a complete zip archive (the file ends inside this record: truncated?)");
+      throw core::InputError(where_, field, "a complete zip archive (the file ends inside this record: truncated?)");
   }
   std::uint64_t le(std::uint64_t offset, int width, const std::string& field) const {
     need(offset, width, field);
@@ -56,11 +56,11 @@ class Reader {
 // up to 65535 bytes, so it is searched backwards over that span only.
 std::uint64_t find_end_record(const Reader& r, const std::string& where) {
   const std::string field = "zip end-of-central-directory record";
-  if (r.size() < 22) throw InputError(where, field, "a zip archive (.npz) of at least 22 bytes (truncated?)");
+  if (r.size() < 22) throw core::InputError(where, field, "a zip archive (.npz) of at least 22 bytes (truncated?)");
   const std::uint64_t lowest = r.size() > 22 + 65535 ? r.size() - 22 - 65535 : 0;
   for (std::uint64_t at = r.size() - 22 + 1; at-- > lowest;)
     if (r.u32(at, field) == kEndOfCentralDirectory && at + 22 + r.u16(at + 20, field) == r.size()) return at;
-  throw InputError(where, field, "a zip archive (.npz) ending in its central directory's end record (truncated?)");
+  throw core::InputError(where, field, "a zip archive (.npz) ending in its central directory's end record (truncated?)");
 }
 
 }  // namespace
@@ -70,7 +70,7 @@ ZipArchive::ZipArchive(std::string bytes, std::string where) : bytes_(std::move(
   const std::uint64_t end = find_end_record(r, where_);
   const std::string end_field = "zip end-of-central-directory record";
   if (r.u16(end + 4, end_field) != 0 || r.u16(end + 6, end_field) != 0)
-    throw InputError(where_, end_field, "a single-disk zip archive");
+    throw core::InputError(where_, end_field, "a single-disk zip archive");
   std::uint64_t count = r.u16(end + 10, end_field);
   std::uint64_t directory_size = r.u32(end + 12, end_field);
   std::uint64_t directory = r.u32(end + 16, end_field);
@@ -78,10 +78,10 @@ ZipArchive::ZipArchive(std::string bytes, std::string where) : bytes_(std::move(
     // Zip64: a locator just before the end record points at the zip64 end record.
     const std::string field = "zip64 end-of-central-directory locator";
     if (end < 20 || r.u32(end - 20, field) != kZip64Locator)
-      throw InputError(where_, field, "a zip64 locator before the end record (its sizes say 'see zip64')");
+      throw core::InputError(where_, field, "a zip64 locator before the end record (its sizes say 'see zip64')");
     const std::uint64_t end64 = r.u64(end - 20 + 8, field);
     const std::string field64 = "zip64 end-of-central-directory record";
-    if (r.u32(end64, field64) != kZip64End) throw InputError(where_, field64, "the zip64 end record's signature");
+    if (r.u32(end64, field64) != kZip64End) throw core::InputError(where_, field64, "the zip64 end record's signature");
     count = r.u64(end64 + 32, field64);
     directory_size = r.u64(end64 + 40, field64);
     directory = r.u64(end64 + 48, field64);
@@ -91,7 +91,7 @@ ZipArchive::ZipArchive(std::string bytes, std::string where) : bytes_(std::move(
   std::uint64_t at = directory;
   for (std::uint64_t k = 0; k < count; ++k) {
     const std::string field = "zip central directory entry " + std::to_string(k + 1);
-    if (r.u32(at, field) != kCentralHeader) throw InputError(where_, field, "a central directory file header");
+    if (r.u32(at, field) != kCentralHeader) throw core::InputError(where_, field, "a central directory file header");
     Entry e;
     e.flags = r.u16(at + 8, field);
     e.method = r.u16(at + 10, field);
@@ -110,12 +110,12 @@ ZipArchive::ZipArchive(std::string bytes, std::string where) : bytes_(std::move(
     r.need(x, extra_length, field);
     while (x + 4 <= x_end) {
       const std::uint16_t id = r.u16(x, field), length = r.u16(x + 2, field);
-      if (x + 4 + length > x_end) throw InputError(where_, field, "extra fields that fit inside the entry");
+      if (x + 4 + length > x_end) throw core::InputError(where_, field, "extra fields that fit inside the entry");
       if (id == kZip64ExtraId) {
         std::uint64_t v = x + 4;
         auto take = [&](std::uint64_t& value) {
           if (value != k32) return;
-          if (v + 8 > x + 4 + length) throw InputError(where_, field + " zip64 extra field", "8 bytes per 0xFFFFFFFF value");
+          if (v + 8 > x + 4 + length) throw core::InputError(where_, field + " zip64 extra field", "8 bytes per 0xFFFFFFFF value");
           value = r.u64(v, field);
           v += 8;
         };
@@ -145,7 +145,7 @@ const ZipArchive::Entry& ZipArchive::entry(const std::string& name) const {
     if (e.name == name) return e;
   std::string listed;
   for (const auto& e : entries_) listed += (listed.empty() ? "" : ", ") + e.name;
-  throw InputError(where_, "entry '" + name + "'", "an entry of the archive (it holds: " +
+  throw core::InputError(where_, "entry '" + name + "'", "an entry of the archive (it holds: " +
                                                        (listed.empty() ? std::string("nothing") : listed) + ")");
 }
 
@@ -153,9 +153,9 @@ std::string ZipArchive::extract(const std::string& name) const {
   const Entry& e = entry(name);
   const Reader r(bytes_, where_);
   const std::string field = "entry '" + name + "'";
-  if (e.flags & 0x1) throw InputError(where_, field, "an unencrypted entry");
+  if (e.flags & 0x1) throw core::InputError(where_, field, "an unencrypted entry");
   if (r.u32(e.local_header, field + " local header") != kLocalHeader)
-    throw InputError(where_, field + " local header", "a local file header where the central directory points");
+    throw core::InputError(where_, field + " local header", "a local file header where the central directory points");
   // The local header's own name and extra lengths place the data (NumPy's
   // local extra field differs from its central one).
   const std::uint64_t data =
@@ -165,17 +165,17 @@ std::string ZipArchive::extract(const std::string& name) const {
   std::string out;
   if (e.method == 0) {
     if (e.compressed != e.uncompressed)
-      throw InputError(where_, field, "a stored entry whose compressed and uncompressed sizes agree");
+      throw core::InputError(where_, field, "a stored entry whose compressed and uncompressed sizes agree");
     out = bytes_.substr(data, e.compressed);
   } else if (e.method == 8) {
     if (e.compressed > kMaxEntryBytes || e.uncompressed > kMaxEntryBytes ||
         e.uncompressed > kMaxDeflateRatio * e.compressed + 1024)
-      throw InputError(where_, field, "an uncompressed size deflate can reach from " + std::to_string(e.compressed) +
+      throw core::InputError(where_, field, "an uncompressed size deflate can reach from " + std::to_string(e.compressed) +
                                           " bytes (at most 1 GiB), found " + std::to_string(e.uncompressed));
     out.assign(e.uncompressed, '\0');
     z_stream z{};
     // Negative window bits: raw deflate, no zlib header (zip entries have none).
-    if (inflateInit2(&z, -MAX_WBITS) != Z_OK) throw InputError(where_, field, "zlib to start inflating");
+    if (inflateInit2(&z, -MAX_WBITS) != Z_OK) throw core::InputError(where_, field, "zlib to start inflating");
     z.next_in = reinterpret_cast<Bytef*>(const_cast<char*>(bytes_.data() + data));
     z.avail_in = static_cast<uInt>(e.compressed);
     z.next_out = reinterpret_cast<Bytef*>(out.data());
@@ -184,13 +184,13 @@ std::string ZipArchive::extract(const std::string& name) const {
     const std::uint64_t produced = z.total_out;
     inflateEnd(&z);
     if (status != Z_STREAM_END || produced != e.uncompressed)
-      throw InputError(where_, field, "deflate data that inflates to the " + std::to_string(e.uncompressed) +
+      throw core::InputError(where_, field, "deflate data that inflates to the " + std::to_string(e.uncompressed) +
                                           " bytes its header declares (corrupt or truncated)");
   } else {
-    throw InputError(where_, field, "stored (0) or deflate (8) compression, found method " + std::to_string(e.method));
+    throw core::InputError(where_, field, "stored (0) or deflate (8) compression, found method " + std::to_string(e.method));
   }
   const auto crc = crc32_z(crc32_z(0L, Z_NULL, 0), reinterpret_cast<const Bytef*>(out.data()), out.size());
-  if (crc != e.crc) throw InputError(where_, field, "data matching its CRC-32 (corrupt)");
+  if (crc != e.crc) throw core::InputError(where_, field, "data matching its CRC-32 (corrupt)");
   return out;
 }
 

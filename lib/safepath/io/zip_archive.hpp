@@ -3,7 +3,7 @@
 // stores its arrays, np.savez_compressed deflates them). Only what .npz files
 // use is read: one disk, stored (method 0) or deflate (method 8) entries, the
 // zip64 fields NumPy writes, no encryption. Every entry is checked against its
-// CRC-32. Anything else is an io::InputError naming the archive and the part
+// CRC-32. Anything else is an core::InputError naming the archive and the part
 // of it that is wrong.
 #include <cstddef>
 #include <cstdint>

@@ -14,10 +14,10 @@ namespace {
 
 void check_path(const std::vector<field::Point>& path, double spacing_m) {
   if (!std::isfinite(spacing_m) || spacing_m <= 0)
-    throw io::InputError("path metrics", "sample spacing " + io::format_number(spacing_m), "a spacing > 0 metres");
+    throw core::InputError("path metrics", "sample spacing " + io::format_number(spacing_m), "a spacing > 0 metres");
   for (std::size_t i = 0; i < path.size(); ++i)
     if (!std::isfinite(path[i].x) || !std::isfinite(path[i].y))
-      throw io::InputError("path metrics", "waypoint " + std::to_string(i), "finite coordinates");
+      throw core::InputError("path metrics", "waypoint " + std::to_string(i), "finite coordinates");
 }
 
 }  // namespace

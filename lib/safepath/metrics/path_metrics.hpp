@@ -22,7 +22,7 @@ struct PathMetrics {
 // field that is linear along the path. Points outside the field are sampled
 // with the edge value held (Field::sample), so an executed path that leaves
 // the field slightly still gets a score.
-// Throws io::InputError for alpha < 0, a non-finite point, or spacing <= 0.
+// Throws core::InputError for alpha < 0, a non-finite point, or spacing <= 0.
 // An empty path scores all zeros; a single point has length 0 and
 // max_complexity = c at that point.
 PathMetrics evaluate(const std::vector<field::Point>& path, const field::Field& complexity, double alpha,
@@ -31,7 +31,7 @@ PathMetrics evaluate(const std::vector<field::Point>& path, const field::Field& 
 // Metres of the path inside cells whose value exceeds `threshold` (the cell
 // containing each step's midpoint, steps at most `spacing_m` long; outside the
 // grid counts as the nearest edge cell): e.g. the metres a vessel drove
-// through ground-truth obstacles. Throws io::InputError as evaluate() does.
+// through ground-truth obstacles. Throws core::InputError as evaluate() does.
 double length_above(const std::vector<field::Point>& path, const field::Field& values, double threshold,
                     double spacing_m = 0.25);
 

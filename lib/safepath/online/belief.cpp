@@ -34,7 +34,7 @@ GpBelief::GpBelief(const std::string& kernel, gp::GpModelOptions options, double
       refit_every_m_(refit_every_m),
       last_refit_m_(-kInf) {
   if (!(refit_every_m > 0) || !std::isfinite(refit_every_m))
-    throw io::InputError("--refit-every", std::to_string(refit_every_m), "a distance > 0");
+    throw core::InputError("--refit-every", std::to_string(refit_every_m), "a distance > 0");
 }
 
 bool GpBelief::update(const survey::OnlineSurvey& survey) {

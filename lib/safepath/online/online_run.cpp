@@ -27,7 +27,7 @@ bool plan_on(const field::Field& mean, const plan::Pose& start, const plan::Pose
     if (r.status != plan::PlanStatus::Solved) return false;
     path = r.path;
     return true;
-  } catch (const io::InputError&) {
+  } catch (const core::InputError&) {
     return false;  // the model puts the start or goal in an obstacle
   }
 }
@@ -48,7 +48,7 @@ OnlineRun run_online_survey(const field::Field& truth, const plan::Pose& start, 
                             const OnlineOptions& o, const StepObserver& on_step, FieldBelief* given) {
   check_rule(o.rule);
   if (!(o.budget_m >= 0) || !std::isfinite(o.budget_m))
-    throw io::InputError("--budget-m", std::to_string(o.budget_m), "a survey distance >= 0 (0: none)");
+    throw core::InputError("--budget-m", std::to_string(o.budget_m), "a survey distance >= 0 (0: none)");
   const StrategyInfo& info = strategy_info(o.strategy);
   auto strategy = make_strategy(o.strategy);
   survey::SurveyConfig sc = o.survey;

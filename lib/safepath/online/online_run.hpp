@@ -66,7 +66,7 @@ using StepObserver = std::function<void(const OnlineStep&, const field::Field& p
 
 // Launches at the scenario's start. The belief is a GpBelief of the
 // options' kernel unless one is given (it must outlive the call). Throws
-// io::InputError for an unknown strategy or kernel, a bad rule or a negative budget.
+// core::InputError for an unknown strategy or kernel, a bad rule or a negative budget.
 OnlineRun run_online_survey(const field::Field& truth, const plan::Pose& start, const plan::Pose& goal,
                             const OnlineOptions& options, const StepObserver& on_step = {},
                             FieldBelief* belief = nullptr);

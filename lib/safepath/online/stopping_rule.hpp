@@ -21,7 +21,7 @@ inline bool rule_met(const StoppingRule& rule, const PathPosterior& p) {
   return rule_met(rule, p.crossing_probability, p.relative_spread());
 }
 
-// Throws io::InputError naming the flag unless 0 < epsilon <= 1 and delta > 0 (finite).
+// Throws core::InputError naming the flag unless 0 < epsilon <= 1 and delta > 0 (finite).
 void check_rule(const StoppingRule& rule, const std::string& epsilon_flag = "--epsilon",
                 const std::string& delta_flag = "--delta");
 

@@ -25,7 +25,7 @@ const Entry& find(const std::string& name, const std::string& flag) {
     if (e.info.name == name) return e;
   std::string known;
   for (const auto& e : registry()) known += (known.empty() ? "" : ", ") + e.info.name;
-  throw io::InputError(flag, "'" + name + "'", "one of the survey strategies: " + known);
+  throw core::InputError(flag, "'" + name + "'", "one of the survey strategies: " + known);
 }
 
 }  // namespace

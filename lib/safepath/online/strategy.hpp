@@ -41,7 +41,7 @@ struct StrategyInfo {
   bool stops = false;  // obeys the stopping rule (else it runs to its end or the budget)
 };
 
-// A strategy by registry name; unknown names throw io::InputError naming `flag`.
+// A strategy by registry name; unknown names throw core::InputError naming `flag`.
 std::unique_ptr<SurveyStrategy> make_strategy(const std::string& name, const std::string& flag = "--strategies");
 const StrategyInfo& strategy_info(const std::string& name, const std::string& flag = "--strategies");
 std::vector<std::string> strategy_names();

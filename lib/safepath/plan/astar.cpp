@@ -77,7 +77,7 @@ inline double move_cost(const double* c, const std::uint8_t* blocked, std::ptrdi
 PathObjective check_options(const AStarOptions& options) {
   PathObjective objective(options.alpha);
   if (options.connectivity != 8 && options.connectivity != 16)
-    throw io::InputError("A*", "connectivity " + std::to_string(options.connectivity), "8 or 16");
+    throw core::InputError("A*", "connectivity " + std::to_string(options.connectivity), "8 or 16");
   return objective;
 }
 
@@ -223,7 +223,7 @@ GridSearchResult astar_grid(const CostField& cost, const std::vector<int>& start
                             const std::vector<int>& goal_cells, const AStarOptions& options) {
   const PathObjective objective = check_options(options);
   if (start_cells.empty() || goal_cells.empty())
-    throw io::InputError("A*", "endpoint cells", "at least one free start and one free goal cell");
+    throw core::InputError("A*", "endpoint cells", "at least one free start and one free goal cell");
   const field::Field& f = cost.dilated();
   // No offset between two cells of such a grid falls outside the table.
   if (f.cols() <= kGridHypotTable && f.rows() <= kGridHypotTable)

@@ -32,7 +32,7 @@ struct AStarOptions {
 // never doubles back into a cell past the goal (a goal on a corner would
 // otherwise be reached through the cell beyond it).
 // PlanResult::cost is the grid cost between the first and last cell centres.
-// Throws io::InputError for alpha < 0, connectivity not 8 or 16, and a start
+// Throws core::InputError for alpha < 0, connectivity not 8 or 16, and a start
 // or goal outside the field or inside an obstacle; returns NoPath if the goal
 // cell cannot be reached.
 PlanResult plan_astar(const CostField& cost, const Pose& start, const Pose& goal, const AStarOptions& options = {});
@@ -58,7 +58,7 @@ struct GridSearchResult {
 };
 GridSearchResult astar_grid(const CostField& cost, int start_cell, int goal_cell, const AStarOptions& options);
 // The same from any of several start cells (cost 0 each) to the first of
-// several goal cells reached. Throws io::InputError if either list is empty.
+// several goal cells reached. Throws core::InputError if either list is empty.
 GridSearchResult astar_grid(const CostField& cost, const std::vector<int>& start_cells,
                             const std::vector<int>& goal_cells, const AStarOptions& options);
 

@@ -22,7 +22,7 @@ inline constexpr double kHeadlineAlpha = 0.75;
 
 class CostField {
  public:
-  // Throws io::InputError for values outside [0,1] or NaN, a negative or
+  // Throws core::InputError for values outside [0,1] or NaN, a negative or
   // non-finite radius, or a threshold outside [0,1].
   CostField(const field::Field& complexity, double dilation_radius_m = kDilationRadiusM,
             double obstacle_threshold = kObstacleThreshold);

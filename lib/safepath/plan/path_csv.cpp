@@ -14,7 +14,7 @@ void write_path_csv(const std::string& file, const Path& path) {
 }
 
 Path read_path_csv(const std::string& file, std::size_t min_points) {
-  return parse_path_csv(io::read_file(file), file, min_points);
+  return parse_path_csv(core::read_file(file), file, min_points);
 }
 
 Path parse_path_csv(const std::string& text, const std::string& file, std::size_t min_points) {
@@ -25,11 +25,11 @@ Path parse_path_csv(const std::string& text, const std::string& file, std::size_
   for (std::size_t i = 0; i < t.rows.size(); ++i) {
     const double x = t.rows[i][cx], y = t.rows[i][cy];
     if (!std::isfinite(x) || !std::isfinite(y))
-      throw io::InputError(file, "row " + std::to_string(i + 2), "finite x_m and y_m");
+      throw core::InputError(file, "row " + std::to_string(i + 2), "finite x_m and y_m");
     path.push_back({x, y});
   }
   if (path.size() < min_points)
-    throw io::InputError(file, std::to_string(path.size()) + " waypoints",
+    throw core::InputError(file, std::to_string(path.size()) + " waypoints",
                          "at least " + std::to_string(min_points) + " waypoints");
   return path;
 }

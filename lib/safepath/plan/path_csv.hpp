@@ -10,7 +10,7 @@ namespace safepath::plan {
 // Atomic (temp file + rename), shortest round-trip number format.
 void write_path_csv(const std::string& file, const Path& path);
 
-// Throws io::InputError naming the file for a missing x_m / y_m column, a
+// Throws core::InputError naming the file for a missing x_m / y_m column, a
 // non-numeric or non-finite entry, or fewer than `min_points` rows.
 Path read_path_csv(const std::string& file, std::size_t min_points = 2);
 // The same from text in memory; `source` names it in errors.

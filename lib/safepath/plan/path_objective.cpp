@@ -7,7 +7,7 @@ namespace safepath::plan {
 
 void check_alpha(double alpha, const std::string& name) {
   if (!std::isfinite(alpha) || alpha < 0)
-    throw io::InputError(name, "alpha = " + io::format_number(alpha), "a finite weight >= 0");
+    throw core::InputError(name, "alpha = " + io::format_number(alpha), "a finite weight >= 0");
 }
 
 PolylineIntegral PathObjective::polyline(const std::vector<field::Point>& path, const field::Field& field,

@@ -44,7 +44,7 @@ inline long segment_steps(double length_m, double spacing_m, double slack = 0.0)
   return std::max(1L, static_cast<long>(std::ceil(length_m / spacing_m - slack)));
 }
 
-// Throws io::InputError(name, ...) unless alpha is finite and >= 0.
+// Throws core::InputError(name, ...) unless alpha is finite and >= 0.
 void check_alpha(double alpha, const std::string& name = "alpha");
 
 // Length, accumulated complexity and largest sampled complexity of a polyline
@@ -57,7 +57,7 @@ struct PolylineIntegral {
 
 class PathObjective {
  public:
-  // Throws io::InputError(name, ...) for alpha < 0 or not finite; `name` is
+  // Throws core::InputError(name, ...) for alpha < 0 or not finite; `name` is
   // what the caller's user called the weight ("--alpha", "path metrics").
   explicit PathObjective(double alpha, const std::string& name = "alpha") : alpha_(alpha) { check_alpha(alpha, name); }
 

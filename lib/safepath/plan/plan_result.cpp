@@ -19,16 +19,16 @@ std::string to_string(PlanStatus status) {
 void check_endpoint(const CostField& cost, const Pose& pose, const std::string& name) {
   const std::string at = "(x, y) = (" + io::format_number(pose.x) + ", " + io::format_number(pose.y) + ")";
   if (!std::isfinite(pose.x) || !std::isfinite(pose.y) || !std::isfinite(pose.heading))
-    throw io::InputError(name, at, "finite coordinates and heading");
+    throw core::InputError(name, at, "finite coordinates and heading");
   const field::Field& f = cost.dilated();
   if (!f.contains(pose.x, pose.y))
-    throw io::InputError(name, at,
+    throw core::InputError(name, at,
                          "a point inside the field [" + io::format_number(f.x0()) + ", " +
                              io::format_number(f.x0() + f.width()) + "] x [" + io::format_number(f.y0()) + ", " +
                              io::format_number(f.y0() + f.height()) + "] m");
   if (cost.is_blocked(pose.x, pose.y)) {
     const double v = f.at(f.col_of(pose.x), f.row_of(pose.y));
-    throw io::InputError(name, at + " is in an obstacle (dilated complexity " + io::format_number(v) + ")",
+    throw core::InputError(name, at + " is in an obstacle (dilated complexity " + io::format_number(v) + ")",
                          "a point whose dilated complexity is <= " + io::format_number(cost.obstacle_threshold()));
   }
 }

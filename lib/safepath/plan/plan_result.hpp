@@ -1,6 +1,6 @@
 #pragma once
 // What every planner returns. Impossible requests that the caller could have
-// avoided (start outside the field, negative alpha) throw io::InputError; a
+// avoided (start outside the field, negative alpha) throw core::InputError; a
 // search that legitimately finds nothing is a status, not an exception.
 #include <string>
 
@@ -27,7 +27,7 @@ struct PlanResult {
   double cost = 0.0;         // the planner's own objective l + alpha*chi on the dilated field (inf if unsolved)
 };
 
-// Throws io::InputError(name, ...) if `pose` is outside the field, in an
+// Throws core::InputError(name, ...) if `pose` is outside the field, in an
 // obstacle of `cost`, or not finite. `name` is what the user called it
 // ("start", "--goal"), so the message points at the right input.
 void check_endpoint(const CostField& cost, const Pose& pose, const std::string& name);

@@ -49,7 +49,7 @@ std::string known_names(const std::vector<Entry>& entries) {
 }
 
 [[noreturn]] void unknown(const std::vector<Entry>& entries, const std::string& name, const std::string& flag) {
-  throw io::InputError(flag, "'" + name + "'", "one of the registered planners: " + known_names(entries));
+  throw core::InputError(flag, "'" + name + "'", "one of the registered planners: " + known_names(entries));
 }
 
 }  // namespace

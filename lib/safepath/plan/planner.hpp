@@ -41,7 +41,7 @@ class Planner {
   virtual ~Planner() = default;
   // Solved paths start at start.position() and end at goal.position();
   // PlanResult::cost is the planner's own objective (PathObjective) on the
-  // dilated field. Bad inputs throw io::InputError as plan_astar does.
+  // dilated field. Bad inputs throw core::InputError as plan_astar does.
   virtual PlanResult plan(const CostField& cost, const Pose& start, const Pose& goal, double alpha,
                           const PlannerSettings& settings) const = 0;
   // What this planner's search minimises, for any path on `cost`, also for
@@ -55,10 +55,10 @@ class Planner {
 // The polyline form of l + alpha * chi (PathObjective::polyline) on `cost`'s
 // dilated field, infinite if the path enters an obstacle there (a step
 // midpoint, at most spacing_m apart, in an obstacle cell; outside the grid
-// counts as the nearest edge cell). Throws io::InputError for a bad alpha.
+// counts as the nearest edge cell). Throws core::InputError for a bad alpha.
 double polyline_search_cost(const CostField& cost, const Path& path, double alpha, double spacing_m = 0.25);
 
-// A planner by registry name; an unknown name throws io::InputError listing
+// A planner by registry name; an unknown name throws core::InputError listing
 // the registered names.
 std::unique_ptr<Planner> make_planner(const std::string& name);
 // Registered names, planners.def first, then register_planner's in call order.
@@ -66,7 +66,7 @@ std::vector<std::string> planner_names();
 // "A*", "RRT*": how tables and findings name a planner (unknown names as they are).
 std::string planner_title(const std::string& name);
 std::string planner_description(const std::string& name);
-// Throws io::InputError(flag, "'name'", "one of the registered planners: ...")
+// Throws core::InputError(flag, "'name'", "one of the registered planners: ...")
 // for the first unknown name.
 void check_planners(const std::vector<std::string>& names, const std::string& flag);
 // make_planner(name)->plan(...): the one call the studies and CLIs make.

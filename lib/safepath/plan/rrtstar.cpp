@@ -47,7 +47,7 @@ void check_options(const RrtStarOptions& o) {
   check_alpha(o.alpha);
   const auto positive = [](double v, const char* name, const char* unit) {
     if (!std::isfinite(v) || v <= 0)
-      throw io::InputError("RRT*", std::string(name) + " = " + io::format_number(v),
+      throw core::InputError("RRT*", std::string(name) + " = " + io::format_number(v),
                            std::string("a finite value > 0 ") + unit);
   };
   positive(o.turning_radius, "turning radius", "metres");
@@ -58,12 +58,12 @@ void check_options(const RrtStarOptions& o) {
   positive(o.cost_spacing, "cost spacing", "metres");
   positive(o.output_spacing, "output spacing", "metres");
   if (o.check_spacing > 1.0)
-    throw io::InputError("RRT*", "check spacing = " + io::format_number(o.check_spacing), "at most 1 metre");
+    throw core::InputError("RRT*", "check spacing = " + io::format_number(o.check_spacing), "at most 1 metre");
   if (!(o.goal_bias >= 0 && o.goal_bias <= 1))
-    throw io::InputError("RRT*", "goal bias = " + io::format_number(o.goal_bias), "a probability in [0,1]");
-  if (o.iterations == 0) throw io::InputError("RRT*", "iterations = 0", "a budget of at least 1 iteration");
+    throw core::InputError("RRT*", "goal bias = " + io::format_number(o.goal_bias), "a probability in [0,1]");
+  if (o.iterations == 0) throw core::InputError("RRT*", "iterations = 0", "a budget of at least 1 iteration");
   if (o.sampling == RrtSampling::Informed && o.objective != RrtObjective::Complexity)
-    throw io::InputError("RRT*", "informed sampling with the path-length objective", "the complexity objective");
+    throw core::InputError("RRT*", "informed sampling with the path-length objective", "the complexity objective");
 }
 
 // OMPL's global seed can be set only once, before the first RNG exists; set

@@ -65,7 +65,7 @@ RrtStarOptions rrtstar_options(double alpha, const PlannerSettings& settings);
 // is that total, the planner's objective on the dilated field. BudgetExhausted:
 // no state reached the goal disc within the iteration budget, or none of the
 // candidates has a collision-free curve to the goal pose (path empty).
-// Throws io::InputError for alpha < 0, non-positive radius/range/spacings,
+// Throws core::InputError for alpha < 0, non-positive radius/range/spacings,
 // zero iterations, a start or goal outside the field or in an obstacle, and
 // informed sampling with the PathLength objective.
 // Same options (seed included) on the same field give an identical path, in a

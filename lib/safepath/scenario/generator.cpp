@@ -212,7 +212,7 @@ std::vector<std::string> sub_bin_families() {
 const BuiltinScenario& builtin_scenario(char id) {
   for (const auto& s : builtin_scenarios())
     if (s.id == id) return s;
-  throw io::InputError("scenario", std::string("id '") + id + "'", "one of a, b, c, d, e, f");
+  throw core::InputError("scenario", std::string("id '") + id + "'", "one of a, b, c, d, e, f");
 }
 
 namespace {
@@ -294,7 +294,7 @@ bool is_safe_path_problem(const field::Field& f, double inset) {
 field::Field generate_realisation(char id, std::uint64_t realisation, int cols, int rows, double cell) {
   builtin_scenario(id);  // unknown ids fail here
   if (realisation < 1)
-    throw io::InputError("scenario " + std::string(1, id), "realisation " + std::to_string(realisation),
+    throw core::InputError("scenario " + std::string(1, id), "realisation " + std::to_string(realisation),
                          "a realisation >= 1 (study seed k runs on realisation k)");
   if (realisation == 1) return render(id, realisation_seed(id, 1, 0), true, cols, rows, cell);
   // A draw that leaves no safe path, or blocks the start or goal, is drawn
@@ -303,7 +303,7 @@ field::Field generate_realisation(char id, std::uint64_t realisation, int cols, 
     field::Field f = render(id, realisation_seed(id, realisation, attempt), false, cols, rows, cell);
     if (is_safe_path_problem(f)) return f;
   }
-  throw io::InputError("scenario " + std::string(1, id), "realisation " + std::to_string(realisation),
+  throw core::InputError("scenario " + std::string(1, id), "realisation " + std::to_string(realisation),
                        "a realisation with a safe path within " + std::to_string(kMaxDrawAttempts) + " draws");
 }
 

@@ -36,7 +36,7 @@ inline constexpr int kMaxDrawAttempts = 64;
 const std::vector<BuiltinScenario>& builtin_scenarios();
 const BuiltinScenario& builtin_scenario(char id);
 // The ids of the families that hold sub-bin features on purpose ("e", "f").
-std::vector<std::string> sub_bin_families();  // throws io::InputError for unknown ids
+std::vector<std::string> sub_bin_families();  // throws core::InputError for unknown ids
 
 // Generates scenario `id` on a cols × rows grid of `cell` metres (the suite's
 // default is 256 × 256 at 1 m). Values are in [0,1] and rounded to the six
@@ -44,7 +44,7 @@ std::vector<std::string> sub_bin_families();  // throws io::InputError for unkno
 field::Field generate_scenario(char id, int cols = 256, int rows = 256, double cell = 1.0);
 
 // Realisation `realisation` (≥ 1) of family `id`; 1 is generate_scenario's field.
-// Throws io::InputError for an unknown id or a realisation out of range.
+// Throws core::InputError for an unknown id or a realisation out of range.
 field::Field generate_realisation(char id, std::uint64_t realisation, int cols = 256, int rows = 256,
                                   double cell = 1.0);
 

@@ -9,7 +9,7 @@
 namespace safepath::scenario {
 
 // The SplitMix64 mixer the generator hashes with (core/hash.hpp).
-using io::splitmix64;
+using core::splitmix64;
 
 // Uniform in [0,1) from a hash of the seed and two lattice indices.
 double lattice_uniform(std::uint64_t seed, long i, long j);

@@ -17,7 +17,7 @@ namespace safepath::scenario {
 namespace {
 
 namespace fs = std::filesystem;
-using io::InputError;
+using core::InputError;
 
 // The raster as the package stores it: v[i * cols + j], array row i, column j.
 struct Raster {
@@ -143,7 +143,7 @@ RealField make_real_field(const RealSource& s) {
   std::string bytes;
   if (s.kind == RealSource::Kind::npz) {
     if (!fs::exists(s.file)) return {true, s.file, {}};
-    bytes = io::read_file(s.file);
+    bytes = core::read_file(s.file);
     raster = raster_from_npz(bytes, s);
   } else {
     const auto m = io::read_r_dataset(s.r_package, s.dataset, s.json_path);

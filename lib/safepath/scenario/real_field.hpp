@@ -32,7 +32,7 @@ constexpr int kRealFieldCells = 256;
 constexpr double kRealFieldCellM = 1.0;
 
 // Regenerates the field of `source` from the installed package data. Throws
-// io::InputError (naming the recipe's .json, or the data file, and the field)
+// core::InputError (naming the recipe's .json, or the data file, and the field)
 // for data that do not fit the recipe: not a 2-D array, a crop outside the
 // raster, non-finite elevations, coordinate arrays that disagree with the
 // stated orientation, a crop whose VRM quantile is 0.

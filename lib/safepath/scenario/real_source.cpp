@@ -10,7 +10,7 @@ namespace safepath::scenario {
 namespace {
 
 namespace fs = std::filesystem;
-using io::InputError;
+using core::InputError;
 using nlohmann::json;
 
 // Field accessors that name the field in their errors as "source.<path>".
@@ -157,7 +157,7 @@ RealSource parse_real_source(const std::string& text, const std::string& json_pa
 }
 
 RealSource read_real_source(const std::string& json_path) {
-  return parse_real_source(io::read_file(json_path), json_path);
+  return parse_real_source(core::read_file(json_path), json_path);
 }
 
 }  // namespace safepath::scenario

@@ -67,7 +67,7 @@ struct RealSource {
 bool has_real_source(const nlohmann::json& scenario);
 
 // The recipe in a scenario .json's text; every missing or malformed field is
-// an io::InputError naming `json_path` and the field ("source.crop.rows").
+// an core::InputError naming `json_path` and the field ("source.crop.rows").
 RealSource parse_real_source(const std::string& text, const std::string& json_path);
 RealSource read_real_source(const std::string& json_path);
 

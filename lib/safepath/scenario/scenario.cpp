@@ -15,7 +15,7 @@
 namespace safepath::scenario {
 
 namespace fs = std::filesystem;
-using io::InputError;
+using core::InputError;
 
 namespace {
 
@@ -87,7 +87,7 @@ Scenario load_scenario(const std::string& spec, const std::string& scenario_dir)
   }
   if (!ends_with(spec, ".json"))
     throw InputError(spec, "scenario", "an id a-f or a path ending in .asc or .json");
-  return parse_scenario_json(io::read_file(spec), spec);
+  return parse_scenario_json(core::read_file(spec), spec);
 }
 
 Scenario realisation_of(const Scenario& base, std::uint64_t realisation) {

@@ -32,7 +32,7 @@ void LawnmowerSurvey::advance_to(int turn) {
 
 int last_turn(int turns, int num_legs, const std::string& scenario) {
   if (turns > num_legs)
-    throw io::InputError("--turns", std::to_string(turns),
+    throw core::InputError("--turns", std::to_string(turns),
                          "at most " + std::to_string(num_legs) + ", the legs of the survey over scenario " + scenario +
                              " (0 = the whole survey)");
   return turns > 0 ? turns : num_legs;

@@ -11,7 +11,7 @@ namespace {
 
 void check_inside(const field::Field& f, const field::Point& p, const char* what) {
   if (!std::isfinite(p.x) || !std::isfinite(p.y) || !f.contains(p.x, p.y))
-    throw io::InputError("survey leg", std::string(what) + " (" + io::format_number(p.x) + ", " +
+    throw core::InputError("survey leg", std::string(what) + " (" + io::format_number(p.x) + ", " +
                                            io::format_number(p.y) + ")",
                          "a point inside the field");
 }

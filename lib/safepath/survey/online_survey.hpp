@@ -18,7 +18,7 @@ class OnlineSurvey {
   OnlineSurvey(const field::Field& truth, const SurveyConfig& config, const field::Point& launch);
 
   // Transits from the current position to leg.from, then flies and senses the
-  // leg. Throws io::InputError if either end lies outside the field.
+  // leg. Throws core::InputError if either end lies outside the field.
   void fly(const Leg& leg);
 
   int legs_flown() const { return static_cast<int>(legs_.size()); }

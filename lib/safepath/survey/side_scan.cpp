@@ -12,7 +12,7 @@ namespace safepath::survey {
 namespace {
 
 void check_positive(double v, const char* name) {
-  if (!(v > 0) || !std::isfinite(v)) throw io::InputError("survey settings", name, "a positive number");
+  if (!(v > 0) || !std::isfinite(v)) throw core::InputError("survey settings", name, "a positive number");
 }
 
 }  // namespace
@@ -23,10 +23,10 @@ const SurveyConfig& validated(const SurveyConfig& config) {
   check_positive(config.ping_spacing_m, "ping_spacing_m");
   check_positive(config.sample_spacing_m, "sample_spacing_m");
   if (!(config.bin_size_m >= 0) || !std::isfinite(config.bin_size_m))
-    throw io::InputError("survey settings", "bin_size_m", "a positive number, or 0 for every sample unbinned");
+    throw core::InputError("survey settings", "bin_size_m", "a positive number, or 0 for every sample unbinned");
   if (!(config.min_range_m >= 0) || config.min_range_m > config.max_range_m)
-    throw io::InputError("survey settings", "min_range_m", "a number in [0, max_range_m]");
-  if (!(config.noise_fraction >= 0)) throw io::InputError("survey settings", "noise_fraction", "a number >= 0");
+    throw core::InputError("survey settings", "min_range_m", "a number in [0, max_range_m]");
+  if (!(config.noise_fraction >= 0)) throw core::InputError("survey settings", "noise_fraction", "a number >= 0");
   return config;
 }
 

@@ -60,7 +60,7 @@ class SonarRecord {
   field::Field coverage_;
 };
 
-// Throws io::InputError naming the setting unless `config` is usable.
+// Throws core::InputError naming the setting unless `config` is usable.
 const SurveyConfig& validated(const SurveyConfig& config);
 
 }  // namespace safepath::survey

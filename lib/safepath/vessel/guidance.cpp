@@ -20,12 +20,12 @@ std::vector<field::Point> clean_waypoints(const std::vector<field::Point>& waypo
   for (std::size_t i = 0; i < waypoints.size(); ++i) {
     const auto& p = waypoints[i];
     if (!std::isfinite(p.x) || !std::isfinite(p.y))
-      throw io::InputError(where, "point " + std::to_string(i + 1), "finite x and y coordinates");
+      throw core::InputError(where, "point " + std::to_string(i + 1), "finite x and y coordinates");
     if (!out.empty() && std::hypot(p.x - out.back().x, p.y - out.back().y) < 1e-9) continue;
     out.push_back(p);
   }
   if (out.size() < 2)
-    throw io::InputError(where, "waypoints",
+    throw core::InputError(where, "waypoints",
                          "at least two distinct points (got " + std::to_string(out.size()) + ")");
   return out;
 }

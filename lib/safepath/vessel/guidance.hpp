@@ -56,7 +56,7 @@ class LosGuidance {
 };
 
 // Validates a polyline (finite coordinates, at least two distinct points) and
-// drops consecutive duplicates. Throws io::InputError naming `where`.
+// drops consecutive duplicates. Throws core::InputError naming `where`.
 std::vector<field::Point> clean_waypoints(const std::vector<field::Point>& waypoints,
                                           const std::string& where = "path");
 

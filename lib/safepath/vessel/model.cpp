@@ -12,7 +12,7 @@ namespace safepath::vessel {
 
 VesselModel scaled_mariner(double length_m, const MarinerCoefficients& c) {
   if (!std::isfinite(length_m) || length_m <= 0.0)
-    throw io::InputError("vessel model", "length_m = " + io::format_number(length_m),
+    throw core::InputError("vessel model", "length_m = " + io::format_number(length_m),
                          "a positive, finite hull length in metres");
   VesselModel v;
   v.length_m = length_m;

@@ -37,7 +37,7 @@ namespace {
 
 void check_options(const FollowOptions& o) {
   const auto bad = [](const std::string& field, double v, const std::string& expected) {
-    throw io::InputError("follow options", field + " = " + io::format_number(v), expected);
+    throw core::InputError("follow options", field + " = " + io::format_number(v), expected);
   };
   if (!(o.lookahead_m > 0.0) || !std::isfinite(o.lookahead_m))
     bad("lookahead_m", o.lookahead_m, "a positive look-ahead distance");
@@ -66,7 +66,7 @@ FollowResult follow_path(const VesselModel& model, const std::vector<field::Poin
                          double start_heading_rad, const FollowOptions& o) {
   check_options(o);
   if (!std::isfinite(start_heading_rad))
-    throw io::InputError("follow", "start heading", "a finite angle in radians");
+    throw core::InputError("follow", "start heading", "a finite angle in radians");
   const std::vector<field::Point> wp = clean_waypoints(waypoints);
   const double speed_d = o.cruise_speed_mps > 0.0 ? o.cruise_speed_mps : model.cruise_speed_mps;
   const ControlGains gains = o.gains.value_or(control_gains_for(model));
@@ -84,7 +84,7 @@ FollowResult follow_path(const VesselModel& model, const std::vector<field::Poin
   VesselState s;
   const field::Point start = o.start_position.value_or(wp.front());
   if (!std::isfinite(start.x) || !std::isfinite(start.y))
-    throw io::InputError("follow options", "start_position", "finite x and y coordinates");
+    throw core::InputError("follow options", "start_position", "finite x and y coordinates");
   s.x = start.x;
   s.y = start.y;
   s.psi = start_heading_rad;

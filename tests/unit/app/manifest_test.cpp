@@ -13,7 +13,7 @@
 #include "safepath/scenario/scenario.hpp"
 #include "support/temp_dir.hpp"
 
-namespace safepath::io {
+namespace safepath::app {
 namespace {
 
 TEST(Manifest, NamesCommitBuildLibrariesAndMachine) {
@@ -30,11 +30,11 @@ TEST(Manifest, NamesCommitBuildLibrariesAndMachine) {
 
 TEST(UnitsManifest, CountsEachStoresFilesByCommitAndSplitsComputedFromReused) {
   safepath::testing::TempDir dir;
-  const UnitStore kernel(dir.file("data/units/kernel_rmse"), "kernel v1"), memo(dir.file("data/units/refits"), "memo");
-  const UnitStore vecchia(dir.file("data/vecchia_raw/units/kernel_rmse"), "kernel v1 vecchia");
-  const UnitStore variant(dir.file("data/nn_sensitivity/centred/units/kernel_rmse"), "kernel v1 centred");  // deeper
+  const core::UnitStore kernel(dir.file("data/units/kernel_rmse"), "kernel v1"), memo(dir.file("data/units/refits"), "memo");
+  const core::UnitStore vecchia(dir.file("data/vecchia_raw/units/kernel_rmse"), "kernel v1 vecchia");
+  const core::UnitStore variant(dir.file("data/nn_sensitivity/centred/units/kernel_rmse"), "kernel v1 centred");  // deeper
   kernel.save("old", "1\n");
-  std::filesystem::remove(record_path(kernel.path("old")));  // saved before unit records
+  std::filesystem::remove(core::record_path(kernel.path("old")));  // saved before unit records
   std::filesystem::last_write_time(kernel.path("old"), std::filesystem::file_time_type::clock::now() - std::chrono::hours(2));
   const long long since =
       std::chrono::duration_cast<std::chrono::seconds>(std::chrono::system_clock::now().time_since_epoch()).count() - 60;
@@ -47,7 +47,7 @@ TEST(UnitsManifest, CountsEachStoresFilesByCommitAndSplitsComputedFromReused) {
   EXPECT_EQ(u[0]["dir"], "data/nn_sensitivity/centred/units/kernel_rmse");
   EXPECT_EQ(u[1]["dir"], "data/units/kernel_rmse");
   EXPECT_EQ(u[2]["dir"], "data/vecchia_raw/units/kernel_rmse");
-  const std::string commit = build_revision().commit + (build_revision().dirty ? "+dirty" : "");
+  const std::string commit = core::build_revision().commit + (core::build_revision().dirty ? "+dirty" : "");
   EXPECT_EQ(u[1]["unit_files"], 2);
   EXPECT_EQ(u[1]["commits"][commit], 1);
   EXPECT_EQ(u[1]["commits"]["unknown"], 1);
@@ -64,4 +64,4 @@ TEST(UnitsManifest, CountsEachStoresFilesByCommitAndSplitsComputedFromReused) {
 }
 
 }  // namespace
-}  // namespace safepath::io
+}  // namespace safepath::app

@@ -15,7 +15,7 @@
 #include "safepath/core/error.hpp"
 #include "support/temp_dir.hpp"
 
-namespace safepath::io {
+namespace safepath::app {
 namespace {
 
 using safepath::testing::RunResult;
@@ -25,7 +25,7 @@ namespace fs = std::filesystem;
 std::string error_of(const std::string& dir, const std::string& program, OutputLock::Mode mode) {
   try {
     OutputLock second(dir, program, mode);
-  } catch (const InputError& e) {
+  } catch (const core::InputError& e) {
     return e.what();
   }
   return "";
@@ -56,4 +56,4 @@ TEST(OutputLock, ShardsShareTheFolderButKeepAnAssemblingRunOut) {
 }
 
 }  // namespace
-}  // namespace safepath::io
+}  // namespace safepath::app

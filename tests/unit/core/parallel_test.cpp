@@ -14,7 +14,7 @@
 #include "safepath/core/parallel.hpp"
 #include "safepath/core/unit_runner.hpp"
 
-namespace safepath::io {
+namespace safepath::core {
 namespace {
 
 TEST(ParallelFor, RunsEveryJobOnceWhateverTheWorkers) {
@@ -91,4 +91,4 @@ TEST(UnitRunner, AFailingUnitStopsTheLoopAndIsRethrown) {
 }
 
 }  // namespace
-}  // namespace safepath::io
+}  // namespace safepath::core

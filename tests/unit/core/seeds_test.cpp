@@ -12,7 +12,7 @@
 namespace safepath {
 namespace {
 
-using io::splitmix64;
+using core::splitmix64;
 
 TEST(Seeds, SplitMix64MatchesTheReferenceSequence) {
   // Vigna's splitmix64.c seeded with 0: its first two outputs.

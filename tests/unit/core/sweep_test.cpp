@@ -23,7 +23,7 @@ using testing::TempDir;
 namespace fs = std::filesystem;
 
 TEST(Shard, ParsesIndexOverCount) {
-  const io::Sweep s = io::parse_shard("2/5");
+  const core::Sweep s = core::parse_shard("2/5");
   EXPECT_EQ(s.shard, 2);
   EXPECT_EQ(s.shards, 5);
   EXPECT_TRUE(s.sharded());
@@ -31,14 +31,14 @@ TEST(Shard, ParsesIndexOverCount) {
   EXPECT_TRUE(s.runs(2));
   EXPECT_TRUE(s.runs(7));
   EXPECT_FALSE(s.runs(3));
-  EXPECT_TRUE(io::parse_shard("0/1").assembles());  // the whole study in one shard
+  EXPECT_TRUE(core::parse_shard("0/1").assembles());  // the whole study in one shard
 }
 
 TEST(Shard, ShardsCoverEveryUnitExactlyOnce) {
   for (int n : {1, 2, 3, 7}) {
     std::multiset<int> covered;
     for (int i = 0; i < n; ++i) {
-      const io::Sweep s = io::parse_shard(std::to_string(i) + "/" + std::to_string(n));
+      const core::Sweep s = core::parse_shard(std::to_string(i) + "/" + std::to_string(n));
       for (int u = 0; u < 20; ++u)
         if (s.runs(u)) covered.insert(u);
     }
@@ -50,9 +50,9 @@ TEST(Shard, ShardsCoverEveryUnitExactlyOnce) {
 TEST(Shard, BadTextNamesTheFlagAndTheForm) {
   for (const char* bad : {"", "3", "/2", "1/", "2/2", "3/2", "-1/2", "1/0", "a/b", "1/2/3", "1.5/2", "+1/2"}) {
     try {
-      io::parse_shard(bad);
+      core::parse_shard(bad);
       ADD_FAILURE() << "accepted '" << bad << "'";
-    } catch (const io::InputError& e) {
+    } catch (const core::InputError& e) {
       EXPECT_NE(std::string(e.what()).find("--shard"), std::string::npos) << e.what();
       EXPECT_NE(std::string(e.what()).find("0 <= i < N"), std::string::npos) << e.what();
     }
@@ -61,22 +61,22 @@ TEST(Shard, BadTextNamesTheFlagAndTheForm) {
 
 TEST(RequireUnits, NamesTheMissingAndTheStaleUnit) {
   TempDir dir;
-  const io::UnitStore store(dir.file("units"), "settings A"), other(dir.file("units"), "settings B");
+  const core::UnitStore store(dir.file("units"), "settings A"), other(dir.file("units"), "settings B");
   store.save("u1", "1\n");
   other.save("u2", "2\n");
-  EXPECT_NO_THROW(io::require_units(store, {"u1"}));
+  EXPECT_NO_THROW(core::require_units(store, {"u1"}));
   try {
-    io::require_units(store, {"u1", "u2", "u3"});
+    core::require_units(store, {"u1", "u2", "u3"});
     FAIL();
-  } catch (const io::InputError& e) {
+  } catch (const core::InputError& e) {
     const std::string m = e.what();
     EXPECT_NE(m.find("unit u2 was computed under other settings"), std::string::npos) << m;
     EXPECT_NE(m.find("2 of 3 units missing"), std::string::npos) << m;
   }
   try {
-    io::require_units(store, {"u3"});
+    core::require_units(store, {"u3"});
     FAIL();
-  } catch (const io::InputError& e) {
+  } catch (const core::InputError& e) {
     EXPECT_NE(std::string(e.what()).find("unit u3 is missing"), std::string::npos) << e.what();
   }
 }

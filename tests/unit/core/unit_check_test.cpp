@@ -10,11 +10,11 @@ namespace safepath {
 namespace {
 
 TEST(SettingsDifference, NamesChangedAddedAndDroppedWords) {
-  EXPECT_EQ(io::settings_difference("paths v5 a=1 b=2", "paths v5 a=1 b=2"), "");
-  EXPECT_EQ(io::settings_difference("paths v5 a=1 b=2 c=3", "paths v6 a=1 b=4 d=5"),
+  EXPECT_EQ(core::settings_difference("paths v5 a=1 b=2", "paths v5 a=1 b=2"), "");
+  EXPECT_EQ(core::settings_difference("paths v5 a=1 b=2 c=3", "paths v6 a=1 b=4 d=5"),
             "v5 -> v6, b=2 -> 4, c=3 only in the unit, d=5 only at HEAD");
   // A name used twice is compared use by use.
-  EXPECT_EQ(io::settings_difference("x=1 x=2", "x=1 x=3"), "x=2 -> 3");
+  EXPECT_EQ(core::settings_difference("x=1 x=2", "x=1 x=3"), "x=2 -> 3");
 }
 
 }  // namespace

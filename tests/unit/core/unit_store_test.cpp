@@ -7,7 +7,7 @@
 #include "safepath/core/error.hpp"
 #include "support/temp_dir.hpp"
 
-namespace safepath::io {
+namespace safepath::core {
 namespace {
 
 using safepath::testing::TempDir;
@@ -72,4 +72,4 @@ TEST(UnitStore, AMalformedRecordNamesItsFile) {
 }
 
 }  // namespace
-}  // namespace safepath::io
+}  // namespace safepath::core

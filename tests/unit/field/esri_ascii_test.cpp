@@ -48,7 +48,7 @@ TEST(EsriAscii, WriteThenReadRoundTripsSixDecimals) {
 
 TEST(EsriAscii, NodataIsAnErrorUnlessAFillIsGiven) {
   const char* text = "ncols 2\nnrows 1\nxllcorner 0\nyllcorner 0\ncellsize 1\nNODATA_value -9999\n0.5 -9999\n";
-  EXPECT_THROW(parse_asc(text, "n.asc"), io::InputError);
+  EXPECT_THROW(parse_asc(text, "n.asc"), core::InputError);
   AscReadOptions opt;
   opt.nodata_fill = 0.0;
   EXPECT_DOUBLE_EQ(parse_asc(text, "n.asc", opt).at(1, 0), 0.0);
@@ -68,7 +68,7 @@ TEST_P(EsriAsciiBadInput, IsRejectedWithFileAndField) {
   try {
     parse_asc(bad.text, "bad.asc");
     FAIL() << "accepted " << bad.name;
-  } catch (const io::InputError& e) {
+  } catch (const core::InputError& e) {
     const std::string msg = e.what();
     EXPECT_NE(msg.find("bad.asc"), std::string::npos) << msg;
     EXPECT_NE(msg.find(bad.must_mention), std::string::npos) << msg;
@@ -103,7 +103,7 @@ TEST(EsriAscii, MissingFileNamesTheFile) {
   try {
     read_asc("/nonexistent/field.asc");
     FAIL();
-  } catch (const io::InputError& e) {
+  } catch (const core::InputError& e) {
     EXPECT_NE(std::string(e.what()).find("/nonexistent/field.asc"), std::string::npos);
   }
 }

@@ -106,16 +106,16 @@ TEST(Ruggedness, AWiderWindowSeesMore) {
 
 TEST(Ruggedness, RefusesBadWindowsAndGrids) {
   const auto g = grid(3, 3, 1.0, 1.0, [](double, double) { return 0.0; });
-  for (int window : {1, 2, 4, 0, -3}) EXPECT_THROW(vector_ruggedness(g, window), io::InputError) << window;
+  for (int window : {1, 2, 4, 0, -3}) EXPECT_THROW(vector_ruggedness(g, window), core::InputError) << window;
   auto ragged = g;
   ragged.z.pop_back();
-  EXPECT_THROW(unit_normals(ragged), io::InputError);
+  EXPECT_THROW(unit_normals(ragged), core::InputError);
   auto flat_cell = g;
   flat_cell.dy = 0;
-  EXPECT_THROW(unit_normals(flat_cell), io::InputError);
+  EXPECT_THROW(unit_normals(flat_cell), core::InputError);
   auto nan = g;
   nan.z[4] = std::nan("");
-  EXPECT_THROW(unit_normals(nan), io::InputError);
+  EXPECT_THROW(unit_normals(nan), core::InputError);
 }
 
 TEST(Ruggedness, OneCellWideGridsAreFlatAcross) {

@@ -147,7 +147,7 @@ TEST(KernelExpression, BadSpecsAreOneLineErrorsWithPositionAndExpectation) {
     try {
       parse_kernel_list(c.spec, "--kernels");
       ADD_FAILURE() << c.spec << ": no error";
-    } catch (const io::InputError& e) {
+    } catch (const core::InputError& e) {
       const std::string msg = e.what();
       EXPECT_EQ(msg.rfind("--kernels: ", 0), 0u) << msg;
       EXPECT_EQ(msg.find('\n'), std::string::npos) << msg;
@@ -173,7 +173,7 @@ TEST(KernelExpression, AKernelStudyNamesItByItsFileSafeSpelling) {
   for (const auto& row : table.rows) rows += row.at(table.column_index("kernel")) == "prod-scale-se-matern1";
   EXPECT_EQ(rows, 2);
   EXPECT_TRUE(std::filesystem::exists(dir.path() / "out" / "fields" / "step_prod-scale-se-matern1_seed1_t2.asc"));
-  EXPECT_EQ(io::read_file((dir.path() / "out" / "kernel_labels.csv").string()),
+  EXPECT_EQ(core::read_file((dir.path() / "out" / "kernel_labels.csv").string()),
             "kernel,label\nprod-scale-se-matern1,squared exponential × Matérn 1/2\nse,squared exponential\n");
 }
 

@@ -254,13 +254,13 @@ TEST(Registry, UnknownNameListsTheKnownKernels) {
   try {
     make_kernel("no_such_kernel");
     FAIL() << "no error";
-  } catch (const io::InputError& e) {
+  } catch (const core::InputError& e) {
     const std::string msg = e.what();
     EXPECT_NE(msg.find("'no_such_kernel'"), std::string::npos) << msg;
     for (const auto& name : kernel_names()) EXPECT_NE(msg.find(name), std::string::npos) << name << " in " << msg;
     EXPECT_EQ(msg.find('\n'), std::string::npos);
   }
-  EXPECT_THROW(kernel_description("nope"), io::InputError);
+  EXPECT_THROW(kernel_description("nope"), core::InputError);
 }
 
 TEST(Registry, HasTheFiveStudyKernelsAndTheExample) {
@@ -292,7 +292,7 @@ TEST(Composition, ScalingMultipliesBySignalVariance) {
   EXPECT_EQ(scaled_se.hyper_names(), (std::vector<std::string>{"log_ell", "log_sf"}));
   // A second signal variance on top of se's own could not be told apart from it.
   EXPECT_THROW(Scaled(make_kernel("se")), std::invalid_argument);
-  EXPECT_THROW(make_leaf("matern_add"), io::InputError);
+  EXPECT_THROW(make_leaf("matern_add"), core::InputError);
 }
 
 TEST(Kernel, Matern1IsTheExponentialKernel) {

@@ -138,7 +138,7 @@ TEST(RefitMemo, DamagedEntriesAreErrorsNamingTheFileAndField) {
   const auto message = [](const std::string& text) {
     try {
       fit_from_text(text, "units/refits/k.csv");
-    } catch (const io::InputError& e) {
+    } catch (const core::InputError& e) {
       return std::string(e.what());
     }
     return std::string("no error");

@@ -24,7 +24,7 @@ TEST(Csv, ReadsHeaderAndRows) {
   ASSERT_EQ(t.columns.size(), 3u);
   ASSERT_EQ(t.rows.size(), 2u);
   EXPECT_EQ(t.column("value"), (std::vector<double>{0.5, 0.25}));
-  EXPECT_THROW(t.column_index("z"), InputError);
+  EXPECT_THROW(t.column_index("z"), core::InputError);
 }
 
 TEST(Csv, HeaderlessNumericTable) {
@@ -39,7 +39,7 @@ TEST(Csv, BadInputsNameFileLineAndColumn) {
   auto message = [&](const std::string& text, std::size_t width = 0) {
     try {
       read_numeric_csv(dir.write("bad.csv", text), Header::Auto, width);
-    } catch (const InputError& e) {
+    } catch (const core::InputError& e) {
       return std::string(e.what());
     }
     return std::string("accepted");
@@ -69,7 +69,7 @@ TEST(AtomicWriter, NothingAppearsUntilCommit) {
 }
 
 TEST(AtomicWriter, UnwritableFolderIsAClearError) {
-  EXPECT_THROW(write_file_atomically("/proc/no_such_dir/x.csv", "x"), InputError);
+  EXPECT_THROW(core::write_file_atomically("/proc/no_such_dir/x.csv", "x"), core::InputError);
 }
 
 }  // namespace

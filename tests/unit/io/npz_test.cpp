@@ -21,7 +21,7 @@ template <class F>
 std::string error_of(F&& f) {
   try {
     f();
-  } catch (const InputError& e) {
+  } catch (const core::InputError& e) {
     return e.what();
   }
   return "";
@@ -111,7 +111,7 @@ TEST(Npz, EveryFlippedByteIsReadOrRefusedCleanly) {
         for (std::size_t i = 0; i < arrays.size(); ++i)
           EXPECT_EQ(parse_npz_array(bad, name, arrays[i]).values, good[i])
               << name << " byte " << k << " changed array " << arrays[i] << " unnoticed";
-      } catch (const InputError& e) {
+      } catch (const core::InputError& e) {
         ++refused;
         EXPECT_EQ(std::string(e.what()).find('\n'), std::string::npos);
       }

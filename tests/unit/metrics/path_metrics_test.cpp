@@ -76,7 +76,7 @@ TEST(PathMetrics, LengthAboveCountsTheMetresInsideHighCells) {
   EXPECT_NEAR(length_above({{10, 10}, {90, 90}}, f, 0.9), 20.0 * std::sqrt(2.0), 0.5);
   EXPECT_DOUBLE_EQ(length_above({{10, 10}, {30, 90}}, f, 0.9), 0.0);
   EXPECT_DOUBLE_EQ(length_above({{10, 50}, {90, 50}}, f, 0.95), 0.0);  // strictly above the threshold
-  EXPECT_THROW(length_above({{10, 50}, {90, 50}}, f, 0.9, 0.0), io::InputError);
+  EXPECT_THROW(length_above({{10, 50}, {90, 50}}, f, 0.9, 0.0), core::InputError);
 }
 
 TEST(PathMetrics, DegenerateAndBadPaths) {
@@ -88,10 +88,10 @@ TEST(PathMetrics, DegenerateAndBadPaths) {
   EXPECT_EQ(one.length_m, 0);
   EXPECT_EQ(one.mean_complexity, 0);
   EXPECT_DOUBLE_EQ(one.max_complexity, 0.5);
-  EXPECT_THROW(evaluate({{1, 1}, {2, 2}}, f, -0.5), io::InputError);
-  EXPECT_THROW(evaluate({{1, 1}, {2, std::nan("")}}, f, 1.0), io::InputError);
-  EXPECT_THROW(evaluate({{1, 1}, {2, 2}}, f, 1.0, 0.0), io::InputError);
-  EXPECT_THROW(evaluate({{1, 1}, {2, 2}}, f, std::numeric_limits<double>::infinity()), io::InputError);
+  EXPECT_THROW(evaluate({{1, 1}, {2, 2}}, f, -0.5), core::InputError);
+  EXPECT_THROW(evaluate({{1, 1}, {2, std::nan("")}}, f, 1.0), core::InputError);
+  EXPECT_THROW(evaluate({{1, 1}, {2, 2}}, f, 1.0, 0.0), core::InputError);
+  EXPECT_THROW(evaluate({{1, 1}, {2, 2}}, f, std::numeric_limits<double>::infinity()), core::InputError);
 }
 
 }  // namespace

@@ -44,7 +44,7 @@ TEST(OnlineSurvey, TransitsAreFlownAndCountedButNotSensed) {
   EXPECT_NEAR(s.transit_m(), 30.0 + std::hypot(30.0, 3.0), 1e-12);
   EXPECT_NEAR(s.distance_m(), s.transit_m() + 100.0, 1e-12);
   EXPECT_GT(s.samples().size(), after_first);
-  EXPECT_THROW(s.fly({{10, 10}, {80, 10}}), io::InputError);  // leaves the field
+  EXPECT_THROW(s.fly({{10, 10}, {80, 10}}), core::InputError);  // leaves the field
 }
 
 TEST(OnlineSurvey, AnyHeadingSeesItsSwathAndALegAndItsReverseSeeTheSamePoints) {
@@ -269,15 +269,15 @@ TEST(OnlineRun, BadRulesBudgetsAndStrategiesAreInputErrors) {
   const plan::Pose start{5, 5, 0}, goal{35, 35, 0};
   OnlineOptions o = small_options("variance");
   o.rule.epsilon = 0;
-  EXPECT_THROW(run_online_survey(truth, start, goal, o), io::InputError);
+  EXPECT_THROW(run_online_survey(truth, start, goal, o), core::InputError);
   o = small_options("variance");
   o.rule.delta = -1;
-  EXPECT_THROW(run_online_survey(truth, start, goal, o), io::InputError);
+  EXPECT_THROW(run_online_survey(truth, start, goal, o), core::InputError);
   o = small_options("variance");
   o.budget_m = -5;
-  EXPECT_THROW(run_online_survey(truth, start, goal, o), io::InputError);
+  EXPECT_THROW(run_online_survey(truth, start, goal, o), core::InputError);
   o = small_options("zigzag");
-  EXPECT_THROW(run_online_survey(truth, start, goal, o), io::InputError);
+  EXPECT_THROW(run_online_survey(truth, start, goal, o), core::InputError);
 }
 
 TEST(Strategies, EveryRegisteredStrategyHasAFactoryAndADescription) {

@@ -339,22 +339,22 @@ TEST(AStar, AGridWiderThanTheHypotTableSearchesAsItsCrop) {
 TEST(AStar, RejectsBadRequests) {
   const CostField cf(test::block_field(100), 5.0, 0.9);
   AStarOptions o;
-  EXPECT_THROW(plan_astar(cf, {-1, 50, 0}, {90, 50, 0}, o), io::InputError);
-  EXPECT_THROW(plan_astar(cf, {10, 50, 0}, {90, 100.5, 0}, o), io::InputError);
-  EXPECT_THROW(plan_astar(cf, {50, 50, 0}, {90, 50, 0}, o), io::InputError);  // in the block
-  EXPECT_THROW(plan_astar(cf, {10, 50, 0}, {std::nan(""), 50, 0}, o), io::InputError);
+  EXPECT_THROW(plan_astar(cf, {-1, 50, 0}, {90, 50, 0}, o), core::InputError);
+  EXPECT_THROW(plan_astar(cf, {10, 50, 0}, {90, 100.5, 0}, o), core::InputError);
+  EXPECT_THROW(plan_astar(cf, {50, 50, 0}, {90, 50, 0}, o), core::InputError);  // in the block
+  EXPECT_THROW(plan_astar(cf, {10, 50, 0}, {std::nan(""), 50, 0}, o), core::InputError);
   try {
     plan_astar(cf, {10, 50, 0}, {50, 50, 0}, o);
     FAIL();
-  } catch (const io::InputError& e) {
+  } catch (const core::InputError& e) {
     EXPECT_EQ(std::string(e.what()).rfind("goal:", 0), 0u) << e.what();
     EXPECT_NE(std::string(e.what()).find("obstacle"), std::string::npos) << e.what();
   }
   o.alpha = -0.1;
-  EXPECT_THROW(plan_astar(cf, {10, 50, 0}, {90, 50, 0}, o), io::InputError);
+  EXPECT_THROW(plan_astar(cf, {10, 50, 0}, {90, 50, 0}, o), core::InputError);
   o.alpha = 1;
   o.connectivity = 4;
-  EXPECT_THROW(plan_astar(cf, {10, 50, 0}, {90, 50, 0}, o), io::InputError);
+  EXPECT_THROW(plan_astar(cf, {10, 50, 0}, {90, 50, 0}, o), core::InputError);
 }
 
 }  // namespace

@@ -64,16 +64,16 @@ TEST(CostField, ObstaclesAreDilatedComplexityAboveThreshold) {
 
 TEST(CostField, RejectsBadInputs) {
   field::Field f(5, 5, 1.0, 0, 0, 0.5);
-  EXPECT_THROW(CostField(f, -1.0), io::InputError);
-  EXPECT_THROW(CostField(f, std::nan("")), io::InputError);
-  EXPECT_THROW(CostField(f, 5.0, 1.5), io::InputError);
+  EXPECT_THROW(CostField(f, -1.0), core::InputError);
+  EXPECT_THROW(CostField(f, std::nan("")), core::InputError);
+  EXPECT_THROW(CostField(f, 5.0, 1.5), core::InputError);
   f.at(2, 3) = 1.2;
-  EXPECT_THROW(CostField(f, 5.0), io::InputError);
+  EXPECT_THROW(CostField(f, 5.0), core::InputError);
   f.at(2, 3) = std::nan("");
   try {
     CostField cf(f, 5.0);
     FAIL() << "NaN accepted";
-  } catch (const io::InputError& e) {
+  } catch (const core::InputError& e) {
     EXPECT_NE(std::string(e.what()).find("column 2 row 3"), std::string::npos) << e.what();
   }
 }

@@ -31,17 +31,17 @@ TEST(PathCsv, RoundTripsExactly) {
 
 TEST(PathCsv, RejectsMalformedFiles) {
   const auto bad = [](const std::string& name, const std::string& text) {
-    io::write_file_atomically(tmp(name), text);
+    core::write_file_atomically(tmp(name), text);
     return tmp(name);
   };
-  EXPECT_THROW(read_path_csv(bad("nocol.csv", "x_m,z_m\n1,2\n3,4\n")), io::InputError);
-  EXPECT_THROW(read_path_csv(bad("text.csv", "x_m,y_m\n1,2\n3,abc\n")), io::InputError);
-  EXPECT_THROW(read_path_csv(bad("nan.csv", "x_m,y_m\n1,2\nnan,4\n")), io::InputError);
-  EXPECT_THROW(read_path_csv(bad("one.csv", "x_m,y_m\n1,2\n")), io::InputError);
-  EXPECT_THROW(read_path_csv(tmp("does_not_exist.csv")), io::InputError);
+  EXPECT_THROW(read_path_csv(bad("nocol.csv", "x_m,z_m\n1,2\n3,4\n")), core::InputError);
+  EXPECT_THROW(read_path_csv(bad("text.csv", "x_m,y_m\n1,2\n3,abc\n")), core::InputError);
+  EXPECT_THROW(read_path_csv(bad("nan.csv", "x_m,y_m\n1,2\nnan,4\n")), core::InputError);
+  EXPECT_THROW(read_path_csv(bad("one.csv", "x_m,y_m\n1,2\n")), core::InputError);
+  EXPECT_THROW(read_path_csv(tmp("does_not_exist.csv")), core::InputError);
   try {
     read_path_csv(bad("one.csv", "x_m,y_m\n1,2\n"));
-  } catch (const io::InputError& e) {
+  } catch (const core::InputError& e) {
     EXPECT_NE(std::string(e.what()).find("one.csv"), std::string::npos) << e.what();
   }
 }

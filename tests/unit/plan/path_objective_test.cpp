@@ -134,7 +134,7 @@ TEST(PathObjective, RejectsABadWeightNamingTheCaller) {
     try {
       PathObjective g(bad, "--alpha");
       ADD_FAILURE() << bad;
-    } catch (const io::InputError& e) {
+    } catch (const core::InputError& e) {
       EXPECT_NE(std::string(e.what()).find("--alpha"), std::string::npos) << e.what();
     }
   }

@@ -48,14 +48,14 @@ TEST(PlannerRegistry, AnUnknownNameIsAnInputErrorListingTheRegisteredOnes) {
   try {
     check_planners({"astar", "dijkstra"}, "--planners");
     ADD_FAILURE() << "no error";
-  } catch (const io::InputError& e) {
+  } catch (const core::InputError& e) {
     const std::string m = e.what();
     EXPECT_NE(m.find("--planners"), std::string::npos) << m;
     EXPECT_NE(m.find("'dijkstra'"), std::string::npos) << m;
     for (const auto& n : planner_names()) EXPECT_NE(m.find(n), std::string::npos) << m;
   }
-  EXPECT_THROW(make_planner("prm"), io::InputError);
-  EXPECT_THROW(plan_path("", CostField(test::bump_field(20)), {2, 2, 0}, {18, 18, 0}, 1.0, {}), io::InputError);
+  EXPECT_THROW(make_planner("prm"), core::InputError);
+  EXPECT_THROW(plan_path("", CostField(test::bump_field(20)), {2, 2, 0}, {18, 18, 0}, 1.0, {}), core::InputError);
   EXPECT_NO_THROW(check_planners(planner_names(), "--planners"));
 }
 
@@ -161,7 +161,7 @@ TEST(InformedRrtStar, InformedSamplingNeedsTheComplexityObjective) {
   RrtStarOptions o = rrtstar_options(0.75, small_settings());
   o.sampling = RrtSampling::Informed;
   o.objective = RrtObjective::PathLength;
-  EXPECT_THROW(plan_rrtstar(cf, kStart, kGoal, o), io::InputError);
+  EXPECT_THROW(plan_rrtstar(cf, kStart, kGoal, o), core::InputError);
 }
 
 }  // namespace

@@ -138,18 +138,18 @@ TEST(RrtStar, ReportsAnExhaustedBudgetWhenTheGoalIsUnreachable) {
 TEST(RrtStar, RejectsBadRequests) {
   const CostField cf(test::block_field(100), 5.0, 0.9);
   RrtStarOptions o = small_options(100);
-  EXPECT_THROW(plan_rrtstar(cf, {-5, 50, 0}, kGoal, o), io::InputError);
-  EXPECT_THROW(plan_rrtstar(cf, kStart, {50, 50, 0}, o), io::InputError);
+  EXPECT_THROW(plan_rrtstar(cf, {-5, 50, 0}, kGoal, o), core::InputError);
+  EXPECT_THROW(plan_rrtstar(cf, kStart, {50, 50, 0}, o), core::InputError);
   o.alpha = -1;
-  EXPECT_THROW(plan_rrtstar(cf, kStart, kGoal, o), io::InputError);
+  EXPECT_THROW(plan_rrtstar(cf, kStart, kGoal, o), core::InputError);
   o = small_options(100);
   o.turning_radius = 0;
-  EXPECT_THROW(plan_rrtstar(cf, kStart, kGoal, o), io::InputError);
+  EXPECT_THROW(plan_rrtstar(cf, kStart, kGoal, o), core::InputError);
   o = small_options(0);
-  EXPECT_THROW(plan_rrtstar(cf, kStart, kGoal, o), io::InputError);
+  EXPECT_THROW(plan_rrtstar(cf, kStart, kGoal, o), core::InputError);
   o = small_options(100);
   o.check_spacing = 2;  // docs/design.md §4.4: motions checked at <= 1 m
-  EXPECT_THROW(plan_rrtstar(cf, kStart, kGoal, o), io::InputError);
+  EXPECT_THROW(plan_rrtstar(cf, kStart, kGoal, o), core::InputError);
 }
 
 }  // namespace

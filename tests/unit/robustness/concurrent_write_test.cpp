@@ -28,7 +28,7 @@ TEST(AtomicWrite, ThreadsWritingTheSameFileNeverCollide) {
     threads.emplace_back([&, t] {
       for (int i = 0; i < kWrites; ++i) {
         try {
-          io::write_file_atomically(target, contents[t]);
+          core::write_file_atomically(target, contents[t]);
         } catch (const std::exception&) {
           ++failures[t];
         }

@@ -25,7 +25,7 @@ TEST(FuzzRegressions, ScenarioNumberOverflowIsAnInputError) {
     try {
       scenario::parse_scenario_json(text, dir.file("s.json"));
       ADD_FAILURE() << "accepted " << text;
-    } catch (const io::InputError& e) {
+    } catch (const core::InputError& e) {
       EXPECT_NE(std::string(e.what()).find("s.json"), std::string::npos) << e.what();
     }
   }
@@ -54,8 +54,8 @@ TEST(FuzzRegressions, DefaultStartAndGoalLieInsideSmallGrids) {
 // Not found by a crash, but what fuzz_asc's memory limit guards: a header
 // promising 1e10 cells allocated the grid before noticing the file was short.
 TEST(FuzzRegressions, AscHeaderLargerThanTheFileFailsBeforeAllocating) {
-  EXPECT_THROW(field::parse_asc("ncols 100000\nnrows 100000\ncellsize 1\n0 0 0\n", "big.asc"), io::InputError);
-  EXPECT_THROW(field::parse_asc("ncols 3\nnrows 1\nxllcorner inf\ncellsize 1\n0 0 0\n", "inf.asc"), io::InputError);
+  EXPECT_THROW(field::parse_asc("ncols 100000\nnrows 100000\ncellsize 1\n0 0 0\n", "big.asc"), core::InputError);
+  EXPECT_THROW(field::parse_asc("ncols 3\nnrows 1\nxllcorner inf\ncellsize 1\n0 0 0\n", "inf.asc"), core::InputError);
   // The bound is exact enough for the smallest valid files.
   EXPECT_EQ(field::parse_asc("ncols 2\nnrows 1\ncellsize 1\n0 1", "tiny.asc").size(), 2u);
   EXPECT_EQ(field::parse_asc("ncols 1\nnrows 1\ncellsize 1\n1", "one.asc").size(), 1u);
@@ -73,7 +73,7 @@ TEST(FuzzRegressions, TextAndFileCsvReadersAgree) {
   try {
     plan::parse_path_csv("", "empty.csv");
     ADD_FAILURE();
-  } catch (const io::InputError& e) {
+  } catch (const core::InputError& e) {
     EXPECT_NE(std::string(e.what()).find("x_m"), std::string::npos) << e.what();
   }
 }

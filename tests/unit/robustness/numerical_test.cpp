@@ -168,7 +168,7 @@ TEST(PlannerEdgeCases, GoalOnTheEdgeAndCornerOfTheField) {
   EXPECT_EQ(outward.status, plan::PlanStatus::BudgetExhausted);
   EXPECT_TRUE(outward.path.empty());
   // Just outside is an error naming the goal.
-  EXPECT_THROW(plan::plan_astar(cost, {0, 0, 0}, {40.01, 20, 0}, {}), io::InputError);
+  EXPECT_THROW(plan::plan_astar(cost, {0, 0, 0}, {40.01, 20, 0}, {}), core::InputError);
 }
 
 TEST(PlannerEdgeCases, AllZeroFieldIsStraightAllOneFieldIsAClearError) {
@@ -189,7 +189,7 @@ TEST(PlannerEdgeCases, AllZeroFieldIsStraightAllOneFieldIsAClearError) {
   try {
     plan::plan_astar(blocked, start, goal, {});
     ADD_FAILURE() << "start in an obstacle must be an error";
-  } catch (const io::InputError& e) {
+  } catch (const core::InputError& e) {
     EXPECT_NE(std::string(e.what()).find("obstacle"), std::string::npos) << e.what();
   }
 }

@@ -113,14 +113,14 @@ TEST(Families, SubBinShareOfKnownFields) {
   for (int r = 0; r < 20; ++r)
     for (int c = 0; c < 20; ++c) checker.at(c, r) = (c + r) % 2;
   EXPECT_NEAR(field::sub_bin_variance_share(checker, 5.0), 1.0 - 1.0 / 625.0, 1e-9);
-  EXPECT_THROW(field::sub_bin_variance_share(checker, 2.5), io::InputError);
+  EXPECT_THROW(field::sub_bin_variance_share(checker, 2.5), core::InputError);
 }
 
 TEST(Families, BadRealisationsAreClearErrors) {
-  EXPECT_THROW(generate_realisation('a', 0), io::InputError);
-  EXPECT_THROW(generate_realisation('z', 2), io::InputError);
-  EXPECT_THROW(load_study_field("a", 0, SAFEPATH_SCENARIO_DIR), io::InputError);
+  EXPECT_THROW(generate_realisation('a', 0), core::InputError);
+  EXPECT_THROW(generate_realisation('z', 2), core::InputError);
+  EXPECT_THROW(load_study_field("a", 0, SAFEPATH_SCENARIO_DIR), core::InputError);
   Scenario fixed;
   fixed.id = "mine";
-  EXPECT_THROW(realisation_of(fixed, 2), io::InputError);
+  EXPECT_THROW(realisation_of(fixed, 2), core::InputError);
 }

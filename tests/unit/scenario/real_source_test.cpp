@@ -24,7 +24,7 @@ template <class F>
 std::string error_of(F&& f) {
   try {
     f();
-  } catch (const io::InputError& e) {
+  } catch (const core::InputError& e) {
     return e.what();
   }
   return "";

@@ -67,8 +67,8 @@ TEST(Scenarios, HaveTheCharacterTheyAreNamedFor) {
 }
 
 TEST(Scenarios, UnknownIdIsAClearError) {
-  EXPECT_THROW(builtin_scenario('z'), io::InputError);
-  EXPECT_THROW(load_scenario("z", SAFEPATH_SCENARIO_DIR), io::InputError);
+  EXPECT_THROW(builtin_scenario('z'), core::InputError);
+  EXPECT_THROW(load_scenario("z", SAFEPATH_SCENARIO_DIR), core::InputError);
 }
 
 // The library itself names no source tree: ids resolve in $SAFEPATH_SCENARIO_DIR,
@@ -81,8 +81,8 @@ TEST(ScenarioFiles, DefaultFolderIsTheEnvironmentsOrTheInstalledOne) {
   EXPECT_EQ(installed.substr(installed.size() - std::string("/share/safepath/scenarios").size()),
             "/share/safepath/scenarios");
   TempDir dir;
-  dir.write("c.json", io::read_file(std::string(SAFEPATH_SCENARIO_DIR) + "/c.json"));
-  dir.write("c.asc", io::read_file(std::string(SAFEPATH_SCENARIO_DIR) + "/c.asc"));
+  dir.write("c.json", core::read_file(std::string(SAFEPATH_SCENARIO_DIR) + "/c.json"));
+  dir.write("c.asc", core::read_file(std::string(SAFEPATH_SCENARIO_DIR) + "/c.asc"));
   ::setenv("SAFEPATH_SCENARIO_DIR", dir.path().c_str(), 1);
   EXPECT_EQ(default_scenario_dir(), dir.path().string());
   EXPECT_EQ(load_scenario("c").grid_path, dir.path().string() + "/c.asc");
@@ -128,7 +128,7 @@ TEST(ScenarioFiles, ABareNameResolvesUnderReal) {
   try {
     load_scenario("nosuchfield", dir.path().string());
     ADD_FAILURE() << "an unknown name was accepted";
-  } catch (const io::InputError& e) {
+  } catch (const core::InputError& e) {
     const std::string m = e.what();
     EXPECT_NE(m.find("nosuchfield: scenario: an id a-f"), std::string::npos) << m;
     EXPECT_NE(m.find(dir.path().string() + "/real/ (its .json or .asc)"), std::string::npos) << m;
@@ -155,7 +155,7 @@ TEST(ScenarioFiles, BadFilesNameTheFileAndField) {
     const auto path = dir.write("bad.json", json);
     try {
       load_scenario(path);
-    } catch (const io::InputError& e) {
+    } catch (const core::InputError& e) {
       return std::string(e.what());
     }
     return std::string("accepted");
@@ -168,8 +168,8 @@ TEST(ScenarioFiles, BadFilesNameTheFileAndField) {
   EXPECT_NE(message(R"({"grid": "g.asc", "goal": {"x": "a", "y": 1}})").find("goal.x"), std::string::npos);
   EXPECT_NE(message(R"({"grid": "g.asc", "settings": 3})").find("settings"), std::string::npos);
   EXPECT_NE(message(R"({"grid": "g.asc"})").find("accepted"), std::string::npos);
-  EXPECT_THROW(load_scenario(dir.file("nope.json")), io::InputError);
-  EXPECT_THROW(load_scenario(dir.file("field.txt")), io::InputError);
+  EXPECT_THROW(load_scenario(dir.file("nope.json")), core::InputError);
+  EXPECT_THROW(load_scenario(dir.file("field.txt")), core::InputError);
 }
 
 }  // namespace

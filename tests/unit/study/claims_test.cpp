@@ -264,7 +264,7 @@ TEST(PathClaimVerdicts, PerSeedCountsAndTheExecutedClaimsAlone) {
   EXPECT_THROW(read_path_rows(dir.write("bad.csv", "scenario,planner,alpha,seed,phase,length_m,complexity_gp,"
                                                    "complexity_truth,cost,mean_c,max_c,status\n"
                                                    "a,astar,0.75,x,planned,1,1,1,1,1,1,solved\n")),
-               io::InputError);
+               core::InputError);
 }
 
 TEST(PathTables, ShowMeanAndSdAndWriteSeedRangesForTheFigures) {

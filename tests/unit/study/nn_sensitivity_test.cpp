@@ -113,11 +113,11 @@ TEST(SensitivityFlags, ParseTheirValuesAndNameTheFlagOtherwise) {
     try {
       parse_refit_box(bad, "--refit-box");
       ADD_FAILURE() << bad;
-    } catch (const io::InputError& e) {
+    } catch (const core::InputError& e) {
       EXPECT_NE(std::string(e.what()).find("--refit-box: '" + bad + "'"), std::string::npos) << e.what();
     }
   }
-  EXPECT_THROW(parse_input_frame("centered", "--input-frame"), io::InputError);
+  EXPECT_THROW(parse_input_frame("centered", "--input-frame"), core::InputError);
 }
 
 // A variant's units are saved under another key: a run with another frame,
@@ -201,12 +201,12 @@ TEST(NnSensitivity, RefusesAVariantWithOtherTurnsNamingItsFile) {
   try {
     nn_sensitivity(m, {{"x", v}});
     FAIL();
-  } catch (const io::InputError& e) {
+  } catch (const core::InputError& e) {
     EXPECT_NE(std::string(e.what()).find(v + ": scenario b seed 1 turn 2"), std::string::npos) << e.what();
   }
   main["a"].erase("nn");
   main["b"].erase("nn");
-  EXPECT_THROW(nn_sensitivity(dir.write("no_nn.csv", rmse_csv(main)), {{"x", v}}), io::InputError);
+  EXPECT_THROW(nn_sensitivity(dir.write("no_nn.csv", rmse_csv(main)), {{"x", v}}), core::InputError);
 }
 
 }  // namespace

@@ -54,7 +54,7 @@ TEST(OmplBenchmarkLog, OneExperimentPerScenarioAndAlphaWithEveryPlannerAndSeed) 
 std::string error_of(const std::string& paths, const std::string& timing) {
   try {
     ompl_benchmark_logs(io::parse_text_csv(paths, "P.csv"), io::parse_text_csv(timing, "T.csv"));
-  } catch (const io::InputError& e) {
+  } catch (const core::InputError& e) {
     return e.what();
   }
   return "no error";

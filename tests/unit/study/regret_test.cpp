@@ -169,14 +169,14 @@ TEST(RegretSummary, OutcomesRankSafetyFirstThenRegret) {
 TEST(Regret, CheckpointsAreValidatedAndEndWithTheSurvey) {
   EXPECT_EQ(regret_checkpoints({2, 5}, 10), (std::vector<int>{2, 5, 10}));
   EXPECT_EQ(regret_checkpoints({2, 10}, 10), (std::vector<int>{2, 10}));
-  EXPECT_THROW(regret_checkpoints({0, 5}, 10), io::InputError);
-  EXPECT_THROW(regret_checkpoints({5, 11}, 10), io::InputError);
-  EXPECT_THROW(regret_checkpoints({5, 3}, 10), io::InputError);
-  EXPECT_THROW(regret_checkpoints({5, 5}, 10), io::InputError);
+  EXPECT_THROW(regret_checkpoints({0, 5}, 10), core::InputError);
+  EXPECT_THROW(regret_checkpoints({5, 11}, 10), core::InputError);
+  EXPECT_THROW(regret_checkpoints({5, 3}, 10), core::InputError);
+  EXPECT_THROW(regret_checkpoints({5, 5}, 10), core::InputError);
   RegretConfig defaults;  // 6..36: past a 20-turn survey they are dropped, not an error
   EXPECT_EQ(regret_checkpoints(defaults, 20), (std::vector<int>{6, 12, 18, 20}));
   defaults.turns_given = true;
-  EXPECT_THROW(regret_checkpoints(defaults, 20), io::InputError);
+  EXPECT_THROW(regret_checkpoints(defaults, 20), core::InputError);
 }
 
 TEST(RegretSummary, SpearmanMatchesAHandComputation) {

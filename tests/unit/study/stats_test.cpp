@@ -65,13 +65,13 @@ TEST(ClopperPearson, HoldsTheProportionWidensWithConfidenceAndMirrors) {
 }
 
 TEST(ClopperPearson, BadInputIsAnInputError) {
-  EXPECT_THROW(clopper_pearson(0, 0), io::InputError);
-  EXPECT_THROW(clopper_pearson(6, 5), io::InputError);
+  EXPECT_THROW(clopper_pearson(0, 0), core::InputError);
+  EXPECT_THROW(clopper_pearson(6, 5), core::InputError);
   for (double c : {0.0, 1.0, -0.5, 2.0, std::numeric_limits<double>::quiet_NaN()})
-    EXPECT_THROW(clopper_pearson(1, 5, c), io::InputError) << c;
+    EXPECT_THROW(clopper_pearson(1, 5, c), core::InputError) << c;
   try {
     clopper_pearson(6, 5);
-  } catch (const io::InputError& e) {
+  } catch (const core::InputError& e) {
     EXPECT_STREQ(e.what(), "clopper_pearson: k = 6 successes of n = 5: k between 0 and n");
   }
 }
@@ -212,11 +212,11 @@ TEST(Wilcoxon, NoEvidenceAndBadInput) {
   EXPECT_EQ(zeros.median, 0.0);
   EXPECT_TRUE(std::isnan(zeros.rank_biserial));
   EXPECT_TRUE(std::isnan(zeros.z));
-  EXPECT_THROW(wilcoxon_signed_rank({1, std::numeric_limits<double>::quiet_NaN()}), io::InputError);
-  EXPECT_THROW(wilcoxon_signed_rank({std::numeric_limits<double>::infinity()}), io::InputError);
+  EXPECT_THROW(wilcoxon_signed_rank({1, std::numeric_limits<double>::quiet_NaN()}), core::InputError);
+  EXPECT_THROW(wilcoxon_signed_rank({std::numeric_limits<double>::infinity()}), core::InputError);
   try {
     wilcoxon_signed_rank({1, std::nan("")});
-  } catch (const io::InputError& e) {
+  } catch (const core::InputError& e) {
     EXPECT_STREQ(e.what(), "wilcoxon_signed_rank: difference 2 (nan): a finite number");
   }
 }

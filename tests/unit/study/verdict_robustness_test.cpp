@@ -231,18 +231,18 @@ TEST(VerdictRobustness, MalformedRowsAreRefused) {
   TempDir dir;
   const std::string d = dir.path().string();
   EXPECT_THROW(write_robustness(d, "x", {{"P1", "a", true, kHoldsAsStated, ""}, {"P1", "b", true, kDoesNotHold, ""}}),
-               io::InputError)
+               core::InputError)
       << "two headline readings";
-  EXPECT_THROW(write_robustness(d, "x", {{"P1", "a", false, kHoldsAsStated, ""}}), io::InputError) << "no headline";
+  EXPECT_THROW(write_robustness(d, "x", {{"P1", "a", false, kHoldsAsStated, ""}}), core::InputError) << "no headline";
   EXPECT_THROW(write_robustness(d, "x",
                                 {{"P1", "a", true, kHoldsAsStated, ""}, {"P4", "a", true, kHoldsAsStated, ""},
                                  {"P1", "b", false, kHoldsAsStated, ""}}),
-               io::InputError)
+               core::InputError)
       << "a claim's rows split";
   EXPECT_FALSE(std::filesystem::exists(dir.file("x_robustness.csv")));
   dir.write("bad_robustness.csv", "claim,reading,headline,verdict,found\nP1,a,yes,holds as stated,\n");
-  EXPECT_THROW(read_robustness(dir.file("bad_robustness.csv")), io::InputError);
-  EXPECT_THROW(robustness_markdown(d), io::InputError);
+  EXPECT_THROW(read_robustness(dir.file("bad_robustness.csv")), core::InputError);
+  EXPECT_THROW(robustness_markdown(d), core::InputError);
 }
 
 }  // namespace

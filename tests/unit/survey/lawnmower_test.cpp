@@ -142,10 +142,10 @@ TEST(LawnmowerSurvey, RejectsImpossibleSettings) {
     change(cfg);
     return cfg;
   };
-  EXPECT_THROW(LawnmowerSurvey(truth, with([](SurveyConfig& c) { c.lane_spacing_m = 0; })), io::InputError);
-  EXPECT_THROW(LawnmowerSurvey(truth, with([](SurveyConfig& c) { c.min_range_m = 30; })), io::InputError);
-  EXPECT_THROW(LawnmowerSurvey(truth, with([](SurveyConfig& c) { c.bin_size_m = -1; })), io::InputError);
-  EXPECT_THROW(LawnmowerSurvey(truth, with([](SurveyConfig& c) { c.noise_fraction = -1; })), io::InputError);
+  EXPECT_THROW(LawnmowerSurvey(truth, with([](SurveyConfig& c) { c.lane_spacing_m = 0; })), core::InputError);
+  EXPECT_THROW(LawnmowerSurvey(truth, with([](SurveyConfig& c) { c.min_range_m = 30; })), core::InputError);
+  EXPECT_THROW(LawnmowerSurvey(truth, with([](SurveyConfig& c) { c.bin_size_m = -1; })), core::InputError);
+  EXPECT_THROW(LawnmowerSurvey(truth, with([](SurveyConfig& c) { c.noise_fraction = -1; })), core::InputError);
 }
 
 // Found by the command-line fuzzer (vecchia_convergence --bin 1.8e19 crashed):
@@ -169,7 +169,7 @@ TEST(LawnmowerSurvey, TurnsBeyondTheSurveyAreAnErrorNotTheWholeSurvey) {
   try {
     last_turn(14, 13, "b");
     FAIL() << "14 of 13 legs was accepted";
-  } catch (const io::InputError& e) {
+  } catch (const core::InputError& e) {
     EXPECT_STREQ(e.what(), "--turns: 14: at most 13, the legs of the survey over scenario b (0 = the whole survey)");
   }
 }

@@ -81,8 +81,8 @@ TEST(VesselModel, FroudeScaling) {
   EXPECT_NEAR(b.thrust_max_N / a.thrust_max_N, 64.0, 1e-9);
   EXPECT_NEAR(a.rudder_rate_rad_s / b.rudder_rate_rad_s, 2.0, 1e-12);
   EXPECT_NEAR(minimum_turning_radius(b) / minimum_turning_radius(a), 4.0, 1e-3);
-  EXPECT_THROW(default_vessel(0.0), io::InputError);
-  EXPECT_THROW(default_vessel(std::nan("")), io::InputError);
+  EXPECT_THROW(default_vessel(0.0), core::InputError);
+  EXPECT_THROW(default_vessel(std::nan("")), core::InputError);
 }
 
 TEST(VesselModel, NoInputDissipatesEnergy) {
@@ -333,14 +333,14 @@ TEST(Follow, TimeLimitEndsTheRun) {
 
 TEST(Follow, BadInputIsAnError) {
   const VesselModel m = default_vessel();
-  EXPECT_THROW(follow_path(m, {}), io::InputError);
-  EXPECT_THROW(follow_path(m, {{1, 1}}), io::InputError);
-  EXPECT_THROW(follow_path(m, {{1, 1}, {1, 1}}), io::InputError);  // one distinct point
-  EXPECT_THROW(follow_path(m, {{0, 0}, {std::nan(""), 1}}), io::InputError);
-  EXPECT_THROW(follow_path(m, {{0, 0}, {10, 0}}, std::nan("")), io::InputError);
+  EXPECT_THROW(follow_path(m, {}), core::InputError);
+  EXPECT_THROW(follow_path(m, {{1, 1}}), core::InputError);
+  EXPECT_THROW(follow_path(m, {{1, 1}, {1, 1}}), core::InputError);  // one distinct point
+  EXPECT_THROW(follow_path(m, {{0, 0}, {std::nan(""), 1}}), core::InputError);
+  EXPECT_THROW(follow_path(m, {{0, 0}, {10, 0}}, std::nan("")), core::InputError);
   FollowOptions opt;
   opt.dt_s = 0.1;  // above the 0.05 s bound
-  EXPECT_THROW(follow_path(m, {{0, 0}, {10, 0}}, opt), io::InputError);
+  EXPECT_THROW(follow_path(m, {{0, 0}, {10, 0}}, opt), core::InputError);
 }
 
 TEST(Follow, ActuatorLimitsRespected) {

@@ -21,8 +21,8 @@ namespace {
 struct KeyHash {
   std::uint64_t a = 0xcbf29ce484222325ull, b = 0x84222325cbf29ce4ull;
   void add(const void* data, std::size_t bytes) {
-    a = io::fnv1a64(data, bytes, a);
-    b = io::fnv1a64(data, bytes, b ^ 0x9E3779B97F4A7C15ull);
+    a = core::fnv1a64(data, bytes, a);
+    b = core::fnv1a64(data, bytes, b ^ 0x9E3779B97F4A7C15ull);
   }
   void add(const std::string& s) {
     const std::size_t size = s.size();
@@ -54,7 +54,7 @@ Eigen::VectorXd vector_from(const std::string& text, const std::string& where, c
   while (in >> word) {
     char* end = nullptr;
     const double x = std::strtod(word.c_str(), &end);
-    if (end == word.c_str() || *end) throw io::InputError(where, field, "hex floating-point numbers");
+    if (end == word.c_str() || *end) throw core::InputError(where, field, "hex floating-point numbers");
     v.push_back(x);
   }
   return Eigen::Map<const Eigen::VectorXd>(v.data(), static_cast<Eigen::Index>(v.size()));
@@ -101,7 +101,7 @@ std::string refit_key(const Regression& model, const Eigen::MatrixXd& X, const E
   h.add(std::string(kVectorBuild));
   h.add_matrix(X);
   h.add_matrix(y);
-  return io::hex64(io::splitmix64(h.a)) + io::hex64(io::splitmix64(h.b));
+  return core::hex64(core::splitmix64(h.a)) + core::hex64(core::splitmix64(h.b));
 }
 
 std::string fit_to_text(const FitResult& f) {
@@ -120,19 +120,19 @@ FitResult fit_from_text(const std::string& text, const std::string& where) {
   std::set<std::string> seen;
   const auto scalar = [&](const std::string& value, const std::string& field) {
     const Eigen::VectorXd v = vector_from(value, where, field);
-    if (v.size() != 1) throw io::InputError(where, field, "one number");
+    if (v.size() != 1) throw core::InputError(where, field, "one number");
     return v[0];
   };
   const auto count = [&](const std::string& value, const std::string& field) {
     char* end = nullptr;
     const long c = std::strtol(value.c_str(), &end, 10);
-    if (value.empty() || *end || c < 0 || c > 1000000000L) throw io::InputError(where, field, "a whole number >= 0");
+    if (value.empty() || *end || c < 0 || c > 1000000000L) throw core::InputError(where, field, "a whole number >= 0");
     return static_cast<int>(c);
   };
   while (std::getline(in, line)) {
     const auto space = line.find(' ');
     const std::string field = line.substr(0, space), value = space == std::string::npos ? "" : line.substr(space + 1);
-    if (!seen.insert(field).second) throw io::InputError(where, field, "one line of it, found two");
+    if (!seen.insert(field).second) throw core::InputError(where, field, "one line of it, found two");
     if (field == "start") f.start = vector_from(value, where, field);
     else if (field == "hyper") f.hyper = vector_from(value, where, field);
     else if (field == "lower") f.lower = vector_from(value, where, field);
@@ -143,13 +143,13 @@ FitResult fit_from_text(const std::string& text, const std::string& where) {
     else if (field == "failed_evaluations") f.failed_evaluations = count(value, field);
     else if (field == "stop") f.stop = value;
     else
-      throw io::InputError(where, field.empty() ? "line" : field,
+      throw core::InputError(where, field.empty() ? "line" : field,
                            "one of start, hyper, lower, upper, start_nlml, nlml, evaluations, failed_evaluations, stop");
   }
-  if (seen.size() != 9) throw io::InputError(where, "fit", "the 9 fields of a remembered fit");
+  if (seen.size() != 9) throw core::InputError(where, "fit", "the 9 fields of a remembered fit");
   const Eigen::Index h = f.start.size();
   if (h == 0 || f.hyper.size() != h || f.lower.size() != h || f.upper.size() != h)
-    throw io::InputError(where, "hyper", "start, hyper, lower and upper of one length");
+    throw core::InputError(where, "hyper", "start, hyper, lower and upper of one length");
   return f;
 }
 

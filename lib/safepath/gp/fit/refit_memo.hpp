@@ -28,11 +28,11 @@ std::string refit_key(const Regression& model, const Eigen::MatrixXd& X, const E
                       const FitOptions& options);
 
 // A FitResult as text (hex floats, so exact) and back; `where` names the
-// source in the io::InputError a malformed text throws.
+// source in the core::InputError a malformed text throws.
 std::string fit_to_text(const FitResult& fit);
 FitResult fit_from_text(const std::string& text, const std::string& where);
 
-// The memo: one file per fit in a folder (io::UnitStore: atomic, so several
+// The memo: one file per fit in a folder (core::UnitStore: atomic, so several
 // processes may share it).
 class RefitMemo {
  public:
@@ -43,7 +43,7 @@ class RefitMemo {
   bool remember(const std::string& key, const FitResult& fit) const;
 
  private:
-  io::UnitStore store_;
+  core::UnitStore store_;
   mutable std::atomic<bool> warned_{false};
 };
 

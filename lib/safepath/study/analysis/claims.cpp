@@ -20,7 +20,7 @@ std::string verdict_of(const Evaluation& e) {
 
 namespace {
 
-using io::fixed;
+using core::fixed;
 std::string format_p(double p) {
   if (!std::isfinite(p)) return "–";
   char buf[32];
@@ -127,7 +127,7 @@ std::string claims_preamble() {
 }
 
 std::string as_percent(double share, int decimals) {
-  return std::isfinite(share) ? io::fixed(100 * share, decimals) + " %" : "–";
+  return std::isfinite(share) ? core::fixed(100 * share, decimals) + " %" : "–";
 }
 
 void write_claims(const std::string& tables_dir, const std::string& stem, const std::vector<ClaimCheck>& claims) {
@@ -153,7 +153,7 @@ void write_claims(const std::string& tables_dir, const std::string& stem, const 
   for (const auto& c : claims)
     if (!c.margin_definition.empty()) md << "- " << c.id << ": " << c.margin_definition << "\n";
   csv.commit();
-  io::write_file_atomically(tables_dir + "/" + stem + ".md", md.str());
+  core::write_file_atomically(tables_dir + "/" + stem + ".md", md.str());
 }
 
 }  // namespace safepath::study

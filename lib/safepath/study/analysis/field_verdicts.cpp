@@ -111,7 +111,7 @@ void write_field_verdicts(const std::string& tables_dir, const std::string& stem
             format_rate(v.exception), per, mark(v.verdict_strict), mark(v.verdict_resolvable)});
   }
   csv.commit();
-  io::write_file_atomically(tables_dir + "/" + stem + ".md", md.str());
+  core::write_file_atomically(tables_dir + "/" + stem + ".md", md.str());
 }
 
 }  // namespace safepath::study

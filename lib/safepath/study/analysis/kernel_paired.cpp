@@ -18,7 +18,7 @@ namespace safepath::study {
 
 namespace {
 
-using io::fixed;
+using core::fixed;
 
 template <class T>
 void add_unique(std::vector<T>& v, const T& x) {

@@ -29,8 +29,8 @@ bool contains(const std::vector<T>& v, const T& x) {
   return std::find(v.begin(), v.end(), x) != v.end();
 }
 
-using io::fixed;
-using io::join;
+using core::fixed;
+using core::join;
 // One data set's scores (the means over seeds, or one seed's) by scenario.
 struct ByScenario {
   std::vector<std::string> order;
@@ -71,7 +71,7 @@ std::vector<RmseRecord> read_kernel_rmse(const std::string& csv_path) {
       rec.turn = std::stoi(r[ct]);
       rec.rmse = std::stod(r[cr]);
     } catch (const std::exception&) {
-      throw io::InputError(csv_path, "line " + std::to_string(i + 2), "numbers in seed, turn and rmse");
+      throw core::InputError(csv_path, "line " + std::to_string(i + 2), "numbers in seed, turn and rmse");
     }
     out.push_back(rec);
   }
@@ -440,7 +440,7 @@ void write_kernel_tables(const std::string& rmse_csv, const std::string& tables_
   }
   csv.commit();
   md << table.str();
-  io::write_file_atomically(tables_dir + "/kernel_ranking.md", md.str());
+  core::write_file_atomically(tables_dir + "/kernel_ranking.md", md.str());
 
   write_claims(tables_dir, "kernel_claims", check_kernel_claims(records));
   write_field_verdicts(tables_dir, "kernel_fields", kernel_field_outcomes(records, fields), scenario::sub_bin_families());

@@ -28,8 +28,8 @@ namespace safepath::study {
 
 namespace {
 
-using io::fixed;
-using io::join;
+using core::fixed;
+using core::join;
 template <class T>
 void add_once(std::vector<T>& v, const T& x) {
   if (std::find(v.begin(), v.end(), x) == v.end()) v.push_back(x);
@@ -103,21 +103,21 @@ std::vector<PathRow> read_path_rows(const std::string& paths_csv) {
     try {
       row.alpha = std::stod(r[ca]);
     } catch (const std::exception&) {
-      throw io::InputError(paths_csv, line + " alpha", "a number");
+      throw core::InputError(paths_csv, line + " alpha", "a number");
     }
     try {
       std::size_t used = 0;
       row.seed = std::stoull(r[cseed], &used);
       if (used != r[cseed].size() || r[cseed].front() == '-') throw std::invalid_argument("seed");
     } catch (const std::exception&) {
-      throw io::InputError(paths_csv, line + " seed", "a non-negative integer");
+      throw core::InputError(paths_csv, line + " seed", "a non-negative integer");
     }
     try {
       double* metrics[6] = {&row.length_m, &row.complexity_gp, &row.complexity_truth, &row.cost, &row.mean_c, &row.max_c};
       const std::size_t cols[6] = {cl, cg, ct, cc, cm, cx};
       for (int k = 0; k < 6; ++k) *metrics[k] = std::stod(r[cols[k]]);
     } catch (const std::exception&) {
-      throw io::InputError(paths_csv, line, "numbers (or nan) in the metric columns");
+      throw core::InputError(paths_csv, line, "numbers (or nan) in the metric columns");
     }
     out.push_back(row);
   }
@@ -660,7 +660,7 @@ void write_path_tables(const std::string& paths_csv, const std::string& data_dir
     wide.commit();
     md << "\n### α = " << alpha_label(a) << "\n\n" << table.str();
   }
-  io::write_file_atomically(tables_dir + "/paths.md", md.str());
+  core::write_file_atomically(tables_dir + "/paths.md", md.str());
 
   write_claims(tables_dir, "path_claims", check_path_claims(rows));
   write_field_verdicts(tables_dir, "path_fields", path_field_outcomes(rows, fields), scenario::sub_bin_families());

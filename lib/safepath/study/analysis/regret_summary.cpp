@@ -30,7 +30,7 @@ constexpr double kAlpha = paper::kHeadlineAlpha;
 const char* const kPlanner = paper::kAStar;
 const char* const kPhase = "planned";
 
-using io::fixed;
+using core::fixed;
 template <class T>
 void add_unique(std::vector<T>& v, const T& x) {
   if (std::find(v.begin(), v.end(), x) == v.end()) v.push_back(x);
@@ -176,10 +176,10 @@ std::vector<RegretRow> read_regret_rows(const std::string& csv) {
       row.regret = std::stod(r[cr]), row.relative_regret = std::stod(r[crel]), row.unsafe_m = std::stod(r[cu]);
       row.margin_m = std::stod(r[cm]), row.relative_regret_undilated = std::stod(r[cold]);
     } catch (const std::exception&) {
-      throw io::InputError(csv, "line " + std::to_string(i + 2), "numbers (or nan) in seed, turn and the metric columns");
+      throw core::InputError(csv, "line " + std::to_string(i + 2), "numbers (or nan) in seed, turn and the metric columns");
     }
     if (!outcome_of(row) && row.safety != "no_oracle")
-      throw io::InputError(csv, "line " + std::to_string(i + 2) + " safety '" + row.safety + "'",
+      throw core::InputError(csv, "line " + std::to_string(i + 2) + " safety '" + row.safety + "'",
                            "safe, margin, unsafe, unsolved or no_oracle");
     out.push_back(row);
   }
@@ -518,7 +518,7 @@ void write_regret_tables(const std::string& regret_csv, const std::string& data_
       md << "\n";
     }
   }
-  io::write_file_atomically(tables_dir + "/kernel_regret.md", md.str());
+  core::write_file_atomically(tables_dir + "/kernel_regret.md", md.str());
 
   // 4. The comparison page: every kernel on both scores, with seed spreads.
   struct Score {
@@ -591,7 +591,7 @@ void write_regret_tables(const std::string& regret_csv, const std::string& data_
   // Under --fields fixed a family's seeds are one field (averaged), so no
   // field is paired more than once in either mode.
   cmp << write_paired_comparison(regret_csv, rows, {kAlpha, kPlanner, kPhase}, data_dir, tables_dir, fields);
-  io::write_file_atomically(tables_dir + "/kernel_compare.md", cmp.str());
+  core::write_file_atomically(tables_dir + "/kernel_compare.md", cmp.str());
 }
 
 }  // namespace safepath::study

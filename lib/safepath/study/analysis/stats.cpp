@@ -52,12 +52,12 @@ double solve_tail(const Tail& tail, double target, bool rising) {
 
 Interval clopper_pearson(std::size_t k, std::size_t n, double confidence) {
   const std::string where = "clopper_pearson";
-  if (n == 0) throw io::InputError(where, "n = 0 trials", "at least one trial");
+  if (n == 0) throw core::InputError(where, "n = 0 trials", "at least one trial");
   if (k > n)
-    throw io::InputError(where, "k = " + std::to_string(k) + " successes of n = " + std::to_string(n),
+    throw core::InputError(where, "k = " + std::to_string(k) + " successes of n = " + std::to_string(n),
                          "k between 0 and n");
   if (!(confidence > 0.0 && confidence < 1.0))
-    throw io::InputError(where, "confidence " + io::format_number(confidence), "a level in (0, 1), e.g. 0.95");
+    throw core::InputError(where, "confidence " + io::format_number(confidence), "a level in (0, 1), e.g. 0.95");
   const double a = 0.5 * (1.0 - confidence);
   Interval ci;
   // P(X ≥ k | p) rises with p; the lower limit is where it reaches a.
@@ -82,7 +82,7 @@ WilcoxonResult wilcoxon_signed_rank(const std::vector<double>& differences) {
   for (std::size_t i = 0; i < differences.size(); ++i) {
     const double d = differences[i];
     if (!std::isfinite(d))
-      throw io::InputError("wilcoxon_signed_rank", "difference " + std::to_string(i + 1) + " (" + io::format_number(d) + ")",
+      throw core::InputError("wilcoxon_signed_rank", "difference " + std::to_string(i + 1) + " (" + io::format_number(d) + ")",
                            "a finite number");
     if (d == 0.0)
       ++w.zeros;

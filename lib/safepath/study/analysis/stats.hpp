@@ -27,7 +27,7 @@ struct Interval {
 // monotone in p, so the bisection cannot miss. (The same limits are the
 // a and 1 − a quantiles of Beta(k, n − k + 1) and Beta(k + 1, n − k); R's
 // binom.test gives them so.) Costs O(n) per bisection step.
-// Throws io::InputError for n = 0, k > n, or a confidence outside (0, 1).
+// Throws core::InputError for n = 0, k > n, or a confidence outside (0, 1).
 Interval clopper_pearson(std::size_t k, std::size_t n, double confidence = 0.95);
 
 // The Wilcoxon signed-rank test of "the differences are symmetric about 0"
@@ -51,7 +51,7 @@ Interval clopper_pearson(std::size_t k, std::size_t n, double confidence = 0.95)
 //   and a continuity correction of 1/2 towards the mean (as R's
 //   wilcox.test(correct = TRUE)).
 // - n = 0 (no differences, or all zero): p = 1, W± = 0, z and r NaN.
-// Throws io::InputError naming the first difference that is NaN or infinite.
+// Throws core::InputError naming the first difference that is NaN or infinite.
 inline constexpr std::size_t kWilcoxonExactMax = 50;
 
 struct WilcoxonResult {

@@ -27,7 +27,7 @@ double number(const std::string& text, const io::TextTable& t, std::size_t line,
   char* end = nullptr;
   const double v = std::strtod(text.c_str(), &end);
   if (text.empty() || end != text.c_str() + text.size())
-    throw io::InputError(t.source, std::string("line ") + std::to_string(line + 2) + ", column " + column,
+    throw core::InputError(t.source, std::string("line ") + std::to_string(line + 2) + ", column " + column,
                          "a number, found '" + text + "'");
   return v;
 }
@@ -62,7 +62,7 @@ Outcome outcome_of(const std::vector<SurveyRow>& rows, bool stops, const StopRea
 
 // k of n as a whole percentage ("–" for none), computed as 100·k/n: not as_percent(k/n), whose
 // rounding can differ at a half.
-std::string percent_of(std::size_t k, std::size_t n) { return n ? io::fixed(100.0 * k / n, 0) + " %" : "–"; }
+std::string percent_of(std::size_t k, std::size_t n) { return n ? core::fixed(100.0 * k / n, 0) + " %" : "–"; }
 
 double quantile(std::vector<double> v, double q) {
   if (v.empty()) return kNaN;
@@ -203,7 +203,7 @@ void write_survey_tables(const std::string& out_dir, const std::string& tables_d
   md << "Stopping rule (headline): the plan's posterior probability of entering an obstacle within the dilation "
         "radius below ε and its relative cost spread below δ ("
      << rule_text(headline) << "). A *good* plan is safe on the truth and within "
-     << io::fixed(100 * kRegretGoal, 0) << " % of the oracle's cost. Distances are shares of the full lawnmower's survey "
+     << core::fixed(100 * kRegretGoal, 0) << " % of the oracle's cost. Distances are shares of the full lawnmower's survey "
      << "distance on the same field (its legs and transits). " << s.fields.size() << " fields.\n\n";
 
   // 1. Where each strategy stops.
@@ -213,7 +213,7 @@ void write_survey_tables(const std::string& out_dir, const std::string& tables_d
         "`lawnmower_stop` flies its legs under the rule.\n\n";
   MarkdownTable stops({"kernel", "strategy", "fields", "stopped", "distance at stop: median [quartiles]", "good", "safe",
                        "unsafe", "margin", "no plan", "median regret of safe plans",
-                       "good within " + io::fixed(100 * kDistanceGoal, 0) + " %"});
+                       "good within " + core::fixed(100 * kDistanceGoal, 0) + " %"});
   io::CsvWriter fields_csv(tables_dir + "/survey_fields.csv",
                            {"kernel", "strategy", "scenario", "field", "stopped", "legs", "fraction_of_lawnmower",
                             "safety", "relative_regret", "unsafe_m", "good", "meets_goal"});
@@ -249,11 +249,11 @@ void write_survey_tables(const std::string& out_dir, const std::string& tables_d
 
   // 2. The goal, over every field and over the fields where it can be met.
   const std::vector<std::string> sub_bin = scenario::sub_bin_families();
-  md << "\n### The goal: a good plan within " << io::fixed(100 * kDistanceGoal, 0) << " % of the lawnmower's distance on "
-     << io::fixed(100 * kFieldGoal, 0) << " % of fields\n\n"
+  md << "\n### The goal: a good plan within " << core::fixed(100 * kDistanceGoal, 0) << " % of the lawnmower's distance on "
+     << core::fixed(100 * kFieldGoal, 0) << " % of fields\n\n"
      << "Over every field; over the fields where the full lawnmower's own final plan is good (what a survey of the "
         "whole field achieves with this GP: the rest fail for the model, not the survey); and without the families "
-        "whose features are smaller than the bins (" << io::join(sub_bin) << ").\n\n";
+        "whose features are smaller than the bins (" << core::join(sub_bin) << ").\n\n";
   MarkdownTable goals({"kernel", "strategy", "every field (95 % interval)", "goal met?",
                        "where the full lawnmower's plan is good", "without the sub-bin families"});
   for (const auto& k : s.kernels)
@@ -312,7 +312,7 @@ void write_survey_tables(const std::string& out_dir, const std::string& tables_d
       }
       if (!n) continue;
       paired.row({k, pr.strategy, pr.against, std::to_string(n), std::to_string(better), std::to_string(equal),
-                  std::to_string(worse), better + worse ? io::fixed(sign_test_p(better, better + worse), 4) : std::string("–")});
+                  std::to_string(worse), better + worse ? core::fixed(sign_test_p(better, better + worse), 4) : std::string("–")});
     }
   md << paired.str();
 
@@ -375,7 +375,7 @@ void write_survey_tables(const std::string& out_dir, const std::string& tables_d
     }
   }
   md << per_scenario.str();
-  io::write_file_atomically(tables_dir + "/survey_study.md", md.str());
+  core::write_file_atomically(tables_dir + "/survey_study.md", md.str());
   // What the study cost, from the units' own timing (the same whatever a rerun reused): apart
   // from survey_study.md, which stays byte-identical per seed.
   const std::string timing_csv = out_dir + "/survey_study_timing.csv";
@@ -389,12 +389,12 @@ void write_survey_tables(const std::string& out_dir, const std::string& tables_d
       by_strategy[t.rows[i][c_strategy]] += v, total += v;
     }
     std::ostringstream cost;
-    cost << "Computation: the legs' GP updates, plans and posteriors took " << io::fixed(total / 60, 1)
+    cost << "Computation: the legs' GP updates, plans and posteriors took " << core::fixed(total / 60, 1)
        << " min of one core in all (";
     bool first = true;
-    for (const auto& [st, v] : by_strategy) cost << (first ? "" : ", ") << st << " " << io::fixed(v / 60, 1) << " min", first = false;
+    for (const auto& [st, v] : by_strategy) cost << (first ? "" : ", ") << st << " " << core::fixed(v / 60, 1) << " min", first = false;
     cost << "; `survey_study_timing.csv`), the strategies' choices of legs not counted.\n";
-    io::write_file_atomically(tables_dir + "/survey_study_cost.md", cost.str());
+    core::write_file_atomically(tables_dir + "/survey_study_cost.md", cost.str());
   }
 
 

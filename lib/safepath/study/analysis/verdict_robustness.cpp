@@ -22,12 +22,12 @@ void check_rows(const std::vector<ReadingVerdict>& rows, const std::string& wher
   std::set<std::string> done;
   for (std::size_t i = 0; i < rows.size();) {
     const std::string& id = rows[i].claim;
-    if (id.empty()) throw io::InputError(where, "row " + std::to_string(i + 1), "a claim id");
-    if (!done.insert(id).second) throw io::InputError(where, "claim " + id, "its readings in one run of rows");
+    if (id.empty()) throw core::InputError(where, "row " + std::to_string(i + 1), "a claim id");
+    if (!done.insert(id).second) throw core::InputError(where, "claim " + id, "its readings in one run of rows");
     std::size_t headlines = 0;
     for (; i < rows.size() && rows[i].claim == id; ++i) headlines += rows[i].headline;
     if (headlines != 1)
-      throw io::InputError(where, "claim " + id, "exactly one headline reading, found " + std::to_string(headlines));
+      throw core::InputError(where, "claim " + id, "exactly one headline reading, found " + std::to_string(headlines));
   }
 }
 
@@ -61,7 +61,7 @@ std::vector<ReadingVerdict> read_robustness(const std::string& csv_path) {
   for (std::size_t i = 0; i < t.rows.size(); ++i) {
     const auto& r = t.rows[i];
     if (r[at[2]] != "0" && r[at[2]] != "1")
-      throw io::InputError(csv_path, "line " + std::to_string(i + 2) + " headline", "0 or 1");
+      throw core::InputError(csv_path, "line " + std::to_string(i + 2) + " headline", "0 or 1");
     rows.push_back({r[at[0]], r[at[1]], r[at[2]] == "1", r[at[3]], r[at[4]]});
   }
   check_rows(rows, csv_path);

@@ -80,7 +80,7 @@ struct Cursor {
   std::string where() const { return "row " + std::to_string(row + 1); }
   const std::string& cell(std::size_t col) const { return table.rows[row][col]; }
   [[noreturn]] void fail(const std::string& field, const std::string& expected) const {
-    throw io::InputError(table.source, where() + " " + field, expected);
+    throw core::InputError(table.source, where() + " " + field, expected);
   }
   // A numeric cell as the log carries it: the CSV text itself (exact), or
   // empty for nan/inf, which OMPL's script stores as NULL.
@@ -285,9 +285,9 @@ std::vector<OmplBenchmarkLog> ompl_benchmark_logs(const io::TextTable& paths, co
       for (const auto& r : p.runs) {
         const std::string who = "(" + Builder::describe(e.scenario, p.name, e.alpha, r.seed) + ")";
         if (!r.planned || !r.executed)
-          throw io::InputError(paths.source, who, std::string("a planned and an executed row, found no ") +
+          throw core::InputError(paths.source, who, std::string("a planned and an executed row, found no ") +
                                                       (r.planned ? "executed" : "planned") + " row");
-        if (!r.timed) throw io::InputError(timing.source, who, "a timing row for every run of paths.csv");
+        if (!r.timed) throw core::InputError(timing.source, who, "a timing row for every run of paths.csv");
       }
     logs.push_back({b.name(i), log_text(e, b.name(i), follow_statuses)});
   }
@@ -301,7 +301,7 @@ std::vector<std::string> write_ompl_benchmark_logs(const std::string& paths_csv,
   std::vector<std::string> written;
   for (const auto& log : logs) {
     written.push_back(out_dir + "/" + log.experiment + ".log");
-    io::write_file_atomically(written.back(), log.text);
+    core::write_file_atomically(written.back(), log.text);
   }
   // A log of an experiment the rows no longer have would reach the database.
   std::error_code ec;

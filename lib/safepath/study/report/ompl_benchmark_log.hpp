@@ -36,7 +36,7 @@ struct OmplBenchmarkLog {
   std::string text;
 };
 
-// The logs in order of first appearance in `paths`. Throws io::InputError
+// The logs in order of first appearance in `paths`. Throws core::InputError
 // naming the table's file, the row and the field on malformed rows.
 std::vector<OmplBenchmarkLog> ompl_benchmark_logs(const io::TextTable& paths, const io::TextTable& timing);
 

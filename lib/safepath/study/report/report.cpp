@@ -56,7 +56,7 @@ class Report {
 
   bool exists(const std::string& rel) const { return fs::exists(dir_ + "/" + rel); }
   std::string path(const std::string& rel) const { return dir_ + "/" + rel; }
-  void write() { io::write_file_atomically(dir_ + "/REPORT.md", md_.str()); }
+  void write() { core::write_file_atomically(dir_ + "/REPORT.md", md_.str()); }
   std::ostringstream& raw() { return md_; }
 
  private:

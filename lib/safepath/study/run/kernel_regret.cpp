@@ -48,10 +48,10 @@ std::vector<int> regret_checkpoints(const std::vector<int>& turns, int last_turn
   for (std::size_t i = 0; i < turns.size(); ++i) {
     const int t = turns[i];
     if (t < 1 || t > last_turn)
-      throw io::InputError(flag, "turn " + std::to_string(t),
+      throw core::InputError(flag, "turn " + std::to_string(t),
                            "a survey turn in 1.." + std::to_string(last_turn) + " (the survey's last)");
     if (i > 0 && t <= turns[i - 1])
-      throw io::InputError(flag, "turn " + std::to_string(t) + " after " + std::to_string(turns[i - 1]),
+      throw core::InputError(flag, "turn " + std::to_string(t) + " after " + std::to_string(turns[i - 1]),
                            "strictly increasing turns");
     out.push_back(t);
   }
@@ -100,7 +100,7 @@ RegretScorer::RegretScorer(const scenario::Scenario& scenario, const RegretConfi
       plan::PlanResult r;
       try {
         r = plan::plan_path(p, truth_cost_, scenario.start, scenario.goal, a, settings);
-      } catch (const io::InputError&) {
+      } catch (const core::InputError&) {
         r.status = plan::PlanStatus::NoPath;  // the truth itself blocks the start or goal: no oracle, no regret
       }
       Oracle o{p, a, r.status == plan::PlanStatus::Solved, kNaN, kNaN, kNaN};
@@ -154,7 +154,7 @@ std::string RegretScorer::rows(const std::string& prefix, const field::Field& pr
     try {
       planned = plan::plan_path(o.planner, model_cost, start, goal, o.alpha, settings);
       status = plan::to_string(planned.status);
-    } catch (const io::InputError&) {
+    } catch (const core::InputError&) {
       // The model puts the start or goal inside an obstacle: no plan at this turn.
       status = "endpoint_blocked";
     }

@@ -63,7 +63,7 @@ struct RegretConfig {
 };
 
 // The checkpoints of a survey with last_turn turns: `turns` (each in
-// [1, last_turn], strictly increasing) and last_turn. Throws io::InputError
+// [1, last_turn], strictly increasing) and last_turn. Throws core::InputError
 // naming `flag` otherwise.
 std::vector<int> regret_checkpoints(const std::vector<int>& turns, int last_turn,
                                     const std::string& flag = "--regret-turns");

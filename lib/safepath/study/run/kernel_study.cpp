@@ -31,7 +31,7 @@ namespace safepath::study {
 namespace {
 
 using Clock = std::chrono::steady_clock;
-using io::seconds_since;
+using core::seconds_since;
 
 const char* kRmseHeader = "scenario,kernel,seed,turn,n_obs,refit,rmse,nlml,hyperparameters";
 const char* kTimingHeader = "scenario,kernel,seed,turn,fit_s,predict_s,fit_evaluations";
@@ -51,7 +51,7 @@ std::string hyper_text(const std::vector<std::string>& names, const Eigen::Vecto
 }
 
 // One scenario × kernel × seed: the whole survey, a row per recorded turn.
-void run_unit(const Unit& u, const KernelStudyConfig& cfg, const io::UnitStore& store, io::Progress& progress,
+void run_unit(const Unit& u, const KernelStudyConfig& cfg, const core::UnitStore& store, core::Progress& progress,
               const std::shared_ptr<const gp::RefitMemo>& refits) {
   const field::Field& truth = u.scenario->truth;
   gp::GpModelOptions options;
@@ -104,7 +104,7 @@ void run_unit(const Unit& u, const KernelStudyConfig& cfg, const io::UnitStore& 
     try {
       update = model.update(t, obs.X, obs.y);
     } catch (const std::exception& e) {
-      throw io::InputError(where, "turn " + std::to_string(t), std::string("a GP that can be fitted (") + e.what() + ")");
+      throw core::InputError(where, "turn " + std::to_string(t), std::string("a GP that can be fitted (") + e.what() + ")");
     }
     if (!record && !snap && !check) continue;
     const auto t0 = Clock::now();
@@ -181,7 +181,7 @@ FrameMap frame_map(InputFrame frame, const field::Field& f) {
 InputFrame parse_input_frame(const std::string& text, const std::string& flag) {
   if (text == "raw") return InputFrame::Raw;
   if (text == "centred") return InputFrame::Centred;
-  throw io::InputError(flag, "'" + text + "'", "raw or centred");
+  throw core::InputError(flag, "'" + text + "'", "raw or centred");
 }
 
 double parse_refit_box(const std::string& text, const std::string& flag) {
@@ -191,7 +191,7 @@ double parse_refit_box(const std::string& text, const std::string& flag) {
   errno = 0;
   const double v = std::strtod(begin, &end);
   if (text.empty() || end != begin + text.size() || errno != 0 || !std::isfinite(v) || !(v > 1.0))
-    throw io::InputError(flag, "'" + text + "'", "a factor > 1 (new in [old/f, f*old]; 3 = the paper's) or none");
+    throw core::InputError(flag, "'" + text + "'", "a factor > 1 (new in [old/f, f*old]; 3 = the paper's) or none");
   return v;
 }
 
@@ -214,9 +214,9 @@ struct StudyUnits {
 // become CSV cells and file names. Bad specs fail before any work.
 KernelStudyConfig with_kernel_names(const KernelStudyConfig& config, std::vector<gp::KernelInfo>& kernels) {
   KernelStudyConfig cfg = config;
-  if (cfg.kernels.empty()) throw io::InputError("--kernels", "kernel list", "at least one kernel");
-  if (cfg.seeds.empty()) throw io::InputError("--seeds", "seed list", "at least one seed");
-  if (cfg.scenarios.empty()) throw io::InputError("--scenarios", "scenario list", "at least one scenario");
+  if (cfg.kernels.empty()) throw core::InputError("--kernels", "kernel list", "at least one kernel");
+  if (cfg.seeds.empty()) throw core::InputError("--seeds", "seed list", "at least one seed");
+  if (cfg.scenarios.empty()) throw core::InputError("--scenarios", "scenario list", "at least one scenario");
   for (auto& k : cfg.kernels) {
     kernels.push_back(gp::kernel_info(k, "--kernels"));
     k = kernels.back().name;
@@ -232,7 +232,7 @@ StudyUnits prepare(const KernelStudyConfig& cfg) {
   // process would otherwise read every grid in every process); the others stay
   // empty and their units are never run or assembled here.
   const std::size_t per_scenario = cfg.kernels.size() * cfg.seeds.size();
-  io::check_shard_count(cfg.sweep, cfg.scenarios.size() * per_scenario);
+  core::check_shard_count(cfg.sweep, cfg.scenarios.size() * per_scenario);
   std::size_t first_loaded = cfg.scenarios.size();
   prepared.fields = load_study_fields(cfg.scenarios, cfg.seeds, cfg.scenario_dir, [&](std::size_t si) {
     bool needed = !cfg.sweep.sharded();
@@ -250,7 +250,7 @@ StudyUnits prepare(const KernelStudyConfig& cfg) {
         const int last = survey::last_turn(
             cfg.turns, survey::LawnmowerSurvey(by_seed.front().truth, cfg.survey).num_legs(), by_seed.front().id);
         if (cfg.snapshot_turn_given && cfg.snapshot_turn > last)
-          throw io::InputError("--snapshot-turn", std::to_string(cfg.snapshot_turn),
+          throw core::InputError("--snapshot-turn", std::to_string(cfg.snapshot_turn),
                                "at most " + std::to_string(last) + ", the run's last turn over scenario " +
                                    by_seed.front().id);
       }
@@ -299,8 +299,8 @@ int run_kernel_study(const KernelStudyConfig& config) {
   const KernelStudyConfig cfg = with_kernel_names(config, kernels);
   const StudyUnits prepared = prepare(cfg);
   const std::vector<Unit>& units = prepared.units;
-  const io::UnitStore store(cfg.out_dir + "/units/kernel_rmse", settings_key(cfg));
-  if (cfg.sweep.merge_only) io::require_units(store, unit_files(cfg, units));
+  const core::UnitStore store(cfg.out_dir + "/units/kernel_rmse", settings_key(cfg));
+  if (cfg.sweep.merge_only) core::require_units(store, unit_files(cfg, units));
 
   // Units in parallel; each GP then gets its share of the cores.
   gp::share_cores(cfg.jobs, cfg.gp_threads);
@@ -312,11 +312,11 @@ int run_kernel_study(const KernelStudyConfig& config) {
   for (std::size_t i = 0; i < units.size(); ++i)
     if (cfg.sweep.runs(static_cast<int>(i))) mine.push_back(&units[i]);
   const auto unit = [&](int i) -> const Unit& { return *mine[static_cast<std::size_t>(i)]; };
-  const int computed = io::run_units(
+  const int computed = core::run_units(
       {"kernel_rmse", static_cast<int>(mine.size()), cfg.jobs,
        [&](int i) { return unit(i).scenario->id + "/" + unit(i).kernel + "/seed " + std::to_string(unit(i).seed); },
        [&](int i) { return store.done(unit(i).key); },
-       [&](int i, io::Progress& progress) { run_unit(unit(i), cfg, store, progress, refits); }});
+       [&](int i, core::Progress& progress) { run_unit(unit(i), cfg, store, progress, refits); }});
   gp::set_threads(0);
   if (!cfg.sweep.assembles()) return computed;
 

@@ -35,7 +35,7 @@ struct FrameMap {
 FrameMap frame_map(InputFrame frame, const field::Field& f);
 
 // The flags' texts: "raw"/"centred" and a box factor > 1 or "none" (0).
-// Anything else: io::InputError naming `flag`, the value and what was expected.
+// Anything else: core::InputError naming `flag`, the value and what was expected.
 InputFrame parse_input_frame(const std::string& text, const std::string& flag);
 double parse_refit_box(const std::string& text, const std::string& flag);
 
@@ -80,7 +80,7 @@ struct KernelStudyConfig {
   // sweep fixes it for every unit.
   int gp_threads = 0;
   bool verbose = false;  // a progress line per turn, not only per unit
-  io::Sweep sweep;       // every unit, one shard, or a merge of saved units (core/sweep.hpp)
+  core::Sweep sweep;       // every unit, one shard, or a merge of saved units (core/sweep.hpp)
 };
 
 // Writes into out_dir: kernel_rmse.csv (one row per scenario, kernel, seed and

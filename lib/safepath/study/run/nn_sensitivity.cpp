@@ -58,13 +58,13 @@ NnSensitivityRow row_for(const std::string& name, const std::vector<RmseRecord>&
 std::vector<RmseRecord> with_nn_rows_of(const std::vector<RmseRecord>& main, const std::vector<RmseRecord>& variant,
                                         const std::string& variant_csv) {
   const std::set<RowKey> want = nn_keys(main), have = nn_keys(variant);
-  if (want.empty()) throw io::InputError("main", "kernel nn", "nn rows in the main run's kernel_rmse.csv");
+  if (want.empty()) throw core::InputError("main", "kernel nn", "nn rows in the main run's kernel_rmse.csv");
   for (const auto& k : want)
     if (!have.count(k))
-      throw io::InputError(variant_csv, describe(k), "an nn row, as the main run has (the same scenarios, seeds and turns)");
+      throw core::InputError(variant_csv, describe(k), "an nn row, as the main run has (the same scenarios, seeds and turns)");
   for (const auto& k : have)
     if (!want.count(k))
-      throw io::InputError(variant_csv, describe(k), "no nn row: the main run has none there (the same scenarios, seeds and turns)");
+      throw core::InputError(variant_csv, describe(k), "no nn row: the main run has none there (the same scenarios, seeds and turns)");
   std::vector<RmseRecord> out;
   for (const auto& r : main)
     if (r.kernel != kNn) out.push_back(r);
@@ -78,7 +78,7 @@ std::vector<NnSensitivityRow> nn_sensitivity(const std::string& main_csv, const 
   std::vector<NnSensitivityRow> rows{row_for("paper", main)};
   for (const auto& v : variants) {
     if (v.name.empty() || v.name.find_first_of(",|\n") != std::string::npos)
-      throw io::InputError(v.rmse_csv, "variant name '" + v.name + "'", "a non-empty name without ',' or '|'");
+      throw core::InputError(v.rmse_csv, "variant name '" + v.name + "'", "a non-empty name without ',' or '|'");
     rows.push_back(row_for(v.name, with_nn_rows_of(main, read_kernel_rmse(v.rmse_csv), v.rmse_csv)));
   }
   return rows;
@@ -123,7 +123,7 @@ void write_nn_sensitivity(const std::string& main_csv, const std::vector<NnVaria
   }
   csv.commit();
   md << table.str();
-  io::write_file_atomically(tables_dir + "/nn_sensitivity.md", md.str());
+  core::write_file_atomically(tables_dir + "/nn_sensitivity.md", md.str());
 }
 
 }  // namespace safepath::study

@@ -22,7 +22,7 @@ struct NnVariant {
 // main's rows with every nn row replaced by variant's nn rows. The variant
 // must hold nn rows for exactly the (scenario, seed, turn)s nn has in main
 // (the same turns, or K3 would compare means over other turns), and main
-// must hold nn; io::InputError naming `variant_csv` (or "main") otherwise.
+// must hold nn; core::InputError naming `variant_csv` (or "main") otherwise.
 std::vector<RmseRecord> with_nn_rows_of(const std::vector<RmseRecord>& main, const std::vector<RmseRecord>& variant,
                                         const std::string& variant_csv);
 

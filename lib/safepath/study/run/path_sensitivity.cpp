@@ -84,7 +84,7 @@ std::vector<SensitivitySetting> read_sensitivity(const std::string& csv) {
       key = {std::stod(t.rows[i][cl]), std::stod(t.rows[i][cr]), std::stod(t.rows[i][cd])};
       radius[key] = std::stod(t.rows[i][crho]);
     } catch (const std::exception&) {
-      throw io::InputError(csv, "line " + std::to_string(i + 2),
+      throw core::InputError(csv, "line " + std::to_string(i + 2),
                            "numbers in vessel_length_m, switch_distance_m, dilation_m and turning_radius_m");
     }
     if (!by_setting.count(key)) order.push_back(key);
@@ -211,7 +211,7 @@ void write_sensitivity_tables(const std::string& csv, const std::string& data_di
   wide.commit();
   table.commit();
   claims_csv.commit();
-  io::write_file_atomically(tables_dir + "/sensitivity.md", md.str());
+  core::write_file_atomically(tables_dir + "/sensitivity.md", md.str());
 }
 
 }  // namespace safepath::study

@@ -35,7 +35,7 @@ namespace safepath::study {
 namespace {
 
 using Clock = std::chrono::steady_clock;
-using io::seconds_since;
+using core::seconds_since;
 
 const char* kPathsHeader =
     "scenario,planner,alpha,seed,phase,length_m,complexity_gp,complexity_truth,cost,mean_c,max_c,status";
@@ -84,7 +84,7 @@ struct FieldUnit {
 // The GP prediction after the whole survey, hyperparameters re-estimated on
 // the kernel study's schedule; clamped to [0,1] (a complexity, and A*'s
 // heuristic needs c >= 0).
-void build_gp_field(const FieldUnit& u, const PathStudyConfig& cfg, const io::UnitStore& store,
+void build_gp_field(const FieldUnit& u, const PathStudyConfig& cfg, const core::UnitStore& store,
                     const std::shared_ptr<const gp::RefitMemo>& refits) {
   const field::Field& truth = u.scenario->truth;
   gp::GpModelOptions options;
@@ -137,7 +137,7 @@ std::string metrics_cells(const std::vector<field::Point>& path, const field::Fi
   return s.str();
 }
 
-void run_plan_unit(const PlanUnit& u, const PathStudyConfig& cfg, const io::UnitStore& store) {
+void run_plan_unit(const PlanUnit& u, const PathStudyConfig& cfg, const core::UnitStore& store) {
   const scenario::Scenario& sc = *u.field->scenario;
   const field::Field gp_field = field::read_asc(u.field->path);
   const plan::CostField cost = plan::cost_field(gp_field, u.dilation_m);
@@ -147,9 +147,9 @@ void run_plan_unit(const PlanUnit& u, const PathStudyConfig& cfg, const io::Unit
   try {
     planned = plan::plan_path(u.planner, cost, start, goal, u.alpha,
                         {u.vessel->turning_radius, cfg.rrt_iterations, u.field->seed});
-  } catch (const io::InputError& e) {
+  } catch (const core::InputError& e) {
     // The GP field can turn a start or goal into an obstacle: say which run.
-    throw io::InputError(where + " (" + u.field->path + ")", "planning", e.what());
+    throw core::InputError(where + " (" + u.field->path + ")", "planning", e.what());
   }
   const bool solved = planned.status == plan::PlanStatus::Solved;
   const std::string none = "nan,nan,nan,nan,nan,nan";
@@ -215,16 +215,16 @@ namespace {
 
 // Every flag checked before any work (and before a unit list is printed).
 void check_config(const PathStudyConfig& cfg) {
-  if (cfg.scenarios.empty()) throw io::InputError("--scenarios", "scenario list", "at least one scenario");
-  if (cfg.seeds.empty()) throw io::InputError("--seeds", "seed list", "at least one seed");
-  if (cfg.alphas.empty()) throw io::InputError("--alphas", "alpha list", "at least one alpha");
+  if (cfg.scenarios.empty()) throw core::InputError("--scenarios", "scenario list", "at least one scenario");
+  if (cfg.seeds.empty()) throw core::InputError("--seeds", "seed list", "at least one seed");
+  if (cfg.alphas.empty()) throw core::InputError("--alphas", "alpha list", "at least one alpha");
   for (double a : cfg.alphas) plan::check_alpha(a, "--alphas");
   plan::check_planners(cfg.planners, "--planners");
-  if (cfg.rrt_iterations == 0) throw io::InputError("--iterations", "RRT* budget", "at least 1 iteration");
+  if (cfg.rrt_iterations == 0) throw core::InputError("--iterations", "RRT* budget", "at least 1 iteration");
   const auto check_each = [](const std::vector<double>& v, const char* flag, bool zero_ok) {
     for (double x : v)
       if (!std::isfinite(x) || x < 0 || (!zero_ok && x == 0))
-        throw io::InputError(flag, "'" + io::format_number(x) + "'", zero_ok ? "metres >= 0" : "metres > 0");
+        throw core::InputError(flag, "'" + io::format_number(x) + "'", zero_ok ? "metres >= 0" : "metres > 0");
   };
   check_each({cfg.vessel_length_m}, "--vessel-length", false);
   check_each({cfg.switch_distance_m}, "--switch-distance", true);
@@ -233,10 +233,10 @@ void check_config(const PathStudyConfig& cfg) {
   check_each(cfg.sensitivity_switch_distances, "--sensitivity-switches", true);
   check_each(cfg.sensitivity_dilations, "--sensitivity-dilations", true);
   if (!cfg.sensitivity_vessel_lengths.empty() && cfg.sensitivity_switch_distances.empty())
-    throw io::InputError("--sensitivity-switches", "switch distance list", "at least one distance when hull lengths are given");
+    throw core::InputError("--sensitivity-switches", "switch distance list", "at least one distance when hull lengths are given");
   plan::check_alpha(cfg.sensitivity_alpha, "--sensitivity-alpha");
   gp::make_kernel(cfg.kernel);
-  io::check_shard_count(cfg.sweep, cfg.scenarios.size() * cfg.seeds.size());
+  core::check_shard_count(cfg.sweep, cfg.scenarios.size() * cfg.seeds.size());
 }
 
 // The fields, [scenario][seed] (study_fields.hpp); a shard loads only those of
@@ -284,7 +284,7 @@ int run_path_study(const PathStudyConfig& cfg) {
   }
   const double turning_radius = vessels.front().turning_radius;
   std::cerr << "path_study: Dubins turning radius " << turning_radius << " m (vessel turning circle + margin)\n";
-  const io::UnitStore store(cfg.out_dir + "/units/paths", settings_key(cfg, turning_radius));
+  const core::UnitStore store(cfg.out_dir + "/units/paths", settings_key(cfg, turning_radius));
   gp::share_cores(cfg.jobs, cfg.gp_threads);
 
   // Stage 1: one GP field per scenario and seed (the sweep's unit: a shard
@@ -302,11 +302,11 @@ int run_path_study(const PathStudyConfig& cfg) {
   for (std::size_t i = 0; i < fields.size(); ++i)
     if (cfg.sweep.runs(static_cast<int>(i))) my_fields.push_back(&fields[i]);
   const auto field_unit = [&](int i) -> const FieldUnit& { return *my_fields[static_cast<std::size_t>(i)]; };
-  int computed = io::run_units(
+  int computed = core::run_units(
       {"path_study GP fields", static_cast<int>(my_fields.size()), cfg.jobs,
        [&](int i) { return field_unit(i).scenario->id + "/" + cfg.kernel + "/seed " + std::to_string(field_unit(i).seed); },
        [&](int i) { return store.done(field_unit(i).key); },
-       [&](int i, io::Progress&) { build_gp_field(field_unit(i), cfg, store, refits); }});
+       [&](int i, core::Progress&) { build_gp_field(field_unit(i), cfg, store, refits); }});
   gp::set_threads(0);
 
   // Stage 2: every planner and alpha on every field, then the vessel; then
@@ -341,12 +341,12 @@ int run_path_study(const PathStudyConfig& cfg) {
     if (!u.sensitivity_switches.empty()) sensitivity_keys.push_back(sensitivity_key(u));
     every_file.push_back(u.key);
   }
-  if (cfg.sweep.merge_only) io::require_units(store, every_file);
+  if (cfg.sweep.merge_only) core::require_units(store, every_file);
   std::vector<const PlanUnit*> mine;  // the plans on this process's fields
   for (const auto& u : units)
     if (cfg.sweep.runs(static_cast<int>(u.field - fields.data()))) mine.push_back(&u);
   const auto plan_unit = [&](int i) -> const PlanUnit& { return *mine[static_cast<std::size_t>(i)]; };
-  computed += io::run_units({"path_study plans", static_cast<int>(mine.size()), cfg.jobs,
+  computed += core::run_units({"path_study plans", static_cast<int>(mine.size()), cfg.jobs,
                              [&](int i) {
                                const PlanUnit& u = plan_unit(i);
                                std::string what = u.field->scenario->id + "/" + u.planner + "/alpha " +
@@ -357,7 +357,7 @@ int run_path_study(const PathStudyConfig& cfg) {
                                return what;
                              },
                              [&](int i) { return store.done(plan_unit(i).key); },
-                             [&](int i, io::Progress&) { run_plan_unit(plan_unit(i), cfg, store); }});
+                             [&](int i, core::Progress&) { run_plan_unit(plan_unit(i), cfg, store); }});
 
   if (!cfg.sweep.assembles()) return computed;
   store.assemble(cfg.out_dir + "/paths.csv", kPathsHeader, keys);

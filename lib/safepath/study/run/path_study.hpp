@@ -44,7 +44,7 @@ struct PathStudyConfig {
   std::string out_dir = "reports/data";
   int jobs = 1;
   int gp_threads = 0;  // OpenBLAS threads per unit (0 = cores / jobs); see KernelStudyConfig
-  io::Sweep sweep;     // every unit, one shard, or a merge of saved units (core/sweep.hpp)
+  core::Sweep sweep;     // every unit, one shard, or a merge of saved units (core/sweep.hpp)
 };
 
 // Writes into out_dir: paths.csv (docs/design.md §4.6 columns, one row per planned and

@@ -47,13 +47,13 @@ void check_config(const SurveyStudyConfig& c) {
   for (const auto& k : c.kernels) gp::kernel_info(k, "--kernels");
   online::check_rule(c.rule);
   if (!(c.budget_fraction > 0 && c.budget_fraction <= 1))
-    throw io::InputError("--budget-fraction", io::format_number(c.budget_fraction),
+    throw core::InputError("--budget-fraction", io::format_number(c.budget_fraction),
                          "a share of the full lawnmower's distance in (0, 1]");
-  if (c.draws < 2) throw io::InputError("--draws", std::to_string(c.draws), "a whole number >= 2");
+  if (c.draws < 2) throw core::InputError("--draws", std::to_string(c.draws), "a whole number >= 2");
 }
 
 // The unit's rows: one per leg, and its track.
-void run_unit(const Unit& u, const SurveyStudyConfig& cfg, const io::UnitStore& store) {
+void run_unit(const Unit& u, const SurveyStudyConfig& cfg, const core::UnitStore& store) {
   const scenario::Scenario& s = *u.field;
   const plan::Pose start = s.start, goal = s.goal;
   online::OnlineOptions o;
@@ -72,7 +72,7 @@ void run_unit(const Unit& u, const SurveyStudyConfig& cfg, const io::UnitStore& 
   try {
     const plan::PlanResult r = plan::plan_astar(truth_cost, start, goal, astar);
     if (r.status == plan::PlanStatus::Solved) oracle = plan::astar_path_cost(truth_cost, r.path, astar);
-  } catch (const io::InputError&) {
+  } catch (const core::InputError&) {
     // the truth blocks the start or goal: no oracle, no regret
   }
   const std::string prefix = s.id + "," + scenario::field_label(s.id, u.seed, cfg.fields) + "," +
@@ -183,8 +183,8 @@ int run_survey_study(const SurveyStudyConfig& cfg) {
   const auto fields = load_study_fields(cfg.scenarios, cfg.seeds, cfg.scenario_dir, [](std::size_t) { return true; },
                                         cfg.fields);
   const std::vector<Unit> units = study_units(cfg, fields);
-  io::check_shard_count(cfg.sweep, units.size());
-  const io::UnitStore store(cfg.out_dir + "/units/survey", settings_key(cfg));
+  core::check_shard_count(cfg.sweep, units.size());
+  const core::UnitStore store(cfg.out_dir + "/units/survey", settings_key(cfg));
   gp::share_cores(cfg.jobs, cfg.gp_threads);
   std::vector<std::string> keys, tracks, plan_keys, timing_keys, every_file;
   for (const auto& u : units) {
@@ -192,12 +192,12 @@ int run_survey_study(const SurveyStudyConfig& cfg) {
     timing_keys.push_back(u.key + "_timing");
     every_file.insert(every_file.end(), {u.key, u.key + "_track", u.key + "_plans", u.key + "_timing"});
   }
-  if (cfg.sweep.merge_only) io::require_units(store, every_file);
+  if (cfg.sweep.merge_only) core::require_units(store, every_file);
   std::vector<const Unit*> mine;
   for (std::size_t i = 0; i < units.size(); ++i)
     if (cfg.sweep.runs(static_cast<int>(i))) mine.push_back(&units[i]);
   const auto unit = [&](int i) -> const Unit& { return *mine[static_cast<std::size_t>(i)]; };
-  const int computed = io::run_units(
+  const int computed = core::run_units(
       {"survey_study", static_cast<int>(mine.size()), cfg.jobs,
        [&](int i) {
          return scenario::field_label(unit(i).field->id, unit(i).seed, cfg.fields) + "/" + unit(i).kernel + "/" +
@@ -208,7 +208,7 @@ int run_survey_study(const SurveyStudyConfig& cfg) {
          return store.done(key) && store.done(key + "_track") && store.done(key + "_plans") &&
                 store.done(key + "_timing");
        },
-       [&](int i, io::Progress&) { run_unit(unit(i), cfg, store); }});
+       [&](int i, core::Progress&) { run_unit(unit(i), cfg, store); }});
   gp::set_threads(0);
   if (!cfg.sweep.assembles()) return computed;
   store.assemble(cfg.out_dir + "/survey_study.csv", survey_study_header(), keys);

@@ -39,7 +39,7 @@ struct SurveyStudyConfig {
   std::string out_dir = "reports/data";
   int jobs = 1;
   int gp_threads = 0;  // OpenBLAS threads per unit (0: cores / jobs)
-  io::Sweep sweep;     // every unit, one shard, or a merge of saved units (core/sweep.hpp)
+  core::Sweep sweep;     // every unit, one shard, or a merge of saved units (core/sweep.hpp)
 };
 
 // The CSV header of survey_study.csv's rows (one per unit and leg).

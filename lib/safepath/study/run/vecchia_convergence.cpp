@@ -96,7 +96,7 @@ void write_convergence(const std::vector<ConvergenceRow>& rows, const std::strin
               fixed("%+.2f %%", 100 * r.rmse_rel_diff), cost, ""});
   }
   csv.commit();
-  io::write_file_atomically(md_path, md.str());
+  core::write_file_atomically(md_path, md.str());
 }
 
 }  // namespace safepath::study
