@@ -3,6 +3,7 @@
 #include <cmath>
 #include <cstdio>
 #include <sstream>
+#include <stdexcept>
 
 #include "safepath/core/error.hpp"
 
@@ -141,6 +142,83 @@ TextTable parse_text_csv(const std::string& text, const std::string& path) {
   }
   if (table.columns.empty()) throw InputError(path, "header", "a header line");
   return table;
+}
+
+CsvSchema::CsvSchema(std::string file, std::vector<std::string> columns)
+    : file_(std::move(file)), columns_(std::move(columns)) {
+  for (std::size_t i = 0; i < columns_.size(); ++i) {
+    if (columns_[i].empty()) throw std::logic_error(file_ + ": schema column " + std::to_string(i + 1) + " has no name");
+    for (std::size_t j = 0; j < i; ++j)
+      if (columns_[j] == columns_[i]) throw std::logic_error(file_ + ": schema names column '" + columns_[i] + "' twice");
+  }
+}
+
+const std::string& CsvSchema::column(std::size_t index) const {
+  if (index >= columns_.size())
+    throw std::logic_error(file_ + ": schema has " + std::to_string(columns_.size()) + " columns, asked for column " +
+                           std::to_string(index + 1));
+  return columns_[index];
+}
+
+std::string CsvSchema::header() const {
+  std::string s;
+  for (std::size_t i = 0; i < columns_.size(); ++i) s += (i ? "," : "") + columns_[i];
+  return s;
+}
+
+std::string CsvSchema::line(const std::vector<std::string>& cells) const {
+  if (cells.size() < columns_.size())
+    throw std::logic_error(file_ + ": row of " + std::to_string(cells.size()) + " cells has none for column '" +
+                           columns_[cells.size()] + "' (" + std::to_string(columns_.size()) + " columns)");
+  if (cells.size() > columns_.size())
+    throw std::logic_error(file_ + ": row of " + std::to_string(cells.size()) + " cells, the schema's last column is '" +
+                           columns_.back() + "' (" + std::to_string(columns_.size()) + " columns)");
+  std::string s;
+  for (std::size_t i = 0; i < cells.size(); ++i) s += (i ? "," : "") + cells[i];
+  s += '\n';
+  return s;
+}
+
+std::vector<std::size_t> schema_columns(const TextTable& table, const CsvSchema& schema) {
+  std::vector<std::size_t> at;
+  for (const auto& name : schema.columns()) {
+    std::size_t found = table.columns.size();
+    for (std::size_t i = 0; i < table.columns.size(); ++i) {
+      if (table.columns[i] != name) continue;
+      if (found != table.columns.size())
+        throw InputError(table.source, "column '" + name + "'", "once in the header, found twice");
+      found = i;
+    }
+    // The same words as TextTable::column_index, which the readers used before schemas.
+    if (found == table.columns.size()) throw InputError(table.source, "column '" + name + "'", "a header naming that column");
+    at.push_back(found);
+  }
+  return at;
+}
+
+SchemaTable::SchemaTable(TextTable table, const CsvSchema& schema)
+    : table_(std::move(table)), schema_(schema), at_(schema_columns(table_, schema_)) {}
+
+const std::string& SchemaTable::text(std::size_t row, std::size_t column) const {
+  schema_.column(column);  // a column of another schema is a bug: say so, not a wrong cell
+  return table_.rows.at(row)[at_[column]];
+}
+
+double SchemaTable::number(std::size_t row, std::size_t column) const {
+  const std::string& cell = text(row, column);
+  double v = 0;
+  if (!parse_double(cell, v))
+    throw InputError(source(), "line " + std::to_string(line(row)) + " column '" + schema_.column(column) + "'",
+                     "a number, found '" + cell + "'");
+  return v;
+}
+
+SchemaTable read_schema_csv(const std::string& path, const CsvSchema& schema) {
+  return SchemaTable(read_text_csv(path), schema);
+}
+
+SchemaTable parse_schema_csv(const std::string& text, const std::string& source, const CsvSchema& schema) {
+  return SchemaTable(parse_text_csv(text, source), schema);
 }
 
 CsvWriter::CsvWriter(std::string path, const std::vector<std::string>& header)

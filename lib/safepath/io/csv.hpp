@@ -1,8 +1,11 @@
 #pragma once
 // Plain CSV: a header line (units in column names), one row per measurement.
-// Reading is for numeric tables (training data, query points, path polylines);
-// every malformed entry is reported with file, line and column.
+// Reading is for numeric tables (training data, query points, path polylines)
+// and for the suite's own outputs against their schema (CsvSchema, the
+// columns of each study CSV declared once in study/schema/); every malformed
+// entry is reported with file, line and column.
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "safepath/core/atomic_file.hpp"
@@ -37,6 +40,64 @@ TextTable read_text_csv(const std::string& path);
 // The same from text already in memory; `source` names it in errors.
 TextTable parse_text_csv(const std::string& text, const std::string& source);
 
+// The columns of one CSV, in order: declared once and shared by the code that
+// writes the file and the code that reads it back. Each schema in
+// study/schema/ comes with an enum of its columns, in the same order, so code
+// addresses a column by a name the compiler checks.
+class CsvSchema {
+ public:
+  // `file` names the CSV the schema describes ("paths.csv"), for errors.
+  // Column names are distinct and non-empty (std::logic_error otherwise).
+  CsvSchema(std::string file, std::vector<std::string> columns);
+
+  const std::string& file() const { return file_; }
+  const std::vector<std::string>& columns() const { return columns_; }
+  std::size_t width() const { return columns_.size(); }
+  const std::string& column(std::size_t index) const;  // std::logic_error past the last
+  // The header line, without its newline.
+  std::string header() const;
+  // One row from its cells in the schema's order, newline-terminated. A row
+  // of another width is a bug of the writer: std::logic_error naming the file
+  // and the first column without a cell (or the first cell beyond the last).
+  std::string line(const std::vector<std::string>& cells) const;
+
+ private:
+  std::string file_;
+  std::vector<std::string> columns_;
+};
+
+// A CSV read against a schema. Its header names each of the schema's columns
+// once, in any order, and may have further ones (paths_sensitivity.csv, which
+// adds the settings, reads as paths.csv). Cells are addressed by the schema's
+// column index; a header without one of the schema's columns, or with one
+// twice, is an InputError naming the file and the column.
+class SchemaTable {
+ public:
+  SchemaTable(TextTable table, const CsvSchema& schema);
+
+  std::size_t size() const { return table_.rows.size(); }
+  const std::string& source() const { return table_.source; }
+  const CsvSchema& schema() const { return schema_; }
+  // The cell of data row `row` (0 = the first after the header) in the
+  // schema's column `column`.
+  const std::string& text(std::size_t row, std::size_t column) const;
+  // The same as a number (nan and inf included); InputError naming the file,
+  // the line and the column otherwise.
+  double number(std::size_t row, std::size_t column) const;
+  // The file's line of a data row, for errors (the suite's CSVs have no blank lines).
+  static std::size_t line(std::size_t row) { return row + 2; }
+
+ private:
+  TextTable table_;
+  CsvSchema schema_;
+  std::vector<std::size_t> at_;  // schema column -> the file's column
+};
+// The check SchemaTable makes, for a reader that walks a table's columns
+// itself: where each of the schema's columns is in the table, by schema index.
+std::vector<std::size_t> schema_columns(const TextTable& table, const CsvSchema& schema);
+SchemaTable read_schema_csv(const std::string& path, const CsvSchema& schema);
+SchemaTable parse_schema_csv(const std::string& text, const std::string& source, const CsvSchema& schema);
+
 // Reads a table of numbers. With Header::Auto a first line that is not all
 // numbers is the header. `expected_width` (0 = any) is checked on every row.
 NumericTable read_numeric_csv(const std::string& path, Header header = Header::Auto,
@@ -48,6 +109,7 @@ NumericTable parse_numeric_csv(const std::string& text, const std::string& sourc
 class CsvWriter {
  public:
   CsvWriter(std::string path, const std::vector<std::string>& header);
+  CsvWriter(std::string path, const CsvSchema& schema) : CsvWriter(std::move(path), schema.columns()) {}
 
   template <class... Cells>
   void row(const Cells&... cells) {
