@@ -14,6 +14,7 @@
 #include "safepath/io/csv.hpp"
 #include "safepath/study/analysis/kernel_paired.hpp"
 #include "safepath/study/run/kernel_regret.hpp"
+#include "safepath/study/schema/kernel_regret.hpp"
 #include "support/study_fixtures.hpp"
 #include "support/temp_dir.hpp"
 
@@ -109,7 +110,7 @@ std::string rmse_csv(const std::vector<RmseRecord>& rows) {
 }
 std::string regret_csv(const std::vector<RegretRow>& rows) {
   std::ostringstream s;
-  s << RegretScorer::header() << "\n";
+  s << schema::kernel_regret::schema().header() << "\n";
   for (const auto& r : rows)
     s << r.scenario << "," << r.kernel << "," << r.seed << "," << r.turn << ",0.1," << io::format_number(r.alpha)
       << "," << r.planner << "," << r.phase << "," << r.status << "," << r.safety << ",100,100,0,"

@@ -16,6 +16,7 @@
 #include "safepath/core/error.hpp"
 #include "support/plan_fixtures.hpp"
 #include "safepath/study/run/kernel_regret.hpp"
+#include "safepath/study/schema/kernel_regret.hpp"
 #include "safepath/study/analysis/regret_summary.hpp"
 #include "support/study_fixtures.hpp"
 #include "support/temp_dir.hpp"
@@ -38,7 +39,7 @@ scenario::Scenario blocked_scenario() {
 struct Parsed {
   std::vector<std::vector<std::string>> rows;
   std::size_t col(const char* name) const {
-    const std::string h = RegretScorer::header();
+    const std::string h = schema::kernel_regret::schema().header();
     std::stringstream ss(h);
     std::string c;
     for (std::size_t i = 0; std::getline(ss, c, ','); ++i)
@@ -74,7 +75,7 @@ TEST(Regret, IsZeroForEveryAlphaWhenTheModelIsTheTruth) {
     RegretConfig c = config();
     c.planners = {planner};
     const RegretScorer scorer(s, c, 3);
-    const Parsed p = parse(scorer.rows("blk,truth,3,1,0", s.truth));
+    const Parsed p = parse(scorer.rows({"blk", "truth", "3", "1", "0"}, s.truth));
     ASSERT_EQ(p.rows.size(), 2 * c.alphas.size()) << planner;
     int planned = 0;
     for (const auto& r : p.rows) {
@@ -101,7 +102,7 @@ TEST(Regret, AStarsRegretIsNeverNegativeAndOnlySafePlansHaveAFiniteOne) {
     const field::Field noise = plan::test::random_field(100, 100, noise_seed);
     for (std::size_t i = 0; i < model.size(); ++i)
       if (model.values()[i] < 0.9) model.values()[i] = 0.5 * model.values()[i] + 0.5 * noise.values()[i];
-    const Parsed p = parse(scorer.rows("blk,model,1,1,0", model));
+    const Parsed p = parse(scorer.rows({"blk", "model", "1", "1", "0"}, model));
     for (const auto& r : p.rows) {
       if (r[p.col("phase")] != "planned" || r[p.col("status")] != "solved") continue;
       const double regret = std::stod(r[p.col("regret")]);
@@ -126,7 +127,7 @@ TEST(Regret, APathThroughAnUnseenObstacleIsUnsafeNotCheaper) {
   // A model that has seen nothing: flat, so A* goes straight through the block.
   field::Field blind = s.truth;
   for (double& v : blind.values()) v = 0.1;
-  const Parsed p = parse(scorer.rows("blk,blind,1,1,0", blind));
+  const Parsed p = parse(scorer.rows({"blk", "blind", "1", "1", "0"}, blind));
   ASSERT_EQ(p.rows.size(), 2u);
   const auto& planned = p.rows[0];
   ASSERT_EQ(planned[p.col("phase")], "planned");
@@ -243,7 +244,7 @@ TEST(RegretSummary, AKernelThatFailsToPlanNeverRanksAboveOneThatPlansSafely) {
   // rate alone, "blind" would come first.
   TempDir dir;
   std::ostringstream csv;
-  csv << RegretScorer::header() << "\n";
+  csv << schema::kernel_regret::schema().header() << "\n";
   for (int turn : {6, 12, 18, 24}) {
     const bool bad = turn == 24;
     for (const char* phase : {"planned", "executed"}) {

@@ -17,6 +17,7 @@
 #include "safepath/study/analysis/verdict_robustness.hpp"
 #include "safepath/study/paper.hpp"
 #include "safepath/study/report/markdown_table.hpp"
+#include "safepath/study/schema/kernel_rmse.hpp"
 
 namespace safepath::study {
 
@@ -56,21 +57,19 @@ const KernelScore* find(const std::vector<KernelScore>& v, const std::string& ke
 }  // namespace
 
 std::vector<RmseRecord> read_kernel_rmse(const std::string& csv_path) {
-  const io::TextTable t = io::read_text_csv(csv_path);
-  const auto cs = t.column_index("scenario"), ck = t.column_index("kernel"), cseed = t.column_index("seed"),
-             ct = t.column_index("turn"), cr = t.column_index("rmse");
+  namespace col = schema::kernel_rmse;
+  const io::SchemaTable t = io::read_schema_csv(csv_path, col::schema());
   std::vector<RmseRecord> out;
-  for (std::size_t i = 0; i < t.rows.size(); ++i) {
-    const auto& r = t.rows[i];
+  for (std::size_t i = 0; i < t.size(); ++i) {
     RmseRecord rec;
-    rec.scenario = r[cs];
-    rec.kernel = r[ck];
+    rec.scenario = t.text(i, col::scenario);
+    rec.kernel = t.text(i, col::kernel);
     try {
-      rec.seed = std::stoull(r[cseed]);
-      rec.turn = std::stoi(r[ct]);
-      rec.rmse = std::stod(r[cr]);
+      rec.seed = std::stoull(t.text(i, col::seed));
+      rec.turn = std::stoi(t.text(i, col::turn));
+      rec.rmse = std::stod(t.text(i, col::rmse));
     } catch (const std::exception&) {
-      throw io::InputError(csv_path, "line " + std::to_string(i + 2), "numbers in seed, turn and rmse");
+      throw io::InputError(csv_path, "line " + std::to_string(t.line(i)), "numbers in seed, turn and rmse");
     }
     out.push_back(rec);
   }

@@ -20,6 +20,7 @@
 #include "safepath/study/paper.hpp"
 #include "safepath/study/report/markdown_table.hpp"
 #include "safepath/study/run/path_study.hpp"
+#include "safepath/study/schema/paths.hpp"
 #include "safepath/plan/planner.hpp"
 #include "safepath/study/analysis/verdict_robustness.hpp"
 #include "safepath/study/report/markdown_table.hpp"
@@ -89,33 +90,33 @@ std::map<std::uint64_t, std::vector<PathRow>> by_seed(const std::vector<PathRow>
 }  // namespace
 
 std::vector<PathRow> read_path_rows(const std::string& paths_csv) {
-  const io::TextTable t = io::read_text_csv(paths_csv);
-  const auto c = [&](const char* name) { return t.column_index(name); };
-  const auto cs = c("scenario"), cp = c("planner"), ca = c("alpha"), cseed = c("seed"), cph = c("phase"),
-             cl = c("length_m"), cg = c("complexity_gp"), ct = c("complexity_truth"), cc = c("cost"), cm = c("mean_c"),
-             cx = c("max_c"), cst = c("status");
+  namespace col = schema::paths;
+  const io::SchemaTable t = io::read_schema_csv(paths_csv, col::schema());
   std::vector<PathRow> out;
-  for (std::size_t i = 0; i < t.rows.size(); ++i) {
-    const auto& r = t.rows[i];
+  for (std::size_t i = 0; i < t.size(); ++i) {
+    const auto text = [&](col::Column c) -> const std::string& { return t.text(i, c); };
     PathRow row;
-    row.scenario = r[cs], row.planner = r[cp], row.phase = r[cph], row.status = r[cst];
-    const std::string line = "line " + std::to_string(i + 2);
+    row.scenario = text(col::scenario), row.planner = text(col::planner), row.phase = text(col::phase);
+    row.status = text(col::status);
+    const std::string line = "line " + std::to_string(t.line(i));
     try {
-      row.alpha = std::stod(r[ca]);
+      row.alpha = std::stod(text(col::alpha));
     } catch (const std::exception&) {
       throw io::InputError(paths_csv, line + " alpha", "a number");
     }
+    const std::string& seed = text(col::seed);
     try {
       std::size_t used = 0;
-      row.seed = std::stoull(r[cseed], &used);
-      if (used != r[cseed].size() || r[cseed].front() == '-') throw std::invalid_argument("seed");
+      row.seed = std::stoull(seed, &used);
+      if (used != seed.size() || seed.front() == '-') throw std::invalid_argument("seed");
     } catch (const std::exception&) {
       throw io::InputError(paths_csv, line + " seed", "a non-negative integer");
     }
     try {
       double* metrics[6] = {&row.length_m, &row.complexity_gp, &row.complexity_truth, &row.cost, &row.mean_c, &row.max_c};
-      const std::size_t cols[6] = {cl, cg, ct, cc, cm, cx};
-      for (int k = 0; k < 6; ++k) *metrics[k] = std::stod(r[cols[k]]);
+      const col::Column cols[6] = {col::length_m, col::complexity_gp, col::complexity_truth,
+                                   col::cost,     col::mean_c,        col::max_c};
+      for (int k = 0; k < 6; ++k) *metrics[k] = std::stod(text(cols[k]));
     } catch (const std::exception&) {
       throw io::InputError(paths_csv, line, "numbers (or nan) in the metric columns");
     }
@@ -613,7 +614,7 @@ void write_path_tables(const std::string& paths_csv, const std::string& data_dir
     for (const auto& p : ix.planners) series.emplace_back(p, phase);
   // The planners and their titles, for the figures' legends.
   {
-    io::CsvWriter titles(data_dir + "/planners.csv", {"planner", "title"});
+    io::CsvWriter titles(data_dir + "/planners.csv", schema::planners::schema());
     for (const auto& p : ix.planners) titles.row(p, plan::planner_title(p));
     titles.commit();
   }

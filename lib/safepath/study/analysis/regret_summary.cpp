@@ -20,6 +20,7 @@
 #include "safepath/study/analysis/verdict_robustness.hpp"
 #include "safepath/study/paper.hpp"
 #include "safepath/study/report/markdown_table.hpp"
+#include "safepath/study/schema/kernel_regret.hpp"
 
 namespace safepath::study {
 
@@ -157,29 +158,27 @@ Evaluation evaluate_r1(const R1Counts& c, TieRule rule) {
 
 
 std::vector<RegretRow> read_regret_rows(const std::string& csv) {
-  const io::TextTable t = io::read_text_csv(csv);
-  const auto c = [&](const char* name) { return t.column_index(name); };
-  const std::size_t cs = c("scenario"), ck = c("kernel"), cseed = c("seed"), ct = c("turn"), crm = c("rmse"),
-                    ca = c("alpha"), cp = c("planner"), cph = c("phase"), cst = c("status"), csa = c("safety"),
-                    cc = c("cost"), cr = c("regret"), crel = c("relative_regret"), cu = c("unsafe_m"),
-                    cm = c("margin_m"), cold = c("relative_regret_undilated");
+  namespace col = schema::kernel_regret;
+  const io::SchemaTable t = io::read_schema_csv(csv, col::schema());
   std::vector<RegretRow> out;
-  for (std::size_t i = 0; i < t.rows.size(); ++i) {
-    const auto& r = t.rows[i];
+  for (std::size_t i = 0; i < t.size(); ++i) {
+    const auto text = [&](col::Column c) -> const std::string& { return t.text(i, c); };
     RegretRow row;
-    row.scenario = r[cs], row.kernel = r[ck], row.planner = r[cp], row.phase = r[cph], row.status = r[cst];
-    row.safety = r[csa];
+    row.scenario = text(col::scenario), row.kernel = text(col::kernel), row.planner = text(col::planner);
+    row.phase = text(col::phase), row.status = text(col::status), row.safety = text(col::safety);
     try {
-      row.seed = std::stoull(r[cseed]);
-      row.turn = std::stoi(r[ct]);
-      row.rmse = std::stod(r[crm]), row.alpha = std::stod(r[ca]), row.cost = std::stod(r[cc]);
-      row.regret = std::stod(r[cr]), row.relative_regret = std::stod(r[crel]), row.unsafe_m = std::stod(r[cu]);
-      row.margin_m = std::stod(r[cm]), row.relative_regret_undilated = std::stod(r[cold]);
+      row.seed = std::stoull(text(col::seed));
+      row.turn = std::stoi(text(col::turn));
+      row.rmse = std::stod(text(col::rmse)), row.alpha = std::stod(text(col::alpha));
+      row.cost = std::stod(text(col::cost)), row.regret = std::stod(text(col::regret));
+      row.relative_regret = std::stod(text(col::relative_regret)), row.unsafe_m = std::stod(text(col::unsafe_m));
+      row.margin_m = std::stod(text(col::margin_m));
+      row.relative_regret_undilated = std::stod(text(col::relative_regret_undilated));
     } catch (const std::exception&) {
-      throw io::InputError(csv, "line " + std::to_string(i + 2), "numbers (or nan) in seed, turn and the metric columns");
+      throw io::InputError(csv, "line " + std::to_string(t.line(i)), "numbers (or nan) in seed, turn and the metric columns");
     }
     if (!outcome_of(row) && row.safety != "no_oracle")
-      throw io::InputError(csv, "line " + std::to_string(i + 2) + " safety '" + row.safety + "'",
+      throw io::InputError(csv, "line " + std::to_string(t.line(i)) + " safety '" + row.safety + "'",
                            "safe, margin, unsafe, unsolved or no_oracle");
     out.push_back(row);
   }

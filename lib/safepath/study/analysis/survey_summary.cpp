@@ -18,19 +18,11 @@
 #include "safepath/study/analysis/field_verdicts.hpp"
 #include "safepath/study/analysis/stats.hpp"
 #include "safepath/study/report/markdown_table.hpp"
+#include "safepath/study/schema/survey_study.hpp"
 
 namespace safepath::study {
 
 namespace {
-
-double number(const std::string& text, const io::TextTable& t, std::size_t line, const char* column) {
-  char* end = nullptr;
-  const double v = std::strtod(text.c_str(), &end);
-  if (text.empty() || end != text.c_str() + text.size())
-    throw io::InputError(t.source, std::string("line ") + std::to_string(line + 2) + ", column " + column,
-                         "a number, found '" + text + "'");
-  return v;
-}
 
 // One unit's legs.
 struct Trace {
@@ -126,32 +118,26 @@ std::string rule_text(const StopReading& r) {
 }  // namespace
 
 std::vector<SurveyRow> read_survey_rows(const std::string& csv) {
-  const io::TextTable t = io::read_text_csv(csv);
-  const auto col = [&](const char* name) { return t.column_index(name); };
-  const std::size_t c_scn = col("scenario"), c_field = col("field"), c_seed = col("seed"), c_kernel = col("kernel"),
-                    c_strategy = col("strategy"), c_legs = col("legs"), c_dist = col("distance_m"),
-                    c_frac = col("fraction_of_lawnmower"), c_rmse = col("rmse"), c_planned = col("planned"),
-                    c_cp = col("crossing_probability"), c_pcp = col("path_crossing_probability"),
-                    c_spread = col("relative_spread"), c_safety = col("safety"), c_regret = col("relative_regret"),
-                    c_unsafe = col("unsafe_m"), c_margin = col("margin_m");
+  namespace col = schema::survey_study;
+  const io::SchemaTable t = io::read_schema_csv(csv, col::schema());
   std::vector<SurveyRow> out;
-  for (std::size_t i = 0; i < t.rows.size(); ++i) {
-    const auto& c = t.rows[i];
+  for (std::size_t i = 0; i < t.size(); ++i) {
+    const auto number = [&](col::Column c) { return t.number(i, c); };
     SurveyRow r;
-    r.scenario = c[c_scn], r.field = c[c_field], r.kernel = c[c_kernel], r.strategy = c[c_strategy];
-    r.safety = c[c_safety];
-    r.seed = static_cast<std::uint64_t>(number(c[c_seed], t, i, "seed"));
-    r.legs = static_cast<int>(number(c[c_legs], t, i, "legs"));
-    r.distance_m = number(c[c_dist], t, i, "distance_m");
-    r.fraction = number(c[c_frac], t, i, "fraction_of_lawnmower");
-    r.rmse = number(c[c_rmse], t, i, "rmse");
-    r.planned = c[c_planned] == "1";
-    r.crossing_probability = number(c[c_cp], t, i, "crossing_probability");
-    r.path_crossing_probability = number(c[c_pcp], t, i, "path_crossing_probability");
-    r.relative_spread = number(c[c_spread], t, i, "relative_spread");
-    r.relative_regret = number(c[c_regret], t, i, "relative_regret");
-    r.unsafe_m = number(c[c_unsafe], t, i, "unsafe_m");
-    r.margin_m = number(c[c_margin], t, i, "margin_m");
+    r.scenario = t.text(i, col::scenario), r.field = t.text(i, col::field), r.kernel = t.text(i, col::kernel);
+    r.strategy = t.text(i, col::strategy), r.safety = t.text(i, col::safety);
+    r.seed = static_cast<std::uint64_t>(number(col::seed));
+    r.legs = static_cast<int>(number(col::legs));
+    r.distance_m = number(col::distance_m);
+    r.fraction = number(col::fraction_of_lawnmower);
+    r.rmse = number(col::rmse);
+    r.planned = t.text(i, col::planned) == "1";
+    r.crossing_probability = number(col::crossing_probability);
+    r.path_crossing_probability = number(col::path_crossing_probability);
+    r.relative_spread = number(col::relative_spread);
+    r.relative_regret = number(col::relative_regret);
+    r.unsafe_m = number(col::unsafe_m);
+    r.margin_m = number(col::margin_m);
     out.push_back(r);
   }
   return out;
@@ -380,13 +366,13 @@ void write_survey_tables(const std::string& out_dir, const std::string& tables_d
   // from survey_study.md, which stays byte-identical per seed.
   const std::string timing_csv = out_dir + "/survey_study_timing.csv";
   if (std::ifstream(timing_csv).good()) {
-    const io::TextTable t = io::read_text_csv(timing_csv);
-    const std::size_t c_strategy = t.column_index("strategy"), c_s = t.column_index("step_s");
+    namespace col = schema::survey_study_timing;
+    const io::SchemaTable t = io::read_schema_csv(timing_csv, col::schema());
     std::map<std::string, double> by_strategy;
     double total = 0;
-    for (std::size_t i = 0; i < t.rows.size(); ++i) {
-      const double v = number(t.rows[i][c_s], t, i, "step_s");
-      by_strategy[t.rows[i][c_strategy]] += v, total += v;
+    for (std::size_t i = 0; i < t.size(); ++i) {
+      const double v = t.number(i, col::step_s);
+      by_strategy[t.text(i, col::strategy)] += v, total += v;
     }
     std::ostringstream cost;
     cost << "Computation: the legs' GP updates, plans and posteriors took " << io::fixed(total / 60, 1)

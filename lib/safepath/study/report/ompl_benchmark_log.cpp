@@ -15,6 +15,7 @@
 #include "safepath/core/atomic_file.hpp"
 #include "safepath/core/error.hpp"
 #include "safepath/plan/plan_result.hpp"
+#include "safepath/study/schema/paths.hpp"
 #include "safepath/vessel/simulator.hpp"
 
 namespace safepath::study {
@@ -25,7 +26,6 @@ namespace fs = std::filesystem;
 using OmplStatus = ompl::base::PlannerStatus;
 
 // Columns that say which run a row belongs to; every other column is a value.
-const std::vector<std::string> kRunKeys{"scenario", "planner", "alpha", "seed"};
 const char* kNotRun = "not_run";  // the executed status of a plan that found no path
 
 // The planners' statuses in OMPL's words, so Planner Arena's status charts
@@ -111,10 +111,13 @@ struct Experiment {
   double total_s = 0;
 };
 
-std::vector<std::size_t> key_columns(const io::TextTable& t) {
-  std::vector<std::size_t> cols;
-  for (const auto& k : kRunKeys) cols.push_back(t.column_index(k));
-  return cols;
+// Where a run's key (scenario, planner, alpha, seed) is in a table whose
+// schema's first columns are that key, as in paths.csv and paths_timing.csv.
+std::vector<std::size_t> key_columns(const std::vector<std::size_t>& at) {
+  static_assert(schema::paths::scenario == 0 && schema::paths::seed == 3 && schema::paths_timing::scenario == 0 &&
+                    schema::paths_timing::seed == 3,
+                "both schemas begin with the run's key");
+  return {at.begin(), at.begin() + 4};
 }
 
 class Builder {
@@ -172,8 +175,9 @@ class Builder {
 };
 
 void add_paths(Builder& b, const io::TextTable& paths, const std::vector<std::string>& follow_statuses) {
-  const auto keys = key_columns(paths);
-  const std::size_t phase = paths.column_index("phase"), status = paths.column_index("status");
+  const std::vector<std::size_t> at = io::schema_columns(paths, schema::paths::schema());
+  const auto keys = key_columns(at);
+  const std::size_t phase = at[schema::paths::phase], status = at[schema::paths::status];
   const std::vector<std::string> plan_statuses = spellings<plan::PlanStatus>();
   for (std::size_t i = 0; i < paths.rows.size(); ++i) {
     const Cursor at{paths, i};
@@ -204,8 +208,9 @@ void add_paths(Builder& b, const io::TextTable& paths, const std::vector<std::st
 }
 
 void add_timing(Builder& b, const io::TextTable& timing) {
-  const auto keys = key_columns(timing);
-  const std::size_t plan_s = timing.column_index("plan_s");
+  const std::vector<std::size_t> at = io::schema_columns(timing, schema::paths_timing::schema());
+  const auto keys = key_columns(at);
+  const std::size_t plan_s = at[schema::paths_timing::plan_s];
   for (std::size_t i = 0; i < timing.rows.size(); ++i) {
     const Cursor at{timing, i};
     Run& run = b.run(at, keys, false);

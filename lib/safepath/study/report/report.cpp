@@ -15,6 +15,7 @@
 #include "safepath/study/analysis/verdict_robustness.hpp"
 #include "safepath/study/paper.hpp"
 #include "safepath/study/run/path_study.hpp"
+#include "safepath/study/schema/paths.hpp"
 
 namespace safepath::study {
 
@@ -65,8 +66,12 @@ class Report {
 void planners_text(Report& r) {
   const char* planned[] = {"blue", "red", "green", "orange", "grey"};
   const char* executed[] = {"yellow", "purple", "teal", "pink", "light grey"};
-  std::vector<std::vector<std::string>> rows;
-  if (r.exists("data/planners.csv")) rows = io::read_text_csv(r.path("data/planners.csv")).rows;
+  namespace col = schema::planners;
+  std::vector<std::vector<std::string>> rows;  // [planner, title]
+  if (r.exists("data/planners.csv")) {
+    const io::SchemaTable t = io::read_schema_csv(r.path("data/planners.csv"), col::schema());
+    for (std::size_t i = 0; i < t.size(); ++i) rows.push_back({t.text(i, col::planner), t.text(i, col::title)});
+  }
   if (rows.empty())
     for (const char* p : {paper::kAStar, paper::kRrtStar}) rows.push_back({p, plan::planner_title(p)});
   std::ostringstream t;

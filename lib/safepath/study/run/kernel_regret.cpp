@@ -11,6 +11,7 @@
 #include "safepath/metrics/path_metrics.hpp"
 #include "safepath/plan/cost_field.hpp"
 #include "safepath/plan/planner.hpp"
+#include "safepath/study/schema/kernel_regret.hpp"
 #include "safepath/vessel/simulator.hpp"
 #include "safepath/vessel/turning_circle.hpp"
 
@@ -79,12 +80,6 @@ std::string regret_settings(const RegretConfig& c) {
   return k.str();
 }
 
-const char* RegretScorer::header() {
-  return "scenario,kernel,seed,turn,rmse,alpha,planner,phase,status,safety,cost,oracle_cost,regret,relative_regret,"
-         "unsafe_m,margin_m,complexity_truth,max_c_truth,cost_undilated,oracle_cost_undilated,regret_undilated,"
-         "relative_regret_undilated";
-}
-
 RegretScorer::RegretScorer(const scenario::Scenario& scenario, const RegretConfig& config, std::uint64_t seed)
     : scenario_(scenario),
       config_(config),
@@ -113,7 +108,7 @@ RegretScorer::RegretScorer(const scenario::Scenario& scenario, const RegretConfi
     }
 }
 
-std::string RegretScorer::rows(const std::string& prefix, const field::Field& predicted) const {
+std::string RegretScorer::rows(const std::vector<std::string>& key, const field::Field& predicted) const {
   const field::Field& truth = scenario_.truth;
   const field::Field model = clamped(predicted);
   const plan::CostField model_cost = plan::cost_field(model, config_.dilation_m, config_.obstacle_threshold);
@@ -121,7 +116,6 @@ std::string RegretScorer::rows(const std::string& prefix, const field::Field& pr
   const plan::PlannerSettings settings{turning_radius_, config_.rrt_iterations, seed_};
   std::ostringstream out;
   for (const Oracle& o : oracles_) {
-    const std::string head = prefix + "," + io::format_number(o.alpha) + "," + o.planner + ",";
     // planned: held to the planner's own objective and its oracle's; executed:
     // to the polyline form and the oracle's planned path in that form.
     const auto row = [&](const char* phase, const std::string& status, const plan::Path* path, bool planned) {
@@ -138,11 +132,12 @@ std::string RegretScorer::rows(const std::string& prefix, const field::Field& pr
       }
       // Without a finite oracle there is nothing to measure against (never a bonus).
       const double regret = std::isfinite(oracle) ? cost - oracle : kNaN, regret_u = undilated - o.undilated_cost;
-      out << head << phase << "," << status << "," << safety;
+      std::vector<std::string> cells = key;
+      cells.insert(cells.end(), {io::format_number(o.alpha), o.planner, phase, status, safety});
       for (double v : {cost, oracle, regret, regret / oracle, unsafe, margin, chi, max_c, undilated, o.undilated_cost,
                        regret_u, regret_u / o.undilated_cost})
-        out << "," << io::format_number(v);
-      out << "\n";
+        cells.push_back(io::format_number(v));
+      out << schema::kernel_regret::schema().line(cells);
     };
     if (!o.solved) {  // nothing to measure regret against
       row("planned", "no_oracle", nullptr, true);

@@ -74,8 +74,6 @@ std::string regret_settings(const RegretConfig& config);
 
 class RegretScorer {
  public:
-  static const char* header();  // the CSV header of rows()
-
   // Plans the oracle paths on the truth, for every planner and alpha (RRT*
   // draws from `seed`).
   RegretScorer(const scenario::Scenario& scenario, const RegretConfig& config, std::uint64_t seed);
@@ -84,10 +82,11 @@ class RegretScorer {
   // "endpoint_blocked" (the model puts the start or goal in an obstacle) or
   // "no_oracle" (the truth has no path: regret undefined); executed rows give
   // the vessel's, or "not_run".
-  // kernel_regret.csv rows for the field `predicted` (same grid as the truth),
-  // each starting with `prefix` ("scenario,kernel,seed,turn,rmse"): per
-  // planner and alpha a planned and an executed row.
-  std::string rows(const std::string& prefix, const field::Field& predicted) const;
+  // kernel_regret.csv rows (study/schema/kernel_regret.hpp) for the field
+  // `predicted` (same grid as the truth), each starting with the cells of
+  // `key` (scenario, kernel, seed, turn, rmse): per planner and alpha a
+  // planned and an executed row.
+  std::string rows(const std::vector<std::string>& key, const field::Field& predicted) const;
 
  private:
   struct Oracle {

@@ -5,6 +5,7 @@
 #include <memory>
 #include <cerrno>
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <set>
 #include <sstream>
@@ -24,6 +25,8 @@
 #include "safepath/study/analysis/kernel_ranking.hpp"
 #include "safepath/plan/planner.hpp"
 #include "safepath/study/run/study_fields.hpp"
+#include "safepath/study/schema/kernel_regret.hpp"
+#include "safepath/study/schema/kernel_rmse.hpp"
 #include "safepath/study/run/surveyed_gp.hpp"
 
 namespace safepath::study {
@@ -32,9 +35,6 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 using io::seconds_since;
-
-const char* kRmseHeader = "scenario,kernel,seed,turn,n_obs,refit,rmse,nlml,hyperparameters";
-const char* kTimingHeader = "scenario,kernel,seed,turn,fit_s,predict_s,fit_evaluations";
 
 struct Unit {
   const scenario::Scenario* scenario;
@@ -48,6 +48,13 @@ std::string hyper_text(const std::vector<std::string>& names, const Eigen::Vecto
   for (Eigen::Index i = 0; i < values.size(); ++i)
     s += (i ? ";" : "") + names[static_cast<std::size_t>(i)] + "=" + io::format_number(values(i));
   return s;
+}
+
+// A wall time in the timing CSVs: to 0.1 ms.
+std::string seconds(double s) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.4f", s);
+  return buf;
 }
 
 // One scenario × kernel × seed: the whole survey, a row per recorded turn.
@@ -122,19 +129,19 @@ void run_unit(const Unit& u, const KernelStudyConfig& cfg, const io::UnitStore& 
       field::write_asc(stem + "_coverage_seed" + std::to_string(u.seed) + "_t" + std::to_string(t) + ".asc",
                        sv.coverage());
     }
-    const std::string prefix = u.scenario->id + "," + u.kernel + "," + std::to_string(u.seed) + "," + std::to_string(t);
+    const std::string scenario = u.scenario->id, seed = std::to_string(u.seed), turn = std::to_string(t);
     const std::string rmse = io::format_number(field_rmse(mean, truth));
     if (check) {
-      regret_rows << regret->rows(prefix + "," + rmse, predicted);
+      regret_rows << regret->rows({scenario, u.kernel, seed, turn, rmse}, predicted);
     }
     if (!record) continue;
-    rows << prefix << "," << obs.size() << "," << (update.refitted ? 1 : 0) << "," << rmse
-         << "," << io::format_number(update.nlml) << "," << hyper_text(model.hyper_names(), update.hyper) << "\n";
-    char buf[64];
+    rows << schema::kernel_rmse::schema().line({scenario, u.kernel, seed, turn, std::to_string(obs.size()),
+                                                update.refitted ? "1" : "0", rmse, io::format_number(update.nlml),
+                                                hyper_text(model.hyper_names(), update.hyper)});
     // Where a refit's time goes: its NLML + gradient evaluations (0 on other turns).
-    std::snprintf(buf, sizeof buf, ",%.4f,%.4f,%d\n", update.fit_seconds, predict_s,
-                  update.refitted ? update.fit.evaluations : 0);
-    timing << prefix << buf;
+    timing << schema::kernel_rmse_timing::schema().line({scenario, u.kernel, seed, turn, seconds(update.fit_seconds),
+                                                         seconds(predict_s),
+                                                         std::to_string(update.refitted ? update.fit.evaluations : 0)});
     if (cfg.verbose) progress.note(where + " turn " + std::to_string(t) + "/" + std::to_string(last));
   }
   // Timing and regret first: the unit counts as done once its result rows exist.
@@ -323,9 +330,10 @@ int run_kernel_study(const KernelStudyConfig& config) {
   std::vector<std::string> keys, timing_keys, regret_keys;
   for (const auto& u : units)
     keys.push_back(u.key), timing_keys.push_back(u.key + "_timing"), regret_keys.push_back(u.key + "_regret");
-  store.assemble(cfg.out_dir + "/kernel_rmse.csv", kRmseHeader, keys);
-  store.assemble(cfg.out_dir + "/kernel_rmse_timing.csv", kTimingHeader, timing_keys);
-  if (cfg.regret_enabled) store.assemble(cfg.out_dir + "/kernel_regret.csv", RegretScorer::header(), regret_keys);
+  store.assemble(cfg.out_dir + "/kernel_rmse.csv", schema::kernel_rmse::schema().header(), keys);
+  store.assemble(cfg.out_dir + "/kernel_rmse_timing.csv", schema::kernel_rmse_timing::schema().header(), timing_keys);
+  if (cfg.regret_enabled)
+    store.assemble(cfg.out_dir + "/kernel_regret.csv", schema::kernel_regret::schema().header(), regret_keys);
   write_kernel_summary(cfg.out_dir + "/kernel_rmse.csv", cfg.out_dir + "/kernel_rmse_summary.csv");
   // The figures' legend text (kernels.def labels; scripts/plot_rmse.gp reads it).
   io::CsvWriter labels(cfg.out_dir + "/kernel_labels.csv", {"kernel", "label"});

@@ -12,6 +12,7 @@
 #include "safepath/study/analysis/path_summary.hpp"
 #include "safepath/plan/planner.hpp"
 #include "safepath/study/report/markdown_table.hpp"
+#include "safepath/study/schema/paths.hpp"
 
 namespace safepath::study {
 
@@ -71,20 +72,20 @@ std::string gap_mean_sd(const MeanSd& m) { return m.n == 0 ? "–" : format_mean
 }  // namespace
 
 std::vector<SensitivitySetting> read_sensitivity(const std::string& csv) {
-  const io::TextTable t = io::read_text_csv(csv);
+  namespace col = schema::paths_sensitivity;
+  const io::SchemaTable t = io::read_schema_csv(csv, col::schema());
   const std::vector<PathRow> rows = read_path_rows(csv);
-  const std::size_t cl = t.column_index("vessel_length_m"), cr = t.column_index("switch_distance_m"),
-                    cd = t.column_index("dilation_m"), crho = t.column_index("turning_radius_m");
   std::vector<SettingKey> order;
   std::map<SettingKey, std::vector<PathRow>> by_setting;
   std::map<SettingKey, double> radius;
-  for (std::size_t i = 0; i < t.rows.size(); ++i) {
+  for (std::size_t i = 0; i < t.size(); ++i) {
     SettingKey key;
     try {
-      key = {std::stod(t.rows[i][cl]), std::stod(t.rows[i][cr]), std::stod(t.rows[i][cd])};
-      radius[key] = std::stod(t.rows[i][crho]);
+      key = {std::stod(t.text(i, col::vessel_length_m)), std::stod(t.text(i, col::switch_distance_m)),
+             std::stod(t.text(i, col::dilation_m))};
+      radius[key] = std::stod(t.text(i, col::turning_radius_m));
     } catch (const std::exception&) {
-      throw io::InputError(csv, "line " + std::to_string(i + 2),
+      throw io::InputError(csv, "line " + std::to_string(t.line(i)),
                            "numbers in vessel_length_m, switch_distance_m, dilation_m and turning_radius_m");
     }
     if (!by_setting.count(key)) order.push_back(key);

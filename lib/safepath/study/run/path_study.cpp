@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <initializer_list>
 #include <iostream>
 #include <memory>
 #include <optional>
@@ -26,6 +27,7 @@
 #include "safepath/plan/planner.hpp"
 #include "safepath/study/run/study_fields.hpp"
 #include "safepath/study/run/surveyed_gp.hpp"
+#include "safepath/study/schema/paths.hpp"
 #include "safepath/vessel/model.hpp"
 #include "safepath/vessel/simulator.hpp"
 #include "safepath/vessel/turning_circle.hpp"
@@ -36,13 +38,6 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 using io::seconds_since;
-
-const char* kPathsHeader =
-    "scenario,planner,alpha,seed,phase,length_m,complexity_gp,complexity_truth,cost,mean_c,max_c,status";
-const char* kSensitivityHeader =
-    "scenario,planner,alpha,seed,vessel_length_m,switch_distance_m,dilation_m,turning_radius_m,phase,length_m,"
-    "complexity_gp,complexity_truth,cost,mean_c,max_c,status";
-const char* kTimingHeader = "scenario,planner,alpha,seed,plan_s,follow_s";
 
 std::string list_of(const std::vector<double>& v) {
   std::string s;
@@ -126,15 +121,23 @@ struct PlanUnit {
 // before it); a sensitivity-only unit's rows are its key.
 std::string sensitivity_key(const PlanUnit& u) { return u.main ? u.key + "_sens" : u.key; }
 
-std::string metrics_cells(const std::vector<field::Point>& path, const field::Field& gp, const field::Field& truth,
-                          double alpha) {
+using Cells = std::vector<std::string>;
+
+// The parts' cells in turn: a row from its prefix, phase and metrics.
+Cells cat(std::initializer_list<Cells> parts) {
+  Cells out;
+  for (const Cells& p : parts) out.insert(out.end(), p.begin(), p.end());
+  return out;
+}
+
+// A path's metric cells, length_m .. max_c (study/schema/paths.hpp).
+Cells metrics_cells(const std::vector<field::Point>& path, const field::Field& gp, const field::Field& truth,
+                    double alpha) {
   const metrics::PathMetrics m = metrics::evaluate(path, gp, alpha);
   const metrics::PathMetrics t = metrics::evaluate(path, truth, alpha);
-  std::ostringstream s;
-  s << io::format_number(m.length_m) << "," << io::format_number(m.accumulated_complexity) << ","
-    << io::format_number(t.accumulated_complexity) << "," << io::format_number(m.cost) << ","
-    << io::format_number(m.mean_complexity) << "," << io::format_number(m.max_complexity);
-  return s.str();
+  return {io::format_number(m.length_m), io::format_number(m.accumulated_complexity),
+          io::format_number(t.accumulated_complexity), io::format_number(m.cost), io::format_number(m.mean_complexity),
+          io::format_number(m.max_complexity)};
 }
 
 void run_plan_unit(const PlanUnit& u, const PathStudyConfig& cfg, const io::UnitStore& store) {
@@ -152,9 +155,9 @@ void run_plan_unit(const PlanUnit& u, const PathStudyConfig& cfg, const io::Unit
     throw io::InputError(where + " (" + u.field->path + ")", "planning", e.what());
   }
   const bool solved = planned.status == plan::PlanStatus::Solved;
-  const std::string none = "nan,nan,nan,nan,nan,nan";
-  const std::string planned_cells =
-      solved ? metrics_cells(planned.path, gp_field, sc.truth, u.alpha) + ",solved" : none + "," + plan::to_string(planned.status);
+  const Cells none(6, "nan");
+  const Cells planned_cells = solved ? cat({metrics_cells(planned.path, gp_field, sc.truth, u.alpha), {"solved"}})
+                                     : cat({none, {plan::to_string(planned.status)}});
   const auto follow = [&](double switch_distance, double& seconds) {
     vessel::FollowOptions o;
     o.switch_distance_m = switch_distance;
@@ -163,45 +166,48 @@ void run_plan_unit(const PlanUnit& u, const PathStudyConfig& cfg, const io::Unit
     seconds = seconds_since(t0);
     return r;
   };
-  const std::string prefix = sc.id + "," + u.planner + "," + alpha_label(u.alpha) + "," + std::to_string(u.field->seed);
+  const Cells prefix{sc.id, u.planner, alpha_label(u.alpha), std::to_string(u.field->seed)};
   const auto executed_cells = [&](const vessel::FollowResult& e) {
-    return metrics_cells(e.executed, gp_field, sc.truth, u.alpha) + "," + vessel::to_string(e.status);
+    return cat({metrics_cells(e.executed, gp_field, sc.truth, u.alpha), {vessel::to_string(e.status)}});
   };
   // The study's own run; the sensitivity row with the same acceptance distance reuses it.
   std::optional<vessel::FollowResult> main_run;
   double follow_s = 0;
   if (u.main && solved) main_run = follow(cfg.switch_distance_m, follow_s);
 
+  const io::CsvSchema& sensitivity_csv = schema::paths_sensitivity::schema();
   std::ostringstream sens;
   for (double r : u.sensitivity_switches) {
-    const std::string setting = prefix + "," + io::format_number(u.vessel->length_m) + "," + io::format_number(r) +
-                                "," + io::format_number(u.dilation_m) + "," + io::format_number(u.vessel->turning_radius);
-    sens << setting << ",planned," << planned_cells << "\n";
+    const Cells setting = cat({prefix, {io::format_number(u.vessel->length_m), io::format_number(r),
+                                              io::format_number(u.dilation_m), io::format_number(u.vessel->turning_radius)}});
+    sens << sensitivity_csv.line(cat({setting, {"planned"}, planned_cells}));
     if (!solved) {
-      sens << setting << ",executed," << none << ",not_run\n";
+      sens << sensitivity_csv.line(cat({setting, {"executed"}, none, {"not_run"}}));
       continue;
     }
     double seconds = 0;
-    sens << setting << ",executed,"
-         << executed_cells(main_run && r == cfg.switch_distance_m ? *main_run : follow(r, seconds)) << "\n";
+    sens << sensitivity_csv.line(cat(
+        {setting, {"executed"}, executed_cells(main_run && r == cfg.switch_distance_m ? *main_run : follow(r, seconds))}));
   }
   if (!u.sensitivity_switches.empty()) store.save(sensitivity_key(u), sens.str());
   if (!u.main) return;
 
   const std::string stem = cfg.out_dir + "/paths/" + sc.id + "_" + u.planner + "_a" + alpha_label(u.alpha) + "_seed" +
                            std::to_string(u.field->seed);
+  const io::CsvSchema& paths_csv = schema::paths::schema();
   std::ostringstream rows;
-  rows << prefix << ",planned," << planned_cells << "\n";
+  rows << paths_csv.line(cat({prefix, {"planned"}, planned_cells}));
   if (!solved) {
-    rows << prefix << ",executed," << none << ",not_run\n";
+    rows << paths_csv.line(cat({prefix, {"executed"}, none, {"not_run"}}));
   } else {
     plan::write_path_csv(stem + "_planned.csv", planned.path);
     plan::write_path_csv(stem + "_executed.csv", main_run->executed);
-    rows << prefix << ",executed," << executed_cells(*main_run) << "\n";
+    rows << paths_csv.line(cat({prefix, {"executed"}, executed_cells(*main_run)}));
   }
-  char timing[64];
-  std::snprintf(timing, sizeof timing, ",%.4f,%.4f\n", planned.plan_s, follow_s);
-  store.save(u.key + "_timing", prefix + timing);
+  char plan_s[32], follow_text[32];  // to 0.1 ms
+  std::snprintf(plan_s, sizeof plan_s, "%.4f", planned.plan_s);
+  std::snprintf(follow_text, sizeof follow_text, "%.4f", follow_s);
+  store.save(u.key + "_timing", schema::paths_timing::schema().line(cat({prefix, {plan_s, follow_text}})));
   store.save(u.key, rows.str());
 }
 
@@ -360,11 +366,12 @@ int run_path_study(const PathStudyConfig& cfg) {
                              [&](int i, io::Progress&) { run_plan_unit(plan_unit(i), cfg, store); }});
 
   if (!cfg.sweep.assembles()) return computed;
-  store.assemble(cfg.out_dir + "/paths.csv", kPathsHeader, keys);
-  store.assemble(cfg.out_dir + "/paths_timing.csv", kTimingHeader, timing_keys);
+  store.assemble(cfg.out_dir + "/paths.csv", schema::paths::schema().header(), keys);
+  store.assemble(cfg.out_dir + "/paths_timing.csv", schema::paths_timing::schema().header(), timing_keys);
   write_ompl_benchmark_logs(cfg.out_dir + "/paths.csv", cfg.out_dir + "/paths_timing.csv", cfg.out_dir + "/ompl");
   if (!sensitivity_keys.empty())
-    store.assemble(cfg.out_dir + "/paths_sensitivity.csv", kSensitivityHeader, sensitivity_keys);
+    store.assemble(cfg.out_dir + "/paths_sensitivity.csv", schema::paths_sensitivity::schema().header(),
+                   sensitivity_keys);
   return computed;
 }
 

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <initializer_list>
 #include <sstream>
 
 #include "safepath/gp/fit/hyper_fit.hpp"
@@ -21,6 +22,7 @@
 #include "safepath/study/run/kernel_regret.hpp"
 #include "safepath/study/run/study_fields.hpp"
 #include "safepath/study/run/surveyed_gp.hpp"
+#include "safepath/study/schema/survey_study.hpp"
 #include "safepath/survey/lawnmower.hpp"
 
 namespace safepath::study {
@@ -75,15 +77,22 @@ void run_unit(const Unit& u, const SurveyStudyConfig& cfg, const io::UnitStore& 
   } catch (const io::InputError&) {
     // the truth blocks the start or goal: no oracle, no regret
   }
-  const std::string prefix = s.id + "," + scenario::field_label(s.id, u.seed, cfg.fields) + "," +
-                             std::to_string(u.seed) + "," + u.kernel + "," + u.strategy + ",";
+  // The unit's cells that begin every row of its four CSVs (study/schema/survey_study.hpp).
+  const std::vector<std::string> key{s.id, scenario::field_label(s.id, u.seed, cfg.fields), std::to_string(u.seed),
+                                     u.kernel, u.strategy};
+  const auto with_key = [&](std::initializer_list<std::string> rest) {
+    std::vector<std::string> cells = key;
+    cells.insert(cells.end(), rest);
+    return cells;
+  };
   std::ostringstream rows, plans, timing;
   plan::Path final_path;
   bool stop_saved = false;
   const auto save_plan = [&](const char* which, int legs, const plan::Path& path) {
     for (std::size_t i = 0; i < path.size(); ++i)
-      plans << prefix << which << "," << legs << "," << i << "," << io::format_number(path[i].x) << ","
-            << io::format_number(path[i].y) << "\n";
+      plans << schema::survey_plans::schema().line(with_key({which, std::to_string(legs), std::to_string(i),
+                                                             io::format_number(path[i].x),
+                                                             io::format_number(path[i].y)}));
   };
   const auto on_step = [&](const online::OnlineStep& step, const field::Field& predicted, const survey::OnlineSurvey&) {
     std::string safety = "unsolved";
@@ -95,17 +104,19 @@ void run_unit(const Unit& u, const SurveyStudyConfig& cfg, const io::UnitStore& 
     }
     if (!std::isfinite(oracle)) safety = "no_oracle";
     const double regret = std::isfinite(oracle) ? (cost - oracle) / oracle : kNaN;
-    rows << prefix << step.legs;
-    for (double v : {step.distance_m, step.transit_m, step.distance_m / full, field_rmse(
-                         Eigen::Map<const Eigen::VectorXd>(predicted.values().data(),
-                                                           static_cast<Eigen::Index>(predicted.size())),
-                         s.truth)})
-      rows << "," << io::format_number(v);
-    rows << "," << (step.planned ? 1 : 0) << "," << io::format_number(step.crossing_probability) << ","
-         << io::format_number(step.path_crossing_probability) << "," << io::format_number(step.relative_spread) << "," << (step.rule_met ? 1 : 0) << "," << safety;
-    for (double v : {cost, oracle, regret, unsafe, margin}) rows << "," << io::format_number(v);
-    timing << prefix << step.legs << "," << io::format_number(step.seconds) << "\n";  // wall time: apart, so the rows stay byte-identical
-    rows << "\n";
+    const double rmse = field_rmse(
+        Eigen::Map<const Eigen::VectorXd>(predicted.values().data(), static_cast<Eigen::Index>(predicted.size())),
+        s.truth);
+    std::vector<std::string> cells = with_key({std::to_string(step.legs)});
+    for (double v : {step.distance_m, step.transit_m, step.distance_m / full, rmse}) cells.push_back(io::format_number(v));
+    cells.insert(cells.end(), {step.planned ? "1" : "0", io::format_number(step.crossing_probability),
+                               io::format_number(step.path_crossing_probability),
+                               io::format_number(step.relative_spread), step.rule_met ? "1" : "0", safety});
+    for (double v : {cost, oracle, regret, unsafe, margin}) cells.push_back(io::format_number(v));
+    rows << schema::survey_study::schema().line(cells);
+    // Wall time: apart, so the rows stay byte-identical.
+    timing << schema::survey_study_timing::schema().line(
+        with_key({std::to_string(step.legs), io::format_number(step.seconds)}));
     // The plans the figures draw: at the headline rule's first hold, and the last.
     if (step.rule_met && !stop_saved) save_plan("stop", step.legs, step.path), stop_saved = true;
     final_path = step.path;
@@ -114,9 +125,9 @@ void run_unit(const Unit& u, const SurveyStudyConfig& cfg, const io::UnitStore& 
   std::ostringstream track;
   for (std::size_t i = 0; i < run.legs.size(); ++i) {
     const survey::Leg& l = run.legs[i];
-    track << prefix << i + 1;
-    for (double v : {l.from.x, l.from.y, l.to.x, l.to.y}) track << "," << io::format_number(v);
-    track << "," << run.end << "\n";
+    track << schema::survey_tracks::schema().line(with_key({std::to_string(i + 1), io::format_number(l.from.x),
+                                                             io::format_number(l.from.y), io::format_number(l.to.x),
+                                                             io::format_number(l.to.y), run.end}));
   }
   if (!run.steps.empty()) save_plan("final", run.steps.back().legs, final_path);
   store.save(u.key + "_track", track.str());
@@ -126,11 +137,6 @@ void run_unit(const Unit& u, const SurveyStudyConfig& cfg, const io::UnitStore& 
 }
 
 }  // namespace
-
-const char* survey_study_header() {
-  return "scenario,field,seed,kernel,strategy,legs,distance_m,transit_m,fraction_of_lawnmower,rmse,planned,"
-         "crossing_probability,path_crossing_probability,relative_spread,rule_met,safety,cost,oracle_cost,relative_regret,unsafe_m,margin_m";
-}
 
 double full_lawnmower_distance(const field::Field& extent, const survey::SurveyConfig& config,
                                const field::Point& launch) {
@@ -211,12 +217,10 @@ int run_survey_study(const SurveyStudyConfig& cfg) {
        [&](int i, io::Progress&) { run_unit(unit(i), cfg, store); }});
   gp::set_threads(0);
   if (!cfg.sweep.assembles()) return computed;
-  store.assemble(cfg.out_dir + "/survey_study.csv", survey_study_header(), keys);
-  store.assemble(cfg.out_dir + "/survey_tracks.csv",
-                 "scenario,field,seed,kernel,strategy,leg,from_x,from_y,to_x,to_y,end", tracks);
-  store.assemble(cfg.out_dir + "/survey_plans.csv", "scenario,field,seed,kernel,strategy,plan,legs,vertex,x,y", plan_keys);
-  // Seconds of each leg's GP update, plan and posterior (not the strategy's choice).
-  store.assemble(cfg.out_dir + "/survey_study_timing.csv", "scenario,field,seed,kernel,strategy,legs,step_s", timing_keys);
+  store.assemble(cfg.out_dir + "/survey_study.csv", schema::survey_study::schema().header(), keys);
+  store.assemble(cfg.out_dir + "/survey_tracks.csv", schema::survey_tracks::schema().header(), tracks);
+  store.assemble(cfg.out_dir + "/survey_plans.csv", schema::survey_plans::schema().header(), plan_keys);
+  store.assemble(cfg.out_dir + "/survey_study_timing.csv", schema::survey_study_timing::schema().header(), timing_keys);
   return computed;
 }
 

@@ -42,9 +42,6 @@ struct SurveyStudyConfig {
   io::Sweep sweep;     // every unit, one shard, or a merge of saved units (core/sweep.hpp)
 };
 
-// The CSV header of survey_study.csv's rows (one per unit and leg).
-const char* survey_study_header();
-
 // The full lawnmower's survey distance over `extent` launched at `launch`:
 // its legs and the transits to and between them.
 double full_lawnmower_distance(const field::Field& extent, const survey::SurveyConfig& config,

@@ -1,0 +1,57 @@
+#pragma once
+// The path study's CSVs (study/run/path_study.cpp writes them; study/analysis
+// and the OMPL benchmark logs read them; docs/design.md §4.6). An enum of each
+// CSV's columns and the schema naming them in the same order (kernel_rmse.hpp).
+#include "safepath/io/csv.hpp"
+
+namespace safepath::study::schema {
+
+// paths.csv: one planned and one executed row per scenario x planner x alpha x seed.
+namespace paths {
+enum Column : std::size_t {
+  scenario, planner, alpha, seed, phase, length_m, complexity_gp, complexity_truth, cost, mean_c, max_c, status
+};
+inline const io::CsvSchema& schema() {
+  static const io::CsvSchema s("paths.csv", {"scenario", "planner", "alpha", "seed", "phase", "length_m",
+                                             "complexity_gp", "complexity_truth", "cost", "mean_c", "max_c", "status"});
+  return s;
+}
+}  // namespace paths
+
+// paths_sensitivity.csv: paths.csv's columns with the setting after the seed
+// (hull length, LOS acceptance distance, dilation and the hull's Dubins
+// radius), so it reads as paths.csv too.
+namespace paths_sensitivity {
+enum Column : std::size_t {
+  scenario, planner, alpha, seed, vessel_length_m, switch_distance_m, dilation_m, turning_radius_m, phase, length_m,
+  complexity_gp, complexity_truth, cost, mean_c, max_c, status
+};
+inline const io::CsvSchema& schema() {
+  static const io::CsvSchema s("paths_sensitivity.csv",
+                               {"scenario", "planner", "alpha", "seed", "vessel_length_m", "switch_distance_m",
+                                "dilation_m", "turning_radius_m", "phase", "length_m", "complexity_gp",
+                                "complexity_truth", "cost", "mean_c", "max_c", "status"});
+  return s;
+}
+}  // namespace paths_sensitivity
+
+// paths_timing.csv: seconds to plan and to follow, one row per main unit.
+namespace paths_timing {
+enum Column : std::size_t { scenario, planner, alpha, seed, plan_s, follow_s };
+inline const io::CsvSchema& schema() {
+  static const io::CsvSchema s("paths_timing.csv", {"scenario", "planner", "alpha", "seed", "plan_s", "follow_s"});
+  return s;
+}
+}  // namespace paths_timing
+
+// planners.csv (study/analysis/path_summary.cpp writes it beside the wide
+// tables): the run's planners in the figures' order, and their titles.
+namespace planners {
+enum Column : std::size_t { planner, title };
+inline const io::CsvSchema& schema() {
+  static const io::CsvSchema s("planners.csv", {"planner", "title"});
+  return s;
+}
+}  // namespace planners
+
+}  // namespace safepath::study::schema
