@@ -13,7 +13,7 @@
 #include "safepath/plan/planner.hpp"
 #include "safepath/study/run/path_study.hpp"
 #include "safepath/study/run/path_sensitivity.hpp"
-#include "safepath/study/analysis/path_summary.hpp"
+#include "safepath/study/report/path_tables.hpp"
 
 using namespace safepath;
 

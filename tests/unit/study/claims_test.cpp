@@ -12,7 +12,9 @@
 #include "safepath/core/error.hpp"
 #include "safepath/study/analysis/claims.hpp"
 #include "safepath/study/analysis/kernel_ranking.hpp"
-#include "safepath/study/analysis/path_summary.hpp"
+#include "safepath/study/analysis/path_claims.hpp"
+#include "safepath/study/analysis/path_rows.hpp"
+#include "safepath/study/report/path_tables.hpp"
 #include "support/temp_dir.hpp"
 
 namespace safepath::study {

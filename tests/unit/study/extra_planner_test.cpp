@@ -13,7 +13,7 @@
 #include "safepath/plan/path_objective.hpp"
 #include "safepath/plan/planner.hpp"
 #include "safepath/study/run/path_study.hpp"
-#include "safepath/study/analysis/path_summary.hpp"
+#include "safepath/study/report/path_tables.hpp"
 #include "support/study_fixtures.hpp"
 #include "support/temp_dir.hpp"
 

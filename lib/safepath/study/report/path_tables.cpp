@@ -1,0 +1,178 @@
+#include "safepath/study/report/path_tables.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+#include <utility>
+#include <vector>
+
+#include "safepath/core/atomic_file.hpp"
+#include "safepath/core/math.hpp"
+#include "safepath/core/text.hpp"
+#include "safepath/io/csv.hpp"
+#include "safepath/plan/planner.hpp"
+#include "safepath/scenario/generator.hpp"
+#include "safepath/study/analysis/claims.hpp"
+#include "safepath/study/analysis/field_verdicts.hpp"
+#include "safepath/study/analysis/path_claims.hpp"
+#include "safepath/study/analysis/path_index.hpp"
+#include "safepath/study/analysis/path_rows.hpp"
+#include "safepath/study/analysis/path_summary.hpp"
+#include "safepath/study/analysis/verdict_robustness.hpp"
+#include "safepath/study/report/markdown_table.hpp"
+#include "safepath/study/run/path_study.hpp"
+#include "safepath/study/schema/paths.hpp"
+
+namespace safepath::study {
+
+using io::fixed;
+using path_index::by_seed;
+using path_index::index;
+using path_index::Index;
+using path_index::spread;
+
+namespace {
+
+// "12.3 ± 0.4" with several seeds, "12.3" with one.
+std::string with_sd(double mean, const Spread& s, int n, int decimals = 1) {
+  if (!std::isfinite(mean)) return "–";
+  return format_mean_sd(MeanSd{mean, s.sd, static_cast<std::size_t>(n)}, decimals);
+}
+
+}  // namespace
+
+namespace {
+
+// alpha_summary.csv: Fig. 4's curves, planned paths, mean over scenarios, and for
+// each metric the min and max over seeds of that seed's own mean over the same
+// scenarios (a seed that missed one of them is left out of the range).
+void write_alpha_summary(const std::vector<PathRow>& rows, const Index& ix, const std::string& path) {
+  const std::vector<std::string> metrics{"length_m", "mean_c", "max_c", "complexity_gp"};
+  std::vector<std::string> header{"planner", "alpha", "alpha_index"};
+  header.insert(header.end(), metrics.begin(), metrics.end());
+  for (const auto& m : metrics) header.push_back(m + "_min"), header.push_back(m + "_max");
+  io::CsvWriter alpha(path, header);
+  const auto seeds = by_seed(rows);
+  for (const auto& p : ix.planners)
+    for (std::size_t i = 0; i < ix.alphas.size(); ++i) {
+      const double a = ix.alphas[i];
+      std::vector<std::string> scenarios;
+      double sum[4] = {0, 0, 0, 0};
+      for (const auto& s : ix.scenarios)
+        if (const PathRecord* r = ix.get(s, p, a, "planned")) {
+          scenarios.push_back(s);
+          const double v[4] = {r->length_m, r->mean_c, r->max_c, r->complexity_gp};
+          for (int k = 0; k < 4; ++k) sum[k] += v[k];
+        }
+      if (scenarios.empty()) continue;
+      std::vector<double> per_seed[4];
+      for (const auto& [seed, rs] : seeds) {
+        double seed_sum[4] = {0, 0, 0, 0};
+        std::size_t found = 0;
+        for (const auto& r : rs)
+          if (r.planner == p && r.alpha == a && r.phase == "planned" && r.solved() &&
+              std::find(scenarios.begin(), scenarios.end(), r.scenario) != scenarios.end()) {
+            const double v[4] = {r.length_m, r.mean_c, r.max_c, r.complexity_gp};
+            for (int k = 0; k < 4; ++k) seed_sum[k] += v[k];
+            ++found;
+          }
+        if (found != scenarios.size()) continue;
+        for (int k = 0; k < 4; ++k) per_seed[k].push_back(seed_sum[k] / found);
+      }
+      std::vector<std::string> cells{p, alpha_label(a), std::to_string(i)};
+      for (int k = 0; k < 4; ++k) cells.push_back(io::format_number(sum[k] / scenarios.size()));
+      for (int k = 0; k < 4; ++k) {
+        const Spread s = spread(per_seed[k]);
+        cells.push_back(io::format_number(s.min)), cells.push_back(io::format_number(s.max));
+      }
+      alpha.write_row(cells);
+    }
+  alpha.commit();
+}
+
+}  // namespace
+
+void write_path_tables(const std::string& paths_csv, const std::string& data_dir, const std::string& tables_dir,
+                       scenario::FieldMode fields) {
+  const std::vector<PathRow> rows = read_path_rows(paths_csv);
+  const std::vector<PathRecord> means = path_means(rows);
+  const Index ix = index(means);
+
+  // New columns go at the end, so readers by position keep working.
+  io::CsvWriter summary(tables_dir + "/paths_summary.csv",
+                        {"scenario", "planner", "alpha", "phase", "n_seeds", "length_m", "complexity_gp",
+                         "complexity_truth", "cost", "mean_c", "max_c", "status", "length_m_sd", "complexity_gp_sd",
+                         "complexity_truth_sd", "cost_sd"});
+  for (const auto& r : means)
+    summary.row(r.scenario, r.planner, alpha_label(r.alpha), r.phase, r.n, r.length_m, r.complexity_gp,
+                r.complexity_truth, r.cost, r.mean_c, r.max_c, r.status, r.length_spread.sd, r.complexity_gp_spread.sd,
+                r.complexity_truth_spread.sd, r.cost_spread.sd);
+  summary.commit();
+
+  write_alpha_summary(rows, ix, data_dir + "/alpha_summary.csv");
+
+  // Wide tables for the clustered bar charts, one file per alpha: the means,
+  // then each series' min and max over seeds for the error bars.
+  const std::vector<std::string> metrics{"cost", "complexity_gp", "length_m"};
+  // Series: every planner planned, then every planner executed, in the
+  // order of paths.csv (the study's --planners order).
+  std::vector<std::pair<std::string, std::string>> series;
+  for (const char* phase : {"planned", "executed"})
+    for (const auto& p : ix.planners) series.emplace_back(p, phase);
+  // The planners and their titles, for the figures' legends.
+  {
+    io::CsvWriter titles(data_dir + "/planners.csv", schema::planners::schema());
+    for (const auto& p : ix.planners) titles.row(p, plan::planner_title(p));
+    titles.commit();
+  }
+  auto metric_of = [](const PathRecord& r, const std::string& m) {
+    return m == "cost" ? std::make_pair(r.cost, r.cost_spread)
+           : m == "complexity_gp" ? std::make_pair(r.complexity_gp, r.complexity_gp_spread)
+                                  : std::make_pair(r.length_m, r.length_spread);
+  };
+  std::ostringstream md;
+  md << "Means over seeds, ± the sd over seeds (n − 1) when there are several; χ is the accumulated complexity "
+        "∫c ds on the GP field (as the paper) and on the ground truth; cost = length + α·χ_GP; mean c and max c are "
+        "means over seeds of each path's mean and largest complexity.\n";
+  for (double a : ix.alphas) {
+    std::vector<std::string> header{"scenario"};
+    for (const auto& m : metrics)
+      for (const auto& [p, ph] : series) header.push_back(m + "_" + p + "_" + ph);
+    for (const auto& m : metrics)
+      for (const auto& [p, ph] : series)
+        header.push_back(m + "_" + p + "_" + ph + "_min"), header.push_back(m + "_" + p + "_" + ph + "_max");
+    io::CsvWriter wide(data_dir + "/paths_wide_a" + alpha_label(a) + ".csv", header);
+    MarkdownTable table(
+        {"scenario", "planner", "phase", "cost", "length (m)", "χ GP", "χ truth", "mean c", "max c", "status"});
+    for (const auto& s : ix.scenarios) {
+      std::vector<std::string> cells{s}, ranges;
+      for (const auto& m : metrics)
+        for (const auto& [p, ph] : series) {
+          const PathRecord* r = ix.get(s, p, a, ph);
+          const auto [v, sp] = r ? metric_of(*r, m) : std::make_pair(kNaN, Spread{});
+          cells.push_back(io::format_number(v));
+          ranges.push_back(io::format_number(sp.min)), ranges.push_back(io::format_number(sp.max));
+        }
+      cells.insert(cells.end(), ranges.begin(), ranges.end());
+      wide.write_row(cells);
+      for (const auto& [p, ph] : series) {
+        auto it = ix.by_key.find({s, p, a, ph});
+        if (it == ix.by_key.end()) continue;
+        const PathRecord& r = it->second;
+        table.row({s, plan::planner_title(p), ph, with_sd(r.cost, r.cost_spread, r.n),
+                   with_sd(r.length_m, r.length_spread, r.n), with_sd(r.complexity_gp, r.complexity_gp_spread, r.n),
+                   with_sd(r.complexity_truth, r.complexity_truth_spread, r.n), fixed(r.mean_c, 3), fixed(r.max_c, 3),
+                   r.status});
+      }
+    }
+    wide.commit();
+    md << "\n### α = " << alpha_label(a) << "\n\n" << table.str();
+  }
+  io::write_file_atomically(tables_dir + "/paths.md", md.str());
+
+  write_claims(tables_dir, "path_claims", check_path_claims(rows));
+  write_field_verdicts(tables_dir, "path_fields", path_field_outcomes(rows, fields), scenario::sub_bin_families());
+  write_robustness(tables_dir, "path", path_robustness(rows));
+}
+
+}  // namespace safepath::study
