@@ -24,7 +24,7 @@ void BM_SurveyTurn(benchmark::State& state, const std::string& kernel, int turn)
     survey::LawnmowerSurvey sv = before;
     sv.advance();
     const survey::Observations obs = sv.observations();
-    gp::GpModel model(kernel);
+    gp::SurveyModel model(kernel);
     const gp::TurnUpdate u = model.update(turn, obs.X, obs.y);
     benchmark::DoNotOptimize(model.predict_grid_mean(grid).data());
     n = static_cast<long>(obs.size());

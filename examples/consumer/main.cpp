@@ -15,7 +15,7 @@ int main() try {
   using namespace safepath;
   const scenario::Scenario s = scenario::load_scenario("b");
   survey::LawnmowerSurvey survey(s.truth, survey::SurveyConfig{});
-  gp::GpModel model("matern_add");
+  gp::SurveyModel model("matern_add");
   for (int turn = 1; turn <= 12; ++turn) {
     survey.advance();
     const survey::Observations obs = survey.observations();

@@ -21,14 +21,14 @@ class GpBelief::Schedule final : public gp::RefitSchedule {
 
 namespace {
 
-gp::GpModelOptions with_schedule(gp::GpModelOptions o, std::shared_ptr<gp::RefitSchedule> schedule) {
+gp::SurveyModelOptions with_schedule(gp::SurveyModelOptions o, std::shared_ptr<gp::RefitSchedule> schedule) {
   o.schedule = std::move(schedule);
   return o;
 }
 
 }  // namespace
 
-GpBelief::GpBelief(const std::string& kernel, gp::GpModelOptions options, double refit_every_m)
+GpBelief::GpBelief(const std::string& kernel, gp::SurveyModelOptions options, double refit_every_m)
     : schedule_(std::make_shared<Schedule>()),
       model_(kernel, with_schedule(std::move(options), schedule_)),
       refit_every_m_(refit_every_m),

@@ -37,7 +37,7 @@ class FieldBelief {
 // refit_every_m more metres have been flown (OnlineOptions).
 class GpBelief final : public FieldBelief {
  public:
-  GpBelief(const std::string& kernel, gp::GpModelOptions options, double refit_every_m);
+  GpBelief(const std::string& kernel, gp::SurveyModelOptions options, double refit_every_m);
   bool update(const survey::OnlineSurvey& survey) override;
   bool ready() const override { return fitted_; }
   field::Field mean(const field::Field& extent) const override;
@@ -48,12 +48,12 @@ class GpBelief final : public FieldBelief {
   // fraction of its n^2 per bin).
   std::vector<double> bin_variance(const BinMap& bins, const survey::OnlineSurvey& survey) const override;
   double prior_variance() const override;
-  const gp::GpModel& model() const { return model_; }
+  const gp::SurveyModel& model() const { return model_; }
 
  private:
   class Schedule;
   std::shared_ptr<Schedule> schedule_;
-  gp::GpModel model_;
+  gp::SurveyModel model_;
   double refit_every_m_;
   double last_refit_m_;
   bool fitted_ = false;

@@ -55,7 +55,7 @@ OnlineRun run_online_survey(const field::Field& truth, const plan::Pose& start, 
   sc.seed = o.seed;
   std::unique_ptr<FieldBelief> own;
   if (!given) {
-    gp::GpModelOptions go = o.gp;
+    gp::SurveyModelOptions go = o.gp;
     go.seed = o.seed;
     own = std::make_unique<GpBelief>(o.kernel, go, o.refit_every_m);
   }

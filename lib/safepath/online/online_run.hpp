@@ -24,7 +24,7 @@ struct OnlineOptions {
   std::string strategy = "path_aware";
   std::string kernel = "matern3";
   survey::SurveyConfig survey;  // its seed is the run's (sensor noise)
-  gp::GpModelOptions gp;        // its seed is set to the run's (refit halves)
+  gp::SurveyModelOptions gp;        // its seed is set to the run's (refit halves)
   double dilation_m = plan::kDilationRadiusM;            // the planners' (§4.4)
   double obstacle_threshold = plan::kObstacleThreshold;  // the planners' (§4.4)
   PosteriorOptions posterior;        // alpha, draws; its seed is derived per leg from the run's

@@ -1,5 +1,5 @@
 // Hyperparameter re-estimation: the +-200 % box on every update, the refit
-// schedule, the seeded random half, and the survey-time GpModel sequence.
+// schedule, the seeded random half, and the survey-time SurveyModel sequence.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -76,9 +76,9 @@ TEST(HyperFit, EveryUpdateStaysInsideTheBoxAndTheBoxBinds) {
   Eigen::VectorXd y = step_field(X, 102, 0.001);
   for (Eigen::Index i = 0; i < y.size(); ++i) y[i] += 0.3 * std::sin(X(i, 0) / 1.5);
   for (const std::string name : {"se", "matern_add", "nn"}) {
-    GpModelOptions options;
+    SurveyModelOptions options;
     options.schedule = std::make_shared<EveryTurn>();
-    GpModel model(name, options);
+    SurveyModel model(name, options);
     Eigen::VectorXd previous = model.regression().hyper();
     bool bound_hit = false;
     for (int turn = 1; turn <= 4; ++turn) {
@@ -174,10 +174,10 @@ TEST(HyperFit, ConvergedFitIsAStationaryPointOrOnTheBox) {
   EXPECT_GT(interior, 0) << "every component on the box: nothing stationary was tested (" << r.stop << ")";
 }
 
-TEST(GpModel, RefitsOnScheduledTurnsAndConditionsOnAllData) {
+TEST(SurveyModel, RefitsOnScheduledTurnsAndConditionsOnAllData) {
   const Eigen::MatrixXd X = random_points(120, 131);
   const Eigen::VectorXd y = step_field(X, 132);
-  GpModel model("matern3");
+  SurveyModel model("matern3");
   Eigen::VectorXd previous = model.regression().hyper();
   for (int turn = 1; turn <= 9; ++turn) {
     const Eigen::Index n = 12 * turn + 10;  // data grows turn by turn
@@ -191,60 +191,60 @@ TEST(GpModel, RefitsOnScheduledTurnsAndConditionsOnAllData) {
     previous = u.hyper;
   }
   // Deterministic: the same sequence gives the same hyperparameters.
-  GpModel again("matern3");
+  SurveyModel again("matern3");
   for (int turn = 1; turn <= 9; ++turn) again.update(turn, X.topRows(12 * turn + 10), y.head(12 * turn + 10));
   EXPECT_EQ(again.regression().hyper(), model.regression().hyper());
   EXPECT_EQ(model.predict(X).mean.size(), X.rows());
 }
 
-TEST(GpModel, EstimationCapFitsOnThatManyPointsOfTheHalfAndConditionsOnAll) {
+TEST(SurveyModel, EstimationCapFitsOnThatManyPointsOfTheHalfAndConditionsOnAll) {
   const Eigen::MatrixXd X = random_points(240, 141);
   const Eigen::VectorXd y = step_field(X, 142);
-  GpModelOptions capped;
+  SurveyModelOptions capped;
   capped.max_estimation_points = 40;
-  GpModel model("matern3", capped);
+  SurveyModel model("matern3", capped);
   const TurnUpdate u = model.update(1, X, y);
   ASSERT_TRUE(u.refitted);
   EXPECT_EQ(model.regression().size(), X.rows());  // every point is conditioned on
   // The estimate is the fit on exactly the capped subset the seed picks.
   const auto rows = random_subset(X.rows(), 40, seeds::refit_subsample(capped.seed, 1));
-  const FitResult direct = fit_hyperparameters(GpModel("matern3").regression(), select_rows(X, rows), select_rows(y, rows));
+  const FitResult direct = fit_hyperparameters(SurveyModel("matern3").regression(), select_rows(X, rows), select_rows(y, rows));
   EXPECT_EQ(u.fit.hyper, direct.hyper);
-  EXPECT_NE(u.fit.hyper, GpModel("matern3").update(1, X, y).fit.hyper);  // the cap bound: another estimate
+  EXPECT_NE(u.fit.hyper, SurveyModel("matern3").update(1, X, y).fit.hyper);  // the cap bound: another estimate
   // A cap at or above the half changes nothing, bit for bit.
-  GpModelOptions loose;
+  SurveyModelOptions loose;
   loose.max_estimation_points = 120;
-  EXPECT_EQ(GpModel("matern3", loose).update(1, X, y).fit.hyper, GpModel("matern3").update(1, X, y).fit.hyper);
-  GpModelOptions bad;
+  EXPECT_EQ(SurveyModel("matern3", loose).update(1, X, y).fit.hyper, SurveyModel("matern3").update(1, X, y).fit.hyper);
+  SurveyModelOptions bad;
   bad.max_estimation_points = -1;
-  EXPECT_THROW(GpModel("matern3", bad).update(1, X, y), std::invalid_argument);
+  EXPECT_THROW(SurveyModel("matern3", bad).update(1, X, y), std::invalid_argument);
 }
 
-int local_k(const GpModel& model) { return dynamic_cast<const GaussianProcess&>(model.regression()).local_neighbours(); }
+int local_k(const SurveyModel& model) { return dynamic_cast<const GaussianProcess&>(model.regression()).local_neighbours(); }
 
-TEST(GpModel, NnPredictsLocallyByDefaultOthersExactly) {
-  EXPECT_EQ(local_k(GpModel("nn")), 10);
-  EXPECT_EQ(local_k(GpModel("matern_add")), 0);
+TEST(SurveyModel, NnPredictsLocallyByDefaultOthersExactly) {
+  EXPECT_EQ(local_k(SurveyModel("nn")), 10);
+  EXPECT_EQ(local_k(SurveyModel("matern_add")), 0);
   // From kernels.def, so an expression with an nn part predicts locally too.
-  EXPECT_EQ(local_k(GpModel("sum(scale(nn),scale(matern3))")), 10);
-  EXPECT_EQ(local_k(GpModel("prod(scale(se),matern1)")), 0);
-  GpModelOptions o;
+  EXPECT_EQ(local_k(SurveyModel("sum(scale(nn),scale(matern3))")), 10);
+  EXPECT_EQ(local_k(SurveyModel("prod(scale(se),matern1)")), 0);
+  SurveyModelOptions o;
   o.local_neighbours = 7;
-  EXPECT_EQ(local_k(GpModel("se", o)), 7);
-  EXPECT_DOUBLE_EQ(GpModel("se").regression().log_sn(), std::log(0.1));
-  EXPECT_EQ(GpModel("se").regression().inference(), "exact");
+  EXPECT_EQ(local_k(SurveyModel("se", o)), 7);
+  EXPECT_DOUBLE_EQ(SurveyModel("se").regression().log_sn(), std::log(0.1));
+  EXPECT_EQ(SurveyModel("se").regression().inference(), "exact");
   o.inference = InferenceMethod::Vecchia;
   o.vecchia.neighbours = 12;
-  EXPECT_EQ(GpModel("nn", o).regression().inference(), "vecchia(m=12, maxmin)");
+  EXPECT_EQ(SurveyModel("nn", o).regression().inference(), "vecchia(m=12, maxmin)");
 }
 
-TEST(GpModel, VecchiaInferenceRunsTheSurveyTimeSchedule) {
+TEST(SurveyModel, VecchiaInferenceRunsTheSurveyTimeSchedule) {
   const Eigen::MatrixXd X = testing::random_points(600, 5);
   const Eigen::VectorXd y = testing::step_field(X, 6);
-  GpModelOptions o;
+  SurveyModelOptions o;
   o.inference = InferenceMethod::Vecchia;
   o.vecchia.neighbours = 10;
-  GpModel model("matern3", o);
+  SurveyModel model("matern3", o);
   const TurnUpdate first = model.update(1, X.topRows(300), y.head(300));
   EXPECT_TRUE(first.refitted);
   EXPECT_LE(first.fit.nlml, first.fit.start_nlml);

@@ -133,10 +133,10 @@ TEST(IncrementalGp, SlowSurveyRmseCurveEqualsRefactorisingEveryTurn) {
   const Eigen::Map<const Eigen::VectorXd> truth(sc.truth.values().data(), static_cast<Eigen::Index>(sc.truth.size()));
   for (const char* kernel : {"matern_add", "nn"}) {
     study::SurveyedGp a(sc.truth, {}, 3, kernel), b(sc.truth, {}, 3, kernel);
-    GpModelOptions reference;
+    SurveyModelOptions reference;
     reference.seed = 3;
     reference.incremental = false;
-    b.model = GpModel(kernel, reference);
+    b.model = SurveyModel(kernel, reference);
     int extended = 0;
     for (int t = 1; t <= 10; ++t) {
       a.survey.advance();

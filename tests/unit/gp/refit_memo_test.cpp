@@ -87,8 +87,8 @@ TEST(RefitMemo, KeyChangesWithEveryInput) {
 struct Turns {
   Eigen::MatrixXd X = testing::random_points(96, 3);
   Eigen::VectorXd y = testing::step_field(X, 4);
-  std::vector<TurnUpdate> run(GpModelOptions options) const {
-    GpModel model("se", std::move(options));
+  std::vector<TurnUpdate> run(SurveyModelOptions options) const {
+    SurveyModel model("se", std::move(options));
     std::vector<TurnUpdate> out;
     for (int t = 1; t <= 8; ++t) out.push_back(model.update(t, X.topRows(12 * t), y.head(12 * t)));
     return out;
@@ -100,7 +100,7 @@ TEST(RefitMemo, AModelWritesItsRefitsAndAnotherReadsThem) {
   const auto memo = std::make_shared<const RefitMemo>(dir.file("refits"));
   const Turns turns;
   const auto plain = turns.run({});
-  GpModelOptions writing;
+  SurveyModelOptions writing;
   writing.refit_memo = {memo, false};
   const auto written = turns.run(writing);
   ASSERT_EQ(std::distance(std::filesystem::directory_iterator(dir.file("refits")), {}), 3);  // turns 1, 4, 8
@@ -113,7 +113,7 @@ TEST(RefitMemo, AModelWritesItsRefitsAndAnotherReadsThem) {
     f.hyper.array() += 0.01;
     std::ofstream(entry.path()) << fit_to_text(f);
   }
-  GpModelOptions reading;
+  SurveyModelOptions reading;
   reading.refit_memo = {memo, true};
   const auto read = turns.run(reading);
   // Turn 1 read the replaced fit; turns 4 and 8 then start elsewhere, miss and are written.

@@ -60,10 +60,10 @@ TEST(InputFrame, StationaryKernelHasTheSameNlmlInBothFramesNnDoesNot) {
   const FrameMap m = frame_map(InputFrame::Centred, f);
   ASSERT_NE(m.unit, 1.0);
   for (const std::string kernel : {"matern3", "se", "matern_add", "nn"}) {
-    gp::GpModelOptions raw_options, centred_options;
+    gp::SurveyModelOptions raw_options, centred_options;
     raw_options.schedule = centred_options.schedule = std::make_shared<gp::NeverRefit>();
     centred_options.length_unit_m = m.unit;
-    gp::GpModel raw(kernel, raw_options), centred(kernel, centred_options);
+    gp::SurveyModel raw(kernel, raw_options), centred(kernel, centred_options);
     const double a = raw.update(1, obs.X, obs.y).nlml;
     const double b = centred.update(1, in_frame(obs.X, m), obs.y).nlml;
     if (kernel == "nn")
@@ -75,10 +75,10 @@ TEST(InputFrame, StationaryKernelHasTheSameNlmlInBothFramesNnDoesNot) {
 
 // Only the length hyperparameters move with the unit; sf and sn do not.
 TEST(InputFrame, LengthUnitShiftsOnlyLogEll) {
-  gp::GpModelOptions o;
+  gp::SurveyModelOptions o;
   o.length_unit_m = 4.0;
   o.schedule = std::make_shared<gp::NeverRefit>();
-  const gp::GpModel scaled("matern_add", o), metres("matern_add");
+  const gp::SurveyModel scaled("matern_add", o), metres("matern_add");
   const auto names = scaled.hyper_names();
   const Eigen::VectorXd a = scaled.regression().hyper(), b = metres.regression().hyper();
   for (Eigen::Index i = 0; i < a.size(); ++i) {
@@ -92,10 +92,10 @@ TEST(InputFrame, LengthUnitShiftsOnlyLogEll) {
 TEST(RefitBox, NoneLetsAFitLeaveTheBox) {
   TempDir dir;
   const survey::Observations obs = surveyed(test::tiny_field(dir), 4);
-  gp::GpModelOptions boxed, free;
+  gp::SurveyModelOptions boxed, free;
   free.fit.max_factor = parse_refit_box("none", "--refit-box");
-  const gp::TurnUpdate a = gp::GpModel("nn", boxed).update(1, obs.X, obs.y);
-  const gp::TurnUpdate b = gp::GpModel("nn", free).update(1, obs.X, obs.y);
+  const gp::TurnUpdate a = gp::SurveyModel("nn", boxed).update(1, obs.X, obs.y);
+  const gp::TurnUpdate b = gp::SurveyModel("nn", free).update(1, obs.X, obs.y);
   ASSERT_TRUE(a.refitted && b.refitted);
   const double box = std::log(3.0) + 1e-12;
   EXPECT_LE((a.hyper - a.fit.start).cwiseAbs().maxCoeff(), box);

@@ -47,7 +47,7 @@ class RefitMemo {
   mutable std::atomic<bool> warned_{false};
 };
 
-// How a GpModel uses a memo: a study whose timings must be real (the kernel
+// How a SurveyModel uses a memo: a study whose timings must be real (the kernel
 // study) only writes; others read what is there and write what is not.
 struct RefitMemoUse {
   std::shared_ptr<const RefitMemo> memo;

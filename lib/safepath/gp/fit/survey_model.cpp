@@ -12,7 +12,7 @@
 
 namespace safepath::gp {
 
-GpModel::GpModel(const std::string& kernel_name, GpModelOptions options) : options_(std::move(options)) {
+SurveyModel::SurveyModel(const std::string& kernel_name, SurveyModelOptions options) : options_(std::move(options)) {
   if (!options_.schedule) options_.schedule = std::make_shared<EveryFourthTurn>();
   InferenceOptions inference;
   inference.method = options_.inference;
@@ -22,7 +22,7 @@ GpModel::GpModel(const std::string& kernel_name, GpModelOptions options) : optio
   gp_ = make_regression(make_kernel(kernel_name), options_.initial_log_sn, inference);
   if (options_.length_unit_m != 1.0) {
     if (!(options_.length_unit_m > 0.0) || !std::isfinite(options_.length_unit_m))
-      throw std::invalid_argument("GpModel: length_unit_m must be positive and finite");
+      throw std::invalid_argument("SurveyModel: length_unit_m must be positive and finite");
     Eigen::VectorXd h = gp_->hyper();
     const std::vector<std::string> names = gp_->hyper_names();
     const std::string suffix = "log_ell";
@@ -35,7 +35,7 @@ GpModel::GpModel(const std::string& kernel_name, GpModelOptions options) : optio
   }
 }
 
-TurnUpdate GpModel::update(int turn, const Eigen::MatrixXd& X, const Eigen::VectorXd& y) {
+TurnUpdate SurveyModel::update(int turn, const Eigen::MatrixXd& X, const Eigen::VectorXd& y) {
   const auto t0 = std::chrono::steady_clock::now();
   TurnUpdate u;
   u.turn = turn;
@@ -44,7 +44,7 @@ TurnUpdate GpModel::update(int turn, const Eigen::MatrixXd& X, const Eigen::Vect
     // A different, reproducible half at every refit.
     const std::uint64_t seed = seeds::refit_subsample(options_.seed, turn);
     const Eigen::Index cap = options_.max_estimation_points;
-    if (cap < 0) throw std::invalid_argument("GpModel: max_estimation_points must be >= 0");
+    if (cap < 0) throw std::invalid_argument("SurveyModel: max_estimation_points must be >= 0");
     const Eigen::Index half_size = std::max<Eigen::Index>(1, X.rows() / 2);
     const auto half = cap > 0 && half_size > cap ? random_subset(X.rows(), cap, seed) : random_half(X.rows(), seed);
     u.fit = fit_on_half(select_rows(X, half), select_rows(y, half), remember_as);
@@ -73,7 +73,7 @@ TurnUpdate GpModel::update(int turn, const Eigen::MatrixXd& X, const Eigen::Vect
   return u;
 }
 
-FitResult GpModel::fit_on_half(const Eigen::MatrixXd& X, const Eigen::VectorXd& y, std::string& remember_as) const {
+FitResult SurveyModel::fit_on_half(const Eigen::MatrixXd& X, const Eigen::VectorXd& y, std::string& remember_as) const {
   const RefitMemoUse& m = options_.refit_memo;
   if (!m.memo || options_.inference != InferenceMethod::Exact) return fit_hyperparameters(*gp_, X, y, options_.fit);
   const std::string key = refit_key(*gp_, X, y, options_.fit);
@@ -87,7 +87,7 @@ FitResult GpModel::fit_on_half(const Eigen::MatrixXd& X, const Eigen::VectorXd& 
   return fit_hyperparameters(*gp_, X, y, options_.fit);
 }
 
-std::vector<Eigen::Index> GpModel::conditioning_order(const Eigen::MatrixXd& X) {
+std::vector<Eigen::Index> SurveyModel::conditioning_order(const Eigen::MatrixXd& X) {
   std::map<std::pair<double, double>, Eigen::Index> row_of;
   for (Eigen::Index i = 0; i < X.rows(); ++i) row_of.emplace(std::make_pair(X(i, 0), X(i, 1)), i);
   std::vector<Eigen::Index> rows;

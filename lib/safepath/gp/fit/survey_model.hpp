@@ -17,7 +17,7 @@
 
 namespace safepath::gp {
 
-struct GpModelOptions {
+struct SurveyModelOptions {
   double initial_log_sn = -2.302585092994045684;  // log 0.1 (kernel's own initial ell = 10, sf = 1)
   // The inputs' length unit in metres (1 = metres). A study that feeds the GP
   // scaled coordinates (say the field's half-extent as the unit) keeps the
@@ -59,10 +59,10 @@ struct TurnUpdate {
   double fit_seconds = 0.0;  // hyperparameter estimation + conditioning
 };
 
-class GpModel {
+class SurveyModel {
  public:
   // kernel_name: any kernel spec (gp/registry.hpp), an expression too.
-  explicit GpModel(const std::string& kernel_name, GpModelOptions options = {});
+  explicit SurveyModel(const std::string& kernel_name, SurveyModelOptions options = {});
 
   // After survey turn `turn` with all (binned) observations so far.
   TurnUpdate update(int turn, const Eigen::MatrixXd& X, const Eigen::VectorXd& y);
@@ -85,7 +85,7 @@ class GpModel {
   // holds, in its order, then the new ones (a permutation of 0..n-1).
   std::vector<Eigen::Index> conditioning_order(const Eigen::MatrixXd& X);
 
-  GpModelOptions options_;
+  SurveyModelOptions options_;
   std::unique_ptr<Regression> gp_;
   std::vector<std::pair<double, double>> order_;  // observation positions as the GP holds them
 };

@@ -61,7 +61,7 @@ std::string seconds(double s) {
 void run_unit(const Unit& u, const KernelStudyConfig& cfg, const core::UnitStore& store, core::Progress& progress,
               const std::shared_ptr<const gp::RefitMemo>& refits) {
   const field::Field& truth = u.scenario->truth;
-  gp::GpModelOptions options;
+  gp::SurveyModelOptions options;
   options.inference = cfg.inference;
   options.vecchia = cfg.vecchia;
   options.max_estimation_points = cfg.max_estimation_points;

@@ -24,7 +24,7 @@ namespace safepath::study {
 // field's metre coordinates, as they are (the paper's, via GPML covNNone).
 // Centred: centred on the field and divided by half its longer side, so the
 // field spans [-1, 1] along it; length hyperparameters start at 10 m in that
-// unit (gp::GpModelOptions::length_unit_m), so a stationary kernel fits the
+// unit (gp::SurveyModelOptions::length_unit_m), so a stationary kernel fits the
 // same model either way and only a non-stationary one (nn) changes.
 enum class InputFrame { Raw, Centred };
 
@@ -54,7 +54,7 @@ struct KernelStudyConfig {
   gp::InferenceMethod inference = gp::InferenceMethod::Exact;
   gp::VecchiaOptions vecchia;
   // Re-estimations on at most this many points of their random half (0: the
-  // whole half, the paper's method); gp::GpModelOptions::max_estimation_points.
+  // whole half, the paper's method); gp::SurveyModelOptions::max_estimation_points.
   long max_estimation_points = 0;
   // Sensitivity variants of the paper's method (docs/design.md §4.3, nn): the
   // input frame, the refit box (the factor of gp::FitOptions::max_factor; 3 =

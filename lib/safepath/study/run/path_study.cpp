@@ -82,7 +82,7 @@ struct FieldUnit {
 void build_gp_field(const FieldUnit& u, const PathStudyConfig& cfg, const core::UnitStore& store,
                     const std::shared_ptr<const gp::RefitMemo>& refits) {
   const field::Field& truth = u.scenario->truth;
-  gp::GpModelOptions options;
+  gp::SurveyModelOptions options;
   options.refit_memo = {refits, true};  // the kernel study's refits of this kernel, if it ran into out_dir
   SurveyedGp run(truth, cfg.survey, u.seed, cfg.kernel, options);
   auto& sv = run.survey;

@@ -15,18 +15,18 @@ namespace safepath::study {
 struct SurveyedGp {
   // `options` beyond the seed (inference, schedule, ...): the seed is the unit's.
   SurveyedGp(const field::Field& truth, survey::SurveyConfig config, std::uint64_t seed, const std::string& kernel,
-             gp::GpModelOptions options = {})
+             gp::SurveyModelOptions options = {})
       : survey(truth, with_seed(config, seed)), model(kernel, with_seed(std::move(options), seed)) {}
 
   survey::LawnmowerSurvey survey;
-  gp::GpModel model;
+  gp::SurveyModel model;
 
  private:
   static survey::SurveyConfig with_seed(survey::SurveyConfig c, std::uint64_t seed) {
     c.seed = seed;
     return c;
   }
-  static gp::GpModelOptions with_seed(gp::GpModelOptions o, std::uint64_t seed) {
+  static gp::SurveyModelOptions with_seed(gp::SurveyModelOptions o, std::uint64_t seed) {
     o.seed = seed;
     return o;
   }
