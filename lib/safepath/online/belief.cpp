@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 
+#include "safepath/gp/exact/local_gp.hpp"
 #include "safepath/gp/exact/neighbours.hpp"
 #include "safepath/gp/fit/refit_schedule.hpp"
 #include "safepath/core/error.hpp"

@@ -5,6 +5,7 @@
 #include <cstring>
 
 #include "safepath/core/math.hpp"
+#include "safepath/gp/exact/local_gp.hpp"
 #include "safepath/gp/exact/offset_covariance.hpp"
 #include "safepath/gp/parallel.hpp"
 

@@ -8,6 +8,7 @@
 #include <stdexcept>
 
 #include "safepath/core/math.hpp"
+#include "safepath/gp/exact/local_gp.hpp"
 #include "safepath/gp/linalg/cholesky.hpp"
 #include "safepath/gp/fit/hyper_fit.hpp"
 #include "safepath/gp/parallel.hpp"

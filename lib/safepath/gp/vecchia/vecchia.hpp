@@ -8,7 +8,7 @@
 // Ky = K + sn^2 I. Each term needs one (m+1) x (m+1) Cholesky factor, so an
 // evaluation is O(n m^3) and any kernel works (it needs kernel values only).
 // With m = n - 1 it is the exact GP under any ordering. Predictions condition
-// each query on its m nearest observations (neighbours.hpp).
+// each query on its m nearest observations (local_gp.hpp).
 #include <cstdint>
 #include <memory>
 #include <string>

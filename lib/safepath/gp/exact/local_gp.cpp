@@ -1,0 +1,123 @@
+#include "safepath/gp/exact/local_gp.hpp"
+
+#include <algorithm>
+#include <stdexcept>
+#include <string>
+
+#include "safepath/gp/linalg/cholesky.hpp"
+#include "safepath/gp/parallel.hpp"
+
+namespace safepath::gp {
+
+namespace {
+
+// One query's exact GP on its neighbours (rows `idx`, sorted by position):
+// K_y of the neighbours with the GP's noise and jitter, k(neighbours, q) and
+// their targets, factorised. Scratch for one thread, reused query after query.
+struct LocalSystem {
+  explicit LocalSystem(std::size_t k)
+      : ks(static_cast<Eigen::Index>(k)), yl(static_cast<Eigen::Index>(k)), Xl(static_cast<Eigen::Index>(k), 2) {}
+
+  // The block by the kernel's block form (lower_triangle, column): a kernel
+  // with per-point work (nn) does it once per point, not once per pair. It is
+  // written straight into the factor's storage, which every query of a block
+  // reuses (the same arithmetic as robust_cholesky, without its copies).
+  void build(const Kernel& kernel, double sn2, double jitter, const std::vector<Point>& train,
+             const Eigen::VectorXd& y, const Point& q, const std::vector<std::size_t>& idx) {
+    const auto kk = static_cast<Eigen::Index>(idx.size());
+    if (ks.size() != kk) ks.resize(kk), yl.resize(kk), Xl.resize(kk, 2);
+    for (Eigen::Index a = 0; a < kk; ++a) {
+      const auto i = idx[static_cast<std::size_t>(a)];
+      Xl.row(a) = train[i].transpose();
+      yl[a] = y[static_cast<Eigen::Index>(i)];
+    }
+    kernel.column(Xl, q, ks);
+    auto Ky = chol.factor.prepare(kk);
+    kernel.lower_triangle(Xl, Ky);
+    for (Eigen::Index a = 0; a < kk; ++a) {
+      for (Eigen::Index c = 0; c < a; ++c) Ky(c, a) = Ky(a, c);
+      Ky(a, a) += sn2 + jitter;
+    }
+    if (what.empty()) what = "local GP with kernel '" + kernel.name() + "'";
+    chol.jitter = chol.factor.factorize(what);
+  }
+  double mean() const { return ks.dot(chol.factor.solve(yl)); }
+
+  Eigen::VectorXd ks, yl;
+  Eigen::MatrixXd Xl;  // the neighbours' points, one per row
+  CholeskyResult chol;
+  std::string what;  // names the model in a factorisation error
+};
+
+// body(q, local) for q in [0, m), in parallel blocks of 1024 queries, each
+// block with its own scratch.
+template <class Body>
+void for_each_query(Eigen::Index m, std::size_t k, const Body& body) {
+  const Eigen::Index width = 1024;
+  parallel_blocks(static_cast<std::size_t>((m + width - 1) / width), [&](std::size_t b) {
+    const Eigen::Index q0 = static_cast<Eigen::Index>(b) * width, q1 = std::min(m, q0 + width);
+    LocalSystem local(k);
+    for (Eigen::Index q = q0; q < q1; ++q) body(q, local);
+  });
+}
+
+}  // namespace
+
+void update_local_means(const Kernel& kernel, double sn2, double jitter, const NearestNeighbours& index,
+                        const Eigen::VectorXd& y, const std::vector<Point>& queries, std::size_t k,
+                        const std::vector<char>& stale, LocalMeans& out) {
+  const auto& train = index.points();
+  k = std::min(k, train.size());
+  const auto m = static_cast<Eigen::Index>(queries.size());
+  if (stale.empty()) {
+    out.mean.resize(m);
+    out.rows.assign(queries.size() * k, 0);
+    out.reach2.assign(queries.size(), 0.0);
+    out.k = k;
+  } else if (stale.size() != queries.size() || out.mean.size() != m || out.k != k) {
+    throw std::invalid_argument("update_local_means: the kept means are not of these queries");
+  }
+  for_each_query(m, k, [&](Eigen::Index qi, LocalSystem& local) {
+    const auto i = static_cast<std::size_t>(qi);
+    if (!stale.empty() && !stale[i]) return;
+    const Point& q = queries[i];
+    const auto idx = index.nearest(q, k);
+    local.build(kernel, sn2, jitter, train, y, q, idx);
+    out.mean[qi] = local.mean();
+    double reach2 = 0.0;
+    for (std::size_t a = 0; a < idx.size(); ++a) {
+      out.rows[i * k + a] = static_cast<std::uint32_t>(idx[a]);
+      reach2 = std::max(reach2, (train[idx[a]] - q).squaredNorm());
+    }
+    out.reach2[i] = reach2;
+  });
+}
+
+Prediction predict_from_neighbours(const Kernel& kernel, double sn2, double jitter, const NearestNeighbours& index,
+                                        const Eigen::VectorXd& y, const Eigen::MatrixXd& Xs, std::size_t k,
+                                        bool with_variance) {
+  const auto query = to_points(Xs, "query points");
+  const auto& train = index.points();
+  k = std::min(k, train.size());
+  const Eigen::Index m = Xs.rows();
+  Prediction out;
+  out.mean.resize(m);
+  if (with_variance) {
+    out.var_latent.resize(m);
+    out.var_noisy.resize(m);
+  }
+  for_each_query(m, k, [&](Eigen::Index qi, LocalSystem& local) {
+    const Point& q = query[static_cast<std::size_t>(qi)];
+    local.build(kernel, sn2, jitter, train, y, q, index.nearest(q, k));
+    out.mean[qi] = local.mean();
+    if (with_variance) {
+      const Eigen::VectorXd v = local.chol.factor.matrixL().solve(local.ks);
+      const double fs2 = std::max(0.0, kernel.value(q, q) - v.squaredNorm());
+      out.var_latent[qi] = fs2;
+      out.var_noisy[qi] = fs2 + sn2;
+    }
+  });
+  return out;
+}
+
+}  // namespace safepath::gp
