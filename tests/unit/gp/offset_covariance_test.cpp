@@ -1,5 +1,6 @@
 // The offset table's K and gradient contraction against the kernel's own
-// pairwise forms, on survey-like bins, and when it must decline.
+// pairwise forms, on survey-like bins, and when it must decline or, unlike the
+// lattice shortcuts, need not.
 #include <gtest/gtest.h>
 
 #include <Eigen/Cholesky>
@@ -8,6 +9,7 @@
 #include <random>
 
 #include "safepath/gp/exact/gaussian_process.hpp"
+#include "safepath/gp/exact/lattice.hpp"
 #include "safepath/gp/exact/offset_covariance.hpp"
 #include "safepath/gp/parallel.hpp"
 #include "safepath/gp/registry.hpp"
@@ -139,6 +141,21 @@ TEST(OffsetCovariance, TableHoldsEachDistinctOffsetOnce) {
   const auto table = OffsetCovariance::of(*make_kernel("se"), survey_bins(130, 12));
   ASSERT_TRUE(table.has_value());
   EXPECT_EQ(table->offsets(), 47 * 35);
+}
+
+TEST(OffsetCovariance, TakesBinsThatSitOnNoOneLattice) {
+  // The narrower edge bins put the bins on no lattice (x gaps 5 and 4.5),
+  // yet their few distinct values are all the table needs.
+  const Eigen::MatrixXd X = survey_bins(130, 12);
+  EXPECT_FALSE(coarsest_lattice(X).has_value());
+  EXPECT_TRUE(OffsetCovariance::of(*make_kernel("se"), X).has_value());
+  // A few distinct values in no ratio at all, likewise.
+  Eigen::MatrixXd odd(60, 2);
+  for (Eigen::Index i = 0; i < odd.rows(); ++i)
+    odd.row(i) << std::sqrt(2.0) * static_cast<double>(i % 3 == 2) + static_cast<double>(i % 3 == 1),
+        std::acos(-1.0) * static_cast<double>(i / 3 % 4);
+  EXPECT_FALSE(coarsest_lattice(odd).has_value());
+  EXPECT_TRUE(OffsetCovariance::of(*make_kernel("se"), odd).has_value());
 }
 
 TEST(OffsetCovariance, ExactGpOnBinsMatchesItsPairwiseLikelihood) {

@@ -11,11 +11,12 @@
 #include <numeric>
 
 #include "safepath/gp/exact/gaussian_process.hpp"
+#include "safepath/gp/exact/lattice.hpp"
+#include "safepath/gp/exact/offset_table.hpp"
 #include "safepath/gp/fit/hyper_fit.hpp"
 #include "safepath/gp/inference.hpp"
 #include "safepath/gp/parallel.hpp"
 #include "safepath/gp/registry.hpp"
-#include "safepath/gp/exact/offset_table.hpp"
 #include "safepath/gp/vecchia/vecchia.hpp"
 #include "support/gp_test_support.hpp"
 
@@ -89,7 +90,7 @@ Eigen::MatrixXd lattice_points(Eigen::Index n, std::uint64_t seed) {
 
 TEST_P(EveryVecchiaKernel, OnALatticeAllEarlierPointsAsNeighboursIsTheExactGpToo) {
   const Eigen::MatrixXd X = lattice_points(60, 54);
-  ASSERT_TRUE(lattice_coordinates(X).has_value());
+  ASSERT_TRUE(coarsest_lattice(X).has_value());
   const Eigen::VectorXd y = step_field(X, 55);
   GaussianProcess exact(make_kernel(GetParam()), std::log(0.1));
   exact.set_hyper(perturbed(exact, 0.3));
@@ -224,16 +225,8 @@ TEST(VecchiaOrdering, ConditioningSetsAreTheNearestEarlierPoints) {
   }
 }
 
-TEST(VecchiaLattice, SurveySamplesSitOnTheMetreLatticeScatteredPointsOnNone) {
-  Eigen::MatrixXd X(4, 2);
-  X << 12.5, 0.5, 7.5, 3.5, 27.5, 0.5, 13.5, 9.5;
-  const auto l = lattice_coordinates(X);
-  ASSERT_TRUE(l.has_value());
-  EXPECT_EQ(l->spacing, 1.0);
-  EXPECT_EQ(l->ix, (std::vector<std::int32_t>{5, 0, 20, 6}));
-  EXPECT_EQ(l->iy, (std::vector<std::int32_t>{0, 3, 0, 9}));
-  EXPECT_FALSE(lattice_coordinates(random_points(50, 1)).has_value());
-  EXPECT_FALSE(lattice_coordinates(Eigen::MatrixXd::Constant(3, 2, 1.0)).has_value());  // one point, no spacing
+// Which points take the table is lattice_test.cpp's (coarsest_lattice).
+TEST(VecchiaLattice, OffsetTableHoldsTheKernelAtWholeSteps) {
   const OffsetTable t(*make_kernel("matern_add"), 2.0, 3, true);
   EXPECT_TRUE(t.contains(-3, 3));
   EXPECT_FALSE(t.contains(4, 0));

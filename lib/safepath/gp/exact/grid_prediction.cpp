@@ -1,10 +1,11 @@
 #include "safepath/gp/exact/grid_prediction.hpp"
 
 #include <algorithm>
-#include <cmath>
+#include <optional>
 #include <stdexcept>
 #include <vector>
 
+#include "safepath/gp/exact/lattice.hpp"
 #include "safepath/gp/parallel.hpp"
 #include "safepath/gp/linalg/vector_clones.hpp"
 
@@ -12,16 +13,18 @@ namespace safepath::gp {
 
 namespace {
 
-// Position of a coordinate in cell-centre units: integer part and fraction.
-struct LatticeCoord {
-  long whole;
-  double frac;
-};
-
-LatticeCoord lattice_coord(double v, double origin, double cell) {
-  const double u = (v - origin) / cell - 0.5;
-  const double w = std::floor(u + 0.5);  // nearest whole cell
-  return {static_cast<long>(w), u - w};
+// The grid's cell centres as a lattice; bins sit on it at one common
+// sub-cell offset.
+std::optional<LatticeCoordinates> on_cell_lattice(const Eigen::MatrixXd& X, const GridGeometry& g) {
+  if (g.cols <= 0 || g.rows <= 0) return std::nullopt;
+  Lattice l;
+  l.spacing = g.cell;
+  l.x0 = g.x0;
+  l.y0 = g.y0;
+  l.shift = 0.5;
+  l.tolerance = 1e-9;
+  l.offset_from_first_row = true;
+  return lattice_coordinates(X, l);
 }
 
 // out[c] += w[j] * rows[j][c] for j = 0 .. count-1 in turn, c < cols. Four
@@ -63,27 +66,16 @@ Eigen::MatrixXd GridGeometry::centers() const {
   return xy;
 }
 
-bool on_lattice(const Eigen::MatrixXd& X, const GridGeometry& g) {
-  if (X.rows() == 0 || X.cols() != 2 || g.cols <= 0 || g.rows <= 0) return false;
-  const LatticeCoord fx = lattice_coord(X(0, 0), g.x0, g.cell), fy = lattice_coord(X(0, 1), g.y0, g.cell);
-  for (Eigen::Index j = 0; j < X.rows(); ++j) {
-    if (std::abs(lattice_coord(X(j, 0), g.x0, g.cell).frac - fx.frac) > 1e-9) return false;
-    if (std::abs(lattice_coord(X(j, 1), g.y0, g.cell).frac - fy.frac) > 1e-9) return false;
-  }
-  return true;
-}
+bool on_lattice(const Eigen::MatrixXd& X, const GridGeometry& g) { return on_cell_lattice(X, g).has_value(); }
 
 Eigen::VectorXd lattice_mean(const Kernel& kernel, const Eigen::MatrixXd& X, const Eigen::VectorXd& weights,
                              const GridGeometry& g) {
   if (!kernel.stationary()) throw std::invalid_argument("lattice_mean: kernel '" + kernel.name() + "' is not stationary");
-  if (!on_lattice(X, g)) throw std::invalid_argument("lattice_mean: training inputs are not on the grid's lattice");
+  const auto lattice = on_cell_lattice(X, g);
+  if (!lattice) throw std::invalid_argument("lattice_mean: training inputs are not on the grid's lattice");
   const Eigen::Index n = X.rows();
-  std::vector<long> a(static_cast<std::size_t>(n)), b(static_cast<std::size_t>(n));
-  const double fx = lattice_coord(X(0, 0), g.x0, g.cell).frac, fy = lattice_coord(X(0, 1), g.y0, g.cell).frac;
-  for (Eigen::Index j = 0; j < n; ++j) {
-    a[static_cast<std::size_t>(j)] = lattice_coord(X(j, 0), g.x0, g.cell).whole;
-    b[static_cast<std::size_t>(j)] = lattice_coord(X(j, 1), g.y0, g.cell).whole;
-  }
+  const std::vector<long> a(lattice->ix.begin(), lattice->ix.end()), b(lattice->iy.begin(), lattice->iy.end());
+  const double fx = lattice->fx, fy = lattice->fy;
   const long amin = *std::min_element(a.begin(), a.end()), amax = *std::max_element(a.begin(), a.end());
   const long bmin = *std::min_element(b.begin(), b.end()), bmax = *std::max_element(b.begin(), b.end());
   // Offsets query - observation in cells: di = c - a_j in [-amax, cols-1-amin].

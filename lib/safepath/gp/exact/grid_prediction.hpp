@@ -22,7 +22,8 @@ struct GridGeometry {
 };
 
 // True if every row of X is a whole number of cells away from the grid's cell
-// centres plus one common sub-cell offset (within 1e-9 of a cell).
+// centres plus one common sub-cell offset (within 1e-9 of a cell), at most
+// 2^30 cells from the grid's corner.
 bool on_lattice(const Eigen::MatrixXd& X, const GridGeometry& grid);
 
 // sum_j weights_j k(x*, X_j) at every cell centre, via the offset table.

@@ -4,6 +4,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "safepath/gp/exact/lattice.hpp"
 #include "safepath/gp/parallel.hpp"
 
 namespace safepath::gp {
@@ -16,18 +17,6 @@ namespace {
 constexpr double kPairsPerOffset = 4.0;
 // Histogram blocks of the contraction: a few, for threads; each holds a whole table.
 constexpr Eigen::Index kContractBlocks = 8;
-
-// The distinct values of v, ascending, and each entry's index among them.
-std::vector<double> distinct(const Eigen::VectorXd& v, std::vector<std::int32_t>& index) {
-  std::vector<double> d(v.data(), v.data() + v.size());
-  std::sort(d.begin(), d.end());
-  d.erase(std::unique(d.begin(), d.end()), d.end());
-  index.resize(static_cast<std::size_t>(v.size()));
-  for (Eigen::Index i = 0; i < v.size(); ++i)
-    index[static_cast<std::size_t>(i)] =
-        static_cast<std::int32_t>(std::lower_bound(d.begin(), d.end(), v[i]) - d.begin());
-  return d;
-}
 
 // The distinct differences a_p - a_q, ascending, and which[q * m + p] the
 // index of a_p - a_q among them. Floating-point subtraction is exactly
@@ -72,7 +61,10 @@ std::optional<OffsetCovariance> OffsetCovariance::of(const Kernel& kernel, const
   const double n = static_cast<double>(X.rows());
   const double pairs = 0.5 * n * (n + 1.0);
   OffsetCovariance c;
-  const std::vector<double> xs = distinct(X.col(0), c.ux_), ys = distinct(X.col(1), c.uy_);
+  const Eigen::VectorXd cx = X.col(0), cy = X.col(1);
+  const std::vector<double> xs = distinct_values(cx), ys = distinct_values(cy);
+  c.ux_ = positions_in(xs, cx);
+  c.uy_ = positions_in(ys, cy);
   const double nx = static_cast<double>(xs.size()), ny = static_cast<double>(ys.size());
   if ((nx * nx + ny * ny) * kPairsPerOffset > pairs) return std::nullopt;  // scattered: even the lookups cost more
   c.dx_ = differences(xs, c.which_dx_);

@@ -12,6 +12,9 @@
 //   offset o: one add per pair, whatever the number of hyperparameters.
 // Each table entry is the kernel at the pairs' exact floating-point offset,
 // so both equal the kernel's pairwise forms (kernel.hpp) up to round-off.
+// It asks no lattice question (lattice.hpp): the edge bins put the bins on no
+// one lattice, yet their coordinates take few distinct values, which is all
+// it needs; it shares the detector's distinct_values().
 #include <Eigen/Core>
 #include <cstdint>
 #include <optional>

@@ -4,29 +4,15 @@
 // function of the integer offset between the two lattice points, so a table
 // of k and its gradient over offsets replaces every kernel evaluation of a
 // likelihood pass with a lookup. Offsets beyond the table's radius fall back
-// to the kernel itself (the caller checks contains()).
-#include <Eigen/Core>
-#include <cstdint>
-#include <optional>
+// to the kernel itself (the caller checks contains()). The caller finds the
+// lattice and its integer coordinates (the Vecchia GP, with the internal
+// detector of gp/exact/lattice.hpp).
+#include <cstddef>
 #include <vector>
 
 #include "safepath/gp/kernel.hpp"
 
 namespace safepath::gp {
-
-// Integer lattice coordinates: x = x0 + ix * spacing, y = y0 + iy * spacing.
-struct LatticeCoordinates {
-  double spacing = 0.0, x0 = 0.0, y0 = 0.0;
-  std::vector<std::int32_t> ix, iy;
-};
-
-// The coarsest lattice the rows of X (n x 2) sit on, if any: spacing = the
-// smallest gap between distinct coordinates (so a lattice whose points are
-// never one step apart is missed: it only costs speed), every coordinate a whole number
-// of spacings from the minimum (within 1e-6 of a spacing). Nothing for
-// scattered points, fewer than two distinct coordinates, or a lattice wider
-// than 2^30 steps.
-std::optional<LatticeCoordinates> lattice_coordinates(const Eigen::MatrixXd& X);
 
 class OffsetTable {
  public:

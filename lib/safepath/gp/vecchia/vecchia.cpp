@@ -8,7 +8,9 @@
 #include <stdexcept>
 
 #include "safepath/core/math.hpp"
+#include "safepath/gp/exact/lattice.hpp"
 #include "safepath/gp/exact/local_gp.hpp"
+#include "safepath/gp/exact/offset_table.hpp"
 #include "safepath/gp/linalg/cholesky.hpp"
 #include "safepath/gp/fit/hyper_fit.hpp"
 #include "safepath/gp/parallel.hpp"
@@ -71,7 +73,7 @@ void VecchiaGp::fit(const Eigen::MatrixXd& X, const Eigen::VectorXd& y) {
   sets_ = std::make_shared<const ConditioningSets>(nearest_earlier(Xo_, options_.neighbours));
   lattice_.reset();
   if (kernel_->stationary())
-    if (auto l = lattice_coordinates(Xo_)) lattice_ = std::make_shared<const LatticeCoordinates>(std::move(*l));
+    if (auto l = coarsest_lattice(Xo_)) lattice_ = std::make_shared<const LatticeCoordinates>(std::move(*l));
   neighbours_ = std::make_shared<const NearestNeighbours>(X_);
   nlml_ = evaluate_escalating(nullptr);
   fitted_ = true;
@@ -91,7 +93,7 @@ VecchiaGp VecchiaGp::with_kernel(std::unique_ptr<Kernel> kernel, double log_sn) 
   if (v.kernel_->stationary()) {
     v.lattice_ = lattice_;
     if (!v.lattice_)
-      if (auto l = lattice_coordinates(v.Xo_)) v.lattice_ = std::make_shared<const LatticeCoordinates>(std::move(*l));
+      if (auto l = coarsest_lattice(v.Xo_)) v.lattice_ = std::make_shared<const LatticeCoordinates>(std::move(*l));
   }
   v.nlml_ = v.evaluate_escalating(nullptr);
   v.fitted_ = true;

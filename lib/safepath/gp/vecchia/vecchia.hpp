@@ -12,13 +12,15 @@
 #include <cstdint>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "safepath/gp/exact/neighbours.hpp"
-#include "safepath/gp/exact/offset_table.hpp"
 #include "safepath/gp/regression.hpp"
 #include "safepath/gp/vecchia/ordering.hpp"
 
 namespace safepath::gp {
+
+struct LatticeCoordinates;  // gp/exact/lattice.hpp (internal)
 
 struct VecchiaOptions {
   int neighbours = 30;  // m; 10-30 is the usual range for 2-D data
