@@ -5,6 +5,7 @@
 #include <limits>
 
 #include "safepath/core/math.hpp"
+#include "safepath/gp/exact/local_gp.hpp"
 #include "safepath/gp/exact/neighbours.hpp"
 #include "safepath/gp/fit/refit_schedule.hpp"
 #include "safepath/core/error.hpp"

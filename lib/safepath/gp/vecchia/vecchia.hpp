@@ -8,17 +8,19 @@
 // Ky = K + sn^2 I. Each term needs one (m+1) x (m+1) Cholesky factor, so an
 // evaluation is O(n m^3) and any kernel works (it needs kernel values only).
 // With m = n - 1 it is the exact GP under any ordering. Predictions condition
-// each query on its m nearest observations (neighbours.hpp).
+// each query on its m nearest observations (local_gp.hpp).
 #include <cstdint>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "safepath/gp/exact/neighbours.hpp"
-#include "safepath/gp/exact/offset_table.hpp"
 #include "safepath/gp/regression.hpp"
 #include "safepath/gp/vecchia/ordering.hpp"
 
 namespace safepath::gp {
+
+struct LatticeCoordinates;  // gp/exact/lattice.hpp (internal)
 
 struct VecchiaOptions {
   int neighbours = 30;  // m; 10-30 is the usual range for 2-D data
