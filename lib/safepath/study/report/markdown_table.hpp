@@ -1,7 +1,8 @@
 #pragma once
 // The one writer of the studies' markdown tables: a header line, the alignment
 // line, then one line per row, each "| a | b |\n", so that the tables share one
-// layout (an empty cell is "|  |").
+// layout (an empty cell is "|  |"). vecchia_convergence.md alone keeps its own
+// rows: its empty cells are "| |", and issue #30 kept every output byte for byte.
 #include <string>
 #include <vector>
 

@@ -2,7 +2,6 @@
 
 #include <chrono>
 #include <cmath>
-#include <cstdio>
 #include <sstream>
 
 #include "safepath/gp/exact/gaussian_process.hpp"
@@ -10,7 +9,6 @@
 #include "safepath/gp/registry.hpp"
 #include "safepath/core/atomic_file.hpp"
 #include "safepath/io/csv.hpp"
-#include "safepath/study/report/markdown_table.hpp"
 #include "safepath/study/run/surveyed_gp.hpp"
 
 namespace safepath::study {
@@ -77,23 +75,19 @@ std::vector<ConvergenceRow> vecchia_convergence(const field::Field& truth, const
 void write_convergence(const std::vector<ConvergenceRow>& rows, const std::string& csv_path, const std::string& md_path) {
   io::CsvWriter csv(csv_path,
                     {"kernel", "n", "m", "nlml", "nlml_rel_err", "rmse", "rmse_rel_diff", "nlml_grad_s", "exact_jitter"});
-  MarkdownTable md({"kernel", "n", "m", "NLML", "NLML error", "RMSE", "RMSE vs exact", "NLML + gradient",
-                     "exact GP's jitter"});
-  const auto fixed = [](const char* format, double v) {
-    char buf[64];
-    std::snprintf(buf, sizeof buf, format, v);
-    return std::string(buf);
-  };
+  std::ostringstream md;
+  md << "| kernel | n | m | NLML | NLML error | RMSE | RMSE vs exact | NLML + gradient | exact GP's jitter |\n"
+        "|---|---|---|---|---|---|---|---|---|\n";
+  char buf[256];
   for (const auto& r : rows) {
     csv.row(r.kernel, r.n, r.m, r.nlml, r.nlml_rel_err, r.rmse, r.rmse_rel_diff, r.nlml_grad_s, r.jitter);
-    const std::string nlml = fixed("%.2f", r.nlml), rmse = fixed("%.5f", r.rmse),
-                      cost = fixed("%.1f ms", 1e3 * r.nlml_grad_s);
-    // The exact GP's row (m = 0) is the reference: no error against itself; only it has a jitter.
     if (r.m == 0)
-      md.row({r.kernel, std::to_string(r.n), "exact", nlml, "", rmse, "", cost, fixed("%.3g", r.jitter)});
+      std::snprintf(buf, sizeof buf, "| %s | %ld | exact | %.2f | | %.5f | | %.1f ms | %.3g |\n", r.kernel.c_str(), r.n,
+                    r.nlml, r.rmse, 1e3 * r.nlml_grad_s, r.jitter);
     else
-      md.row({r.kernel, std::to_string(r.n), std::to_string(r.m), nlml, fixed("%.3f %%", 100 * r.nlml_rel_err), rmse,
-              fixed("%+.2f %%", 100 * r.rmse_rel_diff), cost, ""});
+      std::snprintf(buf, sizeof buf, "| %s | %ld | %d | %.2f | %.3f %% | %.5f | %+.2f %% | %.1f ms | |\n", r.kernel.c_str(),
+                    r.n, r.m, r.nlml, 100 * r.nlml_rel_err, r.rmse, 100 * r.rmse_rel_diff, 1e3 * r.nlml_grad_s);
+    md << buf;
   }
   csv.commit();
   core::write_file_atomically(md_path, md.str());
