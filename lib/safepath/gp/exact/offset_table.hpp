@@ -1,4 +1,5 @@
 #pragma once
+// safepath: internal (the Vecchia GP's lattice table; not installed)
 // A stationary kernel on lattice data: when every input sits on one square
 // lattice (sonar samples at cell centres, bin centres), k(x_a, x_b) is a
 // function of the integer offset between the two lattice points, so a table

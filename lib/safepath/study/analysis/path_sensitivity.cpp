@@ -1,4 +1,4 @@
-#include "safepath/study/run/path_sensitivity.hpp"
+#include "safepath/study/analysis/path_sensitivity.hpp"
 
 #include <algorithm>
 #include <cmath>
