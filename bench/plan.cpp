@@ -20,7 +20,6 @@
 #include "safepath/plan/cost_field.hpp"
 #include "safepath/plan/path_csv.hpp"
 #include "safepath/plan/planner.hpp"
-#include "safepath/study/paper.hpp"
 #include "safepath/vessel/model.hpp"
 #include "safepath/vessel/turning_circle.hpp"
 
@@ -78,7 +77,7 @@ int main(int argc, char** argv) {
       "numbers when the status is not solved, the *_truth columns without --truth; a solved path whose\n"
       "metrics are not finite is an error (exit 2)."};
   std::string field_path, truth_path, planner = "astar", start_text, goal_text, out = "path.csv", metrics_out;
-  double alpha = study::paper::kHeadlineAlpha, dilation = plan::kDilationRadiusM, threshold = plan::kObstacleThreshold;
+  double alpha = plan::kHeadlineAlpha, dilation = plan::kDilationRadiusM, threshold = plan::kObstacleThreshold;
   // The flags default to the planners' own defaults; a turning radius of 0
   // asks for the vessel model's.
   plan::PlannerSettings settings;

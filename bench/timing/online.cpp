@@ -28,7 +28,7 @@ struct Surveyed {
     const Eigen::VectorXd m = gp.predict_grid_mean(timing::study_grid());
     field::Field mean = extent;
     for (Eigen::Index i = 0; i < m.size(); ++i) mean.values()[static_cast<std::size_t>(i)] = std::clamp(m[i], 0.0, 1.0);
-    path = plan::plan_astar(plan::CostField(mean, plan::kDilationRadiusM, plan::kObstacleThreshold), {10, 10, 0}, {246, 246, 0}, {0.75, 8}).path;
+    path = plan::plan_astar(plan::CostField(mean, plan::kDilationRadiusM, plan::kObstacleThreshold), {10, 10, 0}, {246, 246, 0}, {plan::kHeadlineAlpha, 8}).path;
   }
 };
 

@@ -13,7 +13,7 @@
 #include "safepath/scenario/scenario.hpp"
 #include "support/temp_dir.hpp"
 
-namespace safepath::io {
+namespace safepath::app {
 namespace {
 
 TEST(ManifestDriver, RecordsCodeSettingsTruthHashesAndUnits) {
@@ -41,4 +41,4 @@ TEST(ManifestDriver, RecordsCodeSettingsTruthHashesAndUnits) {
 }
 
 }  // namespace
-}  // namespace safepath::io
+}  // namespace safepath::app

@@ -389,8 +389,9 @@ inline int parse_command_line(CLI::App& app, int argc, char** argv) {
 }  // namespace safepath::app
 
 // Drop-in for CLI11_PARSE with the suite's exit status and one-line message.
-#define SAFEPATH_CLI_PARSE(app, argc, argv)                                            \
-  do {                                                                                 \
-    const int safepath_cli_status_ = ::safepath::app::parse_command_line(app, argc, argv); \
-    if (safepath_cli_status_ >= 0) return safepath_cli_status_;                        \
+// (The parameters are not named `app`: that would also replace the namespace below.)
+#define SAFEPATH_CLI_PARSE(cli_app, cli_argc, cli_argv)                                            \
+  do {                                                                                             \
+    const int safepath_cli_status_ = ::safepath::app::parse_command_line(cli_app, cli_argc, cli_argv); \
+    if (safepath_cli_status_ >= 0) return safepath_cli_status_;                                    \
   } while (0)

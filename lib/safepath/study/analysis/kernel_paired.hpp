@@ -30,6 +30,7 @@
 #include <string>
 #include <vector>
 
+#include "safepath/core/math.hpp"
 #include "safepath/scenario/family.hpp"
 #include "safepath/study/analysis/kernel_ranking.hpp"
 #include "safepath/study/analysis/regret_summary.hpp"

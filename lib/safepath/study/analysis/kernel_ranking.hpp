@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "safepath/core/math.hpp"
 #include "safepath/scenario/family.hpp"
 #include "safepath/study/analysis/claims.hpp"
 #include "safepath/study/analysis/field_verdicts.hpp"

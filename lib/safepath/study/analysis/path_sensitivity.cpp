@@ -6,6 +6,7 @@
 #include <sstream>
 #include <tuple>
 
+#include "safepath/core/math.hpp"
 #include "safepath/core/atomic_file.hpp"
 #include "safepath/io/csv.hpp"
 #include "safepath/core/error.hpp"
@@ -13,7 +14,10 @@
 #include "safepath/study/analysis/path_rows.hpp"
 #include "safepath/plan/planner.hpp"
 #include "safepath/study/report/markdown_table.hpp"
+#include "safepath/study/paper.hpp"
 #include "safepath/study/schema/paths.hpp"
+#include "safepath/vessel/simulator.hpp"
+#include "safepath/vessel/turning_circle.hpp"
 
 namespace safepath::study {
 
@@ -140,7 +144,8 @@ void write_sensitivity_tables(const std::string& csv, const std::string& data_di
                             "seeds_holding", "margin_mean", "margin_sd", "sign_p", "found"});
 
   std::ostringstream md;
-  // The α the runs planned with, as the study was told (its default is the headline α).
+  // The α the runs planned with, as the study was told (its default is the
+  // headline α, the one P5-P7 are stated at: runs at another α leave them untested).
   std::vector<double> seen;
   std::string alphas;
   for (const auto& s : settings)
@@ -148,10 +153,18 @@ void write_sensitivity_tables(const std::string& csv, const std::string& data_di
       alphas += (seen.empty() ? "" : ", ") + io::format_number(s.alpha);
       seen.push_back(s.alpha);
     }
+  if (seen.empty()) alphas = io::format_number(paper::kHeadlineAlpha);
   md << "Executed minus planned, in % of planned, at α = " << alphas << ": the mean over scenarios for each seed, then mean ± sd "
-        "over seeds. ρ is RRT*'s Dubins radius (1.25 × the hull's measured turning circle); R is the LOS acceptance "
-        "distance. Reached: executed runs that crossed the goal line within 5 m of the goal. P5–P7 are judged per "
-        "setting on the means over seeds; (k/N) counts the seeds on which the claim holds alone.\n\n";
+        "over seeds. ρ is RRT*'s Dubins radius (" << io::format_number(vessel::kDubinsRadiusMargin)
+     << " × the hull's measured turning circle); R is the LOS acceptance "
+        "distance. Reached: executed runs that crossed the goal line within "
+     << io::format_number(vessel::FollowOptions{}.goal_tolerance_m) << " m of the goal. P5–P7 are judged per "
+        "setting on the means over seeds"
+     << (seen == std::vector<double>{paper::kHeadlineAlpha} || seen.empty()
+             ? std::string()
+             : " (the paper states them at α = " + io::format_number(paper::kHeadlineAlpha) +
+                   ": runs at another α leave them untested)")
+     << "; (k/N) counts the seeds on which the claim holds alone.\n\n";
   std::vector<std::string> md_header{"setting", "ρ (m)"};
   for (const char* what : {" length", " cost", " χ truth"})
     for (const auto& p : planners) md_header.push_back(plan::planner_title(p) + what);

@@ -10,6 +10,7 @@
 #include <sstream>
 #include <tuple>
 
+#include "safepath/core/math.hpp"
 #include "safepath/core/atomic_file.hpp"
 #include "safepath/io/csv.hpp"
 #include "safepath/core/error.hpp"

@@ -8,7 +8,7 @@
 
 namespace safepath::study {
 
-// data_dir: alpha_summary.csv, paths_wide_a<alpha>.csv; tables_dir:
+// data_dir: alpha_summary.csv, paths_wide_a<alpha>.csv, planners.csv; tables_dir:
 // paths_summary.csv, paths.md, path_claims.{md,csv}, path_robustness.csv.
 void write_path_tables(const std::string& paths_csv, const std::string& data_dir, const std::string& tables_dir,
                        scenario::FieldMode fields = scenario::FieldMode::Realisations);

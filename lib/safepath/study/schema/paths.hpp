@@ -44,7 +44,7 @@ inline const io::CsvSchema& schema() {
 }
 }  // namespace paths_timing
 
-// planners.csv (study/analysis/path_summary.cpp writes it beside the wide
+// planners.csv (study/report/path_tables.cpp writes it beside the wide
 // tables): the run's planners in the figures' order, and their titles.
 namespace planners {
 enum Column : std::size_t { planner, title };
