@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <map>
 
+#include "safepath/core/atomic_file.hpp"
 #include "safepath/field/esri_ascii.hpp"
 #include "safepath/io/csv.hpp"
 #include "safepath/study/analysis/path_sensitivity.hpp"
@@ -79,7 +80,24 @@ TEST(PathSensitivity, EverySettingHasItsRowsAndTheMainOneEqualsTheStudy) {
   for (const auto& s : settings) {
     ASSERT_EQ(s.claims.size(), 3u);  // P5-P7
     EXPECT_EQ(s.claims[0].id, "P5");
+    EXPECT_EQ(s.alpha, 0.75);
   }
+
+  // The table's preamble names the alpha the runs planned with; runs at
+  // another alpha than the paper's leave P5-P7 untested, and it says so.
+  const std::string md = core::read_file(dir.file("p/tables/sensitivity.md"));
+  EXPECT_NE(md.find("at α = 0.75: "), std::string::npos) << md.substr(0, 200);
+  EXPECT_EQ(md.find("untested"), std::string::npos);
+  std::string csv = core::read_file(dir.file("p/paths_sensitivity.csv"));
+  const std::size_t header_end = csv.find('\n');
+  for (std::size_t at = csv.find(",0.75,", header_end); at != std::string::npos; at = csv.find(",0.75,", at))
+    csv.replace(at, 6, ",2,");
+  core::write_file_atomically(dir.file("at2.csv"), csv);
+  std::filesystem::create_directories(dir.file("at2"));
+  write_sensitivity_tables(dir.file("at2.csv"), dir.file("at2"), dir.file("at2"));
+  const std::string md2 = core::read_file(dir.file("at2/sensitivity.md"));
+  EXPECT_NE(md2.find("at α = 2: "), std::string::npos) << md2.substr(0, 200);
+  EXPECT_NE(md2.find("runs at another α leave them untested"), std::string::npos) << md2.substr(0, 400);
 }
 
 TEST(PathSensitivity, BadSettingsAreOneLineErrorsNamingTheFlag) {

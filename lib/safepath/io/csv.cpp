@@ -39,6 +39,13 @@ std::string trim(const std::string& s) {
   return s.substr(b, e - b + 1);
 }
 
+// Cells joined by commas: a header, a schema row, a writer's row.
+std::string join_cells(const std::vector<std::string>& cells) {
+  std::string s;
+  for (std::size_t i = 0; i < cells.size(); ++i) s += (i ? "," : "") + cells[i];
+  return s;
+}
+
 bool parse_double(const std::string& text, double& out) {
   if (text.empty()) return false;
   char* end = nullptr;
@@ -160,11 +167,7 @@ const std::string& CsvSchema::column(std::size_t index) const {
   return columns_[index];
 }
 
-std::string CsvSchema::header() const {
-  std::string s;
-  for (std::size_t i = 0; i < columns_.size(); ++i) s += (i ? "," : "") + columns_[i];
-  return s;
-}
+std::string CsvSchema::header() const { return join_cells(columns_); }
 
 std::string CsvSchema::line(const std::vector<std::string>& cells) const {
   if (cells.size() < columns_.size())
@@ -173,10 +176,7 @@ std::string CsvSchema::line(const std::vector<std::string>& cells) const {
   if (cells.size() > columns_.size())
     throw std::logic_error(file_ + ": row of " + std::to_string(cells.size()) + " cells, the schema's last column is '" +
                            columns_.back() + "' (" + std::to_string(columns_.size()) + " columns)");
-  std::string s;
-  for (std::size_t i = 0; i < cells.size(); ++i) s += (i ? "," : "") + cells[i];
-  s += '\n';
-  return s;
+  return join_cells(cells) + '\n';
 }
 
 std::vector<std::size_t> schema_columns(const TextTable& table, const CsvSchema& schema) {
@@ -230,8 +230,7 @@ void CsvWriter::write_row(const std::vector<std::string>& cells) {
   if (cells.size() != width_)
     throw std::logic_error(out_.path() + ": CSV row has " + std::to_string(cells.size()) + " cells, header has " +
                            std::to_string(width_));
-  for (std::size_t i = 0; i < cells.size(); ++i) out_.stream() << (i ? "," : "") << cells[i];
-  out_.stream() << '\n';
+  out_.stream() << join_cells(cells) << '\n';
 }
 
 }  // namespace safepath::io

@@ -77,7 +77,6 @@ class SchemaTable {
 
   std::size_t size() const { return table_.rows.size(); }
   const std::string& source() const { return table_.source; }
-  const CsvSchema& schema() const { return schema_; }
   // The cell of data row `row` (0 = the first after the header) in the
   // schema's column `column`.
   const std::string& text(std::size_t row, std::size_t column) const;
