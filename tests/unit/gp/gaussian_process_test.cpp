@@ -91,6 +91,28 @@ TEST(LocalGp, EachQueryIsAnExactGpOnItsTenNearestObservations) {
   EXPECT_GT((exact.predict(Xs).mean - p.mean).cwiseAbs().maxCoeff(), 1e-4);
 }
 
+// Neighbouring queries on a fine grid mostly share their ten neighbours, and a
+// query whose neighbours are the previous query's reuses its factor: that must
+// be what a fresh local GP gives, bit for bit, where the neighbours change too.
+TEST(LocalGp, QueriesSharingNeighboursGiveWhatEachQueryAloneGives) {
+  Eigen::MatrixXd X(64, 2);  // a 5 m lattice of bins, as the survey's
+  for (int i = 0; i < 64; ++i) X.row(i) << 2.5 + 5.0 * (i % 8), 2.5 + 5.0 * (i / 8);
+  const Eigen::VectorXd y = step_field(X, 44);
+  Eigen::MatrixXd Xs(400, 2);  // 1 m cells over the lattice and past its edge
+  for (int i = 0; i < 400; ++i) Xs.row(i) << 0.5 + 2.1 * (i % 20), 0.5 + 2.1 * (i / 20);
+  for (const char* spec : {"nn", "matern3"}) {
+    GaussianProcess gp(make_kernel(spec), std::log(0.1));
+    gp.set_local_neighbours(10);
+    gp.fit(X, y);
+    const Prediction all = gp.predict(Xs);
+    for (Eigen::Index q = 0; q < Xs.rows(); ++q) {
+      const Prediction one = gp.predict(Xs.row(q));
+      ASSERT_EQ(all.mean[q], one.mean[0]) << spec << " query " << q;
+      ASSERT_EQ(all.var_latent[q], one.var_latent[0]) << spec << " query " << q;
+    }
+  }
+}
+
 TEST(Cholesky, BlockedFactorEqualsEigensAndSolves) {
   for (Eigen::Index n : {1, 7, 128, 129, 300}) {  // around the 128 panel width
     const Eigen::MatrixXd X = random_points(n, 50 + static_cast<std::uint64_t>(n));

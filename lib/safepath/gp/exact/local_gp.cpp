@@ -14,6 +14,12 @@ namespace {
 // One query's exact GP on its neighbours (rows `idx`, sorted by position):
 // K_y of the neighbours with the GP's noise and jitter, k(neighbours, q) and
 // their targets, factorised. Scratch for one thread, reused query after query.
+// K_y and a = K_y^-1 y depend on the neighbours alone, not on the query, and
+// grid cells next to each other mostly share their neighbours (a 5 or 10 m bin
+// holds 25 to 100 cells of 1 m), so a query whose neighbours are the previous
+// query's keeps the factor and a and forms only k(neighbours, q): the same
+// arithmetic on the same inputs as rebuilding, so the same bits, with no
+// Cholesky. Only within one call, where the kernel, noise and data are fixed.
 struct LocalSystem {
   explicit LocalSystem(std::size_t k)
       : ks(static_cast<Eigen::Index>(k)), yl(static_cast<Eigen::Index>(k)), Xl(static_cast<Eigen::Index>(k), 2) {}
@@ -24,28 +30,37 @@ struct LocalSystem {
   // reuses (the same arithmetic as robust_cholesky, without its copies).
   void build(const Kernel& kernel, double sn2, double jitter, const std::vector<Point>& train,
              const Eigen::VectorXd& y, const Point& q, const std::vector<std::size_t>& idx) {
-    const auto kk = static_cast<Eigen::Index>(idx.size());
-    if (ks.size() != kk) ks.resize(kk), yl.resize(kk), Xl.resize(kk, 2);
-    for (Eigen::Index a = 0; a < kk; ++a) {
-      const auto i = idx[static_cast<std::size_t>(a)];
-      Xl.row(a) = train[i].transpose();
-      yl[a] = y[static_cast<Eigen::Index>(i)];
+    if (!factored || idx != rows) {
+      const auto kk = static_cast<Eigen::Index>(idx.size());
+      if (ks.size() != kk) ks.resize(kk), yl.resize(kk), Xl.resize(kk, 2);
+      for (Eigen::Index a = 0; a < kk; ++a) {
+        const auto i = idx[static_cast<std::size_t>(a)];
+        Xl.row(a) = train[i].transpose();
+        yl[a] = y[static_cast<Eigen::Index>(i)];
+      }
+      auto Ky = chol.factor.prepare(kk);
+      kernel.lower_triangle(Xl, Ky);
+      for (Eigen::Index a = 0; a < kk; ++a) {
+        for (Eigen::Index c = 0; c < a; ++c) Ky(c, a) = Ky(a, c);
+        Ky(a, a) += sn2 + jitter;
+      }
+      if (what.empty()) what = "local GP with kernel '" + kernel.name() + "'";
+      factored = false;  // until factorize() returns: it may throw
+      chol.jitter = chol.factor.factorize(what);
+      weights = chol.factor.solve(yl);
+      rows = idx;
+      factored = true;
     }
     kernel.column(Xl, q, ks);
-    auto Ky = chol.factor.prepare(kk);
-    kernel.lower_triangle(Xl, Ky);
-    for (Eigen::Index a = 0; a < kk; ++a) {
-      for (Eigen::Index c = 0; c < a; ++c) Ky(c, a) = Ky(a, c);
-      Ky(a, a) += sn2 + jitter;
-    }
-    if (what.empty()) what = "local GP with kernel '" + kernel.name() + "'";
-    chol.jitter = chol.factor.factorize(what);
   }
-  double mean() const { return ks.dot(chol.factor.solve(yl)); }
+  double mean() const { return ks.dot(weights); }
 
   Eigen::VectorXd ks, yl;
   Eigen::MatrixXd Xl;  // the neighbours' points, one per row
   CholeskyResult chol;
+  Eigen::VectorXd weights;          // K_y^-1 yl
+  std::vector<std::size_t> rows;    // the neighbours chol and weights are of
+  bool factored = false;
   std::string what;  // names the model in a factorisation error
 };
 
