@@ -197,6 +197,16 @@ install(FILES ${PROJECT_BINARY_DIR}/safepathConfig.cmake ${PROJECT_BINARY_DIR}/s
   DESTINATION ${SAFEPATH_CMAKE_DIR})
 
 # Tests -------------------------------------------------------------------------
+# A machine set up for the pipeline alone (scripts/install-deps --pipeline) has
+# no GoogleTest: the tests are then left out, and `make test`, which installs
+# the rest, configures again and finds it (ctest fails if there are no tests).
+if(SAFEPATH_BUILD_TESTS)
+  find_package(GTest QUIET)
+  if(NOT GTest_FOUND)
+    message(STATUS "GoogleTest not found: the tests are not built (make test installs it: scripts/install-deps)")
+    set(SAFEPATH_BUILD_TESTS OFF)
+  endif()
+endif()
 if(SAFEPATH_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)

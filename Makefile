@@ -4,7 +4,7 @@ BUILD ?= build
 JOBS  ?= $(shell nproc)
 CMAKE_FLAGS ?=
 
-.PHONY: all deps configure build pipeline install test test-unit reproduce reproduce-quick timing compare compare-kernels clean
+.PHONY: all deps configure tests-configured build pipeline install test test-unit reproduce reproduce-quick timing compare compare-kernels clean
 
 all: build
 
@@ -25,13 +25,23 @@ configure:
 build: configure
 	cmake --build $(BUILD) -j $(JOBS)
 
-test: build
-	cd $(BUILD) && ctest --output-on-failure -j $(JOBS)
+# Installs what the tests need (a no-op when present), configures again if the
+# folder was configured without GoogleTest (e.g. after install-deps --pipeline),
+# and fails rather than pass with no tests.
+test: tests-configured
+	cmake --build $(BUILD) -j $(JOBS)
+	cd $(BUILD) && ctest --output-on-failure --no-tests=error -j $(JOBS)
+
+# In order, whatever make's -j: the packages, then the folder, then GoogleTest in it.
+tests-configured:
+	scripts/install-deps
+	@$(MAKE) --no-print-directory configure
+	@[ -f $(BUILD)/tests/CTestTestfile.cmake ] || { echo "cmake -S . -B $(BUILD)" && cmake -S . -B $(BUILD); }
 
 # The unit tier alone: builds the library and its unit tests, no driver, and
 # runs the tests labelled unit (tests/unit/, the layering check); make test runs
 # every tier (unit, slow, cli, e2e, install).
-test-unit: configure
+test-unit: tests-configured
 	cmake --build $(BUILD) -j $(JOBS) --target safepath_unit_tests
 	cd $(BUILD) && ctest -L '^unit$$' --output-on-failure -j $(JOBS)
 
