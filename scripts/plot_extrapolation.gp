@@ -25,10 +25,13 @@ set for [v=0:n:64] ytics add (sprintf('%d', v) n - v - 0.5)
 set multiplot layout 1,3 title sprintf('Prediction after %d lawnmower turns (white veil: not yet surveyed)', turn)
 set title 'ground truth'
 plot truth matrix skip 5 using 1:2:3 with image
+# The veil: the unsurveyed cells as a few translucent white rectangles
+# (scripts/unsurveyed_boxes.awk; a per-cell rgbalpha image took 0.9 s a panel).
+veil = sprintf("< awk -f %s/unsurveyed_boxes.awk '%s'", system("dirname " . ARG0) , coverage)
 set title sprintf('additive Matérn, %d turns', turn)
 plot add matrix skip 5 using 1:2:3 with image, \
-     coverage matrix skip 5 using 1:2:(255):(255):(255):($3 < 0.5 ? 110 : 0) with rgbalpha
+     veil using 1:2:3:4:5:6 with boxxy fs transparent solid 110.0/255 noborder lc rgb 'white'
 set title sprintf('squared exponential, %d turns', turn)
 plot se matrix skip 5 using 1:2:3 with image, \
-     coverage matrix skip 5 using 1:2:(255):(255):(255):($3 < 0.5 ? 110 : 0) with rgbalpha
+     veil using 1:2:3:4:5:6 with boxxy fs transparent solid 110.0/255 noborder lc rgb 'white'
 unset multiplot
