@@ -159,11 +159,24 @@ if(SAFEPATH_BUILD_TIMING AND SAFEPATH_TIMING)
   set_target_properties(safepath_timing PROPERTIES OUTPUT_NAME timing RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bench)
 endif()
 
-# What scripts/reproduce runs: every driver and the timing suite, no test, so
-# that `make reproduce-quick` on a new machine builds only these.
+# What scripts/reproduce runs (the drivers of its pipeline_drivers line) and
+# the timing suite, nothing else, so that `make reproduce-quick` on a new
+# machine builds only these; `make build` and `make test` build the rest.
 add_custom_target(safepath_pipeline)
-if(SAFEPATH_DRIVER_TARGETS)
-  add_dependencies(safepath_pipeline ${SAFEPATH_DRIVER_TARGETS})
+file(STRINGS ${PROJECT_SOURCE_DIR}/scripts/reproduce SAFEPATH_PIPELINE_LINE REGEX "^pipeline_drivers=")
+string(REGEX REPLACE "^pipeline_drivers=\"([^\"]*)\".*" "\\1" SAFEPATH_PIPELINE_DRIVERS "${SAFEPATH_PIPELINE_LINE}")
+separate_arguments(SAFEPATH_PIPELINE_DRIVERS)
+if(NOT SAFEPATH_PIPELINE_DRIVERS)
+  message(FATAL_ERROR "scripts/reproduce: no line pipeline_drivers=\"...\" (the drivers make pipeline builds)")
+endif()
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/scripts/reproduce)
+if(SAFEPATH_BUILD_DRIVERS)
+  foreach(name ${SAFEPATH_PIPELINE_DRIVERS})
+    if(NOT TARGET safepath_${name})
+      message(FATAL_ERROR "scripts/reproduce: pipeline driver '${name}' has no bench/${name}.cpp")
+    endif()
+    add_dependencies(safepath_pipeline safepath_${name})
+  endforeach()
 endif()
 if(TARGET safepath_timing)
   add_dependencies(safepath_pipeline safepath_timing)

@@ -54,8 +54,8 @@ PREFIX ?= /usr/local
 install: build
 	cmake --install $(BUILD) --prefix $(PREFIX)
 
-# The programs the pipeline runs (the drivers and the timing suite), no test:
-# make test builds the rest.
+# The programs the pipeline runs (its drivers and the timing suite), no test:
+# make build and make test build the rest.
 pipeline: configure
 	cmake --build $(BUILD) -j $(JOBS) --target safepath_pipeline
 
@@ -78,6 +78,7 @@ timing: pipeline
 # beside the measured GEMM rate, one run on one machine: reports/tables/compare.{md,csv}.
 COMPARE_FLAGS ?=
 compare: pipeline
+	cmake --build $(BUILD) -j $(JOBS) --target safepath_gp_fit
 	/usr/bin/python3 scripts/compare_sklearn.py --binary $(BUILD)/bench/gp_fit --timing $(BUILD)/bench/timing --tables reports/tables $(COMPARE_FLAGS)
 
 # A new kernel beside the baselines, on RMSE and on the regret of the paths it
@@ -95,6 +96,7 @@ compare-kernels: pipeline
 # paths.csv and paths_timing.csv) and, through OMPL's ompl_benchmark_statistics,
 # the SQLite database Planner Arena opens: reports/data/paths_arena.db.
 arena: pipeline
+	cmake --build $(BUILD) -j $(JOBS) --target safepath_ompl_log
 	scripts/arena --build $(BUILD) --data reports/data --db reports/data/paths_arena.db
 
 # Two builds (or two Google Benchmark JSONs) through Google Benchmark's
