@@ -5,7 +5,9 @@
 #include <cmath>
 #include <initializer_list>
 #include <iostream>
+#include <map>
 #include <memory>
+#include <mutex>
 #include <optional>
 #include <sstream>
 
@@ -140,9 +142,29 @@ Cells metrics_cells(const std::vector<field::Point>& path, const field::Field& g
           io::format_number(m.max_complexity)};
 }
 
-void run_plan_unit(const PlanUnit& u, const PathStudyConfig& cfg, const core::UnitStore& store) {
+// The GP fields of stage 1 as read back from their files, each parsed once by
+// the process: every plan on a field (planners x alphas x sensitivity
+// settings, 15 to 25 of them) would otherwise parse the same 256 x 256 text
+// grid again, a tenth of a plan's time. The file is still what a plan reads,
+// so a resumed run's plans see exactly what a fresh run's do.
+class FieldFiles {
+ public:
+  std::shared_ptr<const field::Field> read(const std::string& path) {
+    const std::lock_guard<std::mutex> lock(mutex_);
+    auto& slot = fields_[path];
+    if (!slot) slot = std::make_shared<const field::Field>(field::read_asc(path));
+    return slot;
+  }
+
+ private:
+  std::mutex mutex_;
+  std::map<std::string, std::shared_ptr<const field::Field>> fields_;
+};
+
+void run_plan_unit(const PlanUnit& u, const PathStudyConfig& cfg, const core::UnitStore& store, FieldFiles& files) {
   const scenario::Scenario& sc = *u.field->scenario;
-  const field::Field gp_field = field::read_asc(u.field->path);
+  const std::shared_ptr<const field::Field> gp_file = files.read(u.field->path);
+  const field::Field& gp_field = *gp_file;
   const plan::CostField cost = plan::cost_field(gp_field, u.dilation_m);
   const plan::Pose start = sc.start, goal = sc.goal;
   const std::string where = sc.id + "/" + u.planner + "/alpha " + alpha_label(u.alpha);
@@ -352,6 +374,7 @@ int run_path_study(const PathStudyConfig& cfg) {
   for (const auto& u : units)
     if (cfg.sweep.runs(static_cast<int>(u.field - fields.data()))) mine.push_back(&u);
   const auto plan_unit = [&](int i) -> const PlanUnit& { return *mine[static_cast<std::size_t>(i)]; };
+  FieldFiles field_files;
   computed += core::run_units({"path_study plans", static_cast<int>(mine.size()), cfg.jobs,
                              [&](int i) {
                                const PlanUnit& u = plan_unit(i);
@@ -363,7 +386,7 @@ int run_path_study(const PathStudyConfig& cfg) {
                                return what;
                              },
                              [&](int i) { return store.done(plan_unit(i).key); },
-                             [&](int i, core::Progress&) { run_plan_unit(plan_unit(i), cfg, store); }});
+                             [&](int i, core::Progress&) { run_plan_unit(plan_unit(i), cfg, store, field_files); }});
 
   if (!cfg.sweep.assembles()) return computed;
   store.assemble(cfg.out_dir + "/paths.csv", schema::paths::schema().header(), keys);
