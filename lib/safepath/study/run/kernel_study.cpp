@@ -309,19 +309,15 @@ int run_kernel_study(const KernelStudyConfig& config) {
   const core::UnitStore store(cfg.out_dir + "/units/kernel_rmse", settings_key(cfg));
   if (cfg.sweep.merge_only) core::require_units(store, unit_files(cfg, units));
 
+  // Units in parallel; each GP then gets its share of the cores.
+  gp::share_cores(cfg.jobs, cfg.gp_threads);
   // Only the exact GP's fits are shared (the path study runs no other).
   const auto refits = cfg.inference == gp::InferenceMethod::Exact
                           ? std::make_shared<const gp::RefitMemo>(refit_memo_dir(cfg.out_dir))
                           : nullptr;
   std::vector<const Unit*> mine;  // the units this process computes (all, a shard's, or none)
-  int to_compute = 0;
   for (std::size_t i = 0; i < units.size(); ++i)
-    if (cfg.sweep.runs(static_cast<int>(i))) mine.push_back(&units[i]), to_compute += !store.done(units[i].key);
-  // Units in parallel; each GP then gets its share of the cores, shared among
-  // the units that will run at once: a run of one unit (the quick Vecchia
-  // runs) gets every core, not a --jobs share with the rest idle. Results do
-  // not depend on the GP's thread count (gp/parallel.hpp).
-  gp::share_cores(std::clamp(to_compute, 1, std::max(1, cfg.jobs)), cfg.gp_threads);
+    if (cfg.sweep.runs(static_cast<int>(i))) mine.push_back(&units[i]);
   const auto unit = [&](int i) -> const Unit& { return *mine[static_cast<std::size_t>(i)]; };
   const int computed = core::run_units(
       {"kernel_rmse", static_cast<int>(mine.size()), cfg.jobs,
