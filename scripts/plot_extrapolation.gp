@@ -27,7 +27,7 @@ set title 'ground truth'
 plot truth matrix skip 5 using 1:2:3 with image
 # The veil: the unsurveyed cells as a few translucent white rectangles
 # (scripts/unsurveyed_boxes.awk; a per-cell rgbalpha image took 0.9 s a panel).
-veil = sprintf("< awk -f %s/unsurveyed_boxes.awk '%s'", system("dirname " . ARG0) , coverage)
+veil = sprintf("< awk -f '%s/unsurveyed_boxes.awk' '%s'", system(sprintf("dirname '%s'", ARG0)), coverage)
 set title sprintf('additive Matérn, %d turns', turn)
 plot add matrix skip 5 using 1:2:3 with image, \
      veil using 1:2:3:4:5:6 with boxxy fs transparent solid 110.0/255 noborder lc rgb 'white'

@@ -98,7 +98,7 @@ TEST(LocalGp, QueriesSharingNeighboursGiveWhatEachQueryAloneGives) {
   Eigen::MatrixXd X(64, 2);  // a 5 m lattice of bins, as the survey's
   for (int i = 0; i < 64; ++i) X.row(i) << 2.5 + 5.0 * (i % 8), 2.5 + 5.0 * (i / 8);
   const Eigen::VectorXd y = step_field(X, 44);
-  Eigen::MatrixXd Xs(400, 2);  // 1 m cells over the lattice and past its edge
+  Eigen::MatrixXd Xs(400, 2);  // a 2.1 m grid of queries, several a bin, over the lattice and past its edge
   for (int i = 0; i < 400; ++i) Xs.row(i) << 0.5 + 2.1 * (i % 20), 0.5 + 2.1 * (i / 20);
   for (const char* spec : {"nn", "matern3"}) {
     GaussianProcess gp(make_kernel(spec), std::log(0.1));
