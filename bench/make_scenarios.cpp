@@ -4,6 +4,8 @@
 // if a regeneration differs: realisation 1 from the files on disk, the others
 // from the hashes a run's manifest recorded (--manifest) or, without one,
 // from a second generation (the same bytes twice).
+// Each committed field gets its start-goal queries beside its grid
+// (<id>.queries.csv, problem/queries.hpp), checked the same way.
 // With --real, regenerates the real fields instead (scenarios/real/*.json, each
 // with its recipe in "source") from the Debian packages that ship their data;
 // --check checks those too. A package that is not installed is skipped, not
@@ -24,6 +26,7 @@
 #include "safepath/core/text.hpp"
 #include "safepath/io/csv.hpp"
 #include "safepath/plan/cost_field.hpp"
+#include "safepath/problem/queries.hpp"
 #include "safepath/scenario/generator.hpp"
 #include "safepath/scenario/real_field.hpp"
 #include "safepath/scenario/scenario.hpp"
@@ -73,6 +76,26 @@ std::string real_field_summary(const field::Field& f) {
          core::fixed(dilated.sample(10, 10), 3) + ", goal " + core::fixed(dilated.sample(246, 246), 3) + " (dilated)";
 }
 
+// Writes `text` to `path`, or with `check` compares it with the file there;
+// returns 1 if it differs (said on stderr), else 0.
+int write_or_compare(const std::string& path, const std::string& text, bool check) {
+  if (!check) {
+    core::write_file_atomically(path, text);
+    return 0;
+  }
+  std::string disk;
+  try {
+    disk = core::read_file(path);
+  } catch (const std::exception&) {
+  }
+  if (disk == text) return 0;
+  std::cerr << "make_scenarios: " << path << " differs from a fresh generation\n";
+  return 1;
+}
+
+// A field's queries file as a fresh draw makes it (the file itself is not read).
+std::string queries_text(const scenario::Scenario& s) { return problem::queries_csv(problem::draw_queries(s)); }
+
 // Regenerates every recipe's field; with `check`, compares it with the
 // committed .asc instead of writing. Returns how many differ.
 int make_real_fields(const std::vector<std::string>& jsons, bool check) {
@@ -86,6 +109,7 @@ int make_real_fields(const std::vector<std::string>& jsons, bool check) {
       continue;
     }
     const std::string asc = field::format_asc(made.field);
+    // The queries rest on the committed grid, not on the package: checked and written either way.
     if (check) {
       std::string disk;
       try {
@@ -111,6 +135,16 @@ int make_real_fields(const std::vector<std::string>& jsons, bool check) {
   return differing;
 }
 
+// The real fields' queries, from their committed grids (a package need not be installed).
+int make_real_queries(const std::vector<std::string>& jsons, bool check) {
+  int differing = 0;
+  for (const std::string& json : jsons) {
+    const scenario::Scenario s = scenario::load_scenario(json);
+    differing += write_or_compare(problem::queries_path(s), queries_text(s), check);
+  }
+  return differing;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -121,7 +155,7 @@ int main(int argc, char** argv) {
   std::string manifest_path;
   int size = 256;
   bool check = false;
-  app.add_option("--out", out, "Folder for <id>.asc and <id>.json (realisation 1) and <id>_r<k>.asc")->capture_default_str();
+  app.add_option("--out", out, "Folder for <id>.asc, <id>.json and <id>.queries.csv (realisation 1) and <id>_r<k>.asc")->capture_default_str();
   app.add_option("--scenarios", ids, "Scenario family ids to generate, e.g. 'ac', each once")->capture_default_str();
   app.add_option("--realisations", realisations_text,
                  "Realisations, e.g. 1-5 or 1,3 (study seed k runs on realisation k), each once")->capture_default_str();
@@ -139,7 +173,8 @@ int main(int argc, char** argv) {
   SAFEPATH_CLI_PARSE(app, argc, argv);
   if (real)
     return app::guarded_main("make_scenarios", [&] {
-      const int differing = make_real_fields(real_recipes(out, real_sources), check);
+      const std::vector<std::string> jsons = real_recipes(out, real_sources);
+      const int differing = make_real_fields(jsons, check) + make_real_queries(jsons, check);
       if (check && differing == 0) std::cerr << "make_scenarios: the real fields reproduce byte for byte\n";
       return differing == 0 ? 0 : 1;
     });
@@ -176,18 +211,11 @@ int main(int argc, char** argv) {
           scenario::set_default_start_goal(s);
           const std::string json = scenario::scenario_json(s, s.id + ".asc").dump(2) + "\n";
           const std::string base = out + "/" + s.id;
-          for (const auto& [path, text] : {std::pair{base + ".asc", asc}, std::pair{base + ".json", json}}) {
-            if (!check) {
-              core::write_file_atomically(path, text);
-              continue;
-            }
-            std::string disk;
-            try {
-              disk = core::read_file(path);
-            } catch (const std::exception&) {
-            }
-            ++compared;
-            if (disk != text) differs(path);
+          s.grid_path = base + ".asc";
+          for (const auto& [path, text] : {std::pair{base + ".asc", asc}, std::pair{base + ".json", json},
+                                           std::pair{problem::queries_path(s), queries_text(s)}}) {
+            if (check) ++compared;
+            if (write_or_compare(path, text, check) != 0) ++differing;
           }
           if (!check) std::cerr << "scenario " << id << " (" << info.name << "): " << base << ".asc\n";
           continue;
@@ -214,7 +242,10 @@ int main(int argc, char** argv) {
         }
       }
     }
-    if (check) differing += make_real_fields(real_recipes(out, real_sources), true);
+    if (check) {
+      const std::vector<std::string> jsons = real_recipes(out, real_sources);
+      differing += make_real_fields(jsons, true) + make_real_queries(jsons, true);
+    }
     if (check && differing == 0)
       std::cerr << "make_scenarios: all " << compared << " scenario files and realisations reproduce byte for byte\n";
     return differing == 0 ? 0 : 1;

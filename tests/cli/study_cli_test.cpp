@@ -8,6 +8,8 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <utility>
+#include <vector>
 
 #include "safepath/field/esri_ascii.hpp"
 #include "safepath/gp/fit/refit_memo.hpp"
@@ -24,6 +26,7 @@ namespace {
 using safepath::testing::run_tool;
 using safepath::testing::slurp;
 using safepath::testing::TempDir;
+namespace fs = std::filesystem;
 
 using test::tiny_field;
 
@@ -193,6 +196,37 @@ TEST(PathStudyTool, RejectsNegativeAlphaAndUnknownPlanner) {
   r = run_tool("path_study", path_args(field, dir.file("p")) + " --planners astar,prm", dir);
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.err.find("prm"), std::string::npos) << r.err;
+}
+
+// The problem check before any work: the tiny field with its north-east
+// corner walled off (complexity 1 on 18 x 18 m), so the default goal (38, 38)
+// lies inside an obstacle of the truth. Every study that plans refuses it in
+// one line naming the field's file and the query, and computes nothing; the
+// kernel study without regret (no planning) still runs on it.
+TEST(StudyTools, AFieldWhoseGoalIsInAnObstacleIsRefusedBeforeAnyUnit) {
+  TempDir dir;
+  field::Field f = field::read_asc(tiny_field(dir));
+  for (int r = 30; r < 48; ++r)
+    for (int c = 30; c < 48; ++c) f.at(c, r) = 1.0;
+  const std::string walled = dir.file("walled.asc");
+  field::write_asc(walled, f);
+  const std::vector<std::pair<std::string, std::string>> runs{
+      {"kernel_rmse", kernel_args(walled, dir.file("k"), "se")},
+      {"path_study", path_args(walled, dir.file("p"))},
+      {"survey_study", "--scenarios " + walled + " --seeds 1 --strategies lawnmower --bin 10 --draws 16 --jobs 1 --out " +
+                           dir.file("s") + " --tables " + dir.file("s") + "/tables"}};
+  for (const auto& [tool, args] : runs) {
+    const auto r = run_tool(tool, args, dir);
+    EXPECT_NE(r.exit_code, 0) << tool;
+    const std::string line = the_error_line(r.err, tool);
+    EXPECT_NE(line.find("walled.asc"), std::string::npos) << tool << ": " << r.err;
+    EXPECT_NE(line.find("query 0"), std::string::npos) << tool << ": " << r.err;
+    EXPECT_NE(line.find("goal"), std::string::npos) << tool << ": " << r.err;
+    const std::string out = dir.file(tool == "kernel_rmse" ? "k" : tool == "path_study" ? "p" : "s");
+    EXPECT_FALSE(fs::exists(out + "/units")) << tool << " computed a unit";
+  }
+  const auto plain = run_tool("kernel_rmse", kernel_args(walled, dir.file("k2"), "se") + " --no-regret", dir);
+  EXPECT_EQ(plain.exit_code, 0) << plain.err;
 }
 
 }  // namespace

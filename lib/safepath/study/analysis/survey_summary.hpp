@@ -14,10 +14,11 @@
 #include <vector>
 
 #include "safepath/online/stopping_rule.hpp"
+#include "safepath/problem/truth_score.hpp"
 
 namespace safepath::study {
 
-inline constexpr double kRegretGoal = 0.02;
+using problem::kRegretGoal;  // the one definition of a good plan
 inline constexpr double kDistanceGoal = 0.5;
 inline constexpr double kFieldGoal = 0.8;
 

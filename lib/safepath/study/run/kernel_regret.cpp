@@ -34,16 +34,6 @@ field::Field clamped(const field::Field& predicted) {
 
 }  // namespace
 
-TruthScore score_on_truth(const plan::Path& path, const field::Field& truth, const plan::CostField& truth_cost,
-                          double cost) {
-  const double threshold = truth_cost.obstacle_threshold();
-  TruthScore s;
-  s.unsafe_m = metrics::length_above(path, truth, threshold);
-  s.margin_m = metrics::length_above(path, truth_cost.dilated(), threshold);
-  s.safety = s.unsafe_m > 0 ? "unsafe" : std::isfinite(cost) ? "safe" : "margin";
-  return s;
-}
-
 std::vector<int> regret_checkpoints(const std::vector<int>& turns, int last_turn, const std::string& flag) {
   std::vector<int> out;
   for (std::size_t i = 0; i < turns.size(); ++i) {
@@ -127,7 +117,7 @@ std::string RegretScorer::rows(const std::vector<std::string>& key, const field:
         undilated = m.cost, chi = m.accumulated_complexity, max_c = m.max_complexity;
         cost = planned ? plan::make_planner(o.planner)->search_cost(truth_cost_, *path, o.alpha, settings)
                        : plan::polyline_search_cost(truth_cost_, *path, o.alpha);
-        const TruthScore score = score_on_truth(*path, truth, truth_cost_, cost);
+        const problem::TruthScore score = problem::score_on_truth(*path, truth, truth_cost_, cost);
         unsafe = score.unsafe_m, margin = score.margin_m, safety = score.safety;
       }
       // Without a finite oracle there is nothing to measure against (never a bonus).

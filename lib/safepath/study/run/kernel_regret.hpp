@@ -33,22 +33,12 @@
 #include "safepath/plan/cost_field.hpp"
 #include "safepath/plan/planner.hpp"
 #include "safepath/plan/path.hpp"
+#include "safepath/problem/truth_score.hpp"
 #include "safepath/scenario/scenario.hpp"
 #include "safepath/vessel/model.hpp"
 #include "safepath/study/paper.hpp"
 
 namespace safepath::study {
-
-// A path held to the truth, safety first (the scorings above): its metres
-// inside the truth's obstacles and the dilated truth's, and its safety given
-// `cost`, its objective on the dilated truth (infinite through an obstacle
-// there): "unsafe" if unsafe_m > 0, else "safe" if the cost is finite, else "margin".
-struct TruthScore {
-  std::string safety;
-  double unsafe_m = 0.0, margin_m = 0.0;
-};
-TruthScore score_on_truth(const plan::Path& path, const field::Field& truth, const plan::CostField& truth_cost,
-                          double cost);
 
 struct RegretConfig {
   std::vector<int> turns{6, 12, 18, 24, 36};  // checkpoints; the full survey is always one too

@@ -246,7 +246,7 @@ StudyUnits prepare(const KernelStudyConfig& cfg) {
     for (std::size_t j = 0; j < per_scenario && !needed; ++j) needed = cfg.sweep.runs(static_cast<int>(si * per_scenario + j));
     if (needed) first_loaded = std::min(first_loaded, si);
     return needed;
-  }, cfg.fields);
+  }, cfg.fields, cfg.regret_enabled);
   {
     survey::LawnmowerSurvey probe(prepared.fields[first_loaded].front().truth, cfg.survey);  // settings fail early too
     // --turns beyond any loaded scenario's survey fails here, before a unit runs.

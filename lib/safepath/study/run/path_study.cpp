@@ -276,7 +276,7 @@ std::vector<std::vector<scenario::Scenario>> load_fields(const PathStudyConfig& 
     for (std::size_t j = 0; j < cfg.seeds.size() && !needed; ++j)
       needed = cfg.sweep.runs(static_cast<int>(si * cfg.seeds.size() + j));
     return needed;
-  }, cfg.fields);
+  }, cfg.fields, true);
 }
 
 std::string field_name(const scenario::Scenario& s, const std::string& kernel, std::uint64_t seed) {

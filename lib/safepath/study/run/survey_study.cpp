@@ -99,7 +99,7 @@ void run_unit(const Unit& u, const SurveyStudyConfig& cfg, const core::UnitStore
     double cost = kNaN, unsafe = kNaN, margin = kNaN;
     if (step.planned) {
       cost = plan::astar_path_cost(truth_cost, step.path, astar);
-      const TruthScore score = score_on_truth(step.path, s.truth, truth_cost, cost);
+      const problem::TruthScore score = problem::score_on_truth(step.path, s.truth, truth_cost, cost);
       safety = score.safety, unsafe = score.unsafe_m, margin = score.margin_m;
     }
     if (!std::isfinite(oracle)) safety = "no_oracle";
@@ -178,7 +178,7 @@ std::vector<Unit> study_units(const SurveyStudyConfig& cfg, const std::vector<st
 std::vector<std::string> survey_study_units(const SurveyStudyConfig& cfg) {
   check_config(cfg);
   const auto fields = load_study_fields(cfg.scenarios, cfg.seeds, cfg.scenario_dir, [](std::size_t) { return true; },
-                                        cfg.fields);
+                                        cfg.fields, true);
   std::vector<std::string> keys;
   for (const Unit& u : study_units(cfg, fields)) keys.push_back(u.key);
   return keys;
@@ -187,7 +187,7 @@ std::vector<std::string> survey_study_units(const SurveyStudyConfig& cfg) {
 int run_survey_study(const SurveyStudyConfig& cfg) {
   check_config(cfg);
   const auto fields = load_study_fields(cfg.scenarios, cfg.seeds, cfg.scenario_dir, [](std::size_t) { return true; },
-                                        cfg.fields);
+                                        cfg.fields, true);
   const std::vector<Unit> units = study_units(cfg, fields);
   core::check_shard_count(cfg.sweep, units.size());
   const core::UnitStore store(cfg.out_dir + "/units/survey", settings_key(cfg));
