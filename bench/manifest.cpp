@@ -76,7 +76,9 @@ nlohmann::json code_settings() {
       {"dt_s", follow.dt_s},
       {"sample_interval_s", follow.sample_interval_s},
       {"time_limit_s", follow.time_limit_s},
-      {"cruise_speed_mps", follow.cruise_speed_mps}};
+      {"cruise_speed_mps", follow.cruise_speed_mps},
+      {"goal_capture", follow.goal_capture},
+      {"capture_time_s", follow.capture_time_s}};
   const study::PathStudyConfig path;
   const vessel::VesselModel hull = vessel::default_vessel(path.vessel_length_m);
   j["vessel::default_vessel(PathStudyConfig::vessel_length_m)"] = {

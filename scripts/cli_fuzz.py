@@ -111,7 +111,7 @@ def nan_allowed(header, row, column, args):
     if column.endswith("_truth") and "planner_cost" in header and "--truth" not in args:
         return True  # plan's metrics without --truth: nothing to score on
     status = cells.get("status")
-    if status is not None and status not in ("solved", "reached"):
+    if status is not None and status not in ("solved", "reached", "captured"):
         return True  # plan's or a study's unsolved row: the status names the reason
     if column.endswith("_sd") and cells.get("n_seeds") == "1":
         return True  # a standard deviation of one seed

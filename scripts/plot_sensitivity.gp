@@ -37,12 +37,12 @@ gap(p, m, stat) = column(p.'_'.m.'_gap_pct_'.stat)
 
 # Per setting (in the order of sensitivity_wide.csv, matched on hull, R and
 # dilation) and planner: reached and runs. Output: setting index, planner
-# index, reached, runs.
+# index, reached (arrived: reached or captured), runs.
 count_prog = 'FNR == 1 { for (i = 1; i <= NF; i++) col[$i] = i; next } ' . \
              'NR == FNR { key = ($col["vessel_length_m"] + 0) "/" ($col["switch_distance_m"] + 0) "/" ($col["dilation_m"] + 0); index_of[key] = FNR - 2; next } ' . \
              '$col["phase"] == "executed" && $col["status"] != "not_run" { ' . \
              'key = ($col["vessel_length_m"] + 0) "/" ($col["switch_distance_m"] + 0) "/" ($col["dilation_m"] + 0); ' . \
-             'if (!(key in index_of)) next; k = index_of[key] SUBSEP $col["planner"]; n[k]++; r[k] += $col["status"] == "reached" } ' . \
+             'if (!(key in index_of)) next; k = index_of[key] SUBSEP $col["planner"]; n[k]++; r[k] += ($col["status"] == "reached" || $col["status"] == "captured") } ' . \
              'END { np = split(names, p, " "); for (key in index_of) for (j = 1; j <= np; j++) { k = index_of[key] SUBSEP p[j]; if (k in n) print index_of[key] "," j "," r[k] + 0 "," n[k] } }'
 counts = sprintf("< { echo setting,planner,reached,runs; awk -F, -v names='%s' '%s' '%s' '%s' | sort -t, -k1,1n -k2,2n; }", names, count_prog, data, runs)
 have_runs = system(sprintf("test -r '%s' && echo 1 || echo 0", runs)) + 0

@@ -8,6 +8,7 @@
 #include "safepath/io/csv.hpp"
 #include "safepath/core/error.hpp"
 #include "safepath/vessel/guidance.hpp"
+#include "safepath/vessel/turning_circle.hpp"
 
 namespace safepath::vessel {
 
@@ -16,6 +17,7 @@ std::string to_string(FollowStatus s) {
     case FollowStatus::Reached: return "reached";
     case FollowStatus::MissedGoal: return "missed_goal";
     case FollowStatus::TimeLimit: return "time_limit";
+    case FollowStatus::Captured: return "captured";
   }
   return "unknown";
 }
@@ -52,6 +54,34 @@ void check_options(const FollowOptions& o) {
     bad("time_limit_s", o.time_limit_s, "a non-negative time limit (0 = automatic)");
   if (!(o.cruise_speed_mps >= 0.0) || !std::isfinite(o.cruise_speed_mps))
     bad("cruise_speed_mps", o.cruise_speed_mps, "a non-negative speed (0 = the model's)");
+  if (!(o.capture_time_s >= 0.0) || !std::isfinite(o.capture_time_s))
+    bad("capture_time_s", o.capture_time_s, "a non-negative capture time (0 = automatic)");
+}
+
+// Where the vessel is in the arrival rule (simulator.hpp).
+enum class Phase { Following, RunOut, Homing };
+
+// Pure pursuit of `goal`: the bearing to it and that bearing's rate along the
+// vessel's motion (for the heading controller's feed-forward).
+struct Bearing {
+  double psi = 0.0, psi_dot = 0.0;
+};
+Bearing bearing_to(const VesselState& s, const field::Point& goal) {
+  const double dx = goal.x - s.x, dy = goal.y - s.y;
+  const double xdot = s.u * std::cos(s.psi) - s.v * std::sin(s.psi);
+  const double ydot = s.u * std::sin(s.psi) + s.v * std::cos(s.psi);
+  const double r2 = std::max(dx * dx + dy * dy, 1e-12);
+  return {std::atan2(dy, dx), (dy * xdot - dx * ydot) / r2};
+}
+
+// True once the goal lies outside the turning circle on its side by the
+// manoeuvre's margin: |goal - centre| >= 2 R.
+bool goal_clear_of_turn(const VesselState& s, const field::Point& goal, double radius) {
+  const double hx = std::cos(s.psi), hy = std::sin(s.psi);
+  const double dx = goal.x - s.x, dy = goal.y - s.y;
+  const double side = hx * dy - hy * dx >= 0 ? 1.0 : -1.0;  // goal to the left (+) or right (-)
+  const double cx = s.x - side * radius * hy, cy = s.y + side * radius * hx;
+  return std::hypot(goal.x - cx, goal.y - cy) >= 2.0 * radius;
 }
 
 }  // namespace
@@ -102,10 +132,14 @@ FollowResult follow_path(const VesselModel& model, const std::vector<field::Poin
   TrajectorySample at_closest;
   long closest_step = 0;
   long step = 0;
+  Phase phase = Phase::Following;
+  double limit = time_limit, capture_radius = 0.0, psi_hold = 0.0, last_to_goal = kInf;
+  // Samples recorded before the first capture (all, without one): the
+  // cross-track error measures the path following, not the manoeuvre.
+  std::size_t following_samples = std::numeric_limits<std::size_t>::max();
   for (;;) {
     // Accelerations under the actuator settings of the previous step (for psi_d_ddot).
     const Eigen::Vector3d nu_dot = acceleration(model, s.nu(), act.thrust, act.delta);
-    const LosOutput g = los.update(s, nu_dot(0), nu_dot(1));
     const double to_goal = std::hypot(s.x - goal.x, s.y - goal.y);
     const double t = time_of(step);
     const bool approaching = to_goal <= closest;
@@ -114,18 +148,49 @@ FollowResult follow_path(const VesselModel& model, const std::vector<field::Poin
       at_closest = {t, s, act.delta, act.thrust};
       closest_step = step;
     }
-    bool done = true;
-    if (to_goal <= o.goal_tolerance_m)
-      res.status = FollowStatus::Reached;
-    else if (g.final_segment && g.along_left <= 0.0 && !approaching)
-      res.status = FollowStatus::MissedGoal;  // past the goal line and moving away
-    else if (t >= time_limit)
+    double psi_d = 0.0, psi_d_dot = 0.0, psi_d_ddot = 0.0;
+    bool missed = false;
+    if (phase == Phase::Following) {
+      const LosOutput g = los.update(s, nu_dot(0), nu_dot(1));
+      psi_d = g.psi_d, psi_d_dot = g.psi_d_dot, psi_d_ddot = g.psi_d_ddot;
+      missed = g.final_segment && g.along_left <= 0.0 && !approaching;  // past the goal line and moving away
+    } else if (phase == Phase::Homing) {
+      // Passing abeam (the goal falls behind the bow) while moving away: it missed again.
+      const double ahead = (goal.x - s.x) * std::cos(s.psi) + (goal.y - s.y) * std::sin(s.psi);
+      missed = ahead < 0.0 && to_goal > last_to_goal;
+    }
+    last_to_goal = to_goal;
+    if (to_goal <= o.goal_tolerance_m) {
+      res.status = phase == Phase::Following ? FollowStatus::Reached : FollowStatus::Captured;
+      break;
+    }
+    if (missed && !o.goal_capture) {
+      res.status = FollowStatus::MissedGoal;
+      break;
+    }
+    if (t >= limit) {
       res.status = FollowStatus::TimeLimit;
-    else
-      done = false;
-    if (done) break;
+      break;
+    }
+    if (missed) {
+      if (res.captures == 0) {
+        capture_radius = dubins_turning_radius(model);
+        limit = t + (o.capture_time_s > 0.0 ? o.capture_time_s : 60.0 + 8.0 * 2.0 * kPi * capture_radius / speed_d);
+        following_samples = res.trajectory.size();
+      }
+      ++res.captures;
+      phase = Phase::RunOut;
+      psi_hold = s.psi;
+    }
+    if (phase == Phase::RunOut && goal_clear_of_turn(s, goal, capture_radius)) phase = Phase::Homing;
+    if (phase == Phase::RunOut) {
+      psi_d = psi_hold;
+    } else if (phase == Phase::Homing) {
+      const Bearing b = bearing_to(s, goal);
+      psi_d = b.psi, psi_d_dot = b.psi_dot;
+    }
     if (step % sample_every == 0) record(step);
-    act = control_step(model, gains, s, act, g.psi_d, g.psi_d_dot, g.psi_d_ddot, speed_d, o.dt_s);
+    act = control_step(model, gains, s, act, psi_d, psi_d_dot, psi_d_ddot, speed_d, o.dt_s);
     s = rk4_step(model, s, act.thrust, act.delta, o.dt_s);
     ++step;
   }
@@ -137,16 +202,23 @@ FollowResult follow_path(const VesselModel& model, const std::vector<field::Poin
   res.closest_approach_m = closest;
   res.executed.reserve(res.trajectory.size() + 1);
   double sum = 0.0;
+  std::size_t following = 0;
   for (const auto& smp : res.trajectory) {
     const field::Point p{smp.state.x, smp.state.y};
+    if (res.executed.size() < following_samples) {
+      const double d = distance_to_polyline(p, wp);
+      res.max_cross_track_m = std::max(res.max_cross_track_m, d);
+      sum += d;
+      ++following;
+    }
     res.executed.push_back(p);
-    const double d = distance_to_polyline(p, wp);
-    res.max_cross_track_m = std::max(res.max_cross_track_m, d);
-    sum += d;
   }
-  res.mean_cross_track_m = sum / static_cast<double>(res.trajectory.size());
-  if (res.status == FollowStatus::Reached && closest > 0.0) res.executed.push_back(goal);
+  res.mean_cross_track_m = sum / static_cast<double>(std::max<std::size_t>(following, 1));
+  if (arrived(res.status) && closest > 0.0) res.executed.push_back(goal);
   res.length_m = field::polyline_length(res.executed);
+  if (res.captures > 0 && following_samples < res.executed.size())
+    res.capture_length_m =
+        res.length_m - field::polyline_length({res.executed.begin(), res.executed.begin() + following_samples});
   return res;
 }
 

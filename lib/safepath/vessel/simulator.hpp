@@ -21,16 +21,33 @@ struct FollowOptions {
   double cruise_speed_mps = 0.0;    // 0 = the model's cruise speed
   std::optional<ControlGains> gains;             // default: control_gains_for(model)
   std::optional<field::Point> start_position;  // default: the first waypoint
+  // The goal-capture manoeuvre (below): a vessel that passes the goal outside
+  // the tolerance comes round and tries again. Off: such a run ends at its
+  // closest approach (MissedGoal), the rule before the manoeuvre.
+  bool goal_capture = true;
+  double capture_time_s = 0.0;      // extra time once a capture begins (0 = automatic: 60 s + 8 turns of the circle)
 };
 
 // The arrival rule, the same for every planner's path (docs/design.md §4.5):
-// Reached: the vessel came within goal_tolerance_m of the goal; the run ends
-// at the first sample that does. MissedGoal: it passed the goal line (through
-// the goal, normal to the final segment) and moved away again without coming
-// that close. TimeLimit: neither before time_limit_s. A run that never
-// arrives ends at its closest approach to the goal, so no executed path
-// includes an overshoot.
-enum class FollowStatus { Reached, MissedGoal, TimeLimit };
+// Reached: the vessel came within goal_tolerance_m of the goal while
+// following the path; the run ends at the first step that does. A vessel that
+// passes the goal line (through the goal, normal to the final segment) and
+// moves away again without coming that close has missed; an operator would
+// come round and try again, and so does the goal-capture manoeuvre:
+//   1. run out: hold the heading until the goal lies outside the turning
+//      circle on its side by a margin, |goal - centre| >= 2 R (R the Dubins
+//      radius, turning_circle.hpp: the minimum radius with its margin), so
+//      that a turn at that radius can bring the bow onto the goal;
+//   2. home: steer for the goal (pure pursuit, psi_d the bearing to it) until
+//      within the tolerance (Captured), or until it passes abeam again, when
+//      the manoeuvre starts over at 1.
+// MissedGoal: the vessel missed and goal_capture is off. TimeLimit: it did
+// not arrive before time_limit_s (plus capture_time_s once a capture began).
+// A run that never arrives ends at its closest approach to the goal. An
+// executed path includes its capture manoeuvre, so its length and cost count it.
+enum class FollowStatus { Reached, MissedGoal, TimeLimit, Captured };  // in this order: OMPL logs number them
+// Reached or Captured: the run ends at the goal.
+inline bool arrived(FollowStatus s) { return s == FollowStatus::Reached || s == FollowStatus::Captured; }
 std::string to_string(FollowStatus s);
 
 struct TrajectorySample {
@@ -44,7 +61,7 @@ struct FollowResult {
   // Every sample_interval_s up to the end (arrival, or the closest approach of
   // a run that never arrives), plus the state at the end.
   std::vector<TrajectorySample> trajectory;
-  // The samples as a polyline; a Reached run's is closed by the straight line
+  // The samples as a polyline; an arriving run's is closed by the straight line
   // (at most goal_tolerance_m) from the arrival point to the goal, so planned
   // and executed paths both end at the goal and their lengths and costs
   // compare like with like.
@@ -53,8 +70,10 @@ struct FollowResult {
   double time_s = 0.0;                       // simulated time at the end
   double closest_approach_m = 0.0;           // least distance to the goal over the run (every step)
   double length_m = 0.0;                     // length of `executed`
-  double max_cross_track_m = 0.0;            // max over samples of distance to the planned polyline
-  double mean_cross_track_m = 0.0;           // mean over samples (time-uniform) of that distance
+  double max_cross_track_m = 0.0;            // max over samples of distance to the planned polyline,
+  double mean_cross_track_m = 0.0;           // and their mean (time-uniform), both before any capture
+  int captures = 0;                          // capture manoeuvres begun (0: the path alone)
+  double capture_length_m = 0.0;             // length of `executed` from the first miss on
 };
 
 // Starts at waypoints[0] (or options.start_position) at cruise speed, heading

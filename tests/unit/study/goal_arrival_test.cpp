@@ -5,8 +5,9 @@
 //     A*'s endpoints touched every cell (a 0.71 m stub back north-west at the
 //     corner goal (246, 246)) are followed to the goal: the vessel passes within
 //     1.4 m, and the goal-line rule had scored both `missed_goal`.
-//   - Every planner's path on the truth of b and e ends without an overshoot,
-//     and its status says whether the closest approach was within the tolerance.
+//   - Every planner's path on the truth of b and e ends where the vessel first
+//     comes within the tolerance (directly, or after the goal-capture
+//     manoeuvre) or at its closest approach, and its status says which.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -41,8 +42,8 @@ void expect_no_overshoot(const FollowResult& r, const field::Point& goal, double
   }
   const auto& end = r.trajectory.back().state;
   EXPECT_EQ(std::hypot(end.x - goal.x, end.y - goal.y), least) << what << ": the end is the closest sample";
-  EXPECT_EQ(r.status == FollowStatus::Reached, r.closest_approach_m <= tolerance) << what;
-  if (r.status == FollowStatus::Reached) {
+  EXPECT_EQ(vessel::arrived(r.status), r.closest_approach_m <= tolerance) << what;
+  if (vessel::arrived(r.status)) {
     EXPECT_EQ(r.executed.back().x, goal.x) << what;
     EXPECT_EQ(r.executed.back().y, goal.y) << what;
   }

@@ -13,6 +13,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include "safepath/core/math.hpp"
 #include "safepath/core/error.hpp"
 #include "safepath/vessel/component_form.hpp"
 #include "safepath/vessel/controller.hpp"
@@ -221,6 +222,7 @@ TEST(Follow, ARunThatNeverArrivesEndsAtItsClosestApproach) {
   const VesselModel m = default_vessel();
   FollowOptions opt;
   opt.goal_tolerance_m = 0.25;  // tighter than the vessel can settle after a sharp final turn
+  opt.goal_capture = false;     // the rule without the manoeuvre
   const field::Point goal{100, 25};
   const FollowResult r = follow_path(m, {{0, 0}, {100, 0}, goal}, opt);
   ASSERT_EQ(r.status, FollowStatus::MissedGoal);
@@ -233,6 +235,69 @@ TEST(Follow, ARunThatNeverArrivesEndsAtItsClosestApproach) {
   EXPECT_EQ(r.time_s, last.t);
   EXPECT_EQ(r.executed.size(), r.trajectory.size());  // not closed: it never arrived
   for (std::size_t i = 1; i < r.trajectory.size(); ++i) EXPECT_LT(r.trajectory[i - 1].t, r.trajectory[i].t);
+}
+
+// The goal-capture manoeuvre: a goal 8 m past a right-angle corner is inside
+// the vessel's turn, so it sweeps past; without the manoeuvre the run ends
+// missed, with it the vessel runs out, comes round and arrives, and the loop
+// counts in the executed length.
+TEST(Follow, AVesselThatOvershootsComesRoundAndArrives) {
+  const VesselModel m = default_vessel();
+  const std::vector<field::Point> path{{0, 0}, {100, 0}, {100, 8}};
+  const field::Point goal = path.back();
+  FollowOptions off;
+  off.goal_capture = false;
+  const FollowResult missed = follow_path(m, path, off);
+  ASSERT_EQ(missed.status, FollowStatus::MissedGoal);
+  ASSERT_GT(missed.closest_approach_m, off.goal_tolerance_m);
+
+  const FollowResult r = follow_path(m, path);
+  ASSERT_EQ(r.status, FollowStatus::Captured);
+  EXPECT_TRUE(arrived(r.status));
+  EXPECT_GE(r.captures, 1);
+  const auto& last = r.trajectory.back().state;
+  EXPECT_LE(std::hypot(last.x - goal.x, last.y - goal.y), FollowOptions{}.goal_tolerance_m);
+  EXPECT_EQ(r.executed.back().x, goal.x);  // closed to the goal like a direct arrival
+  EXPECT_EQ(r.executed.back().y, goal.y);
+  // Up to the miss the two runs are the same run.
+  for (std::size_t i = 0; i + 1 < missed.trajectory.size(); ++i) {
+    EXPECT_EQ(r.trajectory[i].state.x, missed.trajectory[i].state.x) << i;
+    EXPECT_EQ(r.trajectory[i].state.y, missed.trajectory[i].state.y) << i;
+  }
+  // The manoeuvre's length counts: at least a half turn at the turning radius more than the missed run.
+  const double radius = dubins_turning_radius(m);
+  EXPECT_GT(r.capture_length_m, kPi * radius);
+  EXPECT_GT(r.length_m, missed.length_m + kPi * radius);
+  EXPECT_NEAR(r.length_m, field::polyline_length(r.executed), 1e-9);
+  // The cross-track error is the path following's up to the miss, not the loop's.
+  double loop_max = 0;
+  for (const auto& smp : r.trajectory)
+    loop_max = std::max(loop_max, distance_to_polyline({smp.state.x, smp.state.y}, path));
+  EXPECT_GE(r.max_cross_track_m, missed.max_cross_track_m);
+  EXPECT_LT(r.max_cross_track_m, loop_max);
+  // It came round within the capture time (60 s plus eight turns of the circle).
+  EXPECT_LT(r.time_s, missed.time_s + 60.0 + 8 * 2 * kPi * radius / m.cruise_speed_mps);
+  // Deterministic.
+  const FollowResult again = follow_path(m, path);
+  EXPECT_EQ(again.length_m, r.length_m);
+  EXPECT_EQ(again.time_s, r.time_s);
+}
+
+// A capture that cannot finish in its time ends at its closest approach, as
+// any run that never arrives, and says so.
+TEST(Follow, ACaptureOutOfTimeEndsAtTheClosestApproach) {
+  const VesselModel m = default_vessel();
+  FollowOptions o;
+  o.capture_time_s = 2.0;  // far too short to come round
+  const FollowResult r = follow_path(m, {{0, 0}, {100, 0}, {100, 8}}, o);
+  ASSERT_EQ(r.status, FollowStatus::TimeLimit);
+  EXPECT_GE(r.captures, 1);
+  const auto& last = r.trajectory.back().state;
+  EXPECT_DOUBLE_EQ(std::hypot(last.x - 100, last.y - 8), r.closest_approach_m);
+  EXPECT_EQ(r.executed.size(), r.trajectory.size());  // not closed: it never arrived
+  FollowOptions bad;
+  bad.capture_time_s = -1;
+  EXPECT_THROW(follow_path(m, {{0, 0}, {100, 0}}, bad), core::InputError);
 }
 
 TEST(TurningCircle, StableUnderHalvedStepAndConsistent) {

@@ -45,7 +45,7 @@ SensitivitySetting::Gap gap_of(const std::string& planner, const std::vector<Pat
   for (const auto& r : rows) {
     if (r.planner != planner || r.phase != "executed" || r.status == "not_run") continue;
     ++g.runs;
-    g.reached += r.status == "reached";
+    g.reached += r.status == "reached" || r.status == "captured";  // arrived (vessel::arrived)
     auto it = planned.find({r.scenario, r.seed});
     if (it == planned.end() || !r.solved()) continue;
     const PathRow& p = *it->second;

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <map>
 #include <sstream>
 #include <utility>
 #include <vector>
@@ -92,6 +93,51 @@ void write_alpha_summary(const std::vector<PathRow>& rows, const Index& ix, cons
 
 }  // namespace
 
+// Every executed run arrives, or says why (docs/design.md §4.5): per scenario
+// and planner, how the runs ended, and the share arriving with the
+// goal-capture manoeuvre and without it (the runs it captured are exactly
+// those the earlier rule scored missed_goal: up to the miss they are one run).
+void write_arrivals(const std::vector<PathRow>& rows, const std::string& path) {
+  struct Count {
+    int runs = 0, reached = 0, captured = 0, missed = 0, time_limit = 0;
+    void add(const std::string& status) {
+      ++runs;
+      reached += status == "reached", captured += status == "captured";
+      missed += status == "missed_goal", time_limit += status == "time_limit";
+    }
+  };
+  std::vector<std::string> scenarios, planners;
+  std::map<std::pair<std::string, std::string>, Count> counts;
+  Count all;
+  for (const PathRow& r : rows) {
+    if (r.phase != "executed" || r.status == "not_run") continue;
+    if (std::find(scenarios.begin(), scenarios.end(), r.scenario) == scenarios.end()) scenarios.push_back(r.scenario);
+    if (std::find(planners.begin(), planners.end(), r.planner) == planners.end()) planners.push_back(r.planner);
+    counts[{r.scenario, r.planner}].add(r.status);
+    all.add(r.status);
+  }
+  const auto pct = [](int k, int n) { return n ? fixed(100.0 * k / n, 1) + " %" : std::string("–"); };
+  MarkdownTable table({"scenario", "planner", "runs", "reached", "captured", "missed", "time limit", "arrived",
+                       "arrived without the manoeuvre"});
+  const auto row = [&](const std::string& s, const std::string& p, const Count& c) {
+    table.row({s, p, std::to_string(c.runs), std::to_string(c.reached), std::to_string(c.captured),
+               std::to_string(c.missed), std::to_string(c.time_limit), pct(c.reached + c.captured, c.runs),
+               pct(c.reached, c.runs)});
+  };
+  for (const auto& s : scenarios)
+    for (const auto& p : planners)
+      if (auto it = counts.find({s, p}); it != counts.end()) row(s, plan::planner_title(p), it->second);
+  row("all", "all", all);
+  std::ostringstream md;
+  md << "Executed runs (every α and seed) by how they ended: *reached* while following the path, *captured* after "
+        "the goal-capture manoeuvre (the vessel passed the goal outside the 5 m tolerance, ran out until a turn could "
+        "bring it round, and homed on the goal; its extra length counts in the executed metrics), *missed* (the "
+        "manoeuvre switched off) or out of *time*. *Arrived without the manoeuvre* is the earlier rule's reading: a "
+        "run that passed the goal ended there.\n\n"
+     << table.str();
+  core::write_file_atomically(path, md.str());
+}
+
 void write_path_tables(const std::string& paths_csv, const std::string& data_dir, const std::string& tables_dir,
                        scenario::FieldMode fields) {
   const std::vector<PathRow> rows = read_path_rows(paths_csv);
@@ -169,6 +215,7 @@ void write_path_tables(const std::string& paths_csv, const std::string& data_dir
     md << "\n### α = " << alpha_label(a) << "\n\n" << table.str();
   }
   core::write_file_atomically(tables_dir + "/paths.md", md.str());
+  write_arrivals(rows, tables_dir + "/path_arrivals.md");
 
   write_claims(tables_dir, "path_claims", check_path_claims(rows));
   write_field_verdicts(tables_dir, "path_fields", path_field_outcomes(rows, fields), scenario::sub_bin_families());

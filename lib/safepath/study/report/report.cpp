@@ -365,6 +365,9 @@ void write_report(const std::string& dir) {
   r.figure("figures/sensitivity.png", "Executed − planned length and cost (%) for each hull length / acceptance distance, "
            "and the share of runs that reached the goal (labels: reached / runs)");
   r.table("tables/sensitivity.md", "the path study ran without its sensitivity settings");
+  r.text("Every executed run arrives or says why: how the runs of the path study ended, per scenario and planner, "
+         "with the goal-capture manoeuvre (docs/design.md §4.5) and without it.");
+  r.table("tables/path_arrivals.md", "the path study did not run");
 
   r.heading(2, "11. From model error to path safety (beyond the paper)");
   r.text("The paper picks a kernel by RMSE and then plans with it. Here every kernel's GP field at survey checkpoints "

@@ -61,9 +61,9 @@ std::vector<int> regret_checkpoints(const RegretConfig& config, int last_turn) {
 std::string regret_settings(const RegretConfig& c) {
   std::ostringstream k;
   std::vector<double> turns(c.turns.begin(), c.turns.end());
-  // v2: safety-first scoring (the planner's objective on the dilated truth), A*'s
+  // v3: the vessel's goal-capture manoeuvre; v2: safety-first scoring (the planner's objective on the dilated truth), A*'s
   // endpoint cells and the vessel's arrival rule.
-  k << "regret v2 turns=" << list_of(turns) << " alphas=" << list_of(c.alphas) << " planners=";
+  k << "regret v3 turns=" << list_of(turns) << " alphas=" << list_of(c.alphas) << " planners=";
   for (const auto& p : c.planners) k << p << ";";
   k << " rrt_iterations=" << c.rrt_iterations << " vessel=" << c.vessel_length_m << " switch=" << c.switch_distance_m
     << " dilation=" << c.dilation_m << " threshold=" << c.obstacle_threshold;

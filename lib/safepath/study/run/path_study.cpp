@@ -50,12 +50,13 @@ std::string list_of(const std::vector<double>& v) {
 std::string settings_key(const PathStudyConfig& c, double turning_radius) {
   const auto& s = c.survey;
   std::ostringstream k;
+  // v7: the vessel's goal-capture manoeuvre (a run that passes the goal comes round);
   // v6: A*'s endpoints belong to every cell they touch, and the vessel's
   // arrival rule (first within the goal tolerance, else the closest approach);
   // v5: the GP's K and gradient by offset table on bins (last bits); v4: RRT*
   // ends at the goal pose, LOS switching at the segment end, and the
   // sensitivity rows (v3: the GP behind the planned field moved to LAPACK).
-  k << "paths v6 kernel=" << c.kernel << " rrt_iterations=" << c.rrt_iterations << " radius=" << turning_radius
+  k << "paths v7 kernel=" << c.kernel << " rrt_iterations=" << c.rrt_iterations << " radius=" << turning_radius
     << " vessel=" << c.vessel_length_m << " switch=" << c.switch_distance_m << " dilation=" << c.dilation_m
     << " sensitivity=" << c.sensitivity_alpha << "/" << list_of(c.sensitivity_vessel_lengths) << "/"
     << list_of(c.sensitivity_switch_distances) << "/" << list_of(c.sensitivity_dilations)
