@@ -55,5 +55,34 @@ TEST(SurveySummary, TheStateAtADistanceIsTheLastLegWithinIt) {
   EXPECT_EQ(at_distance(t, 1e9), &t[2]);
 }
 
+// path_aware stops after one leg of 100 m; variance's first leg ends at 200 m,
+// so at path_aware's stop variance has no plan to compare with. That field is
+// no comparator, not a win (the paired table once counted it as better).
+TEST(SurveySummary, AMissingComparatorRowIsNotAWin) {
+  TempDir dir;
+  const std::string header =
+      "scenario,field,seed,kernel,strategy,legs,distance_m,transit_m,fraction_of_lawnmower,rmse,planned,"
+      "crossing_probability,path_crossing_probability,relative_spread,rule_met,safety,cost,oracle_cost,"
+      "relative_regret,unsafe_m,margin_m\n";
+  const auto line = [](const std::string& strategy, int legs, double distance, const std::string& safety) {
+    std::ostringstream o;
+    o << "c,c#1,1,matern3," << strategy << "," << legs << "," << distance << ",0," << distance / 1000 << ",0.1,1,"
+      << "0,0,0,1," << safety << ",100,100,0,0,0\n";
+    return o.str();
+  };
+  dir.write("survey_study.csv", header + line("lawnmower", 1, 150, "unsafe") + line("lawnmower", 2, 1000, "safe") +
+                                    line("path_aware", 1, 100, "safe") + line("variance", 1, 200, "safe"));
+  fs::create_directories(dir.file("tables"));
+  write_survey_tables(dir.path().string(), dir.file("tables"), {});
+  const std::string md = safepath::testing::slurp(dir.file("tables/survey_study.md"));
+  EXPECT_NE(md.find("| no comparator |"), std::string::npos) << md;
+  // fields 1: better 0, equal 0, worse 0, no comparator 1.
+  EXPECT_NE(md.find("| matern3 | path_aware | variance | 1 | 0 | 0 | 0 | 1 |"), std::string::npos) << md;
+  EXPECT_EQ(paired_outcome(row("safe", 0, 0, 0), nullptr), PairOutcome::Missing);
+  EXPECT_EQ(paired_outcome(row("unsafe", 0, 0, 0), nullptr), PairOutcome::Missing);
+  const SurveyRow other = row("margin", 0, 0, 0);
+  EXPECT_EQ(paired_outcome(row("safe", 0, 0, 0), &other), PairOutcome::Better);
+}
+
 }  // namespace
 }  // namespace safepath::study

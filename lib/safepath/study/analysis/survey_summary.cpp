@@ -154,7 +154,7 @@ int stop_index(const std::vector<SurveyRow>& trace, const StopReading& reading) 
   return -1;
 }
 
-bool good_plan(const SurveyRow& r) { return r.safety == "safe" && r.relative_regret <= kRegretGoal + 1e-12; }
+bool good_plan(const SurveyRow& r) { return problem::is_good(r.safety, r.relative_regret); }
 
 int compare_outcomes(const SurveyRow& a, const SurveyRow& b) {
   const auto tier = [](const SurveyRow& r) {
@@ -172,6 +172,12 @@ int compare_outcomes(const SurveyRow& a, const SurveyRow& b) {
   const double ma = measure(a), mb = measure(b);
   if (std::fabs(ma - mb) <= 1e-9 * std::max({1.0, std::fabs(ma), std::fabs(mb)})) return 0;
   return ma < mb ? -1 : 1;
+}
+
+PairOutcome paired_outcome(const SurveyRow& mine, const SurveyRow* other) {
+  if (other == nullptr) return PairOutcome::Missing;
+  const int c = compare_outcomes(mine, *other);
+  return c < 0 ? PairOutcome::Better : c > 0 ? PairOutcome::Worse : PairOutcome::Equal;
 }
 
 const SurveyRow* at_distance(const std::vector<SurveyRow>& trace, double distance_m) {
@@ -269,8 +275,9 @@ void write_survey_tables(const std::string& out_dir, const std::string& tables_d
      << "At a strategy's stop (its last leg if it never stops), the other survey's plan once it has flown the same "
         "distance (`variance` flown past its own stop; the lawnmower truncated there), or the full lawnmower's. "
         "Outcomes compare safety first (safe by regret, then margin, unsafe and no plan); p is the one-sided sign "
-        "test that the strategy wins more often than it loses.\n\n";
-  MarkdownTable paired({"kernel", "strategy", "against", "fields", "better", "equal", "worse", "p"});
+        "test that the strategy wins more often than it loses. A field where the other survey has no plan at that "
+        "distance (it had flown no leg by then) is counted under *no comparator*, never as a win.\n\n";
+  MarkdownTable paired({"kernel", "strategy", "against", "fields", "better", "equal", "worse", "no comparator", "p"});
   struct Pair {
     std::string strategy, against;
   };
@@ -284,7 +291,7 @@ void write_survey_tables(const std::string& out_dir, const std::string& tables_d
   }
   for (const auto& k : s.kernels)
     for (const Pair& pr : pairs) {
-      std::size_t n = 0, better = 0, equal = 0, worse = 0;
+      std::size_t n = 0, better = 0, equal = 0, worse = 0, missing = 0;
       const std::string other_name = pr.against.substr(0, pr.against.find(' '));
       for (const auto& f : s.fields) {
         const Outcome mine = outcome(s, k, pr.strategy, f, headline);
@@ -293,12 +300,16 @@ void write_survey_tables(const std::string& out_dir, const std::string& tables_d
         const bool full = pr.against == "lawnmower (full)";
         const SurveyRow* o = full ? &other->rows.back() : at_distance(other->rows, mine.row->distance_m);
         ++n;
-        const int c = o ? compare_outcomes(*mine.row, *o) : -1;
-        (c < 0 ? better : c > 0 ? worse : equal)++;
+        switch (paired_outcome(*mine.row, o)) {
+          case PairOutcome::Better: ++better; break;
+          case PairOutcome::Equal: ++equal; break;
+          case PairOutcome::Worse: ++worse; break;
+          case PairOutcome::Missing: ++missing; break;
+        }
       }
       if (!n) continue;
       paired.row({k, pr.strategy, pr.against, std::to_string(n), std::to_string(better), std::to_string(equal),
-                  std::to_string(worse), better + worse ? core::fixed(sign_test_p(better, better + worse), 4) : std::string("–")});
+                  std::to_string(worse), std::to_string(missing), better + worse ? core::fixed(sign_test_p(better, better + worse), 4) : std::string("–")});
     }
   md << paired.str();
 

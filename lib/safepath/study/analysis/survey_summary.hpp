@@ -50,6 +50,12 @@ bool good_plan(const SurveyRow& r);
 // plans by relative regret, equal within 1e-9; then margin plans by their
 // metres; then unsafe plans by theirs; then no plan).
 int compare_outcomes(const SurveyRow& a, const SurveyRow& b);
+
+// A paired comparison of `mine` with the comparator's row: Missing when there
+// is none (the comparator had flown no leg by then), which the tables count
+// apart; a missing result is never a win.
+enum class PairOutcome { Better, Equal, Worse, Missing };
+PairOutcome paired_outcome(const SurveyRow& mine, const SurveyRow* other);
 // The state of `trace` once the survey has flown `distance_m`: its last row
 // within that distance, or null (nothing flown yet: no plan).
 const SurveyRow* at_distance(const std::vector<SurveyRow>& trace, double distance_m);
