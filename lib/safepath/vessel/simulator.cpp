@@ -134,6 +134,7 @@ FollowResult follow_path(const VesselModel& model, const std::vector<field::Poin
   long step = 0;
   Phase phase = Phase::Following;
   double limit = time_limit, capture_radius = 0.0, psi_hold = 0.0, last_to_goal = kInf;
+  bool faced_goal = false;  // homing: the bow has pointed ahead of the goal's abeam since the run-out
   // Samples recorded before the first capture (all, without one): the
   // cross-track error measures the path following, not the manoeuvre.
   std::size_t following_samples = std::numeric_limits<std::size_t>::max();
@@ -155,9 +156,10 @@ FollowResult follow_path(const VesselModel& model, const std::vector<field::Poin
       psi_d = g.psi_d, psi_d_dot = g.psi_d_dot, psi_d_ddot = g.psi_d_ddot;
       missed = g.final_segment && g.along_left <= 0.0 && !approaching;  // past the goal line and moving away
     } else if (phase == Phase::Homing) {
-      // Passing abeam (the goal falls behind the bow) while moving away: it missed again.
+      // Passing abeam (the goal, once ahead, falls behind the bow) while moving away: it missed again.
       const double ahead = (goal.x - s.x) * std::cos(s.psi) + (goal.y - s.y) * std::sin(s.psi);
-      missed = ahead < 0.0 && to_goal > last_to_goal;
+      faced_goal = faced_goal || ahead > 0.0;
+      missed = faced_goal && ahead < 0.0 && to_goal > last_to_goal;
     }
     last_to_goal = to_goal;
     if (to_goal <= o.goal_tolerance_m) {
@@ -181,6 +183,7 @@ FollowResult follow_path(const VesselModel& model, const std::vector<field::Poin
       ++res.captures;
       phase = Phase::RunOut;
       psi_hold = s.psi;
+      faced_goal = false;
     }
     if (phase == Phase::RunOut && goal_clear_of_turn(s, goal, capture_radius)) phase = Phase::Homing;
     if (phase == Phase::RunOut) {

@@ -255,6 +255,7 @@ TEST(Follow, AVesselThatOvershootsComesRoundAndArrives) {
   ASSERT_EQ(r.status, FollowStatus::Captured);
   EXPECT_TRUE(arrived(r.status));
   EXPECT_GE(r.captures, 1);
+  EXPECT_LE(r.captures, 2);  // it comes round, not back and forth
   const auto& last = r.trajectory.back().state;
   EXPECT_LE(std::hypot(last.x - goal.x, last.y - goal.y), FollowOptions{}.goal_tolerance_m);
   EXPECT_EQ(r.executed.back().x, goal.x);  // closed to the goal like a direct arrival
