@@ -39,7 +39,8 @@ struct FollowOptions {
 //      radius, turning_circle.hpp: the minimum radius with its margin), so
 //      that a turn at that radius can bring the bow onto the goal;
 //   2. home: steer for the goal (pure pursuit, psi_d the bearing to it) until
-//      within the tolerance (Captured), or until it passes abeam again, when
+//      within the tolerance (Captured), or until, having faced it, it passes
+//      abeam again, when
 //      the manoeuvre starts over at 1.
 // MissedGoal: the vessel missed and goal_capture is off. TimeLimit: it did
 // not arrive before time_limit_s (plus capture_time_s once a capture began).
