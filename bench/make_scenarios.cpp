@@ -135,10 +135,12 @@ int make_real_fields(const std::vector<std::string>& jsons, bool check) {
   return differing;
 }
 
-// The real fields' queries, from their committed grids (a package need not be installed).
+// The real fields' queries, from their committed grids (a package need not be
+// installed); a recipe whose grid is absent was skipped above, and so is its queries file.
 int make_real_queries(const std::vector<std::string>& jsons, bool check) {
   int differing = 0;
   for (const std::string& json : jsons) {
+    if (!std::filesystem::exists(scenario::read_real_source(json).grid_path)) continue;
     const scenario::Scenario s = scenario::load_scenario(json);
     differing += write_or_compare(problem::queries_path(s), queries_text(s), check);
   }

@@ -27,7 +27,8 @@ namespace {
 class GpDegenerateData : public ::testing::TestWithParam<std::string> {};
 
 // End to end: the studies on uniform fields finish (zeros) or stop with one
-// clear line (ones: every start is inside an obstacle), with finite RMSE.
+// clear line (ones: every start is inside an obstacle, so every study that
+// plans refuses the field before any unit), with finite RMSE.
 TEST(StudiesOnUniformFields, ZerosRunAndOnesStopClearly) {
   TempDir dir;
   field::write_asc(dir.file("zeros.asc"), field::Field(40, 40, 1.0, 0, 0, 0.0));
@@ -36,6 +37,12 @@ TEST(StudiesOnUniformFields, ZerosRunAndOnesStopClearly) {
     const std::string out = dir.file(name + "_out");
     const std::string common = " --scenarios " + dir.file(name + ".asc") + " --jobs 2 --out " + out + " --tables " + out;
     RunResult r = run_tool("kernel_rmse", common + " --kernels se,matern_add,nn", dir);
+    if (name == "ones") {  // the regret study plans on it: refused; the RMSE alone runs
+      EXPECT_EQ(r.exit_code, 2) << r.err;
+      EXPECT_NE(r.err.find("query 0"), std::string::npos) << r.err;
+      EXPECT_NE(r.err.find("obstacle"), std::string::npos) << r.err;
+      r = run_tool("kernel_rmse", common + " --kernels se,matern_add,nn --no-regret", dir);
+    }
     ASSERT_EQ(r.exit_code, 0) << name << ": " << r.err;
     const io::TextTable rmse = io::read_text_csv(out + "/kernel_rmse.csv");
     ASSERT_FALSE(rmse.rows.empty());

@@ -25,7 +25,7 @@ struct FollowOptions {
   // the tolerance comes round and tries again. Off: such a run ends at its
   // closest approach (MissedGoal), the rule before the manoeuvre.
   bool goal_capture = true;
-  double capture_time_s = 0.0;      // extra time once a capture begins (0 = automatic: 60 s + 8 turns of the circle)
+  double capture_time_s = 0.0;      // a capture's time from the first miss on (0 = automatic: 60 s + 8 turns of the circle)
 };
 
 // The arrival rule, the same for every planner's path (docs/design.md §4.5):
@@ -43,7 +43,8 @@ struct FollowOptions {
 //      abeam again, when
 //      the manoeuvre starts over at 1.
 // MissedGoal: the vessel missed and goal_capture is off. TimeLimit: it did
-// not arrive before time_limit_s (plus capture_time_s once a capture began).
+// not arrive before time_limit_s, or, once a capture began, within
+// capture_time_s of the first miss (that budget replaces the following's).
 // A run that never arrives ends at its closest approach to the goal. An
 // executed path includes its capture manoeuvre, so its length and cost count it.
 enum class FollowStatus { Reached, MissedGoal, TimeLimit, Captured };  // in this order: OMPL logs number them

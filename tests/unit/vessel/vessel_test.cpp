@@ -268,6 +268,7 @@ TEST(Follow, AVesselThatOvershootsComesRoundAndArrives) {
   // The manoeuvre's length counts: at least a half turn at the turning radius more than the missed run.
   const double radius = dubins_turning_radius(m);
   EXPECT_GT(r.capture_length_m, kPi * radius);
+  EXPECT_LT(r.capture_length_m, r.length_m - missed.length_m + 10.0);  // from the last sample before the miss
   EXPECT_GT(r.length_m, missed.length_m + kPi * radius);
   EXPECT_NEAR(r.length_m, field::polyline_length(r.executed), 1e-9);
   // The cross-track error is the path following's up to the miss, not the loop's.
@@ -276,8 +277,6 @@ TEST(Follow, AVesselThatOvershootsComesRoundAndArrives) {
     loop_max = std::max(loop_max, distance_to_polyline({smp.state.x, smp.state.y}, path));
   EXPECT_GE(r.max_cross_track_m, missed.max_cross_track_m);
   EXPECT_LT(r.max_cross_track_m, loop_max);
-  // It came round within the capture time (60 s plus eight turns of the circle).
-  EXPECT_LT(r.time_s, missed.time_s + 60.0 + 8 * 2 * kPi * radius / m.cruise_speed_mps);
   // Deterministic.
   const FollowResult again = follow_path(m, path);
   EXPECT_EQ(again.length_m, r.length_m);

@@ -93,10 +93,12 @@ void write_alpha_summary(const std::vector<PathRow>& rows, const Index& ix, cons
 
 }  // namespace
 
+namespace {
+
 // Every executed run arrives, or says why (docs/design.md §4.5): per scenario
 // and planner, how the runs ended, and the share arriving with the
-// goal-capture manoeuvre and without it (the runs it captured are exactly
-// those the earlier rule scored missed_goal: up to the miss they are one run).
+// goal-capture manoeuvre and without it (every run it captured is one the
+// earlier rule scored missed_goal: up to the miss they are one run).
 void write_arrivals(const std::vector<PathRow>& rows, const std::string& path) {
   struct Count {
     int runs = 0, reached = 0, captured = 0, missed = 0, time_limit = 0;
@@ -133,10 +135,13 @@ void write_arrivals(const std::vector<PathRow>& rows, const std::string& path) {
         "the goal-capture manoeuvre (the vessel passed the goal outside the 5 m tolerance, ran out until a turn could "
         "bring it round, and homed on the goal; its extra length counts in the executed metrics), *missed* (the "
         "manoeuvre switched off) or out of *time*. *Arrived without the manoeuvre* is the earlier rule's reading: a "
-        "run that passed the goal ended there.\n\n"
+        "run that passed the goal ended there; a run that is out of time after a capture began is counted under "
+        "*time limit*, so the manoeuvre's misses are that column.\n\n"
      << table.str();
   core::write_file_atomically(path, md.str());
 }
+
+}  // namespace
 
 void write_path_tables(const std::string& paths_csv, const std::string& data_dir, const std::string& tables_dir,
                        scenario::FieldMode fields) {
