@@ -22,6 +22,7 @@
 #include "safepath/scenario/family.hpp"
 #include "safepath/scenario/scenario.hpp"
 #include "safepath/study/run/kernel_study.hpp"
+#include "safepath/problem/queries.hpp"
 #include "safepath/study/run/path_study.hpp"
 #include "safepath/survey/lawnmower.hpp"
 #include "safepath/vessel/model.hpp"
@@ -122,7 +123,17 @@ nlohmann::json code_settings() {
                                  {"sensitivity_alpha", path.sensitivity_alpha},
                                  {"sensitivity_vessel_lengths", path.sensitivity_vessel_lengths},
                                  {"sensitivity_switch_distances", path.sensitivity_switch_distances},
-                                 {"sensitivity_dilations", path.sensitivity_dilations}};
+                                 {"sensitivity_dilations", path.sensitivity_dilations},
+                                 {"queries", path.queries},
+                                 {"queries_alpha", path.queries_alpha}};
+  const problem::QueryRules queries;
+  j["problem::QueryRules"] = {{"count", queries.count},
+                              {"edge_inset_m", queries.edge_inset_m},
+                              {"min_separation_share", queries.min_separation_share},
+                              {"hard_share", queries.hard_share},
+                              {"draws_per_query", queries.draws_per_query},
+                              {"alpha", queries.alpha},
+                              {"regret_goal", problem::kRegretGoal}};
   const gp::VecchiaOptions vecchia;
   j["gp"] = {{"fit_numerics", gp::kFitNumerics},
              {"VecchiaOptions", {{"neighbours", vecchia.neighbours}, {"seed", vecchia.seed}}}};

@@ -62,6 +62,12 @@ int main(int argc, char** argv) {
       ->delimiter(',')->capture_default_str();
   bool no_sensitivity = false;
   app.add_flag("--no-sensitivity", no_sensitivity, "Skip the sensitivity runs (no paths_sensitivity.csv)");
+  app.add_option("--queries", cfg.queries,
+                 "Queries 0..N-1 of each field (its <grid>.queries.csv, else drawn) planned at --queries-alpha by "
+                 "every planner and followed, beside the straight and prior baselines (paths_queries.csv); 0 = off")
+      ->check(app::whole_in(0, 16))->capture_default_str();
+  app.add_option("--queries-alpha", cfg.queries_alpha, "Alpha of the queries' plans")
+      ->check(app::non_negative())->capture_default_str();
   app.add_option("--out", cfg.out_dir, "Folder for paths.csv, paths/, fields/ and the resume state units/")->capture_default_str();
   app.add_option("--tables", tables, "Folder for paths.md, paths_summary.csv and path_claims.{md,csv}")->capture_default_str();
   app.add_option("--jobs", cfg.jobs, "Units of work run in parallel")->check(app::whole_at_least(1))->capture_default_str();
@@ -97,6 +103,7 @@ int main(int argc, char** argv) {
       study::write_path_tables(cfg.out_dir + "/paths.csv", cfg.out_dir, tables, cfg.fields);
       if (!no_sensitivity)
         study::write_sensitivity_tables(cfg.out_dir + "/paths_sensitivity.csv", cfg.out_dir, tables);
+      if (cfg.queries > 0) study::write_query_tables(cfg.out_dir + "/paths_queries.csv", tables, cfg.queries_alpha);
       return 0;
     }
     const auto t0 = std::chrono::steady_clock::now();
@@ -110,6 +117,7 @@ int main(int argc, char** argv) {
     study::write_path_tables(cfg.out_dir + "/paths.csv", cfg.out_dir, tables, cfg.fields);
     if (!no_sensitivity)
       study::write_sensitivity_tables(cfg.out_dir + "/paths_sensitivity.csv", cfg.out_dir, tables);
+    if (cfg.queries > 0) study::write_query_tables(cfg.out_dir + "/paths_queries.csv", tables, cfg.queries_alpha);
     const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     std::cerr << "path_study: " << computed << " units computed in " << core::format_duration(s) << "; " << cfg.out_dir
               << "/paths.csv\n";

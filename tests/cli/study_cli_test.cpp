@@ -141,8 +141,24 @@ TEST(PathStudyTool, PlansFollowsAndScoresEveryPathReproducibly) {
                         "p1/tables/paths.md", "p1/tables/path_claims.md", "p1/alpha_summary.csv",
                         "p1/paths_wide_a0.csv", "p1/fields/tiny_matern_add_seed1_final.asc"})
     EXPECT_TRUE(std::filesystem::exists(dir.file(f))) << f;
+  // The queries (5 by default) at the headline alpha: per query the straight
+  // and prior baselines (planned) and every planner planned and executed,
+  // each scored on the truth against the query's oracle.
+  const io::TextTable q = io::read_text_csv(dir.file("p1/paths_queries.csv"));
+  ASSERT_EQ(q.rows.size(), 5u * (2u + 3u * 2u));
+  const std::size_t planner = q.column_index("planner"), query = q.column_index("query"),
+                    safety = q.column_index("safety"), regret = q.column_index("relative_regret");
+  for (const auto& row : q.rows) {
+    EXPECT_NE(row[safety], "unsafe") << "no truth obstacle on the tiny field";
+    // The straight line is the cheapest path on a field without obstacles:
+    // it can undercut the oracle's grid path, never lose to it by more than rounding.
+    if (row[planner] == "straight") EXPECT_LE(std::stod(row[regret]), 1e-9) << "query " << row[query];
+  }
+  EXPECT_EQ(q.rows.front()[query], "0");
+  EXPECT_TRUE(std::filesystem::exists(dir.file("p1/tables/path_queries.md")));
   ASSERT_EQ(run_tool("path_study", path_args(field, dir.file("p2")), dir).exit_code, 0);
   EXPECT_EQ(slurp(dir.file("p1/paths.csv")), slurp(dir.file("p2/paths.csv")));
+  EXPECT_EQ(slurp(dir.file("p1/paths_queries.csv")), slurp(dir.file("p2/paths_queries.csv")));
   // A rerun into the same folder computes nothing.
   const auto again = run_tool("path_study", path_args(field, dir.file("p1")), dir);
   EXPECT_NE(again.err.find("0 units computed"), std::string::npos) << again.err;

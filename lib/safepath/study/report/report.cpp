@@ -369,6 +369,14 @@ void write_report(const std::string& dir) {
          "with the goal-capture manoeuvre (docs/design.md §4.5) and without it.");
   r.table("tables/path_arrivals.md", "the path study did not run");
 
+  r.heading(3, "10.1 Many queries a field, beside the straight line and the plan with no data (beyond the paper)");
+  r.text("One corner-to-corner query a field is often solved by the straight line. Each field therefore carries "
+         "start-goal queries labelled by what the straight line misses (docs/design.md §4.1, Queries); the path "
+         "study plans the first of them on the GP field after the full survey with every planner, the vessel "
+         "follows, and each plan, track and baseline is scored on the truth, safety first. The hard queries "
+         "(the straight line not good) are where a method can fail.");
+  r.table("tables/path_queries.md", "the path study ran without its queries (--queries 0)");
+
   r.heading(2, "11. From model error to path safety (beyond the paper)");
   r.text("The paper picks a kernel by RMSE and then plans with it. Here every kernel's GP field at survey checkpoints "
          "is planned on (A*, every α; the path study's dilation and obstacle threshold), the vessel follows the plan, "

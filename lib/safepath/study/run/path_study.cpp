@@ -17,6 +17,7 @@
 #include "safepath/gp/registry.hpp"
 #include "safepath/io/csv.hpp"
 #include "safepath/core/error.hpp"
+#include "safepath/core/parallel.hpp"
 #include "safepath/core/progress.hpp"
 #include "safepath/core/text.hpp"
 #include "safepath/core/unit_runner.hpp"
@@ -27,6 +28,8 @@
 #include "safepath/scenario/scenario.hpp"
 #include "safepath/study/report/ompl_benchmark_log.hpp"
 #include "safepath/plan/planner.hpp"
+#include "safepath/problem/queries.hpp"
+#include "safepath/problem/truth_score.hpp"
 #include "safepath/study/run/study_fields.hpp"
 #include "safepath/study/run/surveyed_gp.hpp"
 #include "safepath/study/schema/paths.hpp"
@@ -62,6 +65,7 @@ std::string settings_key(const PathStudyConfig& c, double turning_radius) {
     << list_of(c.sensitivity_switch_distances) << "/" << list_of(c.sensitivity_dilations)
     << " " << survey::settings_key(s) << " numerics=" << gp::kFitNumerics
     << " fit=" << gp::fit_settings_key(gp::FitOptions{});
+  if (c.queries > 0) k << " queries=" << c.queries << "@" << io::format_number(c.queries_alpha);
   return k.str();
 }
 
@@ -234,6 +238,78 @@ void run_plan_unit(const PlanUnit& u, const PathStudyConfig& cfg, const core::Un
   store.save(u.key, rows.str());
 }
 
+// One query of one field: every planner's plan on the GP field and the
+// vessel's run (`planner` set), or the two baselines (`planner` empty), each
+// scored on the truth against the query's oracle.
+struct QueryUnit {
+  const FieldUnit* field;
+  const problem::RatedQuery* query;
+  std::string planner;  // empty: the straight and prior baselines
+  std::string key;
+};
+
+void run_query_unit(const QueryUnit& u, const PathStudyConfig& cfg, const Vessel& vessel, const core::UnitStore& store,
+                    FieldFiles& files) {
+  const scenario::Scenario& sc = *u.field->scenario;
+  const plan::CostField truth_cost = plan::cost_field(sc.truth);
+  const problem::Query& q = u.query->query;
+  const double alpha = cfg.queries_alpha;
+  const double oracle = u.query->difficulty.oracle_cost;
+  const Cells prefix{sc.id, problem::field_name(sc), std::to_string(u.field->seed), std::to_string(q.index),
+                     u.query->difficulty.hard() ? "1" : "0"};
+  const io::CsvSchema& schema = schema::paths_queries::schema();
+  std::ostringstream rows;
+  const auto row = [&](const std::string& planner, const std::string& phase, const std::string& status,
+                       const plan::Path* path) {
+    std::string safety = "unsolved";
+    double length = kNaN, cost = kNaN, unsafe = kNaN, margin = kNaN;
+    if (path) {
+      length = field::polyline_length(*path);
+      cost = plan::polyline_search_cost(truth_cost, *path, alpha);
+      const problem::TruthScore score = problem::score_on_truth(*path, sc.truth, truth_cost, cost);
+      safety = score.safety, unsafe = score.unsafe_m, margin = score.margin_m;
+    }
+    rows << schema.line(cat({prefix,
+                             {planner, phase, status, safety, io::format_number(length), io::format_number(cost),
+                              io::format_number(oracle), io::format_number((cost - oracle) / oracle),
+                              io::format_number(unsafe), io::format_number(margin)}}));
+  };
+  const plan::PlannerSettings settings{vessel.turning_radius, cfg.rrt_iterations, u.field->seed};
+  if (u.planner.empty()) {
+    const plan::Path straight{q.start.position(), q.goal.position()};
+    row("straight", "planned", "solved", &straight);
+    // The GP before any data has mean 0 everywhere: every cell free and cheapest.
+    field::Field prior = sc.truth;
+    for (double& v : prior.values()) v = 0.0;
+    const plan::PlanResult p = plan::plan_path(paper::kAStar, plan::cost_field(prior, cfg.dilation_m), q.start,
+                                               q.goal, alpha, settings);
+    row("prior", "planned", plan::to_string(p.status), p.status == plan::PlanStatus::Solved ? &p.path : nullptr);
+    store.save(u.key, rows.str());
+    return;
+  }
+  const std::shared_ptr<const field::Field> gp_file = files.read(u.field->path);
+  const plan::CostField cost = plan::cost_field(*gp_file, cfg.dilation_m);
+  plan::PlanResult planned;
+  std::string status;
+  try {
+    planned = plan::plan_path(u.planner, cost, q.start, q.goal, alpha, settings);
+    status = plan::to_string(planned.status);
+  } catch (const core::InputError&) {
+    status = "endpoint_blocked";  // the GP field puts the start or goal in an obstacle: no plan
+  }
+  const bool solved = status == "solved";
+  row(u.planner, "planned", status, solved ? &planned.path : nullptr);
+  if (!solved) {
+    row(u.planner, "executed", "not_run", nullptr);
+  } else {
+    vessel::FollowOptions o;
+    o.switch_distance_m = cfg.switch_distance_m;
+    const vessel::FollowResult e = vessel::follow_path(vessel.model, planned.path, q.start.heading, o);
+    row(u.planner, "executed", vessel::to_string(e.status), &e.executed);
+  }
+  store.save(u.key, rows.str());
+}
+
 bool contains(const std::vector<double>& v, double x) { return std::find(v.begin(), v.end(), x) != v.end(); }
 
 }  // namespace
@@ -326,6 +402,17 @@ int run_path_study(const PathStudyConfig& cfg) {
       fields.push_back({&s, seed, cfg.out_dir + "/fields/" + field_name(s, cfg.kernel, seed) + "_final.asc",
                         field_key(s, cfg.kernel, seed)});
     }
+  // The queries of every field (problem/queries.hpp), drawn or read and each
+  // checked on the truth here, before any unit runs.
+  std::vector<std::vector<problem::RatedQuery>> queries(fields.size());
+  if (cfg.queries > 0)
+    core::parallel_for(static_cast<int>(fields.size()), cfg.jobs, [&](int i) {
+      const scenario::Scenario& s = *fields[static_cast<std::size_t>(i)].scenario;
+      if (s.truth.size() == 0) return;  // a shard's other fields: not loaded
+      const std::vector<problem::RatedQuery> drawn = problem::field_queries(s);
+      const std::size_t n = std::min(drawn.size(), static_cast<std::size_t>(cfg.queries));
+      queries[static_cast<std::size_t>(i)].assign(drawn.begin(), drawn.begin() + static_cast<std::ptrdiff_t>(n));
+    });
   const auto refits = std::make_shared<const gp::RefitMemo>(refit_memo_dir(cfg.out_dir));
   std::vector<const FieldUnit*> my_fields;
   for (std::size_t i = 0; i < fields.size(); ++i)
@@ -389,8 +476,41 @@ int run_path_study(const PathStudyConfig& cfg) {
                              [&](int i) { return store.done(plan_unit(i).key); },
                              [&](int i, core::Progress&) { run_plan_unit(plan_unit(i), cfg, store, field_files); }});
 
+  // Stage 3: the queries at queries_alpha: the baselines and every planner.
+  std::vector<std::string> query_keys;
+  if (cfg.queries > 0) {
+    std::vector<QueryUnit> query_units;
+    for (std::size_t i = 0; i < fields.size(); ++i)
+      for (const problem::RatedQuery& q : queries[i]) {
+        const std::string stem = "query_" + fields[i].key.substr(6) + "_q" + std::to_string(q.query.index) + "_";
+        query_units.push_back({&fields[i], &q, "", stem + "baselines"});
+        for (const auto& p : cfg.planners) query_units.push_back({&fields[i], &q, p, stem + p});
+      }
+    std::vector<const QueryUnit*> my_queries;
+    for (const auto& u : query_units) {
+      query_keys.push_back(u.key);
+      if (cfg.sweep.runs(static_cast<int>(u.field - fields.data()))) my_queries.push_back(&u);
+    }
+    if (cfg.sweep.merge_only) core::require_units(store, query_keys);
+    const auto query_unit = [&](int i) -> const QueryUnit& { return *my_queries[static_cast<std::size_t>(i)]; };
+    computed += core::run_units(
+        {"path_study queries", static_cast<int>(my_queries.size()), cfg.jobs,
+         [&](int i) {
+           const QueryUnit& u = query_unit(i);
+           return u.field->scenario->id + "/query " + std::to_string(u.query->query.index) + "/" +
+                  (u.planner.empty() ? std::string("baselines") : u.planner) + "/seed " + std::to_string(u.field->seed);
+         },
+         [&](int i) { return store.done(query_unit(i).key); },
+         [&](int i, core::Progress&) {
+           const QueryUnit& u = query_unit(i);
+           run_query_unit(u, cfg, vessels.front(), store, field_files);
+         }});
+  }
+
   if (!cfg.sweep.assembles()) return computed;
   store.assemble(cfg.out_dir + "/paths.csv", schema::paths::schema().header(), keys);
+  if (cfg.queries > 0)
+    store.assemble(cfg.out_dir + "/paths_queries.csv", schema::paths_queries::schema().header(), query_keys);
   store.assemble(cfg.out_dir + "/paths_timing.csv", schema::paths_timing::schema().header(), timing_keys);
   write_ompl_benchmark_logs(cfg.out_dir + "/paths.csv", cfg.out_dir + "/paths_timing.csv", cfg.out_dir + "/ompl");
   if (!sensitivity_keys.empty())

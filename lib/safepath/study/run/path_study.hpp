@@ -41,6 +41,11 @@ struct PathStudyConfig {
   std::vector<double> sensitivity_vessel_lengths{6, 12, 24};
   std::vector<double> sensitivity_switch_distances{0, 5, 10};
   std::vector<double> sensitivity_dilations{0};
+  // The study over each field's queries (problem/queries.hpp): queries
+  // 0 .. queries - 1 at queries_alpha, every planner and the vessel, beside
+  // the straight and prior baselines (paths_queries.csv). 0 switches it off.
+  int queries = 5;
+  double queries_alpha = paper::kHeadlineAlpha;
   std::string out_dir = "reports/data";
   int jobs = 1;
   int gp_threads = 0;  // OpenBLAS threads per unit (0 = cores / jobs); see KernelStudyConfig
@@ -51,7 +56,8 @@ struct PathStudyConfig {
 // per executed path), paths_timing.csv (plan_s, follow_s), paths_sensitivity.csv
 // (the same columns after the seed plus vessel_length_m, switch_distance_m,
 // dilation_m, turning_radius_m: one planned and one executed row per
-// sensitivity setting), paths/ (polylines:
+// sensitivity setting), paths_queries.csv (study/schema/paths.hpp: the
+// queries' plans and baselines scored on the truth), paths/ (polylines:
 // <scenario>_<planner>_a<alpha>_seed<seed>_{planned,executed}.csv), fields/
 // (<scenario>_<kernel>_seed<seed>_final.asc, the planners' input) and units/.
 // Returns the number of units computed (not resumed). A shard (config.sweep)

@@ -44,6 +44,27 @@ inline const io::CsvSchema& schema() {
 }
 }  // namespace paths_timing
 
+// paths_queries.csv: the study over each field's queries (problem/queries.hpp)
+// at the headline alpha. Per field (scenario, field label, seed) and query, a
+// planned and an executed row per planner, and the two baselines beside them:
+// `straight` (the start-goal line) and `prior` (A* on the GP before any data,
+// whose mean is 0 everywhere: the shortest grid path), planned rows only. Every
+// path is held to the truth by the one scorer; cost and oracle_cost are the
+// polyline form of l + alpha * chi on the dilated truth (infinite through an
+// obstacle there), the oracle the query's (A* on the dilated truth).
+namespace paths_queries {
+enum Column : std::size_t {
+  scenario, field, seed, query, hard, planner, phase, status, safety, length_m, cost, oracle_cost, relative_regret,
+  unsafe_m, margin_m
+};
+inline const io::CsvSchema& schema() {
+  static const io::CsvSchema s("paths_queries.csv",
+                               {"scenario", "field", "seed", "query", "hard", "planner", "phase", "status", "safety",
+                                "length_m", "cost", "oracle_cost", "relative_regret", "unsafe_m", "margin_m"});
+  return s;
+}
+}  // namespace paths_queries
+
 // planners.csv (study/report/path_tables.cpp writes it beside the wide
 // tables): the run's planners in the figures' order, and their titles.
 namespace planners {
