@@ -77,7 +77,7 @@ TEST(SurveySummary, AMissingComparatorRowIsNotAWin) {
   const std::string md = safepath::testing::slurp(dir.file("tables/survey_study.md"));
   EXPECT_NE(md.find("| no comparator |"), std::string::npos) << md;
   // fields 1: better 0, equal 0, worse 0, no comparator 1.
-  EXPECT_NE(md.find("| matern3 | path_aware | variance | 1 | 0 | 0 | 0 | 1 |"), std::string::npos) << md;
+  EXPECT_NE(md.find("| matern3 | path_aware | variance (equal distance) | 1 | 0 | 0 | 0 | 1 |"), std::string::npos) << md;
   EXPECT_EQ(paired_outcome(row("safe", 0, 0, 0), nullptr), PairOutcome::Missing);
   EXPECT_EQ(paired_outcome(row("unsafe", 0, 0, 0), nullptr), PairOutcome::Missing);
   const SurveyRow other = row("margin", 0, 0, 0);

@@ -38,6 +38,7 @@ struct Outcome {
 };
 
 bool strategy_stops(const std::string& name) {
+  if (name == schema::survey_study::kStraight) return false;  // no survey: its one row is its outcome
   for (const auto& n : online::strategy_names())
     if (n == name) return online::strategy_info(n).stops;
   return true;
@@ -93,6 +94,19 @@ Study study_of(const std::vector<SurveyRow>& rows) {
   if (std::find(s.strategies.begin(), s.strategies.end(), "lawnmower") != s.strategies.end())
     add_unique(s.strategies, "lawnmower_stop");
   return s;
+}
+
+// The fields whose query is hard: the straight baseline's plan is not good there
+// (problem/queries.hpp). Empty when the study ran without the baseline.
+std::vector<std::string> hard_fields(const Study& s) {
+  std::vector<std::string> out;
+  for (const auto& f : s.fields)
+    for (const auto& k : s.kernels)
+      if (const Trace* t = s.trace(k, schema::survey_study::kStraight, f); t && !t->rows.empty()) {
+        if (!good_plan(t->rows.front())) out.push_back(f);
+        break;
+      }
+  return out;
 }
 
 // The trace a table row reads: lawnmower_stop's own, or the lawnmower's.
@@ -203,41 +217,51 @@ void write_survey_tables(const std::string& out_dir, const std::string& tables_d
      << "Per strategy over the fields: how many stopped (the rule held within the budget), the survey distance at the "
         "stop (median and quartiles), and the plan there on the truth. `lawnmower` is the full survey; "
         "`lawnmower_stop` flies its legs under the rule.\n\n";
-  MarkdownTable stops({"kernel", "strategy", "fields", "stopped", "distance at stop: median [quartiles]", "good", "safe",
-                       "unsafe", "margin", "no plan", "median regret of safe plans",
-                       "good within " + core::fixed(100 * kDistanceGoal, 0) + " %"});
   io::CsvWriter fields_csv(tables_dir + "/survey_fields.csv",
                            {"kernel", "strategy", "scenario", "field", "stopped", "legs", "fraction_of_lawnmower",
                             "safety", "relative_regret", "unsafe_m", "good", "meets_goal"});
-  for (const auto& k : s.kernels)
-    for (const auto& st : s.strategies) {
-      std::size_t n = 0, stopped = 0, good = 0, safe = 0, unsafe = 0, margin = 0, none = 0, goal = 0;
-      std::vector<double> share, regret;
-      for (const auto& f : s.fields) {
-        const Outcome o = outcome(s, k, st, f, headline);
-        if (!o.row) continue;
-        ++n;
-        const SurveyRow& r = *o.row;
-        stopped += o.stopped;
-        if (o.stopped) share.push_back(r.fraction);
-        good += good_plan(r), goal += o.meets_goal();
-        if (r.safety == "safe") ++safe, regret.push_back(r.relative_regret);
-        else if (r.safety == "unsafe") ++unsafe;
-        else if (r.safety == "margin") ++margin;
-        else ++none;
-        fields_csv.row(k, st, s.scenario_of.at(f), f, o.stopped ? 1 : 0, r.legs, r.fraction, r.safety, r.relative_regret,
-                       r.unsafe_m, good_plan(r) ? 1 : 0, o.meets_goal() ? 1 : 0);
+  const std::vector<std::string> hard = hard_fields(s);
+  const auto is_hard = [&](const std::string& f) { return std::find(hard.begin(), hard.end(), f) != hard.end(); };
+  for (const bool hard_only : {false, true}) {
+    if (hard_only && hard.empty()) break;
+    if (hard_only)
+      md << "\nThe same over the " << hard.size() << " fields whose query is hard (the straight line is not good "
+            "there): where a survey has something to find.\n\n";
+    MarkdownTable stops({"kernel", "strategy", "fields", "stopped", "distance at stop: median [quartiles]", "good",
+                         "safe", "unsafe", "margin", "no plan", "median regret of safe plans",
+                         "good within " + core::fixed(100 * kDistanceGoal, 0) + " %"});
+    for (const auto& k : s.kernels)
+      for (const auto& st : s.strategies) {
+        std::size_t n = 0, stopped = 0, good = 0, safe = 0, unsafe = 0, margin = 0, none = 0, goal = 0;
+        std::vector<double> share, regret;
+        for (const auto& f : s.fields) {
+          if (hard_only && !is_hard(f)) continue;
+          const Outcome o = outcome(s, k, st, f, headline);
+          if (!o.row) continue;
+          ++n;
+          const SurveyRow& r = *o.row;
+          stopped += o.stopped;
+          if (o.stopped) share.push_back(r.fraction);
+          good += good_plan(r), goal += o.meets_goal();
+          if (r.safety == "safe") ++safe, regret.push_back(r.relative_regret);
+          else if (r.safety == "unsafe") ++unsafe;
+          else if (r.safety == "margin") ++margin;
+          else ++none;
+          if (!hard_only)
+            fields_csv.row(k, st, s.scenario_of.at(f), f, o.stopped ? 1 : 0, r.legs, r.fraction, r.safety,
+                           r.relative_regret, r.unsafe_m, good_plan(r) ? 1 : 0, o.meets_goal() ? 1 : 0);
+        }
+        if (!n) continue;
+        stops.row({k, st, std::to_string(n), std::to_string(stopped),
+                   as_percent(quantile(share, 0.5), 0) + " [" + as_percent(quantile(share, 0.25), 0) + "–" +
+                       as_percent(quantile(share, 0.75), 0) + "]",
+                   percent_of(good, n), percent_of(safe, n), percent_of(unsafe, n), percent_of(margin, n),
+                   percent_of(none, n), as_percent(quantile(regret, 0.5), 2),
+                   std::to_string(goal) + " of " + std::to_string(n)});
       }
-      if (!n) continue;
-      stops.row({k, st, std::to_string(n), std::to_string(stopped),
-                 as_percent(quantile(share, 0.5), 0) + " [" + as_percent(quantile(share, 0.25), 0) + "–" +
-                     as_percent(quantile(share, 0.75), 0) + "]",
-                 percent_of(good, n), percent_of(safe, n), percent_of(unsafe, n), percent_of(margin, n),
-                 percent_of(none, n), as_percent(quantile(regret, 0.5), 2),
-                 std::to_string(goal) + " of " + std::to_string(n)});
-    }
+    md << stops.str();
+  }
   fields_csv.commit();
-  md << stops.str();
 
   // 2. The goal, over every field and over the fields where it can be met.
   const std::vector<std::string> sub_bin = scenario::sub_bin_families();
@@ -245,60 +269,80 @@ void write_survey_tables(const std::string& out_dir, const std::string& tables_d
      << core::fixed(100 * kFieldGoal, 0) << " % of fields\n\n"
      << "Over every field; over the fields where the full lawnmower's own final plan is good (what a survey of the "
         "whole field achieves with this GP: the rest fail for the model, not the survey); and without the families "
-        "whose features are smaller than the bins (" << core::join(sub_bin) << ").\n\n";
+        "whose features are smaller than the bins (" << core::join(sub_bin) << "); and over the fields whose query is "
+        "hard, where the straight line is not good (the `straight` row meets the goal where it is good: no survey "
+        "needed).\n\n";
   MarkdownTable goals({"kernel", "strategy", "every field (95 % interval)", "goal met?",
-                       "where the full lawnmower's plan is good", "without the sub-bin families"});
+                       "where the full lawnmower's plan is good", "without the sub-bin families",
+                       "where the query is hard", "goal met on the hard ones?"});
   for (const auto& k : s.kernels)
     for (const auto& st : s.strategies) {
-      std::size_t n = 0, goal = 0, n_lm = 0, goal_lm = 0, n_res = 0, goal_res = 0;
+      std::size_t n = 0, goal = 0, n_lm = 0, goal_lm = 0, n_res = 0, goal_res = 0, n_hard = 0, goal_hard = 0;
       for (const auto& f : s.fields) {
         const Outcome o = outcome(s, k, st, f, headline);
         if (!o.row) continue;
         ++n, goal += o.meets_goal();
+        if (is_hard(f)) ++n_hard, goal_hard += o.meets_goal();
         const Trace* lm = s.trace(k, "lawnmower", f);
         if (lm && !lm->rows.empty() && good_plan(lm->rows.back())) ++n_lm, goal_lm += o.meets_goal();
         if (std::find(sub_bin.begin(), sub_bin.end(), s.scenario_of.at(f)) == sub_bin.end()) ++n_res, goal_res += o.meets_goal();
       }
       if (!n) continue;
-      const Rate r = rate_of(goal, n);
-      const char* verdict = r.ci.lower >= kFieldGoal ? "yes, with confidence"
-                            : static_cast<double>(goal) / n >= kFieldGoal ? "yes (point estimate only)"
-                            : r.ci.upper < kFieldGoal                     ? "no"
-                                                                          : "no (point estimate; the interval reaches it)";
-      goals.row({k, st, format_rate(r), verdict, n_lm ? format_rate(rate_of(goal_lm, n_lm)) : std::string("–"),
-                 n_res ? format_rate(rate_of(goal_res, n_res)) : std::string("–")});
+      const auto verdict_of = [](std::size_t met, std::size_t of) -> std::string {
+        if (!of) return "–";
+        const Rate r = rate_of(met, of);
+        return r.ci.lower >= kFieldGoal                          ? "yes, with confidence"
+               : static_cast<double>(met) / of >= kFieldGoal     ? "yes (point estimate only)"
+               : r.ci.upper < kFieldGoal                         ? "no"
+                                                                 : "no (point estimate; the interval reaches it)";
+      };
+      goals.row({k, st, format_rate(rate_of(goal, n)), verdict_of(goal, n),
+                 n_lm ? format_rate(rate_of(goal_lm, n_lm)) : std::string("–"),
+                 n_res ? format_rate(rate_of(goal_res, n_res)) : std::string("–"),
+                 n_hard ? format_rate(rate_of(goal_hard, n_hard)) : std::string("–"), verdict_of(goal_hard, n_hard)});
     }
   md << goals.str();
 
-  // 3. Paired over fields at equal distance.
-  md << "\n### Each strategy against the lawnmower, and path_aware against variance, field by field\n\n"
-     << "At a strategy's stop (its last leg if it never stops), the other survey's plan once it has flown the same "
-        "distance (`variance` flown past its own stop; the lawnmower truncated there), or the full lawnmower's. "
-        "Outcomes compare safety first (safe by regret, then margin, unsafe and no plan); p is the one-sided sign "
-        "test that the strategy wins more often than it loses. A field where the other survey has no plan at that "
-        "distance (it had flown no leg by then) is counted under *no comparator*, never as a win.\n\n";
-  MarkdownTable paired({"kernel", "strategy", "against", "fields", "better", "equal", "worse", "no comparator", "p"});
+  // 3. Paired over fields: at equal distance, at each one's own stop, and against the straight line.
+  md << "\n### Each strategy against the lawnmower, the straight line and each other, field by field\n\n"
+     << "At a strategy's stop (its last leg if it never stops), the other's plan: *at equal distance*, once it has "
+        "flown the same distance (`variance` flown past its own stop; the lawnmower truncated there, a weak baseline "
+        "that at a short distance plans much as with no data); *at its own stop*, where its rule first held; or the "
+        "full lawnmower's final plan, or the straight line's (no survey). Outcomes compare safety first (safe by "
+        "regret, then margin, unsafe and no plan); p is the one-sided sign test that the strategy wins more often than "
+        "it loses; beside it, the fields where exactly one of the two plans is good. A field where the other survey has "
+        "no row (it had flown no leg by then; a trace from leg 0 always has one) is counted under *no comparator*, "
+        "never as a win.\n\n";
+  MarkdownTable paired({"kernel", "strategy", "against", "fields", "better", "equal", "worse", "no comparator", "p",
+                        "only it good", "only the other good"});
   struct Pair {
-    std::string strategy, against;
+    std::string strategy, against, other;  // `other`: the trace compared with
+    enum { EqualDistance, OwnStop, Last } at;
   };
   std::vector<Pair> pairs;
   const auto has = [&](const std::string& st) { return std::find(s.strategies.begin(), s.strategies.end(), st) != s.strategies.end(); };
-  if (has("path_aware") && has("variance")) pairs.push_back({"path_aware", "variance"});
+  const std::string straight = schema::survey_study::kStraight;
+  if (has("path_aware") && has("variance")) {
+    pairs.push_back({"path_aware", "variance (equal distance)", "variance", Pair::EqualDistance});
+    pairs.push_back({"path_aware", "variance (own stop)", "variance", Pair::OwnStop});
+  }
   for (const auto& st : s.strategies) {
-    if (st == "lawnmower" || !strategy_stops(st)) continue;
-    if (st != "lawnmower_stop") pairs.push_back({st, "lawnmower (truncated)"});  // lawnmower_stop is the truncated lawnmower
-    pairs.push_back({st, "lawnmower (full)"});
+    if (st == "lawnmower" || st == straight || !strategy_stops(st)) continue;
+    if (st != "lawnmower_stop")  // lawnmower_stop is the truncated lawnmower
+      pairs.push_back({st, "lawnmower (truncated, equal distance)", "lawnmower", Pair::EqualDistance});
+    pairs.push_back({st, "lawnmower (full)", "lawnmower", Pair::Last});
+    if (has(straight)) pairs.push_back({st, "straight line (no survey)", straight, Pair::Last});
   }
   for (const auto& k : s.kernels)
     for (const Pair& pr : pairs) {
-      std::size_t n = 0, better = 0, equal = 0, worse = 0, missing = 0;
-      const std::string other_name = pr.against.substr(0, pr.against.find(' '));
+      std::size_t n = 0, better = 0, equal = 0, worse = 0, missing = 0, only_mine = 0, only_other = 0;
       for (const auto& f : s.fields) {
         const Outcome mine = outcome(s, k, pr.strategy, f, headline);
-        const Trace* other = s.trace(k, other_name, f);
+        const Trace* other = trace_for(s, k, pr.other, f);
         if (!mine.row || !other || other->rows.empty()) continue;
-        const bool full = pr.against == "lawnmower (full)";
-        const SurveyRow* o = full ? &other->rows.back() : at_distance(other->rows, mine.row->distance_m);
+        const SurveyRow* o = pr.at == Pair::Last          ? &other->rows.back()
+                             : pr.at == Pair::OwnStop     ? outcome(s, k, pr.other, f, headline).row
+                                                          : at_distance(other->rows, mine.row->distance_m);
         ++n;
         switch (paired_outcome(*mine.row, o)) {
           case PairOutcome::Better: ++better; break;
@@ -306,10 +350,16 @@ void write_survey_tables(const std::string& out_dir, const std::string& tables_d
           case PairOutcome::Worse: ++worse; break;
           case PairOutcome::Missing: ++missing; break;
         }
+        if (o) {
+          const bool a = good_plan(*mine.row), b = good_plan(*o);
+          only_mine += a && !b, only_other += b && !a;
+        }
       }
       if (!n) continue;
       paired.row({k, pr.strategy, pr.against, std::to_string(n), std::to_string(better), std::to_string(equal),
-                  std::to_string(worse), std::to_string(missing), better + worse ? core::fixed(sign_test_p(better, better + worse), 4) : std::string("–")});
+                  std::to_string(worse), std::to_string(missing),
+                  better + worse ? core::fixed(sign_test_p(better, better + worse), 4) : std::string("–"),
+                  std::to_string(only_mine), std::to_string(only_other)});
     }
   md << paired.str();
 

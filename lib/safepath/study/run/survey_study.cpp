@@ -19,6 +19,7 @@
 #include "safepath/online/strategy.hpp"
 #include "safepath/plan/astar.hpp"
 #include "safepath/plan/cost_field.hpp"
+#include "safepath/problem/queries.hpp"
 #include "safepath/study/run/kernel_regret.hpp"
 #include "safepath/study/run/study_fields.hpp"
 #include "safepath/study/run/surveyed_gp.hpp"
@@ -38,14 +39,16 @@ struct Unit {
 
 std::string settings_key(const SurveyStudyConfig& c) {
   std::ostringstream k;
-  k << "survey_study v1 " << survey::settings_key(c.survey) << " epsilon=" << c.rule.epsilon
+  // v2: every trace starts with its leg-0 row (the prior plan), and the straight baseline.
+  k << "survey_study v2 " << survey::settings_key(c.survey) << " epsilon=" << c.rule.epsilon
     << " delta=" << c.rule.delta << " draws=" << c.draws << " budget=" << c.budget_fraction
     << " numerics=" << gp::kFitNumerics << " fit=" << gp::fit_settings_key(gp::FitOptions{});
   return k.str();
 }
 
 void check_config(const SurveyStudyConfig& c) {
-  for (const auto& s : c.strategies) online::strategy_info(s);
+  for (const auto& s : c.strategies)
+    if (s != schema::survey_study::kStraight) online::strategy_info(s);
   for (const auto& k : c.kernels) gp::kernel_info(k, "--kernels");
   online::check_rule(c.rule);
   if (!(c.budget_fraction > 0 && c.budget_fraction <= 1))
@@ -94,6 +97,24 @@ void run_unit(const Unit& u, const SurveyStudyConfig& cfg, const core::UnitStore
                                                              io::format_number(path[i].x),
                                                              io::format_number(path[i].y)}));
   };
+  if (u.strategy == schema::survey_study::kStraight) {
+    // The start-goal line, no survey and no model, rated as the field's query
+    // 0 is (problem/queries.hpp): the polyline form against the oracle's path
+    // in that form.
+    const problem::Difficulty d = problem::rate_query(s, truth_cost, {0, start, goal}, o.posterior.alpha);
+    const plan::Path line{start.position(), goal.position()};
+    const problem::TruthScore score = problem::score_on_truth(line, s.truth, truth_cost, d.straight_cost);
+    std::vector<std::string> cells = with_key({"0"});
+    for (double v : {0.0, 0.0, 0.0, kNaN}) cells.push_back(io::format_number(v));
+    cells.insert(cells.end(), {"1", "nan", "nan", "nan", "0", score.safety});
+    for (double v : {d.straight_cost, d.oracle_cost, d.straight_relative_regret, score.unsafe_m, score.margin_m})
+      cells.push_back(io::format_number(v));
+    store.save(u.key + "_track", "");
+    store.save(u.key + "_plans", "");
+    store.save(u.key + "_timing", "");
+    store.save(u.key, schema::survey_study::schema().line(cells));
+    return;
+  }
   const auto on_step = [&](const online::OnlineStep& step, const field::Field& predicted, const survey::OnlineSurvey&) {
     std::string safety = "unsolved";
     double cost = kNaN, unsafe = kNaN, margin = kNaN;
@@ -121,6 +142,21 @@ void run_unit(const Unit& u, const SurveyStudyConfig& cfg, const core::UnitStore
     if (step.rule_met && !stop_saved) save_plan("stop", step.legs, step.path), stop_saved = true;
     final_path = step.path;
   };
+  {
+    // Leg 0: the plan on the GP before any data, whose mean is 0 everywhere
+    // (every cell free, the shortest grid path); the rule is not read without
+    // data, so no strategy stops here.
+    field::Field prior = s.truth;
+    for (double& v : prior.values()) v = 0.0;
+    online::OnlineStep step;
+    const plan::PlanResult r =
+        plan::plan_astar(plan::CostField(prior, o.dilation_m, o.obstacle_threshold), start, goal, astar);
+    step.planned = r.status == plan::PlanStatus::Solved;
+    step.path = r.path;
+    step.crossing_probability = step.path_crossing_probability = step.relative_spread = kNaN;
+    on_step(step, prior, survey::OnlineSurvey(s.truth, cfg.survey, start.position()));
+    final_path.clear();
+  }
   const online::OnlineRun run = online::run_online_survey(s.truth, start, goal, o, on_step);
   std::ostringstream track;
   for (std::size_t i = 0; i < run.legs.size(); ++i) {
@@ -164,7 +200,10 @@ std::vector<Unit> study_units(const SurveyStudyConfig& cfg, const std::vector<st
         continue;
       for (const auto& k : cfg.kernels) {
         const std::string kernel = gp::kernel_info(k).name;
-        for (const auto& st : cfg.strategies)
+        std::vector<std::string> strategies = cfg.strategies;
+        if (std::find(strategies.begin(), strategies.end(), schema::survey_study::kStraight) == strategies.end())
+          strategies.push_back(schema::survey_study::kStraight);  // the baseline beside every strategy
+        for (const auto& st : strategies)
           units.push_back({&s, cfg.seeds[j], kernel, st,
                            "survey_" + s.id + "_seed" + std::to_string(cfg.seeds[j]) + "_" + kernel + "_" + st + "_" +
                                s.truth.content_hash()});

@@ -47,7 +47,9 @@ struct SurveyStudyConfig {
 double full_lawnmower_distance(const field::Field& extent, const survey::SurveyConfig& config,
                                const field::Point& launch);
 
-// Writes out_dir/survey_study.csv (every leg of every unit), survey_tracks.csv
+// Writes out_dir/survey_study.csv (every leg of every unit, from leg 0: the
+// plan on the GP before any data, the rule not read; and the straight
+// baseline's row per field and kernel), survey_tracks.csv
 // (every leg flown), survey_plans.csv (the plans at the headline stop and at
 // the end) and units/survey/ (resume state). Returns the number of units
 // computed (not resumed). A shard computes its units and writes no CSV; a

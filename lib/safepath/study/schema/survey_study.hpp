@@ -7,8 +7,12 @@
 
 namespace safepath::study::schema {
 
-// survey_study.csv: one row per scenario x field x kernel x strategy x leg flown.
+// survey_study.csv: one row per scenario x field x kernel x strategy x leg
+// flown, from leg 0 (the plan before any data); beside the strategies, the
+// straight baseline's one row per field and kernel (strategy kStraight).
 namespace survey_study {
+// The start-goal line with no survey and no model, the baseline beside every strategy.
+inline constexpr const char* kStraight = "straight";
 enum Column : std::size_t {
   scenario, field, seed, kernel, strategy, legs, distance_m, transit_m, fraction_of_lawnmower, rmse, planned,
   crossing_probability, path_crossing_probability, relative_spread, rule_met, safety, cost, oracle_cost,
