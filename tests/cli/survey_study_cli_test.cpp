@@ -7,6 +7,11 @@
 #include <fstream>
 #include <sstream>
 
+#include "safepath/io/csv.hpp"
+#include "safepath/plan/astar.hpp"
+#include "safepath/plan/cost_field.hpp"
+#include "safepath/problem/queries.hpp"
+#include "safepath/scenario/scenario.hpp"
 #include "safepath/study/analysis/survey_summary.hpp"
 #include "support/temp_dir.hpp"
 
@@ -48,6 +53,55 @@ TEST(SurveyStudy, TheSameSeedWritesTheSameCsvsAndARerunResumesEveryUnit) {
   EXPECT_EQ(r.exit_code, 0) << r.err;
   r = run_tool("survey_study", kSmall + "--out " + one + " --tables " + one + "/t --check-units --epsilon 0.2", d);
   EXPECT_EQ(r.exit_code, 1) << r.err;
+}
+
+// Every trace starts at leg 0 with the prior plan (A* on the GP before any
+// data: mean 0, every cell free), scored on the truth like every other plan,
+// with the rule not read; and the straight baseline has its one row, rated as
+// the field's query 0 is.
+TEST(SurveyStudy, EachTraceStartsWithThePriorPlanAndTheStraightLineStandsBeside) {
+  TempDir d;
+  const std::string out = d.path().string() + "/out";
+  const auto r = run_tool("survey_study", kSmall + "--out " + out + " --tables " + out + "/t", d);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const io::TextTable t = io::read_text_csv(out + "/survey_study.csv");
+  const std::size_t strategy = t.column_index("strategy"), legs = t.column_index("legs"),
+                    distance = t.column_index("distance_m"), cp = t.column_index("crossing_probability"),
+                    rule = t.column_index("rule_met"), cost = t.column_index("cost"), regret = t.column_index("relative_regret"),
+                    safety = t.column_index("safety");
+  // The prior plan's cost on the truth, by hand: A* on an all-zero field, held to A*'s own cost on the dilated truth.
+  const scenario::Scenario b = scenario::load_study_field("b", 2, SAFEPATH_SCENARIO_DIR);
+  field::Field zero = b.truth;
+  for (double& v : zero.values()) v = 0.0;
+  const plan::AStarOptions astar{0.75, 8};
+  const plan::PlanResult prior = plan::plan_astar(plan::cost_field(zero), b.start, b.goal, astar);
+  ASSERT_EQ(prior.status, plan::PlanStatus::Solved);
+  const double prior_cost = plan::astar_path_cost(plan::cost_field(b.truth), prior.path, astar);
+  std::string previous;
+  int traces = 0, straight = 0;
+  for (const auto& row : t.rows) {
+    if (row[strategy] == "straight") {
+      ++straight;
+      EXPECT_EQ(row[legs], "0");
+      const problem::Difficulty diff = problem::rate_query(b, plan::cost_field(b.truth), {0, b.start, b.goal});
+      EXPECT_EQ(row[safety], diff.straight_safety);
+      EXPECT_EQ(row[regret], io::format_number(diff.straight_relative_regret));
+      continue;
+    }
+    if (row[strategy] != previous) {  // a trace's first row
+      ++traces;
+      previous = row[strategy];
+      EXPECT_EQ(row[legs], "0") << row[strategy];
+      EXPECT_EQ(row[distance], "0") << row[strategy];
+      EXPECT_EQ(row[cp], "nan") << row[strategy];
+      EXPECT_EQ(row[rule], "0") << row[strategy];
+      EXPECT_EQ(row[cost], io::format_number(prior_cost)) << row[strategy];
+    } else {
+      EXPECT_NE(row[legs], "0") << row[strategy];
+    }
+  }
+  EXPECT_EQ(traces, 2);    // lawnmower, path_aware
+  EXPECT_EQ(straight, 1);  // one field, one kernel
 }
 
 }  // namespace

@@ -84,5 +84,42 @@ TEST(SurveySummary, AMissingComparatorRowIsNotAWin) {
   EXPECT_EQ(paired_outcome(row("safe", 0, 0, 0), &other), PairOutcome::Better);
 }
 
+// Calibration on constructed plans with known outcomes: four stated at 0.02
+// of which one entered the dilated truth (and it crossed the truth too), two
+// stated at 0.3 of which both entered (one only the margin), one at 1 (the
+// top bin is closed), and rows with no plan or no stated probability left out.
+TEST(SurveySummary, CalibrationBinsTheStatedProbabilityAgainstWhatThePlansDid) {
+  std::vector<SurveyRow> rows;
+  const auto add = [&](double cp, double margin_m, double unsafe_m, bool planned = true) {
+    SurveyRow r = row("safe", 0, cp, 0);
+    r.margin_m = margin_m, r.unsafe_m = unsafe_m, r.planned = planned;
+    rows.push_back(r);
+  };
+  for (int i = 0; i < 3; ++i) add(0.02, 0, 0);
+  add(0.02, 4, 1);
+  add(0.3, 2, 0);
+  add(0.3, 6, 3);
+  add(1.0, 0, 0);
+  add(kNaN, 5, 5);             // leg 0 or the straight line: no stated probability
+  add(0.001, 5, 5, false);     // no plan
+  std::vector<const SurveyRow*> ptrs;
+  for (const auto& r : rows) ptrs.push_back(&r);
+  const std::vector<CalibrationBin> bins = calibration(ptrs);
+  ASSERT_EQ(bins.size(), 6u);
+  EXPECT_EQ(bins[0].n, 0);
+  EXPECT_EQ(bins[1].n, 4);  // [0.01, 0.05)
+  EXPECT_EQ(bins[1].entered, 1);
+  EXPECT_EQ(bins[1].unsafe, 1);
+  EXPECT_DOUBLE_EQ(bins[1].mean_stated, 0.02);
+  EXPECT_EQ(bins[4].n, 2);  // [0.2, 0.5)
+  EXPECT_EQ(bins[4].entered, 2);
+  EXPECT_EQ(bins[4].unsafe, 1);
+  EXPECT_EQ(bins[5].n, 1);  // [0.5, 1]
+  EXPECT_EQ(bins[5].entered, 0);
+  int total = 0;
+  for (const auto& b : bins) total += b.n;
+  EXPECT_EQ(total, 7);
+}
+
 }  // namespace
 }  // namespace safepath::study

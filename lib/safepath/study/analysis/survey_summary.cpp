@@ -201,6 +201,25 @@ const SurveyRow* at_distance(const std::vector<SurveyRow>& trace, double distanc
   return out;
 }
 
+std::vector<CalibrationBin> calibration(const std::vector<const SurveyRow*>& rows) {
+  const double edges[] = {0, 0.01, 0.05, 0.1, 0.2, 0.5, 1};
+  std::vector<CalibrationBin> bins;
+  for (std::size_t i = 0; i + 1 < std::size(edges); ++i) bins.push_back({edges[i], edges[i + 1]});
+  std::vector<double> sums(bins.size(), 0.0);
+  for (const SurveyRow* r : rows) {
+    const double p = r->crossing_probability;
+    if (!r->planned || !std::isfinite(p)) continue;
+    std::size_t b = 0;
+    while (b + 1 < bins.size() && p >= bins[b].hi) ++b;
+    CalibrationBin& bin = bins[b];
+    ++bin.n, sums[b] += p;
+    bin.entered += r->margin_m > 0, bin.unsafe += r->unsafe_m > 0;
+  }
+  for (std::size_t b = 0; b < bins.size(); ++b)
+    if (bins[b].n) bins[b].mean_stated = sums[b] / bins[b].n;
+  return bins;
+}
+
 void write_survey_tables(const std::string& out_dir, const std::string& tables_dir, const SurveySummaryOptions& options) {
   const std::vector<SurveyRow> rows = read_survey_rows(out_dir + "/survey_study.csv");
   const Study s = study_of(rows);
@@ -362,6 +381,67 @@ void write_survey_tables(const std::string& out_dir, const std::string& tables_d
                   std::to_string(only_mine), std::to_string(only_other)});
     }
   md << paired.str();
+
+  // 3b. Calibration: the stated probability against what the plans did on the truth.
+  {
+    std::vector<const SurveyRow*> at_stops, every_leg;
+    for (const auto& k : s.kernels)
+      for (const auto& st : s.strategies) {
+        if (!strategy_stops(st)) continue;
+        for (const auto& f : s.fields) {
+          const Outcome o = outcome(s, k, st, f, headline);
+          if (o.stopped && o.row) at_stops.push_back(o.row);
+        }
+      }
+    for (const auto& [name, t] : s.traces)
+      for (const SurveyRow& r : t.rows) every_leg.push_back(&r);
+    md << "\n### Is the stated crossing probability calibrated?\n\n"
+       << "The rule stops when the plan's posterior probability of entering an obstacle within the dilation is below "
+          "ε = " << io::format_number(options.rule.epsilon) << ". Binned by that stated probability: how many plans "
+          "entered the dilated truth's obstacles (margin or unsafe) and how many crossed the truth's own (unsafe). At "
+          "the stops (each stopping strategy's plan where the headline rule first held) and at every leg of every "
+          "trace (strongly correlated along a trace). A calibrated rule's observed share is near its stated one.\n\n";
+    MarkdownTable cal({"stated probability", "stops", "mean stated", "entered", "unsafe", "every leg", "mean stated ",
+                       "entered ", "unsafe "});
+    io::CsvWriter cal_csv(out_dir + "/survey_calibration.csv",
+                          {"reading", "bin_lo", "bin_hi", "n", "mean_stated", "entered_share", "unsafe_share"});
+    const std::vector<CalibrationBin> a = calibration(at_stops), b = calibration(every_leg);
+    const auto share = [](int k, int n) { return n ? static_cast<double>(k) / n : kNaN; };
+    for (std::size_t i = 0; i < a.size(); ++i) {
+      const auto cells = [&](const CalibrationBin& c) -> std::vector<std::string> {
+        return {std::to_string(c.n), c.n ? core::fixed(c.mean_stated, 3) : std::string("–"), percent_of(c.entered, c.n),
+                percent_of(c.unsafe, c.n)};
+      };
+      std::vector<std::string> row{"[" + io::format_number(a[i].lo) + ", " + io::format_number(a[i].hi) +
+                                   (i + 1 == a.size() ? "]" : ")")};
+      for (const auto& c : {cells(a[i]), cells(b[i])}) row.insert(row.end(), c.begin(), c.end());
+      cal.row(row);
+      for (const auto& [reading, c] : {std::pair{"stops", a[i]}, std::pair{"every_leg", b[i]}})
+        if (c.n) cal_csv.row(reading, c.lo, c.hi, c.n, c.mean_stated, share(c.entered, c.n), share(c.unsafe, c.n));
+    }
+    cal_csv.commit();
+    md << cal.str();
+    // The goal's safety clause: stops whose plan enters the dilated truth, per strategy, against epsilon.
+    md << "\nStops whose plan enters an obstacle of the dilated truth, against ε, over every field and over the "
+          "fields whose query is hard:\n\n";
+    MarkdownTable entering({"kernel", "strategy", "stops", "entering", "stops (hard)", "entering (hard)", "≤ ε on the hard?"});
+    for (const auto& k : s.kernels)
+      for (const auto& st : s.strategies) {
+        if (!strategy_stops(st)) continue;
+        int n = 0, in = 0, n_hard = 0, in_hard = 0;
+        for (const auto& f : s.fields) {
+          const Outcome o = outcome(s, k, st, f, headline);
+          if (!o.stopped || !o.row) continue;
+          const bool enters = o.row->margin_m > 0 || o.row->safety == "unsolved";
+          ++n, in += enters;
+          if (is_hard(f)) ++n_hard, in_hard += enters;
+        }
+        if (!n) continue;
+        entering.row({k, st, std::to_string(n), percent_of(in, n), std::to_string(n_hard), percent_of(in_hard, n_hard),
+                      n_hard ? (in_hard <= options.rule.epsilon * n_hard ? "yes" : "no") : "–"});
+      }
+    md << entering.str();
+  }
 
   // 4. The stopping rule's sensitivity.
   md << "\n### How the verdict depends on the stopping rule\n\n"

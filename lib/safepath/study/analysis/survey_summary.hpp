@@ -13,6 +13,7 @@
 #include <string>
 #include <vector>
 
+#include "safepath/core/math.hpp"
 #include "safepath/online/stopping_rule.hpp"
 #include "safepath/problem/truth_score.hpp"
 
@@ -60,12 +61,25 @@ PairOutcome paired_outcome(const SurveyRow& mine, const SurveyRow* other);
 // within that distance, or null (nothing flown yet: no plan).
 const SurveyRow* at_distance(const std::vector<SurveyRow>& trace, double distance_m);
 
+// Is the stated crossing probability calibrated? Plans binned by the
+// posterior probability that they enter an obstacle within the dilation
+// (crossing_probability), against the share that do enter the dilated truth's
+// obstacles (margin_m > 0) and the share unsafe on the undilated truth.
+// Rows without a plan or a stated probability (leg 0, the straight line) are
+// left out. Bins: [0, 0.01), [0.01, 0.05), [0.05, 0.1), [0.1, 0.2), [0.2, 0.5), [0.5, 1].
+struct CalibrationBin {
+  double lo = 0, hi = 0;
+  int n = 0, entered = 0, unsafe = 0;
+  double mean_stated = kNaN;  // the mean stated probability in the bin
+};
+std::vector<CalibrationBin> calibration(const std::vector<const SurveyRow*>& rows);
+
 struct SurveySummaryOptions {
   online::StoppingRule rule;  // the headline rule; the sensitivity table varies it
 };
 
-// Writes <tables>/survey_study.md and survey_fields.csv, and <out>/survey_curves.csv
-// and survey_saved.csv (the figures' data), from <out>/survey_study.csv; and
+// Writes <tables>/survey_study.md and survey_fields.csv, and <out>/survey_curves.csv,
+// survey_saved.csv and survey_calibration.csv (the figures' data), from <out>/survey_study.csv; and
 // <tables>/survey_study_cost.md (its computing time) from survey_study_timing.csv.
 void write_survey_tables(const std::string& out_dir, const std::string& tables_dir, const SurveySummaryOptions& options);
 

@@ -428,6 +428,9 @@ void write_report(const std::string& dir) {
            "Against the survey distance: relative regret (median and quartiles over fields; a failed plan is off the "
            "top), the share of fields with a good plan, and the share whose plan crosses a truth obstacle");
   r.figure("figures/survey_saved.png", "Survey distance at each strategy's stop, per field (filled: a good plan there)");
+  r.figure("figures/survey_calibration.png",
+           "The rule's stated probability of entering an obstacle against the share of plans that did, at the stops "
+           "and at every leg (labels: plans in the bin)");
   r.table("tables/survey_study.md", "the online survey study did not run");
   if (r.exists("tables/survey_study_cost.md")) r.table("tables/survey_study_cost.md", "");
 
