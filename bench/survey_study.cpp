@@ -48,6 +48,10 @@ int main(int argc, char** argv) {
   app.add_option("--delta", cfg.rule.delta,
                  "Stopping rule: the plan's relative cost spread (sd / mean over posterior draws) must be below this")
       ->check(app::positive())->capture_default_str();
+  app.add_option("--sensed", cfg.rule.sensed,
+                 "Stopping rule: at least this share of the plan's corridor (within the dilation) must have been "
+                 "sensed (0: not asked, the rule before this clause)")
+      ->check(app::number_in(0, 1))->capture_default_str();
   app.add_option("--budget-fraction", cfg.budget_fraction,
                  "Strategies other than the lawnmower fly to this share of the full lawnmower's survey distance "
                  "(their traces go past the stop, so other rules can be read off them)")

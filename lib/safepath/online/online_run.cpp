@@ -87,7 +87,8 @@ OnlineRun run_online_survey(const field::Field& truth, const plan::Pose& start, 
       step.crossing_probability = posterior.crossing_probability;
       step.path_crossing_probability = posterior.path_crossing_probability;
       step.relative_spread = posterior.relative_spread();
-      step.rule_met = rule_met(o.rule, posterior);
+      step.corridor_sensed = corridor_sensed(path, survey.coverage(), o.dilation_m);
+      step.rule_met = rule_met(o.rule, posterior, step.corridor_sensed);
     }
     step.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     run.steps.push_back(step);

@@ -49,6 +49,7 @@ struct OnlineStep {
   plan::Path path;              // that path
   // The plan's posterior (path_posterior.hpp; all 1 without a plan).
   double crossing_probability = 1.0, path_crossing_probability = 1.0, relative_spread = 1.0;
+  double corridor_sensed = 0.0;  // share of the plan's corridor sensed (stopping_rule.hpp)
   bool refitted = false;
   bool rule_met = false;
   double seconds = 0.0;         // this step's GP update, plan and posterior

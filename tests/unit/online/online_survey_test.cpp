@@ -3,6 +3,7 @@
 // rule, the strategies and their runner.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <set>
 #include <sstream>
@@ -154,9 +155,40 @@ TEST(PathPosterior, MatchesTheHandComputedPosteriorOfOneObservation) {
   EXPECT_NEAR(p.crossing_probability, expected, 0.01);
   EXPECT_EQ(p.crossing_probability, p.path_crossing_probability);  // no corridor
   // The stopping rule on it: met only for epsilon above the crossing probability.
-  EXPECT_FALSE(rule_met({expected - 0.02, 10.0}, p));
-  EXPECT_TRUE(rule_met({expected + 0.02, 10.0}, p));
-  EXPECT_FALSE(rule_met({1.0, 1e-9}, p));  // a spread this tight is not met
+  EXPECT_FALSE(rule_met({expected - 0.02, 10.0}, p, 1.0));
+  EXPECT_TRUE(rule_met({expected + 0.02, 10.0}, p, 1.0));
+  EXPECT_FALSE(rule_met({1.0, 1e-9}, p, 1.0));  // a spread this tight is not met
+  // ... and only once enough of the corridor has been sensed.
+  EXPECT_FALSE(rule_met({expected + 0.02, 10.0, 0.95}, p, 0.94));
+  EXPECT_TRUE(rule_met({expected + 0.02, 10.0, 0.95}, p, 0.95));
+  EXPECT_TRUE(rule_met({expected + 0.02, 10.0, 0.0}, p, 0.0));  // the clause off
+}
+
+// The corridor's sensed share by hand: a straight path along y = 10.5 on a
+// 40 x 20 field, radius 2 m, so the corridor is rows 8-12 (cell centres within
+// 2 m) of the columns near the path. Sensed cells: the western half (x < 20)
+// of every row; the one-cell reach adds column 20.
+TEST(StoppingRule, TheCorridorsSensedShareCountsItsCellsWithinReachOfASample) {
+  field::Field coverage(40, 20, 1.0);
+  for (int r = 0; r < 20; ++r)
+    for (int c = 0; c < 20; ++c) coverage.at(c, r) = 1;
+  const plan::Path path{{5.5, 10.5}, {34.5, 10.5}};
+  // Corridor: columns 4..35 on row 10 (the path's row, x within 2 m of 5.5..34.5: 3.5..36.5),
+  // fewer on rows 9/11 and 8/12 at the ends; count by brute force.
+  long in = 0, seen = 0;
+  for (int r = 0; r < 20; ++r)
+    for (int c = 0; c < 40; ++c) {
+      const double x = c + 0.5, y = r + 0.5;
+      const double along = std::clamp(x, 5.5, 34.5);
+      if (std::hypot(x - along, y - 10.5) > 2.0) continue;
+      ++in;
+      seen += c <= 20;
+    }
+  EXPECT_NEAR(corridor_sensed(path, coverage, 2.0), static_cast<double>(seen) / in, 1e-12);
+  EXPECT_EQ(corridor_sensed({}, coverage, 2.0), 1.0);
+  field::Field none(40, 20, 1.0);
+  EXPECT_EQ(corridor_sensed(path, none, 2.0), 0.0);
+  EXPECT_THROW(check_rule({0.05, 0.02, 1.5}), core::InputError);
 }
 
 TEST(PathPosterior, ConditioningOnTheObservationsWithinReachMatchesAllOfThem) {
@@ -210,7 +242,9 @@ TEST(OnlineRun, AStrategyHandedTheTruthAsItsBeliefStopsAtOnceWithZeroRegret) {
   const plan::Pose start{5, 5, 0}, goal{58, 58, 0};
   for (const std::string strategy : {"path_aware", "variance", "lawnmower_stop"}) {
     KnownField known(truth);
-    const OnlineRun run = run_online_survey(truth, start, goal, small_options(strategy), {}, &known);
+    OnlineOptions o = small_options(strategy);
+    o.rule.sensed = 0;  // the belief is handed the truth, not sensed: the corridor clause does not apply
+    const OnlineRun run = run_online_survey(truth, start, goal, o, {}, &known);
     ASSERT_EQ(run.steps.size(), 1u) << strategy;
     EXPECT_EQ(run.end, "rule") << strategy;
     EXPECT_TRUE(run.legs.empty()) << strategy;
@@ -226,7 +260,7 @@ TEST(OnlineRun, ObeyingTheRuleStopsWhereTheTraceFirstMeetsItWithTheSameSteps) {
   const field::Field truth = scenario::generate_scenario('b', 96, 96);
   const plan::Pose start{8, 8, 0}, goal{88, 88, 0};
   OnlineOptions o = small_options("path_aware");
-  o.rule = {0.2, 0.05};
+  o.rule = {0.2, 0.05, 0.5};
   o.budget_m = 1500;
   o.stop_at_rule = false;
   const OnlineRun trace = run_online_survey(truth, start, goal, o);

@@ -67,7 +67,8 @@ TEST(ExtraPlanner, RunsThroughThePathStudyAndItsTables) {
   cfg.sensitivity_dilations.clear();
   cfg.out_dir = dir.file("out");
   cfg.jobs = 2;
-  ASSERT_EQ(run_path_study(cfg), 1 + 2 * 2);  // one GP field, planners × alphas plans
+  // One GP field, planners × alphas plans, and per query (5) the baselines and each planner.
+  ASSERT_EQ(run_path_study(cfg), 1 + 2 * 2 + 5 * (1 + 2));
   const io::TextTable t = io::read_text_csv(dir.file("out/paths.csv"));
   int planned = 0, executed = 0;
   for (const auto& row : t.rows) {

@@ -51,6 +51,12 @@ TEST(StudySchema, PathStudyEnumsMatchTheirNames) {
                                {p::seed, "seed"}, {p::phase, "phase"}, {p::length_m, "length_m"},
                                {p::complexity_gp, "complexity_gp"}, {p::complexity_truth, "complexity_truth"},
                                {p::cost, "cost"}, {p::mean_c, "mean_c"}, {p::max_c, "max_c"}, {p::status, "status"}});
+  namespace q = schema::paths_queries;
+  expect_columns(q::schema(), {{q::scenario, "scenario"}, {q::field, "field"}, {q::seed, "seed"}, {q::query, "query"},
+                               {q::hard, "hard"}, {q::planner, "planner"}, {q::phase, "phase"}, {q::status, "status"},
+                               {q::safety, "safety"}, {q::length_m, "length_m"}, {q::cost, "cost"},
+                               {q::oracle_cost, "oracle_cost"}, {q::relative_regret, "relative_regret"},
+                               {q::unsafe_m, "unsafe_m"}, {q::margin_m, "margin_m"}});
   namespace s = schema::paths_sensitivity;
   expect_columns(s::schema(),
                  {{s::scenario, "scenario"}, {s::planner, "planner"}, {s::alpha, "alpha"}, {s::seed, "seed"},
@@ -76,7 +82,7 @@ TEST(StudySchema, SurveyStudyEnumsMatchTheirNames) {
                   {s::path_crossing_probability, "path_crossing_probability"},
                   {s::relative_spread, "relative_spread"}, {s::rule_met, "rule_met"}, {s::safety, "safety"},
                   {s::cost, "cost"}, {s::oracle_cost, "oracle_cost"}, {s::relative_regret, "relative_regret"},
-                  {s::unsafe_m, "unsafe_m"}, {s::margin_m, "margin_m"}});
+                  {s::unsafe_m, "unsafe_m"}, {s::margin_m, "margin_m"}, {s::corridor_sensed, "corridor_sensed"}});
   namespace k = schema::survey_tracks;
   expect_columns(k::schema(), {{k::scenario, "scenario"}, {k::field, "field"}, {k::seed, "seed"}, {k::kernel, "kernel"},
                                {k::strategy, "strategy"}, {k::leg, "leg"}, {k::from_x, "from_x"}, {k::from_y, "from_y"},

@@ -23,6 +23,7 @@ SurveyRow row(const std::string& safety, double regret, double cp, double spread
   SurveyRow r;
   r.safety = safety, r.relative_regret = regret, r.crossing_probability = cp, r.path_crossing_probability = cp;
   r.relative_spread = spread, r.planned = safety != "unsolved", r.distance_m = distance;
+  r.corridor_sensed = 1;
   r.unsafe_m = safety == "unsafe" ? 3 : 0, r.margin_m = safety == "margin" ? 2 : 0;
   return r;
 }
@@ -63,11 +64,11 @@ TEST(SurveySummary, AMissingComparatorRowIsNotAWin) {
   const std::string header =
       "scenario,field,seed,kernel,strategy,legs,distance_m,transit_m,fraction_of_lawnmower,rmse,planned,"
       "crossing_probability,path_crossing_probability,relative_spread,rule_met,safety,cost,oracle_cost,"
-      "relative_regret,unsafe_m,margin_m\n";
+      "relative_regret,unsafe_m,margin_m,corridor_sensed\n";
   const auto line = [](const std::string& strategy, int legs, double distance, const std::string& safety) {
     std::ostringstream o;
     o << "c,c#1,1,matern3," << strategy << "," << legs << "," << distance << ",0," << distance / 1000 << ",0.1,1,"
-      << "0,0,0,1," << safety << ",100,100,0,0,0\n";
+      << "0,0,0,1," << safety << ",100,100,0,0,0,1\n";
     return o.str();
   };
   dir.write("survey_study.csv", header + line("lawnmower", 1, 150, "unsafe") + line("lawnmower", 2, 1000, "safe") +

@@ -124,6 +124,8 @@ Outcome outcome(const Study& s, const std::string& k, const std::string& strateg
 std::string rule_text(const StopReading& r) {
   std::ostringstream o;
   o << "ε = " << io::format_number(r.rule.epsilon) << ", δ = " << io::format_number(r.rule.delta);
+  if (r.rule.sensed > 0) o << ", corridor sensed ≥ " << core::fixed(100 * r.rule.sensed, 0) << " %";
+  else o << ", corridor not asked";
   if (r.persistence > 1) o << ", held " << r.persistence << " legs";
   if (r.centre_line) o << ", centre line only";
   return o.str();
@@ -152,6 +154,7 @@ std::vector<SurveyRow> read_survey_rows(const std::string& csv) {
     r.relative_regret = number(col::relative_regret);
     r.unsafe_m = number(col::unsafe_m);
     r.margin_m = number(col::margin_m);
+    r.corridor_sensed = number(col::corridor_sensed);
     out.push_back(r);
   }
   return out;
@@ -162,7 +165,7 @@ int stop_index(const std::vector<SurveyRow>& trace, const StopReading& reading) 
   for (std::size_t i = 0; i < trace.size(); ++i) {
     const SurveyRow& r = trace[i];
     const double cp = reading.centre_line ? r.path_crossing_probability : r.crossing_probability;
-    run = r.planned && online::rule_met(reading.rule, cp, r.relative_spread) ? run + 1 : 0;
+    run = r.planned && online::rule_met(reading.rule, cp, r.relative_spread, r.corridor_sensed) ? run + 1 : 0;
     if (run >= std::max(1, reading.persistence)) return static_cast<int>(i);
   }
   return -1;
@@ -384,62 +387,78 @@ void write_survey_tables(const std::string& out_dir, const std::string& tables_d
 
   // 3b. Calibration: the stated probability against what the plans did on the truth.
   {
-    std::vector<const SurveyRow*> at_stops, every_leg;
-    for (const auto& k : s.kernels)
-      for (const auto& st : s.strategies) {
-        if (!strategy_stops(st)) continue;
-        for (const auto& f : s.fields) {
-          const Outcome o = outcome(s, k, st, f, headline);
-          if (o.stopped && o.row) at_stops.push_back(o.row);
+    // At the stops under the headline rule, under the rule before its corridor clause, and at every leg.
+    StopReading before = headline;
+    before.rule.sensed = 0;
+    const auto stops_under = [&](const StopReading& reading) {
+      std::vector<const SurveyRow*> rows;
+      for (const auto& k : s.kernels)
+        for (const auto& st : s.strategies) {
+          if (!strategy_stops(st)) continue;
+          for (const auto& f : s.fields) {
+            const Outcome o = outcome(s, k, st, f, reading);
+            if (o.stopped && o.row) rows.push_back(o.row);
+          }
         }
-      }
+      return rows;
+    };
+    std::vector<const SurveyRow*> every_leg;
     for (const auto& [name, t] : s.traces)
       for (const SurveyRow& r : t.rows) every_leg.push_back(&r);
     md << "\n### Is the stated crossing probability calibrated?\n\n"
        << "The rule stops when the plan's posterior probability of entering an obstacle within the dilation is below "
           "ε = " << io::format_number(options.rule.epsilon) << ". Binned by that stated probability: how many plans "
           "entered the dilated truth's obstacles (margin or unsafe) and how many crossed the truth's own (unsafe). At "
-          "the stops (each stopping strategy's plan where the headline rule first held) and at every leg of every "
-          "trace (strongly correlated along a trace). A calibrated rule's observed share is near its stated one.\n\n";
-    MarkdownTable cal({"stated probability", "stops", "mean stated", "entered", "unsafe", "every leg", "mean stated ",
-                       "entered ", "unsafe "});
+          "the stops under the headline rule (" << rule_text(headline) << "), at the stops under the rule before its "
+          "corridor clause (the GP's prior mean calls unseen ground free, so a plan over ground no leg has seen "
+          "states a probability near 0 there), and at every leg of every trace (strongly correlated along a trace). "
+          "A calibrated rule's observed share is near its stated one.\n\n";
+    MarkdownTable cal({"stated probability", "stops", "mean stated", "entered", "unsafe", "stops, no corridor clause",
+                       "mean stated ", "entered ", "unsafe ", "every leg", "mean stated  ", "entered  ", "unsafe  "});
     io::CsvWriter cal_csv(out_dir + "/survey_calibration.csv",
                           {"reading", "bin_lo", "bin_hi", "n", "mean_stated", "entered_share", "unsafe_share"});
-    const std::vector<CalibrationBin> a = calibration(at_stops), b = calibration(every_leg);
+    const std::vector<CalibrationBin> a = calibration(stops_under(headline)), b = calibration(stops_under(before)),
+                                      c = calibration(every_leg);
     const auto share = [](int k, int n) { return n ? static_cast<double>(k) / n : kNaN; };
     for (std::size_t i = 0; i < a.size(); ++i) {
-      const auto cells = [&](const CalibrationBin& c) -> std::vector<std::string> {
-        return {std::to_string(c.n), c.n ? core::fixed(c.mean_stated, 3) : std::string("–"), percent_of(c.entered, c.n),
-                percent_of(c.unsafe, c.n)};
+      const auto cells = [&](const CalibrationBin& bin) -> std::vector<std::string> {
+        return {std::to_string(bin.n), bin.n ? core::fixed(bin.mean_stated, 3) : std::string("–"),
+                percent_of(bin.entered, bin.n), percent_of(bin.unsafe, bin.n)};
       };
       std::vector<std::string> row{"[" + io::format_number(a[i].lo) + ", " + io::format_number(a[i].hi) +
                                    (i + 1 == a.size() ? "]" : ")")};
-      for (const auto& c : {cells(a[i]), cells(b[i])}) row.insert(row.end(), c.begin(), c.end());
+      for (const auto& cs : {cells(a[i]), cells(b[i]), cells(c[i])}) row.insert(row.end(), cs.begin(), cs.end());
       cal.row(row);
-      for (const auto& [reading, c] : {std::pair{"stops", a[i]}, std::pair{"every_leg", b[i]}})
-        if (c.n) cal_csv.row(reading, c.lo, c.hi, c.n, c.mean_stated, share(c.entered, c.n), share(c.unsafe, c.n));
+      for (const auto& [reading, bin] : {std::pair{"stops", a[i]}, std::pair{"stops_no_corridor", b[i]},
+                                         std::pair{"every_leg", c[i]}})
+        if (bin.n)
+          cal_csv.row(reading, bin.lo, bin.hi, bin.n, bin.mean_stated, share(bin.entered, bin.n),
+                      share(bin.unsafe, bin.n));
     }
     cal_csv.commit();
     md << cal.str();
     // The goal's safety clause: stops whose plan enters the dilated truth, per strategy, against epsilon.
     md << "\nStops whose plan enters an obstacle of the dilated truth, against ε, over every field and over the "
           "fields whose query is hard:\n\n";
-    MarkdownTable entering({"kernel", "strategy", "stops", "entering", "stops (hard)", "entering (hard)", "≤ ε on the hard?"});
+    MarkdownTable entering({"kernel", "strategy", "rule", "stops", "entering", "stops (hard)", "entering (hard)",
+                            "≤ ε on the hard?"});
     for (const auto& k : s.kernels)
-      for (const auto& st : s.strategies) {
-        if (!strategy_stops(st)) continue;
-        int n = 0, in = 0, n_hard = 0, in_hard = 0;
-        for (const auto& f : s.fields) {
-          const Outcome o = outcome(s, k, st, f, headline);
-          if (!o.stopped || !o.row) continue;
-          const bool enters = o.row->margin_m > 0 || o.row->safety == "unsolved";
-          ++n, in += enters;
-          if (is_hard(f)) ++n_hard, in_hard += enters;
+      for (const auto& st : s.strategies)
+        for (const StopReading* reading : std::initializer_list<const StopReading*>{&headline, &before}) {
+          if (!strategy_stops(st)) continue;
+          int n = 0, in = 0, n_hard = 0, in_hard = 0;
+          for (const auto& f : s.fields) {
+            const Outcome o = outcome(s, k, st, f, *reading);
+            if (!o.stopped || !o.row) continue;
+            const bool enters = o.row->margin_m > 0 || o.row->safety == "unsolved";
+            ++n, in += enters;
+            if (is_hard(f)) ++n_hard, in_hard += enters;
+          }
+          if (!n) continue;
+          entering.row({k, st, reading == &headline ? "headline" : "no corridor clause", std::to_string(n),
+                        percent_of(in, n), std::to_string(n_hard), percent_of(in_hard, n_hard),
+                        n_hard ? (in_hard <= options.rule.epsilon * n_hard ? "yes" : "no") : "–"});
         }
-        if (!n) continue;
-        entering.row({k, st, std::to_string(n), percent_of(in, n), std::to_string(n_hard), percent_of(in_hard, n_hard),
-                      n_hard ? (in_hard <= options.rule.epsilon * n_hard ? "yes" : "no") : "–"});
-      }
     md << entering.str();
   }
 
@@ -455,14 +474,17 @@ void write_survey_tables(const std::string& out_dir, const std::string& tables_d
   MarkdownTable rules(rule_header);
   std::vector<StopReading> readings;
   for (double e : {0.01, 0.05, 0.1})
-    for (double d : {0.01, 0.02, 0.05}) readings.push_back({{e, d}, 1, false});
+    for (double d : {0.01, 0.02, 0.05}) readings.push_back({{e, d, options.rule.sensed}, 1, false});
+  for (double sensed : {0.0, 0.8, 1.0})  // 0: the rule before the corridor clause
+    if (sensed != options.rule.sensed) readings.push_back({{options.rule.epsilon, options.rule.delta, sensed}, 1, false});
   readings.push_back({options.rule, 2, false});
   readings.push_back({options.rule, 3, false});
   readings.push_back({options.rule, 1, true});
   const std::string kernel = s.kernels.empty() ? "" : s.kernels.front();
   for (const StopReading& reading : readings) {
     const bool is_headline = reading.rule.epsilon == options.rule.epsilon && reading.rule.delta == options.rule.delta &&
-                             reading.persistence == 1 && !reading.centre_line;
+                             reading.rule.sensed == options.rule.sensed && reading.persistence == 1 &&
+                             !reading.centre_line;
     std::vector<std::string> cells{rule_text(reading) + (is_headline ? " (headline)" : "")};
     for (const auto& st : stoppers) {
       std::size_t n = 0, goal = 0, stops = 0, unsafe = 0;

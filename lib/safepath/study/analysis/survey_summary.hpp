@@ -31,6 +31,7 @@ struct SurveyRow {
   double distance_m = 0, fraction = 0, rmse = 0;
   bool planned = false;
   double crossing_probability = 1, path_crossing_probability = 1, relative_spread = 1;
+  double corridor_sensed = 0;  // share of the plan's corridor sensed (online/stopping_rule.hpp)
   double relative_regret = 0, unsafe_m = 0, margin_m = 0;
 };
 std::vector<SurveyRow> read_survey_rows(const std::string& csv);

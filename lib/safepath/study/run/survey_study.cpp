@@ -39,9 +39,10 @@ struct Unit {
 
 std::string settings_key(const SurveyStudyConfig& c) {
   std::ostringstream k;
-  // v2: every trace starts with its leg-0 row (the prior plan), and the straight baseline.
+  // v2: every trace starts with its leg-0 row (the prior plan), the straight
+  // baseline, and each leg's corridor_sensed.
   k << "survey_study v2 " << survey::settings_key(c.survey) << " epsilon=" << c.rule.epsilon
-    << " delta=" << c.rule.delta << " draws=" << c.draws << " budget=" << c.budget_fraction
+    << " delta=" << c.rule.delta << " sensed=" << c.rule.sensed << " draws=" << c.draws << " budget=" << c.budget_fraction
     << " numerics=" << gp::kFitNumerics << " fit=" << gp::fit_settings_key(gp::FitOptions{});
   return k.str();
 }
@@ -107,7 +108,7 @@ void run_unit(const Unit& u, const SurveyStudyConfig& cfg, const core::UnitStore
     std::vector<std::string> cells = with_key({"0"});
     for (double v : {0.0, 0.0, 0.0, kNaN}) cells.push_back(io::format_number(v));
     cells.insert(cells.end(), {"1", "nan", "nan", "nan", "0", score.safety});
-    for (double v : {d.straight_cost, d.oracle_cost, d.straight_relative_regret, score.unsafe_m, score.margin_m})
+    for (double v : {d.straight_cost, d.oracle_cost, d.straight_relative_regret, score.unsafe_m, score.margin_m, kNaN})
       cells.push_back(io::format_number(v));
     store.save(u.key + "_track", "");
     store.save(u.key + "_plans", "");
@@ -133,7 +134,7 @@ void run_unit(const Unit& u, const SurveyStudyConfig& cfg, const core::UnitStore
     cells.insert(cells.end(), {step.planned ? "1" : "0", io::format_number(step.crossing_probability),
                                io::format_number(step.path_crossing_probability),
                                io::format_number(step.relative_spread), step.rule_met ? "1" : "0", safety});
-    for (double v : {cost, oracle, regret, unsafe, margin}) cells.push_back(io::format_number(v));
+    for (double v : {cost, oracle, regret, unsafe, margin, step.corridor_sensed}) cells.push_back(io::format_number(v));
     rows << schema::survey_study::schema().line(cells);
     // Wall time: apart, so the rows stay byte-identical.
     timing << schema::survey_study_timing::schema().line(

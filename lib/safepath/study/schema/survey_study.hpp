@@ -16,14 +16,14 @@ inline constexpr const char* kStraight = "straight";
 enum Column : std::size_t {
   scenario, field, seed, kernel, strategy, legs, distance_m, transit_m, fraction_of_lawnmower, rmse, planned,
   crossing_probability, path_crossing_probability, relative_spread, rule_met, safety, cost, oracle_cost,
-  relative_regret, unsafe_m, margin_m
+  relative_regret, unsafe_m, margin_m, corridor_sensed
 };
 inline const io::CsvSchema& schema() {
   static const io::CsvSchema s(
       "survey_study.csv",
       {"scenario", "field", "seed", "kernel", "strategy", "legs", "distance_m", "transit_m", "fraction_of_lawnmower",
        "rmse", "planned", "crossing_probability", "path_crossing_probability", "relative_spread", "rule_met", "safety",
-       "cost", "oracle_cost", "relative_regret", "unsafe_m", "margin_m"});
+       "cost", "oracle_cost", "relative_regret", "unsafe_m", "margin_m", "corridor_sensed"});
   return s;
 }
 }  // namespace survey_study
