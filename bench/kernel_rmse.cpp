@@ -32,10 +32,10 @@ int main(int argc, char** argv) {
   std::string kernels_text = joined(cfg.kernels), snapshot_text = joined(cfg.snapshot_kernels);
 
   CLI::App app{"RMSE of GP models of seabed complexity vs lawnmower survey turn, per kernel (docs/design.md §4.2-4.3)."};
-  app.add_option("--scenarios", cfg.scenarios, "Scenarios: ids a-f or paths to .asc/.json files, comma-separated")
+  app.add_option("--scenarios", cfg.scenarios, "Scenarios: ids a-h or paths to .asc/.json files, comma-separated")
       ->delimiter(',')->capture_default_str();
   cfg.scenario_dir = SAFEPATH_TREE_SCENARIO_DIR;
-  app.add_option("--scenario-dir", cfg.scenario_dir, "Folder where the ids a-f resolve")->capture_default_str();
+  app.add_option("--scenario-dir", cfg.scenario_dir, "Folder where the ids a-h resolve")->capture_default_str();
   app.add_option("--kernels", kernels_text,
                  "Kernels, comma-separated: known names (" + known +
                      ") or expressions of them, e.g. sum(scale(matern3),scale(matern5)),prod(scale(se),matern1) "
@@ -45,7 +45,7 @@ int main(int argc, char** argv) {
       ->delimiter(',')->capture_default_str();
   std::string fields_text = scenario::to_string(cfg.fields);
   app.add_option("--fields", fields_text,
-                 "realisations: study seed k runs on realisation k of each family a-f (a new field per seed); "
+                 "realisations: study seed k runs on realisation k of each family a-h (a new field per seed); "
                  "fixed: every seed on the committed grid (the seeds change only the noise)")
       ->check(app::one_of({"realisations", "fixed"}, "field modes"))->capture_default_str();
   app.add_option("--turns", cfg.turns, "Survey turns to run (0 = the whole survey)")->check(app::whole_at_least(0))->capture_default_str();

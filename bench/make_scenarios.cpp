@@ -1,4 +1,4 @@
-// Generates the six synthetic scenario families a–f (docs/design.md §4.1):
+// Generates the synthetic scenario families a–h (docs/design.md §4.1):
 // realisation 1 as the committed .asc grids plus scenario .json files, any
 // other realisation as <id>_r<k>.asc. With --check, writes nothing and fails
 // if a regeneration differs: realisation 1 from the files on disk, the others
@@ -150,9 +150,9 @@ int make_real_queries(const std::vector<std::string>& jsons, bool check) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  CLI::App app{"Generate the synthetic seabed-complexity scenario families a-f (realisation 1: the committed grids)."};
+  CLI::App app{"Generate the synthetic seabed-complexity scenario families a-h (realisation 1: the committed grids)."};
   std::string out = SAFEPATH_TREE_SCENARIO_DIR;
-  std::string ids = "abcdef";
+  std::string ids = "abcdefgh";
   std::string realisations_text = "1";
   std::string manifest_path;
   int size = 256;
@@ -168,7 +168,7 @@ int main(int argc, char** argv) {
   bool real = false;
   std::string real_sources;
   app.add_flag("--real", real,
-               "Regenerate the real fields (<out>/real/*.json) from their packages' data instead of a-f; "
+               "Regenerate the real fields (<out>/real/*.json) from their packages' data instead of a-h; "
                "with --check, check only them");
   app.add_option("--real-sources", real_sources,
                  "Comma-separated scenario .json files whose \"source\" to regenerate (default: every <out>/real/*.json)");
@@ -184,7 +184,7 @@ int main(int argc, char** argv) {
   return app::guarded_main("make_scenarios", [&] {
     const std::vector<std::uint64_t> realisations = app::whole_list(realisations_text, "--realisations", 1, false);
     app::check_distinct("--scenarios", std::vector<char>(ids.begin(), ids.end()), [](char id) { return std::string(1, id); });
-    if (ids.empty()) throw core::InputError("--scenarios", "''", "at least one family id a-f");
+    if (ids.empty()) throw core::InputError("--scenarios", "''", "at least one family id a-h");
     for (char id : ids) (void)scenario::builtin_scenario(id);  // every id known before any file is written
     nlohmann::json manifest;
     if (!manifest_path.empty()) {

@@ -23,10 +23,10 @@ int main(int argc, char** argv) {
   bool quick = false;
   std::string tables = "reports/tables";
   CLI::App app{"Safe paths on the GP-predicted field: every planner for each alpha, followed by the vessel simulator."};
-  app.add_option("--scenarios", cfg.scenarios, "Scenarios: ids a-f or paths to .asc/.json files, comma-separated")
+  app.add_option("--scenarios", cfg.scenarios, "Scenarios: ids a-h or paths to .asc/.json files, comma-separated")
       ->delimiter(',')->capture_default_str();
   cfg.scenario_dir = SAFEPATH_TREE_SCENARIO_DIR;
-  app.add_option("--scenario-dir", cfg.scenario_dir, "Folder where the ids a-f resolve")->capture_default_str();
+  app.add_option("--scenario-dir", cfg.scenario_dir, "Folder where the ids a-h resolve")->capture_default_str();
   app.add_option("--kernel", cfg.kernel, "GP kernel of the predicted field: a name or an expression (README, Add a kernel)")->capture_default_str();
   app.add_option("--alphas", cfg.alphas, "Weights of accumulated complexity (>= 0), comma-separated")
       ->delimiter(',')->capture_default_str();
@@ -36,7 +36,7 @@ int main(int argc, char** argv) {
       ->delimiter(',')->capture_default_str();
   std::string fields_text = scenario::to_string(cfg.fields);
   app.add_option("--fields", fields_text,
-                 "realisations: study seed k runs on realisation k of each family a-f (a new field per seed); "
+                 "realisations: study seed k runs on realisation k of each family a-h (a new field per seed); "
                  "fixed: every seed on the committed grid (the seeds change only the noise)")
       ->check(app::one_of({"realisations", "fixed"}, "field modes"))->capture_default_str();
   app.add_option("--iterations", cfg.rrt_iterations, "Iteration budget of the sampling planners (RRT*, Informed RRT*)")->check(app::whole_at_least(1))->capture_default_str();

@@ -18,8 +18,8 @@ int main(int argc, char** argv) {
   std::string out = "reports/survey";
   int turns = 0;
   survey::SurveyConfig cfg;
-  app.add_option("--scenarios", spec, "Scenario: id a-f, or a path to a .asc or scenario .json")->capture_default_str();
-  app.add_option("--scenario-dir", scenario_dir, "Folder where the ids a-f resolve")->capture_default_str();
+  app.add_option("--scenarios", spec, "Scenario: id a-h, or a path to a .asc or scenario .json")->capture_default_str();
+  app.add_option("--scenario-dir", scenario_dir, "Folder where the ids a-h resolve")->capture_default_str();
   app.add_option("--turns", turns, "Legs to run (0 = the whole survey)")->capture_default_str()->check(app::whole_at_least(0));
   app.add_option("--seeds", cfg.seed, "Seed of the sensor noise")->capture_default_str();
   app.add_option("--lane-spacing", cfg.lane_spacing_m, "Distance between legs, m")->capture_default_str();

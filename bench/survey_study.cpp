@@ -26,10 +26,10 @@ int main(int argc, char** argv) {
   for (const auto& n : online::strategy_names())
     strategy_help += "; " + n + ": " + online::strategy_info(n).description;
   CLI::App app{"Online surveys that stop when the safe path is known, against the full lawnmower (beyond the paper)."};
-  app.add_option("--scenarios", cfg.scenarios, "Scenarios: ids a-f, real fields by name, or paths to .asc/.json files, comma-separated")
+  app.add_option("--scenarios", cfg.scenarios, "Scenarios: ids a-h, real fields by name, or paths to .asc/.json files, comma-separated")
       ->delimiter(',')->capture_default_str();
   cfg.scenario_dir = SAFEPATH_TREE_SCENARIO_DIR;
-  app.add_option("--scenario-dir", cfg.scenario_dir, "Folder where the ids a-f resolve")->capture_default_str();
+  app.add_option("--scenario-dir", cfg.scenario_dir, "Folder where the ids a-h resolve")->capture_default_str();
   app.add_option("--kernels", cfg.kernels, "GP kernels, comma-separated: names or expressions (README, Add a kernel)")
       ->delimiter(',')->capture_default_str();
   app.add_option("--strategies", cfg.strategies, "Survey strategies, comma-separated" + strategy_help)
@@ -40,7 +40,7 @@ int main(int argc, char** argv) {
       ->delimiter(',')->capture_default_str();
   std::string fields_text = scenario::to_string(cfg.fields);
   app.add_option("--fields", fields_text,
-                 "realisations: seed k runs on realisation k of each family a-f; fixed: the committed grids")
+                 "realisations: seed k runs on realisation k of each family a-h; fixed: the committed grids")
       ->check(app::one_of({"realisations", "fixed"}, "field modes"))->capture_default_str();
   app.add_option("--epsilon", cfg.rule.epsilon,
                  "Stopping rule: the plan's posterior probability of crossing an obstacle must be below this")

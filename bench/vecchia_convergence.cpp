@@ -21,8 +21,8 @@ int main(int argc, char** argv) {
   int threads = 0;
   CLI::App app{"Vecchia against the exact GP for m neighbours, per kernel, on a complete binned survey: NLML, RMSE of the "
                "predicted grid and the time of one NLML + gradient (hyperparameters estimated once, by the exact GP)."};
-  app.add_option("--scenario", scenario_id, "Scenario: an id a-f or a path to a .asc/.json file")->capture_default_str();
-  app.add_option("--scenario-dir", scenario_dir, "Folder where the ids a-f resolve")->capture_default_str();
+  app.add_option("--scenario", scenario_id, "Scenario: an id a-h or a path to a .asc/.json file")->capture_default_str();
+  app.add_option("--scenario-dir", scenario_dir, "Folder where the ids a-h resolve")->capture_default_str();
   app.add_option("--kernels", kernels_text, "Kernels, comma-separated (expressions too; quote them)")->capture_default_str();
   app.add_option("--neighbours", cfg.neighbours, "The values of m, comma-separated")
       ->delimiter(',')

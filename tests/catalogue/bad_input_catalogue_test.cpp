@@ -235,7 +235,7 @@ const std::vector<Case> kCatalogue = {
     {"scenario_infinite_heading", "survey", "--out {d}/out --scenarios {d}/s_heading.json", 2, {"{d}/s_heading.json", "start.heading_deg", "finite"}},
     {"scenario_number_overflow", "survey", "--out {d}/out --scenarios {d}/s_overflow.json", 2, {"{d}/s_overflow.json", "JSON"}},
     {"scenario_settings_not_object", "survey", "--out {d}/out --scenarios {d}/s_settings.json", 2, {"{d}/s_settings.json", "settings"}},
-    {"scenario_unknown_id", "survey", "--out {d}/out --scenarios zz", 2, {"zz", "scenario", "a-f"}},
+    {"scenario_unknown_id", "survey", "--out {d}/out --scenarios zz", 2, {"zz", "scenario", "a-h"}},
     {"scenario_wrong_extension", "survey", "--out {d}/out --scenarios {d}/field.txt", 2, {"{d}/field.txt", "scenario", ".asc or .json"}},
 
     // real fields: their recipes ("source" in scenarios/real/*.json) and the .npz data they read
@@ -251,7 +251,7 @@ const std::vector<Case> kCatalogue = {
     {"real_r_dataset_not_a_name", "make_scenarios", kReal + "{d}/r_rname.json", 2, {"{d}/r_rname.json", "source.dataset", "plain R data set name"}},
     {"real_without_source", "make_scenarios", kReal + "{d}/r_nosource.json", 2, {"{d}/r_nosource.json", "source", "an object"}},
     {"real_missing_recipe", "make_scenarios", kReal + "{d}/nope.json", 2, {"{d}/nope.json", "file"}},
-    {"scenario_unknown_real_name", "survey", "--out {d}/out --scenario-dir {d} --scenarios nosuchfield", 2, {"nosuchfield", "scenario", "a-f", "{d}/real/"}},
+    {"scenario_unknown_real_name", "survey", "--out {d}/out --scenario-dir {d} --scenarios nosuchfield", 2, {"nosuchfield", "scenario", "a-h", "{d}/real/"}},
 
     // output folders that cannot be written
     {"out_under_proc", "gp_fit", "--out /proc/safepath_x --train {d}/train_good.csv --kernel se", 2, {"/proc/safepath_x", "folder"}},

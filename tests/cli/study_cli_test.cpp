@@ -152,7 +152,9 @@ TEST(PathStudyTool, PlansFollowsAndScoresEveryPathReproducibly) {
     EXPECT_NE(row[safety], "unsafe") << "no truth obstacle on the tiny field";
     // The straight line is the cheapest path on a field without obstacles:
     // it can undercut the oracle's grid path, never lose to it by more than rounding.
-    if (row[planner] == "straight") EXPECT_LE(std::stod(row[regret]), 1e-9) << "query " << row[query];
+    if (row[planner] == "straight") {
+      EXPECT_LE(std::stod(row[regret]), 1e-9) << "query " << row[query];
+    }
   }
   EXPECT_EQ(q.rows.front()[query], "0");
   EXPECT_TRUE(std::filesystem::exists(dir.file("p1/tables/path_queries.md")));

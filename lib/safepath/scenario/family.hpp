@@ -1,5 +1,5 @@
 #pragma once
-// Which field a study row stands for (docs/design.md §4.1). The ids a–f name
+// Which field a study row stands for (docs/design.md §4.1). The ids a–h name
 // seeded scenario *families*: study seed k runs on realisation k of each, so a
 // family contributes one field per seed. Every other scenario (a real field
 // under scenarios/real/, a user's .json or .asc) is one fixed field, and its
@@ -15,9 +15,13 @@ namespace safepath::scenario {
 // way can be reproduced and checked).
 enum class FieldMode { Realisations, Fixed };
 
-// True for the family ids 'a'..'f'.
+// The last family id: a-f are the paper's six stand-ins, g and h the
+// obstacle-bearing families beyond them (generator.hpp).
+inline constexpr char kLastFamily = 'h';
+
+// True for the family ids 'a'..kLastFamily.
 inline bool is_family(const std::string& scenario_id) {
-  return scenario_id.size() == 1 && scenario_id[0] >= 'a' && scenario_id[0] <= 'f';
+  return scenario_id.size() == 1 && scenario_id[0] >= 'a' && scenario_id[0] <= kLastFamily;
 }
 
 // The realisation a study seed runs on: the seed itself for a family, 1 (the

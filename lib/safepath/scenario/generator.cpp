@@ -186,6 +186,89 @@ ValueFn ripples(std::uint64_t seed, Extent e, Draw& d) {
   };
 }
 
+// g) Scattered rocks: boulders and small outcrops above the obstacle level
+//    scattered over a sediment plain, as on a moraine or a field of glacial
+//    erratics: safety is at stake almost anywhere, the straight line between
+//    two points rarely clears every rock. Each rock is a disc whose rim
+//    wanders with angle, rough on top. Drawn: how many rocks and how large.
+ValueFn rocks(std::uint64_t seed, Extent e, Draw& d) {
+  struct Rock {
+    double x, y, r, level;
+  };
+  std::vector<Rock> rocks;
+  FeatureRng rng(seed);
+  const double scale = std::min(e.w, e.h) / 256.0;
+  const int count = d.pick_int(20, 16, 24);
+  const double r_lo = d.pick(6.0, 5.0, 7.0) * scale, r_hi = d.pick(12.0, 11.0, 14.0) * scale;
+  for (int k = 0; k < count; ++k)
+    rocks.push_back({rng.uniform(0, e.w), rng.uniform(0, e.h), rng.uniform(r_lo, r_hi), rng.uniform(0.93, 1.0)});
+  return [=](double x, double y) {
+    double v = 0.12 + 0.08 * fractal_noise(seeds::noise_layer(seed, 1), x, y, 30, 3);
+    for (std::size_t k = 0; k < rocks.size(); ++k) {
+      const Rock& rock = rocks[k];
+      const double dx = x - rock.x, dy = y - rock.y, dist = std::hypot(dx, dy);
+      if (dist > 1.6 * rock.r) continue;
+      const double theta = std::atan2(dy, dx);
+      const double rim = rock.r * (0.8 + 0.4 * fractal_noise(seeds::noise_layer(seed, 10 + k), 20 * std::cos(theta) + 50,
+                                                               20 * std::sin(theta) + 50, 15, 2));
+      // Inside the rim the rock; just outside, a talus apron falling to the plain.
+      const double rough = 0.05 * fractal_noise(seeds::noise_layer(seed, 2), x, y, 4, 2);
+      if (dist <= rim) v = std::max(v, rock.level - rough);
+      else v = std::max(v, 0.55 * smoothstep(1.6 * rock.r, rim, dist) + 0.15);
+    }
+    return clamp01(v);
+  };
+}
+
+// h) Wreck field: a few wrecks (long narrow hulls of complexity 1 at random
+//    headings) with debris scattered around each and scour on the sediment,
+//    as at a wreck site or a debris field: elongated obstacles that a path
+//    must go round, not squeeze past. Drawn: the number of wrecks, their
+//    lengths and the debris spread.
+ValueFn wrecks(std::uint64_t seed, Extent e, Draw& d) {
+  struct Wreck {
+    double x, y, heading, half_length, half_width;
+  };
+  struct Debris {
+    double x, y, r, level;
+  };
+  std::vector<Wreck> hulls;
+  std::vector<Debris> debris;
+  FeatureRng rng(seed);
+  const double scale = std::min(e.w, e.h) / 256.0;
+  const int count = d.pick_int(4, 3, 5);
+  const double length_lo = d.pick(40.0, 35.0, 45.0) * scale, length_hi = d.pick(75.0, 65.0, 85.0) * scale;
+  const double spread = d.pick(20.0, 14.0, 26.0) * scale;
+  for (int k = 0; k < count; ++k) {
+    const Wreck w{rng.uniform(0.12, 0.88) * e.w, rng.uniform(0.12, 0.88) * e.h, rng.uniform(0, kPi),
+                  0.5 * rng.uniform(length_lo, length_hi), 0.5 * rng.uniform(6.0, 11.0) * scale};
+    hulls.push_back(w);
+    for (int j = 0; j < 8; ++j) {
+      const double a = rng.uniform(0, 2 * kPi), r = spread * std::sqrt(rng.uniform());
+      debris.push_back({w.x + r * std::cos(a), w.y + r * std::sin(a), rng.uniform(2.5, 5.0) * scale,
+                        rng.uniform(0.6, 0.98)});
+    }
+  }
+  return [=](double x, double y) {
+    double v = 0.15 + 0.1 * fractal_noise(seeds::noise_layer(seed, 1), x, y, 45, 3);
+    for (const Wreck& w : hulls) {
+      const double c = std::cos(w.heading), s = std::sin(w.heading);
+      const double along = (x - w.x) * c + (y - w.y) * s, across = -(x - w.x) * s + (y - w.y) * c;
+      // The hull: a rectangle with a pointed bow; around it a scour moat of raised complexity.
+      const double bow = std::max(0.0, along - (w.half_length - 2 * w.half_width));
+      const double inside = std::abs(across) + 0.5 * bow;
+      if (std::abs(along) <= w.half_length && inside <= w.half_width) return 1.0;
+      const double out = std::max(std::abs(along) - w.half_length, inside - w.half_width);
+      if (out < 8 * scale) v = std::max(v, 0.5 - 0.3 * out / (8 * scale));
+    }
+    for (const Debris& p : debris) {
+      const double dist = std::hypot(x - p.x, y - p.y);
+      if (dist < p.r) v = std::max(v, p.level * (1 - 0.25 * (dist / p.r) * (dist / p.r)));
+    }
+    return clamp01(v);
+  };
+}
+
 }  // namespace
 
 const std::vector<BuiltinScenario>& builtin_scenarios() {
@@ -198,6 +281,8 @@ const std::vector<BuiltinScenario>& builtin_scenarios() {
        "boulders of 1.5-4.5 m radius"},
       {'f', "ripples and boundary", "anisotropic sand ripples beside a sharp boundary", 1006,
        "ripples of 6-10 m wavelength (8 m in realisation 1)"},
+      {'g', "scattered rocks", "rocks above the obstacle level scattered over a sediment plain", 1007, ""},
+      {'h', "wreck field", "wrecks at random headings with debris and scour around them", 1008, ""},
   };
   return all;
 }
@@ -212,7 +297,7 @@ std::vector<std::string> sub_bin_families() {
 const BuiltinScenario& builtin_scenario(char id) {
   for (const auto& s : builtin_scenarios())
     if (s.id == id) return s;
-  throw core::InputError("scenario", std::string("id '") + id + "'", "one of a, b, c, d, e, f");
+  throw core::InputError("scenario", std::string("id '") + id + "'", "one of a, b, c, d, e, f, g, h");
 }
 
 namespace {
@@ -227,7 +312,9 @@ field::Field render(char id, std::uint64_t seed, bool first, int cols, int rows,
     case 'c': fn = ridges(seed, e, d); break;
     case 'd': fn = smooth(seed, e, d); break;
     case 'e': fn = boulders(seed, e, d); break;
-    default: fn = ripples(seed, e, d); break;
+    case 'f': fn = ripples(seed, e, d); break;
+    case 'g': fn = rocks(seed, e, d); break;
+    default: fn = wrecks(seed, e, d); break;
   }
   field::Field f(cols, rows, cell);
   for (int r = 0; r < rows; ++r)

@@ -1,7 +1,9 @@
 #pragma once
-// The six synthetic seabed-complexity scenario families a–f (docs/design.md §4.1).
-// The paper's HUGIN data sets are not public; these stand-ins have the same
-// character: sharp boundaries and patches as well as smooth variation. Each
+// The synthetic seabed-complexity scenario families (docs/design.md §4.1): a–f,
+// the paper's six stand-ins (its HUGIN data sets are not public; these have the
+// same character: sharp boundaries and patches as well as smooth variation),
+// and g, h beyond them, where obstacles lie across most paths (scattered
+// rocks, a wreck field), so that safety is at stake on most synthetic fields. Each
 // family is a kind of seabed whose feature positions, sizes, orientations and
 // levels are drawn per realisation; realisation 1 is the committed .asc (the
 // paper-facing figures), and every realisation is a pure function of the
@@ -16,7 +18,7 @@
 namespace safepath::scenario {
 
 struct BuiltinScenario {
-  char id;                  // 'a'..'f'
+  char id;                  // 'a'..'h'
   std::string name;         // short title for figures
   std::string description;  // one sentence
   std::uint64_t seed;       // the family's generator seed (realisation 1's)

@@ -65,15 +65,15 @@ std::string default_scenario_dir() {
 }
 
 Scenario load_scenario(const std::string& spec, const std::string& scenario_dir) {
-  if (spec.size() == 1 && spec[0] >= 'a' && spec[0] <= 'f')
+  if (is_family(spec))
     return load_scenario(scenario_dir + "/" + spec + ".json", scenario_dir);
-  if (spec.empty()) throw InputError("--scenarios", "scenario", "an id a-f or a path to a .asc or .json file");
+  if (spec.empty()) throw InputError("--scenarios", "scenario", "an id a-h or a path to a .asc or .json file");
   // A bare name ("volcano") is a real field under <dir>/real/: its .json, else its .asc.
   if (spec.find('/') == std::string::npos && spec.find('.') == std::string::npos) {
     for (const std::string ext : {".json", ".asc"})
       if (fs::exists(scenario_dir + "/real/" + spec + ext))
         return load_scenario(scenario_dir + "/real/" + spec + ext, scenario_dir);
-    throw InputError(spec, "scenario", "an id a-f, the name of a field in " + scenario_dir +
+    throw InputError(spec, "scenario", "an id a-h, the name of a field in " + scenario_dir +
                                            "/real/ (its .json or .asc), or a path ending in .asc or .json");
   }
   Scenario s;
@@ -86,13 +86,13 @@ Scenario load_scenario(const std::string& spec, const std::string& scenario_dir)
     return s;
   }
   if (!ends_with(spec, ".json"))
-    throw InputError(spec, "scenario", "an id a-f or a path ending in .asc or .json");
+    throw InputError(spec, "scenario", "an id a-h or a path ending in .asc or .json");
   return parse_scenario_json(core::read_file(spec), spec);
 }
 
 Scenario realisation_of(const Scenario& base, std::uint64_t realisation) {
   if (!is_family(base.id))
-    throw InputError(base.grid_path, "scenario " + base.id, "a family id a-f to take realisation " + std::to_string(realisation) + " of");
+    throw InputError(base.grid_path, "scenario " + base.id, "a family id a-h to take realisation " + std::to_string(realisation) + " of");
   Scenario s = base;
   if (realisation == 1) return s;
   s.truth = generate_realisation(base.id[0], realisation, base.truth.cols(), base.truth.rows(), base.truth.cell_size());

@@ -130,7 +130,7 @@ TEST(ScenarioFiles, ABareNameResolvesUnderReal) {
     ADD_FAILURE() << "an unknown name was accepted";
   } catch (const core::InputError& e) {
     const std::string m = e.what();
-    EXPECT_NE(m.find("nosuchfield: scenario: an id a-f"), std::string::npos) << m;
+    EXPECT_NE(m.find("nosuchfield: scenario: an id a-h"), std::string::npos) << m;
     EXPECT_NE(m.find(dir.path().string() + "/real/ (its .json or .asc)"), std::string::npos) << m;
   }
 }

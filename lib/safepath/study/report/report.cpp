@@ -275,6 +275,14 @@ void write_report(const std::string& dir) {
     r.figure("figures/realisations.png", "The families' realisations this run used (a row per family, a column per seed)");
   if (r.exists("figures/real_fields.png"))
     r.figure("figures/real_fields.png", "The real fields: terrain ruggedness of public elevation rasters as seabed complexity");
+  if (r.exists("figures/scenarios_beyond.png")) {
+    r.text("Beyond the paper's six, two families carry obstacles across most paths, so that safety is at stake on "
+           "most synthetic fields and not only in a, c and the real fields: g, rocks above the obstacle level "
+           "scattered over a sediment plain (a moraine, a field of glacial erratics), and h, a wreck field (long "
+           "hulls at random headings with debris and scour around them). The path and survey studies run on them "
+           "beside a–f and the real fields; the GP studies stay on the paper's.");
+    r.figure("figures/scenarios_beyond.png", "The obstacle-bearing families g and h (realisation 1)");
+  }
 
   r.heading(2, "2. GP kernels: RMSE during the lawnmower survey (paper Fig. 2 and appendix)");
   r.text("After each lawnmower turn the GP is updated (hyperparameters re-estimated after turn 1 and every 4th turn on "

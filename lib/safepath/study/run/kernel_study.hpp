@@ -41,7 +41,7 @@ double parse_refit_box(const std::string& text, const std::string& flag);
 
 struct KernelStudyConfig {
   std::vector<std::string> scenarios = paper::names(paper::kScenarios);
-  std::string scenario_dir = scenario::default_scenario_dir();  // where the ids a-f resolve
+  std::string scenario_dir = scenario::default_scenario_dir();  // where the ids a-h resolve
   std::vector<std::string> kernels = paper::names(paper::kKernels);
   std::vector<std::uint64_t> seeds{1};
   // Realisations: study seed k runs on realisation k of each family

@@ -20,7 +20,7 @@ namespace safepath::study {
 
 struct PathStudyConfig {
   std::vector<std::string> scenarios = paper::names(paper::kScenarios);
-  std::string scenario_dir = scenario::default_scenario_dir();  // where the ids a-f resolve
+  std::string scenario_dir = scenario::default_scenario_dir();  // where the ids a-h resolve
   std::string kernel = paper::kAdditiveKernel;  // the paper's choice for planning
   std::vector<double> alphas{paper::kAlphas.begin(), paper::kAlphas.end()};
   std::vector<std::string> planners{paper::kAStar, paper::kRrtStar, "informed_rrtstar"};  // any registered names (plan/planner.hpp)
