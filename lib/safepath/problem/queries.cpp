@@ -132,8 +132,24 @@ std::vector<RatedQuery> draw_queries(const scenario::Scenario& s, const QueryRul
   }
   for (std::size_t i = 0; static_cast<int>(kept.size()) < rules.count && i < spare.size(); ++i)
     kept.push_back(spare[i]);
-  for (std::size_t i = 0; i < kept.size(); ++i) kept[i].query.index = static_cast<int>(i);
-  return kept;
+  // Ordered so that every prefix keeps the set's hard share (at least
+  // hard_share) where the draw allows, so a study that takes the first q
+  // queries gets its share of the hard ones: after query 0, the next is hard
+  // while fewer than ceil(share * (k + 1)) of the first k + 1 are, each kind in draw order.
+  std::vector<RatedQuery> hard, easy_ones;
+  for (std::size_t i = 1; i < kept.size(); ++i) (kept[i].difficulty.hard() ? hard : easy_ones).push_back(kept[i]);
+  std::vector<RatedQuery> ordered{kept.front()};
+  std::size_t h = 0, e = 0;
+  int hard_so_far = kept.front().difficulty.hard() ? 1 : 0;
+  const double target = std::max(rules.hard_share, hard_share(kept));  // the set's own share where it is higher
+  while (h < hard.size() || e < easy_ones.size()) {
+    const int want = static_cast<int>(std::ceil(target * static_cast<double>(ordered.size() + 1) - 1e-9));
+    const bool take_hard = h < hard.size() && (hard_so_far < want || e == easy_ones.size());
+    ordered.push_back(take_hard ? hard[h++] : easy_ones[e++]);
+    hard_so_far += take_hard;
+  }
+  for (std::size_t i = 0; i < ordered.size(); ++i) ordered[i].query.index = static_cast<int>(i);
+  return ordered;
 }
 
 std::string queries_path(const scenario::Scenario& s) {

@@ -18,7 +18,11 @@
 //     count - ceil(hard_share * count) easy queries are kept (query 0
 //     counts), so at least half the queries are hard wherever
 //     count * draws_per_query candidates hold enough hard ones; past that
-//     budget easy ones fill the rest (an obstacle-free, smooth field has few).
+//     budget easy ones fill the rest (an obstacle-free, smooth field has few);
+//   - ordered so that every prefix keeps the set's hard share (at least
+//     hard_share) where the set allows: after query 0 the next is hard while
+//     fewer than ceil(share * k) of the first k are (each kind in draw order),
+//     so a study that takes the first q queries gets its share of the hard ones.
 // Every quantity is a pure function of the truth and the seed, so a field's
 // queries regenerate byte for byte.
 #include <cstdint>

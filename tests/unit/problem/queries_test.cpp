@@ -76,10 +76,22 @@ TEST(Queries, EndpointsAreFreeBeyondTheDilationSeparatedAndJoined) {
   }
 }
 
-TEST(Queries, AtLeastHalfAreHardWhereTheFieldHasObstacles) {
-  for (const std::string id : {"a", "c"}) {
+TEST(Queries, AtLeastHalfAreHardWhereTheFieldHasObstaclesAndEveryPrefixKeepsTheShare) {
+  for (const std::string id : {"a", "b", "c", "g", "h"}) {
     const std::vector<RatedQuery> qs = draw_queries(scenario::load_scenario(id, SAFEPATH_SCENARIO_DIR));
-    EXPECT_GE(hard_share(qs), 0.5) << id;
+    const double share = hard_share(qs);
+    if (id != "b") {
+      EXPECT_GE(share, 0.5) << id;  // b has no obstacle: its hard queries are the costly detours
+    }
+    // A study taking the first k queries gets at least its share of the hard
+    // ones (up to the one query of rounding), whatever k.
+    int hard = 0;
+    for (std::size_t k = 0; k < qs.size(); ++k) {
+      hard += qs[k].difficulty.hard();
+      EXPECT_GE(hard + 1, static_cast<int>(std::floor(share * static_cast<double>(k + 1))))
+          << id << " first " << k + 1;
+      EXPECT_EQ(qs[k].query.index, static_cast<int>(k));
+    }
   }
 }
 
