@@ -12,6 +12,7 @@
 #include "safepath/study/analysis/kernel_ranking.hpp"
 #include "safepath/study/run/kernel_study.hpp"
 #include "safepath/study/analysis/regret_summary.hpp"
+#include "safepath/study/report/query_tables.hpp"
 
 using namespace safepath;
 
@@ -96,6 +97,12 @@ int main(int argc, char** argv) {
       ->delimiter(',')->capture_default_str();
   app.add_option("--regret-planners", cfg.regret.planners, "Planners of the regret study: astar, rrtstar (slower)")
       ->delimiter(',')->capture_default_str();
+  app.add_option("--regret-queries", cfg.regret.queries,
+                 "Queries 0..N-1 of each field planned by A* at --regret-queries-alpha at every checkpoint, beside "
+                 "the straight and prior baselines (kernel_regret_queries.csv); 0 = off")
+      ->check(app::whole_in(0, 16))->capture_default_str();
+  app.add_option("--regret-queries-alpha", cfg.regret.queries_alpha, "Alpha of the queries' plans")
+      ->check(app::non_negative())->capture_default_str();
   app.add_option("--regret-iterations", cfg.regret.rrt_iterations, "RRT* iteration budget of the regret study")
       ->check(app::whole_at_least(1))->capture_default_str();
   app.add_flag("--no-regret", no_regret, "Skip the regret study (no kernel_regret.csv)");
@@ -156,6 +163,8 @@ int main(int argc, char** argv) {
       study::write_kernel_tables(cfg.out_dir + "/kernel_rmse.csv", tables, cfg.fields);
       if (cfg.regret_enabled)
         study::write_regret_tables(cfg.out_dir + "/kernel_regret.csv", cfg.out_dir, tables, cfg.fields);
+      if (cfg.regret_enabled && cfg.regret.queries > 0)
+        study::write_regret_query_tables(cfg.out_dir + "/kernel_regret_queries.csv", tables, cfg.regret.queries_alpha);
       return 0;
     }
     const auto t0 = std::chrono::steady_clock::now();
@@ -169,6 +178,8 @@ int main(int argc, char** argv) {
     study::write_kernel_tables(cfg.out_dir + "/kernel_rmse.csv", tables, cfg.fields);
     if (cfg.regret_enabled)
       study::write_regret_tables(cfg.out_dir + "/kernel_regret.csv", cfg.out_dir, tables, cfg.fields);
+    if (cfg.regret_enabled && cfg.regret.queries > 0)
+      study::write_regret_query_tables(cfg.out_dir + "/kernel_regret_queries.csv", tables, cfg.regret.queries_alpha);
     std::cerr << "kernel_rmse: " << computed << " units computed in " << core::format_duration(s) << "; "
               << cfg.out_dir << "/kernel_rmse.csv, " << tables << "/kernel_ranking.md\n";
     return 0;

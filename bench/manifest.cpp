@@ -110,6 +110,8 @@ nlohmann::json code_settings() {
                               {"switch_distance_m", regret.switch_distance_m},
                               {"dilation_m", regret.dilation_m},
                               {"obstacle_threshold", regret.obstacle_threshold},
+                              {"queries", regret.queries},
+                              {"queries_alpha", regret.queries_alpha},
                               {"key", study::regret_settings(regret)}};
   j["study::PathStudyConfig"] = {{"scenarios", path.scenarios},
                                  {"kernel", path.kernel},

@@ -14,6 +14,7 @@
 #include "safepath/study/run/path_study.hpp"
 #include "safepath/study/analysis/path_sensitivity.hpp"
 #include "safepath/study/report/path_tables.hpp"
+#include "safepath/study/report/query_tables.hpp"
 
 using namespace safepath;
 

@@ -48,8 +48,23 @@ TEST(RegretTool, WritesEveryCheckpointReproduciblyAndResumes) {
   for (const char* f : {"k1/kernel_regret_summary.csv", "k1/tables/kernel_regret.md", "k1/tables/kernel_compare.md",
                         "k1/tables/regret_claims.md", "k1/tables/regret_robustness.csv"})
     EXPECT_TRUE(std::filesystem::exists(dir.file(f))) << f;
+  // The queries (9 by default): per unit the baselines of every query at turn
+  // 0, then A* planned and executed per query at each of the 3 checkpoints.
+  const io::TextTable q = io::read_text_csv(dir.file("k1/kernel_regret_queries.csv"));
+  ASSERT_EQ(q.rows.size(), 2u * 2u * (9u * 2u + 3u * 9u * 2u));
+  std::set<std::string> planners;
+  for (const auto& row : q.rows) {
+    planners.insert(row[q.column_index("planner")]);
+    if (row[q.column_index("turn")] == "0") {
+      EXPECT_EQ(row[q.column_index("phase")], "planned");
+    }
+    EXPECT_NE(row[q.column_index("safety")], "unsafe") << "no truth obstacle on the tiny field";
+  }
+  EXPECT_EQ(planners, (std::set<std::string>{"astar", "prior", "straight"}));
+  EXPECT_TRUE(std::filesystem::exists(dir.file("k1/tables/kernel_regret_queries.md")));
   ASSERT_EQ(run_tool("kernel_rmse", args(field, dir.file("k2")), dir).exit_code, 0);
   EXPECT_EQ(slurp(dir.file("k1/kernel_regret.csv")), slurp(dir.file("k2/kernel_regret.csv")));
+  EXPECT_EQ(slurp(dir.file("k1/kernel_regret_queries.csv")), slurp(dir.file("k2/kernel_regret_queries.csv")));
   const auto again = run_tool("kernel_rmse", args(field, dir.file("k1")), dir);
   EXPECT_NE(again.err.find("0 units computed"), std::string::npos) << again.err;
   EXPECT_EQ(slurp(dir.file("k1/kernel_regret.csv")), slurp(dir.file("k2/kernel_regret.csv")));

@@ -3,11 +3,13 @@
 #include <algorithm>
 #include <map>
 #include <set>
+#include <tuple>
 #include <utility>
 
 #include "safepath/io/csv.hpp"
 #include "safepath/problem/truth_score.hpp"
 #include "safepath/study/analysis/stats.hpp"
+#include "safepath/study/schema/kernel_regret.hpp"
 #include "safepath/study/schema/paths.hpp"
 
 namespace safepath::study {
@@ -26,6 +28,35 @@ std::vector<QueryPathRow> read_query_path_rows(const std::string& csv) {
     r.relative_regret = t.number(i, col::relative_regret);
     out.push_back(r);
   }
+  return out;
+}
+
+std::vector<QueryPathRow> read_regret_query_rows(const std::string& csv) {
+  std::vector<QueryPathRow> out = read_query_path_rows(csv);  // its columns are a superset of paths_queries.csv's
+  namespace col = schema::kernel_regret_queries;
+  const io::SchemaTable t = io::read_schema_csv(csv, col::schema());
+  for (std::size_t i = 0; i < t.size(); ++i) {
+    out[i].kernel = t.text(i, col::kernel);
+    out[i].turn = static_cast<int>(t.number(i, col::turn));
+  }
+  return out;
+}
+
+std::vector<QueryPathRow> regret_rows_at_full_survey(const std::vector<QueryPathRow>& rows) {
+  std::map<std::tuple<std::string, std::string, std::uint64_t>, int> last;  // (scenario, kernel, seed) -> turn
+  for (const QueryPathRow& r : rows) {
+    int& t = last[{r.scenario, r.kernel, r.seed}];
+    t = std::max(t, r.turn);
+  }
+  const std::string first_kernel = rows.empty() ? "" : rows.front().kernel;
+  std::vector<QueryPathRow> out;
+  for (const QueryPathRow& r : rows)
+    if (r.turn == 0 && r.kernel == first_kernel) out.push_back(r);
+  for (const QueryPathRow& r : rows)
+    if (r.turn != 0 && r.turn == last[{r.scenario, r.kernel, r.seed}]) {
+      out.push_back(r);
+      out.back().planner = r.kernel;
+    }
   return out;
 }
 

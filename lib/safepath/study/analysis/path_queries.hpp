@@ -16,6 +16,8 @@ namespace safepath::study {
 
 struct QueryPathRow {
   std::string scenario, field, planner, phase, status, safety;
+  std::string kernel;  // kernel_regret_queries.csv's; empty for paths_queries.csv
+  int turn = 0;        // its checkpoint (0: the baselines)
   std::uint64_t seed = 0;
   int query = 0;
   bool hard = false;
@@ -24,6 +26,14 @@ struct QueryPathRow {
 
 // The rows of a paths_queries.csv (InputError naming the file, line and column otherwise).
 std::vector<QueryPathRow> read_query_path_rows(const std::string& csv);
+// The rows of a kernel_regret_queries.csv, the same way (kernel and turn set).
+std::vector<QueryPathRow> read_regret_query_rows(const std::string& csv);
+
+// The regret study's rows as query_outcomes groups them: each kernel's A*
+// rows at its unit's last checkpoint (the full survey), the planner named by
+// the kernel, after the straight and prior baselines of the first kernel (a
+// field's baselines are the same for every kernel).
+std::vector<QueryPathRow> regret_rows_at_full_survey(const std::vector<QueryPathRow>& rows);
 
 // One planner (or baseline) and phase over a set of queries.
 struct QueryOutcomes {

@@ -12,13 +12,11 @@
 #include "safepath/core/text.hpp"
 #include "safepath/io/csv.hpp"
 #include "safepath/plan/planner.hpp"
-#include "safepath/problem/truth_score.hpp"
 #include "safepath/scenario/generator.hpp"
 #include "safepath/study/analysis/claims.hpp"
 #include "safepath/study/analysis/field_verdicts.hpp"
 #include "safepath/study/analysis/path_claims.hpp"
 #include "safepath/study/analysis/path_index.hpp"
-#include "safepath/study/analysis/path_queries.hpp"
 #include "safepath/study/analysis/path_rows.hpp"
 #include "safepath/study/analysis/path_summary.hpp"
 #include "safepath/study/analysis/verdict_robustness.hpp"
@@ -227,52 +225,6 @@ void write_path_tables(const std::string& paths_csv, const std::string& data_dir
   write_claims(tables_dir, "path_claims", check_path_claims(rows));
   write_field_verdicts(tables_dir, "path_fields", path_field_outcomes(rows, fields), scenario::sub_bin_families());
   write_robustness(tables_dir, "path", path_robustness(rows));
-}
-
-void write_query_tables(const std::string& queries_csv, const std::string& tables_dir, double alpha) {
-  const std::vector<QueryPathRow> rows = read_query_path_rows(queries_csv);
-  const auto title = [](const std::string& p) {
-    return p == "straight" ? std::string("straight line (no survey)")
-           : p == "prior"  ? std::string("prior plan (A*, no data)")
-                           : plan::planner_title(p);
-  };
-  const auto pct = [](int k, int n) { return n ? fixed(100.0 * k / n, 1) + " %" : std::string("–"); };
-  io::CsvWriter csv(tables_dir + "/path_queries.csv",
-                    {"queries", "planner", "phase", "n", "safe", "margin", "unsafe", "unsolved", "good", "arrived",
-                     "median_safe_relative_regret"});
-  std::ostringstream md;
-  const std::vector<QueryHardness> hardness = query_hardness(rows);
-  int all = 0, hard = 0;
-  for (const auto& h : hardness) all += h.queries, hard += h.hard;
-  md << "Each field's queries (docs/design.md §4.1, Queries) at α = " << alpha_label(alpha)
-     << ": every planner's plan on the GP field after the full survey and the vessel's run, beside the straight "
-        "line and the plan on the GP before any data, all scored on the truth against the query's oracle (A* on the "
-        "dilated truth) in the polyline form of l + α·χ, so a smooth path can undercut the oracle's grid path "
-        "(regret < 0). *Good*: safe and within "
-     << fixed(100 * problem::kRegretGoal, 0)
-     << " % of the oracle. A query is *hard* when its straight line is not good. " << all << " queries of "
-     << "the fields, " << hard << " hard; rows count fields × seeds × queries, which are not independent trials "
-        "(queries of one field share its GP; fields of one family its kind), so the shares describe, they do not "
-        "test.\n";
-  for (const bool hard_only : {false, true}) {
-    MarkdownTable table({"planner", "phase", "n", "safe", "margin", "unsafe", "no plan", "good",
-                         "median regret (safe)", "arrived"});
-    for (const QueryOutcomes& o : query_outcomes(rows, hard_only)) {
-      const bool executed = o.phase == "executed";
-      table.row({title(o.planner), o.phase, std::to_string(o.n), pct(o.safe, o.n), pct(o.margin, o.n),
-                 pct(o.unsafe, o.n), pct(o.unsolved, o.n), pct(o.good, o.n),
-                 std::isnan(o.median_safe_regret) ? std::string("–") : fixed(100 * o.median_safe_regret, 2) + " %",
-                 executed ? pct(o.arrived, o.n) : std::string("–")});
-      csv.row(hard_only ? "hard" : "all", o.planner, o.phase, o.n, o.safe, o.margin, o.unsafe, o.unsolved, o.good,
-              o.arrived, o.median_safe_regret);
-    }
-    md << "\n### " << (hard_only ? "Hard queries" : "All queries") << "\n\n" << table.str();
-  }
-  MarkdownTable per({"scenario", "queries", "hard", "hard share"});
-  for (const auto& h : hardness) per.row({h.scenario, std::to_string(h.queries), std::to_string(h.hard), pct(h.hard, h.queries)});
-  md << "\n### Hard queries per scenario (distinct field and query)\n\n" << per.str();
-  csv.commit();
-  core::write_file_atomically(tables_dir + "/path_queries.md", md.str());
 }
 
 }  // namespace safepath::study

@@ -13,10 +13,5 @@ namespace safepath::study {
 void write_path_tables(const std::string& paths_csv, const std::string& data_dir, const std::string& tables_dir,
                        scenario::FieldMode fields = scenario::FieldMode::Realisations);
 
-// tables_dir: path_queries.{md,csv}, the study over each field's queries
-// (paths_queries.csv, planned at `alpha`): every planner and the straight and
-// prior baselines over all queries and over the hard ones, and the share of
-// hard queries per scenario.
-void write_query_tables(const std::string& queries_csv, const std::string& tables_dir, double alpha);
 
 }  // namespace safepath::study

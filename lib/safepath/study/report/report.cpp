@@ -97,6 +97,13 @@ void planners_text(Report& r) {
   r.text(t.str());
 }
 
+// One of the paper's six (a–f), whose figures every run draws; the others'
+// (g, h, the real fields) are shown where the run drew them.
+bool paper_scenario(const std::string& id) {
+  const auto& six = paper::kScenarios;
+  return std::find(six.begin(), six.end(), id) != six.end();
+}
+
 // The scenarios the report shows, in order: the families a–f, then every other
 // scenario the run's manifest hashed (the real fields), whose figures are
 // shown where the run drew them.
@@ -291,9 +298,9 @@ void write_report(const std::string& dir) {
   r.figure("figures/rmse_b.png", "Fig. 2: RMSE vs turn, all kernels, scenario b");
   const std::vector<std::string> ids = scenario_ids(r.path(""));
   for (const auto& s : ids)
-    if (s != "b" && (scenario::is_family(s) || r.exists("figures/rmse_" + s + ".png")))
+    if (s != "b" && (paper_scenario(s) || r.exists("figures/rmse_" + s + ".png")))
       r.figure("figures/rmse_" + s + ".png",
-               (scenario::is_family(s) ? "Appendix: RMSE vs turn, scenario " : "RMSE vs turn, real field ") + s);
+               (paper_scenario(s) ? "Appendix: RMSE vs turn, scenario " : "RMSE vs turn, real field ") + s);
 
   r.heading(2, "3. Extrapolation after 36 turns (paper Fig. 3)");
   r.figure("figures/extrapolation_b.png", "Fig. 3: predicted field after 36 turns, additive Matérn vs SE, beside the truth (scenario b)");
@@ -392,12 +399,16 @@ void write_report(const std::string& dir) {
          "first: a plan through a truth obstacle is unsafe (a rate and metres, never a cheaper cost), and the regret "
          "of a safe plan is measured with the objective its planner minimised, on the dilated truth.");
   for (const auto& s : ids)
-    if (scenario::is_family(s) || r.exists("figures/regret_" + s + ".png"))
+    if (paper_scenario(s) || r.exists("figures/regret_" + s + ".png"))
       r.figure("figures/regret_" + s + ".png",
                "Relative regret of the safe planned paths and the rate of unsafe plans vs survey turn, scenario " + s +
                    " (A*, α = " + headline_alpha() + "; band: min–max over seeds; gaps: no seed's plan was safe)");
   r.figure("figures/unsafe.png", "Metres the vessel drove through ground-truth obstacles vs survey turn (A*, α = " + headline_alpha() + ")");
   r.table("tables/kernel_regret.md", "the kernel study ran without the regret study");
+  r.text("The same over each field's queries (docs/design.md §4.1, Queries): A* at α = " + headline_alpha() +
+         " on every kernel's field, beside the straight line and the plan with no data, over all queries and over "
+         "the hard ones (where the straight line is not good).");
+  r.table("tables/kernel_regret_queries.md", "the regret study ran without its queries");
   r.table("tables/regret_claims.md", "the kernel study ran without the regret study", claims_preamble());
 
   r.heading(2, "12. Beyond the 5 m bins: a Vecchia GP on every sonar sample (beyond the paper)");

@@ -10,6 +10,7 @@
 #include "safepath/core/math.hpp"
 #include "safepath/metrics/path_metrics.hpp"
 #include "safepath/plan/cost_field.hpp"
+#include "safepath/plan/astar.hpp"
 #include "safepath/plan/planner.hpp"
 #include "safepath/study/schema/kernel_regret.hpp"
 #include "safepath/vessel/simulator.hpp"
@@ -67,6 +68,7 @@ std::string regret_settings(const RegretConfig& c) {
   for (const auto& p : c.planners) k << p << ";";
   k << " rrt_iterations=" << c.rrt_iterations << " vessel=" << c.vessel_length_m << " switch=" << c.switch_distance_m
     << " dilation=" << c.dilation_m << " threshold=" << c.obstacle_threshold;
+  if (c.queries > 0) k << " queries=" << c.queries << "@" << io::format_number(c.queries_alpha);
   return k.str();
 }
 
@@ -96,6 +98,73 @@ RegretScorer::RegretScorer(const scenario::Scenario& scenario, const RegretConfi
       }
       oracles_.push_back(o);
     }
+  if (config.queries > 0) {
+    plan::check_alpha(config.queries_alpha, "--regret-queries-alpha");
+    const std::vector<problem::RatedQuery> all = problem::field_queries(scenario);
+    queries_.assign(all.begin(), all.begin() + static_cast<std::ptrdiff_t>(
+                                                   std::min(all.size(), static_cast<std::size_t>(config.queries))));
+  }
+}
+
+std::string RegretScorer::query_row(const std::vector<std::string>& key, const problem::RatedQuery& q,
+                                    const std::string& planner, const char* phase, const std::string& status,
+                                    const plan::Path* path) const {
+  std::string safety = "unsolved";
+  double length = kNaN, cost = kNaN, unsafe = kNaN, margin = kNaN;
+  if (path) {
+    length = field::polyline_length(*path);
+    cost = plan::polyline_search_cost(truth_cost_, *path, config_.queries_alpha);
+    const problem::TruthScore score = problem::score_on_truth(*path, scenario_.truth, truth_cost_, cost);
+    safety = score.safety, unsafe = score.unsafe_m, margin = score.margin_m;
+  }
+  const double oracle = q.difficulty.oracle_cost;
+  std::vector<std::string> cells = key;
+  cells.insert(cells.end(), {problem::field_name(scenario_), std::to_string(q.query.index),
+                             q.difficulty.hard() ? "1" : "0", planner, phase, status, safety});
+  for (double v : {length, cost, oracle, (cost - oracle) / oracle, unsafe, margin}) cells.push_back(io::format_number(v));
+  return schema::kernel_regret_queries::schema().line(cells);
+}
+
+std::string RegretScorer::baseline_rows(const std::vector<std::string>& key) const {
+  std::ostringstream out;
+  field::Field prior = scenario_.truth;  // the GP before any data: mean 0 everywhere
+  for (double& v : prior.values()) v = 0.0;
+  const plan::CostField prior_cost = plan::cost_field(prior, config_.dilation_m, config_.obstacle_threshold);
+  for (const problem::RatedQuery& q : queries_) {
+    const plan::Path straight{q.query.start.position(), q.query.goal.position()};
+    out << query_row(key, q, "straight", "planned", "solved", &straight);
+    const plan::PlanResult p = plan::plan_astar(prior_cost, q.query.start, q.query.goal, {config_.queries_alpha, 8});
+    out << query_row(key, q, "prior", "planned", plan::to_string(p.status),
+                     p.status == plan::PlanStatus::Solved ? &p.path : nullptr);
+  }
+  return out.str();
+}
+
+std::string RegretScorer::query_rows(const std::vector<std::string>& key, const field::Field& predicted) const {
+  std::ostringstream out;
+  if (queries_.empty()) return out.str();
+  const plan::CostField model_cost = plan::cost_field(clamped(predicted), config_.dilation_m, config_.obstacle_threshold);
+  for (const problem::RatedQuery& q : queries_) {
+    plan::PlanResult planned;
+    std::string status;
+    try {
+      planned = plan::plan_astar(model_cost, q.query.start, q.query.goal, {config_.queries_alpha, 8});
+      status = plan::to_string(planned.status);
+    } catch (const core::InputError&) {
+      status = "endpoint_blocked";  // the model puts the start or goal inside an obstacle
+    }
+    if (status != "solved") {
+      out << query_row(key, q, "astar", "planned", status, nullptr);
+      out << query_row(key, q, "astar", "executed", "not_run", nullptr);
+      continue;
+    }
+    out << query_row(key, q, "astar", "planned", status, &planned.path);
+    vessel::FollowOptions fo;
+    fo.switch_distance_m = config_.switch_distance_m;
+    const vessel::FollowResult e = vessel::follow_path(vessel_, planned.path, q.query.start.heading, fo);
+    out << query_row(key, q, "astar", "executed", vessel::to_string(e.status), &e.executed);
+  }
+  return out.str();
 }
 
 std::string RegretScorer::rows(const std::vector<std::string>& key, const field::Field& predicted) const {

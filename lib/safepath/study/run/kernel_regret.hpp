@@ -33,6 +33,7 @@
 #include "safepath/plan/cost_field.hpp"
 #include "safepath/plan/planner.hpp"
 #include "safepath/plan/path.hpp"
+#include "safepath/problem/queries.hpp"
 #include "safepath/problem/truth_score.hpp"
 #include "safepath/scenario/scenario.hpp"
 #include "safepath/vessel/model.hpp"
@@ -50,6 +51,11 @@ struct RegretConfig {
   double switch_distance_m = 0.0;  // LOS acceptance distance (vessel/guidance.hpp)
   double dilation_m = plan::kDilationRadiusM;
   double obstacle_threshold = plan::kObstacleThreshold;
+  // The study over each field's queries (kernel_regret_queries.csv): queries
+  // 0 .. queries - 1 planned by A* at queries_alpha at every checkpoint,
+  // beside the straight and prior baselines. 0 switches it off.
+  int queries = 9;
+  double queries_alpha = paper::kHeadlineAlpha;
 };
 
 // The checkpoints of a survey with last_turn turns: `turns` (each in
@@ -79,6 +85,13 @@ class RegretScorer {
   // planned and an executed row.
   std::string rows(const std::vector<std::string>& key, const field::Field& predicted) const;
 
+  // kernel_regret_queries.csv rows (study/schema/kernel_regret.hpp) for the
+  // field `predicted`, each starting with `key` (scenario, kernel, seed,
+  // turn): per query A*'s plan on it and the vessel's run; empty without queries.
+  std::string query_rows(const std::vector<std::string>& key, const field::Field& predicted) const;
+  // The straight and prior baselines' rows of every query, after `key`.
+  std::string baseline_rows(const std::vector<std::string>& key) const;
+
  private:
   struct Oracle {
     std::string planner;
@@ -95,6 +108,11 @@ class RegretScorer {
   double turning_radius_;
   plan::CostField truth_cost_;  // the truth dilated, as the oracle plans on it and A* scores on it
   std::vector<Oracle> oracles_;
+  std::vector<problem::RatedQuery> queries_;  // the first config.queries of the field's
+
+  // One kernel_regret_queries.csv row of `path` (null: no plan) for query `q`.
+  std::string query_row(const std::vector<std::string>& key, const problem::RatedQuery& q, const std::string& planner,
+                        const char* phase, const std::string& status, const plan::Path* path) const;
 };
 
 }  // namespace safepath::study

@@ -95,7 +95,8 @@ void run_unit(const Unit& u, const KernelStudyConfig& cfg, const core::UnitStore
     regret = std::make_unique<RegretScorer>(*u.scenario, cfg.regret, u.seed);
   }
 
-  std::ostringstream rows, timing, regret_rows;
+  std::ostringstream rows, timing, regret_rows, query_rows;
+  if (regret) query_rows << regret->baseline_rows({u.scenario->id, u.kernel, std::to_string(u.seed), "0"});
   while (sv.turns_done() < last) {
     sv.advance();
     const int t = sv.turns_done();
@@ -133,6 +134,7 @@ void run_unit(const Unit& u, const KernelStudyConfig& cfg, const core::UnitStore
     const std::string rmse = io::format_number(field_rmse(mean, truth));
     if (check) {
       regret_rows << regret->rows({scenario, u.kernel, seed, turn, rmse}, predicted);
+      query_rows << regret->query_rows({scenario, u.kernel, seed, turn}, predicted);
     }
     if (!record) continue;
     rows << schema::kernel_rmse::schema().line({scenario, u.kernel, seed, turn, std::to_string(obs.size()),
@@ -146,6 +148,7 @@ void run_unit(const Unit& u, const KernelStudyConfig& cfg, const core::UnitStore
   }
   // Timing and regret first: the unit counts as done once its result rows exist.
   store.save(u.key + "_timing", timing.str());
+  if (regret) store.save(u.key + "_regret_queries", query_rows.str());
   if (regret) store.save(u.key + "_regret", regret_rows.str());
   store.save(u.key, rows.str());
 }
@@ -287,7 +290,7 @@ std::vector<std::string> unit_files(const KernelStudyConfig& cfg, const std::vec
   for (const auto& u : units) {
     files.push_back(u.key);
     files.push_back(u.key + "_timing");
-    if (cfg.regret_enabled) files.push_back(u.key + "_regret");
+    if (cfg.regret_enabled) files.push_back(u.key + "_regret"), files.push_back(u.key + "_regret_queries");
   }
   return files;
 }
@@ -327,13 +330,17 @@ int run_kernel_study(const KernelStudyConfig& config) {
   gp::set_threads(0);
   if (!cfg.sweep.assembles()) return computed;
 
-  std::vector<std::string> keys, timing_keys, regret_keys;
+  std::vector<std::string> keys, timing_keys, regret_keys, query_keys;
   for (const auto& u : units)
-    keys.push_back(u.key), timing_keys.push_back(u.key + "_timing"), regret_keys.push_back(u.key + "_regret");
+    keys.push_back(u.key), timing_keys.push_back(u.key + "_timing"), regret_keys.push_back(u.key + "_regret"),
+        query_keys.push_back(u.key + "_regret_queries");
   store.assemble(cfg.out_dir + "/kernel_rmse.csv", schema::kernel_rmse::schema().header(), keys);
   store.assemble(cfg.out_dir + "/kernel_rmse_timing.csv", schema::kernel_rmse_timing::schema().header(), timing_keys);
   if (cfg.regret_enabled)
     store.assemble(cfg.out_dir + "/kernel_regret.csv", schema::kernel_regret::schema().header(), regret_keys);
+  if (cfg.regret_enabled && cfg.regret.queries > 0)
+    store.assemble(cfg.out_dir + "/kernel_regret_queries.csv", schema::kernel_regret_queries::schema().header(),
+                   query_keys);
   write_kernel_summary(cfg.out_dir + "/kernel_rmse.csv", cfg.out_dir + "/kernel_rmse_summary.csv");
   // The figures' legend text (kernels.def labels; scripts/plot_rmse.gp reads it).
   io::CsvWriter labels(cfg.out_dir + "/kernel_labels.csv", {"kernel", "label"});

@@ -23,3 +23,26 @@ inline const io::CsvSchema& schema() {
 }
 
 }  // namespace safepath::study::schema::kernel_regret
+
+// kernel_regret_queries.csv: the regret study over each field's queries
+// (problem/queries.hpp) at the headline alpha with A*: per kernel-study unit
+// and checkpoint a planned and an executed row per query, and at turn 0 the
+// straight and prior baselines' planned rows (the same for every kernel of a
+// field). Scored as paths_queries.csv is (study/schema/paths.hpp): the
+// polyline form of l + alpha * chi on the dilated truth against the query's
+// oracle in that form.
+namespace safepath::study::schema::kernel_regret_queries {
+
+enum Column : std::size_t {
+  scenario, kernel, seed, turn, field, query, hard, planner, phase, status, safety, length_m, cost, oracle_cost,
+  relative_regret, unsafe_m, margin_m
+};
+inline const io::CsvSchema& schema() {
+  static const io::CsvSchema s("kernel_regret_queries.csv",
+                               {"scenario", "kernel", "seed", "turn", "field", "query", "hard", "planner", "phase",
+                                "status", "safety", "length_m", "cost", "oracle_cost", "relative_regret", "unsafe_m",
+                                "margin_m"});
+  return s;
+}
+
+}  // namespace safepath::study::schema::kernel_regret_queries
