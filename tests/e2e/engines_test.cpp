@@ -77,7 +77,7 @@ TEST(SweepEngines, GnuParallelRerunsOnlyTheFailedUnit) {
   for (const auto& e : fs::directory_iterator(swept + "/data/units/kernel_rmse"))
     if (e.path().filename().string().rfind("b_matern3_seed1_", 0) == 0 && e.path().extension() == ".csv")
       units.push_back(e.path().string());  // not the units' provenance records (.prov)
-  ASSERT_EQ(units.size(), 3u);  // rows, timing, regret
+  ASSERT_EQ(units.size(), 4u);  // rows, timing, regret, regret queries
   for (const auto& u : units) fs::remove(u);
   std::istringstream log(slurp(state + "/joblog"));
   std::ostringstream edited;
