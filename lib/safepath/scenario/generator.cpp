@@ -201,7 +201,7 @@ ValueFn rocks(std::uint64_t seed, Extent e, Draw& d) {
   const int count = d.pick_int(20, 16, 24);
   const double r_lo = d.pick(6.0, 5.0, 7.0) * scale, r_hi = d.pick(12.0, 11.0, 14.0) * scale;
   for (int k = 0; k < count; ++k)
-    rocks.push_back({rng.uniform(0, e.w), rng.uniform(0, e.h), rng.uniform(r_lo, r_hi), rng.uniform(0.93, 1.0)});
+    rocks.push_back({rng.uniform(0, e.w), rng.uniform(0, e.h), rng.uniform(r_lo, r_hi), rng.uniform(0.96, 1.0)});
   return [=](double x, double y) {
     double v = 0.12 + 0.08 * fractal_noise(seeds::noise_layer(seed, 1), x, y, 30, 3);
     for (std::size_t k = 0; k < rocks.size(); ++k) {
@@ -211,7 +211,8 @@ ValueFn rocks(std::uint64_t seed, Extent e, Draw& d) {
       const double theta = std::atan2(dy, dx);
       const double rim = rock.r * (0.8 + 0.4 * fractal_noise(seeds::noise_layer(seed, 10 + k), 20 * std::cos(theta) + 50,
                                                                20 * std::sin(theta) + 50, 15, 2));
-      // Inside the rim the rock; just outside, a talus apron falling to the plain.
+      // Inside the rim the rock (at least 0.91 with its roughness: above the
+      // obstacle level throughout); just outside, a talus apron falling to the plain.
       const double rough = 0.05 * fractal_noise(seeds::noise_layer(seed, 2), x, y, 4, 2);
       if (dist <= rim) v = std::max(v, rock.level - rough);
       else v = std::max(v, 0.55 * smoothstep(1.6 * rock.r, rim, dist) + 0.15);

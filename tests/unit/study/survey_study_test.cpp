@@ -85,6 +85,49 @@ TEST(SurveySummary, AMissingComparatorRowIsNotAWin) {
   EXPECT_EQ(paired_outcome(row("safe", 0, 0, 0), &other), PairOutcome::Better);
 }
 
+// The curves over distance from traces that start at leg 0 (distance 0): the
+// state at each share is the last leg within it, so a lawnmower whose plan is
+// unsafe at its first leg (10 % of the distance) and good from its second (60 %)
+// is good at the shares from 60 % on and not before; the straight baseline
+// (no survey) has no curve and no point in survey_saved.csv.
+TEST(SurveySummary, CurvesReadEachShareFromTheLastLegWithinIt) {
+  TempDir dir;
+  const std::string header =
+      "scenario,field,seed,kernel,strategy,legs,distance_m,transit_m,fraction_of_lawnmower,rmse,planned,"
+      "crossing_probability,path_crossing_probability,relative_spread,rule_met,safety,cost,oracle_cost,"
+      "relative_regret,unsafe_m,margin_m,corridor_sensed\n";
+  const auto line = [](const std::string& strategy, int legs, double distance, const std::string& safety) {
+    std::ostringstream o;
+    o << "c,c#1,1,matern3," << strategy << "," << legs << "," << distance << ",0," << distance / 1000 << ",0.1,1,"
+      << (legs ? "0.5,0.5,0.5" : "nan,nan,nan") << ",0," << safety << ",100,100,0," << (safety == "safe" ? 0 : 3)
+      << ",0,1\n";
+    return o.str();
+  };
+  dir.write("survey_study.csv", header + line("lawnmower", 0, 0, "unsafe") + line("lawnmower", 1, 100, "unsafe") +
+                                    line("lawnmower", 2, 600, "safe") + line("lawnmower", 3, 1000, "safe") +
+                                    line("straight", 0, 0, "safe"));
+  fs::create_directories(dir.file("tables"));
+  write_survey_tables(dir.path().string(), dir.file("tables"), {});
+  const std::string curves = safepath::testing::slurp(dir.file("survey_curves.csv"));
+  std::istringstream in(curves);
+  std::string row;
+  std::getline(in, row);  // header: kernel,strategy,fraction,fields,regret_q25,regret_median,regret_q75,good_rate,unsafe_rate
+  int points = 0;
+  while (std::getline(in, row)) {
+    ++points;
+    std::vector<std::string> c;
+    std::stringstream cells(row);
+    for (std::string x; std::getline(cells, x, ',');) c.push_back(x);
+    ASSERT_EQ(c.size(), 9u) << row;
+    EXPECT_EQ(c[1], "lawnmower") << row;
+    const double share = std::stod(c[2]);
+    EXPECT_EQ(std::stod(c[7]), share + 1e-9 >= 0.6 ? 1.0 : 0.0) << row;
+    EXPECT_EQ(std::stod(c[8]), share + 1e-9 >= 0.6 ? 0.0 : 1.0) << row;
+  }
+  EXPECT_EQ(points, 50);
+  EXPECT_EQ(safepath::testing::slurp(dir.file("survey_saved.csv")).find("straight"), std::string::npos);
+}
+
 // Calibration on constructed plans with known outcomes: four stated at 0.02
 // of which one entered the dilated truth (and it crossed the truth too), two
 // stated at 0.3 of which both entered (one only the margin), one at 1 (the

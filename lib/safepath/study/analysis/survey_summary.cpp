@@ -274,9 +274,11 @@ void write_survey_tables(const std::string& out_dir, const std::string& tables_d
                            r.relative_regret, r.unsafe_m, good_plan(r) ? 1 : 0, o.meets_goal() ? 1 : 0);
         }
         if (!n) continue;
-        stops.row({k, st, std::to_string(n), std::to_string(stopped),
-                   as_percent(quantile(share, 0.5), 0) + " [" + as_percent(quantile(share, 0.25), 0) + "–" +
-                       as_percent(quantile(share, 0.75), 0) + "]",
+        const bool no_survey = st == schema::survey_study::kStraight;
+        stops.row({k, st, std::to_string(n), no_survey ? std::string("– (no survey)") : std::to_string(stopped),
+                   no_survey ? std::string("0 %")
+                             : as_percent(quantile(share, 0.5), 0) + " [" + as_percent(quantile(share, 0.25), 0) +
+                                   "–" + as_percent(quantile(share, 0.75), 0) + "]",
                    percent_of(good, n), percent_of(safe, n), percent_of(unsafe, n), percent_of(margin, n),
                    percent_of(none, n), as_percent(quantile(regret, 0.5), 2),
                    std::to_string(goal) + " of " + std::to_string(n)});
@@ -331,7 +333,8 @@ void write_survey_tables(const std::string& out_dir, const std::string& tables_d
         "flown the same distance (`variance` flown past its own stop; the lawnmower truncated there, a weak baseline "
         "that at a short distance plans much as with no data); *at its own stop*, where its rule first held; or the "
         "full lawnmower's final plan, or the straight line's (no survey). Outcomes compare safety first (safe by "
-        "regret, then margin, unsafe and no plan); p is the one-sided sign test that the strategy wins more often than "
+        "regret, then margin, unsafe and no plan; against the straight line, safe and good before safe, then margin, "
+        "unsafe, no plan, since its regret is in another form); p is the one-sided sign test that the strategy wins more often than "
         "it loses; beside it, the fields where exactly one of the two plans is good. A field where the other survey has "
         "no row (it had flown no leg by then; a trace from leg 0 always has one) is counted under *no comparator*, "
         "never as a win.\n\n";
@@ -366,6 +369,18 @@ void write_survey_tables(const std::string& out_dir, const std::string& tables_d
                              : pr.at == Pair::OwnStop     ? outcome(s, k, pr.other, f, headline).row
                                                           : at_distance(other->rows, mine.row->distance_m);
         ++n;
+        // Against the straight line, safety tier and good or not only: its
+        // regret is in the polyline form (problem/queries.hpp), the surveys' in
+        // A*'s grid form, so their regrets do not compare.
+        if (o && pr.other == straight) {
+          const auto tier = [](const SurveyRow& r) {
+            return r.safety == "safe" ? 0 : r.safety == "margin" ? 1 : r.safety == "unsafe" ? 2 : 3;
+          };
+          const int a = tier(*mine.row) * 2 + (good_plan(*mine.row) ? 0 : 1), b = tier(*o) * 2 + (good_plan(*o) ? 0 : 1);
+          (a < b ? better : a > b ? worse : equal)++;
+          only_mine += good_plan(*mine.row) && !good_plan(*o), only_other += good_plan(*o) && !good_plan(*mine.row);
+          continue;
+        }
         switch (paired_outcome(*mine.row, o)) {
           case PairOutcome::Better: ++better; break;
           case PairOutcome::Equal: ++equal; break;
@@ -553,15 +568,15 @@ void write_survey_tables(const std::string& out_dir, const std::string& tables_d
                         "good_rate", "unsafe_rate"});
   for (const auto& k : s.kernels)
     for (const auto& st : s.strategies) {
-      if (st == "lawnmower_stop") continue;  // the lawnmower's curve
+      if (st == "lawnmower_stop" || st == schema::survey_study::kStraight) continue;  // the lawnmower's; no survey
       for (int step = 1; step <= 50; ++step) {
         const double share = step / 50.0;
         std::vector<double> regret;
         std::size_t n = 0, good = 0, unsafe = 0;
         for (const auto& f : s.fields) {
           const Trace* t = s.trace(k, st, f);
-          if (!t || t->rows.empty()) continue;
-          const double full = t->rows.front().distance_m / t->rows.front().fraction;
+          if (!t || t->rows.empty() || !(t->rows.back().fraction > 0)) continue;  // leg 0 alone: nothing flown
+          const double full = t->rows.back().distance_m / t->rows.back().fraction;
           if (t->rows.back().fraction + 1e-9 < share) continue;  // this trace ended before
           const SurveyRow* r = at_distance(t->rows, share * full);
           ++n;
@@ -582,7 +597,7 @@ void write_survey_tables(const std::string& out_dir, const std::string& tables_d
   for (const auto& k : s.kernels)
     for (std::size_t i = 0; i < s.fields.size(); ++i)
       for (const auto& st : s.strategies) {
-        if (st == "lawnmower") continue;
+        if (st == "lawnmower" || st == schema::survey_study::kStraight) continue;
         const Outcome o = outcome(s, k, st, s.fields[i], headline);
         if (!o.row) continue;
         saved.row(k, s.fields[i], static_cast<unsigned long>(i), st, o.row->fraction, o.stopped ? 1 : 0,

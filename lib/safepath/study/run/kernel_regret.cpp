@@ -103,6 +103,9 @@ RegretScorer::RegretScorer(const scenario::Scenario& scenario, const RegretConfi
     const std::vector<problem::RatedQuery> all = problem::field_queries(scenario);
     queries_.assign(all.begin(), all.begin() + static_cast<std::ptrdiff_t>(
                                                    std::min(all.size(), static_cast<std::size_t>(config.queries))));
+    // Rated at this study's alpha, on the truth its rows are scored on.
+    for (problem::RatedQuery& q : queries_)
+      q.difficulty = problem::rate_query(scenario, truth_cost_, q.query, config.queries_alpha);
   }
 }
 

@@ -411,7 +411,11 @@ int run_path_study(const PathStudyConfig& cfg) {
       if (s.truth.size() == 0) return;  // a shard's other fields: not loaded
       const std::vector<problem::RatedQuery> drawn = problem::field_queries(s);
       const std::size_t n = std::min(drawn.size(), static_cast<std::size_t>(cfg.queries));
-      queries[static_cast<std::size_t>(i)].assign(drawn.begin(), drawn.begin() + static_cast<std::ptrdiff_t>(n));
+      auto& mine = queries[static_cast<std::size_t>(i)];
+      mine.assign(drawn.begin(), drawn.begin() + static_cast<std::ptrdiff_t>(n));
+      // Rated at the study's alpha, on the truth the rows are scored on.
+      const plan::CostField truth_cost = plan::cost_field(s.truth);
+      for (problem::RatedQuery& q : mine) q.difficulty = problem::rate_query(s, truth_cost, q.query, cfg.queries_alpha);
     });
   const auto refits = std::make_shared<const gp::RefitMemo>(refit_memo_dir(cfg.out_dir));
   std::vector<const FieldUnit*> my_fields;
