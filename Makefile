@@ -59,7 +59,7 @@ install: build
 pipeline: configure
 	cmake --build $(BUILD) -j $(JOBS) --target safepath_pipeline
 
-# The whole pipeline on the reduced presets (90 s on 2 cores once built), into reports/quick/.
+# The whole pipeline on the reduced presets (about 2 min on 2 cores once built), into reports/quick/.
 reproduce-quick: pipeline
 	scripts/reproduce --quick --build $(BUILD)
 
