@@ -79,6 +79,8 @@ TEST(SurveySummary, AMissingComparatorRowIsNotAWin) {
   EXPECT_NE(md.find("| no comparator |"), std::string::npos) << md;
   // fields 1: better 0, equal 0, worse 0, no comparator 1.
   EXPECT_NE(md.find("| matern3 | path_aware | variance (equal distance) | 1 | 0 | 0 | 0 | 1 |"), std::string::npos) << md;
+  // Against lawnmower_stop at its own stop (the lawnmower's first leg, unsafe): path_aware's safe plan is better.
+  EXPECT_NE(md.find("| matern3 | path_aware | lawnmower_stop (own stop) | 1 | 1 | 0 | 0 | 0 |"), std::string::npos) << md;
   EXPECT_EQ(paired_outcome(row("safe", 0, 0, 0), nullptr), PairOutcome::Missing);
   EXPECT_EQ(paired_outcome(row("unsafe", 0, 0, 0), nullptr), PairOutcome::Missing);
   const SurveyRow other = row("margin", 0, 0, 0);

@@ -355,6 +355,8 @@ void write_survey_tables(const std::string& out_dir, const std::string& tables_d
     if (st == "lawnmower" || st == straight || !strategy_stops(st)) continue;
     if (st != "lawnmower_stop")  // lawnmower_stop is the truncated lawnmower
       pairs.push_back({st, "lawnmower (truncated, equal distance)", "lawnmower", Pair::EqualDistance});
+    if (st != "lawnmower_stop" && has("lawnmower"))  // the paper's legs under the same rule
+      pairs.push_back({st, "lawnmower_stop (own stop)", "lawnmower_stop", Pair::OwnStop});
     pairs.push_back({st, "lawnmower (full)", "lawnmower", Pair::Last});
     if (has(straight)) pairs.push_back({st, "straight line (no survey)", straight, Pair::Last});
   }
