@@ -4,6 +4,7 @@
 #include <cmath>
 #include <map>
 #include <sstream>
+#include <utility>
 #include <vector>
 
 #include "safepath/core/atomic_file.hpp"
@@ -50,6 +51,13 @@ void outcome_tables(const std::vector<QueryPathRow>& rows, const Title& title, s
   }
 }
 
+// Distinct queries and hard ones over every scenario.
+std::pair<int, int> totals(const std::vector<QueryHardness>& hardness) {
+  int all = 0, hard = 0;
+  for (const auto& h : hardness) all += h.queries, hard += h.hard;
+  return {all, hard};
+}
+
 std::vector<std::string> csv_header() {
   return {"queries", "plan", "phase", "n", "safe", "margin", "unsafe", "unsolved", "good", "arrived",
           "median_safe_relative_regret"};
@@ -66,8 +74,7 @@ void write_query_tables(const std::string& queries_csv, const std::string& table
   io::CsvWriter csv(tables_dir + "/path_queries.csv", csv_header());
   std::ostringstream md;
   const std::vector<QueryHardness> hardness = query_hardness(rows);
-  int all = 0, hard = 0;
-  for (const auto& h : hardness) all += h.queries, hard += h.hard;
+  const auto [all, hard] = totals(hardness);
   md << "Each field's queries (docs/design.md §4.1, Queries) at α = " << alpha_label(alpha)
      << ": every planner's plan on the GP field after the full survey and the vessel's run, beside the straight "
         "line and the plan on the GP before any data, all scored on the truth against the query's oracle (A* on the "
@@ -95,9 +102,7 @@ void write_regret_query_tables(const std::string& queries_csv, const std::string
   };
   io::CsvWriter csv(tables_dir + "/kernel_regret_queries.csv", csv_header());
   std::ostringstream md;
-  const std::vector<QueryHardness> hardness = query_hardness(full);
-  int all = 0, hard = 0;
-  for (const auto& h : hardness) all += h.queries, hard += h.hard;
+  const auto [all, hard] = totals(query_hardness(full));
   md << "Each field's queries (docs/design.md §4.1, Queries) planned by A* at α = " << alpha_label(alpha)
      << " on every kernel's GP field after the full survey, and the vessel's run, beside the straight line and the "
         "plan on the GP before any data; scored on the truth against the query's oracle as the path study's queries "
