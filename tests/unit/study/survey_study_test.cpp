@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "safepath/study/analysis/survey_summary.hpp"
+#include "safepath/study/schema/survey_study.hpp"
 #include "support/temp_dir.hpp"
 
 namespace safepath::study {
@@ -61,10 +62,7 @@ TEST(SurveySummary, TheStateAtADistanceIsTheLastLegWithinIt) {
 // no comparator, not a win (the paired table once counted it as better).
 TEST(SurveySummary, AMissingComparatorRowIsNotAWin) {
   TempDir dir;
-  const std::string header =
-      "scenario,field,seed,kernel,strategy,legs,distance_m,transit_m,fraction_of_lawnmower,rmse,planned,"
-      "crossing_probability,path_crossing_probability,relative_spread,rule_met,safety,cost,oracle_cost,"
-      "relative_regret,unsafe_m,margin_m,corridor_sensed\n";
+  const std::string header = schema::survey_study::schema().header() + "\n";
   const auto line = [](const std::string& strategy, int legs, double distance, const std::string& safety) {
     std::ostringstream o;
     o << "c,c#1,1,matern3," << strategy << "," << legs << "," << distance << ",0," << distance / 1000 << ",0.1,1,"
@@ -94,10 +92,7 @@ TEST(SurveySummary, AMissingComparatorRowIsNotAWin) {
 // (no survey) has no curve and no point in survey_saved.csv.
 TEST(SurveySummary, CurvesReadEachShareFromTheLastLegWithinIt) {
   TempDir dir;
-  const std::string header =
-      "scenario,field,seed,kernel,strategy,legs,distance_m,transit_m,fraction_of_lawnmower,rmse,planned,"
-      "crossing_probability,path_crossing_probability,relative_spread,rule_met,safety,cost,oracle_cost,"
-      "relative_regret,unsafe_m,margin_m,corridor_sensed\n";
+  const std::string header = schema::survey_study::schema().header() + "\n";
   const auto line = [](const std::string& strategy, int legs, double distance, const std::string& safety) {
     std::ostringstream o;
     o << "c,c#1,1,matern3," << strategy << "," << legs << "," << distance << ",0," << distance / 1000 << ",0.1,1,"
