@@ -12,6 +12,7 @@
 #include "safepath/field/field.hpp"
 #include "safepath/plan/cost_field.hpp"
 #include "safepath/plan/path.hpp"
+#include "safepath/plan/plan_result.hpp"
 
 namespace safepath::problem {
 
@@ -33,5 +34,22 @@ TruthScore score_on_truth(const plan::Path& path, const field::Field& truth, con
 
 // Safe, and relative regret at most kRegretGoal (a rounding hair above counts).
 bool is_good(const std::string& safety, double relative_regret);
+
+// A path held to the truth in the polyline form of l + alpha * chi on the
+// dilated truth (plan::polyline_search_cost, infinite through an obstacle
+// there), the form executed tracks and the query baselines are held to.
+struct PolylineScore {
+  TruthScore truth;
+  double length_m = 0.0, cost = 0.0;
+};
+PolylineScore score_polyline(const plan::Path& path, const field::Field& truth, const plan::CostField& truth_cost,
+                             double alpha);
+
+// The `prior` baseline: the plan on the GP before any data. The GP's prior
+// mean is 0 everywhere, so every cell of `grid`'s extent is free and
+// cheapest: A* (8-connected) on it is the shortest grid path.
+plan::PlanResult prior_plan(const field::Field& grid, const plan::Pose& start, const plan::Pose& goal, double alpha,
+                            double dilation_m = plan::kDilationRadiusM,
+                            double obstacle_threshold = plan::kObstacleThreshold);
 
 }  // namespace safepath::problem

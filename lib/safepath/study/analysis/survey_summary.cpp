@@ -173,13 +173,20 @@ int stop_index(const std::vector<SurveyRow>& trace, const StopReading& reading) 
 
 bool good_plan(const SurveyRow& r) { return problem::is_good(r.safety, r.relative_regret); }
 
+namespace {
+
+// Safety first: safe, margin, unsafe, then no plan.
+int safety_tier(const SurveyRow& r) {
+  if (r.safety == "safe") return 0;
+  if (r.safety == "margin") return 1;
+  if (r.safety == "unsafe") return 2;
+  return 3;
+}
+
+}  // namespace
+
 int compare_outcomes(const SurveyRow& a, const SurveyRow& b) {
-  const auto tier = [](const SurveyRow& r) {
-    if (r.safety == "safe") return 0;
-    if (r.safety == "margin") return 1;
-    if (r.safety == "unsafe") return 2;
-    return 3;
-  };
+  const auto tier = safety_tier;
   const auto measure = [](const SurveyRow& r) {
     return r.safety == "safe" ? r.relative_regret : r.safety == "margin" ? r.margin_m : r.unsafe_m;
   };
@@ -375,10 +382,8 @@ void write_survey_tables(const std::string& out_dir, const std::string& tables_d
         // regret is in the polyline form (problem/queries.hpp), the surveys' in
         // A*'s grid form, so their regrets do not compare.
         if (o && pr.other == straight) {
-          const auto tier = [](const SurveyRow& r) {
-            return r.safety == "safe" ? 0 : r.safety == "margin" ? 1 : r.safety == "unsafe" ? 2 : 3;
-          };
-          const int a = tier(*mine.row) * 2 + (good_plan(*mine.row) ? 0 : 1), b = tier(*o) * 2 + (good_plan(*o) ? 0 : 1);
+          const int a = safety_tier(*mine.row) * 2 + (good_plan(*mine.row) ? 0 : 1),
+                    b = safety_tier(*o) * 2 + (good_plan(*o) ? 0 : 1);
           (a < b ? better : a > b ? worse : equal)++;
           only_mine += good_plan(*mine.row) && !good_plan(*o), only_other += good_plan(*o) && !good_plan(*mine.row);
           continue;

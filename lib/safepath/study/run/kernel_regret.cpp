@@ -115,10 +115,9 @@ std::string RegretScorer::query_row(const std::vector<std::string>& key, const p
   std::string safety = "unsolved";
   double length = kNaN, cost = kNaN, unsafe = kNaN, margin = kNaN;
   if (path) {
-    length = field::polyline_length(*path);
-    cost = plan::polyline_search_cost(truth_cost_, *path, config_.queries_alpha);
-    const problem::TruthScore score = problem::score_on_truth(*path, scenario_.truth, truth_cost_, cost);
-    safety = score.safety, unsafe = score.unsafe_m, margin = score.margin_m;
+    const problem::PolylineScore score = problem::score_polyline(*path, scenario_.truth, truth_cost_, config_.queries_alpha);
+    length = score.length_m, cost = score.cost;
+    safety = score.truth.safety, unsafe = score.truth.unsafe_m, margin = score.truth.margin_m;
   }
   const double oracle = q.difficulty.oracle_cost;
   std::vector<std::string> cells = key;
@@ -130,13 +129,11 @@ std::string RegretScorer::query_row(const std::vector<std::string>& key, const p
 
 std::string RegretScorer::baseline_rows(const std::vector<std::string>& key) const {
   std::ostringstream out;
-  field::Field prior = scenario_.truth;  // the GP before any data: mean 0 everywhere
-  for (double& v : prior.values()) v = 0.0;
-  const plan::CostField prior_cost = plan::cost_field(prior, config_.dilation_m, config_.obstacle_threshold);
   for (const problem::RatedQuery& q : queries_) {
     const plan::Path straight{q.query.start.position(), q.query.goal.position()};
     out << query_row(key, q, "straight", "planned", "solved", &straight);
-    const plan::PlanResult p = plan::plan_astar(prior_cost, q.query.start, q.query.goal, {config_.queries_alpha, 8});
+    const plan::PlanResult p = problem::prior_plan(scenario_.truth, q.query.start, q.query.goal, config_.queries_alpha,
+                                                   config_.dilation_m, config_.obstacle_threshold);
     out << query_row(key, q, "prior", "planned", plan::to_string(p.status),
                      p.status == plan::PlanStatus::Solved ? &p.path : nullptr);
   }

@@ -248,10 +248,9 @@ struct QueryUnit {
   std::string key;
 };
 
-void run_query_unit(const QueryUnit& u, const PathStudyConfig& cfg, const Vessel& vessel, const core::UnitStore& store,
-                    FieldFiles& files) {
+void run_query_unit(const QueryUnit& u, const PathStudyConfig& cfg, const Vessel& vessel,
+                    const plan::CostField& truth_cost, const core::UnitStore& store, FieldFiles& files) {
   const scenario::Scenario& sc = *u.field->scenario;
-  const plan::CostField truth_cost = plan::cost_field(sc.truth);
   const problem::Query& q = u.query->query;
   const double alpha = cfg.queries_alpha;
   const double oracle = u.query->difficulty.oracle_cost;
@@ -264,10 +263,9 @@ void run_query_unit(const QueryUnit& u, const PathStudyConfig& cfg, const Vessel
     std::string safety = "unsolved";
     double length = kNaN, cost = kNaN, unsafe = kNaN, margin = kNaN;
     if (path) {
-      length = field::polyline_length(*path);
-      cost = plan::polyline_search_cost(truth_cost, *path, alpha);
-      const problem::TruthScore score = problem::score_on_truth(*path, sc.truth, truth_cost, cost);
-      safety = score.safety, unsafe = score.unsafe_m, margin = score.margin_m;
+      const problem::PolylineScore score = problem::score_polyline(*path, sc.truth, truth_cost, alpha);
+      length = score.length_m, cost = score.cost;
+      safety = score.truth.safety, unsafe = score.truth.unsafe_m, margin = score.truth.margin_m;
     }
     rows << schema.line(cat({prefix,
                              {planner, phase, status, safety, io::format_number(length), io::format_number(cost),
@@ -278,11 +276,7 @@ void run_query_unit(const QueryUnit& u, const PathStudyConfig& cfg, const Vessel
   if (u.planner.empty()) {
     const plan::Path straight{q.start.position(), q.goal.position()};
     row("straight", "planned", "solved", &straight);
-    // The GP before any data has mean 0 everywhere: every cell free and cheapest.
-    field::Field prior = sc.truth;
-    for (double& v : prior.values()) v = 0.0;
-    const plan::PlanResult p = plan::plan_path(paper::kAStar, plan::cost_field(prior, cfg.dilation_m), q.start,
-                                               q.goal, alpha, settings);
+    const plan::PlanResult p = problem::prior_plan(sc.truth, q.start, q.goal, alpha, cfg.dilation_m);
     row("prior", "planned", plan::to_string(p.status), p.status == plan::PlanStatus::Solved ? &p.path : nullptr);
     store.save(u.key, rows.str());
     return;
@@ -404,7 +398,9 @@ int run_path_study(const PathStudyConfig& cfg) {
     }
   // The queries of every field (problem/queries.hpp), drawn or read and each
   // checked on the truth here, before any unit runs.
+  // Each field's truth as the query rows are scored on it, dilated once.
   std::vector<std::vector<problem::RatedQuery>> queries(fields.size());
+  std::vector<std::optional<plan::CostField>> truth_costs(fields.size());
   if (cfg.queries > 0)
     core::parallel_for(static_cast<int>(fields.size()), cfg.jobs, [&](int i) {
       const scenario::Scenario& s = *fields[static_cast<std::size_t>(i)].scenario;
@@ -414,7 +410,7 @@ int run_path_study(const PathStudyConfig& cfg) {
       auto& mine = queries[static_cast<std::size_t>(i)];
       mine.assign(drawn.begin(), drawn.begin() + static_cast<std::ptrdiff_t>(n));
       // Rated at the study's alpha, on the truth the rows are scored on.
-      const plan::CostField truth_cost = plan::cost_field(s.truth);
+      const plan::CostField& truth_cost = truth_costs[static_cast<std::size_t>(i)].emplace(plan::cost_field(s.truth));
       for (problem::RatedQuery& q : mine) q.difficulty = problem::rate_query(s, truth_cost, q.query, cfg.queries_alpha);
     });
   const auto refits = std::make_shared<const gp::RefitMemo>(refit_memo_dir(cfg.out_dir));
@@ -507,7 +503,8 @@ int run_path_study(const PathStudyConfig& cfg) {
          [&](int i) { return store.done(query_unit(i).key); },
          [&](int i, core::Progress&) {
            const QueryUnit& u = query_unit(i);
-           run_query_unit(u, cfg, vessels.front(), store, field_files);
+           run_query_unit(u, cfg, vessels.front(), *truth_costs[static_cast<std::size_t>(u.field - fields.data())],
+                          store, field_files);
          }});
   }
 

@@ -74,13 +74,6 @@ void run_unit(const Unit& u, const SurveyStudyConfig& cfg, const core::UnitStore
   if (u.strategy != "lawnmower" && u.strategy != "lawnmower_stop") o.budget_m = cfg.budget_fraction * full;
   const plan::CostField truth_cost(s.truth, o.dilation_m, o.obstacle_threshold);
   const plan::AStarOptions astar{o.posterior.alpha, 8};
-  double oracle = kNaN;
-  try {
-    const plan::PlanResult r = plan::plan_astar(truth_cost, start, goal, astar);
-    if (r.status == plan::PlanStatus::Solved) oracle = plan::astar_path_cost(truth_cost, r.path, astar);
-  } catch (const core::InputError&) {
-    // the truth blocks the start or goal: no oracle, no regret
-  }
   // The unit's cells that begin every row of its four CSVs (study/schema/survey_study.hpp).
   const std::vector<std::string> key{s.id, scenario::field_label(s.id, u.seed, cfg.fields), std::to_string(u.seed),
                                      u.kernel, u.strategy};
@@ -116,6 +109,14 @@ void run_unit(const Unit& u, const SurveyStudyConfig& cfg, const core::UnitStore
     store.save(u.key, schema::survey_study::schema().line(cells));
     return;
   }
+  // The oracle the strategies' plans are held to (A*'s own cost); the straight row has its own.
+  double oracle = kNaN;
+  try {
+    const plan::PlanResult r = plan::plan_astar(truth_cost, start, goal, astar);
+    if (r.status == plan::PlanStatus::Solved) oracle = plan::astar_path_cost(truth_cost, r.path, astar);
+  } catch (const core::InputError&) {
+    // the truth blocks the start or goal: no oracle, no regret
+  }
   const auto on_step = [&](const online::OnlineStep& step, const field::Field& predicted, const survey::OnlineSurvey&) {
     std::string safety = "unsolved";
     double cost = kNaN, unsafe = kNaN, margin = kNaN;
@@ -147,15 +148,14 @@ void run_unit(const Unit& u, const SurveyStudyConfig& cfg, const core::UnitStore
     // Leg 0: the plan on the GP before any data, whose mean is 0 everywhere
     // (every cell free, the shortest grid path); the rule is not read without
     // data, so no strategy stops here.
-    field::Field prior = s.truth;
-    for (double& v : prior.values()) v = 0.0;
     online::OnlineStep step;
     const plan::PlanResult r =
-        plan::plan_astar(plan::CostField(prior, o.dilation_m, o.obstacle_threshold), start, goal, astar);
+        problem::prior_plan(s.truth, start, goal, o.posterior.alpha, o.dilation_m, o.obstacle_threshold);
     step.planned = r.status == plan::PlanStatus::Solved;
     step.path = r.path;
     step.crossing_probability = step.path_crossing_probability = step.relative_spread = kNaN;
-    on_step(step, prior, survey::OnlineSurvey(s.truth, cfg.survey, start.position()));
+    const survey::OnlineSurvey none(s.truth, cfg.survey, start.position());
+    on_step(step, none.extent(), none);  // the prior's mean: 0 on the field's grid
     final_path.clear();
   }
   const online::OnlineRun run = online::run_online_survey(s.truth, start, goal, o, on_step);
