@@ -121,6 +121,13 @@ def nan_allowed(header, row, column, args):
         return True  # safety first: a plan through the dilated truth's obstacles costs inf (design §4.8)
     if column.startswith("regret") and cells.get("n_plans_safe") == "0":
         return True
+    # survey_study.csv (study/schema/survey_study.hpp): the rule is not read
+    # without data (leg 0), and the straight baseline has no model or survey.
+    if column in ("crossing_probability", "path_crossing_probability", "relative_spread") and (
+            cells.get("legs") == "0" or cells.get("strategy") == "straight"):
+        return True
+    if column in ("rmse", "corridor_sensed") and cells.get("strategy") == "straight" and "legs" in cells:
+        return True
     return False
 
 

@@ -10,6 +10,9 @@ namespace safepath::study::schema {
 // survey_study.csv: one row per scenario x field x kernel x strategy x leg
 // flown, from leg 0 (the plan before any data); beside the strategies, the
 // straight baseline's one row per field and kernel (strategy kStraight).
+// "nan" means no value: the rule's three statistics on leg 0 (not read
+// without data) and on the straight row, which also has no rmse and no
+// corridor_sensed (no model, no survey).
 namespace survey_study {
 // The start-goal line with no survey and no model, the baseline beside every strategy.
 inline constexpr const char* kStraight = "straight";
