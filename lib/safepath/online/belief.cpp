@@ -56,6 +56,15 @@ field::Field GpBelief::mean(const field::Field& e) const {
   return out;
 }
 
+field::Field GpBelief::sd(const field::Field& e) const {
+  field::Field out(e.cols(), e.rows(), e.cell_size(), e.x0(), e.y0(), std::sqrt(prior_variance()));
+  if (!fitted_) return out;
+  const Eigen::VectorXd s =
+      gp::local_grid_sd(model_.regression(), data_.X, data_.y, {e.cols(), e.rows(), e.cell_size(), e.x0(), e.y0()});
+  std::copy(s.data(), s.data() + s.size(), out.values().begin());
+  return out;
+}
+
 PathPosterior GpBelief::posterior(const plan::Path& path, const field::Field& extent, const PosteriorOptions& o) const {
   return path_posterior(model_.regression(), data_, extent, path, o);
 }
@@ -65,7 +74,7 @@ std::vector<double> GpBelief::bin_variance(const BinMap& bins, const survey::Onl
   const gp::Regression& gp = model_.regression();
   const gp::NearestNeighbours index(data_.X);
   const gp::Prediction p = gp::predict_from_neighbours(gp.kernel(), std::exp(2 * gp.log_sn()), gp.jitter(), index,
-                                                       data_.y, bins.centres(), 24, true);
+                                                       data_.y, bins.centres(), gp::kVarianceNeighbours, true);
   return {p.var_latent.data(), p.var_latent.data() + p.var_latent.size()};
 }
 

@@ -26,6 +26,9 @@ class FieldBelief {
   virtual bool ready() const = 0;
   // The mean on the grid of `extent`.
   virtual field::Field mean(const field::Field& extent) const = 0;
+  // The latent posterior sd on the grid of `extent` (gp::local_grid_sd for
+  // the GP): what the risk-aware plans add to the mean (plan/risk.hpp).
+  virtual field::Field sd(const field::Field& extent) const = 0;
   virtual PathPosterior posterior(const plan::Path& path, const field::Field& extent,
                                   const PosteriorOptions& options) const = 0;
   // Each bin's latent variance, and the prior's (ready() false: the prior everywhere).
@@ -41,11 +44,11 @@ class GpBelief final : public FieldBelief {
   bool update(const survey::OnlineSurvey& survey) override;
   bool ready() const override { return fitted_; }
   field::Field mean(const field::Field& extent) const override;
+  field::Field sd(const field::Field& extent) const override;  // the prior's before any data
   PathPosterior posterior(const plan::Path& path, const field::Field& extent,
                           const PosteriorOptions& options) const override;
-  // From each bin's 24 nearest observations (a local GP: for these nearly
-  // noise-free bin means the exact variance is dominated by them, at a
-  // fraction of its n^2 per bin).
+  // From each bin's gp::kVarianceNeighbours nearest observations (a local
+  // GP, at a fraction of the exact variance's n^2 per bin).
   std::vector<double> bin_variance(const BinMap& bins, const survey::OnlineSurvey& survey) const override;
   double prior_variance() const override;
   const gp::SurveyModel& model() const { return model_; }
@@ -67,6 +70,9 @@ class KnownField final : public FieldBelief {
   bool update(const survey::OnlineSurvey&) override { return false; }
   bool ready() const override { return true; }
   field::Field mean(const field::Field&) const override { return values_; }
+  field::Field sd(const field::Field& extent) const override {
+    return field::Field(extent.cols(), extent.rows(), extent.cell_size(), extent.x0(), extent.y0());
+  }
   PathPosterior posterior(const plan::Path& path, const field::Field& extent,
                           const PosteriorOptions& options) const override;
   std::vector<double> bin_variance(const BinMap& bins, const survey::OnlineSurvey&) const override {

@@ -44,6 +44,12 @@ std::optional<survey::Leg> within(const survey::Leg& leg, const field::Point& at
 
 }  // namespace
 
+std::unique_ptr<GpBelief> gp_belief(const OnlineOptions& o) {
+  gp::SurveyModelOptions go = o.gp;
+  go.seed = o.seed;
+  return std::make_unique<GpBelief>(o.kernel, go, o.refit_every_m);
+}
+
 OnlineRun run_online_survey(const field::Field& truth, const plan::Pose& start, const plan::Pose& goal,
                             const OnlineOptions& o, const StepObserver& on_step, FieldBelief* given) {
   check_rule(o.rule);
@@ -54,11 +60,7 @@ OnlineRun run_online_survey(const field::Field& truth, const plan::Pose& start, 
   survey::SurveyConfig sc = o.survey;
   sc.seed = o.seed;
   std::unique_ptr<FieldBelief> own;
-  if (!given) {
-    gp::SurveyModelOptions go = o.gp;
-    go.seed = o.seed;
-    own = std::make_unique<GpBelief>(o.kernel, go, o.refit_every_m);
-  }
+  if (!given) own = gp_belief(o);
   FieldBelief& belief = given ? *given : *own;
   survey::OnlineSurvey survey(truth, sc, start.position());
   const CandidateSet candidates(survey.extent(), sc);

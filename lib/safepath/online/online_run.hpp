@@ -6,6 +6,7 @@
 // reads the truth except through the sonar.
 #include <cstdint>
 #include <functional>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -64,6 +65,10 @@ struct OnlineRun {
 // `on_step` sees each step with the GP's predicted mean on the truth's grid
 // (unclamped) and the survey so far, e.g. to score the plan on the truth.
 using StepObserver = std::function<void(const OnlineStep&, const field::Field& predicted, const survey::OnlineSurvey&)>;
+
+// The GpBelief a run of `options` holds when none is given: its kernel, GP
+// options and refit distance, the GP seeded by the run's seed.
+std::unique_ptr<GpBelief> gp_belief(const OnlineOptions& options);
 
 // Launches at the scenario's start. The belief is a GpBelief of the
 // options' kernel unless one is given (it must outlive the call). Throws

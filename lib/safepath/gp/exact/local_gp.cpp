@@ -1,5 +1,7 @@
 #include "safepath/gp/exact/local_gp.hpp"
 
+#include <cmath>
+
 #include <algorithm>
 #include <stdexcept>
 #include <string>
@@ -133,6 +135,14 @@ Prediction predict_from_neighbours(const Kernel& kernel, double sn2, double jitt
     }
   });
   return out;
+}
+
+Eigen::VectorXd local_grid_sd(const Regression& gp, const Eigen::MatrixXd& X, const Eigen::VectorXd& y,
+                              const GridGeometry& grid, std::size_t k) {
+  const NearestNeighbours index(X);
+  const Prediction p =
+      predict_from_neighbours(gp.kernel(), std::exp(2 * gp.log_sn()), gp.jitter(), index, y, grid.centers(), k, true);
+  return p.var_latent.cwiseSqrt();
 }
 
 }  // namespace safepath::gp

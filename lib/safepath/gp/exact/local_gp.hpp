@@ -8,6 +8,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "safepath/gp/exact/grid_prediction.hpp"
 #include "safepath/gp/exact/neighbours.hpp"
 #include "safepath/gp/kernel.hpp"
 #include "safepath/gp/regression.hpp"
@@ -36,5 +37,19 @@ void update_local_means(const Kernel& kernel, double sn2, double jitter, const N
 Prediction predict_from_neighbours(const Kernel& kernel, double sn2, double jitter, const NearestNeighbours& index,
                                         const Eigen::VectorXd& y, const Eigen::MatrixXd& Xs, std::size_t k,
                                         bool with_variance);
+
+// How many nearest observations a local posterior variance conditions on
+// (the online survey's bins, the risk-aware plans' sd): for nearly
+// noise-free bin means the variance given all the data is dominated by them.
+inline constexpr std::size_t kVarianceNeighbours = 24;
+
+// The latent posterior sd of `gp` (its kernel, noise and jitter) at every
+// cell centre of `grid`, in the grid's order, each conditioned on its k
+// nearest rows of (X, y), the data `gp` was fitted to. Conditioning on fewer
+// observations never lowers a Gaussian posterior's variance, so this bounds
+// the sd given all of them from above and equals it once k covers the data:
+// the cautious side, for the risk-aware plans (plan/risk.hpp).
+Eigen::VectorXd local_grid_sd(const Regression& gp, const Eigen::MatrixXd& X, const Eigen::VectorXd& y,
+                              const GridGeometry& grid, std::size_t k = kVarianceNeighbours);
 
 }  // namespace safepath::gp

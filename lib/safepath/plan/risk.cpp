@@ -1,0 +1,26 @@
+#include "safepath/plan/risk.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "safepath/core/error.hpp"
+
+namespace safepath::plan {
+
+void check_kappa(double kappa, const std::string& flag) {
+  if (!(kappa >= 0) || !std::isfinite(kappa))
+    throw core::InputError(flag, std::to_string(kappa), "a quantile factor kappa >= 0 (0: plan on the mean)");
+}
+
+field::Field upper_quantile(const field::Field& mean, const field::Field& sd, double kappa) {
+  check_kappa(kappa, "kappa");
+  if (sd.cols() != mean.cols() || sd.rows() != mean.rows())
+    throw core::InputError("kappa", "an sd grid of " + std::to_string(sd.cols()) + "x" + std::to_string(sd.rows()),
+                           "the mean's grid, " + std::to_string(mean.cols()) + "x" + std::to_string(mean.rows()));
+  field::Field out = mean;
+  for (std::size_t i = 0; i < out.size(); ++i)
+    out.values()[i] = std::clamp(mean.values()[i] + kappa * sd.values()[i], 0.0, 1.0);
+  return out;
+}
+
+}  // namespace safepath::plan
