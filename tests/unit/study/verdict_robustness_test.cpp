@@ -116,6 +116,42 @@ TEST(VerdictRobustness, AThresholdThatFlipsAPathVerdictDependsOnTheReading) {
   }
 }
 
+// The executed claims read again on the runs without the goal-capture
+// manoeuvre: here the manoeuvre alone made the executed paths longer and
+// costlier (without it they end where the plan does), so P5 and P7 hold only
+// with it, and the table says the verdict depends on that reading.
+TEST(VerdictRobustness, TheExecutedClaimsAreReadWithoutTheGoalCaptureManoeuvreToo) {
+  const auto rows = path_rows();
+  std::vector<PathRow> no_capture;
+  for (const PathRow& r : rows)
+    if (r.phase == "planned") {
+      PathRow e = r;
+      e.phase = "executed", e.status = "missed_goal";
+      if (r.scenario != "f") no_capture.push_back(e);  // f has no such run: its captured rows stay
+    }
+  const auto replaced = with_executed(rows, no_capture);
+  ASSERT_EQ(replaced.size(), rows.size());
+  for (std::size_t i = 0; i < rows.size(); ++i) {
+    const bool swapped = rows[i].phase == "executed" && rows[i].scenario != "f";
+    EXPECT_EQ(replaced[i].length_m, swapped ? rows[i - 1].length_m : rows[i].length_m) << i;
+    EXPECT_EQ(replaced[i].status, swapped ? "missed_goal" : rows[i].status) << i;
+  }
+  const auto robust = path_robustness(rows, &no_capture);
+  for (const char* id : {"P5", "P7"}) {
+    const auto r = rows_of(robust, id);
+    ASSERT_EQ(r.size(), 4u) << id;
+    EXPECT_EQ(headline_of(r).verdict, kHoldsAsStated) << id;
+    EXPECT_EQ(r.back().reading, "without the goal-capture manoeuvre") << id;
+    EXPECT_EQ(r.back().verdict, kDoesNotHold) << id << ": " << r.back().found;
+    EXPECT_EQ(robustness_summary(r).rfind("depends on the reading: ", 0), 0u) << robustness_summary(r);
+  }
+  const auto p6 = rows_of(robust, "P6");
+  ASSERT_EQ(p6.size(), 2u);
+  EXPECT_EQ(headline_of(p6).verdict, claim(check_path_claims(rows), "P6").verdict);
+  // Without the CSV of runs, the table is the one before.
+  EXPECT_TRUE(rows_of(path_robustness(rows), "P6").empty());
+}
+
 TEST(VerdictRobustness, AClearMarginIsRobust) {
   // P1's curves move by 6 % and more per step: monotone under any slack up to 2 %.
   const auto p1 = rows_of(path_robustness(path_rows()), "P1");

@@ -5,6 +5,7 @@
 #include <functional>
 #include <map>
 #include <string>
+#include <tuple>
 
 #include "safepath/core/math.hpp"
 #include "safepath/core/text.hpp"
@@ -386,13 +387,37 @@ std::vector<PathReading> path_readings() {
 
 }  // namespace
 
-std::vector<ReadingVerdict> path_robustness(const std::vector<PathRow>& rows) {
+std::vector<PathRow> with_executed(const std::vector<PathRow>& rows, const std::vector<PathRow>& executed) {
+  std::map<std::tuple<std::string, std::string, double, std::uint64_t>, const PathRow*> by_run;
+  for (const PathRow& r : executed)
+    if (r.phase == "executed") by_run[{r.scenario, r.planner, r.alpha, r.seed}] = &r;
+  std::vector<PathRow> out = rows;
+  for (PathRow& r : out)
+    if (r.phase == "executed")
+      if (const auto it = by_run.find({r.scenario, r.planner, r.alpha, r.seed}); it != by_run.end()) r = *it->second;
+  return out;
+}
+
+std::vector<ReadingVerdict> path_robustness(const std::vector<PathRow>& rows, const std::vector<PathRow>* no_capture) {
   const Index means = index(path_means(rows));
   std::vector<ReadingVerdict> out;
-  for (const auto& r : path_readings()) {
-    const Evaluation e = r.evaluate(means);
-    out.push_back({r.claim, r.reading, r.headline, verdict_of(e), e.found});
+  const auto add = [&](const std::string& claim, const std::string& reading, bool headline, const Evaluation& e) {
+    out.push_back({claim, reading, headline, verdict_of(e), e.found});
+  };
+  for (const auto& r : path_readings()) add(r.claim, r.reading, r.headline, r.evaluate(means));
+  if (no_capture) {
+    // The vessel's goal-capture manoeuvre lengthens a run that passed the goal:
+    // the executed claims read on the runs as they were before it, ending at
+    // their closest approach.
+    const Index before = index(path_means(with_executed(rows, *no_capture)));
+    const std::string without = "without the goal-capture manoeuvre";
+    add("P5", without, false, executed_longer_and_costlier(before));
+    add("P6", "as stated", true, rrtstar_executes_closer_to_plan(means));
+    add("P6", without, false, rrtstar_executes_closer_to_plan(before));
+    add("P7", without, false, executed_complexity_rises_most_for_astar(before));
   }
+  // A claim's readings in one run of rows (verdict_robustness.hpp).
+  std::stable_sort(out.begin(), out.end(), [](const ReadingVerdict& a, const ReadingVerdict& b) { return a.claim < b.claim; });
   return out;
 }
 

@@ -33,7 +33,15 @@ std::vector<FieldOutcome> path_field_outcomes(const std::vector<PathRow>& rows,
 std::vector<ClaimCheck> check_executed_claims(const std::vector<PathRow>& rows);
 
 // P1, P4, P5 and P7 on the means over seeds under each reading of their
-// threshold, the headline reading among them (tables/path_robustness.csv).
-std::vector<ReadingVerdict> path_robustness(const std::vector<PathRow>& rows);
+// threshold, the headline reading among them (tables/path_robustness.csv);
+// given `no_capture` (paths_no_capture.csv: each executed run again without
+// the vessel's goal-capture manoeuvre), P5-P7 also read on those executed
+// runs, beside P6's headline.
+std::vector<ReadingVerdict> path_robustness(const std::vector<PathRow>& rows,
+                                            const std::vector<PathRow>* no_capture = nullptr);
+
+// `rows` with each executed row replaced by the row of `executed` for the same
+// scenario, planner, alpha and seed (kept where there is none).
+std::vector<PathRow> with_executed(const std::vector<PathRow>& rows, const std::vector<PathRow>& executed);
 
 }  // namespace safepath::study

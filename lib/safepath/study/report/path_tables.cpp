@@ -1,6 +1,7 @@
 #include "safepath/study/report/path_tables.hpp"
 
 #include <algorithm>
+#include <filesystem>
 #include <cmath>
 #include <map>
 #include <sstream>
@@ -224,7 +225,14 @@ void write_path_tables(const std::string& paths_csv, const std::string& data_dir
 
   write_claims(tables_dir, "path_claims", check_path_claims(rows));
   write_field_verdicts(tables_dir, "path_fields", path_field_outcomes(rows, fields), scenario::sub_bin_families());
-  write_robustness(tables_dir, "path", path_robustness(rows));
+  // Each executed run again without the goal-capture manoeuvre, beside paths.csv (the path study writes both).
+  const std::string no_capture_csv = (std::filesystem::path(paths_csv).parent_path() / "paths_no_capture.csv").string();
+  if (std::filesystem::exists(no_capture_csv)) {
+    const std::vector<PathRow> no_capture = read_path_rows(no_capture_csv);
+    write_robustness(tables_dir, "path", path_robustness(rows, &no_capture));
+  } else {
+    write_robustness(tables_dir, "path", path_robustness(rows));
+  }
 }
 
 }  // namespace safepath::study

@@ -53,13 +53,13 @@ std::string list_of(const std::vector<double>& v) {
 std::string settings_key(const PathStudyConfig& c, double turning_radius) {
   const auto& s = c.survey;
   std::ostringstream k;
-  // v7: the vessel's goal-capture manoeuvre (a run that passes the goal comes round);
+  // v8: each main run also without the manoeuvre (paths_no_capture.csv); v7: the vessel's goal-capture manoeuvre (a run that passes the goal comes round);
   // v6: A*'s endpoints belong to every cell they touch, and the vessel's
   // arrival rule (first within the goal tolerance, else the closest approach);
   // v5: the GP's K and gradient by offset table on bins (last bits); v4: RRT*
   // ends at the goal pose, LOS switching at the segment end, and the
   // sensitivity rows (v3: the GP behind the planned field moved to LAPACK).
-  k << "paths v7 kernel=" << c.kernel << " rrt_iterations=" << c.rrt_iterations << " radius=" << turning_radius
+  k << "paths v8 kernel=" << c.kernel << " rrt_iterations=" << c.rrt_iterations << " radius=" << turning_radius
     << " vessel=" << c.vessel_length_m << " switch=" << c.switch_distance_m << " dilation=" << c.dilation_m
     << " sensitivity=" << c.sensitivity_alpha << "/" << list_of(c.sensitivity_vessel_lengths) << "/"
     << list_of(c.sensitivity_switch_distances) << "/" << list_of(c.sensitivity_dilations)
@@ -224,6 +224,18 @@ void run_plan_unit(const PlanUnit& u, const PathStudyConfig& cfg, const core::Un
   const io::CsvSchema& paths_csv = schema::paths::schema();
   std::ostringstream rows;
   rows << paths_csv.line(cat({prefix, {"planned"}, planned_cells}));
+  // The run without the goal-capture manoeuvre (paths_no_capture.csv, for the
+  // claims' reading without it): the main run itself where it began none.
+  std::string no_capture = paths_csv.line(cat({prefix, {"executed"}, none, {"not_run"}}));
+  if (solved && main_run->captures == 0) no_capture = paths_csv.line(cat({prefix, {"executed"}, executed_cells(*main_run)}));
+  if (solved && main_run->captures > 0) {
+    vessel::FollowOptions o;
+    o.switch_distance_m = cfg.switch_distance_m;
+    o.goal_capture = false;
+    no_capture = paths_csv.line(
+        cat({prefix, {"executed"}, executed_cells(vessel::follow_path(u.vessel->model, planned.path, start.heading, o))}));
+  }
+  store.save(u.key + "_no_capture", no_capture);
   if (!solved) {
     rows << paths_csv.line(cat({prefix, {"executed"}, none, {"not_run"}}));
   } else {
@@ -450,10 +462,13 @@ int run_path_study(const PathStudyConfig& cfg) {
           units.push_back({&f, p, a, &vessels.front(), d, false, {cfg.switch_distance_m},
                            stem + alpha_label(a) + "_dilation" + io::format_number(d)});
     }
-  std::vector<std::string> keys, timing_keys, sensitivity_keys, every_file;
+  std::vector<std::string> keys, timing_keys, no_capture_keys, sensitivity_keys, every_file;
   for (const auto& f : fields) every_file.push_back(f.key);
   for (const auto& u : units) {
-    if (u.main) keys.push_back(u.key), timing_keys.push_back(u.key + "_timing");
+    if (u.main) {
+      keys.push_back(u.key), timing_keys.push_back(u.key + "_timing"), no_capture_keys.push_back(u.key + "_no_capture");
+      every_file.push_back(u.key + "_no_capture");
+    }
     if (!u.sensitivity_switches.empty()) sensitivity_keys.push_back(sensitivity_key(u));
     every_file.push_back(u.key);
   }
@@ -473,7 +488,10 @@ int run_path_study(const PathStudyConfig& cfg) {
                                          " m hull, dilation " + io::format_number(u.dilation_m) + " m)";
                                return what;
                              },
-                             [&](int i) { return store.done(plan_unit(i).key); },
+                             [&](int i) {
+                               const PlanUnit& u = plan_unit(i);
+                               return store.done(u.key) && (!u.main || store.done(u.key + "_no_capture"));
+                             },
                              [&](int i, core::Progress&) { run_plan_unit(plan_unit(i), cfg, store, field_files); }});
 
   // Stage 3: the queries at queries_alpha: the baselines and every planner.
@@ -513,6 +531,7 @@ int run_path_study(const PathStudyConfig& cfg) {
   if (cfg.queries > 0)
     store.assemble(cfg.out_dir + "/paths_queries.csv", schema::paths_queries::schema().header(), query_keys);
   store.assemble(cfg.out_dir + "/paths_timing.csv", schema::paths_timing::schema().header(), timing_keys);
+  store.assemble(cfg.out_dir + "/paths_no_capture.csv", schema::paths::schema().header(), no_capture_keys);
   write_ompl_benchmark_logs(cfg.out_dir + "/paths.csv", cfg.out_dir + "/paths_timing.csv", cfg.out_dir + "/ompl");
   if (!sensitivity_keys.empty())
     store.assemble(cfg.out_dir + "/paths_sensitivity.csv", schema::paths_sensitivity::schema().header(),

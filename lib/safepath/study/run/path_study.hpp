@@ -53,7 +53,8 @@ struct PathStudyConfig {
 };
 
 // Writes into out_dir: paths.csv (docs/design.md §4.6 columns, one row per planned and
-// per executed path), paths_timing.csv (plan_s, follow_s), paths_sensitivity.csv
+// per executed path), paths_timing.csv (plan_s, follow_s), paths_no_capture.csv
+// (paths.csv's executed rows again without the goal-capture manoeuvre), paths_sensitivity.csv
 // (the same columns after the seed plus vessel_length_m, switch_distance_m,
 // dilation_m, turning_radius_m: one planned and one executed row per
 // sensitivity setting), paths_queries.csv (study/schema/paths.hpp: the
