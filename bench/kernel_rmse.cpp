@@ -103,6 +103,13 @@ int main(int argc, char** argv) {
       ->check(app::whole_in(0, 16))->capture_default_str();
   app.add_option("--regret-queries-alpha", cfg.regret.queries_alpha, "Alpha of the queries' plans")
       ->check(app::non_negative())->capture_default_str();
+  app.add_option("--regret-kappa", cfg.regret.kappa,
+                 "The queries' risk-aware plans beside the plan on the mean: A* on mu + kappa*sigma at every "
+                 "checkpoint (default: the one-sided 95 % quantile)")
+      ->check(app::non_negative())->capture_default_str();
+  app.add_option("--regret-kappa-sensitivity", cfg.regret.kappa_sensitivity,
+                 "Further kappas of the risk-aware plans, after the full survey only")
+      ->delimiter(',')->check(app::non_negative())->capture_default_str();
   app.add_option("--regret-iterations", cfg.regret.rrt_iterations, "RRT* iteration budget of the regret study")
       ->check(app::whole_at_least(1))->capture_default_str();
   app.add_flag("--no-regret", no_regret, "Skip the regret study (no kernel_regret.csv)");

@@ -49,9 +49,11 @@ TEST(RegretTool, WritesEveryCheckpointReproduciblyAndResumes) {
                         "k1/tables/regret_claims.md", "k1/tables/regret_robustness.csv"})
     EXPECT_TRUE(std::filesystem::exists(dir.file(f))) << f;
   // The queries (9 by default): per unit the baselines of every query at turn
-  // 0, then A* planned and executed per query at each of the 3 checkpoints.
+  // 0, then A* planned and executed per query at each of the 3 checkpoints on
+  // the mean and on the headline quantile, and after the full survey on the
+  // sensitivity's two further quantiles.
   const io::TextTable q = io::read_text_csv(dir.file("k1/kernel_regret_queries.csv"));
-  ASSERT_EQ(q.rows.size(), 2u * 2u * (9u * 2u + 3u * 9u * 2u));
+  ASSERT_EQ(q.rows.size(), 2u * 2u * (9u * 2u + 3u * 9u * 2u * 2u + 9u * 2u * 2u));
   std::set<std::string> planners;
   for (const auto& row : q.rows) {
     planners.insert(row[q.column_index("planner")]);

@@ -39,7 +39,8 @@ TEST(SurveyStudy, TheSameSeedWritesTheSameCsvsAndARerunResumesEveryUnit) {
   ASSERT_EQ(r.exit_code, 0) << r.err;
   r = run_tool("survey_study", kSmall + "--out " + two + " --tables " + two + "/t", d);
   ASSERT_EQ(r.exit_code, 0) << r.err;
-  for (const char* f : {"survey_study.csv", "survey_tracks.csv", "survey_plans.csv", "survey_curves.csv", "t/survey_study.md"})
+  for (const char* f : {"survey_study.csv", "survey_tracks.csv", "survey_plans.csv", "survey_risk.csv", "survey_curves.csv",
+                        "t/survey_study.md"})
     EXPECT_EQ(slurp(one + "/" + f), slurp(two + "/" + f)) << f;
   const std::string csv = slurp(one + "/survey_study.csv");
   EXPECT_NE(csv.find(",b#2,2,matern3,path_aware,"), std::string::npos);  // seed 2 runs on realisation 2
@@ -53,6 +54,42 @@ TEST(SurveyStudy, TheSameSeedWritesTheSameCsvsAndARerunResumesEveryUnit) {
   EXPECT_EQ(r.exit_code, 0) << r.err;
   r = run_tool("survey_study", kSmall + "--out " + one + " --tables " + one + "/t --check-units --epsilon 0.2", d);
   EXPECT_EQ(r.exit_code, 1) << r.err;
+}
+
+// The risk-aware plans: at each unit's end a row per kappa (0, the plan on
+// the mean, and the study's), the kappa-0 row scored exactly as the trace's
+// last leg, and the summary's table beside the others.
+TEST(SurveyStudy, RiskAwarePlansStandBesideTheFinalPlanOnTheMean) {
+  TempDir d;
+  const std::string out = d.path().string() + "/out";
+  const auto r = run_tool("survey_study", kSmall + "--kappas 1.5,3 --out " + out + " --tables " + out + "/t", d);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const io::TextTable risk = io::read_text_csv(out + "/survey_risk.csv");
+  const io::TextTable trace = io::read_text_csv(out + "/survey_study.csv");
+  const auto at = [](const io::TextTable& t, std::size_t row, const char* c) { return t.rows[row][t.column_index(c)]; };
+  int finals = 0;
+  for (std::size_t i = 0; i < risk.rows.size(); ++i) {
+    if (at(risk, i, "plan") != "final" || at(risk, i, "kappa") != "0") continue;
+    ++finals;
+    // The kappa 1.5 and 3 rows follow it.
+    ASSERT_LT(i + 2, risk.rows.size());
+    EXPECT_EQ(at(risk, i + 1, "kappa"), "1.5");
+    EXPECT_EQ(at(risk, i + 2, "kappa"), "3");
+    // The trace's last leg of the same unit.
+    std::size_t last = trace.rows.size();
+    for (std::size_t j = 0; j < trace.rows.size(); ++j)
+      if (at(trace, j, "strategy") == at(risk, i, "strategy") && at(trace, j, "field") == at(risk, i, "field"))
+        last = j;
+    ASSERT_LT(last, trace.rows.size());
+    EXPECT_EQ(at(trace, last, "legs"), at(risk, i, "legs"));
+    for (const char* c : {"safety", "cost", "oracle_cost", "relative_regret", "unsafe_m", "margin_m"})
+      EXPECT_EQ(at(trace, last, c), at(risk, i, c)) << c << " of " << at(risk, i, "strategy");
+  }
+  EXPECT_EQ(finals, 2);  // lawnmower and path_aware on b#2; the straight line has no model
+  EXPECT_NE(slurp(out + "/t/survey_study.md").find("### Risk-aware plans"), std::string::npos);
+  const auto bad = run_tool("survey_study", kSmall + "--kappas -1 --out " + out, d);
+  EXPECT_NE(bad.exit_code, 0);
+  EXPECT_NE(bad.err.find("--kappas"), std::string::npos) << bad.err;
 }
 
 // Every trace starts at leg 0 with the prior plan (A* on the GP before any

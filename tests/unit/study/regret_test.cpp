@@ -143,6 +143,48 @@ TEST(Regret, APathThroughAnUnseenObstacleIsUnsafeNotCheaper) {
   EXPECT_TRUE(better_outcome(*outcome_of(safe), *outcome_of(row)));
 }
 
+// The queries' rows: the plan on the mean (kappa 0), then the risk-aware
+// plans on mu + kappa * sigma, the sensitivity's kappas after the full survey
+// only. Where the GP is certain (sd 0) every quantile is the mean and so is
+// every plan; where it is unsure everywhere, a high quantile walls in the
+// endpoints and the rows say so.
+TEST(RegretQueries, RiskAwarePlansStandBesideThePlanOnTheMean) {
+  const scenario::Scenario s = blocked_scenario();
+  RegretConfig c = config();
+  c.queries = 3;
+  c.kappa_sensitivity = {1.0, 3.0};
+  const RegretScorer scorer(s, c, 1);
+  namespace col = schema::kernel_regret_queries;
+  const auto rows_of = [&](const field::Field& sd, bool full) {
+    const std::string text = scorer.query_rows({"blk", "truth", "1", "7"}, s.truth, sd, full);
+    std::vector<std::vector<std::string>> rows;
+    for (const auto& r : parse(text).rows) rows.push_back(r);
+    return rows;
+  };
+  const field::Field certain(s.truth.cols(), s.truth.rows(), s.truth.cell_size());
+  const auto mid = rows_of(certain, false), full = rows_of(certain, true);
+  ASSERT_EQ(mid.size(), 2u * 2 * 3);   // kappa 0 and the headline, planned and executed, per query
+  ASSERT_EQ(full.size(), 4u * 2 * 3);  // and kappas 1 and 3
+  std::vector<std::string> kappas;
+  for (const auto& r : full) {
+    if (kappas.empty() || kappas.back() != r[col::kappa]) kappas.push_back(r[col::kappa]);
+  }
+  EXPECT_EQ(kappas, (std::vector<std::string>{"0", "1", io::format_number(plan::kRiskKappa), "3"}));
+  for (std::size_t i = 0; i < full.size(); ++i) {
+    auto a = full[i % 6], b = full[i];  // the same query and phase at kappa 0
+    a[col::kappa] = b[col::kappa] = "";
+    EXPECT_EQ(a, b) << "row " << i;
+    EXPECT_EQ(full[i][col::status], full[i][col::phase] == "planned" ? "solved" : full[i][col::status]);
+  }
+  field::Field unsure = certain;
+  for (double& v : unsure.values()) v = 0.4;
+  for (const auto& r : rows_of(unsure, true)) {
+    if (r[col::kappa] != "3") continue;  // 0.1 + 3 * 0.4 > 0.9: every cell an obstacle
+    EXPECT_EQ(r[col::status], r[col::phase] == "planned" ? "endpoint_blocked" : "not_run");
+    EXPECT_EQ(r[col::safety], "unsolved");
+  }
+}
+
 TEST(RegretSummary, OutcomesRankSafetyFirstThenRegret) {
   const auto of = [](const char* safety, double rel, double unsafe = 0, double margin = 0) {
     RegretRow r;

@@ -6,6 +6,7 @@
 #include <tuple>
 #include <utility>
 
+#include "safepath/core/text.hpp"
 #include "safepath/io/csv.hpp"
 #include "safepath/problem/truth_score.hpp"
 #include "safepath/study/analysis/stats.hpp"
@@ -38,6 +39,7 @@ std::vector<QueryPathRow> read_regret_query_rows(const std::string& csv) {
   for (std::size_t i = 0; i < t.size(); ++i) {
     out[i].kernel = t.text(i, col::kernel);
     out[i].turn = static_cast<int>(t.number(i, col::turn));
+    out[i].kappa = t.number(i, col::kappa);
   }
   return out;
 }
@@ -55,9 +57,13 @@ std::vector<QueryPathRow> regret_rows_at_full_survey(const std::vector<QueryPath
   for (const QueryPathRow& r : rows)
     if (r.turn != 0 && r.turn == last[{r.scenario, r.kernel, r.seed}]) {
       out.push_back(r);
-      out.back().planner = r.kernel;
+      out.back().planner = regret_plan_label(r);
     }
   return out;
+}
+
+std::string regret_plan_label(const QueryPathRow& r) {
+  return r.kappa == 0 ? r.kernel : r.kernel + " μ+" + core::fixed(r.kappa, 2) + "σ";
 }
 
 std::vector<QueryOutcomes> query_outcomes(const std::vector<QueryPathRow>& rows, bool hard_only) {

@@ -18,6 +18,7 @@ struct QueryPathRow {
   std::string scenario, field, planner, phase, status, safety;
   std::string kernel;  // kernel_regret_queries.csv's; empty for paths_queries.csv
   int turn = 0;        // its checkpoint (0: the baselines)
+  double kappa = 0;    // kernel_regret_queries.csv's: 0 the plan on the mean, else on mu + kappa * sigma
   std::uint64_t seed = 0;
   int query = 0;
   bool hard = false;
@@ -31,9 +32,11 @@ std::vector<QueryPathRow> read_regret_query_rows(const std::string& csv);
 
 // The regret study's rows as query_outcomes groups them: each kernel's A*
 // rows at its unit's last checkpoint (the full survey), the planner named by
-// the kernel, after the straight and prior baselines of the first kernel (a
-// field's baselines are the same for every kernel).
+// regret_plan_label, after the straight and prior baselines of the first
+// kernel (a field's baselines are the same for every kernel).
 std::vector<QueryPathRow> regret_rows_at_full_survey(const std::vector<QueryPathRow>& rows);
+// A regret row's plan: its kernel, and for a risk-aware plan "<kernel> mu+<kappa>sigma".
+std::string regret_plan_label(const QueryPathRow& row);
 
 // One planner (or baseline) and phase over a set of queries.
 struct QueryOutcomes {

@@ -6,6 +6,7 @@
 #include <limits>
 #include <map>
 #include <sstream>
+#include <tuple>
 
 #include "safepath/core/atomic_file.hpp"
 #include "safepath/io/csv.hpp"
@@ -13,6 +14,7 @@
 #include "safepath/core/math.hpp"
 #include "safepath/core/text.hpp"
 #include "safepath/online/strategy.hpp"
+#include "safepath/problem/truth_score.hpp"
 #include "safepath/scenario/generator.hpp"
 #include "safepath/study/analysis/claims.hpp"
 #include "safepath/study/analysis/field_verdicts.hpp"
@@ -228,6 +230,68 @@ std::vector<CalibrationBin> calibration(const std::vector<const SurveyRow*>& row
   for (std::size_t b = 0; b < bins.size(); ++b)
     if (bins[b].n) bins[b].mean_stated = sums[b] / bins[b].n;
   return bins;
+}
+
+// The risk-aware plans of survey_risk.csv (plan/risk.hpp) beside the plan on
+// the mean (kappa 0), per kernel, strategy, plan and kappa, over all fields
+// and the hard ones; "" when the study wrote none.
+std::string risk_tables(const std::string& csv, const std::vector<std::string>& hard) {
+  if (!std::ifstream(csv).good()) return "";
+  namespace col = schema::survey_risk;
+  const io::SchemaTable t = io::read_schema_csv(csv, col::schema());
+  if (t.size() == 0) return "";
+  struct Group {
+    std::string kernel, strategy, plan;
+    double kappa = 0;
+    std::size_t n = 0, safe = 0, margin = 0, unsafe = 0, none = 0, good = 0;
+    std::vector<double> regret;  // of the safe plans
+  };
+  std::ostringstream md;
+  md << "\n### Risk-aware plans (beyond the paper)\n\n"
+        "A* on the posterior's upper quantile μ + κσ (docs/design.md §4.4, Risk-aware plans) at the headline stop "
+        "and after the last leg, beside κ = 0, the plan on the mean that the tables above score. A cell is avoided "
+        "once the GP gives it a chance above 1 − Φ(κ) of exceeding the obstacle threshold. `lawnmower_stop` is the "
+        "lawnmower's trace at the rule's first hold; `lawnmower` at `final` is the full survey. Fields are not "
+        "independent trials (§4.11): the shares describe.\n";
+  for (const bool hard_only : {false, true}) {
+    std::vector<Group> groups;
+    for (std::size_t i = 0; i < t.size(); ++i) {
+      const std::string field = t.text(i, col::field);
+      if (hard_only && std::find(hard.begin(), hard.end(), field) == hard.end()) continue;
+      std::string strategy = t.text(i, col::strategy);
+      const std::string plan = t.text(i, col::plan);
+      if (strategy == "lawnmower" && plan == "stop") strategy = "lawnmower_stop";
+      const double kappa = t.number(i, col::kappa);
+      auto g = std::find_if(groups.begin(), groups.end(), [&](const Group& x) {
+        return x.kernel == t.text(i, col::kernel) && x.strategy == strategy && x.plan == plan && x.kappa == kappa;
+      });
+      if (g == groups.end()) {
+        g = groups.insert(groups.end(), Group{});
+        g->kernel = t.text(i, col::kernel), g->strategy = strategy, g->plan = plan, g->kappa = kappa;
+      }
+      const std::string safety = t.text(i, col::safety);
+      const double regret = t.number(i, col::relative_regret);
+      ++g->n;
+      g->safe += safety == "safe", g->margin += safety == "margin", g->unsafe += safety == "unsafe";
+      g->none += safety == "unsolved";
+      g->good += problem::is_good(safety, regret);
+      if (safety == "safe") g->regret.push_back(regret);
+    }
+    if (groups.empty()) continue;
+    std::stable_sort(groups.begin(), groups.end(), [](const Group& a, const Group& b) {
+      return std::tie(a.kernel, a.strategy, a.plan, a.kappa) < std::tie(b.kernel, b.strategy, b.plan, b.kappa);
+    });
+    MarkdownTable table({"kernel", "strategy", "plan", "κ", "fields", "safe", "margin", "unsafe", "no plan", "good",
+                         "median regret (safe)"});
+    for (const Group& g : groups)
+      table.row({g.kernel, g.strategy, g.plan, g.kappa == 0 ? std::string("0 (mean)") : core::fixed(g.kappa, 2),
+                 std::to_string(g.n), percent_of(g.safe, g.n), percent_of(g.margin, g.n), percent_of(g.unsafe, g.n),
+                 percent_of(g.none, g.n), percent_of(g.good, g.n), as_percent(quantile(g.regret, 0.5), 2)});
+    md << "\n" << (hard_only ? "Over the " + std::to_string(hard.size()) + " fields whose query is hard:"
+                              : std::string("Over all fields:"))
+       << "\n\n" << table.str();
+  }
+  return md.str();
 }
 
 void write_survey_tables(const std::string& out_dir, const std::string& tables_dir, const SurveySummaryOptions& options) {
@@ -546,6 +610,7 @@ void write_survey_tables(const std::string& out_dir, const std::string& tables_d
     }
   }
   md << per_scenario.str();
+  md << risk_tables(out_dir + "/survey_risk.csv", hard);
   core::write_file_atomically(tables_dir + "/survey_study.md", md.str());
   // What the study cost, from the units' own timing (the same whatever a rerun reused): apart
   // from survey_study.md, which stays byte-identical per seed.

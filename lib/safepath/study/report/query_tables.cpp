@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <map>
 #include <sstream>
 #include <utility>
@@ -106,19 +107,44 @@ void write_regret_query_tables(const std::string& queries_csv, const std::string
   md << "Each field's queries (docs/design.md §4.1, Queries) planned by A* at α = " << alpha_label(alpha)
      << " on every kernel's GP field after the full survey, and the vessel's run, beside the straight line and the "
         "plan on the GP before any data; scored on the truth against the query's oracle as the path study's queries "
-        "are. *Good*: safe and within "
+        "are. A row *<kernel> μ+κσ* is the risk-aware plan (beyond the paper, docs/design.md §4.4): A* on the "
+        "posterior's upper quantile μ + κσ, which avoids a cell once the GP gives it a chance above 1 − Φ(κ) of "
+        "exceeding the obstacle threshold; the rows named by the kernel alone plan on the mean, as the paper does. "
+        "*Good*: safe and within "
      << fixed(100 * problem::kRegretGoal, 0) << " % of the oracle. " << all << " queries of the fields, " << hard
      << " hard; rows count fields × seeds × queries (not independent trials: the shares describe).\n";
   outcome_tables(full, title, md, csv);
+  // The risk-aware plans against kappa (the figure's data, beside the queries' CSV):
+  // A*'s planned paths after the full survey, per kernel and kappa (0: the mean).
+  {
+    io::CsvWriter risk((std::filesystem::path(queries_csv).parent_path() / "regret_risk.csv").string(),
+                       {"queries", "kernel", "kappa", "n", "safe", "margin", "unsafe", "unsolved", "good",
+                        "median_safe_relative_regret"});
+    for (const bool hard_only : {false, true}) {
+      std::vector<QueryPathRow> planned;
+      for (QueryPathRow r : full)
+        if (r.turn != 0 && r.phase == "planned") {
+          r.planner = r.kernel + "|" + io::format_number(r.kappa);  // one group per kernel and kappa
+          planned.push_back(r);
+        }
+      for (const QueryOutcomes& o : query_outcomes(planned, hard_only)) {
+        const std::size_t bar = o.planner.find('|');
+        risk.row(hard_only ? "hard" : "all", o.planner.substr(0, bar), o.planner.substr(bar + 1), o.n, o.safe,
+                 o.margin, o.unsafe, o.unsolved, o.good, o.median_safe_regret);
+      }
+    }
+    risk.commit();
+  }
   // Over the survey: good plans on the hard queries at each checkpoint.
   std::vector<std::string> kernels;
   std::vector<int> turns;
   std::map<std::pair<std::string, int>, std::pair<int, int>> good;  // (kernel, turn) -> (good, n)
   for (const QueryPathRow& r : rows) {
     if (r.turn == 0 || r.phase != "planned" || !r.hard) continue;
-    if (std::find(kernels.begin(), kernels.end(), r.kernel) == kernels.end()) kernels.push_back(r.kernel);
+    const std::string plan = regret_plan_label(r);
+    if (std::find(kernels.begin(), kernels.end(), plan) == kernels.end()) kernels.push_back(plan);
     if (std::find(turns.begin(), turns.end(), r.turn) == turns.end()) turns.push_back(r.turn);
-    auto& g = good[{r.kernel, r.turn}];
+    auto& g = good[{plan, r.turn}];
     g.first += problem::is_good(r.safety, r.relative_regret), ++g.second;
   }
   std::sort(turns.begin(), turns.end());

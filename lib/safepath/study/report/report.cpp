@@ -409,6 +409,10 @@ void write_report(const std::string& dir) {
          " on every kernel's field, beside the straight line and the plan with no data, over all queries and over "
          "the hard ones (where the straight line is not good).");
   r.table("tables/kernel_regret_queries.md", "the regret study ran without its queries");
+  if (r.exists("figures/regret_risk.png"))
+    r.figure("figures/regret_risk.png",
+             "Risk-aware plans (docs/design.md §4.4): A* on μ + κσ after the full survey, hard queries: share safe on the "
+             "truth and median regret of the safe plans against κ (0: the plan on the mean)");
   r.table("tables/regret_claims.md", "the kernel study ran without the regret study", claims_preamble());
 
   r.heading(2, "12. Beyond the 5 m bins: a Vecchia GP on every sonar sample (beyond the paper)");

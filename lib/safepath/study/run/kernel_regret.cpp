@@ -68,7 +68,9 @@ std::string regret_settings(const RegretConfig& c) {
   for (const auto& p : c.planners) k << p << ";";
   k << " rrt_iterations=" << c.rrt_iterations << " vessel=" << c.vessel_length_m << " switch=" << c.switch_distance_m
     << " dilation=" << c.dilation_m << " threshold=" << c.obstacle_threshold;
-  if (c.queries > 0) k << " queries=" << c.queries << "@" << io::format_number(c.queries_alpha);
+  if (c.queries > 0)
+    k << " queries=" << c.queries << "@" << io::format_number(c.queries_alpha) << " kappa=" << io::format_number(c.kappa)
+      << "+" << list_of(c.kappa_sensitivity);
   return k.str();
 }
 
@@ -100,6 +102,8 @@ RegretScorer::RegretScorer(const scenario::Scenario& scenario, const RegretConfi
     }
   if (config.queries > 0) {
     plan::check_alpha(config.queries_alpha, "--regret-queries-alpha");
+    plan::check_kappa(config.kappa, "--regret-kappa");
+    for (double k : config.kappa_sensitivity) plan::check_kappa(k, "--regret-kappa-sensitivity");
     const std::vector<problem::RatedQuery> all = problem::field_queries(scenario);
     queries_.assign(all.begin(), all.begin() + static_cast<std::ptrdiff_t>(
                                                    std::min(all.size(), static_cast<std::size_t>(config.queries))));
@@ -110,8 +114,8 @@ RegretScorer::RegretScorer(const scenario::Scenario& scenario, const RegretConfi
 }
 
 std::string RegretScorer::query_row(const std::vector<std::string>& key, const problem::RatedQuery& q,
-                                    const std::string& planner, const char* phase, const std::string& status,
-                                    const plan::Path* path) const {
+                                    const std::string& planner, double kappa, const char* phase,
+                                    const std::string& status, const plan::Path* path) const {
   std::string safety = "unsolved";
   double length = kNaN, cost = kNaN, unsafe = kNaN, margin = kNaN;
   if (path) {
@@ -122,7 +126,8 @@ std::string RegretScorer::query_row(const std::vector<std::string>& key, const p
   const double oracle = q.difficulty.oracle_cost;
   std::vector<std::string> cells = key;
   cells.insert(cells.end(), {problem::field_name(scenario_), std::to_string(q.query.index),
-                             q.difficulty.hard() ? "1" : "0", planner, phase, status, safety});
+                             q.difficulty.hard() ? "1" : "0", planner, io::format_number(kappa), phase, status,
+                             safety});
   for (double v : {length, cost, oracle, (cost - oracle) / oracle, unsafe, margin}) cells.push_back(io::format_number(v));
   return schema::kernel_regret_queries::schema().line(cells);
 }
@@ -131,19 +136,19 @@ std::string RegretScorer::baseline_rows(const std::vector<std::string>& key) con
   std::ostringstream out;
   for (const problem::RatedQuery& q : queries_) {
     const plan::Path straight{q.query.start.position(), q.query.goal.position()};
-    out << query_row(key, q, "straight", "planned", "solved", &straight);
+    out << query_row(key, q, "straight", 0, "planned", "solved", &straight);
     const plan::PlanResult p = problem::prior_plan(scenario_.truth, q.query.start, q.query.goal, config_.queries_alpha,
                                                    config_.dilation_m, config_.obstacle_threshold);
-    out << query_row(key, q, "prior", "planned", plan::to_string(p.status),
+    out << query_row(key, q, "prior", 0, "planned", plan::to_string(p.status),
                      p.status == plan::PlanStatus::Solved ? &p.path : nullptr);
   }
   return out.str();
 }
 
-std::string RegretScorer::query_rows(const std::vector<std::string>& key, const field::Field& predicted) const {
+std::string RegretScorer::planned_query_rows(const std::vector<std::string>& key, const field::Field& complexity,
+                                             double kappa) const {
   std::ostringstream out;
-  if (queries_.empty()) return out.str();
-  const plan::CostField model_cost = plan::cost_field(clamped(predicted), config_.dilation_m, config_.obstacle_threshold);
+  const plan::CostField model_cost = plan::cost_field(complexity, config_.dilation_m, config_.obstacle_threshold);
   for (const problem::RatedQuery& q : queries_) {
     plan::PlanResult planned;
     std::string status;
@@ -154,17 +159,30 @@ std::string RegretScorer::query_rows(const std::vector<std::string>& key, const 
       status = "endpoint_blocked";  // the model puts the start or goal inside an obstacle
     }
     if (status != "solved") {
-      out << query_row(key, q, "astar", "planned", status, nullptr);
-      out << query_row(key, q, "astar", "executed", "not_run", nullptr);
+      out << query_row(key, q, "astar", kappa, "planned", status, nullptr);
+      out << query_row(key, q, "astar", kappa, "executed", "not_run", nullptr);
       continue;
     }
-    out << query_row(key, q, "astar", "planned", status, &planned.path);
+    out << query_row(key, q, "astar", kappa, "planned", status, &planned.path);
     vessel::FollowOptions fo;
     fo.switch_distance_m = config_.switch_distance_m;
     const vessel::FollowResult e = vessel::follow_path(vessel_, planned.path, q.query.start.heading, fo);
-    out << query_row(key, q, "astar", "executed", vessel::to_string(e.status), &e.executed);
+    out << query_row(key, q, "astar", kappa, "executed", vessel::to_string(e.status), &e.executed);
   }
   return out.str();
+}
+
+std::string RegretScorer::query_rows(const std::vector<std::string>& key, const field::Field& predicted,
+                                     const field::Field& sd, bool full_survey) const {
+  if (queries_.empty()) return {};
+  // kappa 0 first: the plan on the mean, the paper's.
+  std::vector<double> kappas{0.0, config_.kappa};
+  if (full_survey) kappas.insert(kappas.end(), config_.kappa_sensitivity.begin(), config_.kappa_sensitivity.end());
+  std::sort(kappas.begin(), kappas.end());
+  kappas.erase(std::unique(kappas.begin(), kappas.end()), kappas.end());
+  std::string out;
+  for (double k : kappas) out += planned_query_rows(key, plan::upper_quantile(predicted, sd, k), k);
+  return out;
 }
 
 std::string RegretScorer::rows(const std::vector<std::string>& key, const field::Field& predicted) const {

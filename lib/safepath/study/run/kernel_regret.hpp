@@ -32,6 +32,7 @@
 #include "safepath/field/field.hpp"
 #include "safepath/plan/cost_field.hpp"
 #include "safepath/plan/planner.hpp"
+#include "safepath/plan/risk.hpp"
 #include "safepath/plan/path.hpp"
 #include "safepath/problem/queries.hpp"
 #include "safepath/problem/truth_score.hpp"
@@ -56,6 +57,11 @@ struct RegretConfig {
   // beside the straight and prior baselines. 0 switches it off.
   int queries = 9;
   double queries_alpha = paper::kHeadlineAlpha;
+  // Beside the plan on the mean, A* on the upper quantile mu + kappa * sigma
+  // (plan/risk.hpp) of every query: at `kappa` at every checkpoint, and at
+  // each of kappa_sensitivity after the full survey.
+  double kappa = plan::kRiskKappa;
+  std::vector<double> kappa_sensitivity{1.0, 3.0};
 };
 
 // The checkpoints of a survey with last_turn turns: `turns` (each in
@@ -86,9 +92,13 @@ class RegretScorer {
   std::string rows(const std::vector<std::string>& key, const field::Field& predicted) const;
 
   // kernel_regret_queries.csv rows (study/schema/kernel_regret.hpp) for the
-  // field `predicted`, each starting with `key` (scenario, kernel, seed,
-  // turn): per query A*'s plan on it and the vessel's run; empty without queries.
-  std::string query_rows(const std::vector<std::string>& key, const field::Field& predicted) const;
+  // GP's mean `predicted` and latent sd `sd` (both on the truth's grid),
+  // each starting with `key` (scenario, kernel, seed, turn): per query A*'s
+  // plan on the mean and the vessel's run, the same on the upper quantile
+  // at config.kappa, and after the full survey (`full_survey`) at each of
+  // config.kappa_sensitivity; empty without queries.
+  std::string query_rows(const std::vector<std::string>& key, const field::Field& predicted, const field::Field& sd,
+                         bool full_survey) const;
   // The straight and prior baselines' rows of every query, after `key`.
   std::string baseline_rows(const std::vector<std::string>& key) const;
 
@@ -112,7 +122,10 @@ class RegretScorer {
 
   // One kernel_regret_queries.csv row of `path` (null: no plan) for query `q`.
   std::string query_row(const std::vector<std::string>& key, const problem::RatedQuery& q, const std::string& planner,
-                        const char* phase, const std::string& status, const plan::Path* path) const;
+                        double kappa, const char* phase, const std::string& status, const plan::Path* path) const;
+  // Every query's A* plan on `complexity` and its run, as rows at `kappa`.
+  std::string planned_query_rows(const std::vector<std::string>& key, const field::Field& complexity,
+                                 double kappa) const;
 };
 
 }  // namespace safepath::study

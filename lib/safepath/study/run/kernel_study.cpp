@@ -11,6 +11,7 @@
 #include <sstream>
 
 #include "safepath/field/esri_ascii.hpp"
+#include "safepath/gp/exact/local_gp.hpp"
 #include "safepath/gp/fit/survey_model.hpp"
 #include "safepath/gp/parallel.hpp"
 #include "safepath/gp/registry.hpp"
@@ -134,7 +135,13 @@ void run_unit(const Unit& u, const KernelStudyConfig& cfg, const core::UnitStore
     const std::string rmse = io::format_number(field_rmse(mean, truth));
     if (check) {
       regret_rows << regret->rows({scenario, u.kernel, seed, turn, rmse}, predicted);
-      query_rows << regret->query_rows({scenario, u.kernel, seed, turn}, predicted);
+      if (cfg.regret.queries > 0) {
+        // The latent sd for the risk-aware plans (in the GP's frame, as its data).
+        const Eigen::VectorXd s = gp::local_grid_sd(model.regression(), obs.X, obs.y, grid);
+        field::Field sd = truth;
+        std::copy(s.data(), s.data() + s.size(), sd.values().begin());
+        query_rows << regret->query_rows({scenario, u.kernel, seed, turn}, predicted, sd, t == last);
+      }
     }
     if (!record) continue;
     rows << schema::kernel_rmse::schema().line({scenario, u.kernel, seed, turn, std::to_string(obs.size()),

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <initializer_list>
+#include <memory>
 #include <sstream>
 
 #include "safepath/gp/fit/hyper_fit.hpp"
@@ -19,6 +20,7 @@
 #include "safepath/online/strategy.hpp"
 #include "safepath/plan/astar.hpp"
 #include "safepath/plan/cost_field.hpp"
+#include "safepath/plan/risk.hpp"
 #include "safepath/problem/queries.hpp"
 #include "safepath/study/run/kernel_regret.hpp"
 #include "safepath/study/run/study_fields.hpp"
@@ -39,9 +41,11 @@ struct Unit {
 
 std::string settings_key(const SurveyStudyConfig& c) {
   std::ostringstream k;
-  // v2: every trace starts with its leg-0 row (the prior plan), the straight
-  // baseline, and each leg's corridor_sensed.
-  k << "survey_study v2 " << survey::settings_key(c.survey) << " epsilon=" << c.rule.epsilon
+  // v3: the risk-aware plans (survey_risk.csv); v2: every trace starts with
+  // its leg-0 row (the prior plan), the straight baseline, and each leg's corridor_sensed.
+  k << "survey_study v3 " << survey::settings_key(c.survey) << " kappas=";
+  for (double x : c.kappas) k << io::format_number(x) << ":";
+  k << " epsilon=" << c.rule.epsilon
     << " delta=" << c.rule.delta << " sensed=" << c.rule.sensed << " draws=" << c.draws << " budget=" << c.budget_fraction
     << " numerics=" << gp::kFitNumerics << " fit=" << gp::fit_settings_key(gp::FitOptions{});
   return k.str();
@@ -52,6 +56,7 @@ void check_config(const SurveyStudyConfig& c) {
     if (s != schema::survey_study::kStraight) online::strategy_info(s);
   for (const auto& k : c.kernels) gp::kernel_info(k, "--kernels");
   online::check_rule(c.rule);
+  for (double k : c.kappas) plan::check_kappa(k, "--kappas");
   if (!(c.budget_fraction > 0 && c.budget_fraction <= 1))
     throw core::InputError("--budget-fraction", io::format_number(c.budget_fraction),
                          "a share of the full lawnmower's distance in (0, 1]");
@@ -82,7 +87,7 @@ void run_unit(const Unit& u, const SurveyStudyConfig& cfg, const core::UnitStore
     cells.insert(cells.end(), rest);
     return cells;
   };
-  std::ostringstream rows, plans, timing;
+  std::ostringstream rows, plans, timing, risk;
   plan::Path final_path;
   bool stop_saved = false;
   const auto save_plan = [&](const char* which, int legs, const plan::Path& path) {
@@ -106,6 +111,7 @@ void run_unit(const Unit& u, const SurveyStudyConfig& cfg, const core::UnitStore
     store.save(u.key + "_track", "");
     store.save(u.key + "_plans", "");
     store.save(u.key + "_timing", "");
+    store.save(u.key + "_risk", "");
     store.save(u.key, schema::survey_study::schema().line(cells));
     return;
   }
@@ -117,16 +123,53 @@ void run_unit(const Unit& u, const SurveyStudyConfig& cfg, const core::UnitStore
   } catch (const core::InputError&) {
     // the truth blocks the start or goal: no oracle, no regret
   }
-  const auto on_step = [&](const online::OnlineStep& step, const field::Field& predicted, const survey::OnlineSurvey&) {
+  // A plan (or none) scored on the truth: safety, cost, relative regret, unsafe_m, margin_m.
+  struct Scored {
     std::string safety = "unsolved";
-    double cost = kNaN, unsafe = kNaN, margin = kNaN;
-    if (step.planned) {
-      cost = plan::astar_path_cost(truth_cost, step.path, astar);
-      const problem::TruthScore score = problem::score_on_truth(step.path, s.truth, truth_cost, cost);
-      safety = score.safety, unsafe = score.unsafe_m, margin = score.margin_m;
+    double cost = kNaN, regret = kNaN, unsafe = kNaN, margin = kNaN;
+  };
+  const auto scored = [&](const plan::Path* path) {
+    Scored out;
+    if (path) {
+      out.cost = plan::astar_path_cost(truth_cost, *path, astar);
+      const problem::TruthScore score = problem::score_on_truth(*path, s.truth, truth_cost, out.cost);
+      out.safety = score.safety, out.unsafe = score.unsafe_m, out.margin = score.margin_m;
     }
-    if (!std::isfinite(oracle)) safety = "no_oracle";
-    const double regret = std::isfinite(oracle) ? (cost - oracle) / oracle : kNaN;
+    if (!std::isfinite(oracle)) out.safety = "no_oracle";
+    out.regret = std::isfinite(oracle) ? (out.cost - oracle) / oracle : kNaN;
+    return out;
+  };
+  const std::unique_ptr<online::GpBelief> belief = online::gp_belief(o);
+  // The risk-aware plans (and kappa 0, the mean's) on the belief's `mean` as it stands after `legs` legs.
+  const auto risk_rows = [&](const char* which, int legs, double distance, const field::Field& mean) {
+    const field::Field sd = belief->sd(mean);
+    std::vector<double> kappas{0.0};
+    kappas.insert(kappas.end(), cfg.kappas.begin(), cfg.kappas.end());
+    std::sort(kappas.begin(), kappas.end());
+    kappas.erase(std::unique(kappas.begin(), kappas.end()), kappas.end());
+    for (double kappa : kappas) {
+      plan::Path path;
+      bool planned = false;
+      try {
+        const plan::PlanResult r = plan::plan_astar(
+            plan::CostField(plan::upper_quantile(mean, sd, kappa), o.dilation_m, o.obstacle_threshold), start, goal,
+            astar);
+        planned = r.status == plan::PlanStatus::Solved;
+        path = r.path;
+      } catch (const core::InputError&) {
+        // the quantile puts the start or goal in an obstacle: no plan
+      }
+      const Scored sc = scored(planned ? &path : nullptr);
+      std::vector<std::string> cells = with_key({which, std::to_string(legs), io::format_number(distance),
+                                                 io::format_number(kappa), planned ? "1" : "0", sc.safety});
+      for (double v : {sc.cost, oracle, sc.regret, sc.unsafe, sc.margin}) cells.push_back(io::format_number(v));
+      risk << schema::survey_risk::schema().line(cells);
+    }
+  };
+  const auto on_step = [&](const online::OnlineStep& step, const field::Field& predicted, const survey::OnlineSurvey&) {
+    const Scored sc = scored(step.planned ? &step.path : nullptr);
+    const std::string& safety = sc.safety;
+    const double cost = sc.cost, regret = sc.regret, unsafe = sc.unsafe, margin = sc.margin;
     const double rmse = field_rmse(
         Eigen::Map<const Eigen::VectorXd>(predicted.values().data(), static_cast<Eigen::Index>(predicted.size())),
         s.truth);
@@ -141,7 +184,10 @@ void run_unit(const Unit& u, const SurveyStudyConfig& cfg, const core::UnitStore
     timing << schema::survey_study_timing::schema().line(
         with_key({std::to_string(step.legs), io::format_number(step.seconds)}));
     // The plans the figures draw: at the headline rule's first hold, and the last.
-    if (step.rule_met && !stop_saved) save_plan("stop", step.legs, step.path), stop_saved = true;
+    if (step.rule_met && !stop_saved) {
+      save_plan("stop", step.legs, step.path), stop_saved = true;
+      risk_rows("stop", step.legs, step.distance_m, predicted);
+    }
     final_path = step.path;
   };
   {
@@ -158,7 +204,7 @@ void run_unit(const Unit& u, const SurveyStudyConfig& cfg, const core::UnitStore
     on_step(step, none.extent(), none);  // the prior's mean: 0 on the field's grid
     final_path.clear();
   }
-  const online::OnlineRun run = online::run_online_survey(s.truth, start, goal, o, on_step);
+  const online::OnlineRun run = online::run_online_survey(s.truth, start, goal, o, on_step, belief.get());
   std::ostringstream track;
   for (std::size_t i = 0; i < run.legs.size(); ++i) {
     const survey::Leg& l = run.legs[i];
@@ -166,8 +212,14 @@ void run_unit(const Unit& u, const SurveyStudyConfig& cfg, const core::UnitStore
                                                              io::format_number(l.from.y), io::format_number(l.to.x),
                                                              io::format_number(l.to.y), run.end}));
   }
-  if (!run.steps.empty()) save_plan("final", run.steps.back().legs, final_path);
+  if (!run.steps.empty()) {
+    save_plan("final", run.steps.back().legs, final_path);
+    // The belief as the last step left it: the run ends on a step.
+    const survey::OnlineSurvey grid(s.truth, cfg.survey, start.position());
+    risk_rows("final", run.steps.back().legs, run.steps.back().distance_m, belief->mean(grid.extent()));
+  }
   store.save(u.key + "_track", track.str());
+  store.save(u.key + "_risk", risk.str());
   store.save(u.key + "_plans", plans.str());
   store.save(u.key + "_timing", timing.str());
   store.save(u.key, rows.str());
@@ -232,11 +284,11 @@ int run_survey_study(const SurveyStudyConfig& cfg) {
   core::check_shard_count(cfg.sweep, units.size());
   const core::UnitStore store(cfg.out_dir + "/units/survey", settings_key(cfg));
   gp::share_cores(cfg.jobs, cfg.gp_threads);
-  std::vector<std::string> keys, tracks, plan_keys, timing_keys, every_file;
+  std::vector<std::string> keys, tracks, plan_keys, timing_keys, risk_keys, every_file;
   for (const auto& u : units) {
     keys.push_back(u.key), tracks.push_back(u.key + "_track"), plan_keys.push_back(u.key + "_plans");
-    timing_keys.push_back(u.key + "_timing");
-    every_file.insert(every_file.end(), {u.key, u.key + "_track", u.key + "_plans", u.key + "_timing"});
+    timing_keys.push_back(u.key + "_timing"), risk_keys.push_back(u.key + "_risk");
+    every_file.insert(every_file.end(), {u.key, u.key + "_track", u.key + "_plans", u.key + "_timing", u.key + "_risk"});
   }
   if (cfg.sweep.merge_only) core::require_units(store, every_file);
   std::vector<const Unit*> mine;
@@ -252,7 +304,7 @@ int run_survey_study(const SurveyStudyConfig& cfg) {
        [&](int i) {
          const std::string& key = unit(i).key;
          return store.done(key) && store.done(key + "_track") && store.done(key + "_plans") &&
-                store.done(key + "_timing");
+                store.done(key + "_timing") && store.done(key + "_risk");
        },
        [&](int i, core::Progress&) { run_unit(unit(i), cfg, store); }});
   gp::set_threads(0);
@@ -261,6 +313,7 @@ int run_survey_study(const SurveyStudyConfig& cfg) {
   store.assemble(cfg.out_dir + "/survey_tracks.csv", schema::survey_tracks::schema().header(), tracks);
   store.assemble(cfg.out_dir + "/survey_plans.csv", schema::survey_plans::schema().header(), plan_keys);
   store.assemble(cfg.out_dir + "/survey_study_timing.csv", schema::survey_study_timing::schema().header(), timing_keys);
+  store.assemble(cfg.out_dir + "/survey_risk.csv", schema::survey_risk::schema().header(), risk_keys);
   return computed;
 }
 

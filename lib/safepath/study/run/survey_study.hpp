@@ -14,6 +14,7 @@
 
 #include "safepath/core/sweep.hpp"
 #include "safepath/online/stopping_rule.hpp"
+#include "safepath/plan/risk.hpp"
 #include "safepath/scenario/family.hpp"
 #include "safepath/scenario/scenario.hpp"
 #include "safepath/survey/survey_config.hpp"
@@ -36,6 +37,9 @@ struct SurveyStudyConfig {
   // Strategies other than the lawnmower fly to this share of the full
   // lawnmower's survey distance (the lawnmower flies all its legs).
   double budget_fraction = 0.5;
+  // The quantile factors of the risk-aware plans at the stop and the end
+  // (survey_risk.csv; 0, the plan on the mean, is always written too).
+  std::vector<double> kappas{plan::kRiskKappa, 1.0, 3.0};
   std::string out_dir = "reports/data";
   int jobs = 1;
   int gp_threads = 0;  // OpenBLAS threads per unit (0: cores / jobs)
@@ -51,7 +55,8 @@ double full_lawnmower_distance(const field::Field& extent, const survey::SurveyC
 // plan on the GP before any data, the rule not read; and the straight
 // baseline's row per field and kernel), survey_tracks.csv
 // (every leg flown), survey_plans.csv (the plans at the headline stop and at
-// the end) and units/survey/ (resume state). Returns the number of units
+// the end), survey_risk.csv (the risk-aware plans there) and units/survey/
+// (resume state). Returns the number of units
 // computed (not resumed). A shard computes its units and writes no CSV; a
 // merge computes nothing and fails, naming the unit, unless all are saved.
 int run_survey_study(const SurveyStudyConfig& config);

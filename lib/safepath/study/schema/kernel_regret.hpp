@@ -28,20 +28,22 @@ inline const io::CsvSchema& schema() {
 // (problem/queries.hpp) at the headline alpha with A*: per kernel-study unit
 // and checkpoint a planned and an executed row per query, and at turn 0 the
 // straight and prior baselines' planned rows (the same for every kernel of a
-// field). Scored as paths_queries.csv is (study/schema/paths.hpp): the
-// polyline form of l + alpha * chi on the dilated truth against the query's
-// oracle in that form.
+// field). kappa: 0 for the plan on the GP's mean (the paper's) and the
+// baselines, else the risk-aware plan's quantile factor (plan/risk.hpp).
+// Scored as paths_queries.csv is (study/schema/paths.hpp): the polyline form
+// of l + alpha * chi on the dilated truth against the query's oracle in that
+// form.
 namespace safepath::study::schema::kernel_regret_queries {
 
 enum Column : std::size_t {
-  scenario, kernel, seed, turn, field, query, hard, planner, phase, status, safety, length_m, cost, oracle_cost,
-  relative_regret, unsafe_m, margin_m
+  scenario, kernel, seed, turn, field, query, hard, planner, kappa, phase, status, safety, length_m, cost,
+  oracle_cost, relative_regret, unsafe_m, margin_m
 };
 inline const io::CsvSchema& schema() {
   static const io::CsvSchema s("kernel_regret_queries.csv",
-                               {"scenario", "kernel", "seed", "turn", "field", "query", "hard", "planner", "phase",
-                                "status", "safety", "length_m", "cost", "oracle_cost", "relative_regret", "unsafe_m",
-                                "margin_m"});
+                               {"scenario", "kernel", "seed", "turn", "field", "query", "hard", "planner", "kappa",
+                                "phase", "status", "safety", "length_m", "cost", "oracle_cost", "relative_regret",
+                                "unsafe_m", "margin_m"});
   return s;
 }
 

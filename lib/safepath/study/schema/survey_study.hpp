@@ -51,6 +51,25 @@ inline const io::CsvSchema& schema() {
 }
 }  // namespace survey_plans
 
+// survey_risk.csv: the risk-aware plans (plan/risk.hpp) beside the plan on
+// the mean: A* on mu + kappa * sigma at the headline rule's first hold
+// ("stop") and after the last leg ("final"), one row per kappa of the
+// study's (kappa 0: the plan on the mean, as survey_study.csv has it),
+// scored as survey_study.csv's plans are.
+namespace survey_risk {
+enum Column : std::size_t {
+  scenario, field, seed, kernel, strategy, plan, legs, distance_m, kappa, planned, safety, cost, oracle_cost,
+  relative_regret, unsafe_m, margin_m
+};
+inline const io::CsvSchema& schema() {
+  static const io::CsvSchema s("survey_risk.csv",
+                               {"scenario", "field", "seed", "kernel", "strategy", "plan", "legs", "distance_m",
+                                "kappa", "planned", "safety", "cost", "oracle_cost", "relative_regret", "unsafe_m",
+                                "margin_m"});
+  return s;
+}
+}  // namespace survey_risk
+
 // survey_study_timing.csv: seconds of each leg's GP update, plan and posterior
 // (not the strategy's choice).
 namespace survey_study_timing {
