@@ -20,6 +20,7 @@
 #include "safepath/vessel/model.hpp"
 #include "safepath/vessel/simulator.hpp"
 #include "safepath/vessel/turning_circle.hpp"
+#include "support/temp_dir.hpp"
 
 using namespace safepath;
 using namespace safepath::vessel;
@@ -28,10 +29,10 @@ namespace {
 
 using safepath::kPi;
 
-// A scratch path of this process: ctest runs tests as parallel processes, so
-// fixed names in the shared temp folder would be overwritten by each other.
+// A scratch path of this process, removed when it exits: ctest runs tests as
+// parallel processes, so fixed names in the shared temp folder would collide.
 std::string scratch(const std::string& name) {
-  return ::testing::TempDir() + "vessel_" + std::to_string(::getpid()) + "_" + name;
+  return (safepath::testing::process_scratch_dir() / ("vessel_" + name)).string();
 }
 
 std::string run(const std::string& args, std::string* err_text = nullptr) {

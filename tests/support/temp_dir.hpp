@@ -3,6 +3,7 @@
 // running a driver binary with its exit status and stderr captured.
 #include <gtest/gtest.h>
 #include <sys/wait.h>
+#include <unistd.h>
 
 #include <cstdio>
 #include <cstdlib>
@@ -36,6 +37,20 @@ class TempDir {
  private:
   std::filesystem::path path_;
 };
+
+// A scratch folder for this test process, removed when the process exits:
+// for helpers that write outside a test's own TempDir (ctest runs every test
+// as a process of its own, so the name is per process).
+inline const std::filesystem::path& process_scratch_dir() {
+  struct Dir {
+    std::filesystem::path path =
+        std::filesystem::temp_directory_path() / ("safepath_scratch_" + std::to_string(::getpid()));
+    Dir() { std::filesystem::create_directories(path); }
+    ~Dir() { std::filesystem::remove_all(path); }
+  };
+  static const Dir dir;
+  return dir.path;
+}
 
 inline std::string slurp(const std::string& path) {
   std::ifstream in(path, std::ios::binary);

@@ -7,15 +7,14 @@
 
 #include "safepath/core/atomic_file.hpp"
 #include "safepath/core/error.hpp"
+#include "support/temp_dir.hpp"
 
 namespace safepath::plan {
 namespace {
 
 std::string tmp(const std::string& name) {
-  // Per process: ctest runs tests as parallel processes.
-  const auto dir = std::filesystem::path(::testing::TempDir()) / ("safepath_path_csv_" + std::to_string(::getpid()));
-  std::filesystem::create_directories(dir);
-  return (dir / name).string();
+  // Per process, removed at its exit: ctest runs tests as parallel processes.
+  return (safepath::testing::process_scratch_dir() / name).string();
 }
 
 TEST(PathCsv, RoundTripsExactly) {
