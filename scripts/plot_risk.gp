@@ -11,10 +11,13 @@ if (out[strlen(out)-2:] eq 'svg') { set terminal svg size 1100,460 dynamic font 
 set output out
 set termoption noenhanced
 set datafile separator ','
+set datafile missing 'nan'
 set grid
 kernels = system(sprintf("awk -F, 'NR == 1 { for (i = 1; i <= NF; i++) c[$i] = i; next } $c[\"queries\"] == \"hard\" && !seen[$c[\"kernel\"]]++ { printf \"%%s \", $c[\"kernel\"] }' '%s'", data))
 # kappa, safe share, median regret (%) of one kernel's hard-query rows
-rows(k) = sprintf("< awk -F, 'NR == 1 { for (i = 1; i <= NF; i++) c[$i] = i; next } $c[\"queries\"] == \"hard\" && $c[\"kernel\"] == \"%s\" { print $c[\"kappa\"] \",\" $c[\"safe\"] / $c[\"n\"] \",\" 100 * $c[\"median_safe_relative_regret\"] }' '%s'", k, data)
+# (a kernel without a safe plan at some kappa has no median: "nan", a gap, never 0)
+rows(k) = sprintf("< awk -F, 'NR == 1 { for (i = 1; i <= NF; i++) c[$i] = i; next } $c[\"queries\"] == \"hard\" && $c[\"kernel\"] == \"%s\" { m = $c[\"median_safe_relative_regret\"]; print $c[\"kappa\"] \",\" $c[\"safe\"] / $c[\"n\"] \",\" (m == \"nan\" ? \"nan\" : 100 * m) }' '%s'", k, data)
+if (strlen(kernels) == 0) { set label 1 'no hard query in the regret study' at graph 0.5, 0.5 center; set xrange [0:1]; set yrange [0:1]; plot 2 notitle; exit }
 set multiplot layout 1,2 title 'Risk-aware plans: A* on mu + kappa*sigma after the full survey, hard queries'
 set xlabel 'kappa (0: the plan on the mean)'
 set ylabel 'share of plans safe on the truth'

@@ -6,7 +6,6 @@
 
 #include "safepath/core/math.hpp"
 #include "safepath/gp/exact/local_gp.hpp"
-#include "safepath/gp/exact/neighbours.hpp"
 #include "safepath/gp/fit/refit_schedule.hpp"
 #include "safepath/core/error.hpp"
 
@@ -71,11 +70,8 @@ PathPosterior GpBelief::posterior(const plan::Path& path, const field::Field& ex
 
 std::vector<double> GpBelief::bin_variance(const BinMap& bins, const survey::OnlineSurvey&) const {
   if (!fitted_) return std::vector<double>(static_cast<std::size_t>(bins.size()), prior_variance());
-  const gp::Regression& gp = model_.regression();
-  const gp::NearestNeighbours index(data_.X);
-  const gp::Prediction p = gp::predict_from_neighbours(gp.kernel(), std::exp(2 * gp.log_sn()), gp.jitter(), index,
-                                                       data_.y, bins.centres(), gp::kVarianceNeighbours, true);
-  return {p.var_latent.data(), p.var_latent.data() + p.var_latent.size()};
+  const Eigen::VectorXd v = gp::local_latent_variance(model_.regression(), data_.X, data_.y, bins.centres());
+  return {v.data(), v.data() + v.size()};
 }
 
 double GpBelief::prior_variance() const { return model_.regression().kernel().value({0, 0}, {0, 0}); }

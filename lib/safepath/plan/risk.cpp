@@ -4,12 +4,22 @@
 #include <cmath>
 
 #include "safepath/core/error.hpp"
+#include "safepath/io/csv.hpp"
 
 namespace safepath::plan {
 
 void check_kappa(double kappa, const std::string& flag) {
   if (!(kappa >= 0) || !std::isfinite(kappa))
     throw core::InputError(flag, std::to_string(kappa), "a quantile factor kappa >= 0 (0: plan on the mean)");
+}
+
+std::string kappa_label(double kappa) { return io::format_number(std::round(kappa * 1000) / 1000); }
+
+std::vector<double> kappas_with_mean(std::vector<double> kappas) {
+  kappas.push_back(0.0);
+  std::sort(kappas.begin(), kappas.end());
+  kappas.erase(std::unique(kappas.begin(), kappas.end()), kappas.end());
+  return kappas;
 }
 
 field::Field upper_quantile(const field::Field& mean, const field::Field& sd, double kappa) {

@@ -7,6 +7,7 @@
 // exceeding the threshold is above 1 - Phi(kappa), a per-cell chance
 // constraint. kappa = 0 is the paper's plan on the mean.
 #include <string>
+#include <vector>
 
 #include "safepath/field/field.hpp"
 
@@ -23,5 +24,12 @@ field::Field upper_quantile(const field::Field& mean, const field::Field& sd, do
 
 // Throws core::InputError naming `flag` unless kappa is finite and >= 0.
 void check_kappa(double kappa, const std::string& flag);
+
+// kappa as the tables print it: to 3 decimals, trailing zeros dropped ("1.645", "3").
+std::string kappa_label(double kappa);
+
+// 0 (the plan on the mean) and each of `kappas`, ascending, each once: the
+// plans a study writes side by side.
+std::vector<double> kappas_with_mean(std::vector<double> kappas);
 
 }  // namespace safepath::plan

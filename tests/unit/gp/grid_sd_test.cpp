@@ -57,12 +57,20 @@ TEST(LocalGridSd, NeverBelowTheExactSdAndEqualToItGivenAllTheData) {
   }
 }
 
-TEST(LocalGridSd, FollowsTheGridsCellOrder) {
+// In the grid's own order (row r, column c at r * cols + c), found by place,
+// not by centers(): the cell under an observation is nearly known, a corner no
+// leg has come near is as uncertain as the prior.
+TEST(LocalGridSd, IsSmallUnderTheDataAndThePriorsFarFromIt) {
   const Fitted f("matern3", 2);
   const Eigen::VectorXd sd = local_grid_sd(f.run.model.regression(), f.obs.X, f.obs.y, f.grid);
-  // Row 0 lies on the first lawnmower leg's swath, the far columns beyond the survey.
-  EXPECT_LT(sd[2], sd[static_cast<Eigen::Index>(f.grid.cols) * f.grid.rows - 1]);
-  EXPECT_NEAR(sd[5 * f.grid.cols + 40], f.exact[5 * f.grid.cols + 40], 0.05);
+  const auto at = [&](double x, double y) {
+    return sd[static_cast<Eigen::Index>(std::floor(y)) * f.grid.cols + static_cast<Eigen::Index>(std::floor(x))];
+  };
+  const double prior = std::sqrt(f.run.model.regression().kernel().value({0, 0}, {0, 0}));
+  EXPECT_LT(at(f.obs.X(0, 0), f.obs.X(0, 1)), 0.5 * prior);
+  // The survey's first two legs run north-south at the west edge: the east edge is unseen.
+  EXPECT_GT(at(63.5, 0.5), 0.9 * prior);
+  EXPECT_GT(at(63.5, 63.5), 0.9 * prior);
 }
 
 }  // namespace

@@ -43,6 +43,13 @@ TEST(StudySchema, KernelStudyEnumsMatchTheirNames) {
                   {g::max_c_truth, "max_c_truth"}, {g::cost_undilated, "cost_undilated"},
                   {g::oracle_cost_undilated, "oracle_cost_undilated"}, {g::regret_undilated, "regret_undilated"},
                   {g::relative_regret_undilated, "relative_regret_undilated"}});
+  namespace q = schema::kernel_regret_queries;
+  expect_columns(q::schema(), {{q::scenario, "scenario"}, {q::kernel, "kernel"}, {q::seed, "seed"}, {q::turn, "turn"},
+                               {q::field, "field"}, {q::query, "query"}, {q::hard, "hard"}, {q::planner, "planner"},
+                               {q::kappa, "kappa"}, {q::phase, "phase"}, {q::status, "status"}, {q::safety, "safety"},
+                               {q::length_m, "length_m"}, {q::cost, "cost"}, {q::oracle_cost, "oracle_cost"},
+                               {q::relative_regret, "relative_regret"}, {q::unsafe_m, "unsafe_m"},
+                               {q::margin_m, "margin_m"}});
 }
 
 TEST(StudySchema, PathStudyEnumsMatchTheirNames) {
@@ -91,6 +98,13 @@ TEST(StudySchema, SurveyStudyEnumsMatchTheirNames) {
   expect_columns(p::schema(), {{p::scenario, "scenario"}, {p::field, "field"}, {p::seed, "seed"}, {p::kernel, "kernel"},
                                {p::strategy, "strategy"}, {p::plan, "plan"}, {p::legs, "legs"}, {p::vertex, "vertex"},
                                {p::x, "x"}, {p::y, "y"}});
+  namespace r = schema::survey_risk;
+  expect_columns(r::schema(), {{r::scenario, "scenario"}, {r::field, "field"}, {r::seed, "seed"}, {r::kernel, "kernel"},
+                               {r::strategy, "strategy"}, {r::plan, "plan"}, {r::legs, "legs"},
+                               {r::distance_m, "distance_m"}, {r::kappa, "kappa"}, {r::planned, "planned"},
+                               {r::safety, "safety"}, {r::cost, "cost"}, {r::oracle_cost, "oracle_cost"},
+                               {r::relative_regret, "relative_regret"}, {r::unsafe_m, "unsafe_m"},
+                               {r::margin_m, "margin_m"}});
   namespace t = schema::survey_study_timing;
   expect_columns(t::schema(), {{t::scenario, "scenario"}, {t::field, "field"}, {t::seed, "seed"}, {t::kernel, "kernel"},
                                {t::strategy, "strategy"}, {t::legs, "legs"}, {t::step_s, "step_s"}});

@@ -137,12 +137,15 @@ Prediction predict_from_neighbours(const Kernel& kernel, double sn2, double jitt
   return out;
 }
 
+Eigen::VectorXd local_latent_variance(const Regression& gp, const Eigen::MatrixXd& X, const Eigen::VectorXd& y,
+                                      const Eigen::MatrixXd& Xs, std::size_t k) {
+  const NearestNeighbours index(X);
+  return predict_from_neighbours(gp.kernel(), std::exp(2 * gp.log_sn()), gp.jitter(), index, y, Xs, k, true).var_latent;
+}
+
 Eigen::VectorXd local_grid_sd(const Regression& gp, const Eigen::MatrixXd& X, const Eigen::VectorXd& y,
                               const GridGeometry& grid, std::size_t k) {
-  const NearestNeighbours index(X);
-  const Prediction p =
-      predict_from_neighbours(gp.kernel(), std::exp(2 * gp.log_sn()), gp.jitter(), index, y, grid.centers(), k, true);
-  return p.var_latent.cwiseSqrt();
+  return local_latent_variance(gp, X, y, grid.centers(), k).cwiseSqrt();
 }
 
 }  // namespace safepath::gp

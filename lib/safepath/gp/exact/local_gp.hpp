@@ -43,9 +43,13 @@ Prediction predict_from_neighbours(const Kernel& kernel, double sn2, double jitt
 // noise-free bin means the variance given all the data is dominated by them.
 inline constexpr std::size_t kVarianceNeighbours = 24;
 
-// The latent posterior sd of `gp` (its kernel, noise and jitter) at every
-// cell centre of `grid`, in the grid's order, each conditioned on its k
-// nearest rows of (X, y), the data `gp` was fitted to. Conditioning on fewer
+// The latent posterior variance of `gp` (its kernel, noise and jitter) at
+// the rows of Xs, each conditioned on its k nearest rows of (X, y), the data
+// `gp` was fitted to.
+Eigen::VectorXd local_latent_variance(const Regression& gp, const Eigen::MatrixXd& X, const Eigen::VectorXd& y,
+                                      const Eigen::MatrixXd& Xs, std::size_t k = kVarianceNeighbours);
+
+// Its square root at every cell centre of `grid`, in the grid's order. Conditioning on fewer
 // observations never lowers a Gaussian posterior's variance, so this bounds
 // the sd given all of them from above and equals it once k covers the data:
 // the cautious side, for the risk-aware plans (plan/risk.hpp).

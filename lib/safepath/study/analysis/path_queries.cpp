@@ -6,8 +6,8 @@
 #include <tuple>
 #include <utility>
 
-#include "safepath/core/text.hpp"
 #include "safepath/io/csv.hpp"
+#include "safepath/plan/risk.hpp"
 #include "safepath/problem/truth_score.hpp"
 #include "safepath/study/analysis/stats.hpp"
 #include "safepath/study/schema/kernel_regret.hpp"
@@ -63,7 +63,7 @@ std::vector<QueryPathRow> regret_rows_at_full_survey(const std::vector<QueryPath
 }
 
 std::string regret_plan_label(const QueryPathRow& r) {
-  return r.kappa == 0 ? r.kernel : r.kernel + " μ+" + core::fixed(r.kappa, 2) + "σ";
+  return r.kappa == 0 ? r.kernel : r.kernel + " μ+" + plan::kappa_label(r.kappa) + "σ";
 }
 
 std::vector<QueryOutcomes> query_outcomes(const std::vector<QueryPathRow>& rows, bool hard_only) {

@@ -136,18 +136,32 @@ void write_regret_query_tables(const std::string& queries_csv, const std::string
     risk.commit();
   }
   // Over the survey: good plans on the hard queries at each checkpoint.
-  std::vector<std::string> kernels;
+  std::vector<std::pair<std::string, double>> plans;  // (kernel, kappa) in first appearance, then by kappa
   std::vector<int> turns;
-  std::map<std::pair<std::string, int>, std::pair<int, int>> good;  // (kernel, turn) -> (good, n)
+  std::map<std::pair<std::string, int>, std::pair<int, int>> good;  // (plan label, turn) -> (good, n)
   for (const QueryPathRow& r : rows) {
     if (r.turn == 0 || r.phase != "planned" || !r.hard) continue;
-    const std::string plan = regret_plan_label(r);
-    if (std::find(kernels.begin(), kernels.end(), plan) == kernels.end()) kernels.push_back(plan);
+    if (std::find(plans.begin(), plans.end(), std::make_pair(r.kernel, r.kappa)) == plans.end())
+      plans.emplace_back(r.kernel, r.kappa);
     if (std::find(turns.begin(), turns.end(), r.turn) == turns.end()) turns.push_back(r.turn);
-    auto& g = good[{plan, r.turn}];
+    auto& g = good[{regret_plan_label(r), r.turn}];
     g.first += problem::is_good(r.safety, r.relative_regret), ++g.second;
   }
   std::sort(turns.begin(), turns.end());
+  std::vector<std::string> kernel_order;
+  for (const auto& p : plans)
+    if (std::find(kernel_order.begin(), kernel_order.end(), p.first) == kernel_order.end()) kernel_order.push_back(p.first);
+  std::stable_sort(plans.begin(), plans.end(), [&](const auto& a, const auto& b) {
+    const auto ia = std::find(kernel_order.begin(), kernel_order.end(), a.first) - kernel_order.begin();
+    const auto ib = std::find(kernel_order.begin(), kernel_order.end(), b.first) - kernel_order.begin();
+    return ia != ib ? ia < ib : a.second < b.second;
+  });
+  std::vector<std::string> kernels;
+  for (const auto& [kernel, kappa] : plans) {
+    QueryPathRow r;
+    r.kernel = kernel, r.kappa = kappa;
+    kernels.push_back(regret_plan_label(r));
+  }
   std::vector<std::string> header{"kernel"};
   for (int t : turns) header.push_back("turn " + std::to_string(t));
   MarkdownTable over(header);

@@ -62,6 +62,7 @@ std::vector<int> regret_checkpoints(const RegretConfig& config, int last_turn) {
 std::string regret_settings(const RegretConfig& c) {
   std::ostringstream k;
   std::vector<double> turns(c.turns.begin(), c.turns.end());
+  // (kappa=: the risk-aware plans over the queries, kernel_regret_queries.csv's kappa column.)
   // v3: the vessel's goal-capture manoeuvre; v2: safety-first scoring (the planner's objective on the dilated truth), A*'s
   // endpoint cells and the vessel's arrival rule.
   k << "regret v3 turns=" << list_of(turns) << " alphas=" << list_of(c.alphas) << " planners=";
@@ -176,12 +177,10 @@ std::string RegretScorer::query_rows(const std::vector<std::string>& key, const 
                                      const field::Field& sd, bool full_survey) const {
   if (queries_.empty()) return {};
   // kappa 0 first: the plan on the mean, the paper's.
-  std::vector<double> kappas{0.0, config_.kappa};
+  std::vector<double> kappas{config_.kappa};
   if (full_survey) kappas.insert(kappas.end(), config_.kappa_sensitivity.begin(), config_.kappa_sensitivity.end());
-  std::sort(kappas.begin(), kappas.end());
-  kappas.erase(std::unique(kappas.begin(), kappas.end()), kappas.end());
   std::string out;
-  for (double k : kappas) out += planned_query_rows(key, plan::upper_quantile(predicted, sd, k), k);
+  for (double k : plan::kappas_with_mean(kappas)) out += planned_query_rows(key, plan::upper_quantile(predicted, sd, k), k);
   return out;
 }
 

@@ -101,6 +101,8 @@ class RegretScorer {
                          bool full_survey) const;
   // The straight and prior baselines' rows of every query, after `key`.
   std::string baseline_rows(const std::vector<std::string>& key) const;
+  // Whether it scores any query (config.queries > 0 and the field has some).
+  bool has_queries() const { return !queries_.empty(); }
 
  private:
   struct Oracle {

@@ -25,6 +25,7 @@
 #include "safepath/scenario/scenario.hpp"
 #include "safepath/study/analysis/kernel_ranking.hpp"
 #include "safepath/plan/planner.hpp"
+#include "safepath/plan/risk.hpp"
 #include "safepath/study/run/study_fields.hpp"
 #include "safepath/study/schema/kernel_regret.hpp"
 #include "safepath/study/schema/kernel_rmse.hpp"
@@ -135,9 +136,14 @@ void run_unit(const Unit& u, const KernelStudyConfig& cfg, const core::UnitStore
     const std::string rmse = io::format_number(field_rmse(mean, truth));
     if (check) {
       regret_rows << regret->rows({scenario, u.kernel, seed, turn, rmse}, predicted);
-      if (cfg.regret.queries > 0) {
+      if (regret->has_queries()) {
         // The latent sd for the risk-aware plans (in the GP's frame, as its data).
-        const Eigen::VectorXd s = gp::local_grid_sd(model.regression(), obs.X, obs.y, grid);
+        Eigen::VectorXd s;
+        try {
+          s = gp::local_grid_sd(model.regression(), obs.X, obs.y, grid);
+        } catch (const std::exception& e) {
+          throw core::InputError(where, "turn " + std::to_string(t), std::string("a posterior sd (") + e.what() + ")");
+        }
         field::Field sd = truth;
         std::copy(s.data(), s.data() + s.size(), sd.values().begin());
         query_rows << regret->query_rows({scenario, u.kernel, seed, turn}, predicted, sd, t == last);
@@ -276,6 +282,8 @@ StudyUnits prepare(const KernelStudyConfig& cfg) {
       regret_checkpoints(cfg.regret, last);
       plan::check_planners(cfg.regret.planners, "--regret-planners");
       for (double a : cfg.regret.alphas) plan::check_alpha(a, "--regret-alphas");
+      plan::check_kappa(cfg.regret.kappa, "--regret-kappa");
+      for (double k : cfg.regret.kappa_sensitivity) plan::check_kappa(k, "--regret-kappa-sensitivity");
     }
   }
 

@@ -89,6 +89,7 @@ void run_unit(const Unit& u, const SurveyStudyConfig& cfg, const core::UnitStore
   };
   std::ostringstream rows, plans, timing, risk;
   plan::Path final_path;
+  field::Field final_mean;  // the belief's mean at the last step, for the risk-aware plans there
   bool stop_saved = false;
   const auto save_plan = [&](const char* which, int legs, const plan::Path& path) {
     for (std::size_t i = 0; i < path.size(); ++i)
@@ -143,17 +144,12 @@ void run_unit(const Unit& u, const SurveyStudyConfig& cfg, const core::UnitStore
   // The risk-aware plans (and kappa 0, the mean's) on the belief's `mean` as it stands after `legs` legs.
   const auto risk_rows = [&](const char* which, int legs, double distance, const field::Field& mean) {
     const field::Field sd = belief->sd(mean);
-    std::vector<double> kappas{0.0};
-    kappas.insert(kappas.end(), cfg.kappas.begin(), cfg.kappas.end());
-    std::sort(kappas.begin(), kappas.end());
-    kappas.erase(std::unique(kappas.begin(), kappas.end()), kappas.end());
-    for (double kappa : kappas) {
+    for (double kappa : plan::kappas_with_mean(cfg.kappas)) {
+      const plan::CostField cost(plan::upper_quantile(mean, sd, kappa), o.dilation_m, o.obstacle_threshold);
       plan::Path path;
       bool planned = false;
       try {
-        const plan::PlanResult r = plan::plan_astar(
-            plan::CostField(plan::upper_quantile(mean, sd, kappa), o.dilation_m, o.obstacle_threshold), start, goal,
-            astar);
+        const plan::PlanResult r = plan::plan_astar(cost, start, goal, astar);
         planned = r.status == plan::PlanStatus::Solved;
         path = r.path;
       } catch (const core::InputError&) {
@@ -189,6 +185,7 @@ void run_unit(const Unit& u, const SurveyStudyConfig& cfg, const core::UnitStore
       risk_rows("stop", step.legs, step.distance_m, predicted);
     }
     final_path = step.path;
+    final_mean = predicted;
   };
   {
     // Leg 0: the plan on the GP before any data, whose mean is 0 everywhere
@@ -214,9 +211,9 @@ void run_unit(const Unit& u, const SurveyStudyConfig& cfg, const core::UnitStore
   }
   if (!run.steps.empty()) {
     save_plan("final", run.steps.back().legs, final_path);
-    // The belief as the last step left it: the run ends on a step.
-    const survey::OnlineSurvey grid(s.truth, cfg.survey, start.position());
-    risk_rows("final", run.steps.back().legs, run.steps.back().distance_m, belief->mean(grid.extent()));
+    // The run ends on a step (an update is always followed by one), so the
+    // belief's sd is that step's, beside its mean.
+    risk_rows("final", run.steps.back().legs, run.steps.back().distance_m, final_mean);
   }
   store.save(u.key + "_track", track.str());
   store.save(u.key + "_risk", risk.str());
