@@ -22,12 +22,12 @@ import sys
 # verdicts or rankings (same or not); numeric ones are headline numbers.
 TABLES = [
     ("kernel_claims.csv", ["claim"], ["verdict", "found", "seeds_holding", "exception", "margin", "sign_p"]),
-    ("kernel_fields.csv", ["claim"], ["verdict", "k", "n", "verdict_strict", "verdict_resolvable"]),
+    ("kernel_fields.csv", ["claim"], ["verdict", "k", "n", "verdict_strict", "verdict_resolvable", "clusters", "verdict_pooled"]),
     ("kernel_ranking.csv", ["scenario", "kernel"], ["rank_mean", "mean_rmse", "final_rmse"]),
     ("regret_claims.csv", ["claim"], ["verdict", "found", "seeds_holding", "margin", "sign_p"]),
-    ("regret_fields.csv", ["claim"], ["verdict", "k", "n", "verdict_strict", "verdict_resolvable"]),
+    ("regret_fields.csv", ["claim"], ["verdict", "k", "n", "verdict_strict", "verdict_resolvable", "clusters", "verdict_pooled"]),
     ("path_claims.csv", ["claim"], ["verdict", "found", "seeds_holding", "exception", "margin", "sign_p"]),
-    ("path_fields.csv", ["claim"], ["verdict", "k", "n", "verdict_strict", "verdict_resolvable"]),
+    ("path_fields.csv", ["claim"], ["verdict", "k", "n", "verdict_strict", "verdict_resolvable", "clusters", "verdict_pooled"]),
     ("sensitivity_claims.csv", ["vessel_length_m", "switch_distance_m", "dilation_m", "claim"],
      ["verdict", "seeds_holding", "found"]),
     ("nn_sensitivity.csv", ["variant"], ["k3_verdict", "k3_found", "seeds_holding"]),

@@ -18,7 +18,11 @@ TEST(FieldVerdicts, IntervalDecidesHoldsFailsOrUndecided) {
   EXPECT_EQ(verdict_over_fields(rate_of(27, 30)), kHoldsOverFields);
   EXPECT_NEAR(rate_of(27, 30).ci.lower, 0.73471154952579187, 1e-12);
   EXPECT_EQ(verdict_over_fields(rate_of(0, 10)), kFailsOverFields);  // upper 0.3085
-  EXPECT_EQ(verdict_over_fields(rate_of(5, 5)), kUndecided);         // lower 0.478: five fields cannot decide
+  // 5 of 5: lower 0.478, and no outcome of five fields could do better.
+  EXPECT_EQ(verdict_over_fields(rate_of(5, 5)), "cannot be decided with 5 fields");
+  EXPECT_FALSE(decidable(rate_of(3, 5), 0.5));
+  EXPECT_TRUE(decidable(rate_of(3, 6), 0.5));  // 6 of 6 would: lower 0.541
+  EXPECT_EQ(verdict_over_fields(rate_of(3, 6)), kUndecided);
   EXPECT_EQ(verdict_over_fields(rate_of(27, 30), 0.8), kUndecided);  // the strict boundary lies inside
   EXPECT_EQ(format_rate(rate_of(27, 30)), "27 of 30 (73–98 %)");
   EXPECT_EQ(format_rate(rate_of(0, 0)), "–");
@@ -40,10 +44,38 @@ TEST(FieldVerdicts, ExceptionsRealFieldsAndSubBinFamiliesAreCountedApart) {
   EXPECT_EQ(v[0].real.k, 1u);
   EXPECT_EQ(v[0].real.n, 2u);
   EXPECT_EQ(v[0].exception.k, 5u);
+  EXPECT_EQ(v[0].claimed.clusters(), 4u);  // a, e and the two real fields
+  // 11 of 22 straddles 1/2; 22 of 22 in these clusters would not (lower 0.675).
   EXPECT_EQ(v[0].verdict, kUndecided);
-  EXPECT_EQ(v[0].verdict_resolvable, kHoldsOverFields);  // 11 of 12 without e
+  // 11 of 12 without e, but in 3 clusters (a's ten fields and two real ones):
+  // even 12 of 12 there would leave the interval below 1/2 ...
+  EXPECT_EQ(v[0].verdict_resolvable, "cannot be decided with 12 fields in 3 clusters");
+  // ... where the fields as independent trials would have decided it.
+  EXPECT_EQ(verdict_over_fields(rate_of(11, 12)), kHoldsOverFields);
+  EXPECT_EQ(v[0].verdict_pooled, kUndecided);  // 11 of 22 pooled
   EXPECT_EQ(v[0].by_scenario.at("e").k, 0u);
   EXPECT_EQ(v[0].order.front(), "a");
+}
+
+// Outcomes that cluster by family: three families hold on all their fields,
+// three on none but one. Pooled, 16 of 30 fields look like independent
+// evidence; by family the rate is far less certain, and the interval says so.
+TEST(FieldVerdicts, FieldsOfOneFamilyCountAsOneClusterNotAsIndependentTrials) {
+  std::vector<FieldOutcome> o;
+  for (const char* s : {"a", "b", "c"})
+    for (int k = 1; k <= 5; ++k) o.push_back(outcome(s, k, true));
+  for (const char* s : {"d", "e", "f"})
+    for (int k = 1; k <= 5; ++k) o.push_back(outcome(s, k, std::string(s) == "d" && k == 1));
+  const auto v = judge_over_fields(o, {});
+  ASSERT_EQ(v.size(), 1u);
+  EXPECT_EQ(v[0].claimed.k, 16u);
+  EXPECT_EQ(v[0].claimed.clusters(), 6u);
+  const Interval pooled = v[0].pooled.ci, clustered = v[0].claimed.ci;
+  EXPECT_LT(clustered.lower, pooled.lower - 0.1);
+  EXPECT_GT(clustered.upper, pooled.upper + 0.1);
+  EXPECT_EQ(format_rate(v[0].claimed).rfind("16 of 30 in 6 clusters (", 0), 0u) << format_rate(v[0].claimed);
+  // A family's own count keeps its independent-trials interval.
+  EXPECT_EQ(v[0].by_scenario.at("a").ci.lower, clopper_pearson(5, 5).lower);
 }
 
 TEST(FieldVerdicts, AFamilyHeldOnOneFieldIsStillSynthetic) {

@@ -221,5 +221,21 @@ TEST(KernelPaired, OneKernelHasNoBaselineAndNoRmseFileIsSaid) {
   EXPECT_EQ(md2.find("final RMSE | 0"), std::string::npos) << md2;
 }
 
+// Fields of one family are not independent: ten fields of one family that all
+// favour the candidate are one cluster's evidence, not ten fields'. The test
+// on the clusters' mean differences says so where the test over fields does not.
+TEST(KernelPaired, TheTestByClusterCountsAFamilyOnce) {
+  std::vector<FieldDifference> d;
+  for (int k = 1; k <= 10; ++k) d.push_back({"a#" + std::to_string(k), "a", 1, 0.1, 0.2, -0.1 - 0.01 * k});
+  for (const char* s : {"b", "c", "volcano"}) d.push_back({std::string(s) + "#1", s, 1, 0.2, 0.1, 0.05});
+  const PairedTest t = paired_test(PairedQuantity::FinalRmse, "se", d);
+  EXPECT_EQ(t.fields, 13u);
+  EXPECT_EQ(t.clusters, 4u);
+  EXPECT_LT(t.wilcoxon.p, 0.05);          // over fields: 10 of 13 favour the candidate
+  EXPECT_EQ(t.by_cluster.n, 4u);
+  EXPECT_GT(t.by_cluster.p, 0.5);         // by cluster: 1 of 4
+  EXPECT_EQ(t.by_cluster.w_minus, 4.0);   // a's mean difference is the largest |d|: rank 4
+}
+
 }  // namespace
 }  // namespace safepath::study

@@ -17,6 +17,7 @@
 #include "support/plan_fixtures.hpp"
 #include "safepath/study/run/kernel_regret.hpp"
 #include "safepath/study/schema/kernel_regret.hpp"
+#include "safepath/study/analysis/field_verdicts.hpp"
 #include "safepath/study/analysis/regret_summary.hpp"
 #include "support/study_fixtures.hpp"
 #include "support/temp_dir.hpp"
@@ -246,6 +247,30 @@ RegretRow summary_row(const char* sc, const char* k, std::uint64_t seed, int tur
   r.seed = seed, r.turn = turn, r.alpha = 0.75, r.rmse = rmse, r.relative_regret = relative, r.unsafe_m = 0;
   if (std::string(safety) == "unsafe") r.unsafe_m = 4;
   return r;
+}
+
+// R1 over fields: a field where every kernel's plan has the same outcome tests
+// nothing; it is counted as untested and shown, never dropped from the table.
+TEST(RegretSummary, AFieldWhereEveryKernelTiesIsCountedAsUntested) {
+  std::vector<RegretRow> rows;
+  for (std::uint64_t seed : {1, 2})
+    for (const char* k : {"low", "high"}) {
+      const bool low = std::string(k) == "low";
+      // seed 1: the low-RMSE kernel's plan is the better one; seed 2: both the same.
+      rows.push_back(summary_row("a", k, seed, 6, low ? 0.1 : 0.2, "safe", seed == 1 && low ? 0.01 : 0.02));
+    }
+  const std::vector<FieldOutcome> o = regret_field_outcomes(rows, 0.75, "astar", "planned",
+                                                            scenario::FieldMode::Realisations);
+  ASSERT_EQ(o.size(), 2u);
+  EXPECT_EQ(o[0].field, "a#1");
+  EXPECT_EQ(o[0].role, FieldRole::Claimed);
+  EXPECT_TRUE(o[0].holds);
+  EXPECT_EQ(o[1].field, "a#2");
+  EXPECT_EQ(o[1].role, FieldRole::Untested);
+  const auto v = judge_over_fields(o, {});
+  ASSERT_EQ(v.size(), 1u);
+  EXPECT_EQ(v[0].claimed.n, 1u);
+  EXPECT_EQ(v[0].untested, 1u);
 }
 
 TEST(RegretSummary, LowestRmseLowestRegretIsCountedPerCellAndSeed) {

@@ -11,22 +11,66 @@
 namespace safepath::study {
 
 Rate rate_of(std::size_t k, std::size_t n) {
-  Rate r{k, n, {}};
+  Rate r;
+  r.k = k, r.n = n;
   if (n > 0) r.ci = clopper_pearson(k, n);
   return r;
+}
+
+Rate clustered_rate_of(const std::vector<ClusterCount>& clusters) {
+  Rate r;
+  for (const ClusterCount& c : clusters)
+    if (c.n > 0) r.k += c.k, r.n += c.n, r.cluster_sizes.push_back(c.n);
+  if (r.n > 0) r.ci = korn_graubard(clusters).ci;
+  return r;
+}
+
+bool decidable(const Rate& r, double boundary) {
+  if (r.n == 0) return false;
+  if (r.cluster_sizes.empty())
+    return clopper_pearson(r.n, r.n).lower > boundary || clopper_pearson(0, r.n).upper < boundary;
+  std::vector<ClusterCount> best, worst;
+  for (std::size_t n : r.cluster_sizes) best.push_back({n, n}), worst.push_back({0, n});
+  return korn_graubard(best).ci.lower > boundary || korn_graubard(worst).ci.upper < boundary;
+}
+
+void ClusterTally::add(const std::string& cluster, bool holds) {
+  auto [it, fresh] = counts_.emplace(cluster, ClusterCount{});
+  if (fresh) order_.push_back(cluster);
+  it->second.k += holds, ++it->second.n;
+}
+
+Rate ClusterTally::rate() const {
+  std::vector<ClusterCount> c;
+  for (const auto& name : order_) c.push_back(counts_.at(name));
+  return clustered_rate_of(c);
+}
+
+std::size_t ClusterTally::n() const {
+  std::size_t n = 0;
+  for (const auto& [name, c] : counts_) n += c.n;
+  return n;
 }
 
 std::string verdict_over_fields(const Rate& r, double boundary) {
   if (r.n == 0) return "not tested: no field the claim covers";
   if (r.ci.lower > boundary) return kHoldsOverFields;
   if (r.ci.upper < boundary) return kFailsOverFields;
+  if (!decidable(r, boundary)) {
+    std::string why = std::string(kCannotDecide) + " with " + std::to_string(r.n) + (r.n == 1 ? " field" : " fields");
+    if (!r.cluster_sizes.empty())
+      why += " in " + std::to_string(r.clusters()) + (r.clusters() == 1 ? " cluster" : " clusters");
+    return why;
+  }
   return kUndecided;
 }
 
 std::string format_rate(const Rate& r) {
   if (r.n == 0) return "–";
   std::ostringstream s;
-  s << r.k << " of " << r.n << " (" << std::lround(100 * r.ci.lower) << "–" << std::lround(100 * r.ci.upper) << " %)";
+  s << r.k << " of " << r.n;
+  if (!r.cluster_sizes.empty()) s << " in " << r.clusters() << (r.clusters() == 1 ? " cluster" : " clusters");
+  s << " (" << std::lround(100 * r.ci.lower) << "–" << std::lround(100 * r.ci.upper) << " %)";
   return s.str();
 }
 
@@ -50,31 +94,39 @@ std::vector<FieldVerdict> judge_over_fields(const std::vector<FieldOutcome>& out
     if (!contains(claims, o.claim)) claims.push_back(o.claim);
   std::vector<FieldVerdict> out;
   for (const auto& claim : claims) {
-    Counts claimed, synthetic, real, exception, resolvable;
+    ClusterTally claimed, synthetic, real, exception, resolvable;
+    Counts pooled;
     std::map<std::string, Counts> by;
     FieldVerdict v;
     v.claim = claim;
     for (const auto& o : outcomes) {
       if (o.claim != claim) continue;
+      if (o.role == FieldRole::Untested) {
+        ++v.untested;
+        continue;
+      }
       if (!by.count(o.scenario)) v.order.push_back(o.scenario);
       by[o.scenario].add(o.holds);
       const bool family = scenario::is_family(o.scenario);  // synthetic, under either --fields mode
       if (o.role == FieldRole::Exception) {
-        exception.add(o.holds);
+        exception.add(o.scenario, o.holds);
         continue;
       }
-      claimed.add(o.holds);
-      (family ? synthetic : real).add(o.holds);
-      if (!(family && contains(sub_bin, o.scenario))) resolvable.add(o.holds);
+      claimed.add(o.scenario, o.holds);
+      pooled.add(o.holds);
+      (family ? synthetic : real).add(o.scenario, o.holds);
+      if (!(family && contains(sub_bin, o.scenario))) resolvable.add(o.scenario, o.holds);
     }
-    v.claimed = rate_of(claimed.k, claimed.n);
-    v.synthetic = rate_of(synthetic.k, synthetic.n);
-    v.real = rate_of(real.k, real.n);
-    v.exception = rate_of(exception.k, exception.n);
+    v.claimed = claimed.rate();
+    v.synthetic = synthetic.rate();
+    v.real = real.rate();
+    v.exception = exception.rate();
     for (const auto& [s, c] : by) v.by_scenario[s] = rate_of(c.k, c.n);
     v.verdict = verdict_over_fields(v.claimed, kFieldBoundaries[0]);
     v.verdict_strict = verdict_over_fields(v.claimed, kFieldBoundaries[1]);
-    v.verdict_resolvable = verdict_over_fields(rate_of(resolvable.k, resolvable.n), kFieldBoundaries[0]);
+    v.verdict_resolvable = verdict_over_fields(resolvable.rate(), kFieldBoundaries[0]);
+    v.pooled = rate_of(pooled.k, pooled.n);
+    v.verdict_pooled = verdict_over_fields(v.pooled, kFieldBoundaries[0]);
     out.push_back(v);
   }
   return out;
@@ -85,30 +137,40 @@ void write_field_verdicts(const std::string& tables_dir, const std::string& stem
   const std::vector<FieldVerdict> verdicts = judge_over_fields(outcomes, sub_bin);
   io::CsvWriter detail(tables_dir + "/" + stem + "_outcomes.csv", {"claim", "scenario", "field", "role", "holds"});
   for (const auto& o : outcomes)
-    detail.row(o.claim, o.scenario, o.field, o.role == FieldRole::Claimed ? "claimed" : "exception", o.holds ? 1 : 0);
+    detail.row(o.claim, o.scenario, o.field,
+               o.role == FieldRole::Claimed ? "claimed" : o.role == FieldRole::Exception ? "exception" : "untested",
+               o.holds ? 1 : 0);
   detail.commit();
 
+  // New columns at the end, so readers by position keep working.
   io::CsvWriter csv(tables_dir + "/" + stem + ".csv",
                     {"claim", "verdict", "k", "n", "ci_lower", "ci_upper", "synthetic_k", "synthetic_n", "real_k",
-                     "real_n", "exception_k", "exception_n", "verdict_strict", "verdict_resolvable"});
+                     "real_n", "exception_k", "exception_n", "verdict_strict", "verdict_resolvable", "clusters",
+                     "verdict_pooled", "pooled_ci_lower", "pooled_ci_upper", "untested"});
   std::ostringstream strict;  // the boundary as the stream prints a double ("0.8")
   strict << "at " << kFieldBoundaries[1];
-  MarkdownTable md({"claim", "verdict over fields", "holds in (95 % CI)", "synthetic fields", "real fields",
-                    "exception fields", "per family or field", strict.str(), "without sub-bin families"});
+  MarkdownTable md({"claim", "verdict over fields", "holds in (95 % CI, by cluster)", "synthetic fields", "real fields",
+                    "exception fields", "per family or field (95 % CI)", strict.str(), "without sub-bin families",
+                    "fields as independent trials", "untested fields"});
   for (const auto& v : verdicts) {
     csv.row(v.claim, v.verdict, static_cast<unsigned long>(v.claimed.k), static_cast<unsigned long>(v.claimed.n),
             v.claimed.ci.lower, v.claimed.ci.upper, static_cast<unsigned long>(v.synthetic.k),
             static_cast<unsigned long>(v.synthetic.n), static_cast<unsigned long>(v.real.k),
             static_cast<unsigned long>(v.real.n), static_cast<unsigned long>(v.exception.k),
-            static_cast<unsigned long>(v.exception.n), v.verdict_strict, v.verdict_resolvable);
+            static_cast<unsigned long>(v.exception.n), v.verdict_strict, v.verdict_resolvable,
+            static_cast<unsigned long>(v.claimed.clusters()), v.verdict_pooled, v.pooled.ci.lower, v.pooled.ci.upper,
+            static_cast<unsigned long>(v.untested));
     std::string per;
     for (const auto& s : v.order) {
       const Rate& r = v.by_scenario.at(s);
-      per += (per.empty() ? "" : ", ") + s + " " + std::to_string(r.k) + "/" + std::to_string(r.n);
+      per += (per.empty() ? "" : ", ") + s + " " + std::to_string(r.k) + "/" + std::to_string(r.n) + " (" +
+             std::to_string(std::lround(100 * r.ci.lower)) + "–" + std::to_string(std::lround(100 * r.ci.upper)) +
+             " %" + (decidable(r, kFieldBoundaries[0]) ? "" : ", cannot be decided alone") + ")";
     }
     auto mark = [&](const std::string& other) { return other == v.verdict ? std::string("same") : "**" + other + "**"; };
     md.row({v.claim, v.verdict, format_rate(v.claimed), format_rate(v.synthetic), format_rate(v.real),
-            format_rate(v.exception), per, mark(v.verdict_strict), mark(v.verdict_resolvable)});
+            format_rate(v.exception), per, mark(v.verdict_strict), mark(v.verdict_resolvable),
+            mark(v.verdict_pooled) + " (" + format_rate(v.pooled) + ")", std::to_string(v.untested)});
   }
   csv.commit();
   core::write_file_atomically(tables_dir + "/" + stem + ".md", md.str());

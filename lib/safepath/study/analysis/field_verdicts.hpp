@@ -3,11 +3,16 @@
 // Each claim's rule is judged in every field on its own: a family's
 // realisation (one seed's rows, scenario/family.hpp) or a fixed field (a real
 // field: its seeds' mean). The paper says where the rule should hold (the
-// claim's fields) and where not (its exceptions); the rate at which it holds
-// in the claim's fields gets a 95 % Clopper–Pearson interval, per family and
-// overall, and the verdict over fields compares that interval with a
-// decision boundary: "holds in most fields" when the whole interval lies
-// above it, "does not hold" when below, "undecided" when it straddles it.
+// claim's fields) and where not (its exceptions). Fields of one family are
+// not independent trials (they share the family's kind of seabed), so the
+// rate over many fields gets a 95 % interval that counts the clusters
+// (families, and each real field alone) as the independent units: Korn and
+// Graubard's, stats.hpp. Within one family the realisations are independent
+// draws, so a family's own rate gets the Clopper–Pearson interval. A verdict
+// compares the interval with a decision boundary, strictly: "holds in most
+// fields" when the whole interval lies above it, "does not hold" when below,
+// "undecided" when it straddles it, and "cannot be decided" when no outcome
+// of those fields could move the interval past it.
 #include <cstddef>
 #include <map>
 #include <string>
@@ -27,9 +32,12 @@ inline constexpr double kFieldBoundaries[] = {kFieldBoundary, 0.8};
 inline const char* const kHoldsOverFields = "holds in most fields";
 inline const char* const kFailsOverFields = "does not hold";
 inline const char* const kUndecided = "undecided";
+inline const char* const kCannotDecide = "cannot be decided";
 
-// Where the paper puts a field: among those its rule should hold in, or an exception.
-enum class FieldRole { Claimed, Exception };
+// Where the paper puts a field: among those its rule should hold in, or an
+// exception; or a field the rule cannot test (R1 where every kernel ties),
+// counted and shown, never dropped.
+enum class FieldRole { Claimed, Exception, Untested };
 
 // One claim's rule in one field.
 struct FieldOutcome {
@@ -42,22 +50,49 @@ struct FieldOutcome {
 
 struct Rate {
   std::size_t k = 0, n = 0;
-  Interval ci;  // 95 % Clopper–Pearson; [0, 1] with n = 0
+  Interval ci;  // 95 %; [0, 1] with n = 0
+  // The clusters counted as independent, each one's fields (empty: the n
+  // fields are independent trials, and ci is Clopper–Pearson).
+  std::vector<std::size_t> cluster_sizes;
+  std::size_t clusters() const { return cluster_sizes.size(); }
 };
+// k of n independent trials: Clopper–Pearson.
 Rate rate_of(std::size_t k, std::size_t n);
+// The fields counted per cluster: Korn–Graubard (stats.hpp).
+Rate clustered_rate_of(const std::vector<ClusterCount>& clusters);
+// Whether some outcome of the same fields (in the same clusters) would put
+// the interval wholly above or below `boundary`.
+bool decidable(const Rate& r, double boundary);
+
+// Outcomes tallied by cluster (a family's id, or a real field's), in the order
+// the clusters first appear.
+class ClusterTally {
+ public:
+  void add(const std::string& cluster, bool holds);
+  Rate rate() const;  // clustered_rate_of the tallies
+  std::size_t n() const;
+
+ private:
+  std::vector<std::string> order_;
+  std::map<std::string, ClusterCount> counts_;
+};
 
 struct FieldVerdict {
   std::string claim;
-  Rate claimed;                        // every claimed field
-  Rate synthetic, real;                // the claimed family fields, the claimed fixed fields
-  Rate exception;                      // the exception fields (n = 0: the claim states none here)
-  std::map<std::string, Rate> by_scenario;  // each family and fixed field, claimed or exception
+  Rate claimed;                        // every claimed field, by cluster
+  Rate synthetic, real;                // the claimed family fields, the claimed fixed fields, by cluster
+  Rate exception;                      // the exception fields, by cluster (n = 0: the claim states none here)
+  std::map<std::string, Rate> by_scenario;  // each family and fixed field, claimed or exception (independent trials)
   std::vector<std::string> order;           // by_scenario's keys in first appearance
   std::string verdict;                      // at kFieldBoundary
   std::string verdict_strict;               // at the strict boundary (kFieldBoundaries[1])
   // The verdict over the claimed fields of the families that resolve their
   // features (sub-bin families left out), and whether that differs.
   std::string verdict_resolvable;
+  std::size_t untested = 0;  // fields the rule cannot test (FieldRole::Untested)
+  // The earlier reading, every claimed field an independent trial (pooled Clopper–Pearson).
+  Rate pooled;
+  std::string verdict_pooled;
 };
 
 // Rows (anything with .scenario and .seed) split by field
@@ -76,7 +111,8 @@ std::vector<std::pair<std::string, std::vector<Row>>> rows_by_field(const std::v
   return out;
 }
 
-// "holds in most fields" / "does not hold" / "undecided" for a rate against `boundary`.
+// "holds in most fields" / "does not hold" / "undecided" / "cannot be
+// decided with N fields (in C clusters)" for a rate against `boundary`.
 std::string verdict_over_fields(const Rate& r, double boundary = kFieldBoundary);
 
 // One verdict per claim, in the order claims first appear in `outcomes`.
@@ -84,7 +120,7 @@ std::string verdict_over_fields(const Rate& r, double boundary = kFieldBoundary)
 std::vector<FieldVerdict> judge_over_fields(const std::vector<FieldOutcome>& outcomes,
                                             const std::vector<std::string>& sub_bin);
 
-// "27 of 30 (76–98 %)".
+// "27 of 30 (76–98 %)", and for a clustered rate "27 of 30 in 9 clusters (61–96 %)".
 std::string format_rate(const Rate& r);
 
 // <tables_dir>/<stem>.md and .csv: each claim's verdict over fields with its

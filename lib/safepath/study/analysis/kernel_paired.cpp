@@ -113,7 +113,8 @@ std::string format_difference(PairedQuantity q, double d) {
 
 const char* kTestHeader[] = {"candidate", "baseline", "quantity", "fields", "better", "equal", "worse",
                              "better_share_lower", "better_share_upper", "n", "zeros", "w_plus", "w_minus", "p",
-                             "exact", "z", "rank_biserial", "median_difference", "hodges_lehmann"};
+                             "exact", "z", "rank_biserial", "median_difference", "hodges_lehmann", "clusters",
+                             "p_by_cluster"};
 const char* kFieldHeader[] = {"quantity", "candidate", "baseline", "field", "scenario", "seeds",
                               "candidate_value", "baseline_value", "difference"};
 
@@ -208,6 +209,16 @@ PairedTest paired_test(PairedQuantity quantity, const std::string& baseline,
   }
   t.wilcoxon = wilcoxon_signed_rank(d);
   if (t.better + t.worse > 0) t.better_share = clopper_pearson(t.better, t.better + t.worse);
+  std::vector<std::string> order;
+  std::map<std::string, std::vector<double>> by;
+  for (const auto& f : differences) {
+    if (!by.count(f.scenario)) order.push_back(f.scenario);
+    by[f.scenario].push_back(f.difference);
+  }
+  std::vector<double> means;
+  for (const auto& c : order) means.push_back(mean_sd(by[c]).mean);
+  t.clusters = means.size();
+  t.by_cluster = wilcoxon_signed_rank(means);
   return t;
 }
 
@@ -271,7 +282,7 @@ std::string write_paired_comparison(const std::string& regret_csv, const std::ve
     const WilcoxonResult& w = t.wilcoxon;
     tests.row(pc.candidate, t.baseline, to_string(t.quantity), t.fields, t.better, t.equal, t.worse,
               t.better_share.lower, t.better_share.upper, w.n, w.zeros, w.w_plus, w.w_minus, w.p, w.exact ? 1 : 0,
-              w.z, w.rank_biserial, w.median, w.hodges_lehmann);
+              w.z, w.rank_biserial, w.median, w.hodges_lehmann, t.clusters, t.by_cluster.p);
   }
   io::CsvWriter per_field(data_dir + "/kernel_paired_fields.csv", header(kFieldHeader));
   for (const auto& [q, baseline, diffs] :
@@ -306,10 +317,13 @@ std::string write_paired_comparison(const std::string& regret_csv, const std::ve
         "with a zero difference are dropped; exact up to 50 unequal fields, else the normal approximation with tie "
         "and continuity corrections); r = (W+ − W−)/(W+ + W−) is the matched-pairs rank-biserial correlation, from −1 "
         "(the candidate better on every field) to +1 (worse on every field). p is per comparison, not adjusted for "
-        "the number of baselines (with B baselines, p < 0.05/B keeps the family-wise error at 5 %).\n\n";
+        "the number of baselines (with B baselines, p < 0.05/B keeps the family-wise error at 5 %). Fields of one "
+        "family are not independent trials (they share its kind of seabed), so *p by cluster* is the same test on "
+        "each cluster's mean difference, a family's fields or a real field alone (docs/design.md §4.7): the p to "
+        "read where fields cluster.\n\n";
   if (!have_rmse) md << "No kernel_rmse.csv beside kernel_regret.csv: the final RMSE is not compared.\n\n";
   MarkdownTable comparisons({"baseline", "quantity", "fields", "better / equal / worse", "candidate better (95 % CI)", "W+",
-                       "W−", "p", "r", "median difference"});
+                       "W−", "p", "r", "median difference", "p by cluster (clusters)"});
   for (const auto& t : pc.tests) {
     if (t.quantity == PairedQuantity::FinalRmse && !have_rmse) continue;
     const WilcoxonResult& w = t.wilcoxon;
@@ -320,7 +334,8 @@ std::string write_paired_comparison(const std::string& regret_csv, const std::ve
                              as_percent(t.better_share.lower, 1) + ", " + as_percent(t.better_share.upper, 1) + "]"
                        : "–",
                io::format_number(w.w_plus), io::format_number(w.w_minus), t.fields ? format_p(w) : "–",
-               fixed(w.rank_biserial, 2), format_difference(t.quantity, w.median)});
+               fixed(w.rank_biserial, 2), format_difference(t.quantity, w.median),
+               t.clusters ? format_p(t.by_cluster) + " (" + std::to_string(t.clusters) + ")" : "–"});
   }
   md << comparisons.str();
   md << "\nBest baseline (lowest mean over fields): on final RMSE "

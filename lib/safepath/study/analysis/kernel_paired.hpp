@@ -93,6 +93,10 @@ struct PairedTest {
   std::size_t better = 0, equal = 0, worse = 0;  // fields where the candidate's value is lower, equal, higher
   Interval better_share;                         // Clopper–Pearson 95 % of better / (better + worse)
   WilcoxonResult wilcoxon;                       // on the differences candidate − baseline
+  // Fields of one family are not independent: the same test on each
+  // cluster's mean difference (a family's fields, or a real field alone).
+  std::size_t clusters = 0;
+  WilcoxonResult by_cluster;
 };
 PairedTest paired_test(PairedQuantity quantity, const std::string& baseline,
                        const std::vector<FieldDifference>& differences);

@@ -278,7 +278,9 @@ std::vector<FieldOutcome> regret_field_outcomes(const std::vector<RegretRow>& ro
   std::vector<FieldOutcome> out;
   for (const auto& [field, field_rows] : rows_by_field(rows, fields)) {
     const Evaluation e = evaluate_r1(count_r1(field_rows, alpha, planner, phase, 0), kR1TieRule);
-    if (e.tested) out.push_back({"R1", field_rows.front().scenario, field, FieldRole::Claimed, e.holds});
+    // A field where every kernel ties tests nothing: counted as untested, not dropped.
+    out.push_back({"R1", field_rows.front().scenario, field, e.tested ? FieldRole::Claimed : FieldRole::Untested,
+                   e.tested && e.holds});
   }
   return out;
 }

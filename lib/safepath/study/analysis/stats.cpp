@@ -5,6 +5,9 @@
 #include <cstdint>
 #include <string>
 
+#include <boost/math/distributions/students_t.hpp>
+#include <boost/math/special_functions/beta.hpp>
+
 #include "safepath/io/csv.hpp"
 #include "safepath/core/error.hpp"
 #include "safepath/core/math.hpp"
@@ -74,6 +77,43 @@ double median_of(std::vector<double> values) {
   const double upper = values[m];
   if (values.size() % 2) return upper;
   return 0.5 * (*std::max_element(values.begin(), values.begin() + static_cast<std::ptrdiff_t>(m)) + upper);
+}
+
+ClusteredInterval korn_graubard(const std::vector<ClusterCount>& clusters, double confidence) {
+  const std::string where = "korn_graubard";
+  if (!(confidence > 0.0 && confidence < 1.0))
+    throw core::InputError(where, "confidence " + io::format_number(confidence), "a level in (0, 1), e.g. 0.95");
+  ClusteredInterval out;
+  for (const ClusterCount& c : clusters) {
+    if (c.k > c.n)
+      throw core::InputError(where, "a cluster of k = " + std::to_string(c.k) + " successes of n = " + std::to_string(c.n),
+                             "k between 0 and n");
+    if (c.n == 0) continue;  // an empty cluster holds no trial
+    out.k += c.k, out.n += c.n, ++out.clusters;
+  }
+  if (out.n == 0) throw core::InputError(where, "no trials", "at least one trial");
+  const double n = static_cast<double>(out.n), p = static_cast<double>(out.k) / n;
+  out.estimate = p;
+  if (out.clusters < 2) {
+    out.n_effective = n;
+    return out;  // [0, 1]
+  }
+  const double m = static_cast<double>(out.clusters);
+  double ss = 0;
+  for (const ClusterCount& c : clusters) {
+    const double d = static_cast<double>(c.k) - p * static_cast<double>(c.n);
+    ss += d * d;
+  }
+  const double v = m / (m - 1) * ss / (n * n);
+  out.n_effective = v > 0 ? std::min(n, p * (1 - p) / v) : n;
+  const double a = (1 - confidence) / 2;
+  const auto t = [&](double df) { return boost::math::quantile(boost::math::students_t(df), a); };
+  // N >= C >= 2 here: both t's have at least one degree of freedom.
+  const double scale = t(n - 1) / t(m - 1);
+  const double ne = out.n_effective * scale * scale, x = ne * p;
+  out.ci.lower = out.k == 0 ? 0.0 : boost::math::ibeta_inv(x, ne - x + 1, a);
+  out.ci.upper = out.k == out.n ? 1.0 : boost::math::ibeta_inv(x + 1, ne - x, 1 - a);
+  return out;
 }
 
 WilcoxonResult wilcoxon_signed_rank(const std::vector<double>& differences) {

@@ -30,6 +30,36 @@ struct Interval {
 // Throws core::InputError for n = 0, k > n, or a confidence outside (0, 1).
 Interval clopper_pearson(std::size_t k, std::size_t n, double confidence = 0.95);
 
+// A proportion over trials that come in clusters (fields of one family, or
+// of one real raster, are not independent): the interval of E. L. Korn and
+// B. I. Graubard, "Confidence intervals for proportions with small expected
+// number of positive counts estimated from survey data", Survey Methodology
+// 24 (1998) 193–201, as R's survey::svyciprop(method = "beta") computes it:
+//   p = K / N (K successes of N trials over C clusters);
+//   v = C / (C − 1) · Σ_c (k_c − p n_c)² / N², the between-cluster
+//       (with-replacement) variance of p;
+//   N_eff = p (1 − p) / v, times (t_{N−1} / t_{C−1})² at the interval's
+//       tail (fewer clusters, fewer degrees of freedom);
+//   the Clopper–Pearson limits at N_eff·p successes of N_eff trials, from the
+//       beta quantiles (real-valued counts).
+// Two choices of the suite's own, both towards the cautious side: N_eff is
+// capped at N (clusters never count as more than independent trials; R lets
+// under-dispersed clusters raise it), and where v = 0 (p is 0 or 1, or every
+// cluster at p) N_eff is N (R gives no interval there). With one cluster the
+// interval is [0, 1]: there is no between-cluster spread to measure.
+// Throws core::InputError for no trials, a cluster with k > n, or a
+// confidence outside (0, 1).
+struct ClusterCount {
+  std::size_t k = 0, n = 0;  // successes and trials in one cluster
+};
+struct ClusteredInterval {
+  std::size_t k = 0, n = 0, clusters = 0;
+  double estimate = kNaN;     // K / N
+  double n_effective = kNaN;  // N_eff before the degrees-of-freedom factor
+  Interval ci;
+};
+ClusteredInterval korn_graubard(const std::vector<ClusterCount>& clusters, double confidence = 0.95);
+
 // The Wilcoxon signed-rank test of "the differences are symmetric about 0"
 // against either direction (F. Wilcoxon, "Individual comparisons by ranking
 // methods", Biometrics Bulletin 1 (1945) 80–83).

@@ -14,10 +14,12 @@
 #include "safepath/core/math.hpp"
 #include "safepath/core/text.hpp"
 #include "safepath/online/strategy.hpp"
+#include "safepath/plan/risk.hpp"
 #include "safepath/problem/truth_score.hpp"
 #include "safepath/scenario/generator.hpp"
 #include "safepath/study/analysis/claims.hpp"
 #include "safepath/study/analysis/field_verdicts.hpp"
+#include "safepath/study/analysis/path_queries.hpp"
 #include "safepath/study/analysis/stats.hpp"
 #include "safepath/study/report/markdown_table.hpp"
 #include "safepath/study/schema/survey_study.hpp"
@@ -240,12 +242,33 @@ std::string risk_tables(const std::string& csv, const std::vector<std::string>& 
   namespace col = schema::survey_risk;
   const io::SchemaTable t = io::read_schema_csv(csv, col::schema());
   if (t.size() == 0) return "";
+  // The lawnmower's stop is lawnmower_stop's, unless lawnmower_stop was flown on its own.
+  bool own_lawnmower_stop = false;
+  for (std::size_t i = 0; i < t.size(); ++i) own_lawnmower_stop |= t.text(i, col::strategy) == "lawnmower_stop";
+  // One group per kernel, strategy, plan and kappa, as query_outcomes counts a planner's rows.
   struct Group {
     std::string kernel, strategy, plan;
     double kappa = 0;
-    std::size_t n = 0, safe = 0, margin = 0, unsafe = 0, none = 0, good = 0;
-    std::vector<double> regret;  // of the safe plans
   };
+  std::vector<Group> groups;
+  std::vector<QueryPathRow> rows;
+  for (std::size_t i = 0; i < t.size(); ++i) {
+    Group g{t.text(i, col::kernel), t.text(i, col::strategy), t.text(i, col::plan), t.number(i, col::kappa)};
+    if (g.strategy == "lawnmower" && g.plan == "stop") {
+      if (own_lawnmower_stop) continue;
+      g.strategy = "lawnmower_stop";
+    }
+    const auto same = [&](const Group& x) {
+      return x.kernel == g.kernel && x.strategy == g.strategy && x.plan == g.plan && x.kappa == g.kappa;
+    };
+    auto at = std::find_if(groups.begin(), groups.end(), same);
+    if (at == groups.end()) at = groups.insert(groups.end(), g);
+    QueryPathRow r;
+    r.planner = std::to_string(at - groups.begin());
+    r.safety = t.text(i, col::safety), r.relative_regret = t.number(i, col::relative_regret);
+    r.hard = std::find(hard.begin(), hard.end(), t.text(i, col::field)) != hard.end();
+    rows.push_back(r);
+  }
   std::ostringstream md;
   md << "\n### Risk-aware plans (beyond the paper)\n\n"
         "A* on the posterior's upper quantile μ + κσ (docs/design.md §4.4, Risk-aware plans) at the headline stop "
@@ -254,39 +277,22 @@ std::string risk_tables(const std::string& csv, const std::vector<std::string>& 
         "lawnmower's trace at the rule's first hold; `lawnmower` at `final` is the full survey. Fields are not "
         "independent trials (§4.11): the shares describe.\n";
   for (const bool hard_only : {false, true}) {
-    std::vector<Group> groups;
-    for (std::size_t i = 0; i < t.size(); ++i) {
-      const std::string field = t.text(i, col::field);
-      if (hard_only && std::find(hard.begin(), hard.end(), field) == hard.end()) continue;
-      std::string strategy = t.text(i, col::strategy);
-      const std::string plan = t.text(i, col::plan);
-      if (strategy == "lawnmower" && plan == "stop") strategy = "lawnmower_stop";
-      const double kappa = t.number(i, col::kappa);
-      auto g = std::find_if(groups.begin(), groups.end(), [&](const Group& x) {
-        return x.kernel == t.text(i, col::kernel) && x.strategy == strategy && x.plan == plan && x.kappa == kappa;
-      });
-      if (g == groups.end()) {
-        g = groups.insert(groups.end(), Group{});
-        g->kernel = t.text(i, col::kernel), g->strategy = strategy, g->plan = plan, g->kappa = kappa;
-      }
-      const std::string safety = t.text(i, col::safety);
-      const double regret = t.number(i, col::relative_regret);
-      ++g->n;
-      g->safe += safety == "safe", g->margin += safety == "margin", g->unsafe += safety == "unsafe";
-      g->none += safety == "unsolved";
-      g->good += problem::is_good(safety, regret);
-      if (safety == "safe") g->regret.push_back(regret);
-    }
-    if (groups.empty()) continue;
-    std::stable_sort(groups.begin(), groups.end(), [](const Group& a, const Group& b) {
-      return std::tie(a.kernel, a.strategy, a.plan, a.kappa) < std::tie(b.kernel, b.strategy, b.plan, b.kappa);
+    std::vector<QueryOutcomes> outcomes = query_outcomes(rows, hard_only);
+    if (outcomes.empty()) continue;
+    const auto group = [&](const QueryOutcomes& o) -> const Group& { return groups[std::stoul(o.planner)]; };
+    std::stable_sort(outcomes.begin(), outcomes.end(), [&](const QueryOutcomes& a, const QueryOutcomes& b) {
+      const Group &x = group(a), &y = group(b);
+      return std::tie(x.kernel, x.strategy, x.plan, x.kappa) < std::tie(y.kernel, y.strategy, y.plan, y.kappa);
     });
     MarkdownTable table({"kernel", "strategy", "plan", "κ", "fields", "safe", "margin", "unsafe", "no plan", "good",
                          "median regret (safe)"});
-    for (const Group& g : groups)
-      table.row({g.kernel, g.strategy, g.plan, g.kappa == 0 ? std::string("0 (mean)") : core::fixed(g.kappa, 2),
-                 std::to_string(g.n), percent_of(g.safe, g.n), percent_of(g.margin, g.n), percent_of(g.unsafe, g.n),
-                 percent_of(g.none, g.n), percent_of(g.good, g.n), as_percent(quantile(g.regret, 0.5), 2)});
+    for (const QueryOutcomes& o : outcomes) {
+      const Group& g = group(o);
+      const auto n = static_cast<std::size_t>(o.n);
+      table.row({g.kernel, g.strategy, g.plan, g.kappa == 0 ? std::string("0 (mean)") : plan::kappa_label(g.kappa),
+                 std::to_string(o.n), percent_of(o.safe, n), percent_of(o.margin, n), percent_of(o.unsafe, n),
+                 percent_of(o.unsolved, n), percent_of(o.good, n), as_percent(o.median_safe_regret, 2)});
+    }
     md << "\n" << (hard_only ? "Over the " + std::to_string(hard.size()) + " fields whose query is hard:"
                               : std::string("Over all fields:"))
        << "\n\n" << table.str();
@@ -367,34 +373,36 @@ void write_survey_tables(const std::string& out_dir, const std::string& tables_d
         "whose features are smaller than the bins (" << core::join(sub_bin) << "); and over the fields whose query is "
         "hard, where the straight line is not good (the `straight` row meets the goal where it is good: no survey "
         "needed).\n\n";
-  MarkdownTable goals({"kernel", "strategy", "every field (95 % interval)", "goal met?",
+  MarkdownTable goals({"kernel", "strategy", "every field (95 % interval, by cluster)", "goal met?",
                        "where the full lawnmower's plan is good", "without the sub-bin families",
                        "where the query is hard", "goal met on the hard ones?"});
   for (const auto& k : s.kernels)
     for (const auto& st : s.strategies) {
-      std::size_t n = 0, goal = 0, n_lm = 0, goal_lm = 0, n_res = 0, goal_res = 0, n_hard = 0, goal_hard = 0;
+      // Fields counted by cluster (their family, or the real field alone): field_verdicts.hpp.
+      ClusterTally all, where_lm, resolvable, hard_fields;
       for (const auto& f : s.fields) {
         const Outcome o = outcome(s, k, st, f, headline);
         if (!o.row) continue;
-        ++n, goal += o.meets_goal();
-        if (is_hard(f)) ++n_hard, goal_hard += o.meets_goal();
+        const std::string& cluster = s.scenario_of.at(f);
+        all.add(cluster, o.meets_goal());
+        if (is_hard(f)) hard_fields.add(cluster, o.meets_goal());
         const Trace* lm = s.trace(k, "lawnmower", f);
-        if (lm && !lm->rows.empty() && good_plan(lm->rows.back())) ++n_lm, goal_lm += o.meets_goal();
-        if (std::find(sub_bin.begin(), sub_bin.end(), s.scenario_of.at(f)) == sub_bin.end()) ++n_res, goal_res += o.meets_goal();
+        if (lm && !lm->rows.empty() && good_plan(lm->rows.back())) where_lm.add(cluster, o.meets_goal());
+        if (std::find(sub_bin.begin(), sub_bin.end(), cluster) == sub_bin.end()) resolvable.add(cluster, o.meets_goal());
       }
-      if (!n) continue;
-      const auto verdict_of = [](std::size_t met, std::size_t of) -> std::string {
-        if (!of) return "–";
-        const Rate r = rate_of(met, of);
-        return r.ci.lower >= kFieldGoal                          ? "yes, with confidence"
-               : static_cast<double>(met) / of >= kFieldGoal     ? "yes (point estimate only)"
-               : r.ci.upper < kFieldGoal                         ? "no"
-                                                                 : "no (point estimate; the interval reaches it)";
+      if (!all.n()) continue;
+      // The one boundary rule of the verdicts over fields: strictly above (field_verdicts.hpp).
+      const auto verdict_of = [](const Rate& r) -> std::string {
+        if (!r.n) return "–";
+        return r.ci.lower > kFieldGoal                                ? "yes, with confidence"
+               : static_cast<double>(r.k) / r.n >= kFieldGoal          ? "yes (point estimate only)"
+               : r.ci.upper < kFieldGoal                              ? "no"
+               : !decidable(r, kFieldGoal)                            ? "cannot be decided with these fields"
+                                                                      : "no (point estimate; the interval reaches it)";
       };
-      goals.row({k, st, format_rate(rate_of(goal, n)), verdict_of(goal, n),
-                 n_lm ? format_rate(rate_of(goal_lm, n_lm)) : std::string("–"),
-                 n_res ? format_rate(rate_of(goal_res, n_res)) : std::string("–"),
-                 n_hard ? format_rate(rate_of(goal_hard, n_hard)) : std::string("–"), verdict_of(goal_hard, n_hard)});
+      const auto cell = [](const ClusterTally& t) { return t.n() ? format_rate(t.rate()) : std::string("–"); };
+      goals.row({k, st, cell(all), verdict_of(all.rate()), cell(where_lm), cell(resolvable), cell(hard_fields),
+                 hard_fields.n() ? verdict_of(hard_fields.rate()) : std::string("–")});
     }
   md << goals.str();
 
