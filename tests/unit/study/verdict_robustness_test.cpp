@@ -152,6 +152,28 @@ TEST(VerdictRobustness, TheExecutedClaimsAreReadWithoutTheGoalCaptureManoeuvreTo
   EXPECT_TRUE(rows_of(path_robustness(rows), "P6").empty());
 }
 
+// The readings reach the verdicts over fields too: one field per family
+// (a#1 ... f#1, six clusters), executed 0.3 % above planned in each. P5 holds
+// on 6 of 6 at a zero gap (interval above 1/2) and on 0 of 6 at 1 % (below):
+// over fields the verdict depends on the reading, and the table says so.
+TEST(VerdictRobustness, AReadingThatFlipsAVerdictOverFieldsIsShownAsDependingOnIt) {
+  const auto readings = path_field_readings(path_rows(), nullptr);
+  const auto p5 = rows_of(readings, "P5");
+  ASSERT_EQ(p5.size(), 3u);
+  EXPECT_EQ(headline_of(p5).verdict, kHoldsOverFields) << headline_of(p5).found;
+  EXPECT_EQ(headline_of(p5).found, "6 of 6 in 6 clusters (54–100 %)");
+  EXPECT_EQ(p5.back().reading, "gap > 1 %");
+  EXPECT_EQ(p5.back().verdict, kFailsOverFields) << p5.back().found;
+  EXPECT_EQ(robustness_summary(p5).rfind("depends on the reading: ", 0), 0u) << robustness_summary(p5);
+  // P4 speaks of c alone: one field, under every reading.
+  for (const auto& r : rows_of(readings, "P4")) EXPECT_EQ(r.verdict, "cannot be decided with 1 field");
+  TempDir d;
+  write_field_readings(d.path().string(), "path_fields_readings", readings);
+  const std::string md = slurp(d.file("path_fields_readings.md"));
+  EXPECT_NE(md.find("- **P5**: depends on the reading: "), std::string::npos) << md;
+  EXPECT_EQ(read_robustness(d.file("path_fields_readings.csv")).size(), readings.size());
+}
+
 TEST(VerdictRobustness, AClearMarginIsRobust) {
   // P1's curves move by 6 % and more per step: monotone under any slack up to 2 %.
   const auto p1 = rows_of(path_robustness(path_rows()), "P1");

@@ -21,7 +21,10 @@ Rate clustered_rate_of(const std::vector<ClusterCount>& clusters) {
   Rate r;
   for (const ClusterCount& c : clusters)
     if (c.n > 0) r.k += c.k, r.n += c.n, r.cluster_sizes.push_back(c.n);
-  if (r.n > 0) r.ci = korn_graubard(clusters).ci;
+  // One cluster is one family's (or one field's) own rate: its fields are
+  // independent draws of it, so its interval is theirs (Clopper–Pearson).
+  if (r.clusters() < 2) return rate_of(r.k, r.n);
+  r.ci = korn_graubard(clusters).ci;
   return r;
 }
 
@@ -130,6 +133,16 @@ std::vector<FieldVerdict> judge_over_fields(const std::vector<FieldOutcome>& out
     out.push_back(v);
   }
   return out;
+}
+
+ReadingVerdict field_reading(const std::string& claim, const std::string& reading, bool headline,
+                             const std::vector<FieldOutcome>& outcomes) {
+  std::vector<FieldOutcome> mine;
+  for (const auto& o : outcomes)
+    if (o.claim == claim) mine.push_back(o);
+  const std::vector<FieldVerdict> v = judge_over_fields(mine, {});
+  if (v.empty()) return {claim, reading, headline, verdict_over_fields(Rate{}), ""};
+  return {claim, reading, headline, v.front().verdict, format_rate(v.front().claimed)};
 }
 
 void write_field_verdicts(const std::string& tables_dir, const std::string& stem,

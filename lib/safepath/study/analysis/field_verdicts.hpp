@@ -21,6 +21,7 @@
 
 #include "safepath/scenario/family.hpp"
 #include "safepath/study/analysis/stats.hpp"
+#include "safepath/study/analysis/verdict_robustness.hpp"
 
 namespace safepath::study {
 
@@ -58,7 +59,8 @@ struct Rate {
 };
 // k of n independent trials: Clopper–Pearson.
 Rate rate_of(std::size_t k, std::size_t n);
-// The fields counted per cluster: Korn–Graubard (stats.hpp).
+// The fields counted per cluster: Korn–Graubard (stats.hpp); from a single
+// cluster, that cluster's own rate (rate_of: its fields are independent draws).
 Rate clustered_rate_of(const std::vector<ClusterCount>& clusters);
 // Whether some outcome of the same fields (in the same clusters) would put
 // the interval wholly above or below `boundary`.
@@ -119,6 +121,12 @@ std::string verdict_over_fields(const Rate& r, double boundary = kFieldBoundary)
 // `sub_bin` lists the family ids that hold sub-bin features on purpose.
 std::vector<FieldVerdict> judge_over_fields(const std::vector<FieldOutcome>& outcomes,
                                             const std::vector<std::string>& sub_bin);
+
+// One claim's verdict over fields under one reading of its rule, from the
+// fields' outcomes under that reading (sub-bin families kept): for
+// write_field_readings (verdict_robustness.hpp). `found` is the claimed rate.
+ReadingVerdict field_reading(const std::string& claim, const std::string& reading, bool headline,
+                             const std::vector<FieldOutcome>& outcomes);
 
 // "27 of 30 (76–98 %)", and for a clustered rate "27 of 30 in 9 clusters (61–96 %)".
 std::string format_rate(const Rate& r);

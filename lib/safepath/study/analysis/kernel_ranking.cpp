@@ -349,26 +349,38 @@ std::vector<ClaimCheck> check_kernel_claims(const std::vector<RmseRecord>& recor
   return out;
 }
 
+namespace {
+
+// K4's rule in one scenario: matern_add's early fall the largest.
+bool k4_holds_in(const ByScenario& g, const std::string& sc) {
+  const auto& v = g.scores.at(sc);
+  double rival = -kInf;
+  for (const auto& s : v)
+    if (s.kernel != paper::kAdditiveKernel) rival = std::max(rival, s.early_drop);
+  return find(v, paper::kAdditiveKernel)->early_drop > rival;
+}
+
+// Whether a field's scores hold every paper kernel (kernel_field_outcomes judges only those).
+bool has_paper_kernels(const ByScenario& g, const std::string& sc) {
+  bool all = true;
+  for (const auto& k : kPaperKernels) all = all && find(g.scores.at(sc), k);
+  return all;
+}
+
+}  // namespace
+
 std::vector<FieldOutcome> kernel_field_outcomes(const std::vector<RmseRecord>& records, scenario::FieldMode fields) {
   std::vector<FieldOutcome> out;
   for (const auto& [field, rows] : rows_by_field(records, fields)) {
     const ByScenario g = group(score_kernels(rows));  // one scenario: this field
     const std::string& sc = g.order.front();
-    bool paper_kernels = true;
-    for (const auto& k : kPaperKernels) paper_kernels = paper_kernels && find(g.scores.at(sc), k);
-    if (!paper_kernels) continue;
+    if (!has_paper_kernels(g, sc)) continue;
     auto add = [&](const char* claim, FieldRole role, bool holds) { out.push_back({claim, sc, field, role, holds}); };
     const FieldRole k1_role = sc == "d" ? FieldRole::Exception : FieldRole::Claimed;
     add("K1", k1_role, best(g, sc).kernel == paper::kAdditiveKernel);
     add("K2", k1_role, k2_lead(g, sc, kK2Reading) > 0);
     add("K3", sc == "b" || sc == "d" ? FieldRole::Exception : FieldRole::Claimed, worst(g, sc).kernel == "nn");
-    if (sc != "d") {  // K4 is about the feature-rich scenarios; it says nothing of d
-      const auto& v = g.scores.at(sc);
-      double rival = -kInf;
-      for (const auto& s : v)
-        if (s.kernel != paper::kAdditiveKernel) rival = std::max(rival, s.early_drop);
-      add("K4", FieldRole::Claimed, find(v, paper::kAdditiveKernel)->early_drop > rival);
-    }
+    if (sc != "d") add("K4", FieldRole::Claimed, k4_holds_in(g, sc));  // K4 is about the feature-rich scenarios
   }
   return out;
 }
@@ -399,6 +411,31 @@ std::vector<ReadingVerdict> kernel_robustness(const std::vector<RmseRecord>& rec
   for (const int turn : kK4Windows)
     out.push_back(reading_verdict("K4", "turns " + turn_window(turn),
                                   turn == kK4EarlyTurn, k4(group(score_kernels(records, turn), turn))));
+  return out;
+}
+
+std::vector<ReadingVerdict> kernel_field_readings(const std::vector<RmseRecord>& records, scenario::FieldMode fields) {
+  const auto by_field = rows_by_field(records, fields);
+  std::vector<ReadingVerdict> out;
+  for (const MaternClass m : kK2Readings) {
+    std::vector<FieldOutcome> o;
+    for (const auto& [field, rows] : by_field) {
+      const ByScenario g = group(score_kernels(rows));
+      const std::string& sc = g.order.front();
+      if (has_paper_kernels(g, sc))
+        o.push_back({"K2", sc, field, sc == "d" ? FieldRole::Exception : FieldRole::Claimed, k2_lead(g, sc, m) > 0});
+    }
+    out.push_back(field_reading("K2", matern_class_label(m), m == kK2Reading, o));
+  }
+  for (const int turn : kK4Windows) {
+    std::vector<FieldOutcome> o;
+    for (const auto& [field, rows] : by_field) {
+      const ByScenario g = group(score_kernels(rows, turn), turn);
+      const std::string& sc = g.order.front();
+      if (sc != "d" && has_paper_kernels(g, sc)) o.push_back({"K4", sc, field, FieldRole::Claimed, k4_holds_in(g, sc)});
+    }
+    out.push_back(field_reading("K4", "turns " + turn_window(turn), turn == kK4EarlyTurn, o));
+  }
   return out;
 }
 
@@ -443,6 +480,7 @@ void write_kernel_tables(const std::string& rmse_csv, const std::string& tables_
 
   write_claims(tables_dir, "kernel_claims", check_kernel_claims(records));
   write_field_verdicts(tables_dir, "kernel_fields", kernel_field_outcomes(records, fields), scenario::sub_bin_families());
+  write_field_readings(tables_dir, "kernel_fields_readings", kernel_field_readings(records, fields));
   write_robustness(tables_dir, "kernel", kernel_robustness(records));
 }
 

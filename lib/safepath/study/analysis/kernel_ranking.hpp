@@ -70,6 +70,10 @@ std::vector<FieldOutcome> kernel_field_outcomes(const std::vector<RmseRecord>& r
 // K2 and K4 on the means over seeds under each of their readings, the headline
 // reading among them (tables/kernel_robustness.csv).
 std::vector<ReadingVerdict> kernel_robustness(const std::vector<RmseRecord>& records);
+// The same readings of K2 and K4 applied to their verdicts over fields
+// (kernel_field_outcomes; tables/kernel_fields_readings.csv).
+std::vector<ReadingVerdict> kernel_field_readings(const std::vector<RmseRecord>& records,
+                                                  scenario::FieldMode fields = scenario::FieldMode::Realisations);
 
 // kernel_ranking.{md,csv}, kernel_claims.{md,csv}, kernel_fields{.md,.csv,_outcomes.csv}
 // and kernel_robustness.csv into `tables_dir`.

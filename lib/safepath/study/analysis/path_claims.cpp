@@ -387,6 +387,35 @@ std::vector<PathReading> path_readings() {
 
 }  // namespace
 
+std::vector<ReadingVerdict> path_field_readings(const std::vector<PathRow>& rows, const std::vector<PathRow>* no_capture,
+                                                scenario::FieldMode fields) {
+  const auto by_field = rows_by_field(rows, fields);
+  // Every field's outcome of `claim` by `evaluate` on its Index (P4: c's fields alone, as path_field_outcomes).
+  const auto outcomes = [&](const std::string& claim, const std::function<Evaluation(const Index&)>& evaluate,
+                            bool without_capture) {
+    std::vector<FieldOutcome> out;
+    for (const auto& [field, field_rows] : by_field) {
+      const Index ix = index(path_means(without_capture ? with_executed(field_rows, *no_capture) : field_rows));
+      const std::string& sc = ix.scenarios.front();
+      if (claim == "P4" && sc != "c") continue;
+      const Evaluation e = evaluate(ix);
+      if (e.tested) out.push_back({claim, sc, field, FieldRole::Claimed, e.holds});
+    }
+    return out;
+  };
+  std::vector<ReadingVerdict> out;
+  for (const auto& r : path_readings()) out.push_back(field_reading(r.claim, r.reading, r.headline, outcomes(r.claim, r.evaluate, false)));
+  if (no_capture) {
+    const std::string without = "without the goal-capture manoeuvre";
+    out.push_back(field_reading("P5", without, false, outcomes("P5", [](const Index& ix) { return executed_longer_and_costlier(ix); }, true)));
+    out.push_back(field_reading("P6", "as stated", true, outcomes("P6", rrtstar_executes_closer_to_plan, false)));
+    out.push_back(field_reading("P6", without, false, outcomes("P6", rrtstar_executes_closer_to_plan, true)));
+    out.push_back(field_reading("P7", without, false, outcomes("P7", [](const Index& ix) { return executed_complexity_rises_most_for_astar(ix); }, true)));
+  }
+  std::stable_sort(out.begin(), out.end(), [](const ReadingVerdict& a, const ReadingVerdict& b) { return a.claim < b.claim; });
+  return out;
+}
+
 std::vector<PathRow> with_executed(const std::vector<PathRow>& rows, const std::vector<PathRow>& executed) {
   std::map<std::tuple<std::string, std::string, double, std::uint64_t>, const PathRow*> by_run;
   for (const PathRow& r : executed)

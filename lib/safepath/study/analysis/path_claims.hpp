@@ -40,6 +40,12 @@ std::vector<ClaimCheck> check_executed_claims(const std::vector<PathRow>& rows);
 std::vector<ReadingVerdict> path_robustness(const std::vector<PathRow>& rows,
                                             const std::vector<PathRow>* no_capture = nullptr);
 
+// The verdicts over fields (path_field_outcomes) of P1, P4, P5 and P7 under
+// each reading path_robustness judges the means under, and, given
+// `no_capture`, P5-P7 without the goal-capture manoeuvre beside P6's headline.
+std::vector<ReadingVerdict> path_field_readings(const std::vector<PathRow>& rows, const std::vector<PathRow>* no_capture,
+                                                scenario::FieldMode fields = scenario::FieldMode::Realisations);
+
 // `rows` with each executed row replaced by the row of `executed` for the same
 // scenario, planner, alpha and seed (kept where there is none).
 std::vector<PathRow> with_executed(const std::vector<PathRow>& rows, const std::vector<PathRow>& executed);

@@ -274,14 +274,21 @@ ClaimCheck check_lowest_rmse_lowest_regret(const std::vector<RegretRow>& rows, d
 
 std::vector<FieldOutcome> regret_field_outcomes(const std::vector<RegretRow>& rows, double alpha,
                                                 const std::string& planner, const std::string& phase,
-                                                scenario::FieldMode fields) {
+                                                scenario::FieldMode fields, const R1Reading& reading) {
   std::vector<FieldOutcome> out;
   for (const auto& [field, field_rows] : rows_by_field(rows, fields)) {
-    const Evaluation e = evaluate_r1(count_r1(field_rows, alpha, planner, phase, 0), kR1TieRule);
+    const Evaluation e = evaluate_r1(count_r1(field_rows, alpha, planner, phase, 0, reading.no_plan), reading.ties);
     // A field where every kernel ties tests nothing: counted as untested, not dropped.
     out.push_back({"R1", field_rows.front().scenario, field, e.tested ? FieldRole::Claimed : FieldRole::Untested,
                    e.tested && e.holds});
   }
+  return out;
+}
+
+std::vector<R1Reading> r1_readings() {
+  std::vector<R1Reading> out;
+  for (TieRule rule : {TieRule::Half, TieRule::Miss, TieRule::Hit, TieRule::LeftOut}) out.push_back({rule, kNoPlanRank});
+  out.push_back({kR1TieRule, NoPlanRank::AboveUnsafe});
   return out;
 }
 
@@ -437,17 +444,16 @@ void write_regret_tables(const std::string& regret_csv, const std::string& data_
   write_field_verdicts(tables_dir, "regret_fields", regret_field_outcomes(rows, kAlpha, kPlanner, kPhase, fields),
                        scenario::sub_bin_families());
   {
-    std::vector<ReadingVerdict> readings;
-    std::vector<R1Reading> alternatives;
-    for (TieRule rule : {TieRule::Half, TieRule::Miss, TieRule::Hit, TieRule::LeftOut})
-      alternatives.push_back({rule, kNoPlanRank});
-    alternatives.push_back({kR1TieRule, NoPlanRank::AboveUnsafe});
-    for (const R1Reading& reading : alternatives) {
+    std::vector<ReadingVerdict> readings, over_fields;
+    for (const R1Reading& reading : r1_readings()) {
       const bool headline = reading.ties == kR1TieRule && reading.no_plan == kNoPlanRank;
       const ClaimCheck c = headline ? r1 : check_lowest_rmse_lowest_regret(rows, kAlpha, kPlanner, kPhase, reading);
       readings.push_back({"R1", to_string(reading), headline, c.verdict, c.found});
+      over_fields.push_back(field_reading("R1", to_string(reading), headline,
+                                          regret_field_outcomes(rows, kAlpha, kPlanner, kPhase, fields, reading)));
     }
     write_robustness(tables_dir, "regret", readings);
+    write_field_readings(tables_dir, "regret_fields_readings", over_fields);
   }
   md << "### Does the lowest-RMSE kernel give the safest, lowest-regret path?\n\n**" << r1.verdict
      << "** over the cells of all " << n_seeds << ": " << r1.found << ". Seed by seed it holds on "

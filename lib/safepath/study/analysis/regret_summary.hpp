@@ -93,7 +93,11 @@ R1Counts count_r1(const std::vector<RegretRow>& rows, double alpha, const std::s
 // its seeds') above 1/2, ties as half a hit.
 std::vector<FieldOutcome> regret_field_outcomes(const std::vector<RegretRow>& rows, double alpha,
                                                 const std::string& planner, const std::string& phase,
-                                                scenario::FieldMode fields = scenario::FieldMode::Realisations);
+                                                scenario::FieldMode fields = scenario::FieldMode::Realisations,
+                                                const R1Reading& reading = {});
+// R1's readings (how ties count, where no plan ranks), the headline first:
+// the verdict robustness table's and the verdicts over fields'.
+std::vector<R1Reading> r1_readings();
 
 // data_dir: kernel_regret_summary.csv (per scenario, kernel, alpha, turn,
 // planner and phase over seeds: safe plans' relative regret mean/min/max, the

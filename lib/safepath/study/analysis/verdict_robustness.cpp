@@ -6,6 +6,7 @@
 #include <set>
 #include <sstream>
 
+#include "safepath/core/atomic_file.hpp"
 #include "safepath/io/csv.hpp"
 #include "safepath/core/error.hpp"
 #include "safepath/study/report/markdown_table.hpp"
@@ -85,6 +86,33 @@ std::string robustness_summary(const std::vector<ReadingVerdict>& one_claim) {
   return s;
 }
 
+std::string readings_markdown(const std::vector<ReadingVerdict>& rows, const std::string& found) {
+  std::ostringstream summaries;
+  MarkdownTable table({"claim", "reading", "verdict", found});
+  for (std::size_t i = 0; i < rows.size();) {
+    std::size_t j = i;
+    while (j < rows.size() && rows[j].claim == rows[i].claim) ++j;
+    const std::vector<ReadingVerdict> claim(rows.begin() + static_cast<std::ptrdiff_t>(i),
+                                            rows.begin() + static_cast<std::ptrdiff_t>(j));
+    for (const auto& r : claim)
+      table.row({r.claim, r.headline ? "**" + r.reading + "** (headline)" : r.reading, r.verdict,
+                 r.found.empty() ? "–" : r.found});
+    summaries << "- **" << claim.front().claim << "**: " << robustness_summary(claim) << "\n";
+    i = j;
+  }
+  return table.str() + "\n" + summaries.str();
+}
+
+void write_field_readings(const std::string& tables_dir, const std::string& stem, const std::vector<ReadingVerdict>& rows) {
+  const std::string path = tables_dir + "/" + stem + ".csv";
+  check_rows(rows, path);
+  io::CsvWriter csv(path, kColumns);
+  for (const auto& r : rows)
+    csv.row(nocomma(r.claim), nocomma(r.reading), r.headline ? "1" : "0", nocomma(r.verdict), nocomma(r.found));
+  csv.commit();
+  core::write_file_atomically(tables_dir + "/" + stem + ".md", readings_markdown(rows, "over fields under that reading"));
+}
+
 std::string robustness_markdown(const std::string& tables_dir) {
   namespace fs = std::filesystem;
   std::vector<std::string> files;
@@ -97,23 +125,12 @@ std::string robustness_markdown(const std::string& tables_dir) {
   }
   if (files.empty()) return "";
   std::sort(files.begin(), files.end());
-  std::ostringstream summaries;
-  MarkdownTable table({"claim", "reading", "verdict", "this run under that reading (means over seeds)"});
+  std::vector<ReadingVerdict> rows;
   for (const auto& f : files) {
-    const std::vector<ReadingVerdict> rows = read_robustness(f);
-    for (std::size_t i = 0; i < rows.size();) {
-      std::size_t j = i;
-      while (j < rows.size() && rows[j].claim == rows[i].claim) ++j;
-      const std::vector<ReadingVerdict> claim(rows.begin() + static_cast<std::ptrdiff_t>(i),
-                                              rows.begin() + static_cast<std::ptrdiff_t>(j));
-      for (const auto& r : claim)
-        table.row({r.claim, r.headline ? "**" + r.reading + "** (headline)" : r.reading, r.verdict,
-                   r.found.empty() ? "–" : r.found});
-      summaries << "- **" << claim.front().claim << "**: " << robustness_summary(claim) << "\n";
-      i = j;
-    }
+    const std::vector<ReadingVerdict> more = read_robustness(f);
+    rows.insert(rows.end(), more.begin(), more.end());
   }
-  return table.str() + "\n" + summaries.str();
+  return readings_markdown(rows, "this run under that reading (means over seeds)");
 }
 
 }  // namespace safepath::study

@@ -39,6 +39,17 @@ std::vector<ReadingVerdict> read_robustness(const std::string& csv_path);
 // marked "(headline)".
 std::string robustness_summary(const std::vector<ReadingVerdict>& one_claim);
 
+// A table of `rows` (claim, reading, verdict, and what the run found, headed
+// `found`) and one robustness_summary line per claim.
+std::string readings_markdown(const std::vector<ReadingVerdict>& rows, const std::string& found);
+
+// The verdicts over fields under every reading (field_verdicts.hpp):
+// <tables_dir>/<stem>.csv, write_robustness's columns and checks, and
+// <stem>.md, readings_markdown. Not named *_robustness.csv: the report's
+// robustness table reads the claims on the means over seeds; this one goes
+// with the verdicts over fields.
+void write_field_readings(const std::string& tables_dir, const std::string& stem, const std::vector<ReadingVerdict>& rows);
+
 // The report's "Verdict robustness" table and per-claim summary lines from every
 // <tables_dir>/*_robustness.csv (files in name order, claims in file order);
 // empty when there is none.

@@ -227,12 +227,12 @@ void write_path_tables(const std::string& paths_csv, const std::string& data_dir
   write_field_verdicts(tables_dir, "path_fields", path_field_outcomes(rows, fields), scenario::sub_bin_families());
   // Each executed run again without the goal-capture manoeuvre, beside paths.csv (the path study writes both).
   const std::string no_capture_csv = (std::filesystem::path(paths_csv).parent_path() / "paths_no_capture.csv").string();
-  if (std::filesystem::exists(no_capture_csv)) {
-    const std::vector<PathRow> no_capture = read_path_rows(no_capture_csv);
-    write_robustness(tables_dir, "path", path_robustness(rows, &no_capture));
-  } else {
-    write_robustness(tables_dir, "path", path_robustness(rows));
-  }
+  std::vector<PathRow> no_capture;
+  const bool have_no_capture = std::filesystem::exists(no_capture_csv);
+  if (have_no_capture) no_capture = read_path_rows(no_capture_csv);
+  write_robustness(tables_dir, "path", path_robustness(rows, have_no_capture ? &no_capture : nullptr));
+  write_field_readings(tables_dir, "path_fields_readings",
+                       path_field_readings(rows, have_no_capture ? &no_capture : nullptr, fields));
 }
 
 }  // namespace safepath::study

@@ -374,6 +374,14 @@ void write_report(const std::string& dir) {
   r.table("tables/kernel_fields.md", "the kernel study did not run");
   r.table("tables/path_fields.md", "the path study did not run");
   r.table("tables/regret_fields.md", "the kernel study ran without the regret study");
+  r.text("The verdicts over fields under every reading the robustness table above judges the means under (K2's "
+         "Matérn kernels, K4's early turns, P1's slack, P4's \"clearly\", P5 and P7's gap, P5–P7 without the "
+         "goal-capture manoeuvre, R1's ties and where no plan ranks): the fields' outcomes recomputed under each "
+         "reading and judged as above (sub-bin families kept). A claim whose verdict over fields changes with the "
+         "reading \"depends on the reading\".");
+  r.table("tables/kernel_fields_readings.md", "the kernel study did not run");
+  r.table("tables/path_fields_readings.md", "the path study did not run");
+  r.table("tables/regret_fields_readings.md", "the kernel study ran without the regret study");
 
   r.heading(2, "10. Sensitivity: executed vs planned under other hulls, switching rules and dilation");
   r.text("The paper does not give its vessel or its waypoint-switching rule, yet both decide how executed paths "
