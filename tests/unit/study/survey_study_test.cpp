@@ -85,6 +85,33 @@ TEST(SurveySummary, AMissingComparatorRowIsNotAWin) {
   EXPECT_EQ(paired_outcome(row("safe", 0, 0, 0), &other), PairOutcome::Better);
 }
 
+// Fields of one family are one cluster's evidence: path_aware wins on five
+// fields of c and loses on one field each of two other families. Over fields
+// that is 5 to 2; by cluster 1 to 2, and the table gives both.
+TEST(SurveySummary, ThePairedTestByClusterGivesAFamilyOneVote) {
+  TempDir dir;
+  const std::string header = schema::survey_study::schema().header() + "\n";
+  const auto line = [](const std::string& field, const std::string& strategy, const std::string& safety) {
+    const std::string scenario = field.substr(0, field.find('#'));
+    std::ostringstream o;
+    o << scenario << "," << field << ",1,matern3," << strategy << ",1,100,0,0.1,0.1,1,0,0,0,1," << safety
+      << ",100,100,0,0,0,1\n";
+    return o.str();
+  };
+  std::string csv = header;
+  for (int k = 1; k <= 5; ++k)
+    csv += line("c#" + std::to_string(k), "path_aware", "safe") + line("c#" + std::to_string(k), "variance", "unsafe");
+  for (const char* f : {"a#1", "b#1"}) csv += line(f, "path_aware", "unsafe") + line(f, "variance", "safe");
+  dir.write("survey_study.csv", csv);
+  fs::create_directories(dir.file("tables"));
+  write_survey_tables(dir.path().string(), dir.file("tables"), {});
+  const std::string md = safepath::testing::slurp(dir.file("tables/survey_study.md"));
+  // p over fields P(X >= 5 | 7, 1/2) = 0.2266; by cluster P(X >= 1 | 3, 1/2) = 0.875.
+  EXPECT_NE(md.find("| matern3 | path_aware | variance (equal distance) | 7 | 5 | 0 | 2 | 0 | 0.2266 | 0.8750 (1 / 2 of 3) |"),
+            std::string::npos)
+      << md;
+}
+
 // The curves over distance from traces that start at leg 0 (distance 0): the
 // state at each share is the last leg within it, so a lawnmower whose plan is
 // unsafe at its first leg (10 % of the distance) and good from its second (60 %)

@@ -416,9 +416,11 @@ void write_survey_tables(const std::string& out_dir, const std::string& tables_d
         "unsafe, no plan, since its regret is in another form); p is the one-sided sign test that the strategy wins more often than "
         "it loses; beside it, the fields where exactly one of the two plans is good. A field where the other survey has "
         "no row (it had flown no leg by then; a trace from leg 0 always has one) is counted under *no comparator*, "
-        "never as a win.\n\n";
+        "never as a win. Fields of one family are not independent trials (docs/design.md §4.7): *p by cluster* is "
+        "the same test with each cluster (a family's fields, or a real field alone) one vote, by the sign of its "
+        "fields' wins minus losses; the p to read where fields cluster.\n\n";
   MarkdownTable paired({"kernel", "strategy", "against", "fields", "better", "equal", "worse", "no comparator", "p",
-                        "only it good", "only the other good"});
+                        "p by cluster (better / worse of clusters)", "only it good", "only the other good"});
   struct Pair {
     std::string strategy, against, other;  // `other`: the trace compared with
     enum { EqualDistance, OwnStop, Last } at;
@@ -442,6 +444,7 @@ void write_survey_tables(const std::string& out_dir, const std::string& tables_d
   for (const auto& k : s.kernels)
     for (const Pair& pr : pairs) {
       std::size_t n = 0, better = 0, equal = 0, worse = 0, missing = 0, only_mine = 0, only_other = 0;
+      std::map<std::string, int> net;  // per cluster (family, or real field): fields better minus fields worse
       for (const auto& f : s.fields) {
         const Outcome mine = outcome(s, k, pr.strategy, f, headline);
         const Trace* other = trace_for(s, k, pr.other, f);
@@ -457,13 +460,15 @@ void write_survey_tables(const std::string& out_dir, const std::string& tables_d
           const int a = safety_tier(*mine.row) * 2 + (good_plan(*mine.row) ? 0 : 1),
                     b = safety_tier(*o) * 2 + (good_plan(*o) ? 0 : 1);
           (a < b ? better : a > b ? worse : equal)++;
+          net[s.scenario_of.at(f)] += (a < b) - (a > b);
           only_mine += good_plan(*mine.row) && !good_plan(*o), only_other += good_plan(*o) && !good_plan(*mine.row);
           continue;
         }
+        int& cluster = net[s.scenario_of.at(f)];
         switch (paired_outcome(*mine.row, o)) {
-          case PairOutcome::Better: ++better; break;
+          case PairOutcome::Better: ++better, ++cluster; break;
           case PairOutcome::Equal: ++equal; break;
-          case PairOutcome::Worse: ++worse; break;
+          case PairOutcome::Worse: ++worse, --cluster; break;
           case PairOutcome::Missing: ++missing; break;
         }
         if (o) {
@@ -472,9 +477,15 @@ void write_survey_tables(const std::string& out_dir, const std::string& tables_d
         }
       }
       if (!n) continue;
+      // Fields of one family are not independent: each cluster votes by its fields' net, the sign test over clusters.
+      std::size_t up = 0, down = 0;
+      for (const auto& [cluster, d] : net) up += d > 0, down += d < 0;
       paired.row({k, pr.strategy, pr.against, std::to_string(n), std::to_string(better), std::to_string(equal),
                   std::to_string(worse), std::to_string(missing),
                   better + worse ? core::fixed(sign_test_p(better, better + worse), 4) : std::string("–"),
+                  up + down ? core::fixed(sign_test_p(up, up + down), 4) + " (" + std::to_string(up) + " / " +
+                                  std::to_string(down) + " of " + std::to_string(net.size()) + ")"
+                            : std::string("–"),
                   std::to_string(only_mine), std::to_string(only_other)});
     }
   md << paired.str();
