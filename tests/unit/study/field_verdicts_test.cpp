@@ -4,10 +4,15 @@
 
 #include <gtest/gtest.h>
 
+#include "safepath/io/csv.hpp"
 #include "safepath/study/analysis/kernel_ranking.hpp"
+#include "support/temp_dir.hpp"
 
 namespace safepath::study {
 namespace {
+
+using safepath::testing::slurp;
+using safepath::testing::TempDir;
 
 FieldOutcome outcome(const std::string& scenario, int realisation, bool holds, FieldRole role = FieldRole::Claimed) {
   return {"X", scenario, realisation > 0 ? scenario + "#" + std::to_string(realisation) : scenario, role, holds};
@@ -76,6 +81,17 @@ TEST(FieldVerdicts, FieldsOfOneFamilyCountAsOneClusterNotAsIndependentTrials) {
   EXPECT_EQ(format_rate(v[0].claimed).rfind("16 of 30 in 6 clusters (", 0), 0u) << format_rate(v[0].claimed);
   // A family's own count keeps its independent-trials interval.
   EXPECT_EQ(v[0].by_scenario.at("a").ci.lower, clopper_pearson(5, 5).lower);
+}
+
+// A claim about a mean curve, read field by field, says so in its row.
+TEST(FieldVerdicts, ALabelledClaimSaysWhatItsRowReads) {
+  TempDir d;
+  std::vector<FieldOutcome> o{outcome("a", 1, true), outcome("b", 1, false)};
+  for (auto& x : o) x.claim = "P1";
+  write_field_verdicts(d.path().string(), "path_fields", o, {}, {{"P1", "the suite's reading"}});
+  const std::string md = slurp(d.file("path_fields.md"));
+  EXPECT_NE(md.find("| P1 (the suite's reading) |"), std::string::npos) << md;
+  EXPECT_EQ(io::read_text_csv(d.file("path_fields.csv")).rows[0][0], "P1");  // the CSV's key stays the id
 }
 
 TEST(FieldVerdicts, AFamilyHeldOnOneFieldIsStillSynthetic) {

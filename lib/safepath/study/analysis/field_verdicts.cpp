@@ -146,7 +146,8 @@ ReadingVerdict field_reading(const std::string& claim, const std::string& readin
 }
 
 void write_field_verdicts(const std::string& tables_dir, const std::string& stem,
-                          const std::vector<FieldOutcome>& outcomes, const std::vector<std::string>& sub_bin) {
+                          const std::vector<FieldOutcome>& outcomes, const std::vector<std::string>& sub_bin,
+                          const std::map<std::string, std::string>& labels) {
   const std::vector<FieldVerdict> verdicts = judge_over_fields(outcomes, sub_bin);
   io::CsvWriter detail(tables_dir + "/" + stem + "_outcomes.csv", {"claim", "scenario", "field", "role", "holds"});
   for (const auto& o : outcomes)
@@ -181,7 +182,8 @@ void write_field_verdicts(const std::string& tables_dir, const std::string& stem
              " %" + (decidable(r, kFieldBoundaries[0]) ? "" : ", cannot be decided alone") + ")";
     }
     auto mark = [&](const std::string& other) { return other == v.verdict ? std::string("same") : "**" + other + "**"; };
-    md.row({v.claim, v.verdict, format_rate(v.claimed), format_rate(v.synthetic), format_rate(v.real),
+    const auto label = labels.find(v.claim);
+    md.row({label == labels.end() ? v.claim : v.claim + " (" + label->second + ")", v.verdict, format_rate(v.claimed), format_rate(v.synthetic), format_rate(v.real),
             format_rate(v.exception), per, mark(v.verdict_strict), mark(v.verdict_resolvable),
             mark(v.verdict_pooled) + " (" + format_rate(v.pooled) + ")", std::to_string(v.untested)});
   }

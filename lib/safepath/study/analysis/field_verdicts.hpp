@@ -133,7 +133,10 @@ std::string format_rate(const Rate& r);
 
 // <tables_dir>/<stem>.md and .csv: each claim's verdict over fields with its
 // rates, and <stem>_outcomes.csv: every field's outcome.
+// `labels`: text shown after a claim's id in the markdown (e.g. that a
+// claim about a mean curve is read field by field here by the suite's rule).
 void write_field_verdicts(const std::string& tables_dir, const std::string& stem,
-                          const std::vector<FieldOutcome>& outcomes, const std::vector<std::string>& sub_bin);
+                          const std::vector<FieldOutcome>& outcomes, const std::vector<std::string>& sub_bin,
+                          const std::map<std::string, std::string>& labels = {});
 
 }  // namespace safepath::study

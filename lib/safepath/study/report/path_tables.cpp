@@ -224,7 +224,11 @@ void write_path_tables(const std::string& paths_csv, const std::string& data_dir
   write_arrivals(rows, tables_dir + "/path_arrivals.md");
 
   write_claims(tables_dir, "path_claims", check_path_claims(rows));
-  write_field_verdicts(tables_dir, "path_fields", path_field_outcomes(rows, fields), scenario::sub_bin_families());
+  // P1 and P2 speak of the mean trade-off curve (paper Fig. 4), which the claims table judges; per field they are
+  // the suite's stricter rule on each field's own curve.
+  const std::string per_field = "the suite's reading: the mean curve's claim applied to each field's own curve";
+  write_field_verdicts(tables_dir, "path_fields", path_field_outcomes(rows, fields), scenario::sub_bin_families(),
+                       {{"P1", per_field}, {"P2", per_field}});
   // Each executed run again without the goal-capture manoeuvre, beside paths.csv (the path study writes both).
   const std::string no_capture_csv = (std::filesystem::path(paths_csv).parent_path() / "paths_no_capture.csv").string();
   std::vector<PathRow> no_capture;

@@ -370,7 +370,9 @@ void write_report(const std::string& dir) {
          "*exception fields* counts, in the paper's exception scenarios, the fields where the rule holds anyway. "
          "The last two columns judge again at a boundary of 0.8 (\"nearly always\") and without the sub-bin "
          "families e and f (\"same\": the verdict does not change; a bold verdict: it does). P3 speaks only of "
-         "the families, P4 only of family c, K4 leaves d out.");
+         "the families, P4 only of family c, K4 leaves d out. P1 and P2 are statements about the mean trade-off "
+         "curve (paper Fig. 4): the paper's verdict on the mean curve is the planning claims table's above; their "
+         "rows here are the suite's own, stricter reading, the rule applied to each field's own curve.");
   r.table("tables/kernel_fields.md", "the kernel study did not run");
   r.table("tables/path_fields.md", "the path study did not run");
   r.table("tables/regret_fields.md", "the kernel study ran without the regret study");
