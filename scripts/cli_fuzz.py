@@ -121,6 +121,8 @@ def nan_allowed(header, row, column, args):
         return True  # safety first: a plan through the dilated truth's obstacles costs inf (design §4.8)
     if column.startswith("regret") and cells.get("n_plans_safe") == "0":
         return True
+    if column == "median_safe_relative_regret" and cells.get("safe") == "0":
+        return True  # the query tables and regret_risk.csv: no safe plan, no median of their regrets
     # survey_study.csv (study/schema/survey_study.hpp): the rule is not read
     # without data (leg 0), and the straight baseline has no model or survey.
     if column in ("crossing_probability", "path_crossing_probability", "relative_spread") and (
