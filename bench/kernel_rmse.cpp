@@ -108,7 +108,7 @@ int main(int argc, char** argv) {
                  "checkpoint (default: the one-sided 95 % quantile)")
       ->check(app::non_negative())->capture_default_str();
   app.add_option("--regret-kappa-sensitivity", cfg.regret.kappa_sensitivity,
-                 "Further kappas of the risk-aware plans, after the full survey only")
+                 "Further kappas of the risk-aware plans, after the full survey only (at most 8)")
       ->delimiter(',')->check(app::non_negative())->capture_default_str();
   app.add_option("--regret-iterations", cfg.regret.rrt_iterations, "RRT* iteration budget of the regret study")
       ->check(app::whole_at_least(1))->capture_default_str();

@@ -54,7 +54,7 @@ int main(int argc, char** argv) {
       ->check(app::number_in(0, 1))->capture_default_str();
   app.add_option("--kappas", cfg.kappas,
                  "Risk-aware plans at the stop and the end (survey_risk.csv): A* on mu + kappa*sigma for each kappa, "
-                 "beside the plan on the mean (default first: the one-sided 95 % quantile)")
+                 "beside the plan on the mean (default first: the one-sided 95 % quantile; at most 8)")
       ->delimiter(',')->check(app::non_negative())->capture_default_str();
   app.add_option("--budget-fraction", cfg.budget_fraction,
                  "Strategies other than the lawnmower fly to this share of the full lawnmower's survey distance "

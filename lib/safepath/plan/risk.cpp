@@ -13,6 +13,13 @@ void check_kappa(double kappa, const std::string& flag) {
     throw core::InputError(flag, std::to_string(kappa), "a quantile factor kappa >= 0 (0: plan on the mean)");
 }
 
+void check_kappas(const std::vector<double>& kappas, const std::string& flag) {
+  if (kappas.size() > kMaxKappas)
+    throw core::InputError(flag, std::to_string(kappas.size()) + " values",
+                           "at most " + std::to_string(kMaxKappas) + " quantile factors");
+  for (double k : kappas) check_kappa(k, flag);
+}
+
 std::string kappa_label(double kappa) { return io::format_number(std::round(kappa * 1000) / 1000); }
 
 std::vector<double> kappas_with_mean(std::vector<double> kappas) {

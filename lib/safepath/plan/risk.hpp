@@ -6,6 +6,7 @@
 // mu + kappa * sigma exceeds the threshold: where its marginal probability of
 // exceeding the threshold is above 1 - Phi(kappa), a per-cell chance
 // constraint. kappa = 0 is the paper's plan on the mean.
+#include <cstddef>
 #include <string>
 #include <vector>
 
@@ -24,6 +25,10 @@ field::Field upper_quantile(const field::Field& mean, const field::Field& sd, do
 
 // Throws core::InputError naming `flag` unless kappa is finite and >= 0.
 void check_kappa(double kappa, const std::string& flag);
+// A list of them: each checked, and at most kMaxKappas (each one is another
+// plan per query and checkpoint: the list bounds the work it sets).
+inline constexpr std::size_t kMaxKappas = 8;
+void check_kappas(const std::vector<double>& kappas, const std::string& flag);
 
 // kappa as the tables print it: to 3 decimals, trailing zeros dropped ("1.645", "3").
 std::string kappa_label(double kappa);

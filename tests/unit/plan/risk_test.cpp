@@ -88,6 +88,10 @@ TEST(Risk, RefusesANegativeOrNonFiniteKappaAndAnSdOfAnotherShape) {
   EXPECT_THROW(upper_quantile(mean, other, 1), core::InputError);
   EXPECT_THROW(check_kappa(-1, "--kappas"), core::InputError);
   EXPECT_NO_THROW(check_kappa(0, "--kappas"));
+  // Each quantile factor is another plan per query: the list is bounded.
+  EXPECT_NO_THROW(check_kappas(std::vector<double>(kMaxKappas, 1.0), "--kappas"));
+  EXPECT_THROW(check_kappas(std::vector<double>(kMaxKappas + 1, 1.0), "--kappas"), core::InputError);
+  EXPECT_THROW(check_kappas({1.0, -2.0}, "--kappas"), core::InputError);
 }
 
 }  // namespace

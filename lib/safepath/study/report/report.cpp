@@ -373,17 +373,19 @@ void write_report(const std::string& dir) {
          "the families, P4 only of family c, K4 leaves d out. P1 and P2 are statements about the mean trade-off "
          "curve (paper Fig. 4): the paper's verdict on the mean curve is the planning claims table's above; their "
          "rows here are the suite's own, stricter reading, the rule applied to each field's own curve.");
-  r.table("tables/kernel_fields.md", "the kernel study did not run");
-  r.table("tables/path_fields.md", "the path study did not run");
-  r.table("tables/regret_fields.md", "the kernel study ran without the regret study");
+  // The three studies' tables over fields, each with what its absence means.
+  const std::pair<const char*, const char*> over_fields[] = {
+      {"kernel", "the kernel study did not run"},
+      {"path", "the path study did not run"},
+      {"regret", "the kernel study ran without the regret study"}};
+  for (const auto& [study, missing] : over_fields) r.table(std::string("tables/") + study + "_fields.md", missing);
   r.text("The verdicts over fields under every reading the robustness table above judges the means under (K2's "
          "Matérn kernels, K4's early turns, P1's slack, P4's \"clearly\", P5 and P7's gap, P5–P7 without the "
          "goal-capture manoeuvre, R1's ties and where no plan ranks): the fields' outcomes recomputed under each "
          "reading and judged as above (sub-bin families kept). A claim whose verdict over fields changes with the "
          "reading \"depends on the reading\".");
-  r.table("tables/kernel_fields_readings.md", "the kernel study did not run");
-  r.table("tables/path_fields_readings.md", "the path study did not run");
-  r.table("tables/regret_fields_readings.md", "the kernel study ran without the regret study");
+  for (const auto& [study, missing] : over_fields)
+    r.table(std::string("tables/") + study + "_fields_readings.md", missing);
 
   r.heading(2, "10. Sensitivity: executed vs planned under other hulls, switching rules and dilation");
   r.text("The paper does not give its vessel or its waypoint-switching rule, yet both decide how executed paths "

@@ -104,7 +104,7 @@ RegretScorer::RegretScorer(const scenario::Scenario& scenario, const RegretConfi
   if (config.queries > 0) {
     plan::check_alpha(config.queries_alpha, "--regret-queries-alpha");
     plan::check_kappa(config.kappa, "--regret-kappa");
-    for (double k : config.kappa_sensitivity) plan::check_kappa(k, "--regret-kappa-sensitivity");
+    plan::check_kappas(config.kappa_sensitivity, "--regret-kappa-sensitivity");
     const std::vector<problem::RatedQuery> all = problem::field_queries(scenario);
     queries_.assign(all.begin(), all.begin() + static_cast<std::ptrdiff_t>(
                                                    std::min(all.size(), static_cast<std::size_t>(config.queries))));

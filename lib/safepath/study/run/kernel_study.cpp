@@ -283,7 +283,7 @@ StudyUnits prepare(const KernelStudyConfig& cfg) {
       plan::check_planners(cfg.regret.planners, "--regret-planners");
       for (double a : cfg.regret.alphas) plan::check_alpha(a, "--regret-alphas");
       plan::check_kappa(cfg.regret.kappa, "--regret-kappa");
-      for (double k : cfg.regret.kappa_sensitivity) plan::check_kappa(k, "--regret-kappa-sensitivity");
+      plan::check_kappas(cfg.regret.kappa_sensitivity, "--regret-kappa-sensitivity");
     }
   }
 

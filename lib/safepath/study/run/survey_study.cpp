@@ -56,7 +56,7 @@ void check_config(const SurveyStudyConfig& c) {
     if (s != schema::survey_study::kStraight) online::strategy_info(s);
   for (const auto& k : c.kernels) gp::kernel_info(k, "--kernels");
   online::check_rule(c.rule);
-  for (double k : c.kappas) plan::check_kappa(k, "--kappas");
+  plan::check_kappas(c.kappas, "--kappas");
   if (!(c.budget_fraction > 0 && c.budget_fraction <= 1))
     throw core::InputError("--budget-fraction", io::format_number(c.budget_fraction),
                          "a share of the full lawnmower's distance in (0, 1]");
