@@ -244,7 +244,7 @@ const std::vector<Case> kCatalogue = {
     {"npz_unsupported_dtype", "make_scenarios", kReal + "{d}/r_dtype.json", 2, {"{d}/unsupported.npz", "array 'complex' descr", "'<c16'"}},
     {"npz_fortran_order", "make_scenarios", kReal + "{d}/r_fortran.json", 2, {"{d}/fortran.npz", "array 'a' fortran_order", "C order"}},
     {"npz_not_a_grid", "make_scenarios", kReal + "{d}/r_1d.json", 2, {"{d}/stored.npz", "array 'f8'", "2-D array"}},
-    {"real_unknown_kind", "make_scenarios", kReal + "{d}/r_kind.json", 2, {"{d}/r_kind.json", "source.kind", "'npz' or 'r_dataset'", "\"zip\""}},
+    {"real_unknown_kind", "make_scenarios", kReal + "{d}/r_kind.json", 2, {"{d}/r_kind.json", "source.kind", "'npz', 'r_dataset' or 'raster_file'", "\"zip\""}},
     {"real_crop_outside_raster", "make_scenarios", kReal + "{d}/r_crop.json", 2, {"{d}/r_crop.json", "source.crop", "columns 0..4 inside the 2 × 3 raster"}},
     {"real_crop_incomplete", "make_scenarios", kReal + "{d}/r_nocrop.json", 2, {"{d}/r_nocrop.json", "source.crop.cols", "a whole number >= 2"}},
     {"real_even_vrm_window", "make_scenarios", kReal + "{d}/r_window.json", 2, {"{d}/r_window.json", "source.vrm_window", "odd"}},

@@ -1,5 +1,6 @@
 #include "safepath/scenario/real_source.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 
@@ -29,12 +30,31 @@ class Fields {
     if (!v.is_string() || v.get<std::string>().empty()) throw InputError(where_, label(key), "a non-empty string");
     return v.get<std::string>();
   }
-  std::string choice(const std::string& key, const std::string& a, const std::string& b) const {
-    const std::string expected = "'" + a + "' or '" + b + "'";
+  std::string choice(const std::string& key, const std::vector<std::string>& options) const {
+    std::string expected;
+    for (std::size_t k = 0; k < options.size(); ++k)
+      expected += (k == 0 ? "" : k + 1 == options.size() ? " or " : ", ") + ("'" + options[k] + "'");
     const json& v = get(key, expected);
-    if (!v.is_string() || (v != a && v != b))
+    if (!v.is_string() || std::find(options.begin(), options.end(), v.get<std::string>()) == options.end())
       throw InputError(where_, label(key), expected + ", found " + v.dump());
     return v.get<std::string>();
+  }
+  bool flag(const std::string& key) const {
+    if (!has(key)) return false;
+    const json& v = obj_.at(key);
+    if (!v.is_boolean()) throw InputError(where_, label(key), "true or false, found " + v.dump());
+    return v.get<bool>();
+  }
+  std::vector<std::string> texts(const std::string& key) const {
+    const json& v = get(key, "an array of strings");
+    if (!v.is_array() || v.empty()) throw InputError(where_, label(key), "a non-empty array of strings, found " + v.dump());
+    std::vector<std::string> out;
+    for (const json& e : v) {
+      if (!e.is_string() || e.get<std::string>().empty())
+        throw InputError(where_, label(key), "a non-empty array of strings, found " + v.dump());
+      out.push_back(e.get<std::string>());
+    }
+    return out;
   }
   int whole(const std::string& key, int lowest) const {
     const std::string expected = "a whole number >= " + std::to_string(lowest);
@@ -57,16 +77,22 @@ class Fields {
   std::string prefix_;
 };
 
-double positive(const json& v, const std::string& where, const std::string& field) {
+double positive(const json& v, const std::string& where, const std::string& field, const std::string& unit = "metres") {
   if (!v.is_number() || !(v.get<double>() > 0) || !std::isfinite(v.get<double>()))
-    throw InputError(where, field, "a number of metres > 0, found " + v.dump());
+    throw InputError(where, field, "a number of " + unit + " > 0, found " + v.dump());
+  return v.get<double>();
+}
+
+double latitude(const json& v, const std::string& where, const std::string& field) {
+  if (!v.is_number() || !(std::abs(v.get<double>()) <= 91))
+    throw InputError(where, field, "a latitude in degrees within ±91, found " + v.dump());
   return v.get<double>();
 }
 
 CellSize read_cell(const Fields& source) {
   const std::string shapes =
       "{\"metres\": [dx, dy]} or {\"degrees\": {\"lon_centres\": .., \"lat_centres\": ..}} or "
-      "{\"degrees\": {\"lon_step\": .., \"lat_step\": .., \"lat_edges\": [.., ..]}}";
+      "{\"degrees\": {\"lon_step\": .., \"lat_step\": .., \"lat_edges\": [.., ..]}} (array names, or numbers)";
   const Fields cell = source.object("cell", shapes);
   CellSize out;
   if (cell.has("metres")) {
@@ -83,6 +109,19 @@ CellSize read_cell(const Fields& source) {
     out.kind = CellSize::Kind::degree_centres;
     out.lon_centres = deg.text("lon_centres");
     out.lat_centres = deg.text("lat_centres");
+    return out;
+  }
+  if (deg.has("lon_step") && deg.raw().at("lon_step").is_number()) {
+    out.kind = CellSize::Kind::degree_values;
+    out.lon_step_deg = positive(deg.raw().at("lon_step"), source.where(), deg.label("lon_step"), "degrees");
+    out.lat_step_deg = positive(deg.get("lat_step", "a number of degrees > 0"), source.where(), deg.label("lat_step"), "degrees");
+    const json& edges = deg.get("lat_edges", "[south, north] in degrees");
+    if (!edges.is_array() || edges.size() != 2)
+      throw InputError(source.where(), deg.label("lat_edges"), "two latitudes [south, north] in degrees (either order)");
+    const double a = latitude(edges[0], source.where(), deg.label("lat_edges") + "[0]");
+    const double b = latitude(edges[1], source.where(), deg.label("lat_edges") + "[1]");
+    out.lat_south_deg = std::min(a, b);
+    out.lat_north_deg = std::max(a, b);
     return out;
   }
   out.kind = CellSize::Kind::degree_steps;
@@ -120,23 +159,31 @@ RealSource parse_real_source(const std::string& text, const std::string& json_pa
     throw InputError(json_path, "source", "an object saying where the real field comes from (scenarios/real/README.md)");
   const Fields src(j["source"], json_path, "source");
 
-  s.kind = src.choice("kind", "npz", "r_dataset") == "npz" ? RealSource::Kind::npz : RealSource::Kind::r_dataset;
+  const std::string kind = src.choice("kind", {"npz", "r_dataset", "raster_file"});
+  s.kind = kind == "npz" ? RealSource::Kind::npz : kind == "r_dataset" ? RealSource::Kind::r_dataset : RealSource::Kind::raster_file;
   s.package = src.text("package");
   if (src.has("package_version")) s.package_version = src.text("package_version");
-  if (s.kind == RealSource::Kind::npz) {
+  if (s.kind != RealSource::Kind::r_dataset) {
     fs::path file = src.text("file");
     if (file.is_relative()) file = fs::path(json_path).parent_path() / file;
     s.file = file.lexically_normal().string();
-    s.array = src.text("array");
-  } else {
+  }
+  if (s.kind == RealSource::Kind::npz) s.array = src.text("array");
+  if (s.kind == RealSource::Kind::raster_file) s.r_package = src.has("r_package") ? src.text("r_package") : "terra";
+  if (s.kind == RealSource::Kind::r_dataset) {
     if (src.has("r_package")) s.r_package = src.text("r_package");
     s.dataset = src.text("dataset");
+    if (src.has("data_file")) s.data_file = src.text("data_file");
+    if (src.has("member")) s.member = src.texts("member");
+    s.transpose = src.flag("transpose");
   }
-  s.first_row_north = src.choice("first_row", "south", "north") == "north";
-  s.first_col_east = src.choice("first_col", "west", "east") == "east";
+  s.first_row_north = src.choice("first_row", {"south", "north"}) == "north";
+  s.first_col_east = src.choice("first_col", {"west", "east"}) == "east";
   s.cell = read_cell(src);
-  if (s.kind == RealSource::Kind::r_dataset && s.cell.kind != CellSize::Kind::metres)
-    throw InputError(json_path, "source.cell", "{\"metres\": [dx, dy]} for an R data set (it has no coordinate arrays)");
+  const bool arrays = s.cell.kind == CellSize::Kind::degree_centres || s.cell.kind == CellSize::Kind::degree_steps;
+  if (s.kind != RealSource::Kind::npz && arrays)
+    throw InputError(json_path, "source.cell",
+                     "{\"metres\": [dx, dy]} or degrees as numbers for data read through R (there are no .npz arrays to name)");
 
   const Fields crop = src.object("crop", "{\"row\": r, \"col\": c, \"rows\": m, \"cols\": n} in the array's cells");
   s.crop = {crop.whole("row", 0), crop.whole("col", 0), crop.whole("rows", 2), crop.whole("cols", 2)};

@@ -66,6 +66,16 @@ TEST(RealSource, AFixtureRecipeMakesAUnitField) {
   for (double v : made.field.values()) EXPECT_EQ(v, std::round(v * 1e6) / 1e6);
 }
 
+// All of datasets::volcano (87 × 61).
+io::RMatrixQuery volcano_window() {
+  io::RMatrixQuery q;
+  q.r_package = "datasets";
+  q.dataset = "volcano";
+  q.rows = 87;
+  q.cols = 61;
+  return q;
+}
+
 TEST(RealSource, AnUninstalledPackageIsAbsentNotAnError) {
   std::string fields = kGood;
   fields.replace(fields.find(npz_fixture("stored.npz")), npz_fixture("stored.npz").size(), "/nonexistent/data.npz");
@@ -73,20 +83,63 @@ TEST(RealSource, AnUninstalledPackageIsAbsentNotAnError) {
   EXPECT_TRUE(made.absent);
   EXPECT_EQ(made.missing, "/nonexistent/data.npz");
   // Without Rscript an R data set is absent in the same way.
-  EXPECT_FALSE(io::read_r_dataset("datasets", "volcano", "t.json", "no-such-Rscript-program").has_value());
+  const io::RRead no_r = io::read_r_matrix(volcano_window(), "t.json", "no-such-Rscript-program");
+  EXPECT_FALSE(no_r.matrix.has_value());
+  EXPECT_EQ(no_r.missing, "Rscript");
 }
 
 TEST(RealSource, AnRDataSetIsReadWhenRIsInstalled) {
   if (!io::program_on_path("Rscript")) GTEST_SKIP() << "Rscript not installed (package r-base-core)";
-  const auto m = io::read_r_dataset("datasets", "volcano", "t.json");
+  const auto m = io::read_r_matrix(volcano_window(), "t.json").matrix;
   ASSERT_TRUE(m.has_value());
+  EXPECT_EQ(m->full_rows, 87);
+  EXPECT_EQ(m->full_cols, 61);
   EXPECT_EQ(m->rows, 87);
   EXPECT_EQ(m->cols, 61);
   EXPECT_EQ(m->at(0, 0), 100);  // volcano[1, 1]
   EXPECT_EQ(*std::max_element(m->values.begin(), m->values.end()), 195);
-  const std::string e = error_of([] { io::read_r_dataset("datasets", "nosuchdata", "t.json"); });
+  // A window is clipped to the matrix, and says where it starts.
+  io::RMatrixQuery corner = volcano_window();
+  corner.row = 85, corner.col = -3, corner.rows = 5, corner.cols = 5;
+  const auto w = io::read_r_matrix(corner, "t.json").matrix;
+  ASSERT_TRUE(w.has_value());
+  EXPECT_EQ(w->row, 85);
+  EXPECT_EQ(w->col, 0);
+  EXPECT_EQ(w->rows, 2);
+  EXPECT_EQ(w->cols, 2);
+  EXPECT_EQ(w->at(1, 1), m->at(86, 1));
+  // The transpose swaps rows and columns.
+  io::RMatrixQuery turned = volcano_window();
+  turned.transpose = true, turned.rows = 61, turned.cols = 87;
+  const auto t = io::read_r_matrix(turned, "t.json").matrix;
+  ASSERT_TRUE(t.has_value());
+  EXPECT_EQ(t->full_rows, 61);
+  EXPECT_EQ(t->at(5, 40), m->at(40, 5));
+  const std::string e = error_of([] {
+    io::RMatrixQuery q = volcano_window();
+    q.dataset = "nosuchdata";
+    io::read_r_matrix(q, "t.json");
+  });
   EXPECT_NE(e.find("t.json: R data set datasets::nosuchdata"), std::string::npos) << e;
   EXPECT_NE(e.find("not found"), std::string::npos) << e;
+  // An R package that is not installed is absent, not an error.
+  io::RMatrixQuery other = volcano_window();
+  other.r_package = "no.such.package";
+  const io::RRead absent = io::read_r_matrix(other, "t.json");
+  EXPECT_FALSE(absent.matrix.has_value());
+  EXPECT_EQ(absent.missing, "R package no.such.package");
+}
+
+TEST(RealSource, NamesThatReachTheShellArePlain) {
+  io::RMatrixQuery q = volcano_window();
+  q.member = {"v'); system('true"};
+  EXPECT_NE(error_of([&] { io::read_r_matrix(q, "t.json"); }).find("t.json: source.member: a plain R list element name"),
+            std::string::npos);
+  q = volcano_window();
+  q.dataset = "";
+  q.raster_file = "/tmp/a b.tif";
+  EXPECT_NE(error_of([&] { io::read_r_matrix(q, "t.json"); }).find("t.json: source.file: a path of letters"),
+            std::string::npos);
 }
 
 // Bad recipes (the binary's view of the same is in tests/catalogue/).
@@ -95,7 +148,7 @@ TEST(RealSource, BadSourceFieldsAreNamed) {
     std::string from, to, expected;
   };
   const std::vector<Bad> cases = {
-      {R"("kind": "npz")", R"("kind": "zip")", "t.json: source.kind: 'npz' or 'r_dataset', found \"zip\""},
+      {R"("kind": "npz")", R"("kind": "zip")", "t.json: source.kind: 'npz', 'r_dataset' or 'raster_file', found \"zip\""},
       {R"("package": "p", )", "", "t.json: source.package: a string"},
       {R"("first_row": "south")", R"("first_row": "up")", "source.first_row: 'south' or 'north'"},
       {R"("cell": {"metres": [3, 2]})", R"("cell": {"metres": [3, 0]})", "source.cell.metres[1]: a number of metres > 0"},
@@ -103,6 +156,10 @@ TEST(RealSource, BadSourceFieldsAreNamed) {
       {R"("rows": 2)", R"("rows": 1)", "source.crop.rows: a whole number >= 2, found 1"},
       {R"("col": 0)", R"("col": -1)", "source.crop.col: a whole number >= 0"},
       {R"("q": 0.9)", R"("q": 1.5)", "source.normalisation.q: a quantile in (0, 1], found 1.5"},
+      {R"("cell": {"metres": [3, 2]})", R"("cell": {"degrees": {"lon_step": 0.1, "lat_step": 0.1, "lat_edges": [0, 95]}})",
+       "source.cell.degrees.lat_edges[1]: a latitude in degrees within ±91, found 95"},
+      {R"("cell": {"metres": [3, 2]})", R"("cell": {"degrees": {"lon_step": 0.1, "lat_step": -1, "lat_edges": [0, 9]}})",
+       "source.cell.degrees.lat_step: a number of degrees > 0, found -1"},
       {R"("rule": "quantile")", R"("rule": "max")", "source.normalisation.rule: \"quantile\", found \"max\""},
       {R"("kind": "npz")", R"("kind": "npz", "vrm_window": 4)", "source.vrm_window: an odd number of cells in [3, 99], found 4"},
   };
@@ -120,7 +177,7 @@ TEST(RealSource, BadSourceFieldsAreNamed) {
                 "lat_edges": ["c", "d"]}}, "crop": {"row": 0, "col": 0, "rows": 2, "cols": 2},
                 "normalisation": {"rule": "quantile", "q": 0.9})"),
                                 "t.json");
-            }).find("t.json: source.cell: {\"metres\": [dx, dy]} for an R data set"),
+            }).find("t.json: source.cell: {\"metres\": [dx, dy]} or degrees as numbers for data read through R"),
             std::string::npos);
 }
 
@@ -148,7 +205,10 @@ TEST(RealSource, DataThatDoNotFitTheRecipeAreNamed) {
       {{{metres, R"("cell": {"degrees": {"lon_step": "step", "lat_step": "step", "lat_edges": ["step", "f4"]}})"}},
        "array 'f4': one finite number, found shape (2, 3)"},
       {{{metres, R"("cell": {"degrees": {"lon_step": "step", "lat_step": "step", "lat_edges": ["step", "step"]}})"}},
-       "t.json: source.cell.degrees.lat_edges: edges 2 rows × step apart, found 0.000000 degrees"},
+       "t.json: source.cell.degrees.lat_edges: edges 2 rows × 0.000833° apart, found 0.000000 degrees"},
+      // Steps and edges as numbers are held to the same rule.
+      {{{metres, R"("cell": {"degrees": {"lon_step": 0.001, "lat_step": 0.001, "lat_edges": [10, 20]}})"}},
+       "t.json: source.cell.degrees.lat_edges: edges 2 rows × 0.001000° apart, found 10.000000 degrees"},
   };
   for (const auto& [edits, expected] : cases) {
     const std::string e = made_with(edits);
