@@ -35,10 +35,10 @@ TEST(KernelPairedTool, KernelRmseWritesThePairedTablesForAFixedField) {
   const io::TextTable t = io::read_text_csv(dir.file("k/tables/kernel_paired.csv"));
   ASSERT_EQ(t.rows.size(), 2u);
   EXPECT_EQ(t.rows[0][t.column_index("candidate")], "se");
-  EXPECT_EQ(t.rows[0][t.column_index("fields")], "1");  // a user's .asc is one fixed field, both seeds averaged
+  EXPECT_EQ(t.rows[0][t.column_index("fields")], "1");  // a user's .asc is one fixed field ...
   const io::TextTable f = io::read_text_csv(dir.file("k/kernel_paired_fields.csv"));
   ASSERT_EQ(f.rows.size(), 2u);
-  EXPECT_EQ(f.rows[0][f.column_index("seeds")], "2");
+  EXPECT_EQ(f.rows[0][f.column_index("seeds")], "1");  // ... run once, at the first seed (scenario::study_runs_seed)
   EXPECT_NE(slurp(dir.file("k/tables/kernel_compare.md")).find("## Paired over fields: se against each baseline"),
             std::string::npos);
 }

@@ -30,7 +30,8 @@ using safepath::testing::TempDir;
 using test::tiny_field;
 
 std::string args(const std::string& field, const std::string& out) {
-  return "--scenarios " + field + " --kernels matern_add,se --bin 4 --seeds 3,4 --jobs 2 --regret-turns 2,5 "
+  // --fields fixed: both seeds run on the one field (else a fixed field runs once).
+  return "--scenarios " + field + " --fields fixed --kernels matern_add,se --bin 4 --seeds 3,4 --jobs 2 --regret-turns 2,5 "
          "--regret-alphas 0,0.75 --out " + out + " --tables " + out + "/tables";
 }
 

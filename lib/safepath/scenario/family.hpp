@@ -31,12 +31,38 @@ inline std::uint64_t realisation_for_seed(const std::string& scenario_id, std::u
   return is_family(scenario_id) && mode == FieldMode::Realisations ? seed : 1;
 }
 
+// Whether a kernel or path study runs the seed at `index` (0-based, in the
+// order of its --seeds) on this scenario. A family: every seed, each on its
+// own realisation. A fixed field: its first seed only, since its other seeds
+// would re-draw only the sensor noise, the refit half and the planners'
+// samples: replicates of one field, which measure determinism, not
+// generality, and would count that field as five. (The survey study has
+// always run a fixed field once.) In FieldMode::Fixed every seed runs: that
+// mode reproduces the runs before the families, seeds as noise replicates.
+inline bool study_runs_seed(const std::string& scenario_id, std::size_t index, FieldMode mode) {
+  return index == 0 || mode == FieldMode::Fixed || is_family(scenario_id);
+}
+
 // The per-field label of tables and figures: "a#3" (family a, realisation 3)
 // or the fixed field's id ("volcano"; also a family in FieldMode::Fixed).
 inline std::string field_label(const std::string& scenario_id, std::uint64_t seed,
                                FieldMode mode = FieldMode::Realisations) {
   return is_family(scenario_id) && mode == FieldMode::Realisations ? scenario_id + "#" + std::to_string(seed)
                                                                   : scenario_id;
+}
+
+// The cluster a field counts in when fields are judged together
+// (docs/design.md §4.7, Clusters): fields of one cluster are not independent
+// trials. A family's realisations share its kind of seabed: the family id.
+// Windows of one raster share its source: a fixed field's id up to its first
+// '_' ("etopo_hawaii" and "etopo_azores" are both "etopo"; "volcano" is
+// itself). The real fields' recipes keep to this (tests/unit/scenario/
+// real_fields_test.cpp: one prefix per raster, one raster per prefix); a
+// user's own fields named "x_1", "x_2" count as one cluster, the safe side.
+inline std::string cluster_of(const std::string& scenario_id) {
+  if (is_family(scenario_id)) return scenario_id;
+  const std::size_t cut = scenario_id.find('_');
+  return cut == 0 || cut == std::string::npos ? scenario_id : scenario_id.substr(0, cut);
 }
 
 // "realisations" / "fixed", the command lines' spelling (--fields).

@@ -124,3 +124,25 @@ TEST(Families, BadRealisationsAreClearErrors) {
   fixed.id = "mine";
   EXPECT_THROW(realisation_of(fixed, 2), core::InputError);
 }
+
+// The cluster a field counts in: its family, or its raster (the id up to the
+// first '_'); a name that starts with or has no '_' is its own.
+TEST(Families, ClusterIsTheFamilyOrTheRasterAWindowComesFrom) {
+  EXPECT_EQ(cluster_of("c"), "c");
+  EXPECT_EQ(cluster_of("volcano"), "volcano");
+  EXPECT_EQ(cluster_of("etopo_hawaii"), "etopo");
+  EXPECT_EQ(cluster_of("etopo_azores"), cluster_of("etopo_atlantic"));
+  EXPECT_NE(cluster_of("prism_sierra"), cluster_of("etopo_hawaii"));
+  EXPECT_EQ(cluster_of("_odd"), "_odd");
+  EXPECT_EQ(cluster_of("ab"), "ab");  // two letters: not a family, its own
+}
+
+// A kernel or path study runs a fixed field once (its first seed), every seed
+// of a family, and every seed of anything under --fields fixed.
+TEST(Families, AFixedFieldRunsOnceAFamilyEverySeed) {
+  EXPECT_TRUE(study_runs_seed("volcano", 0, FieldMode::Realisations));
+  EXPECT_FALSE(study_runs_seed("volcano", 1, FieldMode::Realisations));
+  EXPECT_FALSE(study_runs_seed("my/own.asc", 4, FieldMode::Realisations));
+  EXPECT_TRUE(study_runs_seed("c", 4, FieldMode::Realisations));
+  EXPECT_TRUE(study_runs_seed("volcano", 3, FieldMode::Fixed));
+}

@@ -6,11 +6,13 @@
 
 #include <algorithm>
 #include <filesystem>
+#include <map>
 #include <vector>
 
 #include "safepath/field/esri_ascii.hpp"
 #include "safepath/plan/astar.hpp"
 #include "safepath/plan/cost_field.hpp"
+#include "safepath/scenario/family.hpp"
 #include "safepath/scenario/scenario.hpp"
 #include "support/temp_dir.hpp"
 
@@ -21,7 +23,20 @@ namespace fs = std::filesystem;
 using safepath::testing::slurp;
 
 const std::string kRealDir = std::string(SAFEPATH_SCENARIO_DIR) + "/real";
-const std::vector<std::string> kRealFields = {"jacksboro", "vancouver", "volcano"};
+const std::vector<std::string> kRealFields = {
+    "bei",          "clmfires",     "etopo_atlantic", "etopo_azores",     "etopo_galapagos",
+    "etopo_hawaii", "gorillas",     "jacksboro",      "luxembourg",       "olinda",
+    "prism_appalachia", "prism_sierra", "vancouver",  "volcano"};
+
+// The raster a recipe reads: its file (and array), or its R data set.
+std::string raster_of(const RealSource& s) {
+  if (s.kind == RealSource::Kind::r_dataset) {
+    std::string r = s.r_package + "::" + s.dataset;
+    for (const auto& m : s.member) r += "$" + m;
+    return r;
+  }
+  return s.file + (s.array.empty() ? "" : ":" + s.array);
+}
 
 TEST(RealFields, EveryCommittedRecipeIsListedHere) {
   std::vector<std::string> ids;
@@ -30,6 +45,23 @@ TEST(RealFields, EveryCommittedRecipeIsListedHere) {
       ids.push_back(e.path().stem().string());
   std::sort(ids.begin(), ids.end());
   EXPECT_EQ(ids, kRealFields);
+}
+
+// Windows of one raster are one cluster when fields are judged together
+// (scenario::cluster_of: the id up to its first '_'), so the ids must say
+// which raster each window is of: one prefix per raster, one raster per prefix.
+TEST(RealFields, WindowsOfOneRasterShareAClusterAndNoOthersDo) {
+  std::map<std::string, std::string> raster_of_cluster, cluster_of_raster;
+  for (const std::string& id : kRealFields) {
+    SCOPED_TRACE(id);
+    const std::string raster = raster_of(read_real_source(kRealDir + "/" + id + ".json"));
+    const std::string cluster = cluster_of(id);
+    const auto a = raster_of_cluster.emplace(cluster, raster).first;
+    EXPECT_EQ(a->second, raster) << "cluster " << cluster << " spans two rasters";
+    const auto b = cluster_of_raster.emplace(raster, cluster).first;
+    EXPECT_EQ(b->second, cluster) << raster << " is split over two clusters";
+  }
+  EXPECT_EQ(raster_of_cluster.size(), 10u);
 }
 
 // The committed .asc is what the recipe makes from the installed package, to

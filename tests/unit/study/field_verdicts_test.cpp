@@ -62,6 +62,25 @@ TEST(FieldVerdicts, ExceptionsRealFieldsAndSubBinFamiliesAreCountedApart) {
   EXPECT_EQ(v[0].order.front(), "a");
 }
 
+// Windows of one raster ("etopo_hawaii", "etopo_azores") are one cluster by
+// default, the safe side; counted as clusters of their own they narrow the
+// interval, and the verdicts table shows that reading beside the headline.
+TEST(FieldVerdicts, WindowsOfOneRasterAreOneClusterUnlessReadOtherwise) {
+  std::vector<FieldOutcome> o;
+  for (const char* w : {"etopo_hawaii", "etopo_azores", "etopo_atlantic", "etopo_galapagos"})
+    o.push_back(outcome(w, 0, true));
+  for (const char* s : {"volcano", "bei", "gorillas", "olinda"}) o.push_back(outcome(s, 0, true));
+  o.push_back(outcome("luxembourg", 0, false));
+  const auto v = judge_over_fields(o, {});
+  ASSERT_EQ(v.size(), 1u);
+  EXPECT_EQ(v[0].claimed.n, 9u);
+  EXPECT_EQ(v[0].claimed.clusters(), 6u);  // etopo, volcano, bei, gorillas, olinda, luxembourg
+  EXPECT_EQ(v[0].windows.clusters(), 9u);
+  EXPECT_EQ(v[0].real.clusters(), 6u);
+  EXPECT_LT(v[0].claimed.ci.lower, v[0].windows.ci.lower);
+  EXPECT_EQ(v[0].by_scenario.size(), 9u);  // each window still has its own row
+}
+
 // Outcomes that cluster by family: three families hold on all their fields,
 // three on none but one. Pooled, 16 of 30 fields look like independent
 // evidence; by family the rate is far less certain, and the interval says so.

@@ -97,7 +97,7 @@ std::vector<FieldVerdict> judge_over_fields(const std::vector<FieldOutcome>& out
     if (!contains(claims, o.claim)) claims.push_back(o.claim);
   std::vector<FieldVerdict> out;
   for (const auto& claim : claims) {
-    ClusterTally claimed, synthetic, real, exception, resolvable;
+    ClusterTally claimed, synthetic, real, exception, resolvable, windows;
     Counts pooled;
     std::map<std::string, Counts> by;
     FieldVerdict v;
@@ -111,14 +111,16 @@ std::vector<FieldVerdict> judge_over_fields(const std::vector<FieldOutcome>& out
       if (!by.count(o.scenario)) v.order.push_back(o.scenario);
       by[o.scenario].add(o.holds);
       const bool family = scenario::is_family(o.scenario);  // synthetic, under either --fields mode
+      const std::string cluster = scenario::cluster_of(o.scenario);
       if (o.role == FieldRole::Exception) {
-        exception.add(o.scenario, o.holds);
+        exception.add(cluster, o.holds);
         continue;
       }
-      claimed.add(o.scenario, o.holds);
+      claimed.add(cluster, o.holds);
+      windows.add(o.scenario, o.holds);
       pooled.add(o.holds);
-      (family ? synthetic : real).add(o.scenario, o.holds);
-      if (!(family && contains(sub_bin, o.scenario))) resolvable.add(o.scenario, o.holds);
+      (family ? synthetic : real).add(cluster, o.holds);
+      if (!(family && contains(sub_bin, o.scenario))) resolvable.add(cluster, o.holds);
     }
     v.claimed = claimed.rate();
     v.synthetic = synthetic.rate();
@@ -128,6 +130,8 @@ std::vector<FieldVerdict> judge_over_fields(const std::vector<FieldOutcome>& out
     v.verdict = verdict_over_fields(v.claimed, kFieldBoundaries[0]);
     v.verdict_strict = verdict_over_fields(v.claimed, kFieldBoundaries[1]);
     v.verdict_resolvable = verdict_over_fields(resolvable.rate(), kFieldBoundaries[0]);
+    v.windows = windows.rate();
+    v.verdict_windows = verdict_over_fields(v.windows, kFieldBoundaries[0]);
     v.pooled = rate_of(pooled.k, pooled.n);
     v.verdict_pooled = verdict_over_fields(v.pooled, kFieldBoundaries[0]);
     out.push_back(v);
@@ -160,12 +164,13 @@ void write_field_verdicts(const std::string& tables_dir, const std::string& stem
   io::CsvWriter csv(tables_dir + "/" + stem + ".csv",
                     {"claim", "verdict", "k", "n", "ci_lower", "ci_upper", "synthetic_k", "synthetic_n", "real_k",
                      "real_n", "exception_k", "exception_n", "verdict_strict", "verdict_resolvable", "clusters",
-                     "verdict_pooled", "pooled_ci_lower", "pooled_ci_upper", "untested"});
+                     "verdict_pooled", "pooled_ci_lower", "pooled_ci_upper", "untested", "verdict_windows",
+                     "windows_clusters", "windows_ci_lower", "windows_ci_upper"});
   std::ostringstream strict;  // the boundary as the stream prints a double ("0.8")
   strict << "at " << kFieldBoundaries[1];
   MarkdownTable md({"claim", "verdict over fields", "holds in (95 % CI, by cluster)", "synthetic fields", "real fields",
                     "exception fields", "per family or field (95 % CI)", strict.str(), "without sub-bin families",
-                    "fields as independent trials", "untested fields"});
+                    "windows of one raster as independent clusters", "fields as independent trials", "untested fields"});
   for (const auto& v : verdicts) {
     csv.row(v.claim, v.verdict, static_cast<unsigned long>(v.claimed.k), static_cast<unsigned long>(v.claimed.n),
             v.claimed.ci.lower, v.claimed.ci.upper, static_cast<unsigned long>(v.synthetic.k),
@@ -173,7 +178,8 @@ void write_field_verdicts(const std::string& tables_dir, const std::string& stem
             static_cast<unsigned long>(v.real.n), static_cast<unsigned long>(v.exception.k),
             static_cast<unsigned long>(v.exception.n), v.verdict_strict, v.verdict_resolvable,
             static_cast<unsigned long>(v.claimed.clusters()), v.verdict_pooled, v.pooled.ci.lower, v.pooled.ci.upper,
-            static_cast<unsigned long>(v.untested));
+            static_cast<unsigned long>(v.untested), v.verdict_windows, static_cast<unsigned long>(v.windows.clusters()),
+            v.windows.ci.lower, v.windows.ci.upper);
     std::string per;
     for (const auto& s : v.order) {
       const Rate& r = v.by_scenario.at(s);
@@ -185,6 +191,7 @@ void write_field_verdicts(const std::string& tables_dir, const std::string& stem
     const auto label = labels.find(v.claim);
     md.row({label == labels.end() ? v.claim : v.claim + " (" + label->second + ")", v.verdict, format_rate(v.claimed), format_rate(v.synthetic), format_rate(v.real),
             format_rate(v.exception), per, mark(v.verdict_strict), mark(v.verdict_resolvable),
+            mark(v.verdict_windows) + " (" + format_rate(v.windows) + ")",
             mark(v.verdict_pooled) + " (" + format_rate(v.pooled) + ")", std::to_string(v.untested)});
   }
   csv.commit();

@@ -6,7 +6,7 @@
 // claim's fields) and where not (its exceptions). Fields of one family are
 // not independent trials (they share the family's kind of seabed), so the
 // rate over many fields gets a 95 % interval that counts the clusters
-// (families, and each real field alone) as the independent units: Korn and
+// (families, and each real raster: scenario::cluster_of) as the independent units: Korn and
 // Graubard's, stats.hpp. Within one family the realisations are independent
 // draws, so a family's own rate gets the Clopper–Pearson interval. A verdict
 // compares the interval with a decision boundary, strictly: "holds in most
@@ -66,7 +66,7 @@ Rate clustered_rate_of(const std::vector<ClusterCount>& clusters);
 // the interval wholly above or below `boundary`.
 bool decidable(const Rate& r, double boundary);
 
-// Outcomes tallied by cluster (a family's id, or a real field's), in the order
+// Outcomes tallied by cluster (scenario::cluster_of), in the order
 // the clusters first appear.
 class ClusterTally {
  public:
@@ -92,6 +92,10 @@ struct FieldVerdict {
   // features (sub-bin families left out), and whether that differs.
   std::string verdict_resolvable;
   std::size_t untested = 0;  // fields the rule cannot test (FieldRole::Untested)
+  // The claimed fields with every fixed field its own cluster: windows of one
+  // raster counted as independent (scenario::cluster_of groups them).
+  Rate windows;
+  std::string verdict_windows;
   // The earlier reading, every claimed field an independent trial (pooled Clopper–Pearson).
   Rate pooled;
   std::string verdict_pooled;

@@ -212,8 +212,9 @@ PairedTest paired_test(PairedQuantity quantity, const std::string& baseline,
   std::vector<std::string> order;
   std::map<std::string, std::vector<double>> by;
   for (const auto& f : differences) {
-    if (!by.count(f.scenario)) order.push_back(f.scenario);
-    by[f.scenario].push_back(f.difference);
+    const std::string cluster = scenario::cluster_of(f.scenario);
+    if (!by.count(cluster)) order.push_back(cluster);
+    by[cluster].push_back(f.difference);
   }
   std::vector<double> means;
   for (const auto& c : order) means.push_back(mean_sd(by[c]).mean);
@@ -319,7 +320,7 @@ std::string write_paired_comparison(const std::string& regret_csv, const std::ve
         "(the candidate better on every field) to +1 (worse on every field). p is per comparison, not adjusted for "
         "the number of baselines (with B baselines, p < 0.05/B keeps the family-wise error at 5 %). Fields of one "
         "family are not independent trials (they share its kind of seabed), so *p by cluster* is the same test on "
-        "each cluster's mean difference, a family's fields or a real field alone (docs/design.md §4.7): the p to "
+        "each cluster's mean difference, a family's fields or a real raster's (docs/design.md §4.7): the p to "
         "read where fields cluster.\n\n";
   if (!have_rmse) md << "No kernel_rmse.csv beside kernel_regret.csv: the final RMSE is not compared.\n\n";
   MarkdownTable comparisons({"baseline", "quantity", "fields", "better / equal / worse", "candidate better (95 % CI)", "W+",

@@ -16,6 +16,7 @@
 #include "safepath/online/strategy.hpp"
 #include "safepath/plan/risk.hpp"
 #include "safepath/problem/truth_score.hpp"
+#include "safepath/scenario/family.hpp"
 #include "safepath/scenario/generator.hpp"
 #include "safepath/study/analysis/claims.hpp"
 #include "safepath/study/analysis/field_verdicts.hpp"
@@ -378,17 +379,18 @@ void write_survey_tables(const std::string& out_dir, const std::string& tables_d
                        "where the query is hard", "goal met on the hard ones?"});
   for (const auto& k : s.kernels)
     for (const auto& st : s.strategies) {
-      // Fields counted by cluster (their family, or the real field alone): field_verdicts.hpp.
+      // Fields counted by cluster (their family, or their raster): scenario::cluster_of.
       ClusterTally all, where_lm, resolvable, hard_fields;
       for (const auto& f : s.fields) {
         const Outcome o = outcome(s, k, st, f, headline);
         if (!o.row) continue;
-        const std::string& cluster = s.scenario_of.at(f);
+        const std::string& scenario = s.scenario_of.at(f);
+        const std::string cluster = scenario::cluster_of(scenario);
         all.add(cluster, o.meets_goal());
         if (is_hard(f)) hard_fields.add(cluster, o.meets_goal());
         const Trace* lm = s.trace(k, "lawnmower", f);
         if (lm && !lm->rows.empty() && good_plan(lm->rows.back())) where_lm.add(cluster, o.meets_goal());
-        if (std::find(sub_bin.begin(), sub_bin.end(), cluster) == sub_bin.end()) resolvable.add(cluster, o.meets_goal());
+        if (std::find(sub_bin.begin(), sub_bin.end(), scenario) == sub_bin.end()) resolvable.add(cluster, o.meets_goal());
       }
       if (!all.n()) continue;
       // The one boundary rule of the verdicts over fields: strictly above (field_verdicts.hpp).
@@ -417,7 +419,7 @@ void write_survey_tables(const std::string& out_dir, const std::string& tables_d
         "it loses; beside it, the fields where exactly one of the two plans is good. A field where the other survey has "
         "no row (it had flown no leg by then; a trace from leg 0 always has one) is counted under *no comparator*, "
         "never as a win. Fields of one family are not independent trials (docs/design.md §4.7): *p by cluster* is "
-        "the same test with each cluster (a family's fields, or a real field alone) one vote, by the sign of its "
+        "the same test with each cluster (a family's fields, or a real raster's) one vote, by the sign of its "
         "fields' wins minus losses; the p to read where fields cluster.\n\n";
   MarkdownTable paired({"kernel", "strategy", "against", "fields", "better", "equal", "worse", "no comparator", "p",
                         "p by cluster (better / worse of clusters)", "only it good", "only the other good"});
@@ -444,7 +446,7 @@ void write_survey_tables(const std::string& out_dir, const std::string& tables_d
   for (const auto& k : s.kernels)
     for (const Pair& pr : pairs) {
       std::size_t n = 0, better = 0, equal = 0, worse = 0, missing = 0, only_mine = 0, only_other = 0;
-      std::map<std::string, int> net;  // per cluster (family, or real field): fields better minus fields worse
+      std::map<std::string, int> net;  // per cluster (scenario::cluster_of): fields better minus fields worse
       for (const auto& f : s.fields) {
         const Outcome mine = outcome(s, k, pr.strategy, f, headline);
         const Trace* other = trace_for(s, k, pr.other, f);
@@ -464,7 +466,7 @@ void write_survey_tables(const std::string& out_dir, const std::string& tables_d
           only_mine += good_plan(*mine.row) && !good_plan(*o), only_other += good_plan(*o) && !good_plan(*mine.row);
           continue;
         }
-        int& cluster = net[s.scenario_of.at(f)];
+        int& cluster = net[scenario::cluster_of(s.scenario_of.at(f))];
         switch (paired_outcome(*mine.row, o)) {
           case PairOutcome::Better: ++better, ++cluster; break;
           case PairOutcome::Equal: ++equal; break;

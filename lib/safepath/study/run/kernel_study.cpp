@@ -43,6 +43,7 @@ struct Unit {
   std::string kernel;
   std::uint64_t seed;
   std::string key;  // names the unit's files in the store
+  int shard = 0;    // its index among every (scenario, kernel, seed): what a sweep's shard takes
 };
 
 std::string hyper_text(const std::vector<std::string>& names, const Eigen::VectorXd& values) {
@@ -287,13 +288,17 @@ StudyUnits prepare(const KernelStudyConfig& cfg) {
     }
   }
 
-  for (const auto& by_seed : prepared.fields) {
+  for (std::size_t si = 0; si < prepared.fields.size(); ++si) {
+    const auto& by_seed = prepared.fields[si];
     std::vector<std::string> hashes;  // once per grid: it reads every cell
     for (const auto& s : by_seed) hashes.push_back(s.truth.content_hash());
-    for (const auto& k : cfg.kernels)
+    for (std::size_t ki = 0; ki < cfg.kernels.size(); ++ki)
       for (std::size_t j = 0; j < cfg.seeds.size(); ++j) {
         const scenario::Scenario& s = by_seed[j];
-        prepared.units.push_back({&s, k, cfg.seeds[j], s.id + "_" + k + "_seed" + std::to_string(cfg.seeds[j]) + "_" + hashes[j]});
+        if (!scenario::study_runs_seed(cfg.scenarios[si], j, cfg.fields)) continue;  // a fixed field runs once
+        const std::string& k = cfg.kernels[ki];
+        prepared.units.push_back({&s, k, cfg.seeds[j], s.id + "_" + k + "_seed" + std::to_string(cfg.seeds[j]) + "_" + hashes[j],
+                                  static_cast<int>(si * per_scenario + ki * cfg.seeds.size() + j)});
       }
   }
   return prepared;
@@ -334,8 +339,8 @@ int run_kernel_study(const KernelStudyConfig& config) {
                           ? std::make_shared<const gp::RefitMemo>(refit_memo_dir(cfg.out_dir))
                           : nullptr;
   std::vector<const Unit*> mine;  // the units this process computes (all, a shard's, or none)
-  for (std::size_t i = 0; i < units.size(); ++i)
-    if (cfg.sweep.runs(static_cast<int>(i))) mine.push_back(&units[i]);
+  for (const Unit& u : units)
+    if (cfg.sweep.runs(u.shard)) mine.push_back(&u);
   const auto unit = [&](int i) -> const Unit& { return *mine[static_cast<std::size_t>(i)]; };
   const int computed = core::run_units(
       {"kernel_rmse", static_cast<int>(mine.size()), cfg.jobs,

@@ -81,6 +81,7 @@ struct FieldUnit {
   std::uint64_t seed;
   std::string path;  // the GP field's .asc
   std::string key;
+  int shard = 0;     // its index among every (scenario, seed): what a sweep's shard takes
 };
 
 // The GP prediction after the whole survey, hyperparameters re-estimated on
@@ -374,8 +375,11 @@ std::string field_key(const scenario::Scenario& s, const std::string& kernel, st
 std::vector<std::string> path_study_units(const PathStudyConfig& cfg) {
   check_config(cfg);
   std::vector<std::string> keys;
-  for (const auto& by_seed : load_fields(cfg))
-    for (std::size_t j = 0; j < cfg.seeds.size(); ++j) keys.push_back(field_key(by_seed[j], cfg.kernel, cfg.seeds[j]));
+  const auto fields = load_fields(cfg);
+  for (std::size_t si = 0; si < fields.size(); ++si)
+    for (std::size_t j = 0; j < cfg.seeds.size(); ++j)
+      if (scenario::study_runs_seed(cfg.scenarios[si], j, cfg.fields))
+        keys.push_back(field_key(fields[si][j], cfg.kernel, cfg.seeds[j]));
   return keys;
 }
 
@@ -401,12 +405,13 @@ int run_path_study(const PathStudyConfig& cfg) {
   // Stage 1: one GP field per scenario and seed (the sweep's unit: a shard
   // runs field i and every plan on it).
   std::vector<FieldUnit> fields;
-  for (const auto& by_seed : study_fields)
+  for (std::size_t si = 0; si < study_fields.size(); ++si)
     for (std::size_t j = 0; j < cfg.seeds.size(); ++j) {
-      const scenario::Scenario& s = by_seed[j];
+      if (!scenario::study_runs_seed(cfg.scenarios[si], j, cfg.fields)) continue;  // a fixed field runs once
+      const scenario::Scenario& s = study_fields[si][j];
       const std::uint64_t seed = cfg.seeds[j];
       fields.push_back({&s, seed, cfg.out_dir + "/fields/" + field_name(s, cfg.kernel, seed) + "_final.asc",
-                        field_key(s, cfg.kernel, seed)});
+                        field_key(s, cfg.kernel, seed), static_cast<int>(si * cfg.seeds.size() + j)});
     }
   // The queries of every field (problem/queries.hpp), drawn or read and each
   // checked on the truth here, before any unit runs.
@@ -427,8 +432,8 @@ int run_path_study(const PathStudyConfig& cfg) {
     });
   const auto refits = std::make_shared<const gp::RefitMemo>(refit_memo_dir(cfg.out_dir));
   std::vector<const FieldUnit*> my_fields;
-  for (std::size_t i = 0; i < fields.size(); ++i)
-    if (cfg.sweep.runs(static_cast<int>(i))) my_fields.push_back(&fields[i]);
+  for (const FieldUnit& f : fields)
+    if (cfg.sweep.runs(f.shard)) my_fields.push_back(&f);
   const auto field_unit = [&](int i) -> const FieldUnit& { return *my_fields[static_cast<std::size_t>(i)]; };
   int computed = core::run_units(
       {"path_study GP fields", static_cast<int>(my_fields.size()), cfg.jobs,
@@ -475,7 +480,7 @@ int run_path_study(const PathStudyConfig& cfg) {
   if (cfg.sweep.merge_only) core::require_units(store, every_file);
   std::vector<const PlanUnit*> mine;  // the plans on this process's fields
   for (const auto& u : units)
-    if (cfg.sweep.runs(static_cast<int>(u.field - fields.data()))) mine.push_back(&u);
+    if (cfg.sweep.runs(u.field->shard)) mine.push_back(&u);
   const auto plan_unit = [&](int i) -> const PlanUnit& { return *mine[static_cast<std::size_t>(i)]; };
   FieldFiles field_files;
   computed += core::run_units({"path_study plans", static_cast<int>(mine.size()), cfg.jobs,
@@ -507,7 +512,7 @@ int run_path_study(const PathStudyConfig& cfg) {
     std::vector<const QueryUnit*> my_queries;
     for (const auto& u : query_units) {
       query_keys.push_back(u.key);
-      if (cfg.sweep.runs(static_cast<int>(u.field - fields.data()))) my_queries.push_back(&u);
+      if (cfg.sweep.runs(u.field->shard)) my_queries.push_back(&u);
     }
     if (cfg.sweep.merge_only) core::require_units(store, query_keys);
     const auto query_unit = [&](int i) -> const QueryUnit& { return *my_queries[static_cast<std::size_t>(i)]; };
