@@ -63,7 +63,8 @@ std::vector<std::string> real_recipes(const std::string& out, const std::string&
 // What a planner meets in the field (docs/design.md §4.1, Real fields): the
 // share of cells above the planners' obstacle threshold, before and after
 // their dilation, and the share of variance the survey's 5 m bins cannot hold.
-std::string real_field_summary(const field::Field& f) {
+std::string real_field_summary(const scenario::Scenario& s) {
+  const field::Field& f = s.truth;
   const field::Field dilated = plan::dilate_disc(f, plan::kDilationRadiusM);
   auto share = [](const field::Field& g) {
     return std::count_if(g.values().begin(), g.values().end(), [](double v) { return v > plan::kObstacleThreshold; }) /
@@ -73,7 +74,8 @@ std::string real_field_summary(const field::Field& f) {
          " %, dilated by " + io::format_number(plan::kDilationRadiusM) + " m " +
          core::fixed(100 * share(dilated), 1) + " %; variance inside 5 m bins " +
          core::fixed(100 * field::sub_bin_variance_share(f, 5.0), 1) + " %; start " +
-         core::fixed(dilated.sample(10, 10), 3) + ", goal " + core::fixed(dilated.sample(246, 246), 3) + " (dilated)";
+         core::fixed(dilated.sample(s.start.x, s.start.y), 3) + ", goal " + core::fixed(dilated.sample(s.goal.x, s.goal.y), 3) +
+         " (dilated)";
 }
 
 // Writes `text` to `path`, or with `check` compares it with the file there;
@@ -128,8 +130,8 @@ int make_real_fields(const std::vector<std::string>& jsons, bool check) {
       std::cerr << "real field " << source.id << " (" << source.name << "): " << source.grid_path << ": crop "
                 << k.rows << " x " << k.cols << " cells of " << core::fixed(made.native_dy_m, 1) << " x "
                 << core::fixed(made.native_dx_m, 1) << " m, one cell " << core::fixed(made.field.height() / k.rows, 2)
-                << " x " << core::fixed(made.field.width() / k.cols, 2) << " m here; " << real_field_summary(made.field)
-                << "\n";
+                << " x " << core::fixed(made.field.width() / k.cols, 2) << " m here; "
+                << real_field_summary(scenario::load_scenario(json)) << "\n";
     }
   }
   return differing;

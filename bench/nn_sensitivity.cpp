@@ -18,7 +18,12 @@ int main(int argc, char** argv) {
                  "name=path of an nn-only kernel_rmse.csv run with the main run's scenarios, seeds and turns; "
                  "repeatable")
       ->required();
-  app.add_option("--tables", tables, "Folder for nn_sensitivity.{md,csv}")->capture_default_str();
+  std::string fields_text = "realisations";
+  app.add_option("--tables", tables, "Folder for nn_sensitivity.{md,csv} and nn_fields_readings.{md,csv}")
+      ->capture_default_str();
+  app.add_option("--fields", fields_text, "How the runs took their fields (as their --fields): K3 over fields reads them so")
+      ->check(app::one_of({"realisations", "fixed"}, "field modes"))
+      ->capture_default_str();
   SAFEPATH_CLI_PARSE(app, argc, argv);
   return app::guarded_main("nn_sensitivity", [&] {
     std::vector<study::NnVariant> variants;
@@ -28,7 +33,7 @@ int main(int argc, char** argv) {
         throw core::InputError("--variant", "'" + spec + "'", "name=path to a kernel_rmse.csv");
       variants.push_back({spec.substr(0, eq), spec.substr(eq + 1)});
     }
-    study::write_nn_sensitivity(main_csv, variants, tables);
+    study::write_nn_sensitivity(main_csv, variants, tables, scenario::field_mode_named(fields_text));
     std::cerr << "nn_sensitivity: " << tables << "/nn_sensitivity.md\n";
     return 0;
   });

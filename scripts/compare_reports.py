@@ -22,15 +22,19 @@ import sys
 # verdicts or rankings (same or not); numeric ones are headline numbers.
 TABLES = [
     ("kernel_claims.csv", ["claim"], ["verdict", "found", "seeds_holding", "exception", "margin", "sign_p"]),
-    ("kernel_fields.csv", ["claim"], ["verdict", "k", "n", "verdict_strict", "verdict_resolvable", "clusters", "verdict_pooled"]),
+    ("kernel_fields.csv", ["claim"], ["verdict", "k", "n", "verdict_strict", "verdict_resolvable", "clusters", "verdict_pooled", "verdict_windows"]),
     ("kernel_ranking.csv", ["scenario", "kernel"], ["rank_mean", "mean_rmse", "final_rmse"]),
     ("regret_claims.csv", ["claim"], ["verdict", "found", "seeds_holding", "margin", "sign_p"]),
-    ("regret_fields.csv", ["claim"], ["verdict", "k", "n", "verdict_strict", "verdict_resolvable", "clusters", "verdict_pooled"]),
+    ("regret_fields.csv", ["claim"], ["verdict", "k", "n", "verdict_strict", "verdict_resolvable", "clusters", "verdict_pooled", "verdict_windows"]),
     ("path_claims.csv", ["claim"], ["verdict", "found", "seeds_holding", "exception", "margin", "sign_p"]),
-    ("path_fields.csv", ["claim"], ["verdict", "k", "n", "verdict_strict", "verdict_resolvable", "clusters", "verdict_pooled"]),
+    ("path_fields.csv", ["claim"], ["verdict", "k", "n", "verdict_strict", "verdict_resolvable", "clusters", "verdict_pooled", "verdict_windows"]),
     ("sensitivity_claims.csv", ["vessel_length_m", "switch_distance_m", "dilation_m", "claim"],
      ["verdict", "seeds_holding", "found"]),
     ("nn_sensitivity.csv", ["variant"], ["k3_verdict", "k3_found", "seeds_holding"]),
+    ("kernel_fields_readings.csv", ["claim", "reading"], ["verdict", "found"]),
+    ("nn_fields_readings.csv", ["claim", "reading"], ["verdict", "found"]),
+    ("path_fields_readings.csv", ["claim", "reading"], ["verdict", "found"]),
+    ("regret_fields_readings.csv", ["claim", "reading"], ["verdict", "found"]),
 ]
 # Markdown tables whose bold lines and table rows are the headline verdicts
 # and numbers (compared line by line, in order).

@@ -50,7 +50,7 @@ do for [q in 'final_rmse outcome'] {
   n = n_of(q)
   base = first(q, 'baseline')
   if (q eq 'final_rmse') {
-    set title sprintf("final RMSE against %s\nat the last recorded turn (a fixed field: mean over its seeds)\n%s", base eq '' ? '–' : label(base), n > 0 ? counts(q) : 'no RMSE rows') font ',11'
+    set title sprintf("final RMSE against %s\nat the last recorded turn (a fixed field: mean over the seeds it ran)\n%s", base eq '' ? '–' : label(base), n > 0 ? counts(q) : 'no RMSE rows') font ',11'
     set ylabel 'RMSE difference, candidate − baseline'
   } else {
     set title sprintf("safety-first outcome against %s\n−1: the candidate's plan better at every checkpoint, +1: worse\n%s", base eq '' ? '–' : label(base), n > 0 ? counts(q) : 'no outcome rows') font ',11'

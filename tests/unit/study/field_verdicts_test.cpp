@@ -81,6 +81,30 @@ TEST(FieldVerdicts, WindowsOfOneRasterAreOneClusterUnlessReadOtherwise) {
   EXPECT_EQ(v[0].by_scenario.size(), 9u);  // each window still has its own row
 }
 
+// What more clusters would buy: drawn from clusters that are all alike, every
+// draw is the same study, so the mean width is that study's interval exactly;
+// drawn from mixed clusters the interval narrows as clusters are added; and
+// the same seed gives the same widths.
+TEST(FieldVerdicts, IntervalWidthShrinksWithTheNumberOfClusters) {
+  const auto alike = interval_width_by_clusters({{4, 5}, {4, 5}}, {2, 4, 6}, 50);
+  ASSERT_EQ(alike.size(), 3u);
+  EXPECT_EQ(alike[1].clusters, 4u);
+  const Rate four = clustered_rate_of({{4, 5}, {4, 5}, {4, 5}, {4, 5}});
+  EXPECT_NEAR(alike[1].mean_width, four.ci.upper - four.ci.lower, 1e-12);
+  const std::vector<ClusterCount> mixed = {{5, 5}, {0, 5}, {4, 5}, {1, 5}, {3, 5}};
+  const auto w = interval_width_by_clusters(mixed);
+  ASSERT_EQ(w.size(), kWidthSizes.size());
+  EXPECT_EQ(w.front().clusters, 2u);
+  EXPECT_EQ(w.back().clusters, 40u);
+  for (std::size_t i = 3; i + 1 < w.size(); ++i)  // from 5 clusters on, each size narrower than the last
+    EXPECT_GT(w[i].mean_width, w[i + 1].mean_width) << w[i + 1].clusters;
+  EXPECT_LT(w.back().mean_width, 0.5 * w[3].mean_width);  // 40 clusters against 5
+  const auto again = interval_width_by_clusters(mixed);
+  for (std::size_t i = 0; i < w.size(); ++i) EXPECT_EQ(w[i].mean_width, again[i].mean_width);
+  EXPECT_NE(interval_width_by_clusters(mixed, kWidthSizes, kWidthDraws, 7)[3].mean_width, w[3].mean_width);
+  EXPECT_TRUE(interval_width_by_clusters({}).empty());
+}
+
 // Outcomes that cluster by family: three families hold on all their fields,
 // three on none but one. Pooled, 16 of 30 fields look like independent
 // evidence; by family the rate is far less certain, and the interval says so.

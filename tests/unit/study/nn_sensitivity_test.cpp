@@ -190,6 +190,36 @@ TEST(NnSensitivity, JudgesK3WithTheVariantsNnRowsAndTheMainRunsOthers) {
   EXPECT_TRUE(std::filesystem::exists(dir.file("tables/nn_sensitivity.md")));
 }
 
+// K3 over fields under each variant: a flip between the paper's nn and a
+// variant is shown as "depends on the reading" (a constructed case: nn worst
+// in every field of the main run, best in every field of the variant's).
+TEST(NnSensitivity, K3OverFieldsIsJudgedUnderEveryVariant) {
+  TempDir dir;
+  const auto csv = [](double nn, bool nn_only) {
+    std::ostringstream s;
+    s << "scenario,kernel,seed,turn,n_obs,refit,rmse,nlml,hyperparameters\n";
+    for (const std::string sc : {"a", "b", "c", "d", "e", "f"})
+      for (int seed = 1; seed <= 5; ++seed)
+        for (const auto& [k, v] : std::map<std::string, double>{
+                 {"se", 0.2}, {"matern3", 0.1}, {"matern5", 0.15}, {"nn", nn}, {"matern_add", 0.08}})
+          if (!nn_only || k == "nn")
+            for (int t : {1, 2}) s << sc << "," << k << "," << seed << "," << t << ",10,1," << v * t << ",0,log_sn=0\n";
+    return s.str();
+  };
+  const std::string m = dir.write("main.csv", csv(0.5, false));
+  const std::string v = dir.write("best.csv", csv(0.01, true));
+  const auto readings = nn_field_readings(m, {{"best", v}});
+  ASSERT_EQ(readings.size(), 2u);
+  EXPECT_EQ(readings[0].reading, "nn paper");
+  EXPECT_TRUE(readings[0].headline);
+  EXPECT_EQ(readings[0].verdict, kHoldsOverFields);  // 20 of 20 claimed fields (a, c, e, f) in 4 clusters
+  EXPECT_EQ(readings[1].verdict, kFailsOverFields);
+  write_nn_sensitivity(m, {{"best", v}}, dir.file("tables"));
+  const std::string md = slurp(dir.file("tables/nn_fields_readings.md"));
+  EXPECT_NE(md.find("depends on the reading"), std::string::npos) << md;
+  EXPECT_TRUE(std::filesystem::exists(dir.file("tables/nn_fields_readings.csv")));
+}
+
 TEST(NnSensitivity, RefusesAVariantWithOtherTurnsNamingItsFile) {
   TempDir dir;
   std::map<std::string, std::map<std::string, double>> main;

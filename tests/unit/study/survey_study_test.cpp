@@ -112,6 +112,36 @@ TEST(SurveySummary, ThePairedTestByClusterGivesAFamilyOneVote) {
       << md;
 }
 
+// Windows of one raster are one cluster (scenario::cluster_of), against the
+// other strategies and against the straight line alike: three ETOPO5 windows
+// where path_aware wins and one other real field where it loses are 3 to 1
+// over fields, 1 to 1 by cluster.
+TEST(SurveySummary, WindowsOfOneRasterVoteAsOneCluster) {
+  TempDir dir;
+  const std::string header = schema::survey_study::schema().header() + "\n";
+  const auto line = [](const std::string& field, const std::string& strategy, const std::string& safety) {
+    std::ostringstream o;
+    o << field << "," << field << ",1,matern3," << strategy << ",1,100,0,0.1,0.1,1,0,0,0,1," << safety
+      << ",100,100,0,0,0,1\n";
+    return o.str();
+  };
+  std::string csv = header;
+  for (const char* f : {"etopo_hawaii", "etopo_azores", "etopo_atlantic"})
+    csv += line(f, "path_aware", "safe") + line(f, "variance", "unsafe") + line(f, "straight", "unsafe");
+  csv += line("vancouver", "path_aware", "unsafe") + line("vancouver", "variance", "safe") +
+         line("vancouver", "straight", "safe");
+  dir.write("survey_study.csv", csv);
+  fs::create_directories(dir.file("tables"));
+  write_survey_tables(dir.path().string(), dir.file("tables"), {});
+  const std::string md = safepath::testing::slurp(dir.file("tables/survey_study.md"));
+  EXPECT_NE(md.find("| matern3 | path_aware | variance (equal distance) | 4 | 3 | 0 | 1 | 0 | 0.3125 | 0.7500 (1 / 1 of 2) |"),
+            std::string::npos)
+      << md;
+  EXPECT_NE(md.find("| matern3 | path_aware | straight line (no survey) | 4 | 3 | 0 | 1 | 0 | 0.3125 | 0.7500 (1 / 1 of 2) |"),
+            std::string::npos)
+      << md;
+}
+
 // The curves over distance from traces that start at leg 0 (distance 0): the
 // state at each share is the last leg within it, so a lawnmower whose plan is
 // unsafe at its first leg (10 % of the distance) and good from its second (60 %)

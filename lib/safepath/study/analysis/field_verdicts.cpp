@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <random>
 #include <sstream>
 
 #include "safepath/core/atomic_file.hpp"
@@ -43,10 +44,34 @@ void ClusterTally::add(const std::string& cluster, bool holds) {
   it->second.k += holds, ++it->second.n;
 }
 
-Rate ClusterTally::rate() const {
+Rate ClusterTally::rate() const { return clustered_rate_of(counts()); }
+
+std::vector<ClusterCount> ClusterTally::counts() const {
   std::vector<ClusterCount> c;
   for (const auto& name : order_) c.push_back(counts_.at(name));
-  return clustered_rate_of(c);
+  return c;
+}
+
+std::vector<WidthPoint> interval_width_by_clusters(const std::vector<ClusterCount>& observed,
+                                                   const std::vector<std::size_t>& sizes, std::size_t draws,
+                                                   std::uint64_t seed) {
+  std::vector<ClusterCount> pool;
+  for (const ClusterCount& c : observed)
+    if (c.n > 0) pool.push_back(c);
+  std::vector<WidthPoint> out;
+  if (pool.empty() || draws == 0) return out;
+  std::mt19937_64 rng(seed);  // its output is fixed by the standard; the index below is ours
+  for (std::size_t size : sizes) {
+    double sum = 0;
+    std::vector<ClusterCount> drawn(size);
+    for (std::size_t d = 0; d < draws; ++d) {
+      for (auto& c : drawn) c = pool[static_cast<std::size_t>(rng() % pool.size())];
+      const Rate r = clustered_rate_of(drawn);
+      sum += r.ci.upper - r.ci.lower;
+    }
+    out.push_back({size, sum / static_cast<double>(draws)});
+  }
+  return out;
 }
 
 std::size_t ClusterTally::n() const {
@@ -123,6 +148,7 @@ std::vector<FieldVerdict> judge_over_fields(const std::vector<FieldOutcome>& out
       if (!(family && contains(sub_bin, o.scenario))) resolvable.add(cluster, o.holds);
     }
     v.claimed = claimed.rate();
+    v.claimed_clusters = claimed.counts();
     v.synthetic = synthetic.rate();
     v.real = real.rate();
     v.exception = exception.rate();
@@ -160,6 +186,15 @@ void write_field_verdicts(const std::string& tables_dir, const std::string& stem
                o.holds ? 1 : 0);
   detail.commit();
 
+  io::CsvWriter widths(tables_dir + "/" + stem + "_widths.csv", {"claim", "kind", "clusters", "width"});
+  for (const auto& v : verdicts) {
+    if (v.claimed.clusters() < 2) continue;  // one cluster's rate is Clopper–Pearson's: no clusters to add
+    for (const WidthPoint& w : interval_width_by_clusters(v.claimed_clusters))
+      widths.row(v.claim, "resampled", static_cast<unsigned long>(w.clusters), w.mean_width);
+    widths.row(v.claim, "observed", static_cast<unsigned long>(v.claimed.clusters()), v.claimed.ci.upper - v.claimed.ci.lower);
+  }
+  widths.commit();
+
   // New columns at the end, so readers by position keep working.
   io::CsvWriter csv(tables_dir + "/" + stem + ".csv",
                     {"claim", "verdict", "k", "n", "ci_lower", "ci_upper", "synthetic_k", "synthetic_n", "real_k",
@@ -169,7 +204,7 @@ void write_field_verdicts(const std::string& tables_dir, const std::string& stem
   std::ostringstream strict;  // the boundary as the stream prints a double ("0.8")
   strict << "at " << kFieldBoundaries[1];
   MarkdownTable md({"claim", "verdict over fields", "holds in (95 % CI, by cluster)", "synthetic fields", "real fields",
-                    "exception fields", "per family or field (95 % CI)", strict.str(), "without sub-bin families",
+                    "exception fields", "per family (95 % CI) or real field (holds: yes or no)", strict.str(), "without sub-bin families",
                     "windows of one raster as independent clusters", "fields as independent trials", "untested fields"});
   for (const auto& v : verdicts) {
     csv.row(v.claim, v.verdict, static_cast<unsigned long>(v.claimed.k), static_cast<unsigned long>(v.claimed.n),
@@ -180,10 +215,16 @@ void write_field_verdicts(const std::string& tables_dir, const std::string& stem
             static_cast<unsigned long>(v.claimed.clusters()), v.verdict_pooled, v.pooled.ci.lower, v.pooled.ci.upper,
             static_cast<unsigned long>(v.untested), v.verdict_windows, static_cast<unsigned long>(v.windows.clusters()),
             v.windows.ci.lower, v.windows.ci.upper);
+    // A family's rate with its interval; a fixed field, one outcome, as yes or no.
     std::string per;
     for (const auto& s : v.order) {
       const Rate& r = v.by_scenario.at(s);
-      per += (per.empty() ? "" : ", ") + s + " " + std::to_string(r.k) + "/" + std::to_string(r.n) + " (" +
+      per += per.empty() ? "" : ", ";
+      if (!scenario::is_family(s) && r.n == 1) {
+        per += s + (r.k ? " yes" : " no");
+        continue;
+      }
+      per += s + " " + std::to_string(r.k) + "/" + std::to_string(r.n) + " (" +
              std::to_string(std::lround(100 * r.ci.lower)) + "–" + std::to_string(std::lround(100 * r.ci.upper)) +
              " %" + (decidable(r, kFieldBoundaries[0]) ? "" : ", cannot be decided alone") + ")";
     }

@@ -2,7 +2,7 @@
 // Claims judged over fields (docs/design.md §4.7, "Verdicts over fields").
 // Each claim's rule is judged in every field on its own: a family's
 // realisation (one seed's rows, scenario/family.hpp) or a fixed field (a real
-// field: its seeds' mean). The paper says where the rule should hold (the
+// field, run once; under --fields fixed, its seeds' mean). The paper says where the rule should hold (the
 // claim's fields) and where not (its exceptions). Fields of one family are
 // not independent trials (they share the family's kind of seabed), so the
 // rate over many fields gets a 95 % interval that counts the clusters
@@ -14,6 +14,7 @@
 // "undecided" when it straddles it, and "cannot be decided" when no outcome
 // of those fields could move the interval past it.
 #include <cstddef>
+#include <cstdint>
 #include <map>
 #include <string>
 #include <utility>
@@ -73,6 +74,7 @@ class ClusterTally {
   void add(const std::string& cluster, bool holds);
   Rate rate() const;  // clustered_rate_of the tallies
   std::size_t n() const;
+  std::vector<ClusterCount> counts() const;  // each cluster's k of n, in first appearance
 
  private:
   std::vector<std::string> order_;
@@ -82,6 +84,7 @@ class ClusterTally {
 struct FieldVerdict {
   std::string claim;
   Rate claimed;                        // every claimed field, by cluster
+  std::vector<ClusterCount> claimed_clusters;  // its clusters' k of n (interval_width_by_clusters)
   Rate synthetic, real;                // the claimed family fields, the claimed fixed fields, by cluster
   Rate exception;                      // the exception fields, by cluster (n = 0: the claim states none here)
   std::map<std::string, Rate> by_scenario;  // each family and fixed field, claimed or exception (independent trials)
@@ -132,11 +135,31 @@ std::vector<FieldVerdict> judge_over_fields(const std::vector<FieldOutcome>& out
 ReadingVerdict field_reading(const std::string& claim, const std::string& reading, bool headline,
                              const std::vector<FieldOutcome>& outcomes);
 
+// What more clusters would buy: the expected width of the 95 % interval
+// (clustered_rate_of) with C clusters drawn with replacement from `observed`,
+// for each C of `sizes`, each the mean over `draws` draws from a generator
+// seeded with `seed` (deterministic). Below the observed count it says what
+// fewer clusters would have given; above it, what more clusters like these
+// would.
+struct WidthPoint {
+  std::size_t clusters = 0;
+  double mean_width = 0;
+};
+inline constexpr std::uint64_t kWidthSeed = 42;
+inline constexpr std::size_t kWidthDraws = 100;
+inline const std::vector<std::size_t> kWidthSizes = {2, 3, 4, 5, 6, 8, 10, 12, 15, 20, 25, 30, 40};
+std::vector<WidthPoint> interval_width_by_clusters(const std::vector<ClusterCount>& observed,
+                                                   const std::vector<std::size_t>& sizes = kWidthSizes,
+                                                   std::size_t draws = kWidthDraws, std::uint64_t seed = kWidthSeed);
+
 // "27 of 30 (76–98 %)", and for a clustered rate "27 of 30 in 9 clusters (61–96 %)".
 std::string format_rate(const Rate& r);
 
 // <tables_dir>/<stem>.md and .csv: each claim's verdict over fields with its
-// rates, and <stem>_outcomes.csv: every field's outcome.
+// rates, <stem>_outcomes.csv: every field's outcome, and <stem>_widths.csv:
+// claim,kind,clusters,width, the claimed rate's interval width against the
+// number of clusters (kind "resampled", interval_width_by_clusters) and as
+// observed (kind "observed").
 // `labels`: text shown after a claim's id in the markdown (e.g. that a
 // claim about a mean curve is read field by field here by the suite's rule).
 void write_field_verdicts(const std::string& tables_dir, const std::string& stem,

@@ -305,7 +305,7 @@ std::string write_paired_comparison(const std::string& regret_csv, const std::ve
   }
   md << "The candidate is the first kernel of --kernels, " << pc.candidate << "; every other is a baseline. A field is "
         "one realisation of a scenario family (a#1, a#2, ...: study seed k runs on realisation k) or one fixed field "
-        "(its seeds averaged)"
+        "(run once, at the first seed; under --fields fixed, its seeds averaged)"
      << (fields == FieldMode::Fixed ? "; this run has --fields fixed, so each family is one fixed field too" : "")
      << ". Per field two quantities, both lower-is-better: the **final RMSE** (at the last "
         "recorded turn) and the **outcome** of the plans (A\\*, α = "

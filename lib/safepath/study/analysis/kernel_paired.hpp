@@ -94,7 +94,7 @@ struct PairedTest {
   Interval better_share;                         // Clopper–Pearson 95 % of better / (better + worse)
   WilcoxonResult wilcoxon;                       // on the differences candidate − baseline
   // Fields of one family are not independent: the same test on each
-  // cluster's mean difference (a family's fields, or a real field alone).
+  // cluster's mean difference (a family's fields, or a real raster's: scenario::cluster_of).
   std::size_t clusters = 0;
   WilcoxonResult by_cluster;
 };

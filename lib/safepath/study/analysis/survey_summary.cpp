@@ -462,7 +462,7 @@ void write_survey_tables(const std::string& out_dir, const std::string& tables_d
           const int a = safety_tier(*mine.row) * 2 + (good_plan(*mine.row) ? 0 : 1),
                     b = safety_tier(*o) * 2 + (good_plan(*o) ? 0 : 1);
           (a < b ? better : a > b ? worse : equal)++;
-          net[s.scenario_of.at(f)] += (a < b) - (a > b);
+          net[scenario::cluster_of(s.scenario_of.at(f))] += (a < b) - (a > b);
           only_mine += good_plan(*mine.row) && !good_plan(*o), only_other += good_plan(*o) && !good_plan(*mine.row);
           continue;
         }

@@ -358,15 +358,16 @@ void write_report(const std::string& dir) {
   r.heading(3, "Verdicts over fields");
   r.text("The tables above judge each claim on the paper's six scenarios as a whole. Here each claim's rule is "
          "judged in every field on its own (docs/design.md §4.7): a family's realisation (one seed) or a real "
-         "field (the mean over its seeds). *holds in* counts the fields the paper says the rule holds in (its "
+         "field (run once). *holds in* counts the fields the paper says the rule holds in (its "
          "exceptions apart). Fields of one family are not independent trials: outcomes cluster by family, so the "
-         "95 % interval counts the clusters (each family, and each real field alone) as the independent units "
+         "95 % interval counts the clusters (each family, and each real raster: windows of one raster, such as "
+         "the four ETOPO5 windows, are one cluster) as the independent units "
          "(Korn and Graubard's interval, docs/design.md §4.7); a family's own fields are independent draws and get "
          "a Clopper–Pearson interval. The verdict is **holds in most fields** when the whole interval lies above "
          "1/2, **does not hold** when below, **undecided** when it straddles 1/2, and **cannot be decided** when no "
          "outcome of so few fields or clusters could move it past 1/2 (five fields of one family never can). The "
-         "last column is the earlier reading, every field an independent trial (pooled Clopper–Pearson), too "
-         "narrow where fields cluster. "
+         "Two columns count the clusters otherwise: every window of a raster its own cluster, and the earlier "
+         "reading, every field an independent trial (pooled Clopper–Pearson), too narrow where fields cluster. "
          "*exception fields* counts, in the paper's exception scenarios, the fields where the rule holds anyway. "
          "The last two columns judge again at a boundary of 0.8 (\"nearly always\") and without the sub-bin "
          "families e and f (\"same\": the verdict does not change; a bold verdict: it does). P3 speaks only of "
@@ -379,12 +380,22 @@ void write_report(const std::string& dir) {
       {"path", "the path study did not run"},
       {"regret", "the kernel study ran without the regret study"}};
   for (const auto& [study, missing] : over_fields) r.table(std::string("tables/") + study + "_fields.md", missing);
+  if (r.exists("figures/interval_width.png"))
+    r.figure("figures/interval_width.png",
+             "What more clusters would buy: each claim's 95 % interval width over fields against the number of "
+             "clusters, drawn with replacement from its own clusters (100 draws a size; the dot is the run's)");
   r.text("The verdicts over fields under every reading the robustness table above judges the means under (K2's "
-         "Matérn kernels, K4's early turns, P1's slack, P4's \"clearly\", P5 and P7's gap, P5–P7 without the "
+         "Matérn kernels, K3's nn on centred inputs and without a refit box, K4's early turns, P1's slack, P4's "
+         "\"clearly\", P5 and P7's gap, P5–P7 without the "
          "goal-capture manoeuvre, R1's ties and where no plan ranks): the fields' outcomes recomputed under each "
          "reading and judged as above (sub-bin families kept). A claim whose verdict over fields changes with the "
          "reading \"depends on the reading\".");
-  for (const auto& [study, missing] : over_fields)
+  const std::pair<const char*, const char*> readings[] = {
+      {"kernel", "the kernel study did not run"},
+      {"nn", "the nn sensitivity runs did not run"},
+      {"path", "the path study did not run"},
+      {"regret", "the kernel study ran without the regret study"}};
+  for (const auto& [study, missing] : readings)
     r.table(std::string("tables/") + study + "_fields_readings.md", missing);
 
   r.heading(2, "10. Sensitivity: executed vs planned under other hulls, switching rules and dilation");

@@ -10,6 +10,8 @@
 #include "safepath/core/atomic_file.hpp"
 #include "safepath/io/csv.hpp"
 #include "safepath/core/error.hpp"
+#include "safepath/study/analysis/field_verdicts.hpp"
+#include "safepath/study/analysis/verdict_robustness.hpp"
 #include "safepath/study/report/markdown_table.hpp"
 #include <cstdio>
 
@@ -85,8 +87,24 @@ std::vector<NnSensitivityRow> nn_sensitivity(const std::string& main_csv, const 
   return rows;
 }
 
+std::vector<ReadingVerdict> nn_field_readings(const std::string& main_csv, const std::vector<NnVariant>& variants,
+                                              scenario::FieldMode fields) {
+  const std::vector<RmseRecord> main = read_kernel_rmse(main_csv);
+  std::vector<ReadingVerdict> out;
+  const auto add = [&](const std::string& name, const std::vector<RmseRecord>& records) {
+    std::vector<FieldOutcome> k3;
+    for (const auto& o : kernel_field_outcomes(records, fields))
+      if (o.claim == "K3") k3.push_back(o);
+    out.push_back(field_reading("K3", "nn " + name, name == "paper", k3));
+  };
+  add("paper", main);
+  for (const auto& v : variants) add(v.name, with_nn_rows_of(main, read_kernel_rmse(v.rmse_csv), v.rmse_csv));
+  return out;
+}
+
 void write_nn_sensitivity(const std::string& main_csv, const std::vector<NnVariant>& variants,
-                          const std::string& tables_dir) {
+                          const std::string& tables_dir, scenario::FieldMode fields) {
+  write_field_readings(tables_dir, "nn_fields_readings", nn_field_readings(main_csv, variants, fields));
   const std::vector<NnSensitivityRow> rows = nn_sensitivity(main_csv, variants);
   const std::vector<std::string>& scenarios = rows.front().scenarios;
   std::vector<std::string> header{"variant", "k3_verdict", "k3_found", "seeds_holding", "margin_mean", "margin_sd"};

@@ -11,6 +11,8 @@
 
 #include "safepath/study/analysis/claims.hpp"
 #include "safepath/study/analysis/kernel_ranking.hpp"
+#include "safepath/study/analysis/verdict_robustness.hpp"
+#include "safepath/scenario/family.hpp"
 
 namespace safepath::study {
 
@@ -39,10 +41,17 @@ struct NnSensitivityRow {
 // The main run ("paper") first, then each variant in order.
 std::vector<NnSensitivityRow> nn_sensitivity(const std::string& main_csv, const std::vector<NnVariant>& variants);
 
+// K3 over fields (field_verdicts.hpp) under each variant: reading "nn paper"
+// (the headline), then "nn <name>" for each variant, in order.
+std::vector<ReadingVerdict> nn_field_readings(const std::string& main_csv, const std::vector<NnVariant>& variants,
+                                              scenario::FieldMode fields = scenario::FieldMode::Realisations);
+
 // nn_sensitivity.{md,csv} into tables_dir:
 // variant,k3_verdict,k3_found,seeds_holding,margin_mean,margin_sd, then
-// nn_mean_rmse_<s> and kernels_above_nn_<s> for every scenario s.
+// nn_mean_rmse_<s> and kernels_above_nn_<s> for every scenario s; and
+// nn_fields_readings.{md,csv} (nn_field_readings, write_field_readings).
 void write_nn_sensitivity(const std::string& main_csv, const std::vector<NnVariant>& variants,
-                          const std::string& tables_dir);
+                          const std::string& tables_dir,
+                          scenario::FieldMode fields = scenario::FieldMode::Realisations);
 
 }  // namespace safepath::study
