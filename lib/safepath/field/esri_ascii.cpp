@@ -6,6 +6,7 @@
 #include <cstdlib>
 #include <map>
 #include <sstream>
+#include <string_view>
 
 #include "safepath/core/atomic_file.hpp"
 #include "safepath/io/csv.hpp"
@@ -32,7 +33,9 @@ bool parse_number(const std::string& token, double& out) {
 }  // namespace
 
 Field parse_asc(const std::string& text, const std::string& source, const AscReadOptions& options) {
-  std::istringstream in(text);
+  // A UTF-8 byte-order mark, which desktop GIS exports write, is no part of the grid.
+  const std::string_view bom = "\xEF\xBB\xBF";
+  std::istringstream in(text.compare(0, bom.size(), bom) == 0 ? text.substr(bom.size()) : text);
   std::map<std::string, double> header;
   const char* required[] = {"ncols", "nrows", "cellsize"};
   std::string token;

@@ -1,7 +1,8 @@
 #pragma once
 // ESRI ASCII grid (.asc): a six-line header (ncols, nrows, xllcorner|xllcenter,
 // yllcorner|yllcenter, cellsize, optional NODATA_value) then nrows lines of
-// ncols values, the northernmost row first.
+// ncols values, the northernmost row first. A leading UTF-8 byte-order mark
+// (desktop GIS exports write one) is skipped.
 #include <optional>
 #include <string>
 

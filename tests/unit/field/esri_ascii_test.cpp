@@ -26,6 +26,19 @@ TEST(EsriAscii, NorthRowComesFirstInTheFile) {
   EXPECT_DOUBLE_EQ(f.at(2, 0), 0.6);
 }
 
+// Desktop GIS exports may begin the file with a UTF-8 byte-order mark: the
+// same grid, read from a file as from text; a mark elsewhere is still an error.
+TEST(EsriAscii, AByteOrderMarkAtTheStartIsSkipped) {
+  TempDir dir;
+  const std::string with_bom = std::string("\xEF\xBB\xBF") + kSmall;
+  const Field plain = parse_asc(kSmall, "small.asc");
+  const Field f = read_asc(dir.write("bom.asc", with_bom));
+  EXPECT_EQ(f.cols(), 3);
+  EXPECT_EQ(f.values(), plain.values());
+  EXPECT_DOUBLE_EQ(f.x0(), plain.x0());
+  EXPECT_THROW(parse_asc(std::string("ncols 3\n\xEF\xBB\xBF") + (kSmall + 8), "mid.asc"), core::InputError);
+}
+
 TEST(EsriAscii, CentreRegisteredHeaderShiftsTheOrigin) {
   const Field f = parse_asc("ncols 1\nnrows 1\nxllcenter 5\nyllcenter 7\ncellsize 2\n0.5\n", "c.asc");
   EXPECT_DOUBLE_EQ(f.x0(), 4);
