@@ -22,7 +22,7 @@ using core::InputError;
 
 // A window of the raster as the package stores it: v[i * cols + j] is array
 // row row0 + i, column col0 + j, of a raster of full_rows × full_cols. Only
-// the crop and a margin around it are read (kMargin): a global raster costs
+// the crop and a margin around it are read (margin()): a global raster costs
 // what its crop costs.
 struct Raster {
   int full_rows = 0, full_cols = 0;

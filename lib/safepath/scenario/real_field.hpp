@@ -3,7 +3,9 @@
 // Debian package ships (docs/design.md §4.1, Real fields). The recipe
 // (lib/safepath/scenario/real_source.hpp) names the raster and its crop; the field is
 //   1. the vector ruggedness measure (lib/safepath/field/ruggedness.hpp) on the native
-//      raster, with its cells in metres;
+//      raster, with its cells in metres (computed on the crop and the few
+//      cells around it that its values depend on, which gives the whole
+//      raster's values there);
 //   2. resampled bilinearly from the crop onto the suite's 256 × 256 cells of
 //      1 m (the crop's width onto the domain's width, its height onto its
 //      height; beyond the raster's outermost cell centres the edge value is
@@ -19,10 +21,10 @@
 namespace safepath::scenario {
 
 struct RealField {
-  // The package is not installed (its file, or Rscript, is missing): not an
-  // error, the caller says so and goes on.
+  // The package is not installed (its file, Rscript or the R package is
+  // missing): not an error, the caller says so and goes on.
   bool absent = false;
-  std::string missing;  // when absent: the file or program that is not there
+  std::string missing;  // when absent: the file, "Rscript" or "R package <name>"
   field::Field field;   // when made: values in [0,1]
   double native_dx_m = 0, native_dy_m = 0;  // when made: the raster's cells in metres at the crop
 };
@@ -34,8 +36,8 @@ constexpr double kRealFieldCellM = 1.0;
 // Regenerates the field of `source` from the installed package data. Throws
 // core::InputError (naming the recipe's .json, or the data file, and the field)
 // for data that do not fit the recipe: not a 2-D array, a crop outside the
-// raster, non-finite elevations, coordinate arrays that disagree with the
-// stated orientation, a crop whose VRM quantile is 0.
+// raster, non-finite elevations in the crop or its margin, coordinate arrays
+// that disagree with the stated orientation, a crop whose VRM quantile is 0.
 RealField make_real_field(const RealSource& source);
 
 // Metres per degree of longitude and of latitude at geodetic latitude `lat_deg`
