@@ -36,7 +36,8 @@ if (n_of('final_rmse') + n_of('outcome') == 0) { print sprintf('plot_paired.gp: 
 # Legend text: the kernel's label from the kernel_labels.csv kernel_rmse
 # writes beside the data; the kernel's name if there is none.
 if (!exists("labels")) labels = system(sprintf("dirname '%s'", fields)) . '/kernel_labels.csv'
-label(k) = system(sprintf("test -f '%s' && awk -F, 'NR>1 && $1==\"%s\" {l=$2} END {print (l != \"\" ? l : \"%s\")}' '%s' || echo '%s'", labels, k, k, labels, k))
+set loadpath 'scripts' '.'  # from the repository's root, as the pipeline runs it, or from scripts/
+load 'kernels.gp'            # color(k), label(k)
 
 candidate = first('outcome', 'candidate')
 if (candidate eq '') { candidate = first('final_rmse', 'candidate') }

@@ -45,12 +45,12 @@ rows(k, want) = sprintf("< awk -F, -v s='%s' -v k='%s' -v a='%s' -v p='%s' -v ph
 kernels = system(sprintf("awk -F, 'NR == 1 { for (i = 1; i <= NF; i++) col[$i] = i; next } $col[\"scenario\"] == \"%s\" && !seen[$col[\"kernel\"]]++ { printf \"%%s \", $col[\"kernel\"] }' '%s'", scenario, summary))
 turns = system(sprintf("awk -F, 'NR == 1 { for (i = 1; i <= NF; i++) col[$i] = i; next } $col[\"scenario\"] == \"%s\" && !seen[$col[\"turn\"]]++ { printf \"%%s \", $col[\"turn\"] }' '%s'", scenario, summary))
 if (words(kernels) == 0) { print sprintf("plot_regret.gp: no rows for scenario %s in %s", scenario, summary); exit status 1 }
-color(k) = k eq 'se' ? '#d62728' : k eq 'matern3' ? '#1f77b4' : k eq 'matern5' ? '#2ca02c' : k eq 'nn' ? '#9467bd' : k eq 'matern_add' ? '#ff7f0e' : k eq 'matern1' ? '#8c564b' : '#17becf'
 # Legend text: the kernel's label (lib/safepath/gp/kernels.def, or derived for an
 # expression) from the kernel_labels.csv kernel_rmse writes beside the summary;
 # the kernel's name if there is none.
 if (!exists("labels")) labels = system(sprintf("dirname '%s'", summary)) . '/kernel_labels.csv'
-label(k) = system(sprintf("test -f '%s' && awk -F, 'NR>1 && $1==\"%s\" {l=$2} END {print (l != \"\" ? l : \"%s\")}' '%s' || echo '%s'", labels, k, k, labels, k))
+set loadpath 'scripts' '.'  # from the repository's root, as the pipeline runs it, or from scripts/
+load 'kernels.gp'            # color(k), label(k)
 
 # The x axis: the checkpoints only, a tick at each of them (labelled in the
 # bottom panel only).

@@ -25,12 +25,12 @@ set style fill transparent solid 0.18 noborder
 
 # Kernels in the order they appear in the summary; known ones keep their colours.
 kernels = system(sprintf("awk -F, 'NR>1 && $1==\"%s\" && !seen[$2]++ {printf \"%%s \", $2}' %s", scenario, summary))
-color(k) = k eq 'se' ? '#d62728' : k eq 'matern3' ? '#1f77b4' : k eq 'matern5' ? '#2ca02c' : k eq 'nn' ? '#9467bd' : k eq 'matern_add' ? '#ff7f0e' : k eq 'matern1' ? '#8c564b' : '#17becf'
 # Legend text: the kernel's label (lib/safepath/gp/kernels.def, or derived for an
 # expression) from the kernel_labels.csv kernel_rmse writes beside the summary;
 # the kernel's name if there is none.
 if (!exists("labels")) labels = system(sprintf("dirname '%s'", summary)) . '/kernel_labels.csv'
-label(k) = system(sprintf("test -f '%s' && awk -F, 'NR>1 && $1==\"%s\" {l=$2} END {print (l != \"\" ? l : \"%s\")}' '%s' || echo '%s'", labels, k, k, labels, k))
+set loadpath 'scripts' '.'  # from the repository's root, as the pipeline runs it, or from scripts/
+load 'kernels.gp'            # color(k), label(k)
 rows(k) = sprintf("< awk -F, 'NR>1 && $1==\"%s\" && $2==\"%s\"' %s", scenario, k, summary)
 nseeds = system(sprintf("awk -F, 'NR>1 && $1==\"%s\" {print $4; exit}' %s", scenario, summary)) + 0
 

@@ -26,12 +26,12 @@ if (missing ne '') { print sprintf('plot_unsafe.gp: %s lacks the column(s) %s', 
 distinct(c) = system(sprintf("awk -F, 'NR == 1 { for (i = 1; i <= NF; i++) col[$i] = i; next } !seen[$col[\"%s\"]]++ { printf \"%%s \", $col[\"%s\"] }' '%s'", c, c, summary))
 scenarios = distinct('scenario')
 kernels = distinct('kernel')
-color(k) = k eq 'se' ? '#d62728' : k eq 'matern3' ? '#1f77b4' : k eq 'matern5' ? '#2ca02c' : k eq 'nn' ? '#9467bd' : k eq 'matern_add' ? '#ff7f0e' : k eq 'matern1' ? '#8c564b' : '#17becf'
 # Legend text: the kernel's label (lib/safepath/gp/kernels.def, or derived for an
 # expression) from the kernel_labels.csv kernel_rmse writes beside the summary;
 # the kernel's name if there is none.
 if (!exists("labels")) labels = system(sprintf("dirname '%s'", summary)) . '/kernel_labels.csv'
-label(k) = system(sprintf("test -f '%s' && awk -F, 'NR>1 && $1==\"%s\" {l=$2} END {print (l != \"\" ? l : \"%s\")}' '%s' || echo '%s'", labels, k, k, labels, k))
+set loadpath 'scripts' '.'  # from the repository's root, as the pipeline runs it, or from scripts/
+load 'kernels.gp'            # color(k), label(k)
 # The rows of one scenario and kernel, the columns in `want` picked by name
 # (a row with a NaN among them becomes an empty line: a break in the line).
 pick = 'NR == 1 { for (i = 1; i <= NF; i++) col[$i] = i; n = split(want " scenario kernel alpha planner phase", w, " "); ' . \
