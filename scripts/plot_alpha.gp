@@ -8,9 +8,9 @@
 # side around each α (A* left), so that the bars do not hide each other. The
 # length axis is fitted to the data; when it does not start at 0 a break mark
 # on the axis and its label say so.
-# Input: alpha_summary.csv (planner, alpha, alpha_index, length_m, mean_c,
-# max_c, complexity_gp, then <metric>_min, <metric>_max for those four metrics
-# in that order) and planners.csv beside it.
+# Input: alpha_summary.csv (columns read by name: planner, alpha, alpha_index,
+# length_m, mean_c, max_c and each one's _min and _max) and planners.csv
+# (planner, title) beside it.
 # Usage: gnuplot -e "data='reports/data/alpha_summary.csv'; out='reports/figures/alpha.png'" scripts/plot_alpha.gp
 if (!exists("data")) data = 'reports/data/alpha_summary.csv'
 if (!exists("out")) out = 'reports/figures/alpha.png'
@@ -18,11 +18,16 @@ if (out[strlen(out)-2:] eq 'svg') { set terminal svg size 1000,540 dynamic font 
 set output out
 set datafile separator ','
 set datafile missing 'nan'
-rows(p) = sprintf("< awk -F, 'NR>1 && $1==\"%s\"' %s", p, data)
+set datafile columnheaders  # every file's first line names its columns: `using` reads them by name
+H = 'NR == 1 { for (i = 1; i <= NF; i++) c[$i] = i }'
+# One planner's rows, under the header.
+rows(p) = sprintf("< awk -F, '%s NR == 1 || $c[\"planner\"] == \"%s\"' %s", H, p, data)
 # The planners of the study and their titles (planners.csv beside the data).
 if (!exists("planners")) planners = data[1:strstrt(data, 'alpha_summary.csv') - 1].'planners.csv'
-names = system(sprintf("awk -F, 'NR>1{printf \"%%s \", $1}' %s", planners))
-title_of(p) = system(sprintf("awk -F, '$1==\"%s\"{print $2}' %s", p, planners))
+set loadpath 'scripts' '.'  # from the repository's root, as the pipeline runs it, or from scripts/
+load 'planners.gp'           # planner_names(f), planner_title(f, p)
+names = planner_names(planners)
+title_of(p) = planner_title(planners, p)
 np = words(names)
 colours = '#1f77b4 #d62728 #2ca02c #ff7f0e #7f7f7f'
 # Planner k is drawn at alpha_index + off(k): spread symmetrically around each α.
@@ -30,12 +35,12 @@ dx = 0.12
 off(k) = (k - 0.5 * (np + 1)) * 2 * dx / (np > 1 ? np - 1 : 1)
 p(k) = word(names, k)
 c(k) = word(colours, k)
-stats data skip 1 using 3 nooutput
+stats data using "alpha_index" nooutput
 ncat = STATS_max + 1
 # The range of the length error bars (before any axis range is set).
-stats data skip 1 using 8 nooutput
+stats data using "length_m_min" nooutput
 len_min = STATS_min
-stats data skip 1 using 9 nooutput
+stats data using "length_m_max" nooutput
 len_max = STATS_max
 set xrange [-0.5:ncat - 0.5]
 set xtics nomirror
@@ -48,9 +53,9 @@ set multiplot layout 1,2 title 'Planned paths vs α (mean over scenarios; error 
 # Left: mean and max complexity; the first element only places the α labels.
 set ylabel 'complexity c along the path (dimensionless)'
 set yrange [0:*]
-plot rows(p(1)) using 3:(NaN):xtic(2) notitle, \
-     for [k=1:np] rows(p(k)) using ($3+off(k)):5:10:11 with yerrorbars pt 7 ps 1 lc rgb c(k) title title_of(p(k)).' mean c', \
-     for [k=1:np] rows(p(k)) using ($3+off(k)):6:12:13 with yerrorbars pt 5 ps 1 lc rgb c(k) title title_of(p(k)).' max c'
+plot rows(p(1)) using "alpha_index":(NaN):xtic(strcol("alpha")) notitle, \
+     for [k=1:np] rows(p(k)) using (column("alpha_index")+off(k)):"mean_c":"mean_c_min":"mean_c_max" with yerrorbars pt 7 ps 1 lc rgb c(k) title title_of(p(k)).' mean c', \
+     for [k=1:np] rows(p(k)) using (column("alpha_index")+off(k)):"max_c":"max_c_min":"max_c_max" with yerrorbars pt 5 ps 1 lc rgb c(k) title title_of(p(k)).' max c'
 
 # Right: length, the axis fitted to the data with a margin of a tenth of the
 # span (at least 5 m) on each side, in whole 5 m.
@@ -68,6 +73,6 @@ if (lo > 0) {
 } else {
   set ylabel 'path length (m)'
 }
-plot rows(p(1)) using 3:(NaN):xtic(2) notitle, \
-     for [k=1:np] rows(p(k)) using ($3+off(k)):4:8:9 with yerrorbars pt 9 ps 1.2 lc rgb c(k) title title_of(p(k)).' length'
+plot rows(p(1)) using "alpha_index":(NaN):xtic(strcol("alpha")) notitle, \
+     for [k=1:np] rows(p(k)) using (column("alpha_index")+off(k)):"length_m":"length_m_min":"length_m_max" with yerrorbars pt 9 ps 1.2 lc rgb c(k) title title_of(p(k)).' length'
 unset multiplot

@@ -16,19 +16,19 @@ if (out[strlen(out)-2:] eq 'svg') { set terminal svg size 900,520 dynamic font '
 set output out
 set datafile separator ','
 set datafile missing 'nan'
+set datafile columnheaders  # the first line names the columns: `using` reads them by name
 if (!exists("planners")) planners = data[1:strstrt(data, 'paths_wide_a') - 1].'planners.csv'
-names = system(sprintf("awk -F, 'NR>1{printf \"%%s \", $1}' %s", planners))
-title_of(p) = system(sprintf("awk -F, '$1==\"%s\"{print $2}' %s", p, planners))
+set loadpath 'scripts' '.'  # from the repository's root, as the pipeline runs it, or from scripts/
+load 'planners.gp'           # planner_names(f), planner_title(f, p)
+names = planner_names(planners)
+title_of(p) = planner_title(planners, p)
 np = words(names)
 ns = 2*np
 planned_colour = '#1f4e9c #c0392b #1e8449 #e67e22 #5d6d7e'
 executed_colour = '#f1c40f #7d3c98 #48c9b0 #f5b7b1 #abb2b9'
-# Columns of paths_wide_a<α>.csv: scenario, the 3 × ns means (metric ×
-# series: every planner planned, then every planner executed), then a min and
-# a max per mean in the same order.
-m = metric eq 'cost' ? 0 : metric eq 'complexity_gp' ? 1 : 2
-col0 = 2 + ns*m
-lo(k) = 2 + 3*ns + 2*(ns*m + k)
+# Series k of paths_wide_a<α>.csv, by name: <metric>_<planner>_<planned|executed>,
+# every planner planned, then every planner executed; its min and max beside it.
+series(k) = sprintf('%s_%s_%s', metric, word(names, (k % np) + 1), k < np ? 'planned' : 'executed')
 colour(k) = k < np ? word(planned_colour, k + 1) : word(executed_colour, k - np + 1)
 label(k) = title_of(word(names, (k % np) + 1)).(k < np ? ' planned' : ' executed')
 name = metric eq 'cost' ? sprintf('path cost g = l + %s χ', alpha) : metric eq 'complexity_gp' ? 'accumulated complexity χ = ∫ c ds (GP field)' : 'path length l'
@@ -43,7 +43,7 @@ set grid ytics
 set key outside bottom center horizontal
 # A bar's height is its value, so the axis starts at zero (a cropped axis
 # would make a 1 % difference look like a factor); the tables give the digits.
-stats data skip 1 using col0 nooutput
+stats data using series(0) nooutput
 set xrange [-0.6:STATS_records - 0.4]
 set yrange [0:*]
-plot for [k=0:ns-1] data skip 1 using col0+k:lo(k):lo(k)+1:xtic(1) lc rgb colour(k) title label(k)
+plot for [k=0:ns-1] data using series(k):series(k).'_min':series(k).'_max':xtic(strcol("scenario")) lc rgb colour(k) title label(k)

@@ -31,8 +31,10 @@ set datafile separator whitespace
 # Path CSVs are comma-separated, the .asc grid is not: read paths through tr.
 f(a, p, ph) = sprintf("< tr , ' ' < %s/%s_%s_a%s_seed%s_%s.csv", paths, scenario, p, a, seed, ph)
 if (!exists("planners")) planners = paths.'/../planners.csv'
-names = system(sprintf("awk -F, 'NR>1{printf \"%%s \", $1}' %s", planners))
-title_of(p) = system(sprintf("awk -F, '$1==\"%s\"{print $2}' %s", p, planners))
+set loadpath 'scripts' '.'  # from the repository's root, as the pipeline runs it, or from scripts/
+load 'planners.gp'           # planner_names(f), planner_title(f, p)
+names = planner_names(planners)
+title_of(p) = planner_title(planners, p)
 # One colour per planner, none of them grey, for both phases.
 colour = '#0050d0 #d0201a #00965a #e08a00 #b0309a'
 np = words(names)

@@ -17,7 +17,9 @@
 if (!exists("summary")) summary = 'reports/data/kernel_regret_summary.csv'
 # The planner's title from the path study's planners.csv beside the summary, else its name.
 if (!exists("planners")) planners = summary[1:strstrt(summary, 'kernel_regret_summary.csv') - 1].'planners.csv'
-title_of(p) = (tt = system(sprintf("awk -F, '$1==\"%s\"{print $2}' %s 2>/dev/null", p, planners)), tt eq '' ? p : tt)
+set loadpath 'scripts' '.'  # from the repository's root, as the pipeline runs it, or from scripts/
+load 'planners.gp'           # planner_names(f), planner_title(f, p)
+title_of(p) = planner_title(planners, p)
 if (!exists("scenario")) scenario = 'b'
 if (!exists("alpha")) alpha = '0.75'
 if (!exists("planner")) planner = 'astar'

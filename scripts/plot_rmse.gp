@@ -5,8 +5,8 @@
 # all the others is clipped, marked "off scale" in the legend and annotated
 # with its maximum (an arrow at the turn where it peaks). The x axis spans the
 # recorded turns. The field is complexity in [0, 1], so RMSE is dimensionless.
-# Input: kernel_rmse_summary.csv (scenario,kernel,turn,n_seeds,rmse_mean,
-# rmse_min,rmse_max) and kernel_labels.csv beside it.
+# Input: kernel_rmse_summary.csv (columns read by name: scenario, kernel,
+# turn, n_seeds, rmse_mean, rmse_min, rmse_max) and kernel_labels.csv beside it.
 # Usage: gnuplot -e "summary='reports/data/kernel_rmse_summary.csv'; scenario='b'; out='reports/figures/rmse_b.png'" scripts/plot_rmse.gp
 if (!exists("summary")) summary = 'reports/data/kernel_rmse_summary.csv'
 if (!exists("scenario")) scenario = 'b'
@@ -23,22 +23,27 @@ set grid
 set key outside bottom center horizontal font ',11'
 set style fill transparent solid 0.18 noborder
 
+# Every awk below reads the summary's columns by their header names.
+H = 'NR == 1 { for (i = 1; i <= NF; i++) c[$i] = i; next }'
+mine = sprintf('$c["scenario"] == "%s"', scenario)
 # Kernels in the order they appear in the summary; known ones keep their colours.
-kernels = system(sprintf("awk -F, 'NR>1 && $1==\"%s\" && !seen[$2]++ {printf \"%%s \", $2}' %s", scenario, summary))
+kernels = system(sprintf("awk -F, '%s %s && !seen[$c[\"kernel\"]]++ {printf \"%%s \", $c[\"kernel\"]}' %s", H, mine, summary))
 # Legend text: the kernel's label (lib/safepath/gp/kernels.def, or derived for an
 # expression) from the kernel_labels.csv kernel_rmse writes beside the summary;
 # the kernel's name if there is none.
 if (!exists("labels")) labels = system(sprintf("dirname '%s'", summary)) . '/kernel_labels.csv'
 set loadpath 'scripts' '.'  # from the repository's root, as the pipeline runs it, or from scripts/
 load 'kernels.gp'            # color(k), label(k)
-rows(k) = sprintf("< awk -F, 'NR>1 && $1==\"%s\" && $2==\"%s\"' %s", scenario, k, summary)
-nseeds = system(sprintf("awk -F, 'NR>1 && $1==\"%s\" {print $4; exit}' %s", scenario, summary)) + 0
+# One kernel's rows as turn,rmse_mean,rmse_min,rmse_max.
+rows(k) = sprintf("< awk -F, '%s %s && $c[\"kernel\"] == \"%s\" {print $c[\"turn\"] \",\" $c[\"rmse_mean\"] \",\" $c[\"rmse_min\"] \",\" $c[\"rmse_max\"]}' %s", H, mine, k, summary)
+nseeds = system(sprintf("awk -F, '%s %s {print $c[\"n_seeds\"]; exit}' %s", H, mine, summary)) + 0
 
 # Per kernel: the peak of its band, and the turn and value of its highest mean.
-peak(k) = system(sprintf("awk -F, 'NR>1 && $1==\"%s\" && $2==\"%s\" && $7+0 > m {m = $7+0} END {print m+0}' %s", scenario, k, summary)) + 0
-top_turn(k) = system(sprintf("awk -F, 'NR>1 && $1==\"%s\" && $2==\"%s\" && (n++ == 0 || $5+0 > m) {m = $5+0; t = $3} END {print t+0}' %s", scenario, k, summary)) + 0
-top_mean(k) = system(sprintf("awk -F, 'NR>1 && $1==\"%s\" && $2==\"%s\" && (n++ == 0 || $5+0 > m) {m = $5+0} END {print m+0}' %s", scenario, k, summary)) + 0
-last_turn = system(sprintf("awk -F, 'NR>1 && $1==\"%s\" && $3+0 > t {t = $3+0} END {print t+0}' %s", scenario, summary)) + 0
+mine_k(k) = sprintf('%s && $c["kernel"] == "%s"', mine, k)
+peak(k) = system(sprintf("awk -F, '%s %s && $c[\"rmse_max\"]+0 > m {m = $c[\"rmse_max\"]+0} END {print m+0}' %s", H, mine_k(k), summary)) + 0
+top_turn(k) = system(sprintf("awk -F, '%s %s && (n++ == 0 || $c[\"rmse_mean\"]+0 > m) {m = $c[\"rmse_mean\"]+0; t = $c[\"turn\"]} END {print t+0}' %s", H, mine_k(k), summary)) + 0
+top_mean(k) = system(sprintf("awk -F, '%s %s && (n++ == 0 || $c[\"rmse_mean\"]+0 > m) {m = $c[\"rmse_mean\"]+0} END {print m+0}' %s", H, mine_k(k), summary)) + 0
+last_turn = system(sprintf("awk -F, '%s %s && $c[\"turn\"]+0 > t {t = $c[\"turn\"]+0} END {print t+0}' %s", H, mine, summary)) + 0
 if (!exists("offscale_factor")) offscale_factor = 1.5
 # A kernel is off scale if its peak exceeds offscale_factor times every other
 # kernel's; the y axis then ends a little above the highest of the others.
@@ -67,8 +72,8 @@ if (words(offscale) > 0) {
 }
 
 if (nseeds > 1) {
-  plot for [k in kernels] rows(k) using 3:6:7 with filledcurves lc rgb color(k) notitle, \
-       for [k in kernels] rows(k) using 3:5 with linespoints pt 7 ps 0.5 lw 2 lc rgb color(k) title title_of(k)
+  plot for [k in kernels] rows(k) using 1:3:4 with filledcurves lc rgb color(k) notitle, \
+       for [k in kernels] rows(k) using 1:2 with linespoints pt 7 ps 0.5 lw 2 lc rgb color(k) title title_of(k)
 } else {
-  plot for [k in kernels] rows(k) using 3:5 with linespoints pt 7 ps 0.5 lw 2 lc rgb color(k) title title_of(k)
+  plot for [k in kernels] rows(k) using 1:2 with linespoints pt 7 ps 0.5 lw 2 lc rgb color(k) title title_of(k)
 }
