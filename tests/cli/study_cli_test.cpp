@@ -8,6 +8,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <set>
 #include <utility>
 #include <vector>
 
@@ -95,6 +96,23 @@ std::string the_error_line(const std::string& err, const std::string& program) {
   for (std::string line; std::getline(lines, line);)
     if (line.find(": error: ") != std::string::npos) errors.push_back(line);
   return errors.size() == 1 && errors[0].rfind(program + ": error: ", 0) == 0 ? errors[0] : "";
+}
+
+// A fixed field runs once (its first seed), a family every seed, however it
+// is named: family c by its .json path is still a family.
+TEST(KernelRmseTool, AFixedFieldRunsOnceAFamilyEverySeedHoweverNamed) {
+  TempDir dir;
+  const std::string field = test::tiny_field(dir);
+  const std::string c_json = std::string(SAFEPATH_SCENARIO_DIR) + "/c.json";
+  ASSERT_EQ(run_tool("kernel_rmse", "--scenarios " + field + "," + c_json + " --kernels se --turns 2 --seeds 1,2 "
+                                    "--bin 4 --no-regret --out " + dir.file("k") + " --tables " + dir.file("k/tables"),
+                     dir).exit_code, 0);
+  const io::TextTable t = io::read_text_csv(dir.file("k/kernel_rmse.csv"));
+  std::set<std::string> seeds_of_field, seeds_of_c;
+  for (const auto& row : t.rows)
+    (row[t.column_index("scenario")] == "c" ? seeds_of_c : seeds_of_field).insert(row[t.column_index("seed")]);
+  EXPECT_EQ(seeds_of_field, (std::set<std::string>{"1"}));
+  EXPECT_EQ(seeds_of_c, (std::set<std::string>{"1", "2"}));
 }
 
 TEST(KernelRmseTool, BadInputsAreOneLineErrors) {

@@ -295,7 +295,8 @@ StudyUnits prepare(const KernelStudyConfig& cfg) {
     for (std::size_t ki = 0; ki < cfg.kernels.size(); ++ki)
       for (std::size_t j = 0; j < cfg.seeds.size(); ++j) {
         const scenario::Scenario& s = by_seed[j];
-        if (!scenario::study_runs_seed(cfg.scenarios[si], j, cfg.fields)) continue;  // a fixed field runs once
+        // A fixed field runs once; a family however it was named (its id, once loaded) every seed.
+        if (!scenario::study_runs_seed(s.id.empty() ? cfg.scenarios[si] : s.id, j, cfg.fields)) continue;
         const std::string& k = cfg.kernels[ki];
         prepared.units.push_back({&s, k, cfg.seeds[j], s.id + "_" + k + "_seed" + std::to_string(cfg.seeds[j]) + "_" + hashes[j],
                                   static_cast<int>(si * per_scenario + ki * cfg.seeds.size() + j)});

@@ -363,6 +363,11 @@ std::vector<std::vector<scenario::Scenario>> load_fields(const PathStudyConfig& 
   }, cfg.fields, true);
 }
 
+// The id that says whether a scenario is a family: the loaded one (a family
+// named by its .json is still a family), else, where this shard did not load
+// it, the command line's.
+const std::string& study_id(const scenario::Scenario& s, const std::string& spec) { return s.id.empty() ? spec : s.id; }
+
 std::string field_name(const scenario::Scenario& s, const std::string& kernel, std::uint64_t seed) {
   return s.id + "_" + kernel + "_seed" + std::to_string(seed);
 }
@@ -378,7 +383,7 @@ std::vector<std::string> path_study_units(const PathStudyConfig& cfg) {
   const auto fields = load_fields(cfg);
   for (std::size_t si = 0; si < fields.size(); ++si)
     for (std::size_t j = 0; j < cfg.seeds.size(); ++j)
-      if (scenario::study_runs_seed(cfg.scenarios[si], j, cfg.fields))
+      if (scenario::study_runs_seed(study_id(fields[si][j], cfg.scenarios[si]), j, cfg.fields))
         keys.push_back(field_key(fields[si][j], cfg.kernel, cfg.seeds[j]));
   return keys;
 }
@@ -407,8 +412,8 @@ int run_path_study(const PathStudyConfig& cfg) {
   std::vector<FieldUnit> fields;
   for (std::size_t si = 0; si < study_fields.size(); ++si)
     for (std::size_t j = 0; j < cfg.seeds.size(); ++j) {
-      if (!scenario::study_runs_seed(cfg.scenarios[si], j, cfg.fields)) continue;  // a fixed field runs once
       const scenario::Scenario& s = study_fields[si][j];
+      if (!scenario::study_runs_seed(study_id(s, cfg.scenarios[si]), j, cfg.fields)) continue;  // a fixed field runs once
       const std::uint64_t seed = cfg.seeds[j];
       fields.push_back({&s, seed, cfg.out_dir + "/fields/" + field_name(s, cfg.kernel, seed) + "_final.asc",
                         field_key(s, cfg.kernel, seed), static_cast<int>(si * cfg.seeds.size() + j)});
