@@ -85,27 +85,35 @@ TEST(SurveySummary, AMissingComparatorRowIsNotAWin) {
   EXPECT_EQ(paired_outcome(row("safe", 0, 0, 0), &other), PairOutcome::Better);
 }
 
+// One survey_study.csv row: one leg of 100 m on `field` (a family's "c#3",
+// whose scenario is before the '#', or a fixed field, its own scenario)
+// ending in `safety`.
+std::string one_leg_row(const std::string& field, const std::string& strategy, const std::string& safety) {
+  std::ostringstream o;
+  o << field.substr(0, field.find('#')) << "," << field << ",1,matern3," << strategy << ",1,100,0,0.1,0.1,1,0,0,0,1,"
+    << safety << ",100,100,0,0,0,1\n";
+  return o.str();
+}
+
+// The survey tables' markdown from these rows (survey_study.csv's header added).
+std::string survey_markdown(const TempDir& dir, const std::string& rows) {
+  dir.write("survey_study.csv", schema::survey_study::schema().header() + "\n" + rows);
+  fs::create_directories(dir.file("tables"));
+  write_survey_tables(dir.path().string(), dir.file("tables"), {});
+  return safepath::testing::slurp(dir.file("tables/survey_study.md"));
+}
+
 // Fields of one family are one cluster's evidence: path_aware wins on five
 // fields of c and loses on one field each of two other families. Over fields
 // that is 5 to 2; by cluster 1 to 2, and the table gives both.
 TEST(SurveySummary, ThePairedTestByClusterGivesAFamilyOneVote) {
   TempDir dir;
-  const std::string header = schema::survey_study::schema().header() + "\n";
-  const auto line = [](const std::string& field, const std::string& strategy, const std::string& safety) {
-    const std::string scenario = field.substr(0, field.find('#'));
-    std::ostringstream o;
-    o << scenario << "," << field << ",1,matern3," << strategy << ",1,100,0,0.1,0.1,1,0,0,0,1," << safety
-      << ",100,100,0,0,0,1\n";
-    return o.str();
-  };
-  std::string csv = header;
+  std::string rows;
   for (int k = 1; k <= 5; ++k)
-    csv += line("c#" + std::to_string(k), "path_aware", "safe") + line("c#" + std::to_string(k), "variance", "unsafe");
-  for (const char* f : {"a#1", "b#1"}) csv += line(f, "path_aware", "unsafe") + line(f, "variance", "safe");
-  dir.write("survey_study.csv", csv);
-  fs::create_directories(dir.file("tables"));
-  write_survey_tables(dir.path().string(), dir.file("tables"), {});
-  const std::string md = safepath::testing::slurp(dir.file("tables/survey_study.md"));
+    rows += one_leg_row("c#" + std::to_string(k), "path_aware", "safe") +
+            one_leg_row("c#" + std::to_string(k), "variance", "unsafe");
+  for (const char* f : {"a#1", "b#1"}) rows += one_leg_row(f, "path_aware", "unsafe") + one_leg_row(f, "variance", "safe");
+  const std::string md = survey_markdown(dir, rows);
   // p over fields P(X >= 5 | 7, 1/2) = 0.2266; by cluster P(X >= 1 | 3, 1/2) = 0.875.
   EXPECT_NE(md.find("| matern3 | path_aware | variance (equal distance) | 7 | 5 | 0 | 2 | 0 | 0.2266 | 0.8750 (1 / 2 of 3) |"),
             std::string::npos)
@@ -118,22 +126,12 @@ TEST(SurveySummary, ThePairedTestByClusterGivesAFamilyOneVote) {
 // over fields, 1 to 1 by cluster.
 TEST(SurveySummary, WindowsOfOneRasterVoteAsOneCluster) {
   TempDir dir;
-  const std::string header = schema::survey_study::schema().header() + "\n";
-  const auto line = [](const std::string& field, const std::string& strategy, const std::string& safety) {
-    std::ostringstream o;
-    o << field << "," << field << ",1,matern3," << strategy << ",1,100,0,0.1,0.1,1,0,0,0,1," << safety
-      << ",100,100,0,0,0,1\n";
-    return o.str();
-  };
-  std::string csv = header;
+  std::string rows;
   for (const char* f : {"etopo_hawaii", "etopo_azores", "etopo_atlantic"})
-    csv += line(f, "path_aware", "safe") + line(f, "variance", "unsafe") + line(f, "straight", "unsafe");
-  csv += line("vancouver", "path_aware", "unsafe") + line("vancouver", "variance", "safe") +
-         line("vancouver", "straight", "safe");
-  dir.write("survey_study.csv", csv);
-  fs::create_directories(dir.file("tables"));
-  write_survey_tables(dir.path().string(), dir.file("tables"), {});
-  const std::string md = safepath::testing::slurp(dir.file("tables/survey_study.md"));
+    rows += one_leg_row(f, "path_aware", "safe") + one_leg_row(f, "variance", "unsafe") + one_leg_row(f, "straight", "unsafe");
+  rows += one_leg_row("vancouver", "path_aware", "unsafe") + one_leg_row("vancouver", "variance", "safe") +
+          one_leg_row("vancouver", "straight", "safe");
+  const std::string md = survey_markdown(dir, rows);
   EXPECT_NE(md.find("| matern3 | path_aware | variance (equal distance) | 4 | 3 | 0 | 1 | 0 | 0.3125 | 0.7500 (1 / 1 of 2) |"),
             std::string::npos)
       << md;
