@@ -119,6 +119,10 @@ def nan_allowed(header, row, column, args):
         return True
     if cells.get("safety") in ("margin", "unsafe") and column in ("cost", "relative_regret", "regret"):
         return True  # safety first: a plan through the dilated truth's obstacles costs inf (design §4.8)
+    holding = cells.get("seeds_holding", "")
+    if column.startswith("margin_") and (holding.endswith(" of 0") or cells.get("n_seeds") == "0" or
+                                         (column == "margin_sd" and holding.endswith(" of 1"))):
+        return True  # a claim tested on no seed (nn_sensitivity.csv, path_sensitivity), or an sd of one
     if column.startswith("regret") and cells.get("n_plans_safe") == "0":
         return True
     if column == "median_safe_relative_regret" and cells.get("safe") == "0":

@@ -48,7 +48,9 @@ std::vector<ReadingVerdict> nn_field_readings(const std::string& main_csv, const
 
 // nn_sensitivity.{md,csv} into tables_dir:
 // variant,k3_verdict,k3_found,seeds_holding,margin_mean,margin_sd, then
-// nn_mean_rmse_<s> and kernels_above_nn_<s> for every scenario s; and
+// nn_mean_rmse_<s> and kernels_above_nn_<s> for every scenario s (margin_*
+// are nan when no seed was tested, seeds_holding "0 of 0"; margin_sd when
+// one was); and
 // nn_fields_readings.{md,csv} (nn_field_readings, write_field_readings).
 void write_nn_sensitivity(const std::string& main_csv, const std::vector<NnVariant>& variants,
                           const std::string& tables_dir,
