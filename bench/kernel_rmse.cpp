@@ -10,6 +10,8 @@
 #include "safepath/app/cli.hpp"
 #include "safepath/core/progress.hpp"
 #include "safepath/study/analysis/kernel_ranking.hpp"
+#include "safepath/study/report/kernel_tables.hpp"
+#include "safepath/study/report/regret_tables.hpp"
 #include "safepath/study/run/kernel_study.hpp"
 #include "safepath/study/analysis/regret_summary.hpp"
 #include "safepath/study/report/query_tables.hpp"

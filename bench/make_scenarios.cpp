@@ -27,6 +27,7 @@
 #include "safepath/io/csv.hpp"
 #include "safepath/plan/cost_field.hpp"
 #include "safepath/problem/queries.hpp"
+#include "safepath/survey/survey_config.hpp"
 #include "safepath/scenario/generator.hpp"
 #include "safepath/scenario/real_field.hpp"
 #include "safepath/scenario/scenario.hpp"
@@ -62,9 +63,10 @@ std::vector<std::string> real_recipes(const std::string& out, const std::string&
 
 // What a planner meets in the field (docs/design.md §4.1, Real fields): the
 // share of cells above the planners' obstacle threshold, before and after
-// their dilation, and the share of variance the survey's 5 m bins cannot hold.
+// their dilation, and the share of variance the survey's bins cannot hold.
 std::string real_field_summary(const scenario::Scenario& s) {
   const field::Field& f = s.truth;
+  const double bin_m = survey::SurveyConfig{}.bin_size_m;
   const field::Field dilated = plan::dilate_disc(f, plan::kDilationRadiusM);
   auto share = [](const field::Field& g) {
     return std::count_if(g.values().begin(), g.values().end(), [](double v) { return v > plan::kObstacleThreshold; }) /
@@ -72,8 +74,8 @@ std::string real_field_summary(const scenario::Scenario& s) {
   };
   return "obstacles (c > " + io::format_number(plan::kObstacleThreshold) + ") " + core::fixed(100 * share(f), 1) +
          " %, dilated by " + io::format_number(plan::kDilationRadiusM) + " m " +
-         core::fixed(100 * share(dilated), 1) + " %; variance inside 5 m bins " +
-         core::fixed(100 * field::sub_bin_variance_share(f, 5.0), 1) + " %; start " +
+         core::fixed(100 * share(dilated), 1) + " %; variance inside " + io::format_number(bin_m) + " m bins " +
+         core::fixed(100 * field::sub_bin_variance_share(f, bin_m), 1) + " %; start " +
          core::fixed(dilated.sample(s.start.x, s.start.y), 3) + ", goal " + core::fixed(dilated.sample(s.goal.x, s.goal.y), 3) +
          " (dilated)";
 }

@@ -24,6 +24,8 @@
 #include "safepath/study/run/kernel_study.hpp"
 #include "safepath/problem/queries.hpp"
 #include "safepath/study/run/path_study.hpp"
+#include "safepath/study/run/survey_study.hpp"
+#include "safepath/study/run/unit_keys.hpp"
 #include "safepath/survey/lawnmower.hpp"
 #include "safepath/vessel/model.hpp"
 #include "safepath/vessel/simulator.hpp"
@@ -45,43 +47,21 @@ std::pair<std::string, nlohmann::json> key_value(const std::string& flag, const 
 }
 
 // The defaults of the option structs whose values decide the studies'
-// numbers, read from the structs themselves (nothing re-typed). Each entry is
-// named by the one definition it comes from; where a study passes its own
-// value into another struct (PathStudyConfig::rrt_iterations becomes
-// PlannerSettings::iterations) the overridden field says so. Flags and the
-// --quick presets change some of these per run: a study's settings key
-// ("units"[].settings) is what its units were computed with.
+// numbers, each from its describe() list (core/settings.hpp), the one list
+// the unit keys read too; CodeDefaults holds the structs a study fills only
+// in part (a plan's PlannerSettings takes the hull's radius and the budget).
+// Flags and the --quick presets change some of these per run: a study's
+// settings key ("units"[].settings) is what its units were computed with.
 nlohmann::json code_settings() {
   nlohmann::json j;
-  const plan::PlannerSettings planner;
-  j["plan::PlannerSettings"] = {
-      {"turning_radius_m", {{"value", planner.turning_radius}, {"used_by_studies", false},
-                            {"note", "the studies pass vessel::dubins_turning_radius of their hull"}}},
-      {"iterations", {{"value", planner.iterations}, {"used_by_studies", false},
-                      {"note", "the studies pass PathStudyConfig::rrt_iterations / RegretConfig::rrt_iterations"}}},
-      {"connectivity", planner.connectivity},
-      {"goal_radius_m", planner.goal_radius},
-      {"range_m", planner.range},
-      {"rewire_factor", planner.rewire_factor}};
-  // CostField's defaults are its constructor's arguments: read back from one.
-  const plan::CostField cost(field::Field(1, 1, 1.0, 0.0, 0.0, 0.0));
-  j["plan::CostField"] = {{"obstacle_threshold", cost.obstacle_threshold()},
-                          {"dilation_radius_m", {{"value", cost.dilation_radius()}, {"used_by_studies", false},
-                                                 {"note", "the studies pass PathStudyConfig::dilation_m / RegretConfig::dilation_m"}}}};
-  const vessel::FollowOptions follow;
-  j["vessel::FollowOptions"] = {
-      {"lookahead_m", follow.lookahead_m},
-      {"switch_distance_m", {{"value", follow.switch_distance_m}, {"used_by_studies", false},
-                             {"note", "the studies pass PathStudyConfig::switch_distance_m / RegretConfig::switch_distance_m"}}},
-      {"goal_tolerance_m", follow.goal_tolerance_m},
-      {"dt_s", follow.dt_s},
-      {"sample_interval_s", follow.sample_interval_s},
-      {"time_limit_s", follow.time_limit_s},
-      {"cruise_speed_mps", follow.cruise_speed_mps},
-      {"goal_capture", follow.goal_capture},
-      {"capture_time_s", follow.capture_time_s}};
-  const study::PathStudyConfig path;
-  const vessel::VesselModel hull = vessel::default_vessel(path.vessel_length_m);
+  j["study::KernelStudyConfig"] = app::settings_json(study::KernelStudyConfig{});
+  j["study::PathStudyConfig"] = app::settings_json(study::PathStudyConfig{});
+  j["study::SurveyStudyConfig"] = app::settings_json(study::SurveyStudyConfig{});
+  j["study::CodeDefaults"] = app::settings_json(study::CodeDefaults{});
+  j["results_versions"] = {{"kernel_rmse", study::kKernelUnitsVersion},
+                           {"paths", study::kPathUnitsVersion},
+                           {"survey_study", study::kSurveyUnitsVersion}};
+  const vessel::VesselModel hull = vessel::default_vessel(study::PathStudyConfig{}.vessel_length_m);
   j["vessel::default_vessel(PathStudyConfig::vessel_length_m)"] = {
       {"length_m", hull.length_m},
       {"cruise_speed_mps", hull.cruise_speed_mps},
@@ -89,56 +69,7 @@ nlohmann::json code_settings() {
       {"rudder_rate_rad_s", hull.rudder_rate_rad_s},
       {"thrust_max_N", hull.thrust_max_N},
       {"dubins_radius_margin", vessel::kDubinsRadiusMargin}};
-  const survey::SurveyConfig sv;
-  j["survey::SurveyConfig"] = {{"lane_spacing_m", sv.lane_spacing_m}, {"first_leg_offset_m", sv.first_leg_offset_m},
-                               {"min_range_m", sv.min_range_m},       {"max_range_m", sv.max_range_m},
-                               {"ping_spacing_m", sv.ping_spacing_m}, {"sample_spacing_m", sv.sample_spacing_m},
-                               {"noise_fraction", sv.noise_fraction}, {"bin_size_m", sv.bin_size_m},
-                               {"key", survey::settings_key(sv)}};
-  const study::KernelStudyConfig kernel;
-  j["study::KernelStudyConfig"] = {{"scenarios", kernel.scenarios},         {"kernels", kernel.kernels},
-                                   {"turns", kernel.turns},                 {"eval_every", kernel.eval_every},
-                                   {"snapshot_turn", kernel.snapshot_turn}, {"snapshot_kernels", kernel.snapshot_kernels},
-                                   {"inference", gp::to_string(kernel.inference)},
-                                   {"regret_enabled", kernel.regret_enabled}};
-  const study::RegretConfig& regret = kernel.regret;
-  j["study::RegretConfig"] = {{"turns", regret.turns},
-                              {"alphas", regret.alphas},
-                              {"planners", regret.planners},
-                              {"rrt_iterations", regret.rrt_iterations},
-                              {"vessel_length_m", regret.vessel_length_m},
-                              {"switch_distance_m", regret.switch_distance_m},
-                              {"dilation_m", regret.dilation_m},
-                              {"obstacle_threshold", regret.obstacle_threshold},
-                              {"queries", regret.queries},
-                              {"queries_alpha", regret.queries_alpha},
-                              {"key", study::regret_settings(regret)}};
-  j["study::PathStudyConfig"] = {{"scenarios", path.scenarios},
-                                 {"kernel", path.kernel},
-                                 {"alphas", path.alphas},
-                                 {"planners", path.planners},
-                                 {"rrt_iterations", path.rrt_iterations},
-                                 {"vessel_length_m", path.vessel_length_m},
-                                 {"switch_distance_m", path.switch_distance_m},
-                                 {"dilation_m", path.dilation_m},
-                                 {"obstacle_threshold", {{"from", "plan::CostField"}}},
-                                 {"sensitivity_alpha", path.sensitivity_alpha},
-                                 {"sensitivity_vessel_lengths", path.sensitivity_vessel_lengths},
-                                 {"sensitivity_switch_distances", path.sensitivity_switch_distances},
-                                 {"sensitivity_dilations", path.sensitivity_dilations},
-                                 {"queries", path.queries},
-                                 {"queries_alpha", path.queries_alpha}};
-  const problem::QueryRules queries;
-  j["problem::QueryRules"] = {{"count", queries.count},
-                              {"edge_inset_m", queries.edge_inset_m},
-                              {"min_separation_share", queries.min_separation_share},
-                              {"hard_share", queries.hard_share},
-                              {"draws_per_query", queries.draws_per_query},
-                              {"alpha", queries.alpha},
-                              {"regret_goal", problem::kRegretGoal}};
-  const gp::VecchiaOptions vecchia;
-  j["gp"] = {{"fit_numerics", gp::kFitNumerics},
-             {"VecchiaOptions", {{"neighbours", vecchia.neighbours}, {"seed", vecchia.seed}}}};
+  j["problem::kRegretGoal"] = problem::kRegretGoal;
   return j;
 }
 

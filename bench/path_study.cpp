@@ -11,6 +11,7 @@
 #include "safepath/core/progress.hpp"
 #include "safepath/core/text.hpp"
 #include "safepath/plan/planner.hpp"
+#include "safepath/study/report/sensitivity_tables.hpp"
 #include "safepath/study/run/path_study.hpp"
 #include "safepath/study/analysis/path_sensitivity.hpp"
 #include "safepath/study/report/path_tables.hpp"

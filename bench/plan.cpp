@@ -14,11 +14,13 @@
 #include "safepath/field/angles.hpp"
 #include "safepath/field/esri_ascii.hpp"
 #include "safepath/app/cli.hpp"
+#include "safepath/field/pose.hpp"
 #include "safepath/io/csv.hpp"
 #include "safepath/core/error.hpp"
 #include "safepath/metrics/path_metrics.hpp"
 #include "safepath/plan/cost_field.hpp"
 #include "safepath/plan/path_csv.hpp"
+#include "safepath/plan/path_objective.hpp"
 #include "safepath/plan/planner.hpp"
 #include "safepath/vessel/model.hpp"
 #include "safepath/vessel/turning_circle.hpp"
@@ -26,35 +28,6 @@
 using namespace safepath;
 
 namespace {
-
-// "x,y" or "x,y,heading_deg" -> (x, y, heading in degrees or nullopt).
-struct PoseArg {
-  double x = 0, y = 0;
-  std::optional<double> heading_deg;
-};
-
-PoseArg parse_pose(const std::string& text, const std::string& flag) {
-  std::vector<double> v;
-  std::stringstream ss(text);
-  std::string part;
-  while (std::getline(ss, part, ',')) {
-    std::size_t used = 0;
-    double d = 0;
-    try {
-      d = std::stod(part, &used);
-    } catch (const std::exception&) {
-      used = 0;
-    }
-    if (used == 0 || used != part.size() || !std::isfinite(d))
-      throw core::InputError(flag, "value '" + text + "'", "x,y or x,y,heading_deg (numbers, metres and degrees)");
-    v.push_back(d);
-  }
-  if (v.size() != 2 && v.size() != 3)
-    throw core::InputError(flag, "value '" + text + "'", "x,y or x,y,heading_deg (numbers, metres and degrees)");
-  PoseArg p{v[0], v[1], std::nullopt};
-  if (v.size() == 3) p.heading_deg = v[2];
-  return p;
-}
 
 std::string default_metrics_path(const std::string& out) {
   const std::string ext = ".csv";
@@ -142,10 +115,13 @@ int main(int argc, char** argv) {
     }
     const plan::CostField cost = plan::cost_field(complexity, dilation, threshold);
 
-    PoseArg s{complexity.x0() + 10, complexity.y0() + 10, std::nullopt};
-    PoseArg g{complexity.x0() + complexity.width() - 10, complexity.y0() + complexity.height() - 10, std::nullopt};
-    if (!start_text.empty()) s = parse_pose(start_text, "--start");
-    if (!goal_text.empty()) g = parse_pose(goal_text, "--goal");
+    // The field's default endpoints (the scenarios' too), each replaced by a
+    // flag given; a pose without a heading heads from the start to the goal.
+    const field::Endpoints defaults = field::default_endpoints(complexity);
+    const app::PoseArg s = start_text.empty() ? app::PoseArg{defaults.start.x, defaults.start.y, std::nullopt}
+                                              : app::parse_pose(start_text, "--start");
+    const app::PoseArg g = goal_text.empty() ? app::PoseArg{defaults.goal.x, defaults.goal.y, std::nullopt}
+                                             : app::parse_pose(goal_text, "--goal");
     const double bearing = std::atan2(g.y - s.y, g.x - s.x);
     const plan::Pose start{s.x, s.y, s.heading_deg ? radians(*s.heading_deg) : bearing};
     const plan::Pose goal{g.x, g.y, g.heading_deg ? radians(*g.heading_deg) : bearing};

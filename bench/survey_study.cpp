@@ -12,6 +12,7 @@
 #include "safepath/core/text.hpp"
 #include "safepath/online/strategy.hpp"
 #include "safepath/scenario/family.hpp"
+#include "safepath/study/report/survey_tables.hpp"
 #include "safepath/study/run/survey_study.hpp"
 #include "safepath/study/analysis/survey_summary.hpp"
 

@@ -11,6 +11,7 @@
 #include "safepath/online/path_posterior.hpp"
 #include "safepath/plan/astar.hpp"
 #include "safepath/plan/cost_field.hpp"
+#include "safepath/plan/path_objective.hpp"
 #include "timing_data.hpp"
 
 namespace {
@@ -27,8 +28,8 @@ struct Surveyed {
     gp.fit(data.X, data.y);
     const Eigen::VectorXd m = gp.predict_grid_mean(timing::study_grid());
     field::Field mean = extent;
-    for (Eigen::Index i = 0; i < m.size(); ++i) mean.values()[static_cast<std::size_t>(i)] = std::clamp(m[i], 0.0, 1.0);
-    path = plan::plan_astar(plan::CostField(mean, plan::kDilationRadiusM, plan::kObstacleThreshold), {10, 10, 0}, {246, 246, 0}, {plan::kHeadlineAlpha, 8}).path;
+    for (Eigen::Index i = 0; i < m.size(); ++i) mean.values()[static_cast<std::size_t>(i)] = m[i];
+    path = plan::plan_astar(plan::cost_field_from_mean(mean), {10, 10, 0}, {246, 246, 0}, {plan::kHeadlineAlpha, 8}).path;
   }
 };
 

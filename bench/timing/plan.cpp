@@ -15,6 +15,7 @@
 #include "safepath/field/field.hpp"
 #include "safepath/plan/astar.hpp"
 #include "safepath/plan/cost_field.hpp"
+#include "safepath/plan/path_objective.hpp"
 #include "safepath/plan/rrtstar.hpp"
 #include "safepath/study/paper.hpp"
 

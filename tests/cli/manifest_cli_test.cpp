@@ -23,14 +23,21 @@ TEST(ManifestDriver, RecordsCodeSettingsTruthHashesAndUnits) {
   std::ifstream in(out);
   const nlohmann::json m = nlohmann::json::parse(in);
   const auto& code = m["code_settings"];
-  for (const char* key : {"connectivity", "goal_radius_m", "range_m", "rewire_factor"})
-    EXPECT_TRUE(code["plan::PlannerSettings"][key].is_number()) << key;
-  EXPECT_TRUE(code["plan::CostField"]["obstacle_threshold"].is_number());
-  EXPECT_TRUE(code["vessel::FollowOptions"]["lookahead_m"].is_number());
-  EXPECT_TRUE(code["vessel::FollowOptions"]["goal_tolerance_m"].is_number());
-  EXPECT_TRUE(code["survey::SurveyConfig"]["max_range_m"].is_number());
-  EXPECT_TRUE(code["study::RegretConfig"]["turns"].is_array());
+  // From the describe() lists: the code's defaults nested as the structs nest.
+  const auto& defaults = code["study::CodeDefaults"];
+  for (const char* key : {"connectivity", "goal_radius", "range", "rewire_factor"})
+    EXPECT_TRUE(defaults["planner"][key].is_number()) << key;
+  EXPECT_TRUE(defaults["obstacle_threshold"].is_number());
+  EXPECT_TRUE(defaults["follow"]["lookahead_m"].is_number());
+  EXPECT_TRUE(defaults["follow"]["goal_capture"].is_boolean());
+  EXPECT_TRUE(defaults["queries"]["count"].is_number());
+  EXPECT_TRUE(code["study::KernelStudyConfig"]["survey"]["max_range_m"].is_number());
+  EXPECT_TRUE(code["study::KernelStudyConfig"]["regret"]["turns"].is_array());
+  EXPECT_EQ(code["study::KernelStudyConfig"]["inference"], "exact");
   EXPECT_TRUE(code["study::PathStudyConfig"]["dilation_m"].is_number());
+  EXPECT_FALSE(code["study::PathStudyConfig"].contains("out_dir")) << "a place field is the machine's, not the code's";
+  EXPECT_TRUE(code["study::SurveyStudyConfig"]["rule"]["epsilon"].is_number());
+  EXPECT_TRUE(code["results_versions"]["paths"].is_number());
   ASSERT_EQ(m["scenarios"].size(), 6u);
   EXPECT_EQ(m["scenarios"]["c"]["truth_hash"], scenario::load_scenario("c", SAFEPATH_SCENARIO_DIR).truth.content_hash());
   EXPECT_TRUE(m["units"].is_array());

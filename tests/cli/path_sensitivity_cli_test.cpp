@@ -11,6 +11,7 @@
 #include "safepath/field/esri_ascii.hpp"
 #include "safepath/io/csv.hpp"
 #include "safepath/study/analysis/path_sensitivity.hpp"
+#include "safepath/study/report/sensitivity_tables.hpp"
 #include "support/temp_dir.hpp"
 
 namespace safepath::study {

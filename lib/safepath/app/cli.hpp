@@ -274,6 +274,34 @@ inline std::vector<std::uint64_t> whole_list(const std::string& text, const std:
   return out;
 }
 
+// A pose flag: "x,y" or "x,y,heading_deg" (metres and degrees); the heading
+// is nullopt when not given. Anything else: core::InputError naming `flag`.
+struct PoseArg {
+  double x = 0, y = 0;
+  std::optional<double> heading_deg;
+};
+inline PoseArg parse_pose(const std::string& text, const std::string& flag) {
+  const auto refuse = [&] {
+    return core::InputError(flag, "value '" + text + "'", "x,y or x,y,heading_deg (numbers, metres and degrees)");
+  };
+  std::vector<double> v;
+  std::stringstream ss(text);
+  std::string part;
+  while (std::getline(ss, part, ',')) {
+    std::size_t used = 0;
+    double d = 0;
+    try {
+      d = std::stod(part, &used);
+    } catch (const std::exception&) {
+      used = 0;
+    }
+    if (used == 0 || used != part.size() || !std::isfinite(d)) throw refuse();
+    v.push_back(d);
+  }
+  if (v.size() != 2 && v.size() != 3) throw refuse();
+  return {v[0], v[1], v.size() == 3 ? std::optional<double>(v[2]) : std::nullopt};
+}
+
 // A list of kernels (gp::split_kernel_list: commas inside an expression's
 // parentheses do not separate) in which no kernel appears twice, by the
 // name it has in CSVs and file names. An empty list only where `may_be_empty` (no snapshots,

@@ -5,6 +5,7 @@
 #include <optional>
 #include <string>
 
+#include "safepath/core/settings.hpp"
 #include "safepath/core/source_revision.hpp"
 
 #include <nlohmann/json.hpp>
@@ -27,5 +28,50 @@ nlohmann::json environment_manifest(const std::string& source_dir);
 // seconds, the run's start), also "computed" (files saved at or after it)
 // and "reused" (the others), each with its commits.
 nlohmann::json units_manifest(const std::string& reports_dir, std::optional<long long> since = std::nullopt);
+
+// An option struct's settings and unit fields as the manifest's
+// code_settings shows them (core/settings.hpp): numbers and flags as JSON
+// numbers and booleans, lists as arrays, groups as objects; the place fields
+// (folders, jobs, threads) are left out, as the machine's and not the code's.
+class SettingsJson {
+ public:
+  template <class T>
+  void setting(const char* name, const T& value, const char*) { json_[name] = to_json(value); }
+  template <class T>
+  void unit(const char* name, const T& value, const char*) { json_[name] = to_json(value); }
+  template <class T>
+  void place(const char*, const T&, const char*) {}
+  template <class S>
+  void group(const char* name, const S& sub) {
+    SettingsJson inner;
+    describe(inner, sub);
+    json_[name] = inner.json_;
+  }
+  const nlohmann::json& json() const { return json_; }
+
+ private:
+  template <class T>
+  static nlohmann::json to_json(const T& value) {
+    if constexpr (std::is_arithmetic_v<T>) {
+      return value;
+    } else if constexpr (std::is_same_v<T, std::string>) {
+      return value;
+    } else if constexpr (core::is_optional<T>::value || std::is_enum_v<T> || core::has_describe<T>::value) {
+      return core::setting_text(value);
+    } else {
+      nlohmann::json a = nlohmann::json::array();
+      for (const auto& x : value) a.push_back(to_json(x));
+      return a;
+    }
+  }
+  nlohmann::json json_ = nlohmann::json::object();
+};
+
+template <class S>
+nlohmann::json settings_json(const S& options) {
+  SettingsJson j;
+  describe(j, options);
+  return j.json();
+}
 
 }  // namespace safepath::app

@@ -3,10 +3,24 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <string>
 #include <vector>
 
 namespace safepath::core {
+
+// The shortest of %.15g and %.17g that reads back to the same double: how
+// every CSV cell, unit key and error message spells a number ("nan", "inf").
+inline std::string format_number(double value) {
+  if (std::isnan(value)) return "nan";
+  if (std::isinf(value)) return value > 0 ? "inf" : "-inf";
+  char buf[32];
+  for (int precision : {15, 17}) {
+    std::snprintf(buf, sizeof buf, "%.*g", precision, value);
+    if (std::strtod(buf, nullptr) == value) break;
+  }
+  return buf;
+}
 
 // v with a fixed number of decimals ("1.50"); "–" for NaN or infinity.
 inline std::string fixed(double v, int decimals) {

@@ -9,7 +9,7 @@
 #include <string_view>
 
 #include "safepath/core/atomic_file.hpp"
-#include "safepath/io/csv.hpp"
+#include "safepath/core/text.hpp"
 #include "safepath/core/error.hpp"
 
 namespace safepath::field {
@@ -116,8 +116,8 @@ Field read_asc(const std::string& path, const AscReadOptions& options) {
 
 std::string format_asc(const Field& f) {
   std::ostringstream out;
-  out << "ncols " << f.cols() << "\nnrows " << f.rows() << "\nxllcorner " << io::format_number(f.x0())
-      << "\nyllcorner " << io::format_number(f.y0()) << "\ncellsize " << io::format_number(f.cell_size()) << "\n";
+  out << "ncols " << f.cols() << "\nnrows " << f.rows() << "\nxllcorner " << core::format_number(f.x0())
+      << "\nyllcorner " << core::format_number(f.y0()) << "\ncellsize " << core::format_number(f.cell_size()) << "\n";
   char buf[32];
   for (int r = f.rows() - 1; r >= 0; --r) {
     for (int c = 0; c < f.cols(); ++c) {

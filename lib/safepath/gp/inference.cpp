@@ -14,13 +14,6 @@ InferenceMethod parse_inference(const std::string& text, const std::string& what
   throw std::invalid_argument(what + ": 'exact' or 'vecchia', found '" + text + "'");
 }
 
-std::string settings_key(const InferenceOptions& o) {
-  if (o.method == InferenceMethod::Exact) return "exact";
-  std::string s = "vecchia m=" + std::to_string(o.vecchia.neighbours) + " " + to_string(o.vecchia.ordering);
-  if (o.vecchia.ordering == VecchiaOrdering::Random) s += " seed=" + std::to_string(o.vecchia.seed);
-  return s;
-}
-
 std::unique_ptr<Regression> make_regression(std::unique_ptr<Kernel> kernel, double log_sn,
                                             const InferenceOptions& options) {
   if (options.method == InferenceMethod::Vecchia)

@@ -7,6 +7,7 @@
 
 #include "safepath/gp/regression.hpp"
 #include "safepath/gp/vecchia/vecchia.hpp"
+#include "safepath/core/settings.hpp"
 
 namespace safepath::gp {
 
@@ -18,13 +19,16 @@ struct InferenceOptions {
   int local_neighbours = 0;  // exact only: predict from the k nearest (0 = all observations)
 };
 
+template <class V, class S>
+core::if_settings<S, InferenceOptions> describe(V& v, S& c) {
+  v.setting("method", c.method, "exact or vecchia");
+  v.group("vecchia", c.vecchia);
+  v.setting("local_neighbours", c.local_neighbours, "exact: predict from the k nearest (0: all)");
+}
+
 // "exact" / "vecchia", and back (std::invalid_argument naming `what` otherwise).
 std::string to_string(InferenceMethod method);
 InferenceMethod parse_inference(const std::string& text, const std::string& what = "inference");
-
-// Everything that changes what the model computes, as text for a unit
-// store's settings key: "exact", or "vecchia m=30 maxmin" (random: "... seed=S").
-std::string settings_key(const InferenceOptions& options);
 
 // Throws std::invalid_argument on bad options (neighbours < 1, local_neighbours < 0).
 std::unique_ptr<Regression> make_regression(std::unique_ptr<Kernel> kernel, double log_sn,

@@ -9,18 +9,6 @@
 
 namespace safepath::io {
 
-std::string format_number(double value) {
-  if (std::isnan(value)) return "nan";
-  if (std::isinf(value)) return value > 0 ? "inf" : "-inf";
-  char buf[32];
-  // Shortest of %.15g / %.17g that reads back to the same double.
-  for (int precision : {15, 17}) {
-    std::snprintf(buf, sizeof buf, "%.*g", precision, value);
-    if (std::strtod(buf, nullptr) == value) break;
-  }
-  return buf;
-}
-
 namespace {
 
 std::vector<std::string> split_line(const std::string& line) {

@@ -9,11 +9,12 @@
 #include <vector>
 
 #include "safepath/core/atomic_file.hpp"
+#include "safepath/core/text.hpp"
 
 namespace safepath::io {
 
-// Shortest text that round-trips the double (deterministic across runs).
-std::string format_number(double value);
+// A cell's number (core/text.hpp), spelled io::format_number by the writers.
+using core::format_number;
 
 struct NumericTable {
   std::vector<std::string> columns;       // empty when the file had no header

@@ -4,7 +4,7 @@
 #include <cmath>
 #include <string>
 
-#include "safepath/io/csv.hpp"
+#include "safepath/core/text.hpp"
 #include "safepath/core/error.hpp"
 #include "safepath/plan/path_objective.hpp"
 
@@ -14,7 +14,7 @@ namespace {
 
 void check_path(const std::vector<field::Point>& path, double spacing_m) {
   if (!std::isfinite(spacing_m) || spacing_m <= 0)
-    throw core::InputError("path metrics", "sample spacing " + io::format_number(spacing_m), "a spacing > 0 metres");
+    throw core::InputError("path metrics", "sample spacing " + core::format_number(spacing_m), "a spacing > 0 metres");
   for (std::size_t i = 0; i < path.size(); ++i)
     if (!std::isfinite(path[i].x) || !std::isfinite(path[i].y))
       throw core::InputError("path metrics", "waypoint " + std::to_string(i), "finite coordinates");

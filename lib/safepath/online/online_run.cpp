@@ -16,12 +16,10 @@ namespace safepath::online {
 
 namespace {
 
-// A* on the model's mean, clamped to [0, 1] as the planners take a field.
+// A* on the model's mean, as the planners take a field (plan::cost_field_from_mean).
 bool plan_on(const field::Field& mean, const plan::Pose& start, const plan::Pose& goal, const OnlineOptions& o,
              plan::Path& path) {
-  field::Field f = mean;
-  for (double& v : f.values()) v = std::clamp(v, 0.0, 1.0);
-  const plan::CostField cost(f, o.dilation_m, o.obstacle_threshold);
+  const plan::CostField cost = plan::cost_field_from_mean(mean, o.dilation_m, o.obstacle_threshold);
   try {
     const plan::PlanResult r = plan::plan_astar(cost, start, goal, {o.posterior.alpha, 8});
     if (r.status != plan::PlanStatus::Solved) return false;

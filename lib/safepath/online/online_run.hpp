@@ -10,7 +10,9 @@
 #include <string>
 #include <vector>
 
+#include "safepath/core/settings.hpp"
 #include "safepath/field/field.hpp"
+#include "safepath/gp/fit/refit_schedule.hpp"
 #include "safepath/gp/fit/survey_model.hpp"
 #include "safepath/online/belief.hpp"
 #include "safepath/online/path_posterior.hpp"
@@ -20,6 +22,9 @@
 #include "safepath/survey/online_survey.hpp"
 
 namespace safepath::online {
+
+// A lawnmower leg of the paper's 256 m field, m.
+inline constexpr double kPaperLegM = 256.0;
 
 struct OnlineOptions {
   std::string strategy = "path_aware";
@@ -35,12 +40,29 @@ struct OnlineOptions {
   bool stop_at_rule = true;
   double budget_m = 0.0;  // > 0: stop once the survey has flown this far (the last leg cut to fit)
   // Hyperparameters are re-estimated after the first leg and then whenever
-  // the survey has flown this far since the last estimate: four lawnmower
-  // legs of a 256 m field, the distance of the paper's every-fourth-turn
-  // schedule, since online legs are shorter and more numerous than turns.
-  double refit_every_m = 1024.0;
+  // the survey has flown this far since the last estimate: the distance of
+  // the paper's schedule (gp::EveryFourthTurn) on the paper's 256 m field,
+  // whose lawnmower legs are 256 m, since online legs are shorter and more
+  // numerous than turns.
+  double refit_every_m = gp::EveryFourthTurn::kTurns * kPaperLegM;
   std::uint64_t seed = 1;
 };
+
+template <class V, class S>
+core::if_settings<S, OnlineOptions> describe(V& v, S& c) {
+  v.unit("strategy", c.strategy, "the unit's strategy");
+  v.unit("kernel", c.kernel, "the unit's kernel");
+  v.group("survey", c.survey);
+  v.group("gp", c.gp);
+  v.setting("dilation_m", c.dilation_m, "the planners' dilation radius, m");
+  v.setting("obstacle_threshold", c.obstacle_threshold, "complexity that is an obstacle");
+  v.group("posterior", c.posterior);
+  v.group("rule", c.rule);
+  v.setting("stop_at_rule", c.stop_at_rule, "obey the rule when the strategy stops");
+  v.setting("budget_m", c.budget_m, "survey distance budget, m (0: none)");
+  v.setting("refit_every_m", c.refit_every_m, "re-estimation distance, m");
+  v.unit("seed", c.seed, "the run's seed");
+}
 
 // After each leg (and, for a belief ready before any data, before the first: legs = 0).
 struct OnlineStep {

@@ -97,6 +97,7 @@ void draw_statistics(PathPosterior& out, const Eigen::MatrixXd& cov, const Poste
     if (jitter > 1e-2) throw std::runtime_error("path_posterior: the path's posterior covariance is not positive");
   }
   const Eigen::MatrixXd f = (llt.matrixL() * standard_normal(rows, o.draws, o.seed)).colwise() + out.mean;
+  const plan::PathObjective objective(o.alpha, "path posterior");
   int crossing = 0, path_crossing = 0;
   double sum = 0, sum2 = 0;
   for (int d = 0; d < o.draws; ++d) {
@@ -104,7 +105,7 @@ void draw_statistics(PathPosterior& out, const Eigen::MatrixXd& cov, const Poste
     if (draw.maxCoeff() > o.obstacle_threshold) ++crossing;
     if (draw.head(m).maxCoeff() > o.obstacle_threshold) ++path_crossing;
     const double chi = out.points.weight.dot(draw.head(m).cwiseMax(0.0).cwiseMin(1.0));
-    const double cost = out.points.length + o.alpha * chi;
+    const double cost = objective.cost(out.points.length, chi);
     sum += cost, sum2 += cost * cost;
   }
   out.crossing_probability = static_cast<double>(crossing) / o.draws;

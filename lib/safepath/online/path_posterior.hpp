@@ -14,10 +14,12 @@
 
 #include <Eigen/Core>
 
+#include "safepath/core/settings.hpp"
 #include "safepath/field/field.hpp"
 #include "safepath/gp/regression.hpp"
 #include "safepath/plan/cost_field.hpp"
 #include "safepath/plan/path.hpp"
+#include "safepath/plan/path_objective.hpp"
 #include "safepath/survey/binning.hpp"
 
 namespace safepath::online {
@@ -35,6 +37,17 @@ struct PosteriorOptions {
   double reach_m = 20.0;
   std::uint64_t seed = 1;
 };
+
+template <class V, class S>
+core::if_settings<S, PosteriorOptions> describe(V& v, S& c) {
+  v.setting("spacing_m", c.spacing_m, "points along the path at most this far apart, m");
+  v.setting("corridor_m", c.corridor_m, "points this far across the path, m");
+  v.setting("draws", c.draws, "joint posterior draws");
+  v.setting("alpha", c.alpha, "the cost's weight of complexity");
+  v.setting("obstacle_threshold", c.obstacle_threshold, "a draw crosses an obstacle above this");
+  v.setting("reach_m", c.reach_m, "draws condition on observations this near a corridor point, m (0: all)");
+  v.unit("seed", c.seed, "derived per leg from the run's");
+}
 
 // The path resampled: points (m x 2) at most spacing_m apart along each
 // segment, ends included, and each point's share of the path's length (the

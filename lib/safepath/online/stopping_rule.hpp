@@ -12,6 +12,7 @@
 #include "safepath/field/field.hpp"
 #include "safepath/online/path_posterior.hpp"
 #include "safepath/plan/path.hpp"
+#include "safepath/core/settings.hpp"
 
 namespace safepath::online {
 
@@ -20,6 +21,13 @@ struct StoppingRule {
   double delta = 0.02;    // relative cost spread
   double sensed = 0.95;   // share of the plan's corridor sensed (0: not asked)
 };
+
+template <class V, class S>
+core::if_settings<S, StoppingRule> describe(V& v, S& c) {
+  v.setting("epsilon", c.epsilon, "crossing probability");
+  v.setting("delta", c.delta, "relative cost spread");
+  v.setting("sensed", c.sensed, "share of the plan's corridor sensed");
+}
 
 inline bool rule_met(const StoppingRule& rule, double crossing_probability, double relative_spread,
                      double corridor_sensed) {

@@ -6,6 +6,7 @@
 
 #include "safepath/plan/cost_field.hpp"
 #include "safepath/plan/path.hpp"
+#include "safepath/plan/path_objective.hpp"
 #include "safepath/plan/plan_result.hpp"
 
 namespace safepath::plan {

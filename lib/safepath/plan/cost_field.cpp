@@ -6,7 +6,7 @@
 #include <string>
 
 #include "safepath/core/math.hpp"
-#include "safepath/io/csv.hpp"
+#include "safepath/core/text.hpp"
 #include "safepath/core/error.hpp"
 
 namespace safepath::plan {
@@ -78,10 +78,10 @@ field::Field dilate_disc(const field::Field& in, double radius_m) {
 CostField::CostField(const field::Field& complexity, double dilation_radius_m, double obstacle_threshold)
     : radius_(dilation_radius_m), threshold_(obstacle_threshold) {
   if (!std::isfinite(dilation_radius_m) || dilation_radius_m < 0)
-    throw core::InputError("cost field", "dilation radius " + io::format_number(dilation_radius_m),
+    throw core::InputError("cost field", "dilation radius " + core::format_number(dilation_radius_m),
                          "a finite radius >= 0 metres");
   if (!(obstacle_threshold >= 0 && obstacle_threshold <= 1))
-    throw core::InputError("cost field", "obstacle threshold " + io::format_number(obstacle_threshold),
+    throw core::InputError("cost field", "obstacle threshold " + core::format_number(obstacle_threshold),
                          "a value in [0,1]");
   if (complexity.size() == 0) throw core::InputError("cost field", "complexity field", "a non-empty grid");
   for (int r = 0; r < complexity.rows(); ++r)
@@ -90,7 +90,7 @@ CostField::CostField(const field::Field& complexity, double dilation_radius_m, d
       if (!(v >= 0 && v <= 1))
         throw core::InputError("cost field",
                              "complexity at column " + std::to_string(c) + " row " + std::to_string(r) + " = " +
-                                 io::format_number(v),
+                                 core::format_number(v),
                              "a value in [0,1]");
     }
   dilated_ = dilate_disc(complexity, dilation_radius_m);

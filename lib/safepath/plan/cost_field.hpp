@@ -3,6 +3,7 @@
 // the maximum complexity within `dilation_radius` metres of its centre, paper
 // §A*: "consider the cost of points 5 m around the point"), and the obstacle
 // mask where that dilated complexity exceeds the threshold.
+#include <algorithm>
 #include <cstdint>
 #include <vector>
 
@@ -16,9 +17,6 @@ namespace safepath::plan {
 // default in the library and the drivers that means "as the planners" is these.
 using field::kDilationRadiusM;
 using field::kObstacleThreshold;
-// The paper's headline weight of the cost l + alpha * chi (its main figures and
-// claims P2-P7): every planner's default alpha, and study::paper's.
-inline constexpr double kHeadlineAlpha = 0.75;
 
 class CostField {
  public:
@@ -51,6 +49,18 @@ class CostField {
 inline CostField cost_field(const field::Field& complexity, double dilation_radius_m = kDilationRadiusM,
                             double obstacle_threshold = kObstacleThreshold) {
   return CostField(complexity, dilation_radius_m, obstacle_threshold);
+}
+
+// The GP -> planner seam, one definition for every study: a GP's predicted
+// mean as the planners take a field, a complexity clamped to [0, 1] (the
+// mean can leave it, and A*'s heuristic needs c >= 0).
+inline field::Field complexity_from_mean(field::Field mean) {
+  for (double& v : mean.values()) v = std::clamp(v, 0.0, 1.0);
+  return mean;
+}
+inline CostField cost_field_from_mean(const field::Field& mean, double dilation_radius_m = kDilationRadiusM,
+                                      double obstacle_threshold = kObstacleThreshold) {
+  return CostField(complexity_from_mean(mean), dilation_radius_m, obstacle_threshold);
 }
 
 // Disc max filter: out(c, r) = max of in over cells whose centres lie within

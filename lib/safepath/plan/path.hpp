@@ -5,12 +5,12 @@
 #include <vector>
 
 #include "safepath/field/field.hpp"
-#include "safepath/scenario/pose.hpp"
+#include "safepath/field/pose.hpp"
 
 namespace safepath::plan {
 
-// scenario/pose.hpp: metres and radians, counter-clockwise from east.
-using Pose = scenario::Pose;
+// field/pose.hpp: metres and radians, counter-clockwise from east.
+using Pose = field::Pose;
 
 // A path is the polyline the vessel follows: waypoints in metres, first the
 // start, last the end. Kept a bare vector so the simulator takes it as is.

@@ -1,13 +1,13 @@
 #include "safepath/plan/path_objective.hpp"
 
-#include "safepath/io/csv.hpp"
+#include "safepath/core/text.hpp"
 #include "safepath/core/error.hpp"
 
 namespace safepath::plan {
 
 void check_alpha(double alpha, const std::string& name) {
   if (!std::isfinite(alpha) || alpha < 0)
-    throw core::InputError(name, "alpha = " + io::format_number(alpha), "a finite weight >= 0");
+    throw core::InputError(name, "alpha = " + core::format_number(alpha), "a finite weight >= 0");
 }
 
 PolylineIntegral PathObjective::polyline(const std::vector<field::Point>& path, const field::Field& field,

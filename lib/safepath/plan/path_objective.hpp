@@ -30,6 +30,10 @@
 
 namespace safepath::plan {
 
+// The paper's headline weight of the cost l + alpha * chi (its main figures and
+// claims P2-P7): every planner's default alpha, and study::paper's.
+inline constexpr double kHeadlineAlpha = 0.75;
+
 // How many equal steps a segment (a straight piece, a Dubins curve) of length
 // length_m is cut into so that none is longer than spacing_m: ceil(length /
 // spacing), at least one (a zero-length segment is one step of length 0).

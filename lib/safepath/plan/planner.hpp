@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "safepath/core/settings.hpp"
 #include "safepath/plan/cost_field.hpp"
 #include "safepath/plan/path.hpp"
 #include "safepath/plan/plan_result.hpp"
@@ -35,6 +36,17 @@ struct PlannerSettings {
   double range = kRangeM;                      // m: sampling planners' longest extension / rewiring cap
   double rewire_factor = kRewireFactor;        // sampling planners' rewiring radius factor
 };
+
+template <class V, class S>
+core::if_settings<S, PlannerSettings> describe(V& v, S& c) {
+  v.setting("turning_radius", c.turning_radius, "Dubins radius of the sampling planners, m");
+  v.setting("iterations", c.iterations, "iteration budget of the sampling planners");
+  v.unit("seed", c.seed, "every random draw of a plan");
+  v.setting("connectivity", c.connectivity, "A*'s neighbours: 8 or 16");
+  v.setting("goal_radius", c.goal_radius, "sampling planners' goal disc, m");
+  v.setting("range", c.range, "sampling planners' longest extension, m");
+  v.setting("rewire_factor", c.rewire_factor, "sampling planners' rewiring radius factor");
+}
 
 class Planner {
  public:

@@ -4,7 +4,7 @@
 #include <cmath>
 
 #include "safepath/core/error.hpp"
-#include "safepath/io/csv.hpp"
+#include "safepath/core/text.hpp"
 
 namespace safepath::plan {
 
@@ -20,7 +20,7 @@ void check_kappas(const std::vector<double>& kappas, const std::string& flag) {
   for (double k : kappas) check_kappa(k, flag);
 }
 
-std::string kappa_label(double kappa) { return io::format_number(std::round(kappa * 1000) / 1000); }
+std::string kappa_label(double kappa) { return core::format_number(std::round(kappa * 1000) / 1000); }
 
 std::vector<double> kappas_with_mean(std::vector<double> kappas) {
   kappas.push_back(0.0);

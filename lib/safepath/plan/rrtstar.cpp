@@ -16,7 +16,7 @@
 #include <ompl/util/RandomNumbers.h>
 
 #include "safepath/core/math.hpp"
-#include "safepath/io/csv.hpp"
+#include "safepath/core/text.hpp"
 #include "safepath/core/error.hpp"
 #include "safepath/core/seeds.hpp"
 #include "safepath/plan/dubins.hpp"
@@ -47,7 +47,7 @@ void check_options(const RrtStarOptions& o) {
   check_alpha(o.alpha);
   const auto positive = [](double v, const char* name, const char* unit) {
     if (!std::isfinite(v) || v <= 0)
-      throw core::InputError("RRT*", std::string(name) + " = " + io::format_number(v),
+      throw core::InputError("RRT*", std::string(name) + " = " + core::format_number(v),
                            std::string("a finite value > 0 ") + unit);
   };
   positive(o.turning_radius, "turning radius", "metres");
@@ -58,9 +58,9 @@ void check_options(const RrtStarOptions& o) {
   positive(o.cost_spacing, "cost spacing", "metres");
   positive(o.output_spacing, "output spacing", "metres");
   if (o.check_spacing > 1.0)
-    throw core::InputError("RRT*", "check spacing = " + io::format_number(o.check_spacing), "at most 1 metre");
+    throw core::InputError("RRT*", "check spacing = " + core::format_number(o.check_spacing), "at most 1 metre");
   if (!(o.goal_bias >= 0 && o.goal_bias <= 1))
-    throw core::InputError("RRT*", "goal bias = " + io::format_number(o.goal_bias), "a probability in [0,1]");
+    throw core::InputError("RRT*", "goal bias = " + core::format_number(o.goal_bias), "a probability in [0,1]");
   if (o.iterations == 0) throw core::InputError("RRT*", "iterations = 0", "a budget of at least 1 iteration");
   if (o.sampling == RrtSampling::Informed && o.objective != RrtObjective::Complexity)
     throw core::InputError("RRT*", "informed sampling with the path-length objective", "the complexity objective");

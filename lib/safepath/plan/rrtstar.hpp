@@ -9,6 +9,7 @@
 
 #include "safepath/plan/cost_field.hpp"
 #include "safepath/plan/path.hpp"
+#include "safepath/plan/path_objective.hpp"
 #include "safepath/plan/plan_result.hpp"
 #include "safepath/plan/planner.hpp"
 

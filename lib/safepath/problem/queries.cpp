@@ -9,6 +9,7 @@
 #include "safepath/core/hash.hpp"
 #include "safepath/core/seeds.hpp"
 #include "safepath/field/angles.hpp"
+#include "safepath/core/text.hpp"
 #include "safepath/io/csv.hpp"
 #include "safepath/plan/astar.hpp"
 #include "safepath/plan/planner.hpp"
@@ -36,8 +37,8 @@ enum Column : std::size_t { query, start_x, start_y, start_heading_deg, goal_x, 
 // reads back as it was written.
 double heading_deg(double rad) { return std::round(degrees(rad) * 1e6) / 1e6; }
 
-std::string pose_text(const scenario::Pose& p) {
-  return "(" + io::format_number(p.x) + ", " + io::format_number(p.y) + ")";
+std::string pose_text(const field::Pose& p) {
+  return "(" + core::format_number(p.x) + ", " + core::format_number(p.y) + ")";
 }
 
 }  // namespace
@@ -45,11 +46,11 @@ std::string pose_text(const scenario::Pose& p) {
 void check_rules(const QueryRules& r, const std::string& flag) {
   if (r.count < 1) throw core::InputError(flag, "count " + std::to_string(r.count), "at least 1 (query 0)");
   if (!(r.edge_inset_m >= 0) || !std::isfinite(r.edge_inset_m))
-    throw core::InputError(flag, "edge inset " + io::format_number(r.edge_inset_m), "a non-negative distance in m");
+    throw core::InputError(flag, "edge inset " + core::format_number(r.edge_inset_m), "a non-negative distance in m");
   if (!(r.min_separation_share >= 0 && r.min_separation_share <= 1))
-    throw core::InputError(flag, "separation share " + io::format_number(r.min_separation_share), "a share in [0, 1]");
+    throw core::InputError(flag, "separation share " + core::format_number(r.min_separation_share), "a share in [0, 1]");
   if (!(r.hard_share >= 0 && r.hard_share <= 1))
-    throw core::InputError(flag, "hard share " + io::format_number(r.hard_share), "a share in [0, 1]");
+    throw core::InputError(flag, "hard share " + core::format_number(r.hard_share), "a share in [0, 1]");
   if (r.draws_per_query < 1)
     throw core::InputError(flag, "draws per query " + std::to_string(r.draws_per_query), "at least 1");
   plan::check_alpha(r.alpha, flag);
@@ -174,11 +175,11 @@ std::string queries_csv(const std::vector<RatedQuery>& queries) {
   for (const RatedQuery& r : queries) {
     const Query& q = r.query;
     const Difficulty& d = r.difficulty;
-    out += schema.line({std::to_string(q.index), io::format_number(q.start.x), io::format_number(q.start.y),
-                        io::format_number(heading_deg(q.start.heading)), io::format_number(q.goal.x),
-                        io::format_number(q.goal.y), io::format_number(heading_deg(q.goal.heading)),
-                        d.straight_safety, io::format_number(d.straight_relative_regret),
-                        io::format_number(d.oracle_detour), d.hard() ? "1" : "0"});
+    out += schema.line({std::to_string(q.index), core::format_number(q.start.x), core::format_number(q.start.y),
+                        core::format_number(heading_deg(q.start.heading)), core::format_number(q.goal.x),
+                        core::format_number(q.goal.y), core::format_number(heading_deg(q.goal.heading)),
+                        d.straight_safety, core::format_number(d.straight_relative_regret),
+                        core::format_number(d.oracle_detour), d.hard() ? "1" : "0"});
   }
   return out;
 }

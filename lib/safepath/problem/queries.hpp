@@ -32,14 +32,16 @@
 #include "safepath/core/math.hpp"
 #include "safepath/field/field.hpp"
 #include "safepath/plan/cost_field.hpp"
+#include "safepath/plan/path_objective.hpp"
 #include "safepath/problem/truth_score.hpp"
 #include "safepath/scenario/scenario.hpp"
+#include "safepath/core/settings.hpp"
 
 namespace safepath::problem {
 
 struct Query {
   int index = 0;  // 0: the scenario's own start and goal
-  scenario::Pose start, goal;
+  field::Pose start, goal;
 };
 
 // The straight start–goal line held to the truth by the one scorer, against
@@ -70,6 +72,16 @@ struct QueryRules {
   int draws_per_query = 20;            // candidate pairs drawn at most: count x this
   double alpha = plan::kHeadlineAlpha; // the objective the difficulty is judged at
 };
+
+template <class V, class S>
+core::if_settings<S, QueryRules> describe(V& v, S& c) {
+  v.setting("count", c.count, "queries a field carries, query 0 included");
+  v.setting("edge_inset_m", c.edge_inset_m, "endpoints' least distance from every edge, m");
+  v.setting("min_separation_share", c.min_separation_share, "start-goal distance as a share of the shorter side");
+  v.setting("hard_share", c.hard_share, "the share of hard queries the draw aims for");
+  v.setting("draws_per_query", c.draws_per_query, "candidate pairs drawn at most per query");
+  v.setting("alpha", c.alpha, "the objective the difficulty is judged at");
+}
 
 // Throws core::InputError naming `flag` for a rule out of range.
 void check_rules(const QueryRules& rules, const std::string& flag = "query rules");

@@ -50,13 +50,8 @@ Pose read_pose(const nlohmann::json& j, const std::string& file, const std::stri
 }  // namespace
 
 void set_default_start_goal(Scenario& s, double inset) {
-  const auto& f = s.truth;
-  // A grid narrower than two insets would put start and goal outside it (or
-  // swap them): such a grid gets them a quarter of its shorter side in.
-  if (2 * inset > std::min(f.width(), f.height())) inset = std::min(f.width(), f.height()) / 4;
-  const double heading = std::atan2(f.height() - 2 * inset, f.width() - 2 * inset);
-  s.start = {f.x0() + inset, f.y0() + inset, heading};
-  s.goal = {f.x0() + f.width() - inset, f.y0() + f.height() - inset, heading};
+  const field::Endpoints e = field::default_endpoints(s.truth, inset);
+  s.start = e.start, s.goal = e.goal;
 }
 
 std::string default_scenario_dir() {

@@ -8,9 +8,11 @@
 #include <nlohmann/json.hpp>
 
 #include "safepath/field/field.hpp"
-#include "safepath/scenario/pose.hpp"
+#include "safepath/field/pose.hpp"
 
 namespace safepath::scenario {
+
+using field::Pose;
 
 struct Scenario {
   std::string id;          // 'a'..'f' (a family), or the file's stem for user scenarios
@@ -23,8 +25,7 @@ struct Scenario {
   nlohmann::json settings = nlohmann::json::object();  // optional overrides (e.g. survey)
 };
 
-// Default start/goal: opposite corners (south-west to north-east), `inset`
-// metres in from the edges, heading along the diagonal.
+// Default start/goal: field::default_endpoints of the truth.
 void set_default_start_goal(Scenario& s, double inset = 10.0);
 
 // Where the ids a–f resolve when no folder is given: $SAFEPATH_SCENARIO_DIR if

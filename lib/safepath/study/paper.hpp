@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "safepath/plan/cost_field.hpp"
+#include "safepath/plan/path_objective.hpp"
 
 namespace safepath::study::paper {
 

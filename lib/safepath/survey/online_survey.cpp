@@ -3,7 +3,7 @@
 #include <cmath>
 
 #include "safepath/core/error.hpp"
-#include "safepath/io/csv.hpp"
+#include "safepath/core/text.hpp"
 
 namespace safepath::survey {
 
@@ -11,8 +11,8 @@ namespace {
 
 void check_inside(const field::Field& f, const field::Point& p, const char* what) {
   if (!std::isfinite(p.x) || !std::isfinite(p.y) || !f.contains(p.x, p.y))
-    throw core::InputError("survey leg", std::string(what) + " (" + io::format_number(p.x) + ", " +
-                                           io::format_number(p.y) + ")",
+    throw core::InputError("survey leg", std::string(what) + " (" + core::format_number(p.x) + ", " +
+                                           core::format_number(p.y) + ")",
                          "a point inside the field");
 }
 

@@ -30,15 +30,6 @@ const SurveyConfig& validated(const SurveyConfig& config) {
   return config;
 }
 
-std::string settings_key(const SurveyConfig& c) {
-  // The spelling the studies' keys have always had, so existing units stay valid.
-  std::ostringstream k;
-  k << "lane=" << c.lane_spacing_m << " first=" << c.first_leg_offset_m << " range=" << c.min_range_m << ":"
-    << c.max_range_m << " ping=" << c.ping_spacing_m << " across=" << c.sample_spacing_m
-    << " noise=" << c.noise_fraction << " bin=" << c.bin_size_m;
-  return k.str();
-}
-
 double Leg::length() const { return std::hypot(to.x - from.x, to.y - from.y); }
 
 SonarRecord::SonarRecord(const field::Field& truth, const SurveyConfig& config)

@@ -3,6 +3,8 @@
 #include <cstdint>
 #include <string>
 
+#include "safepath/core/settings.hpp"
+
 namespace safepath::survey {
 
 struct SurveyConfig {
@@ -17,10 +19,18 @@ struct SurveyConfig {
   std::uint64_t seed = 1;           // sensor noise
 };
 
-// Every setting of `config` that changes what a survey observes (all but the
-// seed, which each unit of work names itself), as text for a unit store's
-// settings key: a new field here must appear there, or stale units would be
-// reused.
-std::string settings_key(const SurveyConfig& config);
+// Each field once, for the unit keys and the manifest (core/settings.hpp).
+template <class V, class S>
+core::if_settings<S, SurveyConfig> describe(V& v, S& c) {
+  v.setting("lane_spacing_m", c.lane_spacing_m, "distance between adjacent lawnmower legs, m");
+  v.setting("first_leg_offset_m", c.first_leg_offset_m, "first leg's distance east of the west edge, m");
+  v.setting("min_range_m", c.min_range_m, "sonar occlusion under the vehicle, m");
+  v.setting("max_range_m", c.max_range_m, "sonar maximum range, m");
+  v.setting("ping_spacing_m", c.ping_spacing_m, "along-track sample spacing, m");
+  v.setting("sample_spacing_m", c.sample_spacing_m, "across-track sample spacing, m");
+  v.setting("noise_fraction", c.noise_fraction, "sensor noise amplitude as a share of the field's maximum");
+  v.setting("bin_size_m", c.bin_size_m, "square bins the GP sees, m (0: every sample)");
+  v.unit("seed", c.seed, "sensor noise");
+}
 
 }  // namespace safepath::survey

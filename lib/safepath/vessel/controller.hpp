@@ -14,6 +14,7 @@
 #include "safepath/vessel/component_form.hpp"
 #include "safepath/vessel/guidance.hpp"
 #include "safepath/vessel/model.hpp"
+#include "safepath/core/settings.hpp"
 
 namespace safepath::vessel {
 
@@ -24,6 +25,13 @@ struct ControlGains {
   double k_d = 0.0;  // yaw-rate error (1/s)
   double k_u = 0.0;  // surge speed error (1/s)
 };
+
+template <class V, class S>
+core::if_settings<S, ControlGains> describe(V& v, S& c) {
+  v.setting("k_p", c.k_p, "heading error gain, 1/s^2");
+  v.setting("k_d", c.k_d, "yaw-rate error gain, 1/s");
+  v.setting("k_u", c.k_u, "surge speed error gain, 1/s");
+}
 
 // Critically damped heading loop with natural frequency omega_n = 0.35 rad/s
 // at L = 10 m (k_p = omega_n^2, k_d = 2 omega_n), k_u = 0.2 1/s; all scaled by sqrt(10 m / L).

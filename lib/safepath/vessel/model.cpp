@@ -5,14 +5,14 @@
 #include <string>
 
 #include "safepath/field/angles.hpp"
-#include "safepath/io/csv.hpp"
+#include "safepath/core/text.hpp"
 #include "safepath/core/error.hpp"
 
 namespace safepath::vessel {
 
 VesselModel scaled_mariner(double length_m, const MarinerCoefficients& c) {
   if (!std::isfinite(length_m) || length_m <= 0.0)
-    throw core::InputError("vessel model", "length_m = " + io::format_number(length_m),
+    throw core::InputError("vessel model", "length_m = " + core::format_number(length_m),
                          "a positive, finite hull length in metres");
   VesselModel v;
   v.length_m = length_m;

@@ -5,7 +5,7 @@
 #include <limits>
 
 #include "safepath/core/math.hpp"
-#include "safepath/io/csv.hpp"
+#include "safepath/core/text.hpp"
 #include "safepath/core/error.hpp"
 #include "safepath/vessel/guidance.hpp"
 #include "safepath/vessel/turning_circle.hpp"
@@ -39,7 +39,7 @@ namespace {
 
 void check_options(const FollowOptions& o) {
   const auto bad = [](const std::string& field, double v, const std::string& expected) {
-    throw core::InputError("follow options", field + " = " + io::format_number(v), expected);
+    throw core::InputError("follow options", field + " = " + core::format_number(v), expected);
   };
   if (!(o.lookahead_m > 0.0) || !std::isfinite(o.lookahead_m))
     bad("lookahead_m", o.lookahead_m, "a positive look-ahead distance");

@@ -8,6 +8,7 @@
 #include "safepath/field/field.hpp"
 #include "safepath/vessel/controller.hpp"
 #include "safepath/vessel/model.hpp"
+#include "safepath/core/settings.hpp"
 
 namespace safepath::vessel {
 
@@ -27,6 +28,21 @@ struct FollowOptions {
   bool goal_capture = true;
   double capture_time_s = 0.0;      // a capture's time from the first miss on (0 = automatic: 60 s + 8 turns of the circle)
 };
+
+template <class V, class S>
+core::if_settings<S, FollowOptions> describe(V& v, S& c) {
+  v.setting("lookahead_m", c.lookahead_m, "LOS look-ahead, m");
+  v.setting("switch_distance_m", c.switch_distance_m, "LOS acceptance distance R, m");
+  v.setting("goal_tolerance_m", c.goal_tolerance_m, "arrival distance, m");
+  v.setting("dt_s", c.dt_s, "RK4 step, s");
+  v.setting("sample_interval_s", c.sample_interval_s, "trajectory sample interval, s");
+  v.setting("time_limit_s", c.time_limit_s, "0: 60 s + 3 x path length / cruise speed");
+  v.setting("cruise_speed_mps", c.cruise_speed_mps, "0: the model's cruise speed");
+  v.setting("gains", c.gains, "default: control_gains_for(model)");
+  v.place("start_position", c.start_position, "default: the path's first waypoint");
+  v.setting("goal_capture", c.goal_capture, "come round after passing the goal");
+  v.setting("capture_time_s", c.capture_time_s, "0: 60 s + 8 turns of the circle");
+}
 
 // The arrival rule, the same for every planner's path (docs/design.md §4.5):
 // Reached: the vessel came within goal_tolerance_m of the goal while

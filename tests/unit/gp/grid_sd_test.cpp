@@ -11,7 +11,7 @@
 
 #include "safepath/gp/fit/survey_model.hpp"
 #include "safepath/scenario/generator.hpp"
-#include "safepath/study/run/surveyed_gp.hpp"
+#include "safepath/gp/fit/surveyed_gp.hpp"
 
 namespace safepath::gp {
 namespace {
@@ -25,14 +25,14 @@ SurveyModelOptions exact_prediction() {
 
 struct Fitted {
   field::Field truth;
-  study::SurveyedGp run;
+  gp::SurveyedGp run;
   survey::Observations obs;
   GridGeometry grid;
   Eigen::VectorXd exact;  // sqrt of the exact latent variance at every cell centre
   explicit Fitted(const char* kernel, int turns)
       : truth(scenario::generate_scenario('c', 64, 64, 1.0)),
         run(truth, {}, 2, kernel, exact_prediction()),
-        grid(study::grid_of(truth)) {
+        grid(gp::grid_of(truth)) {
     for (int t = 1; t <= turns; ++t) {
       run.survey.advance();
       obs = run.survey.observations();

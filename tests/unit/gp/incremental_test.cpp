@@ -12,7 +12,7 @@
 #include "safepath/gp/fit/hyper_fit.hpp"
 #include "safepath/gp/registry.hpp"
 #include "safepath/scenario/scenario.hpp"
-#include "safepath/study/run/surveyed_gp.hpp"
+#include "safepath/gp/fit/surveyed_gp.hpp"
 #include "support/gp_test_support.hpp"
 
 namespace safepath::gp {
@@ -129,10 +129,10 @@ TEST(IncrementalGp, KeepsTheJitterOfAnIllConditionedFactor) {
 // against refactorising every turn, on a scenario's survey.
 TEST(IncrementalGp, SlowSurveyRmseCurveEqualsRefactorisingEveryTurn) {
   const scenario::Scenario sc = scenario::load_scenario("b", SAFEPATH_SCENARIO_DIR);
-  const GridGeometry grid = study::grid_of(sc.truth);
+  const GridGeometry grid = gp::grid_of(sc.truth);
   const Eigen::Map<const Eigen::VectorXd> truth(sc.truth.values().data(), static_cast<Eigen::Index>(sc.truth.size()));
   for (const char* kernel : {"matern_add", "nn"}) {
-    study::SurveyedGp a(sc.truth, {}, 3, kernel), b(sc.truth, {}, 3, kernel);
+    gp::SurveyedGp a(sc.truth, {}, 3, kernel), b(sc.truth, {}, 3, kernel);
     SurveyModelOptions reference;
     reference.seed = 3;
     reference.incremental = false;
@@ -161,9 +161,9 @@ TEST(IncrementalGp, SlowSurveyRmseCurveEqualsRefactorisingEveryTurn) {
 // same points, for rows in another order and in a copy.
 TEST(LocalGridMean, EqualsAFullPassBitForBitTurnAfterTurn) {
   const scenario::Scenario sc = scenario::load_scenario("b", SAFEPATH_SCENARIO_DIR);
-  const GridGeometry grid = study::grid_of(sc.truth);
+  const GridGeometry grid = gp::grid_of(sc.truth);
   const Eigen::MatrixXd centres = grid.centers();
-  study::SurveyedGp a(sc.truth, {}, 3, "nn");
+  gp::SurveyedGp a(sc.truth, {}, 3, "nn");
   int changed_targets = 0;
   Eigen::VectorXd last_y;
   for (int t = 1; t <= 9; ++t) {

@@ -344,9 +344,7 @@ TEST(Vecchia, ChoosesThroughTheInferenceOptions) {
   EXPECT_EQ(unfitted->inference(), model->inference());
   EXPECT_EQ(unfitted->hyper(), model->hyper());
   EXPECT_FALSE(unfitted->fitted());
-  EXPECT_EQ(settings_key(o), "vecchia m=12 random seed=4");
   EXPECT_EQ(make_regression(make_kernel("se"), std::log(0.1), {})->inference(), "exact");
-  EXPECT_EQ(settings_key(InferenceOptions{}), "exact");
 }
 
 TEST(Vecchia, BadInputIsRefusedWithAClearError) {

@@ -59,7 +59,7 @@ TEST(Queries, EndpointsAreFreeBeyondTheDilationSeparatedAndJoined) {
       EXPECT_FALSE(truth_cost.is_blocked(q.start.x, q.start.y));
       EXPECT_FALSE(truth_cost.is_blocked(q.goal.x, q.goal.y));
       // Free beyond the dilation: no truth cell at or above the threshold within 5 m.
-      for (const scenario::Pose& p : {q.start, q.goal})
+      for (const field::Pose& p : {q.start, q.goal})
         for (int dr = -5; dr <= 5; ++dr)
           for (int dc = -5; dc <= 5; ++dc) {
             const double x = p.x + dc, y = p.y + dr;

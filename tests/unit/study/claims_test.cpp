@@ -14,6 +14,7 @@
 #include "safepath/study/analysis/kernel_ranking.hpp"
 #include "safepath/study/analysis/path_claims.hpp"
 #include "safepath/study/analysis/path_rows.hpp"
+#include "safepath/study/report/claims_tables.hpp"
 #include "safepath/study/report/path_tables.hpp"
 #include "support/temp_dir.hpp"
 

@@ -6,6 +6,7 @@
 
 #include "safepath/io/csv.hpp"
 #include "safepath/study/analysis/kernel_ranking.hpp"
+#include "safepath/study/report/claims_tables.hpp"
 #include "support/temp_dir.hpp"
 
 namespace safepath::study {

@@ -13,6 +13,7 @@
 
 #include "safepath/io/csv.hpp"
 #include "safepath/study/analysis/kernel_paired.hpp"
+#include "safepath/study/report/kernel_tables.hpp"
 #include "safepath/study/run/kernel_regret.hpp"
 #include "safepath/study/schema/kernel_regret.hpp"
 #include "support/study_fixtures.hpp"

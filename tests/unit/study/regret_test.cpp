@@ -15,6 +15,7 @@
 #include "safepath/io/csv.hpp"
 #include "safepath/core/error.hpp"
 #include "support/plan_fixtures.hpp"
+#include "safepath/study/report/regret_tables.hpp"
 #include "safepath/study/run/kernel_regret.hpp"
 #include "safepath/study/schema/kernel_regret.hpp"
 #include "safepath/study/analysis/field_verdicts.hpp"

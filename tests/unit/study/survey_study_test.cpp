@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "safepath/study/analysis/survey_summary.hpp"
+#include "safepath/study/report/survey_tables.hpp"
 #include "safepath/study/schema/survey_study.hpp"
 #include "support/temp_dir.hpp"
 

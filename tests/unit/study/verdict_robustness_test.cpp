@@ -13,6 +13,7 @@
 #include "safepath/core/error.hpp"
 #include "safepath/study/analysis/kernel_ranking.hpp"
 #include "safepath/study/analysis/path_claims.hpp"
+#include "safepath/study/report/claims_tables.hpp"
 #include "safepath/study/report/report.hpp"
 #include "safepath/study/analysis/verdict_robustness.hpp"
 #include "support/temp_dir.hpp"

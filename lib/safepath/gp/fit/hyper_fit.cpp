@@ -9,7 +9,7 @@
 #include <stdexcept>
 #include <string>
 
-#include "safepath/io/csv.hpp"
+#include "safepath/core/text.hpp"
 
 namespace safepath::gp {
 namespace {
@@ -84,11 +84,6 @@ FitResult fit_hyperparameters(const Regression& model, const Eigen::MatrixXd& X,
   }
   result.evaluations = evaluations;
   return result;
-}
-
-std::string fit_settings_key(const FitOptions& o) {
-  return "lbfgsb iterations=" + std::to_string(o.max_iterations) + " evaluations=" + std::to_string(o.max_evaluations) +
-         " epsilon=" + io::format_number(o.epsilon) + " delta=" + io::format_number(o.delta);
 }
 
 std::vector<Eigen::Index> random_permutation(Eigen::Index n, std::uint64_t seed) {

@@ -10,6 +10,7 @@
 
 #include "safepath/gp/linalg/cholesky.hpp"
 #include "safepath/gp/regression.hpp"
+#include "safepath/core/settings.hpp"
 
 namespace safepath::gp {
 
@@ -29,10 +30,14 @@ struct FitOptions {
   double delta = 1e-6;
 };
 
-// The options that change a fit's result, as text for the studies' unit keys
-// ("lbfgsb iterations=100 evaluations=300 epsilon=1e-05 delta=1e-06"; the box
-// is keyed by the studies themselves).
-std::string fit_settings_key(const FitOptions& options);
+template <class V, class S>
+core::if_settings<S, FitOptions> describe(V& v, S& c) {
+  v.setting("max_factor", c.max_factor, "refit box half-width as a factor of the previous value (<= 1: no box)");
+  v.setting("max_iterations", c.max_iterations, "L-BFGS-B iterations");
+  v.setting("max_evaluations", c.max_evaluations, "NLML + gradient evaluations, the start included");
+  v.setting("epsilon", c.epsilon, "projected-gradient tolerance");
+  v.setting("delta", c.delta, "relative NLML decrease that ends the fit");
+}
 
 struct FitResult {
   Eigen::VectorXd start;  // [kernel..., log sn] at the start

@@ -15,10 +15,11 @@ class RefitSchedule {
   virtual std::string name() const = 0;
 };
 
-// After turn 1 and after every turn divisible by 4 (1, 4, 8, 12, ...).
+// After turn 1 and after every turn divisible by kTurns (1, 4, 8, 12, ...).
 class EveryFourthTurn final : public RefitSchedule {
  public:
-  bool should_refit(int turn) const override { return turn == 1 || (turn > 0 && turn % 4 == 0); }
+  static constexpr int kTurns = 4;  // the paper's schedule (docs/design.md §4.3)
+  bool should_refit(int turn) const override { return turn == 1 || (turn > 0 && turn % kTurns == 0); }
   std::string name() const override { return "turn 1 and every 4th"; }
 };
 

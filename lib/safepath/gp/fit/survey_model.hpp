@@ -9,6 +9,7 @@
 #include <utility>
 #include <vector>
 
+#include "safepath/core/settings.hpp"
 #include "safepath/gp/exact/gaussian_process.hpp"
 #include "safepath/gp/fit/hyper_fit.hpp"
 #include "safepath/gp/inference.hpp"
@@ -49,6 +50,22 @@ struct SurveyModelOptions {
   // Exact inference: re-estimations remembered across studies (refit_memo.hpp); none by default.
   RefitMemoUse refit_memo;
 };
+
+template <class V, class S>
+core::if_settings<S, SurveyModelOptions> describe(V& v, S& c) {
+  v.setting("initial_log_sn", c.initial_log_sn, "the noise's start, log");
+  v.setting("length_unit_m", c.length_unit_m, "the inputs' length unit, m");
+  v.setting("inference", c.inference, "exact or vecchia");
+  v.group("vecchia", c.vecchia);
+  v.setting("local_neighbours", c.local_neighbours, "-1: the kernel's own, 0: exact, k: k nearest");
+  v.group("fit", c.fit);
+  v.unit("seed", c.seed, "random halves (the unit's seed)");
+  v.setting("max_estimation_points", c.max_estimation_points, "re-estimation subsample (0: the whole half)");
+  // The studies set the schedule and the memo; a memo's hit is the fit it remembers.
+  v.place("schedule", c.schedule, "null: every fourth turn");
+  v.setting("incremental", c.incremental, "extend the Cholesky factor between refits");
+  v.place("refit_memo", c.refit_memo, "re-estimations remembered across studies");
+}
 
 struct TurnUpdate {
   int turn = 0;

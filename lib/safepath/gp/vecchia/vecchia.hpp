@@ -17,6 +17,7 @@
 #include "safepath/gp/exact/neighbours.hpp"
 #include "safepath/gp/regression.hpp"
 #include "safepath/gp/vecchia/ordering.hpp"
+#include "safepath/core/settings.hpp"
 
 namespace safepath::gp {
 
@@ -27,6 +28,13 @@ struct VecchiaOptions {
   VecchiaOrdering ordering = VecchiaOrdering::MaxMin;
   std::uint64_t seed = 1;  // for VecchiaOrdering::Random
 };
+
+template <class V, class S>
+core::if_settings<S, VecchiaOptions> describe(V& v, S& c) {
+  v.setting("neighbours", c.neighbours, "conditioning set size m");
+  v.setting("ordering", c.ordering, "ordering of the observations");
+  v.setting("seed", c.seed, "the random ordering's seed");
+}
 
 class VecchiaGp final : public Regression {
  public:

@@ -8,7 +8,6 @@
 #include "safepath/core/atomic_file.hpp"
 #include "safepath/io/csv.hpp"
 #include "safepath/core/text.hpp"
-#include "safepath/study/report/markdown_table.hpp"
 
 namespace safepath::study {
 
@@ -21,19 +20,6 @@ std::string verdict_of(const Evaluation& e) {
 namespace {
 
 using core::fixed;
-std::string format_p(double p) {
-  if (!std::isfinite(p)) return "–";
-  char buf[32];
-  std::snprintf(buf, sizeof buf, p >= 0.001 ? "%.3f" : "%.1e", p);
-  return buf;
-}
-
-// The seed columns as the tables show them ("–" where nothing was judged).
-std::string seeds_holding_cell(const ClaimCheck& c) { return c.n_seeds ? count_of(c.seeds_holding, c.n_seeds) : "–"; }
-std::string exception_cell(const ClaimCheck& c) {
-  return c.has_exception && c.n_seeds ? count_of(c.exception_seeds, c.n_seeds) : "–";
-}
-std::string margin_cell(const ClaimCheck& c) { return format_margin(MeanSd{c.margin_mean, c.margin_sd, c.margin_n}); }
 
 }  // namespace
 
@@ -60,38 +46,6 @@ ClaimCheck judge(const Claim& claim, const Evaluation& on_means, const std::vect
   const std::size_t agree = on_means.holds ? c.seeds_holding : c.n_seeds - c.seeds_holding;
   if (c.n_seeds >= 2) c.sign_p = sign_test_p(agree, c.n_seeds);
   return c;
-}
-
-double sign_test_p(std::size_t k, std::size_t n) {
-  if (k > n) return 0.0;
-  // Σ_{i=k..n} C(n, i) / 2^n, with C(n, i) built up as a double (exact for the
-  // few seeds a study runs, and no overflow for many).
-  double term = std::pow(0.5, static_cast<double>(n));  // C(n, 0) / 2^n
-  double p = 0;
-  for (std::size_t i = 0; i <= n; ++i) {
-    if (i >= k) p += term;
-    term = term * static_cast<double>(n - i) / static_cast<double>(i + 1);
-  }
-  return std::min(p, 1.0);
-}
-
-MeanSd mean_sd(const std::vector<double>& values) {
-  MeanSd m;
-  double sum = 0;
-  for (double v : values)
-    if (std::isfinite(v)) {
-      sum += v, ++m.n;
-      m.min = m.n == 1 ? v : std::min(m.min, v);
-      m.max = m.n == 1 ? v : std::max(m.max, v);
-    }
-  if (m.n == 0) return m;
-  m.mean = sum / static_cast<double>(m.n);
-  if (m.n < 2) return m;
-  double ss = 0;
-  for (double v : values)
-    if (std::isfinite(v)) ss += (v - m.mean) * (v - m.mean);
-  m.sd = std::sqrt(ss / static_cast<double>(m.n - 1));
-  return m;
 }
 
 std::string format_mean_sd(const MeanSd& m, int decimals) {
@@ -128,32 +82,6 @@ std::string claims_preamble() {
 
 std::string as_percent(double share, int decimals) {
   return std::isfinite(share) ? core::fixed(100 * share, decimals) + " %" : "–";
-}
-
-void write_claims(const std::string& tables_dir, const std::string& stem, const std::vector<ClaimCheck>& claims) {
-  // The suite's CSVs are unquoted, so cells must not hold commas.
-  auto nocomma = [](std::string s) {
-    std::replace(s.begin(), s.end(), ',', ';');
-    return s;
-  };
-  io::CsvWriter csv(tables_dir + "/" + stem + ".csv",
-                    {"claim", "paper", "found", "verdict", "seeds_holding", "exception", "margin", "sign_p"});
-  std::ostringstream md;
-  md << claims_preamble();
-  MarkdownTable table({"claim", "the paper", "this run (means over seeds)", "verdict", "seeds holding", "exception",
-                       "margin", "sign p"});
-  for (const auto& c : claims) {
-    csv.row(c.id, nocomma(c.paper), nocomma(c.found), nocomma(c.verdict), seeds_holding_cell(c), exception_cell(c),
-            margin_cell(c), format_p(c.sign_p));
-    table.row({c.id, c.paper, c.found.empty() ? "–" : c.found, c.verdict, seeds_holding_cell(c), exception_cell(c),
-               margin_cell(c), format_p(c.sign_p)});
-  }
-  md << table.str();
-  md << "\nMargins:\n";
-  for (const auto& c : claims)
-    if (!c.margin_definition.empty()) md << "- " << c.id << ": " << c.margin_definition << "\n";
-  csv.commit();
-  core::write_file_atomically(tables_dir + "/" + stem + ".md", md.str());
 }
 
 }  // namespace safepath::study

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "safepath/core/math.hpp"
+#include "safepath/study/analysis/stats.hpp"
 
 namespace safepath::study {
 
@@ -68,16 +69,6 @@ ClaimCheck judge(const Claim& claim, const Evaluation& on_means, const std::vect
 // "3 of 6": how claims report a count.
 inline std::string count_of(std::size_t k, std::size_t n) { return std::to_string(k) + " of " + std::to_string(n); }
 
-// P(X ≥ k) for X ~ Binomial(n, 1/2): the one-sided exact sign test.
-double sign_test_p(std::size_t k, std::size_t n);
-
-struct MeanSd {
-  double mean = kNaN, sd = kNaN;  // sd with n − 1; NaN with fewer than 2 values
-  std::size_t n = 0;
-  double min = kNaN, max = kNaN;  // of the values summarised
-};
-MeanSd mean_sd(const std::vector<double>& values);  // non-finite values are left out
-
 // "1.23 ± 0.04" with several values, "1.23" with one, "–" with none.
 std::string format_mean_sd(const MeanSd& m, int decimals);
 
@@ -89,9 +80,5 @@ std::string format_margin(const MeanSd& m);
 
 // The table's preamble, saying what the verdicts and seed columns mean.
 std::string claims_preamble();
-
-// <tables_dir>/<stem>.md and <stem>.csv
-// (claim, paper, found, verdict, seeds_holding, exception, margin, sign_p).
-void write_claims(const std::string& tables_dir, const std::string& stem, const std::vector<ClaimCheck>& claims);
 
 }  // namespace safepath::study

@@ -7,7 +7,6 @@
 
 #include "safepath/core/atomic_file.hpp"
 #include "safepath/io/csv.hpp"
-#include "safepath/study/report/markdown_table.hpp"
 
 namespace safepath::study {
 
@@ -173,70 +172,6 @@ ReadingVerdict field_reading(const std::string& claim, const std::string& readin
   const std::vector<FieldVerdict> v = judge_over_fields(mine, {});
   if (v.empty()) return {claim, reading, headline, verdict_over_fields(Rate{}), ""};
   return {claim, reading, headline, v.front().verdict, format_rate(v.front().claimed)};
-}
-
-void write_field_verdicts(const std::string& tables_dir, const std::string& stem,
-                          const std::vector<FieldOutcome>& outcomes, const std::vector<std::string>& sub_bin,
-                          const std::map<std::string, std::string>& labels) {
-  const std::vector<FieldVerdict> verdicts = judge_over_fields(outcomes, sub_bin);
-  io::CsvWriter detail(tables_dir + "/" + stem + "_outcomes.csv", {"claim", "scenario", "field", "role", "holds"});
-  for (const auto& o : outcomes)
-    detail.row(o.claim, o.scenario, o.field,
-               o.role == FieldRole::Claimed ? "claimed" : o.role == FieldRole::Exception ? "exception" : "untested",
-               o.holds ? 1 : 0);
-  detail.commit();
-
-  io::CsvWriter widths(tables_dir + "/" + stem + "_widths.csv", {"claim", "kind", "clusters", "width"});
-  for (const auto& v : verdicts) {
-    if (v.claimed.clusters() < 2) continue;  // one cluster's rate is Clopper–Pearson's: no clusters to add
-    for (const WidthPoint& w : interval_width_by_clusters(v.claimed_clusters))
-      widths.row(v.claim, "resampled", static_cast<unsigned long>(w.clusters), w.mean_width);
-    widths.row(v.claim, "observed", static_cast<unsigned long>(v.claimed.clusters()), v.claimed.ci.upper - v.claimed.ci.lower);
-  }
-  widths.commit();
-
-  // New columns at the end, so readers by position keep working.
-  io::CsvWriter csv(tables_dir + "/" + stem + ".csv",
-                    {"claim", "verdict", "k", "n", "ci_lower", "ci_upper", "synthetic_k", "synthetic_n", "real_k",
-                     "real_n", "exception_k", "exception_n", "verdict_strict", "verdict_resolvable", "clusters",
-                     "verdict_pooled", "pooled_ci_lower", "pooled_ci_upper", "untested", "verdict_windows",
-                     "windows_clusters", "windows_ci_lower", "windows_ci_upper"});
-  std::ostringstream strict;  // the boundary as the stream prints a double ("0.8")
-  strict << "at " << kFieldBoundaries[1];
-  MarkdownTable md({"claim", "verdict over fields", "holds in (95 % CI, by cluster)", "synthetic fields", "real fields",
-                    "exception fields", "per family (95 % CI) or real field (holds: yes or no)", strict.str(), "without sub-bin families",
-                    "windows of one raster as independent clusters", "fields as independent trials", "untested fields"});
-  for (const auto& v : verdicts) {
-    csv.row(v.claim, v.verdict, static_cast<unsigned long>(v.claimed.k), static_cast<unsigned long>(v.claimed.n),
-            v.claimed.ci.lower, v.claimed.ci.upper, static_cast<unsigned long>(v.synthetic.k),
-            static_cast<unsigned long>(v.synthetic.n), static_cast<unsigned long>(v.real.k),
-            static_cast<unsigned long>(v.real.n), static_cast<unsigned long>(v.exception.k),
-            static_cast<unsigned long>(v.exception.n), v.verdict_strict, v.verdict_resolvable,
-            static_cast<unsigned long>(v.claimed.clusters()), v.verdict_pooled, v.pooled.ci.lower, v.pooled.ci.upper,
-            static_cast<unsigned long>(v.untested), v.verdict_windows, static_cast<unsigned long>(v.windows.clusters()),
-            v.windows.ci.lower, v.windows.ci.upper);
-    // A family's rate with its interval; a fixed field, one outcome, as yes or no.
-    std::string per;
-    for (const auto& s : v.order) {
-      const Rate& r = v.by_scenario.at(s);
-      per += per.empty() ? "" : ", ";
-      if (!scenario::is_family(s) && r.n == 1) {
-        per += s + (r.k ? " yes" : " no");
-        continue;
-      }
-      per += s + " " + std::to_string(r.k) + "/" + std::to_string(r.n) + " (" +
-             std::to_string(std::lround(100 * r.ci.lower)) + "–" + std::to_string(std::lround(100 * r.ci.upper)) +
-             " %" + (decidable(r, kFieldBoundaries[0]) ? "" : ", cannot be decided alone") + ")";
-    }
-    auto mark = [&](const std::string& other) { return other == v.verdict ? std::string("same") : "**" + other + "**"; };
-    const auto label = labels.find(v.claim);
-    md.row({label == labels.end() ? v.claim : v.claim + " (" + label->second + ")", v.verdict, format_rate(v.claimed), format_rate(v.synthetic), format_rate(v.real),
-            format_rate(v.exception), per, mark(v.verdict_strict), mark(v.verdict_resolvable),
-            mark(v.verdict_windows) + " (" + format_rate(v.windows) + ")",
-            mark(v.verdict_pooled) + " (" + format_rate(v.pooled) + ")", std::to_string(v.untested)});
-  }
-  csv.commit();
-  core::write_file_atomically(tables_dir + "/" + stem + ".md", md.str());
 }
 
 }  // namespace safepath::study

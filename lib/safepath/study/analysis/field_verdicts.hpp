@@ -155,15 +155,4 @@ std::vector<WidthPoint> interval_width_by_clusters(const std::vector<ClusterCoun
 // "27 of 30 (76–98 %)", and for a clustered rate "27 of 30 in 9 clusters (61–96 %)".
 std::string format_rate(const Rate& r);
 
-// <tables_dir>/<stem>.md and .csv: each claim's verdict over fields with its
-// rates, <stem>_outcomes.csv: every field's outcome, and <stem>_widths.csv:
-// claim,kind,clusters,width, the claimed rate's interval width against the
-// number of clusters (kind "resampled", interval_width_by_clusters) and as
-// observed (kind "observed").
-// `labels`: text shown after a claim's id in the markdown (e.g. that a
-// claim about a mean curve is read field by field here by the suite's rule).
-void write_field_verdicts(const std::string& tables_dir, const std::string& stem,
-                          const std::vector<FieldOutcome>& outcomes, const std::vector<std::string>& sub_bin,
-                          const std::map<std::string, std::string>& labels = {});
-
 }  // namespace safepath::study

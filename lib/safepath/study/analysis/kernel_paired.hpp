@@ -31,6 +31,7 @@
 #include <vector>
 
 #include "safepath/core/math.hpp"
+#include "safepath/plan/path_objective.hpp"
 #include "safepath/scenario/family.hpp"
 #include "safepath/study/analysis/kernel_ranking.hpp"
 #include "safepath/study/analysis/regret_summary.hpp"
@@ -123,17 +124,5 @@ struct PairedComparison {
 // Kernels in the order they first appear in `rmse`, then in `regret`.
 PairedComparison compare_paired(const std::vector<RmseRecord>& rmse, const std::vector<RegretRow>& regret,
                                 const PlanSetting& setting, FieldMode fields = FieldMode::Realisations);
-
-// tables_dir/kernel_paired.csv (one row per baseline and quantity) and
-// data_dir/kernel_paired_fields.csv (the differences against each
-// quantity's best baseline, scripts/plot_paired.gp's input); returns the
-// section of kernel_compare.md. `regret` are the rows of `regret_csv`
-// (kernel_regret.csv); the RMSE comes from the kernel_rmse.csv beside it,
-// and without that file the section compares outcomes only and says so.
-// With one kernel the section says there is no baseline and the CSVs hold
-// their headers only.
-std::string write_paired_comparison(const std::string& regret_csv, const std::vector<RegretRow>& regret,
-                                    const PlanSetting& setting, const std::string& data_dir,
-                                    const std::string& tables_dir, FieldMode fields = FieldMode::Realisations);
 
 }  // namespace safepath::study

@@ -17,13 +17,11 @@
 #include "safepath/scenario/generator.hpp"
 #include "safepath/study/analysis/verdict_robustness.hpp"
 #include "safepath/study/paper.hpp"
-#include "safepath/study/report/markdown_table.hpp"
 #include "safepath/study/schema/kernel_rmse.hpp"
 
 namespace safepath::study {
 
 namespace {
-
 
 template <class T>
 bool contains(const std::vector<T>& v, const T& x) {
@@ -57,6 +55,25 @@ const KernelScore* find(const std::vector<KernelScore>& v, const std::string& ke
 
 }  // namespace
 
+std::vector<ScenarioRanking> rank_by_scenario(const std::vector<KernelScore>& scores) {
+  const ByScenario g = group(scores);
+  std::vector<ScenarioRanking> out;
+  for (const auto& sc : g.order) {
+    ScenarioRanking r{sc, g.scores.at(sc)};
+    std::stable_sort(r.ranked.begin(), r.ranked.end(),
+                     [](const KernelScore& a, const KernelScore& b) { return a.mean_rmse < b.mean_rmse; });
+    out.push_back(std::move(r));
+  }
+  return out;
+}
+
+std::vector<std::string> kernels_of(const std::vector<KernelScore>& scores) {
+  std::vector<std::string> kernels;
+  for (const auto& s : scores)
+    if (!contains(kernels, s.kernel)) kernels.push_back(s.kernel);
+  return kernels;
+}
+
 std::vector<RmseRecord> read_kernel_rmse(const std::string& csv_path) {
   namespace col = schema::kernel_rmse;
   const io::SchemaTable t = io::read_schema_csv(csv_path, col::schema());
@@ -75,29 +92,6 @@ std::vector<RmseRecord> read_kernel_rmse(const std::string& csv_path) {
     out.push_back(rec);
   }
   return out;
-}
-
-void write_kernel_summary(const std::string& rmse_csv, const std::string& summary_csv) {
-  const auto records = read_kernel_rmse(rmse_csv);
-  struct Acc {
-    double sum = 0, lo = kInf, hi = -lo;
-    int n = 0;
-  };
-  // Keyed by first appearance so the summary keeps the study's order.
-  std::vector<std::tuple<std::string, std::string, int>> order;
-  std::map<std::tuple<std::string, std::string, int>, Acc> acc;
-  for (const auto& r : records) {
-    const auto key = std::make_tuple(r.scenario, r.kernel, r.turn);
-    if (!acc.count(key)) order.push_back(key);
-    Acc& a = acc[key];
-    a.sum += r.rmse, a.lo = std::min(a.lo, r.rmse), a.hi = std::max(a.hi, r.rmse), ++a.n;
-  }
-  io::CsvWriter out(summary_csv, {"scenario", "kernel", "turn", "n_seeds", "rmse_mean", "rmse_min", "rmse_max"});
-  for (const auto& key : order) {
-    const Acc& a = acc[key];
-    out.row(std::get<0>(key), std::get<1>(key), std::get<2>(key), a.n, a.sum / a.n, a.lo, a.hi);
-  }
-  out.commit();
 }
 
 std::vector<KernelScore> score_kernels(const std::vector<RmseRecord>& records, int early_turn) {
@@ -437,51 +431,6 @@ std::vector<ReadingVerdict> kernel_field_readings(const std::vector<RmseRecord>&
     out.push_back(field_reading("K4", "turns " + turn_window(turn), turn == kK4EarlyTurn, o));
   }
   return out;
-}
-
-void write_kernel_tables(const std::string& rmse_csv, const std::string& tables_dir, scenario::FieldMode fields) {
-  const auto records = read_kernel_rmse(rmse_csv);
-  const auto scores = score_kernels(records);
-  const ByScenario g = group(scores);
-  std::vector<std::string> kernels;
-  for (const auto& s : scores)
-    if (!contains(kernels, s.kernel)) kernels.push_back(s.kernel);
-
-  io::CsvWriter csv(tables_dir + "/kernel_ranking.csv", {"scenario", "kernel", "final_rmse", "mean_rmse", "rank_mean",
-                                                         "early_drop", "n_seeds", "final_rmse_sd", "mean_rmse_sd"});
-  std::ostringstream md;
-  md << "Mean RMSE over all recorded turns / final RMSE, per scenario (lower is better; **bold**: best mean "
-        "in the scenario; means over seeds, the mean RMSE ± its sd over seeds when there are several).\n\n";
-  std::vector<std::string> header{"scenario"};
-  header.insert(header.end(), kernels.begin(), kernels.end());
-  MarkdownTable table(header);
-  for (const auto& sc : g.order) {
-    auto v = g.scores.at(sc);
-    std::stable_sort(v.begin(), v.end(), [](auto& a, auto& b) { return a.mean_rmse < b.mean_rmse; });
-    std::vector<std::string> cells{sc};
-    for (const auto& k : kernels) {
-      const KernelScore* s = find(v, k);
-      if (!s) {
-        cells.push_back("–");
-        continue;
-      }
-      const bool top = s == &v.front();
-      const std::string mean = format_mean_sd(MeanSd{s->mean_rmse, s->mean_rmse_sd, static_cast<std::size_t>(s->n_seeds)}, 4);
-      cells.push_back((top ? "**" + mean + "**" : mean) + " / " + fixed(s->final_rmse, 4));
-    }
-    table.row(cells);
-    for (std::size_t rank = 0; rank < v.size(); ++rank)
-      csv.row(sc, v[rank].kernel, v[rank].final_rmse, v[rank].mean_rmse, static_cast<int>(rank + 1), v[rank].early_drop,
-              v[rank].n_seeds, v[rank].final_rmse_sd, v[rank].mean_rmse_sd);
-  }
-  csv.commit();
-  md << table.str();
-  core::write_file_atomically(tables_dir + "/kernel_ranking.md", md.str());
-
-  write_claims(tables_dir, "kernel_claims", check_kernel_claims(records));
-  write_field_verdicts(tables_dir, "kernel_fields", kernel_field_outcomes(records, fields), scenario::sub_bin_families());
-  write_field_readings(tables_dir, "kernel_fields_readings", kernel_field_readings(records, fields));
-  write_robustness(tables_dir, "kernel", kernel_robustness(records));
 }
 
 }  // namespace safepath::study

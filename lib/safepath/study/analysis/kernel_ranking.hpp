@@ -25,9 +25,6 @@ struct RmseRecord {
 // Reads the rows of a kernel_rmse.csv (InputError naming the file otherwise).
 std::vector<RmseRecord> read_kernel_rmse(const std::string& csv_path);
 
-// scenario,kernel,turn,n_seeds,rmse_mean,rmse_min,rmse_max (for the figures).
-void write_kernel_summary(const std::string& rmse_csv, const std::string& summary_csv);
-
 // The readings the suite chose where the paper's words leave room. Each sets
 // its claim's headline reading (the claims table's); kernel_robustness()
 // judges the claim again under the alternatives of docs/design.md §4.7.
@@ -58,6 +55,17 @@ struct KernelScore {
 // early_drop runs to the last recorded turn up to `early_turn`.
 std::vector<KernelScore> score_kernels(const std::vector<RmseRecord>& records, int early_turn = kK4EarlyTurn);
 
+// Each scenario's scores, best mean RMSE first (ties in the scores' order),
+// scenarios in the order they first appear.
+struct ScenarioRanking {
+  std::string scenario;
+  std::vector<KernelScore> ranked;
+};
+std::vector<ScenarioRanking> rank_by_scenario(const std::vector<KernelScore>& scores);
+
+// The scores' kernels in the order they first appear.
+std::vector<std::string> kernels_of(const std::vector<KernelScore>& scores);
+
 // K1–K4, each judged on the means over seeds and on every seed alone.
 std::vector<ClaimCheck> check_kernel_claims(const std::vector<RmseRecord>& records);
 
@@ -74,10 +82,5 @@ std::vector<ReadingVerdict> kernel_robustness(const std::vector<RmseRecord>& rec
 // (kernel_field_outcomes; tables/kernel_fields_readings.csv).
 std::vector<ReadingVerdict> kernel_field_readings(const std::vector<RmseRecord>& records,
                                                   scenario::FieldMode fields = scenario::FieldMode::Realisations);
-
-// kernel_ranking.{md,csv}, kernel_claims.{md,csv}, kernel_fields{.md,.csv,_outcomes.csv}
-// and kernel_robustness.csv into `tables_dir`.
-void write_kernel_tables(const std::string& rmse_csv, const std::string& tables_dir,
-                         scenario::FieldMode fields = scenario::FieldMode::Realisations);
 
 }  // namespace safepath::study

@@ -1,3 +1,4 @@
+#include "safepath/plan/path_objective.hpp"
 #include "safepath/study/analysis/path_claims.hpp"
 
 #include <algorithm>
@@ -15,7 +16,7 @@
 #include "safepath/study/analysis/path_index.hpp"
 #include "safepath/study/analysis/path_summary.hpp"
 #include "safepath/study/paper.hpp"
-#include "safepath/study/run/path_study.hpp"
+#include "safepath/study/schema/paths.hpp"
 
 namespace safepath::study {
 

@@ -29,10 +29,4 @@ struct SensitivitySetting {
 // The settings in the order they first appear in the CSV.
 std::vector<SensitivitySetting> read_sensitivity(const std::string& sensitivity_csv);
 
-// data_dir: sensitivity_wide.csv (one row per setting, the figure's input);
-// tables_dir: sensitivity.md, sensitivity.csv (setting × planner gaps) and
-// sensitivity_claims.csv (setting × claim).
-void write_sensitivity_tables(const std::string& sensitivity_csv, const std::string& data_dir,
-                              const std::string& tables_dir);
-
 }  // namespace safepath::study

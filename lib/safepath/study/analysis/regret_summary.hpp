@@ -69,10 +69,6 @@ struct R1Reading {
 };
 std::string to_string(const R1Reading& reading);
 
-// Spearman's rank correlation of x and y (ties share their mean rank); NaN
-// with fewer than two pairs or a constant side.
-double spearman(const std::vector<double>& x, const std::vector<double>& y);
-
 // The first checkpoint from which every later value stays below `limit`
 // (turns ascending, values aligned); -1 if none.
 int first_turn_staying_below(const std::vector<int>& turns, const std::vector<double>& values, double limit);
@@ -98,17 +94,5 @@ std::vector<FieldOutcome> regret_field_outcomes(const std::vector<RegretRow>& ro
 // R1's readings (how ties count, where no plan ranks), the headline first:
 // the verdict robustness table's and the verdicts over fields'.
 std::vector<R1Reading> r1_readings();
-
-// data_dir: kernel_regret_summary.csv (per scenario, kernel, alpha, turn,
-// planner and phase over seeds: safe plans' relative regret mean/min/max, the
-// unsafe and unsolved rates, unsafe metres; the figures' input); tables_dir:
-// kernel_regret.md (rankings safety first beside RMSE per checkpoint with the
-// rank correlation, R1, how much survey is enough), regret_claims.{md,csv},
-// regret_robustness.csv (R1 under every tie rule) and kernel_compare.md (the
-// kernels ranked on safety, then regret, beside RMSE, with seed spreads; then
-// the first kernel paired with each other over fields, study/analysis/kernel_paired.hpp,
-// which also writes tables_dir/kernel_paired.csv and data_dir/kernel_paired_fields.csv).
-void write_regret_tables(const std::string& regret_csv, const std::string& data_dir, const std::string& tables_dir,
-                         scenario::FieldMode fields = scenario::FieldMode::Realisations);
 
 }  // namespace safepath::study

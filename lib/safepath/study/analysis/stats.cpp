@@ -1,6 +1,7 @@
 #include "safepath/study/analysis/stats.hpp"
 
 #include <algorithm>
+#include <numeric>
 #include <cmath>
 #include <cstdint>
 #include <string>
@@ -191,6 +192,72 @@ WilcoxonResult wilcoxon_signed_rank(const std::vector<double>& differences) {
     w.p = std::isfinite(w.z) ? std::erfc(std::abs(w.z) / std::sqrt(2.0)) : 1.0;
   }
   return w;
+}
+
+double quantile(std::vector<double> v, double q) {
+  if (v.empty()) return kNaN;
+  std::sort(v.begin(), v.end());
+  const double at = q * (v.size() - 1);
+  const auto lo = static_cast<std::size_t>(std::floor(at)), hi = static_cast<std::size_t>(std::ceil(at));
+  if (std::isinf(v[lo]) || std::isinf(v[hi])) return v[hi];
+  return v[lo] + (at - lo) * (v[hi] - v[lo]);
+}
+
+double sign_test_p(std::size_t k, std::size_t n) {
+  if (k > n) return 0.0;
+  // Σ_{i=k..n} C(n, i) / 2^n, with C(n, i) built up as a double (exact for the
+  // few seeds a study runs, and no overflow for many).
+  double term = std::pow(0.5, static_cast<double>(n));  // C(n, 0) / 2^n
+  double p = 0;
+  for (std::size_t i = 0; i <= n; ++i) {
+    if (i >= k) p += term;
+    term = term * static_cast<double>(n - i) / static_cast<double>(i + 1);
+  }
+  return std::min(p, 1.0);
+}
+
+MeanSd mean_sd(const std::vector<double>& values) {
+  MeanSd m;
+  double sum = 0;
+  for (double v : values)
+    if (std::isfinite(v)) {
+      sum += v, ++m.n;
+      m.min = m.n == 1 ? v : std::min(m.min, v);
+      m.max = m.n == 1 ? v : std::max(m.max, v);
+    }
+  if (m.n == 0) return m;
+  m.mean = sum / static_cast<double>(m.n);
+  if (m.n < 2) return m;
+  double ss = 0;
+  for (double v : values)
+    if (std::isfinite(v)) ss += (v - m.mean) * (v - m.mean);
+  m.sd = std::sqrt(ss / static_cast<double>(m.n - 1));
+  return m;
+}
+
+std::vector<double> ranks(const std::vector<double>& v) {
+  std::vector<std::size_t> order(v.size());
+  std::iota(order.begin(), order.end(), 0);
+  std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return v[a] < v[b]; });
+  std::vector<double> r(v.size());
+  for (std::size_t i = 0; i < order.size();) {
+    std::size_t j = i;
+    while (j + 1 < order.size() && v[order[j + 1]] == v[order[i]]) ++j;
+    const double mean_rank = 0.5 * static_cast<double>(i + j) + 1.0;  // ranks from 1; ties share their mean
+    for (std::size_t k = i; k <= j; ++k) r[order[k]] = mean_rank;
+    i = j + 1;
+  }
+  return r;
+}
+
+double spearman(const std::vector<double>& x, const std::vector<double>& y) {
+  if (x.size() != y.size() || x.size() < 2) return kNaN;
+  const std::vector<double> rx = ranks(x), ry = ranks(y);
+  const double mx = mean_sd(rx).mean, my = mean_sd(ry).mean;
+  double sxy = 0, sxx = 0, syy = 0;
+  for (std::size_t i = 0; i < x.size(); ++i)
+    sxy += (rx[i] - mx) * (ry[i] - my), sxx += (rx[i] - mx) * (rx[i] - mx), syy += (ry[i] - my) * (ry[i] - my);
+  return sxx > 0 && syy > 0 ? sxy / std::sqrt(sxx * syy) : kNaN;
 }
 
 }  // namespace safepath::study

@@ -112,4 +112,28 @@ WilcoxonResult wilcoxon_signed_rank(const std::vector<double>& differences);
 // when empty.
 double median_of(std::vector<double> values);
 
+// The q-quantile of v by linear interpolation between order statistics
+// (NaN for none; an infinite neighbour gives the upper one).
+double quantile(std::vector<double> v, double q);
+
+// P(X ≥ k) for X ~ Binomial(n, 1/2): the one-sided exact sign test.
+double sign_test_p(std::size_t k, std::size_t n);
+
+
+struct MeanSd {
+  double mean = kNaN, sd = kNaN;  // sd with n − 1; NaN with fewer than 2 values
+  std::size_t n = 0;
+  double min = kNaN, max = kNaN;  // of the values summarised
+};
+MeanSd mean_sd(const std::vector<double>& values);  // non-finite values are left out
+
+
+// Ranks from 1 of v, ascending; ties share their mean rank.
+std::vector<double> ranks(const std::vector<double>& v);
+
+// Spearman's rank correlation of x and y (ties share their mean rank); NaN
+// with fewer than two pairs or a constant side.
+double spearman(const std::vector<double>& x, const std::vector<double>& y);
+
+
 }  // namespace safepath::study

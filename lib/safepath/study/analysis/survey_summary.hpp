@@ -44,6 +44,9 @@ struct StopReading {
   bool centre_line = false;
 };
 
+// Safety first: 0 safe, 1 margin, 2 unsafe, 3 no plan.
+int safety_tier(const SurveyRow& row);
+
 // The index in `trace` (one unit's rows, by leg) of its stop, or -1 if the rule never holds.
 int stop_index(const std::vector<SurveyRow>& trace, const StopReading& reading);
 // A plan safe on the truth within kRegretGoal of the oracle.
@@ -78,10 +81,5 @@ std::vector<CalibrationBin> calibration(const std::vector<const SurveyRow*>& row
 struct SurveySummaryOptions {
   online::StoppingRule rule;  // the headline rule; the sensitivity table varies it
 };
-
-// Writes <tables>/survey_study.md and survey_fields.csv, and <out>/survey_curves.csv,
-// survey_saved.csv and survey_calibration.csv (the figures' data), from <out>/survey_study.csv; and
-// <tables>/survey_study_cost.md (its computing time) from survey_study_timing.csv.
-void write_survey_tables(const std::string& out_dir, const std::string& tables_dir, const SurveySummaryOptions& options);
 
 }  // namespace safepath::study

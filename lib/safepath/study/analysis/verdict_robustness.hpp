@@ -24,11 +24,12 @@ struct ReadingVerdict {
 // "1 %", "0.5 %": a fraction as the readings name it.
 std::string percent_label(double fraction);
 
-// <tables_dir>/<study>_robustness.csv with the columns
-// claim,reading,headline,verdict,found (headline 1 or 0; commas in cells become
-// ';'), written atomically. Throws InputError unless every claim has exactly one
-// headline row and its rows are contiguous.
-void write_robustness(const std::string& tables_dir, const std::string& study, const std::vector<ReadingVerdict>& rows);
+// The columns of a readings CSV: claim,reading,headline,verdict,found.
+const std::vector<std::string>& robustness_columns();
+
+// Throws core::InputError naming `where` unless every claim's rows are
+// contiguous with exactly one headline row among them.
+void check_readings(const std::vector<ReadingVerdict>& rows, const std::string& where);
 
 // The rows of one such file (InputError naming the file and line otherwise).
 std::vector<ReadingVerdict> read_robustness(const std::string& csv_path);
@@ -38,21 +39,5 @@ std::vector<ReadingVerdict> read_robustness(const std::string& csv_path);
 // <readings>", verdicts in order of first appearance, the headline reading
 // marked "(headline)".
 std::string robustness_summary(const std::vector<ReadingVerdict>& one_claim);
-
-// A table of `rows` (claim, reading, verdict, and what the run found, headed
-// `found`) and one robustness_summary line per claim.
-std::string readings_markdown(const std::vector<ReadingVerdict>& rows, const std::string& found);
-
-// The verdicts over fields under every reading (field_verdicts.hpp):
-// <tables_dir>/<stem>.csv, write_robustness's columns and checks, and
-// <stem>.md, readings_markdown. Not named *_robustness.csv: the report's
-// robustness table reads the claims on the means over seeds; this one goes
-// with the verdicts over fields.
-void write_field_readings(const std::string& tables_dir, const std::string& stem, const std::vector<ReadingVerdict>& rows);
-
-// The report's "Verdict robustness" table and per-claim summary lines from every
-// <tables_dir>/*_robustness.csv (files in name order, claims in file order);
-// empty when there is none.
-std::string robustness_markdown(const std::string& tables_dir);
 
 }  // namespace safepath::study

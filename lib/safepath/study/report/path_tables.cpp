@@ -1,3 +1,4 @@
+#include "safepath/study/report/claims_tables.hpp"
 #include "safepath/study/report/path_tables.hpp"
 
 #include <algorithm>
@@ -22,7 +23,6 @@
 #include "safepath/study/analysis/path_summary.hpp"
 #include "safepath/study/analysis/verdict_robustness.hpp"
 #include "safepath/study/report/markdown_table.hpp"
-#include "safepath/study/run/path_study.hpp"
 #include "safepath/study/schema/paths.hpp"
 
 namespace safepath::study {
@@ -144,12 +144,10 @@ void write_arrivals(const std::vector<PathRow>& rows, const std::string& path) {
 
 }  // namespace
 
-void write_path_tables(const std::string& paths_csv, const std::string& data_dir, const std::string& tables_dir,
-                       scenario::FieldMode fields) {
-  const std::vector<PathRow> rows = read_path_rows(paths_csv);
-  const std::vector<PathRecord> means = path_means(rows);
-  const Index ix = index(means);
+namespace {
 
+// paths_summary.csv: each scenario × planner × α × phase, means over seeds.
+void write_paths_summary(const std::vector<PathRecord>& means, const std::string& tables_dir) {
   // New columns go at the end, so readers by position keep working.
   io::CsvWriter summary(tables_dir + "/paths_summary.csv",
                         {"scenario", "planner", "alpha", "phase", "n_seeds", "length_m", "complexity_gp",
@@ -160,9 +158,11 @@ void write_path_tables(const std::string& paths_csv, const std::string& data_dir
                 r.complexity_truth, r.cost, r.mean_c, r.max_c, r.status, r.length_spread.sd, r.complexity_gp_spread.sd,
                 r.complexity_truth_spread.sd, r.cost_spread.sd);
   summary.commit();
+}
 
-  write_alpha_summary(rows, ix, data_dir + "/alpha_summary.csv");
-
+// Per α: paths_wide_a<α>.csv for the clustered bar charts and a table of
+// paths.md; and planners.csv, the planners' titles for the legends.
+void write_alpha_tables(const Index& ix, const std::string& data_dir, const std::string& tables_dir) {
   // Wide tables for the clustered bar charts, one file per alpha: the means,
   // then each series' min and max over seeds for the error bars.
   const std::vector<std::string> metrics{"cost", "complexity_gp", "length_m"};
@@ -221,6 +221,20 @@ void write_path_tables(const std::string& paths_csv, const std::string& data_dir
     md << "\n### α = " << alpha_label(a) << "\n\n" << table.str();
   }
   core::write_file_atomically(tables_dir + "/paths.md", md.str());
+}
+
+}  // namespace
+
+void write_path_tables(const std::string& paths_csv, const std::string& data_dir, const std::string& tables_dir,
+                       scenario::FieldMode fields) {
+  const std::vector<PathRow> rows = read_path_rows(paths_csv);
+  const std::vector<PathRecord> means = path_means(rows);
+  const Index ix = index(means);
+
+  write_paths_summary(means, tables_dir);
+  write_alpha_summary(rows, ix, data_dir + "/alpha_summary.csv");
+
+  write_alpha_tables(ix, data_dir, tables_dir);
   write_arrivals(rows, tables_dir + "/path_arrivals.md");
 
   write_claims(tables_dir, "path_claims", check_path_claims(rows));

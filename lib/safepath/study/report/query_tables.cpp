@@ -15,7 +15,7 @@
 #include "safepath/problem/truth_score.hpp"
 #include "safepath/study/analysis/path_queries.hpp"
 #include "safepath/study/report/markdown_table.hpp"
-#include "safepath/study/run/path_study.hpp"
+#include "safepath/study/schema/paths.hpp"
 
 namespace safepath::study {
 
@@ -94,48 +94,33 @@ void write_query_tables(const std::string& queries_csv, const std::string& table
   core::write_file_atomically(tables_dir + "/path_queries.md", md.str());
 }
 
-void write_regret_query_tables(const std::string& queries_csv, const std::string& tables_dir, double alpha) {
-  const std::vector<QueryPathRow> rows = read_regret_query_rows(queries_csv);
-  const std::vector<QueryPathRow> full = regret_rows_at_full_survey(rows);
-  const auto title = [](const std::string& p) {
-    const std::string b = baseline_title(p);
-    return b.empty() ? "A* on " + p : b;
-  };
-  io::CsvWriter csv(tables_dir + "/kernel_regret_queries.csv", csv_header());
-  std::ostringstream md;
-  const auto [all, hard] = totals(query_hardness(full));
-  md << "Each field's queries (docs/design.md §4.1, Queries) planned by A* at α = " << alpha_label(alpha)
-     << " on every kernel's GP field after the full survey, and the vessel's run, beside the straight line and the "
-        "plan on the GP before any data; scored on the truth against the query's oracle as the path study's queries "
-        "are. A row *<kernel> μ+κσ* is the risk-aware plan (beyond the paper, docs/design.md §4.4): A* on the "
-        "posterior's upper quantile μ + κσ, which avoids a cell once the GP gives it a chance above 1 − Φ(κ) of "
-        "exceeding the obstacle threshold; the rows named by the kernel alone plan on the mean, as the paper does. "
-        "*Good*: safe and within "
-     << fixed(100 * problem::kRegretGoal, 0) << " % of the oracle. " << all << " queries of the fields, " << hard
-     << " hard; rows count fields × seeds × queries (not independent trials: the shares describe).\n";
-  outcome_tables(full, title, md, csv);
-  // The risk-aware plans against kappa (the figure's data, beside the queries' CSV):
-  // A*'s planned paths after the full survey, per kernel and kappa (0: the mean).
-  {
-    io::CsvWriter risk((std::filesystem::path(queries_csv).parent_path() / "regret_risk.csv").string(),
-                       {"queries", "kernel", "kappa", "n", "safe", "margin", "unsafe", "unsolved", "good",
-                        "median_safe_relative_regret"});
-    for (const bool hard_only : {false, true}) {
-      std::vector<QueryPathRow> planned;
-      for (QueryPathRow r : full)
-        if (r.turn != 0 && r.phase == "planned") {
-          r.planner = r.kernel + "|" + io::format_number(r.kappa);  // one group per kernel and kappa
-          planned.push_back(r);
-        }
-      for (const QueryOutcomes& o : query_outcomes(planned, hard_only)) {
-        const std::size_t bar = o.planner.find('|');
-        risk.row(hard_only ? "hard" : "all", o.planner.substr(0, bar), o.planner.substr(bar + 1), o.n, o.safe,
-                 o.margin, o.unsafe, o.unsolved, o.good, o.median_safe_regret);
+namespace {
+
+// regret_risk.csv, the risk-aware plans against κ (the figure's data, beside
+// the queries' CSV): A*'s planned paths after the full survey, per kernel and
+// κ (0: the mean), over all queries and the hard ones.
+void write_regret_risk(const std::string& path, const std::vector<QueryPathRow>& full) {
+  io::CsvWriter risk(path,
+                     {"queries", "kernel", "kappa", "n", "safe", "margin", "unsafe", "unsolved", "good",
+                      "median_safe_relative_regret"});
+  for (const bool hard_only : {false, true}) {
+    std::vector<QueryPathRow> planned;
+    for (QueryPathRow r : full)
+      if (r.turn != 0 && r.phase == "planned") {
+        r.planner = r.kernel + "|" + io::format_number(r.kappa);  // one group per kernel and kappa
+        planned.push_back(r);
       }
+    for (const QueryOutcomes& o : query_outcomes(planned, hard_only)) {
+      const std::size_t bar = o.planner.find('|');
+      risk.row(hard_only ? "hard" : "all", o.planner.substr(0, bar), o.planner.substr(bar + 1), o.n, o.safe,
+               o.margin, o.unsafe, o.unsolved, o.good, o.median_safe_regret);
     }
-    risk.commit();
   }
-  // Over the survey: good plans on the hard queries at each checkpoint.
+  risk.commit();
+}
+
+// Over the survey: good plans on the hard queries at each checkpoint, per kernel and κ.
+std::string good_over_the_survey(const std::vector<QueryPathRow>& rows) {
   std::vector<std::pair<std::string, double>> plans;  // (kernel, kappa) in first appearance, then by kappa
   std::vector<int> turns;
   std::map<std::pair<std::string, int>, std::pair<int, int>> good;  // (plan label, turn) -> (good, n)
@@ -173,8 +158,36 @@ void write_regret_query_tables(const std::string& queries_csv, const std::string
     }
     over.row(cells);
   }
+  std::ostringstream md;
   md << "\n### Good plans on the hard queries over the survey (A*'s planned path, each checkpoint)\n\n"
      << (turns.empty() ? std::string("(no hard query)\n") : over.str());
+  return md.str();
+}
+
+}  // namespace
+
+void write_regret_query_tables(const std::string& queries_csv, const std::string& tables_dir, double alpha) {
+  const std::vector<QueryPathRow> rows = read_regret_query_rows(queries_csv);
+  const std::vector<QueryPathRow> full = regret_rows_at_full_survey(rows);
+  const auto title = [](const std::string& p) {
+    const std::string b = baseline_title(p);
+    return b.empty() ? "A* on " + p : b;
+  };
+  io::CsvWriter csv(tables_dir + "/kernel_regret_queries.csv", csv_header());
+  std::ostringstream md;
+  const auto [all, hard] = totals(query_hardness(full));
+  md << "Each field's queries (docs/design.md §4.1, Queries) planned by A* at α = " << alpha_label(alpha)
+     << " on every kernel's GP field after the full survey, and the vessel's run, beside the straight line and the "
+        "plan on the GP before any data; scored on the truth against the query's oracle as the path study's queries "
+        "are. A row *<kernel> μ+κσ* is the risk-aware plan (beyond the paper, docs/design.md §4.4): A* on the "
+        "posterior's upper quantile μ + κσ, which avoids a cell once the GP gives it a chance above 1 − Φ(κ) of "
+        "exceeding the obstacle threshold; the rows named by the kernel alone plan on the mean, as the paper does. "
+        "*Good*: safe and within "
+     << fixed(100 * problem::kRegretGoal, 0) << " % of the oracle. " << all << " queries of the fields, " << hard
+     << " hard; rows count fields × seeds × queries (not independent trials: the shares describe).\n";
+  outcome_tables(full, title, md, csv);
+  write_regret_risk((std::filesystem::path(queries_csv).parent_path() / "regret_risk.csv").string(), full);
+  md << good_over_the_survey(rows);
   csv.commit();
   core::write_file_atomically(tables_dir + "/kernel_regret_queries.md", md.str());
 }

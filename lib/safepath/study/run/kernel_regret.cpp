@@ -18,23 +18,6 @@
 
 namespace safepath::study {
 
-namespace {
-
-std::string list_of(const std::vector<double>& v) {
-  std::string s;
-  for (double x : v) s += (s.empty() ? "" : ":") + io::format_number(x);
-  return s;
-}
-
-// The predicted field as the planners take it: a complexity in [0, 1].
-field::Field clamped(const field::Field& predicted) {
-  field::Field f = predicted;
-  for (double& v : f.values()) v = std::clamp(v, 0.0, 1.0);
-  return f;
-}
-
-}  // namespace
-
 std::vector<int> regret_checkpoints(const std::vector<int>& turns, int last_turn, const std::string& flag) {
   std::vector<int> out;
   for (std::size_t i = 0; i < turns.size(); ++i) {
@@ -57,22 +40,6 @@ std::vector<int> regret_checkpoints(const RegretConfig& config, int last_turn) {
   for (int t : config.turns)
     if (t < last_turn) within.push_back(t);
   return regret_checkpoints(within, last_turn);
-}
-
-std::string regret_settings(const RegretConfig& c) {
-  std::ostringstream k;
-  std::vector<double> turns(c.turns.begin(), c.turns.end());
-  // (kappa=: the risk-aware plans over the queries, kernel_regret_queries.csv's kappa column.)
-  // v3: the vessel's goal-capture manoeuvre; v2: safety-first scoring (the planner's objective on the dilated truth), A*'s
-  // endpoint cells and the vessel's arrival rule.
-  k << "regret v3 turns=" << list_of(turns) << " alphas=" << list_of(c.alphas) << " planners=";
-  for (const auto& p : c.planners) k << p << ";";
-  k << " rrt_iterations=" << c.rrt_iterations << " vessel=" << c.vessel_length_m << " switch=" << c.switch_distance_m
-    << " dilation=" << c.dilation_m << " threshold=" << c.obstacle_threshold;
-  if (c.queries > 0)
-    k << " queries=" << c.queries << "@" << io::format_number(c.queries_alpha) << " kappa=" << io::format_number(c.kappa)
-      << "+" << list_of(c.kappa_sensitivity);
-  return k.str();
 }
 
 RegretScorer::RegretScorer(const scenario::Scenario& scenario, const RegretConfig& config, std::uint64_t seed)
@@ -186,7 +153,7 @@ std::string RegretScorer::query_rows(const std::vector<std::string>& key, const 
 
 std::string RegretScorer::rows(const std::vector<std::string>& key, const field::Field& predicted) const {
   const field::Field& truth = scenario_.truth;
-  const field::Field model = clamped(predicted);
+  const field::Field model = plan::complexity_from_mean(predicted);
   const plan::CostField model_cost = plan::cost_field(model, config_.dilation_m, config_.obstacle_threshold);
   const plan::Pose start = scenario_.start, goal = scenario_.goal;
   const plan::PlannerSettings settings{turning_radius_, config_.rrt_iterations, seed_};

@@ -29,8 +29,10 @@
 #include <string>
 #include <vector>
 
+#include "safepath/core/settings.hpp"
 #include "safepath/field/field.hpp"
 #include "safepath/plan/cost_field.hpp"
+#include "safepath/plan/path_objective.hpp"
 #include "safepath/plan/planner.hpp"
 #include "safepath/plan/risk.hpp"
 #include "safepath/plan/path.hpp"
@@ -64,6 +66,23 @@ struct RegretConfig {
   std::vector<double> kappa_sensitivity{1.0, 3.0};
 };
 
+template <class V, class S>
+core::if_settings<S, RegretConfig> describe(V& v, S& c) {
+  v.setting("turns", c.turns, "checkpoints (the full survey is always one)");
+  v.setting("turns_given", c.turns_given, "the checkpoints were asked for");
+  v.setting("alphas", c.alphas, "weights of accumulated complexity");
+  v.setting("planners", c.planners, "planners scored");
+  v.setting("rrt_iterations", c.rrt_iterations, "sampling planners' iteration budget");
+  v.setting("vessel_length_m", c.vessel_length_m, "hull length, m");
+  v.setting("switch_distance_m", c.switch_distance_m, "LOS acceptance distance, m");
+  v.setting("dilation_m", c.dilation_m, "dilation radius, m");
+  v.setting("obstacle_threshold", c.obstacle_threshold, "complexity that is an obstacle");
+  v.setting("queries", c.queries, "queries per field (0: off)");
+  v.setting("queries_alpha", c.queries_alpha, "α of the queries' plans");
+  v.setting("kappa", c.kappa, "risk-aware plans' quantile factor");
+  v.setting("kappa_sensitivity", c.kappa_sensitivity, "further κ after the full survey");
+}
+
 // The checkpoints of a survey with last_turn turns: `turns` (each in
 // [1, last_turn], strictly increasing) and last_turn. Throws core::InputError
 // naming `flag` otherwise.
@@ -71,9 +90,6 @@ std::vector<int> regret_checkpoints(const std::vector<int>& turns, int last_turn
                                     const std::string& flag = "--regret-turns");
 // The checkpoints of `config` for a survey of last_turn turns (see turns_given).
 std::vector<int> regret_checkpoints(const RegretConfig& config, int last_turn);
-
-// Settings that change regret rows, for a unit store's settings key.
-std::string regret_settings(const RegretConfig& config);
 
 class RegretScorer {
  public:

@@ -1,4 +1,6 @@
+#include "safepath/study/report/kernel_tables.hpp"
 #include "safepath/study/run/kernel_study.hpp"
+#include "safepath/study/run/unit_keys.hpp"
 
 #include <algorithm>
 #include <chrono>
@@ -29,7 +31,8 @@
 #include "safepath/study/run/study_fields.hpp"
 #include "safepath/study/schema/kernel_regret.hpp"
 #include "safepath/study/schema/kernel_rmse.hpp"
-#include "safepath/study/run/surveyed_gp.hpp"
+#include "safepath/gp/fit/surveyed_gp.hpp"
+#include "safepath/study/run/shared_refits.hpp"
 
 namespace safepath::study {
 
@@ -75,7 +78,7 @@ void run_unit(const Unit& u, const KernelStudyConfig& cfg, const core::UnitStore
   options.length_unit_m = frame.unit;
   options.fit.max_factor = cfg.refit_box;
   if (cfg.exact_prediction) options.local_neighbours = 0;
-  SurveyedGp run(truth, cfg.survey, u.seed, u.kernel, options);
+  gp::SurveyedGp run(truth, cfg.survey, u.seed, u.kernel, options);
   auto& sv = run.survey;
   auto& model = run.model;
   const int last = survey::last_turn(cfg.turns, sv.num_legs(), u.scenario->id);
@@ -85,7 +88,7 @@ void run_unit(const Unit& u, const KernelStudyConfig& cfg, const core::UnitStore
   const bool snapshots =
       std::find(cfg.snapshot_kernels.begin(), cfg.snapshot_kernels.end(), u.kernel) != cfg.snapshot_kernels.end();
   // The prediction grid in the GP's frame (the raw frame: the field's own).
-  gp::GridGeometry grid = grid_of(truth);
+  gp::GridGeometry grid = gp::grid_of(truth);
   if (cfg.input_frame != InputFrame::Raw)
     grid = {grid.cols, grid.rows, grid.cell / frame.unit, (grid.x0 - frame.cx) / frame.unit,
             (grid.y0 - frame.cy) / frame.unit};
@@ -134,7 +137,7 @@ void run_unit(const Unit& u, const KernelStudyConfig& cfg, const core::UnitStore
                        sv.coverage());
     }
     const std::string scenario = u.scenario->id, seed = std::to_string(u.seed), turn = std::to_string(t);
-    const std::string rmse = io::format_number(field_rmse(mean, truth));
+    const std::string rmse = io::format_number(gp::field_rmse(mean, truth));
     if (check) {
       regret_rows << regret->rows({scenario, u.kernel, seed, turn, rmse}, predicted);
       if (regret->has_queries()) {
@@ -165,33 +168,6 @@ void run_unit(const Unit& u, const KernelStudyConfig& cfg, const core::UnitStore
   if (regret) store.save(u.key + "_regret_queries", query_rows.str());
   if (regret) store.save(u.key + "_regret", regret_rows.str());
   store.save(u.key, rows.str());
-}
-
-// Everything that changes a unit's rows; units saved under other settings are
-// recomputed rather than mixed in.
-std::string settings_key(const KernelStudyConfig& c) {
-  const auto& s = c.survey;
-  std::ostringstream k;
-  // v2: LAPACK linear algebra and incremental conditioning (v1 units differ in the last bits; nn in its ties).
-  // v3: the timing sidecar gained fit_evaluations.
-  k << "kernel_rmse v3 turns=" << c.turns << " eval_every=" << c.eval_every << " snapshot=" << c.snapshot_turn
-    << " " << survey::settings_key(s) << " "
-    << (c.regret_enabled ? regret_settings(c.regret) : std::string("regret off"));
-  // Only a non-exact inference extends the key with its settings, and only
-  // the exact GP's numerics version, so a change to one path keeps the
-  // other's units (the Vecchia study's take about an hour).
-  // The sensitivity variants only where they differ from the paper's method,
-  // so the default key (and every unit saved under it) stays as it was.
-  if (c.input_frame != InputFrame::Raw) k << " input_frame=centred";
-  if (c.refit_box != 3.0) k << " refit_box=" << (c.refit_box > 1.0 ? io::format_number(c.refit_box) : "none");
-  if (c.exact_prediction) k << " prediction=exact";
-  if (c.max_estimation_points > 0) k << " estimation_points=" << c.max_estimation_points;
-  if (c.inference != gp::InferenceMethod::Exact)
-    k << " inference=" << gp::settings_key({c.inference, c.vecchia, 0});
-  else
-    k << " numerics=" << gp::kFitNumerics;
-  k << " fit=" << gp::fit_settings_key(gp::FitOptions{});
-  return k.str();
 }
 
 }  // namespace
@@ -330,7 +306,7 @@ int run_kernel_study(const KernelStudyConfig& config) {
   const KernelStudyConfig cfg = with_kernel_names(config, kernels);
   const StudyUnits prepared = prepare(cfg);
   const std::vector<Unit>& units = prepared.units;
-  const core::UnitStore store(cfg.out_dir + "/units/kernel_rmse", settings_key(cfg));
+  const core::UnitStore store(cfg.out_dir + "/units/kernel_rmse", kernel_units_key(cfg));
   if (cfg.sweep.merge_only) core::require_units(store, unit_files(cfg, units));
 
   // Units in parallel; each GP then gets its share of the cores.

@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "safepath/core/settings.hpp"
 #include "safepath/field/field.hpp"
 #include "safepath/gp/inference.hpp"
 #include "safepath/core/sweep.hpp"
@@ -27,6 +28,7 @@ namespace safepath::study {
 // unit (gp::SurveyModelOptions::length_unit_m), so a stationary kernel fits the
 // same model either way and only a non-stationary one (nn) changes.
 enum class InputFrame { Raw, Centred };
+inline const char* to_string(InputFrame f) { return f == InputFrame::Raw ? "raw" : "centred"; }
 
 // The frame's map x' = (x - centre) / unit for a field.
 struct FrameMap {
@@ -82,6 +84,35 @@ struct KernelStudyConfig {
   bool verbose = false;  // a progress line per turn, not only per unit
   core::Sweep sweep;       // every unit, one shard, or a merge of saved units (core/sweep.hpp)
 };
+
+// Each field once (core/settings.hpp): the unit key, the manifest.
+template <class V, class S>
+core::if_settings<S, KernelStudyConfig> describe(V& v, S& c) {
+  v.unit("scenarios", c.scenarios, "scenario ids or .asc/.json paths");
+  v.place("scenario_dir", c.scenario_dir, "where the ids resolve");
+  v.unit("kernels", c.kernels, "kernel names or expressions");
+  v.unit("seeds", c.seeds, "study seeds");
+  v.unit("fields", c.fields, "realisations or fixed (the unit's truth hash names it)");
+  v.setting("turns", c.turns, "survey turns (0: all)");
+  v.setting("eval_every", c.eval_every, "a row every N turns");
+  v.group("survey", c.survey);
+  v.setting("inference", c.inference, "exact or vecchia");
+  v.group("vecchia", c.vecchia);
+  v.setting("max_estimation_points", c.max_estimation_points, "re-estimation subsample (0: the whole half)");
+  v.setting("input_frame", c.input_frame, "raw or centred inputs");
+  v.setting("refit_box", c.refit_box, "refit box factor (<= 1: none)");
+  v.setting("exact_prediction", c.exact_prediction, "every kernel predicts with the exact GP");
+  v.setting("snapshot_turn", c.snapshot_turn, "turn of the saved predicted fields");
+  v.setting("snapshot_turn_given", c.snapshot_turn_given, "the snapshot turn was asked for");
+  v.setting("snapshot_kernels", c.snapshot_kernels, "kernels whose fields are saved");
+  v.setting("regret_enabled", c.regret_enabled, "the regret study runs");
+  v.group("regret", c.regret);
+  v.place("out_dir", c.out_dir, "output folder");
+  v.place("jobs", c.jobs, "units run in parallel");
+  v.place("gp_threads", c.gp_threads, "OpenBLAS threads per unit (a sweep fixes it)");
+  v.place("verbose", c.verbose, "a progress line per turn");
+  v.place("sweep", c.sweep, "one shard, a merge, or every unit");
+}
 
 // Writes into out_dir: kernel_rmse.csv (one row per scenario, kernel, seed and
 // recorded turn), kernel_rmse_timing.csv (fit_s, predict_s and a refit's NLML + gradient

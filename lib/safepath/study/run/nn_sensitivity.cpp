@@ -1,3 +1,4 @@
+#include "safepath/study/report/claims_tables.hpp"
 #include "safepath/study/run/nn_sensitivity.hpp"
 
 #include <algorithm>

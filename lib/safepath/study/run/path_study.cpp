@@ -1,4 +1,5 @@
 #include "safepath/study/run/path_study.hpp"
+#include "safepath/study/run/unit_keys.hpp"
 
 #include <algorithm>
 #include <chrono>
@@ -31,7 +32,8 @@
 #include "safepath/problem/queries.hpp"
 #include "safepath/problem/truth_score.hpp"
 #include "safepath/study/run/study_fields.hpp"
-#include "safepath/study/run/surveyed_gp.hpp"
+#include "safepath/gp/fit/surveyed_gp.hpp"
+#include "safepath/study/run/shared_refits.hpp"
 #include "safepath/study/schema/paths.hpp"
 #include "safepath/vessel/model.hpp"
 #include "safepath/vessel/simulator.hpp"
@@ -43,31 +45,6 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 using core::seconds_since;
-
-std::string list_of(const std::vector<double>& v) {
-  std::string s;
-  for (double x : v) s += (s.empty() ? "" : ":") + io::format_number(x);
-  return s;
-}
-
-std::string settings_key(const PathStudyConfig& c, double turning_radius) {
-  const auto& s = c.survey;
-  std::ostringstream k;
-  // v8: each main run also without the manoeuvre (paths_no_capture.csv); v7: the vessel's goal-capture manoeuvre (a run that passes the goal comes round);
-  // v6: A*'s endpoints belong to every cell they touch, and the vessel's
-  // arrival rule (first within the goal tolerance, else the closest approach);
-  // v5: the GP's K and gradient by offset table on bins (last bits); v4: RRT*
-  // ends at the goal pose, LOS switching at the segment end, and the
-  // sensitivity rows (v3: the GP behind the planned field moved to LAPACK).
-  k << "paths v8 kernel=" << c.kernel << " rrt_iterations=" << c.rrt_iterations << " radius=" << turning_radius
-    << " vessel=" << c.vessel_length_m << " switch=" << c.switch_distance_m << " dilation=" << c.dilation_m
-    << " sensitivity=" << c.sensitivity_alpha << "/" << list_of(c.sensitivity_vessel_lengths) << "/"
-    << list_of(c.sensitivity_switch_distances) << "/" << list_of(c.sensitivity_dilations)
-    << " " << survey::settings_key(s) << " numerics=" << gp::kFitNumerics
-    << " fit=" << gp::fit_settings_key(gp::FitOptions{});
-  if (c.queries > 0) k << " queries=" << c.queries << "@" << io::format_number(c.queries_alpha);
-  return k.str();
-}
 
 // A hull and the Dubins radius measured for it.
 struct Vessel {
@@ -85,14 +62,13 @@ struct FieldUnit {
 };
 
 // The GP prediction after the whole survey, hyperparameters re-estimated on
-// the kernel study's schedule; clamped to [0,1] (a complexity, and A*'s
-// heuristic needs c >= 0).
+// the kernel study's schedule, as the planners take it (plan::complexity_from_mean).
 void build_gp_field(const FieldUnit& u, const PathStudyConfig& cfg, const core::UnitStore& store,
                     const std::shared_ptr<const gp::RefitMemo>& refits) {
   const field::Field& truth = u.scenario->truth;
   gp::SurveyModelOptions options;
   options.refit_memo = {refits, true};  // the kernel study's refits of this kernel, if it ran into out_dir
-  SurveyedGp run(truth, cfg.survey, u.seed, cfg.kernel, options);
+  gp::SurveyedGp run(truth, cfg.survey, u.seed, cfg.kernel, options);
   auto& sv = run.survey;
   auto& model = run.model;
   gp::TurnUpdate update;
@@ -102,11 +78,10 @@ void build_gp_field(const FieldUnit& u, const PathStudyConfig& cfg, const core::
     const survey::Observations obs = sv.observations();
     update = model.update(t, obs.X, obs.y);
   }
-  const Eigen::VectorXd mean = model.predict_grid_mean(grid_of(truth));
+  const Eigen::VectorXd mean = model.predict_grid_mean(gp::grid_of(truth));
   field::Field predicted = truth;
-  for (std::size_t i = 0; i < predicted.size(); ++i)
-    predicted.values()[i] = std::clamp(mean(static_cast<Eigen::Index>(i)), 0.0, 1.0);
-  field::write_asc(u.path, predicted);
+  for (std::size_t i = 0; i < predicted.size(); ++i) predicted.values()[i] = mean(static_cast<Eigen::Index>(i));
+  field::write_asc(u.path, plan::complexity_from_mean(predicted));
   store.save(u.key, u.scenario->id + "," + std::to_string(u.seed) + "," + io::format_number(update.nlml) + "\n");
 }
 
@@ -321,8 +296,6 @@ bool contains(const std::vector<double>& v, double x) { return std::find(v.begin
 
 }  // namespace
 
-std::string alpha_label(double alpha) { return io::format_number(alpha); }
-
 namespace {
 
 // Every flag checked before any work (and before a unit list is printed).
@@ -404,7 +377,7 @@ int run_path_study(const PathStudyConfig& cfg) {
   }
   const double turning_radius = vessels.front().turning_radius;
   std::cerr << "path_study: Dubins turning radius " << turning_radius << " m (vessel turning circle + margin)\n";
-  const core::UnitStore store(cfg.out_dir + "/units/paths", settings_key(cfg, turning_radius));
+  const core::UnitStore store(cfg.out_dir + "/units/paths", path_units_key(cfg, turning_radius));
   gp::share_cores(cfg.jobs, cfg.gp_threads);
 
   // Stage 1: one GP field per scenario and seed (the sweep's unit: a shard

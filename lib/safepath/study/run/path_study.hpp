@@ -8,8 +8,10 @@
 #include <string>
 #include <vector>
 
+#include "safepath/core/settings.hpp"
 #include "safepath/core/sweep.hpp"
 #include "safepath/plan/cost_field.hpp"
+#include "safepath/plan/path_objective.hpp"
 #include "safepath/plan/planner.hpp"
 #include "safepath/scenario/family.hpp"
 #include "safepath/scenario/scenario.hpp"
@@ -52,6 +54,32 @@ struct PathStudyConfig {
   core::Sweep sweep;     // every unit, one shard, or a merge of saved units (core/sweep.hpp)
 };
 
+template <class V, class S>
+core::if_settings<S, PathStudyConfig> describe(V& v, S& c) {
+  v.unit("scenarios", c.scenarios, "scenario ids or .asc/.json paths");
+  v.place("scenario_dir", c.scenario_dir, "where the ids resolve");
+  v.unit("kernel", c.kernel, "kernel of the predicted field");
+  v.unit("alphas", c.alphas, "weights of accumulated complexity");
+  v.unit("planners", c.planners, "planners");
+  v.unit("seeds", c.seeds, "study seeds");
+  v.unit("fields", c.fields, "realisations or fixed");
+  v.group("survey", c.survey);
+  v.setting("rrt_iterations", c.rrt_iterations, "sampling planners' iteration budget");
+  v.setting("vessel_length_m", c.vessel_length_m, "hull length, m");
+  v.setting("switch_distance_m", c.switch_distance_m, "LOS acceptance distance, m");
+  v.setting("dilation_m", c.dilation_m, "dilation radius, m");
+  v.setting("sensitivity_alpha", c.sensitivity_alpha, "α of the sensitivity runs");
+  v.setting("sensitivity_vessel_lengths", c.sensitivity_vessel_lengths, "hull lengths, m");
+  v.setting("sensitivity_switch_distances", c.sensitivity_switch_distances, "LOS acceptance distances, m");
+  v.setting("sensitivity_dilations", c.sensitivity_dilations, "dilation radii, m");
+  v.setting("queries", c.queries, "queries per field (0: off)");
+  v.setting("queries_alpha", c.queries_alpha, "α of the queries' plans");
+  v.place("out_dir", c.out_dir, "output folder");
+  v.place("jobs", c.jobs, "units run in parallel");
+  v.place("gp_threads", c.gp_threads, "OpenBLAS threads per unit");
+  v.place("sweep", c.sweep, "one shard, a merge, or every unit");
+}
+
 // Writes into out_dir: paths.csv (docs/design.md §4.6 columns, one row per planned and
 // per executed path), paths_timing.csv (plan_s, follow_s), paths_no_capture.csv
 // (paths.csv's executed rows again without the goal-capture manoeuvre), paths_sensitivity.csv
@@ -68,8 +96,5 @@ int run_path_study(const PathStudyConfig& config);
 
 // The units (one GP field each: scenario x seed) in the study's fixed order.
 std::vector<std::string> path_study_units(const PathStudyConfig& config);
-
-// "0.75" → "0.75", 1000 → "1000": how α appears in file names and tables.
-std::string alpha_label(double alpha);
 
 }  // namespace safepath::study

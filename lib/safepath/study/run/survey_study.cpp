@@ -1,4 +1,5 @@
 #include "safepath/study/run/survey_study.hpp"
+#include "safepath/study/run/unit_keys.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -24,7 +25,7 @@
 #include "safepath/problem/queries.hpp"
 #include "safepath/study/run/kernel_regret.hpp"
 #include "safepath/study/run/study_fields.hpp"
-#include "safepath/study/run/surveyed_gp.hpp"
+#include "safepath/gp/fit/surveyed_gp.hpp"
 #include "safepath/study/schema/survey_study.hpp"
 #include "safepath/survey/lawnmower.hpp"
 
@@ -38,18 +39,6 @@ struct Unit {
   std::uint64_t seed;
   std::string kernel, strategy, key;
 };
-
-std::string settings_key(const SurveyStudyConfig& c) {
-  std::ostringstream k;
-  // v3: the risk-aware plans (survey_risk.csv); v2: every trace starts with
-  // its leg-0 row (the prior plan), the straight baseline, and each leg's corridor_sensed.
-  k << "survey_study v3 " << survey::settings_key(c.survey) << " kappas=";
-  for (double x : c.kappas) k << io::format_number(x) << ":";
-  k << " epsilon=" << c.rule.epsilon
-    << " delta=" << c.rule.delta << " sensed=" << c.rule.sensed << " draws=" << c.draws << " budget=" << c.budget_fraction
-    << " numerics=" << gp::kFitNumerics << " fit=" << gp::fit_settings_key(gp::FitOptions{});
-  return k.str();
-}
 
 void check_config(const SurveyStudyConfig& c) {
   for (const auto& s : c.strategies)
@@ -166,7 +155,7 @@ void run_unit(const Unit& u, const SurveyStudyConfig& cfg, const core::UnitStore
     const Scored sc = scored(step.planned ? &step.path : nullptr);
     const std::string& safety = sc.safety;
     const double cost = sc.cost, regret = sc.regret, unsafe = sc.unsafe, margin = sc.margin;
-    const double rmse = field_rmse(
+    const double rmse = gp::field_rmse(
         Eigen::Map<const Eigen::VectorXd>(predicted.values().data(), static_cast<Eigen::Index>(predicted.size())),
         s.truth);
     std::vector<std::string> cells = with_key({std::to_string(step.legs)});
@@ -279,7 +268,7 @@ int run_survey_study(const SurveyStudyConfig& cfg) {
                                         cfg.fields, true);
   const std::vector<Unit> units = study_units(cfg, fields);
   core::check_shard_count(cfg.sweep, units.size());
-  const core::UnitStore store(cfg.out_dir + "/units/survey", settings_key(cfg));
+  const core::UnitStore store(cfg.out_dir + "/units/survey", survey_units_key(cfg));
   gp::share_cores(cfg.jobs, cfg.gp_threads);
   std::vector<std::string> keys, tracks, plan_keys, timing_keys, risk_keys, every_file;
   for (const auto& u : units) {

@@ -12,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "safepath/core/settings.hpp"
 #include "safepath/core/sweep.hpp"
 #include "safepath/online/stopping_rule.hpp"
 #include "safepath/plan/risk.hpp"
@@ -45,6 +46,25 @@ struct SurveyStudyConfig {
   int gp_threads = 0;  // OpenBLAS threads per unit (0: cores / jobs)
   core::Sweep sweep;     // every unit, one shard, or a merge of saved units (core/sweep.hpp)
 };
+
+template <class V, class S>
+core::if_settings<S, SurveyStudyConfig> describe(V& v, S& c) {
+  v.unit("scenarios", c.scenarios, "scenario ids or .asc/.json paths");
+  v.place("scenario_dir", c.scenario_dir, "where the ids resolve");
+  v.unit("kernels", c.kernels, "kernels");
+  v.unit("strategies", c.strategies, "survey strategies");
+  v.unit("seeds", c.seeds, "study seeds");
+  v.unit("fields", c.fields, "realisations or fixed");
+  v.group("survey", c.survey);
+  v.group("rule", c.rule);
+  v.setting("draws", c.draws, "posterior draws of the path's cost");
+  v.setting("budget_fraction", c.budget_fraction, "survey budget as a share of the full lawnmower");
+  v.setting("kappas", c.kappas, "risk-aware plans' quantile factors");
+  v.place("out_dir", c.out_dir, "output folder");
+  v.place("jobs", c.jobs, "units run in parallel");
+  v.place("gp_threads", c.gp_threads, "OpenBLAS threads per unit");
+  v.place("sweep", c.sweep, "one shard, a merge, or every unit");
+}
 
 // The full lawnmower's survey distance over `extent` launched at `launch`:
 // its legs and the transits to and between them.

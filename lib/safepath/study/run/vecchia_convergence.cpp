@@ -9,7 +9,7 @@
 #include "safepath/gp/registry.hpp"
 #include "safepath/core/atomic_file.hpp"
 #include "safepath/io/csv.hpp"
-#include "safepath/study/run/surveyed_gp.hpp"
+#include "safepath/gp/fit/surveyed_gp.hpp"
 
 namespace safepath::study {
 namespace {
@@ -33,7 +33,7 @@ std::vector<ConvergenceRow> vecchia_convergence(const field::Field& truth, const
   survey::LawnmowerSurvey sv(truth, sc);
   sv.advance_to(sv.num_legs());
   const survey::Observations obs = sv.observations();
-  const gp::GridGeometry grid = grid_of(truth);
+  const gp::GridGeometry grid = gp::grid_of(truth);
   const Eigen::MatrixXd centres = grid.centers();
   const auto half = gp::random_half(obs.X.rows(), cfg.seed);
   std::vector<ConvergenceRow> rows;
@@ -48,7 +48,7 @@ std::vector<ConvergenceRow> vecchia_convergence(const field::Field& truth, const
     e.n = static_cast<long>(obs.X.rows());
     e.nlml = exact.nlml();
     e.jitter = exact.jitter();
-    e.rmse = field_rmse(exact.predict(centres, false).mean, truth);
+    e.rmse = gp::field_rmse(exact.predict(centres, false).mean, truth);
     e.nlml_grad_s = time_evaluation(exact);
     rows.push_back(e);
     for (const int m : cfg.neighbours) {
@@ -63,7 +63,7 @@ std::vector<ConvergenceRow> vecchia_convergence(const field::Field& truth, const
       r.m = m;
       r.nlml = v.nlml();
       r.nlml_rel_err = std::abs(r.nlml - e.nlml) / std::abs(e.nlml);
-      r.rmse = field_rmse(v.predict(centres, false).mean, truth);
+      r.rmse = gp::field_rmse(v.predict(centres, false).mean, truth);
       r.rmse_rel_diff = (r.rmse - e.rmse) / e.rmse;
       r.nlml_grad_s = time_evaluation(v);
       rows.push_back(r);

@@ -2,7 +2,14 @@
 // The path study's CSVs (study/run/path_study.cpp writes them; study/analysis
 // and the OMPL benchmark logs read them; docs/design.md §4.6). An enum of each
 // CSV's columns and the schema naming them in the same order (kernel_rmse.hpp).
+#include <string>
+
 #include "safepath/io/csv.hpp"
+
+namespace safepath::study {
+// "0.75" → "0.75", 1000 → "1000": how α appears in the CSVs, file names and tables.
+inline std::string alpha_label(double alpha) { return io::format_number(alpha); }
+}  // namespace safepath::study
 
 namespace safepath::study::schema {
 
