@@ -232,6 +232,36 @@ if(SAFEPATH_BUILD_TESTS)
   set_tests_properties(Layout.ModulesIncludeOnlyModulesBelowThem PROPERTIES LABELS "layout;unit")
 endif()
 
+# Python bindings (python/): the module `safepath`, on Debian's pybind11 ------
+# On by default wherever pybind11 and Python 3's headers are found, silently off
+# where not: the C++ build never needs Python. Debian's /usr/bin/python3 is
+# the default interpreter (another python3 first on PATH would lack its numpy).
+# Not under the sanitizers: an ASan-instrumented extension cannot be loaded
+# into an uninstrumented python.
+option(SAFEPATH_PYTHON "Build the Python module safepath (python/; needs pybind11-dev)" ${SAFEPATH_TOP_LEVEL})
+if(SAFEPATH_PYTHON AND SAFEPATH_SANITIZE)
+  message(STATUS "SAFEPATH_SANITIZE: the Python module is not built (an ASan extension cannot load into python3)")
+  set(SAFEPATH_PYTHON OFF)
+endif()
+if(SAFEPATH_PYTHON)
+  if(EXISTS /usr/bin/python3)
+    set(Python3_EXECUTABLE /usr/bin/python3 CACHE FILEPATH "The Python the module is built for")
+  endif()
+  find_package(Python3 QUIET COMPONENTS Interpreter Development.Module)
+  if(Python3_FOUND)
+    find_package(pybind11 2.6 CONFIG QUIET)
+  endif()
+  if(NOT Python3_FOUND OR NOT pybind11_FOUND)
+    message(STATUS "pybind11 or Python 3's headers not found: the Python module is not built (scripts/install-deps installs them)")
+    set(SAFEPATH_PYTHON OFF)
+  endif()
+endif()
+if(SAFEPATH_PYTHON)
+  # The module is a shared object that links the static library into itself.
+  set_property(TARGET safepath PROPERTY POSITION_INDEPENDENT_CODE ON)
+  add_subdirectory(python)
+endif()
+
 # Fuzz targets (a separate clang build dir: scripts/fuzz) ----------------------
 if(SAFEPATH_FUZZ)
   if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
