@@ -182,8 +182,9 @@ void init_field(py::module_& m) {
       },
       py::arg("scenario"), py::arg("count") = 16, py::arg("alpha") = 0.75,
       py::call_guard<py::gil_scoped_release>(),
-      "The field's start-goal queries with their difficulty: its committed queries file when there is one, else\n"
-      "drawn from the field's seed (query 0 the scenario's own, at least half hard where the field allows).");
+      "The field's start-goal queries with their difficulty: its committed queries file when there is one (the\n"
+      "file's queries, whatever `count`), else `count` drawn from the field's seed (query 0 the scenario's own,\n"
+      "at least half hard where the field allows), the difficulty rated at `alpha`.");
   m.def(
       "rate_query",
       [](const scenario::Scenario& s, const py::object& start, const py::object& goal, double alpha) {
