@@ -7,6 +7,10 @@ file(GLOB SAFEPATH_PY_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/
 # it, and its serial LTRANS step only warns and slows the link).
 pybind11_add_module(safepath_python MODULE NO_EXTRAS ${SAFEPATH_PY_SOURCES})
 target_link_libraries(safepath_python PRIVATE safepath)
+# The static library's symbols stay inside the module (not exported): they
+# bind locally, as in the drivers, and cannot clash with another extension
+# that carries its own copy of the same code.
+target_link_options(safepath_python PRIVATE -Wl,--exclude-libs,ALL)
 target_compile_options(safepath_python PRIVATE ${SAFEPATH_WARNINGS})
 target_compile_definitions(safepath_python PRIVATE
   SAFEPATH_TREE_SCENARIO_DIR="${PROJECT_SOURCE_DIR}/scenarios")
