@@ -259,6 +259,12 @@ endif()
 if(SAFEPATH_PYTHON)
   # The module is a shared object that links the static library into itself.
   set_property(TARGET safepath PROPERTY POSITION_INDEPENDENT_CODE ON)
+  # Its thread_locals (A*'s scratch, 160 bytes) in the initial-exec model: in a
+  # module loaded by dlopen the default model calls __tls_get_addr at each
+  # access, which made one A* plan 15 % slower from Python than in the drivers.
+  # glibc keeps static TLS in reserve for dlopen'ed objects; executables are
+  # unchanged (the linker turns initial-exec into local-exec there).
+  target_compile_options(safepath PRIVATE -ftls-model=initial-exec)
   add_subdirectory(python)
 endif()
 

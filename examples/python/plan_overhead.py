@@ -50,7 +50,7 @@ def cpp_round(binary, repetitions):
     runs = [b for b in json.loads(out.stdout)["benchmarks"] if b.get("run_type") == "iteration"]
     assert runs, "no %s case in %s" % (CASE, binary)
     scale = {"ms": 1e-3, "us": 1e-6, "ns": 1e-9, "s": 1.0}[runs[0]["time_unit"]]
-    return [b["real_time"] * scale for b in runs], runs[0]
+    return [(b["real_time"] * scale, b["cpu_time"] * scale) for b in runs], runs[0]
 
 
 def main():
@@ -76,16 +76,23 @@ def main():
     for _ in range(a.rounds):
         cpp += cpp_round(binary, a.repetitions)[0]
         for _ in range(a.calls):
-            t0 = time.perf_counter()
-            safepath.plan(cost, start, goal, "astar", 0.75)
-            py.append(time.perf_counter() - t0)
-    c, p = statistics.median(cpp), statistics.median(py)
+            # The plan runs in this thread (the GIL released), so its CPU time is this thread's.
+            t0, c0 = time.perf_counter(), time.thread_time()
+            r = safepath.plan(cost, start, goal, "astar", 0.75)
+            py.append((time.perf_counter() - t0, time.thread_time() - c0, r.plan_s))
     cpu = next((l.split(":", 1)[1].strip() for l in subprocess.run(["lscpu"], capture_output=True, text=True).stdout
                 .splitlines() if l.startswith("Model name")), "unknown CPU")
     print("A* on 256 x 256 (%s, %d nodes expanded), %s" % (CASE, first.iterations, cpu))
-    print("  C++  plan_astar     median %.3f ms over %d runs (Google Benchmark)" % (1e3 * c, len(cpp)))
-    print("  Python safepath.plan median %.3f ms over %d calls" % (1e3 * p, len(py)))
-    print("  overhead %+.2f %% (goal <= 5 %%)" % (100 * (p / c - 1)))
+    # Wall time counts what other processes take from a shared machine; CPU
+    # time does not, so on a loaded machine it is the steadier of the two.
+    for k, what in ((0, "wall"), (1, "CPU ")):
+        c, p = statistics.median(x[k] for x in cpp), statistics.median(x[k] for x in py)
+        print("  %s C++ (Google Benchmark) %.3f ms, Python safepath.plan %.3f ms: overhead %+.2f %% (goal <= 5 %%)"
+              % (what, 1e3 * c, 1e3 * p, 100 * (p / c - 1)))
+    inner = statistics.median(x[2] for x in py)
+    print("  in the Python call, the library's own A* timing (PlanResult.plan_s) %.3f ms: the binding adds %.1f us"
+          % (1e3 * inner, 1e6 * (statistics.median(x[0] for x in py) - inner)))
+    print("  (%d C++ runs, %d Python calls, interleaved in %d rounds)" % (len(cpp), len(py), a.rounds))
 
 
 if __name__ == "__main__":
