@@ -37,9 +37,14 @@ if(SAFEPATH_BUILD_TESTS)
   if(SAFEPATH_NO_PYTEST)
     message(STATUS "pytest or numpy not found for ${Python3_EXECUTABLE}: the Python tests are not run (scripts/install-deps)")
   else()
-    add_test(NAME Python.Pytest
-             COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/tests)
-    set_tests_properties(Python.Pytest PROPERTIES LABELS python TIMEOUT 300
-      ENVIRONMENT "PYTHONPATH=${CMAKE_CURRENT_BINARY_DIR};SAFEPATH_BUILD_DIR=${PROJECT_BINARY_DIR};SAFEPATH_SCENARIO_DIR=${PROJECT_SOURCE_DIR}/scenarios;PYTHONDONTWRITEBYTECODE=1")
+    # One ctest test per file (python.test_fields, ...), so ctest -j runs them
+    # side by side and names the file that failed.
+    file(GLOB SAFEPATH_PY_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/tests/test_*.py)
+    foreach(t ${SAFEPATH_PY_TESTS})
+      get_filename_component(stem ${t} NAME_WE)
+      add_test(NAME python.${stem} COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider ${t})
+      set_tests_properties(python.${stem} PROPERTIES LABELS python TIMEOUT 300
+        ENVIRONMENT "PYTHONPATH=${CMAKE_CURRENT_BINARY_DIR};SAFEPATH_BUILD_DIR=${PROJECT_BINARY_DIR};SAFEPATH_SCENARIO_DIR=${PROJECT_SOURCE_DIR}/scenarios;PYTHONDONTWRITEBYTECODE=1")
+    endforeach()
   endif()
 endif()

@@ -106,5 +106,7 @@ def test_long_calls_release_the_gil():
         time.sleep(0.001)
     t.join()
     inside = [x for x in ticks if window[0] < x < window[1]]
-    # Held, the GIL would stop this thread for the whole call (a tick per 5 ms switch at most).
-    assert len(inside) > 0.25 * (window[1] - window[0]) / 0.001 * 0.5
+    # Held, the GIL would stop this thread for the whole call: a tick or two at
+    # its edges at most (between t0 and the release). Released, it ticks on
+    # through the call, however loaded the machine.
+    assert window[1] - window[0] > 0.05 and len(inside) >= 20
