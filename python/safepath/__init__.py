@@ -34,10 +34,6 @@ from ._safepath import (_run_survey_study, _survey_headers, _survey_unit, _write
                         is_family, is_good, load_scenario)
 from ._safepath import scenario_dir as _default_scenario_dir
 
-__all__ = [n for n in dir() if not n.startswith("_") and n not in ("csv", "io", "math", "os", "tempfile")]
-__all__ += ["run_strategy", "survey_study", "survey_stops", "write_survey_csv", "SURVEY_COLUMNS",
-            "QUICK", "RISK_KAPPA"]
-
 # The survey_study driver's --quick preset (10 m bins, 64 draws, traces to a
 # quarter of the full lawnmower) and the defaults without it.
 QUICK = {"bin_size": 10.0, "draws": 64, "budget_fraction": 0.25}
@@ -48,6 +44,13 @@ _HEADERS = _survey_headers()
 SURVEY_COLUMNS = tuple(_HEADERS["survey_study"].split(","))
 _INT_COLUMNS = {"seed", "legs", "planned", "rule_met"}
 _TEXT_COLUMNS = {"scenario", "field", "kernel", "strategy", "safety"}
+
+
+def real_fields(scenario_dir=None):
+    """The real fields' names (scenarios/real/<name>.json), each loadable by
+    load_scenario(name): fields made from public elevation data."""
+    folder = os.path.join(scenario_dir or _default_scenario_dir(), "real")
+    return sorted(n[:-5] for n in os.listdir(folder) if n.endswith(".json") and not n.endswith(".queries.json"))
 
 
 def _typed(row):
@@ -238,3 +241,7 @@ def write_survey_csv(path, rows):
             f.write(",".join(v if isinstance(v, str) else str(v) if isinstance(v, int) else format_number(v)
                              for v in (r[c] for c in SURVEY_COLUMNS)) + "\n")
     os.replace(tmp, path)
+
+
+# Everything public: the compiled core and the helpers above.
+__all__ = sorted(n for n, v in globals().items() if not n.startswith("_") and type(v) is not type(os))

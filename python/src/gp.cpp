@@ -176,11 +176,12 @@ void init_gp(py::module_& m) {
             }
             return fit_result_dict(r);
           },
-          py::arg("X"), py::arg("y"), py::arg("max_factor") = 0.0, py::arg("max_iterations") = 100,
+          py::arg("X"), py::arg("y"), py::arg("max_factor") = 3.0, py::arg("max_iterations") = 100,
           py::arg("max_evaluations") = 300, py::arg("epsilon") = 1e-5, py::arg("delta") = 1e-6,
           "Type-II maximum likelihood, as gp_fit --optimize: L-BFGS-B on the NLML from the current\n"
-          "hyperparameters, inside the box [old/max_factor, old*max_factor] per hyperparameter (the\n"
-          "survey's refits use 3, the 200 % box; 0 = no box), then conditions on (X, y) at the best point.\n"
+          "hyperparameters, inside the box [old/max_factor, old*max_factor] per hyperparameter (3, the\n"
+          "library's and the survey's: the 200 % box; 0 = no box, gp_fit's default), stopping once an\n"
+          "iteration lowers the NLML by less than delta*|NLML|; then conditions on (X, y) at the best point.\n"
           "Returns a dict: start, hyper, lower, upper, start_nlml, nlml, evaluations, failed_evaluations, stop.")
       .def(
           "nlml",

@@ -30,7 +30,7 @@ class TruthScorer {
  public:
   TruthScorer(field::Field truth, const scenario::Pose& start, const scenario::Pose& goal, double alpha,
               double dilation, double threshold)
-      : truth_(std::move(truth)), cost_(truth_, dilation, threshold), start_(start), goal_(goal), astar_{alpha, 8} {
+      : truth_(std::move(truth)), cost_(truth_, dilation, threshold), astar_{alpha, 8} {
     plan::check_alpha(alpha, "alpha");
     try {
       const plan::PlanResult r = plan::plan_astar(cost_, start, goal, astar_);
@@ -74,7 +74,6 @@ class TruthScorer {
   }
   field::Field truth_;
   plan::CostField cost_;
-  scenario::Pose start_, goal_;
   plan::AStarOptions astar_;
   plan::Path oracle_path_;
   double oracle_ = kNaN, oracle_polyline_ = kNaN;

@@ -51,6 +51,8 @@ def test_families_and_realisations():
 
 
 def test_real_field_by_name():
+    names = safepath.real_fields()
+    assert "volcano" in names and "jacksboro" in names and len(names) == 14
     s = safepath.load_scenario("volcano")
     assert s.id == "volcano" and s.truth.shape == (256, 256)
     assert safepath.cluster_of("etopo_hawaii") == "etopo"
