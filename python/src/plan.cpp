@@ -57,8 +57,9 @@ void init_plan(py::module_& m) {
            py::arg("field"), py::arg("dilation") = plan::kDilationRadiusM,
            py::arg("threshold") = plan::kObstacleThreshold,
            "ValueError for values outside [0, 1] or NaN, a negative radius, or a threshold outside [0, 1].")
-      .def_property_readonly("dilated", &plan::CostField::dilated, py::return_value_policy::reference_internal,
-                             "the dilated complexity, a Field on the same grid")
+      .def_property_readonly(
+          "dilated", [](const plan::CostField& c) { return field::Field(c.dilated()); },
+          "the dilated complexity, a Field on the same grid (a copy: the obstacle mask is made from it)")
       .def_property_readonly(
           "obstacles",
           [](py::object self) {
