@@ -86,7 +86,7 @@ class SurveyRun:
         return "SurveyRun(%d rows)" % len(self.rows)
 
 
-def run_strategy(strategy, scenario, seed=1, kernel="matern3", *, name=None, stops=True, quick=False,
+def run_strategy(strategy, scenario, seed=1, kernel="matern3", *, name=None, quick=False,
                  bin_size=None, draws=None, budget_fraction=None, epsilon=0.05, delta=0.02, sensed=0.95,
                  kappas=(RISK_KAPPA, 1.0, 3.0), fields="realisations", scenario_dir=None):
     """Flies one survey strategy on one field as one unit of the survey study.
@@ -102,9 +102,10 @@ def run_strategy(strategy, scenario, seed=1, kernel="matern3", *, name=None, sto
               .asc path; loaded as the study loads seed `seed`'s field) or a
               Scenario.
     name      the strategy column for a callable (default: its __name__).
-    stops     whether a callable obeys the stopping rule (what the tables
-              read; every trace flies past its stop to the budget, as the
-              study's do, so the stop is read off the rows).
+              Every trace flies past its stop to the budget, as the study's
+              do: the stop is read off the rows (rule_met; survey_stops), and
+              the suite's tables read a strategy they do not know as one that
+              obeys the rule.
     quick     the driver's --quick preset (QUICK); bin_size, draws and
               budget_fraction override either preset; epsilon, delta, sensed
               are the stopping rule, kappas the risk-aware plans.
@@ -117,7 +118,7 @@ def run_strategy(strategy, scenario, seed=1, kernel="matern3", *, name=None, sto
     b, d, f = _settings(quick, bin_size, draws, budget_fraction)
     if name is None:
         name = strategy if isinstance(strategy, str) else getattr(strategy, "__name__", "python")
-    lines = _survey_unit(scenario, seed, kernel, strategy, name, stops, b, d, f, epsilon, delta, sensed,
+    lines = _survey_unit(scenario, seed, kernel, strategy, name, True, b, d, f, epsilon, delta, sensed,
                          list(kappas), fields, scenario_dir or _default_scenario_dir())
     return SurveyRun(lines)
 
