@@ -49,27 +49,27 @@ int main(int argc, char** argv) {
         ->check(app::hull_length());
     app.add_option("--lookahead", opt.lookahead_m, "LOS look-ahead distance Delta (m)")
         ->capture_default_str()
-        ->check(app::positive());
+        ->check(app::metres(false));
     app.add_option("--switch-distance", opt.switch_distance_m,
                    "acceptance distance R (m): leave a segment once the along-track distance left on it is <= R; 0 = when the progress passes its end")
         ->capture_default_str()
-        ->check(app::non_negative());
+        ->check(app::metres());
     app.add_option("--goal-tolerance", opt.goal_tolerance_m, "reached if the goal line (through the goal, normal to the last segment) is crossed within this distance of the goal (m)")
         ->capture_default_str()
-        ->check(app::positive());
+        ->check(app::metres(false));
     app.add_option("--dt", opt.dt_s, "RK4 time step (s), in (0, 0.05]")
         ->capture_default_str()
         ->check(app::above_at_most(0.0, 0.05));
     app.add_option("--sample-interval", opt.sample_interval_s, "trajectory sample spacing (s), at least the time step")
         ->capture_default_str()
-        ->check(app::positive());
+        ->check(app::above_at_most(0, 3600));
     app.add_option("--time-limit", opt.time_limit_s,
                    "simulated time limit (s); 0 = 60 s + 3 x path length / cruise speed")
         ->capture_default_str()
-        ->check(app::non_negative());
+        ->check(app::number_in(0, app::kMaxSeconds));
     app.add_option("--speed", opt.cruise_speed_mps, "cruise speed (m/s); 0 = the model's Froude-scaled 15 kn")
         ->capture_default_str()
-        ->check(app::non_negative());
+        ->check(app::number_in(0, 100));
     app.add_option("--start-heading", start_heading_deg,
                    "start heading (deg from +x, counter-clockwise); default: along the first segment");
     app.add_flag("--print-turning-radius", print_radius,

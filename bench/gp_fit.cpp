@@ -95,14 +95,14 @@ int main(int argc, char** argv) {
     app.add_option("--local-k", local_k,
                    "with --inference exact: predict each query from its k nearest observations only; 0 = all")
         ->capture_default_str()
-        ->check(app::whole_at_least(0));
+        ->check(app::whole_in(0, app::kMaxNeighbours));
     app.add_option("--out", out_dir, "output folder")->capture_default_str();
-    app.add_option("--threads", threads, "threads for the GP (0 = all cores)")->capture_default_str()->check(app::whole_at_least(0));
+    app.add_option("--threads", threads, "threads for the GP (0 = all cores)")->capture_default_str()->check(app::jobs(0));
     app.add_option("--time-repeats", time_repeats,
                    "time N evaluations of NLML + gradient at the final hyperparameters; the fastest is written as "
                    "nlml_grad_seconds and printed")
         ->capture_default_str()
-        ->check(app::whole_at_least(0));
+        ->check(app::whole_in(0, app::kMaxRepeats));
     SAFEPATH_CLI_PARSE(app, argc, argv);
     const gp::KernelInfo kernel = gp::kernel_info(kernel_name, "--kernel");
     if (list_kernels) {

@@ -54,7 +54,7 @@ int main(int argc, char** argv) {
   app.add_option("--turns", cfg.turns, "Survey turns to run (0 = the whole survey)")->check(app::whole_at_least(0))->capture_default_str();
   app.add_option("--eval-every", cfg.eval_every, "Record RMSE every N turns (turn 1 and the last always)")
       ->check(app::whole_at_least(1))->capture_default_str();
-  app.add_option("--bin", cfg.survey.bin_size_m, "Bin size of the GP observations, m")->check(app::positive())->capture_default_str();
+  app.add_option("--bin", cfg.survey.bin_size_m, "Bin size of the GP observations, m")->check(app::spacing())->capture_default_str();
   bool raw_samples = false;
   app.add_flag("--raw-samples", raw_samples, "Every sonar sample, unbinned (instead of --bin); needs --inference vecchia");
   app::InferenceFlags inference;
@@ -79,16 +79,16 @@ int main(int argc, char** argv) {
                  "Each re-estimation on at most N points of its random half (0 = the whole half, the paper's); "
                  "every point is still conditioned on")
       ->check(app::whole_at_least(0))->capture_default_str();
-  app.add_option("--lane-spacing", cfg.survey.lane_spacing_m, "Distance between survey legs, m")->check(app::positive())->capture_default_str();
+  app.add_option("--lane-spacing", cfg.survey.lane_spacing_m, "Distance between survey legs, m")->check(app::spacing())->capture_default_str();
   app.add_option("--snapshot-turn", cfg.snapshot_turn, "Save the predicted field after this turn")->check(app::whole_at_least(1))->capture_default_str();
   app.add_option("--snapshot-kernels", snapshot_text, "Kernels whose predicted fields are saved, as --kernels")
       ->capture_default_str();
   app.add_option("--out", cfg.out_dir, "Folder for kernel_rmse.csv, fields/ and the resume state units/")->capture_default_str();
   app.add_option("--tables", tables, "Folder for kernel_ranking.{md,csv} and kernel_claims.{md,csv}")->capture_default_str();
-  app.add_option("--jobs", cfg.jobs, "Units of work run in parallel")->check(app::whole_at_least(1))->capture_default_str();
+  app.add_option("--jobs", cfg.jobs, "Units of work run in parallel")->check(app::jobs())->capture_default_str();
   app.add_option("--gp-threads", cfg.gp_threads,
                  "OpenBLAS threads per unit (0 = cores / --jobs); outputs are byte-identical at equal counts")
-      ->check(app::whole_at_least(0))->capture_default_str();
+      ->check(app::jobs(0))->capture_default_str();
   std::vector<int> regret_turns;
   bool no_regret = false;
   app.add_option("--regret-turns", regret_turns,
@@ -113,7 +113,7 @@ int main(int argc, char** argv) {
                  "Further kappas of the risk-aware plans, after the full survey only (at most 8)")
       ->delimiter(',')->check(app::non_negative())->capture_default_str();
   app.add_option("--regret-iterations", cfg.regret.rrt_iterations, "RRT* iteration budget of the regret study")
-      ->check(app::whole_at_least(1))->capture_default_str();
+      ->check(app::iterations())->capture_default_str();
   app.add_flag("--no-regret", no_regret, "Skip the regret study (no kernel_regret.csv)");
   bool tables_only = false;
   app.add_flag("--tables-only", tables_only,
@@ -161,36 +161,15 @@ int main(int argc, char** argv) {
     cfg.regret_enabled = !no_regret;
     if (!regret_turns.empty()) cfg.regret.turns = regret_turns, cfg.regret.turns_given = true;
     cfg.sweep = sweep.sweep();
-    if (sweep.list_units) {
-      const auto keys = study::kernel_study_units(cfg);
-      for (std::size_t i = 0; i < keys.size(); ++i) std::cout << i << ' ' << keys[i] << '\n';
-      return 0;
-    }
-    std::optional<app::OutputLock> lock;  // held until the run ends
-    app::lock_output(lock, cfg.sweep, cfg.out_dir, "kernel_rmse");
-    if (tables_only) {  // the assembled CSVs are the study's results; the tables are read off them
+    const auto write_tables = [&] {
       study::write_kernel_tables(cfg.out_dir + "/kernel_rmse.csv", tables, cfg.fields);
       if (cfg.regret_enabled)
         study::write_regret_tables(cfg.out_dir + "/kernel_regret.csv", cfg.out_dir, tables, cfg.fields);
       if (cfg.regret_enabled && cfg.regret.queries > 0)
         study::write_regret_query_tables(cfg.out_dir + "/kernel_regret_queries.csv", tables, cfg.regret.queries_alpha);
-      return 0;
-    }
-    const auto t0 = std::chrono::steady_clock::now();
-    const int computed = study::run_kernel_study(cfg);
-    const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    if (!cfg.sweep.assembles()) {
-      std::cerr << "kernel_rmse: shard " << sweep.shard << ": " << computed << " units computed in "
-                << core::format_duration(s) << " into " << cfg.out_dir << "/units/\n";
-      return 0;
-    }
-    study::write_kernel_tables(cfg.out_dir + "/kernel_rmse.csv", tables, cfg.fields);
-    if (cfg.regret_enabled)
-      study::write_regret_tables(cfg.out_dir + "/kernel_regret.csv", cfg.out_dir, tables, cfg.fields);
-    if (cfg.regret_enabled && cfg.regret.queries > 0)
-      study::write_regret_query_tables(cfg.out_dir + "/kernel_regret_queries.csv", tables, cfg.regret.queries_alpha);
-    std::cerr << "kernel_rmse: " << computed << " units computed in " << core::format_duration(s) << "; "
-              << cfg.out_dir << "/kernel_rmse.csv, " << tables << "/kernel_ranking.md\n";
-    return 0;
+    };
+    return app::run_study("kernel_rmse", sweep, cfg.sweep, cfg.out_dir, tables_only,
+                          {[&] { return study::kernel_study_units(cfg); }, [&] { return study::run_kernel_study(cfg); },
+                           write_tables, cfg.out_dir + "/kernel_rmse.csv, " + tables + "/kernel_ranking.md"});
   });
 }

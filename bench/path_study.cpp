@@ -2,7 +2,6 @@
 // after the full survey → every planner (A*, RRT*, Informed RRT*) for every α → the vessel follows every
 // planned path → paths.csv with planned and executed metrics, plus polylines.
 #include <CLI/CLI.hpp>
-#include <chrono>
 #include <iostream>
 
 #include "safepath/scenario/family.hpp"
@@ -41,16 +40,16 @@ int main(int argc, char** argv) {
                  "realisations: study seed k runs on realisation k of each family a-h (a new field per seed); "
                  "fixed: every seed on the committed grid (the seeds change only the noise)")
       ->check(app::one_of({"realisations", "fixed"}, "field modes"))->capture_default_str();
-  app.add_option("--iterations", cfg.rrt_iterations, "Iteration budget of the sampling planners (RRT*, Informed RRT*)")->check(app::whole_at_least(1))->capture_default_str();
-  app.add_option("--bin", cfg.survey.bin_size_m, "Bin size of the GP observations, m")->check(app::positive())->capture_default_str();
+  app.add_option("--iterations", cfg.rrt_iterations, "Iteration budget of the sampling planners (RRT*, Informed RRT*)")->check(app::iterations())->capture_default_str();
+  app.add_option("--bin", cfg.survey.bin_size_m, "Bin size of the GP observations, m")->check(app::spacing())->capture_default_str();
   app.add_option("--vessel-length", cfg.vessel_length_m, "Hull length the vessel model is Froude-scaled to, m")
       ->check(app::hull_length())->capture_default_str();
   app.add_option("--switch-distance", cfg.switch_distance_m,
                  "LOS acceptance distance R, m: a segment is left once the along-track distance left is <= R "
                  "(0 = when the progress passes its end)")
-      ->check(app::non_negative())->capture_default_str();
+      ->check(app::metres())->capture_default_str();
   app.add_option("--dilation", cfg.dilation_m, "Radius the GP field is dilated by before planning, m (0 = plan on the raw field)")
-      ->check(app::non_negative())->capture_default_str();
+      ->check(app::metres())->capture_default_str();
   app.add_option("--sensitivity-alpha", cfg.sensitivity_alpha, "Alpha of the sensitivity runs")
       ->check(app::non_negative())->capture_default_str();
   app.add_option("--sensitivity-lengths", cfg.sensitivity_vessel_lengths,
@@ -58,10 +57,10 @@ int main(int argc, char** argv) {
       ->delimiter(',')->capture_default_str()->check(app::hull_length());
   app.add_option("--sensitivity-switches", cfg.sensitivity_switch_distances,
                  "LOS acceptance distances of the sensitivity runs, m, comma-separated")
-      ->delimiter(',')->capture_default_str();
+      ->delimiter(',')->capture_default_str()->check(app::metres());
   app.add_option("--sensitivity-dilations", cfg.sensitivity_dilations,
                  "Dilation radii of the sensitivity runs (main hull and R), m, comma-separated")
-      ->delimiter(',')->capture_default_str();
+      ->delimiter(',')->capture_default_str()->check(app::metres());
   bool no_sensitivity = false;
   app.add_flag("--no-sensitivity", no_sensitivity, "Skip the sensitivity runs (no paths_sensitivity.csv)");
   app.add_option("--queries", cfg.queries,
@@ -72,10 +71,10 @@ int main(int argc, char** argv) {
       ->check(app::non_negative())->capture_default_str();
   app.add_option("--out", cfg.out_dir, "Folder for paths.csv, paths/, fields/ and the resume state units/")->capture_default_str();
   app.add_option("--tables", tables, "Folder for paths.md, paths_summary.csv and path_claims.{md,csv}")->capture_default_str();
-  app.add_option("--jobs", cfg.jobs, "Units of work run in parallel")->check(app::whole_at_least(1))->capture_default_str();
+  app.add_option("--jobs", cfg.jobs, "Units of work run in parallel")->check(app::jobs())->capture_default_str();
   app.add_option("--gp-threads", cfg.gp_threads,
                  "OpenBLAS threads per unit (0 = cores / --jobs); outputs are byte-identical at equal counts")
-      ->check(app::whole_at_least(0))->capture_default_str();
+      ->check(app::jobs(0))->capture_default_str();
   app.add_flag("--quick", quick, "Reduced preset for a first look (10 m bins, 1500 sampling-planner iterations)");
   app::SweepFlags sweep;
   sweep.add_to(app);
@@ -94,35 +93,14 @@ int main(int argc, char** argv) {
     }
     if (no_sensitivity) cfg.sensitivity_vessel_lengths.clear(), cfg.sensitivity_dilations.clear();
     cfg.sweep = sweep.sweep();
-    if (sweep.list_units) {
-      const auto keys = study::path_study_units(cfg);
-      for (std::size_t i = 0; i < keys.size(); ++i) std::cout << i << ' ' << keys[i] << '\n';
-      return 0;
-    }
-    std::optional<app::OutputLock> lock;  // held until the run ends
-    app::lock_output(lock, cfg.sweep, cfg.out_dir, "path_study");
-    if (tables_only) {  // the assembled CSVs are the study's results; the tables are read off them
+    const auto write_tables = [&] {
       study::write_path_tables(cfg.out_dir + "/paths.csv", cfg.out_dir, tables, cfg.fields);
       if (!no_sensitivity)
         study::write_sensitivity_tables(cfg.out_dir + "/paths_sensitivity.csv", cfg.out_dir, tables);
       if (cfg.queries > 0) study::write_query_tables(cfg.out_dir + "/paths_queries.csv", tables, cfg.queries_alpha);
-      return 0;
-    }
-    const auto t0 = std::chrono::steady_clock::now();
-    const int computed = study::run_path_study(cfg);
-    if (!cfg.sweep.assembles()) {
-      const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-      std::cerr << "path_study: shard " << sweep.shard << ": " << computed << " units computed in "
-                << core::format_duration(s) << " into " << cfg.out_dir << "/units/\n";
-      return 0;
-    }
-    study::write_path_tables(cfg.out_dir + "/paths.csv", cfg.out_dir, tables, cfg.fields);
-    if (!no_sensitivity)
-      study::write_sensitivity_tables(cfg.out_dir + "/paths_sensitivity.csv", cfg.out_dir, tables);
-    if (cfg.queries > 0) study::write_query_tables(cfg.out_dir + "/paths_queries.csv", tables, cfg.queries_alpha);
-    const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    std::cerr << "path_study: " << computed << " units computed in " << core::format_duration(s) << "; " << cfg.out_dir
-              << "/paths.csv\n";
-    return 0;
+    };
+    return app::run_study("path_study", sweep, cfg.sweep, cfg.out_dir, tables_only,
+                          {[&] { return study::path_study_units(cfg); }, [&] { return study::run_path_study(cfg); },
+                           write_tables, cfg.out_dir + "/paths.csv"});
   });
 }

@@ -75,23 +75,23 @@ int main(int argc, char** argv) {
   app.add_option("--seed", settings.seed, "Seed of every random choice (sampling planners)")->capture_default_str();
   app.add_option("--iterations", settings.iterations, "Iteration budget of the sampling planners (never a time budget)")
       ->capture_default_str()
-      ->check(app::whole_at_least(1));
+      ->check(app::iterations());
   app.add_option("--turning-radius", settings.turning_radius, "Dubins turning radius of the sampling planners, metres (0 = the vessel model's: turning circle + margin)")
       ->capture_default_str()
-      ->check(app::non_negative());
+      ->check(app::metres());
   app.add_option("--goal-radius", settings.goal_radius, "Sampling planners' goal region radius around the goal position, metres")
       ->capture_default_str()
-      ->check(app::positive());
-  app.add_option("--range", settings.range, "Sampling planners' longest extension, metres")->capture_default_str()->check(app::positive());
+      ->check(app::metres(false));
+  app.add_option("--range", settings.range, "Sampling planners' longest extension, metres")->capture_default_str()->check(app::metres(false));
   app.add_option("--rewire-factor", settings.rewire_factor, "Sampling planners' rewire factor (radius mode)")
       ->capture_default_str()
-      ->check(app::positive());
+      ->check(app::above_at_most(0, 100));
   app.add_option("--connectivity", settings.connectivity, "A* neighbourhood: 8 or 16")
       ->capture_default_str()
       ->check(app::one_of({"8", "16"}, "A* neighbourhoods"));
   app.add_option("--dilation", dilation, "Dilation radius, metres (max complexity within this disc)")
       ->capture_default_str()
-      ->check(app::non_negative());
+      ->check(app::metres());
   app.add_option("--threshold", threshold, "Obstacle threshold on dilated complexity")
       ->capture_default_str()
       ->check(app::number_in(0, 1));

@@ -22,10 +22,10 @@ int main(int argc, char** argv) {
   app.add_option("--scenario-dir", scenario_dir, "Folder where the ids a-h resolve")->capture_default_str();
   app.add_option("--turns", turns, "Legs to run (0 = the whole survey)")->capture_default_str()->check(app::whole_at_least(0));
   app.add_option("--seeds", cfg.seed, "Seed of the sensor noise")->capture_default_str();
-  app.add_option("--lane-spacing", cfg.lane_spacing_m, "Distance between legs, m")->capture_default_str();
-  app.add_option("--bin", cfg.bin_size_m, "Bin size for the GP observations, m")->capture_default_str();
-  app.add_option("--min-range", cfg.min_range_m, "Sonar near range (occlusion), m")->capture_default_str();
-  app.add_option("--max-range", cfg.max_range_m, "Sonar maximum range, m")->capture_default_str();
+  app.add_option("--lane-spacing", cfg.lane_spacing_m, "Distance between legs, m")->capture_default_str()->check(app::spacing());
+  app.add_option("--bin", cfg.bin_size_m, "Bin size for the GP observations, m")->capture_default_str()->check(app::spacing());
+  app.add_option("--min-range", cfg.min_range_m, "Sonar near range (occlusion), m")->capture_default_str()->check(app::metres());
+  app.add_option("--max-range", cfg.max_range_m, "Sonar maximum range, m")->capture_default_str()->check(app::metres(false));
   app.add_option("--out", out, "Output folder")->capture_default_str();
   SAFEPATH_CLI_PARSE(app, argc, argv);
 

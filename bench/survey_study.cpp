@@ -3,7 +3,6 @@
 // stopping rule and its A* plan scored on the truth -> survey_study.csv,
 // survey_tracks.csv, and the tables and curves of survey_summary.hpp.
 #include <CLI/CLI.hpp>
-#include <chrono>
 #include <iostream>
 #include <optional>
 
@@ -62,15 +61,15 @@ int main(int argc, char** argv) {
                  "(their traces go past the stop, so other rules can be read off them)")
       ->check(app::above_at_most(0, 1))->capture_default_str();
   app.add_option("--draws", cfg.draws, "Joint posterior draws along the plan per leg")
-      ->check(app::whole_at_least(2))->capture_default_str();
-  app.add_option("--bin", cfg.survey.bin_size_m, "Bin size of the GP observations, m")->check(app::positive())->capture_default_str();
+      ->check(app::whole_in(2, app::kMaxDraws))->capture_default_str();
+  app.add_option("--bin", cfg.survey.bin_size_m, "Bin size of the GP observations, m")->check(app::spacing())->capture_default_str();
   app.add_option("--out", cfg.out_dir, "Folder for survey_study.csv, survey_tracks.csv and the resume state units/")
       ->capture_default_str();
   app.add_option("--tables", tables, "Folder for survey_study.md and its CSVs")->capture_default_str();
-  app.add_option("--jobs", cfg.jobs, "Units of work run in parallel")->check(app::whole_at_least(1))->capture_default_str();
+  app.add_option("--jobs", cfg.jobs, "Units of work run in parallel")->check(app::jobs())->capture_default_str();
   app.add_option("--gp-threads", cfg.gp_threads,
                  "OpenBLAS threads per unit (0 = cores / --jobs); outputs are byte-identical at equal counts")
-      ->check(app::whole_at_least(0))->capture_default_str();
+      ->check(app::jobs(0))->capture_default_str();
   app.add_flag("--quick", quick, "Reduced preset for a first look (10 m bins, 64 draws, traces to a quarter of the lawnmower)");
   app.add_flag("--tables-only", tables_only, "Compute nothing: write the tables anew from the survey_study.csv in --out");
   app::SweepFlags sweep;
@@ -85,29 +84,10 @@ int main(int argc, char** argv) {
       if (app.count("--budget-fraction") == 0) cfg.budget_fraction = 0.25;
     }
     cfg.sweep = sweep.sweep();
-    if (sweep.list_units) {
-      const auto keys = study::survey_study_units(cfg);
-      for (std::size_t i = 0; i < keys.size(); ++i) std::cout << i << ' ' << keys[i] << '\n';
-      return 0;
-    }
     const study::SurveySummaryOptions summary{cfg.rule};
-    std::optional<app::OutputLock> lock;  // held until the run ends
-    app::lock_output(lock, cfg.sweep, cfg.out_dir, "survey_study");
-    if (tables_only) {
-      study::write_survey_tables(cfg.out_dir, tables, summary);
-      return 0;
-    }
-    const auto t0 = std::chrono::steady_clock::now();
-    const int computed = study::run_survey_study(cfg);
-    if (!cfg.sweep.assembles()) {
-      std::cerr << "survey_study: shard " << sweep.shard << ": " << computed << " units computed into " << cfg.out_dir
-                << "/units/\n";
-      return 0;
-    }
-    study::write_survey_tables(cfg.out_dir, tables, summary);
-    const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    std::cerr << "survey_study: " << computed << " units computed in " << core::format_duration(s) << "; " << cfg.out_dir
-              << "/survey_study.csv, " << tables << "/survey_study.md\n";
-    return 0;
+    return app::run_study("survey_study", sweep, cfg.sweep, cfg.out_dir, tables_only,
+                          {[&] { return study::survey_study_units(cfg); }, [&] { return study::run_survey_study(cfg); },
+                           [&] { study::write_survey_tables(cfg.out_dir, tables, summary); },
+                           cfg.out_dir + "/survey_study.csv, " + tables + "/survey_study.md"});
   });
 }

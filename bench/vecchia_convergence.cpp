@@ -27,11 +27,11 @@ int main(int argc, char** argv) {
   app.add_option("--neighbours", cfg.neighbours, "The values of m, comma-separated")
       ->delimiter(',')
       ->capture_default_str()
-      ->check(app::whole_at_least(1));
+      ->check(app::whole_in(1, app::kMaxNeighbours));
   app.add_option("--ordering", ordering, "maxmin or random")->capture_default_str()->check(app::one_of({"maxmin", "random"}, "orderings"));
-  app.add_option("--bin", cfg.survey.bin_size_m, "Bin size of the observations, m")->capture_default_str()->check(app::positive());
+  app.add_option("--bin", cfg.survey.bin_size_m, "Bin size of the observations, m")->capture_default_str()->check(app::spacing());
   app.add_option("--seed", cfg.seed, "Sensor noise, the random half and a random ordering")->capture_default_str();
-  app.add_option("--threads", threads, "Threads for the GP (0 = all cores)")->capture_default_str()->check(app::whole_at_least(0));
+  app.add_option("--threads", threads, "Threads for the GP (0 = all cores)")->capture_default_str()->check(app::jobs(0));
   app.add_option("--out", out, "Folder for vecchia_convergence.csv")->capture_default_str();
   app.add_option("--tables", tables, "Folder for vecchia_convergence.md")->capture_default_str();
   SAFEPATH_CLI_PARSE(app, argc, argv);

@@ -202,8 +202,6 @@ def hostile_value(rng, driver, name, opt):
     if opt["list"] and rng.random() < 0.3:  # a duplicate or unknown item beside a valid one
         good = valid_value(rng, driver, name, opt)
         v = rng.choice([good + "," + good, good + ",bogus", good + ",,", good + "," + rng.choice(HOSTILE)])
-    if name in SMALL and v in ("18446744073709551615", "1e308", "99999999999999999999999"):
-        v = "-1"  # a valid but huge cost would time out by design, not by a defect
     return v
 
 

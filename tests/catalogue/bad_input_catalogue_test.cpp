@@ -264,11 +264,11 @@ const std::vector<Case> kCatalogue = {
     // command-line usage (CLI11's checks, same exit status and one line)
     {"unknown_flag", "plan", kPlan + "--field {d}/ok.asc --bogus 1", 2, {"--bogus"}},
     // Range checks say what was expected and what was found, in words.
-    {"jobs_zero", "kernel_rmse", kKernelSmall + "--scenarios {d}/ok.asc --jobs 0", 2, {"--jobs: a whole number >= 1, found '0'"}},
-    {"jobs_fraction", "path_study", "--scenarios {d}/ok.asc --jobs 1.5", 2, {"--jobs: a whole number >= 1, found '1.5'"}},
-    {"iterations_zero", "path_study", "--scenarios {d}/ok.asc --iterations 0", 2, {"--iterations: a whole number >= 1"}},
+    {"jobs_zero", "kernel_rmse", kKernelSmall + "--scenarios {d}/ok.asc --jobs 0", 2, {"--jobs: a whole number in [1, 256], found '0'"}},
+    {"jobs_fraction", "path_study", "--scenarios {d}/ok.asc --jobs 1.5", 2, {"--jobs: a whole number in [1, 256], found '1.5'"}},
+    {"iterations_zero", "path_study", "--scenarios {d}/ok.asc --iterations 0", 2, {"--iterations: a whole number in [1, 1000000]"}},
     {"turns_negative", "survey", "--out {d}/out --scenarios {d}/ok.asc --turns -1", 2, {"--turns: a whole number >= 0, found '-1'"}},
-    {"bin_zero", "kernel_rmse", kKernelSmall + "--scenarios {d}/ok.asc --bin 0", 2, {"--bin: a number > 0, found '0'"}},
+    {"bin_zero", "kernel_rmse", kKernelSmall + "--scenarios {d}/ok.asc --bin 0", 2, {"--bin: a number in [1, 1000], found '0'"}},
     // the nn sensitivity variants (docs/design.md §4.3, nn) and their table
     {"input_frame_unknown", "kernel_rmse", kKernelSmall + "--scenarios {d}/ok.asc --input-frame centered", 2, {"--input-frame: 'centered': raw or centred"}},
     {"refit_box_one", "kernel_rmse", kKernelSmall + "--scenarios {d}/ok.asc --refit-box 1", 2, {"--refit-box: '1': a factor > 1", "or none"}},
@@ -281,7 +281,7 @@ const std::vector<Case> kCatalogue = {
     {"check_units_with_merge", "kernel_rmse", kKernelSmall + "--scenarios {d}/ok.asc --check-units --merge", 2, {"--check-units: with --shard, --merge or --list-units"}},
     {"units_record_alone", "path_study", "--scenarios {d}/ok.asc --units-record {d}/m.json", 2, {"--units-record: without --check-units"}},
     {"manifest_since_negative", "manifest", "--out {d}/m.json --since -1", 2, {"--since: a whole number >= 0, found '-1'"}},
-    {"threads_negative", "gp_fit", "--out {d}/out --train {d}/train_good.csv --threads -2", 2, {"--threads: a whole number >= 0"}},
+    {"threads_negative", "gp_fit", "--out {d}/out --train {d}/train_good.csv --threads -2", 2, {"--threads: a whole number in [0, 256]"}},
     {"grid_size_too_small", "make_scenarios", "--out {d}/out --size 4", 2, {"--size: a whole number in [8, 4096], found '4'"}},
     // scenario families and their realisations (docs/design.md §4.1)
     {"realisation_zero", "make_scenarios", "--out {d}/out --realisations 0", 2, {"--realisations: '0': whole numbers >= 1", "found 0"}},
@@ -302,7 +302,7 @@ const std::vector<Case> kCatalogue = {
     //    any spelling CLI11 would read otherwise (octal, hex, beyond 64 bits).
     {"seed_negative_study", "kernel_rmse", kKernelSmall + "--scenarios {d}/ok.asc --seeds -1", 2, {"--seeds: a whole number >= 0 (decimal digits, no sign), found '-1'"}},
     {"seed_negative_plan", "plan", kPlan + "--field {d}/ok.asc --seed -1", 2, {"--seed: a whole number >= 0 (decimal digits, no sign), found '-1'"}},
-    {"iterations_negative_plan", "plan", kPlan + "--field {d}/ok.asc --iterations -1", 2, {"--iterations: a whole number >= 1, found '-1'"}},
+    {"iterations_negative_plan", "plan", kPlan + "--field {d}/ok.asc --iterations -1", 2, {"--iterations: a whole number in [1, 1000000], found '-1'"}},
     {"ordering_seed_negative", "kernel_rmse", kKernelSmall + "--scenarios {d}/ok.asc --ordering-seed -3", 2, {"--ordering-seed", "no sign", "'-3'"}},
     {"seed_beyond_64_bits", "path_study", kStudy + "--scenarios {d}/ok.asc --seeds 18446744073709551616", 2, {"--seeds", "at most 64 bits", "'18446744073709551616'"}},
     {"turns_beyond_int", "survey", "--out {d}/out --scenarios {d}/ok.asc --turns 99999999999", 2, {"--turns: a whole number the flag can hold (32 bits at most), found '99999999999'"}},
@@ -332,8 +332,8 @@ const std::vector<Case> kCatalogue = {
     //    error naming the stage and the input, never a "nlml,nan" row.
     {"fit_overflows_in_estimation", "gp_fit", "--out {d}/out --train {d}/train_huge.csv --kernel se --optimize", 2, {"{d}/train_huge.csv: estimation: start_nlml inf", "a finite number", "--optimize"}},
     {"fit_overflows", "gp_fit", "--out {d}/out --train {d}/train_huge.csv --kernel se", 2, {"{d}/train_huge.csv: fit: nlml inf", "a finite number"}},
-    {"bin_nan", "kernel_rmse", kKernelSmall + "--scenarios {d}/ok.asc --bin nan", 2, {"--bin: a number > 0, found 'nan'"}},
-    {"lane_spacing_infinite", "survey", "--out {d}/out --scenarios {d}/ok.asc --lane-spacing inf", 2, {"--lane-spacing: a finite number, found 'inf'"}},
+    {"bin_nan", "kernel_rmse", kKernelSmall + "--scenarios {d}/ok.asc --bin nan", 2, {"--bin: a number in [1, 1000], found 'nan'"}},
+    {"lane_spacing_infinite", "survey", "--out {d}/out --scenarios {d}/ok.asc --lane-spacing inf", 2, {"--lane-spacing: a number in [1, 1000], found 'inf'"}},
     {"max_factor_overflow", "gp_fit", "--out {d}/out --train {d}/train_good.csv --max-factor 1e400", 2, {"--max-factor: a number >= 0, found '1e400'"}},
     {"start_heading_nan", "follow", "--out {d}/out/t.csv --path {d}/path_good.csv --start-heading nan", 2, {"--start-heading: a finite number, found 'nan'"}},
     {"alphas_nan_in_study", "path_study", kStudy + "--scenarios {d}/ok.asc --planners astar --alphas 0,nan", 2, {"--alphas: a finite number, found 'nan'"}},
@@ -341,6 +341,14 @@ const std::vector<Case> kCatalogue = {
     {"turns_beyond_survey", "survey", "--out {d}/out --scenarios {d}/ok.asc --turns 99", 2, {"--turns: 99: at most 8, the legs of the survey over scenario ok"}},
     {"turns_beyond_survey_study", "kernel_rmse", kStudy + "--scenarios {d}/ok.asc --kernels se --turns 9", 2, {"--turns: 9: at most 8, the legs of the survey over scenario ok"}},
     {"snapshot_turn_beyond_run", "kernel_rmse", kKernelSmall + "--scenarios {d}/ok.asc --snapshot-turn 2", 2, {"--snapshot-turn: 2: at most 1, the run's last turn over scenario ok"}},
+    // Every value that sets the amount of work has an upper bound (app/cli.hpp, kMax*).
+    {"iterations_beyond_bound", "plan", kPlan + "--field {d}/ok.asc --planner rrtstar --iterations 1000001", 2, {"--iterations: a whole number in [1, 1000000], found '1000001'"}},
+    {"turning_radius_beyond_bound", "plan", kPlan + "--field {d}/ok.asc --planner rrtstar --turning-radius 1e6", 2, {"--turning-radius: a number in [0, 1000], found '1e6'"}},
+    {"dilation_beyond_bound", "path_study", kStudy + "--scenarios {d}/ok.asc --dilation 5000", 2, {"--dilation: a number in [0, 1000], found '5000'"}},
+    {"lane_spacing_below_bound", "kernel_rmse", kKernelSmall + "--scenarios {d}/ok.asc --lane-spacing 0.01", 2, {"--lane-spacing: a number in [1, 1000], found '0.01'"}},
+    {"draws_beyond_bound", "survey_study", kStudy + "--scenarios {d}/ok.asc --draws 100000", 2, {"--draws: a whole number in [2, 10000], found '100000'"}},
+    {"gp_threads_beyond_bound", "survey_study", kStudy + "--scenarios {d}/ok.asc --gp-threads 1000", 2, {"--gp-threads: a whole number in [0, 256], found '1000'"}},
+    {"time_limit_beyond_bound", "follow", "--out {d}/out/t.csv --path {d}/path_good.csv --time-limit 1e9", 2, {"--time-limit: a number in [0, 86400], found '1e9'"}},
     {"hull_length_too_small", "path_study", kStudy + "--scenarios {d}/ok.asc --vessel-length 0.001", 2, {"--vessel-length: a number in [1, 1000], found '0.001'"}},
     // Found by the command-line fuzzer (scripts/cli_fuzz.py): a hull of 1.8e19 m
     // ran the turning circle for ever (its simulated time grows as sqrt(L)).
@@ -355,7 +363,7 @@ const std::vector<Case> kCatalogue = {
     {"survey_budget_zero", "survey_study", kStudy + "--scenarios {d}/ok.asc --budget-fraction 0", 2, {"--budget-fraction", "(0, 1]"}},
     {"survey_budget_not_a_number", "survey_study", kStudy + "--scenarios {d}/ok.asc --budget-fraction half", 2, {"--budget-fraction", "'half'"}},
     {"survey_unknown_strategy", "survey_study", kStudy + "--scenarios {d}/ok.asc --strategies variance,zigzag", 2, {"--strategies", "zigzag", "path_aware"}},
-    {"survey_too_few_draws", "survey_study", kStudy + "--scenarios {d}/ok.asc --draws 1", 2, {"--draws", ">= 2"}},
+    {"survey_too_few_draws", "survey_study", kStudy + "--scenarios {d}/ok.asc --draws 1", 2, {"--draws", "in [2, 10000]"}},
     {"survey_unknown_kernel", "survey_study", kStudy + "--scenarios {d}/ok.asc --kernels foo", 2, {"--kernels", "foo"}},
     {"survey_tables_only_without_study", "survey_study", kStudy + "--tables-only", 2, {"survey_study.csv"}},
 };

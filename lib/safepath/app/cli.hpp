@@ -2,6 +2,7 @@
 // safepath: internal (the drivers' command lines, on CLI11; not installed)
 // Shared by every driver in bench/: one-line errors and a non-zero exit.
 #include <cerrno>
+#include <chrono>
 #include <cmath>
 #include <cstdint>
 #include <cstdlib>
@@ -20,6 +21,8 @@
 #include "safepath/gp/registry.hpp"
 #include "safepath/core/error.hpp"
 #include "safepath/core/math.hpp"
+#include "safepath/core/progress.hpp"
+#include "safepath/core/text.hpp"
 #include "safepath/app/output_lock.hpp"
 #include "safepath/core/sweep.hpp"
 
@@ -61,6 +64,7 @@ inline CLI::Validator one_of(const std::vector<std::string>& names, const std::s
 // parsed here: a whole-number check also rejects "1.5".
 namespace detail {
 inline std::string format_bound(double v) {
+  if (v == std::floor(v) && std::abs(v) < 1e15) return std::to_string(static_cast<long long>(v));  // 1000000, not 1e+06
   std::ostringstream s;
   s << v;
   return s.str();
@@ -101,6 +105,26 @@ inline CLI::Validator number_in(double lo, double hi) { return detail::bounded(l
 inline CLI::Validator hull_length() { return number_in(1, 1000); }
 // (lo, hi]: a time step, say, that must be positive and at most hi.
 inline CLI::Validator above_at_most(double lo, double hi) { return detail::bounded(lo, true, hi, false, false); }
+
+// The bounds on every value that sets the amount of work (docs/design.md §5,
+// Flags): each far beyond any study's use, so that a typo or a hostile value
+// is refused in one line rather than run for hours. Metres bound radii,
+// distances and spacings both ways: a spacing or a bin below the survey's
+// 1 m sampling only multiplies the work.
+inline constexpr long long kMaxIterations = 1000000;  // sampling planners' budget
+inline constexpr double kMaxMetres = 1000;            // radii, distances, spacings, bins
+inline constexpr double kMinSpacingM = 1;             // lane spacing, bin size
+inline constexpr long long kMaxJobs = 256;            // jobs and threads
+inline constexpr long long kMaxNeighbours = 500;      // Vecchia m, local k: O(n m^3)
+inline constexpr long long kMaxDraws = 10000;         // posterior draws
+inline constexpr double kMaxSeconds = 86400;          // simulated time
+inline constexpr long long kMaxRepeats = 1000;        // timing repeats
+inline CLI::Validator iterations() { return whole_in(1, kMaxIterations); }
+inline CLI::Validator metres(bool zero_allowed = true) {
+  return detail::bounded(0.0, !zero_allowed, kMaxMetres, false, false);
+}
+inline CLI::Validator spacing() { return number_in(kMinSpacingM, kMaxMetres); }
+inline CLI::Validator jobs(long long lo = 1) { return whole_in(lo, kMaxJobs); }
 
 // The rules every flag of every driver obeys (docs/design.md §5, Flags),
 // applied by parse_command_line from each option's CLI11 type, so a driver
@@ -360,6 +384,46 @@ inline void lock_output(std::optional<OutputLock>& lock, const core::Sweep& swee
   lock.emplace(dir, program, sweep.assembles() ? OutputLock::Mode::Exclusive : OutputLock::Mode::Shared);
 }
 
+// What a study driver hands run_study: its units, its run, its tables.
+struct StudyDriver {
+  std::function<std::vector<std::string>()> units;  // the units' keys in the study's order (--list-units)
+  std::function<int()> run;                         // computes; returns the number of units computed
+  std::function<void()> write_tables;               // from the assembled CSVs
+  std::string outputs;                              // what a whole run leaves, for its last line
+};
+
+// The run sequence every study driver shares: --list-units prints the units
+// and stops; the output folder is locked (shared by a shard, exclusive
+// otherwise) until the end; --tables-only writes the tables from the CSVs
+// already there; else the units are computed and, unless this run is one
+// shard, the tables are written. One line on stderr says what was computed,
+// in how long, and where.
+inline int run_study(const char* program, const SweepFlags& flags, const core::Sweep& sweep,
+                     const std::string& out_dir, bool tables_only, const StudyDriver& d) {
+  if (flags.list_units) {
+    const auto keys = d.units();
+    for (std::size_t i = 0; i < keys.size(); ++i) std::cout << i << ' ' << keys[i] << '\n';
+    return 0;
+  }
+  std::optional<OutputLock> lock;  // held until the run ends
+  lock_output(lock, sweep, out_dir, program);
+  if (tables_only) {  // the assembled CSVs are the study's results; the tables are read off them
+    d.write_tables();
+    return 0;
+  }
+  const auto t0 = std::chrono::steady_clock::now();
+  const int computed = d.run();
+  if (!sweep.assembles()) {
+    std::cerr << program << ": shard " << flags.shard << ": " << computed << " units computed in "
+              << core::format_duration(core::seconds_since(t0)) << " into " << out_dir << "/units/\n";
+    return 0;
+  }
+  d.write_tables();
+  std::cerr << program << ": " << computed << " units computed in " << core::format_duration(core::seconds_since(t0))
+            << "; " << d.outputs << "\n";
+  return 0;
+}
+
 // How the GP conditions on its data (gp/inference.hpp): --inference,
 // --neighbours, --ordering, --ordering-seed. options() once the line is parsed.
 struct InferenceFlags {
@@ -374,7 +438,7 @@ struct InferenceFlags {
         ->check(one_of({"exact", "vecchia"}, "inference methods"));
     app.add_option("--neighbours", vecchia.neighbours, "With --inference vecchia: m, the size of each conditioning set")
         ->capture_default_str()
-        ->check(whole_at_least(1));
+        ->check(whole_in(1, kMaxNeighbours));
     app.add_option("--ordering", ordering,
                    "With --inference vecchia: maxmin (each next observation the farthest from those before it) or "
                    "random")
