@@ -24,7 +24,7 @@ names = planner_names(planners)
 title_of(p) = planner_title(planners, p)
 np = words(names)
 ns = 2*np
-planned_colour = '#1f4e9c #c0392b #1e8449 #e67e22 #5d6d7e'
+planned_colour = planner_colours
 executed_colour = '#f1c40f #7d3c98 #48c9b0 #f5b7b1 #abb2b9'
 # Series k of paths_wide_a<α>.csv, by name: <metric>_<planner>_<planned|executed>,
 # every planner planned, then every planner executed; its min and max beside it.

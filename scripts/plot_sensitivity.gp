@@ -24,10 +24,12 @@ set output out
 set datafile separator ','
 set datafile missing 'nan'
 set datafile columnheaders
-names = system(sprintf("awk -F, 'NR>1{printf \"%%s \", $1}' %s", planners))
-title_of(p) = system(sprintf("awk -F, '$1==\"%s\"{print $2}' %s", p, planners))
+set loadpath 'scripts' '.'  # from the repository's root, as the pipeline runs it, or from scripts/
+load 'planners.gp'           # planner_names(f), planner_title(f, p), planner_colours
+names = planner_names(planners)
+title_of(p) = planner_title(planners, p)
 np = words(names)
-colours = '#1f4e9c #c0392b #1e8449 #e67e22 #5d6d7e'
+colours = planner_colours
 
 # The study's own dilation is the one most settings share; a setting with
 # another one says so in its tick.
