@@ -216,11 +216,11 @@ std::vector<std::string> kept_out() {
 
 TEST(UnitKeys, LeaveOutOnlyTheUnitsNamesAndThePlaceOfTheRun) {
   using V = std::vector<std::string>;
-  EXPECT_EQ(kept_out<KernelStudyConfig>(), (V{"scenarios", "scenario_dir", "kernels", "seeds", "fields", "survey.seed",
-                                               "out_dir", "jobs", "gp_threads", "verbose", "sweep"}));
-  EXPECT_EQ(kept_out<PathStudyConfig>(), (V{"scenarios", "scenario_dir", "kernel", "alphas", "planners", "seeds", "fields",
+  EXPECT_EQ(kept_out<KernelStudyConfig>(), (V{"scenarios", "scenario_dir", "seeds", "fields", "kernels", "survey.seed",
+                                               "out_dir", "jobs", "gp_threads", "sweep", "verbose"}));
+  EXPECT_EQ(kept_out<PathStudyConfig>(), (V{"scenarios", "scenario_dir", "seeds", "fields", "kernel", "alphas", "planners",
                                              "survey.seed", "out_dir", "jobs", "gp_threads", "sweep"}));
-  EXPECT_EQ(kept_out<SurveyStudyConfig>(), (V{"scenarios", "scenario_dir", "kernels", "strategies", "seeds", "fields",
+  EXPECT_EQ(kept_out<SurveyStudyConfig>(), (V{"scenarios", "scenario_dir", "seeds", "fields", "kernels", "strategies",
                                                "survey.seed", "out_dir", "jobs", "gp_threads", "sweep"}));
   EXPECT_EQ(kept_out<CodeDefaults>(),
             (V{"planner.seed", "follow.start_position", "gp_model.seed", "gp_model.schedule", "gp_model.refit_memo",

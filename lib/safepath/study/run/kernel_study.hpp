@@ -18,6 +18,7 @@
 #include "safepath/study/run/kernel_regret.hpp"
 #include "safepath/survey/lawnmower.hpp"
 #include "safepath/study/paper.hpp"
+#include "safepath/study/run/study_options.hpp"
 
 namespace safepath::study {
 
@@ -88,11 +89,8 @@ struct KernelStudyConfig {
 // Each field once (core/settings.hpp): the unit key, the manifest.
 template <class V, class S>
 core::if_settings<S, KernelStudyConfig> describe(V& v, S& c) {
-  v.unit("scenarios", c.scenarios, "scenario ids or .asc/.json paths");
-  v.place("scenario_dir", c.scenario_dir, "where the ids resolve");
+  describe_study_fields(v, c);
   v.unit("kernels", c.kernels, "kernel names or expressions");
-  v.unit("seeds", c.seeds, "study seeds");
-  v.unit("fields", c.fields, "realisations or fixed (the unit's truth hash names it)");
   v.setting("turns", c.turns, "survey turns (0: all)");
   v.setting("eval_every", c.eval_every, "a row every N turns");
   v.group("survey", c.survey);
@@ -107,11 +105,8 @@ core::if_settings<S, KernelStudyConfig> describe(V& v, S& c) {
   v.setting("snapshot_kernels", c.snapshot_kernels, "kernels whose fields are saved");
   v.setting("regret_enabled", c.regret_enabled, "the regret study runs");
   v.group("regret", c.regret);
-  v.place("out_dir", c.out_dir, "output folder");
-  v.place("jobs", c.jobs, "units run in parallel");
-  v.place("gp_threads", c.gp_threads, "OpenBLAS threads per unit (a sweep fixes it)");
+  describe_study_place(v, c);
   v.place("verbose", c.verbose, "a progress line per turn");
-  v.place("sweep", c.sweep, "one shard, a merge, or every unit");
 }
 
 // Writes into out_dir: kernel_rmse.csv (one row per scenario, kernel, seed and

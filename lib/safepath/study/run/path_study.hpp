@@ -17,6 +17,7 @@
 #include "safepath/scenario/scenario.hpp"
 #include "safepath/survey/lawnmower.hpp"
 #include "safepath/study/paper.hpp"
+#include "safepath/study/run/study_options.hpp"
 
 namespace safepath::study {
 
@@ -56,13 +57,10 @@ struct PathStudyConfig {
 
 template <class V, class S>
 core::if_settings<S, PathStudyConfig> describe(V& v, S& c) {
-  v.unit("scenarios", c.scenarios, "scenario ids or .asc/.json paths");
-  v.place("scenario_dir", c.scenario_dir, "where the ids resolve");
+  describe_study_fields(v, c);
   v.unit("kernel", c.kernel, "kernel of the predicted field");
   v.unit("alphas", c.alphas, "weights of accumulated complexity");
   v.unit("planners", c.planners, "planners");
-  v.unit("seeds", c.seeds, "study seeds");
-  v.unit("fields", c.fields, "realisations or fixed");
   v.group("survey", c.survey);
   v.setting("rrt_iterations", c.rrt_iterations, "sampling planners' iteration budget");
   v.setting("vessel_length_m", c.vessel_length_m, "hull length, m");
@@ -74,10 +72,7 @@ core::if_settings<S, PathStudyConfig> describe(V& v, S& c) {
   v.setting("sensitivity_dilations", c.sensitivity_dilations, "dilation radii, m");
   v.setting("queries", c.queries, "queries per field (0: off)");
   v.setting("queries_alpha", c.queries_alpha, "α of the queries' plans");
-  v.place("out_dir", c.out_dir, "output folder");
-  v.place("jobs", c.jobs, "units run in parallel");
-  v.place("gp_threads", c.gp_threads, "OpenBLAS threads per unit");
-  v.place("sweep", c.sweep, "one shard, a merge, or every unit");
+  describe_study_place(v, c);
 }
 
 // Writes into out_dir: paths.csv (docs/design.md §4.6 columns, one row per planned and

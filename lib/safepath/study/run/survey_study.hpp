@@ -20,6 +20,7 @@
 #include "safepath/scenario/scenario.hpp"
 #include "safepath/survey/survey_config.hpp"
 #include "safepath/study/paper.hpp"
+#include "safepath/study/run/study_options.hpp"
 
 namespace safepath::study {
 
@@ -49,21 +50,15 @@ struct SurveyStudyConfig {
 
 template <class V, class S>
 core::if_settings<S, SurveyStudyConfig> describe(V& v, S& c) {
-  v.unit("scenarios", c.scenarios, "scenario ids or .asc/.json paths");
-  v.place("scenario_dir", c.scenario_dir, "where the ids resolve");
+  describe_study_fields(v, c);
   v.unit("kernels", c.kernels, "kernels");
   v.unit("strategies", c.strategies, "survey strategies");
-  v.unit("seeds", c.seeds, "study seeds");
-  v.unit("fields", c.fields, "realisations or fixed");
   v.group("survey", c.survey);
   v.group("rule", c.rule);
   v.setting("draws", c.draws, "posterior draws of the path's cost");
   v.setting("budget_fraction", c.budget_fraction, "survey budget as a share of the full lawnmower");
   v.setting("kappas", c.kappas, "risk-aware plans' quantile factors");
-  v.place("out_dir", c.out_dir, "output folder");
-  v.place("jobs", c.jobs, "units run in parallel");
-  v.place("gp_threads", c.gp_threads, "OpenBLAS threads per unit");
-  v.place("sweep", c.sweep, "one shard, a merge, or every unit");
+  describe_study_place(v, c);
 }
 
 // The full lawnmower's survey distance over `extent` launched at `launch`:
