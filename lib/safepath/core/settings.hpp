@@ -16,9 +16,8 @@
 //   place:   where and how the run goes (folders, jobs, threads, shards);
 //            never moves a number.
 // v.group(name, member) describes a nested option struct by its own list.
-// tests/core/settings_test.cpp holds every list to its struct's field count
-// and every setting to a change of the key.
-#include <cstdint>
+// tests/unit/study/unit_keys_test.cpp holds every list to its struct's
+// field count and every setting to a change of the key.
 #include <optional>
 #include <string>
 #include <type_traits>
@@ -32,8 +31,6 @@ namespace safepath::core {
 // The return type of a describe() overload for struct T, const or not.
 template <class S, class T>
 using if_settings = std::enable_if_t<std::is_same_v<std::remove_const_t<S>, T>>;
-
-enum class SettingKind { Setting, Unit, Place };
 
 class SettingsKey;
 
