@@ -8,7 +8,7 @@
 
 #include "safepath/core/math.hpp"
 #include "safepath/plan/path_objective.hpp"
-#include "safepath/scenario/noise.hpp"
+#include "safepath/core/random.hpp"
 
 namespace safepath::online {
 
@@ -43,7 +43,7 @@ PathPoints path_points(const plan::Path& path, double spacing_m) {
 }
 
 Eigen::MatrixXd standard_normal(Eigen::Index rows, Eigen::Index cols, std::uint64_t seed) {
-  scenario::FeatureRng rng(seed);
+  core::SplitMixRng rng(seed);
   Eigen::MatrixXd z(rows, cols);
   double* v = z.data();
   const Eigen::Index n = z.size();

@@ -15,7 +15,7 @@
 #include "safepath/plan/planner.hpp"
 #include "safepath/scenario/family.hpp"
 #include "safepath/scenario/generator.hpp"
-#include "safepath/scenario/noise.hpp"
+#include "safepath/core/random.hpp"
 
 namespace safepath::problem {
 
@@ -104,7 +104,7 @@ std::vector<RatedQuery> draw_queries(const scenario::Scenario& s, const QueryRul
   const int easy_cap = rules.count - static_cast<int>(std::ceil(rules.hard_share * rules.count - 1e-9));
   int easy = kept.front().difficulty.hard() ? 0 : 1;
   std::vector<RatedQuery> spare;  // easy ones past the cap, in draw order, for a budget that runs out
-  scenario::FeatureRng rng(query_seed(s));
+  core::SplitMixRng rng(query_seed(s));
   const auto cell = [&](int hi) { return std::min(hi, lo_c + static_cast<int>(rng.uniform() * (hi - lo_c + 1))); };
   const long budget = static_cast<long>(rules.count) * rules.draws_per_query;
   for (long draw = 0; draw < budget && static_cast<int>(kept.size()) < rules.count && hi_c >= lo_c && hi_r >= lo_c;

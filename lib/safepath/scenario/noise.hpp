@@ -5,6 +5,7 @@
 #include <cstdint>
 
 #include "safepath/core/hash.hpp"
+#include "safepath/core/random.hpp"
 
 namespace safepath::scenario {
 
@@ -21,16 +22,7 @@ double value_noise(std::uint64_t seed, double x, double y, double scale);
 // ratio), normalised to [0,1].
 double fractal_noise(std::uint64_t seed, double x, double y, double scale, int octaves, double gain = 0.5);
 
-// A small sequential generator for placing features (discs, seeds of regions).
-class FeatureRng {
- public:
-  explicit FeatureRng(std::uint64_t seed) : state_(seed) {}
-  std::uint64_t next() { return splitmix64(state_++); }
-  double uniform() { return static_cast<double>(next() >> 11) * 0x1.0p-53; }
-  double uniform(double lo, double hi) { return lo + (hi - lo) * uniform(); }
-
- private:
-  std::uint64_t state_;
-};
+// The generator that places features (discs, seeds of regions): core's.
+using FeatureRng = core::SplitMixRng;
 
 }  // namespace safepath::scenario

@@ -5,7 +5,7 @@
 
 #include "safepath/core/error.hpp"
 #include "safepath/core/seeds.hpp"
-#include "safepath/scenario/noise.hpp"
+#include "safepath/core/random.hpp"
 
 namespace safepath::survey {
 
@@ -68,7 +68,7 @@ void SonarRecord::sense(const Leg& leg, int leg_index) {
   const int across =
       static_cast<int>(std::floor((config_.max_range_m - config_.min_range_m) / config_.sample_spacing_m + 1e-9)) + 1;
   const double x_east = truth_.x0() + truth_.width(), y_north = truth_.y0() + truth_.height();
-  scenario::FeatureRng rng(seeds::sonar_leg(config_.seed, leg_index));
+  core::SplitMixRng rng(seeds::sonar_leg(config_.seed, leg_index));
   for (int p = 0; p < pings; ++p) {
     // Pings in the direction of travel, the first half a spacing in.
     const int k = from_is_anchor ? p : pings - 1 - p;

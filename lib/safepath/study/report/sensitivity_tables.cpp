@@ -60,6 +60,27 @@ std::string sensitivity_preamble(const std::vector<SensitivitySetting>& settings
   return md.str();
 }
 
+// sensitivity_wide.csv's columns, the figure's input: one row per setting,
+// each planner's length and cost gaps as mean and min-max over seeds.
+std::vector<std::string> wide_header(const std::vector<std::string>& planners) {
+  std::vector<std::string> header{"setting", "tick", "vessel_length_m", "switch_distance_m", "dilation_m"};
+  for (const auto& p : planners)
+    for (const char* m : {"length", "cost"})
+      for (const char* stat : {"mean", "min", "max"}) header.push_back(p + "_" + m + "_gap_pct_" + stat);
+  return header;
+}
+
+// The settings where P5, the paper's finding, holds.
+std::string executed_longer_text(const std::vector<std::string>& settings) {
+  std::ostringstream md;
+  md << "\nSettings in which executed paths are longer and costlier than planned in most scenario-planner pairs "
+        "(P5, the paper's finding): "
+     << (settings.empty() ? std::string("none") : "") ;
+  for (std::size_t i = 0; i < settings.size(); ++i) md << (i ? "; " : "") << settings[i];
+  md << ".\n";
+  return md.str();
+}
+
 }  // namespace
 
 void write_sensitivity_tables(const std::string& csv, const std::string& data_dir, const std::string& tables_dir) {
@@ -68,12 +89,7 @@ void write_sensitivity_tables(const std::string& csv, const std::string& data_di
   for (const auto& s : settings)
     for (const auto& g : s.gaps) core::append_unique(planners, g.planner);
 
-  // The figure's input: one row per setting, mean and min-max over seeds.
-  std::vector<std::string> header{"setting", "tick", "vessel_length_m", "switch_distance_m", "dilation_m"};
-  for (const auto& p : planners)
-    for (const char* m : {"length", "cost"})
-      for (const char* stat : {"mean", "min", "max"}) header.push_back(p + "_" + m + "_gap_pct_" + stat);
-  io::CsvWriter wide(data_dir + "/sensitivity_wide.csv", header);
+  io::CsvWriter wide(data_dir + "/sensitivity_wide.csv", wide_header(planners));
   io::CsvWriter table(tables_dir + "/sensitivity.csv",
                       {"vessel_length_m", "switch_distance_m", "dilation_m", "turning_radius_m", "planner", "n_seeds",
                        "length_gap_pct", "length_gap_sd", "cost_gap_pct", "cost_gap_sd", "complexity_gp_gap_pct",
@@ -137,12 +153,7 @@ void write_sensitivity_tables(const std::string& csv, const std::string& data_di
     }
     md_table.row(md_cells);
   }
-  md << md_table.str();
-  md << "\nSettings in which executed paths are longer and costlier than planned in most scenario-planner pairs "
-        "(P5, the paper's finding): "
-     << (executed_longer.empty() ? std::string("none") : "") ;
-  for (std::size_t i = 0; i < executed_longer.size(); ++i) md << (i ? "; " : "") << executed_longer[i];
-  md << ".\n";
+  md << md_table.str() << executed_longer_text(executed_longer);
   wide.commit();
   table.commit();
   claims_csv.commit();
