@@ -50,11 +50,17 @@ std::unique_ptr<GpBelief> gp_belief(const OnlineOptions& o) {
 
 OnlineRun run_online_survey(const field::Field& truth, const plan::Pose& start, const plan::Pose& goal,
                             const OnlineOptions& o, const StepObserver& on_step, FieldBelief* given) {
+  const bool stops = strategy_info(o.strategy).stops;
+  const std::unique_ptr<SurveyStrategy> strategy = make_strategy(o.strategy);
+  return run_online_survey(truth, start, goal, o, *strategy, stops, on_step, given);
+}
+
+OnlineRun run_online_survey(const field::Field& truth, const plan::Pose& start, const plan::Pose& goal,
+                            const OnlineOptions& o, SurveyStrategy& strategy, bool stops, const StepObserver& on_step,
+                            FieldBelief* given) {
   check_rule(o.rule);
   if (!(o.budget_m >= 0) || !std::isfinite(o.budget_m))
     throw core::InputError("--budget-m", std::to_string(o.budget_m), "a survey distance >= 0 (0: none)");
-  const StrategyInfo& info = strategy_info(o.strategy);
-  auto strategy = make_strategy(o.strategy);
   survey::SurveyConfig sc = o.survey;
   sc.seed = o.seed;
   std::unique_ptr<FieldBelief> own;
@@ -66,10 +72,12 @@ OnlineRun run_online_survey(const field::Field& truth, const plan::Pose& start, 
   OnlineRun run;
   plan::Path path;
   PathPosterior posterior;
-  SurveyView view{survey, candidates, belief, nullptr, nullptr, o.rule, o.posterior};
+  // Before any data the belief's mean is taken as 0 on the field's grid.
+  field::Field mean = survey.extent();
+  SurveyView view{survey, candidates, belief, &mean, nullptr, nullptr, o.rule, o.posterior};
   // Plans on the belief and reads the plan's posterior: one step of the trace.
   const auto assess = [&](bool refitted, std::chrono::steady_clock::time_point t0) {
-    const field::Field mean = belief.mean(survey.extent());
+    mean = belief.mean(survey.extent());
     OnlineStep step;
     step.legs = survey.legs_flown();
     step.distance_m = survey.distance_m();
@@ -93,7 +101,7 @@ OnlineRun run_online_survey(const field::Field& truth, const plan::Pose& start, 
     step.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     run.steps.push_back(step);
     if (on_step) on_step(step, mean, survey);
-    return o.stop_at_rule && info.stops && step.rule_met;
+    return o.stop_at_rule && stops && step.rule_met;
   };
   if (belief.ready()) {
     if (assess(false, std::chrono::steady_clock::now())) {
@@ -106,7 +114,7 @@ OnlineRun run_online_survey(const field::Field& truth, const plan::Pose& start, 
     view.path = path.empty() ? nullptr : &path;
   }
   for (;;) {
-    std::optional<survey::Leg> leg = strategy->next_leg(view);
+    std::optional<survey::Leg> leg = strategy.next_leg(view);
     if (!leg) {
       run.end = "exhausted";
       break;

@@ -92,11 +92,20 @@ using StepObserver = std::function<void(const OnlineStep&, const field::Field& p
 // options and refit distance, the GP seeded by the run's seed.
 std::unique_ptr<GpBelief> gp_belief(const OnlineOptions& options);
 
+class SurveyStrategy;
+
 // Launches at the scenario's start. The belief is a GpBelief of the
 // options' kernel unless one is given (it must outlive the call). Throws
 // core::InputError for an unknown strategy or kernel, a bad rule or a negative budget.
 OnlineRun run_online_survey(const field::Field& truth, const plan::Pose& start, const plan::Pose& goal,
                             const OnlineOptions& options, const StepObserver& on_step = {},
                             FieldBelief* belief = nullptr);
+
+// The same run with the strategy given rather than named (options.strategy is
+// not read), for one outside the registry, e.g. written in Python; `stops` is
+// what StrategyInfo::stops would say: whether it obeys the rule.
+OnlineRun run_online_survey(const field::Field& truth, const plan::Pose& start, const plan::Pose& goal,
+                            const OnlineOptions& options, SurveyStrategy& strategy, bool stops,
+                            const StepObserver& on_step = {}, FieldBelief* belief = nullptr);
 
 }  // namespace safepath::online

@@ -23,6 +23,7 @@ struct SurveyView {
   const survey::OnlineSurvey& survey;
   const CandidateSet& candidates;
   const FieldBelief& belief;
+  const field::Field* mean = nullptr;        // the belief's mean on the field's grid, unclamped (zeros before any data)
   const PathPosterior* plan = nullptr;       // the current best plan's posterior; null without a plan or a belief ready
   const plan::Path* path = nullptr;          // that plan (before any data: the plan on an empty field)
   StoppingRule rule;                         // the thresholds, for strategies that weigh by them
