@@ -52,25 +52,27 @@ void check_config(const SurveyStudyConfig& c) {
   if (c.draws < 2) throw core::InputError("--draws", std::to_string(c.draws), "a whole number >= 2");
 }
 
-// The unit's rows: one per leg, and its track.
-void run_unit(const Unit& u, const SurveyStudyConfig& cfg, const core::UnitStore& store) {
-  const scenario::Scenario& s = *u.field;
+}  // namespace
+
+SurveyUnitRows survey_unit_rows(const scenario::Scenario& s, std::uint64_t seed, const std::string& kernel,
+                                const std::string& strategy_name, online::SurveyStrategy* strategy,
+                                const SurveyStudyConfig& cfg) {
   const plan::Pose start = s.start, goal = s.goal;
   online::OnlineOptions o;
-  o.strategy = u.strategy;
-  o.kernel = u.kernel;
+  o.strategy = strategy_name;
+  o.kernel = kernel;
   o.survey = cfg.survey;
   o.rule = cfg.rule;
   o.posterior.draws = cfg.draws;
   o.stop_at_rule = false;
-  o.seed = u.seed;
+  o.seed = seed;
   const double full = full_lawnmower_distance(s.truth, cfg.survey, start.position());
-  if (u.strategy != "lawnmower" && u.strategy != "lawnmower_stop") o.budget_m = cfg.budget_fraction * full;
+  if (strategy_name != "lawnmower" && strategy_name != "lawnmower_stop") o.budget_m = cfg.budget_fraction * full;
   const plan::CostField truth_cost(s.truth, o.dilation_m, o.obstacle_threshold);
   const plan::AStarOptions astar{o.posterior.alpha, 8};
   // The unit's cells that begin every row of its four CSVs (study/schema/survey_study.hpp).
-  const std::vector<std::string> key{s.id, scenario::field_label(s.id, u.seed, cfg.fields), std::to_string(u.seed),
-                                     u.kernel, u.strategy};
+  const std::vector<std::string> key{s.id, scenario::field_label(s.id, seed, cfg.fields), std::to_string(seed), kernel,
+                                     strategy_name};
   const auto with_key = [&](std::initializer_list<std::string> rest) {
     std::vector<std::string> cells = key;
     cells.insert(cells.end(), rest);
@@ -86,7 +88,7 @@ void run_unit(const Unit& u, const SurveyStudyConfig& cfg, const core::UnitStore
                                                              io::format_number(path[i].x),
                                                              io::format_number(path[i].y)}));
   };
-  if (u.strategy == schema::survey_study::kStraight) {
+  if (strategy_name == schema::survey_study::kStraight) {
     // The start-goal line, no survey and no model, rated as the field's query
     // 0 is (problem/queries.hpp): the polyline form against the oracle's path
     // in that form.
@@ -98,12 +100,9 @@ void run_unit(const Unit& u, const SurveyStudyConfig& cfg, const core::UnitStore
     cells.insert(cells.end(), {"1", "nan", "nan", "nan", "0", score.safety});
     for (double v : {d.straight_cost, d.oracle_cost, d.straight_relative_regret, score.unsafe_m, score.margin_m, kNaN})
       cells.push_back(io::format_number(v));
-    store.save(u.key + "_track", "");
-    store.save(u.key + "_plans", "");
-    store.save(u.key + "_timing", "");
-    store.save(u.key + "_risk", "");
-    store.save(u.key, schema::survey_study::schema().line(cells));
-    return;
+    SurveyUnitRows out;  // one row, no track, plans or risk-aware plans
+    out.study = schema::survey_study::schema().line(cells);
+    return out;
   }
   // The oracle the strategies' plans are held to (A*'s own cost); the straight row has its own.
   double oracle = kNaN;
@@ -190,7 +189,11 @@ void run_unit(const Unit& u, const SurveyStudyConfig& cfg, const core::UnitStore
     on_step(step, none.extent(), none);  // the prior's mean: 0 on the field's grid
     final_path.clear();
   }
-  const online::OnlineRun run = online::run_online_survey(s.truth, start, goal, o, on_step, belief.get());
+  // Every trace flies past its stop (stop_at_rule is off), so whether a
+  // given strategy obeys the rule is not read.
+  const online::OnlineRun run =
+      strategy ? online::run_online_survey(s.truth, start, goal, o, *strategy, false, on_step, belief.get())
+               : online::run_online_survey(s.truth, start, goal, o, on_step, belief.get());
   std::ostringstream track;
   for (std::size_t i = 0; i < run.legs.size(); ++i) {
     const survey::Leg& l = run.legs[i];
@@ -204,14 +207,8 @@ void run_unit(const Unit& u, const SurveyStudyConfig& cfg, const core::UnitStore
     // belief's sd is that step's, beside its mean.
     risk_rows("final", run.steps.back().legs, run.steps.back().distance_m, final_mean);
   }
-  store.save(u.key + "_track", track.str());
-  store.save(u.key + "_risk", risk.str());
-  store.save(u.key + "_plans", plans.str());
-  store.save(u.key + "_timing", timing.str());
-  store.save(u.key, rows.str());
+  return {rows.str(), track.str(), plans.str(), risk.str(), timing.str()};
 }
-
-}  // namespace
 
 double full_lawnmower_distance(const field::Field& extent, const survey::SurveyConfig& config,
                                const field::Point& launch) {
@@ -227,6 +224,16 @@ double full_lawnmower_distance(const field::Field& extent, const survey::SurveyC
 }
 
 namespace {
+
+// The unit's rows into the unit store, a file per CSV.
+void run_unit(const Unit& u, const SurveyStudyConfig& cfg, const core::UnitStore& store) {
+  const SurveyUnitRows rows = survey_unit_rows(*u.field, u.seed, u.kernel, u.strategy, nullptr, cfg);
+  store.save(u.key + "_track", rows.tracks);
+  store.save(u.key + "_risk", rows.risk);
+  store.save(u.key + "_plans", rows.plans);
+  store.save(u.key + "_timing", rows.timing);
+  store.save(u.key, rows.study);
+}
 
 std::vector<Unit> study_units(const SurveyStudyConfig& cfg, const std::vector<std::vector<scenario::Scenario>>& fields) {
   std::vector<Unit> units;

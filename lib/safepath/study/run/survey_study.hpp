@@ -15,6 +15,7 @@
 #include "safepath/core/settings.hpp"
 #include "safepath/core/sweep.hpp"
 #include "safepath/online/stopping_rule.hpp"
+#include "safepath/online/strategy.hpp"
 #include "safepath/plan/risk.hpp"
 #include "safepath/scenario/family.hpp"
 #include "safepath/scenario/scenario.hpp"
@@ -80,6 +81,23 @@ double full_lawnmower_distance(const field::Field& extent, const survey::SurveyC
 // computed (not resumed). A shard computes its units and writes no CSV; a
 // merge computes nothing and fails, naming the unit, unless all are saved.
 int run_survey_study(const SurveyStudyConfig& config);
+
+// One unit's lines in each of the study's five CSVs, without their headers
+// (study/schema/survey_study.hpp): what run_survey_study saves per unit.
+struct SurveyUnitRows {
+  std::string study, tracks, plans, risk, timing;
+};
+
+// One unit of the study: the trace of the strategy registered as
+// `strategy_name` or, given `strategy`, of that object under that name (one
+// outside the registry, e.g. written in Python) on `field` (seed `seed`'s)
+// with `kernel` (a canonical name, gp::kernel_info(spec).name); "straight"
+// gives the baseline's row. The name also sets the budget (the lawnmowers fly
+// all their legs). Only config's survey, rule, draws, budget, kappas and
+// field mode are read, unchecked (run_survey_study checks them).
+SurveyUnitRows survey_unit_rows(const scenario::Scenario& field, std::uint64_t seed, const std::string& kernel,
+                                const std::string& strategy_name, online::SurveyStrategy* strategy,
+                                const SurveyStudyConfig& config);
 
 // The units' keys in the study's fixed order (shard i/N runs every N-th from i).
 std::vector<std::string> survey_study_units(const SurveyStudyConfig& config);
