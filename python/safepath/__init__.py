@@ -118,7 +118,7 @@ def run_strategy(strategy, scenario, seed=1, kernel="matern3", *, name=None, qui
     b, d, f = _settings(quick, bin_size, draws, budget_fraction)
     if name is None:
         name = strategy if isinstance(strategy, str) else getattr(strategy, "__name__", "python")
-    lines = _survey_unit(scenario, seed, kernel, strategy, name, True, b, d, f, epsilon, delta, sensed,
+    lines = _survey_unit(scenario, seed, kernel, strategy, name, b, d, f, epsilon, delta, sensed,
                          list(kappas), fields, scenario_dir or _default_scenario_dir())
     return SurveyRun(lines)
 
@@ -186,7 +186,7 @@ def survey_study(scenarios, strategies=("lawnmower", "variance", "path_aware"), 
         for seed in _seeds_run(spec, seeds, fields, folder):
             for kernel in kernels:
                 for label, fn in custom:
-                    lines = _survey_unit(spec, seed, kernel, fn, label, True, b, d, f, epsilon, delta, sensed,
+                    lines = _survey_unit(spec, seed, kernel, fn, label, b, d, f, epsilon, delta, sensed,
                                          list(kappas), fields, folder)
                     for k in extra:
                         extra[k] += lines[k]

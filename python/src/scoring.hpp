@@ -1,8 +1,7 @@
 #pragma once
-// The one scorer of plans on the truth the bindings use (plan() users and the
-// Python-strategy survey alike): the survey study's rule (study/run/
-// survey_study.cpp, its `scored`), oracle and regret included, written once
-// here so both hold a path to the truth the same way.
+// The scorer of plans on the truth the bindings give plan() users: the
+// survey study's rule (study/run/survey_study.cpp, its `scored`), oracle and
+// regret included, so a path is held to the truth as the study holds it.
 #include <cmath>
 #include <string>
 

@@ -4,39 +4,28 @@
 // under the same rule, budget, scoring and seeds, its rows in
 // survey_study.csv's schema.
 //
-// The Python strategy's run mirrors two pieces of the library that take a
-// strategy by registry name only: online::run_online_survey (the leg loop)
-// and the survey study's unit (study/run/survey_study.cpp: leg 0, the
-// scoring, the rows). They are followed step for step, and
-// python/tests/test_survey.py holds the result to the survey_study driver's
-// CSV byte for byte (a registered strategy through this runner, and a Python
-// strategy that returns path_aware's own choice), so a change on either side
-// fails there rather than drifting.
-#include <algorithm>
-#include <chrono>
+// A Python strategy is a SurveyStrategy (PyStrategy) flown by the library's
+// own unit of the study (study::survey_unit_rows, over the strategy-object
+// form of online::run_online_survey), so the bindings hold no copy of the leg
+// loop or of the unit's scoring and rows. python/tests/test_survey.py still
+// holds the result to the survey_study driver's CSV byte for byte (a
+// registered strategy through this runner, and a Python strategy that returns
+// path_aware's own choice).
 #include <cmath>
-#include <initializer_list>
 #include <memory>
 #include <optional>
-#include <sstream>
 
 #include "common.hpp"
-#include "scoring.hpp"
 #include "safepath/core/error.hpp"
-#include "safepath/core/seeds.hpp"
-#include "safepath/gp/parallel.hpp"
 #include "safepath/gp/registry.hpp"
 #include "safepath/io/csv.hpp"
 #include "safepath/online/belief.hpp"
 #include "safepath/online/candidates.hpp"
-#include "safepath/online/online_run.hpp"
 #include "safepath/online/strategy.hpp"
 #include "safepath/plan/risk.hpp"
-#include "safepath/problem/queries.hpp"
 #include "safepath/study/analysis/survey_summary.hpp"
 #include "safepath/study/run/study_fields.hpp"
 #include "safepath/study/run/survey_study.hpp"
-#include "safepath/gp/fit/surveyed_gp.hpp"
 #include "safepath/study/report/survey_tables.hpp"
 #include "safepath/study/schema/survey_study.hpp"
 #include "safepath/survey/lawnmower.hpp"
@@ -84,12 +73,11 @@ survey::Leg leg_from_object(const py::handle& object, const std::string& what) {
 }
 
 // What a strategy written in Python sees when it chooses the next leg: the
-// library's SurveyView (the survey, the candidates, the belief, the plan and
-// its posterior) and the belief's mean on the field's grid, valid only during
-// the call (it points into the run).
+// library's SurveyView (the survey, the candidates, the belief and its mean,
+// the plan and its posterior), valid only during the call (it points into the
+// run).
 struct View {
   const online::SurveyView* view = nullptr;
-  const field::Field* mean = nullptr;
   bool valid = false;
   mutable std::optional<field::Field> sd;
   mutable std::optional<std::vector<double>> bin_variance;
@@ -110,11 +98,10 @@ class PyStrategy final : public online::SurveyStrategy {
     callable_ = py::object();
   }
   // Called with the GIL released (the run releases it); taken back here.
-  std::optional<survey::Leg> next_leg(const online::SurveyView& view) override { return next_leg(view, nullptr); }
-  std::optional<survey::Leg> next_leg(const online::SurveyView& view, const field::Field* mean) {
+  std::optional<survey::Leg> next_leg(const online::SurveyView& view) override {
     py::gil_scoped_acquire hold;
     auto v = std::make_shared<View>();
-    v->view = &view, v->mean = mean, v->valid = true;
+    v->view = &view, v->valid = true;
     py::object result;
     try {
       result = callable_(v);
@@ -137,16 +124,8 @@ struct NamedStrategy {
   std::unique_ptr<online::SurveyStrategy> strategy;
 };
 
-struct StudySettings {
-  survey::SurveyConfig survey;
-  online::StoppingRule rule;
-  int draws = 256;
-  double budget_fraction = 0.5;
-  std::vector<double> kappas{plan::kRiskKappa, 1.0, 3.0};
-  scenario::FieldMode fields = scenario::FieldMode::Realisations;
-};
-
-void check_settings(const StudySettings& c) {
+// The study's settings checked under the Python arguments' names.
+void check_settings(const study::SurveyStudyConfig& c) {
   online::check_rule(c.rule, "epsilon", "delta", "sensed");
   plan::check_kappas(c.kappas, "kappas");
   if (!(c.budget_fraction > 0 && c.budget_fraction <= 1))
@@ -156,243 +135,10 @@ void check_settings(const StudySettings& c) {
   survey::validated(c.survey);
 }
 
-// A* on the model's mean clamped to [0, 1] (online_run.cpp's plan_on).
-bool plan_on(const field::Field& mean, const plan::Pose& start, const plan::Pose& goal, const online::OnlineOptions& o,
-             plan::Path& path) {
-  field::Field f = mean;
-  for (double& v : f.values()) v = std::clamp(v, 0.0, 1.0);
-  const plan::CostField cost(f, o.dilation_m, o.obstacle_threshold);
-  try {
-    const plan::PlanResult r = plan::plan_astar(cost, start, goal, {o.posterior.alpha, 8});
-    if (r.status != plan::PlanStatus::Solved) return false;
-    path = r.path;
-    return true;
-  } catch (const core::InputError&) {
-    return false;
-  }
-}
-
-// `leg` cut so that its transit and length fit in `left` metres, or none (online_run.cpp's within).
-std::optional<survey::Leg> within(const survey::Leg& leg, const field::Point& at, double left) {
-  const double transit = std::hypot(leg.from.x - at.x, leg.from.y - at.y);
-  if (transit + leg.length() <= left) return leg;
-  const double keep = left - transit;
-  if (!(keep > 0)) return std::nullopt;
-  const double t = keep / leg.length();
-  return survey::Leg{leg.from, {leg.from.x + t * (leg.to.x - leg.from.x), leg.from.y + t * (leg.to.y - leg.from.y)}};
-}
-
-// online::run_online_survey with the strategy given rather than named (its
-// loop, step for step). `py_strategy`, when set, is `strategy` and also gets
-// the step's mean.
-online::OnlineRun run_with(const field::Field& truth, const plan::Pose& start, const plan::Pose& goal,
-                           const online::OnlineOptions& o, online::SurveyStrategy& strategy, PyStrategy* py_strategy,
-                           bool stops, const online::StepObserver& on_step, online::FieldBelief& belief) {
-  online::check_rule(o.rule);
-  survey::SurveyConfig sc = o.survey;
-  sc.seed = o.seed;
-  survey::OnlineSurvey survey(truth, sc, start.position());
-  const online::CandidateSet candidates(survey.extent(), sc);
-  online::OnlineRun run;
-  plan::Path path;
-  online::PathPosterior posterior;
-  field::Field mean = survey.extent();
-  online::SurveyView view{survey, candidates, belief, nullptr, nullptr, o.rule, o.posterior};
-  const auto assess = [&](bool refitted, std::chrono::steady_clock::time_point t0) {
-    mean = belief.mean(survey.extent());
-    online::OnlineStep step;
-    step.legs = survey.legs_flown();
-    step.distance_m = survey.distance_m();
-    step.transit_m = survey.transit_m();
-    step.refitted = refitted;
-    step.planned = plan_on(mean, start, goal, o, path);
-    view.path = step.planned ? &path : nullptr;
-    view.plan = nullptr;
-    if (step.planned) {
-      online::PosteriorOptions po = o.posterior;
-      po.seed = seeds::posterior_draws(o.seed, step.legs);
-      posterior = belief.posterior(path, survey.extent(), po);
-      view.plan = &posterior;
-      step.path = path;
-      step.crossing_probability = posterior.crossing_probability;
-      step.path_crossing_probability = posterior.path_crossing_probability;
-      step.relative_spread = posterior.relative_spread();
-      step.corridor_sensed = online::corridor_sensed(path, survey.coverage(), o.dilation_m);
-      step.rule_met = online::rule_met(o.rule, posterior, step.corridor_sensed);
-    }
-    step.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    run.steps.push_back(step);
-    if (on_step) on_step(step, mean, survey);
-    return o.stop_at_rule && stops && step.rule_met;
-  };
-  if (belief.ready()) {
-    if (assess(false, std::chrono::steady_clock::now())) {
-      run.end = "rule";
-      return run;
-    }
-  } else {
-    plan_on(survey.extent(), start, goal, o, path);
-    view.path = path.empty() ? nullptr : &path;
-  }
-  for (;;) {
-    std::optional<survey::Leg> leg = py_strategy ? py_strategy->next_leg(view, &mean) : strategy.next_leg(view);
-    if (!leg) {
-      run.end = "exhausted";
-      break;
-    }
-    if (o.budget_m > 0) {
-      leg = within(*leg, survey.position(), o.budget_m - survey.distance_m());
-      if (!leg) {
-        run.end = "budget";
-        break;
-      }
-    }
-    survey.fly(*leg);
-    run.legs.push_back(*leg);
-    const auto t0 = std::chrono::steady_clock::now();
-    const bool refitted = belief.update(survey);
-    if (assess(refitted, t0)) {
-      run.end = "rule";
-      break;
-    }
-    if (o.budget_m > 0 && survey.distance_m() >= o.budget_m - 1e-9) {
-      run.end = "budget";
-      break;
-    }
-  }
-  return run;
-}
-
-// One unit of the survey study (study/run/survey_study.cpp's run_unit): the
-// rows of its five CSVs, without their headers.
-struct UnitRows {
-  std::string study, tracks, plans, risk, timing;
-};
-
-UnitRows survey_unit(const scenario::Scenario& s, std::uint64_t seed, const std::string& kernel_spec,
-                     const std::string& label, online::SurveyStrategy* strategy, PyStrategy* py_strategy, bool stops,
-                     const StudySettings& cfg) {
-  namespace schema = study::schema;
-  const std::string kernel = gp::kernel_info(kernel_spec, "kernel").name;
-  const plan::Pose start = s.start, goal = s.goal;
-  online::OnlineOptions o;
-  o.strategy = label;
-  o.kernel = kernel;
-  o.survey = cfg.survey;
-  o.rule = cfg.rule;
-  o.posterior.draws = cfg.draws;
-  o.stop_at_rule = false;
-  o.seed = seed;
-  const double full = study::full_lawnmower_distance(s.truth, cfg.survey, start.position());
-  if (label != "lawnmower" && label != "lawnmower_stop") o.budget_m = cfg.budget_fraction * full;
-  const TruthScorer scorer(s.truth, start, goal, o.posterior.alpha, o.dilation_m, o.obstacle_threshold);
-  const plan::CostField& truth_cost = scorer.truth_cost();
-  const plan::AStarOptions astar{o.posterior.alpha, 8};
-  const std::vector<std::string> key{s.id, scenario::field_label(s.id, seed, cfg.fields), std::to_string(seed), kernel,
-                                     label};
-  const auto with_key = [&](std::initializer_list<std::string> rest) {
-    std::vector<std::string> cells = key;
-    cells.insert(cells.end(), rest);
-    return cells;
-  };
-  std::ostringstream rows, plans, timing, risk;
-  UnitRows out;
-  if (label == schema::survey_study::kStraight) {
-    const problem::Difficulty d = problem::rate_query(s, truth_cost, {0, start, goal}, o.posterior.alpha);
-    const plan::Path line{start.position(), goal.position()};
-    const problem::TruthScore score = problem::score_on_truth(line, s.truth, truth_cost, d.straight_cost);
-    std::vector<std::string> cells = with_key({"0"});
-    for (double v : {0.0, 0.0, 0.0, kNaN}) cells.push_back(io::format_number(v));
-    cells.insert(cells.end(), {"1", "nan", "nan", "nan", "0", score.safety});
-    for (double v : {d.straight_cost, d.oracle_cost, d.straight_relative_regret, score.unsafe_m, score.margin_m, kNaN})
-      cells.push_back(io::format_number(v));
-    out.study = schema::survey_study::schema().line(cells);
-    return out;
-  }
-  plan::Path final_path;
-  field::Field final_mean;
-  bool stop_saved = false;
-  const auto save_plan = [&](const char* which, int legs, const plan::Path& path) {
-    for (std::size_t i = 0; i < path.size(); ++i)
-      plans << schema::survey_plans::schema().line(with_key({which, std::to_string(legs), std::to_string(i),
-                                                             io::format_number(path[i].x),
-                                                             io::format_number(path[i].y)}));
-  };
-  const std::unique_ptr<online::GpBelief> belief = online::gp_belief(o);
-  const auto risk_rows = [&](const char* which, int legs, double distance, const field::Field& mean) {
-    const field::Field sd = belief->sd(mean);
-    for (double kappa : plan::kappas_with_mean(cfg.kappas)) {
-      const plan::CostField cost(plan::upper_quantile(mean, sd, kappa), o.dilation_m, o.obstacle_threshold);
-      plan::Path path;
-      bool planned = false;
-      try {
-        const plan::PlanResult r = plan::plan_astar(cost, start, goal, astar);
-        planned = r.status == plan::PlanStatus::Solved;
-        path = r.path;
-      } catch (const core::InputError&) {
-      }
-      const Score sc = scorer.score(planned ? &path : nullptr);
-      std::vector<std::string> cells = with_key({which, std::to_string(legs), io::format_number(distance),
-                                                 io::format_number(kappa), planned ? "1" : "0", sc.safety});
-      for (double v : {sc.cost, sc.oracle_cost, sc.relative_regret, sc.unsafe_m, sc.margin_m})
-        cells.push_back(io::format_number(v));
-      risk << schema::survey_risk::schema().line(cells);
-    }
-  };
-  const auto on_step = [&](const online::OnlineStep& step, const field::Field& predicted, const survey::OnlineSurvey&) {
-    const Score sc = scorer.score(step.planned ? &step.path : nullptr);
-    const double rmse = gp::field_rmse(
-        Eigen::Map<const Eigen::VectorXd>(predicted.values().data(), static_cast<Eigen::Index>(predicted.size())),
-        s.truth);
-    std::vector<std::string> cells = with_key({std::to_string(step.legs)});
-    for (double v : {step.distance_m, step.transit_m, step.distance_m / full, rmse}) cells.push_back(io::format_number(v));
-    cells.insert(cells.end(), {step.planned ? "1" : "0", io::format_number(step.crossing_probability),
-                               io::format_number(step.path_crossing_probability),
-                               io::format_number(step.relative_spread), step.rule_met ? "1" : "0", sc.safety});
-    for (double v : {sc.cost, sc.oracle_cost, sc.relative_regret, sc.unsafe_m, sc.margin_m, step.corridor_sensed})
-      cells.push_back(io::format_number(v));
-    rows << schema::survey_study::schema().line(cells);
-    timing << schema::survey_study_timing::schema().line(
-        with_key({std::to_string(step.legs), io::format_number(step.seconds)}));
-    if (step.rule_met && !stop_saved) {
-      save_plan("stop", step.legs, step.path), stop_saved = true;
-      risk_rows("stop", step.legs, step.distance_m, predicted);
-    }
-    final_path = step.path;
-    final_mean = predicted;
-  };
-  {
-    // Leg 0: the plan on the GP before any data (mean 0: the shortest grid path), the rule not read.
-    online::OnlineStep step;
-    const plan::PlanResult r =
-        problem::prior_plan(s.truth, start, goal, o.posterior.alpha, o.dilation_m, o.obstacle_threshold);
-    step.planned = r.status == plan::PlanStatus::Solved;
-    step.path = r.path;
-    step.crossing_probability = step.path_crossing_probability = step.relative_spread = kNaN;
-    const survey::OnlineSurvey none(s.truth, cfg.survey, start.position());
-    on_step(step, none.extent(), none);
-    final_path.clear();
-  }
-  const online::OnlineRun run = run_with(s.truth, start, goal, o, *strategy, py_strategy, stops, on_step, *belief);
-  std::ostringstream track;
-  for (std::size_t i = 0; i < run.legs.size(); ++i) {
-    const survey::Leg& l = run.legs[i];
-    track << schema::survey_tracks::schema().line(with_key({std::to_string(i + 1), io::format_number(l.from.x),
-                                                             io::format_number(l.from.y), io::format_number(l.to.x),
-                                                             io::format_number(l.to.y), run.end}));
-  }
-  if (!run.steps.empty()) {
-    save_plan("final", run.steps.back().legs, final_path);
-    risk_rows("final", run.steps.back().legs, run.steps.back().distance_m, final_mean);
-  }
-  out.study = rows.str(), out.tracks = track.str(), out.plans = plans.str(), out.risk = risk.str(),
-  out.timing = timing.str();
-  return out;
-}
-
-StudySettings settings_from(double bin_size, int draws, double budget_fraction, double epsilon, double delta,
-                            double sensed, const std::vector<double>& kappas, const std::string& fields) {
-  StudySettings c;
+study::SurveyStudyConfig settings_from(double bin_size, int draws, double budget_fraction, double epsilon,
+                                       double delta, double sensed, const std::vector<double>& kappas,
+                                       const std::string& fields) {
+  study::SurveyStudyConfig c;
   c.survey.bin_size_m = bin_size;
   c.draws = draws;
   c.budget_fraction = budget_fraction;
@@ -507,7 +253,7 @@ void init_survey(py::module_& m) {
       "everything sensed), the current plan with its posterior, and the survey flown so far; never the truth.\n"
       "Valid only during the strategy call.")
       .def_property_readonly(
-          "mean", [](const View& v) { v.get(); return *v.mean; },
+          "mean", [](const View& v) { return *v.get().mean; },
           "the belief's mean on the field's grid (a Field, unclamped; zeros before any data): what A* planned on")
       .def_property_readonly(
           "sd",
@@ -650,24 +396,17 @@ void init_survey(py::module_& m) {
 
   m.def(
       "_survey_unit",
-      [](const py::object& scenario, std::uint64_t seed, const std::string& kernel, const py::object& strategy,
-         const std::string& name, bool stops, double bin_size, int draws, double budget_fraction, double epsilon,
-         double delta, double sensed, const std::vector<double>& kappas, const std::string& fields,
-         const std::string& scenario_dir) {
-        const StudySettings cfg = settings_from(bin_size, draws, budget_fraction, epsilon, delta, sensed, kappas, fields);
-        gp::kernel_info(kernel, "kernel");
-        std::unique_ptr<online::SurveyStrategy> named;
-        std::unique_ptr<PyStrategy> from_python;
-        online::SurveyStrategy* chosen = nullptr;
+      [](const py::object& scenario, std::uint64_t seed, const std::string& kernel_spec, const py::object& strategy,
+         const std::string& name, double bin_size, int draws, double budget_fraction, double epsilon, double delta,
+         double sensed, const std::vector<double>& kappas, const std::string& fields, const std::string& scenario_dir) {
+        const study::SurveyStudyConfig cfg =
+            settings_from(bin_size, draws, budget_fraction, epsilon, delta, sensed, kappas, fields);
+        const std::string kernel = gp::kernel_info(kernel_spec, "kernel").name;
+        std::unique_ptr<PyStrategy> from_python;  // null: the strategy named
         std::string label = name;
-        bool obeys = stops;
         if (py::isinstance<py::str>(strategy)) {
           label = strategy.cast<std::string>();
-          if (label != study::schema::survey_study::kStraight) {
-            named = online::make_strategy(label, "strategy");
-            obeys = online::strategy_info(label).stops;
-          }
-          chosen = named.get();
+          if (label != study::schema::survey_study::kStraight) online::strategy_info(label, "strategy");
         } else {
           if (!PyCallable_Check(strategy.ptr()))
             throw core::InputError("strategy", "type " + py::str(py::type::of(strategy)).cast<std::string>(),
@@ -675,7 +414,6 @@ void init_survey(py::module_& m) {
           if (name.empty() || name.find_first_of(",\n\"") != std::string::npos)
             throw core::InputError("name", "'" + name + "'", "a strategy name without commas or quotes for the CSV rows");
           from_python = std::make_unique<PyStrategy>(strategy);
-          chosen = from_python.get();
         }
         scenario::Scenario s;
         if (py::isinstance<scenario::Scenario>(scenario)) {
@@ -686,16 +424,16 @@ void init_survey(py::module_& m) {
           s = study::load_study_fields({spec}, {seed}, scenario_dir, [](std::size_t) { return true; }, cfg.fields,
                                        true)[0][0];
         }
-        UnitRows rows;
+        study::SurveyUnitRows rows;
         {
           py::gil_scoped_release free;
-          rows = survey_unit(s, seed, kernel, label, chosen, from_python.get(), obeys, cfg);
+          rows = study::survey_unit_rows(s, seed, kernel, label, from_python.get(), cfg);
         }
         return py::dict(py::arg("survey_study") = rows.study, py::arg("survey_tracks") = rows.tracks,
                         py::arg("survey_plans") = rows.plans, py::arg("survey_risk") = rows.risk,
                         py::arg("survey_study_timing") = rows.timing);
       },
-      py::arg("scenario"), py::arg("seed"), py::arg("kernel"), py::arg("strategy"), py::arg("name"), py::arg("stops"),
+      py::arg("scenario"), py::arg("seed"), py::arg("kernel"), py::arg("strategy"), py::arg("name"),
       py::arg("bin_size"), py::arg("draws"), py::arg("budget_fraction"), py::arg("epsilon"), py::arg("delta"),
       py::arg("sensed"), py::arg("kappas"), py::arg("fields"), py::arg("scenario_dir"),
       "One unit of the survey study (safepath.run_strategy wraps it): the CSV lines of its five files.");
@@ -706,12 +444,10 @@ void init_survey(py::module_& m) {
          double budget_fraction, double epsilon, double delta, double sensed, const std::vector<double>& kappas,
          const std::string& fields, const std::string& scenario_dir, const std::string& out_dir, int jobs,
          int gp_threads) {
-        const StudySettings s = settings_from(bin_size, draws, budget_fraction, epsilon, delta, sensed, kappas, fields);
-        study::SurveyStudyConfig c;
+        study::SurveyStudyConfig c =
+            settings_from(bin_size, draws, budget_fraction, epsilon, delta, sensed, kappas, fields);
         c.scenarios = scenarios, c.strategies = strategies, c.kernels = kernels, c.seeds = seeds;
-        c.fields = s.fields, c.survey = s.survey, c.rule = s.rule, c.draws = s.draws;
-        c.budget_fraction = s.budget_fraction, c.kappas = s.kappas, c.scenario_dir = scenario_dir;
-        c.out_dir = out_dir, c.jobs = jobs, c.gp_threads = gp_threads;
+        c.scenario_dir = scenario_dir, c.out_dir = out_dir, c.jobs = jobs, c.gp_threads = gp_threads;
         py::gil_scoped_release free;
         return study::run_survey_study(c);
       },
