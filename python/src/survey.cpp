@@ -87,6 +87,15 @@ struct View {
       throw std::runtime_error("SurveyView: used after the strategy call returned (it is valid only during the call)");
     return *view;
   }
+  // The latent sd on the field's grid, computed on first use (sd and variance share it).
+  const field::Field& latent_sd() const {
+    const online::SurveyView& s = get();
+    if (!sd) {
+      py::gil_scoped_release free;
+      sd = s.belief.sd(s.survey.extent());
+    }
+    return *sd;
+  }
 };
 
 // A strategy written in Python: a callable strategy(view) -> next leg or None.
@@ -122,6 +131,17 @@ class PyStrategy final : public online::SurveyStrategy {
 struct NamedStrategy {
   std::string name;
   std::unique_ptr<online::SurveyStrategy> strategy;
+
+  // Its choice in `view`, or None; the GIL is released while it chooses.
+  py::object next_leg(const View& v) {
+    const online::SurveyView& view = v.get();
+    std::optional<survey::Leg> leg;
+    {
+      py::gil_scoped_release free;
+      leg = strategy->next_leg(view);
+    }
+    return leg ? py::cast(*leg) : py::none();
+  }
 };
 
 // The study's settings checked under the Python arguments' names.
@@ -257,24 +277,12 @@ void init_survey(py::module_& m) {
           "the belief's mean on the field's grid (a Field, unclamped; zeros before any data): what A* planned on")
       .def_property_readonly(
           "sd",
-          [](const View& v) {
-            const online::SurveyView& s = v.get();
-            if (!v.sd) {
-              py::gil_scoped_release free;
-              v.sd = s.belief.sd(s.survey.extent());
-            }
-            return *v.sd;
-          },
+          [](const View& v) { return v.latent_sd(); },
           "the latent posterior sd on the field's grid (a Field; the prior's before any data), computed on first use")
       .def_property_readonly(
           "variance",
           [](const View& v) {
-            const online::SurveyView& s = v.get();
-            if (!v.sd) {
-              py::gil_scoped_release free;
-              v.sd = s.belief.sd(s.survey.extent());
-            }
-            field::Field var = *v.sd;
+            field::Field var = v.latent_sd();
             for (double& x : var.values()) x *= x;
             return var;
           },
@@ -364,27 +372,8 @@ void init_survey(py::module_& m) {
            py::arg("name"))
       .def_readonly("name", &NamedStrategy::name)
       .def_property_readonly("stops", [](const NamedStrategy& s) { return online::strategy_info(s.name, "name").stops; })
-      .def(
-          "next_leg",
-          [](NamedStrategy& s, const View& v) -> py::object {
-            const online::SurveyView& view = v.get();
-            std::optional<survey::Leg> leg;
-            {
-              py::gil_scoped_release free;
-              leg = s.strategy->next_leg(view);
-            }
-            return leg ? py::cast(*leg) : py::none();
-          },
-          py::arg("view"), "The strategy's next leg in `view`, or None.")
-      .def("__call__", [](NamedStrategy& s, const View& v) -> py::object {
-        const online::SurveyView& view = v.get();
-        std::optional<survey::Leg> leg;
-        {
-          py::gil_scoped_release free;
-          leg = s.strategy->next_leg(view);
-        }
-        return leg ? py::cast(*leg) : py::none();
-      });
+      .def("next_leg", &NamedStrategy::next_leg, py::arg("view"), "The strategy's next leg in `view`, or None.")
+      .def("__call__", &NamedStrategy::next_leg, py::arg("view"));
   m.def("strategy_names", &online::strategy_names, "The registered survey strategies (strategies.def).");
   m.def(
       "strategy_info",
