@@ -279,6 +279,54 @@ TEST(OnlineRun, ObeyingTheRuleStopsWhereTheTraceFirstMeetsItWithTheSameSteps) {
   }
 }
 
+// A strategy outside the registry (as a Python one is): path_aware's choice,
+// keeping the mean each view showed it.
+class ShownMeans final : public SurveyStrategy {
+ public:
+  std::optional<survey::Leg> next_leg(const SurveyView& view) override {
+    means.push_back(view.mean ? view.mean->values() : std::vector<double>{});
+    return inner_->next_leg(view);
+  }
+  std::vector<std::vector<double>> means;
+
+ private:
+  std::unique_ptr<SurveyStrategy> inner_ = make_strategy("path_aware");
+};
+
+TEST(OnlineRun, AGivenStrategyFliesAsItsNamedTwinAndIsShownTheMeanThePlanWasMadeOn) {
+  const field::Field truth = scenario::generate_scenario('b', 96, 96);
+  const plan::Pose start{8, 8, 0}, goal{88, 88, 0};
+  OnlineOptions o = small_options("path_aware");
+  o.budget_m = 1500;
+  const OnlineRun named = run_online_survey(truth, start, goal, o);
+  ShownMeans given;
+  std::vector<std::vector<double>> stepped;
+  const OnlineRun run = run_online_survey(truth, start, goal, o, given, strategy_info("path_aware").stops,
+                                          [&](const OnlineStep&, const field::Field& mean, const survey::OnlineSurvey&) {
+                                            stepped.push_back(mean.values());
+                                          });
+  EXPECT_EQ(run.end, named.end);
+  ASSERT_EQ(run.legs.size(), named.legs.size());
+  for (std::size_t i = 0; i < run.legs.size(); ++i) {
+    EXPECT_EQ(run.legs[i].to.x, named.legs[i].to.x);
+    EXPECT_EQ(run.legs[i].to.y, named.legs[i].to.y);
+  }
+  ASSERT_EQ(run.steps.size(), named.steps.size());
+  for (std::size_t i = 0; i < run.steps.size(); ++i)
+    EXPECT_EQ(run.steps[i].crossing_probability, named.steps[i].crossing_probability);
+  // One choice per leg: the first before any data (zeros), each later one on the last step's mean.
+  ASSERT_EQ(given.means.size(), run.legs.size());
+  ASSERT_GE(given.means.size(), 3u);
+  ASSERT_EQ(given.means[0].size(), truth.size());
+  EXPECT_TRUE(std::all_of(given.means[0].begin(), given.means[0].end(), [](double v) { return v == 0; }));
+  for (std::size_t i = 1; i < given.means.size(); ++i) EXPECT_EQ(given.means[i], stepped[i - 1]) << i;
+  // Under a rule that holds soon, `stops` decides whether the run ends there.
+  o.rule = {0.2, 0.05, 0.5};
+  ShownMeans obeys, flies_on;
+  EXPECT_EQ(run_online_survey(truth, start, goal, o, obeys, true).end, "rule");
+  EXPECT_EQ(run_online_survey(truth, start, goal, o, flies_on, false).end, "budget");
+}
+
 TEST(OnlineRun, TheSameSeedFliesTheSameTrackAndTheBudgetIsKept) {
   const field::Field truth = scenario::generate_scenario('d', 96, 96);
   const plan::Pose start{8, 8, 0}, goal{88, 88, 0};
