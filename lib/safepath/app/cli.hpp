@@ -291,7 +291,7 @@ inline std::vector<std::uint64_t> whole_list(const std::string& text, const std:
     const std::uint64_t last = dash == std::string::npos ? first : number(item.substr(dash + 1));
     if (last < first || last - first > 100000)
       throw core::InputError(flag, "'" + text + "'", expected + " (range '" + item + "': increasing, at most 100000 wide)");
-    for (std::uint64_t r = first; r <= last; ++r) out.push_back(r);
+    for (std::uint64_t k = 0; k <= last - first; ++k) out.push_back(first + k);  // r <= last never fails at 2^64-1
     at = comma + 1;
   }
   check_distinct(flag, out, [](std::uint64_t v) { return std::to_string(v); });
