@@ -44,7 +44,7 @@ void BM_PathPosterior(benchmark::State& state) {
   o.draws = static_cast<int>(state.range(0));
   long points = 0;
   for (auto _ : state) {
-    const online::PathPosterior p = online::path_posterior(s.gp, s.data, s.extent, s.path, o);
+    const online::PathPosterior p = online::path_posterior(s.gp, s.data, s.extent, s.path, {}, o);
     benchmark::DoNotOptimize(p.crossing_probability);
     points = static_cast<long>(p.mean.size());
   }

@@ -362,7 +362,7 @@ void init_survey(py::module_& m) {
         const online::StoppingRule& r = v.get().rule;
         return py::dict(py::arg("epsilon") = r.epsilon, py::arg("delta") = r.delta, py::arg("sensed") = r.sensed);
       })
-      .def_property_readonly("alpha", [](const View& v) { return v.get().posterior.alpha; });
+      .def_property_readonly("alpha", [](const View& v) { return v.get().planning.alpha; });
 
   py::class_<NamedStrategy>(m, "Strategy",
                             "A registered survey strategy (strategy_names()), to call from a strategy written in\n"

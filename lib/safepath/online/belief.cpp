@@ -64,8 +64,9 @@ field::Field GpBelief::sd(const field::Field& e) const {
   return out;
 }
 
-PathPosterior GpBelief::posterior(const plan::Path& path, const field::Field& extent, const PosteriorOptions& o) const {
-  return path_posterior(model_.regression(), data_, extent, path, o);
+PathPosterior GpBelief::posterior(const plan::Path& path, const field::Field& extent,
+                                  const plan::CostSettings& planning, const PosteriorOptions& o) const {
+  return path_posterior(model_.regression(), data_, extent, path, planning, o);
 }
 
 std::vector<double> GpBelief::bin_variance(const BinMap& bins, const survey::OnlineSurvey&) const {
@@ -76,8 +77,9 @@ std::vector<double> GpBelief::bin_variance(const BinMap& bins, const survey::Onl
 
 double GpBelief::prior_variance() const { return model_.regression().kernel().value({0, 0}, {0, 0}); }
 
-PathPosterior KnownField::posterior(const plan::Path& path, const field::Field& extent, const PosteriorOptions& o) const {
-  PathPosterior out = corridor_of(path, extent, o);
+PathPosterior KnownField::posterior(const plan::Path& path, const field::Field& extent,
+                                    const plan::CostSettings& planning, const PosteriorOptions& o) const {
+  PathPosterior out = corridor_of(path, extent, planning, o);
   const Eigen::Index m = out.points.xy.rows(), k = out.corridor.rows();
   if (m == 0) return out;
   out.mean.resize(m + k);
@@ -85,7 +87,7 @@ PathPosterior KnownField::posterior(const plan::Path& path, const field::Field& 
     const double x = i < m ? out.points.xy(i, 0) : out.corridor(i - m, 0), y = i < m ? out.points.xy(i, 1) : out.corridor(i - m, 1);
     out.mean[i] = values_.sample(x, y);
   }
-  draw_statistics(out, Eigen::MatrixXd::Zero(m + k, m + k), o);
+  draw_statistics(out, Eigen::MatrixXd::Zero(m + k, m + k), planning, o);
   return out;
 }
 

@@ -30,7 +30,7 @@ class FieldBelief {
   // the GP): what the risk-aware plans add to the mean (plan/risk.hpp).
   virtual field::Field sd(const field::Field& extent) const = 0;
   virtual PathPosterior posterior(const plan::Path& path, const field::Field& extent,
-                                  const PosteriorOptions& options) const = 0;
+                                  const plan::CostSettings& planning, const PosteriorOptions& options) const = 0;
   // Each bin's latent variance, and the prior's (ready() false: the prior everywhere).
   virtual std::vector<double> bin_variance(const BinMap& bins, const survey::OnlineSurvey& survey) const = 0;
   virtual double prior_variance() const = 0;
@@ -45,7 +45,7 @@ class GpBelief final : public FieldBelief {
   bool ready() const override { return fitted_; }
   field::Field mean(const field::Field& extent) const override;
   field::Field sd(const field::Field& extent) const override;  // the prior's before any data
-  PathPosterior posterior(const plan::Path& path, const field::Field& extent,
+  PathPosterior posterior(const plan::Path& path, const field::Field& extent, const plan::CostSettings& planning,
                           const PosteriorOptions& options) const override;
   // From each bin's gp::kVarianceNeighbours nearest observations (a local
   // GP, at a fraction of the exact variance's n^2 per bin).
@@ -73,7 +73,7 @@ class KnownField final : public FieldBelief {
   field::Field sd(const field::Field& extent) const override {
     return field::Field(extent.cols(), extent.rows(), extent.cell_size(), extent.x0(), extent.y0());
   }
-  PathPosterior posterior(const plan::Path& path, const field::Field& extent,
+  PathPosterior posterior(const plan::Path& path, const field::Field& extent, const plan::CostSettings& planning,
                           const PosteriorOptions& options) const override;
   std::vector<double> bin_variance(const BinMap& bins, const survey::OnlineSurvey&) const override {
     return std::vector<double>(static_cast<std::size_t>(bins.size()), 0.0);

@@ -19,9 +19,9 @@ namespace {
 // A* on the model's mean, as the planners take a field (plan::cost_field_from_mean).
 bool plan_on(const field::Field& mean, const plan::Pose& start, const plan::Pose& goal, const OnlineOptions& o,
              plan::Path& path) {
-  const plan::CostField cost = plan::cost_field_from_mean(mean, o.dilation_m, o.obstacle_threshold);
+  const plan::CostField cost = plan::cost_field_from_mean(mean, o.planning);
   try {
-    const plan::PlanResult r = plan::plan_astar(cost, start, goal, {o.posterior.alpha, 8});
+    const plan::PlanResult r = plan::plan_astar(cost, start, goal, {o.planning.alpha, 8});
     if (r.status != plan::PlanStatus::Solved) return false;
     path = r.path;
     return true;
@@ -74,7 +74,7 @@ OnlineRun run_online_survey(const field::Field& truth, const plan::Pose& start, 
   PathPosterior posterior;
   // Before any data the belief's mean is taken as 0 on the field's grid.
   field::Field mean = survey.extent();
-  SurveyView view{survey, candidates, belief, &mean, nullptr, nullptr, o.rule, o.posterior};
+  SurveyView view{survey, candidates, belief, &mean, nullptr, nullptr, o.rule, o.planning, o.posterior};
   // Plans on the belief and reads the plan's posterior: one step of the trace.
   const auto assess = [&](bool refitted, std::chrono::steady_clock::time_point t0) {
     mean = belief.mean(survey.extent());
@@ -89,13 +89,13 @@ OnlineRun run_online_survey(const field::Field& truth, const plan::Pose& start, 
     if (step.planned) {
       PosteriorOptions po = o.posterior;
       po.seed = seeds::posterior_draws(o.seed, step.legs);
-      posterior = belief.posterior(path, survey.extent(), po);
+      posterior = belief.posterior(path, survey.extent(), o.planning, po);
       view.plan = &posterior;
       step.path = path;
       step.crossing_probability = posterior.crossing_probability;
       step.path_crossing_probability = posterior.path_crossing_probability;
       step.relative_spread = posterior.relative_spread();
-      step.corridor_sensed = corridor_sensed(path, survey.coverage(), o.dilation_m);
+      step.corridor_sensed = corridor_sensed(path, survey.coverage(), o.planning.dilation_m);
       step.rule_met = rule_met(o.rule, posterior, step.corridor_sensed);
     }
     step.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();

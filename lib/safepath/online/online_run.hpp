@@ -31,9 +31,10 @@ struct OnlineOptions {
   std::string kernel = "matern3";
   survey::SurveyConfig survey;  // its seed is the run's (sensor noise)
   gp::SurveyModelOptions gp;        // its seed is set to the run's (refit halves)
-  double dilation_m = plan::kDilationRadiusM;            // the planners' (§4.4)
-  double obstacle_threshold = plan::kObstacleThreshold;  // the planners' (§4.4)
-  PosteriorOptions posterior;        // alpha, draws; its seed is derived per leg from the run's
+  // The cost A* plans for, its obstacles, and what the plan's posterior is
+  // of (the cost, the crossings, the corridor): one struct for all three.
+  plan::CostSettings planning;
+  PosteriorOptions posterior;  // draws, spacing, reach; its seed is derived per leg from the run's
   StoppingRule rule;
   // Obey the rule when the strategy says it stops (StrategyInfo::stops); false
   // records the rule's statistics at every leg but flies on (the study's traces).
@@ -54,8 +55,7 @@ core::if_settings<S, OnlineOptions> describe(V& v, S& c) {
   v.unit("kernel", c.kernel, "the unit's kernel");
   v.group("survey", c.survey);
   v.group("gp", c.gp);
-  v.setting("dilation_m", c.dilation_m, "the planners' dilation radius, m");
-  v.setting("obstacle_threshold", c.obstacle_threshold, "complexity that is an obstacle");
+  v.group("planning", c.planning);
   v.group("posterior", c.posterior);
   v.group("rule", c.rule);
   v.setting("stop_at_rule", c.stop_at_rule, "obey the rule when the strategy stops");

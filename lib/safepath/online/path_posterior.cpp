@@ -56,7 +56,8 @@ Eigen::MatrixXd standard_normal(Eigen::Index rows, Eigen::Index cols, std::uint6
   return z;
 }
 
-PathPosterior corridor_of(const plan::Path& path, const field::Field& extent, const PosteriorOptions& o) {
+PathPosterior corridor_of(const plan::Path& path, const field::Field& extent, const plan::CostSettings& planning,
+                          const PosteriorOptions& o) {
   PathPosterior out;
   out.points = path_points(path, o.spacing_m);
   const Eigen::Index m = out.points.xy.rows();
@@ -72,9 +73,9 @@ PathPosterior corridor_of(const plan::Path& path, const field::Field& extent, co
     const double len = std::hypot(dx, dy);
     if (!(len > 0)) continue;
     dx /= len, dy /= len;
-    for (double off : {-o.corridor_m, o.corridor_m}) {
+    for (double off : {-planning.dilation_m, planning.dilation_m}) {
       const field::Point p{out.points.xy(i, 0) - off * dy, out.points.xy(i, 1) + off * dx};
-      if (o.corridor_m > 0 && p.x >= extent.x0() && p.x < x1 && p.y >= extent.y0() && p.y < y1) side.push_back(p);
+      if (planning.dilation_m > 0 && p.x >= extent.x0() && p.x < x1 && p.y >= extent.y0() && p.y < y1) side.push_back(p);
     }
   }
   out.corridor.resize(static_cast<Eigen::Index>(side.size()), 2);
@@ -83,7 +84,8 @@ PathPosterior corridor_of(const plan::Path& path, const field::Field& extent, co
   return out;
 }
 
-void draw_statistics(PathPosterior& out, const Eigen::MatrixXd& cov, const PosteriorOptions& o) {
+void draw_statistics(PathPosterior& out, const Eigen::MatrixXd& cov, const plan::CostSettings& planning,
+                     const PosteriorOptions& o) {
   if (o.draws < 1) throw std::invalid_argument("path_posterior: at least one draw");
   const Eigen::Index m = out.points.xy.rows(), rows = out.mean.size();
   out.sd = cov.diagonal().cwiseMax(0.0).cwiseSqrt();
@@ -97,13 +99,13 @@ void draw_statistics(PathPosterior& out, const Eigen::MatrixXd& cov, const Poste
     if (jitter > 1e-2) throw std::runtime_error("path_posterior: the path's posterior covariance is not positive");
   }
   const Eigen::MatrixXd f = (llt.matrixL() * standard_normal(rows, o.draws, o.seed)).colwise() + out.mean;
-  const plan::PathObjective objective(o.alpha, "path posterior");
+  const plan::PathObjective objective(planning.alpha, "path posterior");
   int crossing = 0, path_crossing = 0;
   double sum = 0, sum2 = 0;
   for (int d = 0; d < o.draws; ++d) {
     const auto draw = f.col(d);
-    if (draw.maxCoeff() > o.obstacle_threshold) ++crossing;
-    if (draw.head(m).maxCoeff() > o.obstacle_threshold) ++path_crossing;
+    if (draw.maxCoeff() > planning.obstacle_threshold) ++crossing;
+    if (draw.head(m).maxCoeff() > planning.obstacle_threshold) ++path_crossing;
     const double chi = out.points.weight.dot(draw.head(m).cwiseMax(0.0).cwiseMin(1.0));
     const double cost = objective.cost(out.points.length, chi);
     sum += cost, sum2 += cost * cost;
@@ -115,9 +117,10 @@ void draw_statistics(PathPosterior& out, const Eigen::MatrixXd& cov, const Poste
 }
 
 PathPosterior path_posterior(const gp::Regression& gp, const survey::Observations& data, const field::Field& extent,
-                             const plan::Path& path, const PosteriorOptions& o) {
+                             const plan::Path& path, const plan::CostSettings& planning,
+                             const PosteriorOptions& o) {
   if (o.draws < 1) throw std::invalid_argument("path_posterior: at least one draw");
-  PathPosterior out = corridor_of(path, extent, o);
+  PathPosterior out = corridor_of(path, extent, planning, o);
   const Eigen::Index m = out.points.xy.rows();
   if (m == 0) return out;
   Eigen::MatrixXd Z(m + out.corridor.rows(), 2);
@@ -155,7 +158,7 @@ PathPosterior path_posterior(const gp::Regression& gp, const survey::Observation
     out.mean = local->predict(Z, false).mean;
     cov = local->posterior_covariance(Z);
   }
-  draw_statistics(out, cov, o);
+  draw_statistics(out, cov, planning, o);
   return out;
 }
 

@@ -24,12 +24,12 @@
 
 namespace safepath::online {
 
+// How the posterior of a plan is estimated. What it is the posterior of (the
+// cost's alpha, the obstacle threshold a draw crosses, the dilation radius that
+// is the corridor's half-width) is the planner's plan::CostSettings.
 struct PosteriorOptions {
-  double spacing_m = 2.5;           // points along the path at most this far apart, ends included
-  double corridor_m = plan::kDilationRadiusM;  // the planners' dilation radius (§4.4): points at ±corridor across the path
-  int draws = 256;                  // joint posterior draws
-  double alpha = plan::kHeadlineAlpha;  // the cost l + alpha * chi (the paper's central weight, §4.4)
-  double obstacle_threshold = plan::kObstacleThreshold;  // a draw crosses an obstacle where it exceeds this (§4.4)
+  double spacing_m = 2.5;  // points along the path at most this far apart, ends included
+  int draws = 256;         // joint posterior draws
   // The draws condition on the observations within this distance of a
   // corridor point (0: on all): a covariance of a few hundred points instead
   // of the survey's thousands, exact to round-off wherever the kernel has
@@ -41,10 +41,7 @@ struct PosteriorOptions {
 template <class V, class S>
 core::if_settings<S, PosteriorOptions> describe(V& v, S& c) {
   v.setting("spacing_m", c.spacing_m, "points along the path at most this far apart, m");
-  v.setting("corridor_m", c.corridor_m, "points this far across the path, m");
   v.setting("draws", c.draws, "joint posterior draws");
-  v.setting("alpha", c.alpha, "the cost's weight of complexity");
-  v.setting("obstacle_threshold", c.obstacle_threshold, "a draw crosses an obstacle above this");
   v.setting("reach_m", c.reach_m, "draws condition on observations this near a corridor point, m (0: all)");
   v.unit("seed", c.seed, "derived per leg from the run's");
 }
@@ -70,17 +67,21 @@ struct PathPosterior {
 };
 
 // The path's points and corridor (mean and sd left empty).
-PathPosterior corridor_of(const plan::Path& path, const field::Field& extent, const PosteriorOptions& options);
+PathPosterior corridor_of(const plan::Path& path, const field::Field& extent, const plan::CostSettings& planning,
+                          const PosteriorOptions& options);
 // Fills the statistics of `p` from draws of its points (centre line, then
 // corridor) with mean p.mean and covariance `cov`; sets p.sd.
-void draw_statistics(PathPosterior& p, const Eigen::MatrixXd& cov, const PosteriorOptions& options);
+void draw_statistics(PathPosterior& p, const Eigen::MatrixXd& cov, const plan::CostSettings& planning,
+                     const PosteriorOptions& options);
 
 // Draws of f along `path` from the posterior of `gp` (fitted to `data`; its
-// kernel and hyperparameters) given the observations within reach. The
+// kernel and hyperparameters) given the observations within reach, for the
+// cost and obstacles of `planning`. The
 // draws come from `options.seed` only: the same model and path give the
 // same numbers. Corridor points outside `extent` are left out.
 PathPosterior path_posterior(const gp::Regression& gp, const survey::Observations& data, const field::Field& extent,
-                             const plan::Path& path, const PosteriorOptions& options);
+                             const plan::Path& path, const plan::CostSettings& planning,
+                             const PosteriorOptions& options);
 
 // Standard normal draws, deterministic in `seed` (Box–Muller on splitmix64),
 // so results do not depend on the standard library's distributions.

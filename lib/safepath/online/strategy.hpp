@@ -27,7 +27,8 @@ struct SurveyView {
   const PathPosterior* plan = nullptr;       // the current best plan's posterior; null without a plan or a belief ready
   const plan::Path* path = nullptr;          // that plan (before any data: the plan on an empty field)
   StoppingRule rule;                         // the thresholds, for strategies that weigh by them
-  PosteriorOptions posterior;                // alpha and the obstacle threshold
+  plan::CostSettings planning;               // alpha and the obstacle threshold
+  PosteriorOptions posterior;                // the path points' spacing
 };
 
 class SurveyStrategy {

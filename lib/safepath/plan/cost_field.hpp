@@ -7,8 +7,10 @@
 #include <cstdint>
 #include <vector>
 
+#include "safepath/core/settings.hpp"
 #include "safepath/field/field.hpp"
 #include "safepath/field/obstacles.hpp"
+#include "safepath/plan/path_objective.hpp"
 
 namespace safepath::plan {
 
@@ -17,6 +19,23 @@ namespace safepath::plan {
 // default in the library and the drivers that means "as the planners" is these.
 using field::kDilationRadiusM;
 using field::kObstacleThreshold;
+
+// What a study that plans on a field hands its planner (§4.4): the weight of
+// the cost l + alpha * chi, and which cells are obstacles. One struct, so a
+// run that plans, scores its plans and judges their posterior (online/) takes
+// all three from one place.
+struct CostSettings {
+  double alpha = kHeadlineAlpha;
+  double dilation_m = kDilationRadiusM;
+  double obstacle_threshold = kObstacleThreshold;
+};
+
+template <class V, class S>
+core::if_settings<S, CostSettings> describe(V& v, S& c) {
+  v.setting("alpha", c.alpha, "the cost's weight of complexity");
+  v.setting("dilation_m", c.dilation_m, "the planners' dilation radius, m");
+  v.setting("obstacle_threshold", c.obstacle_threshold, "dilated complexity above this is an obstacle");
+}
 
 class CostField {
  public:
@@ -61,6 +80,9 @@ inline field::Field complexity_from_mean(field::Field mean) {
 inline CostField cost_field_from_mean(const field::Field& mean, double dilation_radius_m = kDilationRadiusM,
                                       double obstacle_threshold = kObstacleThreshold) {
   return CostField(complexity_from_mean(mean), dilation_radius_m, obstacle_threshold);
+}
+inline CostField cost_field_from_mean(const field::Field& mean, const CostSettings& s) {
+  return cost_field_from_mean(mean, s.dilation_m, s.obstacle_threshold);
 }
 
 // Disc max filter: out(c, r) = max of in over cells whose centres lie within

@@ -138,12 +138,13 @@ TEST(PathPosterior, MatchesTheHandComputedPosteriorOfOneObservation) {
   const plan::Path path{{54, 50}, {354, 50}};
   PosteriorOptions opt;
   opt.spacing_m = 1000;  // the two ends only
-  opt.corridor_m = 0;
   opt.reach_m = 0;
   opt.draws = 40000;
   opt.seed = 3;
   const field::Field extent(400, 100, 1.0);
-  const PathPosterior p = path_posterior(*o.gp, o.data, extent, path, opt);
+  plan::CostSettings centre_line_only;
+  centre_line_only.dilation_m = 0;
+  const PathPosterior p = path_posterior(*o.gp, o.data, extent, path, centre_line_only, opt);
   ASSERT_EQ(p.mean.size(), 2);
   const field::Point a{54, 50}, b{354, 50};
   EXPECT_NEAR(p.mean[0], o.mean(a), 1e-12);
@@ -202,7 +203,7 @@ TEST(PathPosterior, ConditioningOnTheObservationsWithinReachMatchesAllOfThem) {
   PosteriorOptions all, near;
   all.reach_m = 0;
   near.reach_m = 20;
-  const PathPosterior a = path_posterior(gp, data, truth, path, all), b = path_posterior(gp, data, truth, path, near);
+  const PathPosterior a = path_posterior(gp, data, truth, path, {}, all), b = path_posterior(gp, data, truth, path, {}, near);
   ASSERT_EQ(a.mean.size(), b.mean.size());
   EXPECT_LT((a.mean - b.mean).cwiseAbs().maxCoeff(), 5e-3);  // complexity is in [0, 1]
   EXPECT_LT((a.sd - b.sd).cwiseAbs().maxCoeff(), 1e-3);

@@ -142,6 +142,7 @@ TEST(DescribeLists, NameEveryFieldOfTheirStruct) {
   EXPECT_EQ(described_count<SurveyStudyConfig>(), field_count<SurveyStudyConfig>());
   EXPECT_EQ(described_count<gp::SurveyModelOptions>(), field_count<gp::SurveyModelOptions>());
   EXPECT_EQ(described_count<online::PosteriorOptions>(), field_count<online::PosteriorOptions>());
+  EXPECT_EQ(described_count<plan::CostSettings>(), field_count<plan::CostSettings>());
   EXPECT_EQ(described_count<online::OnlineOptions>(), field_count<online::OnlineOptions>());
   EXPECT_EQ(described_count<CodeDefaults>(), field_count<CodeDefaults>());
 }

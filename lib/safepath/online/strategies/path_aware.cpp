@@ -45,12 +45,12 @@ class PathAware final : public SurveyStrategy {
     if (view.plan && view.plan->points.xy.rows() > 0) {
       const PathPosterior& p = *view.plan;
       const Eigen::Index m = p.points.xy.rows();
-      const double cost = std::max(p.cost_mean, 1e-12), threshold = view.posterior.obstacle_threshold;
+      const double cost = std::max(p.cost_mean, 1e-12), threshold = view.planning.obstacle_threshold;
       for (Eigen::Index j = 0; j < p.mean.size(); ++j) {
         const double sd = p.sd[j];
         const double tail = sd > 0 ? normal_upper_tail((threshold - p.mean[j]) / sd) : (p.mean[j] > threshold ? 1.0 : 0.0);
         double rho = tail / view.rule.epsilon;
-        if (j < m) rho += view.posterior.alpha * p.points.weight[j] * sd / (view.rule.delta * cost);
+        if (j < m) rho += view.planning.alpha * p.points.weight[j] * sd / (view.rule.delta * cost);
         const double x = j < m ? p.points.xy(j, 0) : p.corridor(j - m, 0), y = j < m ? p.points.xy(j, 1) : p.corridor(j - m, 1);
         spread(x, y, rho);
       }

@@ -68,8 +68,8 @@ SurveyUnitRows survey_unit_rows(const scenario::Scenario& s, std::uint64_t seed,
   o.seed = seed;
   const double full = full_lawnmower_distance(s.truth, cfg.survey, start.position());
   if (strategy_name != "lawnmower" && strategy_name != "lawnmower_stop") o.budget_m = cfg.budget_fraction * full;
-  const plan::CostField truth_cost(s.truth, o.dilation_m, o.obstacle_threshold);
-  const plan::AStarOptions astar{o.posterior.alpha, 8};
+  const plan::CostField truth_cost(s.truth, o.planning.dilation_m, o.planning.obstacle_threshold);
+  const plan::AStarOptions astar{o.planning.alpha, 8};
   // The unit's cells that begin every row of its four CSVs (study/schema/survey_study.hpp).
   const std::vector<std::string> key{s.id, scenario::field_label(s.id, seed, cfg.fields), std::to_string(seed), kernel,
                                      strategy_name};
@@ -92,7 +92,7 @@ SurveyUnitRows survey_unit_rows(const scenario::Scenario& s, std::uint64_t seed,
     // The start-goal line, no survey and no model, rated as the field's query
     // 0 is (problem/queries.hpp): the polyline form against the oracle's path
     // in that form.
-    const problem::Difficulty d = problem::rate_query(s, truth_cost, {0, start, goal}, o.posterior.alpha);
+    const problem::Difficulty d = problem::rate_query(s, truth_cost, {0, start, goal}, o.planning.alpha);
     const plan::Path line{start.position(), goal.position()};
     const problem::TruthScore score = problem::score_on_truth(line, s.truth, truth_cost, d.straight_cost);
     std::vector<std::string> cells = with_key({"0"});
@@ -133,7 +133,7 @@ SurveyUnitRows survey_unit_rows(const scenario::Scenario& s, std::uint64_t seed,
   const auto risk_rows = [&](const char* which, int legs, double distance, const field::Field& mean) {
     const field::Field sd = belief->sd(mean);
     for (double kappa : plan::kappas_with_mean(cfg.kappas)) {
-      const plan::CostField cost(plan::upper_quantile(mean, sd, kappa), o.dilation_m, o.obstacle_threshold);
+      const plan::CostField cost(plan::upper_quantile(mean, sd, kappa), o.planning.dilation_m, o.planning.obstacle_threshold);
       plan::Path path;
       bool planned = false;
       try {
@@ -181,7 +181,7 @@ SurveyUnitRows survey_unit_rows(const scenario::Scenario& s, std::uint64_t seed,
     // data, so no strategy stops here.
     online::OnlineStep step;
     const plan::PlanResult r =
-        problem::prior_plan(s.truth, start, goal, o.posterior.alpha, o.dilation_m, o.obstacle_threshold);
+        problem::prior_plan(s.truth, start, goal, o.planning.alpha, o.planning.dilation_m, o.planning.obstacle_threshold);
     step.planned = r.status == plan::PlanStatus::Solved;
     step.path = r.path;
     step.crossing_probability = step.path_crossing_probability = step.relative_spread = kNaN;
