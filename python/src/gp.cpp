@@ -60,6 +60,26 @@ void check_points(const Eigen::MatrixXd& X, const char* name) {
                                                                std::to_string(X.cols()) + " columns");
 }
 
+// The library's fit defaults, the keyword defaults of both fits below.
+const gp::FitOptions kFit{};
+
+// L-BFGS-B on (X, y) from g's hyperparameters with the GIL released; `adopt`
+// then conditions g on the data at the optimum (GP.optimize), else g is left
+// as it was (fit_hyperparameters).
+py::dict optimise(Gp& g, const Eigen::MatrixXd& X, const Eigen::VectorXd& y, const gp::FitOptions& o, bool adopt) {
+  check_points(X, "X");
+  gp::FitResult r;
+  {
+    py::gil_scoped_release free;
+    r = gp::fit_hyperparameters(*g.model, X, y, o);
+    if (adopt) {
+      g.model->set_hyper(r.hyper);
+      g.model->fit(X, y);
+    }
+  }
+  return fit_result_dict(r);
+}
+
 }  // namespace
 
 void init_gp(py::module_& m) {
@@ -165,19 +185,11 @@ void init_gp(py::module_& m) {
           "optimize",
           [](Gp& g, const Eigen::MatrixXd& X, const Eigen::VectorXd& y, double max_factor, int max_iterations,
              int max_evaluations, double epsilon, double delta) {
-            check_points(X, "X");
-            const gp::FitOptions o = fit_options(max_factor, max_iterations, max_evaluations, epsilon, delta);
-            gp::FitResult r;
-            {
-              py::gil_scoped_release free;
-              r = gp::fit_hyperparameters(*g.model, X, y, o);
-              g.model->set_hyper(r.hyper);
-              g.model->fit(X, y);
-            }
-            return fit_result_dict(r);
+            return optimise(g, X, y, fit_options(max_factor, max_iterations, max_evaluations, epsilon, delta), true);
           },
-          py::arg("X"), py::arg("y"), py::arg("max_factor") = 3.0, py::arg("max_iterations") = 100,
-          py::arg("max_evaluations") = 300, py::arg("epsilon") = 1e-5, py::arg("delta") = 1e-6,
+          py::arg("X"), py::arg("y"), py::arg("max_factor") = kFit.max_factor,
+          py::arg("max_iterations") = kFit.max_iterations, py::arg("max_evaluations") = kFit.max_evaluations,
+          py::arg("epsilon") = kFit.epsilon, py::arg("delta") = kFit.delta,
           "Type-II maximum likelihood, as gp_fit --optimize: L-BFGS-B on the NLML from the current\n"
           "hyperparameters, inside the box [old/max_factor, old*max_factor] per hyperparameter (3, the\n"
           "library's and the survey's: the 200 % box; 0 = no box, gp_fit's default), stopping once an\n"
@@ -251,19 +263,13 @@ void init_gp(py::module_& m) {
       });
   m.def(
       "fit_hyperparameters",
-      [](const Gp& g, const Eigen::MatrixXd& X, const Eigen::VectorXd& y, double max_factor, int max_iterations,
+      [](Gp& g, const Eigen::MatrixXd& X, const Eigen::VectorXd& y, double max_factor, int max_iterations,
          int max_evaluations, double epsilon, double delta) {
-        check_points(X, "X");
-        const gp::FitOptions o = fit_options(max_factor, max_iterations, max_evaluations, epsilon, delta);
-        gp::FitResult r;
-        {
-          py::gil_scoped_release free;
-          r = gp::fit_hyperparameters(*g.model, X, y, o);
-        }
-        return fit_result_dict(r);
+        return optimise(g, X, y, fit_options(max_factor, max_iterations, max_evaluations, epsilon, delta), false);
       },
-      py::arg("gp"), py::arg("X"), py::arg("y"), py::arg("max_factor") = 3.0, py::arg("max_iterations") = 100,
-      py::arg("max_evaluations") = 300, py::arg("epsilon") = 1e-5, py::arg("delta") = 1e-6,
+      py::arg("gp"), py::arg("X"), py::arg("y"), py::arg("max_factor") = kFit.max_factor,
+      py::arg("max_iterations") = kFit.max_iterations, py::arg("max_evaluations") = kFit.max_evaluations,
+      py::arg("epsilon") = kFit.epsilon, py::arg("delta") = kFit.delta,
       "The survey's refit (docs/design.md §4.3) without changing `gp`: L-BFGS-B from gp's hyperparameters in\n"
       "the box of max_factor (3: each may change by at most 200 %), stopping once an iteration lowers the NLML\n"
       "by less than delta*|NLML|. Returns GP.optimize's dict.");

@@ -217,12 +217,12 @@ std::vector<std::string> kept_out() {
 
 TEST(UnitKeys, LeaveOutOnlyTheUnitsNamesAndThePlaceOfTheRun) {
   using V = std::vector<std::string>;
-  EXPECT_EQ(kept_out<KernelStudyConfig>(), (V{"scenarios", "scenario_dir", "seeds", "fields", "kernels", "survey.seed",
-                                               "out_dir", "jobs", "gp_threads", "sweep", "verbose"}));
-  EXPECT_EQ(kept_out<PathStudyConfig>(), (V{"scenarios", "scenario_dir", "seeds", "fields", "kernel", "alphas", "planners",
-                                             "survey.seed", "out_dir", "jobs", "gp_threads", "sweep"}));
-  EXPECT_EQ(kept_out<SurveyStudyConfig>(), (V{"scenarios", "scenario_dir", "seeds", "fields", "kernels", "strategies",
-                                               "survey.seed", "out_dir", "jobs", "gp_threads", "sweep"}));
+  EXPECT_EQ(kept_out<KernelStudyConfig>(), (V{"scenarios", "scenario_dir", "seeds", "fields", "out_dir", "jobs",
+                                               "gp_threads", "sweep", "kernels", "survey.seed", "verbose"}));
+  EXPECT_EQ(kept_out<PathStudyConfig>(), (V{"scenarios", "scenario_dir", "seeds", "fields", "out_dir", "jobs", "gp_threads",
+                                             "sweep", "kernel", "alphas", "planners", "survey.seed"}));
+  EXPECT_EQ(kept_out<SurveyStudyConfig>(), (V{"scenarios", "scenario_dir", "seeds", "fields", "out_dir", "jobs",
+                                               "gp_threads", "sweep", "kernels", "strategies", "survey.seed"}));
   EXPECT_EQ(kept_out<CodeDefaults>(),
             (V{"planner.seed", "follow.start_position", "gp_model.seed", "gp_model.schedule", "gp_model.refit_memo",
                "online.strategy", "online.kernel", "online.survey.seed", "online.gp.seed", "online.gp.schedule",

@@ -89,7 +89,7 @@ struct KernelStudyConfig {
 // Each field once (core/settings.hpp): the unit key, the manifest.
 template <class V, class S>
 core::if_settings<S, KernelStudyConfig> describe(V& v, S& c) {
-  describe_study_fields(v, c);
+  describe_study_common(v, c);
   v.unit("kernels", c.kernels, "kernel names or expressions");
   v.setting("turns", c.turns, "survey turns (0: all)");
   v.setting("eval_every", c.eval_every, "a row every N turns");
@@ -105,7 +105,6 @@ core::if_settings<S, KernelStudyConfig> describe(V& v, S& c) {
   v.setting("snapshot_kernels", c.snapshot_kernels, "kernels whose fields are saved");
   v.setting("regret_enabled", c.regret_enabled, "the regret study runs");
   v.group("regret", c.regret);
-  describe_study_place(v, c);
   v.place("verbose", c.verbose, "a progress line per turn");
 }
 

@@ -57,7 +57,7 @@ struct PathStudyConfig {
 
 template <class V, class S>
 core::if_settings<S, PathStudyConfig> describe(V& v, S& c) {
-  describe_study_fields(v, c);
+  describe_study_common(v, c);
   v.unit("kernel", c.kernel, "kernel of the predicted field");
   v.unit("alphas", c.alphas, "weights of accumulated complexity");
   v.unit("planners", c.planners, "planners");
@@ -72,7 +72,6 @@ core::if_settings<S, PathStudyConfig> describe(V& v, S& c) {
   v.setting("sensitivity_dilations", c.sensitivity_dilations, "dilation radii, m");
   v.setting("queries", c.queries, "queries per field (0: off)");
   v.setting("queries_alpha", c.queries_alpha, "α of the queries' plans");
-  describe_study_place(v, c);
 }
 
 // Writes into out_dir: paths.csv (docs/design.md §4.6 columns, one row per planned and

@@ -6,15 +6,11 @@
 namespace safepath::study {
 
 template <class V, class S>
-void describe_study_fields(V& v, S& c) {
+void describe_study_common(V& v, S& c) {
   v.unit("scenarios", c.scenarios, "scenario ids or .asc/.json paths");
   v.place("scenario_dir", c.scenario_dir, "where the ids resolve");
   v.unit("seeds", c.seeds, "study seeds");
   v.unit("fields", c.fields, "realisations or fixed (the unit's truth hash names it)");
-}
-
-template <class V, class S>
-void describe_study_place(V& v, S& c) {
   v.place("out_dir", c.out_dir, "output folder");
   v.place("jobs", c.jobs, "units run in parallel");
   v.place("gp_threads", c.gp_threads, "OpenBLAS threads per unit (a sweep fixes it)");

@@ -51,7 +51,7 @@ struct SurveyStudyConfig {
 
 template <class V, class S>
 core::if_settings<S, SurveyStudyConfig> describe(V& v, S& c) {
-  describe_study_fields(v, c);
+  describe_study_common(v, c);
   v.unit("kernels", c.kernels, "kernels");
   v.unit("strategies", c.strategies, "survey strategies");
   v.group("survey", c.survey);
@@ -59,7 +59,6 @@ core::if_settings<S, SurveyStudyConfig> describe(V& v, S& c) {
   v.setting("draws", c.draws, "posterior draws of the path's cost");
   v.setting("budget_fraction", c.budget_fraction, "survey budget as a share of the full lawnmower");
   v.setting("kappas", c.kappas, "risk-aware plans' quantile factors");
-  describe_study_place(v, c);
 }
 
 // The full lawnmower's survey distance over `extent` launched at `launch`:
