@@ -1,10 +1,7 @@
-// A kernel the suite does not ship, added the way a researcher adds one: one
-// kernel class and one registration, nothing else edited. The rational
-// quadratic has a hyperparameter (log_alpha) that is neither a length scale
-// nor a signal variance, which the generic tests must accept. This file
-// registers it for the test_gp executable only; the parameterised suites over
-// kernel_names() (kernel_test.cpp, gaussian_process_test.cpp) then cover it,
-// and the tests below prove that they did and that a kernel study runs on it.
+// The extra kernel of support/extra_kernel.hpp, registered in this
+// executable: the registry holds it beside the suite's kernels, the generic
+// suites cover it, a fit moves it, and bad registrations are refused (a
+// kernel study on it: tests/unit/study/kernel_study_kernels_test.cpp).
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -17,9 +14,7 @@
 #include "safepath/gp/exact/gaussian_process.hpp"
 #include "safepath/gp/fit/hyper_fit.hpp"
 #include "safepath/gp/registry.hpp"
-#include "safepath/io/csv.hpp"
-#include "safepath/study/run/kernel_study.hpp"
-#include "support/temp_dir.hpp"
+#include "support/extra_kernel.hpp"
 #include "support/gp_test_support.hpp"
 
 namespace safepath::gp {
@@ -27,39 +22,7 @@ namespace {
 
 constexpr const char* kName = testing::kTestOnlyKernel;
 
-// k = (1 + r^2 / (2 a ell^2))^(-a), GPML covRQiso without its sf (Rasmussen &
-// Williams 2006, eq. 4.19); hyperparameters [log ell, log a].
-class UnitRationalQuadratic final : public LeafKernel {
- public:
-  UnitRationalQuadratic() : LeafKernel(kName, {"log_ell", "log_alpha"}, initial()) {}
-  std::unique_ptr<Kernel> clone() const override { return std::make_unique<UnitRationalQuadratic>(*this); }
-  bool stationary() const override { return true; }
-
-  double value(const Point& x, const Point& z) const override {
-    double unused[2];
-    return value_grad(x, z, unused);
-  }
-  double value_grad(const Point& x, const Point& z, double* grad) const override {
-    const double ell = std::exp(hyp()[0]), a = std::exp(hyp()[1]);
-    const double q = (x - z).squaredNorm() / (2.0 * a * ell * ell);
-    const double k = std::pow(1.0 + q, -a);
-    grad[0] = 2.0 * a * q / (1.0 + q) * k;                                // d/dlog ell
-    grad[1] = k * a * (q / (1.0 + q) - std::log1p(q));                    // d/dlog a
-    return k;
-  }
-
- private:
-  static Eigen::VectorXd initial() {
-    Eigen::VectorXd h(2);
-    h << std::log(10.0), std::log(2.0);
-    return h;
-  }
-};
-
-// A unit-variance leaf: rq_test_only is then scale(leaf), and expressions can
-// use the leaf itself.
-const bool registered = register_leaf(kName, "rational quadratic (test-only)",
-                                      [] { return std::make_unique<UnitRationalQuadratic>(); }, {"rational quadratic", 0});
+const bool registered = testing::register_extra_kernel();
 
 TEST(ExtraKernel, IsRegisteredBesideTheSuitesKernels) {
   ASSERT_TRUE(registered);
@@ -109,28 +72,13 @@ TEST(ExtraKernel, RegisteringATakenOrBadNameIsRefused) {
   EXPECT_THROW(register_kernel("negative_k", "bad", factory, {"x", -1}), std::invalid_argument);
 }
 
-TEST(ExtraKernel, FitsAndRunsAKernelStudyLikeTheBaselines) {
+TEST(ExtraKernel, AFitMovesItOffItsStart) {
   // A hyperparameter fit moves it off its start and lowers the NLML.
   const Eigen::MatrixXd X = testing::random_points(120, 21);
   const Eigen::VectorXd y = testing::step_field(X, 22, 0.02);
   GaussianProcess gp(make_kernel(kName), std::log(0.1));
   const FitResult fit = fit_hyperparameters(gp, X, y, FitOptions{});
   EXPECT_LT(fit.nlml, fit.start_nlml);
-
-  // A reduced kernel study with it beside a baseline, through the library.
-  safepath::testing::TempDir dir;
-  dir.write("step.asc", testing::step_asc());
-  study::KernelStudyConfig cfg;
-  cfg.scenarios = {(dir.path() / "step.asc").string()};
-  cfg.kernels = {kName, "se"};
-  cfg.turns = 3;
-  cfg.snapshot_kernels = {};
-  cfg.out_dir = (dir.path() / "out").string();
-  ASSERT_EQ(study::run_kernel_study(cfg), 2);
-  const auto table = io::read_text_csv((dir.path() / "out" / "kernel_rmse.csv").string());
-  int rows = 0;
-  for (const auto& row : table.rows) rows += row.at(table.column_index("kernel")) == kName;
-  EXPECT_EQ(rows, 3);  // turns 1, 2, 3
 }
 
 }  // namespace

@@ -4,16 +4,10 @@
 // over a few expressions too: gradients, symmetry, PSD-ness, shift invariance.
 #include <gtest/gtest.h>
 
-#include <filesystem>
-
 #include "safepath/gp/composite.hpp"
 #include "safepath/gp/exact/gaussian_process.hpp"
 #include "safepath/gp/registry.hpp"
-#include "safepath/core/atomic_file.hpp"
-#include "safepath/io/csv.hpp"
 #include "safepath/core/error.hpp"
-#include "safepath/study/run/kernel_study.hpp"
-#include "support/temp_dir.hpp"
 #include "support/gp_test_support.hpp"
 
 namespace safepath::gp {
@@ -154,27 +148,6 @@ TEST(KernelExpression, BadSpecsAreOneLineErrorsWithPositionAndExpectation) {
       for (const auto& m : c.mentions) EXPECT_NE(msg.find(m), std::string::npos) << "'" << m << "' not in: " << msg;
     }
   }
-}
-
-TEST(KernelExpression, AKernelStudyNamesItByItsFileSafeSpelling) {
-  safepath::testing::TempDir dir;
-  dir.write("step.asc", testing::step_asc());
-  study::KernelStudyConfig cfg;
-  cfg.scenarios = {(dir.path() / "step.asc").string()};
-  cfg.kernels = {"prod(scale(se), matern1)", "se"};
-  cfg.turns = 2;
-  cfg.snapshot_turn = 2;
-  cfg.snapshot_kernels = {"prod(scale(se),matern1)"};
-  cfg.regret_enabled = false;
-  cfg.out_dir = (dir.path() / "out").string();
-  ASSERT_EQ(study::run_kernel_study(cfg), 2);
-  const auto table = io::read_text_csv((dir.path() / "out" / "kernel_rmse.csv").string());
-  int rows = 0;
-  for (const auto& row : table.rows) rows += row.at(table.column_index("kernel")) == "prod-scale-se-matern1";
-  EXPECT_EQ(rows, 2);
-  EXPECT_TRUE(std::filesystem::exists(dir.path() / "out" / "fields" / "step_prod-scale-se-matern1_seed1_t2.asc"));
-  EXPECT_EQ(core::read_file((dir.path() / "out" / "kernel_labels.csv").string()),
-            "kernel,label\nprod-scale-se-matern1,squared exponential × Matérn 1/2\nse,squared exponential\n");
 }
 
 }  // namespace

@@ -6,6 +6,8 @@
 #include <limits>
 
 #include "safepath/core/error.hpp"
+#include "safepath/plan/path_objective.hpp"
+#include "support/plan_fixtures.hpp"
 
 namespace safepath::metrics {
 namespace {
@@ -92,6 +94,17 @@ TEST(PathMetrics, DegenerateAndBadPaths) {
   EXPECT_THROW(evaluate({{1, 1}, {2, std::nan("")}}, f, 1.0), core::InputError);
   EXPECT_THROW(evaluate({{1, 1}, {2, 2}}, f, 1.0, 0.0), core::InputError);
   EXPECT_THROW(evaluate({{1, 1}, {2, 2}}, f, std::numeric_limits<double>::infinity()), core::InputError);
+}
+
+TEST(PathMetrics, ScoreWithThePlannersObjective) {
+  const Field f = plan::test::random_field(30, 30, 5);
+  const std::vector<Point> path{{2, 2}, {20, 5}, {25, 27}};
+  const plan::PolylineIntegral p = plan::PathObjective::polyline(path, f, 0.25);
+  const PathMetrics m = evaluate(path, f, 1.5);
+  EXPECT_EQ(m.length_m, p.length_m);
+  EXPECT_EQ(m.accumulated_complexity, p.chi);
+  EXPECT_EQ(m.max_complexity, p.max_c);
+  EXPECT_EQ(m.cost, plan::PathObjective(1.5).cost(p.length_m, p.chi));
 }
 
 }  // namespace

@@ -8,7 +8,6 @@
 #include <string>
 
 #include "safepath/core/error.hpp"
-#include "safepath/metrics/path_metrics.hpp"
 #include "support/plan_fixtures.hpp"
 
 namespace safepath::plan {
@@ -116,17 +115,6 @@ TEST(PathObjective, GridMoveIsLengthPlusAlphaTimesLengthTimesTheMeanCell) {
   const PathObjective g(0.75);
   const double L = std::sqrt(2.0), c_sum = 0.3 + 0.5 + 0.7 + 0.1;
   EXPECT_NEAR(g.grid_move(L, c_sum, 4), g.cost(L, L * c_sum / 4), 1e-14);
-}
-
-TEST(PathObjective, MetricsScoreWithTheSameObjective) {
-  const field::Field f = test::random_field(30, 30, 5);
-  const std::vector<field::Point> path{{2, 2}, {20, 5}, {25, 27}};
-  const PolylineIntegral p = PathObjective::polyline(path, f, 0.25);
-  const metrics::PathMetrics m = metrics::evaluate(path, f, 1.5);
-  EXPECT_EQ(m.length_m, p.length_m);
-  EXPECT_EQ(m.accumulated_complexity, p.chi);
-  EXPECT_EQ(m.max_complexity, p.max_c);
-  EXPECT_EQ(m.cost, PathObjective(1.5).cost(p.length_m, p.chi));
 }
 
 TEST(PathObjective, RejectsABadWeightNamingTheCaller) {

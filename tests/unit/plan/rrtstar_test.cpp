@@ -5,7 +5,6 @@
 #include <cmath>
 
 #include "safepath/core/error.hpp"
-#include "safepath/metrics/path_metrics.hpp"
 #include "support/plan_fixtures.hpp"
 
 namespace safepath::plan {
@@ -63,7 +62,8 @@ TEST(RrtStar, EveryPathEndsAtTheGoalPoseAndIsCostedToIt) {
       // The planner's cost covers the whole returned path, the final curve
       // included: it matches l + alpha * chi of the polyline on the dilated
       // field (trapezoid on 1 m chords vs along the curve: well under 1 %).
-      const double polyline_cost = metrics::evaluate(r.path, cf.dilated(), o.alpha).cost;
+      const PolylineIntegral p = PathObjective::polyline(r.path, cf.dilated(), 0.25);
+      const double polyline_cost = PathObjective(o.alpha).cost(p.length_m, p.chi);
       EXPECT_NEAR(r.cost, polyline_cost, 0.01 * polyline_cost) << seed << " " << heading;
     }
 }

@@ -6,8 +6,6 @@
 #include "safepath/field/esri_ascii.hpp"
 #include "safepath/field/resolution.hpp"
 #include "safepath/core/error.hpp"
-#include "safepath/plan/astar.hpp"
-#include "safepath/plan/cost_field.hpp"
 #include "safepath/scenario/family.hpp"
 #include "safepath/scenario/generator.hpp"
 #include "safepath/scenario/scenario.hpp"
@@ -66,18 +64,6 @@ TEST(Families, StudySeedKRunsOnRealisationK) {
   EXPECT_FALSE(is_family("mine"));
   EXPECT_EQ(field_label("a", 3), "a#3");
   EXPECT_EQ(field_label("volcano", 3), "volcano");
-}
-
-TEST(Families, SlowEveryRealisationIsASafePathProblemForTheGridPlanner) {
-  for (const auto& info : builtin_scenarios())
-    for (std::uint64_t r = 1; r <= 6; ++r) {
-      const Scenario s = load_study_field(std::string(1, info.id), r, SAFEPATH_SCENARIO_DIR);
-      EXPECT_TRUE(is_safe_path_problem(s.truth)) << info.id << " #" << r;
-      const plan::CostField cost = plan::cost_field(s.truth);
-      const plan::PlanResult result = plan::plan_astar(cost, {s.start.x, s.start.y, s.start.heading},
-                                                       {s.goal.x, s.goal.y, s.goal.heading});
-      EXPECT_EQ(result.status, plan::PlanStatus::Solved) << info.id << " #" << r << ": A* finds no path on the truth";
-    }
 }
 
 TEST(Families, KeepTheirCharacterOverRealisations) {

@@ -10,8 +10,6 @@
 #include <vector>
 
 #include "safepath/field/esri_ascii.hpp"
-#include "safepath/plan/astar.hpp"
-#include "safepath/plan/cost_field.hpp"
 #include "safepath/scenario/family.hpp"
 #include "safepath/scenario/scenario.hpp"
 #include "support/temp_dir.hpp"
@@ -88,30 +86,15 @@ TEST(RealFields, RegenerateByteForByteFromThePackageData) {
   }
 }
 
-// Each real field is a safe-path problem (docs/design.md §4.1): obstacles on
-// the straight line from start to goal, start and goal well clear of them, and
-// a path around (A* on the planners' default 5 m dilation and 0.9 threshold).
-TEST(RealFields, AreSafePathProblemsBetweenTheDefaultStartAndGoal) {
+// Each is a full-size grid normalised to a maximum of 1, as the families are
+// (that it is a safe-path problem: tests/unit/problem/safe_path_problems_test.cpp).
+TEST(RealFields, AreFullSizeAndNormalised) {
   for (const std::string& id : kRealFields) {
     SCOPED_TRACE(id);
     const Scenario s = load_scenario(id, SAFEPATH_SCENARIO_DIR);
     EXPECT_EQ(s.truth.cols(), kRealFieldCells);
     EXPECT_EQ(s.truth.rows(), kRealFieldCells);
     EXPECT_EQ(s.truth.max_value(), 1.0);
-    const plan::CostField cost(s.truth);
-    const auto& mask = cost.obstacle_mask();
-    const double share = std::count(mask.begin(), mask.end(), 1) / static_cast<double>(mask.size());
-    EXPECT_GT(share, 0.05);
-    EXPECT_LT(share, 0.40);
-    EXPECT_LT(cost.dilated().sample(s.start.x, s.start.y), 0.5);
-    EXPECT_LT(cost.dilated().sample(s.goal.x, s.goal.y), 0.5);
-    bool blocked = false;
-    for (double t = 0; t <= 1; t += 1e-3)
-      blocked |= cost.is_blocked(s.start.x + t * (s.goal.x - s.start.x), s.start.y + t * (s.goal.y - s.start.y));
-    EXPECT_TRUE(blocked) << "the straight line misses every obstacle";
-    const auto result = plan::plan_astar(cost, {s.start.x, s.start.y, s.start.heading},
-                                         {s.goal.x, s.goal.y, s.goal.heading});
-    EXPECT_EQ(result.status, plan::PlanStatus::Solved);
   }
 }
 
