@@ -44,7 +44,7 @@ int main(int argc, char** argv) {
                      ") or expressions of them, e.g. sum(scale(matern3),scale(matern5)),prod(scale(se),matern1) "
                      "(README, Add a kernel); quote the list in a shell")
       ->capture_default_str();
-  app.add_option("--seeds", cfg.seeds, "Seeds (sensor noise and the random halves of refits), comma-separated")
+  app.add_option("--seeds", cfg.seeds, "Seeds (sensor noise and the random halves of refits), comma-separated or ranges such as 1-5")
       ->delimiter(',')->capture_default_str();
   std::string fields_text = scenario::to_string(cfg.fields);
   app.add_option("--fields", fields_text,

@@ -157,14 +157,15 @@ int main(int argc, char** argv) {
   CLI::App app{"Generate the synthetic seabed-complexity scenario families a-h (realisation 1: the committed grids)."};
   std::string out = SAFEPATH_TREE_SCENARIO_DIR;
   std::string ids = "abcdefgh";
-  std::string realisations_text = "1";
+  std::vector<std::uint64_t> realisations{1};
   std::string manifest_path;
   int size = 256;
   bool check = false;
   app.add_option("--out", out, "Folder for <id>.asc, <id>.json and <id>.queries.csv (realisation 1) and <id>_r<k>.asc")->capture_default_str();
   app.add_option("--scenarios", ids, "Scenario family ids to generate, e.g. 'ac', each once")->capture_default_str();
-  app.add_option("--realisations", realisations_text,
-                 "Realisations, e.g. 1-5 or 1,3 (study seed k runs on realisation k), each once")->capture_default_str();
+  app.add_option("--realisations", realisations,
+                 "Realisations, e.g. 1-5 or 1,3 (study seed k runs on realisation k), each once")
+      ->delimiter(',')->check(app::whole_at_least(1))->capture_default_str();
   app.add_option("--size", size, "Grid cells per side (1 m cells)")->capture_default_str()->check(app::whole_in(8, 4096));
   app.add_flag("--check", check, "Do not write; exit 1 if a fresh generation differs (see --manifest)");
   app.add_option("--manifest", manifest_path,
@@ -186,7 +187,6 @@ int main(int argc, char** argv) {
     });
 
   return app::guarded_main("make_scenarios", [&] {
-    const std::vector<std::uint64_t> realisations = app::whole_list(realisations_text, "--realisations", 1, false);
     app::check_distinct("--scenarios", std::vector<char>(ids.begin(), ids.end()), [](char id) { return std::string(1, id); });
     if (ids.empty()) throw core::InputError("--scenarios", "''", "at least one family id a-h");
     for (char id : ids) (void)scenario::builtin_scenario(id);  // every id known before any file is written

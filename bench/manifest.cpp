@@ -143,7 +143,7 @@ int main(int argc, char** argv) {
   CLI::App app{"Write manifest.json: git commit, build, libraries, machine, and the run's settings and stage times."};
   std::string out = "reports/manifest.json";
   std::vector<std::string> settings, stages;
-  std::string seeds;
+  std::vector<std::uint64_t> seeds;
   double wall = 0;
   std::string source = SAFEPATH_SOURCE_DIR;
   std::string scenario_dir = SAFEPATH_TREE_SCENARIO_DIR;
@@ -153,7 +153,8 @@ int main(int argc, char** argv) {
   app.add_option("--source", source, "The checkout whose git commit the manifest names")->capture_default_str();
   app.add_option("--setting", settings, "A setting of the run, key=value (repeatable)");
   app.add_option("--stage", stages, "Wall time of a stage in seconds, name=seconds (repeatable, in order)");
-  app.add_option("--seeds", seeds, "Seeds used by the run, comma-separated (ranges such as 1-5 too), each once");
+  app.add_option("--seeds", seeds, "Seeds used by the run, comma-separated (ranges such as 1-5 too), each once")
+      ->delimiter(',');
   app.add_option("--wall", wall, "Total wall time, s");
   app.add_option("--since", since,
                  "The run's start, Unix seconds: units saved since were computed in this run, the others reused")
@@ -182,10 +183,12 @@ int main(int argc, char** argv) {
       auto [k, v] = key_value("--stage", s);
       m["stages"].push_back({{"stage", k}, {"wall_s", v}});
     }
-    m["seeds"] = seeds;
+    std::string seeds_text;  // as the report prints them: "1,2,3,4,5"
+    for (std::uint64_t s : seeds) seeds_text += (seeds_text.empty() ? "" : ",") + std::to_string(s);
+    m["seeds"] = seeds_text;
     m["wall_s"] = wall;
     m["code_settings"] = code_settings();
-    m["scenarios"] = scenario_hashes(scenarios, scenario_dir, app::whole_list(seeds, "--seeds", 0, true), scenario::field_mode_named(fields_text));
+    m["scenarios"] = scenario_hashes(scenarios, scenario_dir, seeds, scenario::field_mode_named(fields_text));
     const std::string reports = std::filesystem::path(out).parent_path().string();
     m["units"] = app::units_manifest(reports.empty() ? "." : reports,
                                     since >= 0 ? std::optional<long long>(since) : std::nullopt);

@@ -33,7 +33,7 @@ int main(int argc, char** argv) {
       ->delimiter(',')->capture_default_str();
   app.add_option("--planners", cfg.planners, "Planners, comma-separated; registered: " + core::join(plan::planner_names(), ", "))
       ->delimiter(',')->capture_default_str();
-  app.add_option("--seeds", cfg.seeds, "Seeds (survey noise, GP refit halves, sampling planners' draws), comma-separated")
+  app.add_option("--seeds", cfg.seeds, "Seeds (survey noise, GP refit halves, sampling planners' draws), comma-separated or ranges such as 1-5")
       ->delimiter(',')->capture_default_str();
   std::string fields_text = scenario::to_string(cfg.fields);
   app.add_option("--fields", fields_text,

@@ -36,7 +36,7 @@ int main(int argc, char** argv) {
       ->delimiter(',')->capture_default_str()->check(app::one_of(online::strategy_names(), "survey strategies"));
   app.add_option("--seeds", cfg.seeds,
                  "Seeds (sensor noise, refit halves, posterior draws; with --fields realisations also the family "
-                 "realisation), comma-separated; a fixed field runs at the first seed only")
+                 "realisation), comma-separated or ranges such as 1-5; a fixed field runs at the first seed only")
       ->delimiter(',')->capture_default_str();
   std::string fields_text = scenario::to_string(cfg.fields);
   app.add_option("--fields", fields_text,

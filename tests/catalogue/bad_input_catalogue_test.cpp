@@ -284,9 +284,9 @@ const std::vector<Case> kCatalogue = {
     {"threads_negative", "gp_fit", "--out {d}/out --train {d}/train_good.csv --threads -2", 2, {"--threads: a whole number in [0, 256]"}},
     {"grid_size_too_small", "make_scenarios", "--out {d}/out --size 4", 2, {"--size: a whole number in [8, 4096], found '4'"}},
     // scenario families and their realisations (docs/design.md §4.1)
-    {"realisation_zero", "make_scenarios", "--out {d}/out --realisations 0", 2, {"--realisations: '0': whole numbers >= 1", "found 0"}},
-    {"realisation_not_a_list", "make_scenarios", "--out {d}/out --realisations two", 2, {"--realisations: 'two': whole numbers >= 1"}},
-    {"realisation_range_backwards", "make_scenarios", "--out {d}/out --realisations 5-2", 2, {"--realisations: '5-2'"}},
+    {"realisation_zero", "make_scenarios", "--out {d}/out --realisations 0", 2, {"--realisations: a whole number >= 1, found '0'"}},
+    {"realisation_not_a_list", "make_scenarios", "--out {d}/out --realisations two", 2, {"--realisations: a whole number >= 1, found 'two'"}},
+    {"realisation_range_backwards", "make_scenarios", "--out {d}/out --realisations 5-2", 2, {"--realisations: a range a-b with a <= b", "found '5-2'"}},
     {"realisation_manifest_without_check", "make_scenarios", "--out {d}/out --manifest {d}/m.json", 2, {"--manifest: {d}/m.json: --check beside it"}},
     {"realisation_missing_in_manifest", "make_scenarios", "--check --scenarios a --realisations 2 --manifest {d}/ok.json", 2, {"{d}/ok.json: scenarios.a.realisation_hashes.2"}},
     {"family_seed_zero", "kernel_rmse", kKernelSmall + "--scenarios a --seeds 0", 2, {"scenario a: realisation 0: a realisation >= 1"}},
@@ -309,8 +309,8 @@ const std::vector<Case> kCatalogue = {
     {"seed_octal", "vecchia_convergence", "--scenario {d}/ok.asc --out {d}/out --tables {d}/out/t --seed 010", 2, {"--seed", "no leading zero", "'010'"}},
     {"seed_hex", "survey", "--out {d}/out --scenarios {d}/ok.asc --seeds 0x10", 2, {"--seeds", "decimal digits", "'0x10'"}},
     {"seed_plus_sign", "plan", kPlan + "--field {d}/ok.asc --seed +1", 2, {"--seed", "no sign", "'+1'"}},
-    {"manifest_seed_negative", "manifest", "--out {d}/out/m.json --scenarios {d}/ok.asc --seeds 1,-1", 2, {"--seeds: '1,-1'", "item '-1'", "no sign"}},
-    {"realisation_negative", "make_scenarios", "--out {d}/out --realisations -2", 2, {"--realisations: '-2'", "no sign"}},
+    {"manifest_seed_negative", "manifest", "--out {d}/out/m.json --scenarios {d}/ok.asc --seeds 1,-1", 2, {"--seeds: a whole number >= 0", "no sign", "found '-1'"}},
+    {"realisation_negative", "make_scenarios", "--out {d}/out --realisations -2", 2, {"--realisations: a whole number >= 1, found '-2'"}},
     // 2. A list takes each item once: a repeat would run its work twice and
     //    write its rows twice (and count them twice in the merged tables).
     {"seeds_repeated", "kernel_rmse", kKernelSmall + "--scenarios {d}/ok.asc --seeds 1,2,1", 2, {"--seeds: each item once, found '1' twice"}},
@@ -325,9 +325,11 @@ const std::vector<Case> kCatalogue = {
     {"list_empty_item", "path_study", kStudy + "--scenarios {d}/ok.asc --planners astar,,rrtstar", 2, {"--planners: a list without empty items"}},
     {"list_trailing_comma", "kernel_rmse", kKernelSmall + "--scenarios {d}/ok.asc --seeds 1,", 2, {"--seeds: a list without empty items, found '1,'"}},
     {"variant_repeated", "nn_sensitivity", "--main {d}/k.csv --variant x={d}/v.csv --variant x={d}/v.csv --tables {d}/out", 2, {"--variant: each item once, found 'x={d}/v.csv' twice"}},
-    {"realisations_overlap", "make_scenarios", "--out {d}/out --realisations 1-3,2", 2, {"--realisations: '2': each item once"}},
+    {"realisations_overlap", "make_scenarios", "--out {d}/out --realisations 1-3,2", 2, {"--realisations: each item once, found '2' twice"}},
+    {"realisations_range_too_wide", "make_scenarios", "--out {d}/out --realisations 1-5000", 2, {"--realisations: a range a-b", "at most 1000 items", "found '1-5000'"}},
+    {"study_seeds_range_backwards", "kernel_rmse", "--quick --out {d}/out --seeds 3-1", 2, {"--seeds: a range a-b", "found '3-1'"}},
     {"family_ids_repeated", "make_scenarios", "--out {d}/out --scenarios aba", 2, {"--scenarios: 'a': each item once"}},
-    {"manifest_seeds_repeated", "manifest", "--out {d}/out/m.json --scenarios {d}/ok.asc --seeds 1,2,1", 2, {"--seeds: '1': each item once"}},
+    {"manifest_seeds_repeated", "manifest", "--out {d}/out/m.json --scenarios {d}/ok.asc --seeds 1,2,1", 2, {"--seeds: each item once, found '1' twice"}},
     // 3. No NaN or Inf as a result or as a value: a fit that overflows is an
     //    error naming the stage and the input, never a "nlml,nan" row.
     {"fit_overflows_in_estimation", "gp_fit", "--out {d}/out --train {d}/train_huge.csv --kernel se --optimize", 2, {"{d}/train_huge.csv: estimation: start_nlml inf", "a finite number", "--optimize"}},

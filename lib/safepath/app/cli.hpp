@@ -135,14 +135,15 @@ inline CLI::Validator jobs(long long lo = 1) { return whole_in(lo, kMaxJobs); }
 //  - a FLOAT is a finite number (no nan, inf or overflow such as 1e400);
 //  - a list (a comma-separated or repeatable flag) has no empty item and no
 //    item twice: a repeat would run its work twice and write its rows twice;
+//  - a UINT list takes ranges "a-b" (expand_ranges), at most kMaxRangeItems;
 //  - a range a flag shows in --help is checked, never clamped.
 // Each breach is one line "<program>: error: <flag>: <what was expected>,
 // found '<value>'" and exit 2.
 inline const char* kFlagRules =
     "Every flag: a UINT is decimal digits, no sign; an INT may start with '-'; no leading zeros or 0x. "
     "A FLOAT is a finite number (no nan, inf). A list (TEXT ..., UINT ..., FLOAT ...: comma-separated or "
-    "repeated) takes each item once: a repeated item is an error, never run twice. Ranges are checked, never "
-    "clamped. A bad value exits 2 with one line naming the flag.";
+    "repeated) takes each item once: a repeated item is an error, never run twice. A UINT list also takes "
+    "ranges: 1-3,9 is 1,2,3,9. Ranges are checked, never clamped. A bad value exits 2 with one line naming the flag.";
 
 namespace detail {
 // What is wrong with `text` as a whole number (empty if nothing): the shared
@@ -196,30 +197,77 @@ inline void add_shared_rules(CLI::App& app) {
   }
 }
 
-// Before parsing: no comma-separated list has an empty item ("1,,2", "1,").
-// CLI11 drops empty items when it splits a list, so this reads the command
-// line itself: a deleted item is more likely a slip than a wish.
-inline void check_empty_items(CLI::App& app, int argc, char** argv) {
+// The values the command line gives comma-separated list flags, "--flag
+// value" or "--flag=value": `visit(option, flag, value)` may rewrite them.
+template <class Visit>
+void for_each_list_value(CLI::App& app, std::vector<std::string>& args, Visit visit) {
   for (const CLI::Option* o : app.get_options()) {
     if (!is_list(*o) || o->get_delimiter() == '\0') continue;
     for (const std::string& name : o->get_lnames()) {
       const std::string flag = "--" + name;
-      for (int i = 1; i < argc; ++i) {
-        const std::string arg = argv[i];
-        std::string value;
-        if (arg == flag && i + 1 < argc)
-          value = argv[i + 1];
-        else if (arg.rfind(flag + "=", 0) == 0)
-          value = arg.substr(flag.size() + 1);
-        else
-          continue;
-        const std::string d(1, o->get_delimiter());
-        if (value.find(d + d) != std::string::npos || (value.size() > 1 && (value.front() == d[0] || value.back() == d[0])) ||
-            value == d)
-          throw CLI::ValidationError(flag, "a list without empty items, found '" + value + "'");
+      for (std::size_t i = 1; i < args.size(); ++i) {
+        if (args[i] == flag && i + 1 < args.size()) {
+          visit(*o, flag, args[++i]);
+        } else if (args[i].rfind(flag + "=", 0) == 0) {
+          std::string value = args[i].substr(flag.size() + 1);
+          visit(*o, flag, value);
+          args[i] = flag + "=" + value;
+        }
       }
     }
   }
+}
+
+// Before parsing: no comma-separated list has an empty item ("1,,2", "1,").
+// CLI11 drops empty items when it splits a list, so this reads the command
+// line itself: a deleted item is more likely a slip than a wish.
+inline void check_empty_items(CLI::App& app, std::vector<std::string>& args) {
+  for_each_list_value(app, args, [](const CLI::Option& o, const std::string& flag, std::string& value) {
+    const std::string d(1, o.get_delimiter());
+    if (value.find(d + d) != std::string::npos || (value.size() > 1 && (value.front() == d[0] || value.back() == d[0])) ||
+        value == d)
+      throw CLI::ValidationError(flag, "a list without empty items, found '" + value + "'");
+  });
+}
+
+// The most items one range of a whole-number list expands to: a study's
+// seeds or a family's realisations, far beyond any run's (each is a unit of work).
+inline constexpr std::uint64_t kMaxRangeItems = 1000;
+
+// One item of a whole-number list as the items it stands for: "3" stays "3",
+// a range "a-b" is a, a+1, ..., b. Text that is no range of whole numbers is
+// returned as it is, for the rules to judge ("-5" is a sign, "x" no number).
+inline std::vector<std::string> range_items(const std::string& flag, const std::string& item) {
+  const std::size_t dash = item.find('-', 1);  // a leading '-' is a sign
+  if (dash == std::string::npos) return {item};
+  const std::string a = item.substr(0, dash), b = item.substr(dash + 1);
+  if (!whole_text_problem(a, false).empty() || !whole_text_problem(b, false).empty()) return {item};
+  const std::uint64_t first = std::stoull(a), last = std::stoull(b);
+  if (last < first || last - first >= kMaxRangeItems)
+    throw CLI::ValidationError(flag, "a range a-b with a <= b of at most " + std::to_string(kMaxRangeItems) +
+                                         " items, found '" + item + "'");
+  std::vector<std::string> out;
+  for (std::uint64_t k = 0; k <= last - first; ++k) out.push_back(std::to_string(first + k));  // k, not first + k <= last: 2^64-1 ends
+  return out;
+}
+
+// Before parsing: every whole-number (UINT) list takes ranges, "1-3,9" =
+// "1,2,3,9", so the seeds of every study and the realisations and seeds of
+// make_scenarios and manifest are one kind of list, parsed one way.
+inline void expand_ranges(CLI::App& app, std::vector<std::string>& args) {
+  for_each_list_value(app, args, [](const CLI::Option& o, const std::string& flag, std::string& value) {
+    if (base_type(o) != "UINT") return;
+    const char d = o.get_delimiter();
+    std::string expanded;
+    std::size_t at = 0;
+    while (at <= value.size()) {
+      const std::size_t end = std::min(value.find(d, at), value.size());
+      for (const std::string& item : range_items(flag, value.substr(at, end - at)))
+        expanded += (expanded.empty() ? "" : std::string(1, d)) + item;
+      at = end + 1;
+    }
+    value = expanded;
+  });
 }
 
 // After parsing: no list has an empty item or an item twice. Numbers compare
@@ -255,7 +303,7 @@ inline std::string in_suite_words(CLI::App& app, const std::string& message) {
 }  // namespace detail
 
 // Items of a list flag whose items are parsed here rather than by CLI11
-// (kernel expressions, whole-number ranges): InputError on an item twice.
+// (kernel expressions): InputError on an item twice.
 // `key` gives what makes two items the same (a kernel's canonical name, say).
 template <class T, class Key>
 void check_distinct(const std::string& flag, const std::vector<T>& items, Key key) {
@@ -263,39 +311,6 @@ void check_distinct(const std::string& flag, const std::vector<T>& items, Key ke
   for (const T& item : items)
     if (!seen.insert(key(item)).second)
       throw core::InputError(flag, "'" + std::string(key(item)) + "'", "each item once (it is in the list twice)");
-}
-
-// A comma-separated list of whole numbers >= lo, each an item or a range
-// "a-b" ("1-5", "1,3,7", "1-3,9"): the realisations of make_scenarios, the
-// seeds of manifest. Blank text is an empty list when `may_be_empty`. Refuses
-// what every UINT refuses, a range backwards or wider than 100000, and an
-// item twice (also through overlapping ranges).
-inline std::vector<std::uint64_t> whole_list(const std::string& text, const std::string& flag, std::uint64_t lo,
-                                             bool may_be_empty) {
-  std::vector<std::uint64_t> out;
-  if (text.empty() && may_be_empty) return out;
-  const std::string expected = "whole numbers >= " + std::to_string(lo) + " as a list such as 1-5 or 1,3,7";
-  std::size_t at = 0;
-  while (at <= text.size()) {
-    const std::size_t comma = std::min(text.find(',', at), text.size());
-    const std::string item = text.substr(at, comma - at);
-    const std::size_t dash = item.find('-', 1);  // a leading '-' is a sign, refused below
-    auto number = [&](const std::string& s) {
-      const std::string problem = detail::whole_text_problem(s, false);
-      if (!problem.empty()) throw core::InputError(flag, "'" + text + "'", expected + " (item '" + item + "': " + problem + ")");
-      const std::uint64_t v = std::stoull(s);
-      if (v < lo) throw core::InputError(flag, "'" + text + "'", expected + " (found " + s + ")");
-      return v;
-    };
-    const std::uint64_t first = number(dash == std::string::npos ? item : item.substr(0, dash));
-    const std::uint64_t last = dash == std::string::npos ? first : number(item.substr(dash + 1));
-    if (last < first || last - first > 100000)
-      throw core::InputError(flag, "'" + text + "'", expected + " (range '" + item + "': increasing, at most 100000 wide)");
-    for (std::uint64_t k = 0; k <= last - first; ++k) out.push_back(first + k);  // r <= last never fails at 2^64-1
-    at = comma + 1;
-  }
-  check_distinct(flag, out, [](std::uint64_t v) { return std::to_string(v); });
-  return out;
 }
 
 // A pose flag: "x,y" or "x,y,heading_deg" (metres and degrees); the heading
@@ -462,8 +477,12 @@ inline int parse_command_line(CLI::App& app, int argc, char** argv) {
   try {
     detail::add_shared_rules(app);
     app.footer(kFlagRules);
-    detail::check_empty_items(app, argc, argv);
-    app.parse(argc, argv);
+    std::vector<std::string> args(argv, argv + argc);
+    detail::check_empty_items(app, args);
+    detail::expand_ranges(app, args);
+    std::vector<const char*> given;
+    for (const std::string& a : args) given.push_back(a.c_str());
+    app.parse(static_cast<int>(given.size()), given.data());
     detail::check_lists(app);
     return -1;
   } catch (const CLI::ParseError& e) {
