@@ -57,9 +57,9 @@ int main(int argc, char** argv) {
     app.add_option("--goal-tolerance", opt.goal_tolerance_m, "reached if the goal line (through the goal, normal to the last segment) is crossed within this distance of the goal (m)")
         ->capture_default_str()
         ->check(app::metres(false));
-    app.add_option("--dt", opt.dt_s, "RK4 time step (s), in (0, 0.05]")
+    app.add_option("--dt", opt.dt_s, "RK4 time step (s)")
         ->capture_default_str()
-        ->check(app::above_at_most(0.0, 0.05));
+        ->check(app::above_at_most(0.0, vessel::kMaxStepS));
     app.add_option("--sample-interval", opt.sample_interval_s, "trajectory sample spacing (s), at least the time step")
         ->capture_default_str()
         ->check(app::above_at_most(0, 3600));

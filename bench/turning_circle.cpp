@@ -17,13 +17,13 @@ int main(int argc, char** argv) {
   return app::guarded_main("turning_circle", [&]() -> int {
     CLI::App app{"Turning-circle manoeuvre of the vessel model (rudder hard over at cruise speed)."};
     double length = vessel::default_vessel().length_m;
-    double dt = 0.05;
+    double dt = vessel::kMaxStepS;
     std::string out_file;
     app.add_option("--length", length, "hull length L (m); the Mariner is Froude-scaled to it")
         ->capture_default_str()
         ->check(app::hull_length());
-    app.add_option("--dt", dt, "RK4 time step (s), in (0, 0.05]")->capture_default_str()
-        ->check(app::above_at_most(0.0, 0.05));
+    app.add_option("--dt", dt, "RK4 time step (s)")->capture_default_str()
+        ->check(app::above_at_most(0.0, vessel::kMaxStepS));
     app.add_option("--out", out_file, "write the manoeuvre's track to this CSV");
     SAFEPATH_CLI_PARSE(app, argc, argv);
     const vessel::VesselModel model = vessel::default_vessel(length);

@@ -24,6 +24,10 @@
 
 namespace safepath::vessel {
 
+// The longest RK4 step the simulator takes, s, and its default: the
+// controller's one-step lag (controller.hpp) is negligible at it.
+inline constexpr double kMaxStepS = 0.05;
+
 // Prime-system (1/2 rho L^2 U^2 force, 1/2 rho L^3 U^2 moment, 1/2 rho L^3
 // mass, U velocity, U/L yaw rate) coefficients of the Mariner, as published.
 struct MarinerCoefficients {

@@ -47,7 +47,7 @@ void check_options(const FollowOptions& o) {
     bad("switch_distance_m", o.switch_distance_m, "a non-negative switching distance");
   if (!(o.goal_tolerance_m > 0.0) || !std::isfinite(o.goal_tolerance_m))
     bad("goal_tolerance_m", o.goal_tolerance_m, "a positive goal tolerance");
-  if (!(o.dt_s > 0.0 && o.dt_s <= 0.05)) bad("dt_s", o.dt_s, "a time step in (0, 0.05] s");
+  if (!(o.dt_s > 0.0 && o.dt_s <= kMaxStepS)) bad("dt_s", o.dt_s, "a time step in (0, " + core::format_number(kMaxStepS) + "] s");
   if (!(o.sample_interval_s >= o.dt_s) || !std::isfinite(o.sample_interval_s))
     bad("sample_interval_s", o.sample_interval_s, "a sample interval >= the time step");
   if (!(o.time_limit_s >= 0.0) || !std::isfinite(o.time_limit_s))

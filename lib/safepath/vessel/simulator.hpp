@@ -16,7 +16,7 @@ struct FollowOptions {
   double lookahead_m = 20.0;        // LOS look-ahead Delta (paper: 20 m)
   double switch_distance_m = 0.0;   // R: advance when the along-track distance left <= R (guidance.hpp)
   double goal_tolerance_m = 5.0;    // reached on first coming this close to the goal (the arrival rule below)
-  double dt_s = 0.05;               // RK4 step (must be in (0, 0.05])
+  double dt_s = kMaxStepS;          // RK4 step, in (0, kMaxStepS]
   double sample_interval_s = 0.5;   // trajectory recorded every this many seconds
   double time_limit_s = 0.0;        // 0 = automatic: 60 s + 3 x (path length / cruise speed)
   double cruise_speed_mps = 0.0;    // 0 = the model's cruise speed

@@ -24,7 +24,7 @@ struct TurningCircleResult {
 // Runs the manoeuvre with step dt (s) and rudder command `rudder_rad`
 // (0 = the model's rudder limit; larger values are clamped to it). Positive
 // rudder turns clockwise (N_delta < 0), negative counter-clockwise.
-TurningCircleResult turning_circle(const VesselModel& model, double dt_s = 0.05,
+TurningCircleResult turning_circle(const VesselModel& model, double dt_s = kMaxStepS,
                                    double rudder_rad = 0.0);
 
 // Least-squares circle through points (x, y); returns {cx, cy, radius, rms}.
