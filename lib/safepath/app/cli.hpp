@@ -247,7 +247,8 @@ inline std::vector<std::string> range_items(const std::string& flag, const std::
     throw CLI::ValidationError(flag, "a range a-b with a <= b of at most " + std::to_string(kMaxRangeItems) +
                                          " items, found '" + item + "'");
   std::vector<std::string> out;
-  for (std::uint64_t k = 0; k <= last - first; ++k) out.push_back(std::to_string(first + k));  // k, not first + k <= last: 2^64-1 ends
+  // Counting items, not values: a loop on r <= last never ends at last = 2^64 - 1.
+  for (std::uint64_t k = 0; k <= last - first; ++k) out.push_back(std::to_string(first + k));
   return out;
 }
 
