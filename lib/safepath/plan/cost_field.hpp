@@ -81,6 +81,9 @@ inline CostField cost_field_from_mean(const field::Field& mean, double dilation_
                                       double obstacle_threshold = kObstacleThreshold) {
   return CostField(complexity_from_mean(mean), dilation_radius_m, obstacle_threshold);
 }
+inline CostField cost_field(const field::Field& complexity, const CostSettings& s) {
+  return CostField(complexity, s.dilation_m, s.obstacle_threshold);
+}
 inline CostField cost_field_from_mean(const field::Field& mean, const CostSettings& s) {
   return cost_field_from_mean(mean, s.dilation_m, s.obstacle_threshold);
 }

@@ -68,7 +68,7 @@ SurveyUnitRows survey_unit_rows(const scenario::Scenario& s, std::uint64_t seed,
   o.seed = seed;
   const double full = full_lawnmower_distance(s.truth, cfg.survey, start.position());
   if (strategy_name != "lawnmower" && strategy_name != "lawnmower_stop") o.budget_m = cfg.budget_fraction * full;
-  const plan::CostField truth_cost(s.truth, o.planning.dilation_m, o.planning.obstacle_threshold);
+  const plan::CostField truth_cost = plan::cost_field(s.truth, o.planning);
   const plan::AStarOptions astar{o.planning.alpha, 8};
   // The unit's cells that begin every row of its four CSVs (study/schema/survey_study.hpp).
   const std::vector<std::string> key{s.id, scenario::field_label(s.id, seed, cfg.fields), std::to_string(seed), kernel,
@@ -133,7 +133,7 @@ SurveyUnitRows survey_unit_rows(const scenario::Scenario& s, std::uint64_t seed,
   const auto risk_rows = [&](const char* which, int legs, double distance, const field::Field& mean) {
     const field::Field sd = belief->sd(mean);
     for (double kappa : plan::kappas_with_mean(cfg.kappas)) {
-      const plan::CostField cost(plan::upper_quantile(mean, sd, kappa), o.planning.dilation_m, o.planning.obstacle_threshold);
+      const plan::CostField cost = plan::cost_field(plan::upper_quantile(mean, sd, kappa), o.planning);
       plan::Path path;
       bool planned = false;
       try {
