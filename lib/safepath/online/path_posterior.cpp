@@ -4,9 +4,8 @@
 #include <cmath>
 #include <stdexcept>
 
-#include <Eigen/Cholesky>
-
 #include "safepath/core/math.hpp"
+#include "safepath/gp/linalg/lapack.hpp"
 #include "safepath/plan/path_objective.hpp"
 #include "safepath/core/random.hpp"
 
@@ -92,13 +91,18 @@ void draw_statistics(PathPosterior& out, const Eigen::MatrixXd& cov, const plan:
   // Neighbouring points are nearly collinear in the posterior: a jitter
   // relative to the largest variance, raised until the factor exists.
   const double scale = std::max(cov.diagonal().maxCoeff(), 1e-300);
-  Eigen::LLT<Eigen::MatrixXd> llt;
+  Eigen::MatrixXd L;
   for (double jitter = 1e-10;; jitter *= 10) {
-    llt.compute(cov + Eigen::MatrixXd::Identity(rows, rows) * (jitter * scale));
-    if (llt.info() == Eigen::Success) break;
+    L = cov;
+    L.diagonal().array() += jitter * scale;
+    if (gp::lapack::cholesky_lower(L)) break;
     if (jitter > 1e-2) throw std::runtime_error("path_posterior: the path's posterior covariance is not positive");
   }
-  const Eigen::MatrixXd f = (llt.matrixL() * standard_normal(rows, o.draws, o.seed)).colwise() + out.mean;
+  // The factor and the draws L z on the BLAS (dpotrf, dtrmm), as the
+  // covariance itself (GaussianProcess::posterior_covariance).
+  Eigen::MatrixXd f = standard_normal(rows, o.draws, o.seed);
+  gp::lapack::multiply_lower_in_place(L, f);
+  f.colwise() += out.mean;
   const plan::PathObjective objective(planning.alpha, "path posterior");
   int crossing = 0, path_crossing = 0;
   double sum = 0, sum2 = 0;

@@ -7,6 +7,7 @@
 #include "safepath/core/math.hpp"
 #include "safepath/gp/exact/local_gp.hpp"
 #include "safepath/gp/exact/offset_covariance.hpp"
+#include "safepath/gp/linalg/lapack.hpp"
 #include "safepath/gp/parallel.hpp"
 
 namespace safepath::gp {
@@ -221,12 +222,17 @@ Eigen::MatrixXd GaussianProcess::posterior_covariance(const Eigen::MatrixXd& Xs)
   const Eigen::Index n = X_.rows(), m = Xs.rows();
   Eigen::MatrixXd V(n, m);  // L^-1 k(X, x*)
   for (Eigen::Index c = 0; c < m; ++c) kernel_->column(X_, query[static_cast<std::size_t>(c)], V.col(c));
-  factor_.matrixL().solveInPlace(V);
   Eigen::MatrixXd cov(m, m);
-  cov.triangularView<Eigen::Lower>() = -(V.transpose() * V);
   for (Eigen::Index j = 0; j < m; ++j)
     for (Eigen::Index i = j; i < m; ++i)
-      cov(i, j) += kernel_->value(query[static_cast<std::size_t>(i)], query[static_cast<std::size_t>(j)]);
+      cov(i, j) = kernel_->value(query[static_cast<std::size_t>(i)], query[static_cast<std::size_t>(j)]);
+  // k(x*, x*) - V'V on the BLAS (dtrsm, dsyrk): the online survey asks this of
+  // every plan, and Eigen's own products (SSE2 in a portable build) were a
+  // quarter of that study's time (issue 44).
+  if (n > 0) {
+    lapack::solve_lower_in_place(factor_.matrix(), V);
+    lapack::subtract_gram_lower(V, cov);
+  }
   cov.triangularView<Eigen::StrictlyUpper>() = cov.transpose();
   return cov;
 }

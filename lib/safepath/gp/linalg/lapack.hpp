@@ -22,6 +22,8 @@ bool cholesky_lower(Eigen::Ref<Eigen::MatrixXd> A);
 void inverse_from_cholesky_lower(Eigen::Ref<Eigen::MatrixXd> L);
 // B := L^-1 B for a lower-triangular L (dtrsm).
 void solve_lower_in_place(const Eigen::Ref<const Eigen::MatrixXd>& L, Eigen::Ref<Eigen::MatrixXd> B);
+// B := L B for a lower-triangular L (dtrmm; L's upper triangle is not read).
+void multiply_lower_in_place(const Eigen::Ref<const Eigen::MatrixXd>& L, Eigen::Ref<Eigen::MatrixXd> B);
 // C := C - A' A on the lower triangle of C (dsyrk; A is k x m, C is m x m).
 void subtract_gram_lower(const Eigen::Ref<const Eigen::MatrixXd>& A, Eigen::Ref<Eigen::MatrixXd> C);
 // C := A B (dgemm), for the machine's GEMM rate in the benchmarks.

@@ -15,6 +15,8 @@ namespace safepath::study {
 //   survey_study v2: the leg-0 row, the straight baseline, corridor_sensed;
 //     v3: the risk-aware plans.
 // Then kernel_rmse 4, paths 9, survey_study 4: every setting in the key.
+//   survey_study v5: the plan's posterior covariance, factor and draws on
+//     OpenBLAS (issue 44; round-off).
 
 namespace {
 

@@ -28,7 +28,7 @@ namespace safepath::study {
 // Results versions, one per unit kind (the history is in unit_keys.cpp).
 inline constexpr int kKernelUnitsVersion = 4;  // kernel_rmse rows, with their regret rows
 inline constexpr int kPathUnitsVersion = 9;
-inline constexpr int kSurveyUnitsVersion = 4;
+inline constexpr int kSurveyUnitsVersion = 5;
 
 // The defaults of the structs a study builds with only some fields of its own
 // (a plan's PlannerSettings takes the hull's radius and the budget; a follow's
