@@ -71,7 +71,7 @@ PathPosterior GpBelief::posterior(const plan::Path& path, const field::Field& ex
 
 std::vector<double> GpBelief::bin_variance(const BinMap& bins, const survey::OnlineSurvey&) const {
   if (!fitted_) return std::vector<double>(static_cast<std::size_t>(bins.size()), prior_variance());
-  const Eigen::VectorXd v = gp::local_latent_variance(model_.regression(), data_.X, data_.y, bins.centres());
+  const Eigen::VectorXd v = variance_memo_.variance(model_.regression(), data_.X, bins.centres());
   return {v.data(), v.data() + v.size()};
 }
 

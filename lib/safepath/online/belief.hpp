@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "safepath/field/field.hpp"
+#include "safepath/gp/exact/local_gp.hpp"
 #include "safepath/gp/fit/survey_model.hpp"
 #include "safepath/online/candidates.hpp"
 #include "safepath/online/path_posterior.hpp"
@@ -48,7 +49,9 @@ class GpBelief final : public FieldBelief {
   PathPosterior posterior(const plan::Path& path, const field::Field& extent, const plan::CostSettings& planning,
                           const PosteriorOptions& options) const override;
   // From each bin's gp::kVarianceNeighbours nearest observations (a local
-  // GP, at a fraction of the exact variance's n^2 per bin).
+  // GP, at a fraction of the exact variance's n^2 per bin); the bins no new
+  // observation reaches keep their last value (gp::LocalVarianceMemo), so one
+  // thread at a time per belief.
   std::vector<double> bin_variance(const BinMap& bins, const survey::OnlineSurvey& survey) const override;
   double prior_variance() const override;
   const gp::SurveyModel& model() const { return model_; }
@@ -61,6 +64,7 @@ class GpBelief final : public FieldBelief {
   double last_refit_m_;
   bool fitted_ = false;
   survey::Observations data_;
+  mutable gp::LocalVarianceMemo variance_memo_;
 };
 
 // A field known exactly: its values as the mean, no variance anywhere.

@@ -73,5 +73,44 @@ TEST(LocalGridSd, IsSmallUnderTheDataAndThePriorsFarFromIt) {
   EXPECT_GT(at(63.5, 63.5), 0.9 * prior);
 }
 
+// The memo's variances are local_latent_variance's, bit for bit, turn after
+// turn of a survey; between refits it recomputes only the cells the new
+// leg's bins reach, at a refit every cell, and with a bin gone every cell.
+TEST(LocalVarianceMemo, KeepsWhatNoNewBinReachesWithTheSameBits) {
+  const field::Field truth = scenario::generate_scenario('c', 64, 64, 1.0);
+  gp::SurveyedGp run(truth, {}, 2, "matern3", exact_prediction());
+  const Eigen::MatrixXd cells = gp::grid_of(truth).centers();
+  const auto m = static_cast<std::size_t>(cells.rows());
+  LocalVarianceMemo memo;
+  Eigen::VectorXd hyper;
+  int kept_turns = 0;
+  for (int t = 1; t <= 6; ++t) {
+    run.survey.advance();
+    const survey::Observations obs = run.survey.observations();
+    run.model.update(t, obs.X, obs.y);
+    const Regression& gp = run.model.regression();
+    const Eigen::VectorXd v = memo.variance(gp, obs.X, cells);
+    const Eigen::VectorXd ref = local_latent_variance(gp, obs.X, obs.y, cells);
+    ASSERT_EQ(v.size(), ref.size());
+    EXPECT_TRUE((v.array() == ref.array()).all()) << "turn " << t;
+    if (hyper.size() > 0 && gp.hyper() == hyper) {
+      // The new leg's own cells always; early on, when the nearest bins are
+      // far, every cell can be within reach of the new leg.
+      EXPECT_GT(memo.last_recomputed(), 0u) << "turn " << t;
+      if (memo.last_recomputed() < m) ++kept_turns;
+    } else {
+      EXPECT_EQ(memo.last_recomputed(), m) << "turn " << t;
+    }
+    hyper = gp.hyper();
+  }
+  EXPECT_GE(kept_turns, 2);  // of turns 2, 3, 5 and 6, which keep the hyperparameters (refits at 1 and 4)
+  // A bin gone (not a growing survey): every cell again, the same bits.
+  const survey::Observations obs = run.survey.observations();
+  const Eigen::MatrixXd fewer = obs.X.bottomRows(obs.X.rows() - 1);
+  const Eigen::VectorXd v = memo.variance(run.model.regression(), fewer, cells);
+  EXPECT_EQ(memo.last_recomputed(), m);
+  EXPECT_TRUE((v.array() == local_latent_variance(run.model.regression(), fewer, obs.y.tail(fewer.rows()), cells).array()).all());
+}
+
 }  // namespace
 }  // namespace safepath::gp

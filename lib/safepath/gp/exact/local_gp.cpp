@@ -143,6 +143,72 @@ Eigen::VectorXd local_latent_variance(const Regression& gp, const Eigen::MatrixX
   return predict_from_neighbours(gp.kernel(), std::exp(2 * gp.log_sn()), gp.jitter(), index, y, Xs, k, true).var_latent;
 }
 
+Eigen::VectorXd LocalVarianceMemo::variance(const Regression& gp, const Eigen::MatrixXd& X, const Eigen::MatrixXd& Xs,
+                                            std::size_t k) {
+  const NearestNeighbours index(X);
+  const auto& train = index.points();
+  k = std::min(k, train.size());
+  const double sn2 = std::exp(2 * gp.log_sn()), jitter = gp.jitter();
+  const Eigen::VectorXd hyper = gp.hyper();
+  std::vector<std::pair<double, double>> now(train.size());
+  for (std::size_t i = 0; i < train.size(); ++i) now[i] = {train[i][0], train[i][1]};
+  std::sort(now.begin(), now.end());
+  const auto m = static_cast<std::size_t>(Xs.rows());
+  bool keep = k > 0 && k == k_ && variance_.size() == Xs.rows() && queries_ == Xs && hyper_.size() == hyper.size() &&
+              hyper_ == hyper && sn2_ == sn2 && jitter_ == jitter;
+  // What was added since: every position seen before must still be there.
+  std::vector<Point> added;
+  if (keep) {
+    std::size_t a = 0;
+    for (const auto& p : now) {
+      if (a < seen_.size() && seen_[a] == p) {
+        ++a;
+      } else if (a < seen_.size() && seen_[a] < p) {
+        keep = false;  // an observation went away or moved
+        break;
+      } else {
+        added.emplace_back(p.first, p.second);
+      }
+    }
+    keep = keep && a == seen_.size();
+  }
+  const auto query = to_points(Xs, "query points");
+  std::vector<char> stale(m, 1);
+  if (keep) {
+    for (std::size_t q = 0; q < m; ++q) {
+      // The margin keeps the test on the safe side of nanoflann's own
+      // rounding of the distances: a query recomputed without need gets the same bits.
+      const double edge = reach2_[q] * (1.0 + 1e-9) + 1e-300;
+      stale[q] = std::any_of(added.begin(), added.end(), [&](const Point& p) { return (p - query[q]).squaredNorm() <= edge; });
+    }
+  } else {
+    variance_.resize(Xs.rows());
+    reach2_.assign(m, 0.0);
+  }
+  // The variance does not read the targets: zeros stand in for them.
+  const Eigen::VectorXd no_targets = Eigen::VectorXd::Zero(X.rows());
+  const Kernel& kernel = gp.kernel();
+  for_each_query(Xs.rows(), k, [&](Eigen::Index qi, LocalSystem& local) {
+    const auto i = static_cast<std::size_t>(qi);
+    if (!stale[i]) return;
+    const Point& q = query[i];
+    const auto idx = index.nearest(q, k);
+    local.build(kernel, sn2, jitter, train, no_targets, q, idx);
+    // As predict_from_neighbours forms it, so the same bits as local_latent_variance.
+    const Eigen::VectorXd v = local.chol.factor.matrixL().solve(local.ks);
+    variance_[qi] = std::max(0.0, kernel.value(q, q) - v.squaredNorm());
+    double reach2 = 0.0;
+    for (const std::size_t r : idx) reach2 = std::max(reach2, (train[r] - q).squaredNorm());
+    reach2_[i] = reach2;
+  });
+  recomputed_ = static_cast<std::size_t>(std::count(stale.begin(), stale.end(), 1));
+  queries_ = Xs;
+  hyper_ = hyper;
+  sn2_ = sn2, jitter_ = jitter, k_ = k;
+  seen_ = std::move(now);
+  return variance_;
+}
+
 Eigen::VectorXd local_grid_sd(const Regression& gp, const Eigen::MatrixXd& X, const Eigen::VectorXd& y,
                               const GridGeometry& grid, std::size_t k) {
   return local_latent_variance(gp, X, y, grid.centers(), k).cwiseSqrt();

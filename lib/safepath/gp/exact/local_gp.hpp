@@ -6,6 +6,7 @@
 #include <Eigen/Core>
 #include <cstddef>
 #include <cstdint>
+#include <utility>
 #include <vector>
 
 #include "safepath/gp/exact/grid_prediction.hpp"
@@ -48,6 +49,32 @@ inline constexpr std::size_t kVarianceNeighbours = 24;
 // `gp` was fitted to.
 Eigen::VectorXd local_latent_variance(const Regression& gp, const Eigen::MatrixXd& X, const Eigen::VectorXd& y,
                                       const Eigen::MatrixXd& Xs, std::size_t k = kVarianceNeighbours);
+
+// local_latent_variance at a fixed list of queries, kept between calls on
+// data that grow: a query keeps its variance while the kernel, noise and
+// jitter are the same and no observation added since lies within (a hair
+// beyond) its farthest neighbour. Its neighbours are then the same points,
+// taken in the same order (NearestNeighbours sorts them by position), so the
+// kept value has the same bits as a recomputed one. Any other change (other
+// queries, hyperparameters, an observation gone or moved) recomputes every
+// query. The online survey asks for its bins' variances after every leg, and
+// a leg reaches only the bins near it (issue 44). One thread at a time.
+class LocalVarianceMemo {
+ public:
+  Eigen::VectorXd variance(const Regression& gp, const Eigen::MatrixXd& X, const Eigen::MatrixXd& Xs,
+                           std::size_t k = kVarianceNeighbours);
+  // The queries the last call recomputed (all of them on a first call).
+  std::size_t last_recomputed() const { return recomputed_; }
+
+ private:
+  Eigen::MatrixXd queries_;
+  Eigen::VectorXd hyper_;
+  double sn2_ = 0.0, jitter_ = 0.0;
+  std::size_t k_ = 0, recomputed_ = 0;
+  std::vector<std::pair<double, double>> seen_;  // the observations' positions, sorted
+  Eigen::VectorXd variance_;
+  std::vector<double> reach2_;  // per query: squared distance to its farthest neighbour
+};
 
 // Its square root at every cell centre of `grid`, in the grid's order. Conditioning on fewer
 // observations never lowers a Gaussian posterior's variance, so this bounds
