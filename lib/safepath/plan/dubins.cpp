@@ -145,7 +145,10 @@ const char* to_string(DubinsWord word) {
 }
 
 double wrap_2pi(double angle) {
-  double a = std::fmod(angle, kTwoPi);
+  // fmod is exact, so inside (-2 pi, 2 pi) it returns the angle itself: the
+  // same bits without the call, a tenth of the Dubins distance that RRT*'s
+  // neighbour search spends its time in (issue 44).
+  double a = angle > -kTwoPi && angle < kTwoPi ? angle : std::fmod(angle, kTwoPi);
   if (a < 0) a += kTwoPi;
   if (a >= kTwoPi - 1e-10) a = 0.0;
   return a;

@@ -3,7 +3,9 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstring>
 #include <random>
+#include <vector>
 
 #include "safepath/plan/rrtstar.hpp"
 
@@ -20,6 +22,32 @@ void expect_reaches(const DubinsCurve& c, const Pose& to, double tol) {
   EXPECT_NEAR(e.x, to.x, tol);
   EXPECT_NEAR(e.y, to.y, tol);
   EXPECT_LT(angle_gap(e.heading, to.heading), 1e-7);
+}
+
+// wrap_2pi spares fmod inside (-2 pi, 2 pi); fmod is exact, so the result
+// is fmod's to the bit everywhere: at and next to the boundaries, at +-0,
+// far out, and at the non-finite values.
+TEST(Dubins, Wrap2PiIsFmodsToTheBit) {
+  const double two_pi = 2 * kPi;
+  const auto by_fmod = [&](double angle) {
+    double a = std::fmod(angle, two_pi);
+    if (a < 0) a += two_pi;
+    if (a >= two_pi - 1e-10) a = 0.0;
+    return a;
+  };
+  std::vector<double> angles{0.0, -0.0, 1e-300, -1e-300, kPi, -kPi, 1e3, -1e3, 1e300, -1e300};
+  for (double edge : {two_pi, -two_pi, two_pi - 1e-10, -(two_pi - 1e-10)})
+    for (double a = edge, b = edge, i = 0; i < 4; ++i, a = std::nextafter(a, 0.0), b = std::nextafter(b, edge * 2))
+      angles.push_back(a), angles.push_back(b);
+  std::mt19937_64 rng(7);
+  std::uniform_real_distribution<double> u(-20, 20);
+  for (int i = 0; i < 100000; ++i) angles.push_back(u(rng));
+  for (double a : angles) {
+    const double got = wrap_2pi(a), want = by_fmod(a);
+    EXPECT_EQ(std::memcmp(&got, &want, sizeof got), 0) << a;
+  }
+  EXPECT_TRUE(std::isnan(wrap_2pi(std::nan(""))));
+  EXPECT_TRUE(std::isnan(wrap_2pi(INFINITY)));
 }
 
 TEST(Dubins, StraightLineIsTheChord) {

@@ -74,8 +74,7 @@ class PositionBuckets {
         for (int x = cx - ring; x <= cx + ring; x += (edge_row || ring == 0) ? 1 : 2 * ring) {
           if (x < 0 || x >= nx_) continue;
           for (const Entry& e : buckets_[bucket(x, y)]) {
-            const double chord = std::hypot(e.p.x - q.x, e.p.y - q.y);
-            if (best.size() == k && chord > best.front().first) continue;
+            if (best.size() == k && beyond(e.p, q, best.front().first)) continue;
             const double d = distance_(e.data, data);
             if (best.size() < k) {
               best.push_back({d, e.data});
@@ -102,7 +101,7 @@ class PositionBuckets {
     for (int y = y_lo; y <= y_hi; ++y)
       for (int x = x_lo; x <= x_hi; ++x)
         for (const Entry& e : buckets_[bucket(x, y)]) {
-          if (std::hypot(e.p.x - q.x, e.p.y - q.y) > radius) continue;
+          if (beyond(e.p, q, radius)) continue;
           const double d = distance_(e.data, data);
           if (d <= radius) found.push_back({d, e.data});
         }
@@ -117,6 +116,16 @@ class PositionBuckets {
     T data;
     field::Point p;
   };
+  // Whether the chord from q to p is longer than `bound`, as std::hypot
+  // says; the squared chord decides first where it is clear by far more than
+  // hypot's rounding, so the answer is hypot's and the call is mostly spared.
+  static bool beyond(const field::Point& p, const field::Point& q, double bound) {
+    const double dx = p.x - q.x, dy = p.y - q.y, c2 = dx * dx + dy * dy, b2 = bound * bound;
+    if (!(bound >= 0)) return std::hypot(dx, dy) > bound;
+    if (c2 > b2 * (1 + 1e-9)) return true;
+    if (c2 < b2 * (1 - 1e-9)) return false;
+    return std::hypot(dx, dy) > bound;
+  }
   static bool by_distance(const std::pair<double, T>& a, const std::pair<double, T>& b) { return a.first < b.first; }
   int bx(double x) const { return std::clamp(static_cast<int>(std::floor((x - x0_) / b_)), 0, nx_ - 1); }
   int by(double y) const { return std::clamp(static_cast<int>(std::floor((y - y0_) / b_)), 0, ny_ - 1); }
