@@ -154,8 +154,9 @@ Eigen::VectorXd LocalVarianceMemo::variance(const Regression& gp, const Eigen::M
   for (std::size_t i = 0; i < train.size(); ++i) now[i] = {train[i][0], train[i][1]};
   std::sort(now.begin(), now.end());
   const auto m = static_cast<std::size_t>(Xs.rows());
-  bool keep = k > 0 && k == k_ && variance_.size() == Xs.rows() && queries_ == Xs && hyper_.size() == hyper.size() &&
-              hyper_ == hyper && sn2_ == sn2 && jitter_ == jitter;
+  bool keep = k > 0 && k == k_ && variance_.size() == Xs.rows() && queries_.rows() == Xs.rows() &&
+              queries_.cols() == Xs.cols() && queries_ == Xs && hyper_.size() == hyper.size() && hyper_ == hyper &&
+              sn2_ == sn2 && jitter_ == jitter;
   // What was added since: every position seen before must still be there.
   std::vector<Point> added;
   if (keep) {
