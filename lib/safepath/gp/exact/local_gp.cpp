@@ -56,6 +56,17 @@ struct LocalSystem {
     kernel.column(Xl, q, ks);
   }
   double mean() const { return ks.dot(weights); }
+  // The latent posterior variance at the query the last build() was for.
+  double latent_variance(const Kernel& kernel, const Point& q) const {
+    const Eigen::VectorXd v = chol.factor.matrixL().solve(ks);
+    return std::max(0.0, kernel.value(q, q) - v.squaredNorm());
+  }
+  // Squared distance from q to the farthest of its neighbours `idx`.
+  static double reach2(const std::vector<Point>& train, const Point& q, const std::vector<std::size_t>& idx) {
+    double r2 = 0.0;
+    for (const std::size_t r : idx) r2 = std::max(r2, (train[r] - q).squaredNorm());
+    return r2;
+  }
 
   Eigen::VectorXd ks, yl;
   Eigen::MatrixXd Xl;  // the neighbours' points, one per row
@@ -101,12 +112,8 @@ void update_local_means(const Kernel& kernel, double sn2, double jitter, const N
     const auto idx = index.nearest(q, k);
     local.build(kernel, sn2, jitter, train, y, q, idx);
     out.mean[qi] = local.mean();
-    double reach2 = 0.0;
-    for (std::size_t a = 0; a < idx.size(); ++a) {
-      out.rows[i * k + a] = static_cast<std::uint32_t>(idx[a]);
-      reach2 = std::max(reach2, (train[idx[a]] - q).squaredNorm());
-    }
-    out.reach2[i] = reach2;
+    for (std::size_t a = 0; a < idx.size(); ++a) out.rows[i * k + a] = static_cast<std::uint32_t>(idx[a]);
+    out.reach2[i] = LocalSystem::reach2(train, q, idx);
   });
 }
 
@@ -128,8 +135,7 @@ Prediction predict_from_neighbours(const Kernel& kernel, double sn2, double jitt
     local.build(kernel, sn2, jitter, train, y, q, index.nearest(q, k));
     out.mean[qi] = local.mean();
     if (with_variance) {
-      const Eigen::VectorXd v = local.chol.factor.matrixL().solve(local.ks);
-      const double fs2 = std::max(0.0, kernel.value(q, q) - v.squaredNorm());
+      const double fs2 = local.latent_variance(kernel, q);
       out.var_latent[qi] = fs2;
       out.var_noisy[qi] = fs2 + sn2;
     }
@@ -195,12 +201,8 @@ Eigen::VectorXd LocalVarianceMemo::variance(const Regression& gp, const Eigen::M
     const Point& q = query[i];
     const auto idx = index.nearest(q, k);
     local.build(kernel, sn2, jitter, train, no_targets, q, idx);
-    // As predict_from_neighbours forms it, so the same bits as local_latent_variance.
-    const Eigen::VectorXd v = local.chol.factor.matrixL().solve(local.ks);
-    variance_[qi] = std::max(0.0, kernel.value(q, q) - v.squaredNorm());
-    double reach2 = 0.0;
-    for (const std::size_t r : idx) reach2 = std::max(reach2, (train[r] - q).squaredNorm());
-    reach2_[i] = reach2;
+    variance_[qi] = local.latent_variance(kernel, q);  // as local_latent_variance forms it
+    reach2_[i] = LocalSystem::reach2(train, q, idx);
   });
   recomputed_ = static_cast<std::size_t>(std::count(stale.begin(), stale.end(), 1));
   queries_ = Xs;
